@@ -1,0 +1,115 @@
+package org.facefit.cli;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * A small parser for {@code --name value}, {@code --name=value} and {@code --flag} arguments plus
+ * positional ones. Declare the known options first; anything else is a {@link CliException}.
+ */
+public final class Args {
+    private final String command;
+    private final Set<String> valued = new LinkedHashSet<>();
+    private final Set<String> flags = new LinkedHashSet<>();
+    private final Map<String, String> values = new HashMap<>();
+    private final Set<String> setFlags = new LinkedHashSet<>();
+    private final List<String> positional = new ArrayList<>();
+
+    public Args(String command) {
+        this.command = command;
+    }
+
+    /** Declares an option that takes a value, e.g. {@code "out"} for {@code --out X}. */
+    public Args option(String name) {
+        valued.add(name);
+        return this;
+    }
+
+    /** Declares an option without value, e.g. {@code "wireframe"}. */
+    public Args flag(String name) {
+        flags.add(name);
+        return this;
+    }
+
+    public Args parse(List<String> args) throws CliException {
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            if (a.startsWith("--") && a.length() > 2) {
+                String name = a.substring(2);
+                String value = null;
+                int eq = name.indexOf('=');
+                if (eq >= 0) {
+                    value = name.substring(eq + 1);
+                    name = name.substring(0, eq);
+                }
+                if (flags.contains(name)) {
+                    if (value != null) throw new CliException(command + ": option --" + name + " takes no value");
+                    setFlags.add(name);
+                } else if (valued.contains(name)) {
+                    if (value == null) {
+                        if (i + 1 >= args.size()) throw new CliException(command + ": option --" + name + " needs a value");
+                        value = args.get(++i);
+                    }
+                    values.put(name, value);
+                } else {
+                    throw new CliException(command + ": unknown option --" + name + " (see ./facefit " + command + " --help)");
+                }
+            } else {
+                positional.add(a);
+            }
+        }
+        return this;
+    }
+
+    public boolean has(String flag) {
+        return setFlags.contains(flag) || values.containsKey(flag);
+    }
+
+    public String get(String name, String fallback) {
+        return values.getOrDefault(name, fallback);
+    }
+
+    public String require(String name) throws CliException {
+        String v = values.get(name);
+        if (v == null) throw new CliException(command + ": option --" + name + " is required (see ./facefit " + command + " --help)");
+        return v;
+    }
+
+    public Path path(String name) {
+        String v = values.get(name);
+        return v == null ? null : Path.of(v);
+    }
+
+    public int intValue(String name, int fallback, int min, int max) throws CliException {
+        String v = values.get(name);
+        if (v == null) return fallback;
+        try {
+            int n = Integer.parseInt(v.trim());
+            if (n < min || n > max) throw new CliException(command + ": --" + name + " must be between " + min + " and " + max + ", got " + n);
+            return n;
+        } catch (NumberFormatException e) {
+            throw new CliException(command + ": --" + name + " needs a whole number, got '" + v + "'");
+        }
+    }
+
+    public double doubleValue(String name, double fallback) throws CliException {
+        String v = values.get(name);
+        if (v == null) return fallback;
+        try {
+            double d = Double.parseDouble(v.trim());
+            if (!Double.isFinite(d)) throw new NumberFormatException();
+            return d;
+        } catch (NumberFormatException e) {
+            throw new CliException(command + ": --" + name + " needs a number, got '" + v + "'");
+        }
+    }
+
+    public List<String> positional() {
+        return positional;
+    }
+}
