@@ -1,0 +1,372 @@
+package org.facefit.scanner;
+
+import java.io.IOException;
+import java.util.ArrayDeque;
+
+/**
+ * The host side of the scanner protocol (docs/scanner-protocol.md): a small state machine
+ * <pre>
+ *   IDLE → IDENTIFYING → HOMING → SCANNING → RESENDING → DONE
+ *                                     ↘ FAILED / CANCELLED (the partial scan stays on disk)
+ * </pre>
+ * Calling order: 1. {@link #identify()} 2. {@link #home()} 3. {@link #scan(ScanStore)} for a new scan or
+ * {@link #resume(ScanStore)} for a partial one. {@link #cancel()} may be called from any thread.
+ * Every step is written to the {@link ScanStore} the moment both its frames have arrived; steps lost
+ * to line noise are asked for again with RESEND after the arm's turn.
+ */
+public final class ScannerClient {
+    public enum State { IDLE, IDENTIFYING, HOMING, SCANNING, RESENDING, DONE, FAILED, CANCELLED }
+
+    /**
+     * Timeouts and retries.
+     *
+     * @param replyTimeoutMs  how long to wait for the answer to a command (IDENT, ACK, a resent step)
+     * @param homeTimeoutMs   how long homing may take
+     * @param silenceTimeoutMs how long the scanner may be silent during a scan before the scan fails
+     * @param retries         how many times a command (or a step's RESEND) is tried again
+     */
+    public record Config(int replyTimeoutMs, int homeTimeoutMs, int silenceTimeoutMs, int retries) {
+        public static final Config DEFAULT = new Config(1000, 15000, 3000, 3);
+    }
+
+    /** What a scan ended with. */
+    public record Result(State state, int steps, int complete, int resent, long badFrames, long garbageBytes) {
+    }
+
+    private static final int POLL_MS = 20;
+    private static final int IDLE_FLUSH_MS = 60;
+
+    private final SerialLink link;
+    private final Config config;
+    private final ScanListener listener;
+    private final FrameDecoder decoder;
+    private final ArrayDeque<Frame> inbox = new ArrayDeque<>();
+    private final byte[] readBuf = new byte[4096];
+    private volatile State state = State.IDLE;
+    private volatile boolean cancelRequested;
+    private int seq;
+    private int lastScannerSeq = -1;
+    private DecodeError lastError;
+    private Messages.Ident ident;
+    private int resent;
+
+    public ScannerClient(SerialLink link, Config config, ScanListener listener) {
+        this.link = link;
+        this.config = config;
+        this.listener = listener == null ? ScanListener.NONE : listener;
+        this.decoder = new FrameDecoder(new FrameDecoder.Listener() {
+            @Override
+            public void onFrame(Frame frame) {
+                inbox.add(frame);
+            }
+
+            @Override
+            public void onError(DecodeError error) {
+                lastError = error;
+                ScannerClient.this.listener.warning(link.name() + ": " + error.message());
+            }
+        });
+    }
+
+    public State state() {
+        return state;
+    }
+
+    /** The scanner's identity (after {@link #identify()}). */
+    public Messages.Ident ident() {
+        return ident;
+    }
+
+    /** The decoder, for its error counters. */
+    public FrameDecoder decoder() {
+        return decoder;
+    }
+
+    /** Asks the scanner to stop; a running {@link #scan}/{@link #resume} returns CANCELLED soon after. */
+    public void cancel() {
+        cancelRequested = true;
+    }
+
+    /** IDENTIFY → IDENT, retried on timeout. */
+    public Messages.Ident identify() throws ScannerException {
+        setState(State.IDENTIFYING);
+        for (int attempt = 0; attempt <= config.retries(); attempt++) {
+            int s = send(FrameType.IDENTIFY, new byte[0]);
+            long deadline = now() + config.replyTimeoutMs();
+            Frame f;
+            while ((f = next(deadline)) != null) {
+                if (f.type() == FrameType.IDENT) {
+                    try {
+                        ident = Messages.Ident.decode(f.payload());
+                        return ident;
+                    } catch (ProtocolException e) {
+                        warn(f, e.getMessage());
+                    }
+                } else if (f.type() == FrameType.NAK) {
+                    failNak(f, s);
+                }
+            }
+            if (attempt < config.retries()) listener.warning(link.name() + ": no IDENT within " + config.replyTimeoutMs() + " ms, asking again");
+        }
+        throw fail("no answer to IDENTIFY after " + (config.retries() + 1) + " tries of " + config.replyTimeoutMs()
+                + " ms" + lastErrorSuffix() + " (is the scanner on, the port and baud rate right?)");
+    }
+
+    /** HOME → (PROGRESS …) ACK when the arm is at its home position. */
+    public void home() throws ScannerException {
+        setState(State.HOMING);
+        for (int attempt = 0; attempt <= config.retries(); attempt++) {
+            int s = send(FrameType.HOME, new byte[0]);
+            long deadline = now() + config.homeTimeoutMs();
+            Frame f;
+            while ((f = next(deadline)) != null) {
+                if (f.type() == FrameType.ACK && ackOf(f, s)) return;
+                if (f.type() == FrameType.NAK) failNak(f, s);
+                if (f.type() == FrameType.ERROR) failError(f);
+            }
+        }
+        throw fail("homing did not finish within " + config.homeTimeoutMs() + " ms (" + (config.retries() + 1) + " tries)" + lastErrorSuffix());
+    }
+
+    /** A full 360° scan into a new store, then RESEND for any steps lost on the way. */
+    public Result scan(ScanStore store) throws ScannerException {
+        setState(State.SCANNING);
+        Messages.ScanRequest req = new Messages.ScanRequest(store.steps(), store.rows());
+        boolean accepted = false;
+        for (int attempt = 0; attempt <= config.retries() && !accepted; attempt++) {
+            int s = send(FrameType.SCAN, req.encode());
+            long deadline = now() + config.replyTimeoutMs();
+            Frame f;
+            while (!accepted && (f = next(deadline)) != null) {
+                FrameType t = f.type();
+                if (t == FrameType.ACK && ackOf(f, s)) accepted = true;
+                else if (t == FrameType.NAK) {
+                    // A BUSY answer to a repeated SCAN means the first one was accepted and its ACK lost.
+                    if (attempt > 0 && nakCode(f) == ErrorCode.BUSY) accepted = true;
+                    else failNak(f, s);
+                } else if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
+                    accepted = true;
+                    handleStep(f, store);
+                }
+            }
+        }
+        if (!accepted) throw fail("the scanner did not accept SCAN within " + config.replyTimeoutMs() + " ms" + lastErrorSuffix());
+        long deadline = now() + config.silenceTimeoutMs();
+        while (true) {
+            if (cancelRequested) return cancelScan(store);
+            Frame f = next(deadline);
+            if (f == null) {
+                if (cancelRequested) return cancelScan(store);
+                throw fail("scanner silent for " + config.silenceTimeoutMs() + " ms during the scan after "
+                        + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + lastErrorSuffix()
+                        + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
+            }
+            deadline = now() + config.silenceTimeoutMs();
+            FrameType t = f.type();
+            if (t == FrameType.SCAN_DONE) break;
+            if (t == FrameType.ERROR) failError(f);
+            if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) handleStep(f, store);
+        }
+        return resendMissing(store);
+    }
+
+    /** Resumes a partial scan: asks the scanner for each missing step (RESEND), nothing else. */
+    public Result resume(ScanStore store) throws ScannerException {
+        return resendMissing(store);
+    }
+
+    private Result resendMissing(ScanStore store) throws ScannerException {
+        setState(State.RESENDING);
+        for (int step : store.missingSteps()) {
+            boolean got = false;
+            for (int attempt = 0; attempt <= config.retries() && !got; attempt++) {
+                if (cancelRequested) return cancelScan(store);
+                int s = send(FrameType.RESEND, new Messages.ResendRequest(store.steps(), store.rows(), step).encode());
+                resent++;
+                long deadline = now() + config.replyTimeoutMs();
+                Frame f;
+                while (!store.isComplete(step) && (f = next(deadline)) != null) {
+                    FrameType t = f.type();
+                    if (t == FrameType.NAK) failNak(f, s);
+                    if (t == FrameType.ERROR) failError(f);
+                    if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
+                        handleStep(f, store);
+                        deadline = now() + config.replyTimeoutMs();
+                    }
+                }
+                got = store.isComplete(step);
+                if (!got) listener.warning(link.name() + ": step " + step + " not received after RESEND (try " + (attempt + 1) + ")");
+            }
+            if (!got) {
+                throw fail("step " + step + " still missing after " + (config.retries() + 1) + " RESEND tries" + lastErrorSuffix()
+                        + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
+            }
+        }
+        try {
+            store.markStatus(ScanStore.Status.COMPLETE);
+        } catch (IOException e) {
+            throw fail("cannot write the manifest of " + store.dir() + ": " + e.getMessage());
+        }
+        setState(State.DONE);
+        return result(State.DONE, store);
+    }
+
+    private Result cancelScan(ScanStore store) throws ScannerException {
+        int s = send(FrameType.CANCEL, new byte[0]);
+        long deadline = now() + config.replyTimeoutMs();
+        Frame f;
+        while ((f = next(deadline)) != null) {
+            if (f.type() == FrameType.ACK && ackOf(f, s)) break;
+            if (f.type() == FrameType.RANGE_PROFILE || f.type() == FrameType.TEXTURE_STRIP) handleStep(f, store);
+        }
+        setState(State.CANCELLED);
+        return result(State.CANCELLED, store);
+    }
+
+    private Result result(State st, ScanStore store) {
+        return new Result(st, store.steps(), store.completeCount(), resent,
+                decoder.badCrcCount() + decoder.badLengthCount() + decoder.truncatedCount(), decoder.garbageBytes());
+    }
+
+    private void handleStep(Frame f, ScanStore store) throws ScannerException {
+        try {
+            boolean before;
+            int step;
+            if (f.type() == FrameType.RANGE_PROFILE) {
+                Messages.RangeProfile r = Messages.RangeProfile.decode(f.payload());
+                step = r.step();
+                if (!stepFits(f, step, r.rows(), store)) return;
+                before = store.isComplete(step);
+                store.putRange(r);
+            } else {
+                Messages.TextureStrip t = Messages.TextureStrip.decode(f.payload());
+                step = t.step();
+                if (!stepFits(f, step, t.rows(), store)) return;
+                before = store.isComplete(step);
+                store.putTexture(t);
+            }
+            if (!before && store.isComplete(step)) listener.progress(store.completeCount(), store.steps());
+        } catch (ProtocolException e) {
+            warn(f, e.getMessage());
+        } catch (IOException e) {
+            throw fail("cannot write the scan to " + store.dir() + ": " + e.getMessage());
+        }
+    }
+
+    private boolean stepFits(Frame f, int step, int rows, ScanStore store) {
+        if (step >= store.steps() || rows != store.rows()) {
+            warn(f, "step " + step + " with " + rows + " rows does not belong to this " + store.steps() + " x " + store.rows() + " scan");
+            return false;
+        }
+        return true;
+    }
+
+    private boolean ackOf(Frame f, int s) {
+        try {
+            return Messages.Ack.decode(f.payload()).seq() == s;
+        } catch (ProtocolException e) {
+            warn(f, e.getMessage());
+            return false;
+        }
+    }
+
+    private ErrorCode nakCode(Frame f) {
+        try {
+            return Messages.Nak.decode(f.payload()).code();
+        } catch (ProtocolException e) {
+            return ErrorCode.INTERNAL;
+        }
+    }
+
+    private void failNak(Frame f, int s) throws ScannerException {
+        try {
+            Messages.Nak n = Messages.Nak.decode(f.payload());
+            if (n.seq() != s) return; // a late answer to an earlier try
+            FrameType t = FrameType.of(n.type());
+            throw fail("scanner refused " + (t == null ? "command" : t.name()) + ": " + n.code().meaning()
+                    + String.format(" (code 0x%02X, frame %d at byte %d)", n.code().code(), f.frameNumber(), f.streamOffset()));
+        } catch (ProtocolException e) {
+            warn(f, e.getMessage());
+        }
+    }
+
+    private void failError(Frame f) throws ScannerException {
+        try {
+            Messages.ErrorReport e = Messages.ErrorReport.decode(f.payload());
+            throw fail("scanner error: " + e.text() + String.format(" (code 0x%02X %s)", e.code().code(), e.code().meaning()));
+        } catch (ProtocolException e) {
+            throw fail("scanner sent an unreadable ERROR frame " + f.frameNumber() + " at byte " + f.streamOffset());
+        }
+    }
+
+    private void warn(Frame f, String msg) {
+        listener.warning(link.name() + ": frame " + f.frameNumber() + " at byte " + f.streamOffset() + ": " + msg);
+    }
+
+    private String lastErrorSuffix() {
+        return lastError == null ? "" : "; last line error: " + lastError.message();
+    }
+
+    private ScannerException fail(String msg) {
+        setState(State.FAILED);
+        return new ScannerException(link.name() + ": " + msg);
+    }
+
+    private void setState(State s) {
+        state = s;
+        listener.stateChanged(s);
+    }
+
+    private int send(FrameType type, byte[] payload) throws ScannerException {
+        int s = seq;
+        seq = (seq + 1) & 0xFFFF;
+        byte[] bytes = FrameCodec.encode(type, s, payload);
+        try {
+            link.write(bytes, 0, bytes.length);
+        } catch (IOException e) {
+            throw fail(e.getMessage());
+        }
+        return s;
+    }
+
+    /** The next good frame, or null at the deadline (or on cancel). */
+    private Frame next(long deadline) throws ScannerException {
+        long idleSince = now();
+        while (inbox.isEmpty()) {
+            long left = deadline - now();
+            if (left <= 0 || cancelRequested) return null;
+            int n;
+            try {
+                n = link.read(readBuf, 0, readBuf.length, (int) Math.min(POLL_MS, left));
+            } catch (IOException e) {
+                throw fail(e.getMessage() + " after " + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived());
+            }
+            if (n > 0) {
+                decoder.feed(readBuf, 0, n);
+                idleSince = now();
+            } else if (decoder.pending() > 0 && now() - idleSince >= IDLE_FLUSH_MS) {
+                decoder.flushStale();
+                idleSince = now();
+            }
+        }
+        Frame f = inbox.poll();
+        if (lastScannerSeq >= 0) {
+            int gap = (f.seq() - lastScannerSeq - 1) & 0xFFFF;
+            if (gap != 0 && gap < 0x8000) {
+                listener.warning(link.name() + ": " + gap + " frame(s) lost before frame " + f.frameNumber()
+                        + " at byte " + f.streamOffset() + " (scanner seq " + lastScannerSeq + " -> " + f.seq() + ")");
+            }
+        }
+        lastScannerSeq = f.seq();
+        if (f.type() == null) {
+            warn(f, String.format("unknown frame type 0x%02X, ignored", f.typeCode()));
+            return next(deadline);
+        }
+        return f;
+    }
+
+    private static long now() {
+        return System.nanoTime() / 1_000_000;
+    }
+
+}
