@@ -229,8 +229,10 @@ public final class Png {
         }
 
         private byte[] readFully(int n, String what) throws IOException {
-            byte[] b = new byte[n];
-            int got = in.readNBytes(b, 0, n);
+            // readNBytes(int) grows its buffer as data arrives, so a corrupt length cannot make us
+            // allocate gigabytes up front
+            byte[] b = in.readNBytes(n);
+            int got = b.length;
             if (got < n) throw error(offset + got, "file ends inside " + what);
             offset += n;
             return b;
@@ -351,6 +353,12 @@ public final class Png {
             long rowBytesL = ((long) width * bitsPerPixel + 7) / 8;
             if (rowBytesL > Integer.MAX_VALUE - 1) throw error(16, "rows too wide");
             int rowBytes = (int) rowBytesL;
+            // deflate cannot compress better than about 1032:1; a header promising far more pixels
+            // than the data can hold is corrupt, and is rejected before allocating the image
+            long raw = (rowBytesL + 1) * height;
+            if (raw / 1032 > idat.size() + 1024) {
+                throw error(idatOffset, "image data (" + idat.size() + " bytes) is far too short for " + width + "x" + height + " pixels");
+            }
             byte[] prev = new byte[rowBytes], cur = new byte[rowBytes];
             byte[] filterByte = new byte[1];
             int[] out = new int[width * height];
