@@ -14,7 +14,6 @@ public final class JSerialCommLink implements SerialLink {
 
     private final SerialPort port;
     private final String name;
-    private int currentTimeout = -1;
 
     private JSerialCommLink(SerialPort port, String name) {
         this.port = port;
@@ -54,6 +53,7 @@ public final class JSerialCommLink implements SerialLink {
             case SPACE -> SerialPort.SPACE_PARITY;
         });
         p.setFlowControl(SerialPort.FLOW_CONTROL_DISABLED);
+        p.setComPortTimeouts(SerialPort.TIMEOUT_NONBLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING, 0, 0);
         if (!p.openPort()) {
             throw new IOException("cannot open serial port '" + portName + "' (missing, busy, or no permission; error "
                     + p.getLastErrorCode() + ")");
@@ -61,16 +61,30 @@ public final class JSerialCommLink implements SerialLink {
         return new JSerialCommLink(p, portName);
     }
 
+    /**
+     * Polls {@code bytesAvailable()} every millisecond up to the timeout and then reads what is there
+     * without blocking. (The driver's own read timeouts on Linux count in tenths of a second, too
+     * coarse for a protocol whose frames arrive every few milliseconds.)
+     */
     @Override
     public int read(byte[] buf, int off, int len, int timeoutMs) throws IOException {
-        int t = Math.max(1, timeoutMs);
-        if (t != currentTimeout) {
-            port.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING, t, 0);
-            currentTimeout = t;
+        long end = System.nanoTime() + Math.max(0, timeoutMs) * 1_000_000L;
+        while (true) {
+            int avail = port.bytesAvailable();
+            if (avail < 0) throw new IOException("serial port '" + name + "' failed while reading (disconnected?)");
+            if (avail > 0) {
+                int n = port.readBytes(buf, Math.min(avail, len), off);
+                if (n < 0) throw new IOException("serial port '" + name + "' failed while reading (disconnected?)");
+                return n;
+            }
+            if (System.nanoTime() >= end) return 0;
+            try {
+                Thread.sleep(1);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return 0;
+            }
         }
-        int n = port.readBytes(buf, len, off);
-        if (n < 0) throw new IOException("serial port '" + name + "' failed while reading (disconnected?)");
-        return n;
     }
 
     @Override

@@ -21,22 +21,32 @@ public final class Messages {
     /** Capability bits of {@link Ident#capabilities()}. */
     public static final int CAP_RANGE = 1, CAP_TEXTURE = 2, CAP_RESEND = 4;
 
-    /** IDENT: model, firmware, limits, capabilities and the vertical extent of the scanned cylinder. */
-    public record Ident(String model, String firmware, int maxSteps, int maxRows, int capabilities, double yMinMm, double yMaxMm) {
+    /**
+     * IDENT: model, firmware, limits, capabilities, the vertical extent of the scanned cylinder and the
+     * scanner's state (so that IDENTIFY doubles as a status probe during a scan).
+     */
+    public record Ident(String model, String firmware, int maxSteps, int maxRows, int capabilities, double yMinMm, double yMaxMm, int state) {
+        public static final int IDLE = 0, HOMING = 1, SCANNING = 2;
+
         public byte[] encode() {
             byte[] m = model.getBytes(StandardCharsets.UTF_8), f = firmware.getBytes(StandardCharsets.UTF_8);
-            ByteBuffer b = ByteBuffer.allocate(2 + m.length + f.length + 13);
+            ByteBuffer b = ByteBuffer.allocate(2 + Math.min(255, m.length) + Math.min(255, f.length) + 14);
             putString(b, m);
             putString(b, f);
             b.putShort((short) maxSteps).putShort((short) maxRows).put((byte) capabilities);
             b.putInt((int) Math.round(yMinMm / Y_UNIT_MM)).putInt((int) Math.round(yMaxMm / Y_UNIT_MM));
+            b.put((byte) state);
             return b.array();
+        }
+
+        public Ident withState(int s) {
+            return new Ident(model, firmware, maxSteps, maxRows, capabilities, yMinMm, yMaxMm, s);
         }
 
         public static Ident decode(byte[] p) throws ProtocolException {
             ByteBuffer b = wrap(p);
             try {
-                Ident id = new Ident(getString(b), getString(b), u16(b), u16(b), b.get() & 0xFF, b.getInt() * Y_UNIT_MM, b.getInt() * Y_UNIT_MM);
+                Ident id = new Ident(getString(b), getString(b), u16(b), u16(b), b.get() & 0xFF, b.getInt() * Y_UNIT_MM, b.getInt() * Y_UNIT_MM, b.get() & 0xFF);
                 end(b, "IDENT");
                 return id;
             } catch (BufferUnderflowException e) {

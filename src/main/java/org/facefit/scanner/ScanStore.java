@@ -80,8 +80,8 @@ public final class ScanStore {
         JsonNode n;
         try {
             n = JSON.readTree(mf.toFile());
-        } catch (IOException e) {
-            throw new IOException(mf + ": not valid JSON: " + e.getOriginalMessage());
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IOException(mf + ": not valid JSON at line " + e.getLocation().getLineNr() + ": " + e.getOriginalMessage());
         }
         if (!FORMAT.equals(n.path("format").asText())) throw new IOException(mf + ": \"format\" is not \"" + FORMAT + "\"");
         int steps = n.path("steps").asInt(-1), rows = n.path("rows").asInt(-1);

@@ -151,21 +151,40 @@ public final class ScannerClient {
             }
         }
         if (!accepted) throw fail("the scanner did not accept SCAN within " + config.replyTimeoutMs() + " ms" + lastErrorSuffix());
-        long deadline = now() + config.silenceTimeoutMs();
+        // The turn: store every step; when the line goes quiet, probe with IDENTIFY (its state byte
+        // tells a lost SCAN_DONE from a stalled arm); fail after silenceTimeoutMs without a step.
+        long lastStep = now();
         while (true) {
             if (cancelRequested) return cancelScan(store);
-            Frame f = next(deadline);
+            Frame f = next(now() + config.replyTimeoutMs());
             if (f == null) {
                 if (cancelRequested) return cancelScan(store);
-                throw fail("scanner silent for " + config.silenceTimeoutMs() + " ms during the scan after "
-                        + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + lastErrorSuffix()
-                        + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
+                if (now() - lastStep >= config.silenceTimeoutMs()) {
+                    throw fail("scanner silent for " + config.silenceTimeoutMs() + " ms during the scan after "
+                            + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + lastErrorSuffix()
+                            + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
+                }
+                send(FrameType.IDENTIFY, new byte[0]);
+                continue;
             }
-            deadline = now() + config.silenceTimeoutMs();
             FrameType t = f.type();
             if (t == FrameType.SCAN_DONE) break;
             if (t == FrameType.ERROR) failError(f);
-            if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) handleStep(f, store);
+            if (t == FrameType.IDENT) {
+                try {
+                    if (Messages.Ident.decode(f.payload()).state() == Messages.Ident.IDLE) {
+                        listener.warning(link.name() + ": the scanner is idle but its SCAN_DONE never arrived; checking for missing steps");
+                        break;
+                    }
+                } catch (ProtocolException e) {
+                    warn(f, e.getMessage());
+                }
+            }
+            if (t == FrameType.PROGRESS) lastStep = now();
+            if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
+                lastStep = now();
+                handleStep(f, store);
+            }
         }
         return resendMissing(store);
     }
