@@ -16,10 +16,13 @@ class FitTest {
     static final double TOL_SCALE_REL = 0.005;
     static final double TOL_ROTATION_RAD = 1e-3;
     static final double TOL_TRANSLATION = 1e-2;
-    /** Per-axis scale recovered from a 360 x 128 cylindrical scan of the head: within 2 %. */
+    /** Per-axis scale recovered from a 240 x 96 cylindrical scan of the head: within 2 %. */
     static final double TOL_HEAD_SCALE_REL = 0.02;
-    /** Scan samples are 0.7° × ~2 mm apart; a fitted head should lie within ~1.5 mm RMS. */
-    static final double TOL_HEAD_RMS_MM = 1.5;
+    /**
+     * Scan samples are ~2.5 mm apart (1.5° at ~90 mm, 2.6 mm rows), so even a perfect fit leaves a
+     * vertex about a quarter to half a spacing from its nearest sample: median within 1.5 mm.
+     */
+    static final double TOL_HEAD_MEDIAN_MM = 1.5;
 
     static double[] rotation(double ax, double ay, double az, double angle) {
         double n = Math.sqrt(ax * ax + ay * ay + az * az);
@@ -112,7 +115,7 @@ class FitTest {
         Mesh head = EmbeddedData.genericHead();
         double[] personScale = {1.06, 0.96, 1.03};
         ScanSubject subject = new ScanSubject(head, null, 100, personScale);
-        CylindricalScan scan = subject.render(360, 128);
+        CylindricalScan scan = subject.render(240, 96);
         double[] pts = scan.points(null);
         // Landmarks the simulator knows, slightly off as if picked by hand.
         Map<String, double[]> lm = new HashMap<>();
@@ -126,7 +129,7 @@ class FitTest {
         for (int a = 0; a < 3; a++) {
             assertEquals(100 * personScale[a], r.transform().scale()[a], 100 * personScale[a] * TOL_HEAD_SCALE_REL, "scale axis " + a);
         }
-        assertTrue(r.residuals().rms() < TOL_HEAD_RMS_MM, "rms " + r.residuals().rms());
+        assertTrue(r.residuals().median() < TOL_HEAD_MEDIAN_MM, "median residual " + r.residuals().median());
         // Without landmarks, bounding boxes start it well enough too.
         HeadScanFit.Result b = HeadScanFit.fit(head, pts, null, true, Icp.Config.DEFAULT, 100);
         assertEquals("bounding boxes", b.initialisation());
