@@ -18,7 +18,8 @@ import java.util.Objects;
  *       parameterization (what the mapping computes) uses {@code triangleTexCoords == triangles};</li>
  *   <li>{@code normals}: #N by 3 and {@code triangleNormals}: #F by 3, or both {@code null};</li>
  *   <li>{@code triangleGroups}: #F indices into {@link #groups()} (OBJ {@code g}/{@code usemtl} runs);</li>
- *   <li>{@code triangleSourceFaces}: #F index of the source polygon each triangle came from.</li>
+ *   <li>{@code triangleSourceFaces}: #F index of the source polygon each triangle came from;</li>
+ *   <li>{@code vertexColors}: #V by 3 (r, g, b in 0–1, per vertex, as in PLY or OBJ {@code v x y z r g b}), or {@code null}.</li>
  * </ul>
  *
  * <p>The arrays are live: algorithms that move vertices write into {@link #positions()} and then call
@@ -43,6 +44,7 @@ public final class Mesh {
     private int[] triangleNormals;
     private final int[] triangleGroups;
     private final int[] triangleSourceFaces;
+    private final double[] vertexColors;
     private final List<Group> groups;
     private final List<Material> materials;
     private long positionsVersion;
@@ -55,6 +57,7 @@ public final class Mesh {
         this.triangleTexCoords = b.triangleTexCoords;
         this.normals = b.normals;
         this.triangleNormals = b.triangleNormals;
+        this.vertexColors = b.vertexColors;
         int f = b.triangles.length / 3;
         this.triangleGroups = b.triangleGroups != null ? b.triangleGroups : new int[f];
         if (b.triangleSourceFaces != null) {
@@ -94,6 +97,7 @@ public final class Mesh {
         if (triangleGroups.length != triangles.length / 3) throw new IllegalArgumentException("triangleGroups length differs from the triangle count");
         for (int g : triangleGroups) if (g < 0 || g >= groups.size()) throw new IllegalArgumentException("triangle group " + g + " of " + groups.size());
         if (triangleSourceFaces.length != triangles.length / 3) throw new IllegalArgumentException("triangleSourceFaces length differs from the triangle count");
+        if (vertexColors != null && vertexColors.length != positions.length) throw new IllegalArgumentException("vertexColors length " + vertexColors.length + ", expected " + positions.length);
     }
 
     private void checkCorners(double[] values, int dim, int[] corners, String what) {
@@ -122,6 +126,9 @@ public final class Mesh {
     public int[] triangleNormals() { return triangleNormals; }
     public int[] triangleGroups() { return triangleGroups; }
     public int[] triangleSourceFaces() { return triangleSourceFaces; }
+    public boolean hasVertexColors() { return vertexColors != null; }
+    /** #V by 3 (r, g, b in 0–1), or null. */
+    public double[] vertexColors() { return vertexColors; }
     public List<Group> groups() { return groups; }
     public List<Material> materials() { return materials; }
 
@@ -175,6 +182,7 @@ public final class Mesh {
                 .materials(materials);
         if (texCoords != null) b.texCoords(texCoords.clone(), triangleTexCoords.clone());
         if (normals != null) b.normals(normals.clone(), triangleNormals.clone());
+        if (vertexColors != null) b.vertexColors(vertexColors.clone());
         return b.build();
     }
 
@@ -194,6 +202,7 @@ public final class Mesh {
         private int[] triangleNormals;
         private int[] triangleGroups;
         private int[] triangleSourceFaces;
+        private double[] vertexColors;
         private final List<Group> groups = new ArrayList<>();
         private final List<Material> materials = new ArrayList<>();
 
@@ -224,6 +233,12 @@ public final class Mesh {
 
         public Builder triangleSourceFaces(int[] perTriangle) {
             this.triangleSourceFaces = perTriangle;
+            return this;
+        }
+
+        /** Per-vertex colours, #V by 3 (r, g, b in 0–1), or null. */
+        public Builder vertexColors(double[] rgb) {
+            this.vertexColors = rgb;
             return this;
         }
 

@@ -1,136 +1,437 @@
 package org.facefit.mesh.io;
 
-import java.io.BufferedReader;
+import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
+import org.facefit.mesh.Material;
 import org.facefit.mesh.Mesh;
 
 /**
- * Reads Wavefront OBJ: {@code v}, {@code vt}, {@code vn}, {@code f} (v, v/vt, v//vn, v/vt/vn, negative
- * indices), {@code g}, {@code usemtl}; polygons are fan-triangulated.
+ * Reads Wavefront OBJ as a stream: bytes go through a tokenizer ({@link ObjLexer}) straight into
+ * growable primitive arrays, so reading needs about the memory of the resulting mesh, whatever the
+ * file size.
  *
- * <p>A first, simple version; the complete streaming reader (MTL, limits, every check) replaces it.
+ * <p>Understood statements:
+ * <ul>
+ *   <li>{@code v x y z [w]} (w ignored) and {@code v x y z r g b [a]} (per-vertex colour in 0–1, kept
+ *       when every vertex has one, alpha ignored);</li>
+ *   <li>{@code vt u [v [w]]} (w ignored), {@code vn x y z};</li>
+ *   <li>{@code f} with every corner form {@code v}, {@code v/vt}, {@code v//vn}, {@code v/vt/vn}, with
+ *       1-based or negative (relative to the end of the list so far) indices; polygons of any size are
+ *       triangulated by {@link Triangulator} (fan if convex, ear clipping in the best-fit plane if not),
+ *       and every triangle remembers its source face ({@link Mesh#triangleSourceFaces()});</li>
+ *   <li>{@code o}, {@code g} (group name), {@code usemtl} (material), together forming
+ *       {@link Mesh.Group}s; {@code mtllib} (read with {@link MtlReader} when reading from a file);
+ *       {@code s} and other statements (l, p, curves) are skipped, unknown ones with a warning.</li>
+ * </ul>
+ * Lexical rules: UTF-8 (with or without a byte order mark), CR, LF or CRLF, {@code #} comments, blank
+ * lines, a trailing backslash continues a statement on the next line.
+ *
+ * <p>Decisions on doubtful input:
+ * <ul>
+ *   <li>Within one face, all corners must have the same form: a face whose corners mix with and without
+ *       texture coordinates (or normals) is an error, as the OBJ specification requires.</li>
+ *   <li>Across faces: if some faces have texture coordinates and others none, the texture coordinates
+ *       are dropped with a warning (the mesh type holds UVs for all corners or none); likewise normals
+ *       and vertex colours.</li>
+ *   <li>Errors, each naming file, line and problem ({@link MeshFormatException}): non-numbers, NaN or
+ *       infinite values, indices 0 or out of range, faces with fewer than 3 corners, statements over
+ *       {@link ObjLexer#MAX_STATEMENT} bytes, binary data.</li>
+ * </ul>
  */
 public final class ObjReader {
+    /** At most this many individual warnings are kept; further ones are counted. */
+    static final int MAX_WARNINGS = 50;
+
     private ObjReader() {
     }
 
+    /** Reads an OBJ file (and the MTL files it names); warnings are dropped. */
     public static Mesh read(Path file) throws IOException {
-        try (InputStream in = Files.newInputStream(file)) {
-            return read(in, MeshFormatException.name(file));
+        return readWithWarnings(file).mesh();
+    }
+
+    /** Reads OBJ from a stream; {@code name} appears in messages. MTL files are not looked up. */
+    public static Mesh read(InputStream in, String name) throws IOException {
+        return readWithWarnings(in, name, null).mesh();
+    }
+
+    /** Reads an OBJ file and the MTL files it names (relative to its folder), with warnings. */
+    public static MeshReadResult readWithWarnings(Path file) throws IOException {
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+            Path dir = file.toAbsolutePath().getParent();
+            return readWithWarnings(in, MeshFormatException.name(file), dir);
         }
     }
 
-    public static Mesh read(InputStream in, String name) throws IOException {
-        DoubleList v = new DoubleList(), vt = new DoubleList(), vn = new DoubleList();
-        IntList tri = new IntList(), triT = new IntList(), triN = new IntList(), triG = new IntList(), src = new IntList();
-        List<Mesh.Group> groups = new ArrayList<>();
-        String group = "default";
-        String material = null;
-        int currentGroup = -1;
-        boolean anyT = false, anyN = false, allT = true, allN = true;
-        int faceIndex = 0;
-        BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
-        String line;
-        long lineNo = 0;
-        while ((line = r.readLine()) != null) {
-            lineNo++;
-            if (lineNo == 1 && line.startsWith("\uFEFF")) line = line.substring(1);
-            int hash = line.indexOf('#');
-            if (hash >= 0) line = line.substring(0, hash);
-            line = line.strip();
-            if (line.isEmpty()) continue;
-            String[] tok = line.split("\\s+");
-            try {
-                switch (tok[0]) {
-                    case "v" -> { need(tok, 4, name, lineNo); for (int i = 1; i <= 3; i++) v.add(num(tok[i], name, lineNo)); }
-                    case "vt" -> { need(tok, 3, name, lineNo); vt.add(num(tok[1], name, lineNo)); vt.add(num(tok[2], name, lineNo)); }
-                    case "vn" -> { need(tok, 4, name, lineNo); for (int i = 1; i <= 3; i++) vn.add(num(tok[i], name, lineNo)); }
-                    case "g", "o" -> { group = tok.length > 1 ? line.substring(tok[0].length()).strip() : "default"; currentGroup = -1; }
-                    case "usemtl" -> { material = tok.length > 1 ? tok[1] : null; currentGroup = -1; }
-                    case "f" -> {
-                        if (tok.length < 4) throw MeshFormatException.atLine(name, lineNo, "a face needs at least 3 vertices, got " + (tok.length - 1));
-                        if (currentGroup < 0) {
-                            groups.add(new Mesh.Group(group, material));
-                            currentGroup = groups.size() - 1;
-                        }
-                        int n = tok.length - 1;
-                        int[] fv = new int[n], ft = new int[n], fn = new int[n];
-                        for (int i = 0; i < n; i++) {
-                            String[] parts = tok[i + 1].split("/", -1);
-                            fv[i] = index(parts[0], v.size / 3, "vertex", name, lineNo);
-                            ft[i] = parts.length > 1 && !parts[1].isEmpty() ? index(parts[1], vt.size / 2, "texture coordinate", name, lineNo) : -1;
-                            fn[i] = parts.length > 2 && !parts[2].isEmpty() ? index(parts[2], vn.size / 3, "normal", name, lineNo) : -1;
-                        }
-                        for (int i = 1; i + 1 < n; i++) {
-                            int[] c = {0, i, i + 1};
-                            for (int k : c) {
-                                tri.add(fv[k]);
-                                triT.add(ft[k]);
-                                triN.add(fn[k]);
-                                if (ft[k] >= 0) anyT = true; else allT = false;
-                                if (fn[k] >= 0) anyN = true; else allN = false;
-                            }
-                            triG.add(currentGroup);
-                            src.add(faceIndex);
-                        }
-                        faceIndex++;
-                    }
-                    default -> { /* s, mtllib, l, p and unknown statements are skipped */ }
+    /**
+     * Reads OBJ from a stream (not closed). {@code mtlFolder}: where {@code mtllib} files are looked
+     * up, or {@code null} to skip them (materials named by {@code usemtl} are then kept by name).
+     */
+    public static MeshReadResult readWithWarnings(InputStream in, String name, Path mtlFolder) throws IOException {
+        return new Parser(in, name, mtlFolder).parse();
+    }
+
+    /** One read: the state of the stream and the arrays being filled. */
+    private static final class Parser {
+        private final ObjLexer lex;
+        private final String name;
+        private final Path mtlFolder;
+        private final Warnings warnings;
+
+        private final DoubleArray v = new DoubleArray(1 << 12), vt = new DoubleArray(1 << 12), vn = new DoubleArray(1 << 12);
+        private final DoubleArray colors = new DoubleArray(16);
+        private long coloredVertices;
+        private final IntArray tri = new IntArray(1 << 12), triT = new IntArray(1 << 12), triN = new IntArray(1 << 12);
+        private final IntArray triG = new IntArray(1 << 10), src = new IntArray(1 << 10);
+        private long facesWithT, facesWithN;
+        private int faceCount;
+
+        private final List<Mesh.Group> groups = new ArrayList<>();
+        private final Map<Mesh.Group, Integer> groupIndex = new HashMap<>();
+        private String groupName = "default";
+        private String material;
+        private int currentGroup = -1;
+        private final List<String> mtllibs = new ArrayList<>();
+        private final Map<String, long[]> skipped = new LinkedHashMap<>(); // keyword -> {count, first line}
+
+        // the face being read
+        private int[] fv = new int[16], ft = new int[16], fn = new int[16], corners = new int[48];
+        private final Triangulator triangulator = new Triangulator();
+
+        // token cursor within lex.buf
+        private int pos, ts, te;
+
+        Parser(InputStream in, String name, Path mtlFolder) throws IOException {
+            this.lex = new ObjLexer(in, name);
+            this.name = name;
+            this.mtlFolder = mtlFolder;
+            this.warnings = new Warnings(MAX_WARNINGS);
+        }
+
+        private MeshFormatException error(String problem) {
+            return MeshFormatException.atLine(name, lex.line, problem);
+        }
+
+        private boolean token() {
+            byte[] b = lex.buf;
+            int n = lex.len;
+            while (pos < n && ObjLexer.isSpace(b[pos])) pos++;
+            if (pos >= n) return false;
+            ts = pos;
+            while (pos < n && !ObjLexer.isSpace(b[pos])) pos++;
+            te = pos;
+            return true;
+        }
+
+        private boolean keyword(String k) {
+            if (te - ts != k.length()) return false;
+            for (int i = 0; i < k.length(); i++) if (lex.buf[ts + i] != k.charAt(i)) return false;
+            return true;
+        }
+
+        /** The rest of the statement after the keyword, trimmed, as UTF-8 text ("" if none). */
+        private String rest() {
+            int s = pos, e = lex.len;
+            while (s < e && ObjLexer.isSpace(lex.buf[s])) s++;
+            while (e > s && ObjLexer.isSpace(lex.buf[e - 1])) e--;
+            return new String(lex.buf, s, e - s, StandardCharsets.UTF_8);
+        }
+
+        private double number(String what) throws MeshFormatException {
+            double d = AsciiNumbers.parseDouble(lex.buf, ts, te);
+            if (Double.isNaN(d)) {
+                if (AsciiNumbers.isNonFiniteWord(lex.buf, ts, te)) {
+                    throw error(what + " is not a finite number: '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
                 }
-            } catch (NumberFormatException e) {
-                throw MeshFormatException.atLine(name, lineNo, "not a number: " + e.getMessage());
+                throw error(what + " is not a number: '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
+            }
+            if (Double.isInfinite(d)) throw error(what + " is not a finite number: '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
+            return d;
+        }
+
+        /** Reads up to {@code max} numbers into {@code out}; returns how many there were. */
+        private int numbers(double[] out, int max, String keyword) throws MeshFormatException {
+            int k = 0;
+            while (token()) {
+                if (k == max) throw error("'" + keyword + "' has more than " + max + " numbers");
+                out[k] = number("'" + keyword + "' value " + (k + 1));
+                k++;
+            }
+            return k;
+        }
+
+        MeshReadResult parse() throws IOException {
+            double[] nums = new double[8];
+            while (lex.next()) {
+                pos = 0;
+                if (!token()) continue;
+                if (keyword("v")) {
+                    int k = numbers(nums, 7, "v");
+                    if (k < 3) throw error("'v' needs 3 coordinates, got " + k);
+                    v.add(nums[0]);
+                    v.add(nums[1]);
+                    v.add(nums[2]);
+                    if (k >= 6) {
+                        if (coloredVertices == v.size() / 3 - 1) {
+                            colors.add(nums[3]);
+                            colors.add(nums[4]);
+                            colors.add(nums[5]);
+                        }
+                        coloredVertices++;
+                    }
+                    if (k == 5) throw error("'v' with 5 numbers is neither x y z w nor x y z r g b");
+                } else if (keyword("vt")) {
+                    int k = numbers(nums, 3, "vt");
+                    if (k < 1) throw error("'vt' needs at least 1 coordinate");
+                    vt.add(nums[0]);
+                    vt.add(k >= 2 ? nums[1] : 0);
+                } else if (keyword("vn")) {
+                    int k = numbers(nums, 3, "vn");
+                    if (k != 3) throw error("'vn' needs 3 coordinates, got " + k);
+                    vn.add(nums[0]);
+                    vn.add(nums[1]);
+                    vn.add(nums[2]);
+                } else if (keyword("f")) {
+                    face();
+                } else if (keyword("g") || keyword("o")) {
+                    String r = rest().replaceAll("\\s+", " ");
+                    groupName = r.isEmpty() ? "default" : r;
+                    currentGroup = -1;
+                } else if (keyword("usemtl")) {
+                    String r = rest();
+                    material = r.isEmpty() ? null : r;
+                    currentGroup = -1;
+                } else if (keyword("mtllib")) {
+                    String r = rest();
+                    if (!r.isEmpty()) mtllibs.add(r);
+                } else if (keyword("s") || keyword("l") || keyword("p") || keyword("vp") || keyword("cstype")
+                        || keyword("deg") || keyword("curv") || keyword("curv2") || keyword("surf") || keyword("parm")
+                        || keyword("trim") || keyword("hole") || keyword("scrv") || keyword("sp") || keyword("end")
+                        || keyword("bmat") || keyword("step") || keyword("con") || keyword("mg") || keyword("lod")
+                        || keyword("usemap") || keyword("maplib") || keyword("bevel") || keyword("c_interp")
+                        || keyword("d_interp") || keyword("shadow_obj") || keyword("trace_obj") || keyword("ctech")
+                        || keyword("stech")) {
+                    // known statements that do not describe a polygon mesh (or, for s, do not matter to it)
+                    if (!keyword("s")) skip(true);
+                } else {
+                    skip(false);
+                }
+            }
+            return finish();
+        }
+
+        private void skip(boolean known) {
+            String k = AsciiNumbers.show(lex.buf, ts, te) + (known ? "" : "?");
+            long[] c = skipped.get(k);
+            if (c == null) {
+                if (skipped.size() >= 100) return;
+                skipped.put(k, new long[] {1, lex.line});
+            } else {
+                c[0]++;
             }
         }
-        Mesh.Builder b = Mesh.builder(v.toArray(), tri.toArray());
-        if (groups.isEmpty()) groups.add(new Mesh.Group("default", null));
-        b.triangleGroups(triG.toArray(), groups).triangleSourceFaces(src.toArray());
-        if (anyT && allT) b.texCoords(vt.toArray(), triT.toArray());
-        if (anyN && allN) b.normals(vn.toArray(), triN.toArray());
-        return b.build();
-    }
 
-    private static void need(String[] tok, int n, String name, long line) throws MeshFormatException {
-        if (tok.length < n) throw MeshFormatException.atLine(name, line, "'" + tok[0] + "' needs " + (n - 1) + " numbers, got " + (tok.length - 1));
-    }
-
-    private static double num(String s, String name, long line) throws MeshFormatException {
-        double d = Double.parseDouble(s);
-        if (!Double.isFinite(d)) throw MeshFormatException.atLine(name, line, "not a finite number: " + s);
-        return d;
-    }
-
-    private static int index(String s, int count, String what, String name, long line) throws MeshFormatException {
-        int i;
-        try {
-            i = Integer.parseInt(s);
-        } catch (NumberFormatException e) {
-            throw MeshFormatException.atLine(name, line, "bad " + what + " index '" + s + "'");
+        private int index(String what, int count) throws MeshFormatException {
+            long i = AsciiNumbers.parseLong(lex.buf, ts, te);
+            if (i == AsciiNumbers.NOT_AN_INTEGER) {
+                throw error("bad " + what + " index '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
+            }
+            long resolved = i > 0 ? i - 1 : count + i;
+            if (i == 0) throw error(what + " index 0 (OBJ indices start at 1)");
+            if (resolved < 0 || resolved >= count) {
+                throw error(what + " index " + i + " is out of range (" + count + " defined so far)");
+            }
+            return (int) resolved;
         }
-        int resolved = i > 0 ? i - 1 : count + i;
-        if (i == 0 || resolved < 0 || resolved >= count) {
-            throw MeshFormatException.atLine(name, line, what + " index " + i + " is out of range (" + count + " defined so far)");
+
+        private void face() throws IOException {
+            int n = 0, form = -1;
+            int vCount = v.size() / 3, tCount = vt.size() / 2, nCount = vn.size() / 3;
+            while (token()) {
+                if (n == fv.length) {
+                    fv = java.util.Arrays.copyOf(fv, 2 * n);
+                    ft = java.util.Arrays.copyOf(ft, 2 * n);
+                    fn = java.util.Arrays.copyOf(fn, 2 * n);
+                }
+                int cornerEnd = te;
+                int s1 = -1, s2 = -1;
+                for (int i = ts; i < cornerEnd; i++) {
+                    if (lex.buf[i] == '/') {
+                        if (s1 < 0) s1 = i;
+                        else if (s2 < 0) s2 = i;
+                        else throw error("face corner '" + AsciiNumbers.show(lex.buf, ts, cornerEnd) + "' has more than two '/'");
+                    }
+                }
+                int cornerStart = ts;
+                boolean hasT = false, hasN = false;
+                te = s1 >= 0 ? s1 : cornerEnd;
+                if (te == ts) throw error("face corner '" + AsciiNumbers.show(lex.buf, cornerStart, cornerEnd) + "' has no vertex index");
+                fv[n] = index("vertex", vCount);
+                ft[n] = -1;
+                fn[n] = -1;
+                if (s1 >= 0) {
+                    ts = s1 + 1;
+                    te = s2 >= 0 ? s2 : cornerEnd;
+                    if (te > ts) {
+                        ft[n] = index("texture coordinate", tCount);
+                        hasT = true;
+                    } else if (s2 < 0) {
+                        throw error("face corner '" + AsciiNumbers.show(lex.buf, cornerStart, cornerEnd) + "' ends with '/'");
+                    }
+                    if (s2 >= 0) {
+                        ts = s2 + 1;
+                        te = cornerEnd;
+                        if (te == ts) throw error("face corner '" + AsciiNumbers.show(lex.buf, cornerStart, cornerEnd) + "' ends with '/'");
+                        fn[n] = index("normal", nCount);
+                        hasN = true;
+                    }
+                }
+                int f = (hasT ? 1 : 0) | (hasN ? 2 : 0);
+                if (form < 0) {
+                    form = f;
+                } else if (form != f) {
+                    throw error("face corner " + (n + 1) + " '" + AsciiNumbers.show(lex.buf, cornerStart, cornerEnd)
+                            + "' has a different form (v, v/vt, v//vn, v/vt/vn) than the first corner");
+                }
+                n++;
+            }
+            if (n < 3) throw error("a face needs at least 3 vertices, got " + n);
+            if (currentGroup < 0) {
+                Mesh.Group g = new Mesh.Group(groupName, material);
+                Integer known = groupIndex.get(g);
+                if (known == null) {
+                    known = groups.size();
+                    groups.add(g);
+                    groupIndex.put(g, known);
+                }
+                currentGroup = known;
+            }
+            boolean hasT = (form & 1) != 0, hasN = (form & 2) != 0;
+            if (hasT) facesWithT++;
+            if (hasN) facesWithN++;
+            // corner indices are kept only while every face so far has them (else they are dropped at the end)
+            boolean addT = hasT && facesWithT == faceCount + 1, addN = hasN && facesWithN == faceCount + 1;
+            int t;
+            if (n == 3) {
+                corners[0] = 0;
+                corners[1] = 1;
+                corners[2] = 2;
+                t = 1;
+            } else {
+                if (corners.length < 3 * n) corners = new int[3 * n];
+                t = triangulator.triangulate(v.raw(), fv, n, corners);
+            }
+            for (int k = 0; k < 3 * t; k++) {
+                int c = corners[k];
+                tri.add(fv[c]);
+                if (addT) triT.add(ft[c]);
+                if (addN) triN.add(fn[c]);
+            }
+            for (int k = 0; k < t; k++) {
+                triG.add(currentGroup);
+                src.add(faceCount);
+            }
+            faceCount++;
         }
-        return resolved;
+
+        private MeshReadResult finish() throws IOException {
+            int vCount = v.size() / 3;
+            Mesh.Builder b = Mesh.builder(v.toArray(), tri.toArray());
+            if (groups.isEmpty()) groups.add(new Mesh.Group("default", null));
+            b.triangleGroups(triG.toArray(), groups).triangleSourceFaces(src.toArray());
+            if (facesWithT > 0) {
+                if (facesWithT == faceCount) {
+                    b.texCoords(vt.toArray(), triT.toArray());
+                } else {
+                    warnings.add(name + ": " + (faceCount - facesWithT) + " of " + faceCount
+                            + " faces have no texture coordinates; texture coordinates dropped");
+                }
+            }
+            if (facesWithN > 0) {
+                if (facesWithN == faceCount) {
+                    b.normals(vn.toArray(), triN.toArray());
+                } else {
+                    warnings.add(name + ": " + (faceCount - facesWithN) + " of " + faceCount
+                            + " faces have no normals; normals dropped");
+                }
+            }
+            if (coloredVertices > 0) {
+                if (coloredVertices == vCount) {
+                    b.vertexColors(colors.toArray());
+                } else {
+                    warnings.add(name + ": " + (vCount - coloredVertices) + " of " + vCount
+                            + " vertices have no colour; vertex colours dropped");
+                }
+            }
+            for (Map.Entry<String, long[]> e : skipped.entrySet()) {
+                String k = e.getKey();
+                boolean unknown = k.endsWith("?");
+                String word = unknown ? k.substring(0, k.length() - 1) : k;
+                warnings.add(name + ", line " + e.getValue()[1] + ": " + (unknown ? "unknown" : "unsupported") + " statement '"
+                        + word + "' skipped" + (e.getValue()[0] > 1 ? " (" + e.getValue()[0] + " times)" : ""));
+            }
+            b.materials(materials());
+            return new MeshReadResult(b.build(), warnings.list());
+        }
+
+        private List<Material> materials() throws IOException {
+            Map<String, Material> byName = new LinkedHashMap<>();
+            if (mtlFolder != null) {
+                for (String lib : mtllibs) {
+                    Path p = MtlReader.resolve(mtlFolder, lib);
+                    if (p == null) {
+                        warnings.add(name + ": material library '" + lib + "' not found next to the OBJ file");
+                        continue;
+                    }
+                    MtlReader.Result r = MtlReader.readWithWarnings(p);
+                    warnings.addAll(r.warnings());
+                    for (Material m : r.materials()) byName.putIfAbsent(m.name(), m);
+                }
+            }
+            for (Mesh.Group g : groups) {
+                if (g.material() != null && !byName.containsKey(g.material())) {
+                    if (mtlFolder != null) {
+                        warnings.add(name + ": material '" + g.material() + "' is used but not defined in a material library");
+                    }
+                    byName.put(g.material(), Material.named(g.material()));
+                }
+            }
+            return new ArrayList<>(byName.values());
+        }
     }
 
-    static final class DoubleList {
-        double[] a = new double[1024];
-        int size;
-        void add(double d) { if (size == a.length) a = java.util.Arrays.copyOf(a, a.length * 2); a[size++] = d; }
-        double[] toArray() { return java.util.Arrays.copyOf(a, size); }
-    }
+    /** Collects warnings up to a limit and then counts the rest. */
+    static final class Warnings {
+        private final int max;
+        private final List<String> list = new ArrayList<>();
+        private int dropped;
 
-    static final class IntList {
-        int[] a = new int[1024];
-        int size;
-        void add(int d) { if (size == a.length) a = java.util.Arrays.copyOf(a, a.length * 2); a[size++] = d; }
-        int[] toArray() { return java.util.Arrays.copyOf(a, size); }
+        Warnings(int max) {
+            this.max = max;
+        }
+
+        void add(String w) {
+            if (list.size() < max) list.add(w);
+            else dropped++;
+        }
+
+        void addAll(List<String> ws) {
+            for (String w : ws) add(w);
+        }
+
+        List<String> list() {
+            List<String> l = new ArrayList<>(list);
+            if (dropped > 0) l.add("… and " + dropped + " more warnings");
+            return l;
+        }
     }
 }

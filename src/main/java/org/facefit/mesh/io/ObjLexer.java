@@ -1,0 +1,116 @@
+package org.facefit.mesh.io;
+
+import java.io.IOException;
+import java.io.InputStream;
+
+/**
+ * Cuts an OBJ/MTL byte stream into statements without making a String per line: each call of
+ * {@link #next()} leaves one logical statement in {@link #buf}{@code [0, len)}, with comments removed,
+ * CR / LF / CRLF line ends, a trailing backslash joining the next physical line, and a UTF-8 byte
+ * order mark skipped. Statements longer than {@link #MAX_STATEMENT} bytes and control bytes that
+ * never occur in text are errors, so a binary file or a file without line ends fails fast instead of
+ * filling the memory.
+ */
+final class ObjLexer {
+    /** Longest accepted statement in bytes (after joining continuation lines). */
+    static final int MAX_STATEMENT = 64 * 1024;
+
+    private final InputStream in;
+    private final String name;
+    private final byte[] io = new byte[1 << 16];
+    private int ioPos, ioLen;
+    private boolean eof;
+    private long physicalLine = 1;
+
+    /** The current statement's bytes, {@code [0, len)}. */
+    byte[] buf = new byte[256];
+    int len;
+    /** 1-based line on which the current statement starts. */
+    long line;
+
+    ObjLexer(InputStream in, String name) throws IOException {
+        this.in = in;
+        this.name = name;
+        fill();
+        if (ioLen >= 3 && (io[0] & 0xFF) == 0xEF && (io[1] & 0xFF) == 0xBB && (io[2] & 0xFF) == 0xBF) ioPos = 3;
+    }
+
+    private void fill() throws IOException {
+        ioPos = 0;
+        ioLen = 0;
+        while (ioLen == 0) {
+            int n = in.read(io, 0, io.length);
+            if (n < 0) {
+                eof = true;
+                return;
+            }
+            ioLen = n;
+        }
+    }
+
+    private int read() throws IOException {
+        if (ioPos >= ioLen) {
+            if (eof) return -1;
+            fill();
+            if (eof) return -1;
+        }
+        return io[ioPos++] & 0xFF;
+    }
+
+    private int peek() throws IOException {
+        if (ioPos >= ioLen) {
+            if (eof) return -1;
+            fill();
+            if (eof) return -1;
+        }
+        return io[ioPos] & 0xFF;
+    }
+
+    /** Advances to the next non-blank statement; false at the end of the input. */
+    boolean next() throws IOException {
+        while (true) {
+            len = 0;
+            line = physicalLine;
+            boolean comment = false, content = false;
+            int c;
+            while (true) {
+                c = read();
+                if (c < 0) break;
+                if (c == '\r') {
+                    if (peek() == '\n') read();
+                    c = '\n';
+                }
+                if (c == '\n') {
+                    physicalLine++;
+                    if (!comment && len > 0 && buf[len - 1] == '\\') {
+                        buf[len - 1] = ' '; // continuation: the statement goes on on the next line
+                        continue;
+                    }
+                    break;
+                }
+                if (comment) continue;
+                if (c == '#') {
+                    comment = true;
+                    continue;
+                }
+                if (c < 0x20 && c != '\t' && c != 0x0B && c != 0x0C || c == 0x7F) {
+                    throw MeshFormatException.atLine(name, physicalLine,
+                            String.format("binary data (byte 0x%02X) where text was expected; not a text file?", c));
+                }
+                if (len == MAX_STATEMENT) {
+                    throw MeshFormatException.atLine(name, line,
+                            "statement longer than " + MAX_STATEMENT + " bytes (binary data or missing line ends?)");
+                }
+                if (len == buf.length) buf = java.util.Arrays.copyOf(buf, Math.min(MAX_STATEMENT, 2 * len));
+                buf[len++] = (byte) c;
+                if (c != ' ' && c != '\t' && c != 0x0B && c != 0x0C) content = true;
+            }
+            if (content) return true;
+            if (c < 0) return false;
+        }
+    }
+
+    static boolean isSpace(byte b) {
+        return b == ' ' || b == '\t' || b == 0x0B || b == 0x0C;
+    }
+}
