@@ -492,7 +492,7 @@ public final class PlyReader {
         }
 
         private double asciiValue(Type t, String what) throws IOException {
-            if (!nextToken()) throw MeshFormatException.atLine(name, tokLine, "file ends while reading '" + what + "'");
+            if (!nextToken()) throw MeshFormatException.atLine(name, line, "file ends while reading '" + what + "'");
             double d = AsciiNumbers.parseDouble(tok, 0, tokLen);
             if (Double.isNaN(d)) {
                 if (!t.integer && AsciiNumbers.isNonFiniteWord(tok, 0, tokLen)) {
