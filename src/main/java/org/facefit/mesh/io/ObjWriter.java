@@ -122,13 +122,17 @@ public final class ObjWriter {
         }
         int[] tri = mesh.triangles(), tt = mesh.triangleTexCoords(), tn = mesh.triangleNormals(), tg = mesh.triangleGroups();
         int lastGroup = -1;
+        String lastMaterial = null;
         for (int t = 0; t < mesh.triangleCount(); t++) {
             if (tg[t] != lastGroup) {
                 lastGroup = tg[t];
                 Mesh.Group g = mesh.groups().get(lastGroup);
                 w.write("g " + g.name() + "\n");
                 String mat = forceMaterial != null ? forceMaterial : g.material();
+                // usemtl persists across g statements; a bare usemtl (read back as no material) ends it
                 if (mat != null) w.write("usemtl " + mat + "\n");
+                else if (lastMaterial != null) w.write("usemtl\n");
+                lastMaterial = mat;
             }
             sb.setLength(0);
             sb.append('f');
