@@ -265,7 +265,8 @@ public final class PlyReader {
                     case "face" -> faces(e);
                     default -> {
                         if (e.count > 0) warnings.add(name + ", line " + e.line + ": element '" + e.name + "' (" + e.count + ") skipped");
-                        for (long i = 0; i < e.count; i++) skipInstance(e);
+                        // an element without properties occupies no bytes: nothing to skip (and no 2^40-step loop)
+                        if (!e.properties.isEmpty()) for (long i = 0; i < e.count; i++) skipInstance(e);
                     }
                 }
             }
