@@ -2,50 +2,87 @@ package org.facefit.mesh;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 
 /**
  * Connectivity of a triangle mesh, built once: undirected edges with their incident triangles,
- * vertex one-rings and vertex–triangle incidence (compressed rows), and boundary loops.
+ * vertex one-rings and vertex–triangle incidence (compressed rows), a corner table
+ * (next / previous / twin corner), and boundary loops.
  *
- * <p>Shapes: #E edges, each with two vertex ids ({@code a < b}) and up to two incident triangles
- * (more on a non-manifold edge: {@link #edgeTriangleCount(int)} counts them all).
+ * <p>Shapes: #E edges, each with two vertex ids ({@code a < b}) and its incident triangles — one on
+ * the boundary, two inside, more on a non-manifold edge ({@link #edgeTriangleCount(int)}).
+ *
+ * <p><b>Corners.</b> Corner {@code c = 3 t + i} is corner {@code i} of triangle {@code t}. It also
+ * names the half-edge from {@code cornerVertex(c)} to {@code cornerVertex(nextCorner(c))}, which lies
+ * on edge {@link #triangleEdge(int, int) triangleEdge(t, i)}. {@link #twin(int)} is the corner of the
+ * other triangle on that edge (if exactly two triangles share it).
+ *
+ * <p><b>Ordered one-rings.</b> For a manifold vertex (one fan of triangles, no edge with more than
+ * two triangles) {@link #neighbor(int, int)}, {@link #neighbors(int)} and {@link #vertexTriangles(int)}
+ * are in angular order around the vertex: counter-clockwise seen from outside where the orientation is
+ * consistent. For an interior vertex with ring r<sub>0</sub>…r<sub>k−1</sub>, fan triangle i spans
+ * r<sub>i</sub>, r<sub>(i+1) mod k</sub>; for a boundary vertex the ring starts and ends at the two
+ * boundary neighbours and fan triangle i spans r<sub>i</sub>, r<sub>i+1</sub> (k−1 triangles). This is
+ * the order mean value coordinates need (Floater 2003, Eq. 5.1: the angles between consecutive ring
+ * vertices). For a non-manifold vertex the ring is in no particular order.
+ *
+ * <p><b>Degenerate triangles</b> (a repeated vertex index) take no part: their {@code triangleEdge}
+ * is −1 and they appear in no vertex's triangle list. {@link MeshValidation} reports them.
+ *
+ * <p>Construction is O(#F) with a primitive open-addressing edge index (no boxing), so meshes of
+ * millions of triangles build in a fraction of a second.
  */
 public final class MeshTopology {
+    /** Vertex kinds, see {@link #isManifoldVertex(int)}. */
+    private static final byte ISOLATED = 0, INTERIOR = 1, BOUNDARY = 2, NON_MANIFOLD = 3;
+
     private final int vertexCount;
-    private final int[] edgeA, edgeB;
-    private final int[] edgeTri0, edgeTri1, edgeTriCount;
-    /** Per triangle corner c: the edge from corner c to corner c+1. */
+    private final int[] triangles;
+    private final int[] edgeA, edgeB, edgeTriCount;
+    /** Edge → the corners (half-edges) on it, compressed rows. */
+    private final int[] edgeCornerStart, edgeCorners;
+    /** Per triangle corner c: the edge from corner c to corner c+1, or -1 for a degenerate triangle. */
     private final int[] triangleEdges;
-    private final int[] ringStart, ring;
+    private final int[] ringStart, ring, ringEdge;
     private final int[] vtStart, vt;
+    private final byte[] vertexKind;
+    private final int[] fanCount;
     private final List<int[]> boundaryLoops;
 
     private MeshTopology(int[] triangles, int vertexCount) {
+        if (triangles.length % 3 != 0) throw new IllegalArgumentException("triangles length is not a multiple of 3");
         this.vertexCount = vertexCount;
+        this.triangles = triangles;
         int f = triangles.length / 3;
-        Map<Long, Integer> index = new HashMap<>(triangles.length * 2);
-        int[] a = new int[triangles.length], b = new int[triangles.length];
-        int[] t0 = new int[triangles.length], t1 = new int[triangles.length], tc = new int[triangles.length];
         triangleEdges = new int[triangles.length];
+
+        // 1. Edges, numbered in order of first appearance.
+        LongIntHashMap index = new LongIntHashMap(triangles.length / 2 + 16);
+        int[] a = new int[Math.max(16, triangles.length / 2 + 8)], b = new int[a.length], tc = new int[a.length];
         int e = 0;
         for (int t = 0; t < f; t++) {
+            int v0 = triangles[3 * t], v1 = triangles[3 * t + 1], v2 = triangles[3 * t + 2];
+            if (v0 < 0 || v1 < 0 || v2 < 0 || v0 >= vertexCount || v1 >= vertexCount || v2 >= vertexCount) {
+                throw new IllegalArgumentException("triangle " + t + " refers to a vertex outside 0.." + (vertexCount - 1));
+            }
+            if (v0 == v1 || v1 == v2 || v0 == v2) {
+                triangleEdges[3 * t] = triangleEdges[3 * t + 1] = triangleEdges[3 * t + 2] = -1;
+                continue;
+            }
             for (int c = 0; c < 3; c++) {
-                int u = triangles[3 * t + c], w = triangles[3 * t + (c + 1) % 3];
+                int u = triangles[3 * t + c], w = triangles[3 * t + (c == 2 ? 0 : c + 1)];
                 int lo = Math.min(u, w), hi = Math.max(u, w);
-                long key = ((long) lo << 32) | (hi & 0xffffffffL);
-                Integer id = index.get(key);
-                if (id == null) {
+                long key = ((long) lo << 32) | hi;
+                int id = index.putIfAbsent(key, e);
+                if (id == LongIntHashMap.MISSING) {
                     id = e++;
-                    index.put(key, id);
+                    if (id == a.length) {
+                        a = Arrays.copyOf(a, a.length * 2);
+                        b = Arrays.copyOf(b, a.length);
+                        tc = Arrays.copyOf(tc, a.length);
+                    }
                     a[id] = lo;
                     b[id] = hi;
-                    t0[id] = t;
-                    t1[id] = -1;
-                } else if (tc[id] == 1) {
-                    t1[id] = t;
                 }
                 tc[id]++;
                 triangleEdges[3 * t + c] = id;
@@ -53,26 +90,44 @@ public final class MeshTopology {
         }
         edgeA = Arrays.copyOf(a, e);
         edgeB = Arrays.copyOf(b, e);
-        edgeTri0 = Arrays.copyOf(t0, e);
-        edgeTri1 = Arrays.copyOf(t1, e);
         edgeTriCount = Arrays.copyOf(tc, e);
+        edgeCornerStart = prefix(edgeTriCount, e);
+        edgeCorners = new int[edgeCornerStart[e]];
+        int[] efill = Arrays.copyOf(edgeCornerStart, e);
+        for (int c = 0; c < triangles.length; c++) {
+            int id = triangleEdges[c];
+            if (id >= 0) edgeCorners[efill[id]++] = c;
+        }
 
-        int[] deg = new int[vertexCount + 1];
+        // 2. Unordered one-rings with their edges.
+        int[] deg = new int[vertexCount];
         for (int i = 0; i < e; i++) { deg[edgeA[i]]++; deg[edgeB[i]]++; }
         ringStart = prefix(deg, vertexCount);
         ring = new int[2 * e];
+        ringEdge = new int[2 * e];
         int[] fill = Arrays.copyOf(ringStart, vertexCount);
         for (int i = 0; i < e; i++) {
-            ring[fill[edgeA[i]]++] = edgeB[i];
-            ring[fill[edgeB[i]]++] = edgeA[i];
+            int ka = fill[edgeA[i]]++, kb = fill[edgeB[i]]++;
+            ring[ka] = edgeB[i];
+            ringEdge[ka] = i;
+            ring[kb] = edgeA[i];
+            ringEdge[kb] = i;
         }
-        int[] tdeg = new int[vertexCount + 1];
-        for (int v : triangles) tdeg[v]++;
+
+        // 3. Vertex → triangles (non-degenerate ones).
+        int[] tdeg = new int[vertexCount];
+        for (int c = 0; c < triangles.length; c++) if (triangleEdges[c] >= 0) tdeg[triangles[c]]++;
         vtStart = prefix(tdeg, vertexCount);
-        vt = new int[triangles.length];
+        vt = new int[vtStart[vertexCount]];
         int[] tfill = Arrays.copyOf(vtStart, vertexCount);
-        for (int i = 0; i < triangles.length; i++) vt[tfill[triangles[i]]++] = i / 3;
-        boundaryLoops = traceBoundaries(triangles);
+        for (int c = 0; c < triangles.length; c++) if (triangleEdges[c] >= 0) vt[tfill[triangles[c]]++] = c / 3;
+
+        // 4. Fans: order the rings of manifold vertices, classify every vertex.
+        vertexKind = new byte[vertexCount];
+        fanCount = new int[vertexCount];
+        orderFans(f);
+
+        boundaryLoops = traceBoundaries();
     }
 
     private static int[] prefix(int[] counts, int n) {
@@ -91,41 +146,156 @@ public final class MeshTopology {
         return new MeshTopology(triangles, vertexCount);
     }
 
+    /** The edge of triangle t between its vertices v and u (both in t), or -1. */
+    private int edgeIn(int t, int v, int u) {
+        int lo = Math.min(v, u), hi = Math.max(v, u);
+        for (int c = 0; c < 3; c++) {
+            int e = triangleEdges[3 * t + c];
+            if (e >= 0 && edgeA[e] == lo && edgeB[e] == hi) return e;
+        }
+        return -1;
+    }
+
+    private int otherTriangle(int e, int t) {
+        int s = edgeCornerStart[e];
+        int t0 = edgeCorners[s] / 3, t1 = edgeCorners[s + 1] / 3;
+        return t0 == t ? t1 : t0;
+    }
+
     /**
-     * Follows boundary half-edges (those of edges with one triangle) in the triangles' own
-     * direction, so each loop runs the same way as the surface's orientation.
+     * Walks the fans of every vertex across edges with exactly two triangles. A vertex with one fan
+     * and no edge of more than two triangles is manifold; its ring and triangle list are rewritten in
+     * walk order.
      */
-    private List<int[]> traceBoundaries(int[] triangles) {
-        Map<Integer, Integer> next = new HashMap<>();
-        int f = triangles.length / 3;
-        for (int t = 0; t < f; t++) {
-            for (int c = 0; c < 3; c++) {
-                int e = triangleEdges[3 * t + c];
-                if (edgeTriCount[e] == 1) {
-                    next.put(triangles[3 * t + c], triangles[3 * t + (c + 1) % 3]);
+    private void orderFans(int f) {
+        int[] stamp = new int[f];
+        int maxDeg = 0;
+        for (int v = 0; v < vertexCount; v++) maxDeg = Math.max(maxDeg, vtStart[v + 1] - vtStart[v]);
+        int[] oRing = new int[maxDeg + 2], oEdge = new int[maxDeg + 2], oTri = new int[maxDeg + 2];
+        for (int v = 0; v < vertexCount; v++) {
+            int t0 = vtStart[v], t1 = vtStart[v + 1];
+            if (t0 == t1) {
+                vertexKind[v] = ISOLATED;
+                continue;
+            }
+            boolean nonManifoldEdge = false, boundary = false;
+            for (int k = ringStart[v]; k < ringStart[v + 1]; k++) {
+                int c = edgeTriCount[ringEdge[k]];
+                if (c > 2) nonManifoldEdge = true;
+                if (c == 1) boundary = true;
+            }
+            int mark = v + 1;
+            int fans = 0, n = 0, nt = 0;
+            // Pass 0: fans that start at a boundary edge (v, next); pass 1: at (prev, v); pass 2: closed fans.
+            for (int pass = 0; pass < 3; pass++) {
+                for (int i = t0; i < t1; i++) {
+                    int t = vt[i];
+                    if (stamp[t] == mark) continue;
+                    int cv = cornerOf(t, v);
+                    int next = triangles[3 * t + (cv + 1) % 3], prev = triangles[3 * t + (cv + 2) % 3];
+                    int x;
+                    if (pass == 0) {
+                        if (edgeTriCount[edgeIn(t, v, next)] == 2) continue;
+                        x = next;
+                    } else if (pass == 1) {
+                        if (edgeTriCount[edgeIn(t, v, prev)] == 2) continue;
+                        x = prev;
+                    } else {
+                        x = next;
+                    }
+                    fans++;
+                    // Walk this fan.
+                    if (n < oRing.length) { oRing[n] = x; oEdge[n] = edgeIn(t, v, x); }
+                    n++;
+                    int x0 = x;
+                    while (true) {
+                        stamp[t] = mark;
+                        if (nt < oTri.length) oTri[nt] = t;
+                        nt++;
+                        int y = third(t, v, x);
+                        int ey = edgeIn(t, v, y);
+                        if (y == x0 && pass == 2) break;
+                        if (n < oRing.length) { oRing[n] = y; oEdge[n] = ey; }
+                        n++;
+                        if (edgeTriCount[ey] != 2) break;
+                        int tn = otherTriangle(ey, t);
+                        if (stamp[tn] == mark) break;
+                        t = tn;
+                        x = y;
+                    }
                 }
             }
-        }
-        List<int[]> loops = new ArrayList<>();
-        boolean[] seen = new boolean[vertexCount];
-        int[] starts = next.keySet().stream().mapToInt(Integer::intValue).sorted().toArray();
-        for (int s : starts) {
-            if (seen[s]) continue;
-            List<Integer> loop = new ArrayList<>();
-            int v = s;
-            while (v >= 0 && !seen[v]) {
-                seen[v] = true;
-                loop.add(v);
-                Integer n = next.get(v);
-                v = n == null ? -1 : n;
+            fanCount[v] = fans;
+            int degree = ringStart[v + 1] - ringStart[v];
+            if (!nonManifoldEdge && fans == 1 && n == degree && nt == t1 - t0) {
+                vertexKind[v] = boundary ? BOUNDARY : INTERIOR;
+                System.arraycopy(oRing, 0, ring, ringStart[v], n);
+                System.arraycopy(oEdge, 0, ringEdge, ringStart[v], n);
+                System.arraycopy(oTri, 0, vt, t0, nt);
+            } else {
+                vertexKind[v] = NON_MANIFOLD;
             }
-            loops.add(loop.stream().mapToInt(Integer::intValue).toArray());
         }
-        loops.sort((x, y) -> Integer.compare(y.length, x.length));
+    }
+
+    private int cornerOf(int t, int v) {
+        return triangles[3 * t] == v ? 0 : triangles[3 * t + 1] == v ? 1 : 2;
+    }
+
+    private int third(int t, int v, int x) {
+        for (int c = 0; c < 3; c++) {
+            int w = triangles[3 * t + c];
+            if (w != v && w != x) return w;
+        }
+        return -1;
+    }
+
+    /**
+     * Follows boundary edges (those with one triangle), starting each loop in the direction of the
+     * triangle that owns its first edge, so a loop runs the same way as the surface's orientation
+     * (where that is consistent). Each loop starts at its smallest vertex id.
+     */
+    private List<int[]> traceBoundaries() {
+        int e = edgeA.length;
+        int[] bdeg = new int[vertexCount];
+        for (int i = 0; i < e; i++) if (edgeTriCount[i] == 1) { bdeg[edgeA[i]]++; bdeg[edgeB[i]]++; }
+        int[] bStart = prefix(bdeg, vertexCount);
+        int[] bEdges = new int[bStart[vertexCount]];
+        int[] fill = Arrays.copyOf(bStart, vertexCount);
+        for (int i = 0; i < e; i++) if (edgeTriCount[i] == 1) { bEdges[fill[edgeA[i]]++] = i; bEdges[fill[edgeB[i]]++] = i; }
+        boolean[] used = new boolean[e];
+        List<int[]> loops = new ArrayList<>();
+        int[] buf = new int[16];
+        for (int s = 0; s < e; s++) {
+            if (edgeTriCount[s] != 1 || used[s]) continue;
+            int c = edgeCorners[edgeCornerStart[s]];
+            int from = triangles[c], cur = triangles[3 * (c / 3) + (c % 3 + 1) % 3];
+            used[s] = true;
+            int n = 0;
+            buf[n++] = from;
+            while (cur != from) {
+                if (n == buf.length) buf = Arrays.copyOf(buf, n * 2);
+                buf[n++] = cur;
+                int nextEdge = -1;
+                for (int k = bStart[cur]; k < bStart[cur + 1]; k++) {
+                    if (!used[bEdges[k]]) { nextEdge = bEdges[k]; break; }
+                }
+                if (nextEdge < 0) break;
+                used[nextEdge] = true;
+                cur = edgeA[nextEdge] == cur ? edgeB[nextEdge] : edgeA[nextEdge];
+            }
+            int min = 0;
+            for (int i = 1; i < n; i++) if (buf[i] < buf[min]) min = i;
+            int[] loop = new int[n];
+            for (int i = 0; i < n; i++) loop[i] = buf[(min + i) % n];
+            loops.add(loop);
+        }
+        loops.sort((x, y) -> x.length != y.length ? Integer.compare(y.length, x.length) : Integer.compare(x[0], y[0]));
         return List.copyOf(loops);
     }
 
     public int vertexCount() { return vertexCount; }
+    public int triangleCount() { return triangles.length / 3; }
     public int edgeCount() { return edgeA.length; }
     /** The smaller vertex id of edge e. */
     public int edgeA(int e) { return edgeA[e]; }
@@ -133,45 +303,104 @@ public final class MeshTopology {
     public int edgeB(int e) { return edgeB[e]; }
     /** How many triangles share edge e: 1 on the boundary, 2 inside, more where non-manifold. */
     public int edgeTriangleCount(int e) { return edgeTriCount[e]; }
-    /** The first (k = 0) or second (k = 1) triangle of edge e, or -1. */
-    public int edgeTriangle(int e, int k) { return k == 0 ? edgeTri0[e] : edgeTri1[e]; }
+    /** The k-th triangle of edge e (in triangle order), or -1 if it has no k-th triangle. */
+    public int edgeTriangle(int e, int k) {
+        return k < edgeTriCount[e] ? edgeCorners[edgeCornerStart[e] + k] / 3 : -1;
+    }
+    /** The k-th corner (half-edge) on edge e, k &lt; {@link #edgeTriangleCount(int)}. */
+    public int edgeCorner(int e, int k) { return edgeCorners[edgeCornerStart[e] + k]; }
     public boolean isBoundaryEdge(int e) { return edgeTriCount[e] == 1; }
-    /** The edge from corner c to corner (c+1) mod 3 of triangle t. */
+    /** The edge from corner c to corner (c+1) mod 3 of triangle t, or -1 if t is degenerate. */
     public int triangleEdge(int t, int c) { return triangleEdges[3 * t + c]; }
+    /** Whether triangle t repeats a vertex (and so takes no part in the topology). */
+    public boolean isDegenerate(int t) { return triangleEdges[3 * t] < 0; }
+
+    /** The next corner in the same triangle: 3t+0 → 3t+1 → 3t+2 → 3t+0. */
+    public static int nextCorner(int c) { return c % 3 == 2 ? c - 2 : c + 1; }
+    /** The previous corner in the same triangle. */
+    public static int prevCorner(int c) { return c % 3 == 0 ? c + 2 : c - 1; }
+    /** The vertex at corner c. */
+    public int cornerVertex(int c) { return triangles[c]; }
+
+    /**
+     * The corner of the neighbouring triangle across half-edge c (from corner c to the next corner):
+     * the other corner on the same edge, or -1 on a boundary, non-manifold or degenerate edge. With
+     * consistent orientation the twin runs the other way: {@code cornerVertex(twin(c)) ==
+     * cornerVertex(nextCorner(c))}.
+     */
+    public int twin(int c) {
+        int e = triangleEdges[c];
+        if (e < 0 || edgeTriCount[e] != 2) return -1;
+        int s = edgeCornerStart[e];
+        return edgeCorners[s] == c ? edgeCorners[s + 1] : edgeCorners[s];
+    }
 
     /** Number of one-ring neighbours of v. */
     public int degree(int v) { return ringStart[v + 1] - ringStart[v]; }
-    /** The k-th one-ring neighbour of v (unordered). */
+    /** The k-th one-ring neighbour of v (in angular order if v is manifold). */
     public int neighbor(int v, int k) { return ring[ringStart[v] + k]; }
-    /** The one-ring of v, a fresh array. */
+    /** The edge from v to its k-th neighbour. */
+    public int neighborEdge(int v, int k) { return ringEdge[ringStart[v] + k]; }
+    /** The one-ring of v, a fresh array (in angular order if v is manifold). */
     public int[] neighbors(int v) { return Arrays.copyOfRange(ring, ringStart[v], ringStart[v + 1]); }
-    /** The triangles around v, a fresh array. */
+    /** The triangles around v, a fresh array (in fan order if v is manifold). */
     public int[] vertexTriangles(int v) { return Arrays.copyOfRange(vt, vtStart[v], vtStart[v + 1]); }
+    /** Number of (non-degenerate) triangles around v. */
+    public int vertexTriangleCount(int v) { return vtStart[v + 1] - vtStart[v]; }
+    /** The k-th triangle around v (in fan order if v is manifold). */
+    public int vertexTriangle(int v, int k) { return vt[vtStart[v] + k]; }
 
     /**
-     * The boundary loops, longest first; each an ordered array of vertex ids, oriented like the
-     * triangles that own its edges. For a non-manifold boundary the walk is best-effort.
+     * Whether v has exactly one fan of triangles and no edge shared by more than two triangles; only
+     * then are its ring and triangles in angular order. An unreferenced vertex is not manifold.
+     */
+    public boolean isManifoldVertex(int v) { return vertexKind[v] == INTERIOR || vertexKind[v] == BOUNDARY; }
+
+    /** Whether v is referenced by no (non-degenerate) triangle. */
+    public boolean isIsolatedVertex(int v) { return vertexKind[v] == ISOLATED; }
+
+    /**
+     * The number of fans around v: maximal runs of triangles joined across edges of exactly two
+     * triangles. 1 on a manifold vertex; 2 or more on a bow-tie; 0 if unreferenced.
+     */
+    public int fanCount(int v) { return fanCount[v]; }
+
+    /**
+     * The neighbours of a manifold vertex in angular order (see the class comment), with
+     * {@link #isBoundaryVertex(int)} telling whether the ring is open (first and last are the
+     * boundary neighbours) or closed.
+     *
+     * @throws IllegalStateException if v is not manifold
+     */
+    public int[] orderedRing(int v) {
+        if (!isManifoldVertex(v)) throw new IllegalStateException("vertex " + v + " is not manifold (" + fanCount[v] + " fans)");
+        return neighbors(v);
+    }
+
+    /** The triangles of a manifold vertex in fan order, matching {@link #orderedRing(int)}. */
+    public int[] orderedFan(int v) {
+        if (!isManifoldVertex(v)) throw new IllegalStateException("vertex " + v + " is not manifold (" + fanCount[v] + " fans)");
+        return vertexTriangles(v);
+    }
+
+    /**
+     * The boundary loops, longest first; each an ordered array of vertex ids starting at its smallest,
+     * oriented like the triangles that own its edges. For a non-manifold boundary the walk is
+     * best-effort.
      */
     public List<int[]> boundaryLoops() { return boundaryLoops; }
 
+    /** Whether v lies on an edge with one triangle. O(degree). */
     public boolean isBoundaryVertex(int v) {
-        for (int k = ringStart[v]; k < ringStart[v + 1]; k++) {
-            int u = ring[k];
-            int e = edgeBetween(v, u);
-            if (e >= 0 && edgeTriCount[e] == 1) return true;
-        }
+        if (vertexKind[v] == BOUNDARY) return true;
+        if (vertexKind[v] == INTERIOR || vertexKind[v] == ISOLATED) return false;
+        for (int k = ringStart[v]; k < ringStart[v + 1]; k++) if (edgeTriCount[ringEdge[k]] == 1) return true;
         return false;
     }
 
-    /** The edge between u and w, or -1. */
+    /** The edge between u and w, or -1. O(degree of u). */
     public int edgeBetween(int u, int w) {
-        for (int i = vtStart[u]; i < vtStart[u + 1]; i++) {
-            int t = vt[i];
-            for (int c = 0; c < 3; c++) {
-                int e = triangleEdges[3 * t + c];
-                if ((edgeA[e] == u && edgeB[e] == w) || (edgeA[e] == w && edgeB[e] == u)) return e;
-            }
-        }
+        for (int k = ringStart[u]; k < ringStart[u + 1]; k++) if (ring[k] == w) return ringEdge[k];
         return -1;
     }
 }
