@@ -1,0 +1,29 @@
+package org.facefit.project;
+
+import java.util.Objects;
+import org.facefit.correspond.FeatureContour;
+
+/**
+ * How the texture is mapped onto the mesh (the paper's §4.3).
+ *
+ * @param parameterization how the region is flattened: {@code "shape-preserving"} (Floater 1997
+ *                         weights, the paper's choice), {@code "mean-value"} (Floater 2003) or
+ *                         {@code "uniform"} (Tutte)
+ * @param region           the closed contour whose enclosed triangles are mapped (usually the face border)
+ * @param interpolateContours whether texture contour points between feature points are interpolated by
+ *                         arc length (§4.3); if false only the feature points are constrained
+ */
+public record MappingOptions(String parameterization, FeatureContour.Name region, boolean interpolateContours) {
+    /** The parameterization names a project file may hold. */
+    public static final java.util.List<String> PARAMETERIZATIONS = java.util.List.of("shape-preserving", "mean-value", "uniform");
+
+    public MappingOptions {
+        Objects.requireNonNull(parameterization, "parameterization");
+        Objects.requireNonNull(region, "region");
+        if (!PARAMETERIZATIONS.contains(parameterization)) throw new IllegalArgumentException("unknown parameterization \"" + parameterization + "\" (known: " + String.join(", ", PARAMETERIZATIONS) + ")");
+    }
+
+    public static MappingOptions defaults() {
+        return new MappingOptions("shape-preserving", FeatureContour.Name.FACE_BORDER, true);
+    }
+}

@@ -1,0 +1,378 @@
+package org.facefit.project;
+
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.FeatureContour;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.correspond.TexturePoint;
+
+/**
+ * Reads and writes {@link Project} files: JSON, format {@value #FORMAT} version
+ * {@value #VERSION} (every field is described in docs/project-format.md).
+ *
+ * <p>Writing is atomic: the JSON goes to a temporary file in the same folder, which is then renamed
+ * over the target, so a crash never leaves a half-written project. Reading reports every problem as
+ * a {@link ProjectFormatException} with a one-line message: file, line:column for a syntax error,
+ * the JSON path for a missing or invalid field, or the version for a file from a newer FaceFit.
+ */
+public final class ProjectIO {
+    /** The value of the {@code "format"} field. */
+    public static final String FORMAT = "facefit-project";
+    /** The format version this FaceFit writes and the newest it reads. */
+    public static final int VERSION = 1;
+
+    private static final ObjectMapper MAPPER = new ObjectMapper()
+            .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
+            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+            .enable(SerializationFeature.INDENT_OUTPUT);
+
+    private ProjectIO() {
+    }
+
+    /** Reads a project file; relative sources in it resolve against its folder. */
+    public static Project read(Path file) throws IOException {
+        String name = file.toString();
+        try (InputStream in = Files.newInputStream(file)) {
+            Path dir = file.toAbsolutePath().getParent();
+            return read(in, name, dir);
+        } catch (NoSuchFileException e) {
+            throw new ProjectFormatException(name, null, 0, 0, "no such file");
+        }
+    }
+
+    /**
+     * Reads a project from a stream; {@code displayName} names it in messages, {@code baseDirectory}
+     * (may be null) is where relative sources resolve.
+     */
+    public static Project read(InputStream in, String displayName, Path baseDirectory) throws IOException {
+        JsonNode root;
+        try {
+            root = MAPPER.readTree(in);
+        } catch (JsonProcessingException e) {
+            JsonLocation loc = e.getLocation();
+            String msg = firstLine(e.getOriginalMessage());
+            if (loc != null) throw new ProjectFormatException(displayName, null, loc.getLineNr(), loc.getColumnNr(), "JSON syntax error: " + msg);
+            throw new ProjectFormatException(displayName, null, 0, 0, "JSON syntax error: " + msg);
+        }
+        if (root == null || root.isMissingNode()) throw new ProjectFormatException(displayName, null, 0, 0, "the file is empty");
+        Project p = new Reader(displayName).project(root);
+        p.setBaseDirectory(baseDirectory);
+        return p;
+    }
+
+    private static String firstLine(String s) {
+        if (s == null) return "unreadable JSON";
+        int nl = s.indexOf('\n');
+        return nl < 0 ? s : s.substring(0, nl);
+    }
+
+    /** Writes the project atomically (temporary file in the same folder, then rename). */
+    public static void write(Project project, Path file) throws IOException {
+        Path abs = file.toAbsolutePath();
+        Path dir = abs.getParent();
+        Files.createDirectories(dir);
+        Path tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
+        try {
+            try (OutputStream out = Files.newOutputStream(tmp)) {
+                write(project, out);
+            }
+            try {
+                Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } finally {
+            Files.deleteIfExists(tmp);
+        }
+    }
+
+    /** Writes the project's JSON to a stream (left open). */
+    public static void write(Project project, OutputStream out) throws IOException {
+        byte[] bytes = MAPPER.writeValueAsBytes(toJson(project));
+        out.write(bytes);
+        out.write('\n');
+        out.flush();
+    }
+
+    /** The project as a JSON tree. */
+    public static ObjectNode toJson(Project p) {
+        JsonNodeFactory f = JsonNodeFactory.instance;
+        ObjectNode root = f.objectNode();
+        root.put("format", FORMAT);
+        root.put("version", VERSION);
+        root.put("mesh", p.meshSource());
+        root.put("texture", p.textureSource());
+        ArrayNode cs = root.putArray("correspondences");
+        for (Correspondence c : p.correspondences().all()) {
+            ObjectNode o = cs.addObject();
+            o.put("id", c.id());
+            if (c.name() != null) o.put("name", c.name());
+            ObjectNode m = o.putObject("mesh");
+            SurfacePoint s = c.mesh();
+            if (s.isVertex()) {
+                m.put("vertex", s.vertex());
+            } else {
+                m.put("triangle", s.triangle());
+                m.putArray("barycentric").add(s.b0()).add(s.b1()).add(s.b2());
+            }
+            o.putArray("texture").add(c.texture().x()).add(c.texture().y());
+        }
+        ArrayNode contours = root.putArray("contours");
+        for (FeatureContour c : p.contours()) {
+            ObjectNode o = contours.addObject();
+            o.put("name", c.name().name());
+            o.put("closed", c.closed());
+            ArrayNode ids = o.putArray("ids");
+            for (int id : c.ids()) ids.add(id);
+        }
+        ObjectNode templates = root.putObject("templates");
+        for (Map.Entry<String, TemplateSettings> e : p.templates().entrySet()) {
+            ObjectNode o = templates.putObject(e.getKey());
+            o.put("open", e.getValue().open());
+            ObjectNode params = o.putObject("parameters");
+            for (Map.Entry<String, Double> q : e.getValue().parameters().entrySet()) params.put(q.getKey(), q.getValue());
+        }
+        ObjectNode mapping = root.putObject("mapping");
+        mapping.put("parameterization", p.mapping().parameterization());
+        mapping.put("region", p.mapping().region().name());
+        mapping.put("interpolateContours", p.mapping().interpolateContours());
+        return root;
+    }
+
+    /** Walks the tree, naming the JSON path of anything wrong. */
+    private static final class Reader {
+        private final String file;
+
+        Reader(String file) {
+            this.file = file;
+        }
+
+        ProjectFormatException bad(String path, String problem) {
+            return new ProjectFormatException(file, path, 0, 0, problem);
+        }
+
+        Project project(JsonNode root) throws ProjectFormatException {
+            ObjectNode o = object(root, "$");
+            String format = string(o, "$", "format");
+            if (!FORMAT.equals(format)) throw bad("$.format", "expected \"" + FORMAT + "\", found \"" + format + "\" (not a FaceFit project file)");
+            int version = integer(o, "$", "version");
+            if (version > VERSION) {
+                throw bad("$.version", "format version " + version + " is newer than this FaceFit reads (up to " + VERSION + "); open it with a newer FaceFit");
+            }
+            if (version < 1) throw bad("$.version", "format version " + version + " does not exist (versions start at 1)");
+            allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping");
+            Project p = new Project(nonBlank(o, "$", "mesh"), nonBlank(o, "$", "texture"));
+            ArrayNode cs = array(require(o, "$", "correspondences"), "$.correspondences");
+            for (int i = 0; i < cs.size(); i++) {
+                String at = "$.correspondences[" + i + "]";
+                Correspondence c = correspondence(cs.get(i), at);
+                if (p.correspondences().contains(c.id())) throw bad(at + ".id", "id " + c.id() + " is used twice");
+                p.correspondences().add(c);
+            }
+            if (o.has("contours")) {
+                ArrayNode contours = array(o.get("contours"), "$.contours");
+                Set<FeatureContour.Name> seen = new HashSet<>();
+                for (int i = 0; i < contours.size(); i++) {
+                    String at = "$.contours[" + i + "]";
+                    FeatureContour c = contour(contours.get(i), at, p);
+                    if (!seen.add(c.name())) throw bad(at + ".name", "contour " + c.name() + " appears twice");
+                    p.setContour(c);
+                }
+            }
+            if (o.has("templates")) {
+                ObjectNode t = object(o.get("templates"), "$.templates");
+                for (Iterator<Map.Entry<String, JsonNode>> it = t.fields(); it.hasNext(); ) {
+                    Map.Entry<String, JsonNode> e = it.next();
+                    String at = "$.templates." + e.getKey();
+                    if (e.getKey().isBlank()) throw bad(at, "template name is empty");
+                    p.setTemplate(e.getKey(), template(e.getValue(), at));
+                }
+            }
+            if (o.has("mapping")) p.setMapping(mapping(o.get("mapping"), "$.mapping"));
+            return p;
+        }
+
+        Correspondence correspondence(JsonNode n, String at) throws ProjectFormatException {
+            ObjectNode o = object(n, at);
+            allowOnly(o, at, "id", "name", "mesh", "texture");
+            int id = integer(o, at, "id");
+            if (id < 0) throw bad(at + ".id", "id must be 0 or more, found " + id);
+            String name = o.has("name") ? string(o, at, "name") : null;
+            String mat = at + ".mesh";
+            ObjectNode m = object(require(o, at, "mesh"), mat);
+            SurfacePoint sp;
+            if (m.has("vertex")) {
+                allowOnly(m, mat, "vertex");
+                int v = integer(m, mat, "vertex");
+                if (v < 0) throw bad(mat + ".vertex", "vertex id must be 0 or more, found " + v);
+                sp = SurfacePoint.ofVertex(v);
+            } else if (m.has("triangle")) {
+                allowOnly(m, mat, "triangle", "barycentric");
+                int t = integer(m, mat, "triangle");
+                if (t < 0) throw bad(mat + ".triangle", "triangle id must be 0 or more, found " + t);
+                double[] b = numbers(require(m, mat, "barycentric"), mat + ".barycentric", 3);
+                try {
+                    sp = SurfacePoint.onTriangle(t, b[0], b[1], b[2]);
+                } catch (IllegalArgumentException e) {
+                    throw bad(mat + ".barycentric", e.getMessage());
+                }
+            } else {
+                throw bad(mat, "needs \"vertex\" or \"triangle\" with \"barycentric\"");
+            }
+            double[] xy = numbers(require(o, at, "texture"), at + ".texture", 2);
+            return new Correspondence(id, sp, new TexturePoint(xy[0], xy[1]), name);
+        }
+
+        FeatureContour contour(JsonNode n, String at, Project p) throws ProjectFormatException {
+            ObjectNode o = object(n, at);
+            allowOnly(o, at, "name", "closed", "ids");
+            FeatureContour.Name name = enumValue(FeatureContour.Name.class, string(o, at, "name"), at + ".name");
+            boolean closed = bool(o, at, "closed");
+            ArrayNode ids = array(require(o, at, "ids"), at + ".ids");
+            List<Integer> list = new ArrayList<>();
+            Set<Integer> seen = new HashSet<>();
+            for (int i = 0; i < ids.size(); i++) {
+                String ia = at + ".ids[" + i + "]";
+                JsonNode v = ids.get(i);
+                if (!v.isIntegralNumber() || !v.canConvertToInt()) throw bad(ia, "expected a correspondence id (integer), found " + describe(v));
+                int id = v.intValue();
+                if (!p.correspondences().contains(id)) throw bad(ia, "no correspondence has id " + id);
+                if (!seen.add(id)) throw bad(ia, "id " + id + " repeats in the contour");
+                list.add(id);
+            }
+            if (closed && list.size() < 3) throw bad(at + ".ids", "a closed contour needs at least 3 ids, found " + list.size());
+            return new FeatureContour(name, closed, list);
+        }
+
+        TemplateSettings template(JsonNode n, String at) throws ProjectFormatException {
+            ObjectNode o = object(n, at);
+            allowOnly(o, at, "open", "parameters");
+            boolean open = o.has("open") ? bool(o, at, "open") : true;
+            Map<String, Double> params = new LinkedHashMap<>();
+            if (o.has("parameters")) {
+                ObjectNode ps = object(o.get("parameters"), at + ".parameters");
+                for (Iterator<Map.Entry<String, JsonNode>> it = ps.fields(); it.hasNext(); ) {
+                    Map.Entry<String, JsonNode> e = it.next();
+                    params.put(e.getKey(), finite(e.getValue(), at + ".parameters." + e.getKey()));
+                }
+            }
+            return new TemplateSettings(open, params);
+        }
+
+        MappingOptions mapping(JsonNode n, String at) throws ProjectFormatException {
+            ObjectNode o = object(n, at);
+            allowOnly(o, at, "parameterization", "region", "interpolateContours");
+            MappingOptions d = MappingOptions.defaults();
+            String param = o.has("parameterization") ? string(o, at, "parameterization") : d.parameterization();
+            if (!MappingOptions.PARAMETERIZATIONS.contains(param)) {
+                throw bad(at + ".parameterization", "unknown parameterization \"" + param + "\" (known: " + String.join(", ", MappingOptions.PARAMETERIZATIONS) + ")");
+            }
+            FeatureContour.Name region = o.has("region") ? enumValue(FeatureContour.Name.class, string(o, at, "region"), at + ".region") : d.region();
+            boolean interp = o.has("interpolateContours") ? bool(o, at, "interpolateContours") : d.interpolateContours();
+            return new MappingOptions(param, region, interp);
+        }
+
+        // --- field helpers ---
+
+        JsonNode require(ObjectNode o, String at, String field) throws ProjectFormatException {
+            JsonNode n = o.get(field);
+            if (n == null) throw bad(at + "." + field, "missing field");
+            return n;
+        }
+
+        ObjectNode object(JsonNode n, String at) throws ProjectFormatException {
+            if (!n.isObject()) throw bad(at, "expected an object, found " + describe(n));
+            return (ObjectNode) n;
+        }
+
+        ArrayNode array(JsonNode n, String at) throws ProjectFormatException {
+            if (!n.isArray()) throw bad(at, "expected an array, found " + describe(n));
+            return (ArrayNode) n;
+        }
+
+        String string(ObjectNode o, String at, String field) throws ProjectFormatException {
+            JsonNode n = require(o, at, field);
+            if (!n.isTextual()) throw bad(at + "." + field, "expected a string, found " + describe(n));
+            return n.textValue();
+        }
+
+        String nonBlank(ObjectNode o, String at, String field) throws ProjectFormatException {
+            String s = string(o, at, field);
+            if (s.isBlank()) throw bad(at + "." + field, "must not be empty");
+            return s;
+        }
+
+        int integer(ObjectNode o, String at, String field) throws ProjectFormatException {
+            JsonNode n = require(o, at, field);
+            if (!n.isIntegralNumber() || !n.canConvertToInt()) throw bad(at + "." + field, "expected an integer, found " + describe(n));
+            return n.intValue();
+        }
+
+        boolean bool(ObjectNode o, String at, String field) throws ProjectFormatException {
+            JsonNode n = require(o, at, field);
+            if (!n.isBoolean()) throw bad(at + "." + field, "expected true or false, found " + describe(n));
+            return n.booleanValue();
+        }
+
+        double finite(JsonNode n, String at) throws ProjectFormatException {
+            if (!n.isNumber() || !Double.isFinite(n.doubleValue())) throw bad(at, "expected a finite number, found " + describe(n));
+            return n.doubleValue();
+        }
+
+        double[] numbers(JsonNode n, String at, int count) throws ProjectFormatException {
+            ArrayNode a = array(n, at);
+            if (a.size() != count) throw bad(at, "expected " + count + " numbers, found " + a.size());
+            double[] out = new double[count];
+            for (int i = 0; i < count; i++) out[i] = finite(a.get(i), at + "[" + i + "]");
+            return out;
+        }
+
+        <E extends Enum<E>> E enumValue(Class<E> type, String s, String at) throws ProjectFormatException {
+            for (E e : type.getEnumConstants()) if (e.name().equals(s)) return e;
+            List<String> known = new ArrayList<>();
+            for (E e : type.getEnumConstants()) known.add(e.name());
+            throw bad(at, "unknown value \"" + s + "\" (known: " + String.join(", ", known) + ")");
+        }
+
+        void allowOnly(ObjectNode o, String at, String... fields) throws ProjectFormatException {
+            Set<String> ok = Set.of(fields);
+            for (Iterator<String> it = o.fieldNames(); it.hasNext(); ) {
+                String f = it.next();
+                if (!ok.contains(f)) throw bad(at + "." + f, "unknown field (known here: " + String.join(", ", fields) + ")");
+            }
+        }
+
+        static String describe(JsonNode n) {
+            if (n.isNull()) return "null";
+            if (n.isTextual()) return "the string \"" + n.textValue() + "\"";
+            if (n.isBoolean()) return n.booleanValue() ? "true" : "false";
+            if (n.isNumber()) return "the number " + n.asText();
+            if (n.isArray()) return "an array";
+            if (n.isObject()) return "an object";
+            return n.getNodeType().toString().toLowerCase();
+        }
+    }
+}
