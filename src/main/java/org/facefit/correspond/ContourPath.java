@@ -142,7 +142,8 @@ public final class ContourPath {
     /**
      * Arc-length position of chain vertex k within its segment: j + t, where j is the feature point
      * that starts the segment and t in [0, 1) the fraction of that segment's 3D length.
-     * A zero-length segment (two feature points snapped to one vertex) gives t = 0.
+     * When several feature points snap to one vertex, that vertex belongs to the last of them
+     * (their segments have zero length).
      */
     public double segmentParameter(int k) {
         int p = featureIndex.length;

@@ -7,9 +7,10 @@ import java.util.Objects;
  * A named contour of a facial feature: an ordered list of correspondence ids, open or closed
  * (a closed contour joins its last point back to its first).
  *
- * <p>Orientation convention: a closed contour runs the same way on the mesh (seen from outside,
- * from the front of the face) and on the texture (seen as the image is shown, y down); mesh
- * boundary loops of the generic head run counter-clockwise seen from outside.
+ * <p>Orientation convention: a closed contour turns the same way on the mesh seen from the front of
+ * the face and on the texture as the image is shown (so its signed area in mesh (x, y) and in texture
+ * (x, -y) has the same sign). The contours of the embedded head and default project all turn
+ * clockwise seen from the front, the way the head's mouth and eye boundary loops run.
  */
 public record FeatureContour(Name name, boolean closed, List<Integer> ids) {
     /** The contours FaceFit knows (nose and ears later). */
