@@ -83,10 +83,13 @@ public final class ProjectIO {
         return p;
     }
 
+    /** Jackson's message, one line, without its source-location boilerplate. */
     private static String firstLine(String s) {
         if (s == null) return "unreadable JSON";
         int nl = s.indexOf('\n');
-        return nl < 0 ? s : s.substring(0, nl);
+        String line = nl < 0 ? s : s.substring(0, nl);
+        if (line.startsWith("Trailing token")) return "unexpected content after the end of the top-level object";
+        return line.replaceAll("\\s*\\(start marker at \\[Source: [^;]*; line: (\\d+), column: (\\d+)\\]\\)", " (opened at line $1, column $2)");
     }
 
     /** Writes the project atomically (temporary file in the same folder, then rename). */
