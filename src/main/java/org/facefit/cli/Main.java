@@ -19,6 +19,10 @@ public final class Main {
     static List<Command> commands() {
         return List.of(
                 // subcommands are registered here, one line each
+                new ScannerSimCommand(),
+                new ScanCommand(),
+                new ScanImportCommand(),
+                new FitScanCommand(),
                 new InfoCommand()
         );
     }

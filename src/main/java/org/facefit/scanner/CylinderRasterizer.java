@@ -11,6 +11,8 @@ import org.facefit.imaging.RgbImage;
  * at the UV interpolated with the triangle's (θ, y) barycentric coordinates.
  */
 public final class CylinderRasterizer {
+    private static final double EDGE_EPS = 1e-9;
+
     private CylinderRasterizer() {
     }
 
@@ -67,7 +69,8 @@ public final class CylinderRasterizer {
                     double w1 = ((c - u[0]) * (v[2] - v[0]) - (u[2] - u[0]) * (r - v[0])) / area;
                     double w2 = ((u[1] - u[0]) * (r - v[0]) - (c - u[0]) * (v[1] - v[0])) / area;
                     double w0 = 1 - w1 - w2;
-                    if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+                    // A small tolerance so that samples exactly on a shared edge (the midline at θ = 0) are not lost.
+                    if (w0 < -EDGE_EPS || w1 < -EDGE_EPS || w2 < -EDGE_EPS) continue;
                     double y = yMaxMm - (r + 0.5) * dy;
                     double den = nx * sx + nz * cz;
                     double rad;

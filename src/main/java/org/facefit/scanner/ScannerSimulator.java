@@ -26,6 +26,11 @@ public final class ScannerSimulator implements Runnable {
     private final FrameDecoder decoder;
     private final ArrayDeque<Frame> inbox = new ArrayDeque<>();
     private final Map<Long, CylindricalScan> cache = new HashMap<>();
+    private final int maxSteps;
+    private final boolean exitAfterScan;
+    /** With exitAfterScan: how long the host must be quiet after a turn (its RESENDs done) before the simulator exits. */
+    public static final int ONCE_IDLE_MS = 3000;
+    private boolean scanned;
     private volatile boolean running = true;
     private int seq;
     private int state = Messages.Ident.IDLE;
@@ -37,6 +42,16 @@ public final class ScannerSimulator implements Runnable {
      * @param stepDelayMs time the arm takes per step (0 = as fast as the line allows)
      */
     public ScannerSimulator(SerialLink link, ScanSubject subject, FaultPlan faults, int stepDelayMs) {
+        this(link, subject, faults, stepDelayMs, MAX_STEPS, false);
+    }
+
+    /**
+     * @param maxSteps      the most steps per turn this scanner offers (reported in IDENT)
+     * @param exitAfterScan return from {@link #run()} once a turn is done and the host has then been quiet for {@link #ONCE_IDLE_MS}
+     */
+    public ScannerSimulator(SerialLink link, ScanSubject subject, FaultPlan faults, int stepDelayMs, int maxSteps, boolean exitAfterScan) {
+        this.maxSteps = maxSteps;
+        this.exitAfterScan = exitAfterScan;
         this.link = link;
         this.subject = subject;
         this.faults = faults == null ? FaultPlan.NONE : faults;
@@ -71,16 +86,22 @@ public final class ScannerSimulator implements Runnable {
     }
 
     private Messages.Ident ident() {
-        return new Messages.Ident(MODEL, FIRMWARE, MAX_STEPS, MAX_ROWS,
+        return new Messages.Ident(MODEL, FIRMWARE, maxSteps, MAX_ROWS,
                 Messages.CAP_RANGE | Messages.CAP_TEXTURE | Messages.CAP_RESEND, subject.yMinMm(), subject.yMaxMm(), state);
     }
 
     @Override
     public void run() {
         try {
+            long lastCommand = System.nanoTime();
             while (running) {
                 Frame f = poll(50);
-                if (f != null) handle(f);
+                if (f != null) {
+                    handle(f);
+                    lastCommand = System.nanoTime();
+                } else if (exitAfterScan && scanned && System.nanoTime() - lastCommand > ONCE_IDLE_MS * 1_000_000L) {
+                    running = false;
+                }
             }
         } catch (IOException e) {
             // the host side went away: stop serving
@@ -127,7 +148,7 @@ public final class ScannerSimulator implements Runnable {
     }
 
     private boolean sizeOk(Frame f, int steps, int rows) throws IOException {
-        if (steps < 1 || steps > MAX_STEPS || rows < 1 || rows > MAX_ROWS) {
+        if (steps < 1 || steps > maxSteps || rows < 1 || rows > MAX_ROWS) {
             nak(f, ErrorCode.BAD_PARAMETER);
             return false;
         }
@@ -172,6 +193,7 @@ public final class ScannerSimulator implements Runnable {
         firstTurnDone = true;
         state = Messages.Ident.IDLE;
         send(FrameType.SCAN_DONE, new Messages.ScanDone(req.steps(), sent).encode());
+        scanned = true;
     }
 
     private void resend(Frame f, Messages.ResendRequest req) throws IOException {
