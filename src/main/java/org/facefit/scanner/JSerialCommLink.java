@@ -39,7 +39,7 @@ public final class JSerialCommLink implements SerialLink {
         try {
             p = SerialPort.getCommPort(portName);
         } catch (RuntimeException e) {
-            throw new IOException("no serial port '" + portName + "': " + e.getMessage());
+            throw new IOException("no serial port '" + portName + "' (no such device; ./facefit scan --list-ports lists them)");
         }
         p.setComPortParameters(s.baud(), s.dataBits(), switch (s.stopBits()) {
             case ONE -> SerialPort.ONE_STOP_BIT;

@@ -112,18 +112,54 @@ public final class ScannerClient {
                 + " ms" + lastErrorSuffix() + " (is the scanner on, the port and baud rate right?)");
     }
 
-    /** HOME → (PROGRESS …) ACK when the arm is at its home position. */
+    /**
+     * HOME → (PROGRESS …) ACK when the arm is at its home position. While waiting, a quiet line is
+     * probed with IDENTIFY: an idle scanner that reported homing complete has lost its ACK (done);
+     * an idle scanner that never reported homing has lost the HOME command (send it again).
+     */
     public void home() throws ScannerException {
         setState(State.HOMING);
         for (int attempt = 0; attempt <= config.retries(); attempt++) {
             int s = send(FrameType.HOME, new byte[0]);
             long deadline = now() + config.homeTimeoutMs();
-            Frame f;
-            while ((f = next(deadline)) != null) {
-                if (f.type() == FrameType.ACK && ackOf(f, s)) return;
-                if (f.type() == FrameType.NAK) failNak(f, s);
-                if (f.type() == FrameType.ERROR) failError(f);
+            boolean homedReported = false, progressSeen = false;
+            boolean retry = false;
+            while (!retry && now() < deadline) {
+                Frame f = next(Math.min(deadline, now() + config.replyTimeoutMs()));
+                if (f == null) {
+                    send(FrameType.IDENTIFY, new byte[0]);
+                    continue;
+                }
+                FrameType t = f.type();
+                if (t == FrameType.ACK && ackOf(f, s)) return;
+                if (t == FrameType.NAK) failNak(f, s);
+                if (t == FrameType.ERROR) failError(f);
+                if (t == FrameType.PROGRESS) {
+                    try {
+                        Messages.Progress p = Messages.Progress.decode(f.payload());
+                        if (p.phase() == Messages.Progress.HOMING) {
+                            progressSeen = true;
+                            homedReported |= p.done() >= p.total();
+                        }
+                    } catch (ProtocolException e) {
+                        warn(f, e.getMessage());
+                    }
+                }
+                if (t == FrameType.IDENT) {
+                    try {
+                        if (Messages.Ident.decode(f.payload()).state() == Messages.Ident.IDLE) {
+                            if (homedReported) {
+                                listener.warning(link.name() + ": the ACK of HOME was lost, but the scanner reports homing done");
+                                return;
+                            }
+                            if (!progressSeen) retry = true; // HOME never arrived
+                        }
+                    } catch (ProtocolException e) {
+                        warn(f, e.getMessage());
+                    }
+                }
             }
+            if (attempt < config.retries()) listener.warning(link.name() + ": homing not confirmed, sending HOME again");
         }
         throw fail("homing did not finish within " + config.homeTimeoutMs() + " ms (" + (config.retries() + 1) + " tries)" + lastErrorSuffix());
     }

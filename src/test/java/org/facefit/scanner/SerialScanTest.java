@@ -49,8 +49,12 @@ class SerialScanTest {
         final SerialLink link;
 
         RunningSim(Path port, FaultPlan faults) throws IOException {
+            this(port, faults, 0);
+        }
+
+        RunningSim(Path port, FaultPlan faults, int stepMs) throws IOException {
             link = JSerialCommLink.open(port.toString(), SerialSettings.DEFAULT);
-            sim = new ScannerSimulator(link, subject, faults, 0);
+            sim = new ScannerSimulator(link, subject, faults, stepMs);
             thread = new Thread(sim, "scanner-sim");
             thread.setDaemon(true);
             thread.start();
@@ -159,6 +163,34 @@ class SerialScanTest {
         Outcome r = runScan(FaultPlan.NONE, dir, true);
         assertNull(r.error(), () -> "resume failed: " + r.error().getMessage());
         assertEquals(STEPS - kept, r.result().resent(), "resume asks only for the missing steps");
+        assertMatchesSource(ScanStore.open(dir));
+    }
+
+    static final int CANCEL_AFTER_STEPS = 20;
+
+    @Test
+    void cancelStopsTheTurnAndKeepsWhatArrived(@TempDir Path tmp) throws Exception {
+        Path dir = tmp.resolve("scan");
+        try (PtyPair pty = new PtyPair(); RunningSim sim = new RunningSim(pty.a, FaultPlan.NONE, 5);
+             SerialLink link = JSerialCommLink.open(pty.b.toString(), SerialSettings.DEFAULT)) {
+            ScannerClient[] holder = new ScannerClient[1];
+            ScannerClient client = new ScannerClient(link, TEST_CONFIG, new ScanListener() {
+                @Override
+                public void progress(int done, int total) {
+                    if (done == CANCEL_AFTER_STEPS) holder[0].cancel();
+                }
+            });
+            holder[0] = client;
+            Messages.Ident id = client.identify();
+            client.home();
+            ScannerClient.Result r = client.scan(ScanStore.create(dir, STEPS, ROWS, id));
+            assertEquals(ScannerClient.State.CANCELLED, r.state());
+            assertTrue(r.complete() >= CANCEL_AFTER_STEPS && r.complete() < STEPS, "kept " + r.complete());
+        }
+        int kept = assertPartialIntact(dir, CANCEL_AFTER_STEPS, STEPS - 1);
+        Outcome resumed = runScan(FaultPlan.NONE, dir, true);
+        assertNull(resumed.error());
+        assertEquals(STEPS - kept, resumed.result().resent());
         assertMatchesSource(ScanStore.open(dir));
     }
 
