@@ -45,7 +45,7 @@ public final class MeshRepair {
         MeshTopology topo = MeshTopology.of(mesh);
         boolean[] nonFinite = MeshValidation.nonFiniteVertices(mesh.positions());
         boolean[] zero = MeshValidation.zeroAreaTriangles(mesh, topo, nonFinite, relativeAreaTolerance);
-        boolean[] dupRaw = MeshValidation.duplicateTriangles(tri, mesh.vertexCount());
+        boolean[] dupRaw = MeshValidation.duplicateTriangles(tri, topo);
         boolean[] keep = new boolean[nf];
         int nanDrop = 0, degDrop = 0, zeroDrop = 0, dupDrop = 0;
         for (int t = 0; t < nf; t++) {

@@ -29,8 +29,9 @@ import java.util.List;
  * <p><b>Degenerate triangles</b> (a repeated vertex index) take no part: their {@code triangleEdge}
  * is −1 and they appear in no vertex's triangle list. {@link MeshValidation} reports them.
  *
- * <p>Construction is O(#F) with a primitive open-addressing edge index (no boxing), so meshes of
- * millions of triangles build in a fraction of a second.
+ * <p>Construction is O(#F + #V) with primitive arrays only: half-edges are bucketed by their smaller
+ * vertex (counting sort) and deduplicated per bucket, no hash map and no boxing, so meshes of millions
+ * of triangles build in well under a second (figures in docs/benchmarks/core.md).
  */
 public final class MeshTopology {
     /** Vertex kinds, see {@link #isManifoldVertex(int)}. */
@@ -56,10 +57,10 @@ public final class MeshTopology {
         int f = triangles.length / 3;
         triangleEdges = new int[triangles.length];
 
-        // 1. Edges, numbered in order of first appearance.
-        LongIntHashMap index = new LongIntHashMap(triangles.length / 2 + 16);
-        int[] a = new int[Math.max(16, triangles.length / 2 + 8)], b = new int[a.length], tc = new int[a.length];
-        int e = 0;
+        // 1. Edges, numbered in order of first appearance. Half-edges are bucketed by their smaller
+        //    vertex (a counting sort), then deduplicated per bucket with a marker array: sequential
+        //    passes instead of a hash table's random probes, which matters at millions of triangles.
+        int[] loCount = new int[vertexCount];
         for (int t = 0; t < f; t++) {
             int v0 = triangles[3 * t], v1 = triangles[3 * t + 1], v2 = triangles[3 * t + 2];
             if (v0 < 0 || v1 < 0 || v2 < 0 || v0 >= vertexCount || v1 >= vertexCount || v2 >= vertexCount) {
@@ -69,28 +70,56 @@ public final class MeshTopology {
                 triangleEdges[3 * t] = triangleEdges[3 * t + 1] = triangleEdges[3 * t + 2] = -1;
                 continue;
             }
-            for (int c = 0; c < 3; c++) {
-                int u = triangles[3 * t + c], w = triangles[3 * t + (c == 2 ? 0 : c + 1)];
-                int lo = Math.min(u, w), hi = Math.max(u, w);
-                long key = ((long) lo << 32) | hi;
-                int id = index.putIfAbsent(key, e);
-                if (id == LongIntHashMap.MISSING) {
-                    id = e++;
-                    if (id == a.length) {
-                        a = Arrays.copyOf(a, a.length * 2);
-                        b = Arrays.copyOf(b, a.length);
-                        tc = Arrays.copyOf(tc, a.length);
-                    }
-                    a[id] = lo;
-                    b[id] = hi;
+            loCount[Math.min(v0, v1)]++;
+            loCount[Math.min(v1, v2)]++;
+            loCount[Math.min(v2, v0)]++;
+        }
+        int[] loStart = prefix(loCount, vertexCount);
+        int[] bucket = new int[loStart[vertexCount]];
+        int[] loFill = Arrays.copyOf(loStart, vertexCount);
+        for (int c = 0; c < triangles.length; c++) {
+            if (triangleEdges[c] < 0) continue;
+            bucket[loFill[Math.min(triangles[c], triangles[nextCorner(c)])]++] = c;
+        }
+        loFill = null;
+        int[] markLo = new int[vertexCount], markId = new int[vertexCount];
+        Arrays.fill(markLo, -1);
+        int[] tmp = triangleEdges; // temporary ids first, final ids below
+        int te = 0;
+        for (int lo = 0; lo < vertexCount; lo++) {
+            for (int k = loStart[lo]; k < loStart[lo + 1]; k++) {
+                int c = bucket[k];
+                int hi = Math.max(triangles[c], triangles[nextCorner(c)]);
+                if (markLo[hi] != lo) {
+                    markLo[hi] = lo;
+                    markId[hi] = te++;
                 }
-                tc[id]++;
-                triangleEdges[3 * t + c] = id;
+                tmp[c] = markId[hi];
             }
         }
-        edgeA = Arrays.copyOf(a, e);
-        edgeB = Arrays.copyOf(b, e);
-        edgeTriCount = Arrays.copyOf(tc, e);
+        bucket = null;
+        markLo = null;
+        markId = null;
+        int[] finalId = new int[te];
+        Arrays.fill(finalId, -1);
+        int[] a = new int[te], b = new int[te], tc = new int[te];
+        int e = 0;
+        for (int c = 0; c < triangles.length; c++) {
+            int id = tmp[c];
+            if (id < 0) continue;
+            int fid = finalId[id];
+            if (fid < 0) {
+                fid = finalId[id] = e++;
+                int u = triangles[c], w = triangles[nextCorner(c)];
+                a[fid] = Math.min(u, w);
+                b[fid] = Math.max(u, w);
+            }
+            tc[fid]++;
+            triangleEdges[c] = fid;
+        }
+        edgeA = a;
+        edgeB = b;
+        edgeTriCount = tc;
         edgeCornerStart = prefix(edgeTriCount, e);
         edgeCorners = new int[edgeCornerStart[e]];
         int[] efill = Arrays.copyOf(edgeCornerStart, e);
@@ -184,7 +213,12 @@ public final class MeshTopology {
                 if (c > 2) nonManifoldEdge = true;
                 if (c == 1) boundary = true;
             }
-            int mark = v + 1;
+            if (!nonManifoldEdge && !boundary && walkClosedFan(v, stamp, 2 * v + 1, oRing, oEdge, oTri)) {
+                fanCount[v] = 1;
+                vertexKind[v] = INTERIOR;
+                continue;
+            }
+            int mark = 2 * v + 2;
             int fans = 0, n = 0, nt = 0;
             // Pass 0: fans that start at a boundary edge (v, next); pass 1: at (prev, v); pass 2: closed fans.
             for (int pass = 0; pass < 3; pass++) {
@@ -236,6 +270,47 @@ public final class MeshTopology {
                 vertexKind[v] = NON_MANIFOLD;
             }
         }
+    }
+
+    /**
+     * The common case, an interior vertex: walks one closed fan from its first triangle using the
+     * corner table only. Returns false (and leaves the slow path to classify v) if the fan does not
+     * cover all of v's triangles.
+     */
+    private boolean walkClosedFan(int v, int[] stamp, int mark, int[] oRing, int[] oEdge, int[] oTri) {
+        int t0 = vtStart[v], m = vtStart[v + 1] - t0;
+        int degree = ringStart[v + 1] - ringStart[v];
+        if (degree != m || m > oTri.length) return false;
+        int t = vt[t0];
+        int c = 3 * t + cornerOf(t, v);
+        int x = triangles[nextCorner(c)];
+        int x0 = x;
+        int n = 0;
+        while (n < m) {
+            stamp[t] = mark;
+            int cn = nextCorner(c), cp = prevCorner(c);
+            int y, ex, ey;
+            if (triangles[cn] == x) { y = triangles[cp]; ex = triangleEdges[c]; ey = triangleEdges[cp]; }
+            else { y = triangles[cn]; ex = triangleEdges[cp]; ey = triangleEdges[c]; }
+            oRing[n] = x;
+            oEdge[n] = ex;
+            oTri[n] = t;
+            n++;
+            if (y == x0) break;
+            int s = edgeCornerStart[ey];
+            int o = edgeCorners[s] / 3 == t ? edgeCorners[s + 1] : edgeCorners[s];
+            t = o / 3;
+            if (stamp[t] == mark) return false;
+            // The corner of the next triangle at v is the twin corner or the one after it.
+            c = triangles[o] == v ? o : nextCorner(o);
+            if (triangles[c] != v) c = prevCorner(o);
+            x = y;
+        }
+        if (n != m) return false;
+        System.arraycopy(oRing, 0, ring, ringStart[v], n);
+        System.arraycopy(oEdge, 0, ringEdge, ringStart[v], n);
+        System.arraycopy(oTri, 0, vt, t0, n);
+        return true;
     }
 
     private int cornerOf(int t, int v) {

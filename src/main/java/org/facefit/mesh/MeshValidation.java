@@ -15,7 +15,7 @@ public final class MeshValidation {
     /**
      * Default zero-area tolerance, relative to the squared bounding-box diagonal: a triangle is
      * "zero-area" below 1e-14 · diagonal², far under any triangle a scanner or modeller produces
-     * (the head's smallest triangle is ~1e-5 of its diagonal²) yet above round-off of collinear points.
+     * (the head's smallest triangle has 4e-7 of its diagonal²) yet above round-off of collinear points.
      */
     public static final double DEFAULT_RELATIVE_AREA_TOLERANCE = 1e-14;
 
@@ -69,7 +69,7 @@ public final class MeshValidation {
         for (int t = 0; t < nf; t++) if (zero[t]) c.add(t);
         c.report(ValidationReport.Kind.ZERO_AREA_TRIANGLES, problems);
 
-        boolean[] dup = duplicateTriangles(tri, nv);
+        boolean[] dup = duplicateTriangles(tri, topo);
         c = new Collector();
         for (int t = 0; t < nf; t++) if (dup[t]) c.add(t);
         c.report(ValidationReport.Kind.DUPLICATE_TRIANGLES, problems);
@@ -114,34 +114,28 @@ public final class MeshValidation {
 
     /**
      * Marks triangles whose vertex set (in any order or orientation) equals that of an earlier
-     * triangle. Exact for fewer than 2^21 vertices (the sorted triple packs into a long); above that
-     * the triple is hashed to 64 bits and a match confirmed by comparison.
+     * triangle. Two such triangles share all three edges, so it suffices to compare third vertices
+     * among the few triangles of each triangle's first edge. Degenerate triangles are skipped
+     * (reported as degenerate).
      */
-    static boolean[] duplicateTriangles(int[] tri, int vertexCount) {
+    static boolean[] duplicateTriangles(int[] tri, MeshTopology topo) {
         int nf = tri.length / 3;
         boolean[] dup = new boolean[nf];
-        LongIntHashMap seen = new LongIntHashMap(nf + 16);
-        boolean exact = vertexCount < (1 << 21);
-        int[] s = new int[3], q = new int[3];
         for (int t = 0; t < nf; t++) {
-            sorted(tri, t, s);
-            long key = exact ? ((long) s[0] << 42) | ((long) s[1] << 21) | s[2]
-                    : (s[0] * 0x9E3779B97F4A7C15L) ^ (s[1] * 0xC2B2AE3D27D4EB4FL) ^ Long.rotateLeft(s[2] * 0x165667B19E3779F9L, 31);
-            int first = seen.putIfAbsent(key, t);
-            if (first == LongIntHashMap.MISSING) continue;
-            if (exact) { dup[t] = true; continue; }
-            sorted(tri, first, q);
-            dup[t] = Arrays.equals(s, q);
+            int e = topo.triangleEdge(t, 0);
+            if (e < 0 || topo.edgeTriangleCount(e) < 2) continue;
+            int third = tri[3 * t + 2];
+            for (int k = 0; k < topo.edgeTriangleCount(e); k++) {
+                int c = topo.edgeCorner(e, k);
+                int u = c / 3;
+                if (u >= t) break; // corners of an edge are listed in triangle order
+                if (tri[MeshTopology.prevCorner(c)] == third) {
+                    dup[t] = true;
+                    break;
+                }
+            }
         }
         return dup;
-    }
-
-    private static void sorted(int[] tri, int t, int[] out) {
-        int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
-        if (a > b) { int x = a; a = b; b = x; }
-        if (b > c) { int x = b; b = c; c = x; }
-        if (a > b) { int x = a; a = b; b = x; }
-        out[0] = a; out[1] = b; out[2] = c;
     }
 
     /** Counts elements and keeps the first {@link ValidationReport#MAX_IDS}. */
