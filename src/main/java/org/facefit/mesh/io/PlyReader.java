@@ -51,13 +51,13 @@ public final class PlyReader {
 
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
-            return new Parser(ch, MeshFormatException.name(file)).parse();
+            return new Parser(ch, MeshFormatException.name(file), ch.size()).parse();
         }
     }
 
     /** Reads PLY from a stream (not closed); {@code name} appears in messages. */
     public static MeshReadResult readWithWarnings(InputStream in, String name) throws IOException {
-        return new Parser(Channels.newChannel(in), name).parse();
+        return new Parser(Channels.newChannel(in), name, -1).parse();
     }
 
     enum Type {
@@ -137,8 +137,8 @@ public final class PlyReader {
         // results
         private int vertexCount = -1;
         private double[] pos, nrm, uv, col;
-        private final IntArray tri = new IntArray(1 << 12), src = new IntArray(1 << 10);
-        private final DoubleArray cornerUv = new DoubleArray(16);
+        private IntArray tri = new IntArray(1 << 12), src = new IntArray(1 << 10);
+        private DoubleArray cornerUv = new DoubleArray(16);
         private boolean hasCornerUv;
         private int faceCount;
         private final IntArray deferred = new IntArray(16); // polygons read before the vertices
@@ -148,9 +148,41 @@ public final class PlyReader {
         private int[] poly = new int[64];
         private double[] polyUv = new double[128];
 
-        Parser(ReadableByteChannel ch, String name) {
+        private final long fileSize; // -1 for streams
+
+        Parser(ReadableByteChannel ch, String name, long fileSize) {
             this.in = new ByteSource(ch);
             this.name = name;
+            this.fileSize = fileSize;
+        }
+
+        /**
+         * Capacity to reserve for {@code perInstance} values of each instance of {@code e}: exact when
+         * the file size proves the declared count plausible (every instance takes at least a few bytes),
+         * capped for streams, so a lying header cannot make us allocate gigabytes up front.
+         */
+        private int capacity(Element e, int perInstance) {
+            long want = e.count * perInstance;
+            if (fileSize < 0) return (int) Math.min(want, 3L << 20);
+            return (int) Math.min(want, Integer.MAX_VALUE - 16L);
+        }
+
+        /** Rejects element counts that cannot fit in the rest of the file. */
+        private void checkCountsFitFile() throws MeshFormatException {
+            if (fileSize < 0) return;
+            long available = fileSize - in.position();
+            long needed = 0;
+            for (Element e : elements) {
+                long min = 0;
+                for (Property p : e.properties) {
+                    min += format == 0 ? 2 : (p.isList() ? p.countType().size : p.type().size);
+                }
+                if (min > 0 && e.count > (available - needed) / min) {
+                    throw MeshFormatException.atLine(name, e.line, "element '" + e.name + "' declares " + e.count
+                            + " items, more than the remaining " + available + " bytes of the file can hold");
+                }
+                needed += e.count * min;
+            }
         }
 
         private MeshFormatException headerError(String problem) {
@@ -256,6 +288,7 @@ public final class PlyReader {
 
         MeshReadResult parse() throws IOException {
             header();
+            checkCountsFitFile();
             line++;
             tokLine = line;
             in.order(format == 2 ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN);
@@ -336,10 +369,10 @@ public final class PlyReader {
             boolean hasN = have[NX] && have[NY] && have[NZ], hasUv = have[U] && have[V], hasC = have[R] && have[G] && have[B];
             // allocate from the declared count, but a lying header must not make us allocate gigabytes
             // before the data runs out: grow in steps
-            DoubleArray p = new DoubleArray(Math.min(3 * n, 3 << 20));
-            DoubleArray nn = hasN ? new DoubleArray(Math.min(3 * n, 3 << 20)) : null;
-            DoubleArray tt = hasUv ? new DoubleArray(Math.min(2 * n, 2 << 20)) : null;
-            DoubleArray cc = hasC ? new DoubleArray(Math.min(3 * n, 3 << 20)) : null;
+            DoubleArray p = new DoubleArray(capacity(e, 3));
+            DoubleArray nn = hasN ? new DoubleArray(capacity(e, 3)) : null;
+            DoubleArray tt = hasUv ? new DoubleArray(capacity(e, 2)) : null;
+            DoubleArray cc = hasC ? new DoubleArray(capacity(e, 3)) : null;
             double[] val = new double[11];
             for (int i = 0; i < n; i++) {
                 for (int k = 0; k < roles.length; k++) {
@@ -402,6 +435,10 @@ public final class PlyReader {
             if (idxProp < 0) throw MeshFormatException.atLine(name, e.line, "element 'face' has no 'vertex_indices' list");
             hasCornerUv = uvProp >= 0;
             int n = (int) e.count;
+            // exact for triangle meshes; polygons grow the arrays
+            tri = new IntArray(capacity(e, 3));
+            src = new IntArray(capacity(e, 1));
+            if (hasCornerUv) cornerUv = new DoubleArray(capacity(e, 6));
             for (int f = 0; f < n; f++) {
                 int m = 0;
                 for (int k = 0; k < e.properties.size(); k++) {

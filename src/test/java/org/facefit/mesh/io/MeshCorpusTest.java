@@ -107,7 +107,7 @@ class MeshCorpusTest {
         "bad_type.ply | 4 | unknown type 'flot'",
         "index_out_of_range.ply | 13 | vertex index 3 is out of range (3 vertices)",
         "face_two_vertices.ply | 13 | has 2 vertices; a face needs at least 3",
-        "truncated_ascii.ply | 12 | file ends while reading 'x'",
+        "truncated_ascii.ply | 3 | element 'vertex' declares 3 items, more than the remaining 12 bytes",
         "bad_value.ply | 11 | 'y' is not a number: 'zero'",
         "nan.ply | 12 | 'y' is not a finite number: 'NaN'",
         "no_xyz.ply | 3 | element 'vertex' lacks x, y or z",
@@ -321,6 +321,34 @@ class MeshCorpusTest {
             assertNotNull(m);
             assertEquals("Skin", m.materials().get(0).name());
             assertEquals(null, m.materials().get(0).diffuseTexture(), "no MTL lookup for streams");
+        }
+    }
+
+    @Test
+    void headerCountsBeyondTheFileSizeAreRejectedBeforeAllocating() throws IOException {
+        Path f = dir.resolve("liar.ply");
+        Files.writeString(f, "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n"
+                + "property float y\nproperty float z\nend_header\n" + "abcdefghijkl");
+        MeshFormatException e = assertThrows(MeshFormatException.class, () -> MeshIO.read(f));
+        assertEquals(3, e.line());
+        assertTrue(e.problem().contains("declares 2000000000 items, more than the remaining 12 bytes"), e.getMessage());
+    }
+
+    @Test
+    void writtenFilesAreNotOwnerOnly() throws IOException {
+        Path f = dir.resolve("perm.obj");
+        MeshIO.write(Mesh.of(new double[] {0, 0, 0, 1, 0, 0, 0, 1, 0}, new int[] {0, 1, 2}), f);
+        if (Files.getFileAttributeView(f, java.nio.file.attribute.PosixFileAttributeView.class) != null) {
+            assertTrue(Files.getPosixFilePermissions(f).contains(java.nio.file.attribute.PosixFilePermission.OTHERS_READ),
+                    "a new file gets rw-r--r--, not the temp file's rw-------");
+        }
+    }
+
+    @Test
+    void truncatedAsciiStreamFailsWhereTheDataEnds() throws IOException {
+        try (var in = Files.newInputStream(resource("bad/truncated_ascii.ply"))) {
+            MeshFormatException e = assertThrows(MeshFormatException.class, () -> PlyReader.read(in, "s.ply"));
+            assertEquals("s.ply, line 12: file ends while reading 'x'", e.getMessage());
         }
     }
 }
