@@ -14,7 +14,8 @@ import org.facefit.mesh.MeshTopology;
 import org.facefit.mesh.MeshValidation;
 import org.facefit.mesh.ValidationReport;
 import org.facefit.mesh.io.MeshFormatException;
-import org.facefit.mesh.io.ObjReader;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.mesh.io.MeshReadResult;
 
 /**
  * {@code ./facefit info MESH}: counts, groups, materials, bounds, boundary loops, components and
@@ -45,7 +46,7 @@ public final class InfoCommand implements Command {
                 found: NaN/Inf coordinates, non-manifold edges and vertices, unreferenced vertices,
                 degenerate, zero-area and duplicate triangles, inconsistent orientation.
 
-                MESH  a Wavefront OBJ file
+                MESH  a Wavefront OBJ or PLY file (read with MeshIO; its warnings are listed too)
 
                 Exit codes: 0 no problems, 3 problems found, 1 unreadable file, 2 bad arguments.
                 """;
@@ -56,17 +57,19 @@ public final class InfoCommand implements Command {
         List<String> files = new Args(name()).parse(args).positional();
         if (files.size() != 1) throw new CliException("needs exactly one mesh file, got " + files.size() + " (see ./facefit info --help)");
         Path file = Path.of(files.get(0));
-        Mesh mesh = read(file);
+        MeshReadResult read = read(file);
+        Mesh mesh = read.mesh();
         MeshTopology topo = MeshTopology.of(mesh);
         ValidationReport report = MeshValidation.validate(mesh, topo, MeshValidation.DEFAULT_RELATIVE_AREA_TOLERANCE);
         print(file, mesh, report, out);
+        for (String w : read.warnings()) out.println("warning:     " + w);
         return report.isClean() ? 0 : EXIT_PROBLEMS;
     }
 
-    static Mesh read(Path file) throws CliException {
+    static MeshReadResult read(Path file) throws CliException {
         if (Files.isDirectory(file)) throw new CliException(file + ": is a directory, not a mesh file", 1);
         try {
-            return ObjReader.read(file);
+            return MeshIO.readWithWarnings(file);
         } catch (MeshFormatException e) {
             throw new CliException(e.getMessage(), 1);
         } catch (NoSuchFileException e) {
@@ -83,6 +86,7 @@ public final class InfoCommand implements Command {
         out.println("edges:       " + report.edgeCount());
         out.println("uvs:         " + (mesh.hasTexCoords() ? mesh.texCoords().length / 2 + " (per corner)" : "none"));
         out.println("normals:     " + (mesh.hasNormals() ? mesh.normals().length / 3 + " (per corner)" : "none"));
+        out.println("colours:     " + (mesh.hasVertexColors() ? "per vertex" : "none"));
         int[] perGroup = new int[mesh.groups().size()];
         for (int g : mesh.triangleGroups()) perGroup[g]++;
         out.println("groups:      " + mesh.groups().size());

@@ -11,7 +11,7 @@ import java.util.List;
  *       zero-area triangles ({@link MeshValidation#DEFAULT_RELATIVE_AREA_TOLERANCE}) and duplicates
  *       (keeping the first);</li>
  *   <li>removes vertices no triangle uses, re-indexing positions, UVs, normals (unused entries of
- *       those are removed too), groups and source faces consistently;</li>
+ *       those are removed too), vertex colours, groups and source faces consistently;</li>
  *   <li>makes the orientation consistent in each component by a breadth-first walk that flips
  *       triangles to agree with their neighbours across two-triangle edges; then turns a closed
  *       component outward (positive signed volume), and otherwise keeps the orientation most of its
@@ -104,6 +104,11 @@ public final class MeshRepair {
             j++;
         }
         Mesh.Builder b = Mesh.builder(nx, ntri).triangleGroups(ngroup, mesh.groups()).triangleSourceFaces(nsrc).materials(mesh.materials());
+        if (mesh.hasVertexColors()) {
+            double[] rgb = mesh.vertexColors(), nrgb = new double[3 * kv];
+            for (int v = 0; v < nv; v++) if (vmap[v] >= 0) System.arraycopy(rgb, 3 * v, nrgb, 3 * vmap[v], 3);
+            b.vertexColors(nrgb);
+        }
         if (mesh.hasTexCoords()) {
             int[][] r = compactCorners(mesh.texCoords(), 2, mesh.triangleTexCoords(), keptIds);
             b.texCoords(gather(mesh.texCoords(), 2, r[1]), r[0]);

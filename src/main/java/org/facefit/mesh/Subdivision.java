@@ -17,7 +17,8 @@ package org.facefit.mesh;
  * <p>Both keep per-corner texture coordinates, interpolated linearly on the UV side: a new UV is the
  * midpoint of the UV pair at the edge's two corners, shared by the triangles that share that UV pair,
  * so a seam (two UV pairs on one edge) stays a seam. Groups, materials and source faces pass to the
- * children; normals are dropped (recompute them, e.g. {@link VertexNormals}).
+ * children; vertex colours are interpolated linearly (edge vertex = mean of the edge's ends); normals
+ * are dropped (recompute them, e.g. {@link VertexNormals}).
  *
  * <p>Counts per level: V' = V + E, F' = 4F, E' = 2E + 3F, so V − E + F (Euler) is preserved. Vertex
  * ids 0…V−1 keep their meaning; vertex V + e is the new vertex on edge e of {@link MeshTopology}.
@@ -120,6 +121,16 @@ public final class Subdivision {
             }
         }
         Mesh.Builder out = Mesh.builder(nx, ntri).triangleGroups(ng, mesh.groups()).triangleSourceFaces(ns).materials(mesh.materials());
+        if (mesh.hasVertexColors()) {
+            // Colours are attributes, not geometry: linear for both schemes (edge vertex = mean of its ends).
+            double[] rgb = mesh.vertexColors(), nrgb = new double[3 * (nv + ne)];
+            System.arraycopy(rgb, 0, nrgb, 0, 3 * nv);
+            for (int e = 0; e < ne; e++) {
+                int a = 3 * topo.edgeA(e), b = 3 * topo.edgeB(e), o = 3 * (nv + e);
+                for (int k = 0; k < 3; k++) nrgb[o + k] = 0.5 * (rgb[a + k] + rgb[b + k]);
+            }
+            out.vertexColors(nrgb);
+        }
         if (mesh.hasTexCoords()) {
             double[] uv = mesh.texCoords();
             int[] tuv = mesh.triangleTexCoords();

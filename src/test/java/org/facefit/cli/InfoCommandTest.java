@@ -82,6 +82,35 @@ class InfoCommandTest {
     }
 
     @Test
+    void plyFilesAreReadToo() throws IOException {
+        String ply = """
+                ply
+                format ascii 1.0
+                element vertex 4
+                property float x
+                property float y
+                property float z
+                element face 4
+                property list uchar int vertex_indices
+                end_header
+                1 1 1
+                -1 -1 1
+                -1 1 -1
+                1 -1 -1
+                3 0 1 3
+                3 0 3 2
+                3 0 2 1
+                3 1 2 3
+                """;
+        Run r = run("info", write("tetra.ply", ply).toString());
+        assertEquals(0, r.code(), r.err() + r.out());
+        assertTrue(r.out().contains("triangles:   4"), r.out());
+        Run open = run("info", write("open.ply", ply.replace("element face 4", "element face 3").replace("3 1 2 3\n", "")).toString());
+        assertEquals(0, open.code(), "an open surface is not a problem: " + open.out());
+        assertTrue(open.out().contains("boundary loops: 1 (vertices: 3)"), open.out());
+    }
+
+    @Test
     void badFileGivesOneLineWithFileAndLine() throws IOException {
         Path bad = write("bad.obj", "v 0 0 0\nv 1 0\n");
         Run r = run("info", bad.toString());

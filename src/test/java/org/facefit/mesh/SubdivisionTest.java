@@ -142,6 +142,21 @@ class SubdivisionTest {
     }
 
     @Test
+    void vertexColoursAreInterpolatedLinearly() {
+        Mesh tet = TestMeshes.tetrahedron();
+        double[] rgb = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+        Mesh m = Mesh.builder(tet.positions().clone(), tet.triangles().clone()).vertexColors(rgb).build();
+        Mesh s = Subdivision.loop(m, 1);
+        MeshTopology topo = MeshTopology.of(m);
+        for (int e = 0; e < topo.edgeCount(); e++) {
+            for (int k = 0; k < 3; k++) {
+                assertEquals((rgb[3 * topo.edgeA(e) + k] + rgb[3 * topo.edgeB(e) + k]) / 2, s.vertexColors()[3 * (4 + e) + k], TOL_COORD);
+            }
+        }
+        assertArrayEquals(rgb, java.util.Arrays.copyOf(s.vertexColors(), 12), TOL_COORD);
+    }
+
+    @Test
     void groupsAndSourceFacesPassToChildren() {
         Mesh head = EmbeddedData.genericHead();
         Mesh s = Subdivision.loop(head, 1);
