@@ -2,8 +2,8 @@ package org.facefit.mesh;
 
 /**
  * An open-addressing map from {@code long} keys to non-negative {@code int} values, with no boxing:
- * the edge index of {@link MeshTopology} and the UV-pair index of {@link Subdivision} must handle
- * millions of keys in well under a second, which {@code HashMap<Long, Integer>} does not.
+ * the UV-pair index of {@link Subdivision} must handle millions of keys in well under a second,
+ * which {@code HashMap<Long, Integer>} does not.
  * Linear probing; the table is a power of two at most half full.
  */
 final class LongIntHashMap {
