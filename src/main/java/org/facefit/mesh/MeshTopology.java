@@ -128,20 +128,12 @@ public final class MeshTopology {
             if (id >= 0) edgeCorners[efill[id]++] = c;
         }
 
-        // 2. Unordered one-rings with their edges.
+        // 2. One-ring rows (filled in step 4: in fan order where possible, else in edge order).
         int[] deg = new int[vertexCount];
         for (int i = 0; i < e; i++) { deg[edgeA[i]]++; deg[edgeB[i]]++; }
         ringStart = prefix(deg, vertexCount);
         ring = new int[2 * e];
         ringEdge = new int[2 * e];
-        int[] fill = Arrays.copyOf(ringStart, vertexCount);
-        for (int i = 0; i < e; i++) {
-            int ka = fill[edgeA[i]]++, kb = fill[edgeB[i]]++;
-            ring[ka] = edgeB[i];
-            ringEdge[ka] = i;
-            ring[kb] = edgeA[i];
-            ringEdge[kb] = i;
-        }
 
         // 3. Vertex → triangles (non-degenerate ones).
         int[] tdeg = new int[vertexCount];
@@ -197,28 +189,43 @@ public final class MeshTopology {
      * walk order.
      */
     private void orderFans(int f) {
-        int[] stamp = new int[f];
         int maxDeg = 0;
         for (int v = 0; v < vertexCount; v++) maxDeg = Math.max(maxDeg, vtStart[v + 1] - vtStart[v]);
         int[] oRing = new int[maxDeg + 2], oEdge = new int[maxDeg + 2], oTri = new int[maxDeg + 2];
+        // a. The common case first: interior vertices with one closed fan, from the corner table alone.
+        boolean[] slow = new boolean[vertexCount];
+        int slowCount = 0;
         for (int v = 0; v < vertexCount; v++) {
-            int t0 = vtStart[v], t1 = vtStart[v + 1];
-            if (t0 == t1) {
+            if (vtStart[v] == vtStart[v + 1]) {
                 vertexKind[v] = ISOLATED;
-                continue;
+            } else if (walkClosedFan(v, oRing, oEdge, oTri)) {
+                fanCount[v] = 1;
+                vertexKind[v] = INTERIOR;
+            } else {
+                slow[v] = true;
+                slowCount++;
             }
+        }
+        if (slowCount == 0) return;
+        // b. Unordered rows for the others, in edge order.
+        int[] fill = Arrays.copyOf(ringStart, vertexCount);
+        for (int i = 0; i < edgeA.length; i++) {
+            int va = edgeA[i], vb = edgeB[i];
+            if (slow[va]) { int k = fill[va]++; ring[k] = vb; ringEdge[k] = i; }
+            if (slow[vb]) { int k = fill[vb]++; ring[k] = va; ringEdge[k] = i; }
+        }
+        // c. Boundary and non-manifold vertices: walk every fan, starting from boundary edges.
+        int[] stamp = new int[f];
+        for (int v = 0; v < vertexCount; v++) {
+            if (!slow[v]) continue;
+            int t0 = vtStart[v], t1 = vtStart[v + 1];
             boolean nonManifoldEdge = false, boundary = false;
             for (int k = ringStart[v]; k < ringStart[v + 1]; k++) {
                 int c = edgeTriCount[ringEdge[k]];
                 if (c > 2) nonManifoldEdge = true;
                 if (c == 1) boundary = true;
             }
-            if (!nonManifoldEdge && !boundary && walkClosedFan(v, stamp, 2 * v + 1, oRing, oEdge, oTri)) {
-                fanCount[v] = 1;
-                vertexKind[v] = INTERIOR;
-                continue;
-            }
-            int mark = 2 * v + 2;
+            int mark = v + 1;
             int fans = 0, n = 0, nt = 0;
             // Pass 0: fans that start at a boundary edge (v, next); pass 1: at (prev, v); pass 2: closed fans.
             for (int pass = 0; pass < 3; pass++) {
@@ -274,20 +281,20 @@ public final class MeshTopology {
 
     /**
      * The common case, an interior vertex: walks one closed fan from its first triangle using the
-     * corner table only. Returns false (and leaves the slow path to classify v) if the fan does not
-     * cover all of v's triangles.
+     * corner table only. Returns false (and leaves the slow path to classify v) on reaching an edge
+     * without exactly two triangles, or if the fan does not close after covering all of v's triangles.
      */
-    private boolean walkClosedFan(int v, int[] stamp, int mark, int[] oRing, int[] oEdge, int[] oTri) {
+    private boolean walkClosedFan(int v, int[] oRing, int[] oEdge, int[] oTri) {
         int t0 = vtStart[v], m = vtStart[v + 1] - t0;
         int degree = ringStart[v + 1] - ringStart[v];
         if (degree != m || m > oTri.length) return false;
         int t = vt[t0];
         int c = 3 * t + cornerOf(t, v);
         int x = triangles[nextCorner(c)];
+        if (edgeTriCount[triangleEdges[c]] != 2) return false; // the closing edge (v, x0)
         int x0 = x;
         int n = 0;
         while (n < m) {
-            stamp[t] = mark;
             int cn = nextCorner(c), cp = prevCorner(c);
             int y, ex, ey;
             if (triangles[cn] == x) { y = triangles[cp]; ex = triangleEdges[c]; ey = triangleEdges[cp]; }
@@ -297,10 +304,10 @@ public final class MeshTopology {
             oTri[n] = t;
             n++;
             if (y == x0) break;
+            if (edgeTriCount[ey] != 2) return false;
             int s = edgeCornerStart[ey];
             int o = edgeCorners[s] / 3 == t ? edgeCorners[s + 1] : edgeCorners[s];
             t = o / 3;
-            if (stamp[t] == mark) return false;
             // The corner of the next triangle at v is the twin corner or the one after it.
             c = triangles[o] == v ? o : nextCorner(o);
             if (triangles[c] != v) c = prevCorner(o);
