@@ -226,7 +226,7 @@ public final class MeshRepair {
     private static double signedVolumeWithFlips(double[] x, int[] tri, int[] comp, boolean[] flip) {
         double s = 0;
         for (int t : comp) {
-            double v = TriangleGeometry.signedVolume(x, tri, new int[] {t});
+            double v = TriangleGeometry.tripleProduct(x, tri, t);
             s += flip[t] ? -v : v;
         }
         return s;

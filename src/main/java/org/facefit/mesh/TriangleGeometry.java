@@ -72,18 +72,22 @@ public final class TriangleGeometry {
     /**
      * The signed volume enclosed by the triangles (divergence theorem: sum of p0 · (p1 × p2) / 6).
      * Positive for a closed surface whose triangles are counter-clockwise seen from outside.
+     *
+     * @param which the triangles to sum over, or {@code null} for all
      */
     public static double signedVolume(double[] positions, int[] triangles, int[] which) {
         double s = 0;
         int n = which == null ? triangles.length / 3 : which.length;
-        for (int i = 0; i < n; i++) {
-            int t = which == null ? i : which[i];
-            int a = 3 * triangles[3 * t], b = 3 * triangles[3 * t + 1], c = 3 * triangles[3 * t + 2];
-            double cx = positions[b + 1] * positions[c + 2] - positions[b + 2] * positions[c + 1];
-            double cy = positions[b + 2] * positions[c] - positions[b] * positions[c + 2];
-            double cz = positions[b] * positions[c + 1] - positions[b + 1] * positions[c];
-            s += positions[a] * cx + positions[a + 1] * cy + positions[a + 2] * cz;
-        }
+        for (int i = 0; i < n; i++) s += tripleProduct(positions, triangles, which == null ? i : which[i]);
         return s / 6;
+    }
+
+    /** p0 · (p1 × p2) of triangle t: six times the signed volume of the tetrahedron (origin, t). */
+    static double tripleProduct(double[] positions, int[] triangles, int t) {
+        int a = 3 * triangles[3 * t], b = 3 * triangles[3 * t + 1], c = 3 * triangles[3 * t + 2];
+        double cx = positions[b + 1] * positions[c + 2] - positions[b + 2] * positions[c + 1];
+        double cy = positions[b + 2] * positions[c] - positions[b] * positions[c + 2];
+        double cz = positions[b] * positions[c + 1] - positions[b + 1] * positions[c];
+        return positions[a] * cx + positions[a + 1] * cy + positions[a + 2] * cz;
     }
 }
