@@ -1,0 +1,568 @@
+package org.facefit.render;
+
+import static org.lwjgl.opengl.GL33C.*;
+
+import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
+import java.nio.FloatBuffer;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.facefit.mesh.Mesh;
+import org.joml.Matrix4f;
+import org.joml.Vector3f;
+import org.lwjgl.system.MemoryUtil;
+
+/**
+ * Draws a {@link Mesh} with OpenGL 3.3 core (VAOs, GLSL 330): shaded, textured or wireframe, with an
+ * optional wireframe over the surface, a per-triangle colour overlay (heat-map), marker points,
+ * polylines and a background gradient.
+ *
+ * <p>Calling order, all on the thread whose GL context is current:
+ * 1. {@link #init()} 2. {@link #setMesh}, {@link #setTexture}, overlays, mode — any time
+ * 3. {@link #render(Camera, int, int)} per frame, into whatever framebuffer is bound
+ * (an {@code AWTGLCanvas}'s own, or an FBO from {@link RenderTarget}) 4. {@link #dispose()}.
+ * The setters only record state; GL work happens in {@code render}, so they may also be called before
+ * {@code init} (but still on the GL thread, or synchronised by the caller).
+ *
+ * <p>The mesh is expanded to one GL vertex per triangle corner ({@link CornerArrays}). Each frame the
+ * renderer compares {@link Mesh#positionsVersion()} and {@link Mesh#texCoordsVersion()} with what it
+ * uploaded and re-uploads positions (and computed normals) or UVs only when they changed.
+ *
+ * <p>Lights are fixed to the camera: a key light from the upper right front and a weaker fill from the
+ * left (Lambert), with a Blinn-Phong highlight from the key.
+ */
+public final class SceneRenderer {
+
+    /** How the surface is drawn. */
+    public enum Mode {
+        /** Lit grey-beige surface. */
+        SHADED,
+        /** Texture × light; falls back to {@link #SHADED} without a texture or UVs. */
+        TEXTURED,
+        /** Triangle edges only. */
+        WIREFRAME
+    }
+
+    /** Default background, top and bottom of the gradient (0xRRGGBB). */
+    public static final int DEFAULT_BACKGROUND_TOP = 0x5A6A80;
+    public static final int DEFAULT_BACKGROUND_BOTTOM = 0x1C1F26;
+    /** Untextured surface colour. */
+    public static final int DEFAULT_SURFACE = 0xCFC4B8;
+    public static final int DEFAULT_WIRE = 0x1E2A44;
+    /** Depth offset (NDC units) of depth-tested overlays towards the eye. */
+    static final float OVERLAY_DEPTH_BIAS = 4e-4f;
+    private static final int COLORMAP_SIZE = 256;
+
+    // Key light from the upper right front, fill from the left, in view space.
+    private static final Vector3f KEY_DIR = new Vector3f(0.45f, 0.55f, 0.70f).normalize();
+    private static final Vector3f FILL_DIR = new Vector3f(-0.75f, -0.05f, 0.45f).normalize();
+
+    private Mode mode = Mode.SHADED;
+    private boolean wireframeOverlay;
+    private int backgroundTop = DEFAULT_BACKGROUND_TOP;
+    private int backgroundBottom = DEFAULT_BACKGROUND_BOTTOM;
+    private int surfaceColor = DEFAULT_SURFACE;
+    private int wireColor = DEFAULT_WIRE;
+    private float wireWidth = 1.0f;
+
+    private Mesh mesh;
+    private boolean meshChanged;
+    private int texWidth;
+    private int texHeight;
+    private int[] texArgb;
+    private boolean textureChanged;
+    private float[] scalars;
+    private float scalarMin;
+    private float scalarMax = 1;
+    private ColorMap colorMap = ColorMap.HEAT;
+    private boolean scalarsChanged;
+    private List<OverlayPoint> points = List.of();
+    private float pointDiameter = 9f;
+    private boolean pointsOnTop = true;
+    private boolean pointsChanged;
+    private List<Polyline> polylines = List.of();
+    private boolean polylinesChanged;
+
+    private boolean initialised;
+    private ShaderProgram surfaceProgram;
+    private ShaderProgram backgroundProgram;
+    private ShaderProgram pointProgram;
+    private ShaderProgram lineProgram;
+    private int meshVao;
+    private int positionVbo;
+    private int normalVbo;
+    private int uvVbo;
+    private int scalarVbo;
+    private int emptyVao;
+    private int pointVao;
+    private int pointVbo;
+    private int lineVao;
+    private int lineVbo;
+    private int texture;
+    private int colorMapTexture;
+    private long uploadedPositionsVersion = -1;
+    private long uploadedTexCoordsVersion = -1;
+    private int cornerCount;
+    private float[] positionScratch;
+    private float[] normalScratch;
+    private float[] uvScratch;
+    private float[] scalarScratch;
+    private int pointCount;
+    private final List<int[]> lineRanges = new ArrayList<>();
+    private final Matrix4f view = new Matrix4f();
+    private final Matrix4f proj = new Matrix4f();
+    private final Matrix4f viewProj = new Matrix4f();
+
+    /** Compiles the shaders and creates the buffers. Needs a current OpenGL 3.3 core context. */
+    public void init() {
+        if (initialised) return;
+        surfaceProgram = new ShaderProgram("surface", Shaders.SURFACE_VS, null, Shaders.SURFACE_FS);
+        backgroundProgram = new ShaderProgram("background", Shaders.BACKGROUND_VS, null, Shaders.BACKGROUND_FS);
+        pointProgram = new ShaderProgram("points", Shaders.OVERLAY_VS, null, Shaders.POINT_FS);
+        lineProgram = new ShaderProgram("lines", Shaders.OVERLAY_VS, Shaders.LINE_GS, Shaders.LINE_FS);
+
+        meshVao = glGenVertexArrays();
+        glBindVertexArray(meshVao);
+        positionVbo = attribute(0, 3);
+        normalVbo = attribute(1, 3);
+        uvVbo = attribute(2, 2);
+        scalarVbo = attribute(3, 2);
+
+        emptyVao = glGenVertexArrays();
+
+        pointVao = glGenVertexArrays();
+        glBindVertexArray(pointVao);
+        pointVbo = interleavedPositionColor();
+        lineVao = glGenVertexArrays();
+        glBindVertexArray(lineVao);
+        lineVbo = interleavedPositionColor();
+        glBindVertexArray(0);
+
+        texture = glGenTextures();
+        colorMapTexture = glGenTextures();
+        initialised = true;
+        meshChanged = true;
+        textureChanged = texArgb != null;
+        scalarsChanged = true;
+        pointsChanged = true;
+        polylinesChanged = true;
+        checkError("init");
+    }
+
+    private static int attribute(int location, int size) {
+        int vbo = glGenBuffers();
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glVertexAttribPointer(location, size, GL_FLOAT, false, 0, 0L);
+        glEnableVertexAttribArray(location);
+        return vbo;
+    }
+
+    private static int interleavedPositionColor() {
+        int vbo = glGenBuffers();
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glVertexAttribPointer(0, 3, GL_FLOAT, false, 24, 0L);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(1, 3, GL_FLOAT, false, 24, 12L);
+        glEnableVertexAttribArray(1);
+        return vbo;
+    }
+
+    // ---------------------------------------------------------------- state
+
+    /** The mesh to draw, or {@code null} for none. The renderer keeps a reference and watches its version counters. */
+    public void setMesh(Mesh mesh) {
+        if (mesh != this.mesh) {
+            this.mesh = mesh;
+            meshChanged = true;
+            scalars = null;
+            scalarsChanged = true;
+        }
+    }
+
+    public Mesh mesh() {
+        return mesh;
+    }
+
+    /** The texture as {@code width × height} ARGB pixels, row 0 at the top; {@code null} removes it. The array is copied. */
+    public void setTexture(int width, int height, int[] argb) {
+        if (argb == null) {
+            texArgb = null;
+        } else {
+            if (width <= 0 || height <= 0 || argb.length != width * height) {
+                throw new IllegalArgumentException("texture " + width + "×" + height + " needs " + (long) width * height + " pixels, got " + argb.length);
+            }
+            texWidth = width;
+            texHeight = height;
+            texArgb = argb.clone();
+        }
+        textureChanged = true;
+    }
+
+    /** The texture from an AWT image; {@code null} removes it. */
+    public void setTexture(BufferedImage image) {
+        if (image == null) {
+            setTexture(0, 0, null);
+            return;
+        }
+        int w = image.getWidth(), h = image.getHeight();
+        setTexture(w, h, image.getRGB(0, 0, w, h, null, 0, w));
+    }
+
+    public boolean hasTexture() {
+        return texArgb != null;
+    }
+
+    public void setMode(Mode mode) {
+        this.mode = Objects.requireNonNull(mode, "mode");
+    }
+
+    public Mode mode() {
+        return mode;
+    }
+
+    /** Draws triangle edges over the shaded or textured surface. */
+    public void setWireframeOverlay(boolean on) {
+        wireframeOverlay = on;
+    }
+
+    public boolean wireframeOverlay() {
+        return wireframeOverlay;
+    }
+
+    /** Wire colour (0xRRGGBB) and width in pixels (0.5..8). */
+    public void setWireStyle(int rgb, float widthPixels) {
+        wireColor = rgb;
+        wireWidth = Math.max(0.5f, Math.min(8f, widthPixels));
+    }
+
+    public void setSurfaceColor(int rgb) {
+        surfaceColor = rgb;
+    }
+
+    /** The background gradient, top and bottom colours 0xRRGGBB. */
+    public void setBackground(int topRgb, int bottomRgb) {
+        backgroundTop = topRgb;
+        backgroundBottom = bottomRgb;
+    }
+
+    /**
+     * Colours each triangle by {@code values[f]} mapped through {@code map} over {@code [min, max]};
+     * NaN entries keep the surface colour. Pass {@code null} to remove. The array is copied; it must have
+     * one entry per triangle of the current mesh.
+     */
+    public void setTriangleScalars(float[] values, float min, float max, ColorMap map) {
+        if (values != null) {
+            if (mesh == null || values.length != mesh.triangleCount()) {
+                throw new IllegalArgumentException("per-triangle values: " + values.length + ", triangles: " + (mesh == null ? 0 : mesh.triangleCount()));
+            }
+            if (!(max > min)) throw new IllegalArgumentException("scalar range needs max > min, got " + min + ".." + max);
+        }
+        scalars = values == null ? null : values.clone();
+        scalarMin = min;
+        scalarMax = max;
+        colorMap = map != null ? map : ColorMap.HEAT;
+        scalarsChanged = true;
+    }
+
+    public void clearTriangleScalars() {
+        setTriangleScalars(null, 0, 1, null);
+    }
+
+    /** Marker discs of {@code diameterPixels}; {@code onTop} draws them over the surface, else depth-tested with an offset. */
+    public void setPoints(List<OverlayPoint> points, float diameterPixels, boolean onTop) {
+        this.points = points == null ? List.of() : List.copyOf(points);
+        this.pointDiameter = Math.max(1f, diameterPixels);
+        this.pointsOnTop = onTop;
+        pointsChanged = true;
+    }
+
+    public List<OverlayPoint> points() {
+        return points;
+    }
+
+    public void setPolylines(List<Polyline> polylines) {
+        this.polylines = polylines == null ? List.of() : List.copyOf(polylines);
+        polylinesChanged = true;
+    }
+
+    public List<Polyline> polylines() {
+        return polylines;
+    }
+
+    // ---------------------------------------------------------------- drawing
+
+    /**
+     * Draws one frame into the currently bound framebuffer, viewport {@code (0, 0, width, height)}:
+     * clears colour and depth, then background, surface and overlays.
+     */
+    public void render(Camera camera, int width, int height) {
+        if (!initialised) throw new IllegalStateException("SceneRenderer.init() was not called");
+        if (width <= 0 || height <= 0) return;
+        syncMesh();
+        syncTexture();
+        syncScalars();
+        syncPoints();
+        syncPolylines();
+
+        camera.viewMatrix(view);
+        camera.projectionMatrix(width, height, proj);
+        proj.mul(view, viewProj);
+
+        glViewport(0, 0, width, height);
+        glClearColor(0f, 0f, 0f, 1f);
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+
+        drawBackground();
+        if (mesh != null && cornerCount > 0) drawSurface();
+        if (!lineRanges.isEmpty()) drawLines(width, height);
+        if (pointCount > 0) drawPoints();
+        glBindVertexArray(0);
+        glUseProgram(0);
+        checkError("render");
+    }
+
+    private void drawBackground() {
+        glDisable(GL_DEPTH_TEST);
+        glDepthMask(false);
+        backgroundProgram.use();
+        backgroundProgram.setRgb("uTop", backgroundTop);
+        backgroundProgram.setRgb("uBottom", backgroundBottom);
+        glBindVertexArray(emptyVao);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDepthMask(true);
+    }
+
+    private void drawSurface() {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        ShaderProgram p = surfaceProgram;
+        p.use();
+        p.set("uView", view);
+        p.set("uProj", proj);
+        boolean textured = mode == Mode.TEXTURED && texArgb != null && mesh.hasTexCoords();
+        p.set("uMode", mode == Mode.WIREFRAME ? 2 : (textured ? 1 : 0));
+        p.set("uHasTexture", textured);
+        p.set("uTexture", 0);
+        p.set("uColorMap", 1);
+        p.set("uWireOverlay", wireframeOverlay);
+        p.setRgb("uWireColor", mode == Mode.WIREFRAME ? 0xD8E0F0 : wireColor);
+        p.set("uWireWidth", wireWidth);
+        p.set("uHasScalars", scalars != null);
+        p.set("uScalarRange", scalarMin, scalarMax);
+        p.setRgb("uBaseColor", surfaceColor);
+        p.set("uKeyDir", KEY_DIR.x, KEY_DIR.y, KEY_DIR.z);
+        p.set("uFillDir", FILL_DIR.x, FILL_DIR.y, FILL_DIR.z);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, colorMapTexture);
+        glActiveTexture(GL_TEXTURE0);
+        glBindVertexArray(meshVao);
+        glDrawArrays(GL_TRIANGLES, 0, cornerCount);
+    }
+
+    private void drawLines(int width, int height) {
+        ShaderProgram p = lineProgram;
+        p.use();
+        p.set("uViewProj", viewProj);
+        p.set("uPointSize", 1f);
+        p.set("uViewport", width, height);
+        glBindVertexArray(lineVao);
+        for (int i = 0; i < lineRanges.size(); i++) {
+            Polyline pl = polylines.get(i);
+            int[] r = lineRanges.get(i);
+            if (r[1] == 0) continue;
+            depthForOverlay(pl.onTop(), p);
+            p.set("uWidth", pl.widthPixels());
+            glDrawArrays(GL_LINES, r[0], r[1]);
+        }
+        glEnable(GL_DEPTH_TEST);
+    }
+
+    private void drawPoints() {
+        ShaderProgram p = pointProgram;
+        p.use();
+        p.set("uViewProj", viewProj);
+        p.set("uPointSize", pointDiameter);
+        depthForOverlay(pointsOnTop, p);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glBindVertexArray(pointVao);
+        glDrawArrays(GL_POINTS, 0, pointCount);
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        glEnable(GL_DEPTH_TEST);
+    }
+
+    private static void depthForOverlay(boolean onTop, ShaderProgram p) {
+        if (onTop) {
+            glDisable(GL_DEPTH_TEST);
+            p.set("uDepthBias", 0f);
+        } else {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LEQUAL);
+            p.set("uDepthBias", OVERLAY_DEPTH_BIAS);
+        }
+    }
+
+    // ---------------------------------------------------------------- uploads
+
+    private void syncMesh() {
+        if (mesh == null) {
+            cornerCount = 0;
+            meshChanged = false;
+            return;
+        }
+        boolean all = meshChanged;
+        if (all || mesh.positionsVersion() != uploadedPositionsVersion) {
+            positionScratch = CornerArrays.positions(mesh, positionScratch);
+            normalScratch = CornerArrays.normals(mesh, normalScratch);
+            upload(positionVbo, positionScratch);
+            upload(normalVbo, normalScratch);
+            uploadedPositionsVersion = mesh.positionsVersion();
+            cornerCount = mesh.triangles().length;
+        }
+        if (all || mesh.texCoordsVersion() != uploadedTexCoordsVersion) {
+            uvScratch = CornerArrays.texCoords(mesh, uvScratch);
+            upload(uvVbo, uvScratch);
+            uploadedTexCoordsVersion = mesh.texCoordsVersion();
+        }
+        if (all) scalarsChanged = true;
+        meshChanged = false;
+    }
+
+    private void syncScalars() {
+        if (!scalarsChanged) return;
+        int f = mesh == null ? 0 : mesh.triangleCount();
+        scalarScratch = CornerArrays.triangleScalars(scalars, f, scalarScratch);
+        upload(scalarVbo, scalarScratch);
+        ByteBuffer lut = MemoryUtil.memAlloc(COLORMAP_SIZE * 4);
+        try {
+            for (int i = 0; i < COLORMAP_SIZE; i++) {
+                int rgb = colorMap.rgb(i / (double) (COLORMAP_SIZE - 1));
+                lut.put((byte) (rgb >> 16)).put((byte) (rgb >> 8)).put((byte) rgb).put((byte) 255);
+            }
+            lut.flip();
+            glBindTexture(GL_TEXTURE_2D, colorMapTexture);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, COLORMAP_SIZE, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, lut);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        } finally {
+            MemoryUtil.memFree(lut);
+        }
+        scalarsChanged = false;
+    }
+
+    private void syncTexture() {
+        if (!textureChanged) return;
+        textureChanged = false;
+        if (texArgb == null) return;
+        ByteBuffer buf = MemoryUtil.memAlloc(texWidth * texHeight * 4);
+        try {
+            // Rows go up in the order given (row 0 = top of the image = texture t 0); the shader flips v.
+            for (int argb : texArgb) {
+                buf.put((byte) (argb >> 16)).put((byte) (argb >> 8)).put((byte) argb).put((byte) 255);
+            }
+            buf.flip();
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, texWidth, texHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+            glGenerateMipmap(GL_TEXTURE_2D);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        } finally {
+            MemoryUtil.memFree(buf);
+        }
+    }
+
+    private void syncPoints() {
+        if (!pointsChanged) return;
+        float[] data = new float[points.size() * 6];
+        int i = 0;
+        for (OverlayPoint pt : points) {
+            i = putVertex(data, i, pt.x(), pt.y(), pt.z(), pt.rgb());
+        }
+        upload(pointVbo, data);
+        pointCount = points.size();
+        pointsChanged = false;
+    }
+
+    private void syncPolylines() {
+        if (!polylinesChanged) return;
+        lineRanges.clear();
+        int total = 0;
+        for (Polyline pl : polylines) total += segments(pl);
+        float[] data = new float[total * 2 * 6];
+        int i = 0;
+        int first = 0;
+        for (Polyline pl : polylines) {
+            int n = pl.pointCount();
+            int segs = segments(pl);
+            double[] p = pl.xyz();
+            for (int s = 0; s < segs; s++) {
+                int a = s, b = (s + 1) % n;
+                i = putVertex(data, i, p[3 * a], p[3 * a + 1], p[3 * a + 2], pl.rgb());
+                i = putVertex(data, i, p[3 * b], p[3 * b + 1], p[3 * b + 2], pl.rgb());
+            }
+            lineRanges.add(new int[] {first, 2 * segs});
+            first += 2 * segs;
+        }
+        upload(lineVbo, data);
+        polylinesChanged = false;
+    }
+
+    private static int segments(Polyline pl) {
+        int n = pl.pointCount();
+        if (n < 2) return 0;
+        return pl.closed() && n > 2 ? n : n - 1;
+    }
+
+    private static int putVertex(float[] d, int i, double x, double y, double z, int rgb) {
+        d[i++] = (float) x;
+        d[i++] = (float) y;
+        d[i++] = (float) z;
+        d[i++] = ((rgb >> 16) & 255) / 255f;
+        d[i++] = ((rgb >> 8) & 255) / 255f;
+        d[i++] = (rgb & 255) / 255f;
+        return i;
+    }
+
+    private static void upload(int vbo, float[] data) {
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        FloatBuffer fb = MemoryUtil.memAllocFloat(Math.max(1, data.length));
+        try {
+            fb.put(data).flip();
+            glBufferData(GL_ARRAY_BUFFER, fb, GL_DYNAMIC_DRAW);
+        } finally {
+            MemoryUtil.memFree(fb);
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+    }
+
+    static void checkError(String where) {
+        int e = glGetError();
+        if (e != GL_NO_ERROR) throw new IllegalStateException("OpenGL error 0x" + Integer.toHexString(e) + " in " + where);
+    }
+
+    /** Frees every GL object. Needs the same current context as {@link #init()}. */
+    public void dispose() {
+        if (!initialised) return;
+        surfaceProgram.delete();
+        backgroundProgram.delete();
+        pointProgram.delete();
+        lineProgram.delete();
+        glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo});
+        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao});
+        glDeleteTextures(new int[] {texture, colorMapTexture});
+        initialised = false;
+        uploadedPositionsVersion = -1;
+        uploadedTexCoordsVersion = -1;
+    }
+}
