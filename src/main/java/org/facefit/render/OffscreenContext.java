@@ -55,7 +55,7 @@ public final class OffscreenContext implements AutoCloseable {
         GLFWErrorCallback previous = glfwSetErrorCallback((code, description) ->
                 errors.add(GLFWErrorCallback.getDescription(description)));
         try {
-            List<Api> order = loadedApi != null ? List.of(loadedApi) : List.of(Api.OSMESA, Api.EGL);
+            List<Api> order = loadedApi != null ? List.of(loadedApi) : requestedOrder();
             List<String> reasons = new ArrayList<>();
             for (Api api : order) {
                 errors.clear();
@@ -72,6 +72,19 @@ public final class OffscreenContext implements AutoCloseable {
             GLFWErrorCallback cb = glfwSetErrorCallback(previous);
             if (cb != null) cb.free();
         }
+    }
+
+    /** System property choosing the context API: {@code auto} (OSMesa, then EGL), {@code osmesa} or {@code egl}. */
+    public static final String API_PROPERTY = "facefit.offscreen.api";
+
+    private static List<Api> requestedOrder() {
+        String v = System.getProperty(API_PROPERTY, "auto").trim().toLowerCase(java.util.Locale.ROOT);
+        return switch (v) {
+            case "osmesa" -> List.of(Api.OSMESA);
+            case "egl" -> List.of(Api.EGL);
+            case "auto", "" -> List.of(Api.OSMESA, Api.EGL);
+            default -> throw new GlUnavailableException(API_PROPERTY + " must be auto, osmesa or egl, got '" + v + "'");
+        };
     }
 
     private static OffscreenContext tryCreate(Api api, List<String> errors) {

@@ -1,6 +1,7 @@
 package org.facefit.render;
 
 import java.awt.image.BufferedImage;
+import org.facefit.imaging.RgbImage;
 import org.facefit.mesh.Mesh;
 import org.lwjgl.opengl.GL11C;
 
@@ -62,8 +63,15 @@ public final class OffscreenRenderer implements AutoCloseable {
         GL11C.glFinish();
     }
 
-    /** Draws one frame and reads it back. */
-    public BufferedImage render(Camera camera, int width, int height) {
+    /** Draws one frame and reads it back (row 0 at the top). */
+    public RgbImage render(Camera camera, int width, int height) {
+        RenderTarget t = target(width, height);
+        scene.render(camera, width, height);
+        return t.readRgbImage();
+    }
+
+    /** {@link #render(Camera, int, int)} as an AWT image. */
+    public BufferedImage renderBuffered(Camera camera, int width, int height) {
         RenderTarget t = target(width, height);
         scene.render(camera, width, height);
         return t.readImage();
@@ -74,13 +82,13 @@ public final class OffscreenRenderer implements AutoCloseable {
      *
      * @param texture may be {@code null}; used in {@link SceneRenderer.Mode#TEXTURED}
      */
-    public static BufferedImage render(Mesh mesh, BufferedImage texture, Camera.Preset preset,
+    public static RgbImage render(Mesh mesh, RgbImage texture, Camera.Preset preset,
                                        SceneRenderer.Mode mode, boolean wireOverlay, int width, int height) {
         return render(mesh, texture, Camera.of(preset, Bounds.of(mesh)), mode, wireOverlay, width, height);
     }
 
     /** One image of {@code mesh} through {@code camera}. */
-    public static BufferedImage render(Mesh mesh, BufferedImage texture, Camera camera,
+    public static RgbImage render(Mesh mesh, RgbImage texture, Camera camera,
                                        SceneRenderer.Mode mode, boolean wireOverlay, int width, int height) {
         try (OffscreenRenderer r = new OffscreenRenderer()) {
             r.scene.setMesh(mesh);

@@ -4,6 +4,7 @@ import static org.lwjgl.opengl.GL33C.*;
 
 import java.awt.image.BufferedImage;
 import java.nio.ByteBuffer;
+import org.facefit.imaging.RgbImage;
 import org.lwjgl.system.MemoryUtil;
 
 /**
@@ -107,6 +108,11 @@ public final class RenderTarget {
         BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
         img.setRGB(0, 0, width, height, readArgb(), 0, width);
         return img;
+    }
+
+    /** {@link #readArgb()} as the core's image type. */
+    public RgbImage readRgbImage() {
+        return new RgbImage(width, height, readArgb());
     }
 
     public void dispose() {

@@ -8,6 +8,7 @@ import java.nio.FloatBuffer;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import org.facefit.imaging.RgbImage;
 import org.facefit.mesh.Mesh;
 import org.joml.Matrix4f;
 import org.joml.Vector3f;
@@ -197,6 +198,12 @@ public final class SceneRenderer {
             texArgb = argb.clone();
         }
         textureChanged = true;
+    }
+
+    /** The texture (row 0 at the top, as in {@link RgbImage}); {@code null} removes it. The pixels are copied. */
+    public void setTexture(RgbImage image) {
+        if (image == null) setTexture(0, 0, null);
+        else setTexture(image.width(), image.height(), image.argb());
     }
 
     /** The texture from an AWT image; {@code null} removes it. */
