@@ -19,6 +19,7 @@ public final class Main {
     static List<Command> commands() {
         return List.of(
                 // subcommands are registered here, one line each
+                new RenderCommand()
         );
     }
 

@@ -1,0 +1,163 @@
+package org.facefit.cli;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintStream;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import org.facefit.data.EmbeddedData;
+import org.facefit.image.ImageFiles;
+import org.facefit.imaging.Png;
+import org.facefit.imaging.RgbImage;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.ObjReader;
+import org.facefit.render.Bounds;
+import org.facefit.render.Camera;
+import org.facefit.render.GlUnavailableException;
+import org.facefit.render.OffscreenRenderer;
+import org.facefit.render.SceneRenderer;
+
+/** {@code ./facefit render}: one offscreen image of a mesh (default: the embedded head) as PNG. */
+public final class RenderCommand implements Command {
+    static final int MAX_SIDE = 8192;
+
+    @Override
+    public String name() {
+        return "render";
+    }
+
+    @Override
+    public String summary() {
+        return "render a mesh offscreen (no display) to a PNG";
+    }
+
+    @Override
+    public String usage() {
+        return """
+                Usage: ./facefit render [options] --out OUT.png
+
+                Renders a mesh with OpenGL offscreen (Mesa OSMesa or EGL; no display needed).
+
+                Options:
+                  --out FILE         the PNG to write (required)
+                  --mesh FILE        an OBJ mesh (default: the embedded generic head, with its own UVs)
+                  --texture FILE     an image (PNG, JPEG, ...) mapped by the mesh's UVs
+                                     (default in textured mode: the embedded NASA portrait)
+                  --mode MODE        shaded | textured | wireframe
+                                     (default: textured when --texture is given, else shaded)
+                  --wireframe        draw the triangle edges over the surface
+                  --view VIEW        front | side | three-quarter (default front); side looks at the
+                                     character's left (+x), three-quarter is halfway from the front
+                  --size WxH         image size in pixels (default 800x800, at most 8192 a side)
+                """;
+    }
+
+    @Override
+    public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
+        Args a = new Args(name()).option("out").option("mesh").option("texture").option("mode").option("view")
+                .option("size").flag("wireframe").parse(argv);
+        if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit render --help)");
+        Path outFile = Path.of(a.require("out"));
+        SceneRenderer.Mode mode = mode(a.get("mode", a.has("texture") ? "textured" : "shaded"));
+        Camera.Preset preset = view(a.get("view", "front"));
+        int[] size = size(a.get("size", "800x800"));
+        Path outDir = outFile.toAbsolutePath().getParent();
+        if (outDir != null && !Files.isDirectory(outDir)) throw new CliException(outFile + ": the folder " + outDir + " does not exist");
+
+        Mesh mesh = a.has("mesh") ? readMesh(a.path("mesh")) : EmbeddedData.genericHead();
+        if (mesh.triangleCount() == 0) throw new CliException(a.get("mesh", "mesh") + ": has no triangles");
+        RgbImage texture = null;
+        if (mode == SceneRenderer.Mode.TEXTURED) {
+            if (!mesh.hasTexCoords()) throw new CliException(a.get("mesh", "mesh") + ": has no texture coordinates (vt), so it cannot be textured; use --mode shaded");
+            texture = a.has("texture") ? readTexture(a.path("texture")) : embeddedPhoto();
+        } else if (a.has("texture")) {
+            readTexture(a.path("texture"));   // a bad file is still an error worth reporting
+        }
+
+        RgbImage image;
+        try {
+            Camera camera = Camera.of(preset, Bounds.of(mesh));
+            image = OffscreenRenderer.render(mesh, texture, camera, mode, a.has("wireframe"), size[0], size[1]);
+        } catch (GlUnavailableException e) {
+            throw new CliException(e.getMessage(), 1);
+        }
+        try {
+            Png.write(image, outFile);
+        } catch (IOException e) {
+            throw new CliException("cannot write " + outFile + ": " + describe(e), 1);
+        }
+        out.println("wrote " + outFile + " (" + size[0] + "x" + size[1] + ", " + mode.name().toLowerCase(Locale.ROOT) + ", "
+                + preset.name().toLowerCase(Locale.ROOT).replace('_', '-') + ")");
+        return 0;
+    }
+
+    static SceneRenderer.Mode mode(String s) throws CliException {
+        return switch (s.trim().toLowerCase(Locale.ROOT)) {
+            case "shaded" -> SceneRenderer.Mode.SHADED;
+            case "textured" -> SceneRenderer.Mode.TEXTURED;
+            case "wireframe" -> SceneRenderer.Mode.WIREFRAME;
+            default -> throw new CliException("--mode must be shaded, textured or wireframe, got '" + s + "'");
+        };
+    }
+
+    static Camera.Preset view(String s) throws CliException {
+        return switch (s.trim().toLowerCase(Locale.ROOT)) {
+            case "front" -> Camera.Preset.FRONT;
+            case "side", "left", "left-side" -> Camera.Preset.LEFT_SIDE;
+            case "three-quarter", "threequarter", "3/4" -> Camera.Preset.THREE_QUARTER;
+            default -> throw new CliException("--view must be front, side or three-quarter, got '" + s + "'");
+        };
+    }
+
+    static int[] size(String s) throws CliException {
+        String[] parts = s.trim().toLowerCase(Locale.ROOT).split("x", -1);
+        try {
+            if (parts.length != 2) throw new NumberFormatException();
+            int w = Integer.parseInt(parts[0].trim()), h = Integer.parseInt(parts[1].trim());
+            if (w < 1 || h < 1 || w > MAX_SIDE || h > MAX_SIDE) {
+                throw new CliException("--size sides must be 1.." + MAX_SIDE + ", got '" + s + "'");
+            }
+            return new int[] {w, h};
+        } catch (NumberFormatException e) {
+            throw new CliException("--size must look like 800x600, got '" + s + "'");
+        }
+    }
+
+    private static Mesh readMesh(Path p) throws CliException {
+        try {
+            return ObjReader.read(p);
+        } catch (IOException e) {
+            throw new CliException(describe(e), 2);
+        } catch (IllegalArgumentException e) {
+            throw new CliException(p + ": " + e.getMessage(), 2);
+        }
+    }
+
+    private static RgbImage readTexture(Path p) throws CliException {
+        try {
+            return ImageFiles.read(p);
+        } catch (IOException e) {
+            throw new CliException(describe(e), 2);
+        }
+    }
+
+    private static RgbImage embeddedPhoto() {
+        try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+            return Png.read(in, EmbeddedData.PHOTO_PNG);
+        } catch (IOException e) {
+            throw new IllegalStateException("embedded photo unreadable: " + e.getMessage(), e);
+        }
+    }
+
+    /** One line for an I/O failure, naming the file. */
+    static String describe(IOException e) {
+        if (e instanceof NoSuchFileException n) return n.getFile() + ": no such file";
+        if (e instanceof AccessDeniedException d) return d.getFile() + ": permission denied";
+        String m = e.getMessage();
+        return m == null ? e.getClass().getSimpleName() : m.replace('\n', ' ');
+    }
+}
