@@ -35,7 +35,7 @@ public final class OffscreenContext implements AutoCloseable {
     private long window;
     private final Api api;
     private final GLCapabilities caps;
-    private final Thread owner;
+    private Thread owner;
 
     private OffscreenContext(long window, Api api, GLCapabilities caps) {
         this.window = window;
@@ -141,6 +141,25 @@ public final class OffscreenContext implements AutoCloseable {
             glfwTerminate();
             return null;
         }
+    }
+
+    /**
+     * Makes the context current on the calling thread (which then owns it), e.g. when a thread pool
+     * moves work between threads. Release it on the old thread first with {@link #release()}, or just
+     * stop using that thread.
+     */
+    public synchronized void makeCurrent() {
+        if (window == 0L) throw new IllegalStateException("offscreen context is closed");
+        glfwMakeContextCurrent(window);
+        GL.setCapabilities(caps);
+        owner = Thread.currentThread();
+    }
+
+    /** Detaches the context from the calling thread. */
+    public synchronized void release() {
+        checkThread();
+        GL.setCapabilities(null);
+        glfwMakeContextCurrent(0L);
     }
 
     public Api api() { return api; }

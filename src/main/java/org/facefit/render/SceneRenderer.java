@@ -53,7 +53,23 @@ public final class SceneRenderer {
     public static final int DEFAULT_WIRE = 0x1E2A44;
     /** Depth offset (NDC units) of depth-tested overlays towards the eye. */
     static final float OVERLAY_DEPTH_BIAS = 4e-4f;
+    /** Labels sit beside their point, over surface that may be nearer (a nose): a larger offset. */
+    static final float LABEL_DEPTH_BIAS = 1e-2f;
     private static final int COLORMAP_SIZE = 256;
+    /** Label digits are 3×5 font pixels of this many screen pixels each. */
+    static final int LABEL_SCALE = 2;
+    /** The 3×5 digit glyphs, rows top to bottom, bit 14 = top left. */
+    private static final int[] GLYPHS = {
+        glyph("111", "101", "101", "101", "111"), glyph("010", "110", "010", "010", "111"),
+        glyph("111", "001", "111", "100", "111"), glyph("111", "001", "111", "001", "111"),
+        glyph("101", "101", "111", "001", "001"), glyph("111", "100", "111", "001", "111"),
+        glyph("111", "100", "111", "101", "111"), glyph("111", "001", "001", "001", "001"),
+        glyph("111", "101", "111", "101", "111"), glyph("111", "101", "111", "001", "111"),
+    };
+
+    private static int glyph(String... rows) {
+        return Integer.parseInt(String.join("", rows), 2);
+    }
 
     // Key light from the upper right front, fill from the left, in view space.
     private static final Vector3f KEY_DIR = new Vector3f(0.45f, 0.55f, 0.70f).normalize();
@@ -90,6 +106,10 @@ public final class SceneRenderer {
     private ShaderProgram backgroundProgram;
     private ShaderProgram pointProgram;
     private ShaderProgram lineProgram;
+    private ShaderProgram labelProgram;
+    private int labelVao;
+    private int labelVbo;
+    private int labelGlyphCount;
     private int meshVao;
     private int positionVbo;
     private int normalVbo;
@@ -122,6 +142,7 @@ public final class SceneRenderer {
         backgroundProgram = new ShaderProgram("background", Shaders.BACKGROUND_VS, null, Shaders.BACKGROUND_FS);
         pointProgram = new ShaderProgram("points", Shaders.OVERLAY_VS, null, Shaders.POINT_FS);
         lineProgram = new ShaderProgram("lines", Shaders.OVERLAY_VS, Shaders.LINE_GS, Shaders.LINE_FS);
+        labelProgram = new ShaderProgram("labels", Shaders.LABEL_VS, null, Shaders.LABEL_FS);
 
         meshVao = glGenVertexArrays();
         glBindVertexArray(meshVao);
@@ -138,6 +159,9 @@ public final class SceneRenderer {
         lineVao = glGenVertexArrays();
         glBindVertexArray(lineVao);
         lineVbo = interleavedPositionColor();
+        labelVao = glGenVertexArrays();
+        glBindVertexArray(labelVao);
+        labelVbo = interleavedPositionColor();
         glBindVertexArray(0);
 
         texture = glGenTextures();
@@ -327,6 +351,7 @@ public final class SceneRenderer {
         if (mesh != null && cornerCount > 0) drawSurface();
         if (!lineRanges.isEmpty()) drawLines(width, height);
         if (pointCount > 0) drawPoints();
+        if (labelGlyphCount > 0) drawLabels(width, height);
         glBindVertexArray(0);
         glUseProgram(0);
         checkError("render");
@@ -399,6 +424,24 @@ public final class SceneRenderer {
         glEnable(GL_PROGRAM_POINT_SIZE);
         glBindVertexArray(pointVao);
         glDrawArrays(GL_POINTS, 0, pointCount);
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        glEnable(GL_DEPTH_TEST);
+    }
+
+    private void drawLabels(int width, int height) {
+        ShaderProgram p = labelProgram;
+        p.use();
+        p.set("uViewProj", viewProj);
+        p.set("uViewport", width, height);
+        p.set("uSpriteSize", 6f * LABEL_SCALE);
+        for (int i = 0; i < GLYPHS.length; i++) p.set("uGlyphs[" + i + "]", GLYPHS[i]);
+        p.setRgb("uTextColor", 0xFFFFFF);
+        p.setRgb("uBoxColor", 0x202020);
+        depthForOverlay(pointsOnTop, p);
+        if (!pointsOnTop) p.set("uDepthBias", LABEL_DEPTH_BIAS);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glBindVertexArray(labelVao);
+        glDrawArrays(GL_POINTS, 0, labelGlyphCount);
         glDisable(GL_PROGRAM_POINT_SIZE);
         glEnable(GL_DEPTH_TEST);
     }
@@ -498,6 +541,22 @@ public final class SceneRenderer {
         }
         upload(pointVbo, data);
         pointCount = points.size();
+        // Labels: one sprite per digit, to the upper right of the disc (offsets in pixels, y up).
+        List<float[]> glyphs = new ArrayList<>();
+        float s = LABEL_SCALE;
+        for (OverlayPoint pt : points) {
+            if (pt.label() < 0) continue;
+            String digits = Integer.toString(pt.label());
+            float x0 = pointDiameter / 2 + 1 + 3 * s;   // sprite centre = cell area left edge + 3 cells
+            float y0 = pointDiameter / 2 + 1;
+            for (int k = 0; k < digits.length(); k++) {
+                glyphs.add(new float[] {(float) pt.x(), (float) pt.y(), (float) pt.z(), digits.charAt(k) - '0', x0 + 4 * s * k, y0});
+            }
+        }
+        float[] ld = new float[glyphs.size() * 6];
+        for (int g = 0; g < glyphs.size(); g++) System.arraycopy(glyphs.get(g), 0, ld, 6 * g, 6);
+        upload(labelVbo, ld);
+        labelGlyphCount = glyphs.size();
         pointsChanged = false;
     }
 
@@ -565,8 +624,9 @@ public final class SceneRenderer {
         backgroundProgram.delete();
         pointProgram.delete();
         lineProgram.delete();
-        glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo});
-        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao});
+        labelProgram.delete();
+        glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo, labelVbo});
+        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao});
         glDeleteTextures(new int[] {texture, colorMapTexture});
         initialised = false;
         uploadedPositionsVersion = -1;

@@ -177,4 +177,40 @@ final class Shaders {
                 fragColor = vec4(gColor, 1.0);
             }
             """;
+
+    /** Digit sprites of point labels: each GL point is one digit, offset in pixels from its marker. */
+    static final String LABEL_VS = """
+            #version 330 core
+            layout(location = 0) in vec3 aPos;
+            layout(location = 1) in vec3 aGlyph;   // digit, x and y offset in pixels (y up)
+            uniform mat4 uViewProj;
+            uniform vec2 uViewport;
+            uniform float uSpriteSize;
+            uniform float uDepthBias;
+            flat out int vDigit;
+            void main() {
+                vDigit = int(aGlyph.x + 0.5);
+                vec4 p = uViewProj * vec4(aPos, 1.0);
+                p.xy += aGlyph.yz * 2.0 / uViewport * p.w;
+                p.z -= uDepthBias * p.w;
+                gl_Position = p;
+                gl_PointSize = uSpriteSize;
+            }
+            """;
+
+    /** A 3×5 bitmap font in a 4×6 cell (one column and row of spacing); bit 14 is the top left. */
+    static final String LABEL_FS = """
+            #version 330 core
+            flat in int vDigit;
+            uniform int uGlyphs[10];
+            uniform vec3 uTextColor;
+            uniform vec3 uBoxColor;
+            out vec4 fragColor;
+            void main() {
+                ivec2 cell = ivec2(floor(gl_PointCoord * 6.0));   // gl_PointCoord: origin top left
+                if (cell.x > 3) discard;                           // the advance is 4 cells
+                bool on = cell.x < 3 && cell.y < 5 && ((uGlyphs[vDigit] >> (14 - (cell.y * 3 + cell.x))) & 1) == 1;
+                fragColor = vec4(on ? uTextColor : uBoxColor, 1.0);
+            }
+            """;
 }

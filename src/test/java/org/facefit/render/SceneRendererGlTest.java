@@ -162,6 +162,24 @@ class SceneRendererGlTest {
     }
 
     @Test
+    void labelsAreDrawnAsDigitsToTheUpperRightOfTheirPoint() {
+        float diameter = 9;
+        r.scene().setPoints(List.of(new OverlayPoint(0, 0, 0, 0x00FF00, 8)), diameter, true);
+        RgbImage img = r.render(camera, SIZE, SIZE);
+        Vector3f w = camera.project(0, 0, 0, SIZE, SIZE, new Vector3f());
+        int s = SceneRenderer.LABEL_SCALE;
+        // In continuous window coordinates the digit's 4×6-cell box starts diameter/2 + 1 pixels right of
+        // the point and its top is diameter/2 + 1 + 3 cells above it. Glyph "8" has its whole top row lit
+        // and the middle of its second row dark.
+        double left = w.x + diameter / 2 + 1;
+        double top = w.y - (diameter / 2 + 1 + 3 * s);
+        int topRow = img.get((int) Math.floor(left + 1.5 * s), (int) Math.floor(top + 0.5 * s));
+        int hole = img.get((int) Math.floor(left + 1.5 * s), (int) Math.floor(top + 1.5 * s));
+        assertTrue(luma(topRow) > 200, "top bar of the 8 is white, got " + Integer.toHexString(topRow));
+        assertTrue(luma(hole) < 60, "inside the upper loop of the 8 is the dark box, got " + Integer.toHexString(hole));
+    }
+
+    @Test
     void polylineIsDrawnWithItsWidthInPixels() {
         float width = 7;
         r.scene().setPolylines(List.of(new Polyline(new double[] {-0.8, 0, 0, 0.8, 0, 0}, 0xFF0000, width, false, false)));
