@@ -55,7 +55,12 @@ public final class OffscreenContext implements AutoCloseable {
         GLFWErrorCallback previous = glfwSetErrorCallback((code, description) ->
                 errors.add(GLFWErrorCallback.getDescription(description)));
         try {
-            List<Api> order = loadedApi != null ? List.of(loadedApi) : requestedOrder();
+            List<Api> order = requestedOrder();
+            if (loadedApi != null) {
+                // LWJGL binds its GL function loader once per process.
+                if (!order.contains(loadedApi)) throw new GlUnavailableException("this JVM already loaded OpenGL through " + loadedApi + " and cannot switch to " + order);
+                order = List.of(loadedApi);
+            }
             List<String> reasons = new ArrayList<>();
             for (Api api : order) {
                 errors.clear();

@@ -195,7 +195,11 @@ public final class SceneRenderer {
 
     // ---------------------------------------------------------------- state
 
-    /** The mesh to draw, or {@code null} for none. The renderer keeps a reference and watches its version counters. */
+    /**
+     * The mesh to draw, or {@code null} for none. The renderer keeps a reference and watches its version
+     * counters; a different mesh also removes the per-triangle overlay (its values belong to the old
+     * triangles).
+     */
     public void setMesh(Mesh mesh) {
         if (mesh != this.mesh) {
             this.mesh = mesh;
@@ -325,7 +329,8 @@ public final class SceneRenderer {
 
     /**
      * Draws one frame into the currently bound framebuffer, viewport {@code (0, 0, width, height)}:
-     * clears colour and depth, then background, surface and overlays.
+     * clears colour and depth, then background, surface and overlays. Pass the framebuffer's size in
+     * device pixels (on a HiDPI screen, the canvas size times the scale factor).
      */
     public void render(Camera camera, int width, int height) {
         if (!initialised) throw new IllegalStateException("SceneRenderer.init() was not called");
