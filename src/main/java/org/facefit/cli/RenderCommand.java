@@ -80,7 +80,7 @@ public final class RenderCommand implements Command {
 
         RgbImage image;
         try {
-            Camera camera = Camera.of(preset, Bounds.of(mesh));
+            Camera camera = new Camera().preset(preset).fit(Bounds.of(mesh), size[0], size[1]);
             image = OffscreenRenderer.render(mesh, texture, camera, mode, a.has("wireframe"), size[0], size[1]);
         } catch (GlUnavailableException e) {
             throw new CliException(e.getMessage(), 1);

@@ -129,6 +129,19 @@ public final class Camera {
         return this;
     }
 
+    /**
+     * Like {@link #fit(Bounds)}, but for a viewport {@code width} by {@code height}: in a window taller
+     * than wide the horizontal field of view is the narrower one and decides the distance.
+     */
+    public Camera fit(Bounds b, int width, int height) {
+        fit(b);
+        double aspect = (double) Math.max(1, width) / Math.max(1, height);
+        double halfH = Math.atan(Math.tan(fovY / 2) * aspect);   // horizontal half-angle
+        double half = Math.min(fovY / 2, halfH);
+        distance = FIT_MARGIN * sceneRadius / Math.sin(half);
+        return this;
+    }
+
     public Camera target(double x, double y, double z) {
         target.set(x, y, z);
         return this;

@@ -84,7 +84,7 @@ public final class OffscreenRenderer implements AutoCloseable {
      */
     public static RgbImage render(Mesh mesh, RgbImage texture, Camera.Preset preset,
                                        SceneRenderer.Mode mode, boolean wireOverlay, int width, int height) {
-        return render(mesh, texture, Camera.of(preset, Bounds.of(mesh)), mode, wireOverlay, width, height);
+        return render(mesh, texture, new Camera().preset(preset).fit(Bounds.of(mesh), width, height), mode, wireOverlay, width, height);
     }
 
     /** One image of {@code mesh} through {@code camera}. */

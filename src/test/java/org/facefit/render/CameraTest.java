@@ -63,6 +63,18 @@ class CameraTest {
     }
 
     @Test
+    void fitForATallViewportKeepsTheBoxInsideHorizontally() {
+        int w = 200, h = 600;
+        Camera c = new Camera().preset(Camera.Preset.FRONT).fit(HEAD_LIKE, w, h);
+        Camera wide = new Camera().preset(Camera.Preset.FRONT).fit(HEAD_LIKE, h, w);
+        assertEquals(Camera.of(Camera.Preset.FRONT, HEAD_LIKE).distance(), wide.distance(), TOL_MODEL, "a wide viewport fits as fit(bounds)");
+        assertTrue(c.distance() > wide.distance(), "a tall viewport backs off further");
+        // The bounding sphere's horizontal extreme at the target's depth stays inside.
+        Vector3f edge = c.project(HEAD_LIKE.radius(), 0, 0, w, h, new Vector3f());
+        assertTrue(edge.x <= w && edge.x >= w / 2.0, "sphere edge inside: " + edge);
+    }
+
+    @Test
     void unprojectOfAProjectedPointGivesARayThroughIt() {
         Camera c = Camera.of(Camera.Preset.THREE_QUARTER, HEAD_LIKE).orbit(0.3, -0.2).pan(0.1, -0.05).zoom(0.8);
         double[][] pts = {{0.3, 0.4, 0.9}, {-0.7, -1.0, 0.2}, {0, 0, 0}};
