@@ -23,7 +23,7 @@ import org.facefit.render.SceneRenderer;
 
 /** {@code ./facefit render}: one offscreen image of a mesh (default: the embedded head) as PNG. */
 public final class RenderCommand implements Command {
-    static final int MAX_SIDE = 8192;
+    static final int MAX_SIDE = 4096;   // 4096² × 4 MSAA samples is already ~0.5 GB of software framebuffer
 
     @Override
     public String name() {
@@ -52,7 +52,7 @@ public final class RenderCommand implements Command {
                   --wireframe        draw the triangle edges over the surface
                   --view VIEW        front | side | three-quarter (default front); side looks at the
                                      character's left (+x), three-quarter is halfway from the front
-                  --size WxH         image size in pixels (default 800x800, at most 8192 a side)
+                  --size WxH         image size in pixels (default 800x800, at most 4096 a side)
                 """;
     }
 
