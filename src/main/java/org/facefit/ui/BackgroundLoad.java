@@ -1,0 +1,56 @@
+package org.facefit.ui;
+
+import java.nio.file.Path;
+import java.util.concurrent.ExecutionException;
+import java.util.function.Consumer;
+import javax.swing.SwingWorker;
+
+/**
+ * Reads one file off the event thread, with the status bar showing progress, and hands the result
+ * back on the event thread; a failure becomes a one-line dialog naming the file.
+ */
+final class BackgroundLoad<T> extends SwingWorker<T, Void> {
+    /** A reader that may fail with any exception. */
+    interface Reader<T> {
+        T read(Path file) throws Exception;
+    }
+
+    private final MainWindow window;
+    private final Path file;
+    private final Reader<T> reader;
+    private final Consumer<T> done;
+
+    private BackgroundLoad(MainWindow window, Path file, Reader<T> reader, Consumer<T> done) {
+        this.window = window;
+        this.file = file;
+        this.reader = reader;
+        this.done = done;
+    }
+
+    static <T> BackgroundLoad<T> start(MainWindow window, Path file, Reader<T> reader, Consumer<T> done) {
+        BackgroundLoad<T> w = new BackgroundLoad<>(window, file, reader, done);
+        window.status().startBusy("Opening " + file.getFileName() + "…");
+        w.execute();
+        return w;
+    }
+
+    @Override
+    protected T doInBackground() throws Exception {
+        return reader.read(file);
+    }
+
+    @Override
+    protected void done() {
+        window.status().endBusy();
+        try {
+            T result = get();
+            done.accept(result);
+        } catch (ExecutionException e) {
+            String msg = FileReaders.describe(file, e.getCause());
+            window.status().message("Could not open " + file.getFileName());
+            window.showError("Could not open file", msg);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+}

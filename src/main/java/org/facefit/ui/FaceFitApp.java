@@ -1,0 +1,131 @@
+package org.facefit.ui;
+
+import java.awt.EventQueue;
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.InputStream;
+import java.lang.management.ManagementFactory;
+import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CountDownLatch;
+import javax.imageio.ImageIO;
+import org.facefit.data.EmbeddedData;
+import org.facefit.mesh.Mesh;
+
+/**
+ * Starts the desktop application. {@code org.facefit.cli.Main} calls {@link #launch(List)} when
+ * {@code ./facefit} has no arguments or is {@code ./facefit gui FILE...}.
+ *
+ * <p>The embedded head and photo are read on a background thread while the event thread builds the
+ * window, so the window and the head appear as early as possible. System properties:
+ * <ul>
+ *   <li>{@code facefit.screenshot=PATH}: once the head is drawn, save a screenshot of the whole
+ *       window to PATH (PNG) and exit — how docs/images/main-window.png is made;</li>
+ *   <li>{@code facefit.theme=light|dark}: overrides the remembered theme for this run;</li>
+ *   <li>{@code facefit.timing=true}: print when the window and the head appeared, in ms since the
+ *       JVM started.</li>
+ * </ul>
+ */
+public final class FaceFitApp {
+    private FaceFitApp() {
+    }
+
+    /** The head and photo FaceFit opens with. */
+    record Defaults(Mesh head, BufferedImage photo) {
+        static Defaults load() {
+            try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+                BufferedImage photo = FileReaders.image(in, "embedded photo");
+                return new Defaults(EmbeddedData.genericHead(), photo);
+            } catch (IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        }
+    }
+
+    /** Opens the main window and blocks until it is closed. */
+    public static void launch(List<String> files) throws InterruptedException, InvocationTargetException {
+        MainWindow w = open(files.stream().map(Path::of).toList());
+        CountDownLatch closed = new CountDownLatch(1);
+        EventQueue.invokeAndWait(() -> w.addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override
+            public void windowClosed(java.awt.event.WindowEvent e) {
+                closed.countDown();
+            }
+        }));
+        closed.await();
+    }
+
+    /**
+     * Opens the main window without waiting for it to close: on the given files, or on the embedded
+     * head and photo when there are none. Returns once the window is visible.
+     */
+    public static MainWindow open(List<Path> files) throws InterruptedException, InvocationTargetException {
+        CompletableFuture<Defaults> defaults = files.isEmpty()
+                ? CompletableFuture.supplyAsync(Defaults::load)
+                : CompletableFuture.completedFuture(null);
+        MainWindow[] holder = new MainWindow[1];
+        EventQueue.invokeAndWait(() -> {
+            Theme theme = themeForThisRun();
+            theme.install();
+            MainWindow w = new MainWindow(theme);
+            holder[0] = w;
+            w.view().onFirstPaint(() -> whenHeadDrawn(w));
+            w.setVisible(true);
+            timing("window visible");
+            if (!files.isEmpty()) w.open(files);
+        });
+        MainWindow w = holder[0];
+        defaults.whenComplete((d, err) -> EventQueue.invokeLater(() -> {
+            if (err != null) {
+                w.showError("Could not open the default head", String.valueOf(err.getCause() != null ? err.getCause().getMessage() : err));
+            } else if (d != null) {
+                w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
+                w.showMesh(d.head(), "generic head (MakeHuman hm08)");
+                w.status().message("Default head and photo");
+            }
+        }));
+        return w;
+    }
+
+    private static Theme themeForThisRun() {
+        String t = System.getProperty("facefit.theme");
+        if ("dark".equalsIgnoreCase(t)) return Theme.DARK;
+        if ("light".equalsIgnoreCase(t)) return Theme.LIGHT;
+        return Theme.remembered();
+    }
+
+    private static void whenHeadDrawn(MainWindow w) {
+        timing("head drawn");
+        String shot = System.getProperty("facefit.screenshot");
+        if (shot == null) return;
+        Thread t = new Thread(() -> {
+            try {
+                Thread.sleep(500); // let the menus and status bar settle
+                Rectangle[] r = new Rectangle[1];
+                EventQueue.invokeAndWait(() -> r[0] = w.getBounds());
+                BufferedImage img = new Robot().createScreenCapture(r[0]);
+                Path p = Path.of(shot);
+                if (p.toAbsolutePath().getParent() != null) Files.createDirectories(p.toAbsolutePath().getParent());
+                ImageIO.write(img, "png", p.toFile());
+                System.err.println("facefit: screenshot saved to " + p);
+                System.exit(0);
+            } catch (Exception e) {
+                System.err.println("facefit: screenshot failed: " + e);
+                System.exit(1);
+            }
+        }, "facefit-screenshot");
+        t.setDaemon(true);
+        t.start();
+    }
+
+    private static void timing(String what) {
+        if (!Boolean.getBoolean("facefit.timing")) return;
+        long ms = System.currentTimeMillis() - ManagementFactory.getRuntimeMXBean().getStartTime();
+        System.err.println("facefit: " + what + " " + ms + " ms after JVM start");
+    }
+}

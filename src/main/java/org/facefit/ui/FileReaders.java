@@ -1,0 +1,64 @@
+package org.facefit.ui;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshFormatException;
+import org.facefit.mesh.io.ObjReader;
+
+/**
+ * Reads the files the window opens. Every failure is an {@link IOException} whose message names the
+ * file and the problem, ready for a dialog.
+ */
+final class FileReaders {
+    private FileReaders() {
+    }
+
+    static Mesh mesh(Path file) throws IOException {
+        checkReadable(file);
+        return switch (FileKinds.extension(file)) {
+            case "obj" -> ObjReader.read(file);
+            default -> throw MeshFormatException.inFile(file.toString(), "not a mesh format FaceFit reads here (.obj)");
+        };
+    }
+
+    static BufferedImage image(Path file) throws IOException {
+        checkReadable(file);
+        BufferedImage img;
+        try (InputStream in = Files.newInputStream(file)) {
+            img = ImageIO.read(in);
+        } catch (IOException e) {
+            throw new IOException(file + ": the image data is damaged (" + e.getMessage() + ")", e);
+        }
+        if (img == null) throw new IOException(file + ": not an image FaceFit can read (PNG, JPEG or BMP)");
+        return img;
+    }
+
+    static BufferedImage image(InputStream in, String name) throws IOException {
+        BufferedImage img = ImageIO.read(in);
+        if (img == null) throw new IOException(name + ": not an image FaceFit can read");
+        return img;
+    }
+
+    private static void checkReadable(Path file) throws IOException {
+        if (!Files.exists(file)) throw new NoSuchFileException(file.toString(), null, "no such file");
+        if (Files.isDirectory(file)) throw new IOException(file + ": is a folder, not a file");
+        if (!Files.isReadable(file)) throw new IOException(file + ": cannot be read (permission denied)");
+    }
+
+    /** One line for the user: names the file and the problem, never a stack trace. */
+    static String describe(Path file, Throwable e) {
+        if (e instanceof NoSuchFileException) return file + ": no such file";
+        if (e instanceof MeshFormatException || e instanceof IOException) {
+            String m = e.getMessage();
+            return m != null && m.contains(file.toString()) ? m : file + ": " + m;
+        }
+        if (e instanceof OutOfMemoryError) return file + ": too large to open with the memory available";
+        return file + ": could not be opened (" + e + ")";
+    }
+}

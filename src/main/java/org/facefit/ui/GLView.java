@@ -1,0 +1,227 @@
+package org.facefit.ui;
+
+import static org.lwjgl.opengl.GL33C.*;
+
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.GraphicsConfiguration;
+import java.awt.geom.AffineTransform;
+import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Consumer;
+import org.facefit.mesh.Mesh;
+import org.joml.Vector3f;
+import org.lwjgl.opengl.GL;
+import org.lwjgl.opengl.awt.AWTGLCanvas;
+import org.lwjgl.opengl.awt.GLData;
+import org.lwjgl.system.MemoryUtil;
+
+/**
+ * The 3D view: an OpenGL 3.3 core canvas drawn on demand. Nothing draws in a loop; every change
+ * (mesh, texture, mode, camera) calls {@link #repaint()}, and AWT's paint calls {@link #render()}.
+ * The framebuffer is sized from the component size times the screen's scale factors, so HiDPI screens
+ * get full-resolution pixels. All methods are for the event thread.
+ */
+public final class GLView extends AWTGLCanvas {
+    private final StopgapRenderer renderer = new StopgapRenderer();
+    private final OrbitCamera camera = new OrbitCamera();
+    private final AtomicInteger paints = new AtomicInteger();
+    private final CountDownLatch firstPaint = new CountDownLatch(1);
+    private ViewMode mode = ViewMode.TEXTURED;
+    private boolean edgeOverlay;
+    private Mesh mesh;
+    private BufferedImage texture;
+    private String glRenderer = "(not yet initialised)";
+    private Consumer<String> glInfoListener = s -> { };
+    private Consumer<String> errorListener = s -> { };
+    private Runnable firstPaintListener = () -> { };
+    private boolean multisampleFallbackTried;
+    private boolean failed;
+    private final float[] background = {0.93f, 0.94f, 0.95f};
+
+    public GLView() {
+        super(glData(4));
+        setPreferredSize(new Dimension(640, 640));
+        setMinimumSize(new Dimension(100, 100));
+        CameraMouse mouse = new CameraMouse(this);
+        addMouseListener(mouse);
+        addMouseMotionListener(mouse);
+        addMouseWheelListener(mouse);
+    }
+
+    static GLData glData(int samples) {
+        GLData d = new GLData();
+        d.majorVersion = 3;
+        d.minorVersion = 3;
+        d.profile = GLData.Profile.CORE;
+        d.forwardCompatible = true;
+        d.doubleBuffer = true;
+        d.depthSize = 24;
+        d.samples = samples;
+        d.sampleBuffers = samples > 0 ? 1 : 0;
+        return d;
+    }
+
+    @Override
+    public void initGL() {
+        GL.createCapabilities();
+        glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
+        renderer.init();
+        if (effective.samples > 0) glEnable(GL_MULTISAMPLE);
+        String info = glRenderer;
+        java.awt.EventQueue.invokeLater(() -> glInfoListener.accept(info));
+    }
+
+    @Override
+    public void paintGL() {
+        renderer.setBackground(background[0], background[1], background[2]);
+        renderer.render(camera, mode, edgeOverlay, framebufferWidth(), framebufferHeight());
+        swapBuffers();
+        paints.incrementAndGet();
+        if (mesh != null && firstPaint.getCount() > 0) {
+            firstPaint.countDown();
+            firstPaintListener.run();
+        }
+    }
+
+    @Override
+    public void paint(Graphics g) {
+        if (failed) return;
+        try {
+            render();
+        } catch (RuntimeException e) {
+            if (!multisampleFallbackTried && data.samples > 0 && context == 0) {
+                // No multisampled visual: try once more without.
+                multisampleFallbackTried = true;
+                data.samples = 0;
+                data.sampleBuffers = 0;
+                repaint();
+            } else {
+                failed = true;
+                String msg = "OpenGL 3.3 is not available: " + rootMessage(e);
+                errorListener.accept(msg);
+            }
+        }
+    }
+
+    @Override
+    public void update(Graphics g) {
+        paint(g);
+    }
+
+    private static String rootMessage(Throwable e) {
+        Throwable t = e;
+        while (t.getCause() != null) t = t.getCause();
+        return t.getMessage() != null ? t.getMessage() : t.toString();
+    }
+
+    /** Framebuffer pixels: component size times the screen's scale (HiDPI). */
+    public int framebufferWidth() {
+        return Math.max(1, (int) Math.round(getWidth() * scale()[0]));
+    }
+
+    public int framebufferHeight() {
+        return Math.max(1, (int) Math.round(getHeight() * scale()[1]));
+    }
+
+    private double[] scale() {
+        GraphicsConfiguration gc = getGraphicsConfiguration();
+        if (gc == null) return new double[] {1, 1};
+        AffineTransform t = gc.getDefaultTransform();
+        return new double[] {t.getScaleX(), t.getScaleY()};
+    }
+
+    /** Shows a mesh and frames it from the front. */
+    public void setMesh(Mesh m) {
+        mesh = m;
+        renderer.setMesh(m);
+        fit();
+    }
+
+    public void setTexture(BufferedImage image) {
+        texture = image;
+        renderer.setTexture(image);
+        repaint();
+    }
+
+    public Mesh mesh() { return mesh; }
+    public BufferedImage texture() { return texture; }
+    public ViewMode mode() { return mode; }
+    public boolean edgeOverlay() { return edgeOverlay; }
+    public OrbitCamera camera() { return camera; }
+    public String glRenderer() { return glRenderer; }
+
+    public void setMode(ViewMode m) {
+        mode = m;
+        repaint();
+    }
+
+    public void setEdgeOverlay(boolean on) {
+        edgeOverlay = on;
+        repaint();
+    }
+
+    public void setBackgroundColour(java.awt.Color c) {
+        float[] f = c.getRGBColorComponents(null);
+        System.arraycopy(f, 0, background, 0, 3);
+        repaint();
+    }
+
+    /** Frames the mesh's bounding sphere from the front. */
+    public void fit() {
+        if (mesh != null && mesh.vertexCount() > 0) {
+            double[] p = mesh.positions();
+            Vector3f min = new Vector3f(Float.MAX_VALUE), max = new Vector3f(-Float.MAX_VALUE);
+            for (int i = 0; i < p.length; i += 3) {
+                min.min(new Vector3f((float) p[i], (float) p[i + 1], (float) p[i + 2]));
+                max.max(new Vector3f((float) p[i], (float) p[i + 1], (float) p[i + 2]));
+            }
+            Vector3f centre = new Vector3f(min).add(max).mul(0.5f);
+            camera.fit(centre, max.distance(min) / 2);
+        }
+        repaint();
+    }
+
+    /** Runs a camera change and redraws. */
+    public void moveCamera(Consumer<OrbitCamera> change) {
+        change.accept(camera);
+        repaint();
+    }
+
+    /** How many frames have been drawn (for tests and timing). */
+    public int paintCount() { return paints.get(); }
+    /** Released after the first frame that showed a mesh. */
+    public CountDownLatch firstPaint() { return firstPaint; }
+
+    public void onGlInfo(Consumer<String> l) { glInfoListener = l; }
+    public void onError(Consumer<String> l) { errorListener = l; }
+    /** Runs (in the painting thread) after the first frame that showed a mesh. */
+    public void onFirstPaint(Runnable r) { firstPaintListener = r; }
+
+    /** Draws the current view into an image of the framebuffer's size (for Export → screenshot). */
+    public BufferedImage snapshot() throws Exception {
+        int w = framebufferWidth(), h = framebufferHeight();
+        return executeInContext(() -> {
+            renderer.render(camera, mode, edgeOverlay, w, h);
+            ByteBuffer px = MemoryUtil.memAlloc(w * h * 4);
+            try {
+                glPixelStorei(GL_PACK_ALIGNMENT, 1);
+                glReadBuffer(GL_BACK);
+                glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
+                BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        int i = 4 * ((h - 1 - y) * w + x);
+                        img.setRGB(x, y, (px.get(i) & 255) << 16 | (px.get(i + 1) & 255) << 8 | (px.get(i + 2) & 255));
+                    }
+                }
+                return img;
+            } finally {
+                MemoryUtil.memFree(px);
+                repaint();
+            }
+        });
+    }
+}

@@ -1,0 +1,159 @@
+package org.facefit.ui;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.GraphicsConfiguration;
+import java.awt.Rectangle;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.List;
+import javax.swing.JFrame;
+import javax.swing.JMenuBar;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.SwingUtilities;
+import org.facefit.mesh.Mesh;
+
+/**
+ * FaceFit's main window: the 3D view, the menus (File, View, Help) and the status bar. It holds
+ * what is shown (a mesh and a texture, each with its name); reading files goes through
+ * {@link BackgroundLoad}. Event thread only.
+ */
+public final class MainWindow extends JFrame {
+    private final GLView view = new GLView();
+    private final StatusBar status = new StatusBar();
+    private final RecentFiles recent = new RecentFiles(Theme.prefs());
+    private final FileMenu fileMenu;
+    private final ViewMenu viewMenu;
+    private String meshName = "no mesh";
+    private String textureName = "no texture";
+    private Theme theme;
+
+    public MainWindow(Theme theme) {
+        super("FaceFit");
+        this.theme = theme;
+        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        JPanel content = new JPanel(new BorderLayout());
+        content.setFocusable(true);
+        // The canvas is heavyweight; keeping the focus on Swing lets the menu accelerators (1/2/3, W, S,
+        // T, F) reach the menus.
+        view.setFocusable(false);
+        content.add(view, BorderLayout.CENTER);
+        content.add(status, BorderLayout.SOUTH);
+        setContentPane(content);
+        fileMenu = new FileMenu(this);
+        viewMenu = new ViewMenu(this);
+        JMenuBar bar = new JMenuBar();
+        bar.add(fileMenu.menu());
+        bar.add(viewMenu.menu());
+        bar.add(new HelpMenu(this).menu());
+        setJMenuBar(bar);
+        FileDrop drop = new FileDrop(this);
+        setTransferHandler(drop);
+        drop.installOn(view);
+        view.onGlInfo(status::showGl);
+        view.onError(msg -> SwingUtilities.invokeLater(() -> {
+            status.message(msg);
+            showError("3D view unavailable", msg);
+        }));
+        view.setBackgroundColour(theme.viewBackground);
+        addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosed(WindowEvent e) {
+                view.disposeCanvas();
+            }
+        });
+        sizeToScreen();
+    }
+
+    /** 70 % of the screen's usable area, centred, never smaller than 800 × 560. */
+    private void sizeToScreen() {
+        setMinimumSize(new Dimension(800, 560));
+        GraphicsConfiguration gc = getGraphicsConfiguration();
+        Rectangle screen = gc.getBounds();
+        java.awt.Insets in = getToolkit().getScreenInsets(gc);
+        int w = screen.width - in.left - in.right, h = screen.height - in.top - in.bottom;
+        setSize(Math.max(800, (int) (w * 0.7)), Math.max(560, (int) (h * 0.7)));
+        setLocationRelativeTo(null);
+    }
+
+    /** Shows a mesh that is already in memory. */
+    public void showMesh(Mesh mesh, String name) {
+        meshName = name;
+        view.setMesh(mesh);
+        status.showMesh(name, mesh);
+        updateTitle();
+    }
+
+    public void showTexture(BufferedImage image, String name) {
+        textureName = name;
+        view.setTexture(image);
+        status.showTexture(name, image.getWidth(), image.getHeight());
+        if (view.mode() != ViewMode.TEXTURED) setMode(ViewMode.TEXTURED);
+    }
+
+    private void updateTitle() {
+        setTitle("FaceFit — " + meshName);
+    }
+
+    /** Opens each file as a mesh or a texture by its extension. */
+    public void open(List<Path> files) {
+        for (Path f : files) {
+            if (FileKinds.isMesh(f)) openMesh(f);
+            else if (FileKinds.isImage(f)) openTexture(f);
+            else showError("Cannot open file", f + ": not a mesh (.obj, .ply) or an image (.png, .jpg, .jpeg, .bmp)");
+        }
+    }
+
+    public BackgroundLoad<Mesh> openMesh(Path file) {
+        return BackgroundLoad.start(this, file, FileReaders::mesh, m -> {
+            showMesh(m, file.getFileName().toString());
+            recent.add(file);
+            fileMenu.refreshRecent();
+            status.message("Opened " + file.getFileName());
+        });
+    }
+
+    public BackgroundLoad<BufferedImage> openTexture(Path file) {
+        return BackgroundLoad.start(this, file, FileReaders::image, img -> {
+            showTexture(img, file.getFileName().toString());
+            recent.add(file);
+            fileMenu.refreshRecent();
+            status.message("Opened " + file.getFileName());
+        });
+    }
+
+    public void setMode(ViewMode mode) {
+        view.setMode(mode);
+        viewMenu.selectMode(mode);
+        status.message(mode.label());
+    }
+
+    public void setTheme(Theme t) {
+        theme = t;
+        t.remember();
+        t.install();
+        view.setBackgroundColour(t.viewBackground);
+        viewMenu.selectTheme(t);
+    }
+
+    /** A one-line problem for the user; never a stack trace. */
+    public void showError(String title, String message) {
+        if (Boolean.getBoolean("facefit.noDialogs")) {
+            status.message(message);
+            return;
+        }
+        JOptionPane.showMessageDialog(this, message, title, JOptionPane.ERROR_MESSAGE);
+    }
+
+    public GLView view() { return view; }
+    StatusBar status() { return status; }
+    RecentFiles recent() { return recent; }
+    Theme theme() { return theme; }
+    String meshName() { return meshName; }
+    String textureName() { return textureName; }
+    ViewMenu viewMenu() { return viewMenu; }
+    FileMenu fileMenu() { return fileMenu; }
+}

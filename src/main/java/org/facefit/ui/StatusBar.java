@@ -1,0 +1,90 @@
+package org.facefit.ui;
+
+import java.awt.FlowLayout;
+import javax.swing.BorderFactory;
+import javax.swing.Box;
+import javax.swing.BoxLayout;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JSeparator;
+import javax.swing.SwingConstants;
+import org.facefit.mesh.Mesh;
+
+/** The strip under the view: mesh and texture in use, the GL renderer, progress and messages. */
+final class StatusBar extends JPanel {
+    private final JLabel mesh = new JLabel("no mesh");
+    private final JLabel texture = new JLabel("no texture");
+    private final JLabel gl = new JLabel("OpenGL: starting");
+    private final JLabel message = new JLabel(" ");
+    private final JProgressBar progress = new JProgressBar();
+    private int busy;
+
+    StatusBar() {
+        setLayout(new BoxLayout(this, BoxLayout.X_AXIS));
+        setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
+        progress.setIndeterminate(true);
+        progress.setVisible(false);
+        progress.setMaximumSize(new java.awt.Dimension(120, 14));
+        add(mesh);
+        add(separator());
+        add(texture);
+        add(separator());
+        add(message);
+        add(Box.createHorizontalGlue());
+        add(progress);
+        add(Box.createHorizontalStrut(8));
+        add(gl);
+        mesh.setName("status.mesh");
+        texture.setName("status.texture");
+        message.setName("status.message");
+        gl.setName("status.gl");
+    }
+
+    private static JPanel separator() {
+        JPanel p = new JPanel(new FlowLayout(FlowLayout.CENTER, 6, 0));
+        p.setOpaque(false);
+        JSeparator s = new JSeparator(SwingConstants.VERTICAL);
+        s.setPreferredSize(new java.awt.Dimension(2, 14));
+        p.add(s);
+        p.setMaximumSize(p.getPreferredSize());
+        return p;
+    }
+
+    void showMesh(String name, Mesh m) {
+        mesh.setText(String.format("%s — %,d vertices, %,d triangles", name, m.vertexCount(), m.triangleCount()));
+    }
+
+    void showTexture(String name, int width, int height) {
+        texture.setText(String.format("%s — %d × %d", name, width, height));
+    }
+
+    void showGl(String renderer) {
+        // "llvmpipe (LLVM 15.0.6, 256 bits) (OpenGL 4.5 (Core Profile) Mesa 22.3.6)" → "llvmpipe"
+        int cut = renderer.indexOf(" (");
+        gl.setText(cut > 0 ? renderer.substring(0, cut) : renderer);
+        gl.setToolTipText(renderer);
+    }
+
+    void message(String text) {
+        message.setText(text == null || text.isEmpty() ? " " : text);
+    }
+
+    /** Shows a running task; calls nest. */
+    void startBusy(String what) {
+        busy++;
+        progress.setVisible(true);
+        message(what);
+        revalidate();
+    }
+
+    void endBusy() {
+        busy = Math.max(0, busy - 1);
+        progress.setVisible(busy > 0);
+        revalidate();
+    }
+
+    String meshText() { return mesh.getText(); }
+    String textureText() { return texture.getText(); }
+    String messageText() { return message.getText(); }
+}
