@@ -10,6 +10,10 @@ import javax.swing.SwingUtilities;
  * a double-click resets to the fitted front view.
  */
 final class CameraMouse extends MouseAdapter {
+    /** A drag across the whole view height turns the head by this much. */
+    static final double RADIANS_PER_HEIGHT = Math.PI;
+    /** Each wheel notch changes the distance by this factor. */
+    static final double ZOOM_PER_NOTCH = 1.1;
     private final GLView view;
     private int lastX, lastY;
     private boolean panning;
@@ -33,18 +37,18 @@ final class CameraMouse extends MouseAdapter {
         lastY = e.getY();
         int h = view.getHeight();
         view.moveCamera(c -> {
-            if (panning) c.pan(dx, dy, h);
-            else c.orbit(dx, dy, h);
+            if (panning) c.panPixels(dx, dy, h);
+            else c.orbit(-dx * RADIANS_PER_HEIGHT / Math.max(1, h), dy * RADIANS_PER_HEIGHT / Math.max(1, h));
         });
     }
 
     @Override
     public void mouseWheelMoved(MouseWheelEvent e) {
-        view.moveCamera(c -> c.zoom(e.getPreciseWheelRotation()));
+        view.moveCamera(c -> c.zoom(Math.pow(ZOOM_PER_NOTCH, e.getPreciseWheelRotation())));
     }
 
     @Override
     public void mouseClicked(MouseEvent e) {
-        if (e.getClickCount() == 2 && SwingUtilities.isLeftMouseButton(e)) view.moveCamera(OrbitCamera::reset);
+        if (e.getClickCount() == 2 && SwingUtilities.isLeftMouseButton(e)) view.fit();
     }
 }

@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
+import org.facefit.image.ImageFiles;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshFormatException;
 import org.facefit.mesh.io.ObjReader;
@@ -29,14 +30,7 @@ final class FileReaders {
 
     static BufferedImage image(Path file) throws IOException {
         checkReadable(file);
-        BufferedImage img;
-        try (InputStream in = Files.newInputStream(file)) {
-            img = ImageIO.read(in);
-        } catch (IOException e) {
-            throw new IOException(file + ": the image data is damaged (" + e.getMessage() + ")", e);
-        }
-        if (img == null) throw new IOException(file + ": not an image FaceFit can read (PNG, JPEG or BMP)");
-        return img;
+        return ImageFiles.toBufferedImage(ImageFiles.read(file));
     }
 
     static BufferedImage image(InputStream in, String name) throws IOException {

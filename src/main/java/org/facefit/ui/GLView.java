@@ -12,7 +12,9 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import org.facefit.mesh.Mesh;
-import org.joml.Vector3f;
+import org.facefit.render.Bounds;
+import org.facefit.render.Camera;
+import org.facefit.render.SceneRenderer;
 import org.lwjgl.opengl.GL;
 import org.lwjgl.opengl.awt.AWTGLCanvas;
 import org.lwjgl.opengl.awt.GLData;
@@ -22,11 +24,15 @@ import org.lwjgl.system.MemoryUtil;
  * The 3D view: an OpenGL 3.3 core canvas drawn on demand. Nothing draws in a loop; every change
  * (mesh, texture, mode, camera) calls {@link #repaint()}, and AWT's paint calls {@link #render()}.
  * The framebuffer is sized from the component size times the screen's scale factors, so HiDPI screens
- * get full-resolution pixels. All methods are for the event thread.
+ * get full-resolution pixels. Drawing is the shared {@link SceneRenderer}; the camera is a
+ * {@link Camera}. All methods are for the event thread.
  */
 public final class GLView extends AWTGLCanvas {
-    private final StopgapRenderer renderer = new StopgapRenderer();
-    private final OrbitCamera camera = new OrbitCamera();
+    /** The fitted bounding sphere is loose around a head; come this much closer after a fit. */
+    static final double FIT_TIGHTEN = 0.8;
+    private final SceneRenderer renderer = new SceneRenderer();
+    private final Camera camera = new Camera();
+    private Bounds bounds;
     private final AtomicInteger paints = new AtomicInteger();
     private final CountDownLatch firstPaint = new CountDownLatch(1);
     private ViewMode mode = ViewMode.TEXTURED;
@@ -39,7 +45,6 @@ public final class GLView extends AWTGLCanvas {
     private Runnable firstPaintListener = () -> { };
     private boolean multisampleFallbackTried;
     private boolean failed;
-    private final float[] background = {0.93f, 0.94f, 0.95f};
 
     public GLView() {
         super(glData(4));
@@ -69,6 +74,8 @@ public final class GLView extends AWTGLCanvas {
         GL.createCapabilities();
         glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
         renderer.init();
+        renderer.setMode(mode.renderMode());
+        renderer.setWireframeOverlay(edgeOverlay);
         if (effective.samples > 0) glEnable(GL_MULTISAMPLE);
         String info = glRenderer;
         java.awt.EventQueue.invokeLater(() -> glInfoListener.accept(info));
@@ -76,8 +83,7 @@ public final class GLView extends AWTGLCanvas {
 
     @Override
     public void paintGL() {
-        renderer.setBackground(background[0], background[1], background[2]);
-        renderer.render(camera, mode, edgeOverlay, framebufferWidth(), framebufferHeight());
+        renderer.render(camera, framebufferWidth(), framebufferHeight());
         swapBuffers();
         paints.incrementAndGet();
         if (mesh != null && firstPaint.getCount() > 0) {
@@ -136,6 +142,7 @@ public final class GLView extends AWTGLCanvas {
     /** Shows a mesh and frames it from the front. */
     public void setMesh(Mesh m) {
         mesh = m;
+        bounds = null;
         renderer.setMesh(m);
         fit();
     }
@@ -150,42 +157,50 @@ public final class GLView extends AWTGLCanvas {
     public BufferedImage texture() { return texture; }
     public ViewMode mode() { return mode; }
     public boolean edgeOverlay() { return edgeOverlay; }
-    public OrbitCamera camera() { return camera; }
+    public Camera camera() { return camera; }
     public String glRenderer() { return glRenderer; }
 
     public void setMode(ViewMode m) {
         mode = m;
+        renderer.setMode(m.renderMode());
         repaint();
     }
 
     public void setEdgeOverlay(boolean on) {
         edgeOverlay = on;
+        renderer.setWireframeOverlay(on);
         repaint();
     }
 
-    public void setBackgroundColour(java.awt.Color c) {
-        float[] f = c.getRGBColorComponents(null);
-        System.arraycopy(f, 0, background, 0, 3);
+    /** The background gradient, top and bottom (0xRRGGBB). */
+    public void setBackgroundGradient(int top, int bottom) {
+        renderer.setBackground(top, bottom);
         repaint();
     }
 
-    /** Frames the mesh's bounding sphere from the front. */
+    /** Frames the mesh from the front. */
     public void fit() {
+        camera.preset(Camera.Preset.FRONT);
+        refit();
+    }
+
+    /** Recentres on the mesh and frames it, keeping the direction of view. */
+    public void refit() {
         if (mesh != null && mesh.vertexCount() > 0) {
-            double[] p = mesh.positions();
-            Vector3f min = new Vector3f(Float.MAX_VALUE), max = new Vector3f(-Float.MAX_VALUE);
-            for (int i = 0; i < p.length; i += 3) {
-                min.min(new Vector3f((float) p[i], (float) p[i + 1], (float) p[i + 2]));
-                max.max(new Vector3f((float) p[i], (float) p[i + 1], (float) p[i + 2]));
-            }
-            Vector3f centre = new Vector3f(min).add(max).mul(0.5f);
-            camera.fit(centre, max.distance(min) / 2);
+            if (bounds == null) bounds = Bounds.of(mesh);
+            camera.fit(bounds).zoom(FIT_TIGHTEN);
         }
         repaint();
     }
 
+    /** Turns to a preset and frames the mesh. */
+    public void preset(Camera.Preset p) {
+        camera.preset(p);
+        refit();
+    }
+
     /** Runs a camera change and redraws. */
-    public void moveCamera(Consumer<OrbitCamera> change) {
+    public void moveCamera(Consumer<Camera> change) {
         change.accept(camera);
         repaint();
     }
@@ -204,7 +219,7 @@ public final class GLView extends AWTGLCanvas {
     public BufferedImage snapshot() throws Exception {
         int w = framebufferWidth(), h = framebufferHeight();
         return executeInContext(() -> {
-            renderer.render(camera, mode, edgeOverlay, w, h);
+            renderer.render(camera, w, h);
             ByteBuffer px = MemoryUtil.memAlloc(w * h * 4);
             try {
                 glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -58,7 +58,7 @@ public final class MainWindow extends JFrame {
             status.message(msg);
             showError("3D view unavailable", msg);
         }));
-        view.setBackgroundColour(theme.viewBackground);
+        view.setBackgroundGradient(theme.viewTop, theme.viewBottom);
         addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosed(WindowEvent e) {
@@ -135,7 +135,7 @@ public final class MainWindow extends JFrame {
         theme = t;
         t.remember();
         t.install();
-        view.setBackgroundColour(t.viewBackground);
+        view.setBackgroundGradient(t.viewTop, t.viewBottom);
         viewMenu.selectTheme(t);
     }
 

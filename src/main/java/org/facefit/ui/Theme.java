@@ -3,19 +3,23 @@ package org.facefit.ui;
 import com.formdev.flatlaf.FlatDarkLaf;
 import com.formdev.flatlaf.FlatLaf;
 import com.formdev.flatlaf.FlatLightLaf;
-import java.awt.Color;
 import java.util.prefs.Preferences;
+import org.facefit.render.SceneRenderer;
 
 /** Light or dark FlatLaf, remembered in the user's preferences. */
 enum Theme {
-    LIGHT(new Color(0xEC, 0xEE, 0xF1)), DARK(new Color(0x2B, 0x2D, 0x31));
+    LIGHT(0x8A94A3, 0x4C5461), DARK(SceneRenderer.DEFAULT_BACKGROUND_TOP, SceneRenderer.DEFAULT_BACKGROUND_BOTTOM);
 
     private static final String KEY = "theme";
-    /** The 3D view's background for this theme. */
-    final Color viewBackground;
+    /**
+     * The 3D view's background gradient for this theme, top and bottom (0xRRGGBB). Mid-grey even in the
+     * light theme: the renderer draws wireframe-only edges light, and a light head needs contrast.
+     */
+    final int viewTop, viewBottom;
 
-    Theme(Color viewBackground) {
-        this.viewBackground = viewBackground;
+    Theme(int viewTop, int viewBottom) {
+        this.viewTop = viewTop;
+        this.viewBottom = viewBottom;
     }
 
     static Theme remembered() {

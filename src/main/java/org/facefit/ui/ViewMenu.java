@@ -3,13 +3,13 @@ package org.facefit.ui;
 import java.awt.event.KeyEvent;
 import java.util.EnumMap;
 import java.util.Map;
-import java.util.function.Consumer;
 import javax.swing.ButtonGroup;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.JRadioButtonMenuItem;
 import javax.swing.KeyStroke;
+import org.facefit.render.Camera;
 
 /**
  * View: drawing mode (S shaded, T textured, W wireframe), the wireframe overlay, camera presets
@@ -40,11 +40,11 @@ final class ViewMenu {
         overlay.addActionListener(e -> window.view().setEdgeOverlay(overlay.isSelected()));
         menu.add(overlay);
         menu.addSeparator();
-        menu.add(camera("Front", KeyEvent.VK_1, OrbitCamera::front));
-        menu.add(camera("Side", KeyEvent.VK_2, OrbitCamera::side));
-        menu.add(camera("Three-quarter", KeyEvent.VK_3, OrbitCamera::threeQuarter));
-        menu.add(camera("Fit to view", KeyEvent.VK_F, OrbitCamera::refit));
-        menu.add(camera("Reset camera", KeyEvent.VK_R, OrbitCamera::reset));
+        menu.add(camera("Front", KeyEvent.VK_1, () -> window.view().preset(Camera.Preset.FRONT)));
+        menu.add(camera("Side", KeyEvent.VK_2, () -> window.view().preset(Camera.Preset.LEFT_SIDE)));
+        menu.add(camera("Three-quarter", KeyEvent.VK_3, () -> window.view().preset(Camera.Preset.THREE_QUARTER)));
+        menu.add(camera("Fit to view", KeyEvent.VK_F, () -> window.view().refit()));
+        menu.add(camera("Reset camera", KeyEvent.VK_R, () -> window.view().fit()));
         menu.addSeparator();
         ButtonGroup tg = new ButtonGroup();
         for (Theme t : Theme.values()) {
@@ -56,10 +56,10 @@ final class ViewMenu {
         }
     }
 
-    private JMenuItem camera(String text, int key, Consumer<OrbitCamera> change) {
+    private JMenuItem camera(String text, int key, Runnable change) {
         JMenuItem i = new JMenuItem(text);
         i.setAccelerator(KeyStroke.getKeyStroke(key, 0));
-        i.addActionListener(e -> window.view().moveCamera(change));
+        i.addActionListener(e -> change.run());
         return i;
     }
 

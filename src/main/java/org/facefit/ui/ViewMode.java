@@ -1,5 +1,7 @@
 package org.facefit.ui;
 
+import org.facefit.render.SceneRenderer;
+
 /** How the 3D view draws the head: lit grey surface, photo texture, or triangle edges only. */
 public enum ViewMode {
     SHADED("Shaded"), TEXTURED("Textured"), WIREFRAME("Wireframe");
@@ -12,5 +14,9 @@ public enum ViewMode {
 
     public String label() {
         return label;
+    }
+
+    SceneRenderer.Mode renderMode() {
+        return SceneRenderer.Mode.valueOf(name());
     }
 }

@@ -2,7 +2,6 @@ package org.facefit.ui;
 
 import static org.junit.jupiter.api.Assertions.*;
 
-import java.awt.Color;
 import java.awt.EventQueue;
 import java.awt.Point;
 import java.awt.Rectangle;
@@ -14,6 +13,7 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import org.facefit.render.Camera;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
@@ -31,7 +31,11 @@ import org.junit.jupiter.api.io.TempDir;
 @Tag("window")
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
 class MainWindowTest {
-    /** Sum of |ΔR|+|ΔG|+|ΔB| (0..765) above which a pixel is not the view's background. */
+    /**
+     * Sum of |ΔR|+|ΔG|+|ΔB| (0..765) above which a pixel is not the view's background. The background is
+     * a vertical gradient, so each pixel is compared with the leftmost pixel of its row (which the
+     * fitted head never reaches).
+     */
     static final int TOL_BACKGROUND = 24;
     /** The head, seen from the front and fitted, covers at least this share of the canvas … */
     static final double MIN_HEAD_SHARE = 0.10;
@@ -71,13 +75,12 @@ class MainWindowTest {
     void defaultHeadIsDrawnTexturedInTheCanvas() throws Exception {
         BufferedImage shot = settleAndCaptureWindow("main-window.png");
         BufferedImage canvas = canvasPart(shot);
-        Color bg = on(() -> window.theme().viewBackground);
-        double head = share(canvas, p -> differs(p, bg));
+        double head = headShare(canvas);
         assertTrue(head >= MIN_HEAD_SHARE, "head covers " + head + " of the canvas");
         assertTrue(1 - head >= MIN_BACKGROUND_SHARE, "background left: " + (1 - head));
         // The centre of the canvas is the head, not background (the fit centres it).
         int cx = canvas.getWidth() / 2, cy = canvas.getHeight() / 2;
-        assertTrue(differs(canvas.getRGB(cx, cy), bg), "centre pixel is background");
+        assertTrue(differs(canvas.getRGB(cx, cy), canvas.getRGB(0, cy)), "centre pixel is background");
         // With the head's own (MakeHuman atlas) UVs the photo's grey shuttle lands on the face, so colour
         // is no test here; shadedMenuItemSwitchesToGreyShading and aTextureFileRecoloursTheHead check
         // that the texture is what is drawn.
@@ -94,9 +97,8 @@ class MainWindowTest {
         assertEquals(ViewMode.SHADED, on(() -> window.view().mode()));
         BufferedImage after = canvasPart(settleAndCaptureWindow("main-window-shaded.png"));
         assertTrue(meanChange(before, after) > MIN_MEAN_CHANGE, "switching to shaded did not change the picture");
-        Color bg = on(() -> window.theme().viewBackground);
-        double head = share(after, p -> differs(p, bg));
-        double grey = share(after, p -> differs(p, bg) && chroma(p) < TOL_GREY_CHROMA) / head;
+        double head = headShare(after);
+        double grey = share(after, (p, bg) -> differs(p, bg) && chroma(p) < TOL_GREY_CHROMA) / head;
         assertTrue(grey >= MIN_GREY_SHARE, "shaded head is not grey: " + grey);
     }
 
@@ -107,25 +109,25 @@ class MainWindowTest {
         BufferedImage wire = canvasPart(settleAndCaptureWindow("main-window-wireframe.png"));
         clickViewItem("Shaded");
         BufferedImage shaded = canvasPart(settleAndCaptureWindow(null));
-        Color bg = on(() -> window.theme().viewBackground);
         // Edges are thin: more background than in the filled, shaded picture, but not all of it.
-        double wireHead = share(wire, p -> differs(p, bg)), shadedHead = share(shaded, p -> differs(p, bg));
+        double wireHead = headShare(wire), shadedHead = headShare(shaded);
         assertTrue(wireHead < shadedHead, "wireframe " + wireHead + " vs shaded " + shadedHead);
         assertTrue(wireHead > 0, "no edges drawn");
-        assertEquals(ViewMode.WIREFRAME, ViewMode.valueOf("WIREFRAME"));
+        assertEquals(ViewMode.SHADED, on(() -> window.view().mode()));
     }
 
     @Test
     @Order(4)
     void presetsMoveTheCamera() throws Exception {
         clickViewItem("Side");
-        assertEquals(90, on(() -> window.view().camera().yawDegrees()), TOL_DEGREES);
+        assertEquals(Camera.Preset.LEFT_SIDE.yawDegrees(), yawDegrees(), TOL_DEGREES);
         BufferedImage side = canvasPart(settleAndCaptureWindow("main-window-side.png"));
         clickViewItem("Three-quarter");
-        assertEquals(45, on(() -> window.view().camera().yawDegrees()), TOL_DEGREES);
+        assertEquals(Camera.Preset.THREE_QUARTER.yawDegrees(), yawDegrees(), TOL_DEGREES);
+        assertEquals(Camera.Preset.THREE_QUARTER.pitchDegrees(), Math.toDegrees(on(() -> window.view().camera().pitch())), TOL_DEGREES);
         clickViewItem("Front");
-        assertEquals(0, on(() -> window.view().camera().yawDegrees()), TOL_DEGREES);
-        assertEquals(0, on(() -> window.view().camera().pitchDegrees()), TOL_DEGREES);
+        assertEquals(0, yawDegrees(), TOL_DEGREES);
+        assertEquals(0, Math.toDegrees(on(() -> window.view().camera().pitch())), TOL_DEGREES);
         BufferedImage front = canvasPart(settleAndCaptureWindow(null));
         assertTrue(meanChange(side, front) > MIN_MEAN_CHANGE, "side and front views look the same");
     }
@@ -142,9 +144,8 @@ class MainWindowTest {
         waitUntil(() -> on(() -> window.textureName()).equals("green.png"));
         assertEquals(ViewMode.TEXTURED, on(() -> window.view().mode()));
         BufferedImage shot = canvasPart(settleAndCaptureWindow("main-window-green.png"));
-        Color bg = on(() -> window.theme().viewBackground);
-        double head = share(shot, p -> differs(p, bg));
-        double greenish = share(shot, p -> differs(p, bg) && ((p >> 8) & 255) > 2 * ((p >> 16) & 255) + 10
+        double head = headShare(shot);
+        double greenish = share(shot, (p, bg) -> differs(p, bg) && ((p >> 8) & 255) > 2 * ((p >> 16) & 255) + 10
                 && ((p >> 8) & 255) > 2 * (p & 255) + 10) / head;
         assertTrue(greenish > MIN_TEXTURED_SHARE, "green share of the head: " + greenish);
         assertTrue(on(() -> window.status().textureText()).startsWith("green.png — 64 × 64"));
@@ -180,6 +181,10 @@ class MainWindowTest {
         if (err[0] != null) throw err[0];
         @SuppressWarnings("unchecked") T t = (T) r[0];
         return t;
+    }
+
+    static double yawDegrees() throws Exception {
+        return Math.toDegrees(on(() -> window.view().camera().yaw()));
     }
 
     static void waitUntil(Callable<Boolean> condition) throws Exception {
@@ -227,10 +232,19 @@ class MainWindowTest {
         return windowShot.getSubimage(c.x, c.y, c.width, c.height);
     }
 
-    static boolean differs(int rgb, Color bg) {
-        int d = Math.abs(((rgb >> 16) & 255) - bg.getRed()) + Math.abs(((rgb >> 8) & 255) - bg.getGreen())
-                + Math.abs((rgb & 255) - bg.getBlue());
+    static boolean differs(int rgb, int bg) {
+        int d = Math.abs(((rgb >> 16) & 255) - ((bg >> 16) & 255)) + Math.abs(((rgb >> 8) & 255) - ((bg >> 8) & 255))
+                + Math.abs((rgb & 255) - (bg & 255));
         return d > TOL_BACKGROUND;
+    }
+
+    /** A test of a pixel against its row's background. */
+    interface PixelTest {
+        boolean test(int rgb, int rowBackground);
+    }
+
+    static double headShare(BufferedImage img) {
+        return share(img, MainWindowTest::differs);
     }
 
     static int chroma(int rgb) {
@@ -238,9 +252,12 @@ class MainWindowTest {
         return Math.max(r, Math.max(g, b)) - Math.min(r, Math.min(g, b));
     }
 
-    static double share(BufferedImage img, java.util.function.IntPredicate test) {
+    static double share(BufferedImage img, PixelTest test) {
         long n = 0;
-        for (int y = 0; y < img.getHeight(); y++) for (int x = 0; x < img.getWidth(); x++) if (test.test(img.getRGB(x, y))) n++;
+        for (int y = 0; y < img.getHeight(); y++) {
+            int bg = img.getRGB(0, y);
+            for (int x = 0; x < img.getWidth(); x++) if (test.test(img.getRGB(x, y), bg)) n++;
+        }
         return n / (double) (img.getWidth() * img.getHeight());
     }
 
