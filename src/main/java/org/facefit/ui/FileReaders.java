@@ -4,12 +4,15 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
+import java.util.Optional;
+import org.facefit.mesh.Material;
+import org.facefit.mesh.Mesh;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.facefit.image.ImageFiles;
-import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshFormatException;
+import org.facefit.mesh.io.MeshReadResult;
 import org.facefit.mesh.io.ObjReader;
 
 /**
@@ -20,10 +23,10 @@ final class FileReaders {
     private FileReaders() {
     }
 
-    static Mesh mesh(Path file) throws IOException {
+    static MeshReadResult mesh(Path file) throws IOException {
         checkReadable(file);
         return switch (FileKinds.extension(file)) {
-            case "obj" -> ObjReader.read(file);
+            case "obj" -> ObjReader.readWithWarnings(file);
             default -> throw MeshFormatException.inFile(file.toString(), "not a mesh format FaceFit reads here (.obj)");
         };
     }
@@ -37,6 +40,17 @@ final class FileReaders {
         BufferedImage img = ImageIO.read(in);
         if (img == null) throw new IOException(name + ": not an image FaceFit can read");
         return img;
+    }
+
+    /** The first material texture of a mesh read from {@code objFile} that exists on disk. */
+    static Optional<Path> materialTexture(Mesh mesh, Path objFile) {
+        Path dir = objFile.toAbsolutePath().getParent();
+        for (Material m : mesh.materials()) {
+            if (m.diffuseTexture() == null || dir == null) continue;
+            Path t = dir.resolve(m.diffuseTexture().replace('\\', '/'));
+            if (Files.isRegularFile(t)) return Optional.of(t);
+        }
+        return Optional.empty();
     }
 
     private static void checkReadable(Path file) throws IOException {

@@ -15,6 +15,7 @@ import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.SwingUtilities;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshReadResult;
 
 /**
  * FaceFit's main window: the 3D view, the menus (File, View, Help) and the status bar. It holds
@@ -107,12 +108,15 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    public BackgroundLoad<Mesh> openMesh(Path file) {
-        return BackgroundLoad.start(this, file, FileReaders::mesh, m -> {
-            showMesh(m, file.getFileName().toString());
+    /** Reads a mesh in the background; its material's texture (MTL {@code map_Kd}) comes with it. */
+    public BackgroundLoad<MeshReadResult> openMesh(Path file) {
+        return BackgroundLoad.start(this, file, FileReaders::mesh, r -> {
+            showMesh(r.mesh(), file.getFileName().toString());
             recent.add(file);
             fileMenu.refreshRecent();
-            status.message("Opened " + file.getFileName());
+            List<String> w = r.warnings();
+            status.message("Opened " + file.getFileName() + (w.isEmpty() ? "" : " — " + w.size() + " warning(s): " + w.get(0)));
+            FileReaders.materialTexture(r.mesh(), file).ifPresent(this::openTexture);
         });
     }
 

@@ -166,6 +166,26 @@ class MainWindowTest {
         assertTrue(on(() -> window.status().meshText()).contains("3,260 vertices"));
     }
 
+    @Test
+    @Order(7)
+    void exportedObjReopensWithItsTextureAndAScreenshotIsSaved(@TempDir Path dir) throws Exception {
+        clickViewItem("Textured");
+        Path obj = dir.resolve("exported.obj");
+        on(() -> TexturedObjExport.write(window.view().mesh(), window.view().texture(), obj));
+        on(() -> window.openMesh(obj)).get(PAINT_TIMEOUT_S, TimeUnit.SECONDS);
+        waitUntil(() -> on(() -> window.textureName()).equals("exported.png"));
+        assertEquals("exported.obj", on(() -> window.meshName()));
+        assertTrue(on(() -> window.status().meshText()).contains("3,260 vertices"));
+
+        Path png = dir.resolve("view.png");
+        EventQueue.invokeAndWait(() -> new ExportDialog(window).screenshot(png));
+        BufferedImage shot = ImageIO.read(png.toFile());
+        assertEquals((int) on(() -> window.view().framebufferWidth()), shot.getWidth());
+        assertEquals((int) on(() -> window.view().framebufferHeight()), shot.getHeight());
+        double head = headShare(shot);
+        assertTrue(head >= MIN_HEAD_SHARE && 1 - head >= MIN_BACKGROUND_SHARE, "head share in the exported screenshot: " + head);
+    }
+
     // --- helpers ---
 
     static <T> T on(Callable<T> c) throws Exception {
