@@ -65,6 +65,7 @@ public final class FaceFitApp {
      * head and photo when there are none. Returns once the window is visible.
      */
     public static MainWindow open(List<Path> files) throws InterruptedException, InvocationTargetException {
+        timing("launch");
         CompletableFuture<Defaults> defaults = files.isEmpty()
                 ? CompletableFuture.supplyAsync(Defaults::load)
                 : CompletableFuture.completedFuture(null);
@@ -72,7 +73,9 @@ public final class FaceFitApp {
         EventQueue.invokeAndWait(() -> {
             Theme theme = themeForThisRun();
             theme.install();
+            timing("look and feel installed");
             MainWindow w = new MainWindow(theme);
+            timing("window built");
             holder[0] = w;
             w.view().onFirstPaint(() -> whenHeadDrawn(w));
             w.setVisible(true);
@@ -84,6 +87,7 @@ public final class FaceFitApp {
             if (err != null) {
                 w.showError("Could not open the default head", String.valueOf(err.getCause() != null ? err.getCause().getMessage() : err));
             } else if (d != null) {
+                timing("default head and photo read");
                 w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
                 w.status().message("Default head and photo");
@@ -123,7 +127,7 @@ public final class FaceFitApp {
         t.start();
     }
 
-    private static void timing(String what) {
+    static void timing(String what) {
         if (!Boolean.getBoolean("facefit.timing")) return;
         long ms = System.currentTimeMillis() - ManagementFactory.getRuntimeMXBean().getStartTime();
         System.err.println("facefit: " + what + " " + ms + " ms after JVM start");

@@ -73,7 +73,9 @@ public final class GLView extends AWTGLCanvas {
     public void initGL() {
         GL.createCapabilities();
         glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
+        FaceFitApp.timing("GL context created");
         renderer.init();
+        FaceFitApp.timing("renderer initialised");
         renderer.setMode(mode.renderMode());
         renderer.setWireframeOverlay(edgeOverlay);
         if (effective.samples > 0) glEnable(GL_MULTISAMPLE);

@@ -1,5 +1,6 @@
 package org.facefit.ui;
 
+import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import javax.swing.BorderFactory;
 import javax.swing.Box;
@@ -21,20 +22,31 @@ final class StatusBar extends JPanel {
     private int busy;
 
     StatusBar() {
-        setLayout(new BoxLayout(this, BoxLayout.X_AXIS));
+        // What is shown and the messages on the left (clipped when the window is narrow); progress and
+        // the GL renderer always visible on the right.
+        super(new BorderLayout());
         setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
         progress.setIndeterminate(true);
         progress.setVisible(false);
-        progress.setMaximumSize(new java.awt.Dimension(120, 14));
-        add(mesh);
-        add(separator());
-        add(texture);
-        add(separator());
-        add(message);
-        add(Box.createHorizontalGlue());
-        add(progress);
-        add(Box.createHorizontalStrut(8));
-        add(gl);
+        progress.setPreferredSize(new java.awt.Dimension(120, 14));
+        JPanel left = new JPanel();
+        left.setOpaque(false);
+        left.setLayout(new BoxLayout(left, BoxLayout.X_AXIS));
+        left.add(mesh);
+        left.add(separator());
+        left.add(texture);
+        left.add(separator());
+        left.add(message);
+        left.setMinimumSize(new java.awt.Dimension(0, 0));
+        JPanel right = new JPanel();
+        right.setOpaque(false);
+        right.setLayout(new BoxLayout(right, BoxLayout.X_AXIS));
+        right.add(Box.createHorizontalStrut(8));
+        right.add(progress);
+        right.add(Box.createHorizontalStrut(8));
+        right.add(gl);
+        add(left, BorderLayout.CENTER);
+        add(right, BorderLayout.EAST);
         mesh.setName("status.mesh");
         texture.setName("status.texture");
         message.setName("status.message");

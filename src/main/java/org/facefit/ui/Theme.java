@@ -38,7 +38,7 @@ enum Theme {
     void install() {
         if (this == DARK) FlatDarkLaf.setup();
         else FlatLightLaf.setup();
-        FlatLaf.updateUI();
+        if (java.awt.Window.getWindows().length > 0) FlatLaf.updateUI();
     }
 
     static Preferences prefs() {

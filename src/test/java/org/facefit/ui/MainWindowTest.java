@@ -186,6 +186,25 @@ class MainWindowTest {
         assertTrue(head >= MIN_HEAD_SHARE && 1 - head >= MIN_BACKGROUND_SHARE, "head share in the exported screenshot: " + head);
     }
 
+    @Test
+    @Order(8)
+    void darkThemeSwitchesTheLookAndFeelAndIsRemembered() throws Exception {
+        String saved = Theme.prefs().get("theme", null);
+        try {
+            BufferedImage light = canvasPart(settleAndCaptureWindow(null));
+            clickViewItem("Dark theme");
+            assertTrue(javax.swing.UIManager.getLookAndFeel() instanceof com.formdev.flatlaf.FlatDarkLaf);
+            assertEquals(Theme.DARK, Theme.remembered());
+            BufferedImage dark = canvasPart(settleAndCaptureWindow("main-window-dark.png"));
+            assertTrue(meanChange(light, dark) > MIN_MEAN_CHANGE, "the view background did not follow the theme");
+            clickViewItem("Light theme");
+            assertTrue(javax.swing.UIManager.getLookAndFeel() instanceof com.formdev.flatlaf.FlatLightLaf);
+        } finally {
+            if (saved == null) Theme.prefs().remove("theme");
+            else Theme.prefs().put("theme", saved);
+        }
+    }
+
     // --- helpers ---
 
     static <T> T on(Callable<T> c) throws Exception {
