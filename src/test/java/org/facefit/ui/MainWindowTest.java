@@ -205,6 +205,47 @@ class MainWindowTest {
         }
     }
 
+    @Test
+    @Order(9)
+    void realKeysAndMouseDriveTheCamera() throws Exception {
+        Rectangle canvas = on(() -> new Rectangle(window.view().getLocationOnScreen(), window.view().getSize()));
+        int cx = canvas.x + canvas.width / 2, cy = canvas.y + canvas.height / 2;
+        // Focus the window by clicking the status bar, then press 2 (side view).
+        Point status = on(() -> window.status().getLocationOnScreen());
+        robot.mouseMove(status.x + 5, status.y + 5);
+        robot.mousePress(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        robot.keyPress(java.awt.event.KeyEvent.VK_2);
+        robot.keyRelease(java.awt.event.KeyEvent.VK_2);
+        waitUntil(() -> Math.abs(yawDegrees() - Camera.Preset.LEFT_SIDE.yawDegrees()) < TOL_DEGREES);
+        // Left-drag to the right turns the head: the yaw decreases.
+        robot.mouseMove(cx, cy);
+        robot.mousePress(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 1; i <= 10; i++) {
+            robot.mouseMove(cx + 10 * i, cy);
+            robot.delay(10);
+        }
+        robot.mouseRelease(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        waitUntil(() -> yawDegrees() < Camera.Preset.LEFT_SIDE.yawDegrees() - 1);
+        // The wheel zooms: one notch away from the user moves the camera back.
+        double d0 = on(() -> window.view().camera().distance());
+        robot.mouseWheel(1);
+        waitUntil(() -> on(() -> window.view().camera().distance()) > d0);
+        // Double-click resets to the fitted front view.
+        robot.mouseMove(cx, cy);
+        robot.mousePress(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.mousePress(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        waitUntil(() -> Math.abs(yawDegrees()) < TOL_DEGREES);
+        // W switches to wireframe.
+        robot.keyPress(java.awt.event.KeyEvent.VK_W);
+        robot.keyRelease(java.awt.event.KeyEvent.VK_W);
+        waitUntil(() -> on(() -> window.view().mode()) == ViewMode.WIREFRAME);
+        clickViewItem("Textured");
+    }
+
     // --- helpers ---
 
     static <T> T on(Callable<T> c) throws Exception {
