@@ -112,7 +112,11 @@ public final class FaceFitApp {
                 Thread.sleep(500); // let the menus and status bar settle
                 Rectangle[] r = new Rectangle[1];
                 EventQueue.invokeAndWait(() -> r[0] = w.getBounds());
-                BufferedImage img = new Robot().createScreenCapture(r[0]);
+                // Device pixels on a HiDPI screen: the largest variant of the capture.
+                java.util.List<java.awt.Image> variants = new Robot().createMultiResolutionScreenCapture(r[0]).getResolutionVariants();
+                java.awt.Image best = variants.get(variants.size() - 1);
+                BufferedImage img = new BufferedImage(best.getWidth(null), best.getHeight(null), BufferedImage.TYPE_INT_RGB);
+                img.getGraphics().drawImage(best, 0, 0, null);
                 Path p = Path.of(shot);
                 if (p.toAbsolutePath().getParent() != null) Files.createDirectories(p.toAbsolutePath().getParent());
                 ImageIO.write(img, "png", p.toFile());
