@@ -35,7 +35,7 @@ public final class OffscreenContext implements AutoCloseable {
     private long window;
     private final Api api;
     private final GLCapabilities caps;
-    private final Thread owner;
+    private Thread owner;
 
     private OffscreenContext(long window, Api api, GLCapabilities caps) {
         this.window = window;
@@ -55,7 +55,7 @@ public final class OffscreenContext implements AutoCloseable {
         GLFWErrorCallback previous = glfwSetErrorCallback((code, description) ->
                 errors.add(GLFWErrorCallback.getDescription(description)));
         try {
-            List<Api> order = loadedApi != null ? List.of(loadedApi) : List.of(Api.OSMESA, Api.EGL);
+            List<Api> order = loadedApi != null ? List.of(loadedApi) : requestedOrder();
             List<String> reasons = new ArrayList<>();
             for (Api api : order) {
                 errors.clear();
@@ -72,6 +72,19 @@ public final class OffscreenContext implements AutoCloseable {
             GLFWErrorCallback cb = glfwSetErrorCallback(previous);
             if (cb != null) cb.free();
         }
+    }
+
+    /** System property choosing the context API: {@code auto} (OSMesa, then EGL), {@code osmesa} or {@code egl}. */
+    public static final String API_PROPERTY = "facefit.offscreen.api";
+
+    private static List<Api> requestedOrder() {
+        String v = System.getProperty(API_PROPERTY, "auto").trim().toLowerCase(java.util.Locale.ROOT);
+        return switch (v) {
+            case "osmesa" -> List.of(Api.OSMESA);
+            case "egl" -> List.of(Api.EGL);
+            case "auto", "" -> List.of(Api.OSMESA, Api.EGL);
+            default -> throw new GlUnavailableException(API_PROPERTY + " must be auto, osmesa or egl, got '" + v + "'");
+        };
     }
 
     private static OffscreenContext tryCreate(Api api, List<String> errors) {
@@ -128,6 +141,25 @@ public final class OffscreenContext implements AutoCloseable {
             glfwTerminate();
             return null;
         }
+    }
+
+    /**
+     * Makes the context current on the calling thread (which then owns it), e.g. when a thread pool
+     * moves work between threads. Release it on the old thread first with {@link #release()}, or just
+     * stop using that thread.
+     */
+    public synchronized void makeCurrent() {
+        if (window == 0L) throw new IllegalStateException("offscreen context is closed");
+        glfwMakeContextCurrent(window);
+        GL.setCapabilities(caps);
+        owner = Thread.currentThread();
+    }
+
+    /** Detaches the context from the calling thread. */
+    public synchronized void release() {
+        checkThread();
+        GL.setCapabilities(null);
+        glfwMakeContextCurrent(0L);
     }
 
     public Api api() { return api; }
