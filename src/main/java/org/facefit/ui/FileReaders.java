@@ -4,16 +4,16 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
-import java.util.Optional;
-import org.facefit.mesh.Material;
-import org.facefit.mesh.Mesh;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.Optional;
 import javax.imageio.ImageIO;
 import org.facefit.image.ImageFiles;
+import org.facefit.mesh.Material;
+import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshFormatException;
+import org.facefit.mesh.io.MeshIO;
 import org.facefit.mesh.io.MeshReadResult;
-import org.facefit.mesh.io.ObjReader;
 
 /**
  * Reads the files the window opens. Every failure is an {@link IOException} whose message names the
@@ -25,10 +25,7 @@ final class FileReaders {
 
     static MeshReadResult mesh(Path file) throws IOException {
         checkReadable(file);
-        return switch (FileKinds.extension(file)) {
-            case "obj" -> ObjReader.readWithWarnings(file);
-            default -> throw MeshFormatException.inFile(file.toString(), "not a mesh format FaceFit reads here (.obj)");
-        };
+        return MeshIO.readWithWarnings(file);
     }
 
     static BufferedImage image(Path file) throws IOException {

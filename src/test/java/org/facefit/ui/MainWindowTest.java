@@ -246,6 +246,31 @@ class MainWindowTest {
         clickViewItem("Textured");
     }
 
+    @Test
+    @Order(10)
+    void droppingAPlyAndAnImageOpensBoth(@TempDir Path dir) throws Exception {
+        Path ply = dir.resolve("head.ply");
+        org.facefit.mesh.io.MeshIO.write(org.facefit.data.EmbeddedData.genericHead(), ply);
+        Path red = dir.resolve("red.bmp");
+        BufferedImage r = new BufferedImage(16, 8, BufferedImage.TYPE_INT_RGB);
+        ImageIO.write(r, "bmp", red.toFile());
+        java.awt.datatransfer.Transferable files = new java.awt.datatransfer.Transferable() {
+            public java.awt.datatransfer.DataFlavor[] getTransferDataFlavors() {
+                return new java.awt.datatransfer.DataFlavor[] {java.awt.datatransfer.DataFlavor.javaFileListFlavor};
+            }
+            public boolean isDataFlavorSupported(java.awt.datatransfer.DataFlavor f) {
+                return java.awt.datatransfer.DataFlavor.javaFileListFlavor.equals(f);
+            }
+            public Object getTransferData(java.awt.datatransfer.DataFlavor f) {
+                return List.of(ply.toFile(), red.toFile());
+            }
+        };
+        assertTrue(on(() -> window.getTransferHandler().importData(new javax.swing.TransferHandler.TransferSupport(window.getRootPane(), files))));
+        waitUntil(() -> on(() -> window.meshName()).equals("head.ply") && on(() -> window.textureName()).equals("red.bmp"));
+        assertTrue(on(() -> window.status().meshText()).contains("3,260 vertices, 6,388 triangles"));
+        assertTrue(on(() -> window.status().textureText()).contains("16 × 8"));
+    }
+
     // --- helpers ---
 
     static <T> T on(Callable<T> c) throws Exception {
