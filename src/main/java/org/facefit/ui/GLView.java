@@ -46,8 +46,16 @@ public final class GLView extends AWTGLCanvas {
     private boolean multisampleFallbackTried;
     private boolean failed;
 
+    /** Multisampling asked for; without it the view falls back to none. */
+    static final int SAMPLES = 4;
+
     public GLView() {
-        super(glData(4));
+        this(SAMPLES);
+    }
+
+    /** A view asking for {@code samples} (0 = none) multisamples; if the screen has none, it retries without. */
+    GLView(int samples) {
+        super(glData(samples));
         setPreferredSize(new Dimension(640, 640));
         setMinimumSize(new Dimension(100, 100));
         CameraMouse mouse = new CameraMouse(this);
@@ -161,6 +169,10 @@ public final class GLView extends AWTGLCanvas {
     public boolean edgeOverlay() { return edgeOverlay; }
     public Camera camera() { return camera; }
     public String glRenderer() { return glRenderer; }
+    /** Multisamples of the context actually made (0 before the first paint or without MSAA). */
+    int effectiveSamples() { return effective.samples; }
+    /** Whether context creation failed with multisampling and was retried without. */
+    boolean fellBackWithoutMultisampling() { return multisampleFallbackTried; }
 
     public void setMode(ViewMode m) {
         mode = m;
