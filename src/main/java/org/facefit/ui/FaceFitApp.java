@@ -69,6 +69,8 @@ public final class FaceFitApp {
         CompletableFuture<Defaults> defaults = files.isEmpty()
                 ? CompletableFuture.supplyAsync(Defaults::load)
                 : CompletableFuture.completedFuture(null);
+        // Load LWJGL's native library and the renderer's classes while the event thread sets up Swing.
+        CompletableFuture.runAsync(FaceFitApp::warmUpGl);
         MainWindow[] holder = new MainWindow[1];
         EventQueue.invokeAndWait(() -> {
             Theme theme = themeForThisRun();
@@ -94,6 +96,16 @@ public final class FaceFitApp {
             }
         }));
         return w;
+    }
+
+    private static void warmUpGl() {
+        try {
+            Class.forName("org.lwjgl.opengl.GL", true, FaceFitApp.class.getClassLoader());
+            Class.forName("org.facefit.render.SceneRenderer", true, FaceFitApp.class.getClassLoader());
+        } catch (ClassNotFoundException | LinkageError e) {
+            // The canvas reports a missing OpenGL when it paints; nothing to do here.
+        }
+        timing("OpenGL library loaded");
     }
 
     private static Theme themeForThisRun() {
