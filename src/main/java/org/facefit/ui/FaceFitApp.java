@@ -49,7 +49,17 @@ public final class FaceFitApp {
 
     /** Opens the main window and blocks until it is closed. */
     public static void launch(List<String> files) throws InterruptedException, InvocationTargetException {
-        MainWindow w = open(files.stream().map(Path::of).toList());
+        if (java.awt.GraphicsEnvironment.isHeadless()) {
+            throw new IllegalStateException("no display to open a window on (is DISPLAY set?); "
+                    + "the headless commands are listed by ./facefit --help");
+        }
+        MainWindow w;
+        try {
+            w = open(files.stream().map(Path::of).toList());
+        } catch (InvocationTargetException e) {
+            Throwable c = e.getCause() != null ? e.getCause() : e;
+            throw new IllegalStateException(c.getMessage() != null ? c.getMessage() : c.toString(), c);
+        }
         CountDownLatch closed = new CountDownLatch(1);
         EventQueue.invokeAndWait(() -> w.addWindowListener(new java.awt.event.WindowAdapter() {
             @Override
