@@ -48,66 +48,72 @@ final class ObjLexer {
         }
     }
 
-    private int read() throws IOException {
-        if (ioPos >= ioLen) {
-            if (eof) return -1;
-            fill();
-            if (eof) return -1;
-        }
-        return io[ioPos++] & 0xFF;
-    }
-
-    private int peek() throws IOException {
-        if (ioPos >= ioLen) {
-            if (eof) return -1;
-            fill();
-            if (eof) return -1;
-        }
-        return io[ioPos] & 0xFF;
-    }
+    /** A CR was the last line end: a directly following LF belongs to it. */
+    private boolean skipLf;
 
     /** Advances to the next non-blank statement; false at the end of the input. */
     boolean next() throws IOException {
         while (true) {
             len = 0;
             line = physicalLine;
-            boolean comment = false, content = false;
-            int c;
-            while (true) {
-                c = read();
-                if (c < 0) break;
-                if (c == '\r') {
-                    if (peek() == '\n') read();
-                    c = '\n';
+            boolean comment = false, content = false, lineEnd = false;
+            // scan the I/O buffer directly (this loop is the reader's hot path)
+            while (!lineEnd) {
+                if (ioPos >= ioLen) {
+                    if (eof) break;
+                    fill();
+                    if (eof) break;
                 }
-                if (c == '\n') {
-                    physicalLine++;
-                    if (!comment && len > 0 && buf[len - 1] == '\\') {
-                        buf[len - 1] = ' '; // continuation: the statement goes on on the next line
+                byte[] b = io;
+                int p = ioPos, n = ioLen;
+                while (p < n) {
+                    int c = b[p++] & 0xFF;
+                    if (skipLf) {
+                        skipLf = false;
+                        if (c == '\n') continue;
+                    }
+                    if (c > 0x20 && c != '#' && c != 0x7F) { // ordinary printable byte
+                        if (comment) continue;
+                        if (len == buf.length) grow();
+                        buf[len++] = (byte) c;
+                        content = true;
                         continue;
                     }
-                    break;
+                    if (c == '\n' || c == '\r') {
+                        physicalLine++;
+                        if (c == '\r') skipLf = true;
+                        if (!comment && len > 0 && buf[len - 1] == '\\') {
+                            buf[len - 1] = ' '; // continuation: the statement goes on on the next line
+                            continue;
+                        }
+                        lineEnd = true;
+                        break;
+                    }
+                    if (comment) continue;
+                    if (c == '#') {
+                        comment = true;
+                    } else if (c == ' ' || c == '\t' || c == 0x0B || c == 0x0C) {
+                        if (len == buf.length) grow();
+                        buf[len++] = (byte) c;
+                    } else {
+                        ioPos = p;
+                        throw MeshFormatException.atLine(name, physicalLine,
+                                String.format("binary data (byte 0x%02X) where text was expected; not a text file?", c));
+                    }
                 }
-                if (comment) continue;
-                if (c == '#') {
-                    comment = true;
-                    continue;
-                }
-                if (c < 0x20 && c != '\t' && c != 0x0B && c != 0x0C || c == 0x7F) {
-                    throw MeshFormatException.atLine(name, physicalLine,
-                            String.format("binary data (byte 0x%02X) where text was expected; not a text file?", c));
-                }
-                if (len == MAX_STATEMENT) {
-                    throw MeshFormatException.atLine(name, line,
-                            "statement longer than " + MAX_STATEMENT + " bytes (binary data or missing line ends?)");
-                }
-                if (len == buf.length) buf = java.util.Arrays.copyOf(buf, Math.min(MAX_STATEMENT, 2 * len));
-                buf[len++] = (byte) c;
-                if (c != ' ' && c != '\t' && c != 0x0B && c != 0x0C) content = true;
+                ioPos = p;
             }
             if (content) return true;
-            if (c < 0) return false;
+            if (!lineEnd) return false; // end of input
         }
+    }
+
+    private void grow() throws MeshFormatException {
+        if (len >= MAX_STATEMENT) {
+            throw MeshFormatException.atLine(name, line,
+                    "statement longer than " + MAX_STATEMENT + " bytes (binary data or missing line ends?)");
+        }
+        buf = java.util.Arrays.copyOf(buf, Math.min(MAX_STATEMENT, 2 * buf.length));
     }
 
     static boolean isSpace(byte b) {

@@ -146,8 +146,10 @@ public final class ObjReader {
             return new String(lex.buf, s, e - s, StandardCharsets.UTF_8);
         }
 
-        private double number(String what) throws MeshFormatException {
+        private double number(String keyword, int which) throws MeshFormatException {
             double d = AsciiNumbers.parseDouble(lex.buf, ts, te);
+            if (Double.isFinite(d)) return d;
+            String what = "'" + keyword + "' value " + which; // built only for the message
             if (Double.isNaN(d)) {
                 if (AsciiNumbers.isNonFiniteWord(lex.buf, ts, te)) {
                     throw error(what + " is not a finite number: '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
@@ -163,7 +165,7 @@ public final class ObjReader {
             int k = 0;
             while (token()) {
                 if (k == max) throw error("'" + keyword + "' has more than " + max + " numbers");
-                out[k] = number("'" + keyword + "' value " + (k + 1));
+                out[k] = number(keyword, k + 1);
                 k++;
             }
             return k;

@@ -441,6 +441,7 @@ public final class PlyReader {
             if (hasCornerUv) cornerUv = new DoubleArray(capacity(e, 6));
             for (int f = 0; f < n; f++) {
                 int m = 0;
+                long uvCount = 0, uvAt = 0;
                 for (int k = 0; k < e.properties.size(); k++) {
                     Property prop = e.properties.get(k);
                     long at = in.position();
@@ -472,13 +473,15 @@ public final class PlyReader {
                             if (!Double.isFinite(d)) throw dataError(vat, "face " + f + " texcoord is not a finite number");
                             polyUv[j] = d;
                         }
-                        if (idxProp < uvProp && c != 2L * m || idxProp > uvProp && c % 2 != 0) {
-                            throw dataError(at, "face " + f + " texcoord list has " + c + " values, expected 2 per corner");
-                        }
+                        uvCount = c;
+                        uvAt = at;
                     } else {
                         if (c > MAX_LIST) throw dataError(at, "list '" + prop.name() + "' of " + c + " items is too long");
                         for (long j = 0; j < c; j++) value(prop.type(), prop.name());
                     }
+                }
+                if (hasCornerUv && uvCount != 2L * m) {
+                    throw dataError(uvAt, "face " + f + " texcoord list has " + uvCount + " values, expected 2 per corner (" + 2 * m + ")");
                 }
                 if (vertexCount >= 0) {
                     emit(m);

@@ -112,6 +112,8 @@ class MeshCorpusTest {
         "nan.ply | 12 | 'y' is not a finite number: 'NaN'",
         "no_xyz.ply | 3 | element 'vertex' lacks x, y or z",
         "fractional_index.ply | 13 | must be an integer, got '1.5'",
+        "texcoord_count.ply | 14 | face 0 texcoord list has 2 values, expected 2 per corner (6)",
+        "empty_binary_body.ply | 3 | element 'vertex' declares 1 items, more than the remaining 0 bytes",
     })
     void badFileIsRejectedWithFileLineAndProblem(String file, long line, String problem) {
         Path p = resource("bad/" + file);
