@@ -331,7 +331,7 @@ public final class PlyReader {
         }
 
         private long count(Property p, long at) throws IOException {
-            double c = value(p.countType(), p.name() + " count");
+            double c = value(p.countType(), p.name()); // no string building per list: this runs per face
             if (c < 0) throw dataError(at, "negative list count " + (long) c + " for '" + p.name() + "'");
             return (long) c;
         }
