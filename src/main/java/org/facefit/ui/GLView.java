@@ -30,7 +30,9 @@ import org.lwjgl.system.MemoryUtil;
 public final class GLView extends AWTGLCanvas {
     /** The fitted bounding sphere is loose around a head; come this much closer after a fit. */
     static final double FIT_TIGHTEN = 0.8;
-    private final SceneRenderer renderer = new SceneRenderer();
+    private SceneRenderer renderer = new SceneRenderer();
+    private boolean rendererDisposed;
+    private int backgroundTop = Theme.LIGHT.viewTop, backgroundBottom = Theme.LIGHT.viewBottom;
     private final Camera camera = new Camera();
     private Bounds bounds;
     private final AtomicInteger paints = new AtomicInteger();
@@ -82,6 +84,14 @@ public final class GLView extends AWTGLCanvas {
         GL.createCapabilities();
         glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
         FaceFitApp.timing("GL context created");
+        if (rendererDisposed) {
+            // Re-added to a window after removeNotify: a new context needs a new renderer.
+            renderer = new SceneRenderer();
+            renderer.setMesh(mesh);
+            renderer.setTexture(texture);
+            renderer.setBackground(backgroundTop, backgroundBottom);
+            rendererDisposed = false;
+        }
         renderer.init();
         FaceFitApp.timing("renderer initialised");
         renderer.setMode(mode.renderMode());
@@ -120,6 +130,20 @@ public final class GLView extends AWTGLCanvas {
                 errorListener.accept(msg);
             }
         }
+    }
+
+    /** Frees the renderer's GL objects while the context still exists; the canvas then drops it. */
+    @Override
+    public void removeNotify() {
+        if (initCalled && context != 0 && !rendererDisposed) {
+            try {
+                runInContext(renderer::dispose);
+            } catch (RuntimeException e) {
+                // The context is going away anyway.
+            }
+            rendererDisposed = true;
+        }
+        super.removeNotify();
     }
 
     @Override
@@ -188,6 +212,8 @@ public final class GLView extends AWTGLCanvas {
 
     /** The background gradient, top and bottom (0xRRGGBB). */
     public void setBackgroundGradient(int top, int bottom) {
+        backgroundTop = top;
+        backgroundBottom = bottom;
         renderer.setBackground(top, bottom);
         repaint();
     }

@@ -4,8 +4,6 @@ import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.GraphicsConfiguration;
 import java.awt.Rectangle;
-import java.awt.event.WindowAdapter;
-import java.awt.event.WindowEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.List;
@@ -60,12 +58,6 @@ public final class MainWindow extends JFrame {
             showError("3D view unavailable", msg);
         }));
         view.setBackgroundGradient(theme.viewTop, theme.viewBottom);
-        addWindowListener(new WindowAdapter() {
-            @Override
-            public void windowClosed(WindowEvent e) {
-                view.disposeCanvas();
-            }
-        });
         sizeToScreen();
     }
 
