@@ -17,7 +17,9 @@ final class ControlsDialog {
             {"S / T / W", "shaded / textured / wireframe"},
             {"E", "wireframe overlay on or off"},
             {"Ctrl+O / Ctrl+Shift+O", "open a mesh / a texture"},
-            {"Ctrl+E", "export"},
+            {"Ctrl+E", "export a textured OBJ or a screenshot"},
+            {"Ctrl+Q", "quit"},
+            {"F1", "this page"},
             {"Drop files on the window", "open meshes (.obj, .ply) and textures (.png, .jpg, .bmp)"},
     };
 
