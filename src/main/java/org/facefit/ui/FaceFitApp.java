@@ -15,6 +15,8 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import javax.imageio.ImageIO;
 import org.facefit.data.EmbeddedData;
+import org.facefit.image.ImageFiles;
+import org.facefit.imaging.Png;
 import org.facefit.mesh.Mesh;
 
 /**
@@ -39,7 +41,8 @@ public final class FaceFitApp {
     record Defaults(Mesh head, BufferedImage photo) {
         static Defaults load() {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-                BufferedImage photo = FileReaders.image(in, "embedded photo");
+                // The project's own PNG decoder: exact, and no ImageIO start-up on the way to the first frame.
+                BufferedImage photo = ImageFiles.toBufferedImage(Png.read(in, "embedded photo"));
                 return new Defaults(EmbeddedData.genericHead(), photo);
             } catch (IOException e) {
                 throw new java.io.UncheckedIOException(e);

@@ -2,12 +2,10 @@ package org.facefit.ui;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Optional;
-import javax.imageio.ImageIO;
 import org.facefit.image.ImageFiles;
 import org.facefit.mesh.Material;
 import org.facefit.mesh.Mesh;
@@ -31,12 +29,6 @@ final class FileReaders {
     static BufferedImage image(Path file) throws IOException {
         checkReadable(file);
         return ImageFiles.toBufferedImage(ImageFiles.read(file));
-    }
-
-    static BufferedImage image(InputStream in, String name) throws IOException {
-        BufferedImage img = ImageIO.read(in);
-        if (img == null) throw new IOException(name + ": not an image FaceFit can read");
-        return img;
     }
 
     /** The first material texture of a mesh read from {@code objFile} that exists on disk. */
