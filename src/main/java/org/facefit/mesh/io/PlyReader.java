@@ -331,7 +331,7 @@ public final class PlyReader {
         }
 
         private long count(Property p, long at) throws IOException {
-            double c = value(p.countType(), p.name() + " count");
+            double c = value(p.countType(), p.name()); // no string building per list: this runs per face
             if (c < 0) throw dataError(at, "negative list count " + (long) c + " for '" + p.name() + "'");
             return (long) c;
         }
@@ -441,6 +441,7 @@ public final class PlyReader {
             if (hasCornerUv) cornerUv = new DoubleArray(capacity(e, 6));
             for (int f = 0; f < n; f++) {
                 int m = 0;
+                long uvCount = 0, uvAt = 0;
                 for (int k = 0; k < e.properties.size(); k++) {
                     Property prop = e.properties.get(k);
                     long at = in.position();
@@ -472,13 +473,15 @@ public final class PlyReader {
                             if (!Double.isFinite(d)) throw dataError(vat, "face " + f + " texcoord is not a finite number");
                             polyUv[j] = d;
                         }
-                        if (idxProp < uvProp && c != 2L * m || idxProp > uvProp && c % 2 != 0) {
-                            throw dataError(at, "face " + f + " texcoord list has " + c + " values, expected 2 per corner");
-                        }
+                        uvCount = c;
+                        uvAt = at;
                     } else {
                         if (c > MAX_LIST) throw dataError(at, "list '" + prop.name() + "' of " + c + " items is too long");
                         for (long j = 0; j < c; j++) value(prop.type(), prop.name());
                     }
+                }
+                if (hasCornerUv && uvCount != 2L * m) {
+                    throw dataError(uvAt, "face " + f + " texcoord list has " + uvCount + " values, expected 2 per corner (" + 2 * m + ")");
                 }
                 if (vertexCount >= 0) {
                     emit(m);

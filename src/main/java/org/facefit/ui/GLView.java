@@ -1,0 +1,282 @@
+package org.facefit.ui;
+
+import static org.lwjgl.opengl.GL33C.*;
+
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.GraphicsConfiguration;
+import java.awt.geom.AffineTransform;
+import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Consumer;
+import org.facefit.mesh.Mesh;
+import org.facefit.render.Bounds;
+import org.facefit.render.Camera;
+import org.facefit.render.SceneRenderer;
+import org.lwjgl.opengl.GL;
+import org.lwjgl.opengl.awt.AWTGLCanvas;
+import org.lwjgl.opengl.awt.GLData;
+import org.lwjgl.system.MemoryUtil;
+
+/**
+ * The 3D view: an OpenGL 3.3 core canvas drawn on demand. Nothing draws in a loop; every change
+ * (mesh, texture, mode, camera) calls {@link #repaint()}, and AWT's paint calls {@link #render()}.
+ * The framebuffer is sized from the component size times the screen's scale factors, so HiDPI screens
+ * get full-resolution pixels. Drawing is the shared {@link SceneRenderer}; the camera is a
+ * {@link Camera}. All methods are for the event thread.
+ */
+public final class GLView extends AWTGLCanvas {
+    /** The fitted bounding sphere is loose around a head; come this much closer after a fit. */
+    static final double FIT_TIGHTEN = 0.8;
+    private SceneRenderer renderer = new SceneRenderer();
+    private boolean rendererDisposed;
+    private int backgroundTop = Theme.LIGHT.viewTop, backgroundBottom = Theme.LIGHT.viewBottom;
+    private final Camera camera = new Camera();
+    private Bounds bounds;
+    private final AtomicInteger paints = new AtomicInteger();
+    private final CountDownLatch firstPaint = new CountDownLatch(1);
+    private ViewMode mode = ViewMode.TEXTURED;
+    private boolean edgeOverlay;
+    private Mesh mesh;
+    private BufferedImage texture;
+    private String glRenderer = "(not yet initialised)";
+    private Consumer<String> glInfoListener = s -> { };
+    private Consumer<String> errorListener = s -> { };
+    private Runnable firstPaintListener = () -> { };
+    private boolean multisampleFallbackTried;
+    private boolean failed;
+
+    /** Multisampling asked for; without it the view falls back to none. */
+    static final int SAMPLES = 4;
+
+    public GLView() {
+        this(SAMPLES);
+    }
+
+    /** A view asking for {@code samples} (0 = none) multisamples; if the screen has none, it retries without. */
+    GLView(int samples) {
+        super(glData(samples));
+        setPreferredSize(new Dimension(640, 640));
+        setMinimumSize(new Dimension(100, 100));
+        CameraMouse mouse = new CameraMouse(this);
+        addMouseListener(mouse);
+        addMouseMotionListener(mouse);
+        addMouseWheelListener(mouse);
+    }
+
+    static GLData glData(int samples) {
+        GLData d = new GLData();
+        d.majorVersion = 3;
+        d.minorVersion = 3;
+        d.profile = GLData.Profile.CORE;
+        d.forwardCompatible = true;
+        d.doubleBuffer = true;
+        d.depthSize = 24;
+        d.samples = samples;
+        d.sampleBuffers = samples > 0 ? 1 : 0;
+        return d;
+    }
+
+    @Override
+    public void initGL() {
+        GL.createCapabilities();
+        glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
+        FaceFitApp.timing("GL context created");
+        if (rendererDisposed) {
+            // Re-added to a window after removeNotify: a new context needs a new renderer.
+            renderer = new SceneRenderer();
+            renderer.setMesh(mesh);
+            renderer.setTexture(texture);
+            renderer.setBackground(backgroundTop, backgroundBottom);
+            rendererDisposed = false;
+        }
+        renderer.init();
+        FaceFitApp.timing("renderer initialised");
+        renderer.setMode(mode.renderMode());
+        renderer.setWireframeOverlay(edgeOverlay);
+        if (effective.samples > 0) glEnable(GL_MULTISAMPLE);
+        String info = glRenderer;
+        java.awt.EventQueue.invokeLater(() -> glInfoListener.accept(info));
+    }
+
+    @Override
+    public void paintGL() {
+        renderer.render(camera, framebufferWidth(), framebufferHeight());
+        swapBuffers();
+        paints.incrementAndGet();
+        if (mesh != null && firstPaint.getCount() > 0) {
+            firstPaint.countDown();
+            firstPaintListener.run();
+        }
+    }
+
+    @Override
+    public void paint(Graphics g) {
+        if (failed) return;
+        try {
+            render();
+        } catch (RuntimeException e) {
+            if (!multisampleFallbackTried && data.samples > 0 && context == 0) {
+                // No multisampled visual: try once more without.
+                multisampleFallbackTried = true;
+                data.samples = 0;
+                data.sampleBuffers = 0;
+                repaint();
+            } else {
+                failed = true;
+                String msg = "OpenGL 3.3 is not available: " + rootMessage(e);
+                errorListener.accept(msg);
+            }
+        }
+    }
+
+    /** Frees the renderer's GL objects while the context still exists; the canvas then drops it. */
+    @Override
+    public void removeNotify() {
+        if (initCalled && context != 0 && !rendererDisposed) {
+            try {
+                runInContext(renderer::dispose);
+            } catch (RuntimeException e) {
+                // The context is going away anyway.
+            }
+            rendererDisposed = true;
+        }
+        super.removeNotify();
+    }
+
+    @Override
+    public void update(Graphics g) {
+        paint(g);
+    }
+
+    private static String rootMessage(Throwable e) {
+        Throwable t = e;
+        while (t.getCause() != null) t = t.getCause();
+        return t.getMessage() != null ? t.getMessage() : t.toString();
+    }
+
+    /** Framebuffer pixels: component size times the screen's scale (HiDPI). */
+    public int framebufferWidth() {
+        return Math.max(1, (int) Math.round(getWidth() * scale()[0]));
+    }
+
+    public int framebufferHeight() {
+        return Math.max(1, (int) Math.round(getHeight() * scale()[1]));
+    }
+
+    private double[] scale() {
+        GraphicsConfiguration gc = getGraphicsConfiguration();
+        if (gc == null) return new double[] {1, 1};
+        AffineTransform t = gc.getDefaultTransform();
+        return new double[] {t.getScaleX(), t.getScaleY()};
+    }
+
+    /** Shows a mesh and frames it from the front. */
+    public void setMesh(Mesh m) {
+        mesh = m;
+        bounds = null;
+        renderer.setMesh(m);
+        fit();
+    }
+
+    public void setTexture(BufferedImage image) {
+        texture = image;
+        renderer.setTexture(image);
+        repaint();
+    }
+
+    public Mesh mesh() { return mesh; }
+    public BufferedImage texture() { return texture; }
+    public ViewMode mode() { return mode; }
+    public boolean edgeOverlay() { return edgeOverlay; }
+    public Camera camera() { return camera; }
+    public String glRenderer() { return glRenderer; }
+    /** Multisamples of the context actually made (0 before the first paint or without MSAA). */
+    int effectiveSamples() { return effective.samples; }
+    /** Whether context creation failed with multisampling and was retried without. */
+    boolean fellBackWithoutMultisampling() { return multisampleFallbackTried; }
+
+    public void setMode(ViewMode m) {
+        mode = m;
+        renderer.setMode(m.renderMode());
+        repaint();
+    }
+
+    public void setEdgeOverlay(boolean on) {
+        edgeOverlay = on;
+        renderer.setWireframeOverlay(on);
+        repaint();
+    }
+
+    /** The background gradient, top and bottom (0xRRGGBB). */
+    public void setBackgroundGradient(int top, int bottom) {
+        backgroundTop = top;
+        backgroundBottom = bottom;
+        renderer.setBackground(top, bottom);
+        repaint();
+    }
+
+    /** Frames the mesh from the front. */
+    public void fit() {
+        camera.preset(Camera.Preset.FRONT);
+        refit();
+    }
+
+    /** Recentres on the mesh and frames it, keeping the direction of view. */
+    public void refit() {
+        if (mesh != null && mesh.vertexCount() > 0) {
+            if (bounds == null) bounds = Bounds.of(mesh);
+            camera.fit(bounds).zoom(FIT_TIGHTEN);
+        }
+        repaint();
+    }
+
+    /** Turns to a preset and frames the mesh. */
+    public void preset(Camera.Preset p) {
+        camera.preset(p);
+        refit();
+    }
+
+    /** Runs a camera change and redraws. */
+    public void moveCamera(Consumer<Camera> change) {
+        change.accept(camera);
+        repaint();
+    }
+
+    /** How many frames have been drawn (for tests and timing). */
+    public int paintCount() { return paints.get(); }
+    /** Released after the first frame that showed a mesh. */
+    public CountDownLatch firstPaint() { return firstPaint; }
+
+    public void onGlInfo(Consumer<String> l) { glInfoListener = l; }
+    public void onError(Consumer<String> l) { errorListener = l; }
+    /** Runs (in the painting thread) after the first frame that showed a mesh. */
+    public void onFirstPaint(Runnable r) { firstPaintListener = r; }
+
+    /** Draws the current view into an image of the framebuffer's size (for Export → screenshot). */
+    public BufferedImage snapshot() throws Exception {
+        int w = framebufferWidth(), h = framebufferHeight();
+        return executeInContext(() -> {
+            renderer.render(camera, w, h);
+            ByteBuffer px = MemoryUtil.memAlloc(w * h * 4);
+            try {
+                glPixelStorei(GL_PACK_ALIGNMENT, 1);
+                glReadBuffer(GL_BACK);
+                glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
+                BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        int i = 4 * ((h - 1 - y) * w + x);
+                        img.setRGB(x, y, (px.get(i) & 255) << 16 | (px.get(i + 1) & 255) << 8 | (px.get(i + 2) & 255));
+                    }
+                }
+                return img;
+            } finally {
+                MemoryUtil.memFree(px);
+                repaint();
+            }
+        });
+    }
+}
