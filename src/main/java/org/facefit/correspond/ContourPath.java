@@ -63,6 +63,15 @@ public final class ContourPath {
         return new ContourPath(v, s, featureIndex, closed);
     }
 
+    /**
+     * The mesh path of a feature contour: its correspondences' mesh points in contour order, so that
+     * feature point j is the correspondence {@code contour.ids().get(j)}.
+     */
+    public static ContourPath of(Mesh mesh, MeshTopology topology, FeatureContour contour, Correspondences all) {
+        List<SurfacePoint> pts = contour.resolve(all).stream().map(Correspondence::mesh).toList();
+        return through(mesh, topology, pts, contour.closed());
+    }
+
     /** Same as {@link #through} with feature points at the given vertices. */
     public static ContourPath throughVertices(Mesh mesh, MeshTopology topology, int[] featureVertices, boolean closed) {
         List<SurfacePoint> pts = Arrays.stream(featureVertices).mapToObj(SurfacePoint::ofVertex).toList();

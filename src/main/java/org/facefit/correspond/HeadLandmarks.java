@@ -7,7 +7,6 @@ import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.util.Collections;
 import java.util.EnumMap;
-import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Optional;
@@ -35,13 +34,11 @@ public final class HeadLandmarks {
         try (InputStream in = EmbeddedData.open(RESOURCE)) {
             JsonNode root = new ObjectMapper().readTree(in);
             Map<String, Integer> lm = new LinkedHashMap<>();
-            for (Iterator<Map.Entry<String, JsonNode>> it = root.get("landmarks").fields(); it.hasNext(); ) {
-                Map.Entry<String, JsonNode> e = it.next();
+            for (Map.Entry<String, JsonNode> e : root.get("landmarks").properties()) {
                 lm.put(e.getKey(), e.getValue().intValue());
             }
             EnumMap<FeatureContour.Name, int[]> cs = new EnumMap<>(FeatureContour.Name.class);
-            for (Iterator<Map.Entry<String, JsonNode>> it = root.get("contours").fields(); it.hasNext(); ) {
-                Map.Entry<String, JsonNode> e = it.next();
+            for (Map.Entry<String, JsonNode> e : root.get("contours").properties()) {
                 JsonNode vs = e.getValue().get("vertices");
                 int[] a = new int[vs.size()];
                 for (int i = 0; i < a.length; i++) a[i] = vs.get(i).intValue();

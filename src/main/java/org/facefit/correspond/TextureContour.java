@@ -14,6 +14,9 @@ import java.util.List;
  * the mesh only. The weights are exposed ({@link #featureA}, {@link #weightA}, …) so that a mapping
  * can write UV = M·T with M independent of T.
  *
+ * <p>Feature point j is the j-th point the {@link ContourPath} was built through; for a
+ * {@link FeatureContour} (via {@link ContourPath#of}) that is the correspondence {@code ids().get(j)}.
+ *
  * <p>Calling order: 1. {@link #of(ContourPath)} (mesh-side weights) 2. {@link #points} for any set
  * of texture feature points, as often as they move.
  */
@@ -82,6 +85,11 @@ public final class TextureContour {
     /** The texture contour point k for the given texture feature points (#P, in contour order). */
     public TexturePoint point(int k, List<TexturePoint> features) {
         return features.get(featureA[k]).lerp(features.get(featureB[k]), weightB[k]);
+    }
+
+    /** All #C texture contour points of a feature contour (its correspondences' texture points in contour order). */
+    public double[] points(FeatureContour contour, Correspondences all) {
+        return points(contour.resolve(all).stream().map(Correspondence::texture).toList());
     }
 
     /** All #C texture contour points, flat x0 y0 x1 y1 …, in texture pixels. */

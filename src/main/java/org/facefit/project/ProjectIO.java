@@ -207,8 +207,7 @@ public final class ProjectIO {
             }
             if (o.has("templates")) {
                 ObjectNode t = object(o.get("templates"), "$.templates");
-                for (Iterator<Map.Entry<String, JsonNode>> it = t.fields(); it.hasNext(); ) {
-                    Map.Entry<String, JsonNode> e = it.next();
+                for (Map.Entry<String, JsonNode> e : t.properties()) {
                     String at = "$.templates." + e.getKey();
                     if (e.getKey().isBlank()) throw bad(at, "template name is empty");
                     p.setTemplate(e.getKey(), template(e.getValue(), at));
@@ -277,8 +276,7 @@ public final class ProjectIO {
             Map<String, Double> params = new LinkedHashMap<>();
             if (o.has("parameters")) {
                 ObjectNode ps = object(o.get("parameters"), at + ".parameters");
-                for (Iterator<Map.Entry<String, JsonNode>> it = ps.fields(); it.hasNext(); ) {
-                    Map.Entry<String, JsonNode> e = it.next();
+                for (Map.Entry<String, JsonNode> e : ps.properties()) {
                     params.put(e.getKey(), finite(e.getValue(), at + ".parameters." + e.getKey()));
                 }
             }

@@ -85,4 +85,22 @@ class TextureContourTest {
         assertEquals(20, pts[5], TOL);
         assertEquals(30, pts[7], TOL);
     }
+
+    @Test
+    void featureContourOfTheDefaultProjectInterpolatesBetweenItsOwnTexturePoints() {
+        org.facefit.project.Project p = org.facefit.project.Project.defaultProject();
+        Mesh head = org.facefit.data.EmbeddedData.genericHead();
+        MeshTopology topo = MeshTopology.of(head);
+        FeatureContour eye = p.contour(FeatureContour.Name.LEFT_EYE).orElseThrow();
+        ContourPath path = ContourPath.of(head, topo, eye, p.correspondences());
+        TextureContour tc = TextureContour.of(path);
+        double[] pts = tc.points(eye, p.correspondences());
+        List<Correspondence> cs = eye.resolve(p.correspondences());
+        for (int j = 0; j < cs.size(); j++) {
+            int k = path.featureIndex(j);
+            assertEquals(cs.get(j).mesh().vertex(), path.vertex(k), "feature point j sits on its own vertex");
+            assertEquals(cs.get(j).texture().x(), pts[2 * k], TOL);
+            assertEquals(cs.get(j).texture().y(), pts[2 * k + 1], TOL);
+        }
+    }
 }
