@@ -12,6 +12,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -60,6 +61,13 @@ public final class ProjectIO {
             return read(in, name, dir);
         } catch (NoSuchFileException e) {
             throw new ProjectFormatException(name, null, 0, 0, "no such file");
+        } catch (AccessDeniedException e) {
+            throw new ProjectFormatException(name, null, 0, 0, "permission denied");
+        } catch (ProjectFormatException e) {
+            throw e;
+        } catch (IOException e) {
+            String why = Files.isDirectory(file) ? "is a folder, not a project file" : "cannot be read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")";
+            throw new ProjectFormatException(name, null, 0, 0, why);
         }
     }
 

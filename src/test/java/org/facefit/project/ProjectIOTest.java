@@ -106,6 +106,13 @@ class ProjectIOTest {
         assertTrue(e.getMessage().endsWith("nope.json: no such file"), e.getMessage());
     }
 
+    @Test
+    void folderIsAOneLineError() throws IOException {
+        Path sub = Files.createDirectories(dir.resolve("a-folder"));
+        ProjectFormatException e = assertThrows(ProjectFormatException.class, () -> ProjectIO.read(sub));
+        assertTrue(e.getMessage().endsWith("a-folder: is a folder, not a project file"), e.getMessage());
+    }
+
     @ParameterizedTest(name = "{0}")
     @CsvSource(delimiter = '|', value = {
         "syntax-missing-comma.json | 5:3: JSON syntax error",
