@@ -64,6 +64,16 @@ public final class ContourRegion {
         throw new IllegalArgumentException("no triangle runs along contour edge " + a + "-" + b + " in the loop's direction");
     }
 
+    /**
+     * The region on the RIGHT of the loop's direction seen from outside: the inside of a clockwise
+     * loop, such as the embedded head's contours (FACE_BORDER encloses the face this way).
+     */
+    public static BitSet rightOf(Mesh mesh, MeshTopology topology, int[] loop) {
+        int[] reversed = new int[loop.length];
+        for (int i = 0; i < loop.length; i++) reversed[i] = loop[loop.length - 1 - i];
+        return leftOf(mesh, topology, reversed);
+    }
+
     private static Set<Integer> contourEdges(MeshTopology topology, int[] loop) {
         Set<Integer> edges = new HashSet<>();
         for (int k = 0; k < loop.length; k++) {

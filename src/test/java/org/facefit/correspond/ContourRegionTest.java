@@ -26,5 +26,15 @@ class ContourRegionTest {
         int[] reversed = new int[loop.length];
         for (int i = 0; i < loop.length; i++) reversed[i] = loop[loop.length - 1 - i];
         assertEquals(m.triangleCount() - 8, ContourRegion.leftOf(m, t, reversed).cardinality());
+        assertEquals(inside, ContourRegion.rightOf(m, t, reversed));
+    }
+
+    @Test
+    void faceBorderOfTheHeadEnclosesTheFaceOnItsRight() {
+        Mesh head = org.facefit.data.EmbeddedData.genericHead();
+        MeshTopology t = MeshTopology.of(head);
+        HeadLandmarks lm = HeadLandmarks.embedded();
+        BitSet face = ContourRegion.rightOf(head, t, lm.contour(FeatureContour.Name.FACE_BORDER).orElseThrow());
+        for (int tri : t.vertexTriangles(lm.vertex("prn"))) assertTrue(face.get(tri), "the nose tip is inside the clockwise face border");
     }
 }
