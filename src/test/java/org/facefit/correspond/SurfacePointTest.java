@@ -14,14 +14,14 @@ class SurfacePointTest {
     void barycentricPointInterpolatesTheCornersAndFollowsThemWhenTheyMove() {
         Mesh m = GridMeshes.grid(2);
         // triangle 0: (0,0), (1,0), (1,1)
-        SurfacePoint p = SurfacePoint.onTriangle(0, 0.5, 0.25, 0.25);
+        SurfacePoint p = SurfacePoint.onTriangle(0, 0.6, 0.3, 0.1);
         double[] q = p.position(m, new double[3]);
-        assertEquals(0.5, q[0], TOL);
-        assertEquals(0.25, q[1], TOL);
+        assertEquals(0.4, q[0], TOL);
+        assertEquals(0.1, q[1], TOL);
+        assertEquals(0, p.nearestVertex(m), "corner 0 has the largest weight and is nearest");
         m.positions()[2] = 4; // lift corner 0 to z = 4
         m.markPositionsChanged();
-        assertEquals(2, p.position(m, q)[2], TOL);
-        assertEquals(0, p.nearestVertex(m), "corner 0 has the largest weight and is nearest");
+        assertEquals(0.6 * 4, p.position(m, q)[2], TOL);
     }
 
     @Test
