@@ -307,7 +307,40 @@ public final class DefaultDataBuilder {
             if (out.stream().anyMatch(x -> x.vertex() == finalBest)) continue;
             out.add(new Pick("face_border_mp" + sil[k], best, photo[sil[k]]));
         }
+        out = removeSpikes(out);
         System.out.printf("photo→head front similarity: scale %.5f dm/px, rotation %.2f°%n", Math.hypot(a, b), Math.toDegrees(Math.atan2(b, a)));
+        return out;
+    }
+
+    /** A face-border vertex may move this far (dm) onto the path between its neighbours. */
+    static final double SPIKE_MOVE_MAX = 0.08;
+
+    /**
+     * One smoothing pass: where a pick is off the shortest path between its two neighbours (a spike of
+     * the edge-graph contour), it moves to the nearest vertex of that path if that is within
+     * {@link #SPIKE_MOVE_MAX}; its photo point stays.
+     */
+    List<Pick> removeSpikes(List<Pick> in) {
+        List<Pick> out = new ArrayList<>(in);
+        int n = out.size();
+        for (int i = 0; i < n; i++) {
+            int prev = out.get((i + n - 1) % n).vertex(), next = out.get((i + 1) % n).vertex(), v = out.get(i).vertex();
+            int[] path = ContourPath.shortestPath(head, topo, prev, next);
+            int best = -1;
+            double bd = Double.POSITIVE_INFINITY;
+            for (int k = 1; k < path.length - 1; k++) {
+                int u = path[k];
+                double d = Math.sqrt(sq(head.x(u) - head.x(v)) + sq(head.y(u) - head.y(v)) + sq(head.z(u) - head.z(v)));
+                if (d < bd) { bd = d; best = u; }
+            }
+            if (best >= 0 && bd > 0 && bd <= SPIKE_MOVE_MAX) {
+                int b = best;
+                if (out.stream().noneMatch(x -> x.vertex() == b)) {
+                    System.out.printf("face border %s: vertex %d -> %d (%.3f dm onto its neighbours' path)%n", out.get(i).name(), v, best, bd);
+                    out.set(i, new Pick(out.get(i).name(), best, out.get(i).texture()));
+                }
+            }
+        }
         return out;
     }
 
