@@ -123,4 +123,17 @@ class ImageFilesTest {
     void missingFile() {
         assertThrows(java.nio.file.NoSuchFileException.class, () -> ImageFiles.read(dir.resolve("none.png")));
     }
+
+    @Test
+    void embeddedPhotoDecodesLikeImageIo() throws IOException {
+        byte[] png;
+        try (var in = org.facefit.data.EmbeddedData.open(org.facefit.data.EmbeddedData.PHOTO_PNG)) {
+            png = in.readAllBytes();
+        }
+        RgbImage core = Png.decode(png, "embedded photo");
+        BufferedImage ref = ImageIO.read(new java.io.ByteArrayInputStream(png));
+        assertEquals(ref.getWidth(), core.width());
+        assertEquals(ref.getHeight(), core.height());
+        assertArrayEquals(ref.getRGB(0, 0, ref.getWidth(), ref.getHeight(), null, 0, ref.getWidth()), core.argb());
+    }
 }
