@@ -18,7 +18,7 @@ final class DoubleArray {
 
     private void grow() {
         if (a.length >= Integer.MAX_VALUE - 16) throw new OutOfMemoryError("array of " + a.length + " doubles cannot grow");
-        a = Arrays.copyOf(a, (int) Math.min(Integer.MAX_VALUE - 16L, a.length * 2L));
+        a = Arrays.copyOf(a, (int) Math.min(Integer.MAX_VALUE - 16L, a.length + (a.length >> 1) + 16L)); // 1.5x: lower peak than doubling
     }
 
     int size() { return size; }
