@@ -1,0 +1,390 @@
+package org.facefit.param;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.ejml.data.DMatrixSparseCSC;
+import org.facefit.linalg.GeometricNestedDissection;
+import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.Ordering;
+import org.facefit.linalg.ReverseCuthillMcKee;
+import org.facefit.linalg.SparseSolver;
+
+/**
+ * Floater's shape-preserving parameterization (Floater 1997; with mean value weights, Floater 2003)
+ * of a {@link MeshRegion}: the constrained vertices (the outer boundary on a convex curve, inner
+ * contours, feature points) are given 2D positions, every other vertex i of the region satisfies
+ * {@code u_i = Σ_j λ_ij u_j} with the mean value weights λ of {@link MeanValueWeights} — the
+ * flattening step of the FaceFit paper §4.3.
+ *
+ * <p>Calling order: 1. {@link #precompute} (weights, fill-reducing ordering, LU factorization),
+ * 2. {@link #solve} for any constrained positions (two back-substitutions), 3. during an
+ * interactive deformation {@link #updateGeometry} then {@link #solve} (iterative, preconditioned
+ * by the old factorization, warm-started), 4. {@link #commit} when the drag ends (refactors).
+ *
+ * <p>Holes: a boundary loop of the region that is not entirely constrained (an eye or mouth
+ * opening whose points are free) is closed by a virtual fan vertex at the loop's centroid, so its
+ * vertices get mean-value rows like interior ones. A constrained loop needs no closing. Each
+ * connected part of the region needs at least one constrained vertex.
+ *
+ * <p>The system is {@code A x = B c} with A (#unknowns square) holding {@code Σ_k w_ik} on the
+ * diagonal and {@code −w_ij} off it; not symmetric, so factored by LU.
+ */
+public final class Parameterizer {
+    /** Which fill-reducing ordering {@link #precompute} uses. */
+    public enum OrderingKind { NATURAL, REVERSE_CUTHILL_MCKEE, MINIMUM_DEGREE, NESTED_DISSECTION }
+
+    /** How the last {@link #solve} was done. */
+    public record SolveStats(boolean direct, int iterations, double relativeResidual) {}
+
+    private final OrderingKind orderingKind;
+    private double tolerance = 1e-10;
+    private int maxIterations = 30;
+
+    private int meshVertices, augVertices;
+    private double[] augPos;
+    private int[] augTris;
+    private List<int[]> filledLoops;
+    private int[] regionVertices;
+    private int[] constrained;
+    private int[] constrainedIndex, unknownIndex, unknownVertex;
+    private MeanValueWeights weights;
+    private int[] entryA;
+    private int[] entryC;
+    private int[] diagPos;
+    private DMatrixSparseCSC a;
+    private final SparseSolver solver = new SparseSolver();
+    private boolean dirty;
+    private double[] xu, xv, bu, bv, ru, rv, du, dv;
+    private boolean haveSolution;
+    private int[] vtStart, vt;
+    private SolveStats lastStats = new SolveStats(true, 0, 0);
+
+    /** With nested dissection on the vertex positions (the fastest ordering measured here). */
+    public Parameterizer() {
+        this(OrderingKind.NESTED_DISSECTION);
+    }
+
+    public Parameterizer(OrderingKind orderingKind) {
+        this.orderingKind = orderingKind;
+    }
+
+    /** Relative residual ‖b − A x‖/‖b‖ the iterative re-solve after {@link #updateGeometry} stops at (default 1e-10). */
+    public Parameterizer tolerance(double tol) {
+        if (!(tol > 0)) throw new IllegalArgumentException("tolerance must be positive: " + tol);
+        this.tolerance = tol;
+        return this;
+    }
+
+    /** Iterations of the re-solve before it gives up and refactors (default 30). */
+    public Parameterizer maxIterations(int n) {
+        if (n < 1) throw new IllegalArgumentException("maxIterations must be positive: " + n);
+        this.maxIterations = n;
+        return this;
+    }
+
+    public double tolerance() { return tolerance; }
+
+    /**
+     * Builds and factors the system.
+     *
+     * @param positions   #V by 3 mesh positions
+     * @param region      the triangles to flatten
+     * @param constrained ids of region vertices whose 2D position {@link #solve} receives
+     *                    (e.g. the outer loop, inner contours, feature points), no duplicates
+     */
+    public void precompute(double[] positions, MeshRegion region, int[] constrained) {
+        meshVertices = region.meshVertexCount();
+        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got " + positions.length);
+        this.constrained = constrained.clone();
+        this.regionVertices = region.vertices();
+        boolean[] isC = new boolean[meshVertices];
+        for (int v : constrained) {
+            if (v < 0 || v >= meshVertices || !region.contains(v)) throw new IllegalArgumentException("constrained vertex " + v + " is not in the region");
+            if (isC[v]) throw new IllegalArgumentException("constrained vertex " + v + " given twice");
+            isC[v] = true;
+        }
+        if (constrained.length == 0) throw new IllegalArgumentException("at least one constrained vertex is needed");
+        // close loops that are not fully constrained with a virtual fan vertex
+        filledLoops = new ArrayList<>();
+        for (int[] loop : region.boundaryLoops()) {
+            boolean all = true;
+            for (int v : loop) all &= isC[v];
+            if (!all) filledLoops.add(loop);
+        }
+        augVertices = meshVertices + filledLoops.size();
+        augPos = Arrays.copyOf(positions, 3 * augVertices);
+        int[] rt = region.trianglesView();
+        int fanTris = 0;
+        for (int[] l : filledLoops) fanTris += l.length;
+        augTris = Arrays.copyOf(rt, rt.length + 3 * fanTris);
+        int w = rt.length;
+        for (int h = 0; h < filledLoops.size(); h++) {
+            int[] l = filledLoops.get(h);
+            int c = meshVertices + h;
+            for (int k = 0; k < l.length; k++) {
+                // reversed against the loop so the fan continues the region's orientation
+                augTris[w++] = l[(k + 1) % l.length];
+                augTris[w++] = l[k];
+                augTris[w++] = c;
+            }
+        }
+        updateCentroids();
+        constrainedIndex = new int[augVertices];
+        unknownIndex = new int[augVertices];
+        Arrays.fill(constrainedIndex, -1);
+        Arrays.fill(unknownIndex, -1);
+        for (int k = 0; k < constrained.length; k++) constrainedIndex[constrained[k]] = k;
+        int nu = 0;
+        int[] uv = new int[regionVertices.length + filledLoops.size()];
+        for (int v : regionVertices) if (!isC[v]) { unknownIndex[v] = nu; uv[nu++] = v; }
+        for (int h = 0; h < filledLoops.size(); h++) { unknownIndex[meshVertices + h] = nu; uv[nu++] = meshVertices + h; }
+        unknownVertex = Arrays.copyOf(uv, nu);
+        weights = new MeanValueWeights(augPos, augTris, augVertices, unknownVertex);
+        buildPattern(nu);
+        assemble();
+        buildIncidence();
+        int[] perm = ordering(nu).order(a);
+        solver.precompute(a, perm, SparseSolver.Kind.GENERAL);
+        dirty = false;
+        haveSolution = false;
+        xu = new double[nu]; xv = new double[nu]; bu = new double[nu]; bv = new double[nu];
+        ru = new double[nu]; rv = new double[nu]; du = new double[nu]; dv = new double[nu];
+    }
+
+    private Ordering ordering(int nu) {
+        switch (orderingKind) {
+            case NATURAL: return Ordering.NATURAL;
+            case REVERSE_CUTHILL_MCKEE: return new ReverseCuthillMcKee();
+            case MINIMUM_DEGREE: return new MinimumDegree();
+            default:
+                double[] c = new double[3 * nu];
+                for (int r = 0; r < nu; r++) System.arraycopy(augPos, 3 * unknownVertex[r], c, 3 * r, 3);
+                return new GeometricNestedDissection(c, 3);
+        }
+    }
+
+    private void updateCentroids() {
+        for (int h = 0; h < filledLoops.size(); h++) {
+            int[] l = filledLoops.get(h);
+            double x = 0, y = 0, z = 0;
+            for (int v : l) { x += augPos[3 * v]; y += augPos[3 * v + 1]; z += augPos[3 * v + 2]; }
+            int c = meshVertices + h;
+            augPos[3 * c] = x / l.length;
+            augPos[3 * c + 1] = y / l.length;
+            augPos[3 * c + 2] = z / l.length;
+        }
+    }
+
+    private void buildPattern(int nu) {
+        int entries = weights.rowStart(nu);
+        entryA = new int[entries];
+        entryC = new int[entries];
+        diagPos = new int[nu];
+        int[] count = new int[nu + 1];
+        for (int r = 0; r < nu; r++) {
+            count[r + 1]++;
+            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
+                int j = weights.neighbor(q);
+                if (unknownIndex[j] >= 0) count[unknownIndex[j] + 1]++;
+            }
+        }
+        for (int c = 0; c < nu; c++) count[c + 1] += count[c];
+        a = new DMatrixSparseCSC(nu, nu, count[nu]);
+        a.nz_length = count[nu];
+        System.arraycopy(count, 0, a.col_idx, 0, nu + 1);
+        int[] fill = Arrays.copyOf(count, nu);
+        for (int r = 0; r < nu; r++) {
+            // row r pushed into each of its columns in increasing r: rows end up sorted per column
+            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
+                int j = weights.neighbor(q);
+                int cu = unknownIndex[j];
+                entryA[q] = -1;
+                entryC[q] = constrainedIndex[j];
+                if (cu >= 0) {
+                    int p = fill[cu]++;
+                    a.nz_rows[p] = r;
+                    entryA[q] = p;
+                }
+            }
+            int p = fill[r]++;
+            a.nz_rows[p] = r;
+            diagPos[r] = p;
+        }
+        a.indicesSorted = true;
+    }
+
+    private void assemble() {
+        int nu = diagPos.length;
+        for (int r = 0; r < nu; r++) {
+            double sum = 0;
+            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
+                double wq = weights.weight(q);
+                sum += wq;
+                if (entryA[q] >= 0) a.nz_values[entryA[q]] = -wq;
+            }
+            a.nz_values[diagPos[r]] = sum;
+        }
+    }
+
+    private void buildIncidence() {
+        int[] cnt = new int[augVertices + 1];
+        for (int v : augTris) cnt[v + 1]++;
+        for (int v = 0; v < augVertices; v++) cnt[v + 1] += cnt[v];
+        vtStart = cnt;
+        vt = new int[augTris.length];
+        int[] fill = Arrays.copyOf(cnt, augVertices);
+        for (int i = 0; i < augTris.length; i++) vt[fill[augTris[i]]++] = i / 3;
+    }
+
+    /**
+     * Solves for the region's UVs.
+     *
+     * @param constrainedUV #constrained by 2 positions, in the order given to {@link #precompute}
+     * @param uv            #V by 2 output; entries of vertices outside the region are left as they are
+     */
+    public void solve(double[] constrainedUV, double[] uv) {
+        if (a == null) throw new IllegalStateException("precompute first");
+        if (constrainedUV.length != 2 * constrained.length) throw new IllegalArgumentException("expected " + 2 * constrained.length + " constrained coordinates, got " + constrainedUV.length);
+        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
+        int nu = diagPos.length;
+        for (int r = 0; r < nu; r++) {
+            double su = 0, sv = 0;
+            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
+                int c = entryC[q];
+                if (c >= 0) {
+                    double wq = weights.weight(q);
+                    su += wq * constrainedUV[2 * c];
+                    sv += wq * constrainedUV[2 * c + 1];
+                }
+            }
+            bu[r] = su;
+            bv[r] = sv;
+        }
+        if (!dirty || !haveSolution) {
+            if (dirty) commit();
+            solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
+            lastStats = new SolveStats(true, 0, residual());
+        } else {
+            iterate();
+        }
+        haveSolution = true;
+        for (int r = 0; r < nu; r++) {
+            int v = unknownVertex[r];
+            if (v < meshVertices) { uv[2 * v] = xu[r]; uv[2 * v + 1] = xv[r]; }
+        }
+        for (int k = 0; k < constrained.length; k++) {
+            uv[2 * constrained[k]] = constrainedUV[2 * k];
+            uv[2 * constrained[k] + 1] = constrainedUV[2 * k + 1];
+        }
+    }
+
+    /** Defect correction preconditioned by the last factorization, warm-started from the last solution. */
+    private void iterate() {
+        int it = 0;
+        double res = residual();
+        while (res > tolerance && it < maxIterations) {
+            solver.solve(new double[][] {ru, rv}, new double[][] {du, dv});
+            for (int r = 0; r < xu.length; r++) { xu[r] += du[r]; xv[r] += dv[r]; }
+            it++;
+            double next = residual();
+            if (next > 0.9 * res && next > tolerance) { res = next; it = maxIterations; break; }
+            res = next;
+        }
+        if (res > tolerance) {
+            // too far from the factored geometry: refactor now and solve directly
+            commit();
+            solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
+            lastStats = new SolveStats(true, it, residual());
+        } else {
+            lastStats = new SolveStats(false, it, res);
+        }
+    }
+
+    /** Sets ru, rv = b − A x and returns the combined relative residual. */
+    private double residual() {
+        int nu = xu.length;
+        System.arraycopy(bu, 0, ru, 0, nu);
+        System.arraycopy(bv, 0, rv, 0, nu);
+        for (int c = 0; c < nu; c++) {
+            double xc = xu[c], yc = xv[c];
+            for (int p = a.col_idx[c]; p < a.col_idx[c + 1]; p++) {
+                int r = a.nz_rows[p];
+                double val = a.nz_values[p];
+                ru[r] -= val * xc;
+                rv[r] -= val * yc;
+            }
+        }
+        double num = 0, den = 0;
+        for (int r = 0; r < nu; r++) {
+            num += ru[r] * ru[r] + rv[r] * rv[r];
+            den += bu[r] * bu[r] + bv[r] * bv[r];
+        }
+        return den == 0 ? Math.sqrt(num) : Math.sqrt(num / den);
+    }
+
+    /**
+     * New 3D positions of the mesh (same connectivity): recomputes the mean value weights of the
+     * rows touching moved vertices; the next {@link #solve} iterates with the old factorization as
+     * preconditioner (until {@link #commit}).
+     */
+    public void updateGeometry(double[] positions) {
+        if (a == null) throw new IllegalStateException("precompute first");
+        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got " + positions.length);
+        boolean[] affected = new boolean[augVertices];
+        int nAffected = 0;
+        int[] list = new int[augVertices];
+        boolean anyLoopMoved = false;
+        for (int v : regionVertices) {
+            boolean moved = false;
+            for (int d = 0; d < 3; d++) moved |= augPos[3 * v + d] != positions[3 * v + d];
+            if (!moved) continue;
+            System.arraycopy(positions, 3 * v, augPos, 3 * v, 3);
+            for (int i = vtStart[v]; i < vtStart[v + 1]; i++) {
+                int t = vt[i];
+                for (int c = 0; c < 3; c++) {
+                    int u = augTris[3 * t + c];
+                    if (!affected[u]) { affected[u] = true; list[nAffected++] = u; }
+                    if (u >= meshVertices) anyLoopMoved = true;
+                }
+            }
+        }
+        if (nAffected == 0) return;
+        if (anyLoopMoved) {
+            updateCentroids();
+            for (int h = 0; h < filledLoops.size(); h++) {
+                int c = meshVertices + h;
+                for (int i = vtStart[c]; i < vtStart[c + 1]; i++) {
+                    for (int k = 0; k < 3; k++) {
+                        int u = augTris[3 * vt[i] + k];
+                        if (!affected[u]) { affected[u] = true; list[nAffected++] = u; }
+                    }
+                }
+            }
+        }
+        weights.recompute(augPos, Arrays.copyOf(list, nAffected));
+        assemble();
+        dirty = true;
+    }
+
+    /** Refactors the system for the current geometry (call when a drag ends); a no-op if nothing changed. */
+    public void commit() {
+        if (dirty) {
+            solver.refactor(a);
+            dirty = false;
+        }
+    }
+
+    /** How the last solve went (direct or iterative, iterations, relative residual). */
+    public SolveStats lastSolve() { return lastStats; }
+    /** Number of unknowns (free region vertices plus virtual hole vertices). */
+    public int unknownCount() { return diagPos.length; }
+    /** Nonzeros of the LU factors. */
+    public long factorNonZeros() { return solver.factorNonZeros(); }
+    /** The constrained vertex ids, in order (a copy). */
+    public int[] constrained() { return constrained.clone(); }
+    /** The loops closed by a virtual vertex (not fully constrained). */
+    public List<int[]> filledLoops() { return List.copyOf(filledLoops); }
+    /** Whether the geometry changed since the last factorization. */
+    public boolean isDirty() { return dirty; }
+}
