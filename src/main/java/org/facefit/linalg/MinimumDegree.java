@@ -9,10 +9,10 @@ import org.ejml.data.DMatrixSparseCSC;
  * set, so the elimination graph is never formed explicitly; elements adjacent to a pivot are
  * absorbed into the new element, and redundant variable edges are pruned.
  *
- * <p>The degree of a variable is its exact external degree (the size of the union of its variable
- * neighbours and its elements' members), recomputed for the pivot's reach only; ties are broken
- * first-in-bucket. No supervariables or multiple elimination: simple, and fast enough for meshes up
- * to a few hundred thousand vertices (see docs/benchmarks/param.md).
+ * <p>The degree of a variable is the approximate external degree of AMD (Amestoy, Davis and Duff
+ * 1996), an upper bound updated for the pivot's reach only in time proportional to its element
+ * lists; ties are broken first-in-bucket. No supervariables, aggressive absorption or multiple
+ * elimination: simple, and fast enough for mesh Laplacians (see docs/benchmarks/param.md).
  */
 public final class MinimumDegree implements Ordering {
     @Override
@@ -44,6 +44,8 @@ public final class MinimumDegree implements Ordering {
         int tag = 0;
         int[] reach = new int[n];
         int[] perm = new int[n];
+        int[] wTag = new int[n], wOut = new int[n];
+        Arrays.fill(wTag, -1);
         int minDeg = 0;
         for (int k = 0; k < n; k++) {
             while (head[minDeg] < 0) minDeg++;
@@ -91,24 +93,30 @@ public final class MinimumDegree implements Ordering {
                 }
                 varLen[i] = w;
             }
+            // approximate external degree (Amestoy, Davis and Duff 1996, AMD): |A_i| + |L_p| − 1 +
+            // Σ_{e ∈ E_i, e ≠ p} |L_e \ L_p|, where |L_e \ L_p| is found by counting down w[e]
             for (int r = 0; r < len; r++) {
                 int i = reach[r];
-                tag++;
-                mark[i] = tag;
-                int d = 0;
-                for (int q = 0; q < varLen[i]; q++) {
-                    int v = vars[i][q];
-                    if (mark[v] != tag) { mark[v] = tag; d++; }
-                }
                 for (int q = 0; q < elemLen[i]; q++) {
-                    for (int v : members[elems[i][q]]) {
-                        if (!eliminated[v] && mark[v] != tag) { mark[v] = tag; d++; }
-                    }
+                    int e = elems[i][q];
+                    if (e == p) continue;
+                    if (wTag[e] != k) { wTag[e] = k; wOut[e] = members[e].length; }
+                    wOut[e]--;
                 }
+            }
+            int remaining = n - k - 1;
+            for (int r = 0; r < len; r++) {
+                int i = reach[r];
+                long d = varLen[i] + len - 1;
+                for (int q = 0; q < elemLen[i]; q++) {
+                    int e = elems[i][q];
+                    if (e != p) d += wOut[e];
+                }
+                int nd = (int) Math.min(Math.min(d, remaining), (long) degree[i] + len);
                 remove(head, next, prev, i, degree[i]);
-                degree[i] = d;
-                insert(head, next, prev, i, d);
-                if (d < minDeg) minDeg = d;
+                degree[i] = nd;
+                insert(head, next, prev, i, nd);
+                if (nd < minDeg) minDeg = nd;
             }
         }
         return perm;

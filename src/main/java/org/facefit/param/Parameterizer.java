@@ -60,9 +60,9 @@ public final class Parameterizer {
     private int[] vtStart, vt;
     private SolveStats lastStats = new SolveStats(true, 0, 0);
 
-    /** With nested dissection on the vertex positions (the fastest ordering measured here). */
+    /** With minimum degree, the ordering with the least LU fill measured here (docs/benchmarks/param.md). */
     public Parameterizer() {
-        this(OrderingKind.NESTED_DISSECTION);
+        this(OrderingKind.MINIMUM_DEGREE);
     }
 
     public Parameterizer(OrderingKind orderingKind) {

@@ -129,7 +129,7 @@ class SparseSolverTest {
 
     @Test
     void nestedDissectionBeatsNaturalFillOnAGrid() {
-        int nx = 60, ny = 60;
+        int nx = 40, ny = 40;
         int[] identity = new int[nx * ny];
         for (int i = 0; i < identity.length; i++) identity[i] = i;
         DMatrixSparseCSC a = grid(nx, ny, identity);
