@@ -37,7 +37,13 @@ final class TestMeshes {
         return Mesh.of(p, t);
     }
 
-    /** The front of the embedded head: triangles with all vertices in front of the mid-depth plane. */
+    /** Height (decimetres) below which the neck starts: the face region stays clear of the neck opening. */
+    static final double CHIN_Y = 6.5;
+
+    /**
+     * The front of the embedded head: triangles with all vertices in front of the mid-depth plane
+     * and above {@link #CHIN_Y}; a disk with three holes (mouth, eyes) not touching the neck.
+     */
     static MeshRegion headFace(Mesh head) {
         double[] p = head.positions();
         double minz = Double.POSITIVE_INFINITY, maxz = Double.NEGATIVE_INFINITY;
@@ -46,7 +52,7 @@ final class TestMeshes {
         List<Integer> ts = new ArrayList<>();
         for (int t = 0; t < head.triangleCount(); t++) {
             boolean front = true;
-            for (int c = 0; c < 3; c++) front &= p[3 * head.vertex(t, c) + 2] > z0;
+            for (int c = 0; c < 3; c++) front &= p[3 * head.vertex(t, c) + 2] > z0 && p[3 * head.vertex(t, c) + 1] > CHIN_Y;
             if (front) ts.add(t);
         }
         return MeshRegion.of(head, ts.stream().mapToInt(Integer::intValue).toArray());
