@@ -69,6 +69,36 @@ public final class BoundaryMapping {
         return uv;
     }
 
+    /**
+     * Convex hull of 2D points (#P by 2), counter-clockwise, without collinear points (Andrew's
+     * monotone chain) — e.g. of the texture contour, as the convex polygon for {@link #toPolygon}.
+     */
+    public static double[] convexHull(double[] points) {
+        int n = points.length / 2;
+        Integer[] order = new Integer[n];
+        for (int i = 0; i < n; i++) order[i] = i;
+        java.util.Arrays.sort(order, (a, b) -> points[2 * a] != points[2 * b] ? Double.compare(points[2 * a], points[2 * b]) : Double.compare(points[2 * a + 1], points[2 * b + 1]));
+        int[] hull = new int[2 * n + 1];
+        int k = 0;
+        for (int pass = 0; pass < 2; pass++) {
+            int start = k;
+            for (int q = 0; q < n; q++) {
+                int i = order[pass == 0 ? q : n - 1 - q];
+                while (k >= start + 2 && cross(points, hull[k - 2], hull[k - 1], i) <= 0) k--;
+                hull[k++] = i;
+            }
+            k--; // the last point starts the other chain
+        }
+        if (k < 3) throw new IllegalArgumentException("the points are collinear: no convex polygon");
+        double[] out = new double[2 * k];
+        for (int i = 0; i < k; i++) { out[2 * i] = points[2 * hull[i]]; out[2 * i + 1] = points[2 * hull[i] + 1]; }
+        return out;
+    }
+
+    private static double cross(double[] p, int o, int a, int b) {
+        return (p[2 * a] - p[2 * o]) * (p[2 * b + 1] - p[2 * o + 1]) - (p[2 * a + 1] - p[2 * o + 1]) * (p[2 * b] - p[2 * o]);
+    }
+
     /** Signed area of a closed 2D polygon (#P by 2): positive when counter-clockwise. */
     public static double signedArea(double[] polygon) {
         int n = polygon.length / 2;
