@@ -36,6 +36,8 @@ public class ParamBenchmark {
     @Param({"MINIMUM_DEGREE", "NESTED_DISSECTION", "REVERSE_CUTHILL_MCKEE"})
     public String ordering;
 
+    static final double DRAG_TOLERANCE = 1e-6;
+
     private Mesh mesh;
     private MeshRegion face;
     private int[] outer;
@@ -65,7 +67,8 @@ public class ParamBenchmark {
         face = MeshRegion.of(mesh, ts.stream().mapToInt(Integer::intValue).toArray());
         outer = face.outerLoop(p);
         circle = BoundaryMapping.toCircle(p, outer, 0.5, 0.5, 0.5);
-        parameterizer = new Parameterizer(Parameterizer.OrderingKind.valueOf(ordering));
+        // drag-loop tolerance: relative residual 1e-6 is far below a pixel even on a 4096² texture
+        parameterizer = new Parameterizer(Parameterizer.OrderingKind.valueOf(ordering)).tolerance(DRAG_TOLERANCE);
         parameterizer.precompute(p, face, outer);
         uv = new double[2 * mesh.vertexCount()];
         parameterizer.solve(circle, uv);
