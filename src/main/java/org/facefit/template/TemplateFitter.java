@@ -1,0 +1,340 @@
+package org.facefit.template;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import org.facefit.curve.CurveFrame;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.mesh.Mesh;
+import org.joml.Vector3d;
+import org.joml.Vector3dc;
+
+/**
+ * Fits a {@link FeatureTemplate} (FaceFit paper §4.4, Eq. 2) to contour points: its frame, its
+ * half-width L and the heights (w_i, h_i) of every curve.
+ *
+ * <p>Calling order: 1. build a template (any frame and L); 2. gather ordered points per curve (from
+ * mesh vertex ids with {@link #points(Mesh, int[])}, or split a closed contour at its corners with
+ * {@link #splitClosedContour}); 3. {@link #fit}. The template is written in place.
+ *
+ * <p>Method.
+ * <ol>
+ *   <li>Initial frame: with two corners given, centre = their midpoint, x from the first to the
+ *       second corner, L = half their distance; without, x = the principal axis of all points
+ *       (oriented along the hint's x), L = half the points' extent along it, centre = the middle of
+ *       that extent. Y and Z follow from the out-of-face hint ({@link CurveFrame#fromXAxis}).</li>
+ *   <li>Given frame and L, w and h of each curve are LINEAR least squares: for a point with local
+ *       coordinates (a, b, c) and φ = 1 − (a/L)², minimise Σ (b − wφ)² + (c − hφ)², i.e.
+ *       w = Σφb / Σφ², h = Σφc / Σφ² (the "vertical" residual with t = a, since x = t in Eq. 2).</li>
+ *   <li>Refinement: Levenberg–Marquardt over (L, centre, rotations about the frame's y and z) on the
+ *       same residuals with (w, h) eliminated (variable projection); numerical Jacobian. The
+ *       rotation about the frame's own x is a gauge (see {@link CurveFrame}) and stays as the hint
+ *       fixes it.</li>
+ *   <li>For a {@link MouthTemplate} with upper1/upper2 points, the philtrum peak fraction a is set
+ *       from the innermost points of those two curves.</li>
+ * </ol>
+ */
+public final class TemplateFitter {
+    /** Levenberg–Marquardt iterations at most. */
+    public static final int DEFAULT_ITERATIONS = 40;
+    /** Stop when the cost decreases by less than this fraction. */
+    public static final double COST_TOL = 1e-15;
+
+    /** The outcome: RMS of the point-to-curve (closest point) distances, LM iterations used. */
+    public record Result(double rmsDistance, double maxDistance, int iterations) {}
+
+    /** Two halves of a closed contour, each ordered from the first corner to the second, corners included. */
+    public record Halves(int[] upper, int[] lower) {}
+
+    private int iterations = DEFAULT_ITERATIONS;
+
+    /** Sets the LM iteration cap (0 = linear fit on the initial frame only). */
+    public TemplateFitter iterations(int n) {
+        if (n < 0) throw new IllegalArgumentException("iterations must be ≥ 0");
+        this.iterations = n;
+        return this;
+    }
+
+    /** Positions of the given vertices: #N by 3, flat. */
+    public static double[] points(Mesh mesh, int[] vertices) {
+        double[] p = mesh.positions();
+        double[] out = new double[3 * vertices.length];
+        for (int i = 0; i < vertices.length; i++) System.arraycopy(p, 3 * vertices[i], out, 3 * i, 3);
+        return out;
+    }
+
+    /**
+     * Splits a closed contour (e.g. a boundary loop) at two corner vertices into two chains, each
+     * running from {@code cornerA} to {@code cornerB} with both corners included; the chain whose
+     * mean lies further along {@code up} is the upper one.
+     */
+    public static Halves splitClosedContour(Mesh mesh, int[] loop, int cornerA, int cornerB, Vector3dc up) {
+        int ia = -1, ib = -1;
+        for (int i = 0; i < loop.length; i++) {
+            if (loop[i] == cornerA) ia = i;
+            if (loop[i] == cornerB) ib = i;
+        }
+        if (ia < 0 || ib < 0) throw new IllegalArgumentException("corner vertex " + (ia < 0 ? cornerA : cornerB) + " is not on the contour");
+        if (ia == ib) throw new IllegalArgumentException("the two corners are the same vertex " + cornerA);
+        int n = loop.length;
+        List<Integer> forward = new ArrayList<>(), backward = new ArrayList<>();
+        for (int i = ia; ; i = (i + 1) % n) { forward.add(loop[i]); if (i == ib) break; }
+        for (int i = ia; ; i = (i - 1 + n) % n) { backward.add(loop[i]); if (i == ib) break; }
+        int[] f = forward.stream().mapToInt(Integer::intValue).toArray();
+        int[] b = backward.stream().mapToInt(Integer::intValue).toArray();
+        return meanAlong(mesh, f, up) >= meanAlong(mesh, b, up) ? new Halves(f, b) : new Halves(b, f);
+    }
+
+    private static double meanAlong(Mesh mesh, int[] vs, Vector3dc d) {
+        double s = 0;
+        for (int v : vs) s += mesh.x(v) * d.x() + mesh.y(v) * d.y() + mesh.z(v) * d.z();
+        return s / vs.length;
+    }
+
+    /**
+     * Fits the template to the points with two known corners (world, 3 each; x runs from A to B).
+     *
+     * @param pointsPerCurve curve name → #N by 3 world points (curves without points keep their w, h)
+     * @param outHint        out of the face (fixes the rotation about x)
+     */
+    public Result fit(FeatureTemplate template, Map<String, double[]> pointsPerCurve, double[] cornerA, double[] cornerB, Vector3dc outHint) {
+        Objects.requireNonNull(cornerA, "cornerA");
+        Objects.requireNonNull(cornerB, "cornerB");
+        Vector3d a = new Vector3d(cornerA[0], cornerA[1], cornerA[2]), b = new Vector3d(cornerB[0], cornerB[1], cornerB[2]);
+        Vector3d x = new Vector3d(b).sub(a);
+        double l = 0.5 * x.length();
+        if (!(l > 0)) throw new IllegalArgumentException("template corners coincide");
+        Vector3d c = new Vector3d(a).add(b).mul(0.5);
+        return run(template, pointsPerCurve, CurveFrame.fromXAxis(c, x, outHint), l, outHint);
+    }
+
+    /**
+     * Fits the template to the points without corners: the initial frame comes from the points'
+     * principal axis, oriented along {@code xHint}.
+     */
+    public Result fit(FeatureTemplate template, Map<String, double[]> pointsPerCurve, Vector3dc xHint, Vector3dc outHint) {
+        double[] all = concat(template, pointsPerCurve);
+        int n = all.length / 3;
+        if (n < 3) throw new IllegalArgumentException("template fit needs at least 3 points, got " + n);
+        Vector3d mean = new Vector3d();
+        for (int i = 0; i < n; i++) mean.add(all[3 * i], all[3 * i + 1], all[3 * i + 2]);
+        mean.div(n);
+        double[][] cov = new double[3][3];
+        for (int i = 0; i < n; i++) {
+            double[] d = {all[3 * i] - mean.x, all[3 * i + 1] - mean.y, all[3 * i + 2] - mean.z};
+            for (int r = 0; r < 3; r++) for (int s = 0; s < 3; s++) cov[r][s] += d[r] * d[s];
+        }
+        // principal axis by power iteration, started from the hint (the width dominates a feature)
+        Vector3d x = new Vector3d(xHint).normalize();
+        for (int it = 0; it < 200; it++) {
+            Vector3d y = new Vector3d(cov[0][0] * x.x + cov[0][1] * x.y + cov[0][2] * x.z,
+                    cov[1][0] * x.x + cov[1][1] * x.y + cov[1][2] * x.z,
+                    cov[2][0] * x.x + cov[2][1] * x.y + cov[2][2] * x.z);
+            if (y.length() == 0) throw new IllegalArgumentException("template points are all the same point");
+            y.normalize();
+            if (y.distance(x) < 1e-15) { x = y; break; }
+            x = y;
+        }
+        if (x.dot(xHint) < 0) x.negate();
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < n; i++) {
+            double s = (all[3 * i] - mean.x) * x.x + (all[3 * i + 1] - mean.y) * x.y + (all[3 * i + 2] - mean.z) * x.z;
+            lo = Math.min(lo, s);
+            hi = Math.max(hi, s);
+        }
+        Vector3d c = new Vector3d(x).mul(0.5 * (lo + hi)).add(mean);
+        return run(template, pointsPerCurve, CurveFrame.fromXAxis(c, x, outHint), 0.5 * (hi - lo), outHint);
+    }
+
+    private static double[] concat(FeatureTemplate t, Map<String, double[]> ppc) {
+        int total = 0;
+        for (Map.Entry<String, double[]> e : ppc.entrySet()) {
+            t.curve(e.getKey()); // validates the name
+            if (e.getValue().length % 3 != 0) throw new IllegalArgumentException("points of curve " + e.getKey() + " are not #N by 3");
+            total += e.getValue().length;
+        }
+        double[] all = new double[total];
+        int o = 0;
+        for (double[] p : ppc.values()) { System.arraycopy(p, 0, all, o, p.length); o += p.length; }
+        return all;
+    }
+
+    private Result run(FeatureTemplate template, Map<String, double[]> ppc, CurveFrame frame0, double l0, Vector3dc outHint) {
+        Map<String, double[]> pts = new LinkedHashMap<>(ppc);
+        concat(template, pts);
+        int m = 0;
+        for (double[] p : pts.values()) m += 2 * (p.length / 3);
+        if (m == 0) throw new IllegalArgumentException("template fit got no points");
+        CurveFrame frame = frame0;
+        double l = l0;
+        double[] r = new double[m];
+        double cost = residuals(frame, l, pts, r, null);
+        double lambda = 1e-3;
+        int used = 0;
+        double[] theta = new double[6];
+        double[][] jac = new double[6][m];
+        double[] rp = new double[m], rm = new double[m];
+        for (int it = 0; it < iterations; it++) {
+            used = it + 1;
+            // Jacobian by central differences in θ = (dL, dcx, dcy, dcz [frame axes], ry, rz)
+            for (int k = 0; k < 6; k++) {
+                double step = k < 4 ? 1e-6 * l : 1e-6;
+                java.util.Arrays.fill(theta, 0);
+                theta[k] = step;
+                residuals(perturbFrame(frame, l, theta), l + theta[0], pts, rp, null);
+                theta[k] = -step;
+                residuals(perturbFrame(frame, l, theta), l + theta[0], pts, rm, null);
+                for (int i = 0; i < m; i++) jac[k][i] = (rp[i] - rm[i]) / (2 * step);
+            }
+            double[][] jtj = new double[6][6];
+            double[] jtr = new double[6];
+            for (int a = 0; a < 6; a++) {
+                for (int b = a; b < 6; b++) {
+                    double s = 0;
+                    for (int i = 0; i < m; i++) s += jac[a][i] * jac[b][i];
+                    jtj[a][b] = jtj[b][a] = s;
+                }
+                double s = 0;
+                for (int i = 0; i < m; i++) s += jac[a][i] * r[i];
+                jtr[a] = s;
+            }
+            boolean improved = false;
+            for (int tries = 0; tries < 12 && !improved; tries++) {
+                double[][] aug = new double[6][7];
+                for (int a = 0; a < 6; a++) {
+                    for (int b = 0; b < 6; b++) aug[a][b] = jtj[a][b];
+                    aug[a][a] += lambda * (jtj[a][a] + 1e-12);
+                    aug[a][6] = -jtr[a];
+                }
+                double[] delta = solve6(aug);
+                if (delta == null) { lambda *= 10; continue; }
+                CurveFrame f2 = perturbFrame(frame, l, delta);
+                double l2 = l + delta[0];
+                if (!(l2 > 0)) { lambda *= 10; continue; }
+                double c2 = residuals(f2, l2, pts, rp, null);
+                if (c2 < cost) {
+                    double gain = (cost - c2) / Math.max(cost, 1e-300);
+                    frame = f2;
+                    l = l2;
+                    System.arraycopy(rp, 0, r, 0, m);
+                    cost = c2;
+                    lambda = Math.max(lambda / 10, 1e-12);
+                    improved = true;
+                    if (gain < COST_TOL) it = iterations;
+                } else {
+                    lambda *= 10;
+                }
+            }
+            if (!improved) break;
+        }
+        // write the template
+        template.setFrame(frame);
+        template.setHalfWidth(l);
+        Map<String, double[]> wh = new LinkedHashMap<>();
+        residuals(frame, l, pts, r, wh);
+        for (Map.Entry<String, double[]> e : wh.entrySet()) template.setCurveHeights(e.getKey(), e.getValue()[0], e.getValue()[1]);
+        if (template instanceof MouthTemplate mouth) setPeakFraction(mouth, pts);
+        return measure(template, pts, used);
+    }
+
+    private static void setPeakFraction(MouthTemplate mouth, Map<String, double[]> pts) {
+        double sum = 0;
+        int count = 0;
+        double[] loc = new double[3];
+        CurveFrame f = mouth.frame();
+        double l = mouth.halfWidth();
+        for (String name : new String[] {MouthTemplate.UPPER1, MouthTemplate.UPPER2}) {
+            double[] p = pts.get(name);
+            if (p == null || p.length == 0) continue;
+            double inner = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < p.length / 3; i++) {
+                f.toLocal(p[3 * i], p[3 * i + 1], p[3 * i + 2], loc, 0);
+                inner = Math.min(inner, Math.abs(loc[0]) / l);
+            }
+            sum += inner;
+            count++;
+        }
+        if (count > 0) mouth.setPeakFraction(Math.max(0, Math.min(0.95, sum / count)));
+    }
+
+    private static Result measure(FeatureTemplate t, Map<String, double[]> pts, int used) {
+        double s = 0, max = 0;
+        int n = 0;
+        for (Map.Entry<String, double[]> e : pts.entrySet()) {
+            ParabolicCurve3D c = t.curve(e.getKey());
+            double[] p = e.getValue();
+            for (int i = 0; i < p.length / 3; i++) {
+                double d = c.distance(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+                s += d * d;
+                max = Math.max(max, d);
+                n++;
+            }
+        }
+        return new Result(Math.sqrt(s / Math.max(n, 1)), max, used);
+    }
+
+    /** The frame moved by θ: centre += θ1..3 along the frame's axes, rotated by (0, θ4, θ5). */
+    private static CurveFrame perturbFrame(CurveFrame f, double l, double[] theta) {
+        double[] c = new double[3];
+        f.toWorld(theta[1], theta[2], theta[3], c, 0);
+        return f.withCentre(c[0], c[1], c[2]).rotatedLocal(0, theta[4], theta[5]);
+    }
+
+    /**
+     * Vertical residuals (b − wφ(a), c − hφ(a)) with (w, h) of each curve at their linear least-squares
+     * values; returns the cost Σr²; if {@code wh} is non-null it receives the (w, h) per curve.
+     */
+    private static double residuals(CurveFrame f, double l, Map<String, double[]> pts, double[] r, Map<String, double[]> wh) {
+        double[] loc = new double[3];
+        int k = 0;
+        double cost = 0;
+        for (Map.Entry<String, double[]> e : pts.entrySet()) {
+            double[] p = e.getValue();
+            int n = p.length / 3;
+            double spp = 0, spb = 0, spc = 0;
+            for (int i = 0; i < n; i++) {
+                f.toLocal(p[3 * i], p[3 * i + 1], p[3 * i + 2], loc, 0);
+                double u = loc[0] / l, phi = 1 - u * u;
+                spp += phi * phi;
+                spb += phi * loc[1];
+                spc += phi * loc[2];
+            }
+            double w = spp > 0 ? spb / spp : 0, h = spp > 0 ? spc / spp : 0;
+            if (wh != null) wh.put(e.getKey(), new double[] {w, h});
+            for (int i = 0; i < n; i++) {
+                f.toLocal(p[3 * i], p[3 * i + 1], p[3 * i + 2], loc, 0);
+                double u = loc[0] / l, phi = 1 - u * u;
+                double rb = loc[1] - w * phi, rc = loc[2] - h * phi;
+                r[k++] = rb;
+                r[k++] = rc;
+                cost += rb * rb + rc * rc;
+            }
+        }
+        return cost;
+    }
+
+    /** Gaussian elimination with partial pivoting on a 6×7 augmented system; null if singular. */
+    private static double[] solve6(double[][] a) {
+        int n = 6;
+        for (int col = 0; col < n; col++) {
+            int piv = col;
+            for (int row = col + 1; row < n; row++) if (Math.abs(a[row][col]) > Math.abs(a[piv][col])) piv = row;
+            if (Math.abs(a[piv][col]) < 1e-300) return null;
+            double[] tmp = a[col]; a[col] = a[piv]; a[piv] = tmp;
+            for (int row = col + 1; row < n; row++) {
+                double fct = a[row][col] / a[col][col];
+                for (int c = col; c <= n; c++) a[row][c] -= fct * a[col][c];
+            }
+        }
+        double[] x = new double[n];
+        for (int row = n - 1; row >= 0; row--) {
+            double s = a[row][n];
+            for (int c = row + 1; c < n; c++) s -= a[row][c] * x[c];
+            x[row] = s / a[row][row];
+        }
+        for (double v : x) if (!Double.isFinite(v)) return null;
+        return x;
+    }
+}
