@@ -183,9 +183,9 @@ public final class TemplateFitter {
                 double step = k < 4 ? 1e-6 * l : 1e-6;
                 java.util.Arrays.fill(theta, 0);
                 theta[k] = step;
-                residuals(perturbFrame(frame, l, theta), l + theta[0], pts, rp, null);
+                residuals(perturbFrame(frame, theta, outHint), l + theta[0], pts, rp, null);
                 theta[k] = -step;
-                residuals(perturbFrame(frame, l, theta), l + theta[0], pts, rm, null);
+                residuals(perturbFrame(frame, theta, outHint), l + theta[0], pts, rm, null);
                 for (int i = 0; i < m; i++) jac[k][i] = (rp[i] - rm[i]) / (2 * step);
             }
             double[][] jtj = new double[6][6];
@@ -210,7 +210,7 @@ public final class TemplateFitter {
                 }
                 double[] delta = solve6(aug);
                 if (delta == null) { lambda *= 10; continue; }
-                CurveFrame f2 = perturbFrame(frame, l, delta);
+                CurveFrame f2 = perturbFrame(frame, delta, outHint);
                 double l2 = l + delta[0];
                 if (!(l2 > 0)) { lambda *= 10; continue; }
                 double c2 = residuals(f2, l2, pts, rp, null);
@@ -275,11 +275,13 @@ public final class TemplateFitter {
         return new Result(Math.sqrt(s / Math.max(n, 1)), max, used);
     }
 
-    /** The frame moved by θ: centre += θ1..3 along the frame's axes, rotated by (0, θ4, θ5). */
-    private static CurveFrame perturbFrame(CurveFrame f, double l, double[] theta) {
+    /** The frame moved by θ: centre += θ1..3 along the frame's axes, X rotated by (0, θ4, θ5), gauge re-fixed. */
+    private static CurveFrame perturbFrame(CurveFrame f, double[] theta, Vector3dc outHint) {
         double[] c = new double[3];
         f.toWorld(theta[1], theta[2], theta[3], c, 0);
-        return f.withCentre(c[0], c[1], c[2]).rotatedLocal(0, theta[4], theta[5]);
+        CurveFrame r = f.rotatedLocal(0, theta[4], theta[5]);
+        // back to the gauge fixed by the hint (composed rotations would twist about x)
+        return CurveFrame.fromXAxis(new Vector3d(c[0], c[1], c[2]), r.xAxis(new Vector3d()), outHint);
     }
 
     /**
