@@ -1,0 +1,229 @@
+package org.facefit.deform;
+
+import java.util.Arrays;
+import java.util.Objects;
+import org.ejml.data.DMatrixSparseCSC;
+import org.ejml.data.DMatrixSparseTriplet;
+import org.ejml.ops.DConvertMatrixStruct;
+import org.ejml.sparse.csc.CommonOps_DSCC;
+import org.facefit.linalg.GeometricNestedDissection;
+import org.facefit.linalg.SparseSolver;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshTopology;
+
+/**
+ * Laplacian surface editing of a region of interest (Sorkine et al. 2004, "Laplacian surface
+ * editing"; Botsch &amp; Sorkine 2008, "On linear variational surface deformation methods"), the
+ * deformation half of FaceFit's template feedback (paper §4.4).
+ *
+ * <p>Unknowns: the displacements d of the region's free vertices (region vertices that are neither
+ * handles nor on its fixed ring). Handles are hard constraints with given displacements and are
+ * eliminated; the fixed ring and everything outside the region do not move. The energy is
+ * <pre>   E(d) = Σ_{i ∈ region} ‖ d_i − Σ_j w_ij d_j ‖²,   Σ_j w_ij = 1,</pre>
+ * i.e. ‖L(x) − δ‖² with δ = L(x_rest): the rest Laplacian coordinates are kept in the least-squares
+ * sense (static δ, so large rotations are not compensated; template drags are small). With rows for
+ * every region vertex (the handles' and the fixed ring's own rows included) the system is
+ * overdetermined and its normal equations AᵀA d_f = −AᵀB d_h are a bi-Laplacian system: smooth
+ * (C¹-like) at the handles rather than the kinks of a harmonic interpolant.
+ *
+ * <p>Weights w_ij, normalised per row: {@link Weights#UNIFORM} 1/deg, or {@link Weights#COTANGENT}
+ * (cot α + cot β over the edge's opposite angles; negative edge weights, from obtuse triangles, are
+ * clamped to zero and a row left without weight falls back to uniform).
+ *
+ * <p>The matrix AᵀA is SPD and depends only on the rest mesh, the region and the handle set, so
+ * {@link #precompute} orders it (geometric nested dissection, {@code org.facefit.linalg}) and
+ * factors it (Cholesky) ONCE; each {@link #solve} is a sparse right-hand side product and two
+ * triangular solves per coordinate. Calling order: 1. {@link #precompute}, 2. {@link #solve} or
+ * {@link #solveInto} per drag step. Not thread-safe.
+ */
+public final class LaplacianDeformer {
+    public enum Weights { UNIFORM, COTANGENT }
+
+    private final Weights weights;
+    private double[] rest;          // #V by 3 positions at precompute
+    private int vertexCount;
+    private int[] handles;          // handle vertex ids, in the caller's order
+    private int[] freeVertices;     // free vertex ids, local index order
+    private int[] fixedVertices;
+    private DMatrixSparseCSC rhsOp; // nf by nh: −AᵀB
+    private final SparseSolver solver = new SparseSolver();
+    private double[][] rhs, sol;
+    private double[][] dh;
+
+    public LaplacianDeformer() { this(Weights.COTANGENT); }
+
+    public LaplacianDeformer(Weights weights) { this.weights = Objects.requireNonNull(weights, "weights"); }
+
+    public Weights weights() { return weights; }
+
+    /** {@link #precompute(Mesh, MeshTopology, RegionOfInterest, int[])} building the topology. */
+    public void precompute(Mesh mesh, RegionOfInterest roi, int[] handleVertices) {
+        precompute(mesh, MeshTopology.of(mesh), roi, handleVertices);
+    }
+
+    /**
+     * Builds and factors the system for the mesh's current positions (kept as the rest shape).
+     *
+     * @param handleVertices distinct region vertices whose positions {@link #solve} will prescribe;
+     *                       a handle on the fixed ring stays a handle
+     * @throws IllegalArgumentException if a handle is outside the region or repeated
+     * @throws IllegalStateException if the factorization fails (a free part with no constraint)
+     */
+    public void precompute(Mesh mesh, MeshTopology topo, RegionOfInterest roi, int[] handleVertices) {
+        int n = mesh.vertexCount();
+        if (roi.meshVertexCount() != n || topo.vertexCount() != n) throw new IllegalArgumentException("region of interest or topology belongs to another mesh");
+        this.vertexCount = n;
+        this.rest = mesh.positions().clone();
+        this.handles = handleVertices.clone();
+        int[] hIndex = new int[n], fIndex = new int[n];
+        Arrays.fill(hIndex, -1);
+        Arrays.fill(fIndex, -1);
+        for (int i = 0; i < handles.length; i++) {
+            int v = handles[i];
+            if (!roi.contains(v)) throw new IllegalArgumentException("handle vertex " + v + " is outside the region of interest");
+            if (hIndex[v] >= 0) throw new IllegalArgumentException("handle vertex " + v + " is given twice");
+            hIndex[v] = i;
+        }
+        boolean[] fixed = new boolean[n];
+        int[] fx = roi.fixed();
+        for (int v : fx) fixed[v] = true;
+        fixedVertices = Arrays.stream(fx).filter(v -> hIndex[v] < 0).toArray();
+        int[] region = roi.vertices();
+        int nf = 0;
+        int[] fv = new int[region.length];
+        for (int v : region) if (hIndex[v] < 0 && !fixed[v]) { fIndex[v] = nf; fv[nf++] = v; }
+        freeVertices = Arrays.copyOf(fv, nf);
+        int nh = handles.length;
+
+        // rows: every region vertex; columns: free (A) and handles (B)
+        DMatrixSparseTriplet ta = new DMatrixSparseTriplet(region.length, nf, region.length * 8);
+        DMatrixSparseTriplet tb = new DMatrixSparseTriplet(region.length, nh, nh * 8 + 1);
+        double[] wbuf = new double[64];
+        for (int r = 0; r < region.length; r++) {
+            int v = region[r];
+            int deg = topo.degree(v);
+            if (wbuf.length < deg) wbuf = new double[deg];
+            rowWeights(mesh, topo, v, wbuf);
+            add(ta, tb, r, v, 1.0, fIndex, hIndex);
+            for (int j = 0; j < deg; j++) add(ta, tb, r, topo.neighbor(v, j), -wbuf[j], fIndex, hIndex);
+        }
+        DMatrixSparseCSC a = DConvertMatrixStruct.convert(ta, (DMatrixSparseCSC) null);
+        DMatrixSparseCSC b = DConvertMatrixStruct.convert(tb, (DMatrixSparseCSC) null);
+        DMatrixSparseCSC at = CommonOps_DSCC.transpose(a, null, null);
+        DMatrixSparseCSC ata = CommonOps_DSCC.mult(at, a, null);
+        DMatrixSparseCSC atb = CommonOps_DSCC.mult(at, b, null);
+        CommonOps_DSCC.scale(-1, atb, atb);
+        rhsOp = atb;
+        rhs = new double[3][nf];
+        sol = new double[3][nf];
+        dh = new double[3][nh];
+        if (nf > 0) {
+            double[] coords = new double[3 * nf];
+            for (int i = 0; i < nf; i++) System.arraycopy(rest, 3 * freeVertices[i], coords, 3 * i, 3);
+            solver.precompute(ata, new GeometricNestedDissection(coords, 3), SparseSolver.Kind.SPD);
+        }
+    }
+
+    private static void add(DMatrixSparseTriplet ta, DMatrixSparseTriplet tb, int row, int v, double val, int[] fIndex, int[] hIndex) {
+        if (fIndex[v] >= 0) ta.addItem(row, fIndex[v], val);
+        else if (hIndex[v] >= 0) tb.addItem(row, hIndex[v], val);
+        // fixed and outside vertices have zero displacement: no term
+    }
+
+    /** Normalised weights of v's one-ring, in the order of {@code topo.neighbor(v, j)}. */
+    private void rowWeights(Mesh mesh, MeshTopology topo, int v, double[] out) {
+        int deg = topo.degree(v);
+        double sum = 0;
+        if (weights == Weights.COTANGENT) {
+            double[] p = mesh.positions();
+            for (int j = 0; j < deg; j++) {
+                int u = topo.neighbor(v, j);
+                double w = 0;
+                for (int k = 0; k < topo.vertexTriangleCount(v); k++) {
+                    int t = topo.vertexTriangle(v, k);
+                    int a = mesh.vertex(t, 0), b = mesh.vertex(t, 1), c = mesh.vertex(t, 2);
+                    int o;
+                    if ((a == v && b == u) || (a == u && b == v)) o = c;
+                    else if ((b == v && c == u) || (b == u && c == v)) o = a;
+                    else if ((c == v && a == u) || (c == u && a == v)) o = b;
+                    else continue;
+                    w += cot(p, o, v, u);
+                }
+                out[j] = Math.max(w, 0);
+                sum += out[j];
+            }
+        }
+        if (!(sum > 1e-12)) {
+            Arrays.fill(out, 0, deg, 1.0);
+            sum = deg;
+        }
+        for (int j = 0; j < deg; j++) out[j] /= sum;
+    }
+
+    /** Cotangent of the angle at o in triangle (o, a, b). */
+    private static double cot(double[] p, int o, int a, int b) {
+        double ux = p[3 * a] - p[3 * o], uy = p[3 * a + 1] - p[3 * o + 1], uz = p[3 * a + 2] - p[3 * o + 2];
+        double vx = p[3 * b] - p[3 * o], vy = p[3 * b + 1] - p[3 * o + 1], vz = p[3 * b + 2] - p[3 * o + 2];
+        double dot = ux * vx + uy * vy + uz * vz;
+        double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+        double cross = Math.sqrt(cx * cx + cy * cy + cz * cz);
+        return cross > 1e-300 ? dot / cross : 0;
+    }
+
+    /** Number of free unknowns (per coordinate). */
+    public int freeCount() { return freeVertices.length; }
+    /** Handle vertex ids in the order {@link #solve} expects their targets (a copy). */
+    public int[] handles() { return handles.clone(); }
+    /** Nonzeros of the Cholesky factor (for benchmarks). */
+    public long factorNonZeros() { return freeVertices.length == 0 ? 0 : solver.factorNonZeros(); }
+
+    /**
+     * New positions of all vertices for handle targets (#H by 3, in the order of the handles given
+     * to {@link #precompute}): a fresh #V by 3 array, the rest shape outside the region.
+     */
+    public double[] solve(double[] handleTargets) {
+        double[] out = rest.clone();
+        solveInto(handleTargets, out);
+        return out;
+    }
+
+    /**
+     * Writes the region's new positions (handles = targets, free vertices = rest + solved
+     * displacement, fixed ring = rest) into {@code dest} (#V by 3, e.g. the mesh's live positions);
+     * vertices outside the region are not touched.
+     */
+    public void solveInto(double[] handleTargets, double[] dest) {
+        if (rest == null) throw new IllegalStateException("precompute first");
+        int nh = handles.length;
+        if (handleTargets.length != 3 * nh) throw new IllegalArgumentException("expected " + nh + " handle targets (#H by 3), got " + handleTargets.length + " values");
+        if (dest.length != 3 * vertexCount) throw new IllegalArgumentException("destination is not #V by 3");
+        for (int i = 0; i < nh; i++) {
+            int v = handles[i];
+            for (int k = 0; k < 3; k++) dh[k][i] = handleTargets[3 * i + k] - rest[3 * v + k];
+        }
+        int nf = freeVertices.length;
+        if (nf > 0) {
+            for (int k = 0; k < 3; k++) Arrays.fill(rhs[k], 0);
+            int[] colIdx = rhsOp.col_idx, rows = rhsOp.nz_rows;
+            double[] vals = rhsOp.nz_values;
+            for (int j = 0; j < nh; j++) {
+                double d0 = dh[0][j], d1 = dh[1][j], d2 = dh[2][j];
+                if (d0 == 0 && d1 == 0 && d2 == 0) continue;
+                for (int p = colIdx[j]; p < colIdx[j + 1]; p++) {
+                    int r = rows[p];
+                    double val = vals[p];
+                    rhs[0][r] += val * d0;
+                    rhs[1][r] += val * d1;
+                    rhs[2][r] += val * d2;
+                }
+            }
+            solver.solve(rhs, sol);
+            for (int i = 0; i < nf; i++) {
+                int v = freeVertices[i];
+                for (int k = 0; k < 3; k++) dest[3 * v + k] = rest[3 * v + k] + sol[k][i];
+            }
+        }
+        for (int v : fixedVertices) System.arraycopy(rest, 3 * v, dest, 3 * v, 3);
+        for (int i = 0; i < nh; i++) System.arraycopy(handleTargets, 3 * i, dest, 3 * handles[i], 3);
+    }
+}
