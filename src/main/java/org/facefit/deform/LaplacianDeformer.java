@@ -72,8 +72,9 @@ public final class LaplacianDeformer {
     public void precompute(Mesh mesh, MeshTopology topo, RegionOfInterest roi, int[] handleVertices) {
         int n = mesh.vertexCount();
         if (roi.meshVertexCount() != n || topo.vertexCount() != n) throw new IllegalArgumentException("region of interest or topology belongs to another mesh");
+        this.rest = null; // not usable until precompute completes
         this.vertexCount = n;
-        this.rest = mesh.positions().clone();
+        double[] restShape = mesh.positions().clone();
         this.handles = handleVertices.clone();
         int[] hIndex = new int[n], fIndex = new int[n];
         Arrays.fill(hIndex, -1);
@@ -119,9 +120,10 @@ public final class LaplacianDeformer {
         dh = new double[3][nh];
         if (nf > 0) {
             double[] coords = new double[3 * nf];
-            for (int i = 0; i < nf; i++) System.arraycopy(rest, 3 * freeVertices[i], coords, 3 * i, 3);
+            for (int i = 0; i < nf; i++) System.arraycopy(restShape, 3 * freeVertices[i], coords, 3 * i, 3);
             solver.precompute(ata, new GeometricNestedDissection(coords, 3), SparseSolver.Kind.SPD);
         }
+        this.rest = restShape;
     }
 
     private static void add(DMatrixSparseTriplet ta, DMatrixSparseTriplet tb, int row, int v, double val, int[] fIndex, int[] hIndex) {
@@ -182,6 +184,7 @@ public final class LaplacianDeformer {
      * to {@link #precompute}): a fresh #V by 3 array, the rest shape outside the region.
      */
     public double[] solve(double[] handleTargets) {
+        if (rest == null) throw new IllegalStateException("precompute first");
         double[] out = rest.clone();
         solveInto(handleTargets, out);
         return out;
