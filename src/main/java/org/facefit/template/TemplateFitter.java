@@ -8,6 +8,7 @@ import java.util.Objects;
 import org.facefit.curve.CurveFrame;
 import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshTopology;
 import org.joml.Vector3d;
 import org.joml.Vector3dc;
 
@@ -28,7 +29,8 @@ import org.joml.Vector3dc;
  *   <li>Given frame and L, w and h of each curve are LINEAR least squares: for a point with local
  *       coordinates (a, b, c) and φ = 1 − (a/L)², minimise Σ (b − wφ)² + (c − hφ)², i.e.
  *       w = Σφb / Σφ², h = Σφc / Σφ² (the "vertical" residual with t = a, since x = t in Eq. 2).</li>
- *   <li>Refinement: Levenberg–Marquardt over (L, centre, rotations about the frame's y and z) on the
+ *   <li>Refinement (without corners, or with {@link #cornersFixed(boolean) cornersFixed(false)}):
+ *       Levenberg–Marquardt over (L, centre, rotations about the frame's y and z) on the
  *       same residuals with (w, h) eliminated (variable projection); numerical Jacobian. The
  *       rotation about the frame's own x is a gauge (see {@link CurveFrame}) and stays as the hint
  *       fixes it.</li>
@@ -49,6 +51,18 @@ public final class TemplateFitter {
     public record Halves(int[] upper, int[] lower) {}
 
     private int iterations = DEFAULT_ITERATIONS;
+    private boolean cornersFixed = true;
+
+    /**
+     * Whether given corners are hard (default): the frame's centre, x axis and L come from them
+     * and only (w, h) are fitted, so every complete curve ends exactly at the corners. With
+     * {@code false} the corners only start the refinement (real contours are not exact parabolas,
+     * and a free L may drift away from the corners to fit the middle better).
+     */
+    public TemplateFitter cornersFixed(boolean fixed) {
+        this.cornersFixed = fixed;
+        return this;
+    }
 
     /** Sets the LM iteration cap (0 = linear fit on the initial frame only). */
     public TemplateFitter iterations(int n) {
@@ -87,6 +101,21 @@ public final class TemplateFitter {
         return meanAlong(mesh, f, up) >= meanAlong(mesh, b, up) ? new Halves(f, b) : new Halves(b, f);
     }
 
+    /**
+     * Finds the boundary loop through both corners (a mouth or eye opening of the generic head) and
+     * splits it there, as {@link #splitClosedContour}.
+     *
+     * @throws IllegalArgumentException if no boundary loop holds both corners
+     */
+    public static Halves splitBoundaryLoop(Mesh mesh, MeshTopology topo, int cornerA, int cornerB, Vector3dc up) {
+        for (int[] loop : topo.boundaryLoops()) {
+            boolean a = false, b = false;
+            for (int v : loop) { a |= v == cornerA; b |= v == cornerB; }
+            if (a && b) return splitClosedContour(mesh, loop, cornerA, cornerB, up);
+        }
+        throw new IllegalArgumentException("no boundary loop passes through both vertices " + cornerA + " and " + cornerB);
+    }
+
     private static double meanAlong(Mesh mesh, int[] vs, Vector3dc d) {
         double s = 0;
         for (int v : vs) s += mesh.x(v) * d.x() + mesh.y(v) * d.y() + mesh.z(v) * d.z();
@@ -94,7 +123,8 @@ public final class TemplateFitter {
     }
 
     /**
-     * Fits the template to the points with two known corners (world, 3 each; x runs from A to B).
+     * Fits the template to the points with two known corners (world, 3 each; x runs from A to B);
+     * see {@link #cornersFixed(boolean)}.
      *
      * @param pointsPerCurve curve name → #N by 3 world points (curves without points keep their w, h)
      * @param outHint        out of the face (fixes the rotation about x)
@@ -107,7 +137,7 @@ public final class TemplateFitter {
         double l = 0.5 * x.length();
         if (!(l > 0)) throw new IllegalArgumentException("template corners coincide");
         Vector3d c = new Vector3d(a).add(b).mul(0.5);
-        return run(template, pointsPerCurve, CurveFrame.fromXAxis(c, x, outHint), l, outHint);
+        return run(template, pointsPerCurve, CurveFrame.fromXAxis(c, x, outHint), l, outHint, !cornersFixed);
     }
 
     /**
@@ -145,7 +175,7 @@ public final class TemplateFitter {
             hi = Math.max(hi, s);
         }
         Vector3d c = new Vector3d(x).mul(0.5 * (lo + hi)).add(mean);
-        return run(template, pointsPerCurve, CurveFrame.fromXAxis(c, x, outHint), 0.5 * (hi - lo), outHint);
+        return run(template, pointsPerCurve, CurveFrame.fromXAxis(c, x, outHint), 0.5 * (hi - lo), outHint, true);
     }
 
     private static double[] concat(FeatureTemplate t, Map<String, double[]> ppc) {
@@ -161,7 +191,7 @@ public final class TemplateFitter {
         return all;
     }
 
-    private Result run(FeatureTemplate template, Map<String, double[]> ppc, CurveFrame frame0, double l0, Vector3dc outHint) {
+    private Result run(FeatureTemplate template, Map<String, double[]> ppc, CurveFrame frame0, double l0, Vector3dc outHint, boolean refine) {
         Map<String, double[]> pts = new LinkedHashMap<>(ppc);
         concat(template, pts);
         int m = 0;
@@ -176,7 +206,8 @@ public final class TemplateFitter {
         double[] theta = new double[6];
         double[][] jac = new double[6][m];
         double[] rp = new double[m], rm = new double[m];
-        for (int it = 0; it < iterations; it++) {
+        int maxIt = refine ? iterations : 0;
+        for (int it = 0; it < maxIt; it++) {
             used = it + 1;
             // Jacobian by central differences in θ = (dL, dcx, dcy, dcz [frame axes], ry, rz)
             for (int k = 0; k < 6; k++) {
@@ -222,7 +253,7 @@ public final class TemplateFitter {
                     cost = c2;
                     lambda = Math.max(lambda / 10, 1e-12);
                     improved = true;
-                    if (gain < COST_TOL) it = iterations;
+                    if (gain < COST_TOL) it = maxIt;
                 } else {
                     lambda *= 10;
                 }
