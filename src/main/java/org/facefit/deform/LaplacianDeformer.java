@@ -6,8 +6,8 @@ import org.ejml.data.DMatrixSparseCSC;
 import org.ejml.data.DMatrixSparseTriplet;
 import org.ejml.ops.DConvertMatrixStruct;
 import org.ejml.sparse.csc.CommonOps_DSCC;
+import org.ejml.sparse.csc.decomposition.chol.CholeskyUpLooking_DSCC;
 import org.facefit.linalg.GeometricNestedDissection;
-import org.facefit.linalg.SparseSolver;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.MeshTopology;
 
@@ -31,9 +31,14 @@ import org.facefit.mesh.MeshTopology;
  * clamped to zero and a row left without weight falls back to uniform).
  *
  * <p>The matrix AᵀA is SPD and depends only on the rest mesh, the region and the handle set, so
- * {@link #precompute} orders it (geometric nested dissection, {@code org.facefit.linalg}) and
- * factors it (Cholesky) ONCE; each {@link #solve} is a sparse right-hand side product and two
- * triangular solves per coordinate. Calling order: 1. {@link #precompute}, 2. {@link #solve} or
+ * {@link #precompute} orders the unknowns ONCE (geometric nested dissection,
+ * {@link GeometricNestedDissection}; the unknowns are renumbered in that order so that EJML's
+ * up-looking Cholesky runs without a permutation of its own — EJML issue 207) and factors it ONCE.
+ * A drag step is a sparse right-hand side product and one forward and one backward substitution
+ * through L for the three coordinates together (the solve is bound by reading L, so one pass for
+ * x, y, z instead of three; this is why the factor is kept here rather than in
+ * {@code org.facefit.linalg.SparseSolver}, whose multi-column solve passes over L per column).
+ * Calling order: 1. {@link #precompute}, 2. {@link #solve} or
  * {@link #solveInto} per drag step. Not thread-safe.
  */
 public final class LaplacianDeformer {
@@ -46,8 +51,9 @@ public final class LaplacianDeformer {
     private int[] freeVertices;     // free vertex ids, local index order
     private int[] fixedVertices;
     private DMatrixSparseCSC rhsOp; // nf by nh: −AᵀB
-    private final SparseSolver solver = new SparseSolver();
-    private double[][] rhs, sol;
+    private DMatrixSparseCSC factor; // Cholesky L of AᵀA (unknowns already in fill-reducing order)
+    private int[] diag;             // position of L(j, j) in column j
+    private double[] work;          // nf by 3, interleaved x y z
     private double[][] dh;
 
     public LaplacianDeformer() { this(Weights.COTANGENT); }
@@ -96,7 +102,40 @@ public final class LaplacianDeformer {
         freeVertices = Arrays.copyOf(fv, nf);
         int nh = handles.length;
 
-        // rows: every region vertex; columns: free (A) and handles (B)
+        // natural numbering first, to compute the fill-reducing ordering from the pattern of AᵀA
+        DMatrixSparseCSC[] sys = build(mesh, topo, region, fIndex, hIndex, nf, nh);
+        if (nf > 0) {
+            double[] coords = new double[3 * nf];
+            for (int i = 0; i < nf; i++) System.arraycopy(restShape, 3 * freeVertices[i], coords, 3 * i, 3);
+            int[] perm = new GeometricNestedDissection(coords, 3).order(sys[0]);
+            // renumber the unknowns in that order and build again: EJML then factors with no
+            // permutation of its own (its permutation path has a known bug, EJML issue 207)
+            int[] ordered = new int[nf];
+            for (int k = 0; k < nf; k++) ordered[k] = freeVertices[perm[k]];
+            freeVertices = ordered;
+            for (int k = 0; k < nf; k++) fIndex[ordered[k]] = k;
+            sys = build(mesh, topo, region, fIndex, hIndex, nf, nh);
+            CholeskyUpLooking_DSCC chol = new CholeskyUpLooking_DSCC();
+            if (!chol.decompose(sys[0])) throw new IllegalStateException("Laplacian system is not positive definite (a free part of the region touches no constraint?)");
+            factor = chol.getL();
+            diag = new int[nf];
+            for (int j = 0; j < nf; j++) {
+                diag[j] = -1;
+                for (int q = factor.col_idx[j]; q < factor.col_idx[j + 1]; q++) if (factor.nz_rows[q] == j) diag[j] = q;
+                if (diag[j] < 0 || !(factor.nz_values[diag[j]] > 0)) throw new IllegalStateException("Cholesky factor has no positive diagonal in column " + j);
+            }
+        } else {
+            factor = null;
+            diag = new int[0];
+        }
+        rhsOp = sys[1];
+        work = new double[3 * nf];
+        dh = new double[3][nh];
+        this.rest = restShape;
+    }
+
+    /** {AᵀA, −AᵀB}: rows = region vertices, A's columns = free unknowns, B's = handles. */
+    private DMatrixSparseCSC[] build(Mesh mesh, MeshTopology topo, int[] region, int[] fIndex, int[] hIndex, int nf, int nh) {
         DMatrixSparseTriplet ta = new DMatrixSparseTriplet(region.length, nf, region.length * 8);
         DMatrixSparseTriplet tb = new DMatrixSparseTriplet(region.length, nh, nh * 8 + 1);
         double[] wbuf = new double[64];
@@ -114,16 +153,7 @@ public final class LaplacianDeformer {
         DMatrixSparseCSC ata = CommonOps_DSCC.mult(at, a, null);
         DMatrixSparseCSC atb = CommonOps_DSCC.mult(at, b, null);
         CommonOps_DSCC.scale(-1, atb, atb);
-        rhsOp = atb;
-        rhs = new double[3][nf];
-        sol = new double[3][nf];
-        dh = new double[3][nh];
-        if (nf > 0) {
-            double[] coords = new double[3 * nf];
-            for (int i = 0; i < nf; i++) System.arraycopy(restShape, 3 * freeVertices[i], coords, 3 * i, 3);
-            solver.precompute(ata, new GeometricNestedDissection(coords, 3), SparseSolver.Kind.SPD);
-        }
-        this.rest = restShape;
+        return new DMatrixSparseCSC[] {ata, atb};
     }
 
     private static void add(DMatrixSparseTriplet ta, DMatrixSparseTriplet tb, int row, int v, double val, int[] fIndex, int[] hIndex) {
@@ -172,12 +202,54 @@ public final class LaplacianDeformer {
         return cross > 1e-300 ? dot / cross : 0;
     }
 
+    /**
+     * L Lᵀ x = b for the three coordinates at once (x interleaved): one pass over the factor
+     * forward and one backward, instead of two per coordinate — the solve is bound by reading L.
+     */
+    private void substitute(double[] x) {
+        int n = diag.length;
+        int[] cols = factor.col_idx, rows = factor.nz_rows;
+        double[] vals = factor.nz_values;
+        for (int j = 0; j < n; j++) {
+            int dj = diag[j];
+            double inv = 1 / vals[dj];
+            double x0 = x[3 * j] * inv, x1 = x[3 * j + 1] * inv, x2 = x[3 * j + 2] * inv;
+            x[3 * j] = x0;
+            x[3 * j + 1] = x1;
+            x[3 * j + 2] = x2;
+            for (int q = cols[j]; q < cols[j + 1]; q++) {
+                if (q == dj) continue;
+                int r = 3 * rows[q];
+                double l = vals[q];
+                x[r] -= l * x0;
+                x[r + 1] -= l * x1;
+                x[r + 2] -= l * x2;
+            }
+        }
+        for (int j = n - 1; j >= 0; j--) {
+            int dj = diag[j];
+            double s0 = x[3 * j], s1 = x[3 * j + 1], s2 = x[3 * j + 2];
+            for (int q = cols[j]; q < cols[j + 1]; q++) {
+                if (q == dj) continue;
+                int r = 3 * rows[q];
+                double l = vals[q];
+                s0 -= l * x[r];
+                s1 -= l * x[r + 1];
+                s2 -= l * x[r + 2];
+            }
+            double inv = 1 / vals[dj];
+            x[3 * j] = s0 * inv;
+            x[3 * j + 1] = s1 * inv;
+            x[3 * j + 2] = s2 * inv;
+        }
+    }
+
     /** Number of free unknowns (per coordinate). */
     public int freeCount() { return freeVertices.length; }
     /** Handle vertex ids in the order {@link #solve} expects their targets (a copy). */
     public int[] handles() { return handles.clone(); }
     /** Nonzeros of the Cholesky factor (for benchmarks). */
-    public long factorNonZeros() { return freeVertices.length == 0 ? 0 : solver.factorNonZeros(); }
+    public long factorNonZeros() { return factor == null ? 0 : factor.nz_length; }
 
     /**
      * New positions of all vertices for handle targets (#H by 3, in the order of the handles given
@@ -206,24 +278,25 @@ public final class LaplacianDeformer {
         }
         int nf = freeVertices.length;
         if (nf > 0) {
-            for (int k = 0; k < 3; k++) Arrays.fill(rhs[k], 0);
+            double[] x = work;
+            Arrays.fill(x, 0);
             int[] colIdx = rhsOp.col_idx, rows = rhsOp.nz_rows;
             double[] vals = rhsOp.nz_values;
             for (int j = 0; j < nh; j++) {
                 double d0 = dh[0][j], d1 = dh[1][j], d2 = dh[2][j];
                 if (d0 == 0 && d1 == 0 && d2 == 0) continue;
                 for (int p = colIdx[j]; p < colIdx[j + 1]; p++) {
-                    int r = rows[p];
+                    int r = 3 * rows[p];
                     double val = vals[p];
-                    rhs[0][r] += val * d0;
-                    rhs[1][r] += val * d1;
-                    rhs[2][r] += val * d2;
+                    x[r] += val * d0;
+                    x[r + 1] += val * d1;
+                    x[r + 2] += val * d2;
                 }
             }
-            solver.solve(rhs, sol);
+            substitute(x);
             for (int i = 0; i < nf; i++) {
                 int v = freeVertices[i];
-                for (int k = 0; k < 3; k++) dest[3 * v + k] = rest[3 * v + k] + sol[k][i];
+                for (int k = 0; k < 3; k++) dest[3 * v + k] = rest[3 * v + k] + x[3 * i + k];
             }
         }
         for (int v : fixedVertices) System.arraycopy(rest, 3 * v, dest, 3 * v, 3);
