@@ -8,6 +8,9 @@ import org.ejml.ops.DConvertMatrixStruct;
 import org.ejml.sparse.csc.CommonOps_DSCC;
 import org.ejml.sparse.csc.decomposition.chol.CholeskyUpLooking_DSCC;
 import org.facefit.linalg.GeometricNestedDissection;
+import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.Ordering;
+import org.facefit.linalg.ReverseCuthillMcKee;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.MeshTopology;
 
@@ -44,7 +47,11 @@ import org.facefit.mesh.MeshTopology;
 public final class LaplacianDeformer {
     public enum Weights { UNIFORM, COTANGENT }
 
+    /** Fill-reducing ordering of the unknowns (org.facefit.linalg). */
+    public enum Fill { NESTED_DISSECTION, MINIMUM_DEGREE, REVERSE_CUTHILL_MCKEE }
+
     private final Weights weights;
+    private Fill fill = Fill.NESTED_DISSECTION;
     private double[] rest;          // #V by 3 positions at precompute
     private int vertexCount;
     private int[] handles;          // handle vertex ids, in the caller's order
@@ -61,6 +68,14 @@ public final class LaplacianDeformer {
     public LaplacianDeformer(Weights weights) { this.weights = Objects.requireNonNull(weights, "weights"); }
 
     public Weights weights() { return weights; }
+
+    /** Chooses the ordering used by the next {@link #precompute} (default nested dissection). */
+    public LaplacianDeformer fill(Fill f) {
+        this.fill = Objects.requireNonNull(f, "fill");
+        return this;
+    }
+
+    public Fill fill() { return fill; }
 
     /** {@link #precompute(Mesh, MeshTopology, RegionOfInterest, int[])} building the topology. */
     public void precompute(Mesh mesh, RegionOfInterest roi, int[] handleVertices) {
@@ -107,7 +122,12 @@ public final class LaplacianDeformer {
         if (nf > 0) {
             double[] coords = new double[3 * nf];
             for (int i = 0; i < nf; i++) System.arraycopy(restShape, 3 * freeVertices[i], coords, 3 * i, 3);
-            int[] perm = new GeometricNestedDissection(coords, 3).order(sys[0]);
+            Ordering ordering = switch (fill) {
+                case NESTED_DISSECTION -> new GeometricNestedDissection(coords, 3);
+                case MINIMUM_DEGREE -> new MinimumDegree();
+                case REVERSE_CUTHILL_MCKEE -> new ReverseCuthillMcKee();
+            };
+            int[] perm = ordering.order(sys[0]);
             // renumber the unknowns in that order and build again: EJML then factors with no
             // permutation of its own (its permutation path has a known bug, EJML issue 207)
             int[] ordered = new int[nf];

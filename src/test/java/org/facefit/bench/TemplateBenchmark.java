@@ -26,16 +26,18 @@ import org.openjdk.jmh.annotations.State;
  * new parameters, right-hand side, two triangular solves per coordinate, positions written into
  * the mesh. The head is midpoint-subdivided {@code levels} times (3,260 → ~13k → ~52k → ~208k
  * vertices; same surface, ids of old vertices kept) and the region is a geodesic disc of
- * {@link #RADIUS} around the mouth opening, so the region grows with the resolution.
+ * {@link #radius} around the mouth opening, so the region grows with the resolution.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
 public class TemplateBenchmark {
-    static final double RADIUS = 0.3;
-
     @Param({"0", "1", "2", "3"})
     public int levels;
+
+    /** Geodesic radius of the region around the mouth opening, decimetres (the mouth is 0.5 dm wide). */
+    @Param({"0.2", "0.3"})
+    public double radius;
 
     private Mesh mesh;
     private TemplateApplier applier;
@@ -47,7 +49,7 @@ public class TemplateBenchmark {
         mesh = Subdivision.midpoint(EmbeddedData.genericHead(), levels);
         MeshTopology topo = MeshTopology.of(mesh);
         HeadFeatures.Feature mouth = HeadFeatures.mouth(mesh, topo);
-        RegionOfInterest roi = RegionOfInterest.geodesic(mesh, topo, TemplateApplier.contourVertices(mouth.contour()), RADIUS);
+        RegionOfInterest roi = RegionOfInterest.geodesic(mesh, topo, TemplateApplier.contourVertices(mouth.contour()), radius);
         long t0 = System.nanoTime();
         applier = TemplateApplier.precompute(mesh, topo, mouth.template(), mouth.contour(), roi, LaplacianDeformer.Weights.COTANGENT);
         long t1 = System.nanoTime();
@@ -55,8 +57,8 @@ public class TemplateBenchmark {
         b = mouth.template().copy();
         b.setParameter("w_" + MouthTemplate.MIDDLE1, a.parameter("w_" + MouthTemplate.MIDDLE1) + 0.01);
         b.setParameter("h_" + MouthTemplate.MIDDLE2, a.parameter("h_" + MouthTemplate.MIDDLE2) + 0.01);
-        System.out.printf("%n[template] levels=%d vertices=%d roi=%d handles=%d fixed=%d free=%d factorNnz=%d precompute=%.1f ms%n",
-                levels, mesh.vertexCount(), roi.size(), applier.bindings().size(), roi.fixed().length,
+        System.out.printf("%n[template] levels=%d radius=%.1f vertices=%d roi=%d handles=%d fixed=%d free=%d factorNnz=%d precompute=%.1f ms%n",
+                levels, radius, mesh.vertexCount(), roi.size(), applier.bindings().size(), roi.fixed().length,
                 applier.deformer().freeCount(), applier.deformer().factorNonZeros(), (t1 - t0) / 1e6);
     }
 
