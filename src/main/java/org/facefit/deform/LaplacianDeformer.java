@@ -47,11 +47,23 @@ import org.facefit.mesh.MeshTopology;
 public final class LaplacianDeformer {
     public enum Weights { UNIFORM, COTANGENT }
 
+    /** Smallest cotangent edge weight of the harmonic energy (obtuse pairs would give ≤ 0). */
+    public static final double HARMONIC_WEIGHT_FLOOR = 1e-8;
+
+    /**
+     * {@link #LEAST_SQUARES}: the Laplacian least squares above (bi-Laplacian normal equations, the
+     * default). {@link #HARMONIC}: the Dirichlet energy Σ_edges w_ij ‖d_i − d_j‖² with symmetric
+     * (unnormalised) weights, i.e. L d = 0 on the free vertices — a 1-ring system with about a
+     * quarter of the factor's fill, cheaper, but only C⁰ at the handles.
+     */
+    public enum Energy { LEAST_SQUARES, HARMONIC }
+
     /** Fill-reducing ordering of the unknowns (org.facefit.linalg). */
     public enum Fill { NESTED_DISSECTION, MINIMUM_DEGREE, REVERSE_CUTHILL_MCKEE }
 
     private final Weights weights;
     private Fill fill = Fill.NESTED_DISSECTION;
+    private Energy energy = Energy.LEAST_SQUARES;
     private double[] rest;          // #V by 3 positions at precompute
     private int vertexCount;
     private int[] handles;          // handle vertex ids, in the caller's order
@@ -76,6 +88,14 @@ public final class LaplacianDeformer {
     }
 
     public Fill fill() { return fill; }
+
+    /** Chooses the energy used by the next {@link #precompute} (default least squares). */
+    public LaplacianDeformer energy(Energy e) {
+        this.energy = Objects.requireNonNull(e, "energy");
+        return this;
+    }
+
+    public Energy energy() { return energy; }
 
     /** {@link #precompute(Mesh, MeshTopology, RegionOfInterest, int[])} building the topology. */
     public void precompute(Mesh mesh, RegionOfInterest roi, int[] handleVertices) {
@@ -156,6 +176,7 @@ public final class LaplacianDeformer {
 
     /** {AᵀA, −AᵀB}: rows = region vertices, A's columns = free unknowns, B's = handles. */
     private DMatrixSparseCSC[] build(Mesh mesh, MeshTopology topo, int[] region, int[] fIndex, int[] hIndex, int nf, int nh) {
+        if (energy == Energy.HARMONIC) return buildHarmonic(mesh, topo, fIndex, hIndex, nf, nh);
         DMatrixSparseTriplet ta = new DMatrixSparseTriplet(region.length, nf, region.length * 8);
         DMatrixSparseTriplet tb = new DMatrixSparseTriplet(region.length, nh, nh * 8 + 1);
         double[] wbuf = new double[64];
@@ -176,14 +197,51 @@ public final class LaplacianDeformer {
         return new DMatrixSparseCSC[] {ata, atb};
     }
 
+    /** {K_ff, −K_fh} of the symmetric Laplacian K (rows: free vertices). */
+    private DMatrixSparseCSC[] buildHarmonic(Mesh mesh, MeshTopology topo, int[] fIndex, int[] hIndex, int nf, int nh) {
+        DMatrixSparseTriplet tk = new DMatrixSparseTriplet(nf, nf, nf * 7);
+        DMatrixSparseTriplet tb = new DMatrixSparseTriplet(nf, nh, nh * 8 + 1);
+        double[] wbuf = new double[64];
+        for (int i = 0; i < freeVertices.length; i++) {
+            int v = freeVertices[i];
+            int deg = topo.degree(v);
+            if (wbuf.length < deg) wbuf = new double[deg];
+            edgeWeights(mesh, topo, v, wbuf);
+            double sum = 0;
+            for (int j = 0; j < deg; j++) {
+                int u = topo.neighbor(v, j);
+                sum += wbuf[j];
+                if (fIndex[u] >= 0) tk.addItem(fIndex[v], fIndex[u], -wbuf[j]);
+                else if (hIndex[u] >= 0) tb.addItem(fIndex[v], hIndex[u], wbuf[j]); // −K_fh
+            }
+            tk.addItem(fIndex[v], fIndex[v], sum);
+        }
+        return new DMatrixSparseCSC[] {DConvertMatrixStruct.convert(tk, (DMatrixSparseCSC) null),
+                DConvertMatrixStruct.convert(tb, (DMatrixSparseCSC) null)};
+    }
+
     private static void add(DMatrixSparseTriplet ta, DMatrixSparseTriplet tb, int row, int v, double val, int[] fIndex, int[] hIndex) {
         if (fIndex[v] >= 0) ta.addItem(row, fIndex[v], val);
         else if (hIndex[v] >= 0) tb.addItem(row, hIndex[v], val);
         // fixed and outside vertices have zero displacement: no term
     }
 
-    /** Normalised weights of v's one-ring, in the order of {@code topo.neighbor(v, j)}. */
+    /** Normalised weights of v's one-ring (sum 1), in the order of {@code topo.neighbor(v, j)}. */
     private void rowWeights(Mesh mesh, MeshTopology topo, int v, double[] out) {
+        int deg = topo.degree(v);
+        edgeWeights(mesh, topo, v, out);
+        double sum = 0;
+        for (int j = 0; j < deg; j++) sum += out[j];
+        for (int j = 0; j < deg; j++) out[j] /= sum;
+    }
+
+    /**
+     * Symmetric edge weights of v's one-ring: 1 (uniform) or the clamped cotangent sum
+     * (cot α + cot β)/2; for least squares a vertex whose cotangent weights all vanish falls back
+     * to uniform (its row is normalised anyway), for the harmonic energy each weight is floored at
+     * {@link #HARMONIC_WEIGHT_FLOOR} so that the matrix stays symmetric.
+     */
+    private void edgeWeights(Mesh mesh, MeshTopology topo, int v, double[] out) {
         int deg = topo.degree(v);
         double sum = 0;
         if (weights == Weights.COTANGENT) {
@@ -199,17 +257,14 @@ public final class LaplacianDeformer {
                     else if ((b == v && c == u) || (b == u && c == v)) o = a;
                     else if ((c == v && a == u) || (c == u && a == v)) o = b;
                     else continue;
-                    w += cot(p, o, v, u);
+                    w += 0.5 * cot(p, o, v, u);
                 }
-                out[j] = Math.max(w, 0);
+                // harmonic: a tiny floor instead of the uniform fallback keeps K symmetric and SPD
+                out[j] = Math.max(w, energy == Energy.HARMONIC ? HARMONIC_WEIGHT_FLOOR : 0);
                 sum += out[j];
             }
         }
-        if (!(sum > 1e-12)) {
-            Arrays.fill(out, 0, deg, 1.0);
-            sum = deg;
-        }
-        for (int j = 0; j < deg; j++) out[j] /= sum;
+        if (!(sum > 1e-12)) Arrays.fill(out, 0, deg, 1.0);
     }
 
     /** Cotangent of the angle at o in triangle (o, a, b). */

@@ -79,6 +79,15 @@ public final class TemplateApplier {
      */
     public static TemplateApplier precompute(Mesh mesh, MeshTopology topo, FeatureTemplate fitted, Map<String, int[]> contour,
                                              RegionOfInterest region, LaplacianDeformer.Weights weights) {
+        return precompute(mesh, topo, fitted, contour, region, new LaplacianDeformer(weights));
+    }
+
+    /**
+     * As {@link #precompute(Mesh, MeshTopology, FeatureTemplate, Map, RegionOfInterest, LaplacianDeformer.Weights)}
+     * with a configured (weights, energy, ordering) deformer, which this applier then owns and precomputes.
+     */
+    public static TemplateApplier precompute(Mesh mesh, MeshTopology topo, FeatureTemplate fitted, Map<String, int[]> contour,
+                                             RegionOfInterest region, LaplacianDeformer deformer) {
         Objects.requireNonNull(mesh, "mesh");
         FeatureTemplate f = fitted.copy();
         double l = f.halfWidth();
@@ -104,9 +113,8 @@ public final class TemplateApplier {
             System.arraycopy(p, 3 * b.vertex(), rest, 3 * i, 3);
             f.curve(b.curve()).point(b.u() * l, fittedPoint, 3 * i);
         }
-        LaplacianDeformer d = new LaplacianDeformer(weights);
-        d.precompute(mesh, topo, region, handles);
-        return new TemplateApplier(mesh, region, bindings, f.curveNames(), rest, fittedPoint, d);
+        deformer.precompute(mesh, topo, region, handles);
+        return new TemplateApplier(mesh, region, bindings, f.curveNames(), rest, fittedPoint, deformer);
     }
 
     public List<Binding> bindings() { return bindings; }

@@ -39,6 +39,9 @@ public class TemplateBenchmark {
     @Param({"0.2", "0.3"})
     public double radius;
 
+    @Param({"LEAST_SQUARES", "HARMONIC"})
+    public LaplacianDeformer.Energy energy;
+
     private Mesh mesh;
     private TemplateApplier applier;
     private FeatureTemplate a, b;
@@ -51,14 +54,15 @@ public class TemplateBenchmark {
         HeadFeatures.Feature mouth = HeadFeatures.mouth(mesh, topo);
         RegionOfInterest roi = RegionOfInterest.geodesic(mesh, topo, TemplateApplier.contourVertices(mouth.contour()), radius);
         long t0 = System.nanoTime();
-        applier = TemplateApplier.precompute(mesh, topo, mouth.template(), mouth.contour(), roi, LaplacianDeformer.Weights.COTANGENT);
+        applier = TemplateApplier.precompute(mesh, topo, mouth.template(), mouth.contour(), roi,
+                new LaplacianDeformer(LaplacianDeformer.Weights.COTANGENT).energy(energy));
         long t1 = System.nanoTime();
         a = mouth.template().copy();
         b = mouth.template().copy();
         b.setParameter("w_" + MouthTemplate.MIDDLE1, a.parameter("w_" + MouthTemplate.MIDDLE1) + 0.01);
         b.setParameter("h_" + MouthTemplate.MIDDLE2, a.parameter("h_" + MouthTemplate.MIDDLE2) + 0.01);
-        System.out.printf("%n[template] levels=%d radius=%.1f vertices=%d roi=%d handles=%d fixed=%d free=%d factorNnz=%d precompute=%.1f ms%n",
-                levels, radius, mesh.vertexCount(), roi.size(), applier.bindings().size(), roi.fixed().length,
+        System.out.printf("%n[template] levels=%d radius=%.1f energy=%s vertices=%d roi=%d handles=%d fixed=%d free=%d factorNnz=%d precompute=%.1f ms%n",
+                levels, radius, energy, mesh.vertexCount(), roi.size(), applier.bindings().size(), roi.fixed().length,
                 applier.deformer().freeCount(), applier.deformer().factorNonZeros(), (t1 - t0) / 1e6);
     }
 

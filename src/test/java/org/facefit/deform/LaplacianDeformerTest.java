@@ -97,11 +97,12 @@ class LaplacianDeformerTest {
 
     @Test
     void constraintsHoldAndNothingOvershoots() {
+        for (LaplacianDeformer.Energy energy : LaplacianDeformer.Energy.values())
         for (LaplacianDeformer.Weights w : LaplacianDeformer.Weights.values()) {
             Mesh m = grid();
             MeshTopology topo = MeshTopology.of(m);
             RegionOfInterest roi = RegionOfInterest.rings(topo, new int[] {CENTRE}, 5);
-            LaplacianDeformer d = new LaplacianDeformer(w);
+            LaplacianDeformer d = new LaplacianDeformer(w).energy(energy);
             d.precompute(m, topo, roi, new int[] {CENTRE});
             double[] rest = m.positions().clone();
             double[] same = d.solve(Arrays.copyOfRange(rest, 3 * CENTRE, 3 * CENTRE + 3));
@@ -121,6 +122,26 @@ class LaplacianDeformerTest {
                 double dz = out[3 * (CENTRE + i) + 2] - rest[3 * (CENTRE + i) + 2];
                 assertTrue(dz > 0 && dz < prev, w + ": decay at ring " + i + ": " + dz);
                 prev = dz;
+            }
+        }
+    }
+
+    @Test
+    void harmonicUniformIsTheMeanOfTheNeighbours() {
+        Mesh m = grid();
+        MeshTopology topo = MeshTopology.of(m);
+        RegionOfInterest roi = RegionOfInterest.rings(topo, new int[] {CENTRE}, 4);
+        LaplacianDeformer d = new LaplacianDeformer(LaplacianDeformer.Weights.UNIFORM).energy(LaplacianDeformer.Energy.HARMONIC);
+        d.precompute(m, topo, roi, new int[] {CENTRE});
+        double[] rest = m.positions().clone();
+        double[] out = d.solve(new double[] {rest[3 * CENTRE] + 0.05, rest[3 * CENTRE + 1], rest[3 * CENTRE + 2] + 0.1});
+        for (int v : roi.interior()) {
+            if (v == CENTRE) continue;
+            for (int k = 0; k < 3; k++) {
+                double mean = 0;
+                for (int j = 0; j < topo.degree(v); j++) mean += out[3 * topo.neighbor(v, j) + k] - rest[3 * topo.neighbor(v, j) + k];
+                mean /= topo.degree(v);
+                assertEquals(mean, out[3 * v + k] - rest[3 * v + k], TOL_SOLVE, "discrete harmonic at " + v);
             }
         }
     }
