@@ -55,12 +55,17 @@ class TemplateApplierTest {
 
     @Test
     void wideningTheUpperInnerLipMovesItsVerticesByTheCurveMotionOnly() {
+        for (LaplacianDeformer.Energy energy : LaplacianDeformer.Energy.values()) widenUpperInnerLip(energy);
+    }
+
+    private void widenUpperInnerLip(LaplacianDeformer.Energy energy) {
         Mesh head = EmbeddedData.genericHead();
         MeshTopology topo = MeshTopology.of(head);
         HeadFeatures.Feature mouth = HeadFeatures.mouth(head, topo);
         FeatureTemplate fitted = mouth.template();
         RegionOfInterest roi = RegionOfInterest.geodesic(head, topo, TemplateApplier.contourVertices(mouth.contour()), RADIUS);
-        TemplateApplier applier = TemplateApplier.precompute(head, topo, fitted, mouth.contour(), roi, LaplacianDeformer.Weights.COTANGENT);
+        TemplateApplier applier = TemplateApplier.precompute(head, topo, fitted, mouth.contour(), roi,
+                new LaplacianDeformer(LaplacianDeformer.Weights.COTANGENT).energy(energy));
         double[] rest = head.positions().clone();
 
         double dw = 0.02;
@@ -86,7 +91,7 @@ class TemplateApplierTest {
             double dx = out[3 * v] - rest[3 * v], dy = out[3 * v + 1] - rest[3 * v + 1], dz = out[3 * v + 2] - rest[3 * v + 2];
             double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
             if (!roi.contains(v)) assertEquals(0, d, TOL_FIXED);
-            assertTrue(d <= maxHandle * (1 + TOL_OVERSHOOT), "vertex " + v + " moved " + d + " > handles " + maxHandle);
+            assertTrue(d <= maxHandle * (1 + TOL_OVERSHOOT), energy + ": vertex " + v + " moved " + d + " > handles " + maxHandle);
             if (d > 0.1 * maxHandle) moved++;
         }
         assertTrue(moved > applier.bindings().size(), "the lip around the contour follows (" + moved + " vertices moved noticeably)");
