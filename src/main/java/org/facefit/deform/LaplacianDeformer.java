@@ -54,7 +54,7 @@ public final class LaplacianDeformer {
      * {@link #LEAST_SQUARES}: the Laplacian least squares above (bi-Laplacian normal equations, the
      * default). {@link #HARMONIC}: the Dirichlet energy Σ_edges w_ij ‖d_i − d_j‖² with symmetric
      * (unnormalised) weights, i.e. L d = 0 on the free vertices — a 1-ring system with about a
-     * quarter of the factor's fill, cheaper, but only C⁰ at the handles.
+     * third of the factor's fill (docs/benchmarks/template.md), cheaper, but only C⁰ at the handles.
      */
     public enum Energy { LEAST_SQUARES, HARMONIC }
 
