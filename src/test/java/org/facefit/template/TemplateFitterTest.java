@@ -67,6 +67,18 @@ class TemplateFitterTest {
     }
 
     @Test
+    void softCornersRefineFromAPerturbedStart() {
+        MouthTemplate truth = trueMouth();
+        MouthTemplate fit = new MouthTemplate(CurveFrame.IDENTITY, 1);
+        double[] a = truth.curve(MouthTemplate.MIDDLE1).point(-L), b = truth.curve(MouthTemplate.MIDDLE1).point(L);
+        a[1] += 0.01; // corners off by 1 mm: with soft corners LM recovers the true frame and L
+        b[2] -= 0.01;
+        new TemplateFitter().cornersFixed(false).fit(fit, sample(truth, 20, 0, 6), a, b, OUT);
+        assertParams(truth, fit, TOL_EXACT_PARAM);
+        assertTrue(fit.frame().maxDifference(TRUE_FRAME) < TOL_EXACT_FRAME, fit.frame().toString());
+    }
+
+    @Test
     void exactMouthPointsWithoutCornersGiveTheParametersBack() {
         MouthTemplate truth = trueMouth();
         MouthTemplate fit = new MouthTemplate(CurveFrame.IDENTITY, 1);
