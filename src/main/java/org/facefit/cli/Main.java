@@ -23,7 +23,8 @@ public final class Main {
                 new ScanCommand(),
                 new ScanImportCommand(),
                 new FitScanCommand(),
-                new InfoCommand()
+                new InfoCommand(),
+                new RenderCommand()
         );
     }
 

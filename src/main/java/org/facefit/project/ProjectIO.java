@@ -12,6 +12,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -60,6 +61,13 @@ public final class ProjectIO {
             return read(in, name, dir);
         } catch (NoSuchFileException e) {
             throw new ProjectFormatException(name, null, 0, 0, "no such file");
+        } catch (AccessDeniedException e) {
+            throw new ProjectFormatException(name, null, 0, 0, "permission denied");
+        } catch (ProjectFormatException e) {
+            throw e;
+        } catch (IOException e) {
+            String why = Files.isDirectory(file) ? "is a folder, not a project file" : "cannot be read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")";
+            throw new ProjectFormatException(name, null, 0, 0, why);
         }
     }
 
@@ -207,8 +215,7 @@ public final class ProjectIO {
             }
             if (o.has("templates")) {
                 ObjectNode t = object(o.get("templates"), "$.templates");
-                for (Iterator<Map.Entry<String, JsonNode>> it = t.fields(); it.hasNext(); ) {
-                    Map.Entry<String, JsonNode> e = it.next();
+                for (Map.Entry<String, JsonNode> e : t.properties()) {
                     String at = "$.templates." + e.getKey();
                     if (e.getKey().isBlank()) throw bad(at, "template name is empty");
                     p.setTemplate(e.getKey(), template(e.getValue(), at));
@@ -277,8 +284,7 @@ public final class ProjectIO {
             Map<String, Double> params = new LinkedHashMap<>();
             if (o.has("parameters")) {
                 ObjectNode ps = object(o.get("parameters"), at + ".parameters");
-                for (Iterator<Map.Entry<String, JsonNode>> it = ps.fields(); it.hasNext(); ) {
-                    Map.Entry<String, JsonNode> e = it.next();
+                for (Map.Entry<String, JsonNode> e : ps.properties()) {
                     params.put(e.getKey(), finite(e.getValue(), at + ".parameters." + e.getKey()));
                 }
             }

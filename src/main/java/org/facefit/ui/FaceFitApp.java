@@ -1,0 +1,164 @@
+package org.facefit.ui;
+
+import java.awt.EventQueue;
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.InputStream;
+import java.lang.management.ManagementFactory;
+import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CountDownLatch;
+import javax.imageio.ImageIO;
+import org.facefit.data.EmbeddedData;
+import org.facefit.image.ImageFiles;
+import org.facefit.imaging.Png;
+import org.facefit.mesh.Mesh;
+
+/**
+ * Starts the desktop application. {@code org.facefit.cli.Main} calls {@link #launch(List)} when
+ * {@code ./facefit} has no arguments or is {@code ./facefit gui FILE...}.
+ *
+ * <p>The embedded head and photo are read on a background thread while the event thread builds the
+ * window, so the window and the head appear as early as possible. System properties:
+ * <ul>
+ *   <li>{@code facefit.screenshot=PATH}: once the head is drawn, save a screenshot of the whole
+ *       window to PATH (PNG) and exit — how docs/images/main-window.png is made;</li>
+ *   <li>{@code facefit.theme=light|dark}: overrides the remembered theme for this run;</li>
+ *   <li>{@code facefit.timing=true}: print when the window and the head appeared, in ms since the
+ *       JVM started.</li>
+ * </ul>
+ */
+public final class FaceFitApp {
+    private FaceFitApp() {
+    }
+
+    /** The head and photo FaceFit opens with. */
+    record Defaults(Mesh head, BufferedImage photo) {
+        static Defaults load() {
+            try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+                // The project's own PNG decoder: exact, and no ImageIO start-up on the way to the first frame.
+                BufferedImage photo = ImageFiles.toBufferedImage(Png.read(in, "embedded photo"));
+                return new Defaults(EmbeddedData.genericHead(), photo);
+            } catch (IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        }
+    }
+
+    /** Opens the main window and blocks until it is closed. */
+    public static void launch(List<String> files) throws InterruptedException, InvocationTargetException {
+        if (java.awt.GraphicsEnvironment.isHeadless()) {
+            throw new IllegalStateException("no display to open a window on (is DISPLAY set?); "
+                    + "the headless commands are listed by ./facefit --help");
+        }
+        MainWindow w;
+        try {
+            w = open(files.stream().map(Path::of).toList());
+        } catch (InvocationTargetException e) {
+            Throwable c = e.getCause() != null ? e.getCause() : e;
+            throw new IllegalStateException(c.getMessage() != null ? c.getMessage() : c.toString(), c);
+        }
+        CountDownLatch closed = new CountDownLatch(1);
+        EventQueue.invokeAndWait(() -> w.addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override
+            public void windowClosed(java.awt.event.WindowEvent e) {
+                closed.countDown();
+            }
+        }));
+        closed.await();
+    }
+
+    /**
+     * Opens the main window without waiting for it to close: on the given files, or on the embedded
+     * head and photo when there are none. Returns once the window is visible.
+     */
+    public static MainWindow open(List<Path> files) throws InterruptedException, InvocationTargetException {
+        timing("launch");
+        CompletableFuture<Defaults> defaults = files.isEmpty()
+                ? CompletableFuture.supplyAsync(Defaults::load)
+                : CompletableFuture.completedFuture(null);
+        // Load LWJGL's native library and the renderer's classes while the event thread sets up Swing.
+        CompletableFuture.runAsync(FaceFitApp::warmUpGl);
+        MainWindow[] holder = new MainWindow[1];
+        EventQueue.invokeAndWait(() -> {
+            Theme theme = themeForThisRun();
+            theme.install();
+            timing("look and feel installed");
+            MainWindow w = new MainWindow(theme);
+            timing("window built");
+            holder[0] = w;
+            w.view().onFirstPaint(() -> whenHeadDrawn(w));
+            w.setVisible(true);
+            timing("window visible");
+            if (!files.isEmpty()) w.open(files);
+        });
+        MainWindow w = holder[0];
+        defaults.whenComplete((d, err) -> EventQueue.invokeLater(() -> {
+            if (err != null) {
+                w.showError("Could not open the default head", String.valueOf(err.getCause() != null ? err.getCause().getMessage() : err));
+            } else if (d != null) {
+                timing("default head and photo read");
+                w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
+                w.showMesh(d.head(), "generic head (MakeHuman hm08)");
+                w.status().message("Default head and photo");
+            }
+        }));
+        return w;
+    }
+
+    private static void warmUpGl() {
+        try {
+            Class.forName("org.lwjgl.opengl.GL", true, FaceFitApp.class.getClassLoader());
+            Class.forName("org.facefit.render.SceneRenderer", true, FaceFitApp.class.getClassLoader());
+        } catch (ClassNotFoundException | LinkageError e) {
+            // The canvas reports a missing OpenGL when it paints; nothing to do here.
+        }
+        timing("OpenGL library loaded");
+    }
+
+    private static Theme themeForThisRun() {
+        String t = System.getProperty("facefit.theme");
+        if ("dark".equalsIgnoreCase(t)) return Theme.DARK;
+        if ("light".equalsIgnoreCase(t)) return Theme.LIGHT;
+        return Theme.remembered();
+    }
+
+    private static void whenHeadDrawn(MainWindow w) {
+        timing("head drawn");
+        String shot = System.getProperty("facefit.screenshot");
+        if (shot == null) return;
+        Thread t = new Thread(() -> {
+            try {
+                Thread.sleep(500); // let the menus and status bar settle
+                Rectangle[] r = new Rectangle[1];
+                EventQueue.invokeAndWait(() -> r[0] = w.getBounds());
+                // Device pixels on a HiDPI screen: the largest variant of the capture.
+                java.util.List<java.awt.Image> variants = new Robot().createMultiResolutionScreenCapture(r[0]).getResolutionVariants();
+                java.awt.Image best = variants.get(variants.size() - 1);
+                BufferedImage img = new BufferedImage(best.getWidth(null), best.getHeight(null), BufferedImage.TYPE_INT_RGB);
+                img.getGraphics().drawImage(best, 0, 0, null);
+                Path p = Path.of(shot);
+                if (p.toAbsolutePath().getParent() != null) Files.createDirectories(p.toAbsolutePath().getParent());
+                ImageIO.write(img, "png", p.toFile());
+                System.err.println("facefit: screenshot saved to " + p);
+                System.exit(0);
+            } catch (Exception e) {
+                System.err.println("facefit: screenshot failed: " + e);
+                System.exit(1);
+            }
+        }, "facefit-screenshot");
+        t.setDaemon(true);
+        t.start();
+    }
+
+    static void timing(String what) {
+        if (!Boolean.getBoolean("facefit.timing")) return;
+        long ms = System.currentTimeMillis() - ManagementFactory.getRuntimeMXBean().getStartTime();
+        System.err.println("facefit: " + what + " " + ms + " ms after JVM start");
+    }
+}

@@ -1,0 +1,61 @@
+package org.facefit.ui;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Optional;
+import org.facefit.image.ImageFiles;
+import org.facefit.mesh.Material;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshFormatException;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.mesh.io.MeshReadResult;
+
+/**
+ * Reads the files the window opens. Every failure is an {@link IOException} whose message names the
+ * file and the problem, ready for a dialog.
+ */
+final class FileReaders {
+    private FileReaders() {
+    }
+
+    static MeshReadResult mesh(Path file) throws IOException {
+        checkReadable(file);
+        return MeshIO.readWithWarnings(file);
+    }
+
+    static BufferedImage image(Path file) throws IOException {
+        checkReadable(file);
+        return ImageFiles.toBufferedImage(ImageFiles.read(file));
+    }
+
+    /** The first material texture of a mesh read from {@code objFile} that exists on disk. */
+    static Optional<Path> materialTexture(Mesh mesh, Path objFile) {
+        Path dir = objFile.toAbsolutePath().getParent();
+        for (Material m : mesh.materials()) {
+            if (m.diffuseTexture() == null || dir == null) continue;
+            Path t = dir.resolve(m.diffuseTexture().replace('\\', '/'));
+            if (Files.isRegularFile(t)) return Optional.of(t);
+        }
+        return Optional.empty();
+    }
+
+    private static void checkReadable(Path file) throws IOException {
+        if (!Files.exists(file)) throw new NoSuchFileException(file.toString(), null, "no such file");
+        if (Files.isDirectory(file)) throw new IOException(file + ": is a folder, not a file");
+        if (!Files.isReadable(file)) throw new IOException(file + ": cannot be read (permission denied)");
+    }
+
+    /** One line for the user: names the file and the problem, never a stack trace. */
+    static String describe(Path file, Throwable e) {
+        if (e instanceof NoSuchFileException) return file + ": no such file";
+        if (e instanceof MeshFormatException || e instanceof IOException) {
+            String m = e.getMessage();
+            return m != null && m.contains(file.toString()) ? m : file + ": " + m;
+        }
+        if (e instanceof OutOfMemoryError) return file + ": too large to open with the memory available";
+        return file + ": could not be opened (" + e + ")";
+    }
+}
