@@ -1,5 +1,7 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.AtomicFiles;
+
 import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.OutputStream;

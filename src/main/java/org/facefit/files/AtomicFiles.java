@@ -1,6 +1,7 @@
-package org.facefit.mesh.io;
+package org.facefit.files;
 
 import java.io.BufferedOutputStream;
+import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.AtomicMoveNotSupportedException;
@@ -16,6 +17,9 @@ import java.util.Set;
  * Writes a file so that readers see either the old or the complete new content: the data goes to a
  * temporary file in the same folder, which is then renamed over the target (an atomic move where the
  * file system offers one, otherwise a plain replacing move). A failed write leaves the target untouched.
+ *
+ * <p>The one place in FaceFit that saves files: meshes, PNGs, project files, autosaves and scan steps
+ * all go through it. Missing parent folders are created.
  */
 public final class AtomicFiles {
     /** Writes content to a stream; may throw IOException. */
@@ -28,13 +32,30 @@ public final class AtomicFiles {
     }
 
     public static void write(Path target, Content content) throws IOException {
+        write(target, content, false);
+    }
+
+    /** Writes bytes atomically. */
+    public static void write(Path target, byte[] data, boolean fsync) throws IOException {
+        write(target, out -> out.write(data), fsync);
+    }
+
+    /**
+     * Writes atomically; with {@code fsync} the data reaches the disk before the rename, so that a
+     * power cut leaves the old or the new file, never an empty one (used for scans as they arrive).
+     */
+    public static void write(Path target, Content content, boolean fsync) throws IOException {
         Path abs = target.toAbsolutePath();
         Path dir = abs.getParent();
+        Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
         try {
             keepPermissions(abs, tmp);
-            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
+            try (FileOutputStream file = new FileOutputStream(tmp.toFile());
+                 OutputStream out = new BufferedOutputStream(file, 1 << 16)) {
                 content.writeTo(out);
+                out.flush();
+                if (fsync) file.getChannel().force(true);
             }
             try {
                 Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
