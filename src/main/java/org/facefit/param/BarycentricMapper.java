@@ -25,12 +25,33 @@ public final class BarycentricMapper {
     private final int controls;
     private final double[] m;
     private double[] current;
+    // kept for updateRows: the oriented polygon loops (vertex ids), their flat positions, the
+    // polygon row numbering, the interpolation, and the M row of each mesh vertex
+    private final int[][] polyVertex;
+    private final double[][] poly;
+    private final int[][] polyRow;
+    private final int[] polygonRowOf;
+    private final int[] rowOf;
+    private final int totalPolygon;
+    private ContourInterpolation interpolation;
+    private final double[] w;
 
-    private BarycentricMapper(int meshVertices, int[] vertices, int controls, double[] m) {
+    private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, double[][] poly, int[][] polyRow,
+                              int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation) {
         this.meshVertices = meshVertices;
         this.vertices = vertices;
         this.controls = controls;
-        this.m = m;
+        this.m = new double[vertices.length * controls];
+        this.polyVertex = polyVertex;
+        this.poly = poly;
+        this.polyRow = polyRow;
+        this.polygonRowOf = polygonRowOf;
+        this.totalPolygon = totalPolygon;
+        this.interpolation = interpolation;
+        this.w = new double[totalPolygon];
+        this.rowOf = new int[meshVertices];
+        Arrays.fill(rowOf, -1);
+        for (int r = 0; r < vertices.length; r++) rowOf[vertices[r]] = r;
     }
 
     /**
@@ -53,6 +74,7 @@ public final class BarycentricMapper {
         // the outer one (largest area) counter-clockwise, the holes clockwise
         double[][] poly = new double[polygons.size()][];
         int[][] polyRow = new int[polygons.size()][];
+        int[][] polyVertex = new int[polygons.size()][];
         int[] polygonRowOf = new int[nv];
         Arrays.fill(polygonRowOf, -1);
         int base = 0, outer = 0;
@@ -61,6 +83,7 @@ public final class BarycentricMapper {
             int[] loop = polygons.get(l);
             poly[l] = new double[2 * loop.length];
             polyRow[l] = new int[loop.length];
+            polyVertex[l] = loop.clone();
             for (int k = 0; k < loop.length; k++) {
                 if (!region.contains(loop[k])) throw new IllegalArgumentException("polygon vertex " + loop[k] + " is not in the region");
                 poly[l][2 * k] = flatUV[2 * loop[k]];
@@ -74,56 +97,132 @@ public final class BarycentricMapper {
         }
         for (int l = 0; l < poly.length; l++) {
             double area = BoundaryMapping.signedArea(poly[l]);
-            if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); }
+            if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); reverseInts(polyVertex[l]); }
         }
-        double[] m = new double[verts.length * c];
-        double[] w = new double[total];
-        int nRows = verts.length;
-        for (int r = 0; r < nRows; r++) {
-            int v = verts[r];
-            int pr = polygonRowOf[v];
-            if (pr >= 0) {
-                m[interpolation.ctrlA(pr) * nRows + r] += 1 - interpolation.weightB(pr);
-                m[interpolation.ctrlB(pr) * nRows + r] += interpolation.weightB(pr);
-                continue;
-            }
-            double x = flatUV[2 * v], y = flatUV[2 * v + 1];
-            double sum = 0;
-            for (int l = 0; l < poly.length; l++) sum += meanValue(poly[l], x, y, polyRow[l], w);
-            for (int p = 0; p < total; p++) {
-                double lam = w[p] / sum;
-                m[interpolation.ctrlA(p) * nRows + r] += lam * (1 - interpolation.weightB(p));
-                m[interpolation.ctrlB(p) * nRows + r] += lam * interpolation.weightB(p);
+        BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, poly, polyRow, polygonRowOf, total, interpolation);
+        for (int r = 0; r < verts.length; r++) bm.computeRow(r, flatUV);
+        return bm;
+    }
+
+    /** Row r of M from the vertex's flat position and the stored polygons and interpolation. */
+    private void computeRow(int r, double[] flatUV) {
+        int nRows = vertices.length;
+        for (int k = 0; k < controls; k++) m[k * nRows + r] = 0;
+        int v = vertices[r];
+        int pr = polygonRowOf[v];
+        ContourInterpolation ip = interpolation;
+        if (pr >= 0) {
+            m[ip.ctrlA(pr) * nRows + r] += 1 - ip.weightB(pr);
+            m[ip.ctrlB(pr) * nRows + r] += ip.weightB(pr);
+            return;
+        }
+        double x = flatUV[2 * v], y = flatUV[2 * v + 1];
+        double sum = 0;
+        for (int l = 0; l < poly.length; l++) sum += meanValue(poly[l], x, y, polyRow[l], w);
+        double inv = 1 / sum;
+        for (int p = 0; p < totalPolygon; p++) {
+            double lam = w[p] * inv;
+            double b = ip.weightB(p);
+            m[ip.ctrlA(p) * nRows + r] += lam * (1 - b);
+            m[ip.ctrlB(p) * nRows + r] += lam * b;
+        }
+    }
+
+    /**
+     * Recomputes the rows of M of the given vertices after a windowed re-flatten
+     * ({@link LocalReflattener}): first re-reads the flat positions of all polygon vertices from
+     * {@code flatUV} (their orientation from {@link #precompute} is kept), then each listed row
+     * from its vertex's flat position. Vertices outside the region are ignored.
+     *
+     * <p>Exact for the listed rows (equal to a fresh {@link #precompute} on the same flattening).
+     * The rows <em>not</em> listed keep their old coefficients: they depend on the flattening only
+     * through the polygon, so they are exact when no polygon vertex moved in the flat domain, and
+     * otherwise stale by the polygon's movement (a hole contour inside the window, e.g. the mouth
+     * during a mouth drag: the staleness is measured in docs/benchmarks/reflatten.md). Call
+     * {@link #precompute} again when the drag ends.
+     */
+    public void updateRows(int[] vertices, double[] flatUV) {
+        updateRows(vertices, flatUV, interpolation);
+    }
+
+    /**
+     * As {@link #updateRows(int[], double[])}, with a new interpolation of the same shape (e.g. the
+     * chord lengths of a contour that the drag deformed); the rows not listed keep the old one.
+     */
+    public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation) {
+        if (flatUV.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " flat coordinates, got " + flatUV.length);
+        if (interpolation.polygonVertexCount() != totalPolygon || interpolation.controlCount() != controls) {
+            throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and " + interpolation.controlCount()
+                    + " controls, the mapper " + totalPolygon + " and " + controls);
+        }
+        this.interpolation = interpolation;
+        for (int l = 0; l < poly.length; l++) {
+            int[] loop = polyVertex[l];
+            for (int k = 0; k < loop.length; k++) {
+                poly[l][2 * k] = flatUV[2 * loop[k]];
+                poly[l][2 * k + 1] = flatUV[2 * loop[k] + 1];
             }
         }
-        return new BarycentricMapper(nv, verts, c, m);
+        for (int v : vertices) {
+            int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
+            if (r >= 0) computeRow(r, flatUV);
+        }
+    }
+
+    /**
+     * Writes the UVs of the listed vertices from the control points of the last {@link #map} /
+     * {@link #moveControl} (the remap of a window after {@link #updateRows}); O(#listed × #controls).
+     */
+    public void mapRows(int[] vertices, double[] uv) {
+        if (current == null) throw new IllegalStateException("map first");
+        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
+        int n = this.vertices.length;
+        for (int v : vertices) {
+            int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
+            if (r < 0) continue;
+            double su = 0, sv = 0;
+            for (int k = 0, off = r; k < controls; k++, off += n) {
+                double c = m[off];
+                su += c * current[2 * k];
+                sv += c * current[2 * k + 1];
+            }
+            uv[2 * v] = su;
+            uv[2 * v + 1] = sv;
+        }
     }
 
     /**
      * Unnormalised mean value weights of point (x, y) for one closed polygon (Hormann–Floater 2006):
      * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i} with signed angles α_i at (x, y) of edge
      * i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}. Writes w at rows[k], returns Σ w.
+     * Each distance r_i is computed once (a plain square root: flat positions are of unit size).
      */
     static double meanValue(double[] poly, double x, double y, int[] rows, double[] w) {
         int n = poly.length / 2;
         double sum = 0;
-        double prevTan = halfTan(poly, n - 1, 0, x, y);
+        double cx = poly[0] - x, cy = poly[1] - y;
+        double cr = Math.sqrt(cx * cx + cy * cy);
+        double px = poly[2 * n - 2] - x, py = poly[2 * n - 1] - y;
+        double pr = Math.sqrt(px * px + py * py);
+        double prevTan = (px * cy - py * cx) / (pr * cr + px * cx + py * cy);
+        double fx = cx, fy = cy, fr = cr;
         for (int k = 0; k < n; k++) {
-            double t = halfTan(poly, k, (k + 1) % n, x, y);
-            double r = Math.hypot(poly[2 * k] - x, poly[2 * k + 1] - y);
-            double wk = (prevTan + t) / r;
+            double nx, ny, nr;
+            if (k + 1 < n) {
+                nx = poly[2 * k + 2] - x;
+                ny = poly[2 * k + 3] - y;
+                nr = Math.sqrt(nx * nx + ny * ny);
+            } else {
+                nx = fx; ny = fy; nr = fr;
+            }
+            double t = (cx * ny - cy * nx) / (cr * nr + cx * nx + cy * ny);
+            double wk = (prevTan + t) / cr;
             w[rows[k]] = wk;
             sum += wk;
             prevTan = t;
+            cx = nx; cy = ny; cr = nr;
         }
         return sum;
-    }
-
-    private static double halfTan(double[] poly, int i, int j, double x, double y) {
-        double ax = poly[2 * i] - x, ay = poly[2 * i + 1] - y, bx = poly[2 * j] - x, by = poly[2 * j + 1] - y;
-        double cross = ax * by - ay * bx;
-        double dot = ax * bx + ay * by;
-        return cross / (Math.hypot(ax, ay) * Math.hypot(bx, by) + dot);
     }
 
     private static void reverse(double[] p) {

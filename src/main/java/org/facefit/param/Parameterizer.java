@@ -375,6 +375,55 @@ public final class Parameterizer {
         }
     }
 
+    // ---- package-private hooks for LocalReflattener (windowed re-flatten during a drag) ----
+
+    MeanValueWeights weightsView() { return weights; }
+    int[] unknownIndexView() { return unknownIndex; }
+    int[] unknownVertexView() { return unknownVertex; }
+    int[] constrainedIndexView() { return constrainedIndex; }
+    int meshVertexCount() { return meshVertices; }
+    int constrainedCount() { return constrained.length; }
+    int[] triangleStartView() { return vtStart; }
+    int[] vertexTrianglesView() { return vt; }
+    int[] augTrianglesView() { return augTris; }
+    double[] augPositionsView() { return augPos; }
+    double[] solutionU() { return xu; }
+    double[] solutionV() { return xv; }
+    boolean hasSolution() { return haveSolution; }
+    int[] regionVerticesView() { return regionVertices; }
+
+    /**
+     * Copies the positions of {@code moved} (mesh ids) into the stored geometry and recomputes the
+     * hole centroids; checks that no other region vertex moved.
+     *
+     * @throws IllegalArgumentException naming the first region vertex outside {@code moved} that moved
+     */
+    void moveVertices(double[] positions, int[] moved, boolean[] isMoved) {
+        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got " + positions.length);
+        for (int v : regionVertices) {
+            if (isMoved[v]) continue;
+            if (augPos[3 * v] != positions[3 * v] || augPos[3 * v + 1] != positions[3 * v + 1] || augPos[3 * v + 2] != positions[3 * v + 2]) {
+                throw new IllegalArgumentException("vertex " + v + " moved but is not in the window's moved set: precompute the window again");
+            }
+        }
+        for (int v : moved) System.arraycopy(positions, 3 * v, augPos, 3 * v, 3);
+        updateCentroids();
+    }
+
+    /** Re-assembles the rows of A of the given unknowns from the current weights; marks the factorization stale. */
+    void assembleRows(int[] rows) {
+        for (int r : rows) {
+            double sum = 0;
+            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
+                double wq = weights.weight(q);
+                sum += wq;
+                if (entryA[q] >= 0) a.nz_values[entryA[q]] = -wq;
+            }
+            a.nz_values[diagPos[r]] = sum;
+        }
+        dirty = true;
+    }
+
     /** How the last solve went (direct or iterative, iterations, relative residual). */
     public SolveStats lastSolve() { return lastStats; }
     /** Number of unknowns (free region vertices plus virtual hole vertices). */
