@@ -25,33 +25,70 @@ public final class BarycentricMapper {
     private final int controls;
     private final double[] m;
     private double[] current;
-    // kept for updateRows: the oriented polygon loops (vertex ids), their flat positions, the
-    // polygon row numbering, the interpolation, and the M row of each mesh vertex
+    // kept for updateRows: the oriented polygon loops (vertex ids) concatenated into slots, each
+    // slot with its own and its successor's flat position, its polygon row and interpolation entry
     private final int[][] polyVertex;
-    private final double[][] poly;
-    private final int[][] polyRow;
+    private final int[] loopStart;
+    private final int[] slotRow;
+    private final double[] sx, sy, ex, ey;
+    private final int[] slotA, slotB;
+    private final double[] slotWB;
     private final int[] polygonRowOf;
     private final int[] rowOf;
     private final int totalPolygon;
     private ContourInterpolation interpolation;
-    private final double[] w;
+    private final double[] tanBuf, rBuf, wBuf, acc;
 
-    private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, double[][] poly, int[][] polyRow,
-                              int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation) {
+    private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, int[][] polyRow,
+                              int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation, double[] flatUV) {
         this.meshVertices = meshVertices;
         this.vertices = vertices;
         this.controls = controls;
         this.m = new double[vertices.length * controls];
         this.polyVertex = polyVertex;
-        this.poly = poly;
-        this.polyRow = polyRow;
         this.polygonRowOf = polygonRowOf;
         this.totalPolygon = totalPolygon;
-        this.interpolation = interpolation;
-        this.w = new double[totalPolygon];
+        loopStart = new int[polyVertex.length + 1];
+        slotRow = new int[totalPolygon];
+        for (int l = 0; l < polyVertex.length; l++) {
+            loopStart[l + 1] = loopStart[l] + polyVertex[l].length;
+            System.arraycopy(polyRow[l], 0, slotRow, loopStart[l], polyRow[l].length);
+        }
+        sx = new double[totalPolygon]; sy = new double[totalPolygon]; ex = new double[totalPolygon]; ey = new double[totalPolygon];
+        slotA = new int[totalPolygon]; slotB = new int[totalPolygon]; slotWB = new double[totalPolygon];
+        tanBuf = new double[totalPolygon]; rBuf = new double[totalPolygon]; wBuf = new double[totalPolygon];
+        acc = new double[controls];
         this.rowOf = new int[meshVertices];
         Arrays.fill(rowOf, -1);
         for (int r = 0; r < vertices.length; r++) rowOf[vertices[r]] = r;
+        setInterpolation(interpolation);
+        readPolygons(flatUV);
+    }
+
+    private void setInterpolation(ContourInterpolation ip) {
+        this.interpolation = ip;
+        for (int p = 0; p < totalPolygon; p++) {
+            int pr = slotRow[p];
+            slotA[p] = ip.ctrlA(pr);
+            slotB[p] = ip.ctrlB(pr);
+            slotWB[p] = ip.weightB(pr);
+        }
+    }
+
+    private void readPolygons(double[] flatUV) {
+        for (int l = 0; l < polyVertex.length; l++) {
+            int[] loop = polyVertex[l];
+            int b = loopStart[l], n = loop.length;
+            for (int k = 0; k < n; k++) {
+                sx[b + k] = flatUV[2 * loop[k]];
+                sy[b + k] = flatUV[2 * loop[k] + 1];
+            }
+            for (int k = 0; k < n; k++) {
+                int nx = k + 1 < n ? b + k + 1 : b;
+                ex[b + k] = sx[nx];
+                ey[b + k] = sy[nx];
+            }
+        }
     }
 
     /**
@@ -99,33 +136,53 @@ public final class BarycentricMapper {
             double area = BoundaryMapping.signedArea(poly[l]);
             if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); reverseInts(polyVertex[l]); }
         }
-        BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, poly, polyRow, polygonRowOf, total, interpolation);
+        BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, polyRow, polygonRowOf, total, interpolation, flatUV);
         for (int r = 0; r < verts.length; r++) bm.computeRow(r, flatUV);
         return bm;
     }
 
-    /** Row r of M from the vertex's flat position and the stored polygons and interpolation. */
+    /**
+     * Row r of M from the vertex's flat position, the stored polygons and the interpolation:
+     * mean value weights for closed polygons (Hormann–Floater 2006, Eq. 7, signed angles):
+     * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i}, α_i the signed angle at the point of
+     * polygon edge i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}; then
+     * {@code M_r = Σ_i (w_i / Σ w) C_i}. Written as flat loops over all polygon vertices (no
+     * indirection in the costly part) so the JIT can vectorise the roots and divisions.
+     */
     private void computeRow(int r, double[] flatUV) {
         int nRows = vertices.length;
-        for (int k = 0; k < controls; k++) m[k * nRows + r] = 0;
         int v = vertices[r];
         int pr = polygonRowOf[v];
-        ContourInterpolation ip = interpolation;
         if (pr >= 0) {
-            m[ip.ctrlA(pr) * nRows + r] += 1 - ip.weightB(pr);
-            m[ip.ctrlB(pr) * nRows + r] += ip.weightB(pr);
+            for (int k = 0; k < controls; k++) m[k * nRows + r] = 0;
+            m[interpolation.ctrlA(pr) * nRows + r] += 1 - interpolation.weightB(pr);
+            m[interpolation.ctrlB(pr) * nRows + r] += interpolation.weightB(pr);
             return;
         }
         double x = flatUV[2 * v], y = flatUV[2 * v + 1];
-        double sum = 0;
-        for (int l = 0; l < poly.length; l++) sum += meanValue(poly[l], x, y, polyRow[l], w);
-        double inv = 1 / sum;
-        for (int p = 0; p < totalPolygon; p++) {
-            double lam = w[p] * inv;
-            double b = ip.weightB(p);
-            m[ip.ctrlA(p) * nRows + r] += lam * (1 - b);
-            m[ip.ctrlB(p) * nRows + r] += lam * b;
+        int n = totalPolygon;
+        double[] t = tanBuf, rr = rBuf, w = wBuf;
+        for (int p = 0; p < n; p++) {
+            double ax = sx[p] - x, ay = sy[p] - y, bx = ex[p] - x, by = ey[p] - y;
+            double ra = Math.sqrt(ax * ax + ay * ay), rb = Math.sqrt(bx * bx + by * by);
+            rr[p] = ra;
+            t[p] = (ax * by - ay * bx) / (ra * rb + ax * bx + ay * by);
         }
+        for (int l = 0; l + 1 < loopStart.length; l++) {
+            int b = loopStart[l], e = loopStart[l + 1];
+            w[b] = (t[e - 1] + t[b]) / rr[b];
+            for (int p = b + 1; p < e; p++) w[p] = (t[p - 1] + t[p]) / rr[p];
+        }
+        double sum = 0;
+        for (int p = 0; p < n; p++) sum += w[p];
+        double inv = 1 / sum;
+        Arrays.fill(acc, 0);
+        for (int p = 0; p < n; p++) {
+            double lam = w[p] * inv, b = slotWB[p];
+            acc[slotA[p]] += lam * (1 - b);
+            acc[slotB[p]] += lam * b;
+        }
+        for (int k = 0; k < controls; k++) m[k * nRows + r] = acc[k];
     }
 
     /**
@@ -155,14 +212,8 @@ public final class BarycentricMapper {
             throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and " + interpolation.controlCount()
                     + " controls, the mapper " + totalPolygon + " and " + controls);
         }
-        this.interpolation = interpolation;
-        for (int l = 0; l < poly.length; l++) {
-            int[] loop = polyVertex[l];
-            for (int k = 0; k < loop.length; k++) {
-                poly[l][2 * k] = flatUV[2 * loop[k]];
-                poly[l][2 * k + 1] = flatUV[2 * loop[k] + 1];
-            }
-        }
+        if (interpolation != this.interpolation) setInterpolation(interpolation);
+        readPolygons(flatUV);
         for (int v : vertices) {
             int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
             if (r >= 0) computeRow(r, flatUV);
@@ -189,40 +240,6 @@ public final class BarycentricMapper {
             uv[2 * v] = su;
             uv[2 * v + 1] = sv;
         }
-    }
-
-    /**
-     * Unnormalised mean value weights of point (x, y) for one closed polygon (Hormann–Floater 2006):
-     * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i} with signed angles α_i at (x, y) of edge
-     * i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}. Writes w at rows[k], returns Σ w.
-     * Each distance r_i is computed once (a plain square root: flat positions are of unit size).
-     */
-    static double meanValue(double[] poly, double x, double y, int[] rows, double[] w) {
-        int n = poly.length / 2;
-        double sum = 0;
-        double cx = poly[0] - x, cy = poly[1] - y;
-        double cr = Math.sqrt(cx * cx + cy * cy);
-        double px = poly[2 * n - 2] - x, py = poly[2 * n - 1] - y;
-        double pr = Math.sqrt(px * px + py * py);
-        double prevTan = (px * cy - py * cx) / (pr * cr + px * cx + py * cy);
-        double fx = cx, fy = cy, fr = cr;
-        for (int k = 0; k < n; k++) {
-            double nx, ny, nr;
-            if (k + 1 < n) {
-                nx = poly[2 * k + 2] - x;
-                ny = poly[2 * k + 3] - y;
-                nr = Math.sqrt(nx * nx + ny * ny);
-            } else {
-                nx = fx; ny = fy; nr = fr;
-            }
-            double t = (cx * ny - cy * nx) / (cr * nr + cx * nx + cy * ny);
-            double wk = (prevTan + t) / cr;
-            w[rows[k]] = wk;
-            sum += wk;
-            prevTan = t;
-            cx = nx; cy = ny; cr = nr;
-        }
-        return sum;
     }
 
     private static void reverse(double[] p) {
