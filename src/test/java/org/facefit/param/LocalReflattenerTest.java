@@ -157,7 +157,8 @@ class LocalReflattenerTest {
             assertEquals(freshUV[2 * v + 1], texUV[2 * v + 1], TOL_SAME);
         }
         // the drag did change those rows
-        for (int v : window) changed |= Math.abs(BarycentricMapper.precompute(f.uv(), d.face, d.loops, interpRest).coefficient(v, 0) - fresh.coefficient(v, 0)) > TOL_SAME;
+        BarycentricMapper before = BarycentricMapper.precompute(f.uv(), d.face, d.loops, interpRest);
+        for (int v : window) changed |= Math.abs(before.coefficient(v, 0) - fresh.coefficient(v, 0)) > TOL_SAME;
         assertTrue(changed);
     }
 
