@@ -43,10 +43,12 @@ public final class LocalReflattener {
     public record StepStats(int windowUnknowns, int iterations, boolean refactored, double relativeResidual) {}
 
     /**
-     * Rings grown around the changed rows by default. Chosen from the error measurements in
-     * docs/benchmarks/reflatten.md (mouth drags on the embedded head): see there for the error at
-     * 512² and 4096² per margin and subdivision level. The error is set by the physical width of
-     * the margin, so on a subdivided mesh (k midpoint levels) use {@code DEFAULT_MARGIN << k}.
+     * Rings grown around the changed rows by default, at the embedded head's resolution. Measured
+     * (docs/benchmarks/reflatten.md, a strong mouth drag moving the flattening by 6 px at 512²):
+     * max flat-UV error against the global re-flatten 0.07 px at 512² (0.56 px at 4096²) on the
+     * head, 0.07 / 0.09 px with {@code 8 << k} rings after k = 1 / 2 midpoint subdivisions; the
+     * window is then about half the face. The error is set by the physical width of the margin,
+     * so on a subdivided mesh (k midpoint levels) use {@code DEFAULT_MARGIN << k}.
      */
     public static final int DEFAULT_MARGIN = 8;
 
@@ -97,10 +99,16 @@ public final class LocalReflattener {
     /**
      * Builds and factors the window system for a drag that moves (at most) {@code movedVertices}.
      *
-     * @param movedVertices mesh vertex ids the drag may move (others must stay put: {@link #solve} checks)
-     * @param margin        rings of the weight graph added around the changed rows (≥ 0)
+     * @param movedVertices mesh vertex ids the drag may move (others of the region must stay put:
+     *                      {@link #solve} checks); ids outside the region are ignored. Constrained
+     *                      vertices may be listed only if their constrained UV stays put or they
+     *                      are next to the window (their new UV is read from {@code constrainedUV})
+     * @param margin        rings of the weight graph added around the changed rows (≥ 0); the
+     *                      error depends on the margin's physical width: {@link #DEFAULT_MARGIN}
+     *                      at the embedded head's resolution, {@code DEFAULT_MARGIN << k} after k
+     *                      midpoint subdivisions
      * @throws IllegalStateException    if the parameterizer has no solution yet
-     * @throws IllegalArgumentException if a moved vertex is outside the region or margin is negative
+     * @throws IllegalArgumentException if a moved id is not a mesh vertex or margin is negative
      */
     public void precompute(int[] movedVertices, int margin) {
         if (!par.hasSolution()) throw new IllegalStateException("the parameterizer needs a solution: precompute and solve it first");
@@ -118,8 +126,9 @@ public final class LocalReflattener {
         int nm = 0;
         int[] mv = new int[movedVertices.length];
         for (int v : movedVertices) {
-            if (v < 0 || v >= nv || !inRegion[v]) throw new IllegalArgumentException("moved vertex " + v + " is not in the region");
-            if (!isMoved[v]) { isMoved[v] = true; mv[nm++] = v; }
+            if (v < 0 || v >= nv) throw new IllegalArgumentException("moved vertex " + v + " is not a vertex of the mesh (0.." + (nv - 1) + ")");
+            // a vertex outside the region does not enter the flattening
+            if (inRegion[v] && !isMoved[v]) { isMoved[v] = true; mv[nm++] = v; }
         }
         moved = Arrays.copyOf(mv, nm);
         // rows whose weights change: the one-ring (through triangles) of every moved vertex; a moved
