@@ -26,11 +26,11 @@ public final class BarycentricMapper {
     private final double[] m;
     private double[] current;
     // kept for updateRows: the oriented polygon loops (vertex ids) concatenated into slots, each
-    // slot with its own and its successor's flat position, its polygon row and interpolation entry
+    // slot with its flat position, its polygon row and its interpolation entry
     private final int[][] polyVertex;
     private final int[] loopStart;
     private final int[] slotRow;
-    private final double[] sx, sy, ex, ey;
+    private final double[] sx, sy;
     private final int[] slotA, slotB;
     private final double[] slotWB;
     private final int[] polygonRowOf;
@@ -54,7 +54,7 @@ public final class BarycentricMapper {
             loopStart[l + 1] = loopStart[l] + polyVertex[l].length;
             System.arraycopy(polyRow[l], 0, slotRow, loopStart[l], polyRow[l].length);
         }
-        sx = new double[totalPolygon]; sy = new double[totalPolygon]; ex = new double[totalPolygon]; ey = new double[totalPolygon];
+        sx = new double[totalPolygon]; sy = new double[totalPolygon];
         slotA = new int[totalPolygon]; slotB = new int[totalPolygon]; slotWB = new double[totalPolygon];
         tanBuf = new double[totalPolygon]; rBuf = new double[totalPolygon]; wBuf = new double[totalPolygon];
         acc = new double[controls];
@@ -82,11 +82,6 @@ public final class BarycentricMapper {
             for (int k = 0; k < n; k++) {
                 sx[b + k] = flatUV[2 * loop[k]];
                 sy[b + k] = flatUV[2 * loop[k] + 1];
-            }
-            for (int k = 0; k < n; k++) {
-                int nx = k + 1 < n ? b + k + 1 : b;
-                ex[b + k] = sx[nx];
-                ey[b + k] = sy[nx];
             }
         }
     }
@@ -147,42 +142,49 @@ public final class BarycentricMapper {
      * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i}, α_i the signed angle at the point of
      * polygon edge i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}; then
      * {@code M_r = Σ_i (w_i / Σ w) C_i}. Written as flat loops over all polygon vertices (no
-     * indirection in the costly part) so the JIT can vectorise the roots and divisions.
+     * indirection in the costly part); each distance computed once.
      */
     private void computeRow(int r, double[] flatUV) {
         int nRows = vertices.length;
+        rowInto(r, flatUV, acc, 0);
+        for (int k = 0; k < controls; k++) m[k * nRows + r] = acc[k];
+    }
+
+    /** Writes row r of M into {@code out[off .. off + controls)}. */
+    private void rowInto(int r, double[] flatUV, double[] out, int off) {
+        Arrays.fill(out, off, off + controls, 0);
         int v = vertices[r];
         int pr = polygonRowOf[v];
         if (pr >= 0) {
-            for (int k = 0; k < controls; k++) m[k * nRows + r] = 0;
-            m[interpolation.ctrlA(pr) * nRows + r] += 1 - interpolation.weightB(pr);
-            m[interpolation.ctrlB(pr) * nRows + r] += interpolation.weightB(pr);
+            out[off + interpolation.ctrlA(pr)] += 1 - interpolation.weightB(pr);
+            out[off + interpolation.ctrlB(pr)] += interpolation.weightB(pr);
             return;
         }
         double x = flatUV[2 * v], y = flatUV[2 * v + 1];
         int n = totalPolygon;
         double[] t = tanBuf, rr = rBuf, w = wBuf;
         for (int p = 0; p < n; p++) {
-            double ax = sx[p] - x, ay = sy[p] - y, bx = ex[p] - x, by = ey[p] - y;
-            double ra = Math.sqrt(ax * ax + ay * ay), rb = Math.sqrt(bx * bx + by * by);
-            rr[p] = ra;
-            t[p] = (ax * by - ay * bx) / (ra * rb + ax * bx + ay * by);
+            double ax = sx[p] - x, ay = sy[p] - y;
+            rr[p] = Math.sqrt(ax * ax + ay * ay);
         }
         for (int l = 0; l + 1 < loopStart.length; l++) {
             int b = loopStart[l], e = loopStart[l + 1];
+            for (int p = b; p < e; p++) {
+                int q = p + 1 < e ? p + 1 : b;
+                double ax = sx[p] - x, ay = sy[p] - y, bx = sx[q] - x, by = sy[q] - y;
+                t[p] = (ax * by - ay * bx) / (rr[p] * rr[q] + ax * bx + ay * by);
+            }
             w[b] = (t[e - 1] + t[b]) / rr[b];
             for (int p = b + 1; p < e; p++) w[p] = (t[p - 1] + t[p]) / rr[p];
         }
         double sum = 0;
         for (int p = 0; p < n; p++) sum += w[p];
         double inv = 1 / sum;
-        Arrays.fill(acc, 0);
         for (int p = 0; p < n; p++) {
             double lam = w[p] * inv, b = slotWB[p];
-            acc[slotA[p]] += lam * (1 - b);
-            acc[slotB[p]] += lam * b;
+            out[off + slotA[p]] += lam * (1 - b);
+            out[off + slotB[p]] += lam * b;
         }
-        for (int k = 0; k < controls; k++) m[k * nRows + r] = acc[k];
     }
 
     /**
@@ -214,9 +216,24 @@ public final class BarycentricMapper {
         }
         if (interpolation != this.interpolation) setInterpolation(interpolation);
         readPolygons(flatUV);
+        int[] rows = new int[vertices.length];
+        int n = 0;
         for (int v : vertices) {
             int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
-            if (r >= 0) computeRow(r, flatUV);
+            if (r >= 0) rows[n++] = r;
+        }
+        // rows computed into a row-major block, then written column by column: the rows of a
+        // window are scattered over M's columns, one cache line per entry if written row by row
+        int block = Math.max(1, Math.min(n, 4096));
+        double[] tmp = new double[block * controls];
+        int nRows = this.vertices.length;
+        for (int s0 = 0; s0 < n; s0 += block) {
+            int s1 = Math.min(n, s0 + block);
+            for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls);
+            for (int k = 0; k < controls; k++) {
+                int off = k * nRows;
+                for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];
+            }
         }
     }
 
