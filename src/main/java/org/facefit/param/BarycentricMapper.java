@@ -25,12 +25,65 @@ public final class BarycentricMapper {
     private final int controls;
     private final double[] m;
     private double[] current;
+    // kept for updateRows: the oriented polygon loops (vertex ids) concatenated into slots, each
+    // slot with its flat position, its polygon row and its interpolation entry
+    private final int[][] polyVertex;
+    private final int[] loopStart;
+    private final int[] slotRow;
+    private final double[] sx, sy;
+    private final int[] slotA, slotB;
+    private final double[] slotWB;
+    private final int[] polygonRowOf;
+    private final int[] rowOf;
+    private final int totalPolygon;
+    private ContourInterpolation interpolation;
+    private final double[] tanBuf, rBuf, wBuf, acc;
 
-    private BarycentricMapper(int meshVertices, int[] vertices, int controls, double[] m) {
+    private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, int[][] polyRow,
+                              int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation, double[] flatUV) {
         this.meshVertices = meshVertices;
         this.vertices = vertices;
         this.controls = controls;
-        this.m = m;
+        this.m = new double[vertices.length * controls];
+        this.polyVertex = polyVertex;
+        this.polygonRowOf = polygonRowOf;
+        this.totalPolygon = totalPolygon;
+        loopStart = new int[polyVertex.length + 1];
+        slotRow = new int[totalPolygon];
+        for (int l = 0; l < polyVertex.length; l++) {
+            loopStart[l + 1] = loopStart[l] + polyVertex[l].length;
+            System.arraycopy(polyRow[l], 0, slotRow, loopStart[l], polyRow[l].length);
+        }
+        sx = new double[totalPolygon]; sy = new double[totalPolygon];
+        slotA = new int[totalPolygon]; slotB = new int[totalPolygon]; slotWB = new double[totalPolygon];
+        tanBuf = new double[totalPolygon]; rBuf = new double[totalPolygon]; wBuf = new double[totalPolygon];
+        acc = new double[controls];
+        this.rowOf = new int[meshVertices];
+        Arrays.fill(rowOf, -1);
+        for (int r = 0; r < vertices.length; r++) rowOf[vertices[r]] = r;
+        setInterpolation(interpolation);
+        readPolygons(flatUV);
+    }
+
+    private void setInterpolation(ContourInterpolation ip) {
+        this.interpolation = ip;
+        for (int p = 0; p < totalPolygon; p++) {
+            int pr = slotRow[p];
+            slotA[p] = ip.ctrlA(pr);
+            slotB[p] = ip.ctrlB(pr);
+            slotWB[p] = ip.weightB(pr);
+        }
+    }
+
+    private void readPolygons(double[] flatUV) {
+        for (int l = 0; l < polyVertex.length; l++) {
+            int[] loop = polyVertex[l];
+            int b = loopStart[l], n = loop.length;
+            for (int k = 0; k < n; k++) {
+                sx[b + k] = flatUV[2 * loop[k]];
+                sy[b + k] = flatUV[2 * loop[k] + 1];
+            }
+        }
     }
 
     /**
@@ -53,6 +106,7 @@ public final class BarycentricMapper {
         // the outer one (largest area) counter-clockwise, the holes clockwise
         double[][] poly = new double[polygons.size()][];
         int[][] polyRow = new int[polygons.size()][];
+        int[][] polyVertex = new int[polygons.size()][];
         int[] polygonRowOf = new int[nv];
         Arrays.fill(polygonRowOf, -1);
         int base = 0, outer = 0;
@@ -61,6 +115,7 @@ public final class BarycentricMapper {
             int[] loop = polygons.get(l);
             poly[l] = new double[2 * loop.length];
             polyRow[l] = new int[loop.length];
+            polyVertex[l] = loop.clone();
             for (int k = 0; k < loop.length; k++) {
                 if (!region.contains(loop[k])) throw new IllegalArgumentException("polygon vertex " + loop[k] + " is not in the region");
                 poly[l][2 * k] = flatUV[2 * loop[k]];
@@ -74,56 +129,134 @@ public final class BarycentricMapper {
         }
         for (int l = 0; l < poly.length; l++) {
             double area = BoundaryMapping.signedArea(poly[l]);
-            if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); }
+            if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); reverseInts(polyVertex[l]); }
         }
-        double[] m = new double[verts.length * c];
-        double[] w = new double[total];
-        int nRows = verts.length;
-        for (int r = 0; r < nRows; r++) {
-            int v = verts[r];
-            int pr = polygonRowOf[v];
-            if (pr >= 0) {
-                m[interpolation.ctrlA(pr) * nRows + r] += 1 - interpolation.weightB(pr);
-                m[interpolation.ctrlB(pr) * nRows + r] += interpolation.weightB(pr);
-                continue;
-            }
-            double x = flatUV[2 * v], y = flatUV[2 * v + 1];
-            double sum = 0;
-            for (int l = 0; l < poly.length; l++) sum += meanValue(poly[l], x, y, polyRow[l], w);
-            for (int p = 0; p < total; p++) {
-                double lam = w[p] / sum;
-                m[interpolation.ctrlA(p) * nRows + r] += lam * (1 - interpolation.weightB(p));
-                m[interpolation.ctrlB(p) * nRows + r] += lam * interpolation.weightB(p);
-            }
-        }
-        return new BarycentricMapper(nv, verts, c, m);
+        BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, polyRow, polygonRowOf, total, interpolation, flatUV);
+        for (int r = 0; r < verts.length; r++) bm.computeRow(r, flatUV);
+        return bm;
     }
 
     /**
-     * Unnormalised mean value weights of point (x, y) for one closed polygon (Hormann–Floater 2006):
-     * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i} with signed angles α_i at (x, y) of edge
-     * i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}. Writes w at rows[k], returns Σ w.
+     * Row r of M from the vertex's flat position, the stored polygons and the interpolation:
+     * mean value weights for closed polygons (Hormann–Floater 2006, Eq. 7, signed angles):
+     * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i}, α_i the signed angle at the point of
+     * polygon edge i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}; then
+     * {@code M_r = Σ_i (w_i / Σ w) C_i}. Written as flat loops over all polygon vertices (no
+     * indirection in the costly part); each distance computed once.
      */
-    static double meanValue(double[] poly, double x, double y, int[] rows, double[] w) {
-        int n = poly.length / 2;
-        double sum = 0;
-        double prevTan = halfTan(poly, n - 1, 0, x, y);
-        for (int k = 0; k < n; k++) {
-            double t = halfTan(poly, k, (k + 1) % n, x, y);
-            double r = Math.hypot(poly[2 * k] - x, poly[2 * k + 1] - y);
-            double wk = (prevTan + t) / r;
-            w[rows[k]] = wk;
-            sum += wk;
-            prevTan = t;
-        }
-        return sum;
+    private void computeRow(int r, double[] flatUV) {
+        int nRows = vertices.length;
+        rowInto(r, flatUV, acc, 0);
+        for (int k = 0; k < controls; k++) m[k * nRows + r] = acc[k];
     }
 
-    private static double halfTan(double[] poly, int i, int j, double x, double y) {
-        double ax = poly[2 * i] - x, ay = poly[2 * i + 1] - y, bx = poly[2 * j] - x, by = poly[2 * j + 1] - y;
-        double cross = ax * by - ay * bx;
-        double dot = ax * bx + ay * by;
-        return cross / (Math.hypot(ax, ay) * Math.hypot(bx, by) + dot);
+    /** Writes row r of M into {@code out[off .. off + controls)}. */
+    private void rowInto(int r, double[] flatUV, double[] out, int off) {
+        Arrays.fill(out, off, off + controls, 0);
+        int v = vertices[r];
+        int pr = polygonRowOf[v];
+        if (pr >= 0) {
+            out[off + interpolation.ctrlA(pr)] += 1 - interpolation.weightB(pr);
+            out[off + interpolation.ctrlB(pr)] += interpolation.weightB(pr);
+            return;
+        }
+        double x = flatUV[2 * v], y = flatUV[2 * v + 1];
+        int n = totalPolygon;
+        double[] t = tanBuf, rr = rBuf, w = wBuf;
+        for (int p = 0; p < n; p++) {
+            double ax = sx[p] - x, ay = sy[p] - y;
+            rr[p] = Math.sqrt(ax * ax + ay * ay);
+        }
+        for (int l = 0; l + 1 < loopStart.length; l++) {
+            int b = loopStart[l], e = loopStart[l + 1];
+            for (int p = b; p < e; p++) {
+                int q = p + 1 < e ? p + 1 : b;
+                double ax = sx[p] - x, ay = sy[p] - y, bx = sx[q] - x, by = sy[q] - y;
+                t[p] = (ax * by - ay * bx) / (rr[p] * rr[q] + ax * bx + ay * by);
+            }
+            w[b] = (t[e - 1] + t[b]) / rr[b];
+            for (int p = b + 1; p < e; p++) w[p] = (t[p - 1] + t[p]) / rr[p];
+        }
+        double sum = 0;
+        for (int p = 0; p < n; p++) sum += w[p];
+        double inv = 1 / sum;
+        for (int p = 0; p < n; p++) {
+            double lam = w[p] * inv, b = slotWB[p];
+            out[off + slotA[p]] += lam * (1 - b);
+            out[off + slotB[p]] += lam * b;
+        }
+    }
+
+    /**
+     * Recomputes the rows of M of the given vertices after a windowed re-flatten
+     * ({@link LocalReflattener}): first re-reads the flat positions of all polygon vertices from
+     * {@code flatUV} (their orientation from {@link #precompute} is kept), then each listed row
+     * from its vertex's flat position. Vertices outside the region are ignored.
+     *
+     * <p>Exact for the listed rows (equal to a fresh {@link #precompute} on the same flattening).
+     * The rows <em>not</em> listed keep their old coefficients: they depend on the flattening only
+     * through the polygon, so they are exact when no polygon vertex moved in the flat domain, and
+     * otherwise stale by the polygon's movement (a hole contour inside the window, e.g. the mouth
+     * during a mouth drag: the staleness is measured in docs/benchmarks/reflatten.md). Call
+     * {@link #precompute} again when the drag ends.
+     */
+    public void updateRows(int[] vertices, double[] flatUV) {
+        updateRows(vertices, flatUV, interpolation);
+    }
+
+    /**
+     * As {@link #updateRows(int[], double[])}, with a new interpolation of the same shape (e.g. the
+     * chord lengths of a contour that the drag deformed); the rows not listed keep the old one.
+     */
+    public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation) {
+        if (flatUV.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " flat coordinates, got " + flatUV.length);
+        if (interpolation.polygonVertexCount() != totalPolygon || interpolation.controlCount() != controls) {
+            throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and " + interpolation.controlCount()
+                    + " controls, the mapper " + totalPolygon + " and " + controls);
+        }
+        if (interpolation != this.interpolation) setInterpolation(interpolation);
+        readPolygons(flatUV);
+        int[] rows = new int[vertices.length];
+        int n = 0;
+        for (int v : vertices) {
+            int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
+            if (r >= 0) rows[n++] = r;
+        }
+        // rows computed into a row-major block, then written column by column: the rows of a
+        // window are scattered over M's columns, one cache line per entry if written row by row
+        int block = Math.max(1, Math.min(n, 4096));
+        double[] tmp = new double[block * controls];
+        int nRows = this.vertices.length;
+        for (int s0 = 0; s0 < n; s0 += block) {
+            int s1 = Math.min(n, s0 + block);
+            for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls);
+            for (int k = 0; k < controls; k++) {
+                int off = k * nRows;
+                for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];
+            }
+        }
+    }
+
+    /**
+     * Writes the UVs of the listed vertices from the control points of the last {@link #map} /
+     * {@link #moveControl} (the remap of a window after {@link #updateRows}); O(#listed × #controls).
+     */
+    public void mapRows(int[] vertices, double[] uv) {
+        if (current == null) throw new IllegalStateException("map first");
+        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
+        int n = this.vertices.length;
+        for (int v : vertices) {
+            int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
+            if (r < 0) continue;
+            double su = 0, sv = 0;
+            for (int k = 0, off = r; k < controls; k++, off += n) {
+                double c = m[off];
+                su += c * current[2 * k];
+                sv += c * current[2 * k + 1];
+            }
+            uv[2 * v] = su;
+            uv[2 * v + 1] = sv;
+        }
     }
 
     private static void reverse(double[] p) {
