@@ -20,7 +20,11 @@ public final class Main {
         return List.of(
                 // subcommands are registered here, one line each
                 new InfoCommand(),
-                new RenderCommand()
+                new RenderCommand(),
+                new ScannerSimCommand(),
+                new ScanCommand(),
+                new ScanImportCommand(),
+                new FitScanCommand()
         );
     }
 
