@@ -49,7 +49,17 @@ public final class FaceFitApp {
 
     /** Opens the main window and blocks until it is closed. */
     public static void launch(List<String> files) throws InterruptedException, InvocationTargetException {
-        MainWindow w = open(files.stream().map(Path::of).toList());
+        if (java.awt.GraphicsEnvironment.isHeadless()) {
+            throw new IllegalStateException("no display to open a window on (is DISPLAY set?); "
+                    + "the headless commands are listed by ./facefit --help");
+        }
+        MainWindow w;
+        try {
+            w = open(files.stream().map(Path::of).toList());
+        } catch (InvocationTargetException e) {
+            Throwable c = e.getCause() != null ? e.getCause() : e;
+            throw new IllegalStateException(c.getMessage() != null ? c.getMessage() : c.toString(), c);
+        }
         CountDownLatch closed = new CountDownLatch(1);
         EventQueue.invokeAndWait(() -> w.addWindowListener(new java.awt.event.WindowAdapter() {
             @Override
@@ -69,6 +79,8 @@ public final class FaceFitApp {
         CompletableFuture<Defaults> defaults = files.isEmpty()
                 ? CompletableFuture.supplyAsync(Defaults::load)
                 : CompletableFuture.completedFuture(null);
+        // Load LWJGL's native library and the renderer's classes while the event thread sets up Swing.
+        CompletableFuture.runAsync(FaceFitApp::warmUpGl);
         MainWindow[] holder = new MainWindow[1];
         EventQueue.invokeAndWait(() -> {
             Theme theme = themeForThisRun();
@@ -96,6 +108,16 @@ public final class FaceFitApp {
         return w;
     }
 
+    private static void warmUpGl() {
+        try {
+            Class.forName("org.lwjgl.opengl.GL", true, FaceFitApp.class.getClassLoader());
+            Class.forName("org.facefit.render.SceneRenderer", true, FaceFitApp.class.getClassLoader());
+        } catch (ClassNotFoundException | LinkageError e) {
+            // The canvas reports a missing OpenGL when it paints; nothing to do here.
+        }
+        timing("OpenGL library loaded");
+    }
+
     private static Theme themeForThisRun() {
         String t = System.getProperty("facefit.theme");
         if ("dark".equalsIgnoreCase(t)) return Theme.DARK;
@@ -112,7 +134,11 @@ public final class FaceFitApp {
                 Thread.sleep(500); // let the menus and status bar settle
                 Rectangle[] r = new Rectangle[1];
                 EventQueue.invokeAndWait(() -> r[0] = w.getBounds());
-                BufferedImage img = new Robot().createScreenCapture(r[0]);
+                // Device pixels on a HiDPI screen: the largest variant of the capture.
+                java.util.List<java.awt.Image> variants = new Robot().createMultiResolutionScreenCapture(r[0]).getResolutionVariants();
+                java.awt.Image best = variants.get(variants.size() - 1);
+                BufferedImage img = new BufferedImage(best.getWidth(null), best.getHeight(null), BufferedImage.TYPE_INT_RGB);
+                img.getGraphics().drawImage(best, 0, 0, null);
                 Path p = Path.of(shot);
                 if (p.toAbsolutePath().getParent() != null) Files.createDirectories(p.toAbsolutePath().getParent());
                 ImageIO.write(img, "png", p.toFile());

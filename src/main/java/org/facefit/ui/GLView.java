@@ -30,7 +30,9 @@ import org.lwjgl.system.MemoryUtil;
 public final class GLView extends AWTGLCanvas {
     /** The fitted bounding sphere is loose around a head; come this much closer after a fit. */
     static final double FIT_TIGHTEN = 0.8;
-    private final SceneRenderer renderer = new SceneRenderer();
+    private SceneRenderer renderer = new SceneRenderer();
+    private boolean rendererDisposed;
+    private int backgroundTop = Theme.LIGHT.viewTop, backgroundBottom = Theme.LIGHT.viewBottom;
     private final Camera camera = new Camera();
     private Bounds bounds;
     private final AtomicInteger paints = new AtomicInteger();
@@ -46,8 +48,16 @@ public final class GLView extends AWTGLCanvas {
     private boolean multisampleFallbackTried;
     private boolean failed;
 
+    /** Multisampling asked for; without it the view falls back to none. */
+    static final int SAMPLES = 4;
+
     public GLView() {
-        super(glData(4));
+        this(SAMPLES);
+    }
+
+    /** A view asking for {@code samples} (0 = none) multisamples; if the screen has none, it retries without. */
+    GLView(int samples) {
+        super(glData(samples));
         setPreferredSize(new Dimension(640, 640));
         setMinimumSize(new Dimension(100, 100));
         CameraMouse mouse = new CameraMouse(this);
@@ -74,6 +84,14 @@ public final class GLView extends AWTGLCanvas {
         GL.createCapabilities();
         glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
         FaceFitApp.timing("GL context created");
+        if (rendererDisposed) {
+            // Re-added to a window after removeNotify: a new context needs a new renderer.
+            renderer = new SceneRenderer();
+            renderer.setMesh(mesh);
+            renderer.setTexture(texture);
+            renderer.setBackground(backgroundTop, backgroundBottom);
+            rendererDisposed = false;
+        }
         renderer.init();
         FaceFitApp.timing("renderer initialised");
         renderer.setMode(mode.renderMode());
@@ -112,6 +130,20 @@ public final class GLView extends AWTGLCanvas {
                 errorListener.accept(msg);
             }
         }
+    }
+
+    /** Frees the renderer's GL objects while the context still exists; the canvas then drops it. */
+    @Override
+    public void removeNotify() {
+        if (initCalled && context != 0 && !rendererDisposed) {
+            try {
+                runInContext(renderer::dispose);
+            } catch (RuntimeException e) {
+                // The context is going away anyway.
+            }
+            rendererDisposed = true;
+        }
+        super.removeNotify();
     }
 
     @Override
@@ -161,6 +193,10 @@ public final class GLView extends AWTGLCanvas {
     public boolean edgeOverlay() { return edgeOverlay; }
     public Camera camera() { return camera; }
     public String glRenderer() { return glRenderer; }
+    /** Multisamples of the context actually made (0 before the first paint or without MSAA). */
+    int effectiveSamples() { return effective.samples; }
+    /** Whether context creation failed with multisampling and was retried without. */
+    boolean fellBackWithoutMultisampling() { return multisampleFallbackTried; }
 
     public void setMode(ViewMode m) {
         mode = m;
@@ -176,6 +212,8 @@ public final class GLView extends AWTGLCanvas {
 
     /** The background gradient, top and bottom (0xRRGGBB). */
     public void setBackgroundGradient(int top, int bottom) {
+        backgroundTop = top;
+        backgroundBottom = bottom;
         renderer.setBackground(top, bottom);
         repaint();
     }
