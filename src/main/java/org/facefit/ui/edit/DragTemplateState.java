@@ -1,0 +1,111 @@
+package org.facefit.ui.edit;
+
+import java.awt.event.InputEvent;
+import org.facefit.curve.CurveFrame;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.template.FeatureTemplate;
+import org.joml.Vector3d;
+import org.joml.Vector3f;
+
+/**
+ * Dragging a template curve (FaceFit paper §4.4, Eq. 2). Every mouse move is one drag step of the
+ * mapping ({@link EditModel#dragTemplate}: deform, re-flatten, remap), so mesh and texture follow live:
+ * <ul>
+ * <li>plain drag: the curve's {@code w} — its peak follows the mouse along the projection of the frame's
+ *     y axis (up in the face plane);</li>
+ * <li>Alt (or the depth toggle {@link EditController#depthDrag()}): {@code h}, the height out of the face:
+ *     moving up by one pixel adds the model length one pixel spans at the peak;</li>
+ * <li>Shift: {@code L}, the half-width, along the projected x axis, growing when the mouse moves away
+ *     from the template centre.</li>
+ * </ul>
+ * The screen directions are taken once, at the press, so a drag is linear in the mouse motion.
+ * Release posts exactly one {@link TemplateEdit}; Escape restores the parameters.
+ */
+public final class DragTemplateState extends EditState {
+    /** L never goes below this (decimetres). */
+    static final double MIN_HALF_WIDTH = 1e-3;
+    private final String template, curve;
+    private final double[] start;
+    private final double[] params;
+    private final int iL, iW, iH;
+    /** Pixels per model unit along the frame's y and x axes on screen. */
+    private final double syX, syY, sxX, sxY;
+    private final double widthSign;
+    private double lastX, lastY;
+
+    public DragTemplateState(EditController c, String template, String curve, double x, double y) {
+        super(c);
+        this.template = template;
+        this.curve = curve;
+        FeatureTemplate t = c.model().template(template);
+        start = t.parameters();
+        params = start.clone();
+        iL = t.parameterNames().indexOf("L");
+        iW = t.parameterNames().indexOf("w_" + curve);
+        iH = t.parameterNames().indexOf("h_" + curve);
+        if (iL < 0 || iW < 0 || iH < 0) throw new IllegalArgumentException("template " + template + " has no parameters for curve " + curve);
+        ParabolicCurve3D cv = t.curve(curve);
+        CurveFrame f = cv.frame();
+        double[] peak = new double[3];
+        f.toWorld(0, cv.w(), cv.h(), peak, 0);
+        Vector3d yAxis = f.yAxis(new Vector3d()), xAxis = f.xAxis(new Vector3d()), centre = f.centre(new Vector3d());
+        ViewPort v = c.view();
+        Vector3f p0 = v.project(peak[0], peak[1], peak[2]);
+        // The screen derivative of the projection, over a small step along each axis.
+        double eps = 1e-3;
+        Vector3f pye = v.project(peak[0] + eps * yAxis.x, peak[1] + eps * yAxis.y, peak[2] + eps * yAxis.z);
+        Vector3f pxe = v.project(peak[0] + eps * xAxis.x, peak[1] + eps * xAxis.y, peak[2] + eps * xAxis.z);
+        syX = (pye.x - p0.x) / eps;
+        syY = (pye.y - p0.y) / eps;
+        sxX = (pxe.x - p0.x) / eps;
+        sxY = (pxe.y - p0.y) / eps;
+        Vector3f pc = v.project(centre.x, centre.y, centre.z);
+        widthSign = (x - pc.x) * sxX + (y - pc.y) * sxY >= 0 ? 1 : -1;
+        lastX = x;
+        lastY = y;
+    }
+
+    public String template() { return template; }
+    public String curve() { return curve; }
+
+    @Override
+    public void enter() { controller.model().beginDrag(); }
+
+    @Override
+    public boolean isDragging() { return true; }
+
+    @Override
+    public void moveMouse(double x, double y, int modifiers) {
+        double dx = x - lastX, dy = y - lastY;
+        lastX = x;
+        lastY = y;
+        if (dx == 0 && dy == 0) return;
+        if ((modifiers & InputEvent.SHIFT_DOWN_MASK) != 0) {
+            double s2 = sxX * sxX + sxY * sxY;
+            params[iL] = Math.max(MIN_HALF_WIDTH, params[iL] + widthSign * (dx * sxX + dy * sxY) / s2);
+        } else if ((modifiers & InputEvent.ALT_DOWN_MASK) != 0 || controller.depthDrag()) {
+            params[iH] -= dy / Math.hypot(syX, syY);
+        } else {
+            params[iW] += (dx * syX + dy * syY) / (syX * syX + syY * syY);
+        }
+        controller.model().dragTemplate(template, params.clone());
+        controller.changed();
+    }
+
+    @Override
+    public void releaseMouse(double x, double y, int modifiers) {
+        controller.model().endDrag();
+        controller.setViewState(controller.idleViewState());
+        if (!java.util.Arrays.equals(start, params)) {
+            controller.post(new TemplateEdit("Drag " + template + " " + curve, controller, template, start, params.clone()));
+        }
+    }
+
+    @Override
+    public void escape() {
+        controller.model().dragTemplate(template, start);
+        controller.model().endDrag();
+        controller.setViewState(controller.idleViewState());
+        controller.changed();
+    }
+}

@@ -1,0 +1,281 @@
+package org.facefit.ui.edit;
+
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import javax.swing.undo.UndoableEdit;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.FeatureContour;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.template.FeatureTemplate;
+import org.joml.Vector3f;
+
+/**
+ * The editing controller of the 3D view and the texture panel. It holds the editing state that is not
+ * part of the document (mode, selection, the active contour, a mesh point waiting for its texture end)
+ * and one current {@link EditState} per surface; mouse events go to the state, and the states change
+ * the {@link EditModel} live and post exactly one undoable edit per gesture to the {@link EditSink}.
+ *
+ * <p>Event thread only. Listeners hear every change of model or selection (repaint, table refresh).
+ */
+public final class EditController {
+    /** A click this close (pixels) to a point grabs it. */
+    public static final double POINT_PICK_RADIUS = 8;
+    /** A click this close (pixels) to a projected template curve selects it. */
+    public static final double CURVE_PICK_RADIUS = 8;
+    /** Samples per template curve for drawing and picking. */
+    public static final int CURVE_SAMPLES = 48;
+
+    private final EditModel model;
+    private final ViewPort view;
+    private final MeshPicker picker = new MeshPicker();
+    private EditSink sink;
+    private Background background = Background.SYNCHRONOUS;
+    private final List<Runnable> listeners = new CopyOnWriteArrayList<>();
+    private EditMode mode = EditMode.VIEW;
+    private EditState viewState, textureState;
+    private int selectedId = -1;
+    private SurfacePoint pending;
+    private FeatureContour.Name activeContour;
+    private String selectedTemplate, selectedCurve;
+    private double texturePickRadius = POINT_PICK_RADIUS;
+    private boolean depthDrag;
+    /** A mesh point being dragged (drawn at the preview position until release), or -1. */
+    private int previewId = -1;
+    private SurfacePoint preview;
+
+    public EditController(EditModel model, ViewPort view, EditSink sink) {
+        this.model = model;
+        this.view = view;
+        this.sink = sink;
+        viewState = new IdleViewState(this);
+        textureState = new PickTexturePointState(this);
+        if (!model.templateNames().isEmpty()) {
+            selectedTemplate = model.templateNames().get(0);
+            selectedCurve = model.template(selectedTemplate).curveNames().get(0);
+        }
+    }
+
+    public EditModel model() { return model; }
+    public ViewPort view() { return view; }
+    public MeshPicker picker() { return picker; }
+    public EditSink sink() { return sink; }
+    public void setSink(EditSink s) { sink = s; }
+    public Background background() { return background; }
+    public void setBackground(Background b) { background = b; }
+
+    public void addListener(Runnable l) { listeners.add(l); }
+    public void removeListener(Runnable l) { listeners.remove(l); }
+
+    /** Tells the listeners that the model or the selection changed. */
+    public void changed() {
+        for (Runnable l : listeners) l.run();
+    }
+
+    public void post(UndoableEdit e) {
+        sink.post(e);
+        changed();
+    }
+
+    // ------------------------------------------------------------ mode and states
+
+    public EditMode mode() { return mode; }
+
+    public void setMode(EditMode m) {
+        viewState.escape();
+        mode = m;
+        setViewState(switch (m) {
+            case VIEW -> new IdleViewState(this);
+            case POINTS -> new PickMeshPointState(this);
+            case TEMPLATE -> new PickTemplateState(this);
+        });
+        changed();
+    }
+
+    public EditState viewState() { return viewState; }
+    public EditState textureState() { return textureState; }
+
+    public void setViewState(EditState s) {
+        viewState.exit();
+        viewState = s;
+        s.enter();
+    }
+
+    public void setTextureState(EditState s) {
+        textureState.exit();
+        textureState = s;
+        s.enter();
+    }
+
+    /** The state to return to after a gesture in the 3D view. */
+    EditState idleViewState() {
+        return switch (mode) {
+            case VIEW -> new IdleViewState(this);
+            case POINTS -> new PickMeshPointState(this);
+            case TEMPLATE -> new PickTemplateState(this);
+        };
+    }
+
+    /** Whether a left drag should orbit the camera (only in {@link EditMode#VIEW}, or over empty space). */
+    public boolean cameraOwnsLeftButton() {
+        return mode == EditMode.VIEW;
+    }
+
+    // ------------------------------------------------------------ selection
+
+    public int selectedId() { return selectedId; }
+
+    public void select(int id) {
+        selectedId = id;
+        changed();
+    }
+
+    public SurfacePoint pending() { return pending; }
+
+    void setPending(SurfacePoint p) {
+        pending = p;
+        changed();
+    }
+
+    public FeatureContour.Name activeContour() { return activeContour; }
+
+    /** Points added from now on go to this contour (null: to none). */
+    public void setActiveContour(FeatureContour.Name c) {
+        activeContour = c;
+        changed();
+    }
+
+    public String selectedTemplate() { return selectedTemplate; }
+    public String selectedCurve() { return selectedCurve; }
+
+    public void selectCurve(String template, String curve) {
+        selectedTemplate = template;
+        selectedCurve = curve;
+        changed();
+    }
+
+    /** Whether a plain template drag changes h (depth) instead of w. */
+    public boolean depthDrag() { return depthDrag; }
+
+    public void setDepthDrag(boolean on) {
+        depthDrag = on;
+        changed();
+    }
+
+    public double texturePickRadius() { return texturePickRadius; }
+
+    /** The texture panel sets this from its zoom: {@link #POINT_PICK_RADIUS} screen pixels in texture pixels. */
+    public void setTexturePickRadius(double r) { texturePickRadius = r; }
+
+    public int previewId() { return previewId; }
+    public SurfacePoint preview() { return preview; }
+
+    void setPreview(int id, SurfacePoint p) {
+        previewId = id;
+        preview = p;
+        changed();
+    }
+
+    // ------------------------------------------------------------ hit tests
+
+    /** The id of the correspondence whose mesh end projects within {@link #POINT_PICK_RADIUS} of (x, y), nearest first; -1 if none. */
+    public int meshPointAt(double x, double y) {
+        int best = -1;
+        double bestD = POINT_PICK_RADIUS;
+        double[] p = new double[3];
+        for (Correspondence c : model.correspondences().all()) {
+            c.mesh().position(model.mesh(), p);
+            Vector3f s = view.project(p[0], p[1], p[2]);
+            double d = Math.hypot(s.x - x, s.y - y);
+            if (s.z >= 0 && s.z <= 1 && d <= bestD) {
+                bestD = d;
+                best = c.id();
+            }
+        }
+        return best;
+    }
+
+    /** The id of the correspondence whose texture end is within {@link #texturePickRadius()} of (tx, ty); -1 if none. */
+    public int texturePointAt(double tx, double ty) {
+        int best = -1;
+        double bestD = texturePickRadius;
+        for (Correspondence c : model.correspondences().all()) {
+            double d = Math.hypot(c.texture().x() - tx, c.texture().y() - ty);
+            if (d <= bestD) {
+                bestD = d;
+                best = c.id();
+            }
+        }
+        return best;
+    }
+
+    /** A template curve near a window point. */
+    public record CurveHit(String template, String curve, double distancePixels) { }
+
+    /** The template curve whose projected polyline passes nearest (x, y), within {@link #CURVE_PICK_RADIUS}; null if none. */
+    public CurveHit curveAt(double x, double y) {
+        CurveHit best = null;
+        for (String t : model.templateNames()) {
+            FeatureTemplate tpl = model.template(t);
+            List<String> names = tpl.curveNames();
+            List<ParabolicCurve3D> curves = tpl.curves();
+            for (int i = 0; i < curves.size(); i++) {
+                double d = screenDistance(curves.get(i).sampleByArcLength(CURVE_SAMPLES), x, y);
+                if (d <= CURVE_PICK_RADIUS && (best == null || d < best.distancePixels())) best = new CurveHit(t, names.get(i), d);
+            }
+        }
+        return best;
+    }
+
+    /** Screen distance from (x, y) to the projection of a polyline (#P by 3, flat). */
+    double screenDistance(double[] xyz, double x, double y) {
+        double best = Double.POSITIVE_INFINITY;
+        Vector3f prev = null;
+        for (int i = 0; i < xyz.length; i += 3) {
+            Vector3f s = view.project(xyz[i], xyz[i + 1], xyz[i + 2]);
+            if (prev != null) best = Math.min(best, segmentDistance(x, y, prev.x, prev.y, s.x, s.y));
+            prev = s;
+        }
+        return best;
+    }
+
+    static double segmentDistance(double px, double py, double ax, double ay, double bx, double by) {
+        double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+        double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / len2));
+        return Math.hypot(px - (ax + t * dx), py - (ay + t * dy));
+    }
+
+    // ------------------------------------------------------------ commands (menus, keys, spinners)
+
+    /** Deletes the selected correspondence (one undoable edit). */
+    public void deleteSelection() {
+        if (selectedId < 0 || !model.correspondences().contains(selectedId)) return;
+        Snapshot before = Snapshot.of(model);
+        model.removeCorrespondence(selectedId);
+        selectedId = -1;
+        post(new CorrespondencesEdit("Delete point", this, before, Snapshot.of(model)));
+    }
+
+    /** Sets one named parameter of a template outside a drag (a spinner): one undoable edit. */
+    public void setTemplateParameter(String template, String parameter, double value) {
+        FeatureTemplate t = model.template(template);
+        double[] before = t.parameters();
+        int k = t.parameterNames().indexOf(parameter);
+        if (k < 0) throw new IllegalArgumentException("template " + template + " has no parameter " + parameter);
+        if (before[k] == value) return;
+        double[] after = before.clone();
+        after[k] = value;
+        model.setTemplate(template, after);
+        post(new TemplateEdit("Change " + parameter, this, template, before, after));
+    }
+
+    /** Opens or closes a template (the mouth): one undoable edit. */
+    public void setOpen(String template, boolean open) {
+        if (model.isOpen(template) == open) return;
+        model.setOpen(template, open);
+        if (template.equals(selectedTemplate) && !model.template(template).curveNames().contains(selectedCurve)) {
+            selectedCurve = model.template(template).curveNames().get(0);
+        }
+        post(new OpenCloseEdit(this, template, open));
+    }
+}

@@ -1,0 +1,33 @@
+package org.facefit.ui.edit;
+
+import javax.swing.undo.AbstractUndoableEdit;
+
+/** The mouth opened or closed (five curves or the middle ones merged, §4.4). */
+public final class OpenCloseEdit extends AbstractUndoableEdit {
+    private final EditController controller;
+    private final String template;
+    private final boolean open;
+
+    public OpenCloseEdit(EditController controller, String template, boolean open) {
+        this.controller = controller;
+        this.template = template;
+        this.open = open;
+    }
+
+    @Override
+    public void undo() {
+        super.undo();
+        controller.model().setOpen(template, !open);
+        controller.changed();
+    }
+
+    @Override
+    public void redo() {
+        super.redo();
+        controller.model().setOpen(template, open);
+        controller.changed();
+    }
+
+    @Override
+    public String getPresentationName() { return (open ? "Open " : "Close ") + template; }
+}
