@@ -1,0 +1,666 @@
+package org.facefit.mapping;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.EnumMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.CopyOnWriteArrayList;
+import org.facefit.correspond.ContourPath;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.FeatureContour;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.correspond.TextureContour;
+import org.facefit.correspond.TexturePoint;
+import org.facefit.curve.CurveFrame;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.deform.RegionOfInterest;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshTopology;
+import org.facefit.param.BarycentricMapper;
+import org.facefit.param.BoundaryMapping;
+import org.facefit.param.ContourInterpolation;
+import org.facefit.param.DirectMapper;
+import org.facefit.param.MeanValueWeights;
+import org.facefit.param.MeshRegion;
+import org.facefit.param.Parameterizer;
+import org.facefit.project.Project;
+import org.facefit.quality.MappingQuality;
+import org.facefit.quality.MappingQualityMeter;
+import org.facefit.template.EyeTemplate;
+import org.facefit.template.FeatureTemplate;
+import org.facefit.template.MouthTemplate;
+import org.facefit.template.TemplateApplier;
+import org.facefit.template.TemplateFitter;
+import org.joml.Vector3d;
+
+/**
+ * The texture mapping of the FaceFit paper (§4.3, §4.4) as one object that the CLI and the desktop
+ * app drive: correspondences of a {@link Project} → contours → flattened face → UVs of the whole
+ * head, and templates that deform the mesh.
+ *
+ * <p>Calling order:
+ * <ol>
+ * <li>{@code new MappingSession(project, mesh, textureWidth, textureHeight)} — the session keeps the
+ *     project and the mesh and writes into them (mesh positions during template drags, mesh UVs
+ *     after every solve; their version counters are bumped).</li>
+ * <li>{@link #precompute()}: mesh contours (shortest edge paths between consecutive feature points,
+ *     {@link ContourPath}), texture contours (arc-length weights, {@link TextureContour}), the face
+ *     region inside the {@code mapping.region} contour with the other closed contours (eyes, mouth) as
+ *     holes ({@link MeshRegion#floodFill}), Floater mean-value flattening with the border on a circle
+ *     ({@link Parameterizer}), the linear map {@code UV = M·T} ({@link BarycentricMapper}; or
+ *     {@link DirectMapper} for {@link Variant#DIRECT}) and the factorization of the rest of the head.</li>
+ * <li>{@link #solve()}: UVs of the face by M·T, of the rest of the head continuous with them (see
+ *     {@link org.facefit.param.HeadExtension}); written to the mesh, returned as #V by 2.</li>
+ * <li>Interaction: {@link #moveTexturePoint} (M·T again, no refactorization);
+ *     {@link #moveMeshPoint}, {@link #addCorrespondence}, {@link #removeCorrespondence} (re-precompute).</li>
+ * <li>Templates (§4.4): {@link #fitTemplates()} fits a {@link MouthTemplate} to the mouth contour and an
+ *     {@link EyeTemplate} to each eye contour; {@link #setTemplateParameters} is one drag step (deform by
+ *     {@link TemplateApplier}, re-flatten by {@link Parameterizer#updateGeometry}, remap);
+ *     {@link #endDrag()} refactors. {@link #templateState()} / {@link #restoreTemplateState} for undo.</li>
+ * <li>{@link #quality()}, {@link #snapshot()}, {@link #meanValueWeights(int)}, {@link #timingsNanos()}.</li>
+ * </ol>
+ *
+ * <p>Conventions: texture points in pixels (x right, y down, as in the project file); UVs in OBJ
+ * convention {@code u = x/width, v = 1 − y/height}. Correspondences that are on no closed contour of
+ * the region do not drive the mapping (reported in {@link #ignoredCorrespondences()}). Not thread-safe.
+ */
+public final class MappingSession {
+    /** Barycentric (the paper's) or direct mapping. */
+    public enum Variant { BARYCENTRIC, DIRECT }
+
+    /** Stages whose durations {@link #timingsNanos()} reports (last run of each). */
+    public enum Stage { CONTOURS, REGION, FLATTEN, LINEAR_MAP, EXTENSION_FACTOR, MAP, EXTEND, QUALITY,
+        FIT_TEMPLATES, DEFORM, REFLATTEN, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP }
+
+    /** Told after each stage, with the stage just done. */
+    public interface Listener { void stageDone(Stage stage); }
+
+    /** Template names used by {@link #fitTemplates()}. */
+    public static final String MOUTH = "mouth", LEFT_EYE = "left-eye", RIGHT_EYE = "right-eye";
+    /** Geodesic radius of a template's deformed region as a multiple of its half-width L. */
+    public static final double TEMPLATE_REGION_RADIUS = 0.6;
+    /** Points per template curve in {@link #snapshot()}. */
+    public static final int TEMPLATE_SAMPLES = 24;
+
+    private static final Vector3d UP = new Vector3d(0, 1, 0), OUT = new Vector3d(0, 0, 1);
+
+    private final Project project;
+    private final Mesh mesh;
+    private final MeshTopology topo;
+    private final int width, height;
+    private Variant variant = Variant.BARYCENTRIC;
+    private Parameterizer.OrderingKind ordering = Parameterizer.OrderingKind.MINIMUM_DEGREE;
+    private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+    private final EnumMap<Stage, Long> timings = new EnumMap<>(Stage.class);
+
+    // precomputed
+    private boolean ready;
+    private final List<ContourData> contours = new ArrayList<>();
+    private int[] controlIds = new int[0];        // correspondence id of control k
+    private int[] controlVertex = new int[0];
+    private final List<Integer> ignored = new ArrayList<>();
+    private MeshRegion region;
+    private int[] outer;
+    private List<int[]> polygons;
+    private Parameterizer flattener;
+    private double[] flatUV;
+    private double[] circle;
+    private ContourInterpolation interpolation;
+    private BarycentricMapper mapper;
+    private DirectMapper direct;
+    private RestOfHead rest;
+    private double[] controls = new double[0];     // #controls by 2 UVs
+    private double[] uv;
+    private boolean solved;
+    private boolean dragging;
+
+    // templates
+    private final Map<String, TemplateSlot> templates = new LinkedHashMap<>();
+
+    private record ContourData(FeatureContour contour, ContourPath path, TextureContour texture) {}
+
+    private static final class TemplateSlot {
+        final FeatureTemplate live;
+        final double[] fitted;
+        final Map<String, int[]> contour;
+        final TemplateApplier applier;
+        final TemplateFitter.Result fit;
+
+        TemplateSlot(FeatureTemplate live, Map<String, int[]> contour, TemplateApplier applier, TemplateFitter.Result fit) {
+            this.live = live;
+            this.fitted = live.parameters();
+            this.contour = contour;
+            this.applier = applier;
+            this.fit = fit;
+        }
+    }
+
+    /**
+     * @param project       correspondences, contours, mapping options (read at every precompute)
+     * @param mesh          the head the project's vertex ids refer to (written: positions on drags, UVs)
+     * @param textureWidth  texture size in pixels
+     * @param textureHeight texture size in pixels
+     */
+    public MappingSession(Project project, Mesh mesh, int textureWidth, int textureHeight) {
+        this.project = Objects.requireNonNull(project, "project");
+        this.mesh = Objects.requireNonNull(mesh, "mesh");
+        if (textureWidth <= 0 || textureHeight <= 0) throw new IllegalArgumentException("texture size must be positive, got " + textureWidth + "x" + textureHeight);
+        this.width = textureWidth;
+        this.height = textureHeight;
+        this.topo = MeshTopology.of(mesh);
+        this.uv = new double[2 * mesh.vertexCount()];
+    }
+
+    public Project project() { return project; }
+    public Mesh mesh() { return mesh; }
+    public int textureWidth() { return width; }
+    public int textureHeight() { return height; }
+    public Variant variant() { return variant; }
+
+    /** Selects the variant; takes effect at the next {@link #precompute()} (called lazily by {@link #solve()}). */
+    public MappingSession variant(Variant v) {
+        if (v != variant) { variant = Objects.requireNonNull(v); ready = false; }
+        return this;
+    }
+
+    public Parameterizer.OrderingKind ordering() { return ordering; }
+
+    /** Fill-reducing ordering of the flattening systems (for benchmarks); takes effect at the next precompute. */
+    public MappingSession ordering(Parameterizer.OrderingKind k) {
+        if (k != ordering) { ordering = Objects.requireNonNull(k); ready = false; }
+        return this;
+    }
+
+    public void addListener(Listener l) { listeners.add(Objects.requireNonNull(l)); }
+    public void removeListener(Listener l) { listeners.remove(l); }
+
+    /** Whether {@link #precompute()} is up to date. */
+    public boolean isPrecomputed() { return ready; }
+
+    // ------------------------------------------------------------------ precompute / solve
+
+    /**
+     * Builds contours, region, flattening, the linear map and the rest-of-head factorization for the
+     * current mesh positions and correspondences.
+     *
+     * @throws IllegalArgumentException (one line) when the project cannot be mapped: no region contour,
+     *                                  unknown vertex, contours not connected on the mesh, …
+     */
+    public void precompute() {
+        long t0 = System.nanoTime();
+        contours.clear();
+        ignored.clear();
+        FeatureContour.Name regionName = project.mapping().region();
+        FeatureContour border = project.contour(regionName).orElseThrow(() ->
+                new IllegalArgumentException("the project has no " + regionName + " contour (the mapped region's border)"));
+        if (!border.closed()) throw new IllegalArgumentException("the region contour " + regionName + " must be closed");
+        for (Correspondence c : project.correspondences().all()) {
+            if (!c.mesh().isValidFor(mesh)) throw new IllegalArgumentException("correspondence " + c.id() + ": mesh point " + c.mesh() + " is not on this mesh (" + mesh.vertexCount() + " vertices, " + mesh.triangleCount() + " triangles)");
+        }
+        contours.add(contourData(border));
+        for (FeatureContour fc : project.contours()) {
+            if (fc.name() == regionName || !fc.closed()) continue;
+            contours.add(contourData(fc));
+        }
+        long t1 = System.nanoTime();
+        time(Stage.CONTOURS, t0, t1);
+
+        outer = contours.get(0).path.vertices();
+        List<int[]> loops = new ArrayList<>();
+        for (ContourData cd : contours) loops.add(cd.path.vertices());
+        region = MeshRegion.floodFill(mesh, topo, loops, seedTriangle(outer, loops));
+        // keep only contours bounding the region (a contour outside the face is not a hole)
+        List<ContourData> kept = new ArrayList<>();
+        for (ContourData cd : contours) {
+            boolean in = true;
+            for (int v : cd.path.vertices()) in &= region.contains(v);
+            if (in) kept.add(cd);
+        }
+        if (kept.isEmpty() || kept.get(0) != contours.get(0)) throw new IllegalArgumentException("the " + regionName + " contour does not bound the region found inside it");
+        contours.retainAll(kept);
+        polygons = new ArrayList<>();
+        List<int[]> controlsOnLoops = new ArrayList<>();
+        List<Integer> ids = new ArrayList<>();
+        for (ContourData cd : contours) {
+            polygons.add(cd.path.vertices());
+            controlsOnLoops.add(cd.path.featureIndices());
+            ids.addAll(cd.contour.ids());
+        }
+        controlIds = ids.stream().mapToInt(Integer::intValue).toArray();
+        controlVertex = new int[controlIds.length];
+        for (int k = 0; k < controlIds.length; k++) controlVertex[k] = project.correspondences().byId(controlIds[k]).mesh().nearestVertex(mesh);
+        for (Correspondence c : project.correspondences().all()) if (!ids.contains(c.id())) ignored.add(c.id());
+        long t2 = System.nanoTime();
+        time(Stage.REGION, t1, t2);
+
+        flattener = new Parameterizer(ordering);
+        flattener.precompute(mesh.positions(), region, outer);
+        circle = BoundaryMapping.toCircle(mesh.positions(), outer, 0.5, 0.5, 0.5);
+        flatUV = new double[2 * mesh.vertexCount()];
+        flattener.solve(circle, flatUV);
+        long t3 = System.nanoTime();
+        time(Stage.FLATTEN, t2, t3);
+
+        interpolation = ContourInterpolation.chordLength(mesh.positions(), polygons, controlsOnLoops);
+        mapper = null;
+        direct = null;
+        if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
+        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering);
+        long t4 = System.nanoTime();
+        time(Stage.LINEAR_MAP, t3, t4);
+
+        rest = RestOfHead.precompute(mesh, region, ordering);
+        time(Stage.EXTENSION_FACTOR, t4, System.nanoTime());
+        controls = new double[2 * controlIds.length];
+        readControls();
+        ready = true;
+        solved = false;
+    }
+
+    private ContourData contourData(FeatureContour fc) {
+        ContourPath path;
+        try {
+            path = ContourPath.of(mesh, topo, fc, project.correspondences());
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("contour " + fc.name() + ": " + e.getMessage(), e);
+        }
+        return new ContourData(fc, path, TextureContour.of(path));
+    }
+
+    /** A triangle inside the border and outside the inner contours: at the vertex farthest out of the face (+z) among those enclosed. */
+    private int seedTriangle(int[] border, List<int[]> loops) {
+        boolean[] onContour = new boolean[mesh.vertexCount()];
+        for (int[] l : loops) for (int v : l) onContour[v] = true;
+        // the border's centroid direction: take the vertex nearest the border centroid pushed out along +z
+        double cx = 0, cy = 0, cz = 0;
+        for (int v : border) { cx += mesh.x(v); cy += mesh.y(v); cz += mesh.z(v); }
+        cx /= border.length; cy /= border.length; cz /= border.length;
+        int best = -1;
+        double bestScore = Double.NEGATIVE_INFINITY;
+        int[] tris = mesh.triangles();
+        for (int t = 0; t < mesh.triangleCount(); t++) {
+            int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
+            if (onContour[a] || onContour[b] || onContour[c]) continue;
+            double x = (mesh.x(a) + mesh.x(b) + mesh.x(c)) / 3, y = (mesh.y(a) + mesh.y(b) + mesh.y(c)) / 3, z = (mesh.z(a) + mesh.z(b) + mesh.z(c)) / 3;
+            double score = (z - cz) - Math.hypot(x - cx, y - cy);
+            if (score > bestScore) { bestScore = score; best = t; }
+        }
+        if (best < 0) throw new IllegalArgumentException("no triangle inside the region contour");
+        return best;
+    }
+
+    private void readControls() {
+        for (int k = 0; k < controlIds.length; k++) {
+            TexturePoint tp = project.correspondences().byId(controlIds[k]).texture();
+            controls[2 * k] = tp.u(width);
+            controls[2 * k + 1] = tp.v(height);
+        }
+    }
+
+    /** Maps (precomputing first if needed), writes the mesh's UVs and returns a copy, #V by 2. */
+    public double[] solve() {
+        if (!ready) precompute();
+        remap(Stage.MAP);
+        return uv.clone();
+    }
+
+    private void remap(Stage stage) {
+        long t0 = System.nanoTime();
+        if (mapper != null) mapper.map(controls, uv);
+        else direct.map(controls, uv);
+        long t1 = System.nanoTime();
+        time(stage, t0, t1);
+        if (rest != null) rest.solve(uv);
+        time(Stage.EXTEND, t1, System.nanoTime());
+        writeMeshUVs();
+        solved = true;
+    }
+
+    private void writeMeshUVs() {
+        double[] tc = mesh.texCoords();
+        int[] corners = mesh.triangleTexCoords();
+        if (tc != null && tc.length == uv.length && corners != null && Arrays.equals(corners, mesh.triangles())) {
+            System.arraycopy(uv, 0, tc, 0, uv.length);
+            mesh.markTexCoordsChanged();
+        } else {
+            mesh.setTexCoords(uv.clone(), mesh.triangles().clone());
+        }
+    }
+
+    /** A copy of the current UVs (#V by 2); solves first if needed. */
+    public double[] uvs() {
+        if (!ready || !solved) solve();
+        return uv.clone();
+    }
+
+    // ------------------------------------------------------------------ correspondences
+
+    /** Moves a texture point (pixels) of the project and remaps: O(#V · 2) for the face (UV = M·T), back-substitution for the rest. */
+    public void moveTexturePoint(int id, double x, double y) {
+        project.correspondences().moveTexturePoint(id, new TexturePoint(x, y));
+        if (!ready) { solve(); return; }
+        long t0 = System.nanoTime();
+        boolean any = false;
+        for (int k = 0; k < controlIds.length; k++) {
+            if (controlIds[k] != id) continue;
+            double u = x / width, v = 1 - y / height;
+            if (mapper != null && solved) mapper.moveControl(k, u, v, uv);
+            controls[2 * k] = u;
+            controls[2 * k + 1] = v;
+            any = true;
+        }
+        if (!any) return; // a correspondence that does not drive the mapping
+        if (mapper == null || !solved) {
+            if (mapper != null) mapper.map(controls, uv);
+            else direct.map(controls, uv);
+        }
+        if (rest != null) rest.solve(uv);
+        writeMeshUVs();
+        solved = true;
+        time(Stage.TEXTURE_REMAP, t0, System.nanoTime());
+        fire(Stage.TEXTURE_REMAP);
+    }
+
+    /** Moves a mesh point of the project; re-precomputes and solves. */
+    public void moveMeshPoint(int id, SurfacePoint p) {
+        project.correspondences().moveMeshPoint(id, p);
+        ready = false;
+        solve();
+    }
+
+    /**
+     * Adds a correspondence to a contour at {@code indexInContour} (0 … size) and re-maps.
+     *
+     * @return the new correspondence's id
+     */
+    public int addCorrespondence(FeatureContour.Name contour, int indexInContour, SurfacePoint meshPoint, TexturePoint texturePoint, String name) {
+        FeatureContour fc = project.contour(contour).orElseThrow(() -> new IllegalArgumentException("the project has no " + contour + " contour"));
+        if (indexInContour < 0 || indexInContour > fc.size()) throw new IllegalArgumentException("index " + indexInContour + " is outside 0.." + fc.size());
+        Correspondence c = project.correspondences().add(meshPoint, texturePoint, name);
+        List<Integer> ids = new ArrayList<>(fc.ids());
+        ids.add(indexInContour, c.id());
+        project.setContour(fc.withIds(ids));
+        ready = false;
+        solve();
+        return c.id();
+    }
+
+    /** Removes a correspondence (and its place in any contour) and re-maps. */
+    public void removeCorrespondence(int id) {
+        for (FeatureContour fc : project.contours()) {
+            if (!fc.ids().contains(id)) continue;
+            List<Integer> ids = new ArrayList<>(fc.ids());
+            ids.remove(Integer.valueOf(id));
+            if (fc.closed() && ids.size() < 3) throw new IllegalArgumentException("contour " + fc.name() + " would keep fewer than 3 points");
+            project.setContour(fc.withIds(ids));
+        }
+        project.correspondences().remove(id);
+        ready = false;
+        solve();
+    }
+
+    /** Ids of correspondences that do not drive the mapping (on no closed contour bounding the region). */
+    public List<Integer> ignoredCorrespondences() {
+        if (!ready) precompute();
+        return List.copyOf(ignored);
+    }
+
+    /** Correspondence ids of the mapping's control points, in control order. */
+    public int[] controlIds() {
+        if (!ready) precompute();
+        return controlIds.clone();
+    }
+
+    // ------------------------------------------------------------------ quality
+
+    /** Quality of the current UVs over all triangles (feature error against the controls' texture points). */
+    public MappingQuality quality() {
+        return quality(mesh.triangles());
+    }
+
+    /** Quality over the face region's triangles only. */
+    public MappingQuality faceQuality() {
+        if (!ready) precompute();
+        return quality(region.triangles());
+    }
+
+    private MappingQuality quality(int[] triangles) {
+        uvs();
+        long t0 = System.nanoTime();
+        MappingQuality q = MappingQualityMeter.measure(mesh.positions(), triangles, uv, controlVertex, controls, width, height);
+        time(Stage.QUALITY, t0, System.nanoTime());
+        return q;
+    }
+
+    // ------------------------------------------------------------------ templates
+
+    /**
+     * Fits the mouth template to the mouth contour ({@code MOUTH_INNER}, corners = correspondences
+     * named ch_r/ch_l, else the contour's extreme vertices in x) and an eye template to each eye
+     * contour (corners en_/ex_, else extremes), and precomputes their deformations (a geodesic region
+     * of {@link #TEMPLATE_REGION_RADIUS}·L around each contour). The mesh is not moved. Refits (from
+     * the current shape) when called again.
+     */
+    public void fitTemplates() {
+        if (!ready) precompute();
+        long t0 = System.nanoTime();
+        templates.clear();
+        for (ContourData cd : contours) {
+            switch (cd.contour.name()) {
+                case MOUTH_INNER, MOUTH_OUTER -> { if (!templates.containsKey(MOUTH)) fit(MOUTH, new MouthTemplate(CurveFrame.IDENTITY, 1), cd, "ch_r", "ch_l", MouthTemplate.MIDDLE1, MouthTemplate.MIDDLE2); }
+                case LEFT_EYE -> fit(LEFT_EYE, new EyeTemplate(CurveFrame.IDENTITY, 1), cd, "en_l", "ex_l", EyeTemplate.UPPER, EyeTemplate.LOWER);
+                case RIGHT_EYE -> fit(RIGHT_EYE, new EyeTemplate(CurveFrame.IDENTITY, 1), cd, "ex_r", "en_r", EyeTemplate.UPPER, EyeTemplate.LOWER);
+                default -> { }
+            }
+        }
+        time(Stage.FIT_TEMPLATES, t0, System.nanoTime());
+        fire(Stage.FIT_TEMPLATES);
+    }
+
+    private void fit(String name, FeatureTemplate t, ContourData cd, String cornerA, String cornerB, String upperCurve, String lowerCurve) {
+        int[] loop = cd.path.vertices();
+        int a = namedVertex(cd, cornerA), b = namedVertex(cd, cornerB);
+        if (a < 0 || b < 0 || a == b) {
+            a = loop[0];
+            b = loop[0];
+            for (int v : loop) { if (mesh.x(v) < mesh.x(a)) a = v; if (mesh.x(v) > mesh.x(b)) b = v; }
+        }
+        if (mesh.x(a) > mesh.x(b)) { int s = a; a = b; b = s; } // x along the head's +x
+        TemplateFitter.Halves h = TemplateFitter.splitClosedContour(mesh, loop, a, b, UP);
+        Map<String, int[]> contour = new LinkedHashMap<>();
+        contour.put(upperCurve, h.upper());
+        contour.put(lowerCurve, h.lower());
+        Map<String, double[]> pts = new LinkedHashMap<>();
+        contour.forEach((k, v) -> pts.put(k, TemplateFitter.points(mesh, v)));
+        TemplateFitter.Result r = new TemplateFitter().fit(t, pts, point(a), point(b), OUT);
+        RegionOfInterest roi = RegionOfInterest.geodesic(mesh, topo, TemplateApplier.contourVertices(contour), TEMPLATE_REGION_RADIUS * t.halfWidth());
+        TemplateApplier ap = TemplateApplier.precompute(mesh, topo, t, contour, roi, org.facefit.deform.LaplacianDeformer.Weights.COTANGENT);
+        templates.put(name, new TemplateSlot(t, contour, ap, r));
+    }
+
+    private int namedVertex(ContourData cd, String name) {
+        for (int id : cd.contour.ids()) {
+            Correspondence c = project.correspondences().byId(id);
+            if (name.equals(c.name())) return c.mesh().nearestVertex(mesh);
+        }
+        return -1;
+    }
+
+    private double[] point(int v) { return new double[] {mesh.x(v), mesh.y(v), mesh.z(v)}; }
+
+    /** Names of the fitted templates (mouth, left-eye, right-eye; those whose contours exist). */
+    public List<String> templateNames() { return List.copyOf(templates.keySet()); }
+
+    /** A copy of a template with its current parameters and frame. */
+    public FeatureTemplate template(String name) { return slot(name).live.copy(); }
+
+    /** Parameter names of a template ({@code L, w_<curve>, h_<curve>, …}). */
+    public List<String> templateParameterNames(String name) { return slot(name).live.parameterNames(); }
+
+    /** Current parameters of a template. */
+    public double[] templateParameters(String name) { return slot(name).live.parameters(); }
+
+    /** Parameters found by the fit (the undeformed mesh). */
+    public double[] fittedTemplateParameters(String name) { return slot(name).fitted.clone(); }
+
+    /** RMS / max distance of the fit. */
+    public TemplateFitter.Result templateFit(String name) { return slot(name).fit; }
+
+    private TemplateSlot slot(String name) {
+        TemplateSlot s = templates.get(name);
+        if (s == null) throw new IllegalArgumentException("no template '" + name + "' (fitted: " + templates.keySet() + ")");
+        return s;
+    }
+
+    /**
+     * One drag step: sets a template's parameters, deforms the mesh (positions written, version
+     * bumped), re-flattens iteratively with the last factorization as preconditioner, recomputes the
+     * linear map and remaps (UVs written). Parameters equal to the current ones leave everything unchanged.
+     */
+    public void setTemplateParameters(String name, double[] params) {
+        TemplateSlot s = slot(name);
+        if (params.length != s.live.parameterNames().size()) throw new IllegalArgumentException(name + " has " + s.live.parameterNames().size() + " parameters " + s.live.parameterNames() + ", got " + params.length);
+        for (double p : params) if (!Double.isFinite(p)) throw new IllegalArgumentException(name + ": parameters must be finite");
+        if (Arrays.equals(params, s.live.parameters())) return;
+        if (!ready) precompute();
+        if (!solved) solve();
+        long t0 = System.nanoTime();
+        s.live.setParameters(params);
+        s.applier.apply(s.live);
+        long t1 = System.nanoTime();
+        time(Stage.DEFORM, t0, t1);
+        fire(Stage.DEFORM);
+        reflattenAndRemap(t1);
+        dragging = true;
+        time(Stage.DRAG_STEP, t0, System.nanoTime());
+        fire(Stage.DRAG_STEP);
+    }
+
+    private void reflattenAndRemap(long t1) {
+        double[] p = mesh.positions();
+        flattener.updateGeometry(p);
+        circle = BoundaryMapping.toCircle(p, outer, 0.5, 0.5, 0.5);
+        flattener.solve(circle, flatUV);
+        interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
+        if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
+        else { direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering); }
+        if (rest != null) rest.updateGeometry(p);
+        long t2 = System.nanoTime();
+        time(Stage.REFLATTEN, t1, t2);
+        remap(Stage.REMAP);
+        time(Stage.REMAP, t2, System.nanoTime());
+    }
+
+    private List<int[]> featureIndexLists() {
+        List<int[]> out = new ArrayList<>();
+        for (ContourData cd : contours) out.add(cd.path.featureIndices());
+        return out;
+    }
+
+    /** Ends a drag: refactors the flattening for the new geometry (lazily: a no-op when nothing changed). */
+    public void endDrag() {
+        if (!dragging) return;
+        long t0 = System.nanoTime();
+        flattener.commit();
+        if (rest != null) rest.commit();
+        dragging = false;
+        time(Stage.END_DRAG, t0, System.nanoTime());
+        fire(Stage.END_DRAG);
+    }
+
+    /** Whether a drag step happened since the last {@link #endDrag()}. */
+    public boolean isDragging() { return dragging; }
+
+    /** The undoable state: every template's parameters. */
+    public TemplateState templateState() {
+        Map<String, double[]> m = new LinkedHashMap<>();
+        templates.forEach((k, s) -> m.put(k, s.live.parameters()));
+        return new TemplateState(m);
+    }
+
+    /** Restores a state from {@link #templateState()} (as drag steps, then {@link #endDrag()}). */
+    public void restoreTemplateState(TemplateState state) {
+        for (Map.Entry<String, double[]> e : state.parameters().entrySet()) {
+            if (templates.containsKey(e.getKey())) setTemplateParameters(e.getKey(), e.getValue());
+        }
+        endDrag();
+    }
+
+    // ------------------------------------------------------------------ snapshots
+
+    /** Every stage's data as copies (precomputes and solves first if needed). */
+    public MappingSnapshot snapshot() {
+        uvs();
+        double[] tex = new double[2 * controlIds.length];
+        for (int k = 0; k < controlIds.length; k++) {
+            tex[2 * k] = controls[2 * k] * width;
+            tex[2 * k + 1] = (1 - controls[2 * k + 1]) * height;
+        }
+        List<MappingSnapshot.Contour> cs = new ArrayList<>();
+        int base = 0;
+        for (ContourData cd : contours) {
+            int[] vs = cd.path.vertices();
+            double[] p3 = new double[3 * vs.length];
+            for (int k = 0; k < vs.length; k++) { p3[3 * k] = mesh.x(vs[k]); p3[3 * k + 1] = mesh.y(vs[k]); p3[3 * k + 2] = mesh.z(vs[k]); }
+            double[] t2 = new double[2 * vs.length];
+            for (int k = 0; k < vs.length; k++) {
+                int a = base + cd.texture.featureA(k), b = base + cd.texture.featureB(k);
+                double wb = cd.texture.weightB(k);
+                t2[2 * k] = (1 - wb) * tex[2 * a] + wb * tex[2 * b];
+                t2[2 * k + 1] = (1 - wb) * tex[2 * a + 1] + wb * tex[2 * b + 1];
+            }
+            cs.add(new MappingSnapshot.Contour(cd.contour.name().name(), vs, p3, t2, cd.path.featureIndices()));
+            base += cd.contour.ids().size();
+        }
+        double[] poly = new double[2 * outer.length];
+        for (int k = 0; k < outer.length; k++) { poly[2 * k] = flatUV[2 * outer[k]]; poly[2 * k + 1] = flatUV[2 * outer[k] + 1]; }
+        Map<String, List<double[]>> tp = new LinkedHashMap<>();
+        templates.forEach((k, s) -> {
+            List<double[]> curves = new ArrayList<>();
+            for (ParabolicCurve3D c : s.live.curves()) curves.add(c.sampleByArcLength(TEMPLATE_SAMPLES));
+            tp.put(k, Collections.unmodifiableList(curves));
+        });
+        return new MappingSnapshot(controlVertex.clone(), controlIds.clone(), tex, List.copyOf(cs), region.triangleIds(), poly,
+                flatUV.clone(), uv.clone(), Collections.unmodifiableMap(tp));
+    }
+
+    /** The mean value weights (Floater 2003) of one vertex over its neighbours, on the current positions. */
+    public MappingSnapshot.VertexWeights meanValueWeights(int vertex) {
+        if (vertex < 0 || vertex >= mesh.vertexCount()) throw new IllegalArgumentException("vertex " + vertex + " is not one of the mesh's " + mesh.vertexCount());
+        MeanValueWeights w = new MeanValueWeights(mesh.positions(), mesh.triangles(), mesh.vertexCount(), new int[] {vertex});
+        int r = w.rowOf(vertex);
+        int a = w.rowStart(r), b = w.rowStart(r + 1);
+        int[] nb = new int[b - a];
+        double[] lam = new double[b - a];
+        for (int q = a; q < b; q++) { nb[q - a] = w.neighbor(q); lam[q - a] = w.lambda(r, q); }
+        return new MappingSnapshot.VertexWeights(vertex, nb, lam);
+    }
+
+    /** Duration of the last run of each stage, nanoseconds (System.nanoTime). */
+    public Map<Stage, Long> timingsNanos() { return Collections.unmodifiableMap(new EnumMap<>(timings)); }
+
+    /** Number of face-region triangles (precomputes if needed). */
+    public int regionTriangleCount() {
+        if (!ready) precompute();
+        return region.triangleIds().length;
+    }
+
+    /** Unknowns of the flattening system. */
+    public int flatteningUnknowns() {
+        if (!ready) precompute();
+        return flattener.unknownCount();
+    }
+
+    private void time(Stage s, long t0, long t1) {
+        timings.put(s, t1 - t0);
+        if (s != Stage.DRAG_STEP && s != Stage.TEXTURE_REMAP && s != Stage.DEFORM && s != Stage.END_DRAG && s != Stage.FIT_TEMPLATES) fire(s);
+    }
+
+    private void fire(Stage s) {
+        for (Listener l : listeners) l.stageDone(s);
+    }
+}

@@ -1,0 +1,92 @@
+package org.facefit.mapping;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.facefit.correspond.Correspondence;
+import org.facefit.data.EmbeddedData;
+import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
+import org.facefit.quality.MappingQuality;
+import org.junit.jupiter.api.Test;
+
+class MappingSessionTest {
+    /** Issue 3's acceptance bound on the feature error of the default project. */
+    static final double MAX_FEATURE_ERROR_PX = 0.5;
+    /** Remap by M·T against a full re-solve (same factorization, round-off only). */
+    static final double TOL_REMAP = 1e-9;
+    /** Drag then revert: the deformation is recomputed from the rest shape; the re-flatten is iterative to 1e-10. */
+    static final double TOL_REVERT_POS = 1e-12, TOL_REVERT_UV = 1e-8;
+
+    static MappingSession session() {
+        return new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512);
+    }
+
+    @Test
+    void defaultProjectMapsWithoutFlipsAndWithSmallFeatureError() {
+        MappingSession s = session();
+        s.solve();
+        MappingQuality face = s.faceQuality();
+        MappingQuality all = s.quality();
+        System.out.println("face: " + face.summary() + "\nall: " + all.summary() + "\n" + s.timingsNanos());
+        assertEquals(0, face.flippedTriangles(), face.summary());
+        assertEquals(0, all.flippedTriangles(), all.summary());
+        assertTrue(all.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, all.summary());
+    }
+
+    @Test
+    void textureRemapEqualsFullSolve() {
+        MappingSession s = session();
+        s.solve();
+        Correspondence c = s.project().correspondences().byId(s.controlIds()[5]);
+        double x = c.texture().x() + 3.5, y = c.texture().y() - 2.25;
+        s.moveTexturePoint(c.id(), x, y);
+        double[] moved = s.uvs();
+        Project p = Project.defaultProject();
+        p.correspondences().moveTexturePoint(c.id(), new org.facefit.correspond.TexturePoint(x, y));
+        double[] fresh = new MappingSession(p, EmbeddedData.genericHead(), 512, 512).solve();
+        for (int i = 0; i < fresh.length; i++) assertEquals(fresh[i], moved[i], TOL_REMAP, "uv entry " + i);
+    }
+
+    @Test
+    void dragWithUnchangedParametersChangesNothing() {
+        MappingSession s = session();
+        s.solve();
+        s.fitTemplates();
+        Mesh m = s.mesh();
+        double[] pos = m.positions().clone(), uv = s.uvs();
+        long pv = m.positionsVersion();
+        for (String t : s.templateNames()) s.setTemplateParameters(t, s.templateParameters(t));
+        s.endDrag();
+        assertEquals(pv, m.positionsVersion());
+        for (int i = 0; i < pos.length; i++) assertEquals(pos[i], m.positions()[i], 0.0);
+        double[] after = s.uvs();
+        for (int i = 0; i < uv.length; i++) assertEquals(uv[i], after[i], 0.0);
+    }
+
+    @Test
+    void dragThenRevertReturnsToTheOriginal() {
+        MappingSession s = session();
+        s.solve();
+        s.fitTemplates();
+        Mesh m = s.mesh();
+        double[] pos = m.positions().clone(), uv = s.uvs();
+        TemplateState before = s.templateState();
+        double[] p = s.templateParameters(MappingSession.MOUTH);
+        for (int step = 1; step <= 5; step++) {
+            double[] q = p.clone();
+            q[0] *= 1 + 0.02 * step;
+            for (int i = 1; i < q.length; i++) q[i] += 0.004 * step;
+            s.setTemplateParameters(MappingSession.MOUTH, q);
+        }
+        s.endDrag();
+        assertTrue(m.positionsVersion() > 0);
+        MappingQuality dragged = s.quality();
+        System.out.println("dragged: " + dragged.summary() + "\n" + s.timingsNanos());
+        assertEquals(0, s.faceQuality().flippedTriangles());
+        s.restoreTemplateState(before);
+        for (int i = 0; i < pos.length; i++) assertEquals(pos[i], m.positions()[i], TOL_REVERT_POS, "position " + i);
+        double[] back = s.uvs();
+        for (int i = 0; i < uv.length; i++) assertEquals(uv[i], back[i], TOL_REVERT_UV, "uv " + i);
+    }
+}
