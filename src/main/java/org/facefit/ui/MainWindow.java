@@ -25,6 +25,9 @@ public final class MainWindow extends JFrame {
     private final StatusBar status = new StatusBar();
     private final RecentFiles recent = new RecentFiles(Theme.prefs());
     private final FileMenu fileMenu;
+    /** The open project; one per window, its content replaced by New/Open/Restore. */
+    private final org.facefit.ui.doc.ProjectDocument document = new org.facefit.ui.doc.ProjectDocument(org.facefit.project.Project.empty());
+    private final org.facefit.ui.doc.EditMenu editMenu = new org.facefit.ui.doc.EditMenu(document);
     private final ViewMenu viewMenu;
     private String meshName = "no mesh";
     private String textureName = "no texture";
@@ -46,6 +49,7 @@ public final class MainWindow extends JFrame {
         viewMenu = new ViewMenu(this);
         JMenuBar bar = new JMenuBar();
         bar.add(fileMenu.menu());
+        bar.add(editMenu.menu());
         bar.add(viewMenu.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
@@ -145,6 +149,8 @@ public final class MainWindow extends JFrame {
     }
 
     public GLView view() { return view; }
+    public org.facefit.ui.doc.ProjectDocument document() { return document; }
+    public org.facefit.ui.doc.EditMenu editMenu() { return editMenu; }
     StatusBar status() { return status; }
     RecentFiles recent() { return recent; }
     Theme theme() { return theme; }
