@@ -23,6 +23,8 @@ public final class EditController {
     public static final double POINT_PICK_RADIUS = 8;
     /** A click this close (pixels) to a projected template curve selects it. */
     public static final double CURVE_PICK_RADIUS = 8;
+    /** A point counts as hidden when the surface in front is nearer than this fraction of its distance. */
+    static final double OCCLUSION_SLACK = 0.01;
     /** Samples per template curve for drawing and picking. */
     public static final int CURVE_SAMPLES = 48;
 
@@ -187,12 +189,23 @@ public final class EditController {
             c.mesh().position(model.mesh(), p);
             Vector3f s = view.project(p[0], p[1], p[2]);
             double d = Math.hypot(s.x - x, s.y - y);
-            if (s.z >= 0 && s.z <= 1 && d <= bestD) {
+            if (s.z >= 0 && s.z <= 1 && d <= bestD && !occluded(p)) {
                 bestD = d;
                 best = c.id();
             }
         }
         return best;
+    }
+
+    /** A surface point hidden by the surface in front of it (a point on the back of the head). */
+    private boolean occluded(double[] p) {
+        Vector3f s = view.project(p[0], p[1], p[2]);
+        org.facefit.mesh.RayMeshIntersector.Hit hit = picker.hit(model.mesh(), view, s.x, s.y);
+        if (hit == null) return false;
+        // Ray origins are on the near plane (JOML unprojectRay): measure from there.
+        org.joml.Vector3fc o = view.ray(s.x, s.y).origin();
+        double own = Math.sqrt((p[0] - o.x()) * (p[0] - o.x()) + (p[1] - o.y()) * (p[1] - o.y()) + (p[2] - o.z()) * (p[2] - o.z()));
+        return hit.distance() < own - OCCLUSION_SLACK * own;
     }
 
     /** The id of the correspondence whose texture end is within {@link #texturePickRadius()} of (tx, ty); -1 if none. */
@@ -272,10 +285,11 @@ public final class EditController {
     /** Opens or closes a template (the mouth): one undoable edit. */
     public void setOpen(String template, boolean open) {
         if (model.isOpen(template) == open) return;
+        double[] before = model.template(template).parameters();
         model.setOpen(template, open);
         if (template.equals(selectedTemplate) && !model.template(template).curveNames().contains(selectedCurve)) {
             selectedCurve = model.template(template).curveNames().get(0);
         }
-        post(new OpenCloseEdit(this, template, open));
+        post(new OpenCloseEdit(this, template, open, before, model.template(template).parameters()));
     }
 }

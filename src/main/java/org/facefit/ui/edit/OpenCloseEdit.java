@@ -7,17 +7,22 @@ public final class OpenCloseEdit extends AbstractUndoableEdit {
     private final EditController controller;
     private final String template;
     private final boolean open;
+    private final double[] before, after;
 
-    public OpenCloseEdit(EditController controller, String template, boolean open) {
+    /** {@code before}/{@code after}: the parameters in the closed resp. open form they had. */
+    public OpenCloseEdit(EditController controller, String template, boolean open, double[] before, double[] after) {
         this.controller = controller;
         this.template = template;
         this.open = open;
+        this.before = before.clone();
+        this.after = after.clone();
     }
 
     @Override
     public void undo() {
         super.undo();
         controller.model().setOpen(template, !open);
+        controller.model().setTemplate(template, before);
         controller.changed();
     }
 
@@ -25,6 +30,7 @@ public final class OpenCloseEdit extends AbstractUndoableEdit {
     public void redo() {
         super.redo();
         controller.model().setOpen(template, open);
+        controller.model().setTemplate(template, after);
         controller.changed();
     }
 
