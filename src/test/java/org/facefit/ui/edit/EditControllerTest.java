@@ -213,11 +213,15 @@ class EditControllerTest {
         c.viewState().pressMouse(s.x, s.y, 1, 0);
         assertEquals(p.id(), c.selectedId());
         assertInstanceOf(DragMeshPointState.class, c.viewState());
-        c.viewState().moveMouse(s.x + 3, s.y, 0);
-        c.viewState().moveMouse(s.x + 6, s.y + 1, 0);
+        // Towards the view centre by 25 px: far enough to reach another vertex (the contour snaps its
+        // feature points to the nearest vertex, so a tiny move may change nothing).
+        double ux = (EditFixture.SIZE / 2.0 - s.x), uy = (EditFixture.SIZE / 2.0 - s.y), un = Math.hypot(ux, uy);
+        double ex = s.x + 25 * ux / un, ey = s.y + 25 * uy / un;
+        c.viewState().moveMouse((s.x + ex) / 2, (s.y + ey) / 2, 0);
+        c.viewState().moveMouse(ex, ey, 0);
         assertEquals(p.id(), c.previewId());
         assertEquals(p.mesh(), f.model.correspondences().byId(p.id()).mesh(), "the model changes on release only");
-        c.viewState().releaseMouse(s.x + 6, s.y + 1, 0);
+        c.viewState().releaseMouse(ex, ey, 0);
         SurfacePoint moved = f.model.correspondences().byId(p.id()).mesh();
         assertFalse(moved.equals(p.mesh()));
         double[] uv1 = f.model.uvs();
