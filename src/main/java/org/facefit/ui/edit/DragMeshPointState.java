@@ -35,9 +35,7 @@ public final class DragMeshPointState extends EditState {
         controller.setPreview(-1, null);
         controller.setViewState(controller.idleViewState());
         if (p == null || p.equals(start)) return;
-        EditModel m = controller.model();
-        controller.background().run(() -> m.moveMeshPoint(id, p),
-                () -> controller.post(new MoveMeshPointEdit(controller, id, start, p)));
+        controller.moveMeshPoint(id, start, p);
     }
 
     @Override

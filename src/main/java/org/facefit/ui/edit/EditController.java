@@ -74,6 +74,38 @@ public final class EditController {
         for (Runnable l : listeners) l.run();
     }
 
+    private java.util.function.Consumer<String> reporter = msg -> { };
+    private String lastProblem;
+
+    /** Where one-line problems go (the status bar). */
+    public void onProblem(java.util.function.Consumer<String> r) { reporter = r; }
+
+    public String lastProblem() { return lastProblem; }
+
+    void report(String problem) {
+        lastProblem = problem;
+        reporter.accept(problem);
+        changed();
+    }
+
+    /**
+     * Moves a mesh end through {@link #background()} and posts one {@link MoveMeshPointEdit}; a move the
+     * mapping refuses is reported and leaves no edit.
+     */
+    void moveMeshPoint(int id, org.facefit.correspond.SurfacePoint before, org.facefit.correspond.SurfacePoint after) {
+        String[] failure = new String[1];
+        background.run(() -> {
+            try {
+                model.moveMeshPoint(id, after);
+            } catch (IllegalArgumentException e) {
+                failure[0] = e.getMessage();
+            }
+        }, () -> {
+            if (failure[0] != null) report("Cannot move point " + id + ": " + failure[0]);
+            else post(new MoveMeshPointEdit(this, id, before, after));
+        });
+    }
+
     public void post(UndoableEdit e) {
         sink.post(e);
         changed();

@@ -43,7 +43,11 @@ public interface EditModel {
     /** Moves a texture end: the cheap remap (no re-flattening). */
     void moveTexturePoint(int id, TexturePoint p);
 
-    /** Moves a mesh end; the parameterization is recomputed (possibly slow: call off the event thread if needed). */
+    /**
+     * Moves a mesh end; the parameterization is recomputed (possibly slow: call off the event thread if
+     * needed). A move that makes the project unmappable is undone and throws an IllegalArgumentException
+     * with a one-line reason.
+     */
     void moveMeshPoint(int id, SurfacePoint p);
 
     /** Replaces all correspondences and contours (undo/redo) and re-runs the mapping. */

@@ -29,8 +29,7 @@ public final class PickMeshPointState extends EditState {
         int sel = controller.selectedId();
         if (ctrl && sel >= 0 && m.correspondences().contains(sel)) {
             SurfacePoint before = m.correspondences().byId(sel).mesh();
-            controller.background().run(() -> m.moveMeshPoint(sel, p),
-                    () -> controller.post(new MoveMeshPointEdit(controller, sel, before, p)));
+            controller.moveMeshPoint(sel, before, p);
         } else {
             controller.setPending(p);
         }

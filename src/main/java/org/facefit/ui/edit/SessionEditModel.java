@@ -77,7 +77,13 @@ public final class SessionEditModel implements EditModel {
 
     @Override
     public void moveMeshPoint(int id, SurfacePoint p) {
-        session.moveMeshPoint(id, p);
+        SurfacePoint old = correspondences().byId(id).mesh();
+        try {
+            session.moveMeshPoint(id, p);
+        } catch (IllegalArgumentException e) {
+            session.moveMeshPoint(id, old);
+            throw e;
+        }
     }
 
     @Override

@@ -199,24 +199,24 @@ class EditControllerTest {
         EditController c = f.controller;
         c.setMode(EditMode.POINTS);
         FeatureContour border = f.model.session().project().contour(FeatureContour.Name.FACE_BORDER).orElseThrow();
-        Correspondence p = null;
-        for (int id : border.ids()) {
-            Vector3f q = f.screenOf(f.model.correspondences().byId(id));
-            if (q.x > 50 && q.x < EditFixture.SIZE - 50 && q.y > 50 && q.y < EditFixture.SIZE - 50) {
-                p = f.model.correspondences().byId(id);
-                break;
+        Correspondence p = null, q = null;
+        for (int k = 0; k + 1 < border.size() && p == null; k++) {
+            Vector3f a = f.screenOf(f.model.correspondences().byId(border.ids().get(k)));
+            Vector3f b = f.screenOf(f.model.correspondences().byId(border.ids().get(k + 1)));
+            if (inView(a) && inView(b) && Math.hypot(a.x - b.x, a.y - b.y) > 40) {
+                p = f.model.correspondences().byId(border.ids().get(k));
+                q = f.model.correspondences().byId(border.ids().get(k + 1));
             }
         }
-        assertNotNull(p, "a face border point in view");
-        Vector3f s = f.screenOf(p);
+        assertNotNull(p, "two neighbouring face border points in view");
+        Vector3f s = f.screenOf(p), sq = f.screenOf(q);
         double[] uv0 = f.model.uvs();
         c.viewState().pressMouse(s.x, s.y, 1, 0);
         assertEquals(p.id(), c.selectedId());
         assertInstanceOf(DragMeshPointState.class, c.viewState());
-        // Towards the view centre by 25 px: far enough to reach another vertex (the contour snaps its
-        // feature points to the nearest vertex, so a tiny move may change nothing).
-        double ux = (EditFixture.SIZE / 2.0 - s.x), uy = (EditFixture.SIZE / 2.0 - s.y), un = Math.hypot(ux, uy);
-        double ex = s.x + 25 * ux / un, ey = s.y + 25 * uy / un;
+        // Along the border towards the next point by 40 %: far enough to reach another vertex (the
+        // contour snaps its feature points to the nearest vertex, so a tiny move may change nothing).
+        double ex = s.x + 0.4 * (sq.x - s.x), ey = s.y + 0.4 * (sq.y - s.y);
         c.viewState().moveMouse((s.x + ex) / 2, (s.y + ey) / 2, 0);
         c.viewState().moveMouse(ex, ey, 0);
         assertEquals(p.id(), c.previewId());
@@ -282,6 +282,29 @@ class EditControllerTest {
         f.undo.manager().undo();
         assertArrayEquals(p0, f.model.template(mouth).parameters(), TOL_PARAMS);
         assertTrue(EditFixture.maxDifference(uv0, f.model.uvs()) < TOL_UV_ITERATIVE);
+    }
+
+    @Test
+    void aMoveThatBreaksTheRegionIsRefusedAndReported() {
+        EditFixture f = new EditFixture();
+        EditController c = f.controller;
+        c.setMode(EditMode.POINTS);
+        FeatureContour border = f.model.session().project().contour(FeatureContour.Name.FACE_BORDER).orElseThrow();
+        FeatureContour mouth = f.model.session().project().contour(FeatureContour.Name.MOUTH_INNER).orElseThrow();
+        // Drag a border point into the middle of the mouth: the border would cross the mouth contour.
+        Correspondence p = f.model.correspondences().byId(border.ids().get(0));
+        Vector3f target = f.screenOf(f.model.correspondences().byId(mouth.ids().get(0)));
+        double[] uv0 = f.model.uvs();
+        c.select(p.id());
+        c.viewState().pressMouse(target.x, target.y + 2, 1, InputEvent.CTRL_DOWN_MASK);
+        assertNotNull(c.lastProblem(), "the refusal is reported");
+        assertEquals(0, f.undo.postedCount(), "no edit for a refused move");
+        assertEquals(p.mesh(), f.model.correspondences().byId(p.id()).mesh());
+        assertTrue(EditFixture.maxDifference(uv0, f.model.uvs()) < TOL_UV_EXACT);
+    }
+
+    private static boolean inView(Vector3f s) {
+        return s.x > 50 && s.x < EditFixture.SIZE - 50 && s.y > 50 && s.y < EditFixture.SIZE - 50;
     }
 
     private static double[] pos(EditFixture f, SurfacePoint p) {
