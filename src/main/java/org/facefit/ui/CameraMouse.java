@@ -32,6 +32,11 @@ final class CameraMouse extends MouseAdapter {
 
     @Override
     public void mouseDragged(MouseEvent e) {
+        if (!view.cameraAccepts(e)) {
+            lastX = e.getX();
+            lastY = e.getY();
+            return;
+        }
         int dx = e.getX() - lastX, dy = e.getY() - lastY;
         lastX = e.getX();
         lastY = e.getY();
@@ -49,6 +54,6 @@ final class CameraMouse extends MouseAdapter {
 
     @Override
     public void mouseClicked(MouseEvent e) {
-        if (e.getClickCount() == 2 && SwingUtilities.isLeftMouseButton(e)) view.fit();
+        if (e.getClickCount() == 2 && SwingUtilities.isLeftMouseButton(e) && view.cameraAccepts(e)) view.fit();
     }
 }

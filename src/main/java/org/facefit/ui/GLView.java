@@ -47,6 +47,8 @@ public final class GLView extends AWTGLCanvas {
     private Runnable firstPaintListener = () -> { };
     private boolean multisampleFallbackTried;
     private boolean failed;
+    private java.util.function.Predicate<java.awt.event.MouseEvent> cameraFilter = e -> true;
+    private volatile long lastFrameNanos;
 
     /** Multisampling asked for; without it the view falls back to none. */
     static final int SAMPLES = 4;
@@ -103,8 +105,10 @@ public final class GLView extends AWTGLCanvas {
 
     @Override
     public void paintGL() {
+        long t0 = System.nanoTime();
         renderer.render(camera, framebufferWidth(), framebufferHeight());
         swapBuffers();
+        lastFrameNanos = System.nanoTime() - t0;
         paints.incrementAndGet();
         if (mesh != null && firstPaint.getCount() > 0) {
             firstPaint.countDown();
@@ -244,6 +248,19 @@ public final class GLView extends AWTGLCanvas {
         change.accept(camera);
         repaint();
     }
+
+    /** Marker discs and polylines drawn over the surface (the editor's feature points and template curves). */
+    public void setOverlays(java.util.List<org.facefit.render.OverlayPoint> points, float diameterPixels, java.util.List<org.facefit.render.Polyline> lines) {
+        renderer.setPoints(points, diameterPixels, true);
+        renderer.setPolylines(lines);
+        repaint();
+    }
+
+    /** Decides which mouse drags move the camera (an editor takes the left button in its modes). */
+    public void setCameraFilter(java.util.function.Predicate<java.awt.event.MouseEvent> f) { cameraFilter = f; }
+    boolean cameraAccepts(java.awt.event.MouseEvent e) { return cameraFilter.test(e); }
+    /** Duration of the last paintGL (render + swap), nanoseconds. */
+    public long lastFrameNanos() { return lastFrameNanos; }
 
     /** How many frames have been drawn (for tests and timing). */
     public int paintCount() { return paints.get(); }

@@ -29,6 +29,7 @@ public final class MainWindow extends JFrame {
     private final org.facefit.ui.doc.ProjectDocument document = new org.facefit.ui.doc.ProjectDocument(org.facefit.project.Project.empty());
     private final org.facefit.ui.doc.EditMenu editMenu = new org.facefit.ui.doc.EditMenu(document);
     private final ViewMenu viewMenu;
+    private final org.facefit.ui.edit.EditTools editTools;
     private String meshName = "no mesh";
     private String textureName = "no texture";
     private Theme theme;
@@ -53,6 +54,7 @@ public final class MainWindow extends JFrame {
         bar.add(viewMenu.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
+        editTools = org.facefit.ui.edit.EditTools.install(this, view, document);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
         drop.installOn(view);
@@ -81,12 +83,14 @@ public final class MainWindow extends JFrame {
         meshName = name;
         view.setMesh(mesh);
         status.showMesh(name, mesh);
+        editTools.meshShown(mesh);
         updateTitle();
     }
 
     public void showTexture(BufferedImage image, String name) {
         textureName = name;
         view.setTexture(image);
+        editTools.textureShown(image);
         status.showTexture(name, image.getWidth(), image.getHeight());
         if (view.mode() != ViewMode.TEXTURED) setMode(ViewMode.TEXTURED);
     }
@@ -149,6 +153,7 @@ public final class MainWindow extends JFrame {
     }
 
     public GLView view() { return view; }
+    public org.facefit.ui.edit.EditTools editTools() { return editTools; }
     public org.facefit.ui.doc.ProjectDocument document() { return document; }
     public org.facefit.ui.doc.EditMenu editMenu() { return editMenu; }
     StatusBar status() { return status; }

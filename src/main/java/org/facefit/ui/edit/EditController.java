@@ -64,6 +64,16 @@ public final class EditController {
     public EditSink sink() { return sink; }
     public void setSink(EditSink s) { sink = s; }
     public Background background() { return background; }
+
+    private boolean busy;
+
+    /** True while slow mapping work runs in the background: presses are ignored. */
+    public boolean isBusy() { return busy; }
+
+    void setBusy(boolean b) {
+        busy = b;
+        changed();
+    }
     public void setBackground(Background b) { background = b; }
 
     public void addListener(Runnable l) { listeners.add(l); }
@@ -94,6 +104,7 @@ public final class EditController {
      */
     void moveMeshPoint(int id, org.facefit.correspond.SurfacePoint before, org.facefit.correspond.SurfacePoint after) {
         String[] failure = new String[1];
+        setBusy(true);
         background.run(() -> {
             try {
                 model.moveMeshPoint(id, after);
@@ -101,6 +112,7 @@ public final class EditController {
                 failure[0] = e.getMessage();
             }
         }, () -> {
+            busy = false;
             if (failure[0] != null) report("Cannot move point " + id + ": " + failure[0]);
             else post(new MoveMeshPointEdit(this, id, before, after));
         });

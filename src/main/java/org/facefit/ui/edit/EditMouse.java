@@ -1,0 +1,76 @@
+package org.facefit.ui.edit;
+
+import java.awt.EventQueue;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import javax.swing.SwingUtilities;
+
+/**
+ * Feeds AWT mouse events of a surface (the 3D view or the texture panel) to the controller's current
+ * state. Drag events are coalesced: a move is handled once the event queue has nothing newer, so a
+ * slow drag step (deform + re-flatten + remap) never falls behind the mouse.
+ */
+final class EditMouse extends MouseAdapter {
+    /** Converts component pixels to the state's coordinates (identity for the 3D view). */
+    interface Coordinates {
+        double[] convert(MouseEvent e);
+    }
+
+    private final EditController controller;
+    private final boolean texture;
+    private final Coordinates coords;
+    private MouseEvent pendingMove;
+    private boolean moveScheduled;
+    private boolean pressed;
+    private int moves;
+
+    EditMouse(EditController controller, boolean texture, Coordinates coords) {
+        this.controller = controller;
+        this.texture = texture;
+        this.coords = coords;
+    }
+
+    private EditState state() {
+        return texture ? controller.textureState() : controller.viewState();
+    }
+
+    @Override
+    public void mousePressed(MouseEvent e) {
+        if (!SwingUtilities.isLeftMouseButton(e) || controller.isBusy()) return;
+        if (!texture && controller.mode() == EditMode.VIEW) return;
+        pressed = true;
+        double[] p = coords.convert(e);
+        state().pressMouse(p[0], p[1], e.getClickCount(), e.getModifiersEx());
+    }
+
+    @Override
+    public void mouseDragged(MouseEvent e) {
+        if (!pressed) return;
+        pendingMove = e;
+        if (moveScheduled) return;
+        moveScheduled = true;
+        EventQueue.invokeLater(this::flushMove);
+    }
+
+    private void flushMove() {
+        moveScheduled = false;
+        MouseEvent e = pendingMove;
+        pendingMove = null;
+        if (e == null || !pressed) return;
+        double[] p = coords.convert(e);
+        state().moveMouse(p[0], p[1], e.getModifiersEx());
+        moves++;
+    }
+
+    @Override
+    public void mouseReleased(MouseEvent e) {
+        if (!pressed || !SwingUtilities.isLeftMouseButton(e)) return;
+        flushMove();
+        pressed = false;
+        double[] p = coords.convert(e);
+        state().releaseMouse(p[0], p[1], e.getModifiersEx());
+    }
+
+    /** Drag steps handled (tests, frame-rate measurements). */
+    int handledMoves() { return moves; }
+}

@@ -1,0 +1,54 @@
+package org.facefit.ui.edit;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.render.OverlayPoint;
+import org.facefit.render.Polyline;
+import org.facefit.template.FeatureTemplate;
+
+/** What the 3D view draws for the editor: numbered feature points and the template curves. */
+public final class EditOverlays {
+    /** Marker size in pixels. */
+    public static final float POINT_DIAMETER = 9f;
+    static final float CURVE_WIDTH = 2f, SELECTED_CURVE_WIDTH = 4f;
+
+    private EditOverlays() { }
+
+    /** Each correspondence's mesh end in its colour, labelled with its id; the selection white, a pending point orange. */
+    public static List<OverlayPoint> points(EditController c) {
+        EditModel m = c.model();
+        List<OverlayPoint> out = new ArrayList<>();
+        double[] p = new double[3];
+        for (Correspondence k : m.correspondences().all()) {
+            SurfacePoint s = k.id() == c.previewId() && c.preview() != null ? c.preview() : k.mesh();
+            s.position(m.mesh(), p);
+            out.add(new OverlayPoint(p[0], p[1], p[2], k.id() == c.selectedId() ? Palette.SELECTED : Palette.of(k.id()), k.id()));
+        }
+        if (c.pending() != null) {
+            c.pending().position(m.mesh(), p);
+            out.add(new OverlayPoint(p[0], p[1], p[2], Palette.PENDING));
+        }
+        return out;
+    }
+
+    /** Template curves (only in template mode): the selected one wider and white. */
+    public static List<Polyline> curves(EditController c) {
+        List<Polyline> out = new ArrayList<>();
+        if (c.mode() != EditMode.TEMPLATE) return out;
+        EditModel m = c.model();
+        for (String t : m.templateNames()) {
+            FeatureTemplate tpl = m.template(t);
+            List<String> names = tpl.curveNames();
+            List<ParabolicCurve3D> curves = tpl.curves();
+            for (int i = 0; i < curves.size(); i++) {
+                boolean sel = t.equals(c.selectedTemplate()) && names.get(i).equals(c.selectedCurve());
+                out.add(new Polyline(curves.get(i).sampleByArcLength(EditController.CURVE_SAMPLES),
+                        sel ? Palette.SELECTED : Palette.CURVE, sel ? SELECTED_CURVE_WIDTH : CURVE_WIDTH, false, true));
+            }
+        }
+        return out;
+    }
+}

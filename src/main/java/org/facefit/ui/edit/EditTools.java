@@ -1,0 +1,243 @@
+package org.facefit.ui.edit;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
+import java.awt.event.ActionEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.image.BufferedImage;
+import java.util.EnumMap;
+import java.util.Map;
+import javax.swing.AbstractAction;
+import javax.swing.BorderFactory;
+import javax.swing.ButtonGroup;
+import javax.swing.JCheckBox;
+import javax.swing.JCheckBoxMenuItem;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JMenu;
+import javax.swing.JMenuItem;
+import javax.swing.JPanel;
+import javax.swing.JPopupMenu;
+import javax.swing.JRadioButtonMenuItem;
+import javax.swing.JScrollPane;
+import javax.swing.JSplitPane;
+import javax.swing.JToggleButton;
+import javax.swing.KeyStroke;
+import javax.swing.SwingUtilities;
+import javax.swing.SwingWorker;
+import org.facefit.correspond.FeatureContour;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
+import org.facefit.ui.GLView;
+import org.facefit.ui.doc.ProjectDocument;
+
+/**
+ * Puts the editor into a main window: a side panel (mode buttons, active contour, snapping, the
+ * {@link TexturePanel}, the {@link CorrespondenceList}, the {@link TemplatePanel}), a Mapping menu,
+ * Delete/Escape keys, the overlays of the 3D view and the camera filter. When a mesh and a texture
+ * are shown it builds a {@link MappingSession} in the background (the document's project, or the
+ * default project when the document has no correspondences) and posts edits to the document.
+ */
+public final class EditTools {
+    private final JFrame window;
+    private final GLView view;
+    private final ProjectDocument document;
+    private final JPanel side = new JPanel(new BorderLayout());
+    private final JLabel message = new JLabel("Open a head and a photo to start mapping.");
+    private final JMenu menu = new JMenu("Mapping");
+    private final Map<EditMode, JToggleButton> modeButtons = new EnumMap<>(EditMode.class);
+    private final Map<EditMode, JRadioButtonMenuItem> modeItems = new EnumMap<>(EditMode.class);
+    private EditController controller;
+    private TexturePanel texturePanel;
+    private BufferedImage texture;
+    private SwingWorker<SessionEditModel, Void> starting;
+
+    private EditTools(JFrame window, GLView view, ProjectDocument document) {
+        this.window = window;
+        this.view = view;
+        this.document = document;
+    }
+
+    /**
+     * Adds the editor to {@code window}: the side panel at the east of its content pane (a BorderLayout)
+     * and the Mapping menu in its menu bar.
+     */
+    public static EditTools install(JFrame window, GLView view, ProjectDocument document) {
+        EditTools t = new EditTools(window, view, document);
+        t.buildShell();
+        return t;
+    }
+
+    public EditController controller() { return controller; }
+    public TexturePanel texturePanel() { return texturePanel; }
+    public JMenu menu() { return menu; }
+    /** The running session start, or null (tests wait on it). */
+    public SwingWorker<SessionEditModel, Void> starting() { return starting; }
+
+    private void buildShell() {
+        message.setBorder(BorderFactory.createEmptyBorder(4, 6, 4, 6));
+        side.add(message, BorderLayout.SOUTH);
+        side.setPreferredSize(new Dimension(420, 600));
+        window.getContentPane().add(side, BorderLayout.EAST);
+        ButtonGroup group = new ButtonGroup();
+        for (EditMode m : EditMode.values()) {
+            JRadioButtonMenuItem item = new JRadioButtonMenuItem(m.label());
+            item.setEnabled(false);
+            item.addActionListener(e -> setMode(m));
+            group.add(item);
+            menu.add(item);
+            modeItems.put(m, item);
+        }
+        modeItems.get(EditMode.VIEW).setSelected(true);
+        menu.addSeparator();
+        JMenuItem delete = new JMenuItem("Delete point");
+        delete.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0));
+        delete.addActionListener(e -> deleteSelection());
+        menu.add(delete);
+        JCheckBoxMenuItem snap = new JCheckBoxMenuItem("Snap to vertices");
+        snap.addActionListener(e -> { if (controller != null) controller.picker().setSnapping(snap.isSelected()); });
+        menu.add(snap);
+        if (window.getJMenuBar() != null) window.getJMenuBar().add(menu, Math.min(2, window.getJMenuBar().getMenuCount()));
+        JComponent root = window.getRootPane();
+        root.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "facefit.edit.escape");
+        root.getActionMap().put("facefit.edit.escape", new AbstractAction() {
+            @Override public void actionPerformed(ActionEvent e) { escape(); }
+        });
+        view.setCameraFilter(this::cameraAccepts);
+    }
+
+    /** Called by the window when it shows a texture. */
+    public void textureShown(BufferedImage image) {
+        texture = image;
+        if (texturePanel != null) texturePanel.setImage(image);
+    }
+
+    /** Called by the window when it shows a mesh: starts the mapping if a texture is there. */
+    public void meshShown(Mesh mesh) {
+        if (texture == null || mesh == null) return;
+        Project project = document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project();
+        int w = texture.getWidth(), h = texture.getHeight();
+        message.setText("Preparing the mapping…");
+        starting = new SwingWorker<>() {
+            @Override
+            protected SessionEditModel doInBackground() {
+                return SessionEditModel.of(project, mesh, w, h);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    SessionEditModel m = get();
+                    if (project != document.project()) document.replace(project, null, false);
+                    document.setMappingSession(m.session());
+                    start(m);
+                } catch (Exception e) {
+                    Throwable t = e.getCause() != null ? e.getCause() : e;
+                    message.setText("No mapping for this mesh: " + t.getMessage());
+                }
+            }
+        };
+        starting.execute();
+    }
+
+    private void start(SessionEditModel model) {
+        side.removeAll();
+        controller = new EditController(model, new ViewPort(view.camera(), view::getWidth, view::getHeight), document::postEdit);
+        controller.setBackground(new SwingBackground());
+        controller.onProblem(message::setText);
+        texturePanel = new TexturePanel(controller);
+        texturePanel.setImage(texture);
+        CorrespondenceList list = new CorrespondenceList(controller);
+        TemplatePanel templates = new TemplatePanel(controller);
+        JPanel tools = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
+        ButtonGroup group = new ButtonGroup();
+        for (EditMode m : EditMode.values()) {
+            JToggleButton b = new JToggleButton(m.label());
+            b.addActionListener(e -> setMode(m));
+            group.add(b);
+            tools.add(b);
+            modeButtons.put(m, b);
+            modeItems.get(m).setEnabled(true);
+        }
+        modeButtons.get(EditMode.VIEW).setSelected(true);
+        JComboBox<Object> contour = new JComboBox<>(new Object[] {"(no contour)", FeatureContour.Name.MOUTH_INNER,
+            FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
+        contour.setToolTipText("Points added go to this contour, after the selected point");
+        contour.addActionListener(e -> controller.setActiveContour(contour.getSelectedItem() instanceof FeatureContour.Name n ? n : null));
+        tools.add(contour);
+        JCheckBox snap = new JCheckBox("Snap");
+        snap.addActionListener(e -> controller.picker().setSnapping(snap.isSelected()));
+        tools.add(snap);
+        JPanel lower = new JPanel(new BorderLayout());
+        lower.add(new JScrollPane(list), BorderLayout.CENTER);
+        lower.add(templates, BorderLayout.SOUTH);
+        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, texturePanel, lower);
+        split.setResizeWeight(0.5);
+        side.add(tools, BorderLayout.NORTH);
+        side.add(split, BorderLayout.CENTER);
+        side.add(message, BorderLayout.SOUTH);
+        message.setText("Points: click the head, then the photo. Template: drag a curve (Alt: depth, Shift: width).");
+        side.revalidate();
+        EditMouse mouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()});
+        view.addMouseListener(mouse);
+        view.addMouseMotionListener(mouse);
+        view.addMouseListener(new MouseAdapter() {
+            @Override public void mousePressed(MouseEvent e) { popup(e); }
+            @Override public void mouseReleased(MouseEvent e) { popup(e); }
+        });
+        controller.addListener(this::updateView);
+        updateView();
+    }
+
+    private void updateView() {
+        view.setOverlays(EditOverlays.points(controller), EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
+    }
+
+    private void popup(MouseEvent e) {
+        if (!e.isPopupTrigger() || controller == null || controller.mode() != EditMode.POINTS) return;
+        int id = controller.meshPointAt(e.getX(), e.getY());
+        if (id < 0) return;
+        controller.select(id);
+        JPopupMenu p = new JPopupMenu();
+        JMenuItem del = new JMenuItem("Delete point " + id);
+        del.addActionListener(a -> controller.deleteSelection());
+        p.add(del);
+        p.show(view, e.getX(), e.getY());
+    }
+
+    public void setMode(EditMode m) {
+        if (controller == null) return;
+        controller.setMode(m);
+        modeButtons.get(m).setSelected(true);
+        modeItems.get(m).setSelected(true);
+    }
+
+    private void deleteSelection() {
+        if (controller != null) controller.viewState().deleteSelection();
+    }
+
+    private void escape() {
+        if (controller == null) return;
+        controller.viewState().escape();
+        controller.textureState().escape();
+    }
+
+    /**
+     * The camera keeps right/middle drags always and left drags in View mode, and in Template mode
+     * when the press did not grab a curve.
+     */
+    private boolean cameraAccepts(MouseEvent e) {
+        if (controller == null || !SwingUtilities.isLeftMouseButton(e)) return true;
+        return switch (controller.mode()) {
+            case VIEW -> true;
+            case POINTS -> false;
+            case TEMPLATE -> !controller.viewState().isDragging();
+        };
+    }
+}
