@@ -175,7 +175,9 @@ public final class EditTools {
         snap.addActionListener(e -> controller.picker().setSnapping(snap.isSelected()));
         tools.add(snap);
         JPanel lower = new JPanel(new BorderLayout());
-        lower.add(new JScrollPane(list), BorderLayout.CENTER);
+        JScrollPane scroll = new JScrollPane(list);
+        scroll.setPreferredSize(new Dimension(400, 150));
+        lower.add(scroll, BorderLayout.CENTER);
         lower.add(templates, BorderLayout.SOUTH);
         JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, texturePanel, lower);
         split.setResizeWeight(0.5);

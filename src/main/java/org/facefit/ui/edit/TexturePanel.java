@@ -100,6 +100,13 @@ public final class TexturePanel extends JComponent {
         repaint();
     }
 
+    /** Moves the texture by (dx, dy) component pixels. */
+    public void panBy(double dx, double dy) {
+        tx += dx;
+        ty += dy;
+        repaint();
+    }
+
     /** The whole texture, centred. */
     public void fit() {
         if (image == null || getWidth() == 0) return;

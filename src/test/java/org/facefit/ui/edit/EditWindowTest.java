@@ -1,0 +1,213 @@
+package org.facefit.ui.edit;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.EventQueue;
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.imageio.ImageIO;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.mapping.MappingSession;
+import org.facefit.template.FeatureTemplate;
+import org.facefit.ui.FaceFitApp;
+import org.facefit.ui.MainWindow;
+import org.joml.Vector3d;
+import org.joml.Vector3f;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The editor in the real main window under Xvfb: Template mode, a Robot drag of a mouth curve, then
+ * Ctrl+Z. Checks the parameter, the rendered pixels, and that undo brings both back. Screenshots in
+ * target/screenshots/ (edit-before.png, edit-after-drag.png, edit-after-undo.png).
+ */
+@Tag("window")
+class EditWindowTest {
+    /** Mean per-pixel change (|ΔR|+|ΔG|+|ΔB|, 0..765) over the mouth box that counts as "the picture changed". */
+    static final double MIN_MEAN_CHANGE = 3;
+    /**
+     * After undo the picture is the one before the drag: mean change over the mouth box below this
+     * (the UVs come back to 1e-8; the overlay is redrawn at the same place, so only round-off remains).
+     */
+    static final double TOL_UNDO_MEAN_CHANGE = 0.5;
+    static final double TOL_PARAMS = 1e-12;
+    static final long TIMEOUT_S = 60;
+    /** Drag: this many pixels up in this many steps. */
+    static final int DRAG_PIXELS = 24, DRAG_STEPS = 12;
+    /** Half-size of the box around the mouth that is compared (pixels). */
+    static final int BOX = 90;
+    static final Path SHOTS = Path.of("target", "screenshots");
+
+    static MainWindow window;
+    static Robot robot;
+
+    @BeforeAll
+    static void open() throws Exception {
+        System.setProperty("facefit.noDialogs", "true");
+        System.setProperty("facefit.theme", "light");
+        Files.createDirectories(SHOTS);
+        robot = new Robot();
+        window = FaceFitApp.open(List.of());
+        assertTrue(window.view().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
+        while (on(() -> window.editTools().controller()) == null) {
+            assertTrue(System.nanoTime() < end, "the mapping session never started");
+            Thread.sleep(50);
+        }
+    }
+
+    @AfterAll
+    static void close() throws Exception {
+        if (window != null) EventQueue.invokeAndWait(window::dispose);
+    }
+
+    @Test
+    void draggingAMouthCurveChangesTheParameterAndThePictureAndUndoRestoresBoth() throws Exception {
+        EditController c = on(() -> window.editTools().controller());
+        String mouth = MappingSession.MOUTH;
+        // Template mode, close up on the mouth.
+        on(() -> {
+            window.editTools().setMode(EditMode.TEMPLATE);
+            FeatureTemplate t = c.model().template(mouth);
+            Vector3d centre = t.frame().centre(new Vector3d());
+            window.view().moveCamera(cam -> cam.target(centre.x, centre.y, centre.z).distance(12 * t.halfWidth()));
+            return null;
+        });
+        FeatureTemplate t0 = on(() -> c.model().template(mouth));
+        String curve = MouthTemplate_MIDDLE1;
+        Vector3f peak = on(() -> peak(c, t0.curve(curve)));
+        EditController.CurveHit hit = on(() -> c.curveAt(peak.x, peak.y));
+        assertNotNull(hit, "the peak of " + curve + " is on a curve");
+        String name = hit.curve();
+        Vector3f grab = on(() -> {
+            c.selectCurve(mouth, name); // the highlight is then the same before, after and after undo
+            zoomTextureOnFace(window.editTools().texturePanel(), c);
+            return peak(c, t0.curve(name));
+        });
+        Point origin = on(() -> window.view().getLocationOnScreen());
+        Rectangle box = new Rectangle(origin.x + (int) grab.x - BOX, origin.y + (int) grab.y - BOX, 2 * BOX, 2 * BOX);
+        BufferedImage before = capture(box, "edit-before.png");
+        double[] p0 = t0.parameters();
+        boolean couldUndo = on(() -> window.document().canUndo());
+
+        int x = origin.x + Math.round(grab.x), y = origin.y + Math.round(grab.y);
+        robot.mouseMove(x, y);
+        robot.waitForIdle();
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int k = 1; k <= DRAG_STEPS; k++) {
+            robot.mouseMove(x, y - DRAG_PIXELS * k / DRAG_STEPS);
+            robot.delay(20);
+        }
+        robot.waitForIdle();
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+
+        FeatureTemplate t1 = on(() -> c.model().template(mouth));
+        assertTrue(t1.curve(name).w() > t0.curve(name).w(), "the drag up raised w of " + name + ": " + t0.curve(name).w() + " → " + t1.curve(name).w());
+        assertTrue(on(() -> window.document().canUndo()) && !couldUndo, "the drag is one undoable edit in the document");
+        BufferedImage after = capture(box, "edit-after-drag.png");
+        captureWindow("edit-mouth-drag.png");
+        double changed = meanChange(before, after);
+        assertTrue(changed > MIN_MEAN_CHANGE, "the picture changed: mean " + changed);
+
+        on(() -> { window.toFront(); window.requestFocus(); return null; });
+        robot.waitForIdle();
+        robot.keyPress(KeyEvent.VK_CONTROL);
+        robot.keyPress(KeyEvent.VK_Z);
+        robot.keyRelease(KeyEvent.VK_Z);
+        robot.keyRelease(KeyEvent.VK_CONTROL);
+        robot.waitForIdle();
+        assertArrayEquals(p0, on(() -> c.model().template(mouth).parameters()), TOL_PARAMS, "Ctrl+Z restored the parameters");
+        BufferedImage undone = capture(box, "edit-after-undo.png");
+        double back = meanChange(before, undone);
+        assertTrue(back < TOL_UNDO_MEAN_CHANGE, "after undo the picture is back: mean change " + back);
+        assertEquals(0, on(() -> window.document().canUndo() ? 1 : 0), "nothing left to undo");
+    }
+
+    static final String MouthTemplate_MIDDLE1 = org.facefit.template.MouthTemplate.MIDDLE1;
+
+    /** The texture panel zoomed ×3 about the mean of the texture points (the face). */
+    static void zoomTextureOnFace(TexturePanel tp, EditController c) {
+        double sx = 0, sy = 0;
+        int n = 0;
+        for (org.facefit.correspond.Correspondence k : c.model().correspondences().all()) {
+            sx += k.texture().x();
+            sy += k.texture().y();
+            n++;
+        }
+        tp.fit();
+        java.awt.geom.Point2D p = tp.toComponent(sx / n, sy / n);
+        tp.zoomAbout(p.getX(), p.getY(), 3);
+        // Bring the face to the panel's centre.
+        java.awt.geom.Point2D q = tp.toComponent(sx / n, sy / n);
+        tp.panBy(tp.getWidth() / 2.0 - q.getX(), tp.getHeight() / 2.0 - q.getY());
+    }
+
+    static Vector3f peak(EditController c, ParabolicCurve3D cv) {
+        double[] p = new double[3];
+        cv.frame().toWorld(0, cv.w(), cv.h(), p, 0);
+        return c.view().project(p[0], p[1], p[2]);
+    }
+
+    /** Repaints, waits for the frame, captures {@code r} (screen pixels) and saves it. */
+    static BufferedImage capture(Rectangle r, String name) throws Exception {
+        settle();
+        BufferedImage img = robot.createScreenCapture(r);
+        ImageIO.write(img, "png", SHOTS.resolve(name).toFile());
+        return img;
+    }
+
+    static void captureWindow(String name) throws Exception {
+        settle();
+        ImageIO.write(robot.createScreenCapture(on(window::getBounds)), "png", SHOTS.resolve(name).toFile());
+    }
+
+    static void settle() throws Exception {
+        int before = on(() -> window.view().paintCount());
+        EventQueue.invokeAndWait(() -> window.view().repaint());
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
+        while (on(() -> window.view().paintCount()) <= before && System.nanoTime() < end) Thread.sleep(10);
+        robot.waitForIdle();
+        robot.delay(150);
+    }
+
+    static double meanChange(BufferedImage a, BufferedImage b) {
+        long sum = 0;
+        for (int y = 0; y < a.getHeight(); y++) {
+            for (int x = 0; x < a.getWidth(); x++) {
+                int p = a.getRGB(x, y), q = b.getRGB(x, y);
+                sum += Math.abs(((p >> 16) & 255) - ((q >> 16) & 255)) + Math.abs(((p >> 8) & 255) - ((q >> 8) & 255)) + Math.abs((p & 255) - (q & 255));
+            }
+        }
+        return (double) sum / (a.getWidth() * a.getHeight());
+    }
+
+    static <T> T on(Callable<T> c) throws Exception {
+        AtomicReference<T> out = new AtomicReference<>();
+        AtomicReference<Exception> err = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> {
+            try {
+                out.set(c.call());
+            } catch (Exception e) {
+                err.set(e);
+            }
+        });
+        if (err.get() != null) throw err.get();
+        return out.get();
+    }
+}
