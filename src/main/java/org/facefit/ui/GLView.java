@@ -259,6 +259,14 @@ public final class GLView extends AWTGLCanvas {
     /** Decides which mouse drags move the camera (an editor takes the left button in its modes). */
     public void setCameraFilter(java.util.function.Predicate<java.awt.event.MouseEvent> f) { cameraFilter = f; }
     boolean cameraAccepts(java.awt.event.MouseEvent e) { return cameraFilter.test(e); }
+    /**
+     * Draws now, on the calling (event) thread. A drag calls this after each step: AWT dispatches paint
+     * events only when no other events wait, so under a stream of mouse drags {@link #repaint()} would starve.
+     */
+    public void renderNow() {
+        if (isShowing()) paint(null);
+    }
+
     /** Duration of the last paintGL (render + swap), nanoseconds. */
     public long lastFrameNanos() { return lastFrameNanos; }
 

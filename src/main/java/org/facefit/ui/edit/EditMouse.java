@@ -10,7 +10,7 @@ import javax.swing.SwingUtilities;
  * state. Drag events are coalesced: a move is handled once the event queue has nothing newer, so a
  * slow drag step (deform + re-flatten + remap) never falls behind the mouse.
  */
-final class EditMouse extends MouseAdapter {
+public final class EditMouse extends MouseAdapter {
     /** Converts component pixels to the state's coordinates (identity for the 3D view). */
     interface Coordinates {
         double[] convert(MouseEvent e);
@@ -19,12 +19,20 @@ final class EditMouse extends MouseAdapter {
     private final EditController controller;
     private final boolean texture;
     private final Coordinates coords;
+    private final Runnable afterMove;
     private MouseEvent pendingMove;
     private boolean moveScheduled;
     private boolean pressed;
     private int moves;
+    private long moveNanos;
 
     EditMouse(EditController controller, boolean texture, Coordinates coords) {
+        this(controller, texture, coords, () -> { });
+    }
+
+    /** {@code afterMove}: runs after each handled move (the 3D view draws at once, see GLView.renderNow). */
+    EditMouse(EditController controller, boolean texture, Coordinates coords, Runnable afterMove) {
+        this.afterMove = afterMove;
         this.controller = controller;
         this.texture = texture;
         this.coords = coords;
@@ -57,9 +65,12 @@ final class EditMouse extends MouseAdapter {
         MouseEvent e = pendingMove;
         pendingMove = null;
         if (e == null || !pressed) return;
+        long t0 = System.nanoTime();
         double[] p = coords.convert(e);
         state().moveMouse(p[0], p[1], e.getModifiersEx());
+        moveNanos += System.nanoTime() - t0;
         moves++;
+        afterMove.run();
     }
 
     @Override
@@ -72,5 +83,8 @@ final class EditMouse extends MouseAdapter {
     }
 
     /** Drag steps handled (tests, frame-rate measurements). */
-    int handledMoves() { return moves; }
+    public int handledMoves() { return moves; }
+
+    /** Total time spent handling moves (state + model + listeners), nanoseconds. */
+    public long moveNanos() { return moveNanos; }
 }

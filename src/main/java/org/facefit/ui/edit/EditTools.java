@@ -57,6 +57,8 @@ public final class EditTools {
     private TexturePanel texturePanel;
     private BufferedImage texture;
     private SwingWorker<SessionEditModel, Void> starting;
+    private EditMouse viewMouse;
+    private MouseAdapter popupMouse;
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
         this.window = window;
@@ -77,6 +79,8 @@ public final class EditTools {
     public EditController controller() { return controller; }
     public TexturePanel texturePanel() { return texturePanel; }
     public JMenu menu() { return menu; }
+    /** The 3D view's editing mouse (drag-step counts and times for measurements). */
+    public EditMouse viewMouse() { return viewMouse; }
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
 
@@ -120,6 +124,7 @@ public final class EditTools {
 
     /** Called by the window when it shows a mesh: starts the mapping if a texture is there. */
     public void meshShown(Mesh mesh) {
+        detach();
         if (texture == null || mesh == null) return;
         Project project = document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project();
         int w = texture.getWidth(), h = texture.getHeight();
@@ -132,6 +137,7 @@ public final class EditTools {
 
             @Override
             protected void done() {
+                if (starting != this) return; // another mesh came meanwhile
                 try {
                     SessionEditModel m = get();
                     if (project != document.project()) document.replace(project, null, false);
@@ -146,6 +152,24 @@ public final class EditTools {
         starting.execute();
     }
 
+    /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
+    private void detach() {
+        if (controller == null) return;
+        controller.setMode(EditMode.VIEW);
+        view.removeMouseListener(viewMouse);
+        view.removeMouseMotionListener(viewMouse);
+        view.removeMouseListener(popupMouse);
+        view.setOverlays(java.util.List.of(), EditOverlays.POINT_DIAMETER, java.util.List.of());
+        controller = null;
+        texturePanel = null;
+        for (JRadioButtonMenuItem item : modeItems.values()) item.setEnabled(false);
+        modeItems.get(EditMode.VIEW).setSelected(true);
+        side.removeAll();
+        side.add(message, BorderLayout.SOUTH);
+        side.revalidate();
+        side.repaint();
+    }
+
     private void start(SessionEditModel model) {
         side.removeAll();
         controller = new EditController(model, new ViewPort(view.camera(), view::getWidth, view::getHeight), document::postEdit);
@@ -153,6 +177,7 @@ public final class EditTools {
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
+        texturePanel.setAfterMove(view::renderNow);
         CorrespondenceList list = new CorrespondenceList(controller);
         TemplatePanel templates = new TemplatePanel(controller);
         JPanel tools = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
@@ -186,13 +211,14 @@ public final class EditTools {
         side.add(message, BorderLayout.SOUTH);
         message.setText("Points: click the head, then the photo. Template: drag a curve (Alt: depth, Shift: width).");
         side.revalidate();
-        EditMouse mouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()});
-        view.addMouseListener(mouse);
-        view.addMouseMotionListener(mouse);
-        view.addMouseListener(new MouseAdapter() {
+        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view::renderNow);
+        view.addMouseListener(viewMouse);
+        view.addMouseMotionListener(viewMouse);
+        popupMouse = new MouseAdapter() {
             @Override public void mousePressed(MouseEvent e) { popup(e); }
             @Override public void mouseReleased(MouseEvent e) { popup(e); }
-        });
+        };
+        view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
         updateView();
     }

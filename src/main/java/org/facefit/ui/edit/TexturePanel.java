@@ -33,6 +33,10 @@ public final class TexturePanel extends JComponent {
     private double scale = 1, tx, ty;
     private boolean fitted;
     private int panX, panY;
+    private Runnable afterTextureMove;
+
+    /** Runs after each texture-point drag step (the 3D view's immediate redraw). */
+    public void setAfterMove(Runnable r) { afterTextureMove = r; }
 
     public TexturePanel(EditController controller) {
         this.controller = controller;
@@ -41,6 +45,10 @@ public final class TexturePanel extends JComponent {
         EditMouse edit = new EditMouse(controller, true, e -> {
             Point2D p = toTexture(e.getX(), e.getY());
             return new double[] {p.getX(), p.getY()};
+        }, () -> {
+            // Both views follow a texture-point drag at once (paint events starve under drags).
+            paintImmediately(0, 0, getWidth(), getHeight());
+            if (afterTextureMove != null) afterTextureMove.run();
         });
         addMouseListener(edit);
         addMouseMotionListener(edit);

@@ -1,0 +1,163 @@
+package org.facefit.tools;
+
+import java.awt.EventQueue;
+import java.awt.Point;
+import java.awt.Robot;
+import java.awt.event.InputEvent;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import org.facefit.curve.ParabolicCurve3D;
+import org.facefit.data.EmbeddedData;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.Subdivision;
+import org.facefit.template.FeatureTemplate;
+import org.facefit.ui.FaceFitApp;
+import org.facefit.ui.MainWindow;
+import org.facefit.ui.edit.EditController;
+import org.facefit.ui.edit.EditMode;
+import org.facefit.ui.edit.SessionEditModel;
+import org.joml.Vector3d;
+import org.joml.Vector3f;
+
+/**
+ * Measures the frame rate of a template drag in the real window (run under Xvfb, not a test: numbers
+ * go to docs/benchmarks/ui-edit.md). Argument: Loop subdivision levels of the embedded head (0 → 3,260
+ * vertices, 2 → ≈52k). A Robot drags the mouth's middle1 curve up and down; reported: frames drawn per
+ * second of drag, and per stage: event handling (state + listeners, without the drag step), drag step
+ * (session: deform, re-flatten, remap), render (upload + draw + swap), and draw alone (repaints with
+ * nothing changed, i.e. without uploads).
+ *
+ * <pre>xvfb-run -a -s "-screen 0 1600x1000x24" java -cp target/test-classes:target/classes:$(cat /tmp/cp.txt) org.facefit.tools.EditDragFrameRate 2</pre>
+ */
+public final class EditDragFrameRate {
+    static final int STEPS = 120, STEP_PIXELS = 1, STEP_DELAY_MS = 4, DRAW_ONLY_FRAMES = 30;
+
+    public static void main(String[] args) throws Exception {
+        int levels = args.length > 0 ? Integer.parseInt(args[0]) : 2;
+        System.setProperty("facefit.noDialogs", "true");
+        Robot robot = new Robot();
+        MainWindow w = FaceFitApp.open(List.of());
+        w.view().firstPaint().await(60, TimeUnit.SECONDS);
+        waitForController(w, null);
+        EditController first = on(() -> w.editTools().controller());
+        Mesh head = levels == 0 ? null : Subdivision.loop(EmbeddedData.genericHead(), levels);
+        if (head != null) {
+            on(() -> { w.showMesh(head, "generic head, Loop ×" + levels); return null; });
+            waitForController(w, first);
+        }
+        EditController c = on(() -> w.editTools().controller());
+        MappingSession session = ((SessionEditModel) c.model()).session();
+        int vertices = c.model().mesh().vertexCount();
+        List<Long> dragSteps = new ArrayList<>();
+        session.addListener(stage -> {
+            if (stage == MappingSession.Stage.DRAG_STEP) dragSteps.add(session.timingsNanos().get(MappingSession.Stage.DRAG_STEP));
+        });
+        Vector3f peak = on(() -> {
+            w.editTools().setMode(EditMode.TEMPLATE);
+            FeatureTemplate t = c.model().template(MappingSession.MOUTH);
+            Vector3d centre = t.frame().centre(new Vector3d());
+            w.view().moveCamera(cam -> cam.target(centre.x, centre.y, centre.z).distance(12 * t.halfWidth()));
+            ParabolicCurve3D cv = t.curve("middle1");
+            double[] p = new double[3];
+            cv.frame().toWorld(0, cv.w(), cv.h(), p, 0);
+            return c.view().project(p[0], p[1], p[2]);
+        });
+        Thread.sleep(500);
+        Point o = on(() -> w.view().getLocationOnScreen());
+        int x = o.x + Math.round(peak.x), y = o.y + Math.round(peak.y);
+        // Sample the view's frame times as frames appear.
+        List<Long> frames = new ArrayList<>();
+        Thread sampler = new Thread(() -> {
+            int seen = w.view().paintCount();
+            while (!Thread.currentThread().isInterrupted()) {
+                int n = w.view().paintCount();
+                if (n != seen) {
+                    seen = n;
+                    synchronized (frames) { frames.add(w.view().lastFrameNanos()); }
+                }
+                try { Thread.sleep(0, 200_000); } catch (InterruptedException e) { return; }
+            }
+        });
+        robot.mouseMove(x, y);
+        robot.waitForIdle();
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        int paints0 = w.view().paintCount();
+        int moves0 = w.editTools().viewMouse().handledMoves();
+        long moveNanos0 = w.editTools().viewMouse().moveNanos();
+        int steps0 = dragSteps.size();
+        sampler.start();
+        long t0 = System.nanoTime();
+        for (int k = 1; k <= STEPS; k++) {
+            int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
+            robot.mouseMove(x, y + dy * STEP_PIXELS);
+            robot.delay(STEP_DELAY_MS);
+        }
+        robot.waitForIdle();
+        long t1 = System.nanoTime();
+        int paints = w.view().paintCount() - paints0;
+        int moves = w.editTools().viewMouse().handledMoves() - moves0;
+        long moveNanos = w.editTools().viewMouse().moveNanos() - moveNanos0;
+        sampler.interrupt();
+        sampler.join();
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        long stepSum = 0;
+        List<Long> steps = dragSteps.subList(steps0, dragSteps.size());
+        for (long s : steps) stepSum += s;
+        List<Long> drawFrames;
+        synchronized (frames) { drawFrames = new ArrayList<>(frames); }
+        // Draw alone: repaints with nothing changed.
+        frames.clear();
+        List<Long> still = new ArrayList<>();
+        for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
+            int before = w.view().paintCount();
+            EventQueue.invokeAndWait(() -> w.view().repaint());
+            while (w.view().paintCount() == before) Thread.sleep(1);
+            still.add(w.view().lastFrameNanos());
+        }
+        double seconds = (t1 - t0) / 1e9;
+        System.out.printf("vertices %d, triangles %d%n", vertices, c.model().mesh().triangleCount());
+        System.out.printf("drag: %.2f s, %d mouse positions sent, %d drag steps handled, %d frames → %.1f fps%n", seconds, STEPS, moves, paints, paints / seconds);
+        System.out.printf("drag step (session): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
+        System.out.printf("event handling without the drag step: mean %.2f ms%n", (moveNanos - stepSum) / 1e6 / Math.max(1, moves));
+        System.out.printf("frame (upload + draw + swap) during drag: mean %.2f ms over %d%n", mean(drawFrames), drawFrames.size());
+        System.out.printf("frame without changes (draw + swap): mean %.2f ms over %d%n", mean(still), still.size());
+        Map<MappingSession.Stage, Long> tm = session.timingsNanos();
+        System.out.printf("last drag step stages: deform %.2f ms, re-flatten %.2f ms, remap %.2f ms%n",
+                tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
+        EventQueue.invokeAndWait(w::dispose);
+        System.exit(0);
+    }
+
+    static double mean(List<Long> xs) {
+        double s = 0;
+        for (long v : xs) s += v;
+        return xs.isEmpty() ? 0 : s / xs.size() / 1e6;
+    }
+
+    static void waitForController(MainWindow w, EditController not) throws Exception {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(300);
+        while (true) {
+            EditController c = on(() -> w.editTools().controller());
+            if (c != null && c != not) return;
+            if (System.nanoTime() > end) throw new IllegalStateException("the mapping session never started");
+            Thread.sleep(50);
+        }
+    }
+
+    static <T> T on(Callable<T> c) throws Exception {
+        AtomicReference<T> out = new AtomicReference<>();
+        AtomicReference<Exception> err = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> {
+            try { out.set(c.call()); } catch (Exception e) { err.set(e); }
+        });
+        if (err.get() != null) throw err.get();
+        return out.get();
+    }
+}
