@@ -17,10 +17,14 @@ public final class EditOverlays {
 
     private EditOverlays() { }
 
-    /** Each correspondence's mesh end in its colour, labelled with its id; the selection white, a pending point orange. */
+    /**
+     * Each correspondence's mesh end in its colour, labelled with its id; the selection white, a pending
+     * point orange. None in {@link EditMode#VIEW}: viewing shows the plain head.
+     */
     public static List<OverlayPoint> points(EditController c) {
         EditModel m = c.model();
         List<OverlayPoint> out = new ArrayList<>();
+        if (c.mode() == EditMode.VIEW) return out;
         double[] p = new double[3];
         for (Correspondence k : m.correspondences().all()) {
             SurfacePoint s = k.id() == c.previewId() && c.preview() != null ? c.preview() : k.mesh();
