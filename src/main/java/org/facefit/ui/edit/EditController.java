@@ -222,6 +222,16 @@ public final class EditController {
         changed();
     }
 
+    /** After the mouth opened or closed: middle1/middle2 become middle and back; otherwise the first curve. */
+    void keepCurveSelectionValid() {
+        if (selectedTemplate == null || !model.templateNames().contains(selectedTemplate)) return;
+        List<String> names = model.template(selectedTemplate).curveNames();
+        if (names.contains(selectedCurve)) return;
+        if (selectedCurve != null && selectedCurve.startsWith("middle") && names.contains("middle")) selectedCurve = "middle";
+        else if ("middle".equals(selectedCurve) && names.contains("middle1")) selectedCurve = "middle1";
+        else selectedCurve = names.get(0);
+    }
+
     // ------------------------------------------------------------ hit tests
 
     /** The id of the correspondence whose mesh end projects within {@link #POINT_PICK_RADIUS} of (x, y), nearest first; -1 if none. */
@@ -331,9 +341,7 @@ public final class EditController {
         if (model.isOpen(template) == open) return;
         double[] before = model.template(template).parameters();
         model.setOpen(template, open);
-        if (template.equals(selectedTemplate) && !model.template(template).curveNames().contains(selectedCurve)) {
-            selectedCurve = model.template(template).curveNames().get(0);
-        }
+        keepCurveSelectionValid();
         post(new OpenCloseEdit(this, template, open, before, model.template(template).parameters()));
     }
 }

@@ -23,6 +23,7 @@ public final class OpenCloseEdit extends AbstractUndoableEdit {
         super.undo();
         controller.model().setOpen(template, !open);
         controller.model().setTemplate(template, before);
+        controller.keepCurveSelectionValid();
         controller.changed();
     }
 
@@ -31,6 +32,7 @@ public final class OpenCloseEdit extends AbstractUndoableEdit {
         super.redo();
         controller.model().setOpen(template, open);
         controller.model().setTemplate(template, after);
+        controller.keepCurveSelectionValid();
         controller.changed();
     }
 
