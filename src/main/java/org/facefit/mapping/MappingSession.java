@@ -114,6 +114,9 @@ public final class MappingSession {
     private DirectMapper direct;
     private RestOfHead rest;
     private double[] controls = new double[0];     // #controls by 2 UVs
+    private double[] flatControls;                 // controls the flattening border was pinned at
+    /** Flatten with the border on the texture contour (true) or on a circle (false). */
+    static boolean FLATTEN_ON_TEXTURE_BORDER = false;
     private double[] uv;
     private boolean solved;
     private boolean dragging;
@@ -129,8 +132,10 @@ public final class MappingSession {
         final Map<String, int[]> contour;
         final TemplateApplier applier;
         final TemplateFitter.Result fit;
+        final int[] corners;
 
-        TemplateSlot(FeatureTemplate live, Map<String, int[]> contour, TemplateApplier applier, TemplateFitter.Result fit) {
+        TemplateSlot(FeatureTemplate live, Map<String, int[]> contour, TemplateApplier applier, TemplateFitter.Result fit, int[] corners) {
+            this.corners = corners;
             this.live = live;
             this.fitted = live.parameters();
             this.contour = contour;
@@ -194,6 +199,7 @@ public final class MappingSession {
         long t0 = System.nanoTime();
         contours.clear();
         ignored.clear();
+        flatControls = null;
         FeatureContour.Name regionName = project.mapping().region();
         FeatureContour border = project.contour(regionName).orElseThrow(() ->
                 new IllegalArgumentException("the project has no " + regionName + " contour (the mapped region's border)"));
@@ -239,13 +245,15 @@ public final class MappingSession {
 
         flattener = new Parameterizer(ordering);
         flattener.precompute(mesh.positions(), region, outer);
-        circle = BoundaryMapping.toCircle(mesh.positions(), outer, 0.5, 0.5, 0.5);
+        controls = new double[2 * controlIds.length];
+        readControls();
+        interpolation = ContourInterpolation.chordLength(mesh.positions(), polygons, controlsOnLoops);
+        circle = borderPositions();
         flatUV = new double[2 * mesh.vertexCount()];
         flattener.solve(circle, flatUV);
         long t3 = System.nanoTime();
         time(Stage.FLATTEN, t2, t3);
 
-        interpolation = ContourInterpolation.chordLength(mesh.positions(), polygons, controlsOnLoops);
         mapper = null;
         direct = null;
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
@@ -255,10 +263,19 @@ public final class MappingSession {
 
         rest = RestOfHead.precompute(mesh, region, ordering);
         time(Stage.EXTENSION_FACTOR, t4, System.nanoTime());
-        controls = new double[2 * controlIds.length];
-        readControls();
         ready = true;
         solved = false;
+    }
+
+    /**
+     * Where the flattening pins the outer border: with {@link #FLATTEN_ON_TEXTURE_BORDER} on the texture
+     * border contour at the controls of the precompute (a fixed shape, so the domain keeps the photo's
+     * proportions; the map stays linear in the controls because M is built once), else on a circle.
+     */
+    private double[] borderPositions() {
+        if (!FLATTEN_ON_TEXTURE_BORDER) return BoundaryMapping.toCircle(mesh.positions(), outer, 0.5, 0.5, 0.5);
+        double[] all = interpolation.apply(flatControls == null ? (flatControls = controls.clone()) : flatControls);
+        return Arrays.copyOf(all, 2 * outer.length);
     }
 
     private ContourData contourData(FeatureContour fc) {
@@ -479,7 +496,76 @@ public final class MappingSession {
         TemplateFitter.Result r = new TemplateFitter().fit(t, pts, point(a), point(b), OUT);
         RegionOfInterest roi = RegionOfInterest.geodesic(mesh, topo, TemplateApplier.contourVertices(contour), TEMPLATE_REGION_RADIUS * t.halfWidth());
         TemplateApplier ap = TemplateApplier.precompute(mesh, topo, t, contour, roi, org.facefit.deform.LaplacianDeformer.Weights.COTANGENT);
-        templates.put(name, new TemplateSlot(t, contour, ap, r));
+        templates.put(name, new TemplateSlot(t, contour, ap, r, new int[] {a, b}));
+    }
+
+    /**
+     * Template parameters read off the photo (the "with templates" adjustment of {@code ./facefit map}):
+     * each template's texture contour is taken into the template's plane — origin at the midpoint of
+     * its texture corners, x along them, y up in the image — and scaled to mesh units by the ratio of
+     * the 3D to the texture distance between the eye templates' centres (1:1 with the fitted mouth
+     * width when there are not two eyes). Then L = half the scaled corner distance and, per curve, w by
+     * the same linear least squares as {@link TemplateFitter} (w = Σφb/Σφ², φ = 1 − (a/L)²); h (depth,
+     * not visible in a photo) is kept. Does not change the session; returns name → parameters.
+     */
+    public Map<String, double[]> textureTemplateParameters() {
+        if (templates.isEmpty()) fitTemplates();
+        Map<String, double[]> out = new LinkedHashMap<>();
+        double scale = Double.NaN;
+        if (templates.containsKey(LEFT_EYE) && templates.containsKey(RIGHT_EYE)) {
+            Vector3d cl = slot(LEFT_EYE).live.frame().centre(new Vector3d()), cr = slot(RIGHT_EYE).live.frame().centre(new Vector3d());
+            double[] tl = textureCornerMid(slot(LEFT_EYE)), tr = textureCornerMid(slot(RIGHT_EYE));
+            scale = cl.distance(cr) / Math.hypot(tl[0] - tr[0], tl[1] - tr[1]);
+        }
+        for (Map.Entry<String, TemplateSlot> e : templates.entrySet()) {
+            TemplateSlot s = e.getValue();
+            double[] ta = texturePointOfVertex(s.corners[0]), tb = texturePointOfVertex(s.corners[1]);
+            double dx = tb[0] - ta[0], dy = -(tb[1] - ta[1]);
+            double len = Math.hypot(dx, dy);
+            double sc = Double.isNaN(scale) ? s.fitted[0] / (len / 2) : scale;
+            double ex = dx / len, ey = dy / len; // x axis; y axis = (-ey, ex)
+            double ox = (ta[0] + tb[0]) / 2, oy = (ta[1] + tb[1]) / 2;
+            FeatureTemplate t = s.live.copy();
+            t.setParameters(s.fitted);
+            double l = sc * len / 2;
+            t.setHalfWidth(l);
+            for (Map.Entry<String, int[]> c : s.contour.entrySet()) {
+                double num = 0, den = 0;
+                for (int v : c.getValue()) {
+                    double[] tp = texturePointOfVertex(v);
+                    double px = tp[0] - ox, py = -(tp[1] - oy);
+                    double a = sc * (px * ex + py * ey), b = sc * (-px * ey + py * ex);
+                    double phi = 1 - (a / l) * (a / l);
+                    num += phi * b;
+                    den += phi * phi;
+                }
+                if (den > 0) t.setCurveHeights(c.getKey(), num / den, t.curve(c.getKey()).h());
+            }
+            out.put(e.getKey(), t.parameters());
+        }
+        return out;
+    }
+
+    private double[] textureCornerMid(TemplateSlot s) {
+        double[] a = texturePointOfVertex(s.corners[0]), b = texturePointOfVertex(s.corners[1]);
+        return new double[] {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
+    }
+
+    /** Texture contour point (pixels) of a contour vertex, by the arc-length interpolation (§4.3). */
+    private double[] texturePointOfVertex(int v) {
+        int base = 0;
+        for (ContourData cd : contours) {
+            int[] vs = cd.path.vertices();
+            for (int k = 0; k < vs.length; k++) {
+                if (vs[k] != v) continue;
+                int a = base + cd.texture.featureA(k), b = base + cd.texture.featureB(k);
+                double wb = cd.texture.weightB(k);
+                double u = (1 - wb) * controls[2 * a] + wb * controls[2 * b], vv = (1 - wb) * controls[2 * a + 1] + wb * controls[2 * b + 1];
+                return new double[] {u * width, (1 - vv) * height};
+            }
+            base += cd.contour.ids().size();
+        }
+        throw new IllegalArgumentException("vertex " + v + " is on no contour");
     }
 
     private int namedVertex(ContourData cd, String name) {
@@ -543,9 +629,9 @@ public final class MappingSession {
     private void reflattenAndRemap(long t1) {
         double[] p = mesh.positions();
         flattener.updateGeometry(p);
-        circle = BoundaryMapping.toCircle(p, outer, 0.5, 0.5, 0.5);
-        flattener.solve(circle, flatUV);
         interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
+        circle = borderPositions();
+        flattener.solve(circle, flatUV);
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
         else { direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering); }
         if (rest != null) rest.updateGeometry(p);

@@ -1,0 +1,244 @@
+package org.facefit.cli;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.facefit.data.EmbeddedData;
+import org.facefit.image.ImageFiles;
+import org.facefit.imaging.Png;
+import org.facefit.imaging.RgbImage;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mapping.UvOverlay;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.project.Project;
+import org.facefit.project.ProjectIO;
+import org.facefit.project.TemplateSettings;
+import org.facefit.quality.MappingQuality;
+import org.facefit.render.Bounds;
+import org.facefit.render.Camera;
+import org.facefit.render.GlUnavailableException;
+import org.facefit.render.OffscreenRenderer;
+import org.facefit.render.SceneRenderer;
+
+/** {@code ./facefit map}: maps the project's texture onto its head, without and with templates (§4.3, §4.4). */
+public final class MapCommand implements Command {
+    @Override public String name() { return "map"; }
+
+    @Override public String summary() { return "texture-map a project's photo onto its head (without and with templates), renders + metrics.json"; }
+
+    @Override
+    public String usage() {
+        return """
+                Usage: ./facefit map [options] --out DIR
+                Maps the texture of a project onto its head (FaceFit paper §4.3: contours, mean-value
+                flattening, barycentric mapping; the rest of the head continuous) and again after the
+                curve templates (§4.4) were adjusted to the photo. Writes into DIR:
+                  head.obj/.mtl, head-templates.obj/.mtl, texture.png   the textured heads
+                  front.png side.png three-quarter.png                  renders without templates
+                  templates-front.png templates-side.png templates-three-quarter.png   with templates
+                  uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
+                  metrics.json                 feature error (px), flips, degenerate triangles,
+                                               stretch L2/Linf, angle distortion, stage timings, counts
+                Options:
+                  --out DIR          output folder (created if missing; required)
+                  --project FILE     a project (.facefit.json); default: the embedded default project
+                  --size WxH         render size in pixels (default 800x800)
+                  --no-templates     skip the "with templates" mapping and renders
+                  --direct           use the direct variant (interior solved straight onto the texture
+                                     contours) instead of the barycentric mapping
+                  --template LIST    override template parameters, comma-separated NAME.PARAM=VALUE,
+                                     e.g. mouth.L=0.3,left-eye.w_upper=0.07 (mesh units)
+                With templates: the mouth and eye templates are fitted to the mesh contours, then set to
+                the parameters read off the photo (each texture contour taken into its template's plane
+                and scaled by the eye distance; see MappingSession.textureTemplateParameters), then to
+                parameters stored in the project, then to --template; the head is deformed and remapped.
+                Without OpenGL the renders are skipped (one line says so); OBJ and metrics are written.
+                """;
+    }
+
+    @Override
+    public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
+        Args a = new Args(name()).option("out").option("project").option("size").option("template")
+                .flag("no-templates").flag("direct").parse(argv);
+        if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
+        Path dir = Path.of(a.require("out"));
+        int[] size = RenderCommand.size(a.get("size", "800x800"));
+        Map<String, Map<String, Double>> overrides = overrides(a.get("template", ""));
+        Project project;
+        try {
+            project = a.has("project") ? ProjectIO.read(a.path("project")) : Project.defaultProject();
+        } catch (IOException e) {
+            throw new CliException(RenderCommand.describe(e), 2);
+        }
+        Mesh mesh = loadMesh(project);
+        RgbImage texture = loadTexture(project);
+        try {
+            Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw new CliException("cannot create " + dir + ": " + RenderCommand.describe(e), 1);
+        }
+        ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+        ObjectNode metrics = json.createObjectNode();
+        metrics.put("mesh", project.meshSource());
+        metrics.put("texture", project.textureSource());
+        metrics.put("variant", a.has("direct") ? "direct" : "barycentric");
+        metrics.put("vertices", mesh.vertexCount());
+        metrics.put("triangles", mesh.triangleCount());
+        metrics.put("correspondences", project.correspondences().size());
+        MappingSession s = new MappingSession(project, mesh, texture.width(), texture.height());
+        if (a.has("direct")) s.variant(MappingSession.Variant.DIRECT);
+        try {
+            s.solve();
+        } catch (IllegalArgumentException e) {
+            throw new CliException(a.get("project", "default project") + ": cannot map: " + e.getMessage(), 2);
+        }
+        metrics.put("regionTriangles", s.regionTriangleCount());
+        metrics.put("controls", s.controlIds().length);
+        metrics.put("ignoredCorrespondences", s.ignoredCorrespondences().size());
+        boolean gl = true;
+        try {
+            Png.write(texture, dir.resolve("texture.png"));
+            MeshIO.writeObj(mesh, dir.resolve("head.obj"), "texture.png");
+            metrics.set("withoutTemplates", qualityJson(json, s));
+            metrics.set("timingsMs", timings(json, s));
+            Png.write(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
+            gl = renders(mesh, texture, size, dir, "", err);
+            if (!a.has("no-templates")) {
+                s.fitTemplates();
+                Map<String, double[]> target = s.textureTemplateParameters();
+                ObjectNode tj = json.createObjectNode();
+                for (String name : s.templateNames()) {
+                    double[] p = target.get(name);
+                    List<String> names = s.templateParameterNames(name);
+                    TemplateSettings stored = project.template(name).orElse(null);
+                    if (stored != null) for (Map.Entry<String, Double> e : stored.parameters().entrySet()) p[index(names, name, e.getKey())] = e.getValue();
+                    Map<String, Double> o = overrides.remove(name);
+                    if (o != null) for (Map.Entry<String, Double> e : o.entrySet()) p[index(names, name, e.getKey())] = e.getValue();
+                    ObjectNode one = tj.putObject(name);
+                    double[] fitted = s.fittedTemplateParameters(name);
+                    for (int i = 0; i < names.size(); i++) {
+                        one.putObject(names.get(i)).put("fitted", fitted[i]).put("applied", p[i]);
+                    }
+                    one.put("fitRmsDistance", s.templateFit(name).rmsDistance());
+                    s.setTemplateParameters(name, p);
+                }
+                if (!overrides.isEmpty()) throw new CliException("--template: no template '" + overrides.keySet().iterator().next() + "' (templates: " + s.templateNames() + ")");
+                s.endDrag();
+                metrics.set("templates", tj);
+                metrics.set("withTemplates", qualityJson(json, s));
+                metrics.set("templateTimingsMs", timings(json, s));
+                MeshIO.writeObj(mesh, dir.resolve("head-templates.obj"), "texture.png");
+                Png.write(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
+                if (gl) renders(mesh, texture, size, dir, "templates-", err);
+            }
+            metrics.put("rendered", gl);
+            json.writeValue(dir.resolve("metrics.json").toFile(), metrics);
+        } catch (IOException e) {
+            throw new CliException("cannot write into " + dir + ": " + RenderCommand.describe(e), 1);
+        }
+        MappingQuality q = s.quality();
+        out.println("mapped " + mesh.vertexCount() + " vertices into " + dir + ": " + q.summary());
+        return 0;
+    }
+
+    private static int index(List<String> names, String template, String param) throws CliException {
+        int i = names.indexOf(param);
+        if (i < 0) throw new CliException("template " + template + " has no parameter '" + param + "' (it has " + names + ")");
+        return i;
+    }
+
+    static Map<String, Map<String, Double>> overrides(String list) throws CliException {
+        Map<String, Map<String, Double>> out = new LinkedHashMap<>();
+        if (list.isBlank()) return out;
+        for (String item : list.split(",")) {
+            String t = item.trim();
+            int dot = t.indexOf('.'), eq = t.indexOf('=');
+            if (dot <= 0 || eq < dot + 2) throw new CliException("--template: expected NAME.PARAM=VALUE, got '" + t + "'");
+            double v;
+            try {
+                v = Double.parseDouble(t.substring(eq + 1).trim());
+            } catch (NumberFormatException e) {
+                throw new CliException("--template: '" + t.substring(eq + 1).trim() + "' is not a number (in '" + t + "')");
+            }
+            if (!Double.isFinite(v)) throw new CliException("--template: value must be finite, got '" + t + "'");
+            out.computeIfAbsent(t.substring(0, dot), k -> new LinkedHashMap<>()).put(t.substring(dot + 1, eq).trim(), v);
+        }
+        return out;
+    }
+
+    private static ObjectNode qualityJson(ObjectMapper json, MappingSession s) {
+        ObjectNode n = json.createObjectNode();
+        put(n.putObject("wholeHead"), s.quality());
+        put(n.putObject("face"), s.faceQuality());
+        return n;
+    }
+
+    private static void put(ObjectNode n, MappingQuality q) {
+        n.put("featureErrorMeanPx", q.featureErrorMeanPx());
+        n.put("featureErrorMaxPx", q.featureErrorMaxPx());
+        n.put("flippedTriangles", q.flippedTriangles());
+        n.put("degenerateTriangles", q.degenerateTriangles());
+        n.put("stretchL2", q.stretchL2());
+        n.put("stretchLInf", q.stretchLInf());
+        n.put("angleDistortionMean", q.angleDistortionMean());
+        n.put("angleDistortionMax", q.angleDistortionMax());
+    }
+
+    private static ObjectNode timings(ObjectMapper json, MappingSession s) {
+        ObjectNode n = json.createObjectNode();
+        s.timingsNanos().forEach((k, v) -> n.put(k.name().toLowerCase(Locale.ROOT), v / 1e6));
+        return n;
+    }
+
+    private static boolean renders(Mesh mesh, RgbImage texture, int[] size, Path dir, String prefix, PrintStream err) throws IOException {
+        Map<Camera.Preset, String> views = new LinkedHashMap<>();
+        views.put(Camera.Preset.FRONT, "front");
+        views.put(Camera.Preset.LEFT_SIDE, "side");
+        views.put(Camera.Preset.THREE_QUARTER, "three-quarter");
+        try {
+            for (Map.Entry<Camera.Preset, String> v : views.entrySet()) {
+                Camera camera = Camera.of(v.getKey(), Bounds.of(mesh));
+                RgbImage img = OffscreenRenderer.render(mesh, texture, camera, SceneRenderer.Mode.TEXTURED, false, size[0], size[1]);
+                Png.write(img, dir.resolve(prefix + v.getValue() + ".png"));
+            }
+            return true;
+        } catch (GlUnavailableException e) {
+            err.println("facefit map: no OpenGL (" + e.getMessage() + "); renders skipped, OBJ and metrics written");
+            return false;
+        }
+    }
+
+    private static Mesh loadMesh(Project p) throws CliException {
+        if (p.meshSource().equals(Project.EMBEDDED_HEAD)) return EmbeddedData.genericHead();
+        try {
+            return MeshIO.read(p.resolve(p.meshSource()));
+        } catch (IOException e) {
+            throw new CliException(RenderCommand.describe(e), 2);
+        }
+    }
+
+    private static RgbImage loadTexture(Project p) throws CliException {
+        if (p.textureSource().equals(Project.EMBEDDED_PORTRAIT)) {
+            try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+                return Png.read(in, EmbeddedData.PHOTO_PNG);
+            } catch (IOException e) {
+                throw new IllegalStateException("embedded photo unreadable: " + e.getMessage(), e);
+            }
+        }
+        try {
+            return ImageFiles.read(p.resolve(p.textureSource()));
+        } catch (IOException e) {
+            throw new CliException(RenderCommand.describe(e), 2);
+        }
+    }
+}
