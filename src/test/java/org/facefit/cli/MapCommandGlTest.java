@@ -1,0 +1,46 @@
+package org.facefit.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.facefit.imaging.Png;
+import org.facefit.imaging.RgbImage;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+@Tag("gl")
+class MapCommandGlTest {
+    static final double MAX_FEATURE_ERROR_PX = 0.5;
+    /** A render shows the head: at least this fraction of pixels differ from the top-left (background) pixel. */
+    static final double MIN_HEAD_FRACTION = 0.05;
+
+    @Test
+    void mapsTheDefaultProjectEndToEnd(@TempDir Path dir) throws Exception {
+        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+        int code = Main.run(new String[] {"map", "--out", dir.toString(), "--size", "200x200"}, new PrintStream(out), new PrintStream(err));
+        assertEquals(0, code, err.toString());
+        for (String f : new String[] {"head.obj", "head.mtl", "head-templates.obj", "texture.png", "uv.png", "uv-templates.png", "metrics.json"}) {
+            assertTrue(Files.size(dir.resolve(f)) > 0, f);
+        }
+        JsonNode m = new ObjectMapper().readTree(dir.resolve("metrics.json").toFile());
+        for (String k : new String[] {"withoutTemplates", "withTemplates"}) {
+            JsonNode q = m.get(k).get("wholeHead");
+            assertTrue(q.get("featureErrorMaxPx").asDouble() < MAX_FEATURE_ERROR_PX, k);
+            assertEquals(0, q.get("degenerateTriangles").asInt(), k);
+        }
+        assertTrue(m.get("rendered").asBoolean());
+        for (String v : new String[] {"front", "side", "three-quarter", "templates-front", "templates-side", "templates-three-quarter"}) {
+            RgbImage img = Png.read(dir.resolve(v + ".png"));
+            int bg = img.get(0, 0), differ = 0;
+            for (int y = 0; y < img.height(); y++) for (int x = 0; x < img.width(); x++) if (img.get(x, y) != bg) differ++;
+            assertTrue(differ > MIN_HEAD_FRACTION * img.width() * img.height(), v + ": " + differ + " head pixels");
+        }
+    }
+}
