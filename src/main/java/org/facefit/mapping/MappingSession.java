@@ -113,10 +113,12 @@ public final class MappingSession {
     private BarycentricMapper mapper;
     private DirectMapper direct;
     private RestOfHead rest;
+    private double[] rowFlat;        // flat positions each row of M was computed at
+    private boolean mapExact = true;
+    private int lastDragRows;
+    /** A drag step recomputes a row of M when its vertex moved more than this in the flattening (unit-diameter disc). */
+    public static final double DRAG_FLAT_TOLERANCE = 1e-4;
     private double[] controls = new double[0];     // #controls by 2 UVs
-    private double[] flatControls;                 // controls the flattening border was pinned at
-    /** Flatten with the border on the texture contour (true) or on a circle (false). */
-    static boolean FLATTEN_ON_TEXTURE_BORDER = false;
     private double[] uv;
     private boolean solved;
     private boolean dragging;
@@ -199,7 +201,6 @@ public final class MappingSession {
         long t0 = System.nanoTime();
         contours.clear();
         ignored.clear();
-        flatControls = null;
         FeatureContour.Name regionName = project.mapping().region();
         FeatureContour border = project.contour(regionName).orElseThrow(() ->
                 new IllegalArgumentException("the project has no " + regionName + " contour (the mapped region's border)"));
@@ -258,6 +259,8 @@ public final class MappingSession {
         direct = null;
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
         else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering);
+        rowFlat = flatUV.clone();
+        mapExact = true;
         long t4 = System.nanoTime();
         time(Stage.LINEAR_MAP, t3, t4);
 
@@ -267,15 +270,9 @@ public final class MappingSession {
         solved = false;
     }
 
-    /**
-     * Where the flattening pins the outer border: with {@link #FLATTEN_ON_TEXTURE_BORDER} on the texture
-     * border contour at the controls of the precompute (a fixed shape, so the domain keeps the photo's
-     * proportions; the map stays linear in the controls because M is built once), else on a circle.
-     */
+    /** The outer border on a circle of radius ½ about (½, ½), by chord length (convex: Floater's embedding condition). */
     private double[] borderPositions() {
-        if (!FLATTEN_ON_TEXTURE_BORDER) return BoundaryMapping.toCircle(mesh.positions(), outer, 0.5, 0.5, 0.5);
-        double[] all = interpolation.apply(flatControls == null ? (flatControls = controls.clone()) : flatControls);
-        return Arrays.copyOf(all, 2 * outer.length);
+        return BoundaryMapping.toCircle(mesh.positions(), outer, 0.5, 0.5, 0.5);
     }
 
     private ContourData contourData(FeatureContour fc) {
@@ -632,13 +629,38 @@ public final class MappingSession {
         interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
         circle = borderPositions();
         flattener.solve(circle, flatUV);
-        if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
+        if (variant == Variant.BARYCENTRIC) updateMapRows();
         else { direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering); }
         if (rest != null) rest.updateGeometry(p);
         long t2 = System.nanoTime();
         time(Stage.REFLATTEN, t1, t2);
         remap(Stage.REMAP);
         time(Stage.REMAP, t2, System.nanoTime());
+    }
+
+    /**
+     * During a drag only the rows of M whose vertex moved in the flattening by more than
+     * {@link #DRAG_FLAT_TOLERANCE} since its row was computed (and the contour vertices' rows) are
+     * recomputed; {@link #endDrag()} rebuilds M exactly.
+     */
+    private void updateMapRows() {
+        int[] rv = region.vertices();
+        boolean[] onPoly = new boolean[mesh.vertexCount()];
+        for (int[] l : polygons) for (int v : l) onPoly[v] = true;
+        int[] rows = new int[rv.length];
+        int n = 0;
+        double tol2 = DRAG_FLAT_TOLERANCE * DRAG_FLAT_TOLERANCE;
+        for (int v : rv) {
+            double du = flatUV[2 * v] - rowFlat[2 * v], dv = flatUV[2 * v + 1] - rowFlat[2 * v + 1];
+            if (onPoly[v] || du * du + dv * dv > tol2) {
+                rows[n++] = v;
+                rowFlat[2 * v] = flatUV[2 * v];
+                rowFlat[2 * v + 1] = flatUV[2 * v + 1];
+            }
+        }
+        lastDragRows = n;
+        mapper.updateRows(flatUV, polygons, interpolation, Arrays.copyOf(rows, n));
+        mapExact = false;
     }
 
     private List<int[]> featureIndexLists() {
@@ -653,10 +675,19 @@ public final class MappingSession {
         long t0 = System.nanoTime();
         flattener.commit();
         if (rest != null) rest.commit();
+        if (!mapExact && mapper != null) {
+            mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
+            rowFlat = flatUV.clone();
+            mapExact = true;
+            remap(Stage.REMAP);
+        }
         dragging = false;
         time(Stage.END_DRAG, t0, System.nanoTime());
         fire(Stage.END_DRAG);
     }
+
+    /** Rows of M recomputed by the last drag step. */
+    public int lastDragRowCount() { return lastDragRows; }
 
     /** Whether a drag step happened since the last {@link #endDrag()}. */
     public boolean isDragging() { return dragging; }

@@ -43,11 +43,16 @@ public final class BarycentricMapper {
      * @param interpolation texture polygon as a function of the control points
      */
     public static BarycentricMapper precompute(double[] flatUV, MeshRegion region, List<int[]> polygons, ContourInterpolation interpolation) {
+        return precompute(flatUV, polygons, interpolation, region.vertices(), region.meshVertexCount(), region.vertices());
+    }
+
+    /** M for the rows of {@code rowVertices} (sorted, a subset of the sorted {@code regionVertices}). */
+    private static BarycentricMapper precompute(double[] flatUV, List<int[]> polygons, ContourInterpolation interpolation,
+                                                int[] regionVertices, int nv, int[] rowVertices) {
         int total = 0;
         for (int[] p : polygons) total += p.length;
         if (total != interpolation.polygonVertexCount()) throw new IllegalArgumentException(total + " polygon vertices but the interpolation has " + interpolation.polygonVertexCount());
-        int nv = region.meshVertexCount();
-        int[] verts = region.vertices();
+        int[] verts = rowVertices;
         int c = interpolation.controlCount();
         // polygon positions in the flat domain, loops oriented so the domain lies to their left:
         // the outer one (largest area) counter-clockwise, the holes clockwise
@@ -62,7 +67,7 @@ public final class BarycentricMapper {
             poly[l] = new double[2 * loop.length];
             polyRow[l] = new int[loop.length];
             for (int k = 0; k < loop.length; k++) {
-                if (!region.contains(loop[k])) throw new IllegalArgumentException("polygon vertex " + loop[k] + " is not in the region");
+                if (Arrays.binarySearch(regionVertices, loop[k]) < 0) throw new IllegalArgumentException("polygon vertex " + loop[k] + " is not in the region");
                 poly[l][2 * k] = flatUV[2 * loop[k]];
                 poly[l][2 * k + 1] = flatUV[2 * loop[k] + 1];
                 polyRow[l][k] = base + k;
@@ -174,6 +179,23 @@ public final class BarycentricMapper {
             int vert = vertices[r];
             uv[2 * vert] += c * du;
             uv[2 * vert + 1] += c * dv;
+        }
+    }
+
+    /**
+     * Recomputes the rows of M of the given region vertices for a new flattening and interpolation
+     * (same region, polygons and controls as at {@link #precompute}); other rows are kept. For
+     * interactive drags where only part of the flattening moved; {@link #precompute} again for the
+     * exact map. Call {@link #map} afterwards.
+     */
+    public void updateRows(double[] flatUV, List<int[]> polygons, ContourInterpolation interpolation, int[] rowVertices) {
+        if (interpolation.controlCount() != controls) throw new IllegalArgumentException(interpolation.controlCount() + " controls, precomputed with " + controls);
+        BarycentricMapper fresh = precompute(flatUV, polygons, interpolation, vertices, meshVertices, rowVertices);
+        int n = vertices.length, nr = fresh.vertices.length;
+        for (int i = 0; i < nr; i++) {
+            int r = Arrays.binarySearch(vertices, fresh.vertices[i]);
+            if (r < 0) throw new IllegalArgumentException("vertex " + fresh.vertices[i] + " is not in the region");
+            for (int k = 0; k < controls; k++) m[k * n + r] = fresh.m[k * nr + i];
         }
     }
 

@@ -102,4 +102,30 @@ class MappingSessionTest {
         double[] back = s.uvs();
         for (int i = 0; i < uv.length; i++) assertEquals(uv[i], back[i], TOL_REVERT_UV, "uv " + i);
     }
+
+    /** A drag step recomputes only the rows of M whose flat position moved (DRAG_FLAT_TOLERANCE); its UVs
+     *  stay within half a texture pixel of the exact map that endDrag rebuilds. */
+    static final double TOL_DRAG_APPROX_PX = 0.5;
+
+    @Test
+    void dragStepIsCloseToTheExactMapAndEndDragMakesItExact() {
+        MappingSession s = session();
+        s.solve();
+        s.fitTemplates();
+        double[] q = s.templateParameters(MappingSession.MOUTH);
+        q[0] *= 1.05;
+        s.setTemplateParameters(MappingSession.MOUTH, q);
+        assertTrue(s.lastDragRowCount() < s.mesh().vertexCount());
+        double[] approx = s.uvs();
+        s.endDrag();
+        double[] exact = s.uvs();
+        Project p = Project.defaultProject();
+        double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).solve();
+        double worst = 0;
+        for (int i = 0; i < exact.length; i++) {
+            worst = Math.max(worst, Math.abs(approx[i] - exact[i]) * 512);
+            assertEquals(fresh[i], exact[i], TOL_REVERT_UV, "uv " + i + " after endDrag vs a fresh session on the deformed mesh");
+        }
+        assertTrue(worst < TOL_DRAG_APPROX_PX, "drag-step UVs off by " + worst + " px");
+    }
 }

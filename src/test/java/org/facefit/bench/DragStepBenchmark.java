@@ -1,0 +1,79 @@
+package org.facefit.bench;
+
+import java.util.EnumMap;
+import java.util.Map;
+import java.util.concurrent.TimeUnit;
+import org.facefit.data.EmbeddedData;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.Subdivision;
+import org.facefit.param.Parameterizer;
+import org.facefit.project.Project;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Level;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.TearDown;
+
+/**
+ * One mouth-template drag step of {@link MappingSession#setTemplateParameters} (deform by the
+ * Laplacian applier, re-flatten iteratively with the old LU as preconditioner, rebuild the linear map
+ * M, remap incl. the rest of the head), alternating between two parameter vectors (L ±2 %, w ±0.002 dm)
+ * as a drag would. The parts (the session's own System.nanoTime stage timings) are averaged over
+ * the measured steps and printed at tear-down.
+ */
+@State(Scope.Benchmark)
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.MILLISECONDS)
+public class DragStepBenchmark {
+    @Param({"0", "1", "2", "3"})
+    public int levels;
+
+    @Param({"MINIMUM_DEGREE", "NATURAL"})
+    public Parameterizer.OrderingKind ordering;
+
+    private MappingSession session;
+    private double[] a, b;
+    private boolean flip;
+    private final Map<MappingSession.Stage, Long> sums = new EnumMap<>(MappingSession.Stage.class);
+    private long steps;
+
+    @Setup(Level.Trial)
+    public void setUp() {
+        if (ordering == Parameterizer.OrderingKind.NATURAL && levels >= 3) {
+            throw new IllegalStateException("natural ordering at 208k vertices is skipped (LU fill gets silly)");
+        }
+        Mesh mesh = Subdivision.loop(EmbeddedData.genericHead(), levels);
+        session = new MappingSession(Project.defaultProject(), mesh, 512, 512).ordering(ordering);
+        session.solve();
+        session.fitTemplates();
+        a = session.templateParameters(MappingSession.MOUTH);
+        b = a.clone();
+        b[0] *= 1.02;
+        for (int i = 1; i < b.length; i++) b[i] += 0.002;
+    }
+
+    @Benchmark
+    public Object dragStep() {
+        flip = !flip;
+        session.setTemplateParameters(MappingSession.MOUTH, flip ? b : a);
+        Map<MappingSession.Stage, Long> t = session.timingsNanos();
+        for (MappingSession.Stage s : new MappingSession.Stage[] {MappingSession.Stage.DEFORM, MappingSession.Stage.REFLATTEN, MappingSession.Stage.REMAP, MappingSession.Stage.EXTEND, MappingSession.Stage.DRAG_STEP}) {
+            sums.merge(s, t.getOrDefault(s, 0L), Long::sum);
+        }
+        steps++;
+        return session;
+    }
+
+    @TearDown(Level.Trial)
+    public void report() {
+        StringBuilder sb = new StringBuilder("drag-step parts (mean ms over " + steps + " steps, levels=" + levels + ", " + ordering + "):");
+        sums.forEach((k, v) -> sb.append(' ').append(k.name().toLowerCase()).append('=').append(String.format("%.3f", v / 1e6 / steps)));
+        System.out.println(sb);
+    }
+}
