@@ -20,4 +20,6 @@ final class FileKinds {
 
     static boolean isMesh(Path p) { return MESH.contains(extension(p)); }
     static boolean isImage(Path p) { return IMAGE.contains(extension(p)); }
+    /** A project file: {@code .facefit.json} or any {@code .json}. */
+    static boolean isProject(Path p) { return "json".equals(extension(p)); }
 }

@@ -21,13 +21,14 @@ final class FileMenu {
     FileMenu(MainWindow window) {
         this.window = window;
         menu.setMnemonic(KeyEvent.VK_F);
+        window.documentWindow().addItemsTo(menu);
         menu.add(item("Open mesh…", KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK, this::chooseMesh));
         menu.add(item("Open texture…", KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK, this::chooseTexture));
         menu.add(recentMenu);
         menu.addSeparator();
         menu.add(item("Export…", KeyEvent.VK_E, InputEvent.CTRL_DOWN_MASK, () -> new ExportDialog(window).show()));
         menu.addSeparator();
-        menu.add(item("Quit", KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK, window::dispose));
+        menu.add(item("Quit", KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK, window::requestClose));
         refreshRecent();
     }
 

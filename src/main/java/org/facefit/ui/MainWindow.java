@@ -28,6 +28,7 @@ public final class MainWindow extends JFrame {
     /** The open project; one per window, its content replaced by New/Open/Restore. */
     private final org.facefit.ui.doc.ProjectDocument document = new org.facefit.ui.doc.ProjectDocument(org.facefit.project.Project.empty());
     private final org.facefit.ui.doc.EditMenu editMenu = new org.facefit.ui.doc.EditMenu(document);
+    private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
     private String meshName = "no mesh";
     private String textureName = "no texture";
@@ -36,7 +37,6 @@ public final class MainWindow extends JFrame {
     public MainWindow(Theme theme) {
         super("FaceFit");
         this.theme = theme;
-        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
         JPanel content = new JPanel(new BorderLayout());
         content.setFocusable(true);
         // The canvas is heavyweight; keeping the focus on Swing lets the menu accelerators (1/2/3, W, S,
@@ -45,6 +45,7 @@ public final class MainWindow extends JFrame {
         content.add(view, BorderLayout.CENTER);
         content.add(status, BorderLayout.SOUTH);
         setContentPane(content);
+        documentWindow = new WindowDocument(this, document);
         fileMenu = new FileMenu(this);
         viewMenu = new ViewMenu(this);
         JMenuBar bar = new JMenuBar();
@@ -91,8 +92,8 @@ public final class MainWindow extends JFrame {
         if (view.mode() != ViewMode.TEXTURED) setMode(ViewMode.TEXTURED);
     }
 
-    private void updateTitle() {
-        setTitle("FaceFit — " + meshName);
+    void updateTitle() {
+        setTitle("FaceFit — " + document.displayName() + (document.isDirty() ? " (unsaved)" : "") + " — " + meshName);
     }
 
     /** Opens each file as a mesh or a texture by its extension. */
@@ -100,6 +101,7 @@ public final class MainWindow extends JFrame {
         for (Path f : files) {
             if (FileKinds.isMesh(f)) openMesh(f);
             else if (FileKinds.isImage(f)) openTexture(f);
+            else if (FileKinds.isProject(f)) documentWindow.files().open(f);
             else showError("Cannot open file", f + ": not a mesh (.obj, .ply) or an image (.png, .jpg, .jpeg, .bmp)");
         }
     }
@@ -151,6 +153,13 @@ public final class MainWindow extends JFrame {
     public GLView view() { return view; }
     public org.facefit.ui.doc.ProjectDocument document() { return document; }
     public org.facefit.ui.doc.EditMenu editMenu() { return editMenu; }
+    public org.facefit.ui.doc.DocumentFiles documentFiles() { return documentWindow.files(); }
+    WindowDocument documentWindow() { return documentWindow; }
+
+    /** Closes as the close box does: the unsaved-changes prompt first. */
+    public void requestClose() {
+        dispatchEvent(new java.awt.event.WindowEvent(this, java.awt.event.WindowEvent.WINDOW_CLOSING));
+    }
     StatusBar status() { return status; }
     RecentFiles recent() { return recent; }
     Theme theme() { return theme; }

@@ -180,7 +180,8 @@ public final class ProjectDocument {
     private String rebase(String source, Path folder) {
         if (Project.isEmbedded(source)) return source;
         Path p = Path.of(source);
-        if (p.isAbsolute()) return source;
+        // Untitled: a relative source has no folder yet; it will be relative to the new file.
+        if (p.isAbsolute() || project.baseDirectory() == null) return source;
         Path resolved = project.resolve(source).toAbsolutePath().normalize();
         if (folder.equals(project.baseDirectory())) return source;
         if (resolved.startsWith(folder)) return folder.relativize(resolved).toString().replace('\\', '/');
