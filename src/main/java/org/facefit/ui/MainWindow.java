@@ -54,6 +54,7 @@ public final class MainWindow extends JFrame {
         bar.add(viewMenu.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
+        editMenu.installExtraKeys(content);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
         drop.installOn(view);
