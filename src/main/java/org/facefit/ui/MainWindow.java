@@ -51,6 +51,7 @@ public final class MainWindow extends JFrame {
         JMenuBar bar = new JMenuBar();
         bar.add(fileMenu.menu());
         bar.add(editMenu.menu());
+        bar.add(new org.facefit.ui.scan.ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);

@@ -26,7 +26,7 @@ import org.facefit.ui.doc.ProjectDocument;
  * unsaved-changes prompt on close, autosave and crash recovery ({@link DocumentFiles}), and showing
  * a project's mesh and texture. Kept apart from {@link MainWindow} so that class stays small.
  */
-final class WindowDocument implements DocumentFiles.Host {
+final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.ScanMenu.Host {
     private final MainWindow window;
     private final DocumentFiles files;
 
@@ -50,6 +50,9 @@ final class WindowDocument implements DocumentFiles.Host {
     }
 
     DocumentFiles files() { return files; }
+
+    @Override
+    public ProjectDocument document() { return files.document(); }
 
     /** New project, Open project…, Save, Save As… at the top of the File menu. */
     void addItemsTo(JMenu menu) {

@@ -1,0 +1,130 @@
+package org.facefit.ui.scan;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import javax.swing.undo.AbstractUndoableEdit;
+import org.facefit.data.EmbeddedData;
+import org.facefit.fit.HeadScanFit;
+import org.facefit.fit.Icp;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.project.Project;
+import org.facefit.scanner.PointCloudFiles;
+import org.facefit.scanner.ScanAssembler;
+import org.facefit.scanner.ScanStore;
+import org.facefit.ui.doc.LongTask;
+import org.facefit.ui.doc.ProjectDocument;
+
+/**
+ * Fit head to scan: the project's head is scaled onto a scan folder's point cloud
+ * ({@link HeadScanFit}: landmarks or bounding boxes, then ICP — Umeyama 1991 for each similarity
+ * step), and applied to the project as one undoable edit: the mesh becomes the fitted head (written
+ * as {@code fitted-head.obj} in the scan folder) and the texture the scan's {@code face.png}.
+ */
+public final class ScanFit {
+    /** Millimetres per head unit (the head is in decimetres). */
+    public static final double UNIT_MM = 100;
+
+    /** The fit, ready to apply. */
+    public record Outcome(HeadScanFit.Result result, Path scanDir, Path fittedObj, Path faceTexture) {
+        /** Residuals and scales, one line each, for the operator. */
+        public String summary() {
+            double[] s = result.transform().scale();
+            return String.format("Start: %s; %d ICP iterations%nScale (width, height, depth): %.4f  %.4f  %.4f%n"
+                            + "Residuals: rms %.2f mm, median %.2f mm, max %.2f mm; %.0f %% of the vertices within the inlier distance",
+                    result.initialisation(), result.iterations(), s[0] / UNIT_MM, s[1] / UNIT_MM, s[2] / UNIT_MM,
+                    result.residuals().rms(), result.residuals().median(), result.residuals().max(), 100 * result.residuals().inlierFraction());
+        }
+    }
+
+    private ScanFit() {
+    }
+
+    /** The work (checks for Cancel between stages): assemble if needed, read the cloud and the head, fit. */
+    public static Outcome compute(Project project, Path scanDir, boolean anisotropic, LongTask.Progress progress) throws Exception {
+        progress.update(-1, "Reading the scan…");
+        Path ply = scanDir.resolve("points.ply");
+        if (!Files.exists(ply)) {
+            if (!ScanStore.exists(scanDir)) throw new IOException(scanDir + " holds no scan (no points.ply, no manifest.json)");
+            ScanStore store = ScanStore.open(scanDir);
+            if (store.missingSteps().length > 0) {
+                throw new IOException("the scan in " + scanDir + " is partial (" + store.completeCount() + " of " + store.steps() + " steps): resume it first");
+            }
+            ScanAssembler.writeAll(ScanAssembler.assemble(store), scanDir);
+        }
+        double[] points = PointCloudFiles.read(ply);
+        if (points.length < 30) throw new IOException(ply + " has only " + points.length / 3 + " points");
+        progress.check();
+        progress.update(-1, "Reading the head…");
+        Mesh head = Project.isEmbedded(project.meshSource()) ? EmbeddedData.genericHead() : MeshIO.read(project.resolve(project.meshSource()));
+        Map<String, double[]> landmarks = null;
+        Path lm = scanDir.resolve("landmarks.json");
+        if (Files.exists(lm) && head.vertexCount() == EmbeddedData.genericHead().vertexCount()) landmarks = readLandmarks(lm);
+        progress.check();
+        progress.update(-1, "Fitting (ICP)…");
+        HeadScanFit.Result r = HeadScanFit.fit(head, points, landmarks, anisotropic, Icp.Config.DEFAULT, UNIT_MM);
+        progress.check();
+        Path face = scanDir.resolve("face.png");
+        return new Outcome(r, scanDir, scanDir.resolve("fitted-head.obj"), Files.exists(face) ? face : null);
+    }
+
+    /** {"landmarks": {"name": [x, y, z], …}} in scan mm (as scanner-sim --landmarks-out writes). */
+    static Map<String, double[]> readLandmarks(Path file) throws IOException {
+        JsonNode root;
+        try {
+            root = new ObjectMapper().readTree(file.toFile());
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IOException(file + ": line " + e.getLocation().getLineNr() + ": " + e.getOriginalMessage());
+        }
+        JsonNode lm = root.has("landmarks") ? root.get("landmarks") : root;
+        Map<String, double[]> out = new LinkedHashMap<>();
+        for (Map.Entry<String, JsonNode> e : lm.properties()) {
+            JsonNode v = e.getValue();
+            if (!v.isArray() || v.size() != 3) throw new IOException(file + ": landmark \"" + e.getKey() + "\" must be [x, y, z]");
+            out.put(e.getKey(), new double[] {v.get(0).asDouble(), v.get(1).asDouble(), v.get(2).asDouble()});
+        }
+        return out;
+    }
+
+    /**
+     * Writes the fitted head and applies it to the document as one undoable edit ("Undo fit head to
+     * scan" brings back the previous mesh and texture). {@code reshow} shows the project's sources again.
+     */
+    public static void apply(Outcome o, ProjectDocument doc, Runnable reshow) throws IOException {
+        MeshIO.write(o.result().fitted(), o.fittedObj());
+        Project p = doc.project();
+        String oldMesh = p.meshSource(), oldTexture = p.textureSource();
+        String newMesh = o.fittedObj().toAbsolutePath().toString();
+        String newTexture = o.faceTexture() != null ? o.faceTexture().toAbsolutePath().toString() : oldTexture;
+        p.setMeshSource(newMesh);
+        p.setTextureSource(newTexture);
+        doc.postEdit(new AbstractUndoableEdit() {
+            @Override
+            public void undo() {
+                super.undo();
+                p.setMeshSource(oldMesh);
+                p.setTextureSource(oldTexture);
+                reshow.run();
+            }
+
+            @Override
+            public void redo() {
+                super.redo();
+                p.setMeshSource(newMesh);
+                p.setTextureSource(newTexture);
+                reshow.run();
+            }
+
+            @Override
+            public String getPresentationName() {
+                return "fit head to scan";
+            }
+        });
+        reshow.run();
+    }
+}
