@@ -57,10 +57,19 @@ class ScanDialogWindowTest {
             ScanDialog dialog = d[0];
             try {
                 TreeSet<Integer> seen = new TreeSet<>();
+                boolean midway = false;
+                Files.createDirectories(Path.of("target", "screenshots"));
                 long until = System.nanoTime() + TimeUnit.SECONDS.toNanos(WAIT_S);
                 while (System.nanoTime() < until) {
                     ScanController c = dialog.controller();
-                    if (c.preview() != null) seen.add(c.preview().filledCount());
+                    if (c.preview() != null) {
+                        int n = c.preview().filledCount();
+                        seen.add(n);
+                        if (!midway && n >= STEPS / 2 && n < STEPS) {
+                            midway = true;
+                            ImageIO.write(capture(dialog), "png", Path.of("target", "screenshots", "scan-dialog-midway.png").toFile());
+                        }
+                    }
                     if (c.awaitEnd(20, TimeUnit.MILLISECONDS)) break;
                 }
                 ScanController c = dialog.controller();
@@ -69,7 +78,6 @@ class ScanDialogWindowTest {
                 assertTrue(seen.stream().anyMatch(n -> n > 0 && n < STEPS), "the preview grew step by step: " + seen);
                 Thread.sleep(400); // the last repaint
                 BufferedImage shot = capture(dialog);
-                Files.createDirectories(Path.of("target", "screenshots"));
                 ImageIO.write(shot, "png", Path.of("target", "screenshots", "scan-dialog.png").toFile());
                 double filled = filledShare(dialog);
                 assertTrue(filled >= MIN_FILLED_SHARE, "on-screen texture preview filled: " + filled);
