@@ -10,6 +10,7 @@ import javax.swing.undo.CannotRedoException;
 import javax.swing.undo.CannotUndoException;
 import javax.swing.undo.UndoManager;
 import javax.swing.undo.UndoableEdit;
+import org.facefit.mapping.MappingSession;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
 
@@ -53,7 +54,7 @@ public final class ProjectDocument {
     private boolean savedStateLost;
     /** Counts every content change; the autosave compares it with the one it wrote. */
     private long revision;
-    private Object mappingSession;
+    private MappingSession mappingSession;
 
     /** A document on the given project, untitled and clean. */
     public ProjectDocument(Project project) {
@@ -197,15 +198,18 @@ public final class ProjectDocument {
         fire(Change.SAVED);
     }
 
-    /** The mapping session computed on this project (an {@code org.facefit.mapping.MappingSession}), or null. */
-    public Object mappingSession() { return mappingSession; }
+    /**
+     * The mapping session computed on this project (set by whoever precomputes it, e.g. the editors),
+     * or null; cleared when the project is replaced.
+     */
+    public MappingSession mappingSession() { return mappingSession; }
 
     /** The mapping session as {@code type}, if one is set and is of that type. */
     public <T> Optional<T> mappingSession(Class<T> type) {
         return type.isInstance(mappingSession) ? Optional.of(type.cast(mappingSession)) : Optional.empty();
     }
 
-    public void setMappingSession(Object session) { mappingSession = session; }
+    public void setMappingSession(MappingSession session) { mappingSession = session; }
 
     public void addListener(Listener l) { listeners.add(Objects.requireNonNull(l)); }
     public void removeListener(Listener l) { listeners.remove(l); }

@@ -98,7 +98,8 @@ class ProjectDocumentTest {
         doc.undo();
         doc.redo();
         doc.saveAs(dir.resolve("y.json"));
-        doc.setMappingSession("session");
+        doc.setMappingSession(new org.facefit.mapping.MappingSession(doc.project(), org.facefit.data.EmbeddedData.genericHead(), 512, 512));
+        assertTrue(doc.mappingSession(org.facefit.mapping.MappingSession.class).isPresent());
         doc.replace(Project.empty(), null, false);
         assertEquals(List.of(ProjectDocument.Change.EDITED, ProjectDocument.Change.EDITED, ProjectDocument.Change.EDITED,
                 ProjectDocument.Change.SAVED, ProjectDocument.Change.REPLACED), heard);
