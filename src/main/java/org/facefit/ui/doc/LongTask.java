@@ -45,6 +45,22 @@ public final class LongTask<T> {
 
         /** Whether Cancel was pressed (without throwing). */
         boolean cancelRequested();
+
+        /**
+         * Like {@link #check()} for callbacks that cannot throw checked exceptions, such as a
+         * {@code MappingSession.Listener}: {@code session.addListener(stage -> progress.checkUnchecked())}
+         * stops a precompute between its stages (the half-built session must then be dropped).
+         */
+        default void checkUnchecked() {
+            if (cancelRequested() || Thread.currentThread().isInterrupted()) throw new CancelledUnchecked();
+        }
+    }
+
+    /** Thrown by {@link Progress#checkUnchecked()} after Cancel. */
+    public static final class CancelledUnchecked extends RuntimeException {
+        public CancelledUnchecked() {
+            super("cancelled", null, false, false);
+        }
     }
 
     /** The work itself. */
@@ -223,7 +239,7 @@ public final class LongTask<T> {
                 }
             } catch (ExecutionException e) {
                 Throwable c = e.getCause();
-                if (c instanceof Cancelled || (cancelled && (c instanceof InterruptedException || c instanceof java.io.InterruptedIOException
+                if (c instanceof Cancelled || c instanceof CancelledUnchecked || (cancelled && (c instanceof InterruptedException || c instanceof java.io.InterruptedIOException
                         || c instanceof java.nio.channels.ClosedByInterruptException))) {
                     outcome = Outcome.CANCELLED;
                     message = title + ": cancelled";

@@ -44,6 +44,29 @@ class LongTaskTest {
     }
 
     @Test
+    void cancelStopsAMappingPrecomputeBetweenStages() throws Exception {
+        // The real mapping session on the default project; Cancel is pressed when the first stage is done.
+        java.util.List<org.facefit.mapping.MappingSession.Stage> stages = new java.util.concurrent.CopyOnWriteArrayList<>();
+        LongTask<?>[] self = new LongTask<?>[1];
+        LongTask<org.facefit.mapping.MappingSession> t = LongTask.<org.facefit.mapping.MappingSession>of(null, "Mapping", p -> {
+            org.facefit.mapping.MappingSession s = new org.facefit.mapping.MappingSession(org.facefit.project.Project.defaultProject(),
+                    org.facefit.data.EmbeddedData.genericHead(), 512, 512);
+            s.addListener(stage -> {
+                stages.add(stage);
+                self[0].cancel();
+                p.checkUnchecked();
+            });
+            s.precompute();
+            return s;
+        });
+        self[0] = t;
+        startOnEdt(t);
+        assertTrue(t.awaitEnd(WAIT_S, TimeUnit.SECONDS));
+        assertEquals(LongTask.Outcome.CANCELLED, t.outcome());
+        assertEquals(1, stages.size(), "no stage after the one where Cancel was pressed: " + stages);
+    }
+
+    @Test
     void cancelInterruptsBlockingWork() throws Exception {
         CountDownLatch running = new CountDownLatch(1);
         LongTask<String> t = startOnEdt(LongTask.<String>of(null, "Sleep", p -> {
