@@ -111,7 +111,7 @@ class DocumentFilesTest {
         assertFalse(edt(() -> f.open(bad)));
         assertEquals(1, host.errors.size());
         String m = host.errors.get(0);
-        assertTrue(m.contains("bad.facefit.json") && m.contains("4"), m);
+        assertTrue(m.contains("bad.facefit.json:5:1"), m);
         assertFalse(m.contains("\n") || m.contains("Exception") || m.contains("\tat "), m);
         assertTrue(f.document().isUntitled(), "the open document is unchanged");
     }
