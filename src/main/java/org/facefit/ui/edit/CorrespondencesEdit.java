@@ -15,6 +15,13 @@ public final class CorrespondencesEdit extends AbstractUndoableEdit {
         this.after = after;
     }
 
+    /** Not while slow mapping work runs in the background (it would race with the session). */
+    @Override
+    public boolean canUndo() { return super.canUndo() && !controller.isBusy(); }
+
+    @Override
+    public boolean canRedo() { return super.canRedo() && !controller.isBusy(); }
+
     @Override
     public void undo() {
         super.undo();

@@ -26,7 +26,7 @@ public final class DragTemplateState extends EditState {
     static final double MIN_HALF_WIDTH = 1e-3;
     private final String template, curve;
     private final double[] start;
-    private final double[] params;
+    private final double[] params, lastGood;
     private final int iL, iW, iH;
     /** Pixels per model unit along the frame's y and x axes on screen. */
     private final double syX, syY, sxX, sxY;
@@ -40,6 +40,7 @@ public final class DragTemplateState extends EditState {
         FeatureTemplate t = c.model().template(template);
         start = t.parameters();
         params = start.clone();
+        lastGood = start.clone();
         iL = t.parameterNames().indexOf("L");
         iW = t.parameterNames().indexOf("w_" + curve);
         iH = t.parameterNames().indexOf("h_" + curve);
@@ -88,7 +89,14 @@ public final class DragTemplateState extends EditState {
         } else {
             params[iW] += (dx * syX + dy * syY) / (syX * syX + syY * syY);
         }
-        controller.model().dragTemplate(template, params.clone());
+        try {
+            controller.model().dragTemplate(template, params.clone());
+            System.arraycopy(params, 0, lastGood, 0, params.length);
+        } catch (IllegalArgumentException e) {
+            // A shape the deformation refuses: stay at the last accepted one.
+            System.arraycopy(lastGood, 0, params, 0, params.length);
+            controller.report(e.getMessage());
+        }
         controller.changed();
     }
 

@@ -332,7 +332,13 @@ public final class EditController {
         if (before[k] == value) return;
         double[] after = before.clone();
         after[k] = value;
-        model.setTemplate(template, after);
+        try {
+            model.setTemplate(template, after);
+        } catch (IllegalArgumentException e) {
+            model.setTemplate(template, before);
+            report(e.getMessage());
+            return;
+        }
         post(new TemplateEdit("Change " + parameter, this, template, before, after));
     }
 

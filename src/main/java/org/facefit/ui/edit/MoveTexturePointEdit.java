@@ -16,6 +16,13 @@ public final class MoveTexturePointEdit extends AbstractUndoableEdit {
         this.after = after;
     }
 
+    /** Not while slow mapping work runs in the background (it would race with the session). */
+    @Override
+    public boolean canUndo() { return super.canUndo() && !controller.isBusy(); }
+
+    @Override
+    public boolean canRedo() { return super.canRedo() && !controller.isBusy(); }
+
     @Override
     public void undo() {
         super.undo();
