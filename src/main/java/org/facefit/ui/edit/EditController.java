@@ -54,7 +54,9 @@ public final class EditController {
         textureState = new PickTexturePointState(this);
         if (!model.templateNames().isEmpty()) {
             selectedTemplate = model.templateNames().get(0);
-            selectedCurve = model.template(selectedTemplate).curveNames().get(0);
+            List<String> curves = model.template(selectedTemplate).curveNames();
+            // middle1 bounds the mouth opening: the curve the mouth contour is bound to (MappingSession.fitTemplates).
+            selectedCurve = curves.contains("middle1") ? "middle1" : curves.get(0);
         }
     }
 

@@ -37,6 +37,7 @@ import org.junit.jupiter.api.Test;
  * target/screenshots/ (edit-before.png, edit-after-drag.png, edit-after-undo.png).
  */
 @Tag("window")
+@org.junit.jupiter.api.TestMethodOrder(org.junit.jupiter.api.MethodOrderer.OrderAnnotation.class)
 class EditWindowTest {
     /** Mean per-pixel change (|ΔR|+|ΔG|+|ΔB|, 0..765) over the mouth box that counts as "the picture changed". */
     static final double MIN_MEAN_CHANGE = 3;
@@ -77,6 +78,7 @@ class EditWindowTest {
     }
 
     @Test
+    @org.junit.jupiter.api.Order(1)
     void draggingAMouthCurveChangesTheParameterAndThePictureAndUndoRestoresBoth() throws Exception {
         EditController c = on(() -> window.editTools().controller());
         String mouth = MappingSession.MOUTH;
@@ -137,6 +139,56 @@ class EditWindowTest {
         double back = meanChange(before, undone);
         assertTrue(back < TOL_UNDO_MEAN_CHANGE, "after undo the picture is back: mean change " + back);
         assertEquals(0, on(() -> window.document().canUndo() ? 1 : 0), "nothing left to undo");
+    }
+
+    @Test
+    @org.junit.jupiter.api.Order(2)
+    void clickingTheHeadThenThePhotoAddsACorrespondenceAndCtrlZRemovesIt() throws Exception {
+        EditController c = on(() -> window.editTools().controller());
+        int n0 = on(() -> c.model().correspondences().size());
+        int next = on(() -> c.model().correspondences().nextId());
+        on(() -> {
+            window.editTools().setMode(EditMode.POINTS);
+            c.setActiveContour(null);
+            window.view().fit();
+            return null;
+        });
+        settle();
+        // A cheek point: left of the nose, below the eye.
+        Point o = on(() -> window.view().getLocationOnScreen());
+        int vx = on(() -> (int) (window.view().getWidth() * 0.42)), vy = on(() -> (int) (window.view().getHeight() * 0.55));
+        assertEquals(-1, (int) on(() -> c.meshPointAt(vx, vy)), "no feature point under the click");
+        click(o.x + vx, o.y + vy);
+        assertNotNull(on(c::pending), "the click on the head placed a pending mesh point");
+        TexturePanel tp = on(() -> window.editTools().texturePanel());
+        Point to = on(tp::getLocationOnScreen);
+        int tx = on(() -> tp.getWidth() / 3), ty = on(() -> tp.getHeight() / 2);
+        java.awt.geom.Point2D expected = on(() -> tp.toTexture(tx, ty));
+        click(to.x + tx, to.y + ty);
+        assertEquals(n0 + 1, (int) on(() -> c.model().correspondences().size()), "a correspondence was added");
+        org.facefit.correspond.Correspondence added = on(() -> c.model().correspondences().byId(next));
+        assertEquals(expected.getX(), added.texture().x(), 1e-9, "its texture end is where the photo was clicked");
+        assertEquals(expected.getY(), added.texture().y(), 1e-9);
+        assertEquals(next, (int) on(c::selectedId));
+        captureWindow("edit-points.png");
+
+        on(() -> { window.toFront(); window.requestFocus(); return null; });
+        robot.waitForIdle();
+        robot.keyPress(KeyEvent.VK_CONTROL);
+        robot.keyPress(KeyEvent.VK_Z);
+        robot.keyRelease(KeyEvent.VK_Z);
+        robot.keyRelease(KeyEvent.VK_CONTROL);
+        robot.waitForIdle();
+        assertEquals(n0, (int) on(() -> c.model().correspondences().size()), "Ctrl+Z removed it");
+        on(() -> { window.editTools().setMode(EditMode.VIEW); return null; });
+    }
+
+    static void click(int x, int y) {
+        robot.mouseMove(x, y);
+        robot.waitForIdle();
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
     }
 
     static final String MouthTemplate_MIDDLE1 = org.facefit.template.MouthTemplate.MIDDLE1;
