@@ -320,7 +320,12 @@ public final class EditController {
     public void deleteSelection() {
         if (selectedId < 0 || !model.correspondences().contains(selectedId)) return;
         Snapshot before = Snapshot.of(model);
-        model.removeCorrespondence(selectedId);
+        try {
+            model.removeCorrespondence(selectedId);
+        } catch (IllegalArgumentException e) {
+            report("Cannot delete point " + selectedId + ": " + e.getMessage());
+            return;
+        }
         selectedId = -1;
         post(new CorrespondencesEdit("Delete point", this, before, Snapshot.of(model)));
     }

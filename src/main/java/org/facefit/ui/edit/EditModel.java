@@ -38,6 +38,7 @@ public interface EditModel {
     /** Adds a correspondence at the end of the list and, if {@code contour} is not null, at {@code position} in that contour. */
     Correspondence addCorrespondence(SurfacePoint mesh, TexturePoint texture, String name, FeatureContour.Name contour, int position);
 
+    /** Removes a correspondence and its place in the contours; an IllegalArgumentException (one line) if a contour would become too small, nothing changed. */
     void removeCorrespondence(int id);
 
     /** Moves a texture end: the cheap remap (no re-flattening). */
@@ -52,6 +53,9 @@ public interface EditModel {
 
     /** Replaces all correspondences and contours (undo/redo) and re-runs the mapping. */
     void restore(List<Correspondence> correspondences, List<FeatureContour> contours);
+
+    /** Why the last change could not be mapped (the change itself was kept; undo it), or null. */
+    default String problem() { return null; }
 
     /** Names of the templates ("mouth", "left-eye", …). */
     List<String> templateNames();

@@ -51,7 +51,15 @@ public final class SessionEditModel implements EditModel {
     public Correspondence addCorrespondence(SurfacePoint mesh, TexturePoint texture, String name, FeatureContour.Name contour, int position) {
         Project p = session.project();
         if (contour != null && p.contour(contour).isPresent()) {
-            int id = session.addCorrespondence(contour, position, mesh, texture, name);
+            int id = p.correspondences().nextId();
+            try {
+                session.addCorrespondence(contour, position, mesh, texture, name);
+                problem = null;
+            } catch (IllegalArgumentException e) {
+                // Added to the project, but the mapping fails with it (e.g. a contour crossing itself): keep it, report.
+                if (!p.correspondences().contains(id)) throw e;
+                problem = e.getMessage();
+            }
             return p.correspondences().byId(id);
         }
         if (contour != null) {
@@ -110,7 +118,7 @@ public final class SessionEditModel implements EditModel {
         }
     }
 
-    /** Why the last change could not be mapped, or null. */
+    @Override
     public String problem() { return problem; }
 
     @Override

@@ -303,6 +303,26 @@ class EditControllerTest {
         assertTrue(EditFixture.maxDifference(uv0, f.model.uvs()) < TOL_UV_EXACT);
     }
 
+    @Test
+    void deletingAPointAClosedContourNeedsIsRefusedAndReported() {
+        EditFixture f = new EditFixture();
+        EditController c = f.controller;
+        FeatureContour eye = f.model.session().project().contour(FeatureContour.Name.LEFT_EYE).orElseThrow();
+        int n = f.model.correspondences().size();
+        // Delete down to three points; the next deletion would leave a closed contour with two.
+        for (int k = 0; k < eye.size() - 3; k++) {
+            c.select(eye.ids().get(k));
+            c.deleteSelection();
+        }
+        assertEquals(n - (eye.size() - 3), f.model.correspondences().size());
+        assertEquals(eye.size() - 3, f.undo.postedCount());
+        c.select(eye.ids().get(eye.size() - 1));
+        c.deleteSelection();
+        assertNotNull(c.lastProblem(), "the refusal is reported");
+        assertEquals(n - (eye.size() - 3), f.model.correspondences().size(), "nothing deleted");
+        assertEquals(eye.size() - 3, f.undo.postedCount(), "no edit for a refused delete");
+    }
+
     private static boolean inView(Vector3f s) {
         return s.x > 50 && s.x < EditFixture.SIZE - 50 && s.y > 50 && s.y < EditFixture.SIZE - 50;
     }
