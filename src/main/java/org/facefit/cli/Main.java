@@ -19,12 +19,13 @@ public final class Main {
     static List<Command> commands() {
         return List.of(
                 // subcommands are registered here, one line each
+                new InfoCommand(),
+                new RenderCommand(),
+                new MapCommand(),
                 new ScannerSimCommand(),
                 new ScanCommand(),
                 new ScanImportCommand(),
-                new FitScanCommand(),
-                new InfoCommand(),
-                new RenderCommand()
+                new FitScanCommand()
         );
     }
 
