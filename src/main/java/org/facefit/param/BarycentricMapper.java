@@ -316,20 +316,11 @@ public final class BarycentricMapper {
     }
 
     /**
-     * Recomputes the rows of M of the given region vertices for a new flattening and interpolation
-     * (same region, polygons and controls as at {@link #precompute}); other rows are kept. For
-     * interactive drags where only part of the flattening moved; {@link #precompute} again for the
-     * exact map. Call {@link #map} afterwards.
+     * As {@link #updateRows(int[], double[], ContourInterpolation)}, for callers that hold the
+     * polygons: they must be the ones given to {@link #precompute} (same loops, same order).
      */
     public void updateRows(double[] flatUV, List<int[]> polygons, ContourInterpolation interpolation, int[] rowVertices) {
-        if (interpolation.controlCount() != controls) throw new IllegalArgumentException(interpolation.controlCount() + " controls, precomputed with " + controls);
-        BarycentricMapper fresh = precompute(flatUV, polygons, interpolation, vertices, meshVertices, rowVertices);
-        int n = vertices.length, nr = fresh.vertices.length;
-        for (int i = 0; i < nr; i++) {
-            int r = Arrays.binarySearch(vertices, fresh.vertices[i]);
-            if (r < 0) throw new IllegalArgumentException("vertex " + fresh.vertices[i] + " is not in the region");
-            for (int k = 0; k < controls; k++) m[k * n + r] = fresh.m[k * nr + i];
-        }
+        updateRows(rowVertices, flatUV, interpolation);
     }
 
     /** Coefficient M(vertex, control); 0 for a vertex outside the region. */
