@@ -107,6 +107,8 @@ public final class FaceFitApp {
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
                 w.status().message("Default head and photo");
             }
+            // After the defaults are shown, so a restored project's mesh and texture stay on top.
+            w.documentFiles().offerRecovery();
         }));
         return w;
     }

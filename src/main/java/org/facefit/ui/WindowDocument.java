@@ -46,7 +46,6 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
         CompletableFuture.supplyAsync(Project::defaultProject).thenAccept(p -> SwingUtilities.invokeLater(() -> {
             if (doc.revision() == 0 && doc.isUntitled()) doc.replace(p, null, false);
         }));
-        SwingUtilities.invokeLater(files::offerRecovery);
     }
 
     DocumentFiles files() { return files; }
