@@ -45,7 +45,6 @@ public final class MainWindow extends JFrame {
         content.add(view, BorderLayout.CENTER);
         content.add(status, BorderLayout.SOUTH);
         setContentPane(content);
-        editMenu.installExtraKeys(content);
         documentWindow = new WindowDocument(this, document);
         fileMenu = new FileMenu(this);
         viewMenu = new ViewMenu(this);
@@ -56,6 +55,7 @@ public final class MainWindow extends JFrame {
         bar.add(viewMenu.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
+        editMenu.installExtraKeys(content);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
         drop.installOn(view);
