@@ -7,7 +7,9 @@ import javax.swing.SwingWorker;
 
 /**
  * Reads one file off the event thread, with the status bar showing progress, and hands the result
- * back on the event thread; a failure becomes a one-line dialog naming the file.
+ * back on the event thread; a failure becomes a one-line dialog naming the file. After a moment a
+ * small window offers Cancel ({@link org.facefit.ui.doc.ProgressDialog}): the readers cannot be stopped
+ * mid-file, so a cancelled read finishes in the background and its result is discarded.
  */
 final class BackgroundLoad<T> extends SwingWorker<T, Void> {
     /** A reader that may fail with any exception. */
@@ -19,6 +21,7 @@ final class BackgroundLoad<T> extends SwingWorker<T, Void> {
     private final Path file;
     private final Reader<T> reader;
     private final Consumer<T> done;
+    private org.facefit.ui.doc.ProgressDialog progress;
 
     private BackgroundLoad(MainWindow window, Path file, Reader<T> reader, Consumer<T> done) {
         this.window = window;
@@ -30,6 +33,7 @@ final class BackgroundLoad<T> extends SwingWorker<T, Void> {
     static <T> BackgroundLoad<T> start(MainWindow window, Path file, Reader<T> reader, Consumer<T> done) {
         BackgroundLoad<T> w = new BackgroundLoad<>(window, file, reader, done);
         window.status().startBusy("Opening " + file.getFileName() + "…");
+        w.progress = org.facefit.ui.doc.ProgressDialog.after(window, "Opening " + file.getFileName(), 700, () -> w.cancel(true));
         w.execute();
         return w;
     }
@@ -42,6 +46,11 @@ final class BackgroundLoad<T> extends SwingWorker<T, Void> {
     @Override
     protected void done() {
         window.status().endBusy();
+        progress.close();
+        if (isCancelled()) {
+            window.status().message("Opening " + file.getFileName() + " cancelled; what was read is discarded");
+            return;
+        }
         try {
             T result = get();
             done.accept(result);

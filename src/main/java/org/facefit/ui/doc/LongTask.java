@@ -1,23 +1,13 @@
 package org.facefit.ui.doc;
 
-import java.awt.BorderLayout;
 import java.awt.Component;
-import java.awt.Window;
 import java.util.List;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
-import javax.swing.BorderFactory;
-import javax.swing.JButton;
-import javax.swing.JDialog;
-import javax.swing.JLabel;
-import javax.swing.JPanel;
-import javax.swing.JProgressBar;
-import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
-import javax.swing.Timer;
 
 /**
  * Long work off the event thread (loading a big mesh, factoring at 200k vertices, mapping
@@ -91,10 +81,7 @@ public final class LongTask<T> {
     private volatile String message;
     private final CountDownLatch ended = new CountDownLatch(1);
     private Worker worker;
-    private JDialog dialog;
-    private final JProgressBar bar = new JProgressBar(0, 1000);
-    private final JLabel stage = new JLabel(" ");
-    private Timer dialogTimer;
+    private ProgressDialog dialog;
 
     private LongTask(Component owner, String title, Work<T> work) {
         this.owner = owner;
@@ -118,12 +105,7 @@ public final class LongTask<T> {
     /** Starts the work on a worker thread; call on the event thread. */
     public LongTask<T> start() {
         worker = new Worker();
-        bar.setIndeterminate(true);
-        if (dialogDelayMs >= 0 && !java.awt.GraphicsEnvironment.isHeadless()) {
-            dialogTimer = new Timer(dialogDelayMs, e -> showDialog());
-            dialogTimer.setRepeats(false);
-            dialogTimer.start();
-        }
+        dialog = ProgressDialog.after(owner, title, dialogDelayMs, this::cancel);
         worker.execute();
         return this;
     }
@@ -146,34 +128,7 @@ public final class LongTask<T> {
     }
 
     /** The progress dialog, once shown (tests). */
-    JDialog dialog() { return dialog; }
-
-    private void showDialog() {
-        if (outcome != Outcome.RUNNING) return;
-        Window w = owner == null ? null : SwingUtilities.getWindowAncestor(owner);
-        if (owner instanceof Window ow) w = ow;
-        dialog = new JDialog(w, title, java.awt.Dialog.ModalityType.MODELESS);
-        JPanel p = new JPanel(new BorderLayout(8, 8));
-        p.setBorder(BorderFactory.createEmptyBorder(12, 12, 12, 12));
-        p.add(stage, BorderLayout.NORTH);
-        bar.setPreferredSize(new java.awt.Dimension(320, 16));
-        p.add(bar, BorderLayout.CENTER);
-        JButton cancel = new JButton("Cancel");
-        cancel.setName("longtask.cancel");
-        cancel.addActionListener(e -> {
-            cancel.setEnabled(false);
-            stage.setText("Cancelling…");
-            cancel();
-        });
-        JPanel south = new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.RIGHT, 0, 0));
-        south.add(cancel);
-        p.add(south, BorderLayout.SOUTH);
-        dialog.setContentPane(p);
-        dialog.setDefaultCloseOperation(JDialog.DO_NOTHING_ON_CLOSE);
-        dialog.pack();
-        dialog.setLocationRelativeTo(w);
-        dialog.setVisible(true);
-    }
+    javax.swing.JDialog dialog() { return dialog == null ? null : dialog.dialog(); }
 
     private record Step(double fraction, String stage) {
     }
@@ -216,18 +171,12 @@ public final class LongTask<T> {
         @Override
         protected void process(List<Step> steps) {
             Step s = steps.get(steps.size() - 1);
-            if (s.fraction() < 0) bar.setIndeterminate(true);
-            else {
-                bar.setIndeterminate(false);
-                bar.setValue((int) Math.round(1000 * Math.min(1, s.fraction())));
-            }
-            if (s.stage() != null) stage.setText(s.stage());
+            dialog.update(s.fraction(), s.stage());
         }
 
         @Override
         protected void done() {
-            if (dialogTimer != null) dialogTimer.stop();
-            if (dialog != null) dialog.dispose();
+            dialog.close();
             try {
                 T result = get();
                 if (cancelled) {
