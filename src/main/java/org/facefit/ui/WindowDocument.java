@@ -39,6 +39,14 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
             public void windowClosing(WindowEvent e) {
                 if (files.requestClose()) window.dispose();
             }
+
+            @Override
+            public void windowClosed(WindowEvent e) {
+                // Closed without the prompt (dispose() from code): keep unsaved work in the recovery
+                // copy, and stop the timers so they do not keep the application alive.
+                files.autosave().saveNow();
+                files.autosave().stop();
+            }
         });
         doc.addListener((d, c) -> window.updateTitle());
         // The document starts as the embedded default project (what the window shows at start),

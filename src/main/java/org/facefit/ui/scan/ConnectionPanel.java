@@ -32,7 +32,12 @@ final class ConnectionPanel extends JPanel {
     private final JLabel ident = new JLabel("not identified");
 
     ConnectionPanel() {
-        super(new FlowLayout(FlowLayout.LEFT, 6, 2));
+        super(new java.awt.BorderLayout(0, 2));
+        JPanel row = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 2));
+        add(row, java.awt.BorderLayout.CENTER);
+        JPanel identRow = new JPanel(new FlowLayout(FlowLayout.LEFT, 8, 0));
+        identRow.add(ident);
+        add(identRow, java.awt.BorderLayout.SOUTH);
         port.setEditable(true);
         port.setName("scan.port");
         port.setPrototypeDisplayValue("/dev/ttyUSB0 — USB serial adapter xx");
@@ -44,15 +49,14 @@ final class ConnectionPanel extends JPanel {
         JButton refresh = new JButton("↻");
         refresh.setToolTipText("List the serial ports again");
         refresh.addActionListener(e -> refreshPorts());
-        add(new JLabel("Port"));
-        add(port);
-        add(refresh);
-        add(new JLabel("Baud"));
-        add(baud);
-        add(new JLabel("Framing"));
-        add(framing);
-        add(identify);
-        add(ident);
+        row.add(new JLabel("Port"));
+        row.add(port);
+        row.add(refresh);
+        row.add(new JLabel("Baud"));
+        row.add(baud);
+        row.add(new JLabel("Framing"));
+        row.add(framing);
+        row.add(identify);
         identify.addActionListener(e -> identify());
         refreshPorts();
         Preferences p = prefs();
@@ -152,4 +156,8 @@ final class ConnectionPanel extends JPanel {
     }
 
     String identText() { return ident.getText(); }
+
+    void showIdent(org.facefit.scanner.Messages.Ident id) {
+        ident.setText(id.model() + ", firmware " + id.firmware() + ", up to " + id.maxSteps() + " × " + id.maxRows());
+    }
 }

@@ -269,7 +269,11 @@ public final class ScanDialog extends JDialog {
         controller = new ScanController(link, config, job, new ScanController.Listener() {
             @Override
             public void status(String line) {
-                SwingUtilities.invokeLater(() -> status.setText(line));
+                SwingUtilities.invokeLater(() -> {
+                    status.setText(line);
+                    ScanController c = controller;
+                    if (c != null && c.ident() != null) connection.showIdent(c.ident());
+                });
             }
 
             @Override
