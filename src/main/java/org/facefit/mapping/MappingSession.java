@@ -74,7 +74,7 @@ public final class MappingSession {
 
     /** Stages whose durations {@link #timingsNanos()} reports (last run of each). */
     public enum Stage { CONTOURS, REGION, FLATTEN, LINEAR_MAP, EXTENSION_FACTOR, MAP, EXTEND, QUALITY,
-        FIT_TEMPLATES, DEFORM, REFLATTEN, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP }
+        FIT_TEMPLATES, DEFORM, REFLATTEN, FLAT_SOLVE, MAP_ROWS, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP }
 
     /** Told after each stage, with the stage just done. */
     public interface Listener { void stageDone(Stage stage); }
@@ -116,6 +116,7 @@ public final class MappingSession {
     private double[] rowFlat;        // flat positions each row of M was computed at
     private boolean mapExact = true;
     private int lastDragRows;
+    private boolean deformInsideFace;
     /** A drag step recomputes a row of M when its vertex moved more than this in the flattening (unit-diameter disc). */
     public static final double DRAG_FLAT_TOLERANCE = 1e-4;
     private double[] controls = new double[0];     // #controls by 2 UVs
@@ -135,6 +136,7 @@ public final class MappingSession {
         final TemplateApplier applier;
         final TemplateFitter.Result fit;
         final int[] corners;
+        boolean insideFace;   // the deformed region touches no vertex of the rest of the head
 
         TemplateSlot(FeatureTemplate live, Map<String, int[]> contour, TemplateApplier applier, TemplateFitter.Result fit, int[] corners) {
             this.corners = corners;
@@ -368,11 +370,17 @@ public final class MappingSession {
             any = true;
         }
         if (!any) return; // a correspondence that does not drive the mapping
+        boolean onBorder = false;
+        int borderControls = contours.get(0).contour.ids().size();
+        for (int k = 0; k < borderControls; k++) onBorder |= controlIds[k] == id;
+        boolean wasSolved = solved;
         if (mapper == null || !solved) {
             if (mapper != null) mapper.map(controls, uv);
             else direct.map(controls, uv);
         }
-        if (rest != null) rest.solve(uv);
+        // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
+        // head only on the border's UVs: re-extend only when a border point moved
+        if (rest != null && (onBorder || !wasSolved)) rest.solve(uv);
         writeMeshUVs();
         solved = true;
         time(Stage.TEXTURE_REMAP, t0, System.nanoTime());
@@ -493,7 +501,13 @@ public final class MappingSession {
         TemplateFitter.Result r = new TemplateFitter().fit(t, pts, point(a), point(b), OUT);
         RegionOfInterest roi = RegionOfInterest.geodesic(mesh, topo, TemplateApplier.contourVertices(contour), TEMPLATE_REGION_RADIUS * t.halfWidth());
         TemplateApplier ap = TemplateApplier.precompute(mesh, topo, t, contour, roi, org.facefit.deform.LaplacianDeformer.Weights.COTANGENT);
-        templates.put(name, new TemplateSlot(t, contour, ap, r, new int[] {a, b}));
+        TemplateSlot slot = new TemplateSlot(t, contour, ap, r, new int[] {a, b});
+        boolean inside = true;
+        boolean[] onBorder = new boolean[mesh.vertexCount()];
+        for (int v : outer) onBorder[v] = true;
+        for (int v : roi.vertices()) inside &= region.contains(v) && !onBorder[v];
+        slot.insideFace = inside;
+        templates.put(name, slot);
     }
 
     /**
@@ -613,6 +627,7 @@ public final class MappingSession {
         if (!solved) solve();
         long t0 = System.nanoTime();
         s.live.setParameters(params);
+        deformInsideFace = s.insideFace;
         s.applier.apply(s.live);
         long t1 = System.nanoTime();
         time(Stage.DEFORM, t0, t1);
@@ -629,14 +644,18 @@ public final class MappingSession {
         interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
         circle = borderPositions();
         flattener.solve(circle, flatUV);
+        long ts = System.nanoTime();
+        time(Stage.FLAT_SOLVE, t1, ts);
         if (variant == Variant.BARYCENTRIC) updateMapRows();
-        else { direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering); }
-        if (rest != null) rest.updateGeometry(p);
+        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering);
+        if (rest != null && !deformInsideFace) rest.updateGeometry(p);
         long t2 = System.nanoTime();
+        time(Stage.MAP_ROWS, ts, t2);
         time(Stage.REFLATTEN, t1, t2);
         remap(Stage.REMAP);
         time(Stage.REMAP, t2, System.nanoTime());
     }
+
 
     /**
      * During a drag only the rows of M whose vertex moved in the flattening by more than

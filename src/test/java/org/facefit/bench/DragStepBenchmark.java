@@ -41,7 +41,7 @@ public class DragStepBenchmark {
     private double[] a, b;
     private boolean flip;
     private final Map<MappingSession.Stage, Long> sums = new EnumMap<>(MappingSession.Stage.class);
-    private long steps;
+    private long steps, rows;
 
     @Setup(Level.Trial)
     public void setUp() {
@@ -63,10 +63,11 @@ public class DragStepBenchmark {
         flip = !flip;
         session.setTemplateParameters(MappingSession.MOUTH, flip ? b : a);
         Map<MappingSession.Stage, Long> t = session.timingsNanos();
-        for (MappingSession.Stage s : new MappingSession.Stage[] {MappingSession.Stage.DEFORM, MappingSession.Stage.REFLATTEN, MappingSession.Stage.REMAP, MappingSession.Stage.EXTEND, MappingSession.Stage.DRAG_STEP}) {
+        for (MappingSession.Stage s : new MappingSession.Stage[] {MappingSession.Stage.DEFORM, MappingSession.Stage.REFLATTEN, MappingSession.Stage.FLAT_SOLVE, MappingSession.Stage.MAP_ROWS, MappingSession.Stage.REMAP, MappingSession.Stage.EXTEND, MappingSession.Stage.DRAG_STEP}) {
             sums.merge(s, t.getOrDefault(s, 0L), Long::sum);
         }
         steps++;
+        rows += session.lastDragRowCount();
         return session;
     }
 
@@ -74,6 +75,7 @@ public class DragStepBenchmark {
     public void report() {
         StringBuilder sb = new StringBuilder("drag-step parts (mean ms over " + steps + " steps, levels=" + levels + ", " + ordering + "):");
         sums.forEach((k, v) -> sb.append(' ').append(k.name().toLowerCase()).append('=').append(String.format("%.3f", v / 1e6 / steps)));
+        sb.append(" rowsOfM=").append(steps == 0 ? 0 : rows / steps).append(" of ").append(session.regionTriangleCount()).append(" face triangles");
         System.out.println(sb);
     }
 }
