@@ -330,7 +330,7 @@ public final class MappingSession {
         else direct.map(controls, uv);
         long t1 = System.nanoTime();
         time(stage, t0, t1);
-        if (rest != null) rest.solve(uv);
+        if (rest != null && !(stage == Stage.REMAP && deformInsideFace && dragging)) rest.solve(uv);
         time(Stage.EXTEND, t1, System.nanoTime());
         writeMeshUVs();
         solved = true;

@@ -115,7 +115,8 @@ public final class BarycentricMapper {
         double prevTan = halfTan(poly, n - 1, 0, x, y);
         for (int k = 0; k < n; k++) {
             double t = halfTan(poly, k, (k + 1) % n, x, y);
-            double r = Math.hypot(poly[2 * k] - x, poly[2 * k + 1] - y);
+            double dx = poly[2 * k] - x, dy = poly[2 * k + 1] - y;
+            double r = Math.sqrt(dx * dx + dy * dy); // not Math.hypot: 5x slower, and no overflow at UV scale
             double wk = (prevTan + t) / r;
             w[rows[k]] = wk;
             sum += wk;
@@ -128,7 +129,7 @@ public final class BarycentricMapper {
         double ax = poly[2 * i] - x, ay = poly[2 * i + 1] - y, bx = poly[2 * j] - x, by = poly[2 * j + 1] - y;
         double cross = ax * by - ay * bx;
         double dot = ax * bx + ay * by;
-        return cross / (Math.hypot(ax, ay) * Math.hypot(bx, by) + dot);
+        return cross / (Math.sqrt((ax * ax + ay * ay) * (bx * bx + by * by)) + dot);
     }
 
     private static void reverse(double[] p) {
