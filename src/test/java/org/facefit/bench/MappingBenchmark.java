@@ -20,7 +20,7 @@ import org.openjdk.jmh.annotations.State;
 
 /**
  * The mapping of the default project on the generic head, Loop-subdivided {@code levels} times
- * (3,260 → 13k → 52k → 208k vertices; the project's vertex ids keep their meaning): precompute
+ * (3,260 → 12.9k → 51.4k → 205k vertices; the project's vertex ids keep their meaning): precompute
  * (contours, region, flattening + LU, linear map M, rest-of-head LU), solve (M·T + rest of head),
  * and a texture-point remap (rank-one update of the face UVs + rest-of-head back-substitution).
  * {@code ordering}: the flattening's fill-reducing ordering (NATURAL = none).
