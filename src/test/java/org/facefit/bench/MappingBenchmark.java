@@ -35,6 +35,10 @@ public class MappingBenchmark {
     @Param({"MINIMUM_DEGREE", "NATURAL"})
     public Parameterizer.OrderingKind ordering;
 
+    /** Which texture point the remap moves: a face-border point (the rest of the head is re-solved too) or a mouth point (face UVs only). */
+    @Param({"border", "mouth"})
+    public String point;
+
     private Mesh mesh;
     private MappingSession session;
     private int id;
@@ -49,7 +53,8 @@ public class MappingBenchmark {
         mesh = Subdivision.loop(EmbeddedData.genericHead(), levels);
         session = new MappingSession(Project.defaultProject(), mesh, 512, 512).ordering(ordering);
         session.solve();
-        Correspondence c = session.project().correspondences().byId(session.controlIds()[3]);
+        int borderPoints = session.project().contour(org.facefit.correspond.FeatureContour.Name.FACE_BORDER).orElseThrow().size();
+        Correspondence c = session.project().correspondences().byId(session.controlIds()[point.equals("border") ? 3 : borderPoints + 3]);
         id = c.id();
         x = c.texture().x();
         y = c.texture().y();
