@@ -20,7 +20,7 @@ import org.openjdk.jmh.annotations.State;
 
 /**
  * The mapping of the default project on the generic head, Loop-subdivided {@code levels} times
- * (3,260 → 13k → 52k → 208k vertices; the project's vertex ids keep their meaning): precompute
+ * (3,260 → 12.9k → 51.4k → 205k vertices; the project's vertex ids keep their meaning): precompute
  * (contours, region, flattening + LU, linear map M, rest-of-head LU), solve (M·T + rest of head),
  * and a texture-point remap (rank-one update of the face UVs + rest-of-head back-substitution).
  * {@code ordering}: the flattening's fill-reducing ordering (NATURAL = none).
@@ -34,6 +34,10 @@ public class MappingBenchmark {
 
     @Param({"MINIMUM_DEGREE", "NATURAL"})
     public Parameterizer.OrderingKind ordering;
+
+    /** Which texture point the remap moves: a face-border point (the rest of the head is re-solved too) or a mouth point (face UVs only). */
+    @Param({"border", "mouth"})
+    public String point;
 
     private Mesh mesh;
     private MappingSession session;
@@ -49,7 +53,8 @@ public class MappingBenchmark {
         mesh = Subdivision.loop(EmbeddedData.genericHead(), levels);
         session = new MappingSession(Project.defaultProject(), mesh, 512, 512).ordering(ordering);
         session.solve();
-        Correspondence c = session.project().correspondences().byId(session.controlIds()[3]);
+        int borderPoints = session.project().contour(org.facefit.correspond.FeatureContour.Name.FACE_BORDER).orElseThrow().size();
+        Correspondence c = session.project().correspondences().byId(session.controlIds()[point.equals("border") ? 3 : borderPoints + 3]);
         id = c.id();
         x = c.texture().x();
         y = c.texture().y();
