@@ -1,0 +1,81 @@
+package org.facefit.ui.teach;
+
+import java.util.List;
+
+import org.facefit.imaging.RgbImage;
+import org.facefit.quality.MappingQuality;
+
+/**
+ * Everything the teaching stepper shows, computed once from a project by {@link TeachPipeline}:
+ * immutable by convention (arrays are never handed out for writing; exporters only read them).
+ *
+ * @param positions        #V by 3 mesh positions
+ * @param triangles        #F by 3 mesh triangles
+ * @param texture          the texture image (pixels, y down)
+ * @param features         the correspondences that drive the mapping
+ * @param contours         the feature contours, in project order
+ * @param borderIndex      index in {@code contours} of the region border (FACE_BORDER)
+ * @param regionTriangles  mesh triangle ids of the flattened region (sorted)
+ * @param regionVertices   mesh vertex ids of the region (sorted)
+ * @param flatUV           #V by 2 flattened positions (valid on the region's vertices)
+ * @param uv               #V by 2 final UVs (v up), the region mapped, the rest of the head extended
+ * @param quality          quality of the mapping over the region's triangles
+ * @param weights          mean-value weights of the chosen vertex
+ * @param transfer         barycentric transfer of the chosen vertex
+ */
+public record TeachData(double[] positions, int[] triangles, RgbImage texture, List<Feature> features,
+                        List<Contour> contours, int borderIndex, int[] regionTriangles, int[] regionVertices,
+                        double[] flatUV, double[] uv, MappingQuality quality,
+                        VertexWeights weights, Transfer transfer) {
+
+    /** A feature point: correspondence id and name, its mesh vertex (3D) and texture point (px). */
+    public record Feature(int id, String name, int vertex, double x, double y, double z, double texX, double texY) {}
+
+    /**
+     * A feature contour.
+     *
+     * @param name         FACE_BORDER, MOUTH_INNER, …
+     * @param vertices     #C mesh vertex chain (closed)
+     * @param arcLength    #C cumulative 3D arc length at each chain vertex (0 at the first)
+     * @param texturePx    #C by 2 texture contour points in pixels, interpolated by arc length (§4.3)
+     * @param featureIndex indices into the chain of the feature points
+     */
+    public record Contour(String name, int[] vertices, double[] arcLength, double[] texturePx, int[] featureIndex) {
+        public int size() { return vertices.length; }
+    }
+
+    /**
+     * Mean value weights of one interior vertex (Floater 2003, Eq. 5.1):
+     * {@code w_ij = (tan(α_{j−1}/2) + tan(α_j/2)) / ‖v_j − v_i‖}, {@code λ_ij = w_ij / Σ_k w_ik}.
+     *
+     * @param vertex     the vertex i
+     * @param ring       its one-ring neighbours j, in fan order
+     * @param angles     α_j: 3D angle at i between ring[j] and ring[j+1] (radians)
+     * @param lengths    ‖v_j − v_i‖ in 3D
+     * @param w          unnormalised weights
+     * @param lambda     normalised weights, summing to 1
+     */
+    public record VertexWeights(int vertex, int[] ring, double[] angles, double[] lengths, double[] w, double[] lambda) {}
+
+    /**
+     * The barycentric transfer of one vertex (§4.3): its mean value coordinates μ_p with respect to
+     * the flattened polygon(s) applied to the texture polygon.
+     *
+     * @param vertex       the vertex
+     * @param flatPoint    its flattened position (x, y)
+     * @param flatPolygon  #P by 2 flattened polygon vertices (all loops, loop after loop)
+     * @param texPolygon   #P by 2 texture polygon vertices (UV, v up)
+     * @param polygonVertices #P mesh vertex ids of the polygon vertices
+     * @param loopStarts   index of the first vertex of each loop, plus #P at the end
+     * @param mu           #P mean value coordinates of the vertex w.r.t. the flattened polygon(s)
+     * @param uv           Σ_p μ_p · texPolygon_p (the vertex's texture coordinate)
+     */
+    public record Transfer(int vertex, double[] flatPoint, double[] flatPolygon, double[] texPolygon,
+                           int[] polygonVertices, int[] loopStarts, double[] mu, double[] uv) {
+        public int polygonSize() { return mu.length; }
+    }
+
+    public int vertexCount() { return positions.length / 3; }
+
+    public Contour border() { return contours.get(borderIndex); }
+}
