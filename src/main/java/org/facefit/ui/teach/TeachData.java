@@ -22,11 +22,41 @@ import org.facefit.quality.MappingQuality;
  * @param quality          quality of the mapping over the region's triangles
  * @param weights          mean-value weights of the chosen vertex
  * @param transfer         barycentric transfer of the chosen vertex
+ * @param templates        fitted templates (§4.4), possibly empty
+ * @param remap            one template parameter changed and the texture remapped (§4.5), or null without templates
  */
 public record TeachData(double[] positions, int[] triangles, RgbImage texture, List<Feature> features,
                         List<Contour> contours, int borderIndex, int[] regionTriangles, int[] regionVertices,
                         double[] flatUV, double[] uv, MappingQuality quality,
-                        VertexWeights weights, Transfer transfer) {
+                        VertexWeights weights, Transfer transfer, List<TemplateFit> templates, Remap remap) {
+
+    /**
+     * A fitted template.
+     *
+     * @param name       mouth, left-eye, right-eye
+     * @param parameters parameter names (L, w_curve, h_curve, …)
+     * @param values     fitted values, same order
+     * @param rms        RMS distance of the contour from the template (mesh units)
+     * @param max        largest such distance
+     * @param curves     the template's curves sampled by arc length, each #N by 3
+     */
+    public record TemplateFit(String name, List<String> parameters, double[] values, double rms, double max, List<double[]> curves) {}
+
+    /**
+     * One parameter change (a curve drag) and its remap.
+     *
+     * @param template       the template changed
+     * @param parameter      the parameter's name
+     * @param before         its fitted value
+     * @param after          the new value
+     * @param positionsAfter #V by 3 deformed positions
+     * @param uvAfter        #V by 2 UVs after the remap
+     * @param curvesAfter    the template's curves after the change
+     * @param qualityAfter   quality of the remapped face
+     */
+    public record Remap(String template, String parameter, double before, double after, double[] positionsAfter,
+                        double[] uvAfter, List<double[]> curvesAfter, MappingQuality qualityAfter) {}
+
 
     /** A feature point: correspondence id and name, its mesh vertex (3D) and texture point (px). */
     public record Feature(int id, String name, int vertex, double x, double y, double z, double texX, double texY) {}

@@ -5,41 +5,38 @@ import java.io.InputStream;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
+import java.util.HashMap;
+import java.util.Map;
 
-import org.facefit.correspond.ContourPath;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mapping.MappingSnapshot;
+import org.facefit.template.TemplateFitter;
+
 import org.facefit.correspond.Correspondence;
-import org.facefit.correspond.Correspondences;
-import org.facefit.correspond.FeatureContour;
-import org.facefit.correspond.TextureContour;
 import org.facefit.data.EmbeddedData;
 import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
 import org.facefit.mesh.Mesh;
-import org.facefit.mesh.MeshTopology;
 import org.facefit.mesh.io.MeshIO;
-import org.facefit.param.BarycentricMapper;
 import org.facefit.param.BoundaryMapping;
-import org.facefit.param.ContourInterpolation;
-import org.facefit.param.HeadExtension;
 import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
-import org.facefit.param.Parameterizer;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
-import org.facefit.quality.MappingQualityMeter;
 
 /**
- * Runs the mapping of the FaceFit paper §4.3 step by step on a project and keeps every
- * intermediate result as {@link TeachData}: feature points, contours interpolated by arc length,
- * the region flattened with mean value weights (Floater 2003) onto a circle, the barycentric
- * transfer of the flattened polygon to the texture polygon, the UVs and their quality.
+ * Runs the mapping of the FaceFit paper §4.3–4.5 on a project with a {@link MappingSession} and
+ * keeps every intermediate result as {@link TeachData}: feature points, contours interpolated by
+ * arc length, the region flattened with mean value weights (Floater 2003) onto a circle, the
+ * barycentric transfer of the flattened polygon to the texture polygon, the UVs and their quality,
+ * the fitted templates and one parameter change with its remap. The per-vertex explanations
+ * (one-ring angles and weights, mean value coordinates w.r.t. the polygons) are recomputed here from
+ * the formulas, independently of the library, and cross-checked against {@code param.MeanValueWeights}.
  *
  * <p>Headless: no AWT, no GL. Calling order: {@link #load(Project)} (reads mesh and image),
  * {@link #compute(Mesh, RgbImage, Project, int)} (or {@link #compute(Project)} for both).
  */
 public final class TeachPipeline {
-    /** Radius of the circle the region border is pinned to, in the unit square (centre 0.5, 0.5). */
-    public static final double FLAT_RADIUS = 0.5;
 
     private TeachPipeline() { }
 
@@ -73,83 +70,123 @@ public final class TeachPipeline {
      * @throws IllegalArgumentException if the project has no FACE_BORDER contour
      */
     public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex) {
-        MeshTopology topo = MeshTopology.of(mesh);
-        double[] pos = mesh.positions();
-        Correspondences corrs = project.correspondences();
+        return compute(mesh, texture, project, chosenVertex, DEFAULT_REMAP_FACTOR);
+    }
+
+    /** Relative change of the remap stage's parameter (the lower lip's w: 1 doubles its bend). */
+    public static final double DEFAULT_REMAP_FACTOR = 1.0;
+
+    /**
+     * Runs a {@link MappingSession} on a copy of the mesh, then derives the per-vertex explanations.
+     *
+     * @param remapFactor the remap stage multiplies one mouth parameter by {@code 1 + remapFactor}
+     */
+    public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex, double remapFactor) {
+        Mesh work = mesh.copy();
+        MappingSession session = new MappingSession(project, work, texture.width(), texture.height());
+        session.precompute();
+        session.solve();
+        MappingSnapshot snap = session.snapshot();
+        MappingQuality quality = session.faceQuality();
+        double[] pos = work.positions().clone();
+
+        Map<Integer, Correspondence> byId = new HashMap<>();
+        for (Correspondence c : project.correspondences().all()) byId.put(c.id(), c);
         List<TeachData.Feature> features = new ArrayList<>();
-        for (Correspondence c : corrs.all()) {
-            int v = c.mesh().nearestVertex(mesh);
-            features.add(new TeachData.Feature(c.id(), c.name() == null ? "" : c.name(), v,
-                    pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], c.texture().x(), c.texture().y()));
+        for (int k = 0; k < snap.featureIds().length; k++) {
+            int v = snap.featureVertices()[k];
+            Correspondence c = byId.get(snap.featureIds()[k]);
+            features.add(new TeachData.Feature(snap.featureIds()[k], c == null || c.name() == null ? "" : c.name(), v,
+                    pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], snap.featureTexturePx()[2 * k], snap.featureTexturePx()[2 * k + 1]));
         }
-        // (2) contours: mesh paths through the feature vertices, texture points by arc length
         List<TeachData.Contour> contours = new ArrayList<>();
-        List<ContourPath> paths = new ArrayList<>();
-        int border = -1;
-        for (FeatureContour fc : project.contours()) {
-            ContourPath path = ContourPath.of(mesh, topo, fc, corrs);
-            double[] tex = TextureContour.of(path).points(fc, corrs);
-            if (fc.name() == FeatureContour.Name.FACE_BORDER) border = contours.size();
-            double[] s = path.arcLengths();
-            contours.add(new TeachData.Contour(fc.name().name(), path.vertices(),
-                    java.util.Arrays.copyOf(s, path.size()), tex, path.featureIndices()));
-            paths.add(path);
+        for (MappingSnapshot.Contour c : snap.contours()) {
+            int[] vs = c.vertices();
+            double[] s = new double[vs.length];
+            for (int k = 1; k < vs.length; k++) s[k] = s[k - 1] + dist(pos, vs[k - 1], vs[k]);
+            contours.add(new TeachData.Contour(c.name(), vs, s, c.texturePx(), c.featureIndex()));
         }
-        if (border < 0) throw new IllegalArgumentException("the project has no FACE_BORDER contour to bound the mapped region");
-
-        // (3) region inside the border, flattened: border on a circle by chord length, interior by mean value weights
-        int[] borderLoop = contours.get(border).vertices();
-        int seed = seedTriangle(mesh, contours, border, borderLoop);
-        MeshRegion region = MeshRegion.floodFill(mesh, topo, List.of(borderLoop), seed);
-        double[] circle = BoundaryMapping.toCircle(pos, borderLoop, 0.5, 0.5, FLAT_RADIUS);
-        if (!sameDirection(region.outerLoop(pos), borderLoop)) {
-            for (int k = 0; k < borderLoop.length; k++) circle[2 * k] = 1 - circle[2 * k];
-        }
-        Parameterizer param = new Parameterizer();
-        param.precompute(pos, region, borderLoop);
-        double[] flat = new double[2 * mesh.vertexCount()];
-        param.solve(circle, flat);
-
-        // (5) polygons: border + inner contours inside the region, controls = feature points
+        int border = 0;
+        String regionName = project.mapping().region().name();
+        for (int c = 0; c < contours.size(); c++) if (contours.get(c).name().equals(regionName)) border = c;
+        MeshRegion region = MeshRegion.of(work, snap.regionTriangles());
+        // polygons of the barycentric transfer: the border and the contours inside the region (holes)
         List<int[]> loops = new ArrayList<>();
-        List<int[]> controls = new ArrayList<>();
-        List<TeachData.Contour> used = new ArrayList<>();
-        loops.add(borderLoop);
-        controls.add(contours.get(border).featureIndex());
-        used.add(contours.get(border));
+        List<double[]> texLoops = new ArrayList<>();
         for (int c = 0; c < contours.size(); c++) {
-            if (c == border || !allIn(region, contours.get(c).vertices()) || !project.mapping().interpolateContours()) continue;
-            loops.add(contours.get(c).vertices());
-            controls.add(contours.get(c).featureIndex());
-            used.add(contours.get(c));
+            TeachData.Contour tc = contours.get(c);
+            if (c != border && !allIn(region, tc.vertices())) continue;
+            if (c == border) { loops.add(0, tc.vertices()); texLoops.add(0, toUv(tc.texturePx(), texture)); }
+            else { loops.add(tc.vertices()); texLoops.add(toUv(tc.texturePx(), texture)); }
         }
-        ContourInterpolation interp = ContourInterpolation.chordLength(pos, loops, controls);
-        double[] ctrlUV = new double[2 * interp.controlCount()];
-        int k = 0;
-        for (TeachData.Contour c : used) {
-            for (int f : c.featureIndex()) {
-                ctrlUV[2 * k] = c.texturePx()[2 * f] / texture.width();
-                ctrlUV[2 * k + 1] = 1 - c.texturePx()[2 * f + 1] / texture.height();
-                k++;
-            }
-        }
-        BarycentricMapper mapper = BarycentricMapper.precompute(flat, region, loops, interp);
-        double[] regionUV = new double[2 * mesh.vertexCount()];
-        mapper.map(ctrlUV, regionUV);
-        double[] uv = HeadExtension.extend(mesh, region, regionUV);
-
-        // quality over the region, features = polygon control vertices
-        int[] fv = new int[interp.controlCount()];
-        k = 0;
-        for (TeachData.Contour c : used) for (int f : c.featureIndex()) fv[k++] = c.vertices()[f];
-        MappingQuality q = MappingQualityMeter.measure(pos, region.triangles(), uv, fv, ctrlUV, texture.width(), texture.height());
-
+        double[] texPolygon = concat(texLoops);
+        double[] flat = snap.flatUV();
         int v = chosenVertex >= 0 ? chosenVertex : centralVertex(region, loops, flat);
         TeachData.VertexWeights w = weightsOf(pos, region, v);
-        double[] texPolygon = interp.apply(ctrlUV);
         TeachData.Transfer tr = transferOf(v, flat, loops, texPolygon);
-        return new TeachData(pos.clone(), mesh.triangles().clone(), texture, List.copyOf(features), List.copyOf(contours),
-                border, region.triangleIds(), region.vertices(), flat, uv, q, w, tr);
+
+        // (8) templates, (9) one parameter changed and remapped
+        List<TeachData.TemplateFit> fits = new ArrayList<>();
+        TeachData.Remap remap = null;
+        try {
+            session.fitTemplates();
+        } catch (IllegalArgumentException e) {
+            // no template for this project's contours: stages 8 and 9 say so
+        }
+        MappingSnapshot fitted = session.snapshot();
+        for (String name : session.templateNames()) {
+            TemplateFitter.Result r = session.templateFit(name);
+            fits.add(new TeachData.TemplateFit(name, session.templateParameterNames(name), session.templateParameters(name),
+                    r.rmsDistance(), r.maxDistance(), fitted.templates().get(name)));
+        }
+        String target = session.templateNames().contains(MappingSession.MOUTH) ? MappingSession.MOUTH
+                : session.templateNames().isEmpty() ? null : session.templateNames().get(0);
+        if (target != null) {
+            List<String> names = session.templateParameterNames(target);
+            double[] p = session.templateParameters(target);
+            int pi = remapParameter(names, p);
+            double before = p[pi];
+            p[pi] = before * (1 + remapFactor);
+            session.setTemplateParameters(target, p);
+            session.endDrag();
+            MappingSnapshot after = session.snapshot();
+            remap = new TeachData.Remap(target, names.get(pi), before, p[pi], work.positions().clone(), after.uv(),
+                    after.templates().get(target), session.faceQuality());
+        }
+        return new TeachData(pos, mesh.triangles().clone(), texture, List.copyOf(features), List.copyOf(contours),
+                border, snap.regionTriangles(), region.vertices(), flat, snap.uv(), quality, w, tr, List.copyOf(fits), remap);
+    }
+
+    /**
+     * The parameter the remap stage changes: the lower lip, i.e. the most negative {@code w_} (the
+     * curve bending down; for a closed mouth that is middle2), else the {@code w_} of largest
+     * magnitude, else the last parameter.
+     */
+    static int remapParameter(List<String> names, double[] values) {
+        int best = -1;
+        for (int i = 0; i < names.size(); i++) {
+            if (!names.get(i).startsWith("w_")) continue;
+            if (best < 0 || values[i] < values[best] || (values[best] >= 0 && Math.abs(values[i]) > Math.abs(values[best]))) best = i;
+        }
+        return best >= 0 ? best : names.size() - 1;
+    }
+
+    private static double[] toUv(double[] px, RgbImage tex) {
+        double[] uv = new double[px.length];
+        for (int k = 0; k < px.length / 2; k++) {
+            uv[2 * k] = px[2 * k] / tex.width();
+            uv[2 * k + 1] = 1 - px[2 * k + 1] / tex.height();
+        }
+        return uv;
+    }
+
+    private static double[] concat(List<double[]> parts) {
+        int n = 0;
+        for (double[] p : parts) n += p.length;
+        double[] out = new double[n];
+        int at = 0;
+        for (double[] p : parts) { System.arraycopy(p, 0, out, at, p.length); at += p.length; }
+        return out;
     }
 
     /** The same data with another chosen vertex (must be {@link #isInterior}). */
@@ -163,7 +200,7 @@ public final class TeachPipeline {
         for (int l = 0; l + 1 < s.length; l++) loops.add(java.util.Arrays.copyOfRange(old.polygonVertices(), s[l], s[l + 1]));
         return new TeachData(d.positions(), d.triangles(), d.texture(), d.features(), d.contours(), d.borderIndex(),
                 d.regionTriangles(), d.regionVertices(), d.flatUV(), d.uv(), d.quality(),
-                weightsOf(d.positions(), region, v), transferOf(v, d.flatUV(), loops, old.texPolygon()));
+                weightsOf(d.positions(), region, v), transferOf(v, d.flatUV(), loops, old.texPolygon()), d.templates(), d.remap());
     }
 
     /** Whether vertex v is inside the region and on none of its boundary loops (so it has a full mean-value row). */
@@ -173,39 +210,10 @@ public final class TeachPipeline {
         return true;
     }
 
-    /** A triangle on the inner side of the border: one touching a vertex of another contour, else of the border's centroid-nearest vertex. */
-    private static int seedTriangle(Mesh mesh, List<TeachData.Contour> contours, int border, int[] borderLoop) {
-        int target = -1;
-        for (int c = 0; c < contours.size() && target < 0; c++) if (c != border) target = contours.get(c).vertices()[0];
-        if (target < 0) {
-            // nearest vertex to the border's centroid
-            double cx = 0, cy = 0, cz = 0;
-            for (int v : borderLoop) { cx += mesh.x(v); cy += mesh.y(v); cz += mesh.z(v); }
-            cx /= borderLoop.length; cy /= borderLoop.length; cz /= borderLoop.length;
-            double best = Double.MAX_VALUE;
-            for (int v = 0; v < mesh.vertexCount(); v++) {
-                double d = sq(mesh.x(v) - cx) + sq(mesh.y(v) - cy) + sq(mesh.z(v) - cz);
-                if (d < best) { best = d; target = v; }
-            }
-        }
-        int[] t = mesh.triangles();
-        for (int f = 0; f < t.length / 3; f++) if (t[3 * f] == target || t[3 * f + 1] == target || t[3 * f + 2] == target) return f;
-        throw new IllegalArgumentException("no triangle touches vertex " + target);
-    }
-
     private static double sq(double x) { return x * x; }
 
     private static boolean allIn(MeshRegion r, int[] vs) {
         for (int v : vs) if (!r.contains(v)) return false;
-        return true;
-    }
-
-    /** Whether {@code b} runs around the same cycle in the same direction as {@code a}. */
-    static boolean sameDirection(int[] a, int[] b) {
-        int n = a.length;
-        for (int i = 0; i < n; i++) {
-            if (a[i] == b[0]) return a[(i + 1) % n] == b[1 % b.length];
-        }
         return true;
     }
 

@@ -1,0 +1,72 @@
+package org.facefit.ui.teach;
+
+import static org.junit.jupiter.api.Assertions.*;
+
+import org.facefit.project.Project;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+class TeachPipelineTest {
+    /** Sums and reproductions of normalised weights: a few ulps of a 10-term sum. */
+    static final double TOL_WEIGHTS = 1e-9;
+    /** The flattening is solved by LU to rounding; reproduction of a vertex from its ring. */
+    static final double TOL_REPRODUCE = 1e-9;
+
+    static TeachData data;
+
+    @BeforeAll
+    static void compute() throws Exception {
+        data = TeachPipeline.compute(Project.defaultProject());
+    }
+
+    @Test
+    void meanValueWeightsSumToOneAndReproduceTheFlattenedVertex() {
+        TeachData.VertexWeights w = data.weights();
+        assertTrue(TeachPipeline.isInterior(data, w.vertex()));
+        double sum = 0, x = 0, y = 0;
+        double[] f = data.flatUV();
+        for (int j = 0; j < w.ring().length; j++) {
+            assertTrue(w.lambda()[j] > 0, "mean value weights are positive");
+            sum += w.lambda()[j];
+            x += w.lambda()[j] * f[2 * w.ring()[j]];
+            y += w.lambda()[j] * f[2 * w.ring()[j] + 1];
+        }
+        assertEquals(1, sum, TOL_WEIGHTS);
+        assertEquals(f[2 * w.vertex()], x, TOL_REPRODUCE);
+        assertEquals(f[2 * w.vertex() + 1], y, TOL_REPRODUCE);
+        double angles = 0;
+        for (double a : w.angles()) angles += a;
+        assertTrue(angles > 0 && angles < 4 * Math.PI);
+    }
+
+    @Test
+    void transferReproducesTheMappedUv() {
+        TeachData.Transfer t = data.transfer();
+        double sum = 0;
+        for (double m : t.mu()) sum += m;
+        assertEquals(1, sum, TOL_WEIGHTS);
+        int v = t.vertex();
+        // independent formula vs the session's barycentric mapper
+        assertEquals(data.uv()[2 * v], t.uv()[0], TOL_WEIGHTS);
+        assertEquals(data.uv()[2 * v + 1], t.uv()[1], TOL_WEIGHTS);
+        // mean value coordinates reproduce the point itself from the flattened polygon (linear precision)
+        double x = 0, y = 0;
+        for (int p = 0; p < t.polygonSize(); p++) { x += t.mu()[p] * t.flatPolygon()[2 * p]; y += t.mu()[p] * t.flatPolygon()[2 * p + 1]; }
+        assertEquals(t.flatPoint()[0], x, TOL_WEIGHTS);
+        assertEquals(t.flatPoint()[1], y, TOL_WEIGHTS);
+    }
+
+    @Test
+    void otherVertexAndTemplates() {
+        int other = -1;
+        for (int v : data.regionVertices()) if (v != data.weights().vertex() && TeachPipeline.isInterior(data, v)) { other = v; break; }
+        TeachData d2 = TeachPipeline.withVertex(data, other);
+        assertEquals(other, d2.weights().vertex());
+        assertEquals(other, d2.transfer().vertex());
+        assertFalse(data.templates().isEmpty(), "the default project has a mouth contour");
+        assertNotNull(data.remap());
+        assertNotEquals(data.remap().before(), data.remap().after());
+        System.out.println(data.quality().summary());
+        System.out.println(data.remap().parameter() + " " + data.remap().before() + " -> " + data.remap().after() + ": " + data.remap().qualityAfter().summary());
+    }
+}
