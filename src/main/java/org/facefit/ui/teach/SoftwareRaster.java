@@ -1,0 +1,63 @@
+package org.facefit.ui.teach;
+
+import java.awt.image.BufferedImage;
+
+import org.facefit.imaging.RgbImage;
+
+/**
+ * A small z-buffered rasterizer of the textured head in an orthographic front view (x right, y up,
+ * looking down −z), for the stepper's 2D canvas and headless exports (no GL needed).
+ */
+final class SoftwareRaster {
+    private SoftwareRaster() { }
+
+    /**
+     * Draws the triangles into {@code img} within the view; texture sampled bilinearly at the per-vertex
+     * {@code uv} (v up), shaded by the normal's z for depth cues. Back-facing triangles are skipped.
+     */
+    static void drawTextured(BufferedImage img, View2D view, double[] pos, int[] tris, double[] uv, RgbImage tex) {
+        int w = img.getWidth(), h = img.getHeight();
+        double[] zbuf = new double[w * h];
+        java.util.Arrays.fill(zbuf, Double.NEGATIVE_INFINITY);
+        for (int f = 0; f < tris.length / 3; f++) {
+            int a = tris[3 * f], b = tris[3 * f + 1], c = tris[3 * f + 2];
+            double ax = view.sx(pos[3 * a]), ay = view.sy(pos[3 * a + 1]);
+            double bx = view.sx(pos[3 * b]), by = view.sy(pos[3 * b + 1]);
+            double cx = view.sx(pos[3 * c]), cy = view.sy(pos[3 * c + 1]);
+            double area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+            // screen y points down, so a counter-clockwise (front-facing) triangle has negative area here
+            if (area >= 0) continue;
+            double shade = shade(pos, a, b, c);
+            int x0 = Math.max(0, (int) Math.floor(Math.min(ax, Math.min(bx, cx))));
+            int x1 = Math.min(w - 1, (int) Math.ceil(Math.max(ax, Math.max(bx, cx))));
+            int y0 = Math.max(0, (int) Math.floor(Math.min(ay, Math.min(by, cy))));
+            int y1 = Math.min(h - 1, (int) Math.ceil(Math.max(ay, Math.max(by, cy))));
+            for (int y = y0; y <= y1; y++) {
+                for (int x = x0; x <= x1; x++) {
+                    double px = x + 0.5, py = y + 0.5;
+                    double l0 = ((bx - px) * (cy - py) - (cx - px) * (by - py)) / area;
+                    double l1 = ((cx - px) * (ay - py) - (ax - px) * (cy - py)) / area;
+                    double l2 = 1 - l0 - l1;
+                    if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+                    double z = l0 * pos[3 * a + 2] + l1 * pos[3 * b + 2] + l2 * pos[3 * c + 2];
+                    if (z <= zbuf[y * w + x]) continue;
+                    zbuf[y * w + x] = z;
+                    double u = l0 * uv[2 * a] + l1 * uv[2 * b] + l2 * uv[2 * c];
+                    double v = l0 * uv[2 * a + 1] + l1 * uv[2 * b + 1] + l2 * uv[2 * c + 1];
+                    int rgb = tex.sample(u * tex.width() - 0.5, (1 - v) * tex.height() - 0.5);
+                    int r = (int) (((rgb >> 16) & 255) * shade), g = (int) (((rgb >> 8) & 255) * shade), bl = (int) ((rgb & 255) * shade);
+                    img.setRGB(x, y, 0xFF000000 | r << 16 | g << 8 | bl);
+                }
+            }
+        }
+    }
+
+    private static double shade(double[] p, int a, int b, int c) {
+        double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1], uz = p[3 * b + 2] - p[3 * a + 2];
+        double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1], vz = p[3 * c + 2] - p[3 * a + 2];
+        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        double cos = len > 0 ? Math.max(0, nz / len) : 1;
+        return 0.55 + 0.45 * cos;
+    }
+}

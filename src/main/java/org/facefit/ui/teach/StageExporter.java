@@ -1,0 +1,54 @@
+package org.facefit.ui.teach;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+import javax.imageio.ImageIO;
+
+/**
+ * Writes a stage's picture (PNG) and numbers (CSV) to a directory: {@code teach-N-name.png} and
+ * {@code teach-N-name.csv}. Headless (Java2D only), used by the stepper's Export button, the
+ * {@code teach} subcommand and the tests.
+ */
+public final class StageExporter {
+    /** Size of exported pictures. */
+    public static final int WIDTH = 1200, HEIGHT = 720;
+
+    private StageExporter() { }
+
+    /** The files written for one stage. */
+    public record Written(Stage stage, Path png, Path csv, int rows) {}
+
+    /** Exports one stage into {@code dir} (created if missing). */
+    public static Written export(Stage stage, TeachData data, Path dir) throws IOException {
+        return export(stage, data, new StagePainter(data), dir);
+    }
+
+    /** Exports every stage into {@code dir}. */
+    public static List<Written> exportAll(TeachData data, Path dir) throws IOException {
+        StagePainter painter = new StagePainter(data);
+        List<Written> out = new ArrayList<>();
+        for (Stage s : Stage.values()) out.add(export(s, data, painter, dir));
+        return out;
+    }
+
+    static Written export(Stage stage, TeachData data, StagePainter painter, Path dir) throws IOException {
+        Files.createDirectories(dir);
+        Path png = dir.resolve(stage.fileStem() + ".png");
+        Path csv = dir.resolve(stage.fileStem() + ".csv");
+        writePng(painter.render(stage, WIDTH, HEIGHT), png);
+        StageTable t = StageTable.of(stage, data);
+        Files.writeString(csv, t.toCsv(), StandardCharsets.UTF_8);
+        return new Written(stage, png, csv, t.rows().size());
+    }
+
+    /** Writes a PNG, failing with the file name if no writer accepts it. */
+    public static void writePng(BufferedImage img, Path file) throws IOException {
+        if (!ImageIO.write(img, "png", file.toFile())) throw new IOException(file + ": no PNG writer");
+    }
+}
