@@ -24,7 +24,8 @@ public final class Main {
                 new ScannerSimCommand(),
                 new ScanCommand(),
                 new ScanImportCommand(),
-                new FitScanCommand()
+                new FitScanCommand(),
+                new org.facefit.ui.teach.TeachCommand()
         );
     }
 

@@ -252,6 +252,15 @@ public final class GLView extends AWTGLCanvas {
 
     public void onGlInfo(Consumer<String> l) { glInfoListener = l; }
     public void onError(Consumer<String> l) { errorListener = l; }
+    /**
+     * Changes renderer state that needs no GL call (overlays, per-triangle scalars) and repaints; the
+     * renderer uploads on the next frame. A renderer rebuilt after {@code removeNotify} starts without it.
+     */
+    public void updateRenderer(Consumer<SceneRenderer> change) {
+        change.accept(renderer);
+        repaint();
+    }
+
     /** Runs (in the painting thread) after the first frame that showed a mesh. */
     public void onFirstPaint(Runnable r) { firstPaintListener = r; }
 

@@ -47,6 +47,7 @@ public final class MainWindow extends JFrame {
         JMenuBar bar = new JMenuBar();
         bar.add(fileMenu.menu());
         bar.add(viewMenu.menu());
+        bar.add(new org.facefit.ui.teach.TeachMenu(this, org.facefit.project.Project::defaultProject).menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         FileDrop drop = new FileDrop(this);

@@ -28,8 +28,46 @@ public final class StagePainter {
     private final TeachData d;
     private BufferedImage texImage;
 
+    /** Display transform of the flattened domain (rotation about the disc centre, optional mirror): face upright. */
+    private final double cos, sin, mirror;
+    /** #V by 2 flattened positions as drawn. */
+    private final double[] flatDraw;
+
     public StagePainter(TeachData data) {
         this.d = data;
+        // rotate so the mouth lies below the centre, mirror so the character's left eye is on the right
+        double[] f = data.flatUV();
+        double ang = 0;
+        double[] mouth = centroid(f, "MOUTH"), left = centroid(f, "LEFT_EYE"), right = centroid(f, "RIGHT_EYE");
+        if (mouth != null) ang = -Math.PI / 2 - Math.atan2(mouth[1] - 0.5, mouth[0] - 0.5);
+        double c = Math.cos(ang), sn = Math.sin(ang), m = 1;
+        if (left != null && right != null) {
+            double lx = c * (left[0] - 0.5) - sn * (left[1] - 0.5), rx = c * (right[0] - 0.5) - sn * (right[1] - 0.5);
+            if (lx < rx) m = -1;
+        }
+        cos = c; sin = sn; mirror = m;
+        flatDraw = new double[f.length];
+        for (int v = 0; v < f.length / 2; v++) {
+            double[] q = disp(f[2 * v], f[2 * v + 1]);
+            flatDraw[2 * v] = q[0];
+            flatDraw[2 * v + 1] = q[1];
+        }
+    }
+
+    /** A flattened point as drawn. */
+    double[] disp(double x, double y) {
+        double dx = x - 0.5, dy = y - 0.5;
+        return new double[] {0.5 + mirror * (cos * dx - sin * dy), 0.5 + sin * dx + cos * dy};
+    }
+
+    private double[] centroid(double[] f, String prefix) {
+        for (TeachData.Contour c : d.contours()) {
+            if (!c.name().startsWith(prefix) || !inRegion(c)) continue;
+            double x = 0, y = 0;
+            for (int v : c.vertices()) { x += f[2 * v]; y += f[2 * v + 1]; }
+            return new double[] {x / c.size(), y / c.size()};
+        }
+        return null;
     }
 
     /** The picture of a stage, {@code width} by {@code height} pixels. */
@@ -46,12 +84,12 @@ public final class StagePainter {
             Rectangle left = new Rectangle(0, cap, width / 2, height - cap), right = new Rectangle(width / 2, cap, width - width / 2, height - cap);
             Rectangle all = new Rectangle(0, cap, width, height - cap);
             switch (stage) {
-                case FEATURES -> { features(g, img, left, false); texture(g, right, false, false); caption(g, width, "mesh feature points (front view)", "texture feature points"); }
-                case CONTOURS -> { features(g, img, left, true); texture(g, right, true, false); caption(g, width, "mesh contour paths", "texture contour points by arc length"); }
+                case FEATURES -> { features(g, img, left, false); texture(clip(g, right), right, false, false); caption(g, width, "mesh feature points (front view)", "texture feature points"); }
+                case CONTOURS -> { features(g, img, left, true); texture(clip(g, right), right, true, false); caption(g, width, "mesh contour paths", "texture contour points by arc length"); }
                 case FLATTENED -> { flat(g, all, false); caption(g, width, "flattened region: border on a circle, interior by mean value weights", null); }
                 case WEIGHTS -> { flat(g, left, true); ring(g, right); caption(g, width, "flattened region (click a vertex)", "one-ring of vertex " + d.weights().vertex() + ": λ_ij"); }
-                case TRANSFER -> { transferFlat(g, left); texture(g, right, false, true); caption(g, width, "μ_p of vertex " + d.transfer().vertex() + " w.r.t. the flattened polygon", "same μ_p on the texture polygon"); }
-                case UVS -> { uvMesh(g, all); caption(g, width, "UV mesh of the face over the texture", null); }
+                case TRANSFER -> { transferFlat(g, left); texture(clip(g, right), right, false, true); caption(g, width, "μ_p of vertex " + d.transfer().vertex() + " w.r.t. the flattened polygon", "same μ_p on the texture polygon"); }
+                case UVS -> { uvMesh(clip(g, all), all); caption(g, width, "UV mesh of the face over the texture", null); }
                 case TEXTURED -> { texturedWhole(img, all, d.positions(), d.uv()); caption(g, width, "textured model with the new UVs (front)", null); }
                 case TEMPLATE -> { templateStage(g, img, all); caption(g, width, templateCaption(), null); }
                 case REMAP -> { remapStage(g, img, left, right); caption(g, width, remapCaption(true), remapCaption(false)); }
@@ -116,20 +154,20 @@ public final class StagePainter {
         TeachData.Contour b = d.border();
         g.setColor(BORDER);
         g.setStroke(new BasicStroke(2.5f));
-        g.draw(loop2(v, d.flatUV(), b.vertices()));
+        g.draw(loop2(v, flatDraw, b.vertices()));
         g.setColor(CONTOUR);
         g.setStroke(new BasicStroke(1.8f));
-        for (TeachData.Contour c : d.contours()) if (c != b && inRegion(c)) g.draw(loop2(v, d.flatUV(), c.vertices()));
+        for (TeachData.Contour c : d.contours()) if (c != b && inRegion(c)) g.draw(loop2(v, flatDraw, c.vertices()));
         if (highlight) {
             int vi = d.weights().vertex();
-            dot(g, v.sx(d.flatUV()[2 * vi]), v.sy(d.flatUV()[2 * vi + 1]), 9, CHOSEN, null);
+            dot(g, v.sx(flatDraw[2 * vi]), v.sy(flatDraw[2 * vi + 1]), 9, CHOSEN, null);
         }
     }
 
     /** The one-ring of the chosen vertex, zoomed, in the flattened domain. */
     private void ring(Graphics2D g, Rectangle r) {
         TeachData.VertexWeights w = d.weights();
-        double[] f = d.flatUV();
+        double[] f = flatDraw;
         int n = w.ring().length;
         double[] pts = new double[2 * (n + 1)];
         for (int j = 0; j < n; j++) { pts[2 * j] = f[2 * w.ring()[j]]; pts[2 * j + 1] = f[2 * w.ring()[j] + 1]; }
@@ -161,23 +199,27 @@ public final class StagePainter {
             g.drawString(String.format(Locale.ROOT, "λ=%.3f", w.lambda()[j]), (float) (x + 14 * dx / len) - 20, (float) (y + 14 * dy / len) + 4);
         }
         dot(g, cx, cy, 10, CHOSEN, null);
+        double[] u = d.flatUV();
         double sum = 0, rx = 0, ry = 0;
-        for (int j = 0; j < n; j++) { sum += w.lambda()[j]; rx += w.lambda()[j] * pts[2 * j]; ry += w.lambda()[j] * pts[2 * j + 1]; }
+        for (int j = 0; j < n; j++) { sum += w.lambda()[j]; rx += w.lambda()[j] * u[2 * w.ring()[j]]; ry += w.lambda()[j] * u[2 * w.ring()[j] + 1]; }
         g.setColor(TEXT);
         g.setFont(g.getFont().deriveFont(Font.PLAIN, 13f));
         int ty = r.y + r.height - 48;
         g.drawString(String.format(Locale.ROOT, "Σλ = %.12f", sum), r.x + 16, ty);
         g.drawString(String.format(Locale.ROOT, "Σλ·u_j = (%.9f, %.9f)", rx, ry), r.x + 16, ty + 18);
-        g.drawString(String.format(Locale.ROOT, "u_i      = (%.9f, %.9f)", pts[2 * n], pts[2 * n + 1]), r.x + 16, ty + 36);
+        g.drawString(String.format(Locale.ROOT, "u_i      = (%.9f, %.9f)", u[2 * w.vertex()], u[2 * w.vertex() + 1]), r.x + 16, ty + 36);
     }
 
     private void transferFlat(Graphics2D g, Rectangle r) {
         View2D v = flatView(r);
         drawFlatMesh(g, v);
         TeachData.Transfer tr = d.transfer();
-        spokes(g, tr, tr.flatPolygon(), v::sx, v::sy, tr.flatPoint()[0], tr.flatPoint()[1]);
-        polygons(g, tr, tr.flatPolygon(), v::sx, v::sy);
-        dot(g, v.sx(tr.flatPoint()[0]), v.sy(tr.flatPoint()[1]), 8, CHOSEN, null);
+        double[] fp = tr.flatPolygon().clone();
+        for (int p = 0; p < fp.length / 2; p++) { double[] q = disp(fp[2 * p], fp[2 * p + 1]); fp[2 * p] = q[0]; fp[2 * p + 1] = q[1]; }
+        double[] pt = disp(tr.flatPoint()[0], tr.flatPoint()[1]);
+        spokes(g, tr, fp, v::sx, v::sy, pt[0], pt[1]);
+        polygons(g, tr, fp, v::sx, v::sy);
+        dot(g, v.sx(pt[0]), v.sy(pt[1]), 8, CHOSEN, null);
     }
 
     private void uvMesh(Graphics2D g, Rectangle r) {
@@ -244,6 +286,13 @@ public final class StagePainter {
 
     // ---- helpers ----
 
+    /** A copy of g clipped to r (left to the garbage collector; Java2D copies hold no native resources here). */
+    private static Graphics2D clip(Graphics2D g, Rectangle r) {
+        Graphics2D c = (Graphics2D) g.create();
+        c.clip(r);
+        return c;
+    }
+
     private void drawCurves(Graphics2D g, View2D v, List<double[]> curves, Color c) {
         if (curves == null) return;
         g.setColor(c);
@@ -286,8 +335,17 @@ public final class StagePainter {
         return new View2D(0, 0, 1, 1, r, true, 18);
     }
 
+    /** The texture around the feature points (their box grown by a quarter on each side, clipped to the image). */
     private View2D textureView(Rectangle r) {
-        return new View2D(0, 0, d.texture().width(), d.texture().height(), r, false, 10);
+        double minX = Double.MAX_VALUE, minY = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
+        for (TeachData.Feature f : d.features()) {
+            minX = Math.min(minX, f.texX()); maxX = Math.max(maxX, f.texX());
+            minY = Math.min(minY, f.texY()); maxY = Math.max(maxY, f.texY());
+        }
+        if (d.features().isEmpty()) return new View2D(0, 0, d.texture().width(), d.texture().height(), r, false, 10);
+        double pad = 0.25 * Math.max(maxX - minX, maxY - minY);
+        return new View2D(Math.max(0, minX - pad), Math.max(0, minY - pad), Math.min(d.texture().width(), maxX + pad),
+                Math.min(d.texture().height(), maxY + pad), r, false, 10);
     }
 
     private void texturedWhole(BufferedImage img, Rectangle r, double[] pos, double[] uv) {
@@ -323,7 +381,7 @@ public final class StagePainter {
     }
 
     private void drawFlatMesh(Graphics2D g, View2D v) {
-        double[] f = d.flatUV();
+        double[] f = flatDraw;
         int[] tri = d.triangles();
         g.setColor(MESH);
         g.setStroke(new BasicStroke(0.6f));
@@ -429,7 +487,7 @@ public final class StagePainter {
         Rectangle r = stage == Stage.FLATTENED ? new Rectangle(0, cap, width, height - cap) : new Rectangle(0, cap, width / 2, height - cap);
         if (!r.contains(px, py)) return -1;
         View2D v = flatView(r);
-        double[] f = d.flatUV();
+        double[] f = flatDraw;
         int best = -1;
         double bestD = maxPixels * maxPixels;
         for (int vi : d.regionVertices()) {

@@ -1,0 +1,261 @@
+package org.facefit.ui.compare;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.GridLayout;
+import java.awt.Window;
+import java.awt.event.ActionEvent;
+import java.awt.event.KeyEvent;
+import java.awt.image.BufferedImage;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+
+import javax.swing.AbstractAction;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.SwingConstants;
+import javax.swing.SwingUtilities;
+import javax.swing.SwingWorker;
+
+import org.facefit.image.ImageFiles;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
+import org.facefit.quality.MappingQuality;
+import org.facefit.ui.GLView;
+import org.facefit.ui.teach.TeachData;
+import org.facefit.ui.teach.TeachPipeline;
+
+/**
+ * Compare and judge (issue 4 item 5): the mapping without templates and with templates side by side
+ * in two 3D views (the paper's Fig. 9b vs 9c), an optional per-triangle distortion heat-map
+ * (L2 / L∞ stretch, σ1/σ2) with its legend, and the mappings' numbers. Keys: H heat-map, M next
+ * metric, L log/linear, Z zoom on the mouth / whole head. {@link #setMappings} (or
+ * {@link #follow(MappingSession)}) updates everything when a mapping changes.
+ */
+public final class CompareWindow extends JFrame {
+    /**
+     * One mapping to show.
+     *
+     * @param positions        #V by 3
+     * @param triangles        #F by 3
+     * @param uv               #V by 2 (v up)
+     * @param quality          its quality over {@code qualityTriangles}
+     * @param qualityTriangles mesh triangle id of each of the quality's per-triangle values
+     * @param focus            a box to zoom on (min x, y, z, max x, y, z) or null
+     */
+    public record Mapping(double[] positions, int[] triangles, double[] uv, MappingQuality quality, int[] qualityTriangles, double[] focus) {}
+
+    private final GLView without = new GLView(), with = new GLView();
+    private final JLabel withoutTitle = new JLabel("without templates (Fig. 9b)", SwingConstants.CENTER),
+            withTitle = new JLabel("with templates (Fig. 9c)", SwingConstants.CENTER);
+    private final ColorLegend legend = new ColorLegend();
+    private final MetricsPanel metrics = new MetricsPanel();
+    private final JCheckBox heat = new JCheckBox("Heat-map (H)");
+    private final JComboBox<DistortionMetric> metric = new JComboBox<>(DistortionMetric.values());
+    private final JComboBox<HeatMap.Scale> scale = new JComboBox<>(HeatMap.Scale.values());
+    private final JButton zoom = new JButton("Zoom on mouth (Z)");
+    private Mapping a, b;
+    private boolean zoomed;
+    private final CountDownLatch ready = new CountDownLatch(1);
+
+    /** Computes the project's mapping, and with a template changed (the teaching pipeline's remap), in the background. */
+    public static CompareWindow open(Window owner, Project project) {
+        CompareWindow w = new CompareWindow();
+        w.setLocationRelativeTo(owner);
+        w.setVisible(true);
+        new SwingWorker<TeachData, Void>() {
+            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(project); }
+            @Override protected void done() {
+                try {
+                    w.show(get());
+                } catch (Exception e) {
+                    Throwable c = e.getCause() != null ? e.getCause() : e;
+                    w.withoutTitle.setText("cannot map this project: " + c.getMessage());
+                }
+            }
+        }.execute();
+        return w;
+    }
+
+    public CompareWindow() {
+        super("Compare — mapping without / with templates");
+        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        scale.setSelectedItem(HeatMap.Scale.LOG);
+        JPanel views = new JPanel(new GridLayout(1, 2, 4, 0));
+        views.add(titled(without, withoutTitle));
+        views.add(titled(with, withTitle));
+        without.setFocusable(false);
+        with.setFocusable(false);
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        bar.add(heat);
+        bar.add(new JLabel("  metric "));
+        bar.add(metric);
+        bar.add(new JLabel("  scale "));
+        bar.add(scale);
+        bar.addSeparator();
+        bar.add(zoom);
+        legend.setBorder(BorderFactory.createEmptyBorder(4, 4, 4, 4));
+        metrics.setBorder(BorderFactory.createEmptyBorder(4, 8, 4, 8));
+        JPanel content = new JPanel(new BorderLayout());
+        content.add(bar, BorderLayout.NORTH);
+        content.add(views, BorderLayout.CENTER);
+        content.add(legend, BorderLayout.EAST);
+        content.add(metrics, BorderLayout.SOUTH);
+        setContentPane(content);
+        heat.addActionListener(e -> updateHeat());
+        metric.addActionListener(e -> updateHeat());
+        scale.addActionListener(e -> updateHeat());
+        zoom.addActionListener(e -> toggleZoom());
+        key(content, "H", () -> { heat.setSelected(!heat.isSelected()); updateHeat(); });
+        key(content, "M", () -> metric.setSelectedIndex((metric.getSelectedIndex() + 1) % metric.getItemCount()));
+        key(content, "L", () -> scale.setSelectedIndex(1 - scale.getSelectedIndex()));
+        key(content, "Z", this::toggleZoom);
+        setSize(1400, 900);
+    }
+
+    private static JPanel titled(java.awt.Component c, JLabel title) {
+        JPanel p = new JPanel(new BorderLayout());
+        p.add(title, BorderLayout.NORTH);
+        p.add(c, BorderLayout.CENTER);
+        c.setPreferredSize(new Dimension(560, 560));
+        return p;
+    }
+
+    private static void key(JComponent c, String k, Runnable r) {
+        c.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(k), k);
+        c.getActionMap().put(k, new AbstractAction() {
+            @Override public void actionPerformed(ActionEvent e) { r.run(); }
+        });
+    }
+
+    /** Shows the teaching pipeline's mapping (without) and its remap after the template change (with). */
+    public void show(TeachData d) {
+        double[] focus = mouthBox(d);
+        Mapping w0 = new Mapping(d.positions(), d.triangles(), d.uv(), d.quality(), d.regionTriangles(), focus);
+        Mapping w1 = d.remap() == null ? null
+                : new Mapping(d.remap().positionsAfter(), d.triangles(), d.remap().uvAfter(), d.remap().qualityAfter(), d.regionTriangles(), focus);
+        if (d.remap() != null) withTitle.setText(String.format(java.util.Locale.ROOT, "with templates: %s %s %.4f → %.4f (Fig. 9c)",
+                d.remap().template(), d.remap().parameter(), d.remap().before(), d.remap().after()));
+        BufferedImage tex = ImageFiles.toBufferedImage(d.texture());
+        without.setTexture(tex);
+        with.setTexture(tex);
+        setMappings(w0, w1);
+    }
+
+    /** Replaces the mappings shown (event thread); {@code withTemplates} may be null. */
+    public void setMappings(Mapping withoutTemplates, Mapping withTemplates) {
+        boolean first = a == null;
+        a = withoutTemplates;
+        b = withTemplates;
+        showMesh(without, a, first);
+        if (b != null) showMesh(with, b, first);
+        metrics.show(a == null ? null : a.quality(), b == null ? null : b.quality());
+        updateHeat();
+        ready.countDown();
+    }
+
+    /**
+     * Follows a live session: after each remap, the "with templates" side shows the session's mesh and
+     * UVs (copied on the session's thread, shown on the event thread).
+     */
+    public void follow(MappingSession session) {
+        int[] region = null;
+        session.addListener(stage -> {
+            if (stage != MappingSession.Stage.REMAP && stage != MappingSession.Stage.MAP && stage != MappingSession.Stage.TEXTURE_REMAP) return;
+            Mesh m = session.mesh();
+            double[] uv = session.uvs();
+            MappingQuality q = session.faceQuality();
+            int[] tris = session.snapshot().regionTriangles();
+            Mapping now = new Mapping(m.positions().clone(), m.triangles().clone(), uv, q, tris, a == null ? null : a.focus());
+            SwingUtilities.invokeLater(() -> setMappings(a, now));
+        });
+    }
+
+    private void showMesh(GLView view, Mapping m, boolean fit) {
+        if (m == null) return;
+        Mesh mesh = Mesh.of(m.positions().clone(), m.triangles().clone());
+        mesh.setTexCoords(m.uv().clone(), null);
+        if (fit || view.mesh() == null) {
+            view.setMesh(mesh);
+        } else {
+            // keep the camera: setMesh refits, so restore it afterwards
+            org.facefit.render.Camera keep = new org.facefit.render.Camera(view.camera());
+            view.setMesh(mesh);
+            view.moveCamera(c -> c.set(keep));
+        }
+    }
+
+    private void updateHeat() {
+        if (a == null) return;
+        DistortionMetric dm = (DistortionMetric) metric.getSelectedItem();
+        HeatMap.Scale sc = (HeatMap.Scale) scale.getSelectedItem();
+        if (!heat.isSelected()) {
+            without.updateRenderer(r -> r.setTriangleScalars(null, 0, 1, null));
+            with.updateRenderer(r -> r.setTriangleScalars(null, 0, 1, null));
+            legend.show(null, "");
+            return;
+        }
+        // one range for both views so their colours compare
+        HeatMap ha = HeatMap.of(dm.values(a.quality()), a.qualityTriangles(), a.triangles().length / 3, sc);
+        HeatMap hb = b == null ? null : HeatMap.of(dm.values(b.quality()), b.qualityTriangles(), b.triangles().length / 3, sc);
+        HeatMap range = hb == null ? ha : union(ha, hb);
+        apply(without, ha, range);
+        if (hb != null) apply(with, hb, range);
+        legend.show(range, dm.label());
+    }
+
+    private static HeatMap union(HeatMap x, HeatMap y) {
+        return new HeatMap(new float[0], Math.min(x.min(), y.min()), Math.max(x.max(), y.max()), x.scale(), 0);
+    }
+
+    private static void apply(GLView v, HeatMap h, HeatMap range) {
+        float lo = range.rendererMin(), hi = range.rendererMax();
+        float[] s = h.scalars();
+        v.updateRenderer(r -> r.setTriangleScalars(s, lo, hi, HeatMap.COLORS));
+    }
+
+    private void toggleZoom() {
+        if (a == null || a.focus() == null) return;
+        zoomed = !zoomed;
+        zoom.setText(zoomed ? "Whole head (Z)" : "Zoom on mouth (Z)");
+        for (GLView v : List.of(without, with)) {
+            if (!zoomed) { v.refit(); continue; }
+            double[] f = a.focus();
+            v.moveCamera(c -> c.preset(org.facefit.render.Camera.Preset.FRONT)
+                    .target((f[0] + f[3]) / 2, (f[1] + f[4]) / 2, (f[2] + f[5]) / 2)
+                    .distance(2.2 * Math.max(f[3] - f[0], f[4] - f[1]) / Math.tan(Math.toRadians(c.fovYDegrees()) / 2) / 2));
+        }
+    }
+
+    private static double[] mouthBox(TeachData d) {
+        for (TeachData.Contour c : d.contours()) {
+            if (!c.name().startsWith("MOUTH")) continue;
+            double[] p = d.positions();
+            double[] box = {1e9, 1e9, 1e9, -1e9, -1e9, -1e9};
+            for (int v : c.vertices()) for (int k = 0; k < 3; k++) { box[k] = Math.min(box[k], p[3 * v + k]); box[3 + k] = Math.max(box[3 + k], p[3 * v + k]); }
+            return box;
+        }
+        return null;
+    }
+
+    // ---- for tests ----
+    public GLView withoutView() { return without; }
+    public GLView withView() { return with; }
+    public ColorLegend legend() { return legend; }
+    public MetricsPanel metrics() { return metrics; }
+    public CountDownLatch ready() { return ready; }
+    public void setHeatMap(boolean on) { heat.setSelected(on); updateHeat(); }
+    public void setMetric(DistortionMetric m) { metric.setSelectedItem(m); }
+    public void setScale(HeatMap.Scale s) { scale.setSelectedItem(s); }
+    public void setZoomed(boolean z) { if (zoomed != z) toggleZoom(); }
+}

@@ -1,0 +1,221 @@
+package org.facefit.ui.teach;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.Window;
+import java.awt.event.ActionEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.function.Consumer;
+
+import javax.swing.AbstractAction;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JComponent;
+import javax.swing.JDialog;
+import javax.swing.JEditorPane;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JSplitPane;
+import javax.swing.JTable;
+import javax.swing.KeyStroke;
+import javax.swing.SwingWorker;
+import javax.swing.table.DefaultTableModel;
+
+import org.facefit.project.Project;
+
+/**
+ * The teaching stepper (issue 4 item 3): walks through the mapping of the current project stage by
+ * stage — a 2D picture ({@link StagePainter}), the explanation and equation (HTML), the stage's
+ * numbers (table) — with Previous/Next (buttons, ←/→, Page Up/Down, Home/End) and Export (PNG + CSV
+ * of the stage, or of all stages, into a chosen folder). In the flattened, weights and transfer
+ * stages a click on the flattened disc chooses the vertex whose weights are shown.
+ */
+public final class TeachDialog extends JDialog {
+    private TeachData data;
+    private StagePainter painter;
+    private Stage stage = Stage.FEATURES;
+    private final Canvas canvas = new Canvas();
+    private final JEditorPane text = new JEditorPane("text/html", "");
+    private final DefaultTableModel table = new DefaultTableModel();
+    private final JLabel position = new JLabel();
+    private final JButton prev = new JButton("◀ Previous"), next = new JButton("Next ▶"), export = new JButton("Export stage…"), exportAll = new JButton("Export all…");
+    private final CountDownLatch ready = new CountDownLatch(1);
+    private Consumer<String> errors = msg -> javax.swing.JOptionPane.showMessageDialog(this, msg, "Teaching stepper", javax.swing.JOptionPane.ERROR_MESSAGE);
+
+    /** A stepper that computes the project's stages in the background and shows them when done. */
+    public static TeachDialog open(Window owner, Project project) {
+        TeachDialog d = new TeachDialog(owner);
+        d.setVisible(true);
+        new SwingWorker<TeachData, Void>() {
+            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(project); }
+            @Override protected void done() {
+                try {
+                    d.setData(get());
+                } catch (Exception e) {
+                    Throwable c = e.getCause() != null ? e.getCause() : e;
+                    d.position.setText("cannot map this project: " + c.getMessage());
+                    d.errors.accept("Cannot map this project: " + c.getMessage());
+                }
+            }
+        }.execute();
+        return d;
+    }
+
+    public TeachDialog(Window owner) {
+        super(owner, "Teaching stepper — FaceFit mapping (§4.3–4.5)", ModalityType.MODELESS);
+        text.setEditable(false);
+        text.setBorder(BorderFactory.createEmptyBorder(6, 8, 6, 8));
+        JTable grid = new JTable(table);
+        grid.setAutoResizeMode(JTable.AUTO_RESIZE_OFF);
+        JSplitPane side = new JSplitPane(JSplitPane.VERTICAL_SPLIT, new JScrollPane(text), new JScrollPane(grid));
+        side.setResizeWeight(0.55);
+        side.setPreferredSize(new Dimension(380, 700));
+        JSplitPane main = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, canvas, side);
+        main.setResizeWeight(1);
+        JPanel buttons = new JPanel();
+        buttons.add(prev);
+        buttons.add(position);
+        buttons.add(next);
+        buttons.add(export);
+        buttons.add(exportAll);
+        getContentPane().add(main, BorderLayout.CENTER);
+        getContentPane().add(buttons, BorderLayout.SOUTH);
+        prev.addActionListener(e -> previous());
+        next.addActionListener(e -> next());
+        export.addActionListener(e -> chooseAndExport(false));
+        exportAll.addActionListener(e -> chooseAndExport(true));
+        key("LEFT", this::previous);
+        key("PAGE_UP", this::previous);
+        key("RIGHT", this::next);
+        key("PAGE_DOWN", this::next);
+        key("HOME", () -> setStage(Stage.values()[0]));
+        key("END", () -> setStage(Stage.values()[Stage.values().length - 1]));
+        key("ESCAPE", this::dispose);
+        canvas.addMouseListener(new MouseAdapter() {
+            @Override public void mouseClicked(MouseEvent e) { pick(e.getX(), e.getY()); }
+        });
+        position.setText("computing the mapping…");
+        enableButtons();
+        pack();
+        setLocationRelativeTo(owner);
+    }
+
+    private void key(String name, Runnable r) {
+        getRootPane().getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(name), name);
+        getRootPane().getActionMap().put(name, new AbstractAction() {
+            @Override public void actionPerformed(ActionEvent e) { r.run(); }
+        });
+    }
+
+    /** Shows computed data (event thread). */
+    public void setData(TeachData d) {
+        data = d;
+        painter = new StagePainter(d);
+        setStage(stage);
+        ready.countDown();
+    }
+
+    public TeachData data() { return data; }
+    public Stage stage() { return stage; }
+    /** Counts down once data is shown. */
+    public CountDownLatch ready() { return ready; }
+    /** Errors go here instead of a dialog (tests). */
+    public void onError(Consumer<String> c) { errors = c; }
+
+    public void next() { if (stage.ordinal() + 1 < Stage.values().length) setStage(Stage.values()[stage.ordinal() + 1]); }
+    public void previous() { if (stage.ordinal() > 0) setStage(Stage.values()[stage.ordinal() - 1]); }
+
+    public void setStage(Stage s) {
+        stage = s;
+        text.setText(s.html() + "");
+        text.setCaretPosition(0);
+        if (data != null) {
+            StageTable t = StageTable.of(s, data);
+            table.setDataVector(t.rows().stream().map(r -> r.toArray()).toArray(Object[][]::new), t.header().toArray());
+            position.setText(s.number() + " / " + Stage.values().length + ": " + s.title()
+                    + (s == Stage.WEIGHTS || s == Stage.TRANSFER || s == Stage.FLATTENED ? "  (click a vertex)" : ""));
+        }
+        enableButtons();
+        canvas.invalidateImage();
+        canvas.repaint();
+    }
+
+    private void enableButtons() {
+        prev.setEnabled(data != null && stage.ordinal() > 0);
+        next.setEnabled(data != null && stage.ordinal() + 1 < Stage.values().length);
+        export.setEnabled(data != null);
+        exportAll.setEnabled(data != null);
+    }
+
+    private void pick(int x, int y) {
+        if (data == null || !(stage == Stage.FLATTENED || stage == Stage.WEIGHTS || stage == Stage.TRANSFER)) return;
+        int v = painter.pickFlatVertex(stage, canvas.getWidth(), canvas.getHeight(), x, y, 12);
+        if (v < 0) return;
+        chooseVertex(v);
+    }
+
+    /** Shows the weights and transfer of another interior vertex. */
+    public void chooseVertex(int v) {
+        setData(TeachPipeline.withVertex(data, v));
+    }
+
+    private void chooseAndExport(boolean all) {
+        JFileChooser fc = new JFileChooser();
+        fc.setDialogTitle(all ? "Export all stages to folder" : "Export " + stage.fileStem() + ".png/.csv to folder");
+        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        try {
+            List<StageExporter.Written> w = export(fc.getSelectedFile().toPath(), all);
+            position.setText("exported " + w.size() * 2 + " files to " + fc.getSelectedFile());
+        } catch (Exception e) {
+            errors.accept("Export failed: " + e.getMessage());
+        }
+    }
+
+    /** Exports the current stage (or all) into dir. */
+    public List<StageExporter.Written> export(Path dir, boolean all) throws java.io.IOException {
+        return all ? StageExporter.exportAll(data, dir) : List.of(StageExporter.export(stage, data, painter, dir));
+    }
+
+    /** The picture currently shown (canvas size). */
+    public BufferedImage canvasImage() { return canvas.image(); }
+
+    private final class Canvas extends JComponent {
+        private BufferedImage image;
+
+        Canvas() {
+            setPreferredSize(new Dimension(1000, 640));
+            setFocusable(true);
+        }
+
+        void invalidateImage() { image = null; }
+
+        BufferedImage image() {
+            int w = Math.max(200, getWidth()), h = Math.max(150, getHeight());
+            if (painter == null) return null;
+            if (image == null || image.getWidth() != w || image.getHeight() != h) image = painter.render(stage, w, h);
+            return image;
+        }
+
+        @Override protected void paintComponent(Graphics g) {
+            BufferedImage img = image();
+            if (img == null) {
+                g.setColor(getBackground());
+                g.fillRect(0, 0, getWidth(), getHeight());
+                g.setColor(getForeground());
+                g.drawString("computing the mapping…", 20, 30);
+                return;
+            }
+            g.drawImage(img, 0, 0, null);
+        }
+    }
+}
