@@ -1,0 +1,36 @@
+package org.facefit.ui.teach;
+
+import static org.junit.jupiter.api.Assertions.*;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.facefit.cli.CliException;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class TeachCommandTest {
+    @Test
+    void exportsAllStages(@TempDir Path dir) throws Exception {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        int code = new TeachCommand().run(List.of("--out", dir.resolve("t").toString()), new PrintStream(out), System.err);
+        assertEquals(0, code);
+        for (Stage s : Stage.values()) {
+            assertTrue(Files.size(dir.resolve("t").resolve(s.fileStem() + ".png")) > 0);
+            assertTrue(Files.size(dir.resolve("t").resolve(s.fileStem() + ".csv")) > 0);
+        }
+        assertEquals(Stage.values().length, out.toString().lines().count());
+    }
+
+    @Test
+    void badVertexIsOneLine(@TempDir Path dir) {
+        // vertex 0 of the head is at the back of the skull, outside the face region
+        CliException e = assertThrows(CliException.class, () -> new TeachCommand().run(List.of("--out", dir.toString(), "--vertex", "999999"), System.out, System.err));
+        assertFalse(e.getMessage().contains("\n"));
+        CliException f = assertThrows(CliException.class, () -> new TeachCommand().run(List.of("--out", dir.toString(), "--project", dir.resolve("missing.facefit").toString()), System.out, System.err));
+        assertTrue(f.getMessage().contains("missing.facefit"), f.getMessage());
+    }
+}
