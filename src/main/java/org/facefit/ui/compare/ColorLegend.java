@@ -17,7 +17,7 @@ public final class ColorLegend extends JComponent {
     private String title = "";
 
     public ColorLegend() {
-        setPreferredSize(new Dimension(130, 300));
+        setPreferredSize(new Dimension(175, 300));
     }
 
     public void show(HeatMap m, String metric) {
@@ -28,9 +28,9 @@ public final class ColorLegend extends JComponent {
 
     public HeatMap heatMap() { return map; }
     /** The label at the top (max), as drawn. */
-    public String maxLabel() { return map == null ? "" : format(map.max()); }
+    public String maxLabel() { return map == null ? "" : (map.clipped() ? "≥ " : "") + format(map.max()); }
     /** The label at the bottom (min), as drawn. */
-    public String minLabel() { return map == null ? "" : format(map.min()); }
+    public String minLabel() { return map == null ? "" : (map.clipped() ? "≤ " : "") + format(map.min()); }
 
     static String format(double x) {
         double a = Math.abs(x);
@@ -47,7 +47,7 @@ public final class ColorLegend extends JComponent {
         g.setFont(getFont().deriveFont(Font.BOLD, 11f));
         g.drawString(title, 4, 14);
         g.setFont(getFont().deriveFont(Font.PLAIN, 11f));
-        g.drawString(map.scale() == HeatMap.Scale.LOG ? "(log scale)" : "(linear)", 4, 26);
+        g.drawString((map.scale() == HeatMap.Scale.LOG ? "log" : "linear") + (map.clipped() ? ", P5–P95" : ", full range"), 4, 26);
         int x = 6, h = getHeight() - TOP - BOTTOM;
         for (int y = 0; y < h; y++) {
             double t = 1 - y / (double) Math.max(1, h - 1);

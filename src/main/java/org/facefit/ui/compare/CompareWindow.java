@@ -62,6 +62,7 @@ public final class CompareWindow extends JFrame {
     private final JCheckBox heat = new JCheckBox("Heat-map (H)");
     private final JComboBox<DistortionMetric> metric = new JComboBox<>(DistortionMetric.values());
     private final JComboBox<HeatMap.Scale> scale = new JComboBox<>(HeatMap.Scale.values());
+    private final JComboBox<HeatMap.Range> range = new JComboBox<>(HeatMap.Range.values());
     private final JButton zoom = new JButton("Zoom on mouth (Z)");
     private Mapping a, b;
     private boolean zoomed;
@@ -102,6 +103,8 @@ public final class CompareWindow extends JFrame {
         bar.add(metric);
         bar.add(new JLabel("  scale "));
         bar.add(scale);
+        bar.add(new JLabel("  range "));
+        bar.add(range);
         bar.addSeparator();
         bar.add(zoom);
         legend.setBorder(BorderFactory.createEmptyBorder(4, 4, 4, 4));
@@ -115,6 +118,8 @@ public final class CompareWindow extends JFrame {
         heat.addActionListener(e -> updateHeat());
         metric.addActionListener(e -> updateHeat());
         scale.addActionListener(e -> updateHeat());
+        range.setSelectedItem(HeatMap.Range.ROBUST);
+        range.addActionListener(e -> updateHeat());
         zoom.addActionListener(e -> toggleZoom());
         key(content, "H", () -> { heat.setSelected(!heat.isSelected()); updateHeat(); });
         key(content, "M", () -> metric.setSelectedIndex((metric.getSelectedIndex() + 1) % metric.getItemCount()));
@@ -199,6 +204,7 @@ public final class CompareWindow extends JFrame {
         if (a == null) return;
         DistortionMetric dm = (DistortionMetric) metric.getSelectedItem();
         HeatMap.Scale sc = (HeatMap.Scale) scale.getSelectedItem();
+        HeatMap.Range rg = (HeatMap.Range) range.getSelectedItem();
         if (!heat.isSelected()) {
             without.updateRenderer(r -> r.setTriangleScalars(null, 0, 1, null));
             with.updateRenderer(r -> r.setTriangleScalars(null, 0, 1, null));
@@ -208,14 +214,19 @@ public final class CompareWindow extends JFrame {
         // one range for both views so their colours compare
         HeatMap ha = HeatMap.of(dm.values(a.quality()), a.qualityTriangles(), a.triangles().length / 3, sc);
         HeatMap hb = b == null ? null : HeatMap.of(dm.values(b.quality()), b.qualityTriangles(), b.triangles().length / 3, sc);
-        HeatMap range = hb == null ? ha : union(ha, hb);
-        apply(without, ha, range);
-        if (hb != null) apply(with, hb, range);
-        legend.show(range, dm.label());
+        HeatMap shown = rangeOf(dm, sc, rg);
+        apply(without, ha, shown);
+        if (hb != null) apply(with, hb, shown);
+        legend.show(shown, dm.label());
     }
 
-    private static HeatMap union(HeatMap x, HeatMap y) {
-        return new HeatMap(new float[0], Math.min(x.min(), y.min()), Math.max(x.max(), y.max()), x.scale(), 0);
+    /** One range for both views (so their colours compare): over the values of both mappings. */
+    private HeatMap rangeOf(DistortionMetric dm, HeatMap.Scale sc, HeatMap.Range rg) {
+        double[] va = dm.values(a.quality());
+        double[] vb = b == null ? new double[0] : dm.values(b.quality());
+        double[] both = java.util.Arrays.copyOf(va, va.length + vb.length);
+        System.arraycopy(vb, 0, both, va.length, vb.length);
+        return HeatMap.of(both, null, both.length, sc, rg);
     }
 
     private static void apply(GLView v, HeatMap h, HeatMap range) {
@@ -257,5 +268,6 @@ public final class CompareWindow extends JFrame {
     public void setHeatMap(boolean on) { heat.setSelected(on); updateHeat(); }
     public void setMetric(DistortionMetric m) { metric.setSelectedItem(m); }
     public void setScale(HeatMap.Scale s) { scale.setSelectedItem(s); }
+    public void setRange(HeatMap.Range r) { range.setSelectedItem(r); }
     public void setZoomed(boolean z) { if (zoomed != z) toggleZoom(); }
 }

@@ -15,10 +15,23 @@ import org.facefit.render.ColorMap;
  * @param max        largest finite data value (data units)
  * @param scale      how data map to colours
  * @param nanCount   triangles without a value
+ * @param clipped    whether [min, max] is a percentile range (values outside take the end colours)
  */
-public record HeatMap(float[] scalars, double min, double max, Scale scale, int nanCount) {
+public record HeatMap(float[] scalars, double min, double max, Scale scale, int nanCount, boolean clipped) {
     /** Linear or logarithmic colour scale. */
     public enum Scale { LINEAR, LOG }
+
+    /** The whole finite range, or the 5th–95th percentile so a few outliers do not wash out the rest. */
+    public enum Range {
+        FULL, ROBUST;
+        /** Percentile cut at each end for {@link #ROBUST}. */
+        public static final double ROBUST_PERCENT = 5;
+    }
+
+    /** The whole range of the finite values. */
+    public static HeatMap of(double[] values, int[] triangleIds, int meshTriangles, Scale scale) {
+        return of(values, triangleIds, meshTriangles, scale, Range.FULL);
+    }
 
     /** The colour map of the overlay and legend. */
     public static final ColorMap COLORS = ColorMap.HEAT;
@@ -28,7 +41,7 @@ public record HeatMap(float[] scalars, double min, double max, Scale scale, int 
      * @param triangleIds     the mesh triangle of each value (null: values are per mesh triangle)
      * @param meshTriangles   #F of the mesh
      */
-    public static HeatMap of(double[] values, int[] triangleIds, int meshTriangles, Scale scale) {
+    public static HeatMap of(double[] values, int[] triangleIds, int meshTriangles, Scale scale, Range range) {
         float[] s = new float[meshTriangles];
         Arrays.fill(s, Float.NaN);
         double min = Double.POSITIVE_INFINITY, max = Double.NEGATIVE_INFINITY;
@@ -43,7 +56,22 @@ public record HeatMap(float[] scalars, double min, double max, Scale scale, int 
             finite++;
         }
         if (finite == 0) { min = 0; max = 1; }
-        return new HeatMap(s, min, max, scale, meshTriangles - finite);
+        boolean clip = range == Range.ROBUST && finite > 2;
+        if (clip) {
+            double[] sorted = new double[finite];
+            int n = 0;
+            for (double x : values) if (Double.isFinite(x) && !(scale == Scale.LOG && x <= 0)) sorted[n++] = x;
+            Arrays.sort(sorted);
+            min = percentile(sorted, Range.ROBUST_PERCENT);
+            max = percentile(sorted, 100 - Range.ROBUST_PERCENT);
+        }
+        return new HeatMap(s, min, max, scale, meshTriangles - finite, clip);
+    }
+
+    /** Nearest-rank percentile of sorted values. */
+    public static double percentile(double[] sorted, double percent) {
+        int k = (int) Math.ceil(percent / 100 * sorted.length) - 1;
+        return sorted[Math.max(0, Math.min(sorted.length - 1, k))];
     }
 
     /** Lower end of the renderer's range (in renderer units: log10 with {@link Scale#LOG}). */

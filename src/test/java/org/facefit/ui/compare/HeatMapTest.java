@@ -52,6 +52,14 @@ class HeatMapTest {
             assertEquals(ColorLegend.format(min), legend.minLabel());
             assertEquals(ColorLegend.format(max), legend.maxLabel());
             assertTrue(h.rendererMax() > h.rendererMin());
+
+            // robust range: the 5th and 95th nearest-rank percentiles of the finite values
+            double[] finite = java.util.Arrays.stream(values).filter(Double::isFinite).sorted().toArray();
+            HeatMap r = HeatMap.of(values, d.regionTriangles(), d.triangles().length / 3, HeatMap.Scale.LINEAR, HeatMap.Range.ROBUST);
+            assertEquals(finite[(int) Math.ceil(0.05 * finite.length) - 1], r.min());
+            assertEquals(finite[(int) Math.ceil(0.95 * finite.length) - 1], r.max());
+            legend.show(r, m.label());
+            assertEquals("≥ " + ColorLegend.format(r.max()), legend.maxLabel());
         }
     }
 
