@@ -170,19 +170,18 @@ public final class CompareWindow extends JFrame {
     }
 
     /**
-     * Follows a live session: after each remap, the "with templates" side shows the session's mesh and
-     * UVs (copied on the session's thread, shown on the event thread).
+     * Follows a live session: after each template drag step, end of drag and texture remap, the "with
+     * templates" side shows the session's mesh and UVs (copied on the session's thread, shown on the
+     * event thread).
      */
     public void follow(MappingSession session) {
-        int[] region = null;
+        int[][] region = {session.snapshot().regionTriangles()};
         session.addListener(stage -> {
-            if (stage != MappingSession.Stage.REMAP && stage != MappingSession.Stage.MAP && stage != MappingSession.Stage.TEXTURE_REMAP) return;
+            if (stage != MappingSession.Stage.DRAG_STEP && stage != MappingSession.Stage.END_DRAG && stage != MappingSession.Stage.TEXTURE_REMAP) return;
+            if (stage == MappingSession.Stage.END_DRAG) region[0] = session.snapshot().regionTriangles();
             Mesh m = session.mesh();
-            double[] uv = session.uvs();
-            MappingQuality q = session.faceQuality();
-            int[] tris = session.snapshot().regionTriangles();
-            Mapping now = new Mapping(m.positions().clone(), m.triangles().clone(), uv, q, tris, a == null ? null : a.focus());
-            SwingUtilities.invokeLater(() -> setMappings(a, now));
+            Mapping now = new Mapping(m.positions().clone(), m.triangles().clone(), session.uvs(), session.faceQuality(), region[0], null);
+            SwingUtilities.invokeLater(() -> setMappings(a, new Mapping(now.positions(), now.triangles(), now.uv(), now.quality(), now.qualityTriangles(), a == null ? null : a.focus())));
         });
     }
 

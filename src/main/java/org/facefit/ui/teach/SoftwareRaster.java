@@ -17,13 +17,25 @@ final class SoftwareRaster {
      */
     static void drawTextured(BufferedImage img, View2D view, double[] pos, int[] tris, double[] uv, RgbImage tex) {
         int w = img.getWidth(), h = img.getHeight();
+        int[] out = new int[w * h];
+        drawTextured(out, w, h, 0, 0, view, pos, tris, uv, tex);
+        img.setRGB(0, 0, w, h, out, 0, w);
+    }
+
+    /**
+     * Draws into {@code out} (w by h ARGB, row-major; untouched pixels stay 0 = transparent) whose
+     * top-left pixel is screen pixel (offX, offY) of the view.
+     */
+    static void drawTextured(int[] out, int w, int h, int offX, int offY, View2D view, double[] pos, int[] tris, double[] uv, RgbImage tex) {
         double[] zbuf = new double[w * h];
+        int[] texPx = tex.argb();
+        int tw = tex.width(), th = tex.height();
         java.util.Arrays.fill(zbuf, Double.NEGATIVE_INFINITY);
         for (int f = 0; f < tris.length / 3; f++) {
             int a = tris[3 * f], b = tris[3 * f + 1], c = tris[3 * f + 2];
-            double ax = view.sx(pos[3 * a]), ay = view.sy(pos[3 * a + 1]);
-            double bx = view.sx(pos[3 * b]), by = view.sy(pos[3 * b + 1]);
-            double cx = view.sx(pos[3 * c]), cy = view.sy(pos[3 * c + 1]);
+            double ax = view.sx(pos[3 * a]) - offX, ay = view.sy(pos[3 * a + 1]) - offY;
+            double bx = view.sx(pos[3 * b]) - offX, by = view.sy(pos[3 * b + 1]) - offY;
+            double cx = view.sx(pos[3 * c]) - offX, cy = view.sy(pos[3 * c + 1]) - offY;
             double area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
             // screen y points down, so a counter-clockwise (front-facing) triangle has negative area here
             if (area >= 0) continue;
@@ -44,12 +56,30 @@ final class SoftwareRaster {
                     zbuf[y * w + x] = z;
                     double u = l0 * uv[2 * a] + l1 * uv[2 * b] + l2 * uv[2 * c];
                     double v = l0 * uv[2 * a + 1] + l1 * uv[2 * b + 1] + l2 * uv[2 * c + 1];
-                    int rgb = tex.sample(u * tex.width() - 0.5, (1 - v) * tex.height() - 0.5);
+                    int rgb = bilinear(texPx, tw, th, u * tw - 0.5, (1 - v) * th - 0.5);
                     int r = (int) (((rgb >> 16) & 255) * shade), g = (int) (((rgb >> 8) & 255) * shade), bl = (int) ((rgb & 255) * shade);
-                    img.setRGB(x, y, 0xFF000000 | r << 16 | g << 8 | bl);
+                    out[y * w + x] = 0xFF000000 | r << 16 | g << 8 | bl;
                 }
             }
         }
+    }
+
+    /** Bilinear sample (clamped at the edges) of ARGB pixels at pixel coordinates (x, y), pixel centres at integers. */
+    static int bilinear(int[] px, int w, int h, double x, double y) {
+        if (!(x >= 0)) x = 0;
+        if (!(y >= 0)) y = 0;
+        if (x > w - 1) x = w - 1;
+        if (y > h - 1) y = h - 1;
+        int x0 = (int) x, y0 = (int) y, x1 = Math.min(w - 1, x0 + 1), y1 = Math.min(h - 1, y0 + 1);
+        double fx = x - x0, fy = y - y0;
+        int a = px[y0 * w + x0], b = px[y0 * w + x1], c = px[y1 * w + x0], d = px[y1 * w + x1];
+        int out = 0;
+        for (int shift = 0; shift <= 16; shift += 8) {
+            double top = ((a >> shift) & 255) * (1 - fx) + ((b >> shift) & 255) * fx;
+            double bot = ((c >> shift) & 255) * (1 - fx) + ((d >> shift) & 255) * fx;
+            out |= ((int) Math.round(top * (1 - fy) + bot * fy)) << shift;
+        }
+        return out;
     }
 
     private static double shade(double[] p, int a, int b, int c) {

@@ -230,17 +230,17 @@ public final class StagePainter {
         double[] uv = d.uv();
         int[] tri = d.triangles();
         g.setColor(new Color(255, 255, 255, 150));
-        g.setStroke(new BasicStroke(0.6f));
+        g.setStroke(new BasicStroke(1f));
+        Path2D p = new Path2D.Float(Path2D.WIND_NON_ZERO, 4 * d.regionTriangles().length);
         for (int f : d.regionTriangles()) {
-            Path2D p = new Path2D.Double();
             for (int c = 0; c < 3; c++) {
                 int vi = tri[3 * f + c];
                 double x = v.sx(uv[2 * vi] * w), y = v.sy((1 - uv[2 * vi + 1]) * h);
                 if (c == 0) p.moveTo(x, y); else p.lineTo(x, y);
             }
             p.closePath();
-            g.draw(p);
         }
+        drawFast(g, p);
         for (TeachData.Feature f : d.features()) dot(g, v.sx(f.texX()), v.sy(f.texY()), 5, FEATURE, null);
     }
 
@@ -285,6 +285,14 @@ public final class StagePainter {
     }
 
     // ---- helpers ----
+
+    /** Thousands of thin edges: drawn without antialiasing (several times faster; the lines are 1 px anyway). */
+    private static void drawFast(Graphics2D g, java.awt.Shape s) {
+        Object aa = g.getRenderingHint(RenderingHints.KEY_ANTIALIASING);
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_OFF);
+        g.draw(s);
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, aa);
+    }
 
     /** A copy of g clipped to r (left to the garbage collector; Java2D copies hold no native resources here). */
     private static Graphics2D clip(Graphics2D g, Rectangle r) {
@@ -355,15 +363,20 @@ public final class StagePainter {
 
     /** Textured front view clipped to r, blended towards the background by {@code opacity}. */
     private void textured(BufferedImage img, Rectangle r, View2D v, double[] pos, double[] uv, double opacity) {
-        BufferedImage layer = new BufferedImage(img.getWidth(), img.getHeight(), BufferedImage.TYPE_INT_ARGB);
-        SoftwareRaster.drawTextured(layer, v, pos, d.triangles(), uv, d.texture());
+        Rectangle c = r.intersection(new Rectangle(0, 0, img.getWidth(), img.getHeight()));
+        if (c.isEmpty()) return;
+        int[] layer = new int[c.width * c.height];
+        SoftwareRaster.drawTextured(layer, c.width, c.height, c.x, c.y, v, pos, d.triangles(), uv, d.texture());
+        int[] row = new int[c.width];
         int bg = BG.getRGB();
-        for (int y = r.y; y < Math.min(img.getHeight(), r.y + r.height); y++) {
-            for (int x = r.x; x < Math.min(img.getWidth(), r.x + r.width); x++) {
-                int c = layer.getRGB(x, y);
-                if ((c >>> 24) == 0) continue;
-                img.setRGB(x, y, opacity >= 1 ? c : blend(c, bg, opacity));
+        for (int y = 0; y < c.height; y++) {
+            img.getRGB(c.x, c.y + y, c.width, 1, row, 0, c.width);
+            for (int x = 0; x < c.width; x++) {
+                int p = layer[y * c.width + x];
+                if ((p >>> 24) == 0) continue;
+                row[x] = opacity >= 1 ? p : blend(p, bg, opacity);
             }
+            img.setRGB(c.x, c.y + y, c.width, 1, row, 0, c.width);
         }
     }
 
@@ -384,16 +397,17 @@ public final class StagePainter {
         double[] f = flatDraw;
         int[] tri = d.triangles();
         g.setColor(MESH);
-        g.setStroke(new BasicStroke(0.6f));
+        g.setStroke(new BasicStroke(1f));
+        // one path for all triangles: far fewer Java2D calls than one per triangle
+        Path2D p = new Path2D.Float(Path2D.WIND_NON_ZERO, 4 * d.regionTriangles().length);
         for (int t : d.regionTriangles()) {
-            Path2D p = new Path2D.Double();
             for (int c = 0; c < 3; c++) {
                 int vi = tri[3 * t + c];
                 if (c == 0) p.moveTo(v.sx(f[2 * vi]), v.sy(f[2 * vi + 1])); else p.lineTo(v.sx(f[2 * vi]), v.sy(f[2 * vi + 1]));
             }
             p.closePath();
-            g.draw(p);
         }
+        drawFast(g, p);
     }
 
     private boolean inRegion(TeachData.Contour c) {

@@ -177,6 +177,30 @@ class TeachWindowTest {
         return img.get();
     }
 
+    @Test
+    @Order(4)
+    void metricsFollowALiveSession() throws Exception {
+        TeachPipeline.Inputs in = TeachPipeline.load(Project.defaultProject());
+        org.facefit.mapping.MappingSession session = new org.facefit.mapping.MappingSession(Project.defaultProject(), in.mesh(), in.texture().width(), in.texture().height());
+        session.solve();
+        session.fitTemplates();
+        compare.follow(session);
+        String t = org.facefit.mapping.MappingSession.MOUTH;
+        double[] p = session.templateParameters(t);
+        int k = session.templateParameterNames(t).indexOf("h_middle2");
+        p[k] *= 1.5;
+        session.setTemplateParameters(t, p);
+        session.endDrag();
+        org.facefit.quality.MappingQuality expected = session.faceQuality();
+        robot.waitForIdle();
+        EventQueue.invokeAndWait(() -> { });
+        AtomicReference<org.facefit.quality.MappingQuality> shown = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> shown.set(compare.metrics().with()));
+        assertEquals(expected.stretchL2(), shown.get().stretchL2());
+        assertEquals(expected.angleDistortionMean(), shown.get().angleDistortionMean());
+        assertEquals(expected.featureErrorMaxPx(), shown.get().featureErrorMaxPx());
+    }
+
     private static JComponent canvas() {
         // the stepper's canvas is the left component of its split pane
         javax.swing.JSplitPane split = (javax.swing.JSplitPane) dialog.getContentPane().getComponent(0);
