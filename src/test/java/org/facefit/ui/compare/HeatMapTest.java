@@ -39,7 +39,7 @@ class HeatMapTest {
 
     @Test
     void legendShowsTheDataRangeOfTheMapping() throws Exception {
-        TeachData d = TeachPipeline.compute(Project.defaultProject());
+        TeachData d = org.facefit.ui.teach.TeachFixture.defaultProject();
         for (DistortionMetric m : DistortionMetric.values()) {
             double[] values = m.values(d.quality());
             double min = Double.POSITIVE_INFINITY, max = Double.NEGATIVE_INFINITY;

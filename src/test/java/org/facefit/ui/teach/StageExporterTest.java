@@ -29,7 +29,7 @@ class StageExporterTest {
 
     @BeforeAll
     static void compute() throws Exception {
-        data = TeachPipeline.compute(Project.defaultProject());
+        data = TeachFixture.defaultProject();
     }
 
     @Test

@@ -16,7 +16,7 @@ class TeachPipelineTest {
 
     @BeforeAll
     static void compute() throws Exception {
-        data = TeachPipeline.compute(Project.defaultProject());
+        data = TeachFixture.defaultProject();
     }
 
     @Test

@@ -54,7 +54,7 @@ class TeachWindowTest {
     static void setUp() throws Exception {
         Files.createDirectories(SHOTS);
         robot = new Robot();
-        data = TeachPipeline.compute(Project.defaultProject());
+        data = TeachFixture.defaultProject();
     }
 
     @AfterAll
