@@ -73,8 +73,15 @@ public final class CompareWindow extends JFrame {
         CompareWindow w = new CompareWindow();
         w.setLocationRelativeTo(owner);
         w.setVisible(true);
+        Project copy;
+        try {
+            copy = TeachPipeline.copyOf(project);
+        } catch (java.io.IOException e) {
+            copy = project;
+        }
+        Project input = copy;
         new SwingWorker<TeachData, Void>() {
-            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(project); }
+            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(input); }
             @Override protected void done() {
                 try {
                     w.show(get());

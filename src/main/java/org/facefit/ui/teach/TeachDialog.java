@@ -55,8 +55,15 @@ public final class TeachDialog extends JDialog {
     public static TeachDialog open(Window owner, Project project) {
         TeachDialog d = new TeachDialog(owner);
         d.setVisible(true);
+        Project copy;
+        try {
+            copy = TeachPipeline.copyOf(project);
+        } catch (java.io.IOException e) {
+            copy = project;
+        }
+        Project input = copy;
         new SwingWorker<TeachData, Void>() {
-            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(project); }
+            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(input); }
             @Override protected void done() {
                 try {
                     d.setData(get());

@@ -43,6 +43,16 @@ public final class TeachPipeline {
     /** Mesh and texture of a project. */
     public record Inputs(Mesh mesh, RgbImage texture) {}
 
+    /**
+     * A copy of a project (through its file format), taken on the caller's thread so that a background
+     * computation never sees later edits.
+     */
+    public static Project copyOf(Project p) throws IOException {
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        org.facefit.project.ProjectIO.write(p, out);
+        return org.facefit.project.ProjectIO.read(new java.io.ByteArrayInputStream(out.toByteArray()), "project", p.baseDirectory());
+    }
+
     /** Reads the project's mesh and texture (embedded or from files). */
     public static Inputs load(Project project) throws IOException {
         Mesh mesh = Project.EMBEDDED_HEAD.equals(project.meshSource())

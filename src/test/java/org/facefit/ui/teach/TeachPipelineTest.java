@@ -57,6 +57,17 @@ class TeachPipelineTest {
     }
 
     @Test
+    void projectCopyIsEqualAndIndependent() throws Exception {
+        Project p = Project.defaultProject();
+        Project c = TeachPipeline.copyOf(p);
+        assertEquals(p.correspondences().size(), c.correspondences().size());
+        assertEquals(p.contours(), c.contours());
+        assertEquals(p.correspondences().get(3), c.correspondences().get(3));
+        c.correspondences().remove(c.correspondences().get(0).id());
+        assertEquals(c.correspondences().size() + 1, p.correspondences().size());
+    }
+
+    @Test
     void otherVertexAndTemplates() {
         int other = -1;
         for (int v : data.regionVertices()) if (v != data.weights().vertex() && TeachPipeline.isInterior(data, v)) { other = v; break; }

@@ -59,6 +59,8 @@ class TeachWindowTest {
 
     @AfterAll
     static void close() throws Exception {
+        WRITER.shutdown();
+        assertTrue(WRITER.awaitTermination(TIMEOUT_S, TimeUnit.SECONDS), "screenshots not written");
         EventQueue.invokeAndWait(() -> {
             if (dialog != null) dialog.dispose();
             if (compare != null) compare.dispose();
@@ -68,13 +70,11 @@ class TeachWindowTest {
     @Test
     @Order(1)
     void stepsThroughEveryStageWithTheKeys() throws Exception {
+        // the menu's path: copy the project, compute in the background, show when done
         EventQueue.invokeAndWait(() -> {
-            dialog = new TeachDialog(null);
-            dialog.onError(msg -> fail(msg));
+            dialog = TeachDialog.open(null, Project.defaultProject());
             dialog.setSize(1500, 900);
             dialog.setLocation(20, 20);
-            dialog.setVisible(true);
-            dialog.setData(data);
         });
         assertTrue(dialog.ready().await(TIMEOUT_S, TimeUnit.SECONDS));
         for (Stage s : Stage.values()) {
@@ -213,11 +213,14 @@ class TeachWindowTest {
         root.getActionMap().get(name).actionPerformed(new ActionEvent(root, ActionEvent.ACTION_PERFORMED, key));
     }
 
+    /** Screenshot files are written on this thread while the test goes on (PNG encoding is slow). */
+    static final java.util.concurrent.ExecutorService WRITER = java.util.concurrent.Executors.newSingleThreadExecutor();
+
     private static BufferedImage capture(Rectangle r, String name) throws Exception {
         robot.waitForIdle();
-        Thread.sleep(150);
+        Thread.sleep(100);
         BufferedImage img = robot.createScreenCapture(r);
-        ImageIO.write(img, "png", SHOTS.resolve(name).toFile());
+        WRITER.submit(() -> ImageIO.write(img, "png", SHOTS.resolve(name).toFile()));
         return img;
     }
 
