@@ -86,6 +86,7 @@ public final class TeachDialog extends JDialog {
         JSplitPane side = new JSplitPane(JSplitPane.VERTICAL_SPLIT, new JScrollPane(text), new JScrollPane(grid));
         side.setResizeWeight(0.55);
         side.setPreferredSize(new Dimension(380, 700));
+        side.setMinimumSize(new Dimension(300, 200));
         JSplitPane main = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, canvas, side);
         main.setResizeWeight(1);
         JPanel buttons = new JPanel();
@@ -201,6 +202,7 @@ public final class TeachDialog extends JDialog {
 
         Canvas() {
             setPreferredSize(new Dimension(1000, 640));
+            setMinimumSize(new Dimension(320, 240));
             setFocusable(true);
         }
 

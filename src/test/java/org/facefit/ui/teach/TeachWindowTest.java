@@ -73,7 +73,7 @@ class TeachWindowTest {
         // the menu's path: copy the project, compute in the background, show when done
         EventQueue.invokeAndWait(() -> {
             dialog = TeachDialog.open(null, Project.defaultProject());
-            dialog.setSize(1500, 900);
+            dialog.setSize(1280, 800);
             dialog.setLocation(20, 20);
         });
         assertTrue(dialog.ready().await(TIMEOUT_S, TimeUnit.SECONDS));
@@ -126,7 +126,7 @@ class TeachWindowTest {
     void compareWithoutAndWithTemplatesAndHeatMap() throws Exception {
         EventQueue.invokeAndWait(() -> {
             compare = new CompareWindow();
-            compare.setSize(1500, 900);
+            compare.setSize(1280, 800);
             compare.setLocation(10, 10);
             compare.setVisible(true);
             compare.show(data);
@@ -218,7 +218,6 @@ class TeachWindowTest {
 
     private static BufferedImage capture(Rectangle r, String name) throws Exception {
         robot.waitForIdle();
-        Thread.sleep(100);
         BufferedImage img = robot.createScreenCapture(r);
         WRITER.submit(() -> ImageIO.write(img, "png", SHOTS.resolve(name).toFile()));
         return img;
