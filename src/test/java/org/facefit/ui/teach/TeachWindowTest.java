@@ -115,6 +115,15 @@ class TeachWindowTest {
         robot.waitForIdle();
         EventQueue.invokeAndWait(() -> assertEquals(expected.get().intValue(), dialog.data().weights().vertex()));
         capture(dialog.getBounds(), "teach-4-weights-clicked.png");
+        // Export stage… writes the clicked vertex's weights
+        Path out = Files.createTempDirectory("teach-export");
+        AtomicReference<java.util.List<StageExporter.Written>> written = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> {
+            try { written.set(dialog.export(out, false)); } catch (java.io.IOException e) { throw new java.io.UncheckedIOException(e); }
+        });
+        assertEquals(1, written.get().size());
+        assertEquals(dialog.data().weights().ring().length, written.get().get(0).rows());
+        assertTrue(Files.readString(written.get().get(0).csv()).lines().skip(1).allMatch(l -> l.startsWith(expected.get() + ",")));
         TeachData.VertexWeights w = dialog.data().weights();
         double sum = 0;
         for (double l : w.lambda()) sum += l;
