@@ -54,6 +54,8 @@ public final class CompareWindow extends JFrame {
      */
     public record Mapping(double[] positions, int[] triangles, double[] uv, MappingQuality quality, int[] qualityTriangles, double[] focus) {}
 
+    /** Colour of the template curves drawn over the models. */
+    static final int CURVE_RGB = 0x00B7FF;
     private final GLView without = new GLView(), with = new GLView();
     private final JLabel withoutTitle = new JLabel("without templates (Fig. 9b)", SwingConstants.CENTER),
             withTitle = new JLabel("with templates (Fig. 9c)", SwingConstants.CENTER);
@@ -162,6 +164,15 @@ public final class CompareWindow extends JFrame {
         without.setTexture(tex);
         with.setTexture(tex);
         setMappings(w0, w1);
+        // the template curves over each model (fitted left, changed right)
+        List<org.facefit.render.Polyline> before = new java.util.ArrayList<>();
+        for (TeachData.TemplateFit t : d.templates()) for (double[] c : t.curves()) before.add(new org.facefit.render.Polyline(c, CURVE_RGB, 2f, false, true));
+        without.updateRenderer(r -> r.setPolylines(before));
+        if (d.remap() != null) {
+            List<org.facefit.render.Polyline> after = new java.util.ArrayList<>();
+            for (double[] c : d.remap().curvesAfter()) after.add(new org.facefit.render.Polyline(c, CURVE_RGB, 2f, false, true));
+            with.updateRenderer(r -> r.setPolylines(after));
+        }
     }
 
     /** Replaces the mappings shown (event thread); {@code withTemplates} may be null. */
