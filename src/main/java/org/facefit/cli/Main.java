@@ -25,6 +25,7 @@ public final class Main {
                 new FitScanCommand(),
                 new InfoCommand(),
                 new RenderCommand(),
+                new MapCommand(),
                 new org.facefit.ui.teach.TeachCommand()
         );
     }
