@@ -253,7 +253,21 @@ public final class StagePainter {
             if (c == d.border()) continue;
             for (int vi : c.vertices()) dot(g, v.sx(d.positions()[3 * vi]), v.sy(d.positions()[3 * vi + 1]), 4, CONTOUR, null);
         }
-        if (d.templates().isEmpty()) message(g, r, "no mouth or eye contour: no template to fit");
+        if (d.templates().isEmpty()) { message(g, r, "no mouth or eye contour: no template to fit"); return; }
+        // the fitted parameters (non-zero ones; a closed mouth has no upper/lower curves)
+        g.setFont(g.getFont().deriveFont(Font.PLAIN, 12f));
+        int y = r.y + 18;
+        for (TeachData.TemplateFit t : d.templates()) {
+            StringBuilder sb = new StringBuilder(t.name()).append(':');
+            for (int i = 0; i < t.parameters().size(); i++) {
+                if (t.values()[i] != 0) sb.append(String.format(Locale.ROOT, "  %s=%.4f", t.parameters().get(i), t.values()[i]));
+            }
+            g.setColor(new Color(255, 255, 255, 200));
+            g.fillRect(r.x + 6, y - 13, g.getFontMetrics().stringWidth(sb.toString()) + 8, 17);
+            g.setColor(TEXT);
+            g.drawString(sb.toString(), r.x + 10, y);
+            y += 19;
+        }
     }
 
     private void remapStage(Graphics2D g, BufferedImage img, Rectangle left, Rectangle right) {
