@@ -1,6 +1,5 @@
 package org.facefit.ui.compare;
 
-import java.util.Locale;
 
 import javax.swing.JLabel;
 
@@ -47,5 +46,4 @@ public final class MetricsPanel extends JLabel {
         return ColorLegend.format(x);
     }
 
-    static String fmt(double x) { return String.format(Locale.ROOT, "%.4f", x); }
 }

@@ -118,5 +118,4 @@ public record StageTable(List<String> header, List<List<String>> rows) {
         return r;
     }
 
-    static String fmt(double x) { return String.format(Locale.ROOT, "%.6g", x); }
 }

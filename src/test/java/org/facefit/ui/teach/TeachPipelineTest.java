@@ -68,6 +68,27 @@ class TeachPipelineTest {
     }
 
     @Test
+    void withoutMouthAndEyesThereIsNoTemplateStageButEveryStageExports(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+        Project p = Project.defaultProject();
+        for (org.facefit.correspond.FeatureContour.Name n : new org.facefit.correspond.FeatureContour.Name[] {
+                org.facefit.correspond.FeatureContour.Name.MOUTH_INNER, org.facefit.correspond.FeatureContour.Name.LEFT_EYE,
+                org.facefit.correspond.FeatureContour.Name.RIGHT_EYE}) p.removeContour(n);
+        TeachData d = TeachPipeline.compute(p);
+        assertTrue(d.templates().isEmpty());
+        assertNull(d.remap());
+        assertEquals(1, d.transfer().loopStarts().length - 1, "only the border polygon");
+        for (StageExporter.Written w : StageExporter.exportAll(d, dir)) assertTrue(java.nio.file.Files.size(w.png()) > 0);
+    }
+
+    @Test
+    void withoutBorderTheMessageSaysWhy() {
+        Project p = Project.defaultProject();
+        p.removeContour(org.facefit.correspond.FeatureContour.Name.FACE_BORDER);
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> TeachPipeline.compute(p));
+        assertFalse(e.getMessage().contains("\n"), e.getMessage());
+    }
+
+    @Test
     void otherVertexAndTemplates() {
         int other = -1;
         for (int v : data.regionVertices()) if (v != data.weights().vertex() && TeachPipeline.isInterior(data, v)) { other = v; break; }
