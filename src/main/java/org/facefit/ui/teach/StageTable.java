@@ -2,14 +2,13 @@ package org.facefit.ui.teach;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 
 import org.facefit.quality.MappingQuality;
 
 /**
  * The numbers of one stage as a table (header + rows of strings), for the CSV export and the
- * stepper's table. Numbers use {@code Locale.ROOT} and full double precision ({@code %.17g}-like via
- * {@link Double#toString}), so a re-read reproduces them.
+ * stepper's table. Numbers are written with
+ * {@link Double#toString} (shortest exact form, locale-free), so a re-read reproduces them.
  */
 public record StageTable(List<String> header, List<List<String>> rows) {
 
