@@ -20,7 +20,7 @@ public final class TeachMenu {
     private final JMenu menu = new JMenu("Teach");
 
     public TeachMenu(Window owner, Supplier<Project> project) {
-        menu.setMnemonic(KeyEvent.VK_A);
+        menu.setMnemonic(KeyEvent.VK_T);
         int ctrl = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx() | KeyEvent.SHIFT_DOWN_MASK;
         JMenuItem stepper = new JMenuItem("Teaching stepper…");
         stepper.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl));
