@@ -54,7 +54,7 @@ public final class MainWindow extends JFrame {
         bar.add(editMenu.menu());
         bar.add(new org.facefit.ui.scan.ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
-        bar.add(new org.facefit.ui.teach.TeachMenu(this, () -> document.project().correspondences().isEmpty() ? org.facefit.project.Project.defaultProject() : document.project()).menu());
+        bar.add(new org.facefit.ui.teach.TeachMenu(this, () -> document.project().correspondences().isEmpty() ? org.facefit.project.Project.defaultProject() : document.project(), () -> org.facefit.ui.teach.TeachMenu.liveSession(editTools())).menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = org.facefit.ui.edit.EditTools.install(this, view, document);

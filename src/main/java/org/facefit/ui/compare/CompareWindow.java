@@ -71,6 +71,14 @@ public final class CompareWindow extends JFrame {
 
     /** Computes the project's mapping, and with a template changed (the teaching pipeline's remap), in the background. */
     public static CompareWindow open(Window owner, Project project) {
+        return open(owner, project, null);
+    }
+
+    /**
+     * As {@link #open(Window, Project)}; with a live session (the editor's), the "with templates" side
+     * then shows that session's mesh and UVs and follows its drags ({@link #follow}).
+     */
+    public static CompareWindow open(Window owner, Project project, MappingSession live) {
         CompareWindow w = new CompareWindow();
         w.setLocationRelativeTo(owner);
         w.setVisible(true);
@@ -86,6 +94,11 @@ public final class CompareWindow extends JFrame {
             @Override protected void done() {
                 try {
                     w.show(get());
+                    if (live != null) {
+                        w.withTitle.setText("with templates: the editor's current model (Fig. 9c)");
+                        w.follow(live);
+                        w.setMappings(w.a, w.current(live));
+                    }
                 } catch (Exception e) {
                     Throwable c = e.getCause() != null ? e.getCause() : e;
                     w.withoutTitle.setText("cannot map this project: " + c.getMessage());
@@ -193,13 +206,26 @@ public final class CompareWindow extends JFrame {
      */
     public void follow(MappingSession session) {
         int[][] region = {session.snapshot().regionTriangles()};
-        session.addListener(stage -> {
+        MappingSession.Listener l = stage -> {
             if (stage != MappingSession.Stage.DRAG_STEP && stage != MappingSession.Stage.END_DRAG && stage != MappingSession.Stage.TEXTURE_REMAP) return;
             if (stage == MappingSession.Stage.END_DRAG) region[0] = session.snapshot().regionTriangles();
-            Mesh m = session.mesh();
-            Mapping now = new Mapping(m.positions().clone(), m.triangles().clone(), session.uvs(), session.faceQuality(), region[0], null);
-            SwingUtilities.invokeLater(() -> setMappings(a, new Mapping(now.positions(), now.triangles(), now.uv(), now.quality(), now.qualityTriangles(), a == null ? null : a.focus())));
+            Mapping now = current(session, region[0]);
+            SwingUtilities.invokeLater(() -> setMappings(a, now));
+        };
+        session.addListener(l);
+        addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override public void windowClosed(java.awt.event.WindowEvent e) { session.removeListener(l); }
         });
+    }
+
+    /** The session's current mapping (copies). */
+    private Mapping current(MappingSession session) {
+        return current(session, session.snapshot().regionTriangles());
+    }
+
+    private Mapping current(MappingSession session, int[] regionTriangles) {
+        Mesh m = session.mesh();
+        return new Mapping(m.positions().clone(), m.triangles().clone(), session.uvs(), session.faceQuality(), regionTriangles, a == null ? null : a.focus());
     }
 
     private void showMesh(GLView view, Mapping m, boolean fit) {

@@ -9,6 +9,7 @@ import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
 
+import org.facefit.mapping.MappingSession;
 import org.facefit.project.Project;
 import org.facefit.ui.compare.CompareWindow;
 
@@ -20,6 +21,13 @@ public final class TeachMenu {
     private final JMenu menu = new JMenu("Teach");
 
     public TeachMenu(Window owner, Supplier<Project> project) {
+        this(owner, project, () -> null);
+    }
+
+    /**
+     * @param live the editor's mapping session, or null while there is none: Compare then follows it
+     */
+    public TeachMenu(Window owner, Supplier<Project> project, Supplier<MappingSession> live) {
         menu.setMnemonic(KeyEvent.VK_T);
         int ctrl = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx() | KeyEvent.SHIFT_DOWN_MASK;
         JMenuItem stepper = new JMenuItem("Teaching stepper…");
@@ -27,10 +35,20 @@ public final class TeachMenu {
         stepper.addActionListener(e -> TeachDialog.open(owner, project.get()));
         JMenuItem compare = new JMenuItem("Compare without / with templates…");
         compare.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_C, ctrl));
-        compare.addActionListener(e -> CompareWindow.open(owner, project.get()));
+        compare.addActionListener(e -> CompareWindow.open(owner, project.get(), live.get()));
         menu.add(stepper);
         menu.add(compare);
     }
 
     public JMenu menu() { return menu; }
+
+    /** The editor's session once it has started, else null (for the main window's menu line). */
+    public static MappingSession liveSession(org.facefit.ui.edit.EditTools tools) {
+        if (tools == null || tools.starting() == null || !tools.starting().isDone() || tools.starting().isCancelled()) return null;
+        try {
+            return tools.starting().get().session();
+        } catch (Exception e) {
+            return null;
+        }
+    }
 }
