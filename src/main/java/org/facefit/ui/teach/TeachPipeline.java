@@ -1,0 +1,366 @@
+package org.facefit.ui.teach;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.HashMap;
+import java.util.Map;
+
+import org.facefit.mapping.MappingSession;
+import org.facefit.mapping.MappingSnapshot;
+import org.facefit.template.TemplateFitter;
+
+import org.facefit.correspond.Correspondence;
+import org.facefit.data.EmbeddedData;
+import org.facefit.imaging.Png;
+import org.facefit.imaging.RgbImage;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.param.BoundaryMapping;
+import org.facefit.param.MeanValueWeights;
+import org.facefit.param.MeshRegion;
+import org.facefit.project.Project;
+import org.facefit.quality.MappingQuality;
+
+/**
+ * Runs the mapping of the FaceFit paper §4.3–4.5 on a project with a {@link MappingSession} and
+ * keeps every intermediate result as {@link TeachData}: feature points, contours interpolated by
+ * arc length, the region flattened with mean value weights (Floater 2003) onto a circle, the
+ * barycentric transfer of the flattened polygon to the texture polygon, the UVs and their quality,
+ * the fitted templates and one parameter change with its remap. The per-vertex explanations
+ * (one-ring angles and weights, mean value coordinates w.r.t. the polygons) are recomputed here from
+ * the formulas, independently of the library, and cross-checked against {@code param.MeanValueWeights}.
+ *
+ * <p>Headless: no AWT, no GL. Calling order: {@link #load(Project)} (reads mesh and image),
+ * {@link #compute(Mesh, RgbImage, Project, int)} (or {@link #compute(Project)} for both).
+ */
+public final class TeachPipeline {
+
+    private TeachPipeline() { }
+
+    /** Mesh and texture of a project. */
+    public record Inputs(Mesh mesh, RgbImage texture) {}
+
+    /**
+     * A copy of a project (through its file format), taken on the caller's thread so that a background
+     * computation never sees later edits.
+     */
+    public static Project copyOf(Project p) throws IOException {
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        org.facefit.project.ProjectIO.write(p, out);
+        return org.facefit.project.ProjectIO.read(new java.io.ByteArrayInputStream(out.toByteArray()), "project", p.baseDirectory());
+    }
+
+    /** Reads the project's mesh and texture (embedded or from files). */
+    public static Inputs load(Project project) throws IOException {
+        Mesh mesh = Project.EMBEDDED_HEAD.equals(project.meshSource())
+                ? EmbeddedData.genericHead() : MeshIO.read(project.resolve(project.meshSource()));
+        RgbImage image;
+        if (Project.EMBEDDED_PORTRAIT.equals(project.textureSource())) {
+            try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+                image = Png.read(in, EmbeddedData.PHOTO_PNG);
+            }
+        } else {
+            image = Png.read(project.resolve(project.textureSource()));
+        }
+        return new Inputs(mesh, image);
+    }
+
+    /** {@link #load} then {@link #compute(Mesh, RgbImage, Project, int)} with the default vertex. */
+    public static TeachData compute(Project project) throws IOException {
+        Inputs in = load(project);
+        return compute(in.mesh(), in.texture(), project, -1);
+    }
+
+    /**
+     * @param chosenVertex the vertex whose weights and transfer are shown; −1 picks an interior
+     *                     vertex of the region near the centre of the flattened disc
+     * @throws IllegalArgumentException if the project has no FACE_BORDER contour
+     */
+    public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex) {
+        return compute(mesh, texture, project, chosenVertex, DEFAULT_REMAP_FACTOR);
+    }
+
+    /** Relative change of the remap stage's parameter (the lower lip's w: 1 doubles its bend). */
+    public static final double DEFAULT_REMAP_FACTOR = 1.0;
+
+    /**
+     * Runs a {@link MappingSession} on a copy of the mesh, then derives the per-vertex explanations.
+     *
+     * @param remapFactor the remap stage multiplies one mouth parameter by {@code 1 + remapFactor}
+     */
+    public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex, double remapFactor) {
+        Mesh work = mesh.copy();
+        MappingSession session = new MappingSession(project, work, texture.width(), texture.height());
+        session.precompute();
+        session.solve();
+        MappingSnapshot snap = session.snapshot();
+        MappingQuality quality = session.faceQuality();
+        double[] pos = work.positions().clone();
+
+        Map<Integer, Correspondence> byId = new HashMap<>();
+        for (Correspondence c : project.correspondences().all()) byId.put(c.id(), c);
+        List<TeachData.Feature> features = new ArrayList<>();
+        for (int k = 0; k < snap.featureIds().length; k++) {
+            int v = snap.featureVertices()[k];
+            Correspondence c = byId.get(snap.featureIds()[k]);
+            features.add(new TeachData.Feature(snap.featureIds()[k], c == null || c.name() == null ? "" : c.name(), v,
+                    pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], snap.featureTexturePx()[2 * k], snap.featureTexturePx()[2 * k + 1]));
+        }
+        List<TeachData.Contour> contours = new ArrayList<>();
+        for (MappingSnapshot.Contour c : snap.contours()) {
+            int[] vs = c.vertices();
+            double[] s = new double[vs.length];
+            for (int k = 1; k < vs.length; k++) s[k] = s[k - 1] + dist(pos, vs[k - 1], vs[k]);
+            contours.add(new TeachData.Contour(c.name(), vs, s, c.texturePx(), c.featureIndex()));
+        }
+        int border = 0;
+        String regionName = project.mapping().region().name();
+        for (int c = 0; c < contours.size(); c++) if (contours.get(c).name().equals(regionName)) border = c;
+        MeshRegion region = MeshRegion.of(work, snap.regionTriangles());
+        // polygons of the barycentric transfer: the border and the contours inside the region (holes)
+        List<int[]> loops = new ArrayList<>();
+        List<double[]> texLoops = new ArrayList<>();
+        for (int c = 0; c < contours.size(); c++) {
+            TeachData.Contour tc = contours.get(c);
+            if (c != border && !allIn(region, tc.vertices())) continue;
+            if (c == border) { loops.add(0, tc.vertices()); texLoops.add(0, toUv(tc.texturePx(), texture)); }
+            else { loops.add(tc.vertices()); texLoops.add(toUv(tc.texturePx(), texture)); }
+        }
+        double[] texPolygon = concat(texLoops);
+        double[] flat = snap.flatUV();
+        int v = chosenVertex >= 0 ? chosenVertex : centralVertex(region, loops, flat);
+        TeachData.VertexWeights w = weightsOf(pos, region, v);
+        TeachData.Transfer tr = transferOf(v, flat, loops, texPolygon);
+
+        // (8) templates, (9) one parameter changed and remapped
+        List<TeachData.TemplateFit> fits = new ArrayList<>();
+        TeachData.Remap remap = null;
+        try {
+            session.fitTemplates();
+        } catch (IllegalArgumentException e) {
+            // no template for this project's contours: stages 8 and 9 say so
+        }
+        MappingSnapshot fitted = session.snapshot();
+        for (String name : session.templateNames()) {
+            TemplateFitter.Result r = session.templateFit(name);
+            fits.add(new TeachData.TemplateFit(name, session.templateParameterNames(name), session.templateParameters(name),
+                    r.rmsDistance(), r.maxDistance(), fitted.templates().get(name)));
+        }
+        String target = session.templateNames().contains(MappingSession.MOUTH) ? MappingSession.MOUTH
+                : session.templateNames().isEmpty() ? null : session.templateNames().get(0);
+        if (target != null) {
+            List<String> names = session.templateParameterNames(target);
+            double[] p = session.templateParameters(target);
+            int pi = remapParameter(names, p);
+            double before = p[pi];
+            p[pi] = before * (1 + remapFactor);
+            session.setTemplateParameters(target, p);
+            session.endDrag();
+            MappingSnapshot after = session.snapshot();
+            remap = new TeachData.Remap(target, names.get(pi), before, p[pi], work.positions().clone(), after.uv(),
+                    after.templates().get(target), session.faceQuality());
+        }
+        return new TeachData(pos, mesh.triangles().clone(), texture, List.copyOf(features), List.copyOf(contours),
+                border, snap.regionTriangles(), region.vertices(), flat, snap.uv(), quality, w, tr, List.copyOf(fits), remap);
+    }
+
+    /**
+     * The parameter the remap stage changes: the lower lip, i.e. the most negative {@code w_} (the
+     * curve bending down; for a closed mouth that is middle2), else the {@code w_} of largest
+     * magnitude, else the last parameter.
+     */
+    static int remapParameter(List<String> names, double[] values) {
+        int best = -1;
+        for (int i = 0; i < names.size(); i++) {
+            if (!names.get(i).startsWith("w_")) continue;
+            if (best < 0 || values[i] < values[best] || (values[best] >= 0 && Math.abs(values[i]) > Math.abs(values[best]))) best = i;
+        }
+        return best >= 0 ? best : names.size() - 1;
+    }
+
+    private static double[] toUv(double[] px, RgbImage tex) {
+        double[] uv = new double[px.length];
+        for (int k = 0; k < px.length / 2; k++) {
+            uv[2 * k] = px[2 * k] / tex.width();
+            uv[2 * k + 1] = 1 - px[2 * k + 1] / tex.height();
+        }
+        return uv;
+    }
+
+    private static double[] concat(List<double[]> parts) {
+        int n = 0;
+        for (double[] p : parts) n += p.length;
+        double[] out = new double[n];
+        int at = 0;
+        for (double[] p : parts) { System.arraycopy(p, 0, out, at, p.length); at += p.length; }
+        return out;
+    }
+
+    /** The same data with another chosen vertex (must be {@link #isInterior}). */
+    public static TeachData withVertex(TeachData d, int v) {
+        if (!isInterior(d, v)) throw new IllegalArgumentException("vertex " + v + " is not an interior vertex of the region");
+        Mesh mesh = Mesh.of(d.positions(), d.triangles());
+        MeshRegion region = MeshRegion.of(mesh, d.regionTriangles());
+        TeachData.Transfer old = d.transfer();
+        List<int[]> loops = new ArrayList<>();
+        int[] s = old.loopStarts();
+        for (int l = 0; l + 1 < s.length; l++) loops.add(java.util.Arrays.copyOfRange(old.polygonVertices(), s[l], s[l + 1]));
+        return new TeachData(d.positions(), d.triangles(), d.texture(), d.features(), d.contours(), d.borderIndex(),
+                d.regionTriangles(), d.regionVertices(), d.flatUV(), d.uv(), d.quality(),
+                weightsOf(d.positions(), region, v), transferOf(v, d.flatUV(), loops, old.texPolygon()), d.templates(), d.remap());
+    }
+
+    /** Whether vertex v is inside the region and on none of its boundary loops (so it has a full mean-value row). */
+    public static boolean isInterior(TeachData d, int v) {
+        if (java.util.Arrays.binarySearch(d.regionVertices(), v) < 0) return false;
+        for (TeachData.Contour c : d.contours()) for (int u : c.vertices()) if (u == v) return false;
+        return true;
+    }
+
+    private static double sq(double x) { return x * x; }
+
+    private static boolean allIn(MeshRegion r, int[] vs) {
+        for (int v : vs) if (!r.contains(v)) return false;
+        return true;
+    }
+
+    private static int centralVertex(MeshRegion region, List<int[]> loops, double[] flat) {
+        java.util.Set<Integer> onLoop = new java.util.HashSet<>();
+        for (int[] l : loops) for (int v : l) onLoop.add(v);
+        for (int[] l : region.boundaryLoops()) for (int v : l) onLoop.add(v);
+        int best = -1;
+        double bestD = Double.MAX_VALUE;
+        for (int v : region.vertices()) {
+            if (onLoop.contains(v)) continue;
+            double d = sq(flat[2 * v] - 0.5) + sq(flat[2 * v + 1] - 0.5);
+            if (d < bestD) { bestD = d; best = v; }
+        }
+        return best;
+    }
+
+    /**
+     * The mean value weights of interior vertex v over the region's triangles, its ring in fan order,
+     * with the 3D angles (Floater 2003, Eq. 5.1).
+     */
+    public static TeachData.VertexWeights weightsOf(double[] pos, MeshRegion region, int v) {
+        int[] tris = region.triangles();
+        List<int[]> fan = new ArrayList<>();
+        for (int f = 0; f < tris.length / 3; f++) {
+            for (int c = 0; c < 3; c++) {
+                if (tris[3 * f + c] == v) fan.add(new int[] {tris[3 * f + (c + 1) % 3], tris[3 * f + (c + 2) % 3]});
+            }
+        }
+        if (fan.isEmpty()) throw new IllegalArgumentException("vertex " + v + " is not in the region");
+        // order the fan: next triangle starts where this one ends
+        int[] ring = new int[fan.size()];
+        int[] first = fan.remove(0);
+        ring[0] = first[0];
+        int cur = first[1];
+        for (int j = 1; j < ring.length; j++) {
+            ring[j] = cur;
+            int found = -1;
+            for (int q = 0; q < fan.size(); q++) if (fan.get(q)[0] == cur) { found = q; break; }
+            if (found < 0) throw new IllegalArgumentException("vertex " + v + " is on a boundary (open fan)");
+            cur = fan.remove(found)[1];
+        }
+        int n = ring.length;
+        double[] ang = new double[n], len = new double[n], w = new double[n], lam = new double[n];
+        for (int j = 0; j < n; j++) {
+            len[j] = dist(pos, v, ring[j]);
+            ang[j] = angle(pos, v, ring[j], ring[(j + 1) % n]);
+        }
+        double sum = 0;
+        for (int j = 0; j < n; j++) {
+            w[j] = (Math.tan(ang[(j + n - 1) % n] / 2) + Math.tan(ang[j] / 2)) / len[j];
+            sum += w[j];
+        }
+        for (int j = 0; j < n; j++) lam[j] = w[j] / sum;
+        // cross-check with the library's weights (same formula, independent code)
+        MeanValueWeights mv = new MeanValueWeights(pos, tris, region.meshVertexCount(), new int[] {v});
+        int r = mv.rowOf(v);
+        for (int q = mv.rowStart(r); q < mv.rowStart(r + 1); q++) {
+            int j = indexOf(ring, mv.neighbor(q));
+            if (j < 0 || Math.abs(mv.lambda(r, q) - lam[j]) > 1e-9) {
+                throw new IllegalStateException("mean value weights of vertex " + v + " disagree with param.MeanValueWeights");
+            }
+        }
+        return new TeachData.VertexWeights(v, ring, ang, len, w, lam);
+    }
+
+    /** Mean value coordinates (Hormann–Floater 2006) of the flattened vertex w.r.t. the flattened loops, applied to the texture polygon. */
+    static TeachData.Transfer transferOf(int v, double[] flat, List<int[]> loops, double[] texPolygon) {
+        int total = 0;
+        int[] starts = new int[loops.size() + 1];
+        for (int l = 0; l < loops.size(); l++) { starts[l] = total; total += loops.get(l).length; }
+        starts[loops.size()] = total;
+        double[] fp = new double[2 * total];
+        for (int l = 0; l < loops.size(); l++) {
+            int[] loop = loops.get(l);
+            for (int k = 0; k < loop.length; k++) {
+                fp[2 * (starts[l] + k)] = flat[2 * loop[k]];
+                fp[2 * (starts[l] + k) + 1] = flat[2 * loop[k] + 1];
+            }
+        }
+        double x = flat[2 * v], y = flat[2 * v + 1];
+        // orientation: outer loop (largest |area|) counter-clockwise, holes clockwise; the weights'
+        // signs follow the orientation, so flip the signed half-angle tangents of misoriented loops
+        int outer = 0;
+        double outerArea = -1;
+        double[] area = new double[loops.size()];
+        for (int l = 0; l < loops.size(); l++) {
+            area[l] = BoundaryMapping.signedArea(java.util.Arrays.copyOfRange(fp, 2 * starts[l], 2 * starts[l + 1]));
+            if (Math.abs(area[l]) > outerArea) { outerArea = Math.abs(area[l]); outer = l; }
+        }
+        double[] mu = new double[total];
+        double sum = 0;
+        for (int l = 0; l < loops.size(); l++) {
+            double sign = ((l == outer) == (area[l] > 0)) ? 1 : -1;
+            int n = starts[l + 1] - starts[l], b = starts[l];
+            for (int k = 0; k < n; k++) {
+                int prev = b + (k + n - 1) % n, at = b + k, next = b + (k + 1) % n;
+                double r = Math.hypot(fp[2 * at] - x, fp[2 * at + 1] - y);
+                double wk = sign * (halfTan(fp, prev, at, x, y) + halfTan(fp, at, next, x, y)) / r;
+                mu[at] = wk;
+                sum += wk;
+            }
+        }
+        double u = 0, vv = 0;
+        for (int p = 0; p < total; p++) {
+            mu[p] /= sum;
+            u += mu[p] * texPolygon[2 * p];
+            vv += mu[p] * texPolygon[2 * p + 1];
+        }
+        int[] ids = new int[total];
+        for (int l = 0; l < loops.size(); l++) System.arraycopy(loops.get(l), 0, ids, starts[l], loops.get(l).length);
+        return new TeachData.Transfer(v, new double[] {x, y}, fp, texPolygon.clone(), ids, starts, mu, new double[] {u, vv});
+    }
+
+    /** tan(α/2) of the signed angle at (x, y) from polygon vertex i to j. */
+    private static double halfTan(double[] p, int i, int j, double x, double y) {
+        double ax = p[2 * i] - x, ay = p[2 * i + 1] - y, bx = p[2 * j] - x, by = p[2 * j + 1] - y;
+        return (ax * by - ay * bx) / (Math.hypot(ax, ay) * Math.hypot(bx, by) + ax * bx + ay * by);
+    }
+
+    private static int indexOf(int[] a, int x) {
+        for (int i = 0; i < a.length; i++) if (a[i] == x) return i;
+        return -1;
+    }
+
+    private static double dist(double[] p, int a, int b) {
+        return Math.sqrt(sq(p[3 * a] - p[3 * b]) + sq(p[3 * a + 1] - p[3 * b + 1]) + sq(p[3 * a + 2] - p[3 * b + 2]));
+    }
+
+    private static double angle(double[] p, int o, int a, int b) {
+        double ax = p[3 * a] - p[3 * o], ay = p[3 * a + 1] - p[3 * o + 1], az = p[3 * a + 2] - p[3 * o + 2];
+        double bx = p[3 * b] - p[3 * o], by = p[3 * b + 1] - p[3 * o + 1], bz = p[3 * b + 2] - p[3 * o + 2];
+        double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+        return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+    }
+
+    static Optional<TeachData.Contour> contour(TeachData d, String name) {
+        return d.contours().stream().filter(c -> c.name().equals(name)).findFirst();
+    }
+}
