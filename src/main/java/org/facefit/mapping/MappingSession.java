@@ -24,6 +24,7 @@ import org.facefit.param.BarycentricMapper;
 import org.facefit.param.BoundaryMapping;
 import org.facefit.param.ContourInterpolation;
 import org.facefit.param.DirectMapper;
+import org.facefit.param.LocalReflattener;
 import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
@@ -123,6 +124,24 @@ public final class MappingSession {
     private double[] uv;
     private boolean solved;
     private boolean dragging;
+    // windowed re-flatten of the current drag (null: the global iterative path)
+    private LocalReflattener local;
+    private Parameterizer localOf;     // the flattener the window was built on
+    private TemplateSlot localSlot;    // the template whose deformed region it covers
+    private int[] window;              // mesh vertices the window writes
+    private boolean flatExact = true;  // flatUV is the exact global flattening of the current positions
+    private int lastWindowUnknowns;
+    /**
+     * Mean edge length (dm) of the mouth template's deformed region on the embedded head (0.0302
+     * measured with the default project; the resolution {@link LocalReflattener#DEFAULT_MARGIN} was measured at, docs/benchmarks/reflatten.md).
+     */
+    static final double REFERENCE_EDGE = 0.030;
+    /**
+     * Margin of the drag window in head units: {@link LocalReflattener#DEFAULT_MARGIN} rings at the
+     * embedded head's resolution. The ring count on the current mesh is this over the mean edge
+     * length of the template's region, so a head subdivided k times gets about {@code 8 << k} rings.
+     */
+    public static final double WINDOW_MARGIN_WIDTH = LocalReflattener.DEFAULT_MARGIN * REFERENCE_EDGE;
 
     // templates
     private final Map<String, TemplateSlot> templates = new LinkedHashMap<>();
@@ -632,10 +651,112 @@ public final class MappingSession {
         long t1 = System.nanoTime();
         time(Stage.DEFORM, t0, t1);
         fire(Stage.DEFORM);
-        reflattenAndRemap(t1);
+        if (!reflattenLocally(s, t1)) reflattenAndRemap(t1);
         dragging = true;
         time(Stage.DRAG_STEP, t0, System.nanoTime());
         fire(Stage.DRAG_STEP);
+    }
+
+    /**
+     * The windowed drag step ({@link LocalReflattener}): only the flattening near the template's
+     * deformed region is solved again (its outer ring held fixed), only the rows of M of window
+     * vertices that moved more than {@link #DRAG_FLAT_TOLERANCE} (and the contour rows) are
+     * recomputed and only those UVs remapped. Used when the template's region stays inside the face
+     * (the face border, hence the circle and the rest of the head, do not move) and the variant is
+     * barycentric; the window is built and factored at the first step of a drag with this template.
+     *
+     * @return false when the global path must be taken (then nothing was changed)
+     */
+    private boolean reflattenLocally(TemplateSlot s, long t1) {
+        if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null) return false;
+        double[] p = mesh.positions();
+        try {
+            if (local == null || localSlot != s || localOf != flattener) {
+                if (!flatExact) return false; // mid-drag switch of template after a global step: keep it simple
+                local = new LocalReflattener(flattener);
+                local.precompute(s.applier.region().interior(), windowMargin(s));
+                localSlot = s;
+                localOf = flattener;
+                window = local.windowVertices();
+                lastWindowUnknowns = local.windowUnknowns();
+            }
+            local.solve(p, circle, flatUV);
+        } catch (IllegalArgumentException e) {
+            local = null;
+            localSlot = null;
+            return false;
+        }
+        flatExact = false;
+        interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
+        long ts = System.nanoTime();
+        time(Stage.FLAT_SOLVE, t1, ts);
+        int[] rows = changedRows(window);
+        mapper.updateRows(rows, flatUV, interpolation);
+        mapExact = false;
+        long t2 = System.nanoTime();
+        time(Stage.MAP_ROWS, ts, t2);
+        time(Stage.REFLATTEN, t1, t2);
+        // only the recomputed rows' UVs change; the face border and the rest of the head stay put
+        mapper.mapRows(rows, uv);
+        writeMeshUVs();
+        solved = true;
+        long t3 = System.nanoTime();
+        time(Stage.EXTEND, t3, t3);
+        time(Stage.REMAP, t2, System.nanoTime());
+        return true;
+    }
+
+    /** Rings of the drag window: {@link #WINDOW_MARGIN_WIDTH} over the mean edge length of the template's region. */
+    private int windowMargin(TemplateSlot s) {
+        int[] vs = s.applier.region().vertices();
+        double[] p = mesh.positions();
+        double sum = 0;
+        long n = 0;
+        for (int v : vs) {
+            for (int j = 0; j < topo.degree(v); j++) {
+                int u = topo.neighbor(v, j);
+                double dx = p[3 * u] - p[3 * v], dy = p[3 * u + 1] - p[3 * v + 1], dz = p[3 * u + 2] - p[3 * v + 2];
+                sum += Math.sqrt(dx * dx + dy * dy + dz * dz);
+                n++;
+            }
+        }
+        if (n == 0 || sum == 0) return LocalReflattener.DEFAULT_MARGIN;
+        return Math.max(1, (int) Math.round(WINDOW_MARGIN_WIDTH / (sum / n)));
+    }
+
+    /** Of {@code candidates}, the vertices whose flat position moved more than the tolerance since their row of M, plus contour vertices. */
+    private int[] changedRows(int[] candidates) {
+        boolean[] onPoly = onPolygon();
+        int[] rows = new int[candidates.length];
+        int n = 0;
+        double tol2 = DRAG_FLAT_TOLERANCE * DRAG_FLAT_TOLERANCE;
+        for (int v : candidates) {
+            double du = flatUV[2 * v] - rowFlat[2 * v], dv = flatUV[2 * v + 1] - rowFlat[2 * v + 1];
+            if (onPoly[v] || du * du + dv * dv > tol2) {
+                rows[n++] = v;
+                rowFlat[2 * v] = flatUV[2 * v];
+                rowFlat[2 * v + 1] = flatUV[2 * v + 1];
+            }
+        }
+        // contour vertices outside the window: their rows follow the new interpolation
+        for (int[] l : polygons) for (int v : l) if (Arrays.binarySearch(candidates, v) < 0) { rows = grow(rows, n); rows[n++] = v; }
+        lastDragRows = n;
+        return Arrays.copyOf(rows, n);
+    }
+
+    private static int[] grow(int[] a, int n) { return n < a.length ? a : Arrays.copyOf(a, Math.max(16, 2 * a.length)); }
+
+    private boolean[] onPolyCache;
+    private List<int[]> onPolyFor;
+
+    /** Whether each mesh vertex is on a contour polygon (cached per precompute). */
+    private boolean[] onPolygon() {
+        if (onPolyCache == null || onPolyFor != polygons) {
+            onPolyFor = polygons;
+            onPolyCache = new boolean[mesh.vertexCount()];
+            for (int[] l : polygons) for (int v : l) onPolyCache[v] = true;
+        }
+        return onPolyCache;
     }
 
     private void reflattenAndRemap(long t1) {
@@ -644,6 +765,7 @@ public final class MappingSession {
         interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
         circle = borderPositions();
         flattener.solve(circle, flatUV);
+        flatExact = true;
         long ts = System.nanoTime();
         time(Stage.FLAT_SOLVE, t1, ts);
         if (variant == Variant.BARYCENTRIC) updateMapRows();
@@ -664,8 +786,7 @@ public final class MappingSession {
      */
     private void updateMapRows() {
         int[] rv = region.vertices();
-        boolean[] onPoly = new boolean[mesh.vertexCount()];
-        for (int[] l : polygons) for (int v : l) onPoly[v] = true;
+        boolean[] onPoly = onPolygon();
         int[] rows = new int[rv.length];
         int n = 0;
         double tol2 = DRAG_FLAT_TOLERANCE * DRAG_FLAT_TOLERANCE;
@@ -694,6 +815,15 @@ public final class MappingSession {
         long t0 = System.nanoTime();
         flattener.commit();
         if (rest != null) rest.commit();
+        if (!flatExact) {
+            // the window's flattening (outer ring held fixed) → the exact global one
+            flattener.solve(circle, flatUV);
+            flatExact = true;
+        }
+        local = null;
+        localSlot = null;
+        localOf = null;
+        window = null;
         if (!mapExact && mapper != null) {
             mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
             rowFlat = flatUV.clone();
@@ -704,6 +834,9 @@ public final class MappingSession {
         time(Stage.END_DRAG, t0, System.nanoTime());
         fire(Stage.END_DRAG);
     }
+
+    /** Unknowns of the last drag's re-flatten window (0 before the first windowed step). */
+    public int lastDragWindowUnknowns() { return lastWindowUnknowns; }
 
     /** Rows of M recomputed by the last drag step. */
     public int lastDragRowCount() { return lastDragRows; }

@@ -157,6 +157,11 @@ public final class BarycentricMapper {
 
     /** Writes row r of M into {@code out[off .. off + controls)}. */
     private void rowInto(int r, double[] flatUV, double[] out, int off) {
+        rowInto(r, flatUV, out, off, tanBuf, rBuf, wBuf);
+    }
+
+    /** As {@link #rowInto(int, double[], double[], int)} with caller-owned scratch (#polygon vertices each), for parallel use. */
+    private void rowInto(int r, double[] flatUV, double[] out, int off, double[] t, double[] rr, double[] w) {
         Arrays.fill(out, off, off + controls, 0);
         int v = vertices[r];
         int pr = polygonRowOf[v];
@@ -167,7 +172,6 @@ public final class BarycentricMapper {
         }
         double x = flatUV[2 * v], y = flatUV[2 * v + 1];
         int n = totalPolygon;
-        double[] t = tanBuf, rr = rBuf, w = wBuf;
         for (int p = 0; p < n; p++) {
             double ax = sx[p] - x, ay = sy[p] - y;
             rr[p] = Math.sqrt(ax * ax + ay * ay);
@@ -228,17 +232,30 @@ public final class BarycentricMapper {
             if (r >= 0) rows[n++] = r;
         }
         // rows computed into a row-major block, then written column by column: the rows of a
-        // window are scattered over M's columns, one cache line per entry if written row by row
-        int block = Math.max(1, Math.min(n, 4096));
-        double[] tmp = new double[block * controls];
+        // window are scattered over M's columns, one cache line per entry if written row by row.
+        // Blocks are independent (distinct rows of M, own scratch), so large updates run them in
+        // parallel on the common fork-join pool.
+        final int count = n;
+        int nb = (count + ROW_BLOCK - 1) / ROW_BLOCK;
+        int[] rowList = rows;
+        java.util.stream.IntStream blocks = java.util.stream.IntStream.range(0, nb);
+        if (count >= PARALLEL_MIN_ROWS) blocks = blocks.parallel();
+        blocks.forEach(bi -> updateBlock(rowList, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV));
+    }
+
+    /** Rows per block of {@link #updateRows}. */
+    private static final int ROW_BLOCK = 256;
+    /** Below this many rows {@link #updateRows} stays on the calling thread. */
+    private static final int PARALLEL_MIN_ROWS = 512;
+
+    private void updateBlock(int[] rows, int s0, int s1, double[] flatUV) {
+        double[] tmp = new double[(s1 - s0) * controls];
+        double[] t = new double[totalPolygon], rr = new double[totalPolygon], w = new double[totalPolygon];
         int nRows = this.vertices.length;
-        for (int s0 = 0; s0 < n; s0 += block) {
-            int s1 = Math.min(n, s0 + block);
-            for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls);
-            for (int k = 0; k < controls; k++) {
-                int off = k * nRows;
-                for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];
-            }
+        for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls, t, rr, w);
+        for (int k = 0; k < controls; k++) {
+            int off = k * nRows;
+            for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];
         }
     }
 

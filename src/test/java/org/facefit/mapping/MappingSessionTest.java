@@ -116,11 +116,42 @@ class MappingSessionTest {
         q[0] *= 1.05;
         s.setTemplateParameters(MappingSession.MOUTH, q);
         assertTrue(s.lastDragRowCount() < s.mesh().vertexCount());
+        assertTrue(s.lastDragWindowUnknowns() > 0 && s.lastDragWindowUnknowns() < s.flatteningUnknowns(),
+                "the mouth drag re-flattens a window: " + s.lastDragWindowUnknowns() + " of " + s.flatteningUnknowns());
         double[] approx = s.uvs();
         s.endDrag();
         double[] exact = s.uvs();
         Project p = Project.defaultProject();
         double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).solve();
+        double worst = 0;
+        for (int i = 0; i < exact.length; i++) {
+            worst = Math.max(worst, Math.abs(approx[i] - exact[i]) * 512);
+            assertEquals(fresh[i], exact[i], TOL_REVERT_UV, "uv " + i + " after endDrag vs a fresh session on the deformed mesh");
+        }
+        System.out.println("windowed drag step: max " + worst + " px from the exact map");
+        assertTrue(worst < TOL_DRAG_APPROX_PX, "drag-step UVs off by " + worst + " px");
+    }
+
+    /** Switching templates within one drag (window of the mouth, then the eye) still ends exact. */
+    @Test
+    void dragOfTwoTemplatesInOneDragEndsExact() {
+        MappingSession s = session();
+        s.solve();
+        s.fitTemplates();
+        double[] q = s.templateParameters(MappingSession.MOUTH);
+        q[0] *= 1.04;
+        s.setTemplateParameters(MappingSession.MOUTH, q);
+        double[] e = s.templateParameters(MappingSession.LEFT_EYE);
+        e[0] *= 1.05;
+        s.setTemplateParameters(MappingSession.LEFT_EYE, e);
+        e[0] *= 1.02;
+        s.setTemplateParameters(MappingSession.LEFT_EYE, e);
+        q[0] *= 1.02;
+        s.setTemplateParameters(MappingSession.MOUTH, q);
+        double[] approx = s.uvs();
+        s.endDrag();
+        double[] exact = s.uvs();
+        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).solve();
         double worst = 0;
         for (int i = 0; i < exact.length; i++) {
             worst = Math.max(worst, Math.abs(approx[i] - exact[i]) * 512);
