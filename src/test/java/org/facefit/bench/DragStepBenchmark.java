@@ -22,8 +22,8 @@ import org.openjdk.jmh.annotations.TearDown;
 
 /**
  * One mouth-template drag step of {@link MappingSession#setTemplateParameters} (deform by the
- * Laplacian applier, re-flatten iteratively with the old LU as preconditioner, rebuild the linear map
- * M, remap incl. the rest of the head), alternating between two parameter vectors (L ±2 %, w ±0.002 dm)
+ * Laplacian applier, re-flatten the window around the mouth with {@code LocalReflattener}, rebuild
+ * the rows of M that moved, remap them), alternating between two parameter vectors (L ±2 %, w ±0.002 dm)
  * as a drag would. The parts (the session's own System.nanoTime stage timings) are averaged over
  * the measured steps and printed at tear-down.
  */
@@ -56,7 +56,14 @@ public class DragStepBenchmark {
         b = a.clone();
         b[0] *= 1.02;
         for (int i = 1; i < b.length; i++) b[i] += 0.002;
+        // the first step of a drag builds and factors the re-flatten window: timed once here
+        long t0 = System.nanoTime();
+        session.setTemplateParameters(MappingSession.MOUTH, b);
+        firstStepMs = (System.nanoTime() - t0) / 1e6;
+        flip = true;
     }
+
+    private double firstStepMs;
 
     @Benchmark
     public Object dragStep() {
@@ -73,9 +80,12 @@ public class DragStepBenchmark {
 
     @TearDown(Level.Trial)
     public void report() {
+
         StringBuilder sb = new StringBuilder("drag-step parts (mean ms over " + steps + " steps, levels=" + levels + ", " + ordering + "):");
+        sb.append(String.format(" first_step(window factor, cold)=%.1f", firstStepMs));
         sums.forEach((k, v) -> sb.append(' ').append(k.name().toLowerCase()).append('=').append(String.format("%.3f", v / 1e6 / steps)));
         sb.append(" rowsOfM=").append(steps == 0 ? 0 : rows / steps).append(" of ").append(session.regionTriangleCount()).append(" face triangles");
+        sb.append(" window=").append(session.lastDragWindowUnknowns()).append(" of ").append(session.flatteningUnknowns()).append(" unknowns");
         System.out.println(sb);
     }
 }
