@@ -60,7 +60,8 @@ import org.joml.Vector3d;
  *     {@link #moveMeshPoint}, {@link #addCorrespondence}, {@link #removeCorrespondence} (re-precompute).</li>
  * <li>Templates (§4.4): {@link #fitTemplates()} fits a {@link MouthTemplate} to the mouth contour and an
  *     {@link EyeTemplate} to each eye contour; {@link #setTemplateParameters} is one drag step (deform by
- *     {@link TemplateApplier}, re-flatten by {@link Parameterizer#updateGeometry}, remap);
+ *     {@link TemplateApplier}, re-flatten a window by {@link LocalReflattener} or globally by
+ *     {@link Parameterizer#updateGeometry}, remap);
  *     {@link #endDrag()} refactors. {@link #templateState()} / {@link #restoreTemplateState} for undo.</li>
  * <li>{@link #quality()}, {@link #snapshot()}, {@link #meanValueWeights(int)}, {@link #timingsNanos()}.</li>
  * </ol>
@@ -634,8 +635,11 @@ public final class MappingSession {
 
     /**
      * One drag step: sets a template's parameters, deforms the mesh (positions written, version
-     * bumped), re-flattens iteratively with the last factorization as preconditioner, recomputes the
-     * linear map and remaps (UVs written). Parameters equal to the current ones leave everything unchanged.
+     * bumped), re-flattens — a window around the template's region when it stays inside the face
+     * ({@link LocalReflattener}, factored at the drag's first step; see {@code reflattenLocally}),
+     * else globally and iteratively with the last factorization as preconditioner — recomputes the
+     * rows of the linear map that moved and remaps (UVs written). Parameters equal to the current
+     * ones leave everything unchanged. {@link #endDrag()} makes flattening and map exact.
      */
     public void setTemplateParameters(String name, double[] params) {
         TemplateSlot s = slot(name);
@@ -809,7 +813,10 @@ public final class MappingSession {
         return out;
     }
 
-    /** Ends a drag: refactors the flattening for the new geometry (lazily: a no-op when nothing changed). */
+    /**
+     * Ends a drag: refactors the flattening for the new geometry, solves it globally when the drag
+     * used a window, and rebuilds M exactly (a no-op when nothing changed).
+     */
     public void endDrag() {
         if (!dragging) return;
         long t0 = System.nanoTime();
