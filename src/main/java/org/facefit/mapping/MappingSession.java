@@ -129,6 +129,7 @@ public final class MappingSession {
     private LocalReflattener local;
     private Parameterizer localOf;     // the flattener the window was built on
     private TemplateSlot localSlot;    // the template whose deformed region it covers
+    private TemplateSlot localFailed;  // a template whose window failed in this drag (global path until endDrag)
     private int[] window;              // mesh vertices the window writes
     private boolean flatExact = true;  // flatUV is the exact global flattening of the current positions
     private int lastWindowUnknowns;
@@ -672,7 +673,7 @@ public final class MappingSession {
      * @return false when the global path must be taken (then nothing was changed)
      */
     private boolean reflattenLocally(TemplateSlot s, long t1) {
-        if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null) return false;
+        if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null || localFailed == s) return false;
         double[] p = mesh.positions();
         try {
             if (local == null || localSlot != s || localOf != flattener) {
@@ -686,8 +687,10 @@ public final class MappingSession {
             }
             local.solve(p, circle, flatUV);
         } catch (IllegalArgumentException e) {
+            // the deformer moved a vertex outside the window's moved set: global path for this drag
             local = null;
             localSlot = null;
+            localFailed = s;
             return false;
         }
         flatExact = false;
@@ -830,6 +833,7 @@ public final class MappingSession {
         local = null;
         localSlot = null;
         localOf = null;
+        localFailed = null;
         window = null;
         if (!mapExact && mapper != null) {
             mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
