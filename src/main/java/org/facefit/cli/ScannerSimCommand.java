@@ -10,6 +10,7 @@ import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.scanner.FaultPlan;
 import org.facefit.scanner.JSerialCommLink;
+import org.facefit.mapping.DefaultMapping;
 import org.facefit.scanner.ScanSubject;
 import org.facefit.scanner.ScannerSimulator;
 import org.facefit.scanner.SerialLink;
@@ -41,7 +42,7 @@ public final class ScannerSimCommand implements Command {
                 Speaks the FaceFit scanner protocol (docs/scanner-protocol.md) on DEVICE, measuring a textured mesh.
                   --port DEVICE        serial device, e.g. /dev/ttyUSB1 or one end of a socat pty pair
                   --mesh M.obj         the head to scan (default: the embedded generic head, units dm)
-                  --texture T.png      its texture (default: the embedded portrait)
+                  --texture T.png      its texture (default: the embedded portrait, worn through the default project's mapping)
                   --unit-mm U          mm per mesh unit (default 100: decimetres)
                   --scale SX,SY,SZ     per-axis scale of the person relative to the mesh (default 1,1,1)
                   --steps N            the most steps per turn the scanner offers (default 3600)
@@ -70,7 +71,7 @@ public final class ScannerSimCommand implements Command {
         RgbImage texture;
         try {
             Path m = a.path("mesh");
-            mesh = m == null ? EmbeddedData.genericHead() : MeshIO.read(m);
+            mesh = m == null ? (a.path("texture") == null ? DefaultMapping.texturedHead() : EmbeddedData.genericHead()) : MeshIO.read(m);
             Path t = a.path("texture");
             if (t != null) {
                 texture = Png.read(t);
