@@ -24,6 +24,7 @@ import org.facefit.param.BarycentricMapper;
 import org.facefit.param.BoundaryMapping;
 import org.facefit.param.ContourInterpolation;
 import org.facefit.param.DirectMapper;
+import org.facefit.param.HoleTriangulation;
 import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
@@ -247,13 +248,13 @@ public final class MappingSession {
         time(Stage.REGION, t1, t2);
 
         flattener = new Parameterizer(ordering);
-        flattener.precompute(mesh.positions(), region, outer);
+        flattener.precompute(mesh.positions(), flatteningRegion(), outer);
         controls = new double[2 * controlIds.length];
         readControls();
-        interpolation = ContourInterpolation.chordLength(mesh.positions(), polygons, controlsOnLoops);
         circle = borderPositions();
         flatUV = new double[2 * mesh.vertexCount()];
         flattener.solve(circle, flatUV);
+        interpolation = ContourInterpolation.chordLength(mesh.positions(), polygons, controlsOnLoops);
         long t3 = System.nanoTime();
         time(Stage.FLATTEN, t2, t3);
 
@@ -270,6 +271,49 @@ public final class MappingSession {
         time(Stage.EXTENSION_FACTOR, t4, System.nanoTime());
         ready = true;
         solved = false;
+    }
+
+    /**
+     * The region for the flattening: the face region with its holes (the inner contours: mouth,
+     * eyes) closed by a triangulation of each contour ({@link HoleTriangulation}), so that the only
+     * boundary is the pinned outer border. The flattened holes then keep their 3D corner angles; a
+     * fan to a virtual centroid vertex opened the mouth corners from about 28° to more than 100°,
+     * and mapping those onto the texture's sharp corners folded the corner fans (issue 3).
+     */
+    private MeshRegion flatteningRegion() {
+        int[] rt = region.triangles();
+        int[] ids = region.triangleIds();
+        List<int[]> fill = new ArrayList<>();
+        int extra = 0;
+        for (int l = 1; l < polygons.size(); l++) {
+            int[] loop = polygons.get(l);
+            if (!runsWithRegion(rt, loop[0], loop[1])) loop = reversed(loop);
+            int[] t = HoleTriangulation.fill(mesh.positions(), loop);
+            fill.add(t);
+            extra += t.length;
+        }
+        if (extra == 0) return region;
+        int[] tris = Arrays.copyOf(mesh.triangles(), mesh.triangles().length + extra);
+        int w = mesh.triangles().length;
+        for (int[] t : fill) { System.arraycopy(t, 0, tris, w, t.length); w += t.length; }
+        Mesh closed = Mesh.of(mesh.positions().clone(), tris);
+        int[] allIds = Arrays.copyOf(ids, ids.length + extra / 3);
+        for (int k = 0; k < extra / 3; k++) allIds[ids.length + k] = mesh.triangleCount() + k;
+        return MeshRegion.of(closed, allIds);
+    }
+
+    /** Whether a region triangle has the directed edge a→b. */
+    private static boolean runsWithRegion(int[] tris, int a, int b) {
+        for (int t = 0; t < tris.length; t += 3) {
+            for (int j = 0; j < 3; j++) if (tris[t + j] == a && tris[t + (j + 1) % 3] == b) return true;
+        }
+        return false;
+    }
+
+    private static int[] reversed(int[] a) {
+        int[] r = new int[a.length];
+        for (int i = 0; i < a.length; i++) r[i] = a[a.length - 1 - i];
+        return r;
     }
 
     /** The outer border on a circle of radius ½ about (½, ½), by chord length (convex: Floater's embedding condition). */

@@ -20,10 +20,18 @@ class MappingSessionTest {
 
     /**
      * Regression bound, NOT the acceptance criterion: the barycentric map folds triangles at the
-     * mouth and outer eye corners (328 of 3582 face triangles measured; see docs/mapping.md,
-     * "Known problems"). Issue 3 asks for 0; {@link #issue3NoFlippedTriangle} states that and is disabled.
+     * mouth and outer eye corners (286 of 3582 face triangles measured with the holes closed by
+     * {@link org.facefit.param.HoleTriangulation} for the flattening, 330 with the centroid fans; see
+     * docs/mapping.md, "Known problems"). Issue 3 asks for 0; {@link #issue3NoFlippedTriangle} states
+     * that and is disabled.
      */
-    static final int MAX_FACE_FLIPS = 340;
+    static final int MAX_FACE_FLIPS = 300;
+    /**
+     * Regression bound on the face's L2 stretch (Sander et al. 2001), dominated by the worst UV
+     * triangles: 5.8 measured with the hole triangulation, 4392 with the centroid fans (nearly
+     * collapsed corner triangles).
+     */
+    static final double MAX_FACE_STRETCH_L2 = 10;
 
     static MappingSession session() {
         return new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512);
@@ -38,6 +46,7 @@ class MappingSessionTest {
         System.out.println("face: " + face.summary() + "\nall: " + all.summary() + "\n" + s.timingsNanos());
         assertTrue(face.flippedTriangles() <= MAX_FACE_FLIPS, face.summary());
         assertEquals(0, face.degenerateTriangles(), face.summary());
+        assertTrue(face.stretchL2() < MAX_FACE_STRETCH_L2, face.summary());
         assertTrue(all.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, all.summary());
     }
 
