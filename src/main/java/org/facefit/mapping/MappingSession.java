@@ -299,7 +299,8 @@ public final class MappingSession {
      * eyes) closed by a triangulation of each contour ({@link HoleTriangulation}), so that the only
      * boundary is the pinned outer border. The flattened holes then keep their 3D corner angles; a
      * fan to a virtual centroid vertex opened the mouth corners from about 28° to more than 100°,
-     * and mapping those onto the texture's sharp corners folded the corner fans (issue 3).
+     * and mapping those onto the texture's sharp corners folded the corner fans (issue 3). A hole
+     * whose loop is not a simple polygon in its plane stays open (closed by the Parameterizer's fan).
      */
     private MeshRegion flatteningRegion() {
         int[] rt = region.triangles();
@@ -309,7 +310,15 @@ public final class MappingSession {
         for (int l = 1; l < polygons.size(); l++) {
             int[] loop = polygons.get(l);
             if (!runsWithRegion(rt, loop[0], loop[1])) loop = reversed(loop);
-            int[] t = HoleTriangulation.fill(mesh.positions(), loop);
+            int[] t;
+            try {
+                t = HoleTriangulation.fill(mesh.positions(), loop);
+            } catch (IllegalArgumentException notSimple) {
+                // a contour with few feature points may cut across its opening so that the loop
+                // is no simple polygon in its plane: leave that hole open, the Parameterizer then
+                // closes it by a virtual centroid vertex as before
+                continue;
+            }
             fill.add(t);
             extra += t.length;
         }
