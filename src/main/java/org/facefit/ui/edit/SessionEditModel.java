@@ -2,7 +2,9 @@ package org.facefit.ui.edit;
 
 import java.util.ArrayList;
 import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.Correspondences;
@@ -12,6 +14,7 @@ import org.facefit.correspond.TexturePoint;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
+import org.facefit.project.TemplateSettings;
 import org.facefit.template.FeatureTemplate;
 import org.facefit.template.MouthTemplate;
 
@@ -26,11 +29,45 @@ public final class SessionEditModel implements EditModel {
     private final Set<String> closed = new HashSet<>();
     private String problem;
 
-    /** A session that has been precomputed and had its templates fitted (does both if not). */
+    /**
+     * A session that has been precomputed and had its templates fitted (does both if not); template
+     * parameters stored in the project (a saved drag) are applied on top of the fit.
+     */
     public SessionEditModel(MappingSession session) {
         this.session = session;
         session.uvs();
         if (session.templateNames().isEmpty()) session.fitTemplates();
+        applyStoredTemplates();
+    }
+
+    private void applyStoredTemplates() {
+        boolean any = false;
+        for (String name : session.templateNames()) {
+            TemplateSettings stored = session.project().template(name).orElse(null);
+            if (stored == null || stored.parameters().isEmpty()) continue;
+            List<String> names = session.templateParameterNames(name);
+            double[] p = session.templateParameters(name);
+            for (Map.Entry<String, Double> e : stored.parameters().entrySet()) {
+                int i = names.indexOf(e.getKey());
+                if (i >= 0) p[i] = e.getValue();
+            }
+            if (!stored.open()) closed.add(name);
+            session.setTemplateParameters(name, p);
+            any = true;
+        }
+        if (any) session.endDrag();
+    }
+
+    /**
+     * Writes the session's parameters of {@code name} into the project, so that saving the document
+     * keeps the result of a drag (Project.templates, docs/project-format.md).
+     */
+    private void storeTemplate(String name) {
+        List<String> names = session.templateParameterNames(name);
+        double[] p = session.templateParameters(name);
+        Map<String, Double> values = new LinkedHashMap<>();
+        for (int i = 0; i < names.size(); i++) values.put(names.get(i), p[i]);
+        session.project().setTemplate(name, new TemplateSettings(isOpen(name), values));
     }
 
     /** The default project on the embedded head (mesh and texture size given: the caller loads them). */
@@ -148,12 +185,16 @@ public final class SessionEditModel implements EditModel {
     }
 
     @Override
-    public void endDrag() { session.endDrag(); }
+    public void endDrag() {
+        session.endDrag();
+        for (String name : session.templateNames()) storeTemplate(name);
+    }
 
     @Override
     public void setTemplate(String name, double[] parameters) {
         session.setTemplateParameters(name, sessionParameters(name, parameters));
         session.endDrag();
+        storeTemplate(name);
     }
 
     @Override
@@ -174,6 +215,7 @@ public final class SessionEditModel implements EditModel {
             session.setTemplateParameters(name, m.parameters());
             session.endDrag();
         }
+        storeTemplate(name);
     }
 
     /** Names in a list (for tests). */
