@@ -29,6 +29,7 @@ import org.facefit.param.LocalReflattener;
 import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
+import org.facefit.param.RestOfHead;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
 import org.facefit.quality.MappingQualityMeter;

@@ -1,22 +1,18 @@
-package org.facefit.mapping;
+package org.facefit.param;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.facefit.mesh.Mesh;
-import org.facefit.param.BoundaryMapping;
-import org.facefit.param.HeadExtension;
-import org.facefit.param.MeshRegion;
-import org.facefit.param.Parameterizer;
 
 /**
- * {@link HeadExtension}'s UVs for the triangles outside the face region, split into
+ * The UVs of {@link HeadExtension} for the triangles outside the face region, split into
  * {@link #precompute} (the outside region, its face-border and neck loops, one factorization) and
  * {@link #solve} (constrained values from the current face UVs, two back-substitutions), so a moved
  * texture point re-extends without refactoring. Same construction as {@link HeadExtension#extend}:
  * face border fixed at its UVs, the neck on a circle around the face by chord length, solved in the
  * plane inverted in a circle about the face centre.
  */
-final class RestOfHead {
+public final class RestOfHead {
     private final MeshRegion outside;
     private final int[] border;      // the first shared loop (UV centre, radius, scale)
     private final int[] borderAll;   // all shared loops' vertices, in order
@@ -47,7 +43,7 @@ final class RestOfHead {
     }
 
     /** Null when every triangle is in the region (nothing to extend). */
-    static RestOfHead precompute(Mesh mesh, MeshRegion region, Parameterizer.OrderingKind ordering) {
+    public static RestOfHead precompute(Mesh mesh, MeshRegion region, Parameterizer.OrderingKind ordering) {
         double[] p = mesh.positions();
         boolean[] inRegionTri = new boolean[mesh.triangleCount()];
         for (int t : region.triangleIds()) inRegionTri[t] = true;
@@ -111,7 +107,7 @@ final class RestOfHead {
     private static double sq(double x) { return x * x; }
 
     /** Writes the UVs of the vertices outside the region into {@code uv} (#V by 2), from the region's UVs in it. */
-    void solve(double[] uv) {
+    public void solve(double[] uv) {
         int[] b = border;
         double cu = 0, cv = 0;
         for (int v : b) { cu += uv[2 * v]; cv += uv[2 * v + 1]; }
@@ -158,9 +154,9 @@ final class RestOfHead {
     }
 
     /** New positions during a drag (iterative re-solve until {@link #commit}). */
-    void updateGeometry(double[] positions) { par.updateGeometry(positions); }
+    public void updateGeometry(double[] positions) { par.updateGeometry(positions); }
 
-    void commit() { par.commit(); }
+    public void commit() { par.commit(); }
 
-    MeshRegion outside() { return outside; }
+    public MeshRegion outside() { return outside; }
 }
