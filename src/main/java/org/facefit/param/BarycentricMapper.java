@@ -30,14 +30,31 @@ public final class BarycentricMapper {
     private final int[][] polyVertex;
     private final int[] loopStart;
     private final int[] slotRow;
-    private final double[] sx, sy;
     private final int[] slotA, slotB;
     private final double[] slotWB;
     private final int[] polygonRowOf;
     private final int[] rowOf;
     private final int totalPolygon;
     private ContourInterpolation interpolation;
-    private final double[] tanBuf, rBuf, wBuf, acc;
+    private final double[] acc;
+    // the row kernel's layout (structure of arrays, branch-free loops): loop l occupies the extended
+    // positions [extStart[l] − 1, extStart[l] + n_l]: a copy of its last vertex, its n_l vertices,
+    // a copy of its first; so every edge j→j+1 and every "previous" j−1 of a real position is a
+    // plain neighbour. Positions between loops pair unrelated vertices and are never read.
+    private final int extCount;
+    private final int[] extStart;
+    private final double[] ex, ey;         // flat polygon positions, extended
+    private final double[] ea, eb;         // interpolation weights 1 − w_B and w_B of each position
+    // runs of real positions with the same control pair (A, B): a row is one reduction per run
+    private int runCount;
+    private int[] runStart, runEnd, runA, runB;
+    private final Scratch scratch;
+
+    /** Per-thread work arrays of the row kernel (#extended positions each). */
+    private static final class Scratch {
+        final double[] r, t, w;
+        Scratch(int n) { r = new double[n]; t = new double[n]; w = new double[n]; }
+    }
 
     private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, int[][] polyRow,
                               int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation, double[] flatUV) {
@@ -54,10 +71,15 @@ public final class BarycentricMapper {
             loopStart[l + 1] = loopStart[l] + polyVertex[l].length;
             System.arraycopy(polyRow[l], 0, slotRow, loopStart[l], polyRow[l].length);
         }
-        sx = new double[totalPolygon]; sy = new double[totalPolygon];
         slotA = new int[totalPolygon]; slotB = new int[totalPolygon]; slotWB = new double[totalPolygon];
-        tanBuf = new double[totalPolygon]; rBuf = new double[totalPolygon]; wBuf = new double[totalPolygon];
         acc = new double[controls];
+        int loops = polyVertex.length;
+        extStart = new int[loops];
+        for (int l = 0; l < loops; l++) extStart[l] = loopStart[l] + 2 * l + 1;
+        extCount = totalPolygon + 2 * loops;
+        ex = new double[extCount]; ey = new double[extCount];
+        ea = new double[extCount]; eb = new double[extCount];
+        scratch = new Scratch(extCount);
         this.rowOf = new int[meshVertices];
         Arrays.fill(rowOf, -1);
         for (int r = 0; r < vertices.length; r++) rowOf[vertices[r]] = r;
@@ -73,16 +95,35 @@ public final class BarycentricMapper {
             slotB[p] = ip.ctrlB(pr);
             slotWB[p] = ip.weightB(pr);
         }
+        // extended interpolation weights and the runs of equal control pairs
+        int[] rs = new int[totalPolygon], re = new int[totalPolygon], ra = new int[totalPolygon], rb = new int[totalPolygon];
+        int nr = 0;
+        for (int l = 0; l < polyVertex.length; l++) {
+            int b = loopStart[l], e = loopStart[l + 1], off = extStart[l] - b;
+            for (int p = b; p < e; p++) {
+                ea[p + off] = 1 - slotWB[p];
+                eb[p + off] = slotWB[p];
+                if (nr == 0 || p == b || slotA[p] != ra[nr - 1] || slotB[p] != rb[nr - 1]) {
+                    rs[nr] = p + off; ra[nr] = slotA[p]; rb[nr] = slotB[p]; nr++;
+                }
+                re[nr - 1] = p + off + 1;
+            }
+        }
+        runCount = nr;
+        runStart = Arrays.copyOf(rs, nr); runEnd = Arrays.copyOf(re, nr);
+        runA = Arrays.copyOf(ra, nr); runB = Arrays.copyOf(rb, nr);
     }
 
     private void readPolygons(double[] flatUV) {
         for (int l = 0; l < polyVertex.length; l++) {
             int[] loop = polyVertex[l];
-            int b = loopStart[l], n = loop.length;
+            int b = loopStart[l], n = loop.length, x0 = extStart[l];
             for (int k = 0; k < n; k++) {
-                sx[b + k] = flatUV[2 * loop[k]];
-                sy[b + k] = flatUV[2 * loop[k] + 1];
+                ex[x0 + k] = flatUV[2 * loop[k]];
+                ey[x0 + k] = flatUV[2 * loop[k] + 1];
             }
+            ex[x0 - 1] = ex[x0 + n - 1]; ey[x0 - 1] = ey[x0 + n - 1];
+            ex[x0 + n] = ex[x0]; ey[x0 + n] = ey[x0];
         }
     }
 
@@ -157,11 +198,16 @@ public final class BarycentricMapper {
 
     /** Writes row r of M into {@code out[off .. off + controls)}. */
     private void rowInto(int r, double[] flatUV, double[] out, int off) {
-        rowInto(r, flatUV, out, off, tanBuf, rBuf, wBuf);
+        rowInto(r, flatUV, out, off, scratch);
     }
 
-    /** As {@link #rowInto(int, double[], double[], int)} with caller-owned scratch (#polygon vertices each), for parallel use. */
-    private void rowInto(int r, double[] flatUV, double[] out, int off, double[] t, double[] rr, double[] w) {
+    /**
+     * As {@link #rowInto(int, double[], double[], int)} with caller-owned scratch, for parallel use.
+     * Three branch-free loops over the extended positions (distances; tan(α_j/2) of every edge
+     * from its cross and dot products; the weights), which the JIT vectorises, then one pair of
+     * sums per run of positions between the same two controls.
+     */
+    private void rowInto(int r, double[] flatUV, double[] out, int off, Scratch s) {
         Arrays.fill(out, off, off + controls, 0);
         int v = vertices[r];
         int pr = polygonRowOf[v];
@@ -171,29 +217,32 @@ public final class BarycentricMapper {
             return;
         }
         double x = flatUV[2 * v], y = flatUV[2 * v + 1];
-        int n = totalPolygon;
-        for (int p = 0; p < n; p++) {
-            double ax = sx[p] - x, ay = sy[p] - y;
-            rr[p] = Math.sqrt(ax * ax + ay * ay);
+        int n = extCount;
+        double[] ex = this.ex, ey = this.ey, rr = s.r, t = s.t, w = s.w;
+        for (int j = 0; j < n; j++) {
+            double ax = ex[j] - x, ay = ey[j] - y;
+            rr[j] = Math.sqrt(ax * ax + ay * ay);
         }
-        for (int l = 0; l + 1 < loopStart.length; l++) {
-            int b = loopStart[l], e = loopStart[l + 1];
-            for (int p = b; p < e; p++) {
-                int q = p + 1 < e ? p + 1 : b;
-                double ax = sx[p] - x, ay = sy[p] - y, bx = sx[q] - x, by = sy[q] - y;
-                t[p] = (ax * by - ay * bx) / (rr[p] * rr[q] + ax * bx + ay * by);
-            }
-            w[b] = (t[e - 1] + t[b]) / rr[b];
-            for (int p = b + 1; p < e; p++) w[p] = (t[p - 1] + t[p]) / rr[p];
+        // tan(α_j/2) = (a_j × a_{j+1}) / (r_j r_{j+1} + a_j · a_{j+1}), a_j = p_j − x (signed angle)
+        for (int j = 0; j + 1 < n; j++) {
+            double ax = ex[j] - x, ay = ey[j] - y, bx = ex[j + 1] - x, by = ey[j + 1] - y;
+            t[j] = (ax * by - ay * bx) / (rr[j] * rr[j + 1] + ax * bx + ay * by);
         }
+        // w_j = (tan(α_{j−1}/2) + tan(α_j/2)) / r_j
+        for (int j = 1; j + 1 < n; j++) w[j] = (t[j - 1] + t[j]) / rr[j];
         double sum = 0;
-        for (int p = 0; p < n; p++) sum += w[p];
-        double inv = 1 / sum;
-        for (int p = 0; p < n; p++) {
-            double lam = w[p] * inv, b = slotWB[p];
-            out[off + slotA[p]] += lam * (1 - b);
-            out[off + slotB[p]] += lam * b;
+        for (int q = 0; q < runCount; q++) {
+            double sa = 0, sb = 0;
+            for (int j = runStart[q], e = runEnd[q]; j < e; j++) {
+                sa += w[j] * ea[j];
+                sb += w[j] * eb[j];
+            }
+            out[off + runA[q]] += sa;
+            out[off + runB[q]] += sb;
+            sum += sa + sb;
         }
+        double inv = 1 / sum;
+        for (int k = off, e = off + controls; k < e; k++) out[k] *= inv;
     }
 
     /**
@@ -250,9 +299,9 @@ public final class BarycentricMapper {
 
     private void updateBlock(int[] rows, int s0, int s1, double[] flatUV) {
         double[] tmp = new double[(s1 - s0) * controls];
-        double[] t = new double[totalPolygon], rr = new double[totalPolygon], w = new double[totalPolygon];
+        Scratch sc = new Scratch(extCount);
         int nRows = this.vertices.length;
-        for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls, t, rr, w);
+        for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls, sc);
         for (int k = 0; k < controls; k++) {
             int off = k * nRows;
             for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];

@@ -113,6 +113,85 @@ class BarycentricMapperTest {
         }
     }
 
+    /** Round-off between the vectorised row kernel and the textbook evaluation (angles by atan2). */
+    static final double TOL_ROW_REFERENCE = 1e-10;
+
+    /**
+     * Every row of M equals the mean value coordinates of Hormann–Floater 2006 (Eq. 7) evaluated
+     * the textbook way — signed angles by atan2, tan(α/2), each loop oriented with the domain on its
+     * left — then pushed through the contour interpolation; before and after updateRows on a
+     * perturbed flattening (the kernel's extended polygon layout and control-pair runs).
+     */
+    @Test
+    void rowsEqualTheTextbookMeanValueCoordinates() {
+        Setup s = setup();
+        List<int[]> ctl = everyFourth(s.loops());
+        ContourInterpolation interp = ContourInterpolation.chordLength(s.head().positions(), s.loops(), ctl);
+        BarycentricMapper m = BarycentricMapper.precompute(s.flat(), s.face(), s.loops(), interp);
+        assertRowsMatchReference(m, s.flat(), s.loops(), interp, s.face().vertices());
+        // perturb the flattening smoothly (polygons included) and update every third row
+        double[] flat = s.flat().clone();
+        for (int v = 0; v < flat.length / 2; v++) {
+            double x = flat[2 * v], y = flat[2 * v + 1];
+            flat[2 * v] = x + 0.01 * Math.sin(3 * y);
+            flat[2 * v + 1] = y + 0.01 * Math.cos(2 * x);
+        }
+        int[] fv = s.face().vertices();
+        int[] rows = new int[(fv.length + 2) / 3];
+        for (int i = 0; i < rows.length; i++) rows[i] = fv[3 * i];
+        m.updateRows(rows, flat);
+        assertRowsMatchReference(m, flat, s.loops(), interp, rows);
+    }
+
+    private static void assertRowsMatchReference(BarycentricMapper m, double[] flat, List<int[]> loops, ContourInterpolation interp, int[] rows) {
+        // orient: outer (largest |area|) counter-clockwise, holes clockwise; keep each slot's interpolation row
+        int outer = 0;
+        double best = -1;
+        for (int l = 0; l < loops.size(); l++) {
+            double a = Math.abs(BoundaryMapping.signedArea(positions(flat, loops.get(l))));
+            if (a > best) { best = a; outer = l; }
+        }
+        boolean[] onPoly = new boolean[flat.length / 2];
+        for (int[] l : loops) for (int v : l) onPoly[v] = true;
+        int c = interp.controlCount();
+        int checked = 0;
+        for (int v : rows) {
+            if (onPoly[v]) continue;
+            double x = flat[2 * v], y = flat[2 * v + 1];
+            double[] row = new double[c];
+            double sum = 0;
+            int base = 0;
+            for (int l = 0; l < loops.size(); l++) {
+                int[] loop = loops.get(l);
+                int n = loop.length;
+                boolean flip = (l == outer) != (BoundaryMapping.signedArea(positions(flat, loop)) > 0);
+                double[] wl = new double[n];
+                for (int i = 0; i < n; i++) {
+                    int pi = flip ? n - 1 - i : i;
+                    int prev = flip ? (pi + 1) % n : (pi + n - 1) % n, next = flip ? (pi + n - 1) % n : (pi + 1) % n;
+                    double ax = flat[2 * loop[pi]] - x, ay = flat[2 * loop[pi] + 1] - y;
+                    double px = flat[2 * loop[prev]] - x, py = flat[2 * loop[prev] + 1] - y;
+                    double nx = flat[2 * loop[next]] - x, ny = flat[2 * loop[next] + 1] - y;
+                    double aPrev = Math.atan2(px * ay - py * ax, px * ax + py * ay);
+                    double aNext = Math.atan2(ax * ny - ay * nx, ax * nx + ay * ny);
+                    wl[pi] = (Math.tan(aPrev / 2) + Math.tan(aNext / 2)) / Math.hypot(ax, ay);
+                    sum += wl[pi];
+                }
+                for (int i = 0; i < n; i++) for (int k = 0; k < c; k++) row[k] += wl[i] * interp.coefficient(base + i, k);
+                base += n;
+            }
+            for (int k = 0; k < c; k++) assertEquals(row[k] / sum, m.coefficient(v, k), TOL_ROW_REFERENCE, "vertex " + v + ", control " + k);
+            checked++;
+        }
+        assertTrue(checked > 100, "only " + checked + " interior rows checked");
+    }
+
+    private static double[] positions(double[] flat, int[] loop) {
+        double[] p = new double[2 * loop.length];
+        for (int i = 0; i < loop.length; i++) { p[2 * i] = flat[2 * loop[i]]; p[2 * i + 1] = flat[2 * loop[i] + 1]; }
+        return p;
+    }
+
     @Test
     void linearPrecisionWithHoles() {
         // texture polygon = an affine image of the flattened polygons → every UV is that affine image
