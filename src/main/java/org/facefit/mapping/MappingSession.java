@@ -123,6 +123,12 @@ public final class MappingSession {
     private boolean deformInsideFace;
     /** A drag step recomputes a row of M when its vertex moved more than this in the flattening (unit-diameter disc). */
     public static final double DRAG_FLAT_TOLERANCE = 1e-4;
+    /**
+     * Relative residual at which a windowed drag step stops iterating (LocalReflattener's default
+     * is 1e-10): measured on the 13k / 51k heads (mouth drag, L +2 %), 1e-7 moves the drag-step UVs by
+     * 1e-6 / 0.022 px at 512² against 1e-10 and halves the iterations (6–7 → 3); endDrag is exact anyway.
+     */
+    public static final double DRAG_SOLVE_TOLERANCE = 1e-7;
     private double[] controls = new double[0];     // #controls by 2 UVs
     private double[] uv;
     private boolean solved;
@@ -730,14 +736,9 @@ public final class MappingSession {
         if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null || localFailed == s) return false;
         double[] p = mesh.positions();
         try {
-            if (local == null || localSlot != s || localOf != flattener) {
+            if (!hasWindow(s)) {
                 if (!flatExact) return false; // mid-drag switch of template after a global step: keep it simple
-                local = new LocalReflattener(flattener);
-                local.precompute(s.applier.region().interior(), windowMargin(s));
-                localSlot = s;
-                localOf = flattener;
-                window = local.windowVertices();
-                lastWindowUnknowns = local.windowUnknowns();
+                buildWindow(s);
             }
             local.solve(p, circle, flatUV);
         } catch (IllegalArgumentException e) {
@@ -765,6 +766,48 @@ public final class MappingSession {
         time(Stage.EXTEND, t3, t3);
         time(Stage.REMAP, t2, System.nanoTime());
         return true;
+    }
+
+    private boolean hasWindow(TemplateSlot s) { return local != null && localSlot == s && localOf == flattener; }
+
+    /** Builds and factors the drag window of a template (the "first step of a drag" cost). */
+    private void buildWindow(TemplateSlot s) {
+        local = null;
+        LocalReflattener w = new LocalReflattener(flattener);
+        w.tolerance(DRAG_SOLVE_TOLERANCE);
+        w.precompute(s.applier.region().interior(), windowMargin(s));
+        local = w;
+        localSlot = s;
+        localOf = flattener;
+        window = w.windowVertices();
+        lastWindowUnknowns = w.windowUnknowns();
+        windowBuilds++;
+    }
+
+    private int windowBuilds;
+
+    /** How many drag windows this session has built and factored (for tests of {@link #prepareDrag} and reuse). */
+    public int dragWindowBuilds() { return windowBuilds; }
+
+    /**
+     * Builds and factors the re-flatten window of a template ahead of its drag (0.4 s at 51k
+     * vertices), so the first drag step does not: call it when the user picks the template (e.g. on
+     * selection or hover, while idle). The window is kept after {@link #endDrag()} and reused by the
+     * next drag of the same template (its factorization then preconditions the new geometry; it
+     * refactors itself if the iteration stalls) until another template is dragged or the mapping is
+     * precomputed again. No-op for templates that take the global path, or when already built.
+     */
+    public void prepareDrag(String name) {
+        TemplateSlot s = slot(name);
+        if (!ready) precompute();
+        if (!solved) solve();
+        if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null || !flatExact || hasWindow(s)) return;
+        try {
+            buildWindow(s);
+        } catch (IllegalArgumentException e) {
+            local = null;
+            localSlot = null;
+        }
     }
 
     /** Rings of the drag window: {@link #WINDOW_MARGIN_WIDTH} over the mean edge length of the template's region. */
@@ -884,11 +927,8 @@ public final class MappingSession {
             flattener.solve(circle, flatUV);
             flatExact = true;
         }
-        local = null;
-        localSlot = null;
-        localOf = null;
+        // the window (local, localSlot, localOf, window) is kept for the next drag of the same template
         localFailed = null;
-        window = null;
         if (!mapExact && mapper != null) {
             mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
             rowFlat = flatUV.clone();
