@@ -417,10 +417,19 @@ public final class MappingSession {
         solved = true;
     }
 
+    // the corner table last found equal to the triangles (identity cache: skips a #T·3 compare per remap)
+    private int[] uvCornersChecked, uvTrianglesChecked;
+
     private void writeMeshUVs() {
         double[] tc = mesh.texCoords();
         int[] corners = mesh.triangleTexCoords();
-        if (tc != null && tc.length == uv.length && corners != null && Arrays.equals(corners, mesh.triangles())) {
+        boolean same = corners != null && corners == uvCornersChecked && mesh.triangles() == uvTrianglesChecked;
+        if (!same && corners != null && Arrays.equals(corners, mesh.triangles())) {
+            uvCornersChecked = corners;
+            uvTrianglesChecked = mesh.triangles();
+            same = true;
+        }
+        if (tc != null && tc.length == uv.length && same) {
             System.arraycopy(uv, 0, tc, 0, uv.length);
             mesh.markTexCoordsChanged();
         } else {
@@ -753,13 +762,12 @@ public final class MappingSession {
         long ts = System.nanoTime();
         time(Stage.FLAT_SOLVE, t1, ts);
         int[] rows = changedRows(window);
-        mapper.updateRows(rows, flatUV, interpolation);
+        // only the recomputed rows' UVs change (written by the same pass); the face border and the rest of the head stay put
+        mapper.updateRows(rows, flatUV, interpolation, uv);
         mapExact = false;
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
         time(Stage.REFLATTEN, t1, t2);
-        // only the recomputed rows' UVs change; the face border and the rest of the head stay put
-        mapper.mapRows(rows, uv);
         writeMeshUVs();
         solved = true;
         long t3 = System.nanoTime();

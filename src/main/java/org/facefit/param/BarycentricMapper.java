@@ -223,13 +223,18 @@ public final class BarycentricMapper {
             double ax = ex[j] - x, ay = ey[j] - y;
             rr[j] = Math.sqrt(ax * ax + ay * ay);
         }
-        // tan(α_j/2) = (a_j × a_{j+1}) / (r_j r_{j+1} + a_j · a_{j+1}), a_j = p_j − x (signed angle)
+        // tan(α_j/2) = (a_j × a_{j+1}) / D_j, D_j = r_j r_{j+1} + a_j · a_{j+1}, a_j = p_j − x (signed
+        // angle); one division gives both 1/D_j and 1/r_j: q = 1/(r_j D_j), 1/D_j = r_j q, 1/r_j = D_j q
+        // (kept in w until the weights overwrite it)
         for (int j = 0; j + 1 < n; j++) {
             double ax = ex[j] - x, ay = ey[j] - y, bx = ex[j + 1] - x, by = ey[j + 1] - y;
-            t[j] = (ax * by - ay * bx) / (rr[j] * rr[j + 1] + ax * bx + ay * by);
+            double rj = rr[j], d = rj * rr[j + 1] + ax * bx + ay * by;
+            double q = 1 / (rj * d);
+            t[j] = (ax * by - ay * bx) * rj * q;
+            w[j] = d * q;
         }
         // w_j = (tan(α_{j−1}/2) + tan(α_j/2)) / r_j
-        for (int j = 1; j + 1 < n; j++) w[j] = (t[j - 1] + t[j]) / rr[j];
+        for (int j = 1; j + 1 < n; j++) w[j] = (t[j - 1] + t[j]) * w[j];
         double sum = 0;
         for (int q = 0; q < runCount; q++) {
             double sa = 0, sb = 0;
@@ -267,6 +272,18 @@ public final class BarycentricMapper {
      * chord lengths of a contour that the drag deformed); the rows not listed keep the old one.
      */
     public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation) {
+        updateRows(vertices, flatUV, interpolation, null);
+    }
+
+    /**
+     * As {@link #updateRows(int[], double[], ContourInterpolation)}, and writes the listed
+     * vertices' UVs into {@code uv} from the control points of the last {@link #map} (as
+     * {@link #mapRows} would, but from the freshly computed rows while they are in cache); a drag
+     * step's update and remap in one pass. {@code uv} null: rows only.
+     */
+    public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation, double[] uv) {
+        if (uv != null && current == null) throw new IllegalStateException("map first");
+        if (uv != null && uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
         if (flatUV.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " flat coordinates, got " + flatUV.length);
         if (interpolation.polygonVertexCount() != totalPolygon || interpolation.controlCount() != controls) {
             throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and " + interpolation.controlCount()
@@ -289,7 +306,7 @@ public final class BarycentricMapper {
         int[] rowList = rows;
         java.util.stream.IntStream blocks = java.util.stream.IntStream.range(0, nb);
         if (count >= PARALLEL_MIN_ROWS) blocks = blocks.parallel();
-        blocks.forEach(bi -> updateBlock(rowList, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV));
+        blocks.forEach(bi -> updateBlock(rowList, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV, uv));
     }
 
     /** Rows per block of {@link #updateRows}. */
@@ -297,7 +314,7 @@ public final class BarycentricMapper {
     /** Below this many rows {@link #updateRows} stays on the calling thread. */
     private static final int PARALLEL_MIN_ROWS = 512;
 
-    private void updateBlock(int[] rows, int s0, int s1, double[] flatUV) {
+    private void updateBlock(int[] rows, int s0, int s1, double[] flatUV, double[] uv) {
         double[] tmp = new double[(s1 - s0) * controls];
         Scratch sc = new Scratch(extCount);
         int nRows = this.vertices.length;
@@ -305,6 +322,18 @@ public final class BarycentricMapper {
         for (int k = 0; k < controls; k++) {
             int off = k * nRows;
             for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];
+        }
+        if (uv == null) return;
+        double[] cur = current;
+        for (int i = s0; i < s1; i++) {
+            double su = 0, sv = 0;
+            for (int k = 0, o = (i - s0) * controls; k < controls; k++, o++) {
+                su += tmp[o] * cur[2 * k];
+                sv += tmp[o] * cur[2 * k + 1];
+            }
+            int v = vertices[rows[i]];
+            uv[2 * v] = su;
+            uv[2 * v + 1] = sv;
         }
     }
 

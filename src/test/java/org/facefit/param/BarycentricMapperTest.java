@@ -143,6 +143,32 @@ class BarycentricMapperTest {
         assertRowsMatchReference(m, flat, s.loops(), interp, rows);
     }
 
+    /** The drag step's one-pass update + remap writes the same UVs as updateRows then mapRows. */
+    @Test
+    void updateRowsWithUvEqualsUpdateThenMapRows() {
+        Setup s = setup();
+        List<int[]> ctl = everyFourth(s.loops());
+        ContourInterpolation interp = ContourInterpolation.chordLength(s.head().positions(), s.loops(), ctl);
+        BarycentricMapper a = BarycentricMapper.precompute(s.flat(), s.face(), s.loops(), interp);
+        BarycentricMapper b = BarycentricMapper.precompute(s.flat(), s.face(), s.loops(), interp);
+        double[] tex = texturePoints(s, ctl);
+        double[] ua = new double[2 * s.head().vertexCount()], ub = ua.clone();
+        a.map(tex, ua);
+        b.map(tex, ub);
+        double[] flat = s.flat().clone();
+        for (int v = 0; v < flat.length / 2; v++) flat[2 * v] += 0.02 * Math.sin(5 * flat[2 * v + 1]);
+        int[] rows = s.face().vertices();
+        a.updateRows(rows, flat, interp, ua);
+        b.updateRows(rows, flat, interp);
+        b.mapRows(rows, ub);
+        double moved = 0;
+        for (int i = 0; i < ua.length; i++) {
+            assertEquals(ub[i], ua[i], TOL_EXACT, "uv " + i);
+            moved = Math.max(moved, Math.abs(ua[i]));
+        }
+        assertTrue(moved > 0);
+    }
+
     private static void assertRowsMatchReference(BarycentricMapper m, double[] flat, List<int[]> loops, ContourInterpolation interp, int[] rows) {
         // orient: outer (largest |area|) counter-clockwise, holes clockwise; keep each slot's interpolation row
         int outer = 0;
