@@ -25,7 +25,8 @@ import org.openjdk.jmh.annotations.TearDown;
  * Laplacian applier, re-flatten the window around the mouth with {@code LocalReflattener}, rebuild
  * the rows of M that moved, remap them), alternating between two parameter vectors (L ±2 %, w ±0.002 dm)
  * as a drag would. The parts (the session's own System.nanoTime stage timings) are averaged over
- * the measured steps and printed at tear-down.
+ * the measured steps and printed at tear-down, with the first step of a drag (window built and
+ * factored) and the first step of a second drag of the same template (window reused), both cold.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -60,10 +61,15 @@ public class DragStepBenchmark {
         long t0 = System.nanoTime();
         session.setTemplateParameters(MappingSession.MOUTH, b);
         firstStepMs = (System.nanoTime() - t0) / 1e6;
-        flip = true;
+        // a second drag of the same template reuses the window (MappingSession keeps it after endDrag)
+        session.endDrag();
+        t0 = System.nanoTime();
+        session.setTemplateParameters(MappingSession.MOUTH, a);
+        secondDragFirstStepMs = (System.nanoTime() - t0) / 1e6;
+        flip = false;
     }
 
-    private double firstStepMs;
+    private double firstStepMs, secondDragFirstStepMs;
 
     @Benchmark
     public Object dragStep() {
@@ -82,7 +88,7 @@ public class DragStepBenchmark {
     public void report() {
 
         StringBuilder sb = new StringBuilder("drag-step parts (mean ms over " + steps + " steps, levels=" + levels + ", " + ordering + "):");
-        sb.append(String.format(" first_step(window factor, cold)=%.1f", firstStepMs));
+        sb.append(String.format(" first_step(window factor, cold)=%.1f second_drag_first_step(window reused, cold)=%.1f", firstStepMs, secondDragFirstStepMs));
         sums.forEach((k, v) -> sb.append(' ').append(k.name().toLowerCase()).append('=').append(String.format("%.3f", v / 1e6 / steps)));
         sb.append(" rowsOfM=").append(steps == 0 ? 0 : rows / steps).append(" of ").append(session.regionTriangleCount()).append(" face triangles");
         sb.append(" window=").append(session.lastDragWindowUnknowns()).append(" of ").append(session.flatteningUnknowns()).append(" unknowns");
