@@ -36,7 +36,6 @@ public final class BarycentricMapper {
     private final int[] rowOf;
     private final int totalPolygon;
     private ContourInterpolation interpolation;
-    private final double[] acc;
     // the row kernel's layout (structure of arrays, branch-free loops): loop l occupies the extended
     // positions [extStart[l] − 1, extStart[l] + n_l]: a copy of its last vertex, its n_l vertices,
     // a copy of its first; so every edge j→j+1 and every "previous" j−1 of a real position is a
@@ -48,7 +47,6 @@ public final class BarycentricMapper {
     // runs of real positions with the same control pair (A, B): a row is one reduction per run
     private int runCount;
     private int[] runStart, runEnd, runA, runB;
-    private final Scratch scratch;
 
     /** Per-thread work arrays of the row kernel (#extended positions each). */
     private static final class Scratch {
@@ -72,14 +70,12 @@ public final class BarycentricMapper {
             System.arraycopy(polyRow[l], 0, slotRow, loopStart[l], polyRow[l].length);
         }
         slotA = new int[totalPolygon]; slotB = new int[totalPolygon]; slotWB = new double[totalPolygon];
-        acc = new double[controls];
         int loops = polyVertex.length;
         extStart = new int[loops];
         for (int l = 0; l < loops; l++) extStart[l] = loopStart[l] + 2 * l + 1;
         extCount = totalPolygon + 2 * loops;
         ex = new double[extCount]; ey = new double[extCount];
         ea = new double[extCount]; eb = new double[extCount];
-        scratch = new Scratch(extCount);
         this.rowOf = new int[meshVertices];
         Arrays.fill(rowOf, -1);
         for (int r = 0; r < vertices.length; r++) rowOf[vertices[r]] = r;
@@ -178,34 +174,21 @@ public final class BarycentricMapper {
             if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); reverseInts(polyVertex[l]); }
         }
         BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, polyRow, polygonRowOf, total, interpolation, flatUV);
-        for (int r = 0; r < verts.length; r++) bm.computeRow(r, flatUV);
+        int[] all = new int[verts.length];
+        for (int r = 0; r < all.length; r++) all[r] = r;
+        bm.computeRows(all, all.length, flatUV, null);
         return bm;
     }
 
     /**
-     * Row r of M from the vertex's flat position, the stored polygons and the interpolation:
-     * mean value weights for closed polygons (Hormann–Floater 2006, Eq. 7, signed angles):
-     * {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i}, α_i the signed angle at the point of
-     * polygon edge i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})}; then
-     * {@code M_r = Σ_i (w_i / Σ w) C_i}. Written as flat loops over all polygon vertices (no
-     * indirection in the costly part); each distance computed once.
-     */
-    private void computeRow(int r, double[] flatUV) {
-        int nRows = vertices.length;
-        rowInto(r, flatUV, acc, 0);
-        for (int k = 0; k < controls; k++) m[k * nRows + r] = acc[k];
-    }
-
-    /** Writes row r of M into {@code out[off .. off + controls)}. */
-    private void rowInto(int r, double[] flatUV, double[] out, int off) {
-        rowInto(r, flatUV, out, off, scratch);
-    }
-
-    /**
-     * As {@link #rowInto(int, double[], double[], int)} with caller-owned scratch, for parallel use.
-     * Three branch-free loops over the extended positions (distances; tan(α_j/2) of every edge
-     * from its cross and dot products; the weights), which the JIT vectorises, then one pair of
-     * sums per run of positions between the same two controls.
+     * Writes row r of M into {@code out[off .. off + controls)} from the vertex's flat position, the
+     * stored polygons and the interpolation: mean value weights for closed polygons
+     * (Hormann–Floater 2006, Eq. 7, signed angles): {@code w_i = (tan(α_{i−1}/2) + tan(α_i/2)) / r_i},
+     * α_i the signed angle at the point of polygon edge i→i+1, {@code tan(α/2) = 2A / (r_i r_{i+1} + s_i·s_{i+1})};
+     * then {@code M_r = Σ_i (w_i / Σ w) C_i}. Three branch-free loops over the extended positions
+     * (distances; tan(α_j/2) of every edge from its cross and dot products; the weights), then one
+     * pair of sums per run of positions between the same two controls. {@code s}: the caller's
+     * scratch (one per thread).
      */
     private void rowInto(int r, double[] flatUV, double[] out, int off, Scratch s) {
         Arrays.fill(out, off, off + controls, 0);
@@ -301,12 +284,15 @@ public final class BarycentricMapper {
         // window are scattered over M's columns, one cache line per entry if written row by row.
         // Blocks are independent (distinct rows of M, own scratch), so large updates run them in
         // parallel on the common fork-join pool.
-        final int count = n;
+        computeRows(rows, n, flatUV, uv);
+    }
+
+    /** Rows {@code rows[0..count)} (row indices) of M, in blocks, in parallel when there are many; their UVs too if uv is given. */
+    private void computeRows(int[] rows, int count, double[] flatUV, double[] uv) {
         int nb = (count + ROW_BLOCK - 1) / ROW_BLOCK;
-        int[] rowList = rows;
         java.util.stream.IntStream blocks = java.util.stream.IntStream.range(0, nb);
         if (count >= PARALLEL_MIN_ROWS) blocks = blocks.parallel();
-        blocks.forEach(bi -> updateBlock(rowList, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV, uv));
+        blocks.forEach(bi -> updateBlock(rows, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV, uv));
     }
 
     /** Rows per block of {@link #updateRows}. */
