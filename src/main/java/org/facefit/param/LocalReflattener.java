@@ -3,7 +3,6 @@ package org.facefit.param;
 import java.util.Arrays;
 import org.ejml.data.DMatrixSparseCSC;
 import org.facefit.linalg.MinimumDegree;
-import org.facefit.linalg.SparseSolver;
 
 /**
  * Windowed re-flatten for interactive drags (FaceFit paper §4.4: template drag → deformation →
@@ -67,7 +66,7 @@ public final class LocalReflattener {
     private int[] entryL;
     private int[] diagL;
     private DMatrixSparseCSC local;
-    private final SparseSolver solver = new SparseSolver();
+    private final DualLu solver = new DualLu();
     private double[] xu, xv, bu, bv, ru, rv, du, dv;
     private int[] windowMeshVertices;
     private int[] ringVertices;
@@ -185,7 +184,7 @@ public final class LocalReflattener {
         buildLocalPattern();
         assembleLocal();
         int[] perm = new MinimumDegree().order(local);
-        solver.precompute(local, perm, SparseSolver.Kind.GENERAL);
+        solver.precompute(local, perm);
         xu = new double[nw]; xv = new double[nw]; bu = new double[nw]; bv = new double[nw];
         ru = new double[nw]; rv = new double[nw]; du = new double[nw]; dv = new double[nw];
         // the mesh vertices written by solve, and the fixed outer ring (for callers and tests)
@@ -317,7 +316,7 @@ public final class LocalReflattener {
         for (int i = 0; i < nw; i++) { xu[i] = gu[windowRows[i]]; xv[i] = gv[windowRows[i]]; }
         if (mode == Mode.REFACTOR) {
             solver.refactor(local);
-            solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
+            solver.solve(bu, bv, xu, xv);
             last = new StepStats(nw, 0, true, residual());
         } else {
             iterate();
@@ -337,7 +336,7 @@ public final class LocalReflattener {
         int it = 0;
         double res = residual();
         while (res > tolerance && it < maxIterations) {
-            solver.solve(new double[][] {ru, rv}, new double[][] {du, dv});
+            solver.solve(ru, rv, du, dv);
             for (int i = 0; i < xu.length; i++) { xu[i] += du[i]; xv[i] += dv[i]; }
             it++;
             double next = residual();
@@ -346,7 +345,7 @@ public final class LocalReflattener {
         }
         if (res > tolerance) {
             solver.refactor(local);
-            solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
+            solver.solve(bu, bv, xu, xv);
             last = new StepStats(xu.length, it, true, residual());
         } else {
             last = new StepStats(xu.length, it, false, res);
