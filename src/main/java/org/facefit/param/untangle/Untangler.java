@@ -1,0 +1,277 @@
+package org.facefit.param.untangle;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * Makes a triangle mesh's UV map fold-free by moving only the free vertices near its folded
+ * triangles: the foldover-free map method of Garanzha et al. 2021 ("Foldover-free maps in 50 lines of
+ * code", ACM TOG 40(4), §3–4): L-BFGS ({@link Lbfgs}) on the regularised energy
+ * {@link FoldoverFreeEnergy} for a decreasing schedule of ε (their Eq. 7: ε is lowered as fast as the
+ * last minimisation's relative energy decrease σ allows, {@code μ = (1−σ)·χ(D_min, ε)},
+ * {@code ε = 2·sqrt(μ(μ − D_min))} while {@code D_min < μ}), until no triangle has det J ≤ 0 and the
+ * energy settled. Pinned vertices (feature points, borders) never move.
+ *
+ * <p>Locality: the unknowns are the unpinned vertices within {@link Config#initialRings} rings of the bad
+ * (flipped or degenerate) triangles; the energy runs over the triangles touching them, the rest of
+ * the map is constant. When bad triangles remain, the zone is grown ({@link Config#ringGrowth}) around
+ * them and the solve repeated from the current UVs, up to {@link Config#maxRounds} times. A map without
+ * bad triangles is returned unchanged.
+ *
+ * <p>Calling order: 1. {@link #precompute} (adjacency, once per mesh topology and pin set),
+ * 2. {@link #solve} for any UVs (in place; deterministic: equal inputs give equal outputs).
+ */
+public final class Untangler {
+    /** A UV triangle is bad when its oriented area is at most this fraction of the mean |area|. */
+    public static final double BAD_RELATIVE_AREA = 1e-8;
+    private static final boolean TRACE = Boolean.getBoolean("facefit.untangle.trace");
+    /** ε steps without a gain of {@link #STALL_GAIN} (relative) in the smallest det that end a round while still folded. */
+    public static final int STALL_STEPS = 4;
+    /** See {@link #STALL_STEPS}. */
+    public static final double STALL_GAIN = 0.05;
+    /** L-BFGS history length. */
+    public static final int HISTORY = 8;
+
+    /**
+     * Settings of {@link #solve}.
+     *
+     * @param initialRings rings of free vertices around the bad triangles in the first round
+     * @param ringGrowth   rings added per further round
+     * @param maxRounds    rounds of zone growth
+     * @param maxOuter     ε-schedule steps per round
+     * @param maxInner     L-BFGS iterations per ε
+     * @param innerRelTol  an L-BFGS run stops when one step lowers the energy by less than this (relative)
+     * @param settled      relative energy change between two ε steps that ends the schedule once
+     *                     fold-free (the paper's 1e-5)
+     */
+    public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled) {
+        public Config {
+            if (initialRings < 1 || ringGrowth < 0 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0))
+                throw new IllegalArgumentException("bad untangler settings " + this);
+        }
+    }
+
+    /** The defaults (see docs/benchmarks/untangle.md for how they were chosen). */
+    public static final Config DEFAULT = new Config(3, 3, 6, 60, 300, 1e-12, 1e-5);
+
+    /** What a {@link #solve} did. */
+    public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
+                         int outerIterations, int lbfgsIterations, int evaluations, int pinnedBad) {
+        public boolean foldFree() { return badAfter == 0; }
+    }
+
+    private final double[] positions;
+    private final int[] tris;
+    private final int vertexCount;
+    private final boolean[] pinned;
+    private final int[] vtStart, vt;
+
+    private Untangler(double[] positions, int[] tris, int vertexCount, boolean[] pinned, int[] vtStart, int[] vt) {
+        this.positions = positions;
+        this.tris = tris;
+        this.vertexCount = vertexCount;
+        this.pinned = pinned;
+        this.vtStart = vtStart;
+        this.vt = vt;
+    }
+
+    /**
+     * @param positions #V by 3 mesh positions (the reference shapes; copied)
+     * @param triangles #F by 3: the triangles that must end fold-free (copied)
+     * @param pinned    per vertex: never moved (copied)
+     */
+    public static Untangler precompute(double[] positions, int[] triangles, boolean[] pinned) {
+        int nv = positions.length / 3;
+        if (pinned.length != nv) throw new IllegalArgumentException(pinned.length + " pin flags for " + nv + " vertices");
+        int[] start = new int[nv + 1];
+        for (int v : triangles) start[v + 1]++;
+        for (int i = 0; i < nv; i++) start[i + 1] += start[i];
+        int[] fill = Arrays.copyOf(start, nv);
+        int[] vt = new int[triangles.length];
+        for (int c = 0; c < triangles.length; c++) vt[fill[triangles[c]]++] = c / 3;
+        return new Untangler(positions.clone(), triangles.clone(), nv, pinned.clone(), start, vt);
+    }
+
+    public int vertexCount() { return vertexCount; }
+
+    /** Majority orientation of the UV triangles: +1 counter-clockwise, −1 clockwise. */
+    public int orientation(double[] uv) {
+        int pos = 0, f = tris.length / 3;
+        for (int t = 0; t < f; t++) if (area(uv, t) > 0) pos++;
+        return 2 * pos >= f ? 1 : -1;
+    }
+
+    private double area(double[] uv, int t) {
+        int i = tris[3 * t], j = tris[3 * t + 1], k = tris[3 * t + 2];
+        return ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1]) - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2;
+    }
+
+    /** The bad triangles (oriented area ≤ {@link #BAD_RELATIVE_AREA} · mean |area|). */
+    public boolean[] bad(double[] uv, int orientation) {
+        int f = tris.length / 3;
+        double mean = 0;
+        for (int t = 0; t < f; t++) mean += Math.abs(area(uv, t)) / f;
+        boolean[] b = new boolean[f];
+        for (int t = 0; t < f; t++) b[t] = orientation * area(uv, t) <= BAD_RELATIVE_AREA * mean;
+        return b;
+    }
+
+    /** Untangles {@code uv} (#V by 2) in place. */
+    public Result solve(double[] uv) { return solve(uv, DEFAULT); }
+
+    /** Untangles {@code uv} (#V by 2) in place with the given settings. */
+    public Result solve(double[] uv, Config cfg) {
+        if (uv.length != 2 * vertexCount) throw new IllegalArgumentException(uv.length / 2 + " UVs for " + vertexCount + " vertices");
+        int orient = orientation(uv);
+        boolean[] bad = bad(uv, orient);
+        int before = count(bad);
+        int rings = cfg.initialRings(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
+        int now = before;
+        while (now > 0 && rounds < cfg.maxRounds()) {
+            rounds++;
+            int[] var = new int[vertexCount];
+            int[] zoneVerts = zone(bad, rings, var);
+            if (zoneVerts.length == 0) break;
+            free = zoneVerts.length;
+            zoneTris = 0;
+            // disjoint parts of the zone (mouth corners, eye corners, ears) are independent problems:
+            // each converges at its own pace
+            for (int[] part : components(zoneVerts, var)) {
+                int[] partVar = new int[vertexCount];
+                Arrays.fill(partVar, -1);
+                for (int k = 0; k < part.length; k++) partVar[part[k]] = k;
+                int[] zt = zoneTriangles(part);
+                zoneTris += zt.length / 3;
+                FoldoverFreeEnergy energy = new FoldoverFreeEnergy(positions, zt, partVar, uv, orient);
+                double[] x = new double[2 * part.length];
+                for (int k = 0; k < part.length; k++) { x[2 * k] = uv[2 * part[k]]; x[2 * k + 1] = uv[2 * part[k] + 1]; }
+                int[] counts = schedule(energy, x, cfg);
+                outer += counts[0];
+                inner += counts[1];
+                evals += energy.evaluations();
+                for (int k = 0; k < part.length; k++) { uv[2 * part[k]] = x[2 * k]; uv[2 * part[k] + 1] = x[2 * k + 1]; }
+            }
+            bad = bad(uv, orient);
+            now = count(bad);
+            rings += cfg.ringGrowth();
+        }
+        int pinnedBad = 0;
+        for (int t = 0; t < bad.length; t++) {
+            if (bad[t] && pinned[tris[3 * t]] && pinned[tris[3 * t + 1]] && pinned[tris[3 * t + 2]]) pinnedBad++;
+        }
+        return new Result(before, now, free, zoneTris, rounds, outer, inner, evals, pinnedBad);
+    }
+
+    /** The ε schedule of the paper (§4): returns {outer steps, L-BFGS iterations}. */
+    private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
+        Lbfgs opt = new Lbfgs(x.length, HISTORY);
+        double minDet = energy.minDet(x);
+        double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
+        energy.epsilon(eps);
+        int outer = 0, inner = 0, stalled = 0;
+        double best = minDet;
+        for (; outer < cfg.maxOuter(); ) {
+            outer++;
+            double ePrev = energy.value(x);
+            Lbfgs.Result r = opt.minimize(energy, x, cfg.maxInner(), 0, cfg.innerRelTol());
+            inner += r.iterations();
+            double e = r.value();
+            // σ: the relative decrease this minimisation achieved at the current ε
+            double sigma = Math.max(1 - e / ePrev, 0.1);
+            minDet = energy.minDet(x);
+            double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
+            if (TRACE) System.err.printf("n=%d outer=%d it=%d E=%.6g minDet=%.3g eps=%.3g%n", x.length / 2, outer, r.iterations(), e, minDet, eps);
+            if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
+            // still folded and no progress: the zone is too tight (pinned vertices around it), give
+            // up on it; the next round grows it
+            if (minDet <= 0) {
+                if (minDet > best + STALL_GAIN * Math.abs(best)) { best = minDet; stalled = 0; }
+                else if (++stalled >= STALL_STEPS) break;
+            }
+            eps = minDet < mu ? 2 * Math.sqrt(mu * (mu - minDet)) : 1e-10;
+            energy.epsilon(eps);
+        }
+        return new int[] {outer, inner};
+    }
+
+    /** Unpinned vertices within {@code rings} rings of the bad triangles; fills var (−1 = fixed). */
+    private int[] zone(boolean[] bad, int rings, int[] var) {
+        int[] dist = new int[vertexCount];
+        Arrays.fill(dist, -1);
+        ArrayDeque<Integer> queue = new ArrayDeque<>();
+        for (int t = 0; t < bad.length; t++) {
+            if (!bad[t]) continue;
+            for (int c = 0; c < 3; c++) {
+                int v = tris[3 * t + c];
+                if (dist[v] < 0) { dist[v] = 0; queue.add(v); }
+            }
+        }
+        while (!queue.isEmpty()) {
+            int v = queue.poll();
+            if (dist[v] >= rings) continue;
+            for (int k = vtStart[v]; k < vtStart[v + 1]; k++) {
+                int t = vt[k];
+                for (int c = 0; c < 3; c++) {
+                    int w = tris[3 * t + c];
+                    if (dist[w] < 0) { dist[w] = dist[v] + 1; queue.add(w); }
+                }
+            }
+        }
+        Arrays.fill(var, -1);
+        int n = 0;
+        for (int v = 0; v < vertexCount; v++) if (dist[v] >= 0 && !pinned[v]) var[v] = n++;
+        int[] free = new int[n];
+        for (int v = 0; v < vertexCount; v++) if (var[v] >= 0) free[var[v]] = v;
+        return free;
+    }
+
+    /** The free vertices split into parts connected through triangles, each in increasing vertex order. */
+    private List<int[]> components(int[] freeVerts, int[] var) {
+        int[] comp = new int[freeVerts.length];
+        Arrays.fill(comp, -1);
+        List<int[]> parts = new ArrayList<>();
+        int[] stack = new int[freeVerts.length];
+        for (int s0 = 0; s0 < freeVerts.length; s0++) {
+            if (comp[s0] >= 0) continue;
+            int id = parts.size(), top = 0, n = 0;
+            comp[s0] = id;
+            stack[top++] = s0;
+            List<Integer> members = new ArrayList<>();
+            while (top > 0) {
+                int k = stack[--top];
+                members.add(freeVerts[k]);
+                int v = freeVerts[k];
+                for (int q = vtStart[v]; q < vtStart[v + 1]; q++) {
+                    int t = vt[q];
+                    for (int c = 0; c < 3; c++) {
+                        int j = var[tris[3 * t + c]];
+                        if (j >= 0 && comp[j] < 0) { comp[j] = id; stack[top++] = j; }
+                    }
+                }
+            }
+            int[] part = members.stream().mapToInt(Integer::intValue).sorted().toArray();
+            parts.add(part);
+        }
+        return parts;
+    }
+
+    /** Triangles with at least one of the given vertices, #F by 3, in increasing triangle order. */
+    private int[] zoneTriangles(int[] freeVerts) {
+        boolean[] in = new boolean[tris.length / 3];
+        for (int v : freeVerts) for (int k = vtStart[v]; k < vtStart[v + 1]; k++) in[vt[k]] = true;
+        int n = 0;
+        for (boolean b : in) if (b) n++;
+        int[] out = new int[3 * n];
+        int w = 0;
+        for (int t = 0; t < in.length; t++) if (in[t]) { out[w++] = tris[3 * t]; out[w++] = tris[3 * t + 1]; out[w++] = tris[3 * t + 2]; }
+        return out;
+    }
+
+    private static int count(boolean[] b) {
+        int n = 0;
+        for (boolean x : b) if (x) n++;
+        return n;
+    }
+}
