@@ -30,6 +30,7 @@ import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
 import org.facefit.param.RestOfHead;
+import org.facefit.param.untangle.Untangler;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
 import org.facefit.quality.MappingQualityMeter;
@@ -78,7 +79,7 @@ public final class MappingSession {
 
     /** Stages whose durations {@link #timingsNanos()} reports (last run of each). */
     public enum Stage { CONTOURS, REGION, FLATTEN, LINEAR_MAP, EXTENSION_FACTOR, MAP, EXTEND, QUALITY,
-        FIT_TEMPLATES, DEFORM, REFLATTEN, FLAT_SOLVE, MAP_ROWS, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP }
+        FIT_TEMPLATES, DEFORM, REFLATTEN, FLAT_SOLVE, MAP_ROWS, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP, UNTANGLE }
 
     /** Told after each stage, with the stage just done. */
     public interface Listener { void stageDone(Stage stage); }
@@ -124,7 +125,8 @@ public final class MappingSession {
     /** A drag step recomputes a row of M when its vertex moved more than this in the flattening (unit-diameter disc). */
     public static final double DRAG_FLAT_TOLERANCE = 1e-4;
     private double[] controls = new double[0];     // #controls by 2 UVs
-    private double[] uv;
+    private double[] uv;             // the linear map (face M·T, rest of the head)
+    private final UntangleStage untangle; // the fold-free map shown (see untangle())
     private boolean solved;
     private boolean dragging;
     // windowed re-flatten of the current drag (null: the global iterative path)
@@ -185,6 +187,7 @@ public final class MappingSession {
         this.height = textureHeight;
         this.topo = MeshTopology.of(mesh);
         this.uv = new double[2 * mesh.vertexCount()];
+        this.untangle = new UntangleStage(mesh, topo);
     }
 
     public Project project() { return project; }
@@ -291,6 +294,7 @@ public final class MappingSession {
 
         rest = RestOfHead.precompute(mesh, region, ordering);
         time(Stage.EXTENSION_FACTOR, t4, System.nanoTime());
+        untangle.pins(controlVertex, polygons);
         ready = true;
         solved = false;
     }
@@ -396,7 +400,16 @@ public final class MappingSession {
     public double[] solve() {
         if (!ready) precompute();
         remap(Stage.MAP);
-        return uv.clone();
+        runUntangle();
+        return untangle.shown(uv).clone();
+    }
+
+    /** The untangle stage ({@link UntangleStage}) from the current linear map; writes the mesh's UVs. */
+    private void runUntangle() {
+        long t0 = System.nanoTime();
+        untangle.run(uv);
+        writeMeshUVs();
+        time(Stage.UNTANGLE, t0, System.nanoTime());
     }
 
     private void remap(Stage stage) {
@@ -412,6 +425,7 @@ public final class MappingSession {
     }
 
     private void writeMeshUVs() {
+        double[] uv = untangle.shown(this.uv);
         double[] tc = mesh.texCoords();
         int[] corners = mesh.triangleTexCoords();
         if (tc != null && tc.length == uv.length && corners != null && Arrays.equals(corners, mesh.triangles())) {
@@ -425,8 +439,49 @@ public final class MappingSession {
     /** A copy of the current UVs (#V by 2); solves first if needed. */
     public double[] uvs() {
         if (!ready || !solved) solve();
+        return untangle.shown(uv).clone();
+    }
+
+    /** A copy of the linear map's UVs (#V by 2: face M·T, rest of the head), before the untangle stage. */
+    public double[] linearUvs() {
+        if (!ready || !solved) solve();
         return uv.clone();
     }
+
+    /**
+     * Switches the untangle stage (on by default): off, the linear map is shown, written and
+     * measured (the paper's plain mapping). Re-solves when solved.
+     */
+    public MappingSession untangle(boolean on) {
+        untangle.enabled(on);
+        if (ready && solved) solve();
+        return this;
+    }
+
+    /** Whether the untangle stage is on. */
+    public boolean isUntangleOn() { return untangle.enabled(); }
+
+    /**
+     * Ends an interactive texture-point move (the UI calls it on mouse release): while points move,
+     * {@link #moveTexturePoint} only shifts the last fold-free map by the change of the linear map;
+     * this recomputes the linear map in full (M·T, the rest of the head: a few ms, and bit-for-bit
+     * the linear map of a fresh {@link #solve()}, not the rank-one updates' round-off) and untangles
+     * it, so the result equals a fresh solve. A no-op when nothing moved since the last untangle.
+     */
+    public void settle() {
+        if (!ready || !solved) { solve(); return; }
+        if (untangle.isStale() || (untangle.enabled() && !untangle.present())) {
+            untangle.invalidate();
+            remap(Stage.MAP);
+            runUntangle();
+        }
+    }
+
+    /** Whether the shown UVs are the untangle stage's result for the current linear map. */
+    public boolean isSettled() { return !untangle.enabled() || (untangle.present() && !untangle.isStale()); }
+
+    /** What the last untangle did (null before the first). */
+    public Untangler.Result untangleResult() { return untangle.lastResult(); }
 
     // ------------------------------------------------------------------ correspondences
 
@@ -435,6 +490,7 @@ public final class MappingSession {
         project.correspondences().moveTexturePoint(id, new TexturePoint(x, y));
         if (!ready) { solve(); return; }
         long t0 = System.nanoTime();
+        double[] before = untangle.present() && solved ? uv.clone() : null; // the shown map follows the linear change
         boolean any = false;
         for (int k = 0; k < controlIds.length; k++) {
             if (controlIds[k] != id) continue;
@@ -456,6 +512,8 @@ public final class MappingSession {
         // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
         // head only on the border's UVs: re-extend only when a border point moved
         if (rest != null && (onBorder || !wasSolved)) rest.solve(uv);
+        if (before != null) untangle.preview(before, uv);
+        else untangle.invalidate();
         writeMeshUVs();
         solved = true;
         time(Stage.TEXTURE_REMAP, t0, System.nanoTime());
@@ -528,7 +586,7 @@ public final class MappingSession {
     private MappingQuality quality(int[] triangles) {
         uvs();
         long t0 = System.nanoTime();
-        MappingQuality q = MappingQualityMeter.measure(mesh.positions(), triangles, uv, controlVertex, controls, width, height);
+        MappingQuality q = MappingQualityMeter.measure(mesh.positions(), triangles, untangle.shown(uv), controlVertex, controls, width, height);
         time(Stage.QUALITY, t0, System.nanoTime());
         return q;
     }
@@ -706,6 +764,7 @@ public final class MappingSession {
         long t0 = System.nanoTime();
         s.live.setParameters(params);
         deformInsideFace = s.insideFace;
+        untangle.invalidate(); // the linear map is shown during a drag; endDrag() untangles
         s.applier.apply(s.live);
         long t1 = System.nanoTime();
         time(Stage.DEFORM, t0, t1);
@@ -895,6 +954,7 @@ public final class MappingSession {
             mapExact = true;
             remap(Stage.REMAP);
         }
+        runUntangle();
         dragging = false;
         time(Stage.END_DRAG, t0, System.nanoTime());
         fire(Stage.END_DRAG);
@@ -959,7 +1019,7 @@ public final class MappingSession {
             tp.put(k, Collections.unmodifiableList(curves));
         });
         return new MappingSnapshot(controlVertex.clone(), controlIds.clone(), tex, List.copyOf(cs), region.triangleIds(), poly,
-                flatUV.clone(), uv.clone(), Collections.unmodifiableMap(tp));
+                flatUV.clone(), untangle.shown(uv).clone(), Collections.unmodifiableMap(tp));
     }
 
     /** The mean value weights (Floater 2003) of one vertex over its neighbours, on the current positions. */

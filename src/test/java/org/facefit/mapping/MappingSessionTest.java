@@ -19,11 +19,11 @@ class MappingSessionTest {
     static final double TOL_REVERT_POS = 1e-12, TOL_REVERT_UV = 1e-8;
 
     /**
-     * Regression bound, NOT the acceptance criterion: the barycentric map folds triangles at the
-     * mouth and outer eye corners (286 of 3582 face triangles measured with the holes closed by
-     * {@link org.facefit.param.HoleTriangulation} for the flattening, 330 with the centroid fans; see
-     * docs/mapping.md, "Known problems"). Issue 3 asks for 0; {@link #issue3NoFlippedTriangle} states
-     * that and is disabled.
+     * Regression bound on the LINEAR stage (untangle off), not the acceptance criterion: the
+     * barycentric map folds triangles at the mouth and outer eye corners (286 of 3582 face triangles
+     * measured with the holes closed by {@link org.facefit.param.HoleTriangulation} for the
+     * flattening, 330 with the centroid fans; see docs/mapping.md). The untangle stage removes them
+     * ({@link #issue3NoFlippedTriangle}).
      */
     static final int MAX_FACE_FLIPS = 300;
     /**
@@ -38,8 +38,8 @@ class MappingSessionTest {
     }
 
     @Test
-    void defaultProjectMapsWithoutFlipsAndWithSmallFeatureError() {
-        MappingSession s = session();
+    void linearStageStaysWithinItsRegressionBounds() {
+        MappingSession s = session().untangle(false);
         s.solve();
         MappingQuality face = s.faceQuality();
         MappingQuality all = s.quality();
@@ -50,16 +50,47 @@ class MappingSessionTest {
         assertTrue(all.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, all.summary());
     }
 
+    /** Issue 3's acceptance item: the default project maps with no flipped triangle and feature error under 0.5 px. */
     @Test
-    @org.junit.jupiter.api.Disabled("open: folds at the mouth/eye corners, see docs/mapping.md Known problems")
     void issue3NoFlippedTriangle() {
         MappingSession s = session();
-        assertEquals(0, s.quality().flippedTriangles(), s.quality().summary());
+        s.solve();
+        assertFoldFree(s, "without templates");
     }
 
+    /** The same with the templates set to the parameters read off the photo (as {@code ./facefit map}). */
+    @Test
+    void issue3NoFlippedTriangleWithTemplates() {
+        MappingSession s = session();
+        s.solve();
+        s.fitTemplates();
+        s.textureTemplateParameters().forEach(s::setTemplateParameters);
+        s.endDrag();
+        assertFoldFree(s, "with templates");
+    }
+
+    static void assertFoldFree(MappingSession s, String what) {
+        assertTrue(s.isSettled(), what);
+        MappingQuality all = s.quality(), face = s.faceQuality();
+        System.out.println(what + ": face " + face.summary() + "\nall: " + all.summary() + "\n" + s.untangleResult());
+        assertEquals(0, all.flippedTriangles(), what + ", whole head: " + all.summary());
+        assertEquals(0, all.degenerateTriangles(), what + ", whole head: " + all.summary());
+        assertEquals(0, face.flippedTriangles(), what + ", face: " + face.summary());
+        assertTrue(all.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, what + ": " + all.summary());
+        assertTrue(face.stretchL2() < MAX_UNTANGLED_FACE_STRETCH_L2, what + ", face: " + face.summary());
+    }
+
+    /**
+     * Bound on the untangled face's L2 stretch: the untangler's energy is a barrier against slivers,
+     * so the fold-free map must not buy its injectivity with near-collapsed triangles (the linear map
+     * measured 5.8; the throw-away local untangling of docs/mapping.md reached 1.1·10⁷).
+     */
+    static final double MAX_UNTANGLED_FACE_STRETCH_L2 = 2;
+
+    /** The linear stage: a rank-one texture-point remap equals a full re-solve (round-off only). */
     @Test
     void textureRemapEqualsFullSolve() {
-        MappingSession s = session();
+        MappingSession s = session().untangle(false);
         s.solve();
         Correspondence c = s.project().correspondences().byId(s.controlIds()[5]);
         double x = c.texture().x() + 3.5, y = c.texture().y() - 2.25;
@@ -67,13 +98,51 @@ class MappingSessionTest {
         double[] moved = s.uvs();
         Project p = Project.defaultProject();
         p.correspondences().moveTexturePoint(c.id(), new org.facefit.correspond.TexturePoint(x, y));
-        double[] fresh = new MappingSession(p, EmbeddedData.genericHead(), 512, 512).solve();
+        double[] fresh = new MappingSession(p, EmbeddedData.genericHead(), 512, 512).untangle(false).solve();
         for (int i = 0; i < fresh.length; i++) assertEquals(fresh[i], moved[i], TOL_REMAP, "uv entry " + i);
     }
 
+    /**
+     * With the untangle stage on: while a texture point moves the linear map is updated by rank one
+     * (equal to a fresh linear solve) and the shown map follows it; {@link MappingSession#settle()}
+     * (mouse release) then gives the fresh session's fold-free map.
+     */
+    @Test
+    void textureMoveThenSettleEqualsFreshSolve() {
+        MappingSession s = session();
+        s.solve();
+        Correspondence c = s.project().correspondences().byId(s.controlIds()[5]);
+        double x = c.texture().x() + 3.5, y = c.texture().y() - 2.25;
+        s.moveTexturePoint(c.id(), x, y);
+        assertTrue(!s.isSettled());
+        double[] linear = s.linearUvs();
+        s.settle();
+        assertTrue(s.isSettled());
+        double[] settled = s.uvs();
+        Project p = Project.defaultProject();
+        p.correspondences().moveTexturePoint(c.id(), new org.facefit.correspond.TexturePoint(x, y));
+        MappingSession f = new MappingSession(p, EmbeddedData.genericHead(), 512, 512);
+        double[] fresh = f.solve(), freshLinear = f.linearUvs();
+        double worst = 0;
+        for (int i = 0; i < fresh.length; i++) {
+            assertEquals(freshLinear[i], linear[i], TOL_REMAP, "linear uv entry " + i);
+            worst = Math.max(worst, Math.abs(fresh[i] - settled[i]) * 512);
+        }
+        assertTrue(worst < TOL_SETTLE_PX, "settled map " + worst + " px from a fresh solve");
+        assertEquals(0, s.quality().flippedTriangles(), s.quality().summary());
+    }
+
+    /**
+     * Settled map against a fresh solve, in pixels: settle() recomputes the linear map in full (the
+     * same arithmetic as the fresh solve) and the untangler is deterministic, so only round-off
+     * remains. (Untangling the rank-one-updated linear map instead, whose entries differ by 1e-15,
+     * ended 0.21 px away: the L-BFGS iterations amplify round-off.)
+     */
+    static final double TOL_SETTLE_PX = 1e-6;
+
     @Test
     void dragWithUnchangedParametersChangesNothing() {
-        MappingSession s = session();
+        MappingSession s = session().untangle(false);
         s.solve();
         s.fitTemplates();
         Mesh m = s.mesh();
@@ -89,7 +158,7 @@ class MappingSessionTest {
 
     @Test
     void dragThenRevertReturnsToTheOriginal() {
-        MappingSession s = session();
+        MappingSession s = session().untangle(false);
         s.solve();
         s.fitTemplates();
         Mesh m = s.mesh();
@@ -118,7 +187,7 @@ class MappingSessionTest {
 
     @Test
     void dragStepIsCloseToTheExactMapAndEndDragMakesItExact() {
-        MappingSession s = session();
+        MappingSession s = session().untangle(false);
         s.solve();
         s.fitTemplates();
         double[] q = s.templateParameters(MappingSession.MOUTH);
@@ -131,7 +200,7 @@ class MappingSessionTest {
         s.endDrag();
         double[] exact = s.uvs();
         Project p = Project.defaultProject();
-        double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).solve();
+        double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).untangle(false).solve();
         double worst = 0;
         for (int i = 0; i < exact.length; i++) {
             worst = Math.max(worst, Math.abs(approx[i] - exact[i]) * 512);
@@ -144,7 +213,7 @@ class MappingSessionTest {
     /** Switching templates within one drag (window of the mouth, then the eye) still ends exact. */
     @Test
     void dragOfTwoTemplatesInOneDragEndsExact() {
-        MappingSession s = session();
+        MappingSession s = session().untangle(false);
         s.solve();
         s.fitTemplates();
         double[] q = s.templateParameters(MappingSession.MOUTH);
@@ -160,7 +229,7 @@ class MappingSessionTest {
         double[] approx = s.uvs();
         s.endDrag();
         double[] exact = s.uvs();
-        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).solve();
+        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).untangle(false).solve();
         double worst = 0;
         for (int i = 0; i < exact.length; i++) {
             worst = Math.max(worst, Math.abs(approx[i] - exact[i]) * 512);

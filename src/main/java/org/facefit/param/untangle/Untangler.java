@@ -54,7 +54,7 @@ public final class Untangler {
     }
 
     /** The defaults (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(3, 3, 6, 60, 300, 1e-12, 1e-5);
+    public static final Config DEFAULT = new Config(6, 4, 6, 30, 100, 1e-9, 1e-5);
 
     /** What a {@link #solve} did. */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,

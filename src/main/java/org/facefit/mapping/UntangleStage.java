@@ -1,0 +1,91 @@
+package org.facefit.mapping;
+
+import java.util.List;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshTopology;
+import org.facefit.param.untangle.Untangler;
+
+/**
+ * The session's last mapping stage: the linear map (face {@code UV = M·T}, rest of the head) made
+ * fold-free by {@link Untangler} (Garanzha et al. 2021) over all triangles of the head, with every
+ * mapping control vertex (feature points of any kind), every contour vertex (face border, mouth,
+ * eyes: they stay on their texture contours) and the mesh's own boundary loops (neck, openings)
+ * pinned. The linear UVs stay the session's state (rank-one texture-point updates, drag rows); this
+ * keeps the untangled copy that is shown, written to the mesh and measured.
+ *
+ * <p>Lifecycle: {@link #pins} at every precompute; {@link #run} from the linear UVs (deterministic:
+ * equal linear UVs give equal results); {@link #preview} while a texture point moves (the last
+ * untangled map plus the change of the linear map, O(#V), no solve: nearly fold-free for small
+ * moves; {@link #isStale()} until the next run); {@link #invalidate} when the linear map changes in
+ * ways a preview cannot follow (drag steps: the linear map is shown until the drag ends).
+ */
+final class UntangleStage {
+    private final Mesh mesh;
+    private final MeshTopology topo;
+    private boolean enabled = true;
+    private boolean[] pinned;
+    private double[] untangled;
+    private boolean stale;
+    private Untangler.Result last;
+
+    UntangleStage(Mesh mesh, MeshTopology topo) {
+        this.mesh = mesh;
+        this.topo = topo;
+    }
+
+    void enabled(boolean on) {
+        enabled = on;
+        if (!on) invalidate();
+    }
+
+    boolean enabled() { return enabled; }
+
+    /** Pins the control vertices, the contour loops and the mesh's boundary loops. */
+    void pins(int[] controlVertices, List<int[]> contours) {
+        pinned = new boolean[mesh.vertexCount()];
+        for (int v : controlVertices) pinned[v] = true;
+        for (int[] c : contours) for (int v : c) pinned[v] = true;
+        for (int[] loop : topo.boundaryLoops()) for (int v : loop) pinned[v] = true;
+        invalidate();
+    }
+
+    /**
+     * Untangles a copy of the linear UVs on the current mesh positions. Kept only if it has fewer
+     * bad triangles than the linear map (else the linear map is shown).
+     */
+    void run(double[] linear) {
+        if (!enabled || pinned == null) { invalidate(); return; }
+        double[] out = linear.clone();
+        Untangler u = Untangler.precompute(mesh.positions(), mesh.triangles(), pinned);
+        last = u.solve(out);
+        untangled = last.badAfter() < last.badBefore() || last.badBefore() == 0 ? out : null;
+        stale = false;
+    }
+
+    /** The untangled map follows a change of the linear map from {@code before} to {@code after}. */
+    void preview(double[] before, double[] after) {
+        if (untangled == null) return;
+        for (int i = 0; i < untangled.length; i++) untangled[i] += after[i] - before[i];
+        stale = true;
+    }
+
+    void invalidate() {
+        untangled = null;
+        stale = false;
+    }
+
+    /** Whether {@link #preview} changed the map since the last {@link #run}. */
+    boolean isStale() { return stale; }
+
+    /** Whether an untangled (or previewed) map is current. */
+    boolean present() { return untangled != null; }
+
+    /** The UVs to show: the untangled ones when present, else {@code linear}. */
+    double[] shown(double[] linear) { return untangled != null ? untangled : linear; }
+
+    /** What the last {@link #run} did (null before the first). */
+    Untangler.Result lastResult() { return last; }
+
+    /** Whether vertex v is pinned. */
+    boolean isPinned(int v) { return pinned != null && pinned[v]; }
+}
