@@ -1,0 +1,186 @@
+package org.facefit.param.untangle;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+class UntanglerTest {
+    /** Finite-difference step and relative tolerance for the energy's gradient. */
+    static final double FD_STEP = 1e-6, TOL_GRADIENT_REL = 1e-5;
+    /** L-BFGS on Rosenbrock's function: distance of the minimiser from (1, 1). */
+    static final double TOL_ROSENBROCK = 1e-5;
+
+    /** An n×n vertex grid of the unit square (z = 0), two triangles per cell, counter-clockwise. */
+    static double[] gridPositions(int n) {
+        double[] p = new double[3 * n * n];
+        for (int j = 0; j < n; j++) for (int i = 0; i < n; i++) {
+            int v = j * n + i;
+            p[3 * v] = i / (n - 1.0);
+            p[3 * v + 1] = j / (n - 1.0);
+        }
+        return p;
+    }
+
+    static int[] gridTriangles(int n) {
+        int[] t = new int[6 * (n - 1) * (n - 1)];
+        int w = 0;
+        for (int j = 0; j < n - 1; j++) for (int i = 0; i < n - 1; i++) {
+            int a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+            t[w++] = a; t[w++] = b; t[w++] = d;
+            t[w++] = a; t[w++] = d; t[w++] = c;
+        }
+        return t;
+    }
+
+    static double[] uvOf(double[] p) {
+        double[] uv = new double[2 * p.length / 3];
+        for (int v = 0; v < uv.length / 2; v++) { uv[2 * v] = p[3 * v]; uv[2 * v + 1] = p[3 * v + 1]; }
+        return uv;
+    }
+
+    static boolean[] borderPinned(int n) {
+        boolean[] pin = new boolean[n * n];
+        for (int j = 0; j < n; j++) for (int i = 0; i < n; i++) pin[j * n + i] = i == 0 || j == 0 || i == n - 1 || j == n - 1;
+        return pin;
+    }
+
+    @Test
+    void foldedGridEndsFoldFreeWithPinnedVerticesUnchanged() {
+        int n = 9;
+        double[] p = gridPositions(n);
+        int[] t = gridTriangles(n);
+        double[] uv = uvOf(p);
+        // throw one interior vertex across two rings of its neighbours, and pin a few inner vertices too
+        int moved = 3 * n + 3;
+        uv[2 * moved] += 0.33;
+        uv[2 * moved + 1] += 0.21;
+        boolean[] pin = borderPinned(n);
+        pin[5 * n + 6] = true;
+        pin[2 * n + 6] = true;
+        Untangler u = Untangler.precompute(p, t, pin);
+        int before = count(u.bad(uv, 1));
+        assertTrue(before >= 2, "the test map must fold: " + before);
+        double[] start = uv.clone();
+        Untangler.Result r = u.solve(uv);
+        assertTrue(r.foldFree(), r.toString());
+        assertEquals(0, count(u.bad(uv, 1)));
+        assertEquals(before, r.badBefore());
+        for (int v = 0; v < n * n; v++) {
+            if (!pin[v]) continue;
+            assertEquals(start[2 * v], uv[2 * v], 0.0, "pinned vertex " + v);
+            assertEquals(start[2 * v + 1], uv[2 * v + 1], 0.0, "pinned vertex " + v);
+        }
+    }
+
+    @Test
+    void foldFreeMapIsLeftExactlyWhereItIs() {
+        int n = 7;
+        double[] p = gridPositions(n);
+        double[] uv = uvOf(p);
+        for (int v = 0; v < n * n; v++) { // a smooth, injective, non-affine map
+            double x = uv[2 * v], y = uv[2 * v + 1];
+            uv[2 * v] = x + 0.1 * x * y;
+            uv[2 * v + 1] = y + 0.05 * x * x;
+        }
+        double[] start = uv.clone();
+        Untangler.Result r = Untangler.precompute(p, gridTriangles(n), borderPinned(n)).solve(uv);
+        assertEquals(0, r.badBefore());
+        assertEquals(0, r.rounds());
+        for (int i = 0; i < uv.length; i++) assertEquals(start[i], uv[i], 0.0, "uv " + i);
+    }
+
+    @Test
+    void onlyVerticesNearTheFoldMove() {
+        int n = 21;
+        double[] p = gridPositions(n);
+        double[] uv = uvOf(p);
+        int moved = 3 * n + 3;
+        uv[2 * moved] += 0.12;
+        uv[2 * moved + 1] += 0.1;
+        double[] start = uv.clone();
+        Untangler.Result r = Untangler.precompute(p, gridTriangles(n), borderPinned(n)).solve(uv);
+        assertTrue(r.foldFree(), r.toString());
+        // the far corner is more than the zone's rings away from the fold
+        int far = (n - 3) * n + (n - 3);
+        assertEquals(start[2 * far], uv[2 * far], 0.0);
+        assertEquals(start[2 * far + 1], uv[2 * far + 1], 0.0);
+        assertTrue(r.freeVertices() < (n - 2) * (n - 2), r.toString());
+    }
+
+    @Test
+    void mirroredMapIsUntangledInItsOwnOrientation() {
+        int n = 9;
+        double[] p = gridPositions(n);
+        double[] uv = uvOf(p);
+        for (int v = 0; v < n * n; v++) uv[2 * v] = 1 - uv[2 * v]; // clockwise majority
+        int moved = 4 * n + 4;
+        uv[2 * moved] -= 0.3;
+        Untangler u = Untangler.precompute(p, gridTriangles(n), borderPinned(n));
+        assertEquals(-1, u.orientation(uv));
+        Untangler.Result r = u.solve(uv);
+        assertTrue(r.badBefore() > 0 && r.foldFree(), r.toString());
+        assertEquals(0, count(u.bad(uv, -1)));
+    }
+
+    @Test
+    void flippedTriangleWithAllVerticesPinnedIsReported() {
+        int n = 5;
+        double[] p = gridPositions(n);
+        int[] t = gridTriangles(n);
+        double[] uv = uvOf(p);
+        boolean[] pin = new boolean[n * n];
+        java.util.Arrays.fill(pin, true);
+        uv[2 * (2 * n + 2)] += 0.4; // an interior vertex, pinned: nothing can move
+        Untangler.Result r = Untangler.precompute(p, t, pin).solve(uv);
+        assertTrue(r.badAfter() > 0);
+        assertEquals(r.badAfter(), r.pinnedBad());
+    }
+
+    @Test
+    void energyGradientMatchesFiniteDifferences() {
+        int n = 4;
+        double[] p = gridPositions(n);
+        for (int v = 0; v < n * n; v++) p[3 * v + 2] = 0.3 * p[3 * v] * p[3 * v + 1]; // not planar
+        int[] t = gridTriangles(n);
+        double[] uv = uvOf(p);
+        int[] var = new int[n * n];
+        java.util.Arrays.fill(var, -1);
+        var[n + 1] = 0;
+        var[2 * n + 2] = 1;
+        double[] x = {uv[2 * (n + 1)] + 0.5, uv[2 * (n + 1) + 1] + 0.2, uv[2 * (2 * n + 2)] - 0.1, uv[2 * (2 * n + 2) + 1]};
+        FoldoverFreeEnergy e = new FoldoverFreeEnergy(p, t, var, uv, 1);
+        assertTrue(e.minDet(x) < 0, "the point must be folded");
+        e.epsilon(0.05);
+        double[] g = new double[4];
+        e.evaluate(x, g);
+        for (int i = 0; i < 4; i++) {
+            double[] a = x.clone(), b = x.clone();
+            a[i] += FD_STEP;
+            b[i] -= FD_STEP;
+            double fd = (e.value(a) - e.value(b)) / (2 * FD_STEP);
+            assertEquals(fd, g[i], TOL_GRADIENT_REL * Math.max(1, Math.abs(fd)), "d/dx" + i);
+        }
+    }
+
+    @Test
+    void lbfgsFindsRosenbrocksMinimum() {
+        Lbfgs.Objective rosen = (x, g) -> {
+            double a = 1 - x[0], b = x[1] - x[0] * x[0];
+            g[0] = -2 * a - 400 * x[0] * b;
+            g[1] = 200 * b;
+            return a * a + 100 * b * b;
+        };
+        double[] x = {-1.2, 1};
+        Lbfgs.Result r = new Lbfgs(2, 6).minimize(rosen, x, 500, 1e-10, 0);
+        assertTrue(r.converged(), r.toString());
+        assertEquals(1, x[0], TOL_ROSENBROCK);
+        assertEquals(1, x[1], TOL_ROSENBROCK);
+    }
+
+    static int count(boolean[] b) {
+        int n = 0;
+        for (boolean x : b) if (x) n++;
+        return n;
+    }
+}
