@@ -41,7 +41,8 @@ public final class MapCommand implements Command {
         return """
                 Usage: ./facefit map [options] --out DIR
                 Maps the texture of a project onto its head (FaceFit paper §4.3: contours, mean-value
-                flattening, barycentric mapping; the rest of the head continuous) and again after the
+                flattening, barycentric mapping; the rest of the head continuous; folds removed by a
+                foldover-free untangling, feature points and contours kept) and again after the
                 curve templates (§4.4) were adjusted to the photo. Writes into DIR:
                   head.obj/.mtl, head-templates.obj/.mtl, texture.png   the textured heads
                   front.png side.png three-quarter.png                  renders without templates
@@ -54,6 +55,7 @@ public final class MapCommand implements Command {
                   --project FILE     a project (.facefit.json); default: the embedded default project
                   --size WxH         render size in pixels (default 800x800)
                   --no-templates     skip the "with templates" mapping and renders
+                  --no-untangle      keep the linear map (with its folded triangles)
                   --direct           use the direct variant (interior solved straight onto the texture
                                      contours) instead of the barycentric mapping
                   --template LIST    override template parameters, comma-separated NAME.PARAM=VALUE,
@@ -69,7 +71,7 @@ public final class MapCommand implements Command {
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("out").option("project").option("size").option("template")
-                .flag("no-templates").flag("direct").parse(argv);
+                .flag("no-templates").flag("direct").flag("no-untangle").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
         Path dir = Path.of(a.require("out"));
         int[] size = RenderCommand.size(a.get("size", "800x800"));
@@ -97,6 +99,7 @@ public final class MapCommand implements Command {
         metrics.put("correspondences", project.correspondences().size());
         MappingSession s = new MappingSession(project, mesh, texture.width(), texture.height());
         if (a.has("direct")) s.variant(MappingSession.Variant.DIRECT);
+        if (a.has("no-untangle")) s.untangle(false);
         try {
             s.solve();
         } catch (IllegalArgumentException e) {
@@ -180,6 +183,18 @@ public final class MapCommand implements Command {
         ObjectNode n = json.createObjectNode();
         put(n.putObject("wholeHead"), s.quality());
         put(n.putObject("face"), s.faceQuality());
+        if (s.isUntangleOn()) {
+            ObjectNode lin = n.putObject("linear");
+            put(lin.putObject("wholeHead"), s.linearQuality(false));
+            put(lin.putObject("face"), s.linearQuality(true));
+            org.facefit.param.untangle.Untangler.Result r = s.untangleResult();
+            if (r != null) {
+                n.putObject("untangle").put("badBefore", r.badBefore()).put("badAfter", r.badAfter()).put("rounds", r.rounds())
+                        .put("freeVerticesLastRound", r.freeVertices()).put("epsilonSteps", r.outerIterations())
+                        .put("lbfgsIterations", r.lbfgsIterations()).put("pinnedBad", r.pinnedBad())
+                        .put("contourVertexMovePx", 0.0);
+            }
+        }
         return n;
     }
 

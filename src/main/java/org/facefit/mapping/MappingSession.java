@@ -58,8 +58,12 @@ import org.joml.Vector3d;
  *     ({@link Parameterizer}), the linear map {@code UV = M·T} ({@link BarycentricMapper}; or
  *     {@link DirectMapper} for {@link Variant#DIRECT}) and the factorization of the rest of the head.</li>
  * <li>{@link #solve()}: UVs of the face by M·T, of the rest of the head continuous with them (see
- *     {@link org.facefit.param.HeadExtension}); written to the mesh, returned as #V by 2.</li>
- * <li>Interaction: {@link #moveTexturePoint} (M·T again, no refactorization);
+ *     {@link org.facefit.param.HeadExtension}), then made fold-free by the untangle stage
+ *     ({@link org.facefit.param.untangle.Untangler}, Garanzha et al. 2021; controls and contours
+ *     pinned; {@link #untangle(boolean)} switches it off); written to the mesh, returned as #V by 2.
+ *     {@link #linearUvs()} is the linear map before it.</li>
+ * <li>Interaction: {@link #moveTexturePoint} (M·T again, no refactorization; the shown map follows
+ *     the linear change, {@link #settle()} on mouse release untangles again);
  *     {@link #moveMeshPoint}, {@link #addCorrespondence}, {@link #removeCorrespondence} (re-precompute).</li>
  * <li>Templates (§4.4): {@link #fitTemplates()} fits a {@link MouthTemplate} to the mouth contour and an
  *     {@link EyeTemplate} to each eye contour; {@link #setTemplateParameters} is one drag step (deform by
@@ -581,6 +585,12 @@ public final class MappingSession {
     public MappingQuality faceQuality() {
         if (!ready) precompute();
         return quality(region.triangles());
+    }
+
+    /** Quality of the linear map (before the untangle stage), over all triangles or the face region's. */
+    public MappingQuality linearQuality(boolean faceOnly) {
+        uvs();
+        return MappingQualityMeter.measure(mesh.positions(), faceOnly ? region.triangles() : mesh.triangles(), uv, controlVertex, controls, width, height);
     }
 
     private MappingQuality quality(int[] triangles) {
