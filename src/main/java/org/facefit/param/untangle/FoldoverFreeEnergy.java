@@ -1,5 +1,11 @@
 package org.facefit.param.untangle;
 
+import org.ejml.data.DMatrixSparseCSC;
+import org.ejml.data.DMatrixSparseTriplet;
+import org.ejml.ops.DConvertMatrixStruct;
+import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.SparseSolver;
+
 /**
  * The regularised untangling energy of Garanzha, Kaporin, Kudryavtseva, Protais, Ray, Sokolov,
  * "Foldover-free maps in 50 lines of code" (ACM TOG 40(4), 2021, §3, Eq. 4–6) over a set of triangles
@@ -20,6 +26,9 @@ package org.facefit.param.untangle;
 public final class FoldoverFreeEnergy implements Lbfgs.Objective {
     /** Weight θ of the area term (the paper's choice, 1/128). */
     public static final double THETA = 1.0 / 128;
+
+    /** Diagonal shift of {@link #stiffnessPreconditioner}, relative to the mean diagonal. */
+    static final double STIFFNESS_SHIFT = 1e-6;
 
     private final int[] tris;
     private final int[] var;          // vertex → unknown index (2 doubles each), −1 fixed
@@ -152,6 +161,49 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
             }
         }
         return e;
+    }
+
+    /**
+     * A preconditioner for {@link Lbfgs}: the Dirichlet (cotangent) stiffness of the reference
+     * triangles on the free vertices, {@code K_kl = 2(1−θ) Σ_t w_t ∇φ_k·∇φ_l} — the Hessian of the
+     * energy's trace term at the identity, up to the barrier's scaling — the same matrix for u and v,
+     * factored once (Cholesky, minimum degree order). SPD when every connected part of the free
+     * vertices touches a fixed vertex.
+     *
+     * @param unknowns the number of free vertices (x has 2·unknowns entries)
+     */
+    public Lbfgs.Preconditioner stiffnessPreconditioner(int unknowns) {
+        java.util.HashMap<Long, Double> entries = new java.util.HashMap<>();
+        double[] diag = new double[unknowns];
+        for (int t = 0; t < w.length; t++) {
+            for (int a = 0; a < 3; a++) {
+                int ka = var[tris[3 * t + a]];
+                if (ka < 0) continue;
+                for (int b = 0; b < 3; b++) {
+                    int kb = var[tris[3 * t + b]];
+                    if (kb < 0) continue;
+                    double val = 2 * (1 - THETA) * w[t] * (gx[3 * t + a] * gx[3 * t + b] + gy[3 * t + a] * gy[3 * t + b]);
+                    if (ka == kb) diag[ka] += val;
+                    else entries.merge((long) ka * unknowns + kb, val, Double::sum);
+                }
+            }
+        }
+        double mean = 0;
+        for (double d : diag) mean += d / unknowns;
+        DMatrixSparseTriplet k = new DMatrixSparseTriplet(unknowns, unknowns, entries.size() + unknowns);
+        // a tiny shift keeps K definite where reference triangles are degenerate
+        for (int i = 0; i < unknowns; i++) k.addItem(i, i, diag[i] + STIFFNESS_SHIFT * mean);
+        for (java.util.Map.Entry<Long, Double> e : entries.entrySet()) k.addItem((int) (e.getKey() / unknowns), (int) (e.getKey() % unknowns), e.getValue());
+        DMatrixSparseCSC csc = DConvertMatrixStruct.convert(k, (DMatrixSparseCSC) null);
+        SparseSolver solver = new SparseSolver();
+        solver.precompute(csc, new MinimumDegree(), SparseSolver.Kind.SPD);
+        double[] bu = new double[unknowns], bv = new double[unknowns], xu = new double[unknowns], xv = new double[unknowns];
+        return (in, out) -> {
+            for (int i = 0; i < unknowns; i++) { bu[i] = in[2 * i]; bv[i] = in[2 * i + 1]; }
+            solver.solve(bu, xu);
+            solver.solve(bv, xv);
+            for (int i = 0; i < unknowns; i++) { out[2 * i] = xu[i]; out[2 * i + 1] = xv[i]; }
+        };
     }
 
     /** The energy at {@code x} without a gradient. */

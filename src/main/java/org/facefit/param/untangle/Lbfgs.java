@@ -13,6 +13,13 @@ public final class Lbfgs {
     /** An objective: returns f(x) and writes ∇f(x) into {@code grad}. */
     public interface Objective { double evaluate(double[] x, double[] grad); }
 
+    /**
+     * An approximate inverse Hessian H0 used at the centre of the two-loop recursion (Nocedal &amp;
+     * Wright §7.2; a fixed Laplacian as in Liu, Bouaziz, Kavan 2017 "Quasi-Newton methods for real-time
+     * simulation of hyperelastic materials"): {@code out = P⁻¹ in}, symmetric positive definite.
+     */
+    public interface Preconditioner { void apply(double[] in, double[] out); }
+
     /** Why {@link #minimize} stopped, after how many iterations, with which value. */
     public record Result(int iterations, double value, boolean converged) {}
 
@@ -26,7 +33,8 @@ public final class Lbfgs {
     private final int n, m;
     private final double[][] s, y;
     private final double[] rho, alpha;
-    private final double[] g, gNew, d, xNew;
+    private final double[] g, gNew, d, xNew, tmp;
+    private Preconditioner pre;
 
     /** @param n the number of unknowns; @param m the number of curvature pairs kept (5–20). */
     public Lbfgs(int n, int m) {
@@ -40,6 +48,13 @@ public final class Lbfgs {
         gNew = new double[n];
         d = new double[n];
         xNew = new double[n];
+        tmp = new double[n];
+    }
+
+    /** Sets the preconditioner (null: the identity, scaled as usual). */
+    public Lbfgs preconditioner(Preconditioner p) {
+        this.pre = p;
+        return this;
     }
 
     /**
@@ -61,14 +76,26 @@ public final class Lbfgs {
                 alpha[j] = rho[j] * dot(s[j], d);
                 axpy(-alpha[j], y[j], d);
             }
-            double gamma = 1;
-            if (stored > 0) {
-                int j = Math.floorMod(head - 1, m);
-                gamma = dot(s[j], y[j]) / dot(y[j], y[j]);
+            if (pre != null) {
+                // H0 = γ P⁻¹, γ = sᵀy / yᵀP⁻¹y of the newest pair (1 before the first pair)
+                double gamma = 1;
+                if (stored > 0) {
+                    int j = Math.floorMod(head - 1, m);
+                    pre.apply(y[j], tmp);
+                    gamma = dot(s[j], y[j]) / dot(y[j], tmp);
+                }
+                pre.apply(d, tmp);
+                for (int i = 0; i < n; i++) d[i] = gamma * tmp[i];
             } else {
-                gamma = 1 / Math.max(1e-300, Math.sqrt(dot(g, g)));
+                double gamma;
+                if (stored > 0) {
+                    int j = Math.floorMod(head - 1, m);
+                    gamma = dot(s[j], y[j]) / dot(y[j], y[j]);
+                } else {
+                    gamma = 1 / Math.max(1e-300, Math.sqrt(dot(g, g)));
+                }
+                for (int i = 0; i < n; i++) d[i] *= gamma;
             }
-            for (int i = 0; i < n; i++) d[i] *= gamma;
             for (int k = stored - 1; k >= 0; k--) {
                 int j = Math.floorMod(head - 1 - k, m);
                 double beta = rho[j] * dot(y[j], d);

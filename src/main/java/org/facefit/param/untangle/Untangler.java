@@ -45,8 +45,11 @@ public final class Untangler {
      * @param innerRelTol  an L-BFGS run stops when one step lowers the energy by less than this (relative)
      * @param settled      relative energy change between two ε steps that ends the schedule once
      *                     fold-free (the paper's 1e-5)
+     * @param precondition L-BFGS with the reference stiffness as H0
+     *                     ({@link FoldoverFreeEnergy#stiffnessPreconditioner}) instead of a scaled identity
      */
-    public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled) {
+    public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
+                         boolean precondition) {
         public Config {
             if (initialRings < 1 || ringGrowth < 0 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0))
                 throw new IllegalArgumentException("bad untangler settings " + this);
@@ -54,7 +57,7 @@ public final class Untangler {
     }
 
     /** The defaults (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(6, 4, 6, 30, 100, 1e-9, 1e-5);
+    public static final Config DEFAULT = new Config(6, 4, 6, 60, 30, 1e-9, 1e-5, false);
 
     /** What a {@link #solve} did. */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
@@ -167,6 +170,7 @@ public final class Untangler {
     /** The ε schedule of the paper (§4): returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
         Lbfgs opt = new Lbfgs(x.length, HISTORY);
+        if (cfg.precondition()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
         double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
         energy.epsilon(eps);

@@ -13,7 +13,7 @@ import org.facefit.quality.MappingQualityMeter;
 public final class UntangleExperiment {
     public static void main(String[] a) {
         boolean pinContours = a.length > 0 && a[0].equals("pin");
-        MappingSession s = new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512);
+        MappingSession s = new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512).untangle(false);
         s.solve();
         MappingSnapshot snap = s.snapshot();
         Mesh m = s.mesh();
@@ -26,7 +26,7 @@ public final class UntangleExperiment {
         System.out.println("boundary loops " + topo.boundaryLoops().size());
         double[] uv = snap.uv().clone();
         double[] uv0 = snap.uv().clone();
-        Untangler.Config cfg = a.length > 1 ? new Untangler.Config(Integer.parseInt(a[1]), Integer.parseInt(a[2]), 6, Integer.parseInt(a[3]), Integer.parseInt(a[4]), Double.parseDouble(a[5]), Double.parseDouble(a[6])) : Untangler.DEFAULT;
+        Untangler.Config cfg = a.length > 1 ? new Untangler.Config(Integer.parseInt(a[1]), Integer.parseInt(a[2]), 6, Integer.parseInt(a[3]), Integer.parseInt(a[4]), Double.parseDouble(a[5]), Double.parseDouble(a[6]), Boolean.getBoolean("pre")) : Untangler.DEFAULT;
         MappingQuality q0 = MappingQualityMeter.measure(m.positions(), m.triangles(), uv, snap.featureVertices(), controls(snap), 512, 512);
         System.out.println("before " + q0.summary());
         long t0 = System.nanoTime();
