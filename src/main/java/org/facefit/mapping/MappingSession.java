@@ -473,7 +473,7 @@ public final class MappingSession {
      * it, so the result equals a fresh solve. A no-op when nothing moved since the last untangle.
      */
     public void settle() {
-        if (!ready || !solved) { solve(); return; }
+        if (!ready || !solved) return;
         if (untangle.isStale() || (untangle.enabled() && !untangle.present())) {
             untangle.invalidate();
             remap(Stage.MAP);
@@ -941,10 +941,11 @@ public final class MappingSession {
 
     /**
      * Ends a drag: refactors the flattening for the new geometry, solves it globally when the drag
-     * used a window, and rebuilds M exactly (a no-op when nothing changed).
+     * used a window, rebuilds M exactly and untangles (a no-op when nothing changed). Without a template
+     * drag it is {@link #settle()}: the edit UI calls it when a texture-point drag ends.
      */
     public void endDrag() {
-        if (!dragging) return;
+        if (!dragging) { settle(); return; } // the end of a texture-point drag (the UI calls endDrag on release)
         long t0 = System.nanoTime();
         flattener.commit();
         if (rest != null) rest.commit();

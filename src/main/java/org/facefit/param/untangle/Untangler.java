@@ -38,26 +38,28 @@ public final class Untangler {
      * Settings of {@link #solve}.
      *
      * @param initialRings rings of free vertices around the bad triangles in the first round
-     * @param ringGrowth   rings added per further round
+     * @param ringGrowth   factor on the rings per further round (geometric, so the zone reaches the
+     *                     needed size in a few rounds at any mesh resolution)
      * @param maxRounds    rounds of zone growth
      * @param maxOuter     ε-schedule steps per round
      * @param maxInner     L-BFGS iterations per ε
      * @param innerRelTol  an L-BFGS run stops when one step lowers the energy by less than this (relative)
      * @param settled      relative energy change between two ε steps that ends the schedule once
      *                     fold-free (the paper's 1e-5)
-     * @param precondition L-BFGS with the reference stiffness as H0
-     *                     ({@link FoldoverFreeEnergy#stiffnessPreconditioner}) instead of a scaled identity
+     * @param preconditionAbove parts of the zone with more free vertices than this run L-BFGS with the
+     *                     reference stiffness as H0 ({@link FoldoverFreeEnergy#stiffnessPreconditioner})
+     *                     instead of a scaled identity (whose iteration count grows with the part's size)
      */
     public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
-                         boolean precondition) {
+                         int preconditionAbove) {
         public Config {
-            if (initialRings < 1 || ringGrowth < 0 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0))
+            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0))
                 throw new IllegalArgumentException("bad untangler settings " + this);
         }
     }
 
     /** The defaults (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(6, 4, 6, 60, 30, 1e-9, 1e-5, false);
+    public static final Config DEFAULT = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000);
 
     /** What a {@link #solve} did. */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
@@ -158,7 +160,7 @@ public final class Untangler {
             }
             bad = bad(uv, orient);
             now = count(bad);
-            rings += cfg.ringGrowth();
+            rings *= cfg.ringGrowth();
         }
         int pinnedBad = 0;
         for (int t = 0; t < bad.length; t++) {
@@ -170,7 +172,7 @@ public final class Untangler {
     /** The ε schedule of the paper (§4): returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
         Lbfgs opt = new Lbfgs(x.length, HISTORY);
-        if (cfg.precondition()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
+        if (x.length / 2 > cfg.preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
         double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
         energy.epsilon(eps);

@@ -26,7 +26,7 @@ public final class UntangleExperiment {
         System.out.println("boundary loops " + topo.boundaryLoops().size());
         double[] uv = snap.uv().clone();
         double[] uv0 = snap.uv().clone();
-        Untangler.Config cfg = a.length > 1 ? new Untangler.Config(Integer.parseInt(a[1]), Integer.parseInt(a[2]), 6, Integer.parseInt(a[3]), Integer.parseInt(a[4]), Double.parseDouble(a[5]), Double.parseDouble(a[6]), Boolean.getBoolean("pre")) : Untangler.DEFAULT;
+        Untangler.Config cfg = a.length > 1 ? new Untangler.Config(Integer.parseInt(a[1]), Integer.parseInt(a[2]), 6, Integer.parseInt(a[3]), Integer.parseInt(a[4]), Double.parseDouble(a[5]), Double.parseDouble(a[6]), Integer.getInteger("pre", 1000)) : Untangler.DEFAULT;
         MappingQuality q0 = MappingQualityMeter.measure(m.positions(), m.triangles(), uv, snap.featureVertices(), controls(snap), 512, 512);
         System.out.println("before " + q0.summary());
         long t0 = System.nanoTime();
