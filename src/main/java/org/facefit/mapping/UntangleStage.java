@@ -18,8 +18,24 @@ import org.facefit.param.untangle.Untangler;
  * untangled map plus the change of the linear map, O(#V), no solve: nearly fold-free for small
  * moves; {@link #isStale()} until the next run); {@link #invalidate} when the linear map changes in
  * ways a preview cannot follow (drag steps: the linear map is shown until the drag ends).
+ *
+ * <p>Reuse: a run whose linear UVs and mesh positions are within {@link #REUSE_UV} /
+ * {@link #REUSE_POSITION} of one of the last {@link #HISTORY} runs (undo, redo, a drag back to where it
+ * started) returns that run's result shifted by the difference of the linear maps, instead of solving
+ * again: L-BFGS amplifies round-off (a 1e-15 change of the input moved the result by 0.2 px), so this
+ * makes undo restore the UVs, and it costs O(#V).
  */
 final class UntangleStage {
+    /** Largest difference (UV units) of the linear map for which a previous result is reused. */
+    static final double REUSE_UV = 1e-7;
+    /** Largest difference (mesh units) of a vertex position for which a previous result is reused. */
+    static final double REUSE_POSITION = 1e-9;
+    /** Past runs kept for reuse. */
+    static final int HISTORY = 4;
+
+    private record Past(double[] positions, double[] linear, double[] untangled, Untangler.Result result) {}
+
+    private final java.util.ArrayDeque<Past> history = new java.util.ArrayDeque<>();
     private final Mesh mesh;
     private final MeshTopology topo;
     private boolean enabled = true;
@@ -42,10 +58,12 @@ final class UntangleStage {
 
     /** Pins the control vertices, the contour loops and the mesh's boundary loops. */
     void pins(int[] controlVertices, List<int[]> contours) {
-        pinned = new boolean[mesh.vertexCount()];
-        for (int v : controlVertices) pinned[v] = true;
-        for (int[] c : contours) for (int v : c) pinned[v] = true;
-        for (int[] loop : topo.boundaryLoops()) for (int v : loop) pinned[v] = true;
+        boolean[] p = new boolean[mesh.vertexCount()];
+        for (int v : controlVertices) p[v] = true;
+        for (int[] c : contours) for (int v : c) p[v] = true;
+        for (int[] loop : topo.boundaryLoops()) for (int v : loop) p[v] = true;
+        if (pinned == null || !java.util.Arrays.equals(p, pinned)) history.clear();
+        pinned = p;
         invalidate();
     }
 
@@ -55,11 +73,29 @@ final class UntangleStage {
      */
     void run(double[] linear) {
         if (!enabled || pinned == null) { invalidate(); return; }
+        stale = false;
+        double[] pos = mesh.positions();
+        for (Past p : history) {
+            if (maxDifference(p.positions, pos) > REUSE_POSITION || maxDifference(p.linear, linear) > REUSE_UV) continue;
+            last = p.result;
+            if (p.untangled == null) { untangled = null; return; }
+            untangled = p.untangled.clone();
+            for (int i = 0; i < linear.length; i++) untangled[i] += linear[i] - p.linear[i];
+            return;
+        }
         double[] out = linear.clone();
-        Untangler u = Untangler.precompute(mesh.positions(), mesh.triangles(), pinned);
+        Untangler u = Untangler.precompute(pos, mesh.triangles(), pinned);
         last = u.solve(out);
         untangled = last.badAfter() < last.badBefore() || last.badBefore() == 0 ? out : null;
-        stale = false;
+        history.addFirst(new Past(pos.clone(), linear.clone(), untangled == null ? null : untangled.clone(), last));
+        while (history.size() > HISTORY) history.removeLast();
+    }
+
+    private static double maxDifference(double[] a, double[] b) {
+        if (a.length != b.length) return Double.POSITIVE_INFINITY;
+        double m = 0;
+        for (int i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
+        return m;
     }
 
     /** The untangled map follows a change of the linear map from {@code before} to {@code after}. */

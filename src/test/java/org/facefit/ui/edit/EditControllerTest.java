@@ -125,12 +125,13 @@ class EditControllerTest {
         assertTrue(EditFixture.maxDifference(uv0, uv1) > MIN_UV_CHANGE);
         c.textureState().releaseMouse(x + 2.6, y - 1.35, 0);
         assertEquals(1, f.undo.postedCount());
+        double[] released = f.model.uvs(); // release untangles again (MappingSession.settle)
 
         f.undo.manager().undo();
         assertEquals(target.texture(), f.model.correspondences().byId(target.id()).texture());
         assertTrue(EditFixture.maxDifference(uv0, f.model.uvs()) < TOL_UV_EXACT);
         f.undo.manager().redo();
-        assertTrue(EditFixture.maxDifference(uv1, f.model.uvs()) < TOL_UV_EXACT);
+        assertTrue(EditFixture.maxDifference(released, f.model.uvs()) < TOL_UV_EXACT);
     }
 
     @Test
