@@ -121,7 +121,4 @@ final class UntangleStage {
 
     /** What the last {@link #run} did (null before the first). */
     Untangler.Result lastResult() { return last; }
-
-    /** Whether vertex v is pinned. */
-    boolean isPinned(int v) { return pinned != null && pinned[v]; }
 }

@@ -8,7 +8,7 @@ import org.facefit.linalg.SparseSolver;
 
 /**
  * The regularised untangling energy of Garanzha, Kaporin, Kudryavtseva, Protais, Ray, Sokolov,
- * "Foldover-free maps in 50 lines of code" (ACM TOG 40(4), 2021, §3, Eq. 4–6) over a set of triangles
+ * "Foldover-free maps in 50 lines of code" (ACM TOG 40(4), 2021; its energy with the regularised denominator χ) over a set of triangles
  * whose vertices are partly free (the unknowns) and partly fixed:
  * <pre>
  *   E_ε(U) = Σ_t w_t [ (1−θ)·tr(JᵀJ)/χ(det J, ε) + θ·(det²J + 1)/χ(det J, ε) ],
@@ -90,7 +90,7 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
 
     public double epsilon() { return eps; }
 
-    /** χ(D, ε) = (D + sqrt(ε² + D²)) / 2 (paper Eq. 5): positive, → max(D, 0) as ε → 0. */
+    /** χ(D, ε) = (D + sqrt(ε² + D²)) / 2 (the paper's regularisation): positive, → max(D, 0) as ε → 0. */
     public static double chi(double d, double e) { return (d + Math.sqrt(e * e + d * d)) / 2; }
 
     private double u(double[] x, int v, int d) {

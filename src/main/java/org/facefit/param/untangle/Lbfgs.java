@@ -139,8 +139,6 @@ public final class Lbfgs {
         return new Result(it, fx, converged);
     }
 
-    int dimension() { return n; }
-
     private static double dot(double[] a, double[] b) {
         double r = 0;
         for (int i = 0; i < a.length; i++) r += a[i] * b[i];

@@ -8,8 +8,8 @@ import java.util.List;
 /**
  * Makes a triangle mesh's UV map fold-free by moving only the free vertices near its folded
  * triangles: the foldover-free map method of Garanzha et al. 2021 ("Foldover-free maps in 50 lines of
- * code", ACM TOG 40(4), §3–4): L-BFGS ({@link Lbfgs}) on the regularised energy
- * {@link FoldoverFreeEnergy} for a decreasing schedule of ε (their Eq. 7: ε is lowered as fast as the
+ * code", ACM TOG 40(4), 2021): L-BFGS ({@link Lbfgs}) on the regularised energy
+ * {@link FoldoverFreeEnergy} for a decreasing schedule of ε (the paper's update: ε is lowered as fast as the
  * last minimisation's relative energy decrease σ allows, {@code μ = (1−σ)·χ(D_min, ε)},
  * {@code ε = 2·sqrt(μ(μ − D_min))} while {@code D_min < μ}), until no triangle has det J ≤ 0 and the
  * energy settled. Pinned vertices (feature points, borders) never move.
@@ -26,7 +26,6 @@ import java.util.List;
 public final class Untangler {
     /** A UV triangle is bad when its oriented area is at most this fraction of the mean |area|. */
     public static final double BAD_RELATIVE_AREA = 1e-8;
-    private static final boolean TRACE = Boolean.getBoolean("facefit.untangle.trace");
     /** ε steps without a gain of {@link #STALL_GAIN} (relative) in the smallest det that end a round while still folded. */
     public static final int STALL_STEPS = 4;
     /** See {@link #STALL_STEPS}. */
@@ -169,7 +168,7 @@ public final class Untangler {
         return new Result(before, now, free, zoneTris, rounds, outer, inner, evals, pinnedBad);
     }
 
-    /** The ε schedule of the paper (§4): returns {outer steps, L-BFGS iterations}. */
+    /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
         Lbfgs opt = new Lbfgs(x.length, HISTORY);
         if (x.length / 2 > cfg.preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
@@ -188,7 +187,6 @@ public final class Untangler {
             double sigma = Math.max(1 - e / ePrev, 0.1);
             minDet = energy.minDet(x);
             double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
-            if (TRACE) System.err.printf("n=%d outer=%d it=%d E=%.6g minDet=%.3g eps=%.3g%n", x.length / 2, outer, r.iterations(), e, minDet, eps);
             if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
             // still folded and no progress: the zone is too tight (pinned vertices around it), give
             // up on it; the next round grows it
