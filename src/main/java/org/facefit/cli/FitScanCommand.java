@@ -1,11 +1,11 @@
 package org.facefit.cli;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
+import org.facefit.fit.ScanLandmarks;
 import org.facefit.fit.Icp;
 import org.facefit.fit.ScaledRigid;
 import org.facefit.mesh.Mesh;
@@ -20,8 +20,6 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Iterator;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
@@ -86,7 +84,7 @@ public final class FitScanCommand implements Command {
                 if (head.vertexCount() != EmbeddedData.genericHead().vertexCount()) {
                     err.println("fit-scan: the head is not the embedded one, its landmark ids are unknown: starting from bounding boxes");
                 } else {
-                    landmarks = readLandmarks(lmFile);
+                    landmarks = ScanLandmarks.read(lmFile);
                 }
             }
             Icp.Config cfg = new Icp.Config(Icp.Mode.SIMILARITY, Icp.Config.DEFAULT.maxIterations(), Icp.Config.DEFAULT.tolerance(),
@@ -119,26 +117,6 @@ public final class FitScanCommand implements Command {
         } catch (IllegalArgumentException e) {
             throw new CliException(e.getMessage(), 1);
         }
-    }
-
-    static Map<String, double[]> readLandmarks(Path file) throws IOException {
-        JsonNode root;
-        try {
-            root = new ObjectMapper().readTree(file.toFile());
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IOException(file + ": line " + e.getLocation().getLineNr() + ": " + e.getOriginalMessage());
-        }
-        JsonNode lm = root.has("landmarks") ? root.get("landmarks") : root;
-        Map<String, double[]> out = new LinkedHashMap<>();
-        for (Iterator<Map.Entry<String, JsonNode>> it = lm.fields(); it.hasNext(); ) {
-            Map.Entry<String, JsonNode> e = it.next();
-            JsonNode v = e.getValue();
-            if (!v.isArray() || v.size() != 3 || !v.get(0).isNumber() || !v.get(1).isNumber() || !v.get(2).isNumber()) {
-                throw new IOException(file + ": landmark \"" + e.getKey() + "\" must be [x, y, z] numbers");
-            }
-            out.put(e.getKey(), new double[] {v.get(0).asDouble(), v.get(1).asDouble(), v.get(2).asDouble()});
-        }
-        return out;
     }
 
     private static void writeTransform(HeadScanFit.Result r, double unitMm, Path scanDir, Path file) throws IOException {

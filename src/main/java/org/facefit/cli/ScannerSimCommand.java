@@ -1,9 +1,8 @@
 package org.facefit.cli;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
+import org.facefit.fit.ScanLandmarks;
 import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
 import org.facefit.mesh.Mesh;
@@ -20,6 +19,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintStream;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
@@ -126,16 +126,10 @@ public final class ScannerSimCommand implements Command {
 
     private void writeLandmarks(ScanSubject subject, Path file, boolean embedded) throws CliException {
         if (!embedded) throw new CliException("--landmarks-out knows the landmarks of the embedded head only");
-        ObjectMapper json = new ObjectMapper();
-        ObjectNode root = json.createObjectNode();
-        root.put("format", "facefit-scan-landmarks").put("version", 1).put("units", "mm, scanner frame");
-        ObjectNode lm = root.putObject("landmarks");
-        for (Map.Entry<String, Integer> e : HeadScanFit.headLandmarks().entrySet()) {
-            double[] p = subject.vertexInScanner(e.getValue());
-            lm.putArray(e.getKey()).add(p[0]).add(p[1]).add(p[2]);
-        }
+        Map<String, double[]> lm = new LinkedHashMap<>();
+        for (Map.Entry<String, Integer> e : HeadScanFit.headLandmarks().entrySet()) lm.put(e.getKey(), subject.vertexInScanner(e.getValue()));
         try {
-            json.writerWithDefaultPrettyPrinter().writeValue(file.toFile(), root);
+            ScanLandmarks.write(file, lm);
         } catch (IOException e) {
             throw new CliException("cannot write " + file + ": " + e.getMessage(), 1);
         }

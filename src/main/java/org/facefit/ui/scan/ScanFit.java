@@ -1,15 +1,13 @@
 package org.facefit.ui.scan;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.LinkedHashMap;
 import java.util.Map;
 import javax.swing.undo.AbstractUndoableEdit;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
+import org.facefit.fit.ScanLandmarks;
 import org.facefit.fit.Icp;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
@@ -64,31 +62,13 @@ public final class ScanFit {
         Mesh head = Project.isEmbedded(project.meshSource()) ? EmbeddedData.genericHead() : MeshIO.read(project.resolve(project.meshSource()));
         Map<String, double[]> landmarks = null;
         Path lm = scanDir.resolve("landmarks.json");
-        if (Files.exists(lm) && head.vertexCount() == EmbeddedData.genericHead().vertexCount()) landmarks = readLandmarks(lm);
+        if (Files.exists(lm) && head.vertexCount() == EmbeddedData.genericHead().vertexCount()) landmarks = ScanLandmarks.read(lm);
         progress.check();
         progress.update(-1, "Fitting (ICP)…");
         HeadScanFit.Result r = HeadScanFit.fit(head, points, landmarks, anisotropic, Icp.Config.DEFAULT, UNIT_MM);
         progress.check();
         Path face = scanDir.resolve("face.png");
         return new Outcome(r, scanDir, scanDir.resolve("fitted-head.obj"), Files.exists(face) ? face : null);
-    }
-
-    /** {"landmarks": {"name": [x, y, z], …}} in scan mm (as scanner-sim --landmarks-out writes). */
-    static Map<String, double[]> readLandmarks(Path file) throws IOException {
-        JsonNode root;
-        try {
-            root = new ObjectMapper().readTree(file.toFile());
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IOException(file + ": line " + e.getLocation().getLineNr() + ": " + e.getOriginalMessage());
-        }
-        JsonNode lm = root.has("landmarks") ? root.get("landmarks") : root;
-        Map<String, double[]> out = new LinkedHashMap<>();
-        for (Map.Entry<String, JsonNode> e : lm.properties()) {
-            JsonNode v = e.getValue();
-            if (!v.isArray() || v.size() != 3) throw new IOException(file + ": landmark \"" + e.getKey() + "\" must be [x, y, z]");
-            out.put(e.getKey(), new double[] {v.get(0).asDouble(), v.get(1).asDouble(), v.get(2).asDouble()});
-        }
-        return out;
     }
 
     /**
