@@ -64,7 +64,8 @@ import org.joml.Vector3d;
  *     {@link EyeTemplate} to each eye contour; {@link #setTemplateParameters} is one drag step (deform by
  *     {@link TemplateApplier}, re-flatten a window by {@link LocalReflattener} or globally by
  *     {@link Parameterizer#updateGeometry}, remap);
- *     {@link #endDrag()} refactors. {@link #templateState()} / {@link #restoreTemplateState} for undo.</li>
+ *     {@link #endDrag()} refactors. {@link #templateState()} / {@link #restoreTemplateState} for undo.
+ *     {@link #setTemplateOpen} opens or closes the mouth (middle curves 1 and 2 merged).</li>
  * <li>{@link #quality()}, {@link #snapshot()}, {@link #meanValueWeights(int)}, {@link #timingsNanos()}.</li>
  * </ol>
  *
@@ -612,6 +613,7 @@ public final class MappingSession {
             double ex = dx / len, ey = dy / len; // x axis; y axis = (-ey, ex)
             double ox = (ta[0] + tb[0]) / 2, oy = (ta[1] + tb[1]) / 2;
             FeatureTemplate t = s.live.copy();
+            t.setOpen(true);
             t.setParameters(s.fitted);
             double l = sc * len / 2;
             t.setHalfWidth(l);
@@ -627,6 +629,7 @@ public final class MappingSession {
                 }
                 if (den > 0) t.setCurveHeights(c.getKey(), num / den, t.curve(c.getKey()).h());
             }
+            t.setOpen(s.live.isOpen());
             out.put(e.getKey(), t.parameters());
         }
         return out;
@@ -676,8 +679,44 @@ public final class MappingSession {
     /** Current parameters of a template. */
     public double[] templateParameters(String name) { return slot(name).live.parameters(); }
 
-    /** Parameters found by the fit (the undeformed mesh). */
-    public double[] fittedTemplateParameters(String name) { return slot(name).fitted.clone(); }
+    /**
+     * Parameters found by the fit (the undeformed mesh), in the template's current state: for a closed
+     * mouth the fitted middle curves are merged at their mean, as {@link #setTemplateOpen} does.
+     */
+    public double[] fittedTemplateParameters(String name) {
+        TemplateSlot s = slot(name);
+        if (s.live.isOpen()) return s.fitted.clone();
+        FeatureTemplate t = s.live.copy();
+        t.setOpen(true);
+        t.setParameters(s.fitted);
+        t.setOpen(false);
+        return t.parameters();
+    }
+
+    /** Whether a template is open (§4.4: the open mouth has five curves; the eyes are always open). */
+    public boolean isTemplateOpen(String name) { return slot(name).live.isOpen(); }
+
+    /**
+     * Opens or closes a template (the mouth, FaceFit paper §4.4). Closing merges middle curves 1 and
+     * 2 into one curve {@code middle} at their mean (w_middle = (w_middle1 + w_middle2)/2, likewise h):
+     * the mesh is deformed to that shape and remapped as one drag step and {@link #endDrag()}, and the
+     * parameter names become those of the closed state ({@code w_middle, h_middle} in place of the two
+     * middle pairs). Opening splits {@code middle} into two equal curves: the shape, the mesh and the
+     * UVs stay as they are, only the parameter names change. A no-op when already in that state; an
+     * IllegalArgumentException for a template that cannot be closed (an eye).
+     */
+    public void setTemplateOpen(String name, boolean open) {
+        TemplateSlot s = slot(name);
+        if (!s.live.canClose()) throw new IllegalArgumentException("template '" + name + "' cannot be opened or closed (only the mouth)");
+        if (open == s.live.isOpen()) return;
+        if (!open) {
+            FeatureTemplate merged = s.live.copy();
+            merged.setOpen(false);
+            setTemplateParameters(name, merged.expanded().parameters());
+            endDrag();
+        }
+        s.live.setOpen(open);
+    }
 
     /** RMS / max distance of the fit. */
     public TemplateFitter.Result templateFit(String name) { return slot(name).fit; }
@@ -916,10 +955,16 @@ public final class MappingSession {
         return new TemplateState(m);
     }
 
-    /** Restores a state from {@link #templateState()} (as drag steps, then {@link #endDrag()}). */
+    /**
+     * Restores a state from {@link #templateState()} (as drag steps, then {@link #endDrag()}). A vector
+     * recorded in the other open/closed state of a mouth (its length tells) switches the state first.
+     */
     public void restoreTemplateState(TemplateState state) {
         for (Map.Entry<String, double[]> e : state.parameters().entrySet()) {
-            if (templates.containsKey(e.getKey())) setTemplateParameters(e.getKey(), e.getValue());
+            if (!templates.containsKey(e.getKey())) continue;
+            TemplateSlot s = templates.get(e.getKey());
+            if (e.getValue().length != s.live.parameterNames().size() && s.live.canClose()) setTemplateOpen(e.getKey(), !s.live.isOpen());
+            setTemplateParameters(e.getKey(), e.getValue());
         }
         endDrag();
     }

@@ -67,4 +67,29 @@ public interface FeatureTemplate {
 
     /** An independent copy. */
     FeatureTemplate copy();
+
+    /**
+     * Whether the feature is open (§4.4: the open mouth has five curves, the closed one merges the
+     * middle curves 1 and 2). Templates that have no closed state are always open.
+     */
+    default boolean isOpen() { return true; }
+
+    /**
+     * Opens or closes the feature, converting the parameters: closing sets the merged curve to the
+     * mean of the two it replaces, opening splits it into two equal curves (the shape is unchanged).
+     * An IllegalArgumentException for templates that cannot be closed.
+     */
+    default void setOpen(boolean open) {
+        if (!open) throw new IllegalArgumentException("the " + kind() + " template cannot be closed (only the mouth)");
+    }
+
+    /** Whether {@link #setOpen}(false) is possible. */
+    default boolean canClose() { return false; }
+
+    /**
+     * This template with every curve separate: itself when open; a closed mouth as an open copy whose
+     * two middle curves are equal. The deformation ({@link TemplateApplier}) binds contour vertices
+     * to the separate curves, so one precomputation serves both states.
+     */
+    default FeatureTemplate expanded() { return this; }
 }

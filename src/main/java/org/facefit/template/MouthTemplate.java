@@ -63,6 +63,19 @@ public final class MouthTemplate extends AbstractTemplate {
         state = s;
     }
 
+    @Override public boolean isOpen() { return state == State.OPEN; }
+
+    @Override public void setOpen(boolean open) { setState(open ? State.OPEN : State.CLOSED); }
+
+    @Override public boolean canClose() { return true; }
+
+    @Override public FeatureTemplate expanded() {
+        if (state == State.OPEN) return this;
+        MouthTemplate m = copy();
+        m.setState(State.OPEN);
+        return m;
+    }
+
     /** a: the upper partial curves end at the philtrum peaks t = ∓aL. */
     public double peakFraction() { return u0[1]; }
 

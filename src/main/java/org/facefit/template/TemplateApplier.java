@@ -29,7 +29,8 @@ import org.facefit.mesh.MeshTopology;
  * parabolas), unchanged parameters leave the mesh exactly as it was, and the corners (u = ±1) stay
  * on the curves' ends when L changes. Every result is computed from the rest shape captured at
  * {@link #precompute}, so drag steps do not accumulate. A vertex listed under several curves (a
- * shared corner) is bound to the first.
+ * shared corner) is bound to the first. A closed mouth is applied as its {@link FeatureTemplate#expanded()}
+ * open form (both middle curves equal), so the contour vertices of both middle curves follow the merged curve.
  */
 public final class TemplateApplier {
     /** One contour vertex bound to a curve at normalised parameter u = t/L ∈ [−1, 1]. */
@@ -128,7 +129,8 @@ public final class TemplateApplier {
         return out;
     }
 
-    private void handleTargets(FeatureTemplate template, double[] out) {
+    private void handleTargets(FeatureTemplate given, double[] out) {
+        FeatureTemplate template = given.expanded();
         if (!template.curveNames().equals(curveNames)) {
             throw new IllegalArgumentException("template has curves " + template.curveNames() + " but was precomputed with " + curveNames + " (state changed?)");
         }

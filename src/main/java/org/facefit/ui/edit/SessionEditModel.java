@@ -1,32 +1,24 @@
 package org.facefit.ui.edit;
 
-import java.util.ArrayList;
-import java.util.HashSet;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
-import java.util.Set;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.Correspondences;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.correspond.TexturePoint;
 import org.facefit.mapping.MappingSession;
+import org.facefit.mapping.ProjectTemplates;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
-import org.facefit.project.TemplateSettings;
 import org.facefit.template.FeatureTemplate;
-import org.facefit.template.MouthTemplate;
 
 /**
- * {@link EditModel} on a {@link MappingSession}. The session keeps its mouth template open (five
- * curves); a closed mouth (§4.4: the two middle curves merged) is presented here as a
- * {@link MouthTemplate} in state {@code CLOSED} whose parameter vector has {@code w_middle, h_middle},
- * and is driven as an open one with both middle curves equal.
+ * {@link EditModel} on a {@link MappingSession}. The open/closed state of the mouth (§4.4: closed =
+ * middle curves 1 and 2 merged) is the session's ({@link MappingSession#setTemplateOpen}); template
+ * changes are written into the project ({@link ProjectTemplates}).
  */
 public final class SessionEditModel implements EditModel {
     private final MappingSession session;
-    private final Set<String> closed = new HashSet<>();
     private String problem;
 
     /**
@@ -41,33 +33,15 @@ public final class SessionEditModel implements EditModel {
     }
 
     private void applyStoredTemplates() {
-        boolean any = false;
-        for (String name : session.templateNames()) {
-            TemplateSettings stored = session.project().template(name).orElse(null);
-            if (stored == null || stored.parameters().isEmpty()) continue;
-            List<String> names = session.templateParameterNames(name);
-            double[] p = session.templateParameters(name);
-            for (Map.Entry<String, Double> e : stored.parameters().entrySet()) {
-                int i = names.indexOf(e.getKey());
-                if (i >= 0) p[i] = e.getValue();
-            }
-            if (!stored.open()) closed.add(name);
-            session.setTemplateParameters(name, p);
-            any = true;
-        }
-        if (any) session.endDrag();
+        ProjectTemplates.apply(session);
     }
 
     /**
-     * Writes the session's parameters of {@code name} into the project, so that saving the document
-     * keeps the result of a drag (Project.templates, docs/project-format.md).
+     * Writes the session's open state and parameters of {@code name} into the project, so that saving
+     * the document keeps the result of a drag (Project.templates, docs/project-format.md).
      */
     private void storeTemplate(String name) {
-        List<String> names = session.templateParameterNames(name);
-        double[] p = session.templateParameters(name);
-        Map<String, Double> values = new LinkedHashMap<>();
-        for (int i = 0; i < names.size(); i++) values.put(names.get(i), p[i]);
-        session.project().setTemplate(name, new TemplateSettings(isOpen(name), values));
+        ProjectTemplates.store(session, name);
     }
 
     /** The default project on the embedded head (mesh and texture size given: the caller loads them). */
@@ -162,26 +136,13 @@ public final class SessionEditModel implements EditModel {
     public List<String> templateNames() { return session.templateNames(); }
 
     @Override
-    public FeatureTemplate template(String name) {
-        FeatureTemplate t = session.template(name);
-        if (closed.contains(name) && t instanceof MouthTemplate m) m.setState(MouthTemplate.State.CLOSED);
-        return t;
-    }
-
-    /** The session's (open) parameter vector for a vector in this model's view of the template. */
-    private double[] sessionParameters(String name, double[] params) {
-        if (!closed.contains(name)) return params;
-        MouthTemplate m = (MouthTemplate) template(name);
-        m.setParameters(params);
-        m.setState(MouthTemplate.State.OPEN);
-        return m.parameters();
-    }
+    public FeatureTemplate template(String name) { return session.template(name); }
 
     @Override public void beginDrag() { }
 
     @Override
     public void dragTemplate(String name, double[] parameters) {
-        session.setTemplateParameters(name, sessionParameters(name, parameters));
+        session.setTemplateParameters(name, parameters);
     }
 
     @Override
@@ -192,32 +153,19 @@ public final class SessionEditModel implements EditModel {
 
     @Override
     public void setTemplate(String name, double[] parameters) {
-        session.setTemplateParameters(name, sessionParameters(name, parameters));
+        session.setTemplateParameters(name, parameters);
         session.endDrag();
         storeTemplate(name);
     }
 
     @Override
-    public boolean isOpen(String name) { return !closed.contains(name); }
+    public boolean isOpen(String name) { return session.isTemplateOpen(name); }
 
+    /** Opens or closes the template in the session ({@link MappingSession#setTemplateOpen}) and stores it in the project. */
     @Override
     public void setOpen(String name, boolean open) {
-        FeatureTemplate t = session.template(name);
-        if (!(t instanceof MouthTemplate m)) throw new IllegalArgumentException(name + " cannot be opened or closed (only the mouth)");
         if (open == isOpen(name)) return;
-        if (open) {
-            closed.remove(name);
-        } else {
-            // Closing averages the middle curves (MouthTemplate.setState); drive the session to that shape.
-            m.setState(MouthTemplate.State.CLOSED);
-            m.setState(MouthTemplate.State.OPEN);
-            closed.add(name);
-            session.setTemplateParameters(name, m.parameters());
-            session.endDrag();
-        }
+        session.setTemplateOpen(name, open);
         storeTemplate(name);
     }
-
-    /** Names in a list (for tests). */
-    List<String> closedTemplates() { return new ArrayList<>(closed); }
 }

@@ -1,6 +1,8 @@
 package org.facefit.ui.edit;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -38,6 +40,29 @@ class TemplatePersistenceTest {
         SessionEditModel reopened = SessionEditModel.of(ProjectIO.read(file), EmbeddedData.genericHead(), TEXTURE, TEXTURE);
 
         assertArrayEquals(applied, reopened.session().templateParameters(mouth), TOL_PARAMETER);
+        assertArrayEquals(model.mesh().positions(), reopened.mesh().positions(), TOL_POSITION);
+    }
+
+    @Test
+    void closedMouthSurvivesSaveAndReopen(@TempDir Path dir) throws Exception {
+        SessionEditModel model = SessionEditModel.of(Project.defaultProject(), EmbeddedData.genericHead(), TEXTURE, TEXTURE);
+        String mouth = model.session().templateNames().get(0);
+        model.setOpen(mouth, false);
+        double[] p = model.template(mouth).parameters();
+        p[model.template(mouth).parameterNames().indexOf("w_middle")] += 0.01;
+        model.setTemplate(mouth, p);
+        assertFalse(model.session().project().template(mouth).orElseThrow().open(), "the project records the closed state");
+
+        Path file = dir.resolve("closed.facefit.json");
+        ProjectIO.write(model.session().project(), file);
+        assertTrue(java.nio.file.Files.readString(file).contains("\"open\" : false"), "templates.mouth.open is written");
+        Project read = ProjectIO.read(file);
+        assertFalse(read.template(mouth).orElseThrow().open());
+        SessionEditModel reopened = SessionEditModel.of(read, EmbeddedData.genericHead(), TEXTURE, TEXTURE);
+
+        assertFalse(reopened.isOpen(mouth), "reopened closed");
+        assertEquals(model.template(mouth).parameterNames(), reopened.template(mouth).parameterNames());
+        assertArrayEquals(p, reopened.session().templateParameters(mouth), TOL_PARAMETER);
         assertArrayEquals(model.mesh().positions(), reopened.mesh().positions(), TOL_POSITION);
     }
 }
