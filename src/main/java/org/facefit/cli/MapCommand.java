@@ -115,6 +115,8 @@ public final class MapCommand implements Command {
             gl = renders(mesh, texture, size, dir, "", err);
             if (!a.has("no-templates")) {
                 s.fitTemplates();
+                // a mouth the project stores closed (templates.mouth.open = false) is closed before its parameters apply
+                for (String name : s.templateNames()) if (s.template(name).canClose() && project.template(name).map(t -> !t.open()).orElse(false)) s.setTemplateOpen(name, false);
                 Map<String, double[]> target = s.textureTemplateParameters();
                 ObjectNode tj = json.createObjectNode();
                 for (String name : s.templateNames()) {

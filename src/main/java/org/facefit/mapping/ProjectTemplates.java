@@ -10,7 +10,8 @@ import org.facefit.project.TemplateSettings;
  * docs/project-format.md) applied to and stored from a {@link MappingSession} whose templates have
  * been fitted (FaceFit paper §4.4). A stored closed mouth is closed first
  * ({@link MappingSession#setTemplateOpen}), then its parameters are applied by name; parameters of
- * names the template does not have are ignored.
+ * names the template does not have are ignored, and so is a closed flag on a template that has no
+ * closed state (an eye).
  */
 public final class ProjectTemplates {
     private ProjectTemplates() { }
@@ -24,7 +25,7 @@ public final class ProjectTemplates {
         for (String name : session.templateNames()) {
             TemplateSettings stored = session.project().template(name).orElse(null);
             if (stored == null) continue;
-            if (!stored.open() && session.isTemplateOpen(name)) {
+            if (!stored.open() && session.isTemplateOpen(name) && session.template(name).canClose()) {
                 session.setTemplateOpen(name, false);
                 any = true;
             }
