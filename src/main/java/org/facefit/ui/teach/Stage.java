@@ -66,6 +66,47 @@ public enum Stage {
 
     /** Whole HTML page for the explanation pane. */
     public String html() {
+        return page(explanation, equation);
+    }
+
+    /**
+     * The explanation on computed data: the same as {@link #explanation()} except for the drag-and-remap
+     * stage, which says whether it shows the user's own drag (the project's template parameters against
+     * the fitted ones) or, when nothing was dragged, the demo change.
+     */
+    public String explanation(TeachData d) {
+        if (this != REMAP || d == null || d.remap() == null) return explanation;
+        TeachData.Remap m = d.remap();
+        if (m.demo()) {
+            return "<b>Demo</b>: nothing has been dragged in this project, so this stage changes one parameter by a fixed amount ("
+                    + m.template() + " " + m.parameter() + "). " + explanation
+                    + " Drag a template curve in the editor, then open the stepper again to see your own drag here.";
+        }
+        boolean closed = m.changes().stream().anyMatch(c -> c.parameter().equals("open"));
+        long n = m.changes().stream().filter(c -> !c.parameter().equals("open")).count();
+        return "<b>Your drag</b>: the project's template parameters (after) against the fitted ones (before)"
+                + (closed ? "; the mouth is closed (middle curves 1 and 2 merged, §4.4)" : "")
+                + (n > 0 ? "; " + n + " parameter" + (n == 1 ? "" : "s") + " changed, the largest " + m.template() + " " + m.parameter() : "")
+                + ". The changed parameters deform the mesh around the feature; the texture is mapped again and you judge the "
+                + "result (texture mapping feedback, §4.5, Fig. 9b vs 9c).";
+    }
+
+    /** The equation on computed data (see {@link #explanation(TeachData)}). */
+    public String equation(TeachData d) {
+        if (this != REMAP || d == null || d.remap() == null) return equation;
+        TeachData.Remap m = d.remap();
+        if (m.demo()) return "demo: w<sub>i</sub> &rarr; w<sub>i</sub> + &Delta;w &nbsp;&rArr;&nbsp; mesh deformed &rArr; flatten &rArr; uv";
+        boolean closed = m.changes().stream().anyMatch(c -> c.parameter().equals("open"));
+        return "&theta;<sub>fit</sub> &rarr; &theta;<sub>project</sub> &nbsp;&rArr;&nbsp; mesh deformed &rArr; flatten &rArr; uv"
+                + (closed ? " &nbsp; (closed: w<sub>middle</sub> = (w<sub>middle1</sub> + w<sub>middle2</sub>) / 2, likewise h)" : "");
+    }
+
+    /** Whole HTML page on computed data. */
+    public String html(TeachData d) {
+        return page(explanation(d), equation(d));
+    }
+
+    private String page(String explanation, String equation) {
         return "<html><body style='font-family:sans-serif'><h2>" + number() + ". " + title + "</h2><p>" + explanation
                 + "</p><p style='font-family:serif; font-size:115%'><i>" + equation + "</i></p></body></html>";
     }

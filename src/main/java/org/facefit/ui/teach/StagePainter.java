@@ -294,8 +294,15 @@ public final class StagePainter {
     private String remapCaption(boolean before) {
         TeachData.Remap m = d.remap();
         if (m == null) return before ? "before" : "after";
-        return before ? String.format(Locale.ROOT, "before: %s %s = %.4f", m.template(), m.parameter(), m.before())
-                : String.format(Locale.ROOT, "after: %s = %.4f, remapped", m.parameter(), m.after());
+        if (m.demo()) {
+            return before ? String.format(Locale.ROOT, "demo (nothing dragged) before: %s %s = %.4f", m.template(), m.parameter(), m.before())
+                    : String.format(Locale.ROOT, "demo after: %s = %.4f, remapped", m.parameter(), m.after());
+        }
+        int n = m.changes().size();
+        if (m.parameter().equals("open")) return before ? "fitted: " + m.template() + " open" : "your drag: " + m.template() + " closed, remapped";
+        return before ? String.format(Locale.ROOT, "fitted: %s %s = %.4f", m.template(), m.parameter(), m.before())
+                : String.format(Locale.ROOT, "your drag: %s = %.4f%s, remapped", m.parameter(), m.after(),
+                        n > 1 ? " (+" + (n - 1) + " more)" : "");
     }
 
     // ---- helpers ----

@@ -77,7 +77,9 @@ public record StageTable(List<String> header, List<List<String>> rows) {
                     MappingQuality a = d.quality(), b = m.qualityAfter();
                     int moved = 0;
                     for (int i = 0; i < d.positions().length; i++) if (d.positions()[i] != m.positionsAfter()[i]) { moved++; }
-                    rows.add(row(m.template() + "." + m.parameter(), m.before(), m.after()));
+                    // which drag this is: the project's own (before = fitted, after = the project) or the demo
+                    rows.add(row("source", "fitted", m.demo() ? "demo" : "project"));
+                    for (TeachData.Change c : m.changes()) rows.add(row(c.template() + "." + c.parameter(), c.before(), c.after()));
                     rows.add(row("moved_coordinates", 0, moved));
                     rows.add(row("feature_error_mean_px", a.featureErrorMeanPx(), b.featureErrorMeanPx()));
                     rows.add(row("feature_error_max_px", a.featureErrorMaxPx(), b.featureErrorMaxPx()));

@@ -23,7 +23,7 @@ import org.facefit.quality.MappingQuality;
  * @param weights          mean-value weights of the chosen vertex
  * @param transfer         barycentric transfer of the chosen vertex
  * @param templates        fitted templates (§4.4), possibly empty
- * @param remap            one template parameter changed and the texture remapped (§4.5), or null without templates
+ * @param remap            the user's template drag (or a demo change) and the remapped texture (§4.5), or null without templates
  */
 public record TeachData(double[] positions, int[] triangles, RgbImage texture, List<Feature> features,
                         List<Contour> contours, int borderIndex, int[] regionTriangles, int[] regionVertices,
@@ -43,19 +43,27 @@ public record TeachData(double[] positions, int[] triangles, RgbImage texture, L
     public record TemplateFit(String name, List<String> parameters, double[] values, double rms, double max, List<double[]> curves) {}
 
     /**
-     * One parameter change (a curve drag) and its remap.
+     * The drag-and-remap stage: the user's own drag (the project's template parameters against the
+     * fitted ones) or, when nothing was dragged, a demo that changes one parameter by a fixed amount.
      *
-     * @param template       the template changed
-     * @param parameter      the parameter's name
-     * @param before         its fitted value
-     * @param after          the new value
+     * @param template       the template shown (the one with the largest change)
+     * @param parameter      its most changed parameter ({@code open} when the only change is closing the mouth)
+     * @param before         that parameter's fitted value
+     * @param after          its value in the project (user) or the demo's value
      * @param positionsAfter #V by 3 deformed positions
      * @param uvAfter        #V by 2 UVs after the remap
      * @param curvesAfter    the template's curves after the change
      * @param qualityAfter   quality of the remapped face
+     * @param demo           true: nothing was dragged in the project, this is the fixed demo change
+     * @param changes        every changed parameter of every template (for a closed mouth: {@code open} 1 → 0,
+     *                       then its closed-form parameters against the fit merged the same way)
      */
     public record Remap(String template, String parameter, double before, double after, double[] positionsAfter,
-                        double[] uvAfter, List<double[]> curvesAfter, MappingQuality qualityAfter) {}
+                        double[] uvAfter, List<double[]> curvesAfter, MappingQuality qualityAfter,
+                        boolean demo, List<Change> changes) {}
+
+    /** One changed template parameter: fitted value before, value after. */
+    public record Change(String template, String parameter, double before, double after) {}
 
 
     /** A feature point: correspondence id and name, its mesh vertex (3D) and texture point (px). */

@@ -143,7 +143,7 @@ public final class TeachDialog extends JDialog {
 
     public void setStage(Stage s) {
         stage = s;
-        text.setText(s.html() + "");
+        text.setText(s.html(data));
         text.setCaretPosition(0);
         if (data != null) {
             StageTable t = StageTable.of(s, data);

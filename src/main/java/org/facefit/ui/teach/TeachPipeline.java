@@ -10,6 +10,7 @@ import java.util.Map;
 
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
+import org.facefit.mapping.ProjectTemplates;
 import org.facefit.template.TemplateFitter;
 
 import org.facefit.correspond.Correspondence;
@@ -29,7 +30,8 @@ import org.facefit.quality.MappingQuality;
  * keeps every intermediate result as {@link TeachData}: feature points, contours interpolated by
  * arc length, the region flattened with mean value weights (Floater 2003) onto a circle, the
  * barycentric transfer of the flattened polygon to the texture polygon, the UVs and their quality,
- * the fitted templates and one parameter change with its remap. The per-vertex explanations
+ * the fitted templates and the user's drag (the project's template parameters against the fit) with
+ * its remap, or a demo change of one parameter when nothing was dragged. The per-vertex explanations
  * (one-ring angles and weights, mean value coordinates w.r.t. the polygons) are recomputed here from
  * the formulas, independently of the library, and cross-checked against {@code param.MeanValueWeights}.
  *
@@ -83,13 +85,14 @@ public final class TeachPipeline {
         return compute(mesh, texture, project, chosenVertex, DEFAULT_REMAP_FACTOR);
     }
 
-    /** Relative change of the remap stage's parameter (the lower lip's w: 1 doubles its bend). */
+    /** Relative change of the demo remap stage's parameter (the lower lip's w: 1 doubles its bend). */
     public static final double DEFAULT_REMAP_FACTOR = 1.0;
 
     /**
      * Runs a {@link MappingSession} on a copy of the mesh, then derives the per-vertex explanations.
      *
-     * @param remapFactor the remap stage multiplies one mouth parameter by {@code 1 + remapFactor}
+     * @param remapFactor when the project's templates are as fitted (nothing dragged), the demo remap stage
+     *                    multiplies one mouth parameter by {@code 1 + remapFactor}
      */
     public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex, double remapFactor) {
         Mesh work = mesh.copy();
@@ -135,7 +138,7 @@ public final class TeachPipeline {
         TeachData.VertexWeights w = weightsOf(pos, region, v);
         TeachData.Transfer tr = transferOf(v, flat, loops, texPolygon);
 
-        // (8) templates, (9) one parameter changed and remapped
+        // (8) templates, (9) the user's drag (the project's template parameters) or a demo change, remapped
         List<TeachData.TemplateFit> fits = new ArrayList<>();
         TeachData.Remap remap = null;
         try {
@@ -151,7 +154,8 @@ public final class TeachPipeline {
         }
         String target = session.templateNames().contains(MappingSession.MOUTH) ? MappingSession.MOUTH
                 : session.templateNames().isEmpty() ? null : session.templateNames().get(0);
-        if (target != null) {
+        if (target != null) remap = userDrag(session, work);
+        if (target != null && remap == null) {
             List<String> names = session.templateParameterNames(target);
             double[] p = session.templateParameters(target);
             int pi = remapParameter(names, p);
@@ -161,14 +165,52 @@ public final class TeachPipeline {
             session.endDrag();
             MappingSnapshot after = session.snapshot();
             remap = new TeachData.Remap(target, names.get(pi), before, p[pi], work.positions().clone(), after.uv(),
-                    after.templates().get(target), session.faceQuality());
+                    after.templates().get(target), session.faceQuality(), true,
+                    List.of(new TeachData.Change(target, names.get(pi), before, p[pi])));
         }
         return new TeachData(pos, mesh.triangles().clone(), texture, List.copyOf(features), List.copyOf(contours),
                 border, snap.regionTriangles(), region.vertices(), flat, snap.uv(), quality, w, tr, List.copyOf(fits), remap);
     }
 
     /**
-     * The parameter the remap stage changes: the lower lip, i.e. the most negative {@code w_} (the
+     * A stored parameter counts as dragged when it differs from the fit by more than this (decimetres):
+     * the project stores doubles exactly, so an undragged template compares equal up to the fit's
+     * round-off, far below any drag (a pixel on the screen is about 1e-3 dm).
+     */
+    static final double DRAGGED_TOLERANCE = 1e-9;
+
+    /**
+     * The user's drag: the project's stored template settings ({@code templates.<name>}, written on
+     * every template edit in the app) applied on top of the fit, as the editor does on opening. Null
+     * when no template differs from its fit (then the stage falls back to the demo).
+     */
+    private static TeachData.Remap userDrag(MappingSession session, Mesh work) {
+        ProjectTemplates.apply(session);
+        List<TeachData.Change> changes = new ArrayList<>();
+        TeachData.Change main = null;
+        for (String name : session.templateNames()) {
+            if (!session.isTemplateOpen(name)) {
+                TeachData.Change c = new TeachData.Change(name, "open", 1, 0);
+                changes.add(c);
+                if (main == null) main = c;
+            }
+            List<String> names = session.templateParameterNames(name);
+            double[] p = session.templateParameters(name), f = session.fittedTemplateParameters(name);
+            for (int i = 0; i < p.length; i++) {
+                if (Math.abs(p[i] - f[i]) <= DRAGGED_TOLERANCE) continue;
+                TeachData.Change c = new TeachData.Change(name, names.get(i), f[i], p[i]);
+                changes.add(c);
+                if (main == null || main.parameter().equals("open") || Math.abs(c.after() - c.before()) > Math.abs(main.after() - main.before())) main = c;
+            }
+        }
+        if (main == null) return null;
+        MappingSnapshot after = session.snapshot();
+        return new TeachData.Remap(main.template(), main.parameter(), main.before(), main.after(), work.positions().clone(), after.uv(),
+                after.templates().get(main.template()), session.faceQuality(), false, List.copyOf(changes));
+    }
+
+    /**
+     * The parameter the demo remap stage changes: the lower lip, i.e. the most negative {@code w_} (the
      * curve bending down; for a closed mouth that is middle2), else the {@code w_} of largest
      * magnitude, else the last parameter.
      */

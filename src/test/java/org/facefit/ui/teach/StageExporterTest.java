@@ -69,7 +69,8 @@ class StageExporterTest {
             case TRANSFER -> data.transfer().polygonSize();
             case TEXTURED -> data.regionTriangles().length;
             case TEMPLATE -> data.templates().stream().mapToInt(t -> t.parameters().size()).sum();
-            case REMAP -> data.remap() == null ? 0 : 10;
+            // source row, one row per changed parameter, nine quality rows
+            case REMAP -> data.remap() == null ? 0 : 1 + data.remap().changes().size() + 9;
         };
     }
 
