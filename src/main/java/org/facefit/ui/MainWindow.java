@@ -31,6 +31,7 @@ public final class MainWindow extends JFrame {
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
     private final org.facefit.ui.edit.EditTools editTools;
+    private final SourceChanges sources = new SourceChanges(this);
     private String meshName = "no mesh";
     private String textureName = "no texture";
     private Theme theme;
@@ -113,25 +114,55 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    /** Reads a mesh in the background; its material's texture (MTL {@code map_Kd}) comes with it. */
+    /**
+     * File → Open mesh…: reads a mesh in the background and makes it the project's mesh
+     * ({@link SourceChanges}: the document is modified; a mesh of other vertices/triangles asks what to
+     * do with the points, and Cancel leaves everything as it was). Its material's texture (MTL
+     * {@code map_Kd}) comes with it and becomes the project's texture too.
+     */
     public BackgroundLoad<MeshReadResult> openMesh(Path file) {
         return BackgroundLoad.start(this, file, FileReaders::mesh, r -> {
-            showMesh(r.mesh(), file.getFileName().toString());
-            recent.add(file);
-            fileMenu.refreshRecent();
-            List<String> w = r.warnings();
-            status.message("Opened " + file.getFileName() + (w.isEmpty() ? "" : " — " + w.size() + " warning(s): " + w.get(0)));
+            String change = sources.meshOpened(file, r.mesh(), editTools.restMesh());
+            if (change == null) {
+                status.message("Opening " + file.getFileName() + " cancelled: the project keeps its mesh");
+                return;
+            }
+            meshLoaded(file, r, change);
             FileReaders.materialTexture(r.mesh(), file).ifPresent(this::openTexture);
         });
     }
 
+    /** File → Open texture…: reads an image in the background and makes it the project's texture ({@link SourceChanges}). */
     public BackgroundLoad<BufferedImage> openTexture(Path file) {
         return BackgroundLoad.start(this, file, FileReaders::image, img -> {
-            showTexture(img, file.getFileName().toString());
-            recent.add(file);
-            fileMenu.refreshRecent();
-            status.message("Opened " + file.getFileName());
+            String change = sources.textureOpened(file, img, view.texture());
+            textureLoaded(file, img, change);
         });
+    }
+
+    /** Shows a project's mesh file (the project already names it: nothing in the project changes). */
+    BackgroundLoad<MeshReadResult> loadMesh(Path file) {
+        return BackgroundLoad.start(this, file, FileReaders::mesh, r -> meshLoaded(file, r, "Opened " + file.getFileName()));
+    }
+
+    /** Shows a project's texture file (the project already names it). */
+    BackgroundLoad<BufferedImage> loadTexture(Path file) {
+        return BackgroundLoad.start(this, file, FileReaders::image, img -> textureLoaded(file, img, "Opened " + file.getFileName()));
+    }
+
+    private void meshLoaded(Path file, MeshReadResult r, String line) {
+        showMesh(r.mesh(), file.getFileName().toString());
+        recent.add(file);
+        fileMenu.refreshRecent();
+        List<String> w = r.warnings();
+        status.message(line + (w.isEmpty() ? "" : " — " + w.size() + " warning(s): " + w.get(0)));
+    }
+
+    private void textureLoaded(Path file, BufferedImage img, String line) {
+        showTexture(img, file.getFileName().toString());
+        recent.add(file);
+        fileMenu.refreshRecent();
+        status.message(line);
     }
 
     public void setMode(ViewMode mode) {
@@ -174,5 +205,6 @@ public final class MainWindow extends JFrame {
     String meshName() { return meshName; }
     String textureName() { return textureName; }
     ViewMenu viewMenu() { return viewMenu; }
+    SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
 }

@@ -82,11 +82,11 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
     @Override
     public void showProject(Project p) {
         Path mesh = p.resolve(p.meshSource());
-        if (mesh != null) window.openMesh(mesh);
+        if (mesh != null) window.loadMesh(mesh);
         else LongTask.of(window, "Loading the generic head", pr -> EmbeddedData.genericHead())
                 .onSuccess(m -> window.showMesh(m, "generic head (MakeHuman hm08)")).start();
         Path tex = p.resolve(p.textureSource());
-        if (tex != null) window.openTexture(tex);
+        if (tex != null) window.loadTexture(tex);
         else LongTask.of(window, "Loading the portrait", pr -> {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
                 return ImageFiles.toBufferedImage(Png.read(in, "embedded photo"));

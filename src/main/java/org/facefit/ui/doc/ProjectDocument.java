@@ -120,6 +120,18 @@ public final class ProjectDocument {
         contentChanged();
     }
 
+    /**
+     * A change that also invalidates the undo history (File → Open mesh / Open texture: the editors'
+     * edits refer to the mapping session that is rebuilt): the history is cleared, the document is
+     * dirty until saved, listeners hear {@link Change#EDITED}.
+     */
+    public void changedDiscardingHistory(String what) {
+        undo.discardAllEdits();
+        savedAt = null;
+        savedStateLost = true;
+        contentChanged();
+    }
+
     public boolean canUndo() { return undo.canUndo(); }
     public boolean canRedo() { return undo.canRedo(); }
 

@@ -57,6 +57,9 @@ public final class EditTools {
     private TexturePanel texturePanel;
     private BufferedImage texture;
     private SwingWorker<SessionEditModel, Void> starting;
+    private Mesh mesh, restShape;
+    /** One session build at a time: they write the shared mesh's positions. */
+    private final Object buildLock = new Object();
     private EditMouse viewMouse;
     private MouseAdapter popupMouse;
 
@@ -116,28 +119,67 @@ public final class EditTools {
         view.setCameraFilter(this::cameraAccepts);
     }
 
-    /** Called by the window when it shows a texture. */
+    /**
+     * Called by the window when it shows a texture: with a mesh shown, the mapping is built again
+     * (the texture's size and the project's texture points may have changed).
+     */
     public void textureShown(BufferedImage image) {
         texture = image;
         if (texturePanel != null) texturePanel.setImage(image);
+        if (mesh != null) startSession();
     }
 
     /** Called by the window when it shows a mesh: starts the mapping if a texture is there. */
     public void meshShown(Mesh mesh) {
+        this.mesh = mesh;
+        this.restShape = mesh == null ? null : mesh.copy();
+        startSession();
+    }
+
+    /**
+     * The shown mesh's shape before any template deformed it (the session writes its positions), or
+     * null: what a rebuilt session starts from, and where the points of the old mesh were.
+     */
+    public Mesh restMesh() { return restShape; }
+
+    /**
+     * Builds the mapping session in the background for the shown mesh and texture, on the
+     * document's project (the embedded default project when the document is still the empty one on
+     * the embedded head). The mesh is first put back to its rest shape, so that the stored template
+     * parameters are applied once; builds run one at a time (the mesh is shared), a newer one wins.
+     * A progress window with Cancel appears when it takes long.
+     */
+    private void startSession() {
         detach();
         if (texture == null || mesh == null) return;
-        Project project = document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project();
+        Project doc = document.project();
+        boolean emptyDefault = doc.correspondences().isEmpty() && Project.EMBEDDED_HEAD.equals(doc.meshSource());
+        Project project = emptyDefault ? Project.defaultProject() : doc;
         int w = texture.getWidth(), h = texture.getHeight();
+        Mesh target = mesh, rest = restShape;
         message.setText("Preparing the mapping…");
+        org.facefit.ui.doc.ProgressDialog progress = org.facefit.ui.doc.ProgressDialog.after(window, "Preparing the mapping", 1500, () -> {
+            if (starting != null) starting.cancel(false);
+        });
         starting = new SwingWorker<>() {
             @Override
             protected SessionEditModel doInBackground() {
-                return SessionEditModel.of(project, mesh, w, h);
+                synchronized (buildLock) {
+                    if (isCancelled()) return null;
+                    System.arraycopy(rest.positions(), 0, target.positions(), 0, rest.positions().length);
+                    target.markPositionsChanged();
+                    return SessionEditModel.of(project, target, w, h);
+                }
             }
 
             @Override
             protected void done() {
+                progress.close();
                 if (starting != this) return; // another mesh came meanwhile
+                if (isCancelled()) {
+                    message.setText("Preparing the mapping was cancelled; open the mesh or texture again to map.");
+                    return;
+                }
                 try {
                     SessionEditModel m = get();
                     if (project != document.project()) document.replace(project, null, false);

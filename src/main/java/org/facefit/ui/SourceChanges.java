@@ -1,0 +1,99 @@
+package org.facefit.ui;
+
+import java.awt.Component;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.Locale;
+import javax.swing.JOptionPane;
+import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
+import org.facefit.ui.doc.ProjectDocument;
+import org.facefit.ui.doc.ProjectSources;
+
+/**
+ * File → Open mesh… / Open texture… as changes of the project ({@link ProjectSources}): the
+ * project's {@code mesh} / {@code texture} reference becomes the opened file, the document is
+ * modified (title, unsaved-changes prompt, autosave) and the mapping session is rebuilt by the
+ * editor when the window shows the new data. Not undoable: the editors' undo history refers to the
+ * session that is rebuilt, so it is cleared ({@link ProjectDocument#changedDiscardingHistory}); a
+ * mesh whose vertices or triangles differ from the project's asks first, since its points' mesh
+ * ends become invalid. Event thread only.
+ */
+final class SourceChanges {
+    /** What to do with the points when the new mesh is not the project's mesh. */
+    enum MeshChoice { REATTACH, CLEAR, CANCEL }
+
+    /** Asks about a mesh of another topology; tests inject the answer. */
+    @FunctionalInterface
+    interface MeshPrompt {
+        MeshChoice ask(Component owner, String message);
+    }
+
+    private final MainWindow window;
+    private MeshPrompt meshPrompt = SourceChanges::askMesh;
+
+    SourceChanges(MainWindow window) {
+        this.window = window;
+    }
+
+    void setMeshPrompt(MeshPrompt p) { meshPrompt = p; }
+
+    private ProjectDocument doc() { return window.document(); }
+
+    /**
+     * A mesh was read from {@code file}; {@code old} is the project's mesh in its rest shape (null when
+     * none is shown). Returns the line for the status bar, or null when the user cancelled (nothing changed).
+     */
+    String meshOpened(Path file, Mesh neu, Mesh old) {
+        Project p = doc().project();
+        String note = "";
+        if (old != null && !p.correspondences().isEmpty() && !ProjectSources.sameTopology(old, neu)) {
+            int n = p.correspondences().size();
+            String msg = file.getFileName() + " has " + neu.vertexCount() + " vertices and " + neu.triangleCount() + " triangles; the project's mesh has "
+                    + old.vertexCount() + " and " + old.triangleCount() + ". The mesh ends of the project's " + n
+                    + " points are not valid on it (a point needs both ends, so texture points alone cannot be kept).";
+            switch (meshPrompt.ask(window, msg)) {
+                case CANCEL -> { return null; }
+                case REATTACH -> {
+                    ProjectSources.reattachMeshPoints(p, old, neu);
+                    note = "; " + n + " points re-attached to the nearest vertices";
+                }
+                case CLEAR -> {
+                    ProjectSources.clearPoints(p);
+                    note = "; its " + n + " points were cleared";
+                }
+            }
+        }
+        p.setMeshSource(ProjectSources.sourceFor(p, file));
+        doc().changedDiscardingHistory("mesh");
+        return "The project's mesh is now " + file.getFileName() + note + " (undo history cleared)";
+    }
+
+    /**
+     * A texture was read from {@code file}; {@code old} is the texture shown until now (null: none).
+     * Texture points are in pixels: on an image of another size they are scaled by the size ratio.
+     * Returns the line for the status bar.
+     */
+    String textureOpened(Path file, BufferedImage neu, BufferedImage old) {
+        Project p = doc().project();
+        String note = "";
+        if (old != null && !p.correspondences().isEmpty() && (old.getWidth() != neu.getWidth() || old.getHeight() != neu.getHeight())) {
+            double sx = (double) neu.getWidth() / old.getWidth(), sy = (double) neu.getHeight() / old.getHeight();
+            ProjectSources.scaleTexturePoints(p, sx, sy);
+            note = String.format(Locale.ROOT, "; texture points scaled ×%.4g, ×%.4g to its size", sx, sy);
+        }
+        p.setTextureSource(ProjectSources.sourceFor(p, file));
+        doc().changedDiscardingHistory("texture");
+        return "The project's texture is now " + file.getFileName() + note + " (undo history cleared)";
+    }
+
+    private static MeshChoice askMesh(Component owner, String message) {
+        if (Boolean.getBoolean("facefit.noDialogs")) return MeshChoice.CANCEL;
+        Object[] options = {"Re-attach to nearest vertices", "Clear all points", "Cancel"};
+        int a = JOptionPane.showOptionDialog(owner, "<html><body style='width:420px'>" + message
+                        + "<br><br>Re-attach: each point's mesh end moves to the nearest vertex of the new mesh (right for a "
+                        + "remeshed or subdivided copy of the same head). Clear: the project starts without points.</body></html>",
+                "Another mesh", JOptionPane.DEFAULT_OPTION, JOptionPane.WARNING_MESSAGE, null, options, options[2]);
+        return a == 0 ? MeshChoice.REATTACH : a == 1 ? MeshChoice.CLEAR : MeshChoice.CANCEL;
+    }
+}
