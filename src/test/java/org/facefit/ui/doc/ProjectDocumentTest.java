@@ -122,4 +122,24 @@ class ProjectDocumentTest {
         assertEquals(a.resolve("head.obj").toAbsolutePath().normalize(), back.resolve(back.meshSource()).toAbsolutePath().normalize());
         assertEquals(Project.EMBEDDED_PORTRAIT, back.textureSource());
     }
+
+    @Test
+    void aChangeThatDiscardsTheHistoryIsDirtyUntilSaved() throws Exception {
+        ProjectDocument doc = new ProjectDocument(Project.empty());
+        Path f = dir.resolve("d.facefit.json");
+        doc.saveAs(f);
+        setMesh(doc, "a.obj");
+        List<ProjectDocument.Change> heard = new ArrayList<>();
+        doc.addListener((d, c) -> heard.add(c));
+        long r = doc.revision();
+        doc.project().setTextureSource("b.png");
+        doc.changedDiscardingHistory("texture");
+        assertTrue(doc.isDirty());
+        assertFalse(doc.canUndo(), "the history is gone");
+        assertTrue(doc.revision() > r, "the autosave sees a new revision");
+        assertEquals(List.of(ProjectDocument.Change.EDITED), heard);
+        doc.save();
+        assertFalse(doc.isDirty());
+        assertEquals("b.png", ProjectIO.read(f).textureSource());
+    }
 }
