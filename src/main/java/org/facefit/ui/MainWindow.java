@@ -122,20 +122,25 @@ public final class MainWindow extends JFrame {
      */
     public BackgroundLoad<MeshReadResult> openMesh(Path file) {
         return BackgroundLoad.start(this, file, FileReaders::mesh, r -> {
-            String change = sources.meshOpened(file, r.mesh(), editTools.restMesh());
+            String change = sources.meshOpened(file, r.mesh());
             if (change == null) {
                 status.message("Opening " + file.getFileName() + " cancelled: the project keeps its mesh");
                 return;
             }
             meshLoaded(file, r, change);
-            FileReaders.materialTexture(r.mesh(), file).ifPresent(this::openTexture);
+            FileReaders.materialTexture(r.mesh(), file).ifPresent(t -> openTexture(t, true));
         });
     }
 
     /** File → Open texture…: reads an image in the background and makes it the project's texture ({@link SourceChanges}). */
     public BackgroundLoad<BufferedImage> openTexture(Path file) {
+        return openTexture(file, false);
+    }
+
+    /** {@code withMesh}: the material texture of a mesh just opened (one more step in that mesh's history). */
+    private BackgroundLoad<BufferedImage> openTexture(Path file, boolean withMesh) {
         return BackgroundLoad.start(this, file, FileReaders::image, img -> {
-            String change = sources.textureOpened(file, img, view.texture());
+            String change = sources.textureOpened(file, img, withMesh);
             textureLoaded(file, img, change);
         });
     }

@@ -14,10 +14,10 @@ import org.facefit.ui.doc.ProjectSources;
  * File → Open mesh… / Open texture… as changes of the project ({@link ProjectSources}): the
  * project's {@code mesh} / {@code texture} reference becomes the opened file, the document is
  * modified (title, unsaved-changes prompt, autosave) and the mapping session is rebuilt by the
- * editor when the window shows the new data. Not undoable: the editors' undo history refers to the
- * session that is rebuilt, so it is cleared ({@link ProjectDocument#changedDiscardingHistory}); a
- * mesh whose vertices or triangles differ from the project's asks first, since its points' mesh
- * ends become invalid. Event thread only.
+ * editor when the window shows the new data. One undoable edit ({@link SourceEdit}); the history
+ * before it is cleared ({@link ProjectDocument#postEditDiscardingHistory}), since those edits refer to
+ * the old mesh or the old texture's pixels. A mesh whose vertices or triangles differ from the
+ * project's asks first, since its points' mesh ends become invalid. Event thread only.
  */
 final class SourceChanges {
     /** What to do with the points when the new mesh is not the project's mesh. */
@@ -41,11 +41,14 @@ final class SourceChanges {
     private ProjectDocument doc() { return window.document(); }
 
     /**
-     * A mesh was read from {@code file}; {@code old} is the project's mesh in its rest shape (null when
-     * none is shown). Returns the line for the status bar, or null when the user cancelled (nothing changed).
+     * A mesh was read from {@code file}: makes it the project's mesh as one undoable edit (the history
+     * before it is cleared: it refers to the old mesh). Returns the line for the status bar, or null
+     * when the user cancelled (nothing changed).
      */
-    String meshOpened(Path file, Mesh neu, Mesh old) {
+    String meshOpened(Path file, Mesh neu) {
         Project p = doc().project();
+        Mesh old = window.editTools().restMesh();
+        SourceEdit.State before = SourceEdit.State.of(p, old, window.meshName(), window.view().texture(), window.textureName());
         String note = "";
         if (old != null && !p.correspondences().isEmpty() && !ProjectSources.sameTopology(old, neu)) {
             int n = p.correspondences().size();
@@ -65,17 +68,25 @@ final class SourceChanges {
             }
         }
         p.setMeshSource(ProjectSources.sourceFor(p, file));
-        doc().changedDiscardingHistory("mesh");
-        return "The project's mesh is now " + file.getFileName() + note + " (undo history cleared)";
+        SourceEdit.State after = SourceEdit.State.of(p, neu.copy(), file.getFileName().toString(), before.texture(), before.textureName());
+        doc().postEditDiscardingHistory(new SourceEdit(window, "open mesh " + file.getFileName(), before, after, true));
+        return "The project's mesh is now " + file.getFileName() + note + " (Undo brings the previous one back)";
     }
 
     /**
-     * A texture was read from {@code file}; {@code old} is the texture shown until now (null: none).
-     * Texture points are in pixels: on an image of another size they are scaled by the size ratio.
-     * Returns the line for the status bar.
+     * A texture was read from {@code file}: makes it the project's texture as one undoable edit (the
+     * history before it is cleared). Texture points are in pixels: on an image of another size than
+     * the one shown they are scaled by the size ratio. Returns the line for the status bar.
      */
-    String textureOpened(Path file, BufferedImage neu, BufferedImage old) {
+    String textureOpened(Path file, BufferedImage neu) {
+        return textureOpened(file, neu, false);
+    }
+
+    /** As {@link #textureOpened(Path, BufferedImage)}; {@code withMesh}: the texture of a mesh just opened (its MTL), which joins that mesh's history. */
+    String textureOpened(Path file, BufferedImage neu, boolean withMesh) {
         Project p = doc().project();
+        BufferedImage old = window.view().texture();
+        SourceEdit.State before = SourceEdit.State.of(p, window.editTools().restMesh(), window.meshName(), old, window.textureName());
         String note = "";
         if (old != null && !p.correspondences().isEmpty() && (old.getWidth() != neu.getWidth() || old.getHeight() != neu.getHeight())) {
             double sx = (double) neu.getWidth() / old.getWidth(), sy = (double) neu.getHeight() / old.getHeight();
@@ -83,8 +94,11 @@ final class SourceChanges {
             note = String.format(Locale.ROOT, "; texture points scaled ×%.4g, ×%.4g to its size", sx, sy);
         }
         p.setTextureSource(ProjectSources.sourceFor(p, file));
-        doc().changedDiscardingHistory("texture");
-        return "The project's texture is now " + file.getFileName() + note + " (undo history cleared)";
+        SourceEdit.State after = SourceEdit.State.of(p, before.mesh(), before.meshName(), neu, file.getFileName().toString());
+        SourceEdit edit = new SourceEdit(window, "open texture " + file.getFileName(), before, after, false);
+        if (withMesh) doc().postEdit(edit);
+        else doc().postEditDiscardingHistory(edit);
+        return "The project's texture is now " + file.getFileName() + note + " (Undo brings the previous one back)";
     }
 
     private static MeshChoice askMesh(Component owner, String message) {

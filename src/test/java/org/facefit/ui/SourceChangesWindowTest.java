@@ -29,7 +29,7 @@ import org.junit.jupiter.api.io.TempDir;
  * File → Open texture / Open mesh in the real window (Xvfb) change the project: its texture and mesh
  * references, the document's modified state, the mapping session (rebuilt), and Save writes the new
  * paths. A texture of half the size halves the texture points; the same head as an OBJ keeps the
- * correspondences; a mesh of other topology asks, and Cancel changes nothing.
+ * correspondences; each is one undoable edit; a mesh of other topology asks, and Cancel changes nothing.
  */
 @Tag("window")
 class SourceChangesWindowTest {
@@ -101,8 +101,22 @@ class SourceChangesWindowTest {
                 }
                 return null;
             });
+            assertEquals(hw, session(w).textureWidth(), "the session is rebuilt for the new texture");
+
+            // one undoable edit: undo brings back the previous texture, its points and its session; redo again
+            String source0 = Project.EMBEDDED_PORTRAIT;
+            edt(() -> { assertTrue(w.document().canUndo()); w.document().undo(); return null; });
+            edt(() -> {
+                assertEquals(source0, w.document().project().textureSource());
+                assertEquals(start, w.document().project().correspondences().all(), "undo restores the texture points");
+                assertEquals(shown, w.view().texture());
+                return null;
+            });
+            assertEquals(shown.getWidth(), session(w).textureWidth());
+            edt(() -> { w.document().redo(); return null; });
+            edt(() -> { assertEquals("second.png", w.textureName()); return null; });
             MappingSession s1 = session(w);
-            assertEquals(hw, s1.textureWidth(), "the session is rebuilt for the new texture");
+            assertEquals(hw, s1.textureWidth());
 
             // the same head as an OBJ file: same vertices and triangles, the points stay
             Path obj = dir.resolve("head.obj");
@@ -119,6 +133,11 @@ class SourceChangesWindowTest {
             });
             MappingSession s2 = session(w);
             assertTrue(s2 != s1 && s2.mesh().vertexCount() == EmbeddedData.genericHead().vertexCount(), "a session on the opened mesh");
+            edt(() -> { w.document().undo(); return null; });
+            edt(() -> { assertEquals(Project.EMBEDDED_HEAD, w.document().project().meshSource(), "undo: the previous mesh"); return null; });
+            edt(() -> { w.document().redo(); return null; });
+            edt(() -> { assertEquals("head.obj", w.meshName()); return null; });
+            session(w);
 
             // another topology: the prompt's Cancel leaves the project as it is
             Path sub = dir.resolve("subdivided.obj");

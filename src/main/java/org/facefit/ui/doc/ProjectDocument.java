@@ -121,14 +121,17 @@ public final class ProjectDocument {
     }
 
     /**
-     * A change that also invalidates the undo history (File → Open mesh / Open texture: the editors'
-     * edits refer to the mapping session that is rebuilt): the history is cleared, the document is
-     * dirty until saved, listeners hear {@link Change#EDITED}.
+     * Records an edit that invalidates the history before it (File → Open mesh / Open texture: the
+     * earlier edits refer to the old mesh or texture): the history is cleared and {@code edit} is its
+     * only step. The document stays dirty until saved (undoing the edit is not known to reach the
+     * saved state); listeners hear {@link Change#EDITED}.
      */
-    public void changedDiscardingHistory(String what) {
+    public void postEditDiscardingHistory(UndoableEdit edit) {
+        Objects.requireNonNull(edit);
         undo.discardAllEdits();
         savedAt = null;
         savedStateLost = true;
+        undo.addEdit(edit);
         contentChanged();
     }
 

@@ -10,7 +10,7 @@ public final class CorrespondencesEdit extends ControllerEdit<Snapshot> {
     }
 
     @Override
-    protected void restore(Snapshot value, boolean forward) { value.restoreInto(controller.model()); }
+    protected void restore(Snapshot value, boolean forward) { value.restoreInto(controller().model()); }
 
     @Override
     public String getPresentationName() { return name; }

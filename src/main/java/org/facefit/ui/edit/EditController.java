@@ -357,4 +357,26 @@ public final class EditController {
         keepCurveSelectionValid();
         post(new OpenCloseEdit(this, template, open, before, model.template(template).parameters()));
     }
+
+    // ---- replacement when the window rebuilds the session (EditTools) ----
+    private EditController successor;
+    private boolean retired;
+
+    /** This controller, or the one that replaced it when the session was rebuilt (followed to the newest). */
+    public EditController current() {
+        EditController c = this;
+        while (c.successor != null) c = c.successor;
+        return c;
+    }
+
+    /** False once the window dropped this controller and before a successor exists (a rebuild is running or failed). */
+    public boolean isLive() { return !retired; }
+
+    /** The window dropped this controller (its session is being rebuilt). */
+    void retire() { retired = true; }
+
+    /** The rebuilt session's controller takes this one's edits. */
+    void replacedBy(EditController next) {
+        if (next != this) successor = next;
+    }
 }

@@ -58,6 +58,8 @@ public final class EditTools {
     private BufferedImage texture;
     private SwingWorker<SessionEditModel, Void> starting;
     private Mesh mesh, restShape;
+    /** The controller dropped by the last rebuild, until its successor exists. */
+    private EditController retiredController;
     /** One session build at a time: they write the shared mesh's positions. */
     private final Object buildLock = new Object();
     private EditMouse viewMouse;
@@ -197,6 +199,8 @@ public final class EditTools {
     /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
     private void detach() {
         if (controller == null) return;
+        controller.retire();
+        retiredController = controller;
         controller.setMode(EditMode.VIEW);
         view.removeMouseListener(viewMouse);
         view.removeMouseMotionListener(viewMouse);
@@ -215,6 +219,9 @@ public final class EditTools {
     private void start(SessionEditModel model) {
         side.removeAll();
         controller = new EditController(model, new ViewPort(view.camera(), view::getWidth, view::getHeight), document::postEdit);
+        // edits made with the controller of the session this one replaces now go to this one
+        if (retiredController != null) retiredController.replacedBy(controller);
+        retiredController = null;
         controller.setBackground(new SwingBackground());
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);

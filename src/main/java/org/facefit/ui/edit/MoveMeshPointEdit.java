@@ -12,7 +12,7 @@ public final class MoveMeshPointEdit extends ControllerEdit<SurfacePoint> {
     }
 
     @Override
-    protected void restore(SurfacePoint value, boolean forward) { controller.model().moveMeshPoint(id, value); }
+    protected void restore(SurfacePoint value, boolean forward) { controller().model().moveMeshPoint(id, value); }
 
     @Override
     public String getPresentationName() { return "Move mesh point " + id; }

@@ -12,7 +12,7 @@ public final class MoveTexturePointEdit extends ControllerEdit<TexturePoint> {
     }
 
     @Override
-    protected void restore(TexturePoint value, boolean forward) { controller.model().moveTexturePoint(id, value); }
+    protected void restore(TexturePoint value, boolean forward) { controller().model().moveTexturePoint(id, value); }
 
     @Override
     public String getPresentationName() { return "Move texture point " + id; }

@@ -14,9 +14,9 @@ public final class OpenCloseEdit extends ControllerEdit<double[]> {
 
     @Override
     protected void restore(double[] value, boolean forward) {
-        controller.model().setOpen(template, forward == open);
-        controller.model().setTemplate(template, value);
-        controller.keepCurveSelectionValid();
+        controller().model().setOpen(template, forward == open);
+        controller().model().setTemplate(template, value);
+        controller().keepCurveSelectionValid();
     }
 
     @Override

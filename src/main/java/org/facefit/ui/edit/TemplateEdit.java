@@ -12,7 +12,7 @@ public final class TemplateEdit extends ControllerEdit<double[]> {
     }
 
     @Override
-    protected void restore(double[] value, boolean forward) { controller.model().setTemplate(template, value); }
+    protected void restore(double[] value, boolean forward) { controller().model().setTemplate(template, value); }
 
     public double[] before() { return beforeValue().clone(); }
     public double[] after() { return afterValue().clone(); }

@@ -124,20 +124,30 @@ class ProjectDocumentTest {
     }
 
     @Test
-    void aChangeThatDiscardsTheHistoryIsDirtyUntilSaved() throws Exception {
+    void anEditThatDiscardsTheHistoryIsItsOnlyStepAndDirtyUntilSaved() throws Exception {
         ProjectDocument doc = new ProjectDocument(Project.empty());
         Path f = dir.resolve("d.facefit.json");
         doc.saveAs(f);
         setMesh(doc, "a.obj");
+        setMesh(doc, "b.obj");
         List<ProjectDocument.Change> heard = new ArrayList<>();
         doc.addListener((d, c) -> heard.add(c));
         long r = doc.revision();
-        doc.project().setTextureSource("b.png");
-        doc.changedDiscardingHistory("texture");
+        Project p = doc.project();
+        p.setTextureSource("b.png");
+        doc.postEditDiscardingHistory(new AbstractUndoableEdit() {
+            @Override public void undo() { super.undo(); p.setTextureSource(Project.EMBEDDED_PORTRAIT); }
+            @Override public void redo() { super.redo(); p.setTextureSource("b.png"); }
+        });
         assertTrue(doc.isDirty());
-        assertFalse(doc.canUndo(), "the history is gone");
         assertTrue(doc.revision() > r, "the autosave sees a new revision");
         assertEquals(List.of(ProjectDocument.Change.EDITED), heard);
+        doc.undo();
+        assertEquals(Project.EMBEDDED_PORTRAIT, p.textureSource());
+        assertFalse(doc.canUndo(), "the edits before it are gone");
+        assertEquals("b.obj", p.meshSource());
+        assertTrue(doc.isDirty(), "still dirty: the saved state is not known to be reached");
+        doc.redo();
         doc.save();
         assertFalse(doc.isDirty());
         assertEquals("b.png", ProjectIO.read(f).textureSource());
