@@ -12,7 +12,6 @@ import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import org.facefit.template.FeatureTemplate;
-import org.facefit.template.MouthTemplate;
 
 /**
  * Numeric fields for the selected template curve (§4.4 Eq. 2): L of the template, w and h of the curve;
@@ -97,7 +96,7 @@ public final class TemplatePanel extends JPanel {
             l.setValue(tpl.halfWidth());
             w.setValue(tpl.curve(cv).w());
             h.setValue(tpl.curve(cv).h());
-            open.setEnabled(tpl instanceof MouthTemplate);
+            open.setEnabled(tpl.canClose());
             open.setSelected(controller.model().isOpen(t));
             depth.setSelected(controller.depthDrag());
         } finally {
