@@ -1,8 +1,9 @@
-package org.facefit.param.untangle;
+package org.facefit.tools;
 
 import org.facefit.data.EmbeddedData;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Subdivision;
+import org.facefit.param.untangle.Untangler;
 import org.facefit.project.Project;
 
 /** Tool (not a test): the session's untangle stage on the default project at Loop subdivision levels (args). */

@@ -1,4 +1,4 @@
-package org.facefit.param.untangle;
+package org.facefit.tools;
 
 import java.nio.file.Path;
 import org.facefit.data.EmbeddedData;
