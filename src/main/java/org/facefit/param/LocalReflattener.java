@@ -57,7 +57,7 @@ public final class LocalReflattener {
     private double tolerance = 1e-10;
     private int maxIterations = 20;
 
-    private MeanValueWeights weights;
+    private OneRingWeights weights;
     private int[] moved;
     private boolean[] isMoved;
     private int[] affectedVertices;

@@ -13,121 +13,24 @@ import java.util.Arrays;
  * vertex on the boundary this gives the one-sided sum over its triangles. {@code tan(α/2)} is
  * evaluated without trigonometry as {@code ‖a×b‖ / (‖a‖‖b‖ + a·b)}.
  *
- * <p>Rows are built only for the requested vertices; each row lists the neighbours in increasing
- * id order. {@link #recompute(double[], int[])} refreshes chosen rows after a deformation.
+ * <p>Rows are built only for the requested vertices (see {@link OneRingWeights}).
  */
-public final class MeanValueWeights {
-    private final int[] rowVertex;
-    private final int[] rowOf;
-    private final int[] start;
-    private final int[] col;
-    private final double[] weight;
-    private final int[] triStart, tris;
-    private final int[] triangles;
-
+public final class MeanValueWeights extends OneRingWeights {
     /**
      * Builds the pattern for the given row vertices over #F by 3 {@code triangles} (ids below
      * {@code vertexCount}) and computes the weights from #V by 3 {@code positions}.
      */
     public MeanValueWeights(double[] positions, int[] triangles, int vertexCount, int[] rows) {
-        this.triangles = triangles;
-        this.rowVertex = rows.clone();
-        this.rowOf = new int[vertexCount];
-        Arrays.fill(rowOf, -1);
-        for (int r = 0; r < rows.length; r++) rowOf[rows[r]] = r;
-        int[] cnt = new int[rows.length + 1];
-        for (int t = 0; t < triangles.length / 3; t++) for (int c = 0; c < 3; c++) {
-            int r = rowOf[triangles[3 * t + c]];
-            if (r >= 0) cnt[r + 1]++;
-        }
-        for (int r = 0; r < rows.length; r++) cnt[r + 1] += cnt[r];
-        triStart = cnt;
-        tris = new int[cnt[rows.length]];
-        int[] fill = Arrays.copyOf(cnt, rows.length);
-        for (int t = 0; t < triangles.length / 3; t++) for (int c = 0; c < 3; c++) {
-            int r = rowOf[triangles[3 * t + c]];
-            if (r >= 0) tris[fill[r]++] = 3 * t + c;
-        }
-        // neighbours: the other corners of the row's triangles, sorted and unique
-        start = new int[rows.length + 1];
-        int[] buf = new int[64];
-        int[] colTmp = new int[tris.length * 2];
-        int w = 0;
-        for (int r = 0; r < rows.length; r++) {
-            int m = 0;
-            for (int q = triStart[r]; q < triStart[r + 1]; q++) {
-                int corner = tris[q], t = corner / 3, c = corner % 3;
-                if (m + 2 > buf.length) buf = Arrays.copyOf(buf, 2 * buf.length);
-                buf[m++] = triangles[3 * t + (c + 1) % 3];
-                buf[m++] = triangles[3 * t + (c + 2) % 3];
-            }
-            Arrays.sort(buf, 0, m);
-            start[r] = w;
-            int last = -1;
-            for (int k = 0; k < m; k++) if (buf[k] != last) { colTmp[w++] = buf[k]; last = buf[k]; }
-        }
-        start[rows.length] = w;
-        col = Arrays.copyOf(colTmp, w);
-        weight = new double[w];
-        for (int r = 0; r < rows.length; r++) computeRow(positions, r);
+        super(triangles, vertexCount, rows);
+        recomputeAll(positions);
     }
 
-    /** Recomputes the rows of the given vertices (those without a row are ignored). */
-    public void recompute(double[] positions, int[] vertices) {
-        for (int v : vertices) {
-            int r = v < rowOf.length ? rowOf[v] : -1;
-            if (r >= 0) computeRow(positions, r);
-        }
-    }
+    @Override public WeightKind kind() { return WeightKind.MEAN_VALUE; }
 
-    /** Recomputes all rows. */
-    public void recomputeAll(double[] positions) {
-        for (int r = 0; r < rowVertex.length; r++) computeRow(positions, r);
-    }
-
-    private void computeRow(double[] p, int r) {
-        int s = start[r], e = start[r + 1];
+    @Override
+    protected void computeRow(double[] p, int r) {
+        int s = rowStart(r), e = rowStart(r + 1);
         Arrays.fill(weight, s, e, 0.0);
-        int i = rowVertex[r];
-        double xi = p[3 * i], yi = p[3 * i + 1], zi = p[3 * i + 2];
-        for (int q = triStart[r]; q < triStart[r + 1]; q++) {
-            int corner = tris[q], t = corner / 3, c = corner % 3;
-            int j = triangles[3 * t + (c + 1) % 3], k = triangles[3 * t + (c + 2) % 3];
-            double ax = p[3 * j] - xi, ay = p[3 * j + 1] - yi, az = p[3 * j + 2] - zi;
-            double bx = p[3 * k] - xi, by = p[3 * k + 1] - yi, bz = p[3 * k + 2] - zi;
-            double la = Math.sqrt(ax * ax + ay * ay + az * az), lb = Math.sqrt(bx * bx + by * by + bz * bz);
-            double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-            double sin = Math.sqrt(cx * cx + cy * cy + cz * cz);
-            double den = la * lb + ax * bx + ay * by + az * bz;
-            if (la == 0 || lb == 0) throw new IllegalArgumentException("degenerate triangle " + t + ": repeated vertex position at " + i);
-            double tanHalf = den > 0 ? sin / den : 1e12; // α = π only for a flat, folded-back triangle
-            weight[slot(s, e, j)] += tanHalf / la;
-            weight[slot(s, e, k)] += tanHalf / lb;
-        }
-    }
-
-    private int slot(int s, int e, int j) {
-        int k = Arrays.binarySearch(col, s, e, j);
-        return k;
-    }
-
-    /** Number of rows. */
-    public int rowCount() { return rowVertex.length; }
-    /** The vertex of row r. */
-    public int rowVertex(int r) { return rowVertex[r]; }
-    /** The row of vertex v, or -1. */
-    public int rowOf(int v) { return v < rowOf.length ? rowOf[v] : -1; }
-    /** Index of the first entry of row r; entries of r are {@code [rowStart(r), rowStart(r+1))}. */
-    public int rowStart(int r) { return start[r]; }
-    /** The neighbour vertex of entry q. */
-    public int neighbor(int q) { return col[q]; }
-    /** The unnormalised weight w_ij of entry q. */
-    public double weight(int q) { return weight[q]; }
-
-    /** The normalised weight λ_ij of entry q of row r. */
-    public double lambda(int r, int q) {
-        double sum = 0;
-        for (int k = start[r]; k < start[r + 1]; k++) sum += weight[k];
-        return weight[q] / sum;
+        addMeanValueRow(p, r, s, e);
     }
 }

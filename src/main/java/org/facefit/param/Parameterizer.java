@@ -11,11 +11,12 @@ import org.facefit.linalg.ReverseCuthillMcKee;
 import org.facefit.linalg.SparseSolver;
 
 /**
- * Floater's shape-preserving parameterization (Floater 1997; with mean value weights, Floater 2003)
- * of a {@link MeshRegion}: the constrained vertices (the outer boundary on a convex curve, inner
- * contours, feature points) are given 2D positions, every other vertex i of the region satisfies
- * {@code u_i = Σ_j λ_ij u_j} with the mean value weights λ of {@link MeanValueWeights} — the
- * flattening step of the FaceFit paper §4.3.
+ * Floater's convex-combination parameterization (Floater 1997) of a {@link MeshRegion}: the
+ * constrained vertices (the outer boundary on a convex curve, inner contours, feature points) are
+ * given 2D positions, every other vertex i of the region satisfies {@code u_i = Σ_j λ_ij u_j} with
+ * the weights λ chosen by {@link #weights(WeightKind)} — mean value ({@link MeanValueWeights},
+ * Floater 2003; the default), shape-preserving ({@link ShapePreservingWeights}, Floater 1997) or
+ * uniform ({@link UniformWeights}, Tutte) — the flattening step of the FaceFit paper §4.3.
  *
  * <p>Calling order: 1. {@link #precompute} (weights, fill-reducing ordering, LU factorization),
  * 2. {@link #solve} for any constrained positions (two back-substitutions), 3. during an
@@ -48,7 +49,8 @@ public final class Parameterizer {
     private int[] regionVertices;
     private int[] constrained;
     private int[] constrainedIndex, unknownIndex, unknownVertex;
-    private MeanValueWeights weights;
+    private OneRingWeights weights;
+    private WeightKind weightKind = WeightKind.MEAN_VALUE;
     private int[] entryA;
     private int[] entryC;
     private int[] diagPos;
@@ -84,6 +86,19 @@ public final class Parameterizer {
     }
 
     public double tolerance() { return tolerance; }
+
+    /**
+     * The weights of the linear system (default {@link WeightKind#MEAN_VALUE}, Floater 2003;
+     * {@link WeightKind#SHAPE_PRESERVING} is Floater 1997, the FaceFit paper's §4.3); takes effect
+     * at the next {@link #precompute}.
+     */
+    public Parameterizer weights(WeightKind kind) {
+        this.weightKind = java.util.Objects.requireNonNull(kind, "kind");
+        return this;
+    }
+
+    /** The weight kind {@link #precompute} uses. */
+    public WeightKind weightKind() { return weightKind; }
 
     /**
      * Builds and factors the system.
@@ -140,7 +155,7 @@ public final class Parameterizer {
         for (int v : regionVertices) if (!isC[v]) { unknownIndex[v] = nu; uv[nu++] = v; }
         for (int h = 0; h < filledLoops.size(); h++) { unknownIndex[meshVertices + h] = nu; uv[nu++] = meshVertices + h; }
         unknownVertex = Arrays.copyOf(uv, nu);
-        weights = new MeanValueWeights(augPos, augTris, augVertices, unknownVertex);
+        weights = weightKind.create(augPos, augTris, augVertices, unknownVertex);
         buildPattern(nu);
         assemble();
         buildIncidence();
@@ -377,7 +392,7 @@ public final class Parameterizer {
 
     // ---- package-private hooks for LocalReflattener (windowed re-flatten during a drag) ----
 
-    MeanValueWeights weightsView() { return weights; }
+    OneRingWeights weightsView() { return weights; }
     int[] unknownIndexView() { return unknownIndex; }
     int[] unknownVertexView() { return unknownVertex; }
     int[] constrainedIndexView() { return constrainedIndex; }
