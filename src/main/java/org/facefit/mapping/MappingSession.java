@@ -30,6 +30,7 @@ import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
 import org.facefit.param.RestOfHead;
+import org.facefit.param.WeightKind;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
 import org.facefit.quality.MappingQualityMeter;
@@ -109,7 +110,10 @@ public final class MappingSession {
     private final List<Integer> ignored = new ArrayList<>();
     private MeshRegion region;
     private int[] outer;
-    private List<int[]> polygons;
+    private List<int[]> polygons;      // the loops the linear map interpolates (coarse when !interpolateContours)
+    private List<int[]> contourLoops;  // the full mesh contour loops
+    private WeightKind weightKind = WeightKind.MEAN_VALUE;
+    private boolean interpolateContours = true;
     private Parameterizer flattener;
     private double[] flatUV;
     private double[] circle;
@@ -269,8 +273,16 @@ public final class MappingSession {
         long t2 = System.nanoTime();
         time(Stage.REGION, t1, t2);
 
-        flattener = new Parameterizer(ordering);
+        weightKind = WeightKind.ofProjectName(project.mapping().parameterization());
+        interpolateContours = project.mapping().interpolateContours();
+        flattener = new Parameterizer(ordering).weights(weightKind);
         flattener.precompute(mesh.positions(), flatteningRegion(), outer);
+        contourLoops = polygons;
+        if (!interpolateContours) {
+            // only the feature points are constrained: the mapper sees the coarse feature polygons
+            polygons = ContourInterpolation.featurePolygons(polygons, controlsOnLoops);
+            controlsOnLoops = ContourInterpolation.everyVertex(polygons);
+        }
         controls = new double[2 * controlIds.length];
         readControls();
         circle = borderPositions();
@@ -283,7 +295,7 @@ public final class MappingSession {
         mapper = null;
         direct = null;
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
-        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering);
+        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering, weightKind);
         rowFlat = flatUV.clone();
         mapExact = true;
         long t4 = System.nanoTime();
@@ -498,6 +510,18 @@ public final class MappingSession {
         project.correspondences().remove(id);
         ready = false;
         solve();
+    }
+
+    /** The flattening weights in use ({@code mapping.parameterization} of the project, read at precompute). */
+    public WeightKind weightKind() {
+        if (!ready) precompute();
+        return weightKind;
+    }
+
+    /** Whether chain vertices between feature points are interpolated on the texture ({@code mapping.interpolateContours}). */
+    public boolean interpolatesContours() {
+        if (!ready) precompute();
+        return interpolateContours;
     }
 
     /** Ids of correspondences that do not drive the mapping (on no closed contour bounding the region). */
@@ -830,7 +854,7 @@ public final class MappingSession {
         long ts = System.nanoTime();
         time(Stage.FLAT_SOLVE, t1, ts);
         if (variant == Variant.BARYCENTRIC) updateMapRows();
-        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering);
+        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering, weightKind);
         if (rest != null && !deformInsideFace) rest.updateGeometry(p);
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
@@ -865,6 +889,7 @@ public final class MappingSession {
     }
 
     private List<int[]> featureIndexLists() {
+        if (!interpolateContours) return ContourInterpolation.everyVertex(polygons);
         List<int[]> out = new ArrayList<>();
         for (ContourData cd : contours) out.add(cd.path.featureIndices());
         return out;

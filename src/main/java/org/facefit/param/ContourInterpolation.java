@@ -77,6 +77,36 @@ public final class ContourInterpolation {
         return new ContourInterpolation(ctrlBase, ca, cb, wb);
     }
 
+    /**
+     * The coarse polygons of {@code mapping.interpolateContours = false} ("only the feature points
+     * are constrained"): each loop reduced to its control vertices, in loop order. With
+     * {@link #everyVertex} as the control lists, {@link #chordLength} on them is the identity: the
+     * texture polygons are the feature points themselves, and the chain vertices between them are
+     * mapped like interior vertices.
+     */
+    public static List<int[]> featurePolygons(List<int[]> loops, List<int[]> controlsOnLoops) {
+        if (loops.size() != controlsOnLoops.size()) throw new IllegalArgumentException(loops.size() + " loops but " + controlsOnLoops.size() + " control lists");
+        List<int[]> out = new java.util.ArrayList<>();
+        for (int l = 0; l < loops.size(); l++) {
+            int[] loop = loops.get(l), ctl = controlsOnLoops.get(l);
+            int[] coarse = new int[ctl.length];
+            for (int k = 0; k < ctl.length; k++) coarse[k] = loop[ctl[k]];
+            out.add(coarse);
+        }
+        return out;
+    }
+
+    /** Per loop the indices 0 … n−1: every loop vertex a control. */
+    public static List<int[]> everyVertex(List<int[]> loops) {
+        List<int[]> out = new java.util.ArrayList<>();
+        for (int[] l : loops) {
+            int[] ix = new int[l.length];
+            for (int k = 0; k < ix.length; k++) ix[k] = k;
+            out.add(ix);
+        }
+        return out;
+    }
+
     public int polygonVertexCount() { return ctrlA.length; }
     public int controlCount() { return controls; }
 
