@@ -112,6 +112,9 @@ public final class MappingSession {
     private int[] outer;
     private List<int[]> polygons;      // the loops the linear map interpolates (coarse when !interpolateContours)
     private List<int[]> contourLoops;  // the full mesh contour loops
+    private int contourControlCount;   // controls [0, n) are on contours, [n, #controls) interior constraints
+    private List<InteriorConstraints.Point> interiorPoints = List.of();
+    private InteriorConstraints interior;  // null without interior constraints
     private WeightKind weightKind = WeightKind.MEAN_VALUE;
     private boolean interpolateContours = true;
     private Parameterizer flattener;
@@ -266,6 +269,9 @@ public final class MappingSession {
             controlsOnLoops.add(cd.path.featureIndices());
             ids.addAll(cd.contour.ids());
         }
+        contourControlCount = ids.size();
+        interiorPoints = interiorCandidates(ids, polygons);
+        for (InteriorConstraints.Point ip : interiorPoints) ids.add(ip.id());
         controlIds = ids.stream().mapToInt(Integer::intValue).toArray();
         controlVertex = new int[controlIds.length];
         for (int k = 0; k < controlIds.length; k++) controlVertex[k] = project.correspondences().byId(controlIds[k]).mesh().nearestVertex(mesh);
@@ -296,6 +302,8 @@ public final class MappingSession {
         direct = null;
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
         else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering, weightKind);
+        interior = interiorPoints.isEmpty() ? null
+                : InteriorConstraints.precompute(mesh.positions(), region, contourLoops, interiorPoints, weightKind, ordering);
         rowFlat = flatUV.clone();
         mapExact = true;
         long t4 = System.nanoTime();
@@ -413,14 +421,38 @@ public final class MappingSession {
 
     private void remap(Stage stage) {
         long t0 = System.nanoTime();
-        if (mapper != null) mapper.map(controls, uv);
-        else direct.map(controls, uv);
+        mapFace();
         long t1 = System.nanoTime();
         time(stage, t0, t1);
         if (rest != null && !(stage == Stage.REMAP && deformInsideFace && dragging)) rest.solve(uv);
         time(Stage.EXTEND, t1, System.nanoTime());
         writeMeshUVs();
         solved = true;
+    }
+
+    /** The face UVs from all controls: UV₀ = M·T of the contour controls, plus the interior constraints' correction. */
+    private void mapFace() {
+        double[] contourControls = interior == null ? controls : Arrays.copyOf(controls, 2 * contourControlCount);
+        if (mapper != null) mapper.map(contourControls, uv);
+        else direct.map(contourControls, uv);
+        if (interior != null) interior.apply(controls, contourControlCount, uv);
+    }
+
+    /**
+     * Correspondences that are no contour control: those inside the region (on no contour) become
+     * interior constraints ({@link InteriorConstraints}), the others are reported as ignored.
+     */
+    private List<InteriorConstraints.Point> interiorCandidates(List<Integer> contourIds, List<int[]> loops) {
+        boolean[] onContour = new boolean[mesh.vertexCount()];
+        for (int[] l : loops) for (int v : l) onContour[v] = true;
+        List<Integer> cand = new ArrayList<>();
+        List<SurfacePoint> pts = new ArrayList<>();
+        for (Correspondence c : project.correspondences().all()) {
+            if (contourIds.contains(c.id())) continue;
+            cand.add(c.id());
+            pts.add(c.mesh());
+        }
+        return InteriorConstraints.select(mesh, region, onContour, cand.stream().mapToInt(Integer::intValue).toArray(), pts);
     }
 
     private void writeMeshUVs() {
@@ -451,7 +483,15 @@ public final class MappingSession {
         for (int k = 0; k < controlIds.length; k++) {
             if (controlIds[k] != id) continue;
             double u = x / width, v = 1 - y / height;
-            if (mapper != null && solved) mapper.moveControl(k, u, v, uv);
+            if (mapper != null && solved) {
+                // rank-one: M[:,k]·Δ for a contour control (and its effect on the interior correction), K[:,c]·Δ for an interior one
+                if (k < contourControlCount) {
+                    mapper.moveControl(k, u, v, uv);
+                    if (interior != null) interior.contourControlMoved(mapper, k, u - controls[2 * k], v - controls[2 * k + 1], uv);
+                } else {
+                    interior.targetMoved(k - contourControlCount, u - controls[2 * k], v - controls[2 * k + 1], uv);
+                }
+            }
             controls[2 * k] = u;
             controls[2 * k + 1] = v;
             any = true;
@@ -461,10 +501,7 @@ public final class MappingSession {
         int borderControls = contours.get(0).contour.ids().size();
         for (int k = 0; k < borderControls; k++) onBorder |= controlIds[k] == id;
         boolean wasSolved = solved;
-        if (mapper == null || !solved) {
-            if (mapper != null) mapper.map(controls, uv);
-            else direct.map(controls, uv);
-        }
+        if (mapper == null || !solved) mapFace();
         // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
         // head only on the border's UVs: re-extend only when a border point moved
         if (rest != null && (onBorder || !wasSolved)) rest.solve(uv);
@@ -524,7 +561,21 @@ public final class MappingSession {
         return interpolateContours;
     }
 
-    /** Ids of correspondences that do not drive the mapping (on no closed contour bounding the region). */
+    /**
+     * Correspondence ids of the interior point constraints (in the region, on no contour bounding
+     * it): controls {@code [contour controls, #controls)} of {@link #controlIds()}, in that order.
+     */
+    public List<Integer> interiorConstraintIds() {
+        if (!ready) precompute();
+        List<Integer> out = new ArrayList<>();
+        for (InteriorConstraints.Point p : interiorPoints) out.add(p.id());
+        return out;
+    }
+
+    /**
+     * Ids of correspondences that do not drive the mapping: outside the region (ears, …) or on a
+     * contour bounding it without being one of its feature points.
+     */
     public List<Integer> ignoredCorrespondences() {
         if (!ready) precompute();
         return List.copyOf(ignored);
@@ -783,6 +834,7 @@ public final class MappingSession {
         time(Stage.REFLATTEN, t1, t2);
         // only the recomputed rows' UVs change; the face border and the rest of the head stay put
         mapper.mapRows(rows, uv);
+        if (interior != null) interior.rowsRemapped(rows, controls, contourControlCount, uv);
         writeMeshUVs();
         solved = true;
         long t3 = System.nanoTime();

@@ -1,0 +1,165 @@
+package org.facefit.mapping;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.facefit.correspond.HeadLandmarks;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.correspond.TexturePoint;
+import org.facefit.data.EmbeddedData;
+import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
+import org.facefit.quality.MappingQuality;
+import org.junit.jupiter.api.Test;
+
+/** Interior point constraints (issue 3): correspondences inside the face on no contour drive the map. */
+class InteriorConstraintsTest {
+    static final int SIZE = 512;
+    /** Issue 3's acceptance bound on the feature error. */
+    static final double MAX_FEATURE_ERROR_PX = 0.5;
+    /** The constraint is met exactly by construction (S·K = I): round-off, pixels. */
+    static final double TOL_EXACT_PX = 1e-6;
+    /** Rank-one updates against a full solve (round-off only), UV units. */
+    static final double TOL_REMAP = 1e-9;
+    /** How far the nose-tip texture point is moved off the plain mapping (the brief's 5 px). */
+    static final double OFFSET_PX = 5;
+    /**
+     * New face flips a 5 px nose-tip pull may introduce: none — the nose is far from the mouth and eye
+     * corners where the plain map folds, and the correction field is a convex combination (discrete
+     * maximum principle), so a 5 px shift spread over the nose cannot turn a triangle over.
+     */
+    static final int MAX_NEW_FLIPS = 0;
+    /** Convex-combination correction: no vertex moves more than the constraint's offset (plus round-off), pixels. */
+    static final double TOL_MAX_PRINCIPLE_PX = 1e-6;
+
+    static final int NOSE_TIP = HeadLandmarks.embedded().vertex("prn");
+
+    static double[] px(double[] uv, int v) { return new double[] {uv[2 * v] * SIZE, (1 - uv[2 * v + 1]) * SIZE}; }
+
+    static MappingSession session(Project p) { return new MappingSession(p, EmbeddedData.genericHead(), SIZE, SIZE); }
+
+    /** The default project plus a nose-tip correspondence OFFSET_PX off where the plain mapping puts it; returns its id. */
+    static int addNoseTip(Project p, double[] plainPx) {
+        double[] t = {plainPx[0] + 0.6 * OFFSET_PX, plainPx[1] - 0.8 * OFFSET_PX};
+        return p.correspondences().add(SurfacePoint.ofVertex(NOSE_TIP), new TexturePoint(t[0], t[1]), "prn").id();
+    }
+
+    @Test
+    void aNoseTipCorrespondenceLandsOnItsTexturePointAndTheRestFollowsSmoothly() {
+        MappingSession plain = session(Project.defaultProject());
+        double[] uv0 = plain.solve();
+        int flips0 = plain.faceQuality().flippedTriangles();
+        double[] before = px(uv0, NOSE_TIP);
+
+        Project p = Project.defaultProject();
+        int id = addNoseTip(p, before);
+        MappingSession s = session(p);
+        double[] uv = s.solve();
+        assertEquals(List.of(id), s.interiorConstraintIds());
+        assertTrue(s.ignoredCorrespondences().isEmpty(), "ignored " + s.ignoredCorrespondences());
+        int[] ids = s.controlIds();
+        assertEquals(id, ids[ids.length - 1], "the constraint is a control of the session");
+        assertEquals(NOSE_TIP, s.snapshot().featureVertices()[ids.length - 1]);
+
+        TexturePoint target = p.correspondences().byId(id).texture();
+        double[] after = px(uv, NOSE_TIP);
+        assertEquals(target.x(), after[0], TOL_EXACT_PX);
+        assertEquals(target.y(), after[1], TOL_EXACT_PX);
+        MappingQuality face = s.faceQuality();
+        assertTrue(face.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, face.summary());
+        assertTrue(face.flippedTriangles() <= flips0 + MAX_NEW_FLIPS, "flips " + flips0 + " → " + face.flippedTriangles());
+
+        // smooth: nothing moves more than the offset, the contours do not move, the neighbours follow
+        Mesh m = s.mesh();
+        double maxMove = 0;
+        for (int v = 0; v < m.vertexCount(); v++) maxMove = Math.max(maxMove, Math.hypot(uv[2 * v] - uv0[2 * v], uv[2 * v + 1] - uv0[2 * v + 1]) * SIZE);
+        assertTrue(maxMove <= OFFSET_PX + TOL_MAX_PRINCIPLE_PX, "max move " + maxMove);
+        for (MappingSnapshot.Contour c : s.snapshot().contours()) {
+            for (int v : c.vertices()) {
+                assertEquals(uv0[2 * v], uv[2 * v], TOL_REMAP, c.name() + " vertex " + v);
+                assertEquals(uv0[2 * v + 1], uv[2 * v + 1], TOL_REMAP, c.name() + " vertex " + v);
+            }
+        }
+        org.facefit.mesh.MeshTopology topo = org.facefit.mesh.MeshTopology.of(m);
+        for (int j = 0; j < topo.degree(NOSE_TIP); j++) {
+            int n = topo.neighbor(NOSE_TIP, j);
+            double move = Math.hypot(uv[2 * n] - uv0[2 * n], uv[2 * n + 1] - uv0[2 * n + 1]) * SIZE;
+            assertTrue(move > 0 && move < OFFSET_PX, "neighbour " + n + " moved " + move);
+        }
+    }
+
+    @Test
+    void movingTexturePointsStaysRankOneAndEqualsAFullSolve() {
+        double[] before = px(session(Project.defaultProject()).solve(), NOSE_TIP);
+        for (MappingSession.Variant variant : MappingSession.Variant.values()) {
+            Project p = Project.defaultProject();
+            int nose = addNoseTip(p, before);
+            MappingSession s = session(p).variant(variant);
+            s.solve();
+            int contourId = s.controlIds()[5];
+            TexturePoint tc = p.correspondences().byId(contourId).texture();
+            s.moveTexturePoint(contourId, tc.x() + 3, tc.y() + 2);
+            TexturePoint tn = p.correspondences().byId(nose).texture();
+            s.moveTexturePoint(nose, tn.x() - 2, tn.y() + 1);
+            double[] fast = s.uvs();
+            Project q = Project.defaultProject();
+            addNoseTip(q, before);
+            q.correspondences().moveTexturePoint(contourId, new TexturePoint(tc.x() + 3, tc.y() + 2));
+            q.correspondences().moveTexturePoint(nose, new TexturePoint(tn.x() - 2, tn.y() + 1));
+            double[] full = session(q).variant(variant).solve();
+            for (int i = 0; i < full.length; i++) assertEquals(full[i], fast[i], TOL_REMAP, variant + " uv " + i);
+            double[] at = px(fast, NOSE_TIP);
+            assertEquals(tn.x() - 2, at[0], TOL_EXACT_PX, variant.name());
+            assertEquals(tn.y() + 1, at[1], TOL_EXACT_PX, variant.name());
+        }
+    }
+
+    @Test
+    void aPointOnATriangleLandsExactlyAndPointsOutsideTheFaceAreIgnored() {
+        Mesh head = EmbeddedData.genericHead();
+        MappingSession plain = session(Project.defaultProject());
+        double[] uv0 = plain.solve();
+        // a triangle of the nose tip, at barycentric (0.2, 0.3, 0.5)
+        int tri = -1;
+        for (int t = 0; t < head.triangleCount() && tri < 0; t++) for (int c = 0; c < 3; c++) if (head.vertex(t, c) == NOSE_TIP) tri = t;
+        double[] b = {0.2, 0.3, 0.5};
+        double x = 0, y = 0;
+        for (int c = 0; c < 3; c++) { double[] q = px(uv0, head.vertex(tri, c)); x += b[c] * q[0]; y += b[c] * q[1]; }
+        Project p = Project.defaultProject();
+        int id = p.correspondences().add(SurfacePoint.onTriangle(tri, b[0], b[1], b[2]), new TexturePoint(x + 3, y - 4), null).id();
+        // the rightmost vertex of the head (an ear): outside the face region
+        int ear = 0;
+        for (int v = 1; v < head.vertexCount(); v++) if (head.x(v) > head.x(ear)) ear = v;
+        int out = p.correspondences().add(SurfacePoint.ofVertex(ear), new TexturePoint(500, 250), "ear").id();
+        MappingSession s = session(p);
+        double[] uv = s.solve();
+        assertEquals(List.of(id), s.interiorConstraintIds());
+        assertEquals(List.of(out), s.ignoredCorrespondences());
+        double ux = 0, uy = 0;
+        for (int c = 0; c < 3; c++) { double[] q = px(uv, head.vertex(tri, c)); ux += b[c] * q[0]; uy += b[c] * q[1]; }
+        assertEquals(x + 3, ux, TOL_EXACT_PX);
+        assertEquals(y - 4, uy, TOL_EXACT_PX);
+    }
+
+    @Test
+    void theConstraintHoldsThroughATemplateDrag() {
+        double[] before = px(session(Project.defaultProject()).solve(), NOSE_TIP);
+        Project p = Project.defaultProject();
+        int id = addNoseTip(p, before);
+        MappingSession s = session(p);
+        s.solve();
+        s.fitTemplates();
+        double[] par = s.templateParameters(MappingSession.MOUTH);
+        par[0] *= 1.05;
+        s.setTemplateParameters(MappingSession.MOUTH, par);
+        TexturePoint t = p.correspondences().byId(id).texture();
+        double[] at = px(s.uvs(), NOSE_TIP);
+        assertEquals(t.x(), at[0], TOL_EXACT_PX, "during the drag");
+        assertEquals(t.y(), at[1], TOL_EXACT_PX, "during the drag");
+        s.endDrag();
+        at = px(s.uvs(), NOSE_TIP);
+        assertEquals(t.x(), at[0], TOL_EXACT_PX, "after the drag");
+        assertEquals(t.y(), at[1], TOL_EXACT_PX, "after the drag");
+    }
+}
