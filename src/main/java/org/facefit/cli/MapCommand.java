@@ -2,6 +2,7 @@ package org.facefit.cli;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.InputStream;
@@ -20,6 +21,7 @@ import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
+import org.facefit.project.MappingOptions;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
 import org.facefit.project.TemplateSettings;
@@ -40,8 +42,8 @@ public final class MapCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit map [options] --out DIR
-                Maps the texture of a project onto its head (FaceFit paper §4.3: contours, mean-value
-                flattening, barycentric mapping; the rest of the head continuous) and again after the
+                Maps the texture of a project onto its head (FaceFit paper §4.3: contours, flattening
+                (mapping.parameterization), barycentric mapping; the rest of the head continuous) and again after the
                 curve templates (§4.4) were adjusted to the photo. Writes into DIR:
                   head.obj/.mtl, head-templates.obj/.mtl, texture.png   the textured heads
                   front.png side.png three-quarter.png                  renders without templates
@@ -58,6 +60,18 @@ public final class MapCommand implements Command {
                                      contours) instead of the barycentric mapping
                   --template LIST    override template parameters, comma-separated NAME.PARAM=VALUE,
                                      e.g. mouth.L=0.3,left-eye.w_upper=0.07 (mesh units)
+                  --parameterization NAME   override the project's mapping.parameterization: the
+                                     flattening weights, mean-value (Floater 2003; the default),
+                                     shape-preserving (Floater 1997, the paper's §4.3) or uniform (Tutte)
+                  --interpolate-contours true|false   override mapping.interpolateContours: true =
+                                     chain vertices between feature points placed on the texture
+                                     segment by arc length (§4.3); false = only the feature points
+                                     are constrained, chain vertices mapped like interior ones
+                Correspondences inside the face region on no contour (a nose tip, a chin point) are
+                interior point constraints: they land on their texture points and the UVs around follow.
+                Correspondences outside the region (ears, ...) are ignored and counted in metrics.json
+                (ignoredCorrespondences). metrics.json records the options ("mapping") and the
+                constraints ("interiorConstraints").
                 With templates: the mouth and eye templates are fitted to the mesh contours, then set to
                 the parameters read off the photo (each texture contour taken into its template's plane
                 and scaled by the eye distance; see MappingSession.textureTemplateParameters), then to
@@ -69,6 +83,7 @@ public final class MapCommand implements Command {
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("out").option("project").option("size").option("template")
+                .option("parameterization").option("interpolate-contours")
                 .flag("no-templates").flag("direct").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
         Path dir = Path.of(a.require("out"));
@@ -80,6 +95,7 @@ public final class MapCommand implements Command {
         } catch (IOException e) {
             throw new CliException(RenderCommand.describe(e), 2);
         }
+        project.setMapping(mappingOptions(project.mapping(), a));
         Mesh mesh = loadMesh(project);
         RgbImage texture = loadTexture(project);
         try {
@@ -104,7 +120,7 @@ public final class MapCommand implements Command {
         }
         metrics.put("regionTriangles", s.regionTriangleCount());
         metrics.put("controls", s.controlIds().length);
-        metrics.put("ignoredCorrespondences", s.ignoredCorrespondences().size());
+        putMappingOptions(metrics, s);
         boolean gl = true;
         try {
             Png.write(texture, dir.resolve("texture.png"));
@@ -149,6 +165,35 @@ public final class MapCommand implements Command {
         MappingQuality q = s.quality();
         out.println("mapped " + mesh.vertexCount() + " vertices into " + dir + ": " + q.summary());
         return 0;
+    }
+
+    /** The project's mapping options with --parameterization / --interpolate-contours applied. */
+    static MappingOptions mappingOptions(MappingOptions mo, Args a) throws CliException {
+        String param = a.get("parameterization", mo.parameterization());
+        if (!MappingOptions.PARAMETERIZATIONS.contains(param)) {
+            throw new CliException("--parameterization: unknown '" + param + "' (known: " + String.join(", ", MappingOptions.PARAMETERIZATIONS) + ")");
+        }
+        boolean interp = mo.interpolateContours();
+        if (a.has("interpolate-contours")) {
+            String v = a.get("interpolate-contours", "");
+            if (!v.equals("true") && !v.equals("false")) throw new CliException("--interpolate-contours: expected true or false, got '" + v + "'");
+            interp = v.equals("true");
+        }
+        return new MappingOptions(param, mo.region(), interp);
+    }
+
+    /** metrics.json: the mapping options in use, the interior constraints and the ignored correspondences. */
+    static void putMappingOptions(ObjectNode metrics, MappingSession s) {
+        ObjectNode m = metrics.putObject("mapping");
+        m.put("parameterization", s.weightKind().projectName());
+        m.put("interpolateContours", s.interpolatesContours());
+        m.put("region", s.project().mapping().region().name());
+        metrics.put("interiorConstraints", s.interiorConstraintIds().size());
+        ArrayNode in = metrics.putArray("interiorConstraintIds");
+        for (int id : s.interiorConstraintIds()) in.add(id);
+        metrics.put("ignoredCorrespondences", s.ignoredCorrespondences().size());
+        ArrayNode ig = metrics.putArray("ignoredCorrespondenceIds");
+        for (int id : s.ignoredCorrespondences()) ig.add(id);
     }
 
     private static int index(List<String> names, String template, String param) throws CliException {

@@ -29,7 +29,43 @@ class MapCommandTest {
     void helpListsEveryOption() {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         assertEquals(0, Main.run(new String[] {"map", "--help"}, new PrintStream(out), new PrintStream(new ByteArrayOutputStream())));
-        for (String opt : new String[] {"--out", "--project", "--size", "--no-templates", "--direct", "--template"}) assertTrue(out.toString().contains(opt), opt);
+        for (String opt : new String[] {"--out", "--project", "--size", "--no-templates", "--direct", "--template", "--parameterization", "--interpolate-contours"}) assertTrue(out.toString().contains(opt), opt);
+        for (String kind : org.facefit.project.MappingOptions.PARAMETERIZATIONS) assertTrue(out.toString().contains(kind), kind);
+        assertTrue(out.toString().contains("interior point constraints"));
+    }
+
+    @Test
+    void mappingOptionOverridesAndTheirErrors() throws CliException {
+        org.facefit.project.MappingOptions d = org.facefit.project.MappingOptions.defaults();
+        org.facefit.project.MappingOptions o = MapCommand.mappingOptions(d, new Args("map").option("parameterization").option("interpolate-contours")
+                .parse(java.util.List.of("--parameterization", "uniform", "--interpolate-contours", "false")));
+        assertEquals("uniform", o.parameterization());
+        assertEquals(false, o.interpolateContours());
+        assertEquals(d, MapCommand.mappingOptions(d, new Args("map").option("parameterization").option("interpolate-contours").parse(java.util.List.of())));
+        for (String[] bad : new String[][] {{"map", "--out", "/tmp/x", "--parameterization", "harmonic"}, {"map", "--out", "/tmp/x", "--interpolate-contours", "yes"}}) {
+            ByteArrayOutputStream err = new ByteArrayOutputStream();
+            int code = Main.run(bad, new PrintStream(new ByteArrayOutputStream()), new PrintStream(err));
+            assertTrue(code != 0);
+            assertEquals(1, err.toString().strip().lines().count(), err.toString());
+            assertTrue(err.toString().contains(bad[3]), err.toString());
+        }
+    }
+
+    @Test
+    void metricsRecordTheOptionsAndTheConstraints() {
+        org.facefit.project.Project p = org.facefit.project.Project.defaultProject();
+        p.setMapping(new org.facefit.project.MappingOptions("shape-preserving", p.mapping().region(), false));
+        int nose = p.correspondences().add(org.facefit.correspond.SurfacePoint.ofVertex(org.facefit.correspond.HeadLandmarks.embedded().vertex("prn")),
+                new org.facefit.correspond.TexturePoint(256, 250), "prn").id();
+        org.facefit.mapping.MappingSession s = new org.facefit.mapping.MappingSession(p, org.facefit.data.EmbeddedData.genericHead(), 512, 512);
+        s.solve();
+        com.fasterxml.jackson.databind.node.ObjectNode m = new com.fasterxml.jackson.databind.ObjectMapper().createObjectNode();
+        MapCommand.putMappingOptions(m, s);
+        assertEquals("shape-preserving", m.get("mapping").get("parameterization").asText());
+        assertEquals(false, m.get("mapping").get("interpolateContours").asBoolean());
+        assertEquals(1, m.get("interiorConstraints").asInt());
+        assertEquals(nose, m.get("interiorConstraintIds").get(0).asInt());
+        assertEquals(0, m.get("ignoredCorrespondences").asInt());
     }
 
     @Test
