@@ -43,4 +43,17 @@ class MapCommandGlTest {
             assertTrue(differ > MIN_HEAD_FRACTION * img.width() * img.height(), v + ": " + differ + " head pixels");
         }
     }
+
+    @Test
+    void mapOptionsReachMetrics(@TempDir Path dir) throws Exception {
+        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+        int code = Main.run(new String[] {"map", "--out", dir.toString(), "--size", "64x64", "--no-templates",
+                "--parameterization", "shape-preserving", "--interpolate-contours", "false"}, new PrintStream(out), new PrintStream(err));
+        assertEquals(0, code, err.toString());
+        JsonNode m = new ObjectMapper().readTree(dir.resolve("metrics.json").toFile());
+        assertEquals("shape-preserving", m.get("mapping").get("parameterization").asText());
+        assertEquals(false, m.get("mapping").get("interpolateContours").asBoolean());
+        assertEquals(0, m.get("interiorConstraints").asInt());
+        assertTrue(m.get("withoutTemplates").get("wholeHead").get("featureErrorMaxPx").asDouble() < MAX_FEATURE_ERROR_PX);
+    }
 }
