@@ -5,8 +5,15 @@ import java.util.Arrays;
 import java.util.List;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.mesh.Mesh;
+import org.ejml.data.DMatrixSparseCSC;
+import org.ejml.data.DMatrixSparseTriplet;
+import org.ejml.ops.DConvertMatrixStruct;
+import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.Ordering;
+import org.facefit.linalg.SparseSolver;
 import org.facefit.param.BarycentricMapper;
 import org.facefit.param.MeshRegion;
+import org.facefit.param.OneRingWeights;
 import org.facefit.param.Parameterizer;
 import org.facefit.param.WeightKind;
 
@@ -18,16 +25,20 @@ import org.facefit.param.WeightKind;
  * <p>The contour map {@code UV₀ = M·T} (FaceFit paper §4.3, {@link BarycentricMapper}) is kept and a
  * correction field added that vanishes on every contour vertex:
  * {@code UV = UV₀ + K·(T_int − S·UV₀)}, where {@code S·UV₀} is UV₀ at the constraint points
- * (barycentric in their triangles) and the columns of K are the solutions of the flattening's
- * convex-combination system ({@link Parameterizer}, the project's weights) on the face region with
- * value 0 on all contour vertices and a unit offset on the constraint's own vertices (the corners
- * of its triangle, or its vertex, that lie on no contour and belong to no earlier constraint),
- * then multiplied by {@code (S·K)⁻¹} so that every constraint point lands exactly on its texture
- * point even when constraints share a triangle. Still linear in the texture points, so moving one
+ * (barycentric in their triangles) and the columns of K are smooth bumps that vanish on the
+ * contours: with {@code L = I − Λ} the flattening's normalised convex-combination operator (the
+ * project's weights, {@link OneRingWeights}) on the free face vertices, {@code L·w = e_c},
+ * {@code L·u = w} — a discrete biharmonic function (Navier conditions u = 0, Lu = 0 on the
+ * contours) with a point load on the constraint's own vertices (the corners of its triangle, or its
+ * vertex, that lie on no contour and belong to no earlier constraint). The columns are then
+ * multiplied by {@code (S·K)⁻¹}, so every constraint point lands exactly on its texture point even
+ * when constraints share a triangle. (A harmonic column, value 1 pinned at the vertex, is
+ * log-singular there: its one-ring followed by far less than the vertex and a 10 px pull folded it;
+ * the biharmonic bump is C¹ at the load.) Still linear in the texture points, so moving one
  * is a rank-one update ({@link #contourControlMoved}, {@link #targetMoved}).
  *
- * <p>Calling order: {@link #select} → {@link #precompute} (one factorization, one back-substitution
- * per two constraints) → {@link #apply} after every full map; the incremental updates after it.
+ * <p>Calling order: {@link #select} → {@link #precompute} (one LU factorization, two
+ * back-substitutions per two constraints) → {@link #apply} after every full map; the incremental updates after it.
  */
 final class InteriorConstraints {
     /** Barycentric coordinates below this do not make a corner a constrained vertex. */
@@ -100,29 +111,44 @@ final class InteriorConstraints {
                                           WeightKind weights, Parameterizer.OrderingKind ordering) {
         int nv = region.meshVertexCount();
         boolean[] fixed = new boolean[nv];
-        List<Integer> cs = new ArrayList<>();
-        for (int[] l : contourLoops) for (int v : l) if (!fixed[v]) { fixed[v] = true; cs.add(v); }
-        int[] slotOf = new int[nv];
-        Arrays.fill(slotOf, -1);
-        for (Point p : points) for (int v : p.own()) { fixed[v] = true; slotOf[v] = cs.size(); cs.add(v); }
-        int[] constrained = cs.stream().mapToInt(Integer::intValue).toArray();
-        Parameterizer par = new Parameterizer(ordering).weights(weights);
-        par.precompute(positions, region, constrained);
+        for (int[] l : contourLoops) for (int v : l) fixed[v] = true;
         int[] rows = region.vertices();
+        int[] unknownOf = new int[nv];
+        Arrays.fill(unknownOf, -1);
+        int nu = 0;
+        int[] unknown = new int[rows.length];
+        for (int v : rows) if (!fixed[v]) { unknownOf[v] = nu; unknown[nu++] = v; }
+        unknown = Arrays.copyOf(unknown, nu);
+        // L = I − Λ on the free vertices (normalised convex weights, contour neighbours are 0)
+        OneRingWeights w = weights.create(positions, region.triangles(), nv, unknown);
+        DMatrixSparseTriplet t = new DMatrixSparseTriplet(nu, nu, nu * 8);
+        for (int r = 0; r < nu; r++) {
+            t.addItem(r, r, 1);
+            for (int q = w.rowStart(r); q < w.rowStart(r + 1); q++) {
+                int c = unknownOf[w.neighbor(q)];
+                if (c >= 0) t.addItem(r, c, -w.lambda(r, q));
+            }
+        }
+        DMatrixSparseCSC l = DConvertMatrixStruct.convert(t, (DMatrixSparseCSC) null);
+        SparseSolver solver = new SparseSolver();
+        solver.precompute(l, ordering == Parameterizer.OrderingKind.NATURAL ? Ordering.NATURAL : new MinimumDegree(), SparseSolver.Kind.GENERAL);
         int n = points.size();
         double[][] k = new double[n][];
-        double[] rhs = new double[2 * constrained.length];
-        double[] uv = new double[2 * nv];
+        double[][] src = new double[2][nu], mid = new double[2][nu], sol = new double[2][nu];
         for (int c = 0; c < n; c += 2) {
-            Arrays.fill(rhs, 0);
-            for (int d = 0; d < 2 && c + d < n; d++) {
-                Point p = points.get(c + d);
-                for (int v : p.own()) rhs[2 * slotOf[v] + d] = 1;
+            for (int d = 0; d < 2; d++) {
+                Arrays.fill(src[d], 0);
+                if (c + d < n) for (int v : points.get(c + d).own()) src[d][unknownOf[v]] = 1;
             }
-            par.solve(rhs, uv);
+            // biharmonic bump: L u = w, L w = point load (u = 0 and Lu = 0 on the contours)
+            solver.solve(src, mid);
+            solver.solve(mid, sol);
             for (int d = 0; d < 2 && c + d < n; d++) {
                 double[] col = new double[rows.length];
-                for (int r = 0; r < rows.length; r++) col[r] = uv[2 * rows[r] + d];
+                for (int r = 0; r < rows.length; r++) {
+                    int u = unknownOf[rows[r]];
+                    col[r] = u < 0 ? 0 : sol[d][u];
+                }
                 k[c + d] = col;
             }
         }

@@ -25,13 +25,23 @@ class InteriorConstraintsTest {
     /** How far the nose-tip texture point is moved off the plain mapping (the brief's 5 px). */
     static final double OFFSET_PX = 5;
     /**
-     * New face flips a 5 px nose-tip pull may introduce: none — the nose is far from the mouth and eye
-     * corners where the plain map folds, and the correction field is a convex combination (discrete
-     * maximum principle), so a 5 px shift spread over the nose cannot turn a triangle over.
+     * New face flips a 5 px nose-tip pull may introduce: none — the correction is a smooth
+     * (biharmonic) bump over the whole face, its gradient is about offset / face radius ≈ 5/100,
+     * far too small to turn a triangle over.
      */
     static final int MAX_NEW_FLIPS = 0;
-    /** Convex-combination correction: no vertex moves more than the constraint's offset (plus round-off), pixels. */
-    static final double TOL_MAX_PRINCIPLE_PX = 1e-6;
+    /**
+     * The bump peaks at the constraint: no vertex moves more than this multiple of the offset. A
+     * biharmonic function obeys no maximum principle, so the peak may sit a little off the
+     * constraint vertex; 1.25 is a loose bound on that.
+     */
+    static final double MAX_MOVE_FACTOR = 1.25;
+    /**
+     * Smooth at the constraint (C¹, no spike): each neighbour of the nose tip moves by at least this
+     * fraction of the tip's own displacement (a harmonic field, log-singular at a point, moved the
+     * one-ring by far less and folded it at 10 px).
+     */
+    static final double MIN_RING_FOLLOW = 0.8;
 
     static final int NOSE_TIP = HeadLandmarks.embedded().vertex("prn");
 
@@ -68,13 +78,15 @@ class InteriorConstraintsTest {
         assertEquals(target.y(), after[1], TOL_EXACT_PX);
         MappingQuality face = s.faceQuality();
         assertTrue(face.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, face.summary());
+        System.out.println("interior constraint: face flips " + flips0 + " -> " + face.flippedTriangles());
         assertTrue(face.flippedTriangles() <= flips0 + MAX_NEW_FLIPS, "flips " + flips0 + " → " + face.flippedTriangles());
 
         // smooth: nothing moves more than the offset, the contours do not move, the neighbours follow
         Mesh m = s.mesh();
         double maxMove = 0;
         for (int v = 0; v < m.vertexCount(); v++) maxMove = Math.max(maxMove, Math.hypot(uv[2 * v] - uv0[2 * v], uv[2 * v + 1] - uv0[2 * v + 1]) * SIZE);
-        assertTrue(maxMove <= OFFSET_PX + TOL_MAX_PRINCIPLE_PX, "max move " + maxMove);
+        System.out.println("interior constraint: max move " + maxMove + " px");
+        assertTrue(maxMove <= MAX_MOVE_FACTOR * OFFSET_PX, "max move " + maxMove);
         for (MappingSnapshot.Contour c : s.snapshot().contours()) {
             for (int v : c.vertices()) {
                 assertEquals(uv0[2 * v], uv[2 * v], TOL_REMAP, c.name() + " vertex " + v);
@@ -85,7 +97,7 @@ class InteriorConstraintsTest {
         for (int j = 0; j < topo.degree(NOSE_TIP); j++) {
             int n = topo.neighbor(NOSE_TIP, j);
             double move = Math.hypot(uv[2 * n] - uv0[2 * n], uv[2 * n + 1] - uv0[2 * n + 1]) * SIZE;
-            assertTrue(move > 0 && move < OFFSET_PX, "neighbour " + n + " moved " + move);
+            assertTrue(move >= MIN_RING_FOLLOW * OFFSET_PX && move <= MAX_MOVE_FACTOR * OFFSET_PX, "neighbour " + n + " moved " + move);
         }
     }
 
