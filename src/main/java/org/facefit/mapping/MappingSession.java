@@ -70,8 +70,12 @@ import org.joml.Vector3d;
  * </ol>
  *
  * <p>Conventions: texture points in pixels (x right, y down, as in the project file); UVs in OBJ
- * convention {@code u = x/width, v = 1 − y/height}. Correspondences that are on no closed contour of
- * the region do not drive the mapping (reported in {@link #ignoredCorrespondences()}). Not thread-safe.
+ * convention {@code u = x/width, v = 1 − y/height}. The project's {@code mapping.parameterization}
+ * chooses the flattening weights ({@link WeightKind}), {@code mapping.interpolateContours} whether
+ * contour chain vertices are interpolated on the texture. Correspondences inside the region on no
+ * contour bounding it are interior point constraints ({@link InteriorConstraints},
+ * {@link #interiorConstraintIds()}); those outside it do not drive the mapping (reported in
+ * {@link #ignoredCorrespondences()}). Not thread-safe.
  */
 public final class MappingSession {
     /** Barycentric (the paper's) or direct mapping. */
@@ -530,6 +534,19 @@ public final class MappingSession {
         List<Integer> ids = new ArrayList<>(fc.ids());
         ids.add(indexInContour, c.id());
         project.setContour(fc.withIds(ids));
+        ready = false;
+        solve();
+        return c.id();
+    }
+
+    /**
+     * Adds a correspondence on no contour and re-maps: inside the face region it becomes an interior
+     * point constraint, outside it is ignored ({@link #ignoredCorrespondences()}).
+     *
+     * @return the new correspondence's id
+     */
+    public int addInteriorCorrespondence(SurfacePoint meshPoint, TexturePoint texturePoint, String name) {
+        Correspondence c = project.correspondences().add(meshPoint, texturePoint, name);
         ready = false;
         solve();
         return c.id();

@@ -155,6 +155,24 @@ class InteriorConstraintsTest {
     }
 
     @Test
+    void addingAndRemovingAnInteriorCorrespondenceThroughTheSession() {
+        MappingSession s = session(Project.defaultProject());
+        double[] before = px(s.solve(), NOSE_TIP);
+        int controls = s.controlIds().length;
+        int id = s.addInteriorCorrespondence(SurfacePoint.ofVertex(NOSE_TIP), new TexturePoint(before[0] + 2, before[1] + 2), "prn");
+        assertEquals(List.of(id), s.interiorConstraintIds());
+        assertEquals(controls + 1, s.controlIds().length);
+        double[] at = px(s.uvs(), NOSE_TIP);
+        assertEquals(before[0] + 2, at[0], TOL_EXACT_PX);
+        assertEquals(before[1] + 2, at[1], TOL_EXACT_PX);
+        s.removeCorrespondence(id);
+        assertTrue(s.interiorConstraintIds().isEmpty());
+        at = px(s.uvs(), NOSE_TIP);
+        assertEquals(before[0], at[0], TOL_EXACT_PX);
+        assertEquals(before[1], at[1], TOL_EXACT_PX);
+    }
+
+    @Test
     void theConstraintHoldsThroughATemplateDrag() {
         double[] before = px(session(Project.defaultProject()).solve(), NOSE_TIP);
         Project p = Project.defaultProject();
@@ -165,6 +183,7 @@ class InteriorConstraintsTest {
         double[] par = s.templateParameters(MappingSession.MOUTH);
         par[0] *= 1.05;
         s.setTemplateParameters(MappingSession.MOUTH, par);
+        assertTrue(s.lastDragWindowUnknowns() > 0, "the windowed drag path (rows remapped, correction re-applied)");
         TexturePoint t = p.correspondences().byId(id).texture();
         double[] at = px(s.uvs(), NOSE_TIP);
         assertEquals(t.x(), at[0], TOL_EXACT_PX, "during the drag");
