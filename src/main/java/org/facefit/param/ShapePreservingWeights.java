@@ -22,10 +22,10 @@ import java.util.Arrays;
  * A vertex whose triangles do not close around it (a boundary vertex, a non-manifold one) gets the
  * {@link MeanValueWeights mean value weights} instead (Floater 1997 defines the weights for interior
  * vertices only; the flattening constrains the boundary anyway).
+ *
+ * <p>Rows may be recomputed from several threads at once (no shared scratch).
  */
 public final class ShapePreservingWeights extends OneRingWeights {
-    private int[] ring = new int[16], next = new int[16], from = new int[16];
-    private double[] qx = new double[16], qy = new double[16];
 
     public ShapePreservingWeights(double[] positions, int[] triangles, int vertexCount, int[] rows) {
         super(triangles, vertexCount, rows);
@@ -40,13 +40,14 @@ public final class ShapePreservingWeights extends OneRingWeights {
         Arrays.fill(weight, s, e, 0.0);
         int d = e - s;
         int nt = cornerStart(r + 1) - cornerStart(r);
-        if (d != nt || d < 3 || !orderedRing(r, s, e, d)) {
+        int[] ring = new int[d], from = new int[d];
+        if (d != nt || d < 3 || !orderedRing(r, s, e, d, ring, from)) {
             addMeanValueRow(p, r, s, e);
             return;
         }
         int i = rowVertex(r);
         double xi = p[3 * i], yi = p[3 * i + 1], zi = p[3 * i + 2];
-        if (qx.length < d) { qx = new double[2 * d]; qy = new double[2 * d]; }
+        double[] qx = new double[d], qy = new double[d];
         // 3D angles θ_k between consecutive neighbours and lengths
         double total = 0;
         for (int k = 0; k < d; k++) {
@@ -97,9 +98,9 @@ public final class ShapePreservingWeights extends OneRingWeights {
      * Orders row r's neighbours around its vertex (each triangle (i, j, k) gives j → k): true and
      * {@code ring[0 … d)} with their entries {@code from[]} when they form one closed cycle.
      */
-    private boolean orderedRing(int r, int s, int e, int d) {
-        if (ring.length < d) { ring = new int[2 * d]; next = new int[2 * d]; from = new int[2 * d]; }
-        Arrays.fill(next, 0, d, -1);
+    private boolean orderedRing(int r, int s, int e, int d, int[] ring, int[] from) {
+        int[] next = new int[d];
+        Arrays.fill(next, -1);
         for (int q = cornerStart(r); q < cornerStart(r + 1); q++) {
             int corner = corner(q), t = corner / 3, c = corner % 3;
             int j = slot(s, e, triangles[3 * t + (c + 1) % 3]) - s, k = slot(s, e, triangles[3 * t + (c + 2) % 3]) - s;
