@@ -509,7 +509,8 @@ public final class MappingSession {
         if (mapper == null || !solved) mapFace();
         // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
         // head only on the border's UVs: re-extend only when a border point moved
-        if (rest != null && (onBorder || !wasSolved)) rest.solve(uv);
+        // (without contour interpolation the border's chain vertices depend on every control)
+        if (rest != null && (onBorder || !wasSolved || !interpolateContours)) rest.solve(uv);
         writeMeshUVs();
         solved = true;
         time(Stage.TEXTURE_REMAP, t0, System.nanoTime());
@@ -1028,7 +1029,17 @@ public final class MappingSession {
             mapExact = true;
             remap(Stage.REMAP);
         }
+        if (interior != null) {
+            // the interior constraints' bumps for the deformed mesh (equal to a fresh session's)
+            interior = InteriorConstraints.precompute(mesh.positions(), region, contourLoops, interiorPoints, weightKind, ordering);
+            remap(Stage.REMAP);
+        }
         dragging = false;
+        if (!interpolateContours && rest != null && deformInsideFace) {
+            // the border's chain vertices moved with M: re-extend the rest of the head once
+            rest.solve(uv);
+            writeMeshUVs();
+        }
         time(Stage.END_DRAG, t0, System.nanoTime());
         fire(Stage.END_DRAG);
     }

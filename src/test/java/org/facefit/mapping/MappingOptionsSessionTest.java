@@ -106,9 +106,15 @@ class MappingOptionsSessionTest {
 
     @Test
     void withoutInterpolationATexturePointMoveStaysARankOneUpdate() {
+        int border = Project.defaultProject().contour(org.facefit.correspond.FeatureContour.Name.FACE_BORDER).orElseThrow().size();
+        for (int index : new int[] {3, border + 3}) moveEqualsFullSolve(index);
+    }
+
+    /** Control {@code index} (a border or a mouth point) moved: equal to a full solve, the rest of the head included. */
+    private static void moveEqualsFullSolve(int index) {
         MappingSession s = session("shape-preserving", false);
         s.solve();
-        int id = s.controlIds()[3];
+        int id = s.controlIds()[index];
         var tp = s.project().correspondences().byId(id).texture();
         s.moveTexturePoint(id, tp.x() + 4, tp.y() - 3);
         double[] fast = s.uvs();
@@ -116,5 +122,27 @@ class MappingOptionsSessionTest {
         full.project().correspondences().moveTexturePoint(id, new org.facefit.correspond.TexturePoint(tp.x() + 4, tp.y() - 3));
         double[] ref = full.solve();
         for (int i = 0; i < ref.length; i++) assertEquals(ref[i], fast[i], MappingSessionTest.TOL_REMAP, "uv " + i);
+    }
+
+    /** Drag and endDrag under the non-default options and an interior constraint end equal to a fresh session on the deformed mesh. */
+    @Test
+    void everyOptionEndsADragExact() {
+        for (WeightKind kind : new WeightKind[] {WeightKind.SHAPE_PRESERVING, WeightKind.UNIFORM}) {
+            MappingSession s = session(kind.projectName(), false);
+            int nose = org.facefit.correspond.HeadLandmarks.embedded().vertex("prn");
+            s.project().correspondences().add(org.facefit.correspond.SurfacePoint.ofVertex(nose), new org.facefit.correspond.TexturePoint(226, 120), "prn");
+            s.solve();
+            s.fitTemplates();
+            double[] q = s.templateParameters(MappingSession.MOUTH);
+            q[0] *= 1.05;
+            s.setTemplateParameters(MappingSession.MOUTH, q);
+            s.endDrag();
+            double[] exact = s.uvs();
+            Project p = Project.defaultProject();
+            p.setMapping(s.project().mapping());
+            p.correspondences().add(org.facefit.correspond.SurfacePoint.ofVertex(nose), new org.facefit.correspond.TexturePoint(226, 120), "prn");
+            double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).solve();
+            for (int i = 0; i < exact.length; i++) assertEquals(fresh[i], exact[i], MappingSessionTest.TOL_REVERT_UV, kind + ": uv " + i);
+        }
     }
 }
