@@ -592,6 +592,16 @@ public final class MappingSession {
     }
 
     /**
+     * Mesh vertices the interior constraints pin (their own vertices: the vertex of a vertex point,
+     * the corners off any contour of a triangle point), sorted; a fold-free post-process must keep
+     * them, as it keeps the contour controls.
+     */
+    public int[] interiorConstraintVertices() {
+        if (!ready) precompute();
+        return interiorPoints.stream().flatMapToInt(p -> Arrays.stream(p.own())).sorted().distinct().toArray();
+    }
+
+    /**
      * Ids of correspondences that do not drive the mapping: outside the region (ears, …) or on a
      * contour bounding it without being one of its feature points.
      */

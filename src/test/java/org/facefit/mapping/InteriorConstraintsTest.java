@@ -148,6 +148,9 @@ class InteriorConstraintsTest {
         double[] uv = s.solve();
         assertEquals(List.of(id), s.interiorConstraintIds());
         assertEquals(List.of(out), s.ignoredCorrespondences());
+        int[] pinned = s.interiorConstraintVertices();
+        assertEquals(3, pinned.length, "the nose-tip triangle's corners (none on a contour)");
+        for (int c = 0; c < 3; c++) assertTrue(java.util.Arrays.binarySearch(pinned, head.vertex(tri, c)) >= 0);
         double ux = 0, uy = 0;
         for (int c = 0; c < 3; c++) { double[] q = px(uv, head.vertex(tri, c)); ux += b[c] * q[0]; uy += b[c] * q[1]; }
         assertEquals(x + 3, ux, TOL_EXACT_PX);
