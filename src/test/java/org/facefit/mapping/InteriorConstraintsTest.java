@@ -102,6 +102,30 @@ class InteriorConstraintsTest {
     }
 
     @Test
+    void noseTipAndChinTogetherBothLandWithoutNewFlips() {
+        MappingSession plain = session(Project.defaultProject());
+        double[] uv0 = plain.solve();
+        int flips0 = plain.faceQuality().flippedTriangles();
+        int chin = HeadLandmarks.embedded().vertex("pg");
+        Project p = Project.defaultProject();
+        int nose = addNoseTip(p, px(uv0, NOSE_TIP));
+        double[] c0 = px(uv0, chin);
+        int chinId = p.correspondences().add(SurfacePoint.ofVertex(chin), new TexturePoint(c0[0] - 0.8 * OFFSET_PX, c0[1] + 0.6 * OFFSET_PX), "pg").id();
+        MappingSession s = session(p);
+        double[] uv = s.solve();
+        assertEquals(List.of(nose, chinId), s.interiorConstraintIds());
+        for (int id : new int[] {nose, chinId}) {
+            TexturePoint t = p.correspondences().byId(id).texture();
+            double[] at = px(uv, p.correspondences().byId(id).mesh().vertex());
+            assertEquals(t.x(), at[0], TOL_EXACT_PX, "correspondence " + id);
+            assertEquals(t.y(), at[1], TOL_EXACT_PX, "correspondence " + id);
+        }
+        MappingQuality face = s.faceQuality();
+        assertTrue(face.featureErrorMaxPx() < MAX_FEATURE_ERROR_PX, face.summary());
+        assertTrue(face.flippedTriangles() <= flips0 + MAX_NEW_FLIPS, "flips " + flips0 + " → " + face.flippedTriangles());
+    }
+
+    @Test
     void movingTexturePointsStaysRankOneAndEqualsAFullSolve() {
         double[] before = px(session(Project.defaultProject()).solve(), NOSE_TIP);
         for (MappingSession.Variant variant : MappingSession.Variant.values()) {
