@@ -14,9 +14,10 @@ public enum Stage {
                     + "The texture points of the path vertices between two features are interpolated by 3D arc length (§4.3).",
             "t(s) = t<sub>a</sub> + (s &minus; s<sub>a</sub>) / (s<sub>b</sub> &minus; s<sub>a</sub>) &middot; (t<sub>b</sub> &minus; t<sub>a</sub>)"),
     FLATTENED("Flattened region",
-            "The face inside the border contour is flattened (Floater's shape-preserving parameterization, §4.3): "
+            "The face inside the border contour is flattened (§4.3; the paper uses Floater's shape-preserving weights, "
+                    + "FaceFit by default his mean value weights, Floater 2003 — the project's mapping.parameterization): "
                     + "the border goes onto a convex curve (a circle) by chord length; every interior vertex is the "
-                    + "mean-value combination of its neighbours, a sparse linear system.",
+                    + "weighted combination of its neighbours, a sparse linear system.",
             "u<sub>i</sub> = &Sigma;<sub>j&isin;N(i)</sub> &lambda;<sub>ij</sub> u<sub>j</sub> (interior i), &nbsp; u<sub>b</sub> on the circle (border b)"),
     WEIGHTS("Mean-value weights",
             "Weights of the chosen vertex (click a vertex in the flattened view): the angles &alpha;<sub>j</sub> at v<sub>i</sub> "
