@@ -30,6 +30,7 @@ import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
 import org.facefit.param.RestOfHead;
+import org.facefit.param.WeightKind;
 import org.facefit.param.untangle.Untangler;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
@@ -75,8 +76,12 @@ import org.joml.Vector3d;
  * </ol>
  *
  * <p>Conventions: texture points in pixels (x right, y down, as in the project file); UVs in OBJ
- * convention {@code u = x/width, v = 1 − y/height}. Correspondences that are on no closed contour of
- * the region do not drive the mapping (reported in {@link #ignoredCorrespondences()}). Not thread-safe.
+ * convention {@code u = x/width, v = 1 − y/height}. The project's {@code mapping.parameterization}
+ * chooses the flattening weights ({@link WeightKind}), {@code mapping.interpolateContours} whether
+ * contour chain vertices are interpolated on the texture. Correspondences inside the region on no
+ * contour bounding it are interior point constraints ({@link InteriorConstraints},
+ * {@link #interiorConstraintIds()}); those outside it do not drive the mapping (reported in
+ * {@link #ignoredCorrespondences()}). Not thread-safe.
  */
 public final class MappingSession {
     /** Barycentric (the paper's) or direct mapping. */
@@ -115,7 +120,13 @@ public final class MappingSession {
     private final List<Integer> ignored = new ArrayList<>();
     private MeshRegion region;
     private int[] outer;
-    private List<int[]> polygons;
+    private List<int[]> polygons;      // the loops the linear map interpolates (coarse when !interpolateContours)
+    private List<int[]> contourLoops;  // the full mesh contour loops
+    private int contourControlCount;   // controls [0, n) are on contours, [n, #controls) interior constraints
+    private List<InteriorConstraints.Point> interiorPoints = List.of();
+    private InteriorConstraints interior;  // null without interior constraints
+    private WeightKind weightKind = WeightKind.MEAN_VALUE;
+    private boolean interpolateContours = true;
     private Parameterizer flattener;
     private double[] flatUV;
     private double[] circle;
@@ -270,6 +281,9 @@ public final class MappingSession {
             controlsOnLoops.add(cd.path.featureIndices());
             ids.addAll(cd.contour.ids());
         }
+        contourControlCount = ids.size();
+        interiorPoints = interiorCandidates(ids, polygons);
+        for (InteriorConstraints.Point ip : interiorPoints) ids.add(ip.id());
         controlIds = ids.stream().mapToInt(Integer::intValue).toArray();
         controlVertex = new int[controlIds.length];
         for (int k = 0; k < controlIds.length; k++) controlVertex[k] = project.correspondences().byId(controlIds[k]).mesh().nearestVertex(mesh);
@@ -277,8 +291,16 @@ public final class MappingSession {
         long t2 = System.nanoTime();
         time(Stage.REGION, t1, t2);
 
-        flattener = new Parameterizer(ordering);
+        weightKind = WeightKind.ofProjectName(project.mapping().parameterization());
+        interpolateContours = project.mapping().interpolateContours();
+        flattener = new Parameterizer(ordering).weights(weightKind);
         flattener.precompute(mesh.positions(), flatteningRegion(), outer);
+        contourLoops = polygons;
+        if (!interpolateContours) {
+            // only the feature points are constrained: the mapper sees the coarse feature polygons
+            polygons = ContourInterpolation.featurePolygons(polygons, controlsOnLoops);
+            controlsOnLoops = ContourInterpolation.everyVertex(polygons);
+        }
         controls = new double[2 * controlIds.length];
         readControls();
         circle = borderPositions();
@@ -291,7 +313,9 @@ public final class MappingSession {
         mapper = null;
         direct = null;
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
-        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering);
+        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering, weightKind);
+        interior = interiorPoints.isEmpty() ? null
+                : InteriorConstraints.precompute(mesh.positions(), region, contourLoops, interiorPoints, weightKind, ordering);
         rowFlat = flatUV.clone();
         mapExact = true;
         long t4 = System.nanoTime();
@@ -419,14 +443,38 @@ public final class MappingSession {
 
     private void remap(Stage stage) {
         long t0 = System.nanoTime();
-        if (mapper != null) mapper.map(controls, uv);
-        else direct.map(controls, uv);
+        mapFace();
         long t1 = System.nanoTime();
         time(stage, t0, t1);
         if (rest != null && !(stage == Stage.REMAP && deformInsideFace && dragging)) rest.solve(uv);
         time(Stage.EXTEND, t1, System.nanoTime());
         writeMeshUVs();
         solved = true;
+    }
+
+    /** The face UVs from all controls: UV₀ = M·T of the contour controls, plus the interior constraints' correction. */
+    private void mapFace() {
+        double[] contourControls = interior == null ? controls : Arrays.copyOf(controls, 2 * contourControlCount);
+        if (mapper != null) mapper.map(contourControls, uv);
+        else direct.map(contourControls, uv);
+        if (interior != null) interior.apply(controls, contourControlCount, uv);
+    }
+
+    /**
+     * Correspondences that are no contour control: those inside the region (on no contour) become
+     * interior constraints ({@link InteriorConstraints}), the others are reported as ignored.
+     */
+    private List<InteriorConstraints.Point> interiorCandidates(List<Integer> contourIds, List<int[]> loops) {
+        boolean[] onContour = new boolean[mesh.vertexCount()];
+        for (int[] l : loops) for (int v : l) onContour[v] = true;
+        List<Integer> cand = new ArrayList<>();
+        List<SurfacePoint> pts = new ArrayList<>();
+        for (Correspondence c : project.correspondences().all()) {
+            if (contourIds.contains(c.id())) continue;
+            cand.add(c.id());
+            pts.add(c.mesh());
+        }
+        return InteriorConstraints.select(mesh, region, onContour, cand.stream().mapToInt(Integer::intValue).toArray(), pts);
     }
 
     private void writeMeshUVs() {
@@ -500,7 +548,15 @@ public final class MappingSession {
         for (int k = 0; k < controlIds.length; k++) {
             if (controlIds[k] != id) continue;
             double u = x / width, v = 1 - y / height;
-            if (mapper != null && solved) mapper.moveControl(k, u, v, uv);
+            if (mapper != null && solved) {
+                // rank-one: M[:,k]·Δ for a contour control (and its effect on the interior correction), K[:,c]·Δ for an interior one
+                if (k < contourControlCount) {
+                    mapper.moveControl(k, u, v, uv);
+                    if (interior != null) interior.contourControlMoved(mapper, k, u - controls[2 * k], v - controls[2 * k + 1], uv);
+                } else {
+                    interior.targetMoved(k - contourControlCount, u - controls[2 * k], v - controls[2 * k + 1], uv);
+                }
+            }
             controls[2 * k] = u;
             controls[2 * k + 1] = v;
             any = true;
@@ -510,13 +566,11 @@ public final class MappingSession {
         int borderControls = contours.get(0).contour.ids().size();
         for (int k = 0; k < borderControls; k++) onBorder |= controlIds[k] == id;
         boolean wasSolved = solved;
-        if (mapper == null || !solved) {
-            if (mapper != null) mapper.map(controls, uv);
-            else direct.map(controls, uv);
-        }
+        if (mapper == null || !solved) mapFace();
         // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
         // head only on the border's UVs: re-extend only when a border point moved
-        if (rest != null && (onBorder || !wasSolved)) rest.solve(uv);
+        // (without contour interpolation the border's chain vertices depend on every control)
+        if (rest != null && (onBorder || !wasSolved || !interpolateContours)) rest.solve(uv);
         if (before != null) untangle.preview(before, uv);
         else untangle.invalidate();
         writeMeshUVs();
@@ -549,6 +603,19 @@ public final class MappingSession {
         return c.id();
     }
 
+    /**
+     * Adds a correspondence on no contour and re-maps: inside the face region it becomes an interior
+     * point constraint, outside it is ignored ({@link #ignoredCorrespondences()}).
+     *
+     * @return the new correspondence's id
+     */
+    public int addInteriorCorrespondence(SurfacePoint meshPoint, TexturePoint texturePoint, String name) {
+        Correspondence c = project.correspondences().add(meshPoint, texturePoint, name);
+        ready = false;
+        solve();
+        return c.id();
+    }
+
     /** Removes a correspondence (and its place in any contour) and re-maps. */
     public void removeCorrespondence(int id) {
         for (FeatureContour fc : project.contours()) {
@@ -563,7 +630,43 @@ public final class MappingSession {
         solve();
     }
 
-    /** Ids of correspondences that do not drive the mapping (on no closed contour bounding the region). */
+    /** The flattening weights in use ({@code mapping.parameterization} of the project, read at precompute). */
+    public WeightKind weightKind() {
+        if (!ready) precompute();
+        return weightKind;
+    }
+
+    /** Whether chain vertices between feature points are interpolated on the texture ({@code mapping.interpolateContours}). */
+    public boolean interpolatesContours() {
+        if (!ready) precompute();
+        return interpolateContours;
+    }
+
+    /**
+     * Correspondence ids of the interior point constraints (in the region, on no contour bounding
+     * it): controls {@code [contour controls, #controls)} of {@link #controlIds()}, in that order.
+     */
+    public List<Integer> interiorConstraintIds() {
+        if (!ready) precompute();
+        List<Integer> out = new ArrayList<>();
+        for (InteriorConstraints.Point p : interiorPoints) out.add(p.id());
+        return out;
+    }
+
+    /**
+     * Mesh vertices the interior constraints pin (their own vertices: the vertex of a vertex point,
+     * the corners off any contour of a triangle point), sorted; a fold-free post-process must keep
+     * them, as it keeps the contour controls.
+     */
+    public int[] interiorConstraintVertices() {
+        if (!ready) precompute();
+        return interiorPoints.stream().flatMapToInt(p -> Arrays.stream(p.own())).sorted().distinct().toArray();
+    }
+
+    /**
+     * Ids of correspondences that do not drive the mapping: outside the region (ears, …) or on a
+     * contour bounding it without being one of its feature points.
+     */
     public List<Integer> ignoredCorrespondences() {
         if (!ready) precompute();
         return List.copyOf(ignored);
@@ -867,6 +970,7 @@ public final class MappingSession {
         time(Stage.REFLATTEN, t1, t2);
         // only the recomputed rows' UVs change; the face border and the rest of the head stay put
         mapper.mapRows(rows, uv);
+        if (interior != null) interior.rowsRemapped(rows, controls, contourControlCount, uv);
         writeMeshUVs();
         solved = true;
         long t3 = System.nanoTime();
@@ -938,7 +1042,7 @@ public final class MappingSession {
         long ts = System.nanoTime();
         time(Stage.FLAT_SOLVE, t1, ts);
         if (variant == Variant.BARYCENTRIC) updateMapRows();
-        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering);
+        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering, weightKind);
         if (rest != null && !deformInsideFace) rest.updateGeometry(p);
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
@@ -973,6 +1077,7 @@ public final class MappingSession {
     }
 
     private List<int[]> featureIndexLists() {
+        if (!interpolateContours) return ContourInterpolation.everyVertex(polygons);
         List<int[]> out = new ArrayList<>();
         for (ContourData cd : contours) out.add(cd.path.featureIndices());
         return out;
@@ -1004,8 +1109,18 @@ public final class MappingSession {
             mapExact = true;
             remap(Stage.REMAP);
         }
+        if (interior != null) {
+            // the interior constraints' bumps for the deformed mesh (equal to a fresh session's)
+            interior = InteriorConstraints.precompute(mesh.positions(), region, contourLoops, interiorPoints, weightKind, ordering);
+            remap(Stage.REMAP);
+        }
         runUntangle();
         dragging = false;
+        if (!interpolateContours && rest != null && deformInsideFace) {
+            // the border's chain vertices moved with M: re-extend the rest of the head once
+            rest.solve(uv);
+            writeMeshUVs();
+        }
         time(Stage.END_DRAG, t0, System.nanoTime());
         fire(Stage.END_DRAG);
     }
