@@ -47,7 +47,8 @@ class InteriorConstraintsTest {
 
     static double[] px(double[] uv, int v) { return new double[] {uv[2 * v] * SIZE, (1 - uv[2 * v + 1]) * SIZE}; }
 
-    static MappingSession session(Project p) { return new MappingSession(p, EmbeddedData.genericHead(), SIZE, SIZE); }
+    /** The linear stage (untangle off): these tests are about the linear map M·T with interior constraints. */
+    static MappingSession session(Project p) { return new MappingSession(p, EmbeddedData.genericHead(), SIZE, SIZE).untangle(false); }
 
     /** The default project plus a nose-tip correspondence OFFSET_PX off where the plain mapping puts it; returns its id. */
     static int addNoseTip(Project p, double[] plainPx) {

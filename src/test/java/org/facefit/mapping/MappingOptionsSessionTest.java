@@ -31,7 +31,7 @@ class MappingOptionsSessionTest {
     static MappingSession session(String parameterization, boolean interpolate) {
         Project p = Project.defaultProject();
         p.setMapping(new MappingOptions(parameterization, p.mapping().region(), interpolate));
-        return new MappingSession(p, EmbeddedData.genericHead(), 512, 512);
+        return new MappingSession(p, EmbeddedData.genericHead(), 512, 512).untangle(false); // the linear stage
     }
 
     @Test
@@ -141,7 +141,7 @@ class MappingOptionsSessionTest {
             Project p = Project.defaultProject();
             p.setMapping(s.project().mapping());
             p.correspondences().add(org.facefit.correspond.SurfacePoint.ofVertex(nose), new org.facefit.correspond.TexturePoint(226, 120), "prn");
-            double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).solve();
+            double[] fresh = new MappingSession(p, s.mesh().copy(), 512, 512).untangle(false).solve();
             for (int i = 0; i < exact.length; i++) assertEquals(fresh[i], exact[i], MappingSessionTest.TOL_REVERT_UV, kind + ": uv " + i);
         }
     }

@@ -69,6 +69,21 @@ class MappingSessionTest {
         assertFoldFree(s, "with templates");
     }
 
+    /** Interior point constraints (a nose-tip control) are controls too: pinned by the untangle stage. */
+    @Test
+    void interiorConstraintStaysExactAndTheMapFoldFree() {
+        double[] plain = InteriorConstraintsTest.px(InteriorConstraintsTest.session(Project.defaultProject()).solve(), InteriorConstraintsTest.NOSE_TIP);
+        Project p = Project.defaultProject();
+        int nose = InteriorConstraintsTest.addNoseTip(p, plain);
+        MappingSession s = new MappingSession(p, EmbeddedData.genericHead(), 512, 512);
+        s.solve();
+        org.facefit.correspond.TexturePoint t = p.correspondences().byId(nose).texture();
+        double[] at = InteriorConstraintsTest.px(s.uvs(), InteriorConstraintsTest.NOSE_TIP);
+        assertEquals(t.x(), at[0], InteriorConstraintsTest.TOL_EXACT_PX);
+        assertEquals(t.y(), at[1], InteriorConstraintsTest.TOL_EXACT_PX);
+        assertFoldFree(s, "with a nose-tip constraint");
+    }
+
     static void assertFoldFree(MappingSession s, String what) {
         assertTrue(s.isSettled(), what);
         MappingQuality all = s.quality(), face = s.faceQuality();
