@@ -30,6 +30,8 @@ import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
 import org.facefit.param.RestOfHead;
+import org.facefit.param.WeightKind;
+import org.facefit.param.untangle.Untangler;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
 import org.facefit.quality.MappingQualityMeter;
@@ -57,20 +59,29 @@ import org.joml.Vector3d;
  *     ({@link Parameterizer}), the linear map {@code UV = M·T} ({@link BarycentricMapper}; or
  *     {@link DirectMapper} for {@link Variant#DIRECT}) and the factorization of the rest of the head.</li>
  * <li>{@link #solve()}: UVs of the face by M·T, of the rest of the head continuous with them (see
- *     {@link org.facefit.param.HeadExtension}); written to the mesh, returned as #V by 2.</li>
- * <li>Interaction: {@link #moveTexturePoint} (M·T again, no refactorization);
+ *     {@link org.facefit.param.HeadExtension}), then made fold-free by the untangle stage
+ *     ({@link org.facefit.param.untangle.Untangler}, Garanzha et al. 2021; controls and contours
+ *     pinned; {@link #untangle(boolean)} switches it off); written to the mesh, returned as #V by 2.
+ *     {@link #linearUvs()} is the linear map before it.</li>
+ * <li>Interaction: {@link #moveTexturePoint} (M·T again, no refactorization; the shown map follows
+ *     the linear change, {@link #settle()} on mouse release untangles again);
  *     {@link #moveMeshPoint}, {@link #addCorrespondence}, {@link #removeCorrespondence} (re-precompute).</li>
  * <li>Templates (§4.4): {@link #fitTemplates()} fits a {@link MouthTemplate} to the mouth contour and an
  *     {@link EyeTemplate} to each eye contour; {@link #setTemplateParameters} is one drag step (deform by
  *     {@link TemplateApplier}, re-flatten a window by {@link LocalReflattener} or globally by
  *     {@link Parameterizer#updateGeometry}, remap);
- *     {@link #endDrag()} refactors. {@link #templateState()} / {@link #restoreTemplateState} for undo.</li>
+ *     {@link #endDrag()} refactors. {@link #templateState()} / {@link #restoreTemplateState} for undo.
+ *     {@link #setTemplateOpen} opens or closes the mouth (middle curves 1 and 2 merged).</li>
  * <li>{@link #quality()}, {@link #snapshot()}, {@link #meanValueWeights(int)}, {@link #timingsNanos()}.</li>
  * </ol>
  *
  * <p>Conventions: texture points in pixels (x right, y down, as in the project file); UVs in OBJ
- * convention {@code u = x/width, v = 1 − y/height}. Correspondences that are on no closed contour of
- * the region do not drive the mapping (reported in {@link #ignoredCorrespondences()}). Not thread-safe.
+ * convention {@code u = x/width, v = 1 − y/height}. The project's {@code mapping.parameterization}
+ * chooses the flattening weights ({@link WeightKind}), {@code mapping.interpolateContours} whether
+ * contour chain vertices are interpolated on the texture. Correspondences inside the region on no
+ * contour bounding it are interior point constraints ({@link InteriorConstraints},
+ * {@link #interiorConstraintIds()}); those outside it do not drive the mapping (reported in
+ * {@link #ignoredCorrespondences()}). Not thread-safe.
  */
 public final class MappingSession {
     /** Barycentric (the paper's) or direct mapping. */
@@ -78,7 +89,7 @@ public final class MappingSession {
 
     /** Stages whose durations {@link #timingsNanos()} reports (last run of each). */
     public enum Stage { CONTOURS, REGION, FLATTEN, LINEAR_MAP, EXTENSION_FACTOR, MAP, EXTEND, QUALITY,
-        FIT_TEMPLATES, DEFORM, REFLATTEN, FLAT_SOLVE, MAP_ROWS, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP }
+        FIT_TEMPLATES, DEFORM, REFLATTEN, FLAT_SOLVE, MAP_ROWS, REMAP, DRAG_STEP, END_DRAG, TEXTURE_REMAP, UNTANGLE }
 
     /** Told after each stage, with the stage just done. */
     public interface Listener { void stageDone(Stage stage); }
@@ -109,7 +120,13 @@ public final class MappingSession {
     private final List<Integer> ignored = new ArrayList<>();
     private MeshRegion region;
     private int[] outer;
-    private List<int[]> polygons;
+    private List<int[]> polygons;      // the loops the linear map interpolates (coarse when !interpolateContours)
+    private List<int[]> contourLoops;  // the full mesh contour loops
+    private int contourControlCount;   // controls [0, n) are on contours, [n, #controls) interior constraints
+    private List<InteriorConstraints.Point> interiorPoints = List.of();
+    private InteriorConstraints interior;  // null without interior constraints
+    private WeightKind weightKind = WeightKind.MEAN_VALUE;
+    private boolean interpolateContours = true;
     private Parameterizer flattener;
     private double[] flatUV;
     private double[] circle;
@@ -130,7 +147,8 @@ public final class MappingSession {
      */
     public static final double DRAG_SOLVE_TOLERANCE = 1e-7;
     private double[] controls = new double[0];     // #controls by 2 UVs
-    private double[] uv;
+    private double[] uv;             // the linear map (face M·T, rest of the head)
+    private final UntangleStage untangle; // the fold-free map shown (see untangle())
     private boolean solved;
     private boolean dragging;
     // windowed re-flatten of the current drag (null: the global iterative path)
@@ -191,6 +209,7 @@ public final class MappingSession {
         this.height = textureHeight;
         this.topo = MeshTopology.of(mesh);
         this.uv = new double[2 * mesh.vertexCount()];
+        this.untangle = new UntangleStage(mesh, topo);
     }
 
     public Project project() { return project; }
@@ -268,6 +287,9 @@ public final class MappingSession {
             controlsOnLoops.add(cd.path.featureIndices());
             ids.addAll(cd.contour.ids());
         }
+        contourControlCount = ids.size();
+        interiorPoints = interiorCandidates(ids, polygons);
+        for (InteriorConstraints.Point ip : interiorPoints) ids.add(ip.id());
         controlIds = ids.stream().mapToInt(Integer::intValue).toArray();
         controlVertex = new int[controlIds.length];
         for (int k = 0; k < controlIds.length; k++) controlVertex[k] = project.correspondences().byId(controlIds[k]).mesh().nearestVertex(mesh);
@@ -275,8 +297,16 @@ public final class MappingSession {
         long t2 = System.nanoTime();
         time(Stage.REGION, t1, t2);
 
-        flattener = new Parameterizer(ordering);
+        weightKind = WeightKind.ofProjectName(project.mapping().parameterization());
+        interpolateContours = project.mapping().interpolateContours();
+        flattener = new Parameterizer(ordering).weights(weightKind);
         flattener.precompute(mesh.positions(), flatteningRegion(), outer);
+        contourLoops = polygons;
+        if (!interpolateContours) {
+            // only the feature points are constrained: the mapper sees the coarse feature polygons
+            polygons = ContourInterpolation.featurePolygons(polygons, controlsOnLoops);
+            controlsOnLoops = ContourInterpolation.everyVertex(polygons);
+        }
         controls = new double[2 * controlIds.length];
         readControls();
         circle = borderPositions();
@@ -289,7 +319,9 @@ public final class MappingSession {
         mapper = null;
         direct = null;
         if (variant == Variant.BARYCENTRIC) mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
-        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering);
+        else direct = DirectMapper.precompute(mesh.positions(), region, polygons, interpolation, ordering, weightKind);
+        interior = interiorPoints.isEmpty() ? null
+                : InteriorConstraints.precompute(mesh.positions(), region, contourLoops, interiorPoints, weightKind, ordering);
         rowFlat = flatUV.clone();
         mapExact = true;
         long t4 = System.nanoTime();
@@ -297,6 +329,7 @@ public final class MappingSession {
 
         rest = RestOfHead.precompute(mesh, region, ordering);
         time(Stage.EXTENSION_FACTOR, t4, System.nanoTime());
+        untangle.pins(controlVertex, polygons);
         ready = true;
         solved = false;
     }
@@ -402,13 +435,21 @@ public final class MappingSession {
     public double[] solve() {
         if (!ready) precompute();
         remap(Stage.MAP);
-        return uv.clone();
+        runUntangle();
+        return untangle.shown(uv).clone();
+    }
+
+    /** The untangle stage ({@link UntangleStage}) from the current linear map; writes the mesh's UVs. */
+    private void runUntangle() {
+        long t0 = System.nanoTime();
+        untangle.run(uv);
+        writeMeshUVs();
+        time(Stage.UNTANGLE, t0, System.nanoTime());
     }
 
     private void remap(Stage stage) {
         long t0 = System.nanoTime();
-        if (mapper != null) mapper.map(controls, uv);
-        else direct.map(controls, uv);
+        mapFace();
         long t1 = System.nanoTime();
         time(stage, t0, t1);
         if (rest != null && !(stage == Stage.REMAP && deformInsideFace && dragging)) rest.solve(uv);
@@ -420,7 +461,33 @@ public final class MappingSession {
     // the corner table last found equal to the triangles (identity cache: skips a #T·3 compare per remap)
     private int[] uvCornersChecked, uvTrianglesChecked;
 
+    /** The face UVs from all controls: UV₀ = M·T of the contour controls, plus the interior constraints' correction. */
+    private void mapFace() {
+        double[] contourControls = interior == null ? controls : Arrays.copyOf(controls, 2 * contourControlCount);
+        if (mapper != null) mapper.map(contourControls, uv);
+        else direct.map(contourControls, uv);
+        if (interior != null) interior.apply(controls, contourControlCount, uv);
+    }
+
+    /**
+     * Correspondences that are no contour control: those inside the region (on no contour) become
+     * interior constraints ({@link InteriorConstraints}), the others are reported as ignored.
+     */
+    private List<InteriorConstraints.Point> interiorCandidates(List<Integer> contourIds, List<int[]> loops) {
+        boolean[] onContour = new boolean[mesh.vertexCount()];
+        for (int[] l : loops) for (int v : l) onContour[v] = true;
+        List<Integer> cand = new ArrayList<>();
+        List<SurfacePoint> pts = new ArrayList<>();
+        for (Correspondence c : project.correspondences().all()) {
+            if (contourIds.contains(c.id())) continue;
+            cand.add(c.id());
+            pts.add(c.mesh());
+        }
+        return InteriorConstraints.select(mesh, region, onContour, cand.stream().mapToInt(Integer::intValue).toArray(), pts);
+    }
+
     private void writeMeshUVs() {
+        double[] uv = untangle.shown(this.uv);
         double[] tc = mesh.texCoords();
         int[] corners = mesh.triangleTexCoords();
         boolean same = corners != null && corners == uvCornersChecked && mesh.triangles() == uvTrianglesChecked;
@@ -440,8 +507,49 @@ public final class MappingSession {
     /** A copy of the current UVs (#V by 2); solves first if needed. */
     public double[] uvs() {
         if (!ready || !solved) solve();
+        return untangle.shown(uv).clone();
+    }
+
+    /** A copy of the linear map's UVs (#V by 2: face M·T, rest of the head), before the untangle stage. */
+    public double[] linearUvs() {
+        if (!ready || !solved) solve();
         return uv.clone();
     }
+
+    /**
+     * Switches the untangle stage (on by default): off, the linear map is shown, written and
+     * measured (the paper's plain mapping). Re-solves when solved.
+     */
+    public MappingSession untangle(boolean on) {
+        untangle.enabled(on);
+        if (ready && solved) solve();
+        return this;
+    }
+
+    /** Whether the untangle stage is on. */
+    public boolean isUntangleOn() { return untangle.enabled(); }
+
+    /**
+     * Ends an interactive texture-point move (the UI calls it on mouse release): while points move,
+     * {@link #moveTexturePoint} only shifts the last fold-free map by the change of the linear map;
+     * this recomputes the linear map in full (M·T, the rest of the head: a few ms, and bit-for-bit
+     * the linear map of a fresh {@link #solve()}, not the rank-one updates' round-off) and untangles
+     * it, so the result equals a fresh solve. A no-op when nothing moved since the last untangle.
+     */
+    public void settle() {
+        if (!ready || !solved) return;
+        if (untangle.isStale() || (untangle.enabled() && !untangle.present())) {
+            untangle.invalidate();
+            remap(Stage.MAP);
+            runUntangle();
+        }
+    }
+
+    /** Whether the shown UVs are the untangle stage's result for the current linear map. */
+    public boolean isSettled() { return !untangle.enabled() || (untangle.present() && !untangle.isStale()); }
+
+    /** What the last untangle did (null before the first). */
+    public Untangler.Result untangleResult() { return untangle.lastResult(); }
 
     // ------------------------------------------------------------------ correspondences
 
@@ -450,11 +558,20 @@ public final class MappingSession {
         project.correspondences().moveTexturePoint(id, new TexturePoint(x, y));
         if (!ready) { solve(); return; }
         long t0 = System.nanoTime();
+        double[] before = untangle.present() && solved ? uv.clone() : null; // the shown map follows the linear change
         boolean any = false;
         for (int k = 0; k < controlIds.length; k++) {
             if (controlIds[k] != id) continue;
             double u = x / width, v = 1 - y / height;
-            if (mapper != null && solved) mapper.moveControl(k, u, v, uv);
+            if (mapper != null && solved) {
+                // rank-one: M[:,k]·Δ for a contour control (and its effect on the interior correction), K[:,c]·Δ for an interior one
+                if (k < contourControlCount) {
+                    mapper.moveControl(k, u, v, uv);
+                    if (interior != null) interior.contourControlMoved(mapper, k, u - controls[2 * k], v - controls[2 * k + 1], uv);
+                } else {
+                    interior.targetMoved(k - contourControlCount, u - controls[2 * k], v - controls[2 * k + 1], uv);
+                }
+            }
             controls[2 * k] = u;
             controls[2 * k + 1] = v;
             any = true;
@@ -464,13 +581,13 @@ public final class MappingSession {
         int borderControls = contours.get(0).contour.ids().size();
         for (int k = 0; k < borderControls; k++) onBorder |= controlIds[k] == id;
         boolean wasSolved = solved;
-        if (mapper == null || !solved) {
-            if (mapper != null) mapper.map(controls, uv);
-            else direct.map(controls, uv);
-        }
+        if (mapper == null || !solved) mapFace();
         // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
         // head only on the border's UVs: re-extend only when a border point moved
-        if (rest != null && (onBorder || !wasSolved)) rest.solve(uv);
+        // (without contour interpolation the border's chain vertices depend on every control)
+        if (rest != null && (onBorder || !wasSolved || !interpolateContours)) rest.solve(uv);
+        if (before != null) untangle.preview(before, uv);
+        else untangle.invalidate();
         writeMeshUVs();
         solved = true;
         time(Stage.TEXTURE_REMAP, t0, System.nanoTime());
@@ -501,6 +618,19 @@ public final class MappingSession {
         return c.id();
     }
 
+    /**
+     * Adds a correspondence on no contour and re-maps: inside the face region it becomes an interior
+     * point constraint, outside it is ignored ({@link #ignoredCorrespondences()}).
+     *
+     * @return the new correspondence's id
+     */
+    public int addInteriorCorrespondence(SurfacePoint meshPoint, TexturePoint texturePoint, String name) {
+        Correspondence c = project.correspondences().add(meshPoint, texturePoint, name);
+        ready = false;
+        solve();
+        return c.id();
+    }
+
     /** Removes a correspondence (and its place in any contour) and re-maps. */
     public void removeCorrespondence(int id) {
         for (FeatureContour fc : project.contours()) {
@@ -515,7 +645,43 @@ public final class MappingSession {
         solve();
     }
 
-    /** Ids of correspondences that do not drive the mapping (on no closed contour bounding the region). */
+    /** The flattening weights in use ({@code mapping.parameterization} of the project, read at precompute). */
+    public WeightKind weightKind() {
+        if (!ready) precompute();
+        return weightKind;
+    }
+
+    /** Whether chain vertices between feature points are interpolated on the texture ({@code mapping.interpolateContours}). */
+    public boolean interpolatesContours() {
+        if (!ready) precompute();
+        return interpolateContours;
+    }
+
+    /**
+     * Correspondence ids of the interior point constraints (in the region, on no contour bounding
+     * it): controls {@code [contour controls, #controls)} of {@link #controlIds()}, in that order.
+     */
+    public List<Integer> interiorConstraintIds() {
+        if (!ready) precompute();
+        List<Integer> out = new ArrayList<>();
+        for (InteriorConstraints.Point p : interiorPoints) out.add(p.id());
+        return out;
+    }
+
+    /**
+     * Mesh vertices the interior constraints pin (their own vertices: the vertex of a vertex point,
+     * the corners off any contour of a triangle point), sorted; a fold-free post-process must keep
+     * them, as it keeps the contour controls.
+     */
+    public int[] interiorConstraintVertices() {
+        if (!ready) precompute();
+        return interiorPoints.stream().flatMapToInt(p -> Arrays.stream(p.own())).sorted().distinct().toArray();
+    }
+
+    /**
+     * Ids of correspondences that do not drive the mapping: outside the region (ears, …) or on a
+     * contour bounding it without being one of its feature points.
+     */
     public List<Integer> ignoredCorrespondences() {
         if (!ready) precompute();
         return List.copyOf(ignored);
@@ -540,10 +706,16 @@ public final class MappingSession {
         return quality(region.triangles());
     }
 
+    /** Quality of the linear map (before the untangle stage), over all triangles or the face region's. */
+    public MappingQuality linearQuality(boolean faceOnly) {
+        uvs();
+        return MappingQualityMeter.measure(mesh.positions(), faceOnly ? region.triangles() : mesh.triangles(), uv, controlVertex, controls, width, height);
+    }
+
     private MappingQuality quality(int[] triangles) {
         uvs();
         long t0 = System.nanoTime();
-        MappingQuality q = MappingQualityMeter.measure(mesh.positions(), triangles, uv, controlVertex, controls, width, height);
+        MappingQuality q = MappingQualityMeter.measure(mesh.positions(), triangles, untangle.shown(uv), controlVertex, controls, width, height);
         time(Stage.QUALITY, t0, System.nanoTime());
         return q;
     }
@@ -627,6 +799,7 @@ public final class MappingSession {
             double ex = dx / len, ey = dy / len; // x axis; y axis = (-ey, ex)
             double ox = (ta[0] + tb[0]) / 2, oy = (ta[1] + tb[1]) / 2;
             FeatureTemplate t = s.live.copy();
+            t.setOpen(true);
             t.setParameters(s.fitted);
             double l = sc * len / 2;
             t.setHalfWidth(l);
@@ -642,6 +815,7 @@ public final class MappingSession {
                 }
                 if (den > 0) t.setCurveHeights(c.getKey(), num / den, t.curve(c.getKey()).h());
             }
+            t.setOpen(s.live.isOpen());
             out.put(e.getKey(), t.parameters());
         }
         return out;
@@ -691,8 +865,44 @@ public final class MappingSession {
     /** Current parameters of a template. */
     public double[] templateParameters(String name) { return slot(name).live.parameters(); }
 
-    /** Parameters found by the fit (the undeformed mesh). */
-    public double[] fittedTemplateParameters(String name) { return slot(name).fitted.clone(); }
+    /**
+     * Parameters found by the fit (the undeformed mesh), in the template's current state: for a closed
+     * mouth the fitted middle curves are merged at their mean, as {@link #setTemplateOpen} does.
+     */
+    public double[] fittedTemplateParameters(String name) {
+        TemplateSlot s = slot(name);
+        if (s.live.isOpen()) return s.fitted.clone();
+        FeatureTemplate t = s.live.copy();
+        t.setOpen(true);
+        t.setParameters(s.fitted);
+        t.setOpen(false);
+        return t.parameters();
+    }
+
+    /** Whether a template is open (§4.4: the open mouth has five curves; the eyes are always open). */
+    public boolean isTemplateOpen(String name) { return slot(name).live.isOpen(); }
+
+    /**
+     * Opens or closes a template (the mouth, FaceFit paper §4.4). Closing merges middle curves 1 and
+     * 2 into one curve {@code middle} at their mean (w_middle = (w_middle1 + w_middle2)/2, likewise h):
+     * the mesh is deformed to that shape and remapped as one drag step and {@link #endDrag()}, and the
+     * parameter names become those of the closed state ({@code w_middle, h_middle} in place of the two
+     * middle pairs). Opening splits {@code middle} into two equal curves: the shape, the mesh and the
+     * UVs stay as they are, only the parameter names change. A no-op when already in that state; an
+     * IllegalArgumentException for a template that cannot be closed (an eye).
+     */
+    public void setTemplateOpen(String name, boolean open) {
+        TemplateSlot s = slot(name);
+        if (!s.live.canClose()) throw new IllegalArgumentException("template '" + name + "' cannot be opened or closed (only the mouth)");
+        if (open == s.live.isOpen()) return;
+        if (!open) {
+            FeatureTemplate merged = s.live.copy();
+            merged.setOpen(false);
+            setTemplateParameters(name, merged.expanded().parameters());
+            endDrag();
+        }
+        s.live.setOpen(open);
+    }
 
     /** RMS / max distance of the fit. */
     public TemplateFitter.Result templateFit(String name) { return slot(name).fit; }
@@ -721,6 +931,7 @@ public final class MappingSession {
         long t0 = System.nanoTime();
         s.live.setParameters(params);
         deformInsideFace = s.insideFace;
+        untangle.invalidate(); // the linear map is shown during a drag; endDrag() untangles
         s.applier.apply(s.live);
         long t1 = System.nanoTime();
         time(Stage.DEFORM, t0, t1);
@@ -768,6 +979,7 @@ public final class MappingSession {
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
         time(Stage.REFLATTEN, t1, t2);
+        if (interior != null) interior.rowsRemapped(rows, controls, contourControlCount, uv);
         writeMeshUVs();
         solved = true;
         long t3 = System.nanoTime();
@@ -881,7 +1093,7 @@ public final class MappingSession {
         long ts = System.nanoTime();
         time(Stage.FLAT_SOLVE, t1, ts);
         if (variant == Variant.BARYCENTRIC) updateMapRows();
-        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering);
+        else direct = DirectMapper.precompute(p, region, polygons, interpolation, ordering, weightKind);
         if (rest != null && !deformInsideFace) rest.updateGeometry(p);
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
@@ -916,6 +1128,7 @@ public final class MappingSession {
     }
 
     private List<int[]> featureIndexLists() {
+        if (!interpolateContours) return ContourInterpolation.everyVertex(polygons);
         List<int[]> out = new ArrayList<>();
         for (ContourData cd : contours) out.add(cd.path.featureIndices());
         return out;
@@ -923,10 +1136,11 @@ public final class MappingSession {
 
     /**
      * Ends a drag: refactors the flattening for the new geometry, solves it globally when the drag
-     * used a window, and rebuilds M exactly (a no-op when nothing changed).
+     * used a window, rebuilds M exactly and untangles (a no-op when nothing changed). Without a template
+     * drag it is {@link #settle()}: the edit UI calls it when a texture-point drag ends.
      */
     public void endDrag() {
-        if (!dragging) return;
+        if (!dragging) { settle(); return; } // the end of a texture-point drag (the UI calls endDrag on release)
         long t0 = System.nanoTime();
         flattener.commit();
         if (rest != null) rest.commit();
@@ -943,7 +1157,18 @@ public final class MappingSession {
             mapExact = true;
             remap(Stage.REMAP);
         }
+        if (interior != null) {
+            // the interior constraints' bumps for the deformed mesh (equal to a fresh session's)
+            interior = InteriorConstraints.precompute(mesh.positions(), region, contourLoops, interiorPoints, weightKind, ordering);
+            remap(Stage.REMAP);
+        }
+        runUntangle();
         dragging = false;
+        if (!interpolateContours && rest != null && deformInsideFace) {
+            // the border's chain vertices moved with M: re-extend the rest of the head once
+            rest.solve(uv);
+            writeMeshUVs();
+        }
         time(Stage.END_DRAG, t0, System.nanoTime());
         fire(Stage.END_DRAG);
     }
@@ -964,10 +1189,16 @@ public final class MappingSession {
         return new TemplateState(m);
     }
 
-    /** Restores a state from {@link #templateState()} (as drag steps, then {@link #endDrag()}). */
+    /**
+     * Restores a state from {@link #templateState()} (as drag steps, then {@link #endDrag()}). A vector
+     * recorded in the other open/closed state of a mouth (its length tells) switches the state first.
+     */
     public void restoreTemplateState(TemplateState state) {
         for (Map.Entry<String, double[]> e : state.parameters().entrySet()) {
-            if (templates.containsKey(e.getKey())) setTemplateParameters(e.getKey(), e.getValue());
+            if (!templates.containsKey(e.getKey())) continue;
+            TemplateSlot s = templates.get(e.getKey());
+            if (e.getValue().length != s.live.parameterNames().size() && s.live.canClose()) setTemplateOpen(e.getKey(), !s.live.isOpen());
+            setTemplateParameters(e.getKey(), e.getValue());
         }
         endDrag();
     }
@@ -1007,7 +1238,7 @@ public final class MappingSession {
             tp.put(k, Collections.unmodifiableList(curves));
         });
         return new MappingSnapshot(controlVertex.clone(), controlIds.clone(), tex, List.copyOf(cs), region.triangleIds(), poly,
-                flatUV.clone(), uv.clone(), Collections.unmodifiableMap(tp));
+                flatUV.clone(), untangle.shown(uv).clone(), Collections.unmodifiableMap(tp));
     }
 
     /** The mean value weights (Floater 2003) of one vertex over its neighbours, on the current positions. */

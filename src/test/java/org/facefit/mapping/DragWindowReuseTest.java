@@ -16,8 +16,9 @@ class DragWindowReuseTest {
     /** As MappingSessionTest: after endDrag equal to a fresh session on the deformed mesh. */
     static final double TOL_EXACT_UV = 1e-8;
 
+    /** The linear stage (untangle off): the drag step's approximation is of the linear map. */
     private static MappingSession fitted() {
-        MappingSession s = new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512);
+        MappingSession s = new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512).untangle(false);
         s.solve();
         s.fitTemplates();
         return s;
@@ -56,7 +57,7 @@ class DragWindowReuseTest {
         double[] approx = s.uvs();
         s.endDrag();
         double[] exact = s.uvs();
-        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).solve();
+        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).untangle(false).solve();
         double worst = 0;
         for (int i = 0; i < exact.length; i++) {
             worst = Math.max(worst, Math.abs(approx[i] - exact[i]) * 512);
@@ -76,7 +77,7 @@ class DragWindowReuseTest {
         s.endDrag();
         assertEquals(2, s.dragWindowBuilds());
         double[] exact = s.uvs();
-        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).solve();
+        double[] fresh = new MappingSession(Project.defaultProject(), s.mesh().copy(), 512, 512).untangle(false).solve();
         for (int i = 0; i < exact.length; i++) assertEquals(fresh[i], exact[i], TOL_EXACT_UV, "uv " + i);
     }
 }

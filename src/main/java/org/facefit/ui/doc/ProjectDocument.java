@@ -120,6 +120,21 @@ public final class ProjectDocument {
         contentChanged();
     }
 
+    /**
+     * Records an edit that invalidates the history before it (File → Open mesh / Open texture: the
+     * earlier edits refer to the old mesh or texture): the history is cleared and {@code edit} is its
+     * only step. The document stays dirty until saved (undoing the edit is not known to reach the
+     * saved state); listeners hear {@link Change#EDITED}.
+     */
+    public void postEditDiscardingHistory(UndoableEdit edit) {
+        Objects.requireNonNull(edit);
+        undo.discardAllEdits();
+        savedAt = null;
+        savedStateLost = true;
+        undo.addEdit(edit);
+        contentChanged();
+    }
+
     public boolean canUndo() { return undo.canUndo(); }
     public boolean canRedo() { return undo.canRedo(); }
 
