@@ -150,6 +150,7 @@ public final class MappingSession {
     private double[] uv;             // the linear map (face M·T, rest of the head)
     private final UntangleStage untangle; // the fold-free map shown (see untangle())
     private boolean solved;
+    private boolean restStale;       // a border texture point moved: the rest of the head waits for settle()/uvs()
     private boolean dragging;
     // windowed re-flatten of the current drag (null: the global iterative path)
     private LocalReflattener local;
@@ -441,6 +442,7 @@ public final class MappingSession {
 
     /** The untangle stage ({@link UntangleStage}) from the current linear map; writes the mesh's UVs. */
     private void runUntangle() {
+        if (restStale && rest != null) { rest.solve(uv); restStale = false; }
         long t0 = System.nanoTime();
         untangle.run(uv);
         writeMeshUVs();
@@ -452,7 +454,7 @@ public final class MappingSession {
         mapFace();
         long t1 = System.nanoTime();
         time(stage, t0, t1);
-        if (rest != null && !(stage == Stage.REMAP && deformInsideFace && dragging)) rest.solve(uv);
+        if (rest != null && !(stage == Stage.REMAP && deformInsideFace && dragging)) { rest.solve(uv); restStale = false; }
         time(Stage.EXTEND, t1, System.nanoTime());
         writeMeshUVs();
         solved = true;
@@ -507,12 +509,29 @@ public final class MappingSession {
     /** A copy of the current UVs (#V by 2); solves first if needed. */
     public double[] uvs() {
         if (!ready || !solved) solve();
+        refreshRest();
         return untangle.shown(uv).clone();
+    }
+
+    /**
+     * Re-extends the rest of the head after border texture-point moves ({@link #moveTexturePoint}
+     * defers it: a back-substitution over the whole rest of the head, 7 ms at 51k vertices, too
+     * much for every mouse position); the shown map follows the change like a preview.
+     */
+    private void refreshRest() {
+        if (!restStale) return;
+        restStale = false;
+        if (rest == null) return;
+        double[] before = untangle.present() ? uv.clone() : null;
+        rest.solve(uv);
+        if (before != null) untangle.preview(before, uv);
+        writeMeshUVs();
     }
 
     /** A copy of the linear map's UVs (#V by 2: face M·T, rest of the head), before the untangle stage. */
     public double[] linearUvs() {
         if (!ready || !solved) solve();
+        refreshRest();
         return uv.clone();
     }
 
@@ -538,7 +557,9 @@ public final class MappingSession {
      */
     public void settle() {
         if (!ready || !solved) return;
-        if (untangle.isStale() || (untangle.enabled() && !untangle.present())) {
+        if (restStale && !untangle.enabled()) refreshRest();
+        if (untangle.isStale() || (untangle.enabled() && !untangle.present()) || restStale) {
+            restStale = false;
             untangle.invalidate();
             remap(Stage.MAP);
             runUntangle();
@@ -546,14 +567,18 @@ public final class MappingSession {
     }
 
     /** Whether the shown UVs are the untangle stage's result for the current linear map. */
-    public boolean isSettled() { return !untangle.enabled() || (untangle.present() && !untangle.isStale()); }
+    public boolean isSettled() { return !restStale && (!untangle.enabled() || (untangle.present() && !untangle.isStale())); }
 
     /** What the last untangle did (null before the first). */
     public Untangler.Result untangleResult() { return untangle.lastResult(); }
 
     // ------------------------------------------------------------------ correspondences
 
-    /** Moves a texture point (pixels) of the project and remaps: O(#V · 2) for the face (UV = M·T), back-substitution for the rest. */
+    /**
+     * Moves a texture point (pixels) of the project and remaps the face: O(#V · 2) (UV = M·T, rank one).
+     * The rest of the head, which depends on the face border's UVs only, is re-extended when the
+     * move ends ({@link #settle()}, {@link #endDrag()}) or the UVs are read ({@link #uvs()}).
+     */
     public void moveTexturePoint(int id, double x, double y) {
         project.correspondences().moveTexturePoint(id, new TexturePoint(x, y));
         if (!ready) { solve(); return; }
@@ -585,7 +610,10 @@ public final class MappingSession {
         // the border's UVs depend only on the border's feature points (rows of C), and the rest of the
         // head only on the border's UVs: re-extend only when a border point moved
         // (without contour interpolation the border's chain vertices depend on every control)
-        if (rest != null && (onBorder || !wasSolved || !interpolateContours)) rest.solve(uv);
+        // (interactive: after a move of such a point the rest of the head is re-extended by settle(),
+        // uvs() or linearUvs(), not per mouse position)
+        if (rest != null && !wasSolved) rest.solve(uv);
+        else if (rest != null && (onBorder || !interpolateContours)) restStale = true;
         if (before != null) untangle.preview(before, uv);
         else untangle.invalidate();
         writeMeshUVs();
