@@ -32,6 +32,11 @@ final class CornerArrays {
      * unnormalised cross product weighs by area), normalised.
      */
     static float[] normals(Mesh mesh, float[] dest) {
+        return normals(mesh, dest, null);
+    }
+
+    /** {@link #normals(Mesh, float[])} with a #V·3 scratch array for the vertex normals (reused when the size fits). */
+    static float[] normals(Mesh mesh, float[] dest, double[] vertexScratch) {
         int[] t = mesh.triangles();
         float[] out = sized(dest, t.length * 3);
         if (mesh.hasNormals()) {
@@ -48,7 +53,7 @@ final class CornerArrays {
             }
             return out;
         }
-        double[] vn = smoothVertexNormals(mesh);
+        double[] vn = smoothVertexNormals(mesh, vertexScratch);
         for (int c = 0; c < t.length; c++) {
             int i = 3 * t[c];
             out[3 * c] = (float) vn[i];
@@ -60,19 +65,29 @@ final class CornerArrays {
 
     /** #V by 3 unit vertex normals, area-weighted; a vertex with no (non-degenerate) triangle gets (0, 0, 0). */
     static double[] smoothVertexNormals(Mesh mesh) {
+        return smoothVertexNormals(mesh, null);
+    }
+
+    /** {@link #smoothVertexNormals(Mesh)} into {@code scratch} when it has #V·3 entries (no allocation per frame). */
+    static double[] smoothVertexNormals(Mesh mesh, double[] scratch) {
         double[] p = mesh.positions();
         int[] t = mesh.triangles();
-        double[] n = new double[p.length];
+        double[] n = scratch != null && scratch.length == p.length ? scratch : new double[p.length];
+        java.util.Arrays.fill(n, 0);
         for (int f = 0; f < t.length; f += 3) {
             int a = 3 * t[f], b = 3 * t[f + 1], c = 3 * t[f + 2];
             double ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
             double vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
             double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-            for (int k : new int[] {a, b, c}) {
-                n[k] += nx;
-                n[k + 1] += ny;
-                n[k + 2] += nz;
-            }
+            n[a] += nx;
+            n[a + 1] += ny;
+            n[a + 2] += nz;
+            n[b] += nx;
+            n[b + 1] += ny;
+            n[b + 2] += nz;
+            n[c] += nx;
+            n[c + 1] += ny;
+            n[c + 2] += nz;
         }
         for (int i = 0; i < n.length; i += 3) {
             double len = Math.sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);

@@ -115,6 +115,19 @@ public final class RenderTarget {
         return new RgbImage(width, height, readArgb());
     }
 
+    /**
+     * Copies the colour of this target into framebuffer {@code drawFbo} (0 = the window's), scaled to
+     * {@code dstWidth × dstHeight} at its lower left: resolves a multisampled target (sizes must then
+     * match) and magnifies a single-sample one with linear filtering. Leaves {@code drawFbo} bound.
+     */
+    public void blitTo(int drawFbo, int dstWidth, int dstHeight) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo);
+        boolean same = dstWidth == width && dstHeight == height;
+        glBlitFramebuffer(0, 0, width, height, 0, 0, dstWidth, dstHeight, GL_COLOR_BUFFER_BIT, same ? GL_NEAREST : GL_LINEAR);
+        glBindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+    }
+
     public void dispose() {
         glDeleteFramebuffers(fbo);
         glDeleteRenderbuffers(color);

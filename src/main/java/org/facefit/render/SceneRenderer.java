@@ -28,7 +28,9 @@ import org.lwjgl.system.MemoryUtil;
  *
  * <p>The mesh is expanded to one GL vertex per triangle corner ({@link CornerArrays}). Each frame the
  * renderer compares {@link Mesh#positionsVersion()} and {@link Mesh#texCoordsVersion()} with what it
- * uploaded and re-uploads positions (and computed normals) or UVs only when they changed.
+ * uploaded and re-uploads positions (and computed normals) or UVs only when they changed, into the
+ * existing buffers ({@code glBufferSubData}) from arrays kept between frames. While another thread
+ * changes the mesh (an interactive drag) it draws frames handed over by {@link CornerFrames} instead.
  *
  * <p>Lights are fixed to the camera: a key light from the upper right front and a weaker fill from the
  * left (Lambert), with a Blinn-Phong highlight from the key.
@@ -129,6 +131,19 @@ public final class SceneRenderer {
     private float[] normalScratch;
     private float[] uvScratch;
     private float[] scalarScratch;
+    private double[] vertexNormalScratch;
+    private CornerFrames liveFrames;
+    private int indexedVao, ixPositionVbo, ixNormalVbo, ixUvVbo, ixElementVbo;
+    private IndexedLayout layout, uploadedLayout;
+    private long ixPositionsVersion = -1, ixTexCoordsVersion = -1;
+    private int ixPositionFloats, ixNormalFloats, ixUvFloats, indexCount;
+    private float[] ixPositionScratch, ixNormalScratch, ixUvScratch;
+    /** Whether the last frame drew indexed (see {@link #indexedPath()}). */
+    private boolean drewIndexed;
+    private int positionFloats, normalFloats, uvFloats;
+    private int uploads;
+    /** Direct staging buffer for attribute uploads, grown when needed and kept. */
+    private FloatBuffer staging;
     private int pointCount;
     private final List<int[]> lineRanges = new ArrayList<>();
     private final Matrix4f view = new Matrix4f();
@@ -150,6 +165,15 @@ public final class SceneRenderer {
         normalVbo = attribute(1, 3);
         uvVbo = attribute(2, 2);
         scalarVbo = attribute(3, 2);
+
+        // Indexed drawing of the plain surface (no wireframe, no per-triangle colours): shared vertices.
+        indexedVao = glGenVertexArrays();
+        glBindVertexArray(indexedVao);
+        ixPositionVbo = attribute(0, 3);
+        ixNormalVbo = attribute(1, 3);
+        ixUvVbo = attribute(2, 2);
+        ixElementVbo = glGenBuffers();
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ixElementVbo);
 
         emptyVao = glGenVertexArrays();
 
@@ -353,7 +377,7 @@ public final class SceneRenderer {
         glDisable(GL_CULL_FACE);
 
         drawBackground();
-        if (mesh != null && cornerCount > 0) drawSurface();
+        if (mesh != null && (drewIndexed ? indexCount : cornerCount) > 0) drawSurface();
         if (!lineRanges.isEmpty()) drawLines(width, height);
         if (pointCount > 0) drawPoints();
         if (labelGlyphCount > 0) drawLabels(width, height);
@@ -398,8 +422,13 @@ public final class SceneRenderer {
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_2D, colorMapTexture);
         glActiveTexture(GL_TEXTURE0);
-        glBindVertexArray(meshVao);
-        glDrawArrays(GL_TRIANGLES, 0, cornerCount);
+        if (drewIndexed) {
+            glBindVertexArray(indexedVao);
+            glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, 0L);
+        } else {
+            glBindVertexArray(meshVao);
+            glDrawArrays(GL_TRIANGLES, 0, cornerCount);
+        }
     }
 
     private void drawLines(int width, int height) {
@@ -464,28 +493,124 @@ public final class SceneRenderer {
 
     // ---------------------------------------------------------------- uploads
 
+    /**
+     * The plain shaded or textured surface is drawn indexed ({@link IndexedLayout}); the wireframe and
+     * the per-triangle overlay need one GL vertex per corner (barycentrics from {@code gl_VertexID},
+     * flat per-triangle values) and keep {@link CornerArrays}.
+     */
+    boolean indexedPath() {
+        return !wireframeOverlay && mode != Mode.WIREFRAME && scalars == null;
+    }
+
     private void syncMesh() {
         if (mesh == null) {
             cornerCount = 0;
+            indexCount = 0;
             meshChanged = false;
             return;
         }
-        boolean all = meshChanged;
-        if (all || mesh.positionsVersion() != uploadedPositionsVersion) {
+        if (meshChanged) {
+            uploadedPositionsVersion = uploadedTexCoordsVersion = -1;
+            ixPositionsVersion = ixTexCoordsVersion = -1;
+            scalarsChanged = true;
+            meshChanged = false;
+        }
+        boolean ix = indexedPath();
+        drewIndexed = ix;
+        if (liveFrames != null) {
+            // Another thread owns the mesh now: draw only what it handed over.
+            liveFrames.setIndexed(ix);
+            CornerFrames.Frame f = liveFrames.take();
+            if (f != null) {
+                if (f.indexed == ix && ix) {
+                    uploadLayout(f.layout);
+                    ixPositionFloats = uploadInPlace(ixPositionVbo, f.positions, ixPositionFloats);
+                    ixNormalFloats = uploadInPlace(ixNormalVbo, f.normals, ixNormalFloats);
+                    ixUvFloats = uploadInPlace(ixUvVbo, f.texCoords, ixUvFloats);
+                    ixPositionsVersion = f.positionsVersion;
+                    ixTexCoordsVersion = f.texCoordsVersion;
+                    uploads++;
+                } else if (f.indexed == ix) {
+                    positionFloats = uploadInPlace(positionVbo, f.positions, positionFloats);
+                    normalFloats = uploadInPlace(normalVbo, f.normals, normalFloats);
+                    uvFloats = uploadInPlace(uvVbo, f.texCoords, uvFloats);
+                    uploadedPositionsVersion = f.positionsVersion;
+                    uploadedTexCoordsVersion = f.texCoordsVersion;
+                    cornerCount = f.vertexCount();
+                    uploads++;
+                }
+                // A frame of the other kind (the mode changed mid-drag) is dropped; the next one follows.
+                liveFrames.recycle(f);
+            }
+            return;
+        }
+        if (vertexNormalScratch == null || vertexNormalScratch.length != mesh.positions().length) vertexNormalScratch = new double[mesh.positions().length];
+        if (ix) {
+            IndexedLayout l = IndexedLayout.of(mesh, layout);
+            boolean relayout = l != uploadedLayout;
+            layout = l;
+            if (relayout || mesh.positionsVersion() != ixPositionsVersion) {
+                uploadLayout(l);
+                ixPositionScratch = l.positions(mesh, ixPositionScratch);
+                ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
+                ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
+                ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
+                ixPositionsVersion = mesh.positionsVersion();
+                uploads++;
+            }
+            if (relayout || mesh.texCoordsVersion() != ixTexCoordsVersion) {
+                ixUvScratch = l.texCoords(mesh, ixUvScratch);
+                ixUvFloats = uploadInPlace(ixUvVbo, ixUvScratch, ixUvFloats);
+                ixTexCoordsVersion = mesh.texCoordsVersion();
+            }
+            return;
+        }
+        if (mesh.positionsVersion() != uploadedPositionsVersion) {
             positionScratch = CornerArrays.positions(mesh, positionScratch);
-            normalScratch = CornerArrays.normals(mesh, normalScratch);
-            upload(positionVbo, positionScratch);
-            upload(normalVbo, normalScratch);
+            normalScratch = CornerArrays.normals(mesh, normalScratch, vertexNormalScratch);
+            positionFloats = uploadInPlace(positionVbo, positionScratch, positionFloats);
+            normalFloats = uploadInPlace(normalVbo, normalScratch, normalFloats);
             uploadedPositionsVersion = mesh.positionsVersion();
             cornerCount = mesh.triangles().length;
+            uploads++;
         }
-        if (all || mesh.texCoordsVersion() != uploadedTexCoordsVersion) {
+        if (mesh.texCoordsVersion() != uploadedTexCoordsVersion) {
             uvScratch = CornerArrays.texCoords(mesh, uvScratch);
-            upload(uvVbo, uvScratch);
+            uvFloats = uploadInPlace(uvVbo, uvScratch, uvFloats);
             uploadedTexCoordsVersion = mesh.texCoordsVersion();
         }
-        if (all) scalarsChanged = true;
-        meshChanged = false;
+    }
+
+    /** Sends the index buffer of a layout that is not the one uploaded. */
+    private void uploadLayout(IndexedLayout l) {
+        if (l == uploadedLayout) return;
+        java.nio.IntBuffer ib = MemoryUtil.memAllocInt(Math.max(1, l.indices.length));
+        try {
+            ib.put(l.indices).flip();
+            glBindVertexArray(indexedVao);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ixElementVbo);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, ib, GL_STATIC_DRAW);
+            glBindVertexArray(0);
+        } finally {
+            MemoryUtil.memFree(ib);
+        }
+        uploadedLayout = l;
+        indexCount = l.indices.length;
+    }
+
+    /**
+     * While {@code frames} is set the renderer never reads the mesh's positions or UVs: each frame it
+     * uploads the newest {@link CornerFrames.Frame} handed over by the thread that now owns the mesh (an
+     * editor's drag worker), if any. {@code null} returns to watching the mesh's version counters (the
+     * owner must have finished writing). The mesh's topology must not change meanwhile.
+     */
+    public void setLiveFrames(CornerFrames frames) {
+        liveFrames = frames;
+    }
+
+    /** Mesh attribute uploads so far (tests and measurements). */
+    public int uploadCount() {
+        return uploads;
     }
 
     private void syncScalars() {
@@ -617,6 +742,28 @@ public final class SceneRenderer {
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }
 
+    /**
+     * Uploads {@code data} into {@code vbo}: {@code glBufferSubData} into the existing storage when
+     * it already holds {@code allocatedFloats == data.length} floats, else new storage. The staging
+     * buffer is kept between calls, so an unchanged mesh size allocates nothing.
+     *
+     * @return the floats the buffer now holds
+     */
+    private int uploadInPlace(int vbo, float[] data, int allocatedFloats) {
+        int n = Math.max(1, data.length);
+        if (staging == null || staging.capacity() < n) {
+            if (staging != null) MemoryUtil.memFree(staging);
+            staging = MemoryUtil.memAllocFloat(n);
+        }
+        staging.clear();
+        staging.put(data).flip();
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        if (allocatedFloats == data.length && data.length > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, staging);
+        else glBufferData(GL_ARRAY_BUFFER, staging, GL_DYNAMIC_DRAW);
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        return data.length;
+    }
+
     static void checkError(String where) {
         int e = glGetError();
         if (e != GL_NO_ERROR) throw new IllegalStateException("OpenGL error 0x" + Integer.toHexString(e) + " in " + where);
@@ -630,10 +777,17 @@ public final class SceneRenderer {
         pointProgram.delete();
         lineProgram.delete();
         labelProgram.delete();
-        glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo, labelVbo});
-        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao});
+        glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo, labelVbo, ixPositionVbo, ixNormalVbo, ixUvVbo, ixElementVbo});
+        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao, indexedVao});
         glDeleteTextures(new int[] {texture, colorMapTexture});
         initialised = false;
+        if (staging != null) MemoryUtil.memFree(staging);
+        staging = null;
+        positionFloats = normalFloats = uvFloats = 0;
+        ixPositionFloats = ixNormalFloats = ixUvFloats = 0;
+        uploadedLayout = null;
+        indexCount = 0;
+        ixPositionsVersion = ixTexCoordsVersion = -1;
         uploadedPositionsVersion = -1;
         uploadedTexCoordsVersion = -1;
     }

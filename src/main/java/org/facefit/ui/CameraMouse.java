@@ -37,6 +37,7 @@ final class CameraMouse extends MouseAdapter {
             lastY = e.getY();
             return;
         }
+        view.setInteractive(true);
         int dx = e.getX() - lastX, dy = e.getY() - lastY;
         lastX = e.getX();
         lastY = e.getY();
@@ -45,6 +46,11 @@ final class CameraMouse extends MouseAdapter {
             if (panning) c.panPixels(dx, dy, h);
             else c.orbit(-dx * RADIANS_PER_HEIGHT / Math.max(1, h), dy * RADIANS_PER_HEIGHT / Math.max(1, h));
         });
+    }
+
+    @Override
+    public void mouseReleased(MouseEvent e) {
+        view.setInteractive(false);
     }
 
     @Override

@@ -50,16 +50,34 @@ public final class GLView extends AWTGLCanvas {
     private java.util.function.Predicate<java.awt.event.MouseEvent> cameraFilter = e -> true;
     private volatile long lastFrameNanos;
 
-    /** Multisampling asked for; without it the view falls back to none. */
+    /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
     static final int SAMPLES = 4;
+    /**
+     * During an interaction ({@link #setInteractive}) meshes with more triangles than this are drawn at
+     * {@link #INTERACTIVE_SCALE} of the resolution and magnified; smaller ones at full resolution. Either
+     * way without multisampling: on a software renderer (llvmpipe) 4× MSAA costs 2–3× per frame.
+     */
+    static final int INTERACTIVE_REDUCE_TRIANGLES = 20_000;
+    static final double INTERACTIVE_SCALE = 0.5;
+    /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
+    private final int restSamples;
+    private org.facefit.render.RenderTarget restTarget, interactiveTarget;
+    private boolean interactive;
+    private double interactiveScale = Double.NaN;
 
+    /** The main view: a canvas without multisampling, frames at rest drawn {@link #SAMPLES}× multisampled offscreen. */
     public GLView() {
-        this(SAMPLES);
+        this(0, Integer.getInteger("facefit.viewSamples", SAMPLES));
     }
 
     /** A view asking for {@code samples} (0 = none) multisamples; if the screen has none, it retries without. */
     GLView(int samples) {
+        this(samples, 0);
+    }
+
+    private GLView(int samples, int restSamples) {
         super(glData(samples));
+        this.restSamples = restSamples;
         setPreferredSize(new Dimension(640, 640));
         setMinimumSize(new Dimension(100, 100));
         CameraMouse mouse = new CameraMouse(this);
@@ -106,7 +124,7 @@ public final class GLView extends AWTGLCanvas {
     @Override
     public void paintGL() {
         long t0 = System.nanoTime();
-        renderer.render(camera, framebufferWidth(), framebufferHeight());
+        drawFrame(interactive);
         swapBuffers();
         lastFrameNanos = System.nanoTime() - t0;
         paints.incrementAndGet();
@@ -136,12 +154,81 @@ public final class GLView extends AWTGLCanvas {
         }
     }
 
+    /**
+     * Draws one frame into the canvas's back buffer: at rest {@link #restSamples}× multisampled offscreen
+     * and resolved (or straight into the canvas), while interacting without multisampling, possibly at
+     * reduced resolution and magnified.
+     */
+    private void drawFrame(boolean fast) {
+        int w = framebufferWidth(), h = framebufferHeight();
+        if (fast) {
+            double s = interactiveScale();
+            int sw = Math.max(1, (int) Math.round(w * s)), sh = Math.max(1, (int) Math.round(h * s));
+            if (sw == w && sh == h) {
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                renderer.render(camera, w, h);
+                return;
+            }
+            interactiveTarget = sized(interactiveTarget, sw, sh, 0);
+            interactiveTarget.bind();
+            renderer.render(camera, sw, sh);
+            interactiveTarget.blitTo(0, w, h);
+        } else if (restSamples > 0) {
+            restTarget = sized(restTarget, w, h, restSamples);
+            restTarget.bind();
+            renderer.render(camera, w, h);
+            restTarget.blitTo(0, w, h);
+        } else {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            renderer.render(camera, w, h);
+        }
+    }
+
+    private static org.facefit.render.RenderTarget sized(org.facefit.render.RenderTarget t, int w, int h, int samples) {
+        if (t != null && t.width() == w && t.height() == h) return t;
+        if (t != null) t.dispose();
+        return new org.facefit.render.RenderTarget(w, h, samples);
+    }
+
+    /** Fraction of the resolution drawn while interacting (property {@code facefit.interactiveScale} overrides). */
+    double interactiveScale() {
+        if (!Double.isNaN(interactiveScale)) return interactiveScale;
+        String p = System.getProperty("facefit.interactiveScale");
+        if (p != null) return Math.max(0.1, Math.min(1, Double.parseDouble(p)));
+        return mesh != null && mesh.triangleCount() > INTERACTIVE_REDUCE_TRIANGLES ? INTERACTIVE_SCALE : 1;
+    }
+
+    /**
+     * Marks the start or end of an interaction (a drag): frames are drawn fast (no multisampling,
+     * reduced resolution on large meshes) until it ends; the end redraws at full quality.
+     */
+    public void setInteractive(boolean on) {
+        if (interactive == on) return;
+        interactive = on;
+        if (!on) repaint();
+    }
+
+    public boolean isInteractive() { return interactive; }
+
+    /** Overrides the interactive resolution fraction (0.1..1; NaN: by mesh size), for measurements. */
+    public void setInteractiveScale(double s) { interactiveScale = Double.isNaN(s) ? s : Math.max(0.1, Math.min(1, s)); }
+
+    /** Live mesh frames from the thread that owns the mesh during a drag, or null to read the mesh again (see {@link SceneRenderer#setLiveFrames}). */
+    public void setLiveFrames(org.facefit.render.CornerFrames frames) {
+        renderer.setLiveFrames(frames);
+    }
+
     /** Frees the renderer's GL objects while the context still exists; the canvas then drops it. */
     @Override
     public void removeNotify() {
         if (initCalled && context != 0 && !rendererDisposed) {
             try {
-                runInContext(renderer::dispose);
+                runInContext(() -> {
+                    renderer.dispose();
+                    if (restTarget != null) restTarget.dispose();
+                    if (interactiveTarget != null) interactiveTarget.dispose();
+                    restTarget = interactiveTarget = null;
+                });
             } catch (RuntimeException e) {
                 // The context is going away anyway.
             }
@@ -293,7 +380,7 @@ public final class GLView extends AWTGLCanvas {
     public BufferedImage snapshot() throws Exception {
         int w = framebufferWidth(), h = framebufferHeight();
         return executeInContext(() -> {
-            renderer.render(camera, w, h);
+            drawFrame(false);
             ByteBuffer px = MemoryUtil.memAlloc(w * h * 4);
             try {
                 glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -121,6 +121,20 @@ public final class EditDragFrameRate {
             while (w.view().paintCount() == before) Thread.sleep(1);
             still.add(w.view().lastFrameNanos());
         }
+        // The same while interacting (no multisampling; reduced resolution on large meshes).
+        List<String> fast = new ArrayList<>();
+        for (double scale : new double[] {1.0, 0.75, 0.5}) {
+            on(() -> { w.view().setInteractive(true); w.view().setInteractiveScale(scale); return null; });
+            List<Long> fs = new ArrayList<>();
+            for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
+                int before = w.view().paintCount();
+                EventQueue.invokeAndWait(() -> w.view().repaint());
+                while (w.view().paintCount() == before) Thread.sleep(1);
+                fs.add(w.view().lastFrameNanos());
+            }
+            fast.add(String.format("%.2f ms at scale %.2f", mean(fs), scale));
+        }
+        on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
         System.out.printf("vertices %d, triangles %d%n", vertices, c.model().mesh().triangleCount());
         System.out.printf("drag: %.2f s, %d mouse positions sent, %d drag steps handled, %d frames → %.1f fps%n", seconds, STEPS, moves, paints, paints / seconds);
@@ -128,6 +142,7 @@ public final class EditDragFrameRate {
         System.out.printf("event handling without the drag step: mean %.2f ms%n", (moveNanos - stepSum) / 1e6 / Math.max(1, moves));
         System.out.printf("frame (upload + draw + swap) during drag: mean %.2f ms over %d%n", mean(drawFrames), drawFrames.size());
         System.out.printf("frame without changes (draw + swap): mean %.2f ms over %d%n", mean(still), still.size());
+        System.out.printf("interactive frame without changes, no MSAA: %s (view %d×%d)%n", String.join(", ", fast), w.view().framebufferWidth(), w.view().framebufferHeight());
         Map<MappingSession.Stage, Long> tm = session.timingsNanos();
         System.out.printf("last drag step stages: deform %.2f ms, re-flatten %.2f ms, remap %.2f ms%n",
                 tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
