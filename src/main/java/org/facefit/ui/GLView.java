@@ -354,6 +354,23 @@ public final class GLView extends AWTGLCanvas {
         if (isShowing()) paint(null);
     }
 
+    private boolean frameRequested;
+
+    /**
+     * Draws soon, once, on the event thread: requests made before the frame is drawn collapse into it.
+     * Unlike {@link #repaint()} (a low-priority paint event that a stream of mouse drags starves) the
+     * frame is an ordinary event, so it takes turns with the mouse: the view shows the newest state at
+     * the rate it can draw, however often mouse moves and finished drag steps ask.
+     */
+    public void requestFrame() {
+        if (frameRequested) return;
+        frameRequested = true;
+        java.awt.EventQueue.invokeLater(() -> {
+            frameRequested = false;
+            renderNow();
+        });
+    }
+
     /** Duration of the last paintGL (render + swap), nanoseconds. */
     public long lastFrameNanos() { return lastFrameNanos; }
 

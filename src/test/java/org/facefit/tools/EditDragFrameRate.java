@@ -53,7 +53,8 @@ public final class EditDragFrameRate {
         EditController c = on(() -> w.editTools().controller());
         MappingSession session = ((SessionEditModel) c.model()).session();
         int vertices = c.model().mesh().vertexCount();
-        List<Long> dragSteps = new ArrayList<>();
+        // Drag steps run on the editor's worker thread: the listener hears them there.
+        List<Long> dragSteps = java.util.Collections.synchronizedList(new ArrayList<>());
         session.addListener(stage -> {
             if (stage == MappingSession.Stage.DRAG_STEP) dragSteps.add(session.timingsNanos().get(MappingSession.Stage.DRAG_STEP));
         });
@@ -102,13 +103,15 @@ public final class EditDragFrameRate {
         long t1 = System.nanoTime();
         int paints = w.view().paintCount() - paints0;
         int moves = w.editTools().viewMouse().handledMoves() - moves0;
+        int stepsAtEnd = dragSteps.size();
         long moveNanos = w.editTools().viewMouse().moveNanos() - moveNanos0;
         sampler.interrupt();
         sampler.join();
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
         long stepSum = 0;
-        List<Long> steps = dragSteps.subList(steps0, dragSteps.size());
+        List<Long> steps;
+        synchronized (dragSteps) { steps = new ArrayList<>(dragSteps.subList(steps0, stepsAtEnd)); }
         for (long s : steps) stepSum += s;
         List<Long> drawFrames;
         synchronized (frames) { drawFrames = new ArrayList<>(frames); }
@@ -137,9 +140,10 @@ public final class EditDragFrameRate {
         on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
         System.out.printf("vertices %d, triangles %d%n", vertices, c.model().mesh().triangleCount());
-        System.out.printf("drag: %.2f s, %d mouse positions sent, %d drag steps handled, %d frames → %.1f fps%n", seconds, STEPS, moves, paints, paints / seconds);
-        System.out.printf("drag step (session): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
-        System.out.printf("event handling without the drag step: mean %.2f ms%n", (moveNanos - stepSum) / 1e6 / Math.max(1, moves));
+        System.out.printf("drag: %.2f s, %d mouse positions sent, %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
+                seconds, STEPS, moves, paints, paints / seconds, steps.size(), steps.size() / seconds);
+        System.out.printf("drag step (session, on the worker): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
+        System.out.printf("event handling (state, overlays, submit; the step runs elsewhere): mean %.2f ms over %d%n", moveNanos / 1e6 / Math.max(1, moves), moves);
         System.out.printf("frame (upload + draw + swap) during drag: mean %.2f ms over %d%n", mean(drawFrames), drawFrames.size());
         System.out.printf("frame without changes (draw + swap): mean %.2f ms over %d%n", mean(still), still.size());
         System.out.printf("interactive frame without changes, no MSAA: %s (view %d×%d)%n", String.join(", ", fast), w.view().framebufferWidth(), w.view().framebufferHeight());

@@ -20,6 +20,11 @@ import org.joml.Vector3f;
  * </ul>
  * The screen directions are taken once, at the press, so a drag is linear in the mouse motion.
  * Release posts exactly one {@link TemplateEdit}; Escape restores the parameters.
+ *
+ * <p>The steps go through {@link EditController#dragSteps()} (in the window a {@link DragWorker}: off the
+ * event thread, newest mouse position wins); the curves drawn follow the mouse at once through a
+ * preview copy of the template ({@link EditController#templateForDrawing}). Release waits for the
+ * running step and applies the last position before {@code endDrag}.
  */
 public final class DragTemplateState extends EditState {
     /** L never goes below this (decimetres). */
@@ -32,6 +37,8 @@ public final class DragTemplateState extends EditState {
     private final double syX, syY, sxX, sxY;
     private final double widthSign;
     private double lastX, lastY;
+    /** The curves drawn during the drag: a copy of the template with the newest parameters (event thread). */
+    private final FeatureTemplate preview;
 
     public DragTemplateState(EditController c, String template, String curve, double x, double y) {
         super(c);
@@ -64,6 +71,7 @@ public final class DragTemplateState extends EditState {
         widthSign = (x - pc.x) * sxX + (y - pc.y) * sxY >= 0 ? 1 : -1;
         lastX = x;
         lastY = y;
+        preview = t.copy();
     }
 
     public String template() { return template; }
@@ -89,19 +97,40 @@ public final class DragTemplateState extends EditState {
         } else {
             params[iW] += (dx * syX + dy * syY) / (syX * syX + syY * syY);
         }
+        double[] step = params.clone();
         try {
-            controller.model().dragTemplate(template, params.clone());
-            System.arraycopy(params, 0, lastGood, 0, params.length);
+            preview.setParameters(step);
         } catch (IllegalArgumentException e) {
-            // A shape the deformation refuses: stay at the last accepted one.
             System.arraycopy(lastGood, 0, params, 0, params.length);
             controller.report(e.getMessage());
+            return;
         }
-        controller.changed();
+        controller.setTemplatePreview(template, preview);
+        String[] failure = new String[1];
+        controller.dragSteps().submit(() -> {
+            try {
+                controller.model().dragTemplate(template, step);
+            } catch (IllegalArgumentException e) {
+                failure[0] = e.getMessage();
+            }
+        }, () -> {
+            if (failure[0] == null) {
+                System.arraycopy(step, 0, lastGood, 0, step.length);
+                controller.changed();
+            } else {
+                // A shape the deformation refuses: stay at the last accepted one.
+                System.arraycopy(lastGood, 0, params, 0, params.length);
+                preview.setParameters(lastGood.clone());
+                controller.setTemplatePreview(template, preview);
+                controller.report(failure[0]);
+            }
+        });
     }
 
     @Override
     public void releaseMouse(double x, double y, int modifiers) {
+        controller.dragSteps().finish();
+        controller.setTemplatePreview(template, null);
         controller.model().endDrag();
         controller.setViewState(controller.idleViewState());
         if (!java.util.Arrays.equals(start, params)) {
@@ -111,6 +140,9 @@ public final class DragTemplateState extends EditState {
 
     @Override
     public void escape() {
+        controller.dragSteps().finish();
+        controller.setTemplatePreview(template, null);
+        System.arraycopy(start, 0, params, 0, params.length);
         controller.model().dragTemplate(template, start);
         controller.model().endDrag();
         controller.setViewState(controller.idleViewState());

@@ -78,6 +78,34 @@ public final class EditController {
     }
     public void setBackground(Background b) { background = b; }
 
+    private DragSteps dragSteps = DragSteps.SYNCHRONOUS;
+    private final List<Runnable> previewListeners = new CopyOnWriteArrayList<>();
+    private String previewTemplateName;
+    private FeatureTemplate previewTemplate;
+
+    /** Who runs template drag steps (default: at once, on the calling thread; the window: a {@link DragWorker}). */
+    public DragSteps dragSteps() { return dragSteps; }
+    public void setDragSteps(DragSteps s) { dragSteps = s; }
+
+    /**
+     * During a template drag, the curves to draw for {@code template} follow the mouse at once, ahead of
+     * the mapping (whose drag step may still run on the worker): a private copy with the newest
+     * parameters. {@code null} ends the preview.
+     */
+    void setTemplatePreview(String template, FeatureTemplate copy) {
+        previewTemplateName = copy == null ? null : template;
+        previewTemplate = copy;
+        for (Runnable l : previewListeners) l.run();
+    }
+
+    /** The template as drawn: the drag preview while one is shown, else the model's. */
+    public FeatureTemplate templateForDrawing(String name) {
+        return name.equals(previewTemplateName) ? previewTemplate : model.template(name);
+    }
+
+    /** Hears preview changes (only the dragged curves moved; the model may be busy on the drag worker: do not read it). */
+    public void addPreviewListener(Runnable l) { previewListeners.add(l); }
+
     public void addListener(Runnable l) { listeners.add(l); }
     public void removeListener(Runnable l) { listeners.remove(l); }
 

@@ -44,7 +44,7 @@ public final class EditOverlays {
         if (c.mode() != EditMode.TEMPLATE) return out;
         EditModel m = c.model();
         for (String t : m.templateNames()) {
-            FeatureTemplate tpl = m.template(t);
+            FeatureTemplate tpl = c.templateForDrawing(t);
             List<String> names = tpl.curveNames();
             List<ParabolicCurve3D> curves = tpl.curves();
             for (int i = 0; i < curves.size(); i++) {

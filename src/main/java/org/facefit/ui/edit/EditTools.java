@@ -58,6 +58,9 @@ public final class EditTools {
     private BufferedImage texture;
     private SwingWorker<SessionEditModel, Void> starting;
     private EditMouse viewMouse;
+    private DragWorker dragWorker;
+    private final org.facefit.render.CornerFrames frames = new org.facefit.render.CornerFrames();
+    private java.util.List<org.facefit.render.OverlayPoint> shownPoints = java.util.List.of();
     private MouseAdapter popupMouse;
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
@@ -81,6 +84,9 @@ public final class EditTools {
     public JMenu menu() { return menu; }
     /** The 3D view's editing mouse (drag-step counts and times for measurements). */
     public EditMouse viewMouse() { return viewMouse; }
+    /** The worker running template drag steps (measurements and tests), or null before a session. */
+    public DragWorker dragWorker() { return dragWorker; }
+
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
 
@@ -156,6 +162,7 @@ public final class EditTools {
     private void detach() {
         if (controller == null) return;
         controller.setMode(EditMode.VIEW);
+        dragWorker.shutdown();
         view.removeMouseListener(viewMouse);
         view.removeMouseMotionListener(viewMouse);
         view.removeMouseListener(popupMouse);
@@ -174,6 +181,19 @@ public final class EditTools {
         side.removeAll();
         controller = new EditController(model, new ViewPort(view.camera(), view::getWidth, view::getHeight), document::postEdit);
         controller.setBackground(new SwingBackground());
+        dragWorker = new DragWorker(new DragWorker.Hooks() {
+            @Override public void begin() {
+                view.setLiveFrames(frames);
+                view.setInteractive(true);
+            }
+            @Override public void captured() { frames.capture(model.mesh()); }
+            @Override public void shown() { view.requestFrame(); }
+            @Override public void end() {
+                view.setLiveFrames(null);
+                view.setInteractive(false);
+            }
+        });
+        controller.setDragSteps(dragWorker);
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
@@ -211,7 +231,7 @@ public final class EditTools {
         side.add(message, BorderLayout.SOUTH);
         message.setText("Points: click the head, then the photo. Template: drag a curve (Alt: depth, Shift: width).");
         side.revalidate();
-        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view::renderNow);
+        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view::requestFrame);
         view.addMouseListener(viewMouse);
         view.addMouseMotionListener(viewMouse);
         popupMouse = new MouseAdapter() {
@@ -220,11 +240,18 @@ public final class EditTools {
         };
         view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
+        controller.addPreviewListener(this::updateCurves);
         updateView();
     }
 
     private void updateView() {
-        view.setOverlays(EditOverlays.points(controller), EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
+        shownPoints = EditOverlays.points(controller);
+        view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
+    }
+
+    /** A drag moved only the dragged curves: the points stay as drawn (the model may be busy on the worker). */
+    private void updateCurves() {
+        view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
     }
 
     private void popup(MouseEvent e) {
