@@ -357,17 +357,24 @@ public final class SceneRenderer {
      * device pixels (on a HiDPI screen, the canvas size times the scale factor).
      */
     public void render(Camera camera, int width, int height) {
+        if (!renderSurface(camera, width, height)) return;
+        renderOverlays(camera, width, height);
+    }
+
+    /**
+     * The first half of {@link #render}: uploads what changed, clears, draws background and surface.
+     * With {@link #renderOverlays} a caller can draw the surface into a smaller framebuffer, magnify it
+     * and put the overlays on top at full resolution (an interactive frame). Returns false for an empty viewport.
+     */
+    public boolean renderSurface(Camera camera, int width, int height) {
         if (!initialised) throw new IllegalStateException("SceneRenderer.init() was not called");
-        if (width <= 0 || height <= 0) return;
+        if (width <= 0 || height <= 0) return false;
         syncMesh();
         syncTexture();
         syncScalars();
         syncPoints();
         syncPolylines();
-
-        camera.viewMatrix(view);
-        camera.projectionMatrix(width, height, proj);
-        proj.mul(view, viewProj);
+        matrices(camera, width, height);
 
         glViewport(0, 0, width, height);
         glClearColor(0f, 0f, 0f, 1f);
@@ -378,12 +385,33 @@ public final class SceneRenderer {
 
         drawBackground();
         if (mesh != null && (drewIndexed ? indexCount : cornerCount) > 0) drawSurface();
+        glBindVertexArray(0);
+        glUseProgram(0);
+        checkError("render surface");
+        return true;
+    }
+
+    /** The second half of {@link #render}: lines, points and labels over what the framebuffer holds (viewport {@code width × height}). */
+    public void renderOverlays(Camera camera, int width, int height) {
+        if (!initialised) throw new IllegalStateException("SceneRenderer.init() was not called");
+        if (width <= 0 || height <= 0) return;
+        syncPoints();
+        syncPolylines();
+        matrices(camera, width, height);
+        glViewport(0, 0, width, height);
+        glDisable(GL_BLEND);
         if (!lineRanges.isEmpty()) drawLines(width, height);
         if (pointCount > 0) drawPoints();
         if (labelGlyphCount > 0) drawLabels(width, height);
         glBindVertexArray(0);
         glUseProgram(0);
-        checkError("render");
+        checkError("render overlays");
+    }
+
+    private void matrices(Camera camera, int width, int height) {
+        camera.viewMatrix(view);
+        camera.projectionMatrix(width, height, proj);
+        proj.mul(view, viewProj);
     }
 
     private void drawBackground() {

@@ -148,7 +148,7 @@ public final class GLView extends AWTGLCanvas {
                 repaint();
             } else {
                 failed = true;
-                String msg = "OpenGL 3.3 is not available: " + rootMessage(e);
+                String msg = (context == 0 ? "OpenGL 3.3 is not available: " : "Drawing failed: ") + rootMessage(e);
                 errorListener.accept(msg);
             }
         }
@@ -169,10 +169,16 @@ public final class GLView extends AWTGLCanvas {
                 renderer.render(camera, w, h);
                 return;
             }
+            // The surface at reduced resolution, magnified; the overlays sharp on top at full resolution.
             interactiveTarget = sized(interactiveTarget, sw, sh, 0);
             interactiveTarget.bind();
-            renderer.render(camera, sw, sh);
+            if (!renderer.renderSurface(camera, sw, sh)) return;
             interactiveTarget.blitTo(0, w, h);
+            // The canvas's depth format need not match the target's (no depth blit): depth-tested overlays
+            // show through the surface until the interaction ends; the editor's are drawn on top anyway.
+            glClearDepth(1.0);
+            glClear(GL_DEPTH_BUFFER_BIT);
+            renderer.renderOverlays(camera, w, h);
         } else if (restSamples > 0) {
             restTarget = sized(restTarget, w, h, restSamples);
             restTarget.bind();

@@ -43,6 +43,7 @@ public final class EditDragFrameRate {
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
         w.view().firstPaint().await(60, TimeUnit.SECONDS);
+        w.view().onError(msg -> System.err.println("view error: " + msg));
         waitForController(w, null);
         EditController first = on(() -> w.editTools().controller());
         Mesh head = levels == 0 ? null : Subdivision.loop(EmbeddedData.genericHead(), levels);
@@ -98,6 +99,7 @@ public final class EditDragFrameRate {
             int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
             robot.mouseMove(x, y + dy * STEP_PIXELS);
             robot.delay(STEP_DELAY_MS);
+            if (k == STEPS / 2) shot(robot, w, "drag-mid-" + vertices + ".png");
         }
         robot.waitForIdle();
         long t1 = System.nanoTime();
@@ -109,6 +111,8 @@ public final class EditDragFrameRate {
         sampler.join();
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
+        Thread.sleep(1500);
+        shot(robot, w, "drag-rest-" + vertices + ".png");
         long stepSum = 0;
         List<Long> steps;
         synchronized (dragSteps) { steps = new ArrayList<>(dragSteps.subList(steps0, stepsAtEnd)); }
@@ -152,6 +156,14 @@ public final class EditDragFrameRate {
                 tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
         EventQueue.invokeAndWait(w::dispose);
         System.exit(0);
+    }
+
+    /** The 3D view as on screen, into target/screenshots/ (to look at the quality while dragging and at rest). */
+    static void shot(Robot robot, MainWindow w, String name) throws Exception {
+        java.awt.Rectangle r = on(() -> new java.awt.Rectangle(w.view().getLocationOnScreen(), w.view().getSize()));
+        java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
+        java.nio.file.Files.createDirectories(dir);
+        javax.imageio.ImageIO.write(robot.createScreenCapture(r), "png", dir.resolve(name).toFile());
     }
 
     static double mean(List<Long> xs) {
