@@ -125,7 +125,7 @@ public final class EditDragFrameRate {
         for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
             int before = w.view().paintCount();
             EventQueue.invokeAndWait(() -> w.view().repaint());
-            while (w.view().paintCount() == before) Thread.sleep(1);
+            waitForFrame(w, before);
             still.add(w.view().lastFrameNanos());
         }
         // The same while interacting (no multisampling; reduced resolution on large meshes).
@@ -136,7 +136,7 @@ public final class EditDragFrameRate {
             for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
                 int before = w.view().paintCount();
                 EventQueue.invokeAndWait(() -> w.view().repaint());
-                while (w.view().paintCount() == before) Thread.sleep(1);
+                waitForFrame(w, before);
                 fs.add(w.view().lastFrameNanos());
             }
             fast.add(String.format("%.2f ms at scale %.2f", mean(fs), scale));
@@ -164,6 +164,18 @@ public final class EditDragFrameRate {
         java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
         java.nio.file.Files.createDirectories(dir);
         javax.imageio.ImageIO.write(robot.createScreenCapture(r), "png", dir.resolve(name).toFile());
+    }
+
+    /** Waits for a frame after {@code before}; a view that stopped drawing (its paint failed) ends the tool with a message. */
+    static void waitForFrame(MainWindow w, int before) throws InterruptedException {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
+        while (w.view().paintCount() == before) {
+            if (System.nanoTime() > end) {
+                System.err.println("the view drew no frame in 30 s (see 'view error' above)");
+                System.exit(2);
+            }
+            Thread.sleep(1);
+        }
     }
 
     static double mean(List<Long> xs) {
