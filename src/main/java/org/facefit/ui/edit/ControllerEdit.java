@@ -5,8 +5,8 @@ import javax.swing.undo.AbstractUndoableEdit;
 /**
  * An undoable edit of the editor's model that keeps the value before and after the gesture and
  * puts one of them back on undo or redo, then tells the controller (one edit per gesture, posted
- * on release). Undo and redo wait while slow mapping work runs in the background, since it would
- * race with the session.
+ * on release). Undo and redo wait while slow mapping work runs in the background, and during a drag
+ * (whose steps may run on the {@link DragWorker}), since either would race with the session.
  *
  * @param <T> what the edit restores: a point, template parameters, a snapshot of correspondences
  */
@@ -28,10 +28,10 @@ abstract class ControllerEdit<T> extends AbstractUndoableEdit {
     protected T afterValue() { return after; }
 
     @Override
-    public boolean canUndo() { return super.canUndo() && !controller.isBusy(); }
+    public boolean canUndo() { return super.canUndo() && !controller.isBusy() && !controller.viewState().isDragging(); }
 
     @Override
-    public boolean canRedo() { return super.canRedo() && !controller.isBusy(); }
+    public boolean canRedo() { return super.canRedo() && !controller.isBusy() && !controller.viewState().isDragging(); }
 
     @Override
     public void undo() {
