@@ -43,6 +43,7 @@ public final class EditDragFrameRate {
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
         w.view().firstPaint().await(60, TimeUnit.SECONDS);
+        w.view().onError(msg -> System.err.println("view error: " + msg));
         waitForController(w, null);
         EditController first = on(() -> w.editTools().controller());
         Mesh head = levels == 0 ? null : Subdivision.loop(EmbeddedData.genericHead(), levels);
@@ -53,7 +54,8 @@ public final class EditDragFrameRate {
         EditController c = on(() -> w.editTools().controller());
         MappingSession session = ((SessionEditModel) c.model()).session();
         int vertices = c.model().mesh().vertexCount();
-        List<Long> dragSteps = new ArrayList<>();
+        // Drag steps run on the editor's worker thread: the listener hears them there.
+        List<Long> dragSteps = java.util.Collections.synchronizedList(new ArrayList<>());
         session.addListener(stage -> {
             if (stage == MappingSession.Stage.DRAG_STEP) dragSteps.add(session.timingsNanos().get(MappingSession.Stage.DRAG_STEP));
         });
@@ -97,18 +99,23 @@ public final class EditDragFrameRate {
             int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
             robot.mouseMove(x, y + dy * STEP_PIXELS);
             robot.delay(STEP_DELAY_MS);
+            if (k == STEPS / 2) shot(robot, w, "drag-mid-" + vertices + ".png");
         }
         robot.waitForIdle();
         long t1 = System.nanoTime();
         int paints = w.view().paintCount() - paints0;
         int moves = w.editTools().viewMouse().handledMoves() - moves0;
+        int stepsAtEnd = dragSteps.size();
         long moveNanos = w.editTools().viewMouse().moveNanos() - moveNanos0;
         sampler.interrupt();
         sampler.join();
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
+        Thread.sleep(1500);
+        shot(robot, w, "drag-rest-" + vertices + ".png");
         long stepSum = 0;
-        List<Long> steps = dragSteps.subList(steps0, dragSteps.size());
+        List<Long> steps;
+        synchronized (dragSteps) { steps = new ArrayList<>(dragSteps.subList(steps0, stepsAtEnd)); }
         for (long s : steps) stepSum += s;
         List<Long> drawFrames;
         synchronized (frames) { drawFrames = new ArrayList<>(frames); }
@@ -118,21 +125,57 @@ public final class EditDragFrameRate {
         for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
             int before = w.view().paintCount();
             EventQueue.invokeAndWait(() -> w.view().repaint());
-            while (w.view().paintCount() == before) Thread.sleep(1);
+            waitForFrame(w, before);
             still.add(w.view().lastFrameNanos());
         }
+        // The same while interacting (no multisampling; reduced resolution on large meshes).
+        List<String> fast = new ArrayList<>();
+        for (double scale : new double[] {1.0, 0.75, 0.5}) {
+            on(() -> { w.view().setInteractive(true); w.view().setInteractiveScale(scale); return null; });
+            List<Long> fs = new ArrayList<>();
+            for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
+                int before = w.view().paintCount();
+                EventQueue.invokeAndWait(() -> w.view().repaint());
+                waitForFrame(w, before);
+                fs.add(w.view().lastFrameNanos());
+            }
+            fast.add(String.format("%.2f ms at scale %.2f", mean(fs), scale));
+        }
+        on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
         System.out.printf("vertices %d, triangles %d%n", vertices, c.model().mesh().triangleCount());
-        System.out.printf("drag: %.2f s, %d mouse positions sent, %d drag steps handled, %d frames → %.1f fps%n", seconds, STEPS, moves, paints, paints / seconds);
-        System.out.printf("drag step (session): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
-        System.out.printf("event handling without the drag step: mean %.2f ms%n", (moveNanos - stepSum) / 1e6 / Math.max(1, moves));
+        System.out.printf("drag: %.2f s, %d mouse positions sent, %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
+                seconds, STEPS, moves, paints, paints / seconds, steps.size(), steps.size() / seconds);
+        System.out.printf("drag step (session, on the worker): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
+        System.out.printf("event handling (state, overlays, submit; the step runs elsewhere): mean %.2f ms over %d%n", moveNanos / 1e6 / Math.max(1, moves), moves);
         System.out.printf("frame (upload + draw + swap) during drag: mean %.2f ms over %d%n", mean(drawFrames), drawFrames.size());
         System.out.printf("frame without changes (draw + swap): mean %.2f ms over %d%n", mean(still), still.size());
+        System.out.printf("interactive frame without changes, no MSAA: %s (view %d×%d)%n", String.join(", ", fast), w.view().framebufferWidth(), w.view().framebufferHeight());
         Map<MappingSession.Stage, Long> tm = session.timingsNanos();
         System.out.printf("last drag step stages: deform %.2f ms, re-flatten %.2f ms, remap %.2f ms%n",
                 tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
         EventQueue.invokeAndWait(w::dispose);
         System.exit(0);
+    }
+
+    /** The 3D view as on screen, into target/screenshots/ (to look at the quality while dragging and at rest). */
+    static void shot(Robot robot, MainWindow w, String name) throws Exception {
+        java.awt.Rectangle r = on(() -> new java.awt.Rectangle(w.view().getLocationOnScreen(), w.view().getSize()));
+        java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
+        java.nio.file.Files.createDirectories(dir);
+        javax.imageio.ImageIO.write(robot.createScreenCapture(r), "png", dir.resolve(name).toFile());
+    }
+
+    /** Waits for a frame after {@code before}; a view that stopped drawing (its paint failed) ends the tool with a message. */
+    static void waitForFrame(MainWindow w, int before) throws InterruptedException {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
+        while (w.view().paintCount() == before) {
+            if (System.nanoTime() > end) {
+                System.err.println("the view drew no frame in 30 s (see 'view error' above)");
+                System.exit(2);
+            }
+            Thread.sleep(1);
+        }
     }
 
     static double mean(List<Long> xs) {

@@ -5,8 +5,9 @@ import javax.swing.undo.AbstractUndoableEdit;
 /**
  * An undoable edit of the editor's model that keeps the value before and after the gesture and
  * puts one of them back on undo or redo, then tells the controller (one edit per gesture, posted
- * on release). Undo and redo wait while slow mapping work runs in the background, since it would
- * race with the session. When the window rebuilt the session (another texture shown), the edit
+ * on release). Undo and redo wait while slow mapping work runs in the background, and during a drag
+ * (whose steps may run on the {@link DragWorker}), since either would race with the session. When
+ * the window rebuilt the session (another texture shown), the edit
  * goes to the controller that replaced its own ({@link EditController#current()}), and waits while
  * there is none yet.
  *
@@ -33,10 +34,10 @@ abstract class ControllerEdit<T> extends AbstractUndoableEdit {
     protected T afterValue() { return after; }
 
     @Override
-    public boolean canUndo() { return super.canUndo() && controller().isLive() && !controller().isBusy(); }
+    public boolean canUndo() { return super.canUndo() && controller().isLive() && !controller().isBusy() && !controller().viewState().isDragging(); }
 
     @Override
-    public boolean canRedo() { return super.canRedo() && controller().isLive() && !controller().isBusy(); }
+    public boolean canRedo() { return super.canRedo() && controller().isLive() && !controller().isBusy() && !controller().viewState().isDragging(); }
 
     @Override
     public void undo() {

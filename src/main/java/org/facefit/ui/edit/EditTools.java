@@ -63,6 +63,9 @@ public final class EditTools {
     /** One session build at a time: they write the shared mesh's positions. */
     private final Object buildLock = new Object();
     private EditMouse viewMouse;
+    private DragWorker dragWorker;
+    private final org.facefit.render.CornerFrames frames = new org.facefit.render.CornerFrames();
+    private java.util.List<org.facefit.render.OverlayPoint> shownPoints = java.util.List.of();
     private MouseAdapter popupMouse;
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
@@ -86,6 +89,9 @@ public final class EditTools {
     public JMenu menu() { return menu; }
     /** The 3D view's editing mouse (drag-step counts and times for measurements). */
     public EditMouse viewMouse() { return viewMouse; }
+    /** The worker running template drag steps (measurements and tests), or null before a session. */
+    public DragWorker dragWorker() { return dragWorker; }
+
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
 
@@ -202,6 +208,7 @@ public final class EditTools {
         controller.retire();
         retiredController = controller;
         controller.setMode(EditMode.VIEW);
+        dragWorker.shutdown();
         view.removeMouseListener(viewMouse);
         view.removeMouseMotionListener(viewMouse);
         view.removeMouseListener(popupMouse);
@@ -223,6 +230,19 @@ public final class EditTools {
         if (retiredController != null) retiredController.replacedBy(controller);
         retiredController = null;
         controller.setBackground(new SwingBackground());
+        dragWorker = new DragWorker(new DragWorker.Hooks() {
+            @Override public void begin() {
+                view.setLiveFrames(frames);
+                view.setInteractive(true);
+            }
+            @Override public void captured() { frames.capture(model.mesh()); }
+            @Override public void shown() { view.requestFrame(); }
+            @Override public void end() {
+                view.setLiveFrames(null);
+                view.setInteractive(false);
+            }
+        });
+        controller.setDragSteps(dragWorker);
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
@@ -260,7 +280,7 @@ public final class EditTools {
         side.add(message, BorderLayout.SOUTH);
         message.setText("Points: click the head, then the photo. Template: drag a curve (Alt: depth, Shift: width).");
         side.revalidate();
-        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view::renderNow);
+        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view::requestFrame);
         view.addMouseListener(viewMouse);
         view.addMouseMotionListener(viewMouse);
         popupMouse = new MouseAdapter() {
@@ -269,11 +289,18 @@ public final class EditTools {
         };
         view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
+        controller.addPreviewListener(this::updateCurves);
         updateView();
     }
 
     private void updateView() {
-        view.setOverlays(EditOverlays.points(controller), EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
+        shownPoints = EditOverlays.points(controller);
+        view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
+    }
+
+    /** A drag moved only the dragged curves: the points stay as drawn (the model may be busy on the worker). */
+    private void updateCurves() {
+        view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
     }
 
     private void popup(MouseEvent e) {
