@@ -26,7 +26,8 @@
     <jmh.version>1.37</jmh.version>
     <archunit.version>1.5.0</archunit.version>
     <!-- Test groups that need OpenGL or a display run in forks of their own (see surefire below). -->
-    <surefire.fork.args>-Xmx2g</surefire.fork.args>
+    <!-- tests never touch the user's recovery folder or preferences (autosaves, recent files) -->
+    <surefire.fork.args>-Xmx2g -Dfacefit.recoveryDir=${project.build.directory}/test-recovery -Djava.util.prefs.userRoot=${project.build.directory}/test-prefs</surefire.fork.args>
   </properties>
 
   <dependencyManagement>

@@ -71,6 +71,7 @@ class DocumentWindowTest {
     @Test
     void menusSaveOpenUndoAndClosePrompt() throws Exception {
         System.setProperty("facefit.noDialogs", "true");
+        String previousRecoveryDir = System.getProperty("facefit.recoveryDir");
         System.setProperty("facefit.recoveryDir", dir.resolve("recovery").toString());
         MainWindow w = FaceFitApp.open(List.of());
         try {
@@ -125,7 +126,8 @@ class DocumentWindowTest {
             }
         } finally {
             EventQueue.invokeAndWait(w::dispose);
-            System.clearProperty("facefit.recoveryDir");
+            if (previousRecoveryDir == null) System.clearProperty("facefit.recoveryDir");
+            else System.setProperty("facefit.recoveryDir", previousRecoveryDir);
         }
     }
 }
