@@ -50,7 +50,8 @@ public class DragStepBenchmark {
             throw new IllegalStateException("natural ordering at 208k vertices is skipped (LU fill gets silly)");
         }
         Mesh mesh = Subdivision.loop(EmbeddedData.genericHead(), levels);
-        session = new MappingSession(Project.defaultProject(), mesh, 512, 512).ordering(ordering);
+        // the drag step does not untangle (endDrag does; UntangleBenchmark measures it): off, so set-up stays short
+        session = new MappingSession(Project.defaultProject(), mesh, 512, 512).ordering(ordering).untangle(false);
         session.solve();
         session.fitTemplates();
         a = session.templateParameters(MappingSession.MOUTH);
