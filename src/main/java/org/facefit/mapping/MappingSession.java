@@ -511,6 +511,17 @@ public final class MappingSession {
         return this;
     }
 
+    /**
+     * Warm untangles (on by default): after the first untangle, {@link #settle()} / {@link #endDrag()}
+     * start from the previous fold-free map shifted by the change of the linear map (usually
+     * fold-free already: no solve), instead of from the linear map. Off: every untangle is cold and
+     * equals a fresh {@link #solve()}.
+     */
+    public MappingSession warmUntangle(boolean on) {
+        untangle.warm(on);
+        return this;
+    }
+
     /** Whether the untangle stage is on. */
     public boolean isUntangleOn() { return untangle.enabled(); }
 

@@ -39,6 +39,7 @@ final class UntangleStage {
     private final Mesh mesh;
     private final MeshTopology topo;
     private boolean enabled = true;
+    private boolean warm = true;
     private boolean[] pinned;
     private double[] untangled;
     private boolean stale;
@@ -56,6 +57,9 @@ final class UntangleStage {
 
     boolean enabled() { return enabled; }
 
+    /** Warm starts on (default): see {@link #run}. Off, every run untangles the linear map cold. */
+    void warm(boolean on) { warm = on; }
+
     /** Pins the control vertices, the contour loops and the mesh's boundary loops. */
     void pins(int[] controlVertices, List<int[]> contours) {
         boolean[] p = new boolean[mesh.vertexCount()];
@@ -68,8 +72,14 @@ final class UntangleStage {
     }
 
     /**
-     * Untangles a copy of the linear UVs on the current mesh positions. Kept only if it has fewer
-     * bad triangles than the linear map (else the linear map is shown).
+     * Untangles the linear UVs on the current mesh positions. Warm (after a run with the same pins and
+     * mesh positions — texture-point moves; after a template drag the head's shape changed and the
+     * old offset can leave slivers, so that run is cold):
+     * from the previous result shifted by the change of the linear map, {@code linear + (U_prev −
+     * L_prev)}, left as it is when already fold-free and else untangled locally; cold (first run, or
+     * when the warm start does not end fold-free): from the linear map. Kept only if it has fewer
+     * bad triangles than its start (else the linear map is shown). Deterministic for equal inputs and
+     * equal history.
      */
     void run(double[] linear) {
         if (!enabled || pinned == null) { invalidate(); return; }
@@ -83,9 +93,22 @@ final class UntangleStage {
             for (int i = 0; i < linear.length; i++) untangled[i] += linear[i] - p.linear[i];
             return;
         }
-        double[] out = linear.clone();
         Untangler u = Untangler.precompute(pos, mesh.triangles(), pinned);
-        last = u.solve(out);
+        double[] out = null;
+        Past prev = history.peekFirst();
+        if (warm && prev != null && prev.untangled != null && prev.linear.length == linear.length
+                && maxDifference(prev.positions, pos) <= REUSE_POSITION) {
+            // warm start: the previous fold-free map carried by the change of the linear map (pinned
+            // vertices: untangled = linear there, so they stay exact); usually fold-free already
+            double[] guess = linear.clone();
+            for (int i = 0; i < guess.length; i++) guess[i] += prev.untangled[i] - prev.linear[i];
+            Untangler.Result r = u.solve(guess);
+            if (r.foldFree()) { out = guess; last = r; }
+        }
+        if (out == null) {
+            out = linear.clone();
+            last = u.solve(out);
+        }
         untangled = last.badAfter() < last.badBefore() || last.badBefore() == 0 ? out : null;
         history.addFirst(new Past(pos.clone(), linear.clone(), untangled == null ? null : untangled.clone(), last));
         while (history.size() > HISTORY) history.removeLast();

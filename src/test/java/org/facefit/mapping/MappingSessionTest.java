@@ -120,11 +120,11 @@ class MappingSessionTest {
     /**
      * With the untangle stage on: while a texture point moves the linear map is updated by rank one
      * (equal to a fresh linear solve) and the shown map follows it; {@link MappingSession#settle()}
-     * (mouse release) then gives the fresh session's fold-free map.
+     * (mouse release) then gives the fresh session's fold-free map when untangles are cold.
      */
     @Test
     void textureMoveThenSettleEqualsFreshSolve() {
-        MappingSession s = session();
+        MappingSession s = session().warmUntangle(false);
         s.solve();
         Correspondence c = s.project().correspondences().byId(s.controlIds()[5]);
         double x = c.texture().x() + 3.5, y = c.texture().y() - 2.25;
@@ -146,6 +146,43 @@ class MappingSessionTest {
         assertTrue(worst < TOL_SETTLE_PX, "settled map " + worst + " px from a fresh solve");
         assertEquals(0, s.quality().flippedTriangles(), s.quality().summary());
     }
+
+    /**
+     * Warm untangle (the default) after a small texture-point move: {@link MappingSession#settle()}
+     * starts from the previous fold-free map carried by the change of the linear map; it must end
+     * fold-free, with every pinned vertex (controls, contours, mesh boundary) exactly on the linear
+     * map, and be deterministic (a second session doing the same ends bit-for-bit equal).
+     */
+    @Test
+    void warmSettleAfterSmallMoveIsFoldFreeWithPinsExact() {
+        double[][] runs = new double[2][];
+        MappingSession s = null;
+        for (int run = 0; run < 2; run++) {
+            s = session();
+            s.solve();
+            Correspondence c = s.project().correspondences().byId(s.controlIds()[5]);
+            s.moveTexturePoint(c.id(), c.texture().x() + 1.5, c.texture().y() - 1.0);
+            s.settle();
+            assertTrue(s.isSettled());
+            runs[run] = s.uvs();
+        }
+        assertEquals(0, s.quality().flippedTriangles(), s.quality().summary());
+        assertEquals(0, s.untangleResult().badAfter(), s.untangleResult().toString());
+        double[] linear = s.linearUvs(), shown = runs[0];
+        MappingSnapshot snap = s.snapshot();
+        java.util.List<Integer> pinned = new java.util.ArrayList<>();
+        for (int v : snap.featureVertices()) pinned.add(v);
+        for (MappingSnapshot.Contour k : snap.contours()) for (int v : k.vertices()) pinned.add(v);
+        for (int[] loop : org.facefit.mesh.MeshTopology.of(s.mesh()).boundaryLoops()) for (int v : loop) pinned.add(v);
+        for (int v : pinned) {
+            assertEquals(linear[2 * v], shown[2 * v], TOL_PIN_UV, "pinned vertex " + v + " u");
+            assertEquals(linear[2 * v + 1], shown[2 * v + 1], TOL_PIN_UV, "pinned vertex " + v + " v");
+        }
+        for (int i = 0; i < shown.length; i++) assertEquals(runs[0][i], runs[1][i], 0.0, "warm untangle not deterministic at " + i);
+    }
+
+    /** Pinned vertices are never moved: the warm start adds U_prev − L_prev, exactly 0 there. */
+    static final double TOL_PIN_UV = 0.0;
 
     /**
      * Settled map against a fresh solve, in pixels: settle() recomputes the linear map in full (the

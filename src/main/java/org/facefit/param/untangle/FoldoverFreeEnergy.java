@@ -30,11 +30,11 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
     /** Diagonal shift of {@link #stiffnessPreconditioner}, relative to the mean diagonal. */
     static final double STIFFNESS_SHIFT = 1e-6;
 
-    private final int[] tris;
-    private final int[] var;          // vertex → unknown index (2 doubles each), −1 fixed
+    final int[] tris;
+    final int[] var;          // vertex → unknown index (2 doubles each), −1 fixed
     private final double[] fixedUv;   // #V by 2, read for fixed vertices
-    private final double[] gx, gy;    // per corner, reference gradient of the barycentric basis
-    private final double[] w;         // per triangle weight
+    final double[] gx, gy;    // per corner, reference gradient of the barycentric basis
+    final double[] w;         // per triangle weight
     private double eps = 1;
     private int evaluations;
 
@@ -93,7 +93,7 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
     /** χ(D, ε) = (D + sqrt(ε² + D²)) / 2 (the paper's regularisation): positive, → max(D, 0) as ε → 0. */
     public static double chi(double d, double e) { return (d + Math.sqrt(e * e + d * d)) / 2; }
 
-    private double u(double[] x, int v, int d) {
+    double u(double[] x, int v, int d) {
         int k = var[v];
         return k >= 0 ? x[2 * k + d] : fixedUv[2 * v + d];
     }

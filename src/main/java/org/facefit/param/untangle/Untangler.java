@@ -30,6 +30,11 @@ public final class Untangler {
     public static final int STALL_STEPS = 4;
     /** See {@link #STALL_STEPS}. */
     public static final double STALL_GAIN = 0.05;
+    /** The smallest ε of the schedule (the barrier limit). */
+    static final double EPS_FINAL = 1e-10;
+    /** Lower bound of σ with Newton (each ε is solved nearly exactly, so ε may fall faster). */
+    static final double SIGMA_FLOOR_NEWTON = Double.parseDouble(System.getProperty("facefit.untangle.sigma", "0.1"));
+    private static final boolean TRACE = Boolean.getBoolean("facefit.untangle.trace");
     /** L-BFGS history length. */
     public static final int HISTORY = 8;
 
@@ -48,17 +53,39 @@ public final class Untangler {
      * @param preconditionAbove parts of the zone with more free vertices than this run L-BFGS with the
      *                     reference stiffness as H0 ({@link FoldoverFreeEnergy#stiffnessPreconditioner})
      *                     instead of a scaled identity (whose iteration count grows with the part's size)
+     * @param method       the minimiser per ε: L-BFGS ({@code maxInner} iterations) or projected Newton
+     *                     ({@code maxInner} Newton steps, {@link ProjectedNewton})
      */
     public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
-                         int preconditionAbove) {
+                         int preconditionAbove, Method method) {
         public Config {
-            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0))
+            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0)
+                    || method == null)
                 throw new IllegalArgumentException("bad untangler settings " + this);
+        }
+
+        /** L-BFGS settings (the first version of the stage). */
+        public Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
+                      int preconditionAbove) {
+            this(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, Method.LBFGS);
         }
     }
 
-    /** The defaults (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000);
+    /** Profiling counters (ms) since the last call, for tools. */
+    public static String profile() {
+        String r = String.format("assemble %.0f factor %.0f solve %.0f", ProjectedNewton.T_ASSEMBLE / 1e6, ProjectedNewton.T_FACTOR / 1e6, ProjectedNewton.T_SOLVE / 1e6);
+        ProjectedNewton.T_ASSEMBLE = ProjectedNewton.T_FACTOR = ProjectedNewton.T_SOLVE = 0;
+        return r;
+    }
+
+    /** The minimiser used for each ε of the schedule. */
+    public enum Method { LBFGS, NEWTON }
+
+    /** The first version's settings: L-BFGS, 30 iterations per ε (docs/benchmarks/untangle.md). */
+    public static final Config LBFGS = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000, Method.LBFGS);
+
+    /** The defaults: projected Newton (see docs/benchmarks/untangle.md for how they were chosen). */
+    public static final Config DEFAULT = new Config(6, 2, 6, 60, 4, 1e-7, 1e-4, 1000, Method.NEWTON);
 
     /** What a {@link #solve} did. */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
@@ -170,8 +197,10 @@ public final class Untangler {
 
     /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
-        Lbfgs opt = new Lbfgs(x.length, HISTORY);
-        if (x.length / 2 > cfg.preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
+        boolean newton = cfg.method() == Method.NEWTON;
+        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
+        ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
+        if (!newton && x.length / 2 > cfg.preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
         double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
         energy.epsilon(eps);
@@ -180,21 +209,37 @@ public final class Untangler {
         for (; outer < cfg.maxOuter(); ) {
             outer++;
             double ePrev = energy.value(x);
-            Lbfgs.Result r = opt.minimize(energy, x, cfg.maxInner(), 0, cfg.innerRelTol());
-            inner += r.iterations();
-            double e = r.value();
+            double e;
+            if (newton) {
+                ProjectedNewton.Result r = pn.minimize(x, cfg.maxInner(), cfg.innerRelTol());
+                inner += r.iterations();
+                e = r.value();
+            } else {
+                Lbfgs.Result r = opt.minimize(energy, x, cfg.maxInner(), 0, cfg.innerRelTol());
+                inner += r.iterations();
+                e = r.value();
+            }
             // σ: the relative decrease this minimisation achieved at the current ε
-            double sigma = Math.max(1 - e / ePrev, 0.1);
+            double sigma = Math.max(1 - e / ePrev, newton ? SIGMA_FLOOR_NEWTON : 0.1);
             minDet = energy.minDet(x);
+            if (TRACE) System.err.printf("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d%n", x.length / 2, eps, e, sigma, minDet, inner);
             double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
             if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
+            if (newton && minDet > 0) {
+                // fold-free: one last minimisation at the barrier's ε, then done (fold-free and
+                // smooth is the goal, not the schedule's exact end point)
+                if (eps <= EPS_FINAL) break;
+                eps = EPS_FINAL;
+                energy.epsilon(eps);
+                continue;
+            }
             // still folded and no progress: the zone is too tight (pinned vertices around it), give
             // up on it; the next round grows it
             if (minDet <= 0) {
                 if (minDet > best + STALL_GAIN * Math.abs(best)) { best = minDet; stalled = 0; }
                 else if (++stalled >= STALL_STEPS) break;
             }
-            eps = minDet < mu ? 2 * Math.sqrt(mu * (mu - minDet)) : 1e-10;
+            eps = minDet < mu ? 2 * Math.sqrt(mu * (mu - minDet)) : EPS_FINAL;
             energy.epsilon(eps);
         }
         return new int[] {outer, inner};
