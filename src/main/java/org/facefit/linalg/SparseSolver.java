@@ -62,13 +62,18 @@ public final class SparseSolver {
 
     /**
      * Refactors after the values of A changed but not its pattern (same nonzero positions as at
-     * {@link #precompute}); the ordering is kept.
+     * {@link #precompute}); the ordering is kept, and for Cholesky the symbolic factorization too.
      */
     public void refactor(DMatrixSparseCSC a) {
         if (n < 0) throw new IllegalStateException("precompute first");
         if (a.numCols != n || a.nz_length != mapToPermuted.length) throw new IllegalArgumentException("pattern changed: precompute again");
         for (int p = 0; p < a.nz_length; p++) permuted.nz_values[mapToPermuted[p]] = a.nz_values[p];
-        solver = kind == Kind.SPD ? LinearSolverFactory_DSCC.cholesky(FillReducing.NONE) : LinearSolverFactory_DSCC.lu(FillReducing.NONE);
+        if (kind == Kind.SPD) {
+            // same pattern: Cholesky's symbolic analysis (elimination tree, column counts) is kept
+            solver.setStructureLocked(true);
+        } else {
+            solver = LinearSolverFactory_DSCC.lu(FillReducing.NONE); // pivoting: the structure may change
+        }
         factor();
     }
 

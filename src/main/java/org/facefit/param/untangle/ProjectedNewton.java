@@ -35,6 +35,7 @@ final class ProjectedNewton {
     private final int n;                  // 2·unknowns
     private final DMatrixSparseCSC h;
     private final int[] slot;             // per triangle 36 slots into h.nz_values (−1: a fixed dof)
+    private final double[] block;         // per triangle its 6 by 6 block (row-major), filled by assemble
     private final int[] diagSlot;
     private final int[] perm;
     private final SparseSolver solver = new SparseSolver();
@@ -48,7 +49,7 @@ final class ProjectedNewton {
         int f = energy.w.length;
         int[] tris = energy.tris, var = energy.var;
         // pattern: all pairs of free dofs of every triangle
-        long[] keys = new long[36 * f];
+        long[] keys = new long[36 * f + n];
         int nk = 0;
         int[] dof = new int[6];
         for (int t = 0; t < f; t++) {
@@ -74,6 +75,7 @@ final class ProjectedNewton {
         for (int c = 0; c < n; c++) h.col_idx[c + 1] += h.col_idx[c];
         h.indicesSorted = true;
         slot = new int[36 * f];
+        block = new double[36 * f];
         for (int t = 0; t < f; t++) {
             localDofs(tris, var, t, dof);
             for (int a = 0; a < 6; a++) for (int b = 0; b < 6; b++) {
@@ -192,16 +194,34 @@ final class ProjectedNewton {
         }
     }
 
-    /** The projected Hessian at x into h's values. */
+    /**
+     * The projected Hessian at x into h's values: the triangles' 6 by 6 blocks computed in parallel
+     * chunks ({@link #CHUNK} triangles, each block written to its own slice), then added in triangle
+     * order, so the sum is the same whatever the thread count.
+     */
     private void assemble(double[] x) {
-        Arrays.fill(h.nz_values, 0, h.nz_length, 0);
         int f = energy.w.length;
+        int chunks = (f + CHUNK - 1) / CHUNK;
+        if (chunks > 1) java.util.stream.IntStream.range(0, chunks).parallel().forEach(ch -> blocks(x, ch * CHUNK, Math.min(f, (ch + 1) * CHUNK)));
+        else blocks(x, 0, f);
+        Arrays.fill(h.nz_values, 0, h.nz_length, 0);
+        for (int q = 0; q < slot.length; q++) {
+            int sl = slot[q];
+            if (sl >= 0) h.nz_values[sl] += block[q];
+        }
+    }
+
+    /** Triangles per parallel chunk of {@link #assemble}. */
+    static final int CHUNK = 1024;
+
+    /** The weighted, projected 6 by 6 Hessian blocks of triangles [from, to) into {@link #block}. */
+    private void blocks(double[] x, int from, int to) {
         int[] tris = energy.tris;
         double[] gx = energy.gx, gy = energy.gy, w = energy.w;
         double eps = energy.epsilon(), eps2 = eps * eps, th = FoldoverFreeEnergy.THETA;
         double[] hj = new double[16], vecs = new double[16], vals = new double[4], b = new double[24], hb = new double[24];
         double[] jv = new double[4], dg = new double[4], gn = new double[4], chol = new double[16];
-        for (int t = 0; t < f; t++) {
+        for (int t = from; t < to; t++) {
             boolean any = false;
             for (int q = 0; q < 3; q++) any |= energy.var[tris[3 * t + q]] >= 0;
             if (!any) continue;
@@ -262,11 +282,11 @@ final class ProjectedNewton {
                 hb[6 * i + col] = s;
             }
             for (int r = 0; r < 6; r++) for (int col = 0; col < 6; col++) {
-                int sl = slot[36 * t + 6 * r + col];
-                if (sl < 0) continue;
+                int q = 36 * t + 6 * r + col;
+                if (slot[q] < 0) continue;
                 double s = 0;
                 for (int k = 0; k < 4; k++) s += b[6 * k + r] * hb[6 * k + col];
-                h.nz_values[sl] += w[t] * s;
+                block[q] = w[t] * s;
             }
         }
     }

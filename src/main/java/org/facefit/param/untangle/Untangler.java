@@ -33,7 +33,7 @@ public final class Untangler {
     /** The smallest ε of the schedule (the barrier limit). */
     static final double EPS_FINAL = 1e-10;
     /** Lower bound of σ with Newton (each ε is solved nearly exactly, so ε may fall faster). */
-    static final double SIGMA_FLOOR_NEWTON = Double.parseDouble(System.getProperty("facefit.untangle.sigma", "0.1"));
+    static final double SIGMA_FLOOR_NEWTON = Double.parseDouble(System.getProperty("facefit.untangle.sigma", "0.9"));
     private static final boolean TRACE = Boolean.getBoolean("facefit.untangle.trace");
     /** L-BFGS history length. */
     public static final int HISTORY = 8;
@@ -85,7 +85,7 @@ public final class Untangler {
     public static final Config LBFGS = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000, Method.LBFGS);
 
     /** The defaults: projected Newton (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(6, 2, 6, 60, 4, 1e-7, 1e-4, 1000, Method.NEWTON);
+    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.NEWTON);
 
     /** What a {@link #solve} did. */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,

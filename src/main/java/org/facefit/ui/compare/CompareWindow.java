@@ -200,14 +200,15 @@ public final class CompareWindow extends JFrame {
     }
 
     /**
-     * Follows a live session: after each template drag step, end of drag and texture remap, the "with
+     * Follows a live session: after each template drag step, end of drag, texture remap and untangle, the "with
      * templates" side shows the session's mesh and UVs (copied on the session's thread, shown on the
      * event thread).
      */
     public void follow(MappingSession session) {
         int[][] region = {session.snapshot().regionTriangles()};
         MappingSession.Listener l = stage -> {
-            if (stage != MappingSession.Stage.DRAG_STEP && stage != MappingSession.Stage.END_DRAG && stage != MappingSession.Stage.TEXTURE_REMAP) return;
+            if (stage != MappingSession.Stage.DRAG_STEP && stage != MappingSession.Stage.END_DRAG && stage != MappingSession.Stage.TEXTURE_REMAP
+                    && stage != MappingSession.Stage.UNTANGLE) return; // UNTANGLE: a settled texture-point move
             if (stage == MappingSession.Stage.END_DRAG) region[0] = session.snapshot().regionTriangles();
             Mapping now = current(session, region[0]);
             SwingUtilities.invokeLater(() -> setMappings(a, now));

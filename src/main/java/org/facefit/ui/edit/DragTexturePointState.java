@@ -41,6 +41,7 @@ public final class DragTexturePointState extends EditState {
         controller.model().endDrag();
         controller.setTextureState(new PickTexturePointState(controller));
         if (!current.equals(start)) controller.post(new MoveTexturePointEdit(controller, id, start, current));
+        controller.changed(); // the views show the settled (untangled) map, not the drag's preview
     }
 
     @Override

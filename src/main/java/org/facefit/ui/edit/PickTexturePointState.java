@@ -24,7 +24,9 @@ public final class PickTexturePointState extends EditState {
         if (ctrl && sel >= 0 && m.correspondences().contains(sel)) {
             TexturePoint before = m.correspondences().byId(sel).texture();
             m.moveTexturePoint(sel, p);
+            m.endDrag(); // a one-step move: settle it (untangle) like the release of a drag
             controller.post(new MoveTexturePointEdit(controller, sel, before, p));
+            controller.changed();
             return;
         }
         if (controller.pending() != null) {
