@@ -24,7 +24,9 @@ import org.openjdk.jmh.annotations.State;
  * the generic head, Loop-subdivided {@code levels} times (3,260 → 51.4k vertices): adjacency + the
  * whole ε schedule from the linear UVs (what {@code MappingSession.solve()}, {@code endDrag()} and
  * {@code settle()} add to the linear map), pins as in the session (controls, contours, mesh boundary).
- * One command: {@code java -cp … org.openjdk.jmh.Main UntangleBenchmark -f 1 -wi 2 -i 3 -w 1 -r 1}.
+ * {@code untangle}: cold, projected Newton (the default); {@code untangleLbfgs}: cold, the first
+ * version (L-BFGS); {@code warm}: after a 1.8 px texture-point move, from the previous result carried by
+ * the linear change. One command: {@code java -cp … org.openjdk.jmh.Main UntangleBenchmark -f 1 -wi 2 -i 3 -w 1 -r 1}.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -36,6 +38,7 @@ public class UntangleBenchmark {
     private Mesh mesh;
     private double[] linear;
     private boolean[] pinned;
+    private double[] warmGuess;
 
     @Setup(Level.Trial)
     public void setUp() {
@@ -48,6 +51,31 @@ public class UntangleBenchmark {
         for (int v : snap.featureVertices()) pinned[v] = true;
         for (MappingSnapshot.Contour c : snap.contours()) for (int v : c.vertices()) pinned[v] = true;
         for (int[] loop : MeshTopology.of(mesh).boundaryLoops()) for (int v : loop) pinned[v] = true;
+        // warm: the untangled map of this linear map, then texture point controlIds()[5] moved by
+        // (1.5, −1) px (the new linear map from a fresh session): guess = L1 + (U0 − L0), as UntangleStage
+        double[] u0 = linear.clone();
+        Untangler.precompute(mesh.positions(), mesh.triangles(), pinned).solve(u0);
+        Project p = Project.defaultProject();
+        org.facefit.correspond.Correspondence c = p.correspondences().byId(s.controlIds()[5]);
+        p.correspondences().moveTexturePoint(c.id(), new org.facefit.correspond.TexturePoint(c.texture().x() + 1.5, c.texture().y() - 1.0));
+        MappingSession moved = new MappingSession(p, mesh.copy(), 512, 512).untangle(false);
+        moved.solve();
+        warmGuess = moved.linearUvs();
+        for (int i = 0; i < warmGuess.length; i++) warmGuess[i] += u0[i] - linear[i];
+    }
+
+    /** A warm untangle after a small texture-point move (what {@code settle()} does on release). */
+    @Benchmark
+    public Untangler.Result warm() {
+        double[] uv = warmGuess.clone();
+        return Untangler.precompute(mesh.positions(), mesh.triangles(), pinned).solve(uv);
+    }
+
+    /** The first version's settings (L-BFGS), cold, for comparison. */
+    @Benchmark
+    public Untangler.Result untangleLbfgs() {
+        double[] uv = linear.clone();
+        return Untangler.precompute(mesh.positions(), mesh.triangles(), pinned).solve(uv, Untangler.LBFGS);
     }
 
     @Benchmark

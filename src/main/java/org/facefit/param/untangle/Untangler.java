@@ -71,6 +71,28 @@ public final class Untangler {
         }
     }
 
+    /**
+     * Parts with more free vertices than this use L-BFGS (stiffness-preconditioned) even with
+     * {@link Method#NEWTON}: EJML's (non-supernodal) Cholesky of a 2·n system costs more than the
+     * L-BFGS iterations it saves beyond that size (docs/benchmarks/untangle.md).
+     */
+    public static final int NEWTON_MAX_FREE = 8000;
+
+    /** L-BFGS iterations per ε for the parts over {@link #NEWTON_MAX_FREE} under {@link Method#NEWTON}. */
+    static final int FALLBACK_INNER = Integer.getInteger("facefit.untangle.fallbackInner", 2);
+
+    /** Triangles of the mesh {@link Config#initialRings} was tuned on (the embedded head). */
+    public static final int REFERENCE_TRIANGLES = 6388;
+
+    /**
+     * The ring counts scale with the mesh's resolution: a Loop subdivision halves the edges and
+     * quadruples the triangles, so the same zone in mesh units has twice the rings:
+     * {@code round(sqrt(#F / REFERENCE_TRIANGLES))}, at least 1.
+     */
+    int resolutionFactor() {
+        return (int) Math.max(1, Math.round(Math.sqrt(tris.length / 3.0 / REFERENCE_TRIANGLES)));
+    }
+
     /** Profiling counters (ms) since the last call, for tools. */
     public static String profile() {
         String r = String.format("assemble %.0f factor %.0f solve %.0f", ProjectedNewton.T_ASSEMBLE / 1e6, ProjectedNewton.T_FACTOR / 1e6, ProjectedNewton.T_SOLVE / 1e6);
@@ -87,7 +109,7 @@ public final class Untangler {
     /** The defaults: projected Newton (see docs/benchmarks/untangle.md for how they were chosen). */
     public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.NEWTON);
 
-    /** What a {@link #solve} did. */
+    /** What a {@link #solve} did ({@code lbfgsIterations}: inner iterations, L-BFGS or Newton steps). */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
                          int outerIterations, int lbfgsIterations, int evaluations, int pinnedBad) {
         public boolean foldFree() { return badAfter == 0; }
@@ -158,7 +180,7 @@ public final class Untangler {
         int orient = orientation(uv);
         boolean[] bad = bad(uv, orient);
         int before = count(bad);
-        int rings = cfg.initialRings(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
+        int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
         int now = before;
         while (now > 0 && rounds < cfg.maxRounds()) {
             rounds++;
@@ -197,10 +219,10 @@ public final class Untangler {
 
     /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
-        boolean newton = cfg.method() == Method.NEWTON;
+        boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= NEWTON_MAX_FREE;
         Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
         ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
-        if (!newton && x.length / 2 > cfg.preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
+        if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
         double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
         energy.epsilon(eps);
@@ -215,7 +237,10 @@ public final class Untangler {
                 inner += r.iterations();
                 e = r.value();
             } else {
-                Lbfgs.Result r = opt.minimize(energy, x, cfg.maxInner(), 0, cfg.innerRelTol());
+                // L-BFGS (also the fallback of big parts under NEWTON: then few iterations per ε —
+                // the schedule's frequent ε updates did better than converging each ε)
+                int it = cfg.method() == Method.LBFGS ? cfg.maxInner() : FALLBACK_INNER;
+                Lbfgs.Result r = opt.minimize(energy, x, it, 0, cfg.innerRelTol());
                 inner += r.iterations();
                 e = r.value();
             }
