@@ -78,6 +78,12 @@ public final class Untangler {
      */
     public static final int NEWTON_MAX_FREE = 8000;
 
+    /** Smallest det J at which a Newton part counts as fold-free and is polished (not just &gt; 0: slivers). */
+    static final double NEWTON_DONE_DET = 1e-3;
+
+    /** Newton steps at ε = {@link #EPS_FINAL} once a part is fold-free. */
+    static final int POLISH_STEPS = Integer.getInteger("facefit.untangle.polish", 20);
+
     /** L-BFGS iterations per ε for the parts over {@link #NEWTON_MAX_FREE} under {@link Method#NEWTON}. */
     static final int FALLBACK_INNER = Integer.getInteger("facefit.untangle.fallbackInner", 2);
 
@@ -180,6 +186,7 @@ public final class Untangler {
         int orient = orientation(uv);
         boolean[] bad = bad(uv, orient);
         int before = count(bad);
+        double[] input = cfg.method() == Method.NEWTON ? uv.clone() : null;
         int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
         int now = before;
         while (now > 0 && rounds < cfg.maxRounds()) {
@@ -209,6 +216,14 @@ public final class Untangler {
             bad = bad(uv, orient);
             now = count(bad);
             rings *= cfg.ringGrowth();
+        }
+        if (now > 0 && cfg.method() == Method.NEWTON) {
+            // Newton's fast ε descent stranded a part (stall exit each round): start again from the
+            // input with the first version's L-BFGS schedule
+            System.arraycopy(input, 0, uv, 0, uv.length);
+            Result r = solve(uv, LBFGS);
+            return new Result(before, r.badAfter(), r.freeVertices(), r.zoneTriangles(), rounds + r.rounds(), outer + r.outerIterations(),
+                    inner + r.lbfgsIterations(), evals + r.evaluations(), r.pinnedBad());
         }
         int pinnedBad = 0;
         for (int t = 0; t < bad.length; t++) {
@@ -250,13 +265,15 @@ public final class Untangler {
             if (TRACE) System.err.printf("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d%n", x.length / 2, eps, e, sigma, minDet, inner);
             double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
             if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
-            if (newton && minDet > 0) {
-                // fold-free: one last minimisation at the barrier's ε, then done (fold-free and
-                // smooth is the goal, not the schedule's exact end point)
-                if (eps <= EPS_FINAL) break;
-                eps = EPS_FINAL;
-                energy.epsilon(eps);
-                continue;
+            if (newton && minDet > NEWTON_DONE_DET) {
+                // fold-free: polish at the barrier's ε (up to POLISH_STEPS Newton steps: the barrier
+                // pushes slivers open), then done — fold-free and smooth is the goal, not the
+                // schedule's exact end point
+                energy.epsilon(EPS_FINAL);
+                ProjectedNewton.Result r = pn.minimize(x, POLISH_STEPS, cfg.innerRelTol());
+                inner += r.iterations();
+                outer++;
+                break;
             }
             // still folded and no progress: the zone is too tight (pinned vertices around it), give
             // up on it; the next round grows it
