@@ -24,10 +24,13 @@ public final class UntangleTiming {
             for (int v : snap.featureVertices()) pin[v] = true;
             for (MappingSnapshot.Contour c : snap.contours()) for (int v : c.vertices()) pin[v] = true;
             for (int[] loop : MeshTopology.of(mesh).boundaryLoops()) for (int v : loop) pin[v] = true;
-            Untangler.Config d = Untangler.DEFAULT;
+            Untangler.Config d = Untangler.NEWTON;
             Untangler.Config newton = new Untangler.Config(Integer.getInteger("rings", d.initialRings()), d.ringGrowth(), d.maxRounds(), d.maxOuter(),
                     Integer.getInteger("inner", d.maxInner()), d.innerRelTol(), Double.parseDouble(System.getProperty("settled", "" + d.settled())), d.preconditionAbove(), d.method());
-            for (Untangler.Config cfg : new Untangler.Config[] {Untangler.LBFGS, newton}) {
+            Untangler.Config lb = Untangler.DEFAULT;
+            Untangler.Config lbfgs = new Untangler.Config(Integer.getInteger("lrings", lb.initialRings()), lb.ringGrowth(), lb.maxRounds(), Integer.getInteger("louter", lb.maxOuter()),
+                    Integer.getInteger("linner", lb.maxInner()), lb.innerRelTol(), lb.settled(), lb.preconditionAbove(), lb.method());
+            for (Untangler.Config cfg : new Untangler.Config[] {lbfgs, newton}) {
                 if (!which.equals("both") && !which.equalsIgnoreCase(cfg.method().name())) continue;
                 for (int rep = 0; rep < Integer.getInteger("reps", 2); rep++) {
                     double[] uv = linear.clone();

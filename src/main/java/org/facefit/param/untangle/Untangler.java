@@ -76,7 +76,7 @@ public final class Untangler {
      * {@link Method#NEWTON}: EJML's (non-supernodal) Cholesky of a 2·n system costs more than the
      * L-BFGS iterations it saves beyond that size (docs/benchmarks/untangle.md).
      */
-    public static final int NEWTON_MAX_FREE = 8000;
+    public static final int NEWTON_MAX_FREE = Integer.getInteger("facefit.untangle.newtonMax", 8000);
 
     /** Smallest det J at which a Newton part counts as fold-free and is polished (not just &gt; 0: slivers). */
     static final double NEWTON_DONE_DET = 1e-3;
@@ -112,8 +112,16 @@ public final class Untangler {
     /** The first version's settings: L-BFGS, 30 iterations per ε (docs/benchmarks/untangle.md). */
     public static final Config LBFGS = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000, Method.LBFGS);
 
-    /** The defaults: projected Newton (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.NEWTON);
+    /**
+     * The defaults (docs/benchmarks/untangle.md): L-BFGS, 2 iterations per ε (the ε schedule's
+     * frequent updates do the work), 12 rings (× the resolution factor), schedule settled at 1e-4.
+     * A solve with other settings than {@link #LBFGS} that does not end fold-free is redone from its
+     * input with {@link #LBFGS}.
+     */
+    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.LBFGS);
+
+    /** Projected Newton per ε ({@link ProjectedNewton}; parts over {@link #NEWTON_MAX_FREE} free vertices use L-BFGS). */
+    public static final Config NEWTON = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.NEWTON);
 
     /** What a {@link #solve} did ({@code lbfgsIterations}: inner iterations, L-BFGS or Newton steps). */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
@@ -186,7 +194,7 @@ public final class Untangler {
         int orient = orientation(uv);
         boolean[] bad = bad(uv, orient);
         int before = count(bad);
-        double[] input = cfg.method() == Method.NEWTON ? uv.clone() : null;
+        double[] input = cfg.equals(LBFGS) ? null : uv.clone();
         int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
         int now = before;
         while (now > 0 && rounds < cfg.maxRounds()) {
@@ -217,9 +225,9 @@ public final class Untangler {
             now = count(bad);
             rings *= cfg.ringGrowth();
         }
-        if (now > 0 && cfg.method() == Method.NEWTON) {
-            // Newton's fast ε descent stranded a part (stall exit each round): start again from the
-            // input with the first version's L-BFGS schedule
+        if (now > 0 && input != null) {
+            // a fast schedule stranded a part (stall exit each round): start again from the input
+            // with the first version's L-BFGS schedule
             System.arraycopy(input, 0, uv, 0, uv.length);
             Result r = solve(uv, LBFGS);
             return new Result(before, r.badAfter(), r.freeVertices(), r.zoneTriangles(), rounds + r.rounds(), outer + r.outerIterations(),

@@ -54,7 +54,7 @@ class ProjectedNewtonTest {
         Untangler u = Untangler.precompute(p, t, pin);
         Untangler.Result[] res = new Untangler.Result[2];
         double[][] out = new double[2][];
-        Untangler.Config[] cfgs = {Untangler.LBFGS, Untangler.DEFAULT};
+        Untangler.Config[] cfgs = {Untangler.LBFGS, Untangler.NEWTON};
         for (int k = 0; k < 2; k++) {
             double[] uv = UntanglerTest.uvOf(p);
             int moved = 3 * n + 3;
@@ -67,6 +67,6 @@ class ProjectedNewtonTest {
             for (int v = 0; v < pin.length; v++) if (pin[v]) assertEquals(p[3 * v], uv[2 * v], 0.0, "pinned vertex moved");
         }
         assertTrue(res[1].lbfgsIterations() < res[0].lbfgsIterations(), "Newton " + res[1] + " vs L-BFGS " + res[0]);
-        assertEquals(Untangler.Method.NEWTON, Untangler.DEFAULT.method());
+
     }
 }
