@@ -29,7 +29,7 @@ public final class UntangleTiming {
                     Integer.getInteger("inner", d.maxInner()), d.innerRelTol(), Double.parseDouble(System.getProperty("settled", "" + d.settled())), d.preconditionAbove(), d.method());
             Untangler.Config lb = Untangler.DEFAULT;
             Untangler.Config lbfgs = new Untangler.Config(Integer.getInteger("lrings", lb.initialRings()), lb.ringGrowth(), lb.maxRounds(), Integer.getInteger("louter", lb.maxOuter()),
-                    Integer.getInteger("linner", lb.maxInner()), lb.innerRelTol(), lb.settled(), lb.preconditionAbove(), lb.method());
+                    Integer.getInteger("linner", lb.maxInner()), lb.innerRelTol(), lb.settled(), Integer.getInteger("lpre", lb.preconditionAbove()), lb.method());
             for (Untangler.Config cfg : new Untangler.Config[] {lbfgs, newton}) {
                 if (!which.equals("both") && !which.equalsIgnoreCase(cfg.method().name())) continue;
                 for (int rep = 0; rep < Integer.getInteger("reps", 2); rep++) {

@@ -126,13 +126,40 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         return a * d - b * c;
     }
 
+    /** Triangles per parallel chunk of {@link #evaluate}; below two chunks it runs sequentially. */
+    static final int CHUNK = 2048;
+    private double[] te, tg; // per triangle: energy and the 6 gradient entries (u0 v0 u1 v1 u2 v2)
+
+    /**
+     * E_ε and its gradient. The triangles' terms are computed in parallel chunks into per-triangle
+     * slots and then summed in triangle order, so the result is bit-for-bit the same whatever the
+     * thread count (deterministic).
+     */
     @Override
     public double evaluate(double[] x, double[] grad) {
         evaluations++;
-        java.util.Arrays.fill(grad, 0);
-        double e = 0, eps2 = eps * eps;
         int f = w.length;
+        if (te == null) { te = new double[f]; tg = new double[6 * f]; }
+        int chunks = (f + CHUNK - 1) / CHUNK;
+        if (chunks > 1) java.util.stream.IntStream.range(0, chunks).parallel().forEach(c -> terms(x, c * CHUNK, Math.min(f, (c + 1) * CHUNK)));
+        else terms(x, 0, f);
+        java.util.Arrays.fill(grad, 0);
+        double e = 0;
         for (int t = 0; t < f; t++) {
+            e += te[t];
+            for (int q = 0; q < 3; q++) {
+                int k = var[tris[3 * t + q]];
+                if (k < 0) continue;
+                grad[2 * k] += tg[6 * t + 2 * q];
+                grad[2 * k + 1] += tg[6 * t + 2 * q + 1];
+            }
+        }
+        return e;
+    }
+
+    private void terms(double[] x, int from, int to) {
+        double eps2 = eps * eps;
+        for (int t = from; t < to; t++) {
             double a = 0, b = 0, c = 0, d = 0;
             for (int q = 0; q < 3; q++) {
                 int v = tris[3 * t + q];
@@ -148,19 +175,16 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
             double dchi = chi / root; // dχ/dD
             double tr = a * a + b * b + c * c + d * d;
             double num = (1 - THETA) * tr + THETA * (det * det + 1);
-            e += w[t] * num / chi;
+            te[t] = w[t] * num / chi;
             // dE/dJ = w [ ((1−θ)·2J + θ·2D·dD/dJ)/χ − num/χ²·χ'·dD/dJ ],  dD/dJ = [[d, −c], [−b, a]]
             double kD = w[t] * (THETA * 2 * det / chi - num / (chi * chi) * dchi);
             double kJ = w[t] * (1 - THETA) * 2 / chi;
             double ga = kJ * a + kD * d, gb = kJ * b - kD * c, gc = kJ * c - kD * b, gd = kJ * d + kD * a;
             for (int q = 0; q < 3; q++) {
-                int k = var[tris[3 * t + q]];
-                if (k < 0) continue;
-                grad[2 * k] += ga * gx[3 * t + q] + gb * gy[3 * t + q];
-                grad[2 * k + 1] += gc * gx[3 * t + q] + gd * gy[3 * t + q];
+                tg[6 * t + 2 * q] = ga * gx[3 * t + q] + gb * gy[3 * t + q];
+                tg[6 * t + 2 * q + 1] = gc * gx[3 * t + q] + gd * gy[3 * t + q];
             }
         }
-        return e;
     }
 
     /**
@@ -197,12 +221,11 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         DMatrixSparseCSC csc = DConvertMatrixStruct.convert(k, (DMatrixSparseCSC) null);
         SparseSolver solver = new SparseSolver();
         solver.precompute(csc, new MinimumDegree(), SparseSolver.Kind.SPD);
-        double[] bu = new double[unknowns], bv = new double[unknowns], xu = new double[unknowns], xv = new double[unknowns];
+        double[][] b = new double[2][unknowns], xs = new double[2][unknowns];
         return (in, out) -> {
-            for (int i = 0; i < unknowns; i++) { bu[i] = in[2 * i]; bv[i] = in[2 * i + 1]; }
-            solver.solve(bu, xu);
-            solver.solve(bv, xv);
-            for (int i = 0; i < unknowns; i++) { out[2 * i] = xu[i]; out[2 * i + 1] = xv[i]; }
+            for (int i = 0; i < unknowns; i++) { b[0][i] = in[2 * i]; b[1][i] = in[2 * i + 1]; }
+            solver.solve(b, xs); // u and v in one pass over the factor
+            for (int i = 0; i < unknowns; i++) { out[2 * i] = xs[0][i]; out[2 * i + 1] = xs[1][i]; }
         };
     }
 

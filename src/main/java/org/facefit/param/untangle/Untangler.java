@@ -84,6 +84,9 @@ public final class Untangler {
     /** Newton steps at ε = {@link #EPS_FINAL} once a part is fold-free. */
     static final int POLISH_STEPS = Integer.getInteger("facefit.untangle.polish", 20);
 
+    /** L-BFGS keeps its curvature pairs across the ε steps of a part (see {@link Lbfgs#keepHistory}). */
+    static final boolean KEEP_HISTORY = Boolean.parseBoolean(System.getProperty("facefit.untangle.keepHistory", "false"));
+
     /** L-BFGS iterations per ε for the parts over {@link #NEWTON_MAX_FREE} under {@link Method#NEWTON}. */
     static final int FALLBACK_INNER = Integer.getInteger("facefit.untangle.fallbackInner", 2);
 
@@ -243,7 +246,7 @@ public final class Untangler {
     /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
         boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= NEWTON_MAX_FREE;
-        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
+        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY).keepHistory(KEEP_HISTORY);
         ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
         if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
