@@ -126,8 +126,12 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         return a * d - b * c;
     }
 
-    /** Triangles per parallel chunk of {@link #evaluate}; below two chunks it runs sequentially. */
-    static final int CHUNK = 2048;
+    /**
+     * Triangles per parallel chunk of {@link #evaluate}; below two chunks it runs sequentially. Off by
+     * default ({@code -Dfacefit.untangle.chunk=2048} turns it on): no gain on the shared 2-core machine,
+     * and in the window tests the common fork-join pool made a template drag's release 10× slower.
+     */
+    static final int CHUNK = Integer.getInteger("facefit.untangle.chunk", Integer.MAX_VALUE);
     private double[] te, tg; // per triangle: energy and the 6 gradient entries (u0 v0 u1 v1 u2 v2)
 
     /**
@@ -140,7 +144,7 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         evaluations++;
         int f = w.length;
         if (te == null) { te = new double[f]; tg = new double[6 * f]; }
-        int chunks = (f + CHUNK - 1) / CHUNK;
+        int chunks = (int) ((f + (long) CHUNK - 1) / CHUNK);
         if (chunks > 1) java.util.stream.IntStream.range(0, chunks).parallel().forEach(c -> terms(x, c * CHUNK, Math.min(f, (c + 1) * CHUNK)));
         else terms(x, 0, f);
         java.util.Arrays.fill(grad, 0);
