@@ -188,8 +188,15 @@ public final class Untangler {
         return b;
     }
 
-    /** Untangles {@code uv} (#V by 2) in place. */
-    public Result solve(double[] uv) { return solve(uv, DEFAULT); }
+    /**
+     * Untangles {@code uv} (#V by 2) in place: {@link #DEFAULT} on subdivided heads (resolution factor
+     * ≥ 2: 51k vertices 54 s → 8 s), {@link #LBFGS} on the embedded head's resolution, where the fast
+     * settings gained only 20 % and, with an added correspondence, stranded and needed the L-BFGS redo
+     * (EditWindowTest 6 s → 40 s). {@code -Dfacefit.untangle.first=true}: {@link #LBFGS} always.
+     */
+    public Result solve(double[] uv) { return solve(uv, FIRST_VERSION || resolutionFactor() < 2 ? LBFGS : DEFAULT); }
+
+    private static final boolean FIRST_VERSION = Boolean.getBoolean("facefit.untangle.first");
 
     /** Untangles {@code uv} (#V by 2) in place with the given settings. */
     public Result solve(double[] uv, Config cfg) {
