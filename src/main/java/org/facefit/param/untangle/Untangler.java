@@ -30,6 +30,11 @@ public final class Untangler {
     public static final int STALL_STEPS = 4;
     /** See {@link #STALL_STEPS}. */
     public static final double STALL_GAIN = 0.05;
+    /** The smallest ε of the schedule (the barrier limit). */
+    static final double EPS_FINAL = 1e-10;
+    /** Lower bound of σ with Newton (each ε is solved nearly exactly, so ε may fall faster). */
+    static final double SIGMA_FLOOR_NEWTON = Double.parseDouble(System.getProperty("facefit.untangle.sigma", "0.9"));
+    private static final boolean TRACE = Boolean.getBoolean("facefit.untangle.trace");
     /** L-BFGS history length. */
     public static final int HISTORY = 8;
 
@@ -48,19 +53,80 @@ public final class Untangler {
      * @param preconditionAbove parts of the zone with more free vertices than this run L-BFGS with the
      *                     reference stiffness as H0 ({@link FoldoverFreeEnergy#stiffnessPreconditioner})
      *                     instead of a scaled identity (whose iteration count grows with the part's size)
+     * @param method       the minimiser per ε: L-BFGS ({@code maxInner} iterations) or projected Newton
+     *                     ({@code maxInner} Newton steps, {@link ProjectedNewton})
      */
     public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
-                         int preconditionAbove) {
+                         int preconditionAbove, Method method) {
         public Config {
-            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0))
+            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0)
+                    || method == null)
                 throw new IllegalArgumentException("bad untangler settings " + this);
+        }
+
+        /** L-BFGS settings (the first version of the stage). */
+        public Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
+                      int preconditionAbove) {
+            this(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, Method.LBFGS);
         }
     }
 
-    /** The defaults (see docs/benchmarks/untangle.md for how they were chosen). */
-    public static final Config DEFAULT = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000);
+    /**
+     * Parts with more free vertices than this use L-BFGS (stiffness-preconditioned) even with
+     * {@link Method#NEWTON}: EJML's (non-supernodal) Cholesky of a 2·n system costs more than the
+     * L-BFGS iterations it saves beyond that size (docs/benchmarks/untangle.md).
+     */
+    public static final int NEWTON_MAX_FREE = Integer.getInteger("facefit.untangle.newtonMax", 8000);
 
-    /** What a {@link #solve} did. */
+    /** Smallest det J at which a Newton part counts as fold-free and is polished (not just &gt; 0: slivers). */
+    static final double NEWTON_DONE_DET = 1e-3;
+
+    /** Newton steps at ε = {@link #EPS_FINAL} once a part is fold-free. */
+    static final int POLISH_STEPS = Integer.getInteger("facefit.untangle.polish", 20);
+
+    /** L-BFGS keeps its curvature pairs across the ε steps of a part (see {@link Lbfgs#keepHistory}). */
+    static final boolean KEEP_HISTORY = Boolean.parseBoolean(System.getProperty("facefit.untangle.keepHistory", "false"));
+
+    /** L-BFGS iterations per ε for the parts over {@link #NEWTON_MAX_FREE} under {@link Method#NEWTON}. */
+    static final int FALLBACK_INNER = Integer.getInteger("facefit.untangle.fallbackInner", 2);
+
+    /** Triangles of the mesh {@link Config#initialRings} was tuned on (the embedded head). */
+    public static final int REFERENCE_TRIANGLES = 6388;
+
+    /**
+     * The ring counts scale with the mesh's resolution: a Loop subdivision halves the edges and
+     * quadruples the triangles, so the same zone in mesh units has twice the rings:
+     * {@code round(sqrt(#F / REFERENCE_TRIANGLES))}, at least 1.
+     */
+    int resolutionFactor() {
+        return (int) Math.max(1, Math.round(Math.sqrt(tris.length / 3.0 / REFERENCE_TRIANGLES)));
+    }
+
+    /** Profiling counters (ms) since the last call, for tools. */
+    public static String profile() {
+        String r = String.format("assemble %.0f factor %.0f solve %.0f", ProjectedNewton.T_ASSEMBLE / 1e6, ProjectedNewton.T_FACTOR / 1e6, ProjectedNewton.T_SOLVE / 1e6);
+        ProjectedNewton.T_ASSEMBLE = ProjectedNewton.T_FACTOR = ProjectedNewton.T_SOLVE = 0;
+        return r;
+    }
+
+    /** The minimiser used for each ε of the schedule. */
+    public enum Method { LBFGS, NEWTON }
+
+    /** The first version's settings: L-BFGS, 30 iterations per ε (docs/benchmarks/untangle.md). */
+    public static final Config LBFGS = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000, Method.LBFGS);
+
+    /**
+     * The defaults (docs/benchmarks/untangle.md): L-BFGS, 2 iterations per ε (the ε schedule's
+     * frequent updates do the work), 12 rings (× the resolution factor), schedule settled at 1e-4.
+     * A solve with other settings than {@link #LBFGS} that does not end fold-free is redone from its
+     * input with {@link #LBFGS}.
+     */
+    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.LBFGS);
+
+    /** Projected Newton per ε ({@link ProjectedNewton}; parts over {@link #NEWTON_MAX_FREE} free vertices use L-BFGS). */
+    public static final Config NEWTON = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.NEWTON);
+
+    /** What a {@link #solve} did ({@code lbfgsIterations}: inner iterations, L-BFGS or Newton steps). */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
                          int outerIterations, int lbfgsIterations, int evaluations, int pinnedBad) {
         public boolean foldFree() { return badAfter == 0; }
@@ -122,8 +188,15 @@ public final class Untangler {
         return b;
     }
 
-    /** Untangles {@code uv} (#V by 2) in place. */
-    public Result solve(double[] uv) { return solve(uv, DEFAULT); }
+    /**
+     * Untangles {@code uv} (#V by 2) in place: {@link #DEFAULT} on subdivided heads (resolution factor
+     * ≥ 2: 51k vertices 54 s → 8 s), {@link #LBFGS} on the embedded head's resolution, where the fast
+     * settings gained only 20 % and, with an added correspondence, stranded and needed the L-BFGS redo
+     * (EditWindowTest 6 s → 40 s). {@code -Dfacefit.untangle.first=true}: {@link #LBFGS} always.
+     */
+    public Result solve(double[] uv) { return solve(uv, FIRST_VERSION || resolutionFactor() < 2 ? LBFGS : DEFAULT); }
+
+    private static final boolean FIRST_VERSION = Boolean.getBoolean("facefit.untangle.first");
 
     /** Untangles {@code uv} (#V by 2) in place with the given settings. */
     public Result solve(double[] uv, Config cfg) {
@@ -131,7 +204,8 @@ public final class Untangler {
         int orient = orientation(uv);
         boolean[] bad = bad(uv, orient);
         int before = count(bad);
-        int rings = cfg.initialRings(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
+        double[] input = cfg.equals(LBFGS) ? null : uv.clone();
+        int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
         int now = before;
         while (now > 0 && rounds < cfg.maxRounds()) {
             rounds++;
@@ -161,6 +235,14 @@ public final class Untangler {
             now = count(bad);
             rings *= cfg.ringGrowth();
         }
+        if (now > 0 && input != null) {
+            // a fast schedule stranded a part (stall exit each round): start again from the input
+            // with the first version's L-BFGS schedule
+            System.arraycopy(input, 0, uv, 0, uv.length);
+            Result r = solve(uv, LBFGS);
+            return new Result(before, r.badAfter(), r.freeVertices(), r.zoneTriangles(), rounds + r.rounds(), outer + r.outerIterations(),
+                    inner + r.lbfgsIterations(), evals + r.evaluations(), r.pinnedBad());
+        }
         int pinnedBad = 0;
         for (int t = 0; t < bad.length; t++) {
             if (bad[t] && pinned[tris[3 * t]] && pinned[tris[3 * t + 1]] && pinned[tris[3 * t + 2]]) pinnedBad++;
@@ -170,8 +252,10 @@ public final class Untangler {
 
     /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
-        Lbfgs opt = new Lbfgs(x.length, HISTORY);
-        if (x.length / 2 > cfg.preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
+        boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= NEWTON_MAX_FREE;
+        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY).keepHistory(KEEP_HISTORY);
+        ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
+        if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
         double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
         energy.epsilon(eps);
@@ -180,21 +264,42 @@ public final class Untangler {
         for (; outer < cfg.maxOuter(); ) {
             outer++;
             double ePrev = energy.value(x);
-            Lbfgs.Result r = opt.minimize(energy, x, cfg.maxInner(), 0, cfg.innerRelTol());
-            inner += r.iterations();
-            double e = r.value();
+            double e;
+            if (newton) {
+                ProjectedNewton.Result r = pn.minimize(x, cfg.maxInner(), cfg.innerRelTol());
+                inner += r.iterations();
+                e = r.value();
+            } else {
+                // L-BFGS (also the fallback of big parts under NEWTON: then few iterations per ε —
+                // the schedule's frequent ε updates did better than converging each ε)
+                int it = cfg.method() == Method.LBFGS ? cfg.maxInner() : FALLBACK_INNER;
+                Lbfgs.Result r = opt.minimize(energy, x, it, 0, cfg.innerRelTol());
+                inner += r.iterations();
+                e = r.value();
+            }
             // σ: the relative decrease this minimisation achieved at the current ε
-            double sigma = Math.max(1 - e / ePrev, 0.1);
+            double sigma = Math.max(1 - e / ePrev, newton ? SIGMA_FLOOR_NEWTON : 0.1);
             minDet = energy.minDet(x);
+            if (TRACE) System.err.printf("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d%n", x.length / 2, eps, e, sigma, minDet, inner);
             double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
             if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
+            if (newton && minDet > NEWTON_DONE_DET) {
+                // fold-free: polish at the barrier's ε (up to POLISH_STEPS Newton steps: the barrier
+                // pushes slivers open), then done — fold-free and smooth is the goal, not the
+                // schedule's exact end point
+                energy.epsilon(EPS_FINAL);
+                ProjectedNewton.Result r = pn.minimize(x, POLISH_STEPS, cfg.innerRelTol());
+                inner += r.iterations();
+                outer++;
+                break;
+            }
             // still folded and no progress: the zone is too tight (pinned vertices around it), give
             // up on it; the next round grows it
             if (minDet <= 0) {
                 if (minDet > best + STALL_GAIN * Math.abs(best)) { best = minDet; stalled = 0; }
                 else if (++stalled >= STALL_STEPS) break;
             }
-            eps = minDet < mu ? 2 * Math.sqrt(mu * (mu - minDet)) : 1e-10;
+            eps = minDet < mu ? 2 * Math.sqrt(mu * (mu - minDet)) : EPS_FINAL;
             energy.epsilon(eps);
         }
         return new int[] {outer, inner};
