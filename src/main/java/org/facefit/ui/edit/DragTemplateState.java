@@ -131,11 +131,13 @@ public final class DragTemplateState extends EditState {
     public void releaseMouse(double x, double y, int modifiers) {
         controller.dragSteps().finish();
         controller.setTemplatePreview(template, null);
-        controller.model().endDrag();
         controller.setViewState(controller.idleViewState());
-        if (!java.util.Arrays.equals(start, params)) {
-            controller.post(new TemplateEdit("Drag " + template + " " + curve, controller, template, start, params.clone()));
-        }
+        double[] end = params.clone();
+        controller.endDragInBackground(() -> {
+            if (!java.util.Arrays.equals(start, end)) {
+                controller.post(new TemplateEdit("Drag " + template + " " + curve, controller, template, start, end));
+            }
+        });
     }
 
     @Override
@@ -144,8 +146,7 @@ public final class DragTemplateState extends EditState {
         controller.setTemplatePreview(template, null);
         System.arraycopy(start, 0, params, 0, params.length);
         controller.model().dragTemplate(template, start);
-        controller.model().endDrag();
         controller.setViewState(controller.idleViewState());
-        controller.changed();
+        controller.endDragInBackground(() -> { });
     }
 }

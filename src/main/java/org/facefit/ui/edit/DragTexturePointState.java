@@ -38,17 +38,18 @@ public final class DragTexturePointState extends EditState {
 
     @Override
     public void releaseMouse(double x, double y, int modifiers) {
-        controller.model().endDrag();
         controller.setTextureState(new PickTexturePointState(controller));
-        if (!current.equals(start)) controller.post(new MoveTexturePointEdit(controller, id, start, current));
-        controller.changed(); // the views show the settled (untangled) map, not the drag's preview
+        TexturePoint end = current;
+        // the views then show the settled (untangled) map, not the drag's preview
+        controller.endDragInBackground(() -> {
+            if (!end.equals(start)) controller.post(new MoveTexturePointEdit(controller, id, start, end));
+        });
     }
 
     @Override
     public void escape() {
         controller.model().moveTexturePoint(id, start);
-        controller.model().endDrag();
         controller.setTextureState(new PickTexturePointState(controller));
-        controller.changed();
+        controller.endDragInBackground(() -> { });
     }
 }

@@ -148,6 +148,29 @@ public final class EditController {
         });
     }
 
+    /**
+     * Ends a drag of the mapping through {@link #background()}: {@code endDrag} refactors the
+     * flattening, rebuilds M and untangles (about 0.3 s on the embedded head, seconds at 50k vertices),
+     * so in the window it runs off the event thread while presses are ignored ({@link #isBusy()});
+     * {@code then} runs on the event thread when it is done (the undo edit, the next state).
+     */
+    void endDragInBackground(Runnable then) {
+        setBusy(true);
+        String[] failure = new String[1];
+        background.run(() -> {
+            try {
+                model.endDrag();
+            } catch (RuntimeException e) {
+                failure[0] = e.getMessage() == null ? e.toString() : e.getMessage();
+            }
+        }, () -> {
+            busy = false;
+            then.run();
+            if (failure[0] != null) report("Could not finish the drag: " + failure[0]);
+            changed();
+        });
+    }
+
     public void post(UndoableEdit e) {
         sink.post(e);
         changed();
@@ -360,6 +383,7 @@ public final class EditController {
 
     /** Sets one named parameter of a template outside a drag (a spinner): one undoable edit. */
     public void setTemplateParameter(String template, String parameter, double value) {
+        if (busy) { report("Busy finishing the last change: try again in a moment"); return; }
         FeatureTemplate t = model.template(template);
         double[] before = t.parameters();
         int k = t.parameterNames().indexOf(parameter);

@@ -150,6 +150,7 @@ class DragWorkerWindowTest {
         gate.set(null);
         held.countDown(); // …which ends now
         robot.waitForIdle();
+        EditWindowTest.awaitNotBusy(c); // then endDrag runs off the event thread
         assertTrue(pendingAtRelease, "a step was running at the release");
 
         session.removeListener(slow);

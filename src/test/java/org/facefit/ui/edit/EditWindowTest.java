@@ -118,6 +118,7 @@ class EditWindowTest {
         robot.waitForIdle();
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
+        awaitNotBusy(c); // the release ends the drag off the event thread (refactor + untangle)
 
         FeatureTemplate t1 = on(() -> c.model().template(mouth));
         assertTrue(t1.curve(name).w() > t0.curve(name).w(), "the drag up raised w of " + name + ": " + t0.curve(name).w() + " → " + t1.curve(name).w());
@@ -181,6 +182,19 @@ class EditWindowTest {
         robot.waitForIdle();
         assertEquals(n0, (int) on(() -> c.model().correspondences().size()), "Ctrl+Z removed it");
         on(() -> { window.editTools().setMode(EditMode.VIEW); return null; });
+    }
+
+    /** Longest wait for the end of a drag in the background (endDrag: refactor, M, untangle) before a test gives up. */
+    static final long MAX_SETTLE_MS = 60_000;
+
+    /** Waits until the controller's background work (the end of a drag) is done; fails after {@link #MAX_SETTLE_MS}. */
+    static void awaitNotBusy(EditController c) throws Exception {
+        long end = System.currentTimeMillis() + MAX_SETTLE_MS;
+        while (on(c::isBusy)) {
+            if (System.currentTimeMillis() > end) throw new AssertionError("the end of the drag did not finish within " + MAX_SETTLE_MS + " ms");
+            Thread.sleep(20);
+        }
+        on(() -> null); // and the events its end queued
     }
 
     static void click(int x, int y) {
