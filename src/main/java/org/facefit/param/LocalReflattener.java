@@ -331,17 +331,73 @@ public final class LocalReflattener {
         }
     }
 
-    /** Defect correction with the drag-start factorization; refactors the window if it stalls. */
+    /**
+     * BiCGSTAB (van der Vorst 1992, "Bi-CGSTAB: a fast and smoothly converging variant of Bi-CG"),
+     * preconditioned by the drag-start factorization, for u and v in lockstep (one two-column
+     * triangular solve serves both); refactors the window when it does not reach the tolerance in
+     * {@code maxIterations}. Plain defect correction with that LU stalled once the weights had
+     * drifted a few steps from the factored ones, and each stall cost a refactorization (hundreds of
+     * ms at 50k vertices); a Krylov method tolerates much larger drift.
+     */
     private void iterate() {
-        int it = 0;
+        int n = xu.length;
         double res = residual();
-        while (res > tolerance && it < maxIterations) {
-            solver.solve(ru, rv, du, dv);
-            for (int i = 0; i < xu.length; i++) { xu[i] += du[i]; xv[i] += dv[i]; }
-            it++;
-            double next = residual();
-            if (next > 0.9 * res && next > tolerance) { res = next; break; }
-            res = next;
+        int it = 0;
+        if (res > tolerance) {
+            Krylov k = krylov(n);
+            System.arraycopy(ru, 0, k.hu, 0, n);
+            System.arraycopy(rv, 0, k.hv, 0, n);
+            java.util.Arrays.fill(k.pu, 0); java.util.Arrays.fill(k.pv, 0);
+            java.util.Arrays.fill(k.vu, 0); java.util.Arrays.fill(k.vv, 0);
+            double rhoU = 1, rhoV = 1, alU = 1, alV = 1, omU = 1, omV = 1;
+            double bn2 = 0;
+            for (int r = 0; r < n; r++) bn2 += bu[r] * bu[r] + bv[r] * bv[r];
+            double scale = bn2 == 0 ? 1 : 1 / bn2;
+            while (it < maxIterations) {
+                double r1U = dot(k.hu, ru, n), r1V = dot(k.hv, rv, n);
+                if (r1U == 0 && r1V == 0) break;
+                double beU = rhoU == 0 || omU == 0 ? 0 : (r1U / rhoU) * (alU / omU);
+                double beV = rhoV == 0 || omV == 0 ? 0 : (r1V / rhoV) * (alV / omV);
+                for (int r = 0; r < n; r++) {
+                    k.pu[r] = ru[r] + beU * (k.pu[r] - omU * k.vu[r]);
+                    k.pv[r] = rv[r] + beV * (k.pv[r] - omV * k.vv[r]);
+                }
+                solver.solve(k.pu, k.pv, du, dv); // p̂ = M⁻¹p
+                multiply(du, dv, k.vu, k.vv);     // v = A p̂
+                double hvU = dot(k.hu, k.vu, n), hvV = dot(k.hv, k.vv, n);
+                alU = hvU == 0 ? 0 : r1U / hvU;
+                alV = hvV == 0 ? 0 : r1V / hvV;
+                for (int r = 0; r < n; r++) {
+                    xu[r] += alU * du[r];
+                    xv[r] += alV * dv[r];
+                    k.su[r] = ru[r] - alU * k.vu[r];
+                    k.sv[r] = rv[r] - alV * k.vv[r];
+                }
+                rhoU = r1U;
+                rhoV = r1V;
+                it++;
+                double s2 = dot(k.su, k.su, n) + dot(k.sv, k.sv, n);
+                if (Math.sqrt(s2 * scale) <= tolerance) {
+                    System.arraycopy(k.su, 0, ru, 0, n);
+                    System.arraycopy(k.sv, 0, rv, 0, n);
+                    break;
+                }
+                solver.solve(k.su, k.sv, du, dv); // ŝ = M⁻¹s
+                multiply(du, dv, k.tu, k.tv);     // t = A ŝ
+                double ttU = dot(k.tu, k.tu, n), ttV = dot(k.tv, k.tv, n);
+                omU = ttU == 0 ? 0 : dot(k.tu, k.su, n) / ttU;
+                omV = ttV == 0 ? 0 : dot(k.tv, k.sv, n) / ttV;
+                for (int r = 0; r < n; r++) {
+                    xu[r] += omU * du[r];
+                    xv[r] += omV * dv[r];
+                    ru[r] = k.su[r] - omU * k.tu[r];
+                    rv[r] = k.sv[r] - omV * k.tv[r];
+                }
+                double r2 = dot(ru, ru, n) + dot(rv, rv, n);
+                if (Math.sqrt(r2 * scale) <= tolerance) break;
+                if (omU == 0 && omV == 0) break; // breakdown: refactor below
+            }
+            res = residual(); // the true residual, not the recurrence's
         }
         if (res > tolerance) {
             solver.refactor(local);
@@ -349,6 +405,44 @@ public final class LocalReflattener {
             last = new StepStats(xu.length, it, true, residual());
         } else {
             last = new StepStats(xu.length, it, false, res);
+        }
+    }
+
+    /** BiCGSTAB's work vectors for both coordinates (kept between steps). */
+    private static final class Krylov {
+        final double[] hu, hv, pu, pv, vu, vv, su, sv, tu, tv;
+        Krylov(int n) {
+            hu = new double[n]; hv = new double[n]; pu = new double[n]; pv = new double[n]; vu = new double[n];
+            vv = new double[n]; su = new double[n]; sv = new double[n]; tu = new double[n]; tv = new double[n];
+        }
+    }
+
+    private Krylov krylovWork;
+
+    private Krylov krylov(int n) {
+        if (krylovWork == null || krylovWork.hu.length != n) krylovWork = new Krylov(n);
+        return krylovWork;
+    }
+
+    private static double dot(double[] a, double[] b, int n) {
+        double s = 0;
+        for (int i = 0; i < n; i++) s += a[i] * b[i];
+        return s;
+    }
+
+    /** y = A_WW·x on the window, both coordinates. */
+    private void multiply(double[] x1, double[] x2, double[] y1, double[] y2) {
+        int nw = xu.length;
+        java.util.Arrays.fill(y1, 0, nw, 0);
+        java.util.Arrays.fill(y2, 0, nw, 0);
+        for (int c = 0; c < nw; c++) {
+            double a = x1[c], b = x2[c];
+            for (int p = local.col_idx[c]; p < local.col_idx[c + 1]; p++) {
+                int r = local.nz_rows[p];
+                double val = local.nz_values[p];
+                y1[r] += val * a;
+                y2[r] += val * b;
+            }
         }
     }
 
