@@ -26,7 +26,6 @@ import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.mapping.MappingSession;
 import org.facefit.template.FeatureTemplate;
 import org.facefit.template.MouthTemplate;
-import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
@@ -72,13 +71,7 @@ class DragWorkerWindowTest {
         System.setProperty("facefit.theme", "light");
         Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (on(() -> window.editTools().controller()) == null) {
-            assertTrue(System.nanoTime() < end, "the mapping session never started");
-            Thread.sleep(50);
-        }
+        window = EditWindowTest.openDefaultWindow(TIMEOUT_S);
     }
 
     @AfterAll

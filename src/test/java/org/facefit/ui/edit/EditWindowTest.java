@@ -63,13 +63,19 @@ class EditWindowTest {
         System.setProperty("facefit.theme", "light");
         Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (on(() -> window.editTools().controller()) == null) {
+        window = openDefaultWindow(TIMEOUT_S);
+    }
+
+    /** The main window on the default project, once the head is drawn and the mapping session runs. */
+    static MainWindow openDefaultWindow(long timeoutS) throws Exception {
+        MainWindow w = FaceFitApp.open(List.of());
+        assertTrue(w.view().firstPaint().await(timeoutS, TimeUnit.SECONDS), "the head was never drawn");
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutS);
+        while (on(() -> w.editTools().controller()) == null) {
             assertTrue(System.nanoTime() < end, "the mapping session never started");
             Thread.sleep(50);
         }
+        return w;
     }
 
     @AfterAll
