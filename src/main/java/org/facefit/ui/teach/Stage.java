@@ -33,7 +33,10 @@ public enum Stage {
                     + "&nbsp; w<sub>p</sub> = (tan(&alpha;<sub>p&minus;1</sub>/2) + tan(&alpha;<sub>p</sub>/2)) / &#8214;x &minus; x<sub>p</sub>&#8214;"),
     UVS("UVs over the texture",
             "Every vertex of the region gets its texture coordinate; the UV mesh drawn on the photo shows where each triangle "
-                    + "takes its colour. The rest of the head is extended outside the face polygon.",
+                    + "takes its colour. The rest of the head is extended outside the face polygon. The barycentric map folds "
+                    + "some triangles at the sharp mouth and eye corners (no convex-combination map onto a domain with "
+                    + "non-convex holes is one-to-one), so FaceFit then moves the free vertices near the folds to a fold-free "
+                    + "map of least distortion, feature points fixed (Garanzha et al. 2021, foldover-free maps).",
             "(u, v) = (x / W, 1 &minus; y / H)"),
     TEXTURED("Textured model",
             "The model drawn with the new UVs: the feature points land on their texture points, the rest follows smoothly (§4.3, Fig. 8c).",
