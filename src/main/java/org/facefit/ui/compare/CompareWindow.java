@@ -22,7 +22,6 @@ import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.SwingConstants;
 import javax.swing.SwingUtilities;
-import javax.swing.SwingWorker;
 
 import org.facefit.image.ImageFiles;
 import org.facefit.mapping.MappingSession;
@@ -31,7 +30,7 @@ import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
 import org.facefit.ui.GLView;
 import org.facefit.ui.teach.TeachData;
-import org.facefit.ui.teach.TeachPipeline;
+import org.facefit.ui.teach.TeachWorker;
 
 /**
  * Compare and judge (issue 4 item 5): the mapping without templates and with templates side by side
@@ -82,29 +81,14 @@ public final class CompareWindow extends JFrame {
         CompareWindow w = new CompareWindow();
         w.setLocationRelativeTo(owner);
         w.setVisible(true);
-        Project copy;
-        try {
-            copy = TeachPipeline.copyOf(project);
-        } catch (java.io.IOException e) {
-            copy = project;
-        }
-        Project input = copy;
-        new SwingWorker<TeachData, Void>() {
-            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(input); }
-            @Override protected void done() {
-                try {
-                    w.show(get());
-                    if (live != null) {
-                        w.withTitle.setText("with templates: the editor's current model (Fig. 9c)");
-                        w.follow(live);
-                        w.setMappings(w.a, w.current(live));
-                    }
-                } catch (Exception e) {
-                    Throwable c = e.getCause() != null ? e.getCause() : e;
-                    w.withoutTitle.setText("cannot map this project: " + c.getMessage());
-                }
+        TeachWorker.compute(project, data -> {
+            w.show(data);
+            if (live != null) {
+                w.withTitle.setText("with templates: the editor's current model (Fig. 9c)");
+                w.follow(live);
+                w.setMappings(w.a, w.current(live));
             }
-        }.execute();
+        }, problem -> w.withoutTitle.setText("cannot map this project: " + problem));
         return w;
     }
 

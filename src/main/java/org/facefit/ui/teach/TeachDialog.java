@@ -26,7 +26,6 @@ import javax.swing.JScrollPane;
 import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.KeyStroke;
-import javax.swing.SwingWorker;
 import javax.swing.table.DefaultTableModel;
 
 import org.facefit.project.Project;
@@ -54,25 +53,10 @@ public final class TeachDialog extends JDialog {
     public static TeachDialog open(Window owner, Project project) {
         TeachDialog d = new TeachDialog(owner);
         d.setVisible(true);
-        Project copy;
-        try {
-            copy = TeachPipeline.copyOf(project);
-        } catch (java.io.IOException e) {
-            copy = project;
-        }
-        Project input = copy;
-        new SwingWorker<TeachData, Void>() {
-            @Override protected TeachData doInBackground() throws Exception { return TeachPipeline.compute(input); }
-            @Override protected void done() {
-                try {
-                    d.setData(get());
-                } catch (Exception e) {
-                    Throwable c = e.getCause() != null ? e.getCause() : e;
-                    d.position.setText("cannot map this project: " + c.getMessage());
-                    d.errors.accept("Cannot map this project: " + c.getMessage());
-                }
-            }
-        }.execute();
+        TeachWorker.compute(project, d::setData, problem -> {
+            d.position.setText("cannot map this project: " + problem);
+            d.errors.accept("Cannot map this project: " + problem);
+        });
         return d;
     }
 
