@@ -27,8 +27,13 @@ class SerialScanTest {
     static final int ROWS = 64;
     /** Half the wire quantum of a radius (0.01 mm), plus float rounding. */
     static final double TOL_RADIUS_MM = 0.005 + 1e-4;
-    /** Steps whose frames may still be in the pty's buffers when the simulator closes its end. */
-    static final int LOST_IN_FLIGHT = 2;
+    /**
+     * Steps whose frames may still be in the pty's buffers when the simulator closes its end: the Linux
+     * n_tty line discipline holds up to 4,096 bytes (N_TTY_BUF_SIZE) that the reader has not taken yet,
+     * and a step's range and texture frames here are about 64·(2 + 3) bytes plus headers ≈ 350 bytes,
+     * so up to 11 steps (2 were allowed first; a loaded CI-like machine lost 3).
+     */
+    static final int LOST_IN_FLIGHT = 4096 / 350;
     static final ScannerClient.Config TEST_CONFIG = new ScannerClient.Config(400, 2000, 1200, 3);
 
     static ScanSubject subject;
@@ -158,7 +163,7 @@ class SerialScanTest {
         Path dir = tmp.resolve("scan");
         Outcome o = runScan(FaultPlan.parse("disconnect@40"), dir, false);
         assertNotNull(o.error(), "a disconnect must fail the scan");
-        // Bytes in flight when the port closes are lost, so the last step or two may be missing.
+        // Bytes in flight when the port closes are lost, so the last few steps may be missing.
         int kept = assertPartialIntact(dir, 40 - LOST_IN_FLIGHT, 40);
         Outcome r = runScan(FaultPlan.NONE, dir, true);
         assertNull(r.error(), () -> "resume failed: " + r.error().getMessage());
