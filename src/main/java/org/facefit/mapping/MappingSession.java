@@ -1089,8 +1089,21 @@ public final class MappingSession {
 
     /** Of {@code candidates}, the vertices whose flat position moved more than the tolerance since their row of M, plus contour vertices. */
     private int[] changedRows(int[] candidates) {
-        boolean[] onPoly = onPolygon();
         int[] rows = new int[candidates.length];
+        int n = selectMovedRows(candidates, rows);
+        // contour vertices outside the window: their rows follow the new interpolation
+        for (int[] l : polygons) for (int v : l) if (Arrays.binarySearch(candidates, v) < 0) { rows = grow(rows, n); rows[n++] = v; }
+        lastDragRows = n;
+        return Arrays.copyOf(rows, n);
+    }
+
+    /**
+     * Writes into {@code rows} the vertices of {@code candidates} on a contour polygon or moved in the
+     * flattening by more than {@link #DRAG_FLAT_TOLERANCE} since their row of M, marks their rows as
+     * computed at the current flat position, and returns how many.
+     */
+    private int selectMovedRows(int[] candidates, int[] rows) {
+        boolean[] onPoly = onPolygon();
         int n = 0;
         double tol2 = DRAG_FLAT_TOLERANCE * DRAG_FLAT_TOLERANCE;
         for (int v : candidates) {
@@ -1101,10 +1114,7 @@ public final class MappingSession {
                 rowFlat[2 * v + 1] = flatUV[2 * v + 1];
             }
         }
-        // contour vertices outside the window: their rows follow the new interpolation
-        for (int[] l : polygons) for (int v : l) if (Arrays.binarySearch(candidates, v) < 0) { rows = grow(rows, n); rows[n++] = v; }
-        lastDragRows = n;
-        return Arrays.copyOf(rows, n);
+        return n;
     }
 
     private static int[] grow(int[] a, int n) { return n < a.length ? a : Arrays.copyOf(a, Math.max(16, 2 * a.length)); }
@@ -1149,18 +1159,8 @@ public final class MappingSession {
      */
     private void updateMapRows() {
         int[] rv = region.vertices();
-        boolean[] onPoly = onPolygon();
         int[] rows = new int[rv.length];
-        int n = 0;
-        double tol2 = DRAG_FLAT_TOLERANCE * DRAG_FLAT_TOLERANCE;
-        for (int v : rv) {
-            double du = flatUV[2 * v] - rowFlat[2 * v], dv = flatUV[2 * v + 1] - rowFlat[2 * v + 1];
-            if (onPoly[v] || du * du + dv * dv > tol2) {
-                rows[n++] = v;
-                rowFlat[2 * v] = flatUV[2 * v];
-                rowFlat[2 * v + 1] = flatUV[2 * v + 1];
-            }
-        }
+        int n = selectMovedRows(rv, rows);
         lastDragRows = n;
         mapper.updateRows(flatUV, polygons, interpolation, Arrays.copyOf(rows, n));
         mapExact = false;
