@@ -23,8 +23,7 @@ public final class UntangleLevels {
                 double[] uv = s.linearUvs();
                 Untangler.Config d = Untangler.DEFAULT;
                 long t0 = System.nanoTime();
-                Untangler.Result r = Untangler.precompute(s.mesh().positions(), s.mesh().triangles(), pin).solve(uv,
-                        new Untangler.Config(d.initialRings(), d.ringGrowth(), d.maxRounds(), d.maxOuter(), d.maxInner(), d.innerRelTol(), d.settled(), 0));
+                Untangler.Result r = Untangler.precompute(s.mesh().positions(), s.mesh().triangles(), pin).solve(uv, d.withPreconditionAbove(0));
                 System.out.println("preconditioned level " + k + ": " + (System.nanoTime() - t0) / 1e6 + " ms " + r);
                 continue;
             }

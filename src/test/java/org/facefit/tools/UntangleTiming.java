@@ -9,7 +9,11 @@ import org.facefit.mesh.Subdivision;
 import org.facefit.param.untangle.Untangler;
 import org.facefit.project.Project;
 
-/** Tool (not a test): cold untangle of the default project's linear map per Loop level (args), L-BFGS vs Newton (-Dmethod=). */
+/**
+ * Tool (not a test): cold untangle of the default project's linear map per Loop level (args), L-BFGS vs
+ * Newton (-Dmethod=). The tool's own -D options (rings, inner, settled, newtonMax, sigma, polish,
+ * fallbackInner; lrings, louter, linner, lpre) change single {@link Untangler.Config} settings.
+ */
 public final class UntangleTiming {
     public static void main(String[] a) {
         String which = System.getProperty("method", "both");
@@ -25,11 +29,13 @@ public final class UntangleTiming {
             for (MappingSnapshot.Contour c : snap.contours()) for (int v : c.vertices()) pin[v] = true;
             for (int[] loop : MeshTopology.of(mesh).boundaryLoops()) for (int v : loop) pin[v] = true;
             Untangler.Config d = Untangler.NEWTON;
-            Untangler.Config newton = new Untangler.Config(Integer.getInteger("rings", d.initialRings()), d.ringGrowth(), d.maxRounds(), d.maxOuter(),
-                    Integer.getInteger("inner", d.maxInner()), d.innerRelTol(), Double.parseDouble(System.getProperty("settled", "" + d.settled())), d.preconditionAbove(), d.method());
+            Untangler.Config newton = d.withInitialRings(Integer.getInteger("rings", d.initialRings())).withMaxInner(Integer.getInteger("inner", d.maxInner()))
+                    .withSettled(Double.parseDouble(System.getProperty("settled", "" + d.settled())))
+                    .withNewtonMaxFree(Integer.getInteger("newtonMax", d.newtonMaxFree())).withNewtonSigmaFloor(Double.parseDouble(System.getProperty("sigma", "" + d.newtonSigmaFloor())))
+                    .withPolishSteps(Integer.getInteger("polish", d.polishSteps())).withFallbackInner(Integer.getInteger("fallbackInner", d.fallbackInner()));
             Untangler.Config lb = Untangler.DEFAULT;
-            Untangler.Config lbfgs = new Untangler.Config(Integer.getInteger("lrings", lb.initialRings()), lb.ringGrowth(), lb.maxRounds(), Integer.getInteger("louter", lb.maxOuter()),
-                    Integer.getInteger("linner", lb.maxInner()), lb.innerRelTol(), lb.settled(), Integer.getInteger("lpre", lb.preconditionAbove()), lb.method());
+            Untangler.Config lbfgs = lb.withInitialRings(Integer.getInteger("lrings", lb.initialRings())).withMaxOuter(Integer.getInteger("louter", lb.maxOuter()))
+                    .withMaxInner(Integer.getInteger("linner", lb.maxInner())).withPreconditionAbove(Integer.getInteger("lpre", lb.preconditionAbove()));
             for (Untangler.Config cfg : new Untangler.Config[] {lbfgs, newton}) {
                 if (!which.equals("both") && !which.equalsIgnoreCase(cfg.method().name())) continue;
                 for (int rep = 0; rep < Integer.getInteger("reps", 2); rep++) {

@@ -126,44 +126,13 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         return a * d - b * c;
     }
 
-    /**
-     * Triangles per parallel chunk of {@link #evaluate}; below two chunks it runs sequentially. Off by
-     * default ({@code -Dfacefit.untangle.chunk=2048} turns it on): no gain on the shared 2-core machine,
-     * and in the window tests the common fork-join pool made a template drag's release 10× slower.
-     */
-    static final int CHUNK = Integer.getInteger("facefit.untangle.chunk", Integer.MAX_VALUE);
-    private double[] te, tg; // per triangle: energy and the 6 gradient entries (u0 v0 u1 v1 u2 v2)
-
-    /**
-     * E_ε and its gradient. The triangles' terms are computed in parallel chunks into per-triangle
-     * slots and then summed in triangle order, so the result is bit-for-bit the same whatever the
-     * thread count (deterministic).
-     */
+    /** E_ε and its gradient, summed in triangle order (deterministic). */
     @Override
     public double evaluate(double[] x, double[] grad) {
         evaluations++;
-        int f = w.length;
-        if (te == null) { te = new double[f]; tg = new double[6 * f]; }
-        int chunks = (int) ((f + (long) CHUNK - 1) / CHUNK);
-        if (chunks > 1) java.util.stream.IntStream.range(0, chunks).parallel().forEach(c -> terms(x, c * CHUNK, Math.min(f, (c + 1) * CHUNK)));
-        else terms(x, 0, f);
         java.util.Arrays.fill(grad, 0);
-        double e = 0;
-        for (int t = 0; t < f; t++) {
-            e += te[t];
-            for (int q = 0; q < 3; q++) {
-                int k = var[tris[3 * t + q]];
-                if (k < 0) continue;
-                grad[2 * k] += tg[6 * t + 2 * q];
-                grad[2 * k + 1] += tg[6 * t + 2 * q + 1];
-            }
-        }
-        return e;
-    }
-
-    private void terms(double[] x, int from, int to) {
-        double eps2 = eps * eps;
-        for (int t = from; t < to; t++) {
+        double eps2 = eps * eps, e = 0;
+        for (int t = 0; t < w.length; t++) {
             double a = 0, b = 0, c = 0, d = 0;
             for (int q = 0; q < 3; q++) {
                 int v = tris[3 * t + q];
@@ -179,16 +148,19 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
             double dchi = chi / root; // dχ/dD
             double tr = a * a + b * b + c * c + d * d;
             double num = (1 - THETA) * tr + THETA * (det * det + 1);
-            te[t] = w[t] * num / chi;
+            e += w[t] * num / chi;
             // dE/dJ = w [ ((1−θ)·2J + θ·2D·dD/dJ)/χ − num/χ²·χ'·dD/dJ ],  dD/dJ = [[d, −c], [−b, a]]
             double kD = w[t] * (THETA * 2 * det / chi - num / (chi * chi) * dchi);
             double kJ = w[t] * (1 - THETA) * 2 / chi;
             double ga = kJ * a + kD * d, gb = kJ * b - kD * c, gc = kJ * c - kD * b, gd = kJ * d + kD * a;
             for (int q = 0; q < 3; q++) {
-                tg[6 * t + 2 * q] = ga * gx[3 * t + q] + gb * gy[3 * t + q];
-                tg[6 * t + 2 * q + 1] = gc * gx[3 * t + q] + gd * gy[3 * t + q];
+                int k = var[tris[3 * t + q]];
+                if (k < 0) continue;
+                grad[2 * k] += ga * gx[3 * t + q] + gb * gy[3 * t + q];
+                grad[2 * k + 1] += gc * gx[3 * t + q] + gd * gy[3 * t + q];
             }
         }
+        return e;
     }
 
     /**

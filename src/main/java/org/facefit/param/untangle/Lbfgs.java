@@ -35,7 +35,6 @@ public final class Lbfgs {
     private final double[] rho, alpha;
     private final double[] g, gNew, d, xNew, tmp;
     private Preconditioner pre;
-    private boolean keepHistory;
     private int stored, head;
 
     /** @param n the number of unknowns; @param m the number of curvature pairs kept (5–20). */
@@ -53,16 +52,6 @@ public final class Lbfgs {
         tmp = new double[n];
     }
 
-    /**
-     * Keeps the curvature pairs from one {@link #minimize} call to the next (off by default: each call
-     * starts afresh). For a sequence of nearby objectives (the ε schedule) the old pairs are a good
-     * start and save the steepest-descent first steps' backtracking.
-     */
-    public Lbfgs keepHistory(boolean on) {
-        this.keepHistory = on;
-        return this;
-    }
-
     /** Sets the preconditioner (null: the identity, scaled as usual). */
     public Lbfgs preconditioner(Preconditioner p) {
         this.pre = p;
@@ -76,7 +65,8 @@ public final class Lbfgs {
      */
     public Result minimize(Objective f, double[] x, int maxIterations, double gradTol, double relTol) {
         double fx = f.evaluate(x, g);
-        if (!keepHistory) { stored = 0; head = 0; }
+        stored = 0;
+        head = 0;
         int it = 0;
         boolean converged = false;
         for (; it < maxIterations; it++) {

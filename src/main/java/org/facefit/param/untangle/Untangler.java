@@ -4,6 +4,8 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.logging.Level;
+import java.util.logging.Logger;
 
 /**
  * Makes a triangle mesh's UV map fold-free by moving only the free vertices near its folded
@@ -32,63 +34,76 @@ public final class Untangler {
     public static final double STALL_GAIN = 0.05;
     /** The smallest ε of the schedule (the barrier limit). */
     static final double EPS_FINAL = 1e-10;
-    /** Lower bound of σ with Newton (each ε is solved nearly exactly, so ε may fall faster). */
-    static final double SIGMA_FLOOR_NEWTON = Double.parseDouble(System.getProperty("facefit.untangle.sigma", "0.9"));
-    private static final boolean TRACE = Boolean.getBoolean("facefit.untangle.trace");
+    /** Lower bound of σ with L-BFGS (the ε update's step never drops below 10 %). */
+    static final double SIGMA_FLOOR = 0.1;
     /** L-BFGS history length. */
     public static final int HISTORY = 8;
-
-    /**
-     * Settings of {@link #solve}.
-     *
-     * @param initialRings rings of free vertices around the bad triangles in the first round
-     * @param ringGrowth   factor on the rings per further round (geometric, so the zone reaches the
-     *                     needed size in a few rounds at any mesh resolution)
-     * @param maxRounds    rounds of zone growth
-     * @param maxOuter     ε-schedule steps per round
-     * @param maxInner     L-BFGS iterations per ε
-     * @param innerRelTol  an L-BFGS run stops when one step lowers the energy by less than this (relative)
-     * @param settled      relative energy change between two ε steps that ends the schedule once
-     *                     fold-free (the paper's 1e-5)
-     * @param preconditionAbove parts of the zone with more free vertices than this run L-BFGS with the
-     *                     reference stiffness as H0 ({@link FoldoverFreeEnergy#stiffnessPreconditioner})
-     *                     instead of a scaled identity (whose iteration count grows with the part's size)
-     * @param method       the minimiser per ε: L-BFGS ({@code maxInner} iterations) or projected Newton
-     *                     ({@code maxInner} Newton steps, {@link ProjectedNewton})
-     */
-    public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
-                         int preconditionAbove, Method method) {
-        public Config {
-            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0)
-                    || method == null)
-                throw new IllegalArgumentException("bad untangler settings " + this);
-        }
-
-        /** L-BFGS settings (the first version of the stage). */
-        public Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
-                      int preconditionAbove) {
-            this(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, Method.LBFGS);
-        }
-    }
-
-    /**
-     * Parts with more free vertices than this use L-BFGS (stiffness-preconditioned) even with
-     * {@link Method#NEWTON}: EJML's (non-supernodal) Cholesky of a 2·n system costs more than the
-     * L-BFGS iterations it saves beyond that size (docs/benchmarks/untangle.md).
-     */
-    public static final int NEWTON_MAX_FREE = Integer.getInteger("facefit.untangle.newtonMax", 8000);
-
     /** Smallest det J at which a Newton part counts as fold-free and is polished (not just &gt; 0: slivers). */
     static final double NEWTON_DONE_DET = 1e-3;
 
-    /** Newton steps at ε = {@link #EPS_FINAL} once a part is fold-free. */
-    static final int POLISH_STEPS = Integer.getInteger("facefit.untangle.polish", 20);
+    /** The ε schedule's progress per step at level FINE (java.util.logging; off by default). */
+    private static final Logger LOG = Logger.getLogger(Untangler.class.getName());
 
-    /** L-BFGS keeps its curvature pairs across the ε steps of a part (see {@link Lbfgs#keepHistory}). */
-    static final boolean KEEP_HISTORY = Boolean.parseBoolean(System.getProperty("facefit.untangle.keepHistory", "false"));
+    /**
+     * Settings of {@link #solve} (immutable; start from {@link #DEFAULT}, {@link #LBFGS} or
+     * {@link #NEWTON} and change single settings with the {@code with…} methods). The ε schedule
+     * itself is Garanzha et al. 2021 §4 (σ, μ, ε update); the rest are this implementation's choices,
+     * tuned in docs/benchmarks/untangle.md.
+     *
+     * @param initialRings rings of free vertices around the bad triangles in the first round (× the
+     *                     {@linkplain #resolutionFactor() resolution factor}); 12 in {@link #DEFAULT}
+     * @param ringGrowth   factor on the rings per further round (geometric, so the zone reaches the
+     *                     needed size in a few rounds at any mesh resolution); 2
+     * @param maxRounds    rounds of zone growth; 6
+     * @param maxOuter     ε-schedule steps per round; 60
+     * @param maxInner     L-BFGS iterations per ε (Newton steps with {@link Method#NEWTON}); 2 in
+     *                     {@link #DEFAULT} (the schedule's frequent ε updates do the work), 30 in {@link #LBFGS}
+     * @param innerRelTol  an L-BFGS run (a Newton run) stops when one step lowers the energy by less
+     *                     than this (relative); 1e-7
+     * @param settled      relative energy change between two ε steps that ends the schedule once
+     *                     fold-free (Garanzha et al. 2021 use 1e-5); 1e-4
+     * @param preconditionAbove parts of the zone with more free vertices than this run L-BFGS with the
+     *                     reference stiffness as H0 ({@link FoldoverFreeEnergy#stiffnessPreconditioner})
+     *                     instead of a scaled identity (whose iteration count grows with the part's
+     *                     size); 1000. Under {@link Method#NEWTON} the fallback L-BFGS uses
+     *                     {@link #LBFGS}'s value
+     * @param method       the minimiser per ε: L-BFGS or projected Newton ({@link ProjectedNewton}); L-BFGS
+     * @param newtonMaxFree with {@link Method#NEWTON}: parts with more free vertices than this use
+     *                     L-BFGS (stiffness-preconditioned) instead: EJML's (non-supernodal) Cholesky of
+     *                     a 2·n system costs more than the L-BFGS iterations it saves beyond that size; 8000
+     * @param newtonSigmaFloor with Newton: lower bound of σ, the relative energy decrease per ε step
+     *                     that sets how fast ε falls (Garanzha et al. 2021 §4: {@code μ = (1−σ)·χ(D_min, ε)});
+     *                     each ε is solved nearly exactly, so ε may fall faster than with L-BFGS
+     *                     ({@value #SIGMA_FLOOR}); 0.9
+     * @param polishSteps  with Newton: steps at ε = {@value #EPS_FINAL} once a part is fold-free (min
+     *                     det J &gt; {@value #NEWTON_DONE_DET}: the barrier pushes slivers open); 20
+     * @param fallbackInner with {@link Method#NEWTON}: L-BFGS iterations per ε for the parts over
+     *                     {@code newtonMaxFree}; 2
+     */
+    public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
+                         int preconditionAbove, Method method, int newtonMaxFree, double newtonSigmaFloor, int polishSteps, int fallbackInner) {
+        public Config {
+            if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0)
+                    || method == null || newtonMaxFree < 0 || !(newtonSigmaFloor >= 0 && newtonSigmaFloor < 1) || polishSteps < 0 || fallbackInner < 1)
+                throw new IllegalArgumentException(String.format(
+                        "bad untangler settings: rings %d×%d, rounds %d, outer %d, inner %d, innerRelTol %g, settled %g, %s, newtonMaxFree %d, sigma floor %g, polish %d, fallback inner %d",
+                        initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner));
+        }
 
-    /** L-BFGS iterations per ε for the parts over {@link #NEWTON_MAX_FREE} under {@link Method#NEWTON}. */
-    static final int FALLBACK_INNER = Integer.getInteger("facefit.untangle.fallbackInner", 2);
+        public Config withInitialRings(int v) { return new Config(v, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withRingGrowth(int v) { return new Config(initialRings, v, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMaxRounds(int v) { return new Config(initialRings, ringGrowth, v, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMaxOuter(int v) { return new Config(initialRings, ringGrowth, maxRounds, v, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMaxInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, v, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withInnerRelTol(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, v, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withSettled(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, v, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withPreconditionAbove(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, v, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMethod(Method v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, v, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withNewtonMaxFree(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, v, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withNewtonSigmaFloor(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, v, polishSteps, fallbackInner); }
+        public Config withPolishSteps(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, v, fallbackInner); }
+        public Config withFallbackInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, v); }
+    }
 
     /** Triangles of the mesh {@link Config#initialRings} was tuned on (the embedded head). */
     public static final int REFERENCE_TRIANGLES = 6388;
@@ -112,19 +127,19 @@ public final class Untangler {
     /** The minimiser used for each ε of the schedule. */
     public enum Method { LBFGS, NEWTON }
 
-    /** The first version's settings: L-BFGS, 30 iterations per ε (docs/benchmarks/untangle.md). */
-    public static final Config LBFGS = new Config(6, 2, 6, 60, 30, 1e-9, 1e-5, 1000, Method.LBFGS);
-
     /**
      * The defaults (docs/benchmarks/untangle.md): L-BFGS, 2 iterations per ε (the ε schedule's
      * frequent updates do the work), 12 rings (× the resolution factor), schedule settled at 1e-4.
      * A solve with other settings than {@link #LBFGS} that does not end fold-free is redone from its
      * input with {@link #LBFGS}.
      */
-    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.LBFGS);
+    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.LBFGS, 8000, 0.9, 20, 2);
 
-    /** Projected Newton per ε ({@link ProjectedNewton}; parts over {@link #NEWTON_MAX_FREE} free vertices use L-BFGS). */
-    public static final Config NEWTON = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.NEWTON);
+    /** The first version's settings: L-BFGS, 6 rings, 30 iterations per ε, settled at 1e-5 (docs/benchmarks/untangle.md). */
+    public static final Config LBFGS = DEFAULT.withInitialRings(6).withMaxInner(30).withInnerRelTol(1e-9).withSettled(1e-5);
+
+    /** Projected Newton per ε ({@link ProjectedNewton}; parts over {@link Config#newtonMaxFree} free vertices use L-BFGS). */
+    public static final Config NEWTON = DEFAULT.withMethod(Method.NEWTON);
 
     /** What a {@link #solve} did ({@code lbfgsIterations}: inner iterations, L-BFGS or Newton steps). */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
@@ -192,11 +207,9 @@ public final class Untangler {
      * Untangles {@code uv} (#V by 2) in place: {@link #DEFAULT} on subdivided heads (resolution factor
      * ≥ 2: 51k vertices 54 s → 8 s), {@link #LBFGS} on the embedded head's resolution, where the fast
      * settings gained only 20 % and, with an added correspondence, stranded and needed the L-BFGS redo
-     * (EditWindowTest 6 s → 40 s). {@code -Dfacefit.untangle.first=true}: {@link #LBFGS} always.
+     * (EditWindowTest 6 s → 40 s).
      */
-    public Result solve(double[] uv) { return solve(uv, FIRST_VERSION || resolutionFactor() < 2 ? LBFGS : DEFAULT); }
-
-    private static final boolean FIRST_VERSION = Boolean.getBoolean("facefit.untangle.first");
+    public Result solve(double[] uv) { return solve(uv, resolutionFactor() < 2 ? LBFGS : DEFAULT); }
 
     /** Untangles {@code uv} (#V by 2) in place with the given settings. */
     public Result solve(double[] uv, Config cfg) {
@@ -252,8 +265,8 @@ public final class Untangler {
 
     /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
     private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
-        boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= NEWTON_MAX_FREE;
-        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY).keepHistory(KEEP_HISTORY);
+        boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= cfg.newtonMaxFree();
+        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
         ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
         if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
@@ -272,23 +285,25 @@ public final class Untangler {
             } else {
                 // L-BFGS (also the fallback of big parts under NEWTON: then few iterations per ε —
                 // the schedule's frequent ε updates did better than converging each ε)
-                int it = cfg.method() == Method.LBFGS ? cfg.maxInner() : FALLBACK_INNER;
+                int it = cfg.method() == Method.LBFGS ? cfg.maxInner() : cfg.fallbackInner();
                 Lbfgs.Result r = opt.minimize(energy, x, it, 0, cfg.innerRelTol());
                 inner += r.iterations();
                 e = r.value();
             }
             // σ: the relative decrease this minimisation achieved at the current ε
-            double sigma = Math.max(1 - e / ePrev, newton ? SIGMA_FLOOR_NEWTON : 0.1);
+            double sigma = Math.max(1 - e / ePrev, newton ? cfg.newtonSigmaFloor() : SIGMA_FLOOR);
             minDet = energy.minDet(x);
-            if (TRACE) System.err.printf("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d%n", x.length / 2, eps, e, sigma, minDet, inner);
+            if (LOG.isLoggable(Level.FINE)) {
+                LOG.fine(String.format("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d", x.length / 2, eps, e, sigma, minDet, inner));
+            }
             double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
             if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
             if (newton && minDet > NEWTON_DONE_DET) {
-                // fold-free: polish at the barrier's ε (up to POLISH_STEPS Newton steps: the barrier
+                // fold-free: polish at the barrier's ε (up to polishSteps Newton steps: the barrier
                 // pushes slivers open), then done — fold-free and smooth is the goal, not the
                 // schedule's exact end point
                 energy.epsilon(EPS_FINAL);
-                ProjectedNewton.Result r = pn.minimize(x, POLISH_STEPS, cfg.innerRelTol());
+                ProjectedNewton.Result r = pn.minimize(x, cfg.polishSteps(), cfg.innerRelTol());
                 inner += r.iterations();
                 outer++;
                 break;

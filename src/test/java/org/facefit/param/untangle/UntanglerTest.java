@@ -1,6 +1,8 @@
 package org.facefit.param.untangle;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
@@ -182,5 +184,41 @@ class UntanglerTest {
         int n = 0;
         for (boolean x : b) if (x) n++;
         return n;
+    }
+
+    @Test
+    void configWithMethodsChangeOneSettingEach() {
+        Untangler.Config d = Untangler.DEFAULT;
+        // the presets differ from DEFAULT exactly in the settings their Javadoc names
+        assertEquals(d.withMethod(Untangler.Method.NEWTON), Untangler.NEWTON);
+        assertEquals(d.withInitialRings(6).withMaxInner(30).withInnerRelTol(1e-9).withSettled(1e-5), Untangler.LBFGS);
+        // each with… keeps everything else: setting the value it already has gives an equal config
+        Untangler.Config[] same = {d.withInitialRings(d.initialRings()), d.withRingGrowth(d.ringGrowth()), d.withMaxRounds(d.maxRounds()),
+            d.withMaxOuter(d.maxOuter()), d.withMaxInner(d.maxInner()), d.withInnerRelTol(d.innerRelTol()), d.withSettled(d.settled()),
+            d.withPreconditionAbove(d.preconditionAbove()), d.withMethod(d.method()), d.withNewtonMaxFree(d.newtonMaxFree()),
+            d.withNewtonSigmaFloor(d.newtonSigmaFloor()), d.withPolishSteps(d.polishSteps()), d.withFallbackInner(d.fallbackInner())};
+        for (Untangler.Config c : same) assertEquals(d, c);
+        assertEquals(7, d.withPolishSteps(7).polishSteps());
+        assertNotEquals(d, d.withNewtonSigmaFloor(0.5));
+        assertThrows(IllegalArgumentException.class, () -> d.withNewtonSigmaFloor(1));
+        assertThrows(IllegalArgumentException.class, () -> d.withFallbackInner(0));
+        assertThrows(IllegalArgumentException.class, () -> d.withInitialRings(0));
+    }
+
+    @Test
+    void newtonAndItsLbfgsFallbackBothUntangleTheGrid() {
+        // newtonMaxFree 0 sends every part to the L-BFGS fallback (fallbackInner iterations per ε)
+        int n = 9;
+        double[] p = gridPositions(n);
+        int[] t = gridTriangles(n);
+        Untangler u = Untangler.precompute(p, t, borderPinned(n));
+        for (Untangler.Config c : new Untangler.Config[] {Untangler.NEWTON, Untangler.NEWTON.withNewtonMaxFree(0)}) {
+            double[] uv = uvOf(p);
+            uv[2 * (3 * n + 3)] += 0.33;
+            uv[2 * (3 * n + 3) + 1] += 0.21;
+            Untangler.Result r = u.solve(uv, c);
+            assertTrue(r.badBefore() > 0, "the moved vertex folds triangles");
+            assertTrue(r.foldFree(), c + ": " + r);
+        }
     }
 }
