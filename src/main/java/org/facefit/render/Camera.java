@@ -1,5 +1,6 @@
 package org.facefit.render;
 
+import org.facefit.mesh.Bounds;
 import org.joml.Matrix4f;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
@@ -43,6 +44,8 @@ public final class Camera {
     static final double MIN_DISTANCE = 1e-3;
     /** {@link #fit} leaves this much room around the bounding sphere. */
     static final double FIT_MARGIN = 1.1;
+    /** What {@link #fit(Bounds)} frames for an empty box (a mesh without finite vertices): the unit cube about the origin. */
+    static final Bounds EMPTY_SCENE = new Bounds(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5);
 
     private final Vector3d target = new Vector3d();
     private double yaw;
@@ -121,7 +124,8 @@ public final class Camera {
 
     /** Aims at the centre of {@code b} and backs off until its bounding sphere fills the view; keeps yaw and pitch. */
     public Camera fit(Bounds b) {
-        target.set(b.centerX(), b.centerY(), b.centerZ());
+        if (b.isEmpty()) b = EMPTY_SCENE;
+        target.set(b.centreX(), b.centreY(), b.centreZ());
         sceneRadius = Math.max(b.radius(), MIN_DISTANCE);
         // The sphere touches the view cone when sin(fov/2) = r / distance; the vertical fov is the
         // narrower one for every window wider than tall.

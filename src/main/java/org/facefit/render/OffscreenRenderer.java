@@ -2,6 +2,7 @@ package org.facefit.render;
 
 import java.awt.image.BufferedImage;
 import org.facefit.imaging.RgbImage;
+import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.lwjgl.opengl.GL11C;
 

@@ -1,6 +1,7 @@
 package org.facefit.mesh;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.facefit.data.EmbeddedData;
@@ -51,6 +52,20 @@ class GeometryHelpersTest {
         assertEquals(13, b.diagonal(), TOL);
         assertEquals(6, b.centre()[2], TOL);
         assertTrue(Bounds.of(new double[] {Double.NaN, 0, 0}).isEmpty());
+    }
+
+    @Test
+    void boundsCentreRadiusEmptyAndInvalid() {
+        Bounds b = new Bounds(-1, 0, 2, 3, 2, 6);
+        assertEquals(1, b.centreX(), TOL);
+        assertEquals(1, b.centreY(), TOL);
+        assertEquals(4, b.centreZ(), TOL);
+        assertEquals(3, b.radius(), TOL); // half the diagonal sqrt(16 + 4 + 16) = 6
+        assertEquals(Bounds.EMPTY, Bounds.of(new double[0]));
+        assertTrue(Double.isNaN(Bounds.EMPTY.sizeX()));
+        assertEquals(0, Bounds.of(new double[] {1, 2, 3}).diagonal(), TOL);
+        assertThrows(IllegalArgumentException.class, () -> new Bounds(1, 0, 0, 0, 1, 1), "min > max");
+        assertThrows(IllegalArgumentException.class, () -> new Bounds(Double.NaN, 0, 0, 1, 1, 1), "NaN in a non-empty box");
     }
 
     @Test

@@ -2,6 +2,7 @@ package org.facefit.render;
 
 import static org.junit.jupiter.api.Assertions.*;
 
+import org.facefit.mesh.Bounds;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.Test;
@@ -72,6 +73,14 @@ class CameraTest {
         // The bounding sphere's horizontal extreme at the target's depth stays inside.
         Vector3f edge = c.project(HEAD_LIKE.radius(), 0, 0, w, h, new Vector3f());
         assertTrue(edge.x <= w && edge.x >= w / 2.0, "sphere edge inside: " + edge);
+    }
+
+    @Test
+    void anEmptyBoxIsFramedAsTheUnitCubeAboutTheOrigin() {
+        Camera empty = Camera.of(Camera.Preset.FRONT, Bounds.EMPTY);
+        Camera cube = Camera.of(Camera.Preset.FRONT, new Bounds(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5));
+        assertEquals(cube.distance(), empty.distance(), TOL_MODEL);
+        assertEquals(0, empty.target(new Vector3d()).length(), TOL_MODEL);
     }
 
     @Test

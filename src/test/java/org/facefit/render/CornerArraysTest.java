@@ -2,6 +2,7 @@ package org.facefit.render;
 
 import static org.junit.jupiter.api.Assertions.*;
 
+import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.Test;
 
@@ -68,7 +69,7 @@ class CornerArraysTest {
     @Test
     void boundsOfAMeshAndItsRadius() {
         Bounds b = Bounds.of(square());
-        assertEquals(0.5, b.centerX(), TOL);
+        assertEquals(0.5, b.centreX(), TOL);
         assertEquals(Math.sqrt(2) / 2, b.radius(), TOL);
     }
 }

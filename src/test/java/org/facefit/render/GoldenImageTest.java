@@ -7,6 +7,7 @@ import java.util.List;
 import org.facefit.data.EmbeddedData;
 import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
+import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -85,8 +86,8 @@ class GoldenImageTest {
         double[] ring = new double[3 * 48];
         for (int i = 0; i < 48; i++) {
             double a = 2 * Math.PI * i / 48;
-            ring[3 * i] = b.centerX() + 0.3 * Math.cos(a);
-            ring[3 * i + 1] = b.centerY() + 0.3 * Math.sin(a);
+            ring[3 * i] = b.centreX() + 0.3 * Math.cos(a);
+            ring[3 * i + 1] = b.centreY() + 0.3 * Math.sin(a);
             ring[3 * i + 2] = b.maxZ() + 0.05;
         }
         s.setPolylines(List.of(new Polyline(ring, 0xFFD000, 3f, true, true)));

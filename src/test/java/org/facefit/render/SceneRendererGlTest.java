@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.*;
 
 import java.util.List;
 import org.facefit.imaging.RgbImage;
+import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;

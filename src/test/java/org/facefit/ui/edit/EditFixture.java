@@ -2,8 +2,8 @@ package org.facefit.ui.edit;
 
 import org.facefit.correspond.Correspondence;
 import org.facefit.data.EmbeddedData;
+import org.facefit.mesh.Bounds;
 import org.facefit.project.Project;
-import org.facefit.render.Bounds;
 import org.facefit.render.Camera;
 import org.joml.Vector3f;
 
