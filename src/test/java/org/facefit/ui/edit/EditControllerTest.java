@@ -153,11 +153,14 @@ class EditControllerTest {
         assertEquals(sy, onScreen.y, 1e-2);
         assertEquals(0, f.undo.postedCount(), "a half-made correspondence is not an edit");
 
-        c.textureState().pressMouse(180.25, 300.75, 1, 0);
+        // the photo clicked where the map already sends the point, a quarter pixel off on each axis
+        TexturePoint mapped = EditFixture.mappedTexturePoint(f.model, pending);
+        TexturePoint click = new TexturePoint(mapped.x() + 0.25, mapped.y() - 0.25);
+        c.textureState().pressMouse(click.x(), click.y(), 1, 0);
         assertNull(c.pending());
         assertEquals(before + 1, f.model.correspondences().size());
         Correspondence added = f.model.correspondences().byId(nextId);
-        assertEquals(new TexturePoint(180.25, 300.75), added.texture());
+        assertEquals(click, added.texture());
         assertEquals(pending, added.mesh());
         assertEquals(nextId, c.selectedId(), "the new correspondence is selected");
         assertEquals(1, f.undo.postedCount());

@@ -1,6 +1,8 @@
 package org.facefit.ui.edit;
 
 import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.correspond.TexturePoint;
 import org.facefit.data.EmbeddedData;
 import org.facefit.mesh.Bounds;
 import org.facefit.project.Project;
@@ -27,6 +29,29 @@ final class EditFixture {
     Vector3f screenOf(Correspondence c) {
         double[] p = c.mesh().position(model.mesh(), new double[3]);
         return view.project(p[0], p[1], p[2]);
+    }
+
+    /**
+     * Where the shown map sends {@code p}, in texture pixels ({@code x = u·W}, {@code y = (1 − v)·H}):
+     * a texture end that agrees with the mapping, as a user clicking the photo at the same feature
+     * would give. An arbitrary texture end far from it folds about 2,000 triangles that the untangle
+     * cannot open in its six rounds (3 s per remap on the embedded head instead of 0.4 s).
+     */
+    static TexturePoint mappedTexturePoint(EditModel m, SurfacePoint p) {
+        double[] uv = m.uvs();
+        double u = 0, v = 0;
+        if (p.isVertex()) {
+            u = uv[2 * p.vertex()];
+            v = uv[2 * p.vertex() + 1];
+        } else {
+            double[] b = {p.b0(), p.b1(), p.b2()};
+            for (int k = 0; k < 3; k++) {
+                int w = m.mesh().vertex(p.triangle(), k);
+                u += b[k] * uv[2 * w];
+                v += b[k] * uv[2 * w + 1];
+            }
+        }
+        return new TexturePoint(u * m.textureWidth(), (1 - v) * m.textureHeight());
     }
 
     static double maxDifference(double[] a, double[] b) {

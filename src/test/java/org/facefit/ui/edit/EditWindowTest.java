@@ -169,7 +169,14 @@ class EditWindowTest {
         assertNotNull(on(c::pending), "the click on the head placed a pending mesh point");
         TexturePanel tp = on(() -> window.editTools().texturePanel());
         Point to = on(tp::getLocationOnScreen);
-        int tx = on(() -> tp.getWidth() / 3), ty = on(() -> tp.getHeight() / 2);
+        // the photo where the map already sends the clicked head point (EditFixture.mappedTexturePoint:
+        // an arbitrary spot folds the map so that each remap takes seconds on the event thread)
+        java.awt.geom.Point2D at = on(() -> {
+            org.facefit.correspond.TexturePoint m = EditFixture.mappedTexturePoint(c.model(), c.pending());
+            return tp.toComponent(m.x(), m.y());
+        });
+        int tx = (int) Math.round(at.getX()), ty = (int) Math.round(at.getY());
+        assertTrue(on(() -> tx >= 0 && ty >= 0 && tx < tp.getWidth() && ty < tp.getHeight()), "the mapped point is in the texture panel: " + at);
         java.awt.geom.Point2D expected = on(() -> tp.toTexture(tx, ty));
         click(to.x + tx, to.y + ty);
         assertEquals(n0 + 1, (int) on(() -> c.model().correspondences().size()), "a correspondence was added");
