@@ -34,6 +34,8 @@ import org.junit.jupiter.api.io.TempDir;
 @Tag("window")
 class SourceChangesWindowTest {
     static final long TIMEOUT_S = 60;
+    /** Poll interval of {@link #waitUntil} (each poll is one short call on the event thread). */
+    static final long POLL_MS = 10;
     /** Texture points scaled by exactly 1/2: one multiplication, round-off only. */
     static final double TOL_SCALED_PX = 1e-12;
 
@@ -46,7 +48,7 @@ class SourceChangesWindowTest {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
         while (!ok.getAsBoolean()) {
             if (System.nanoTime() > end) throw new AssertionError("timed out waiting for " + what);
-            Thread.sleep(50);
+            Thread.sleep(POLL_MS);
         }
     }
 
@@ -70,6 +72,12 @@ class SourceChangesWindowTest {
         System.setProperty("facefit.recoveryDir", dir.resolve("recovery").toString());
         MainWindow w = FaceFitApp.open(List.of());
         try {
+            // the meshes to open later, written while the window loads the default project and maps it
+            // (the same head as an OBJ file; a head of another topology)
+            Path obj = dir.resolve("head.obj");
+            MeshIO.write(EmbeddedData.genericHead(), obj);
+            Path sub = dir.resolve("subdivided.obj");
+            MeshIO.write(Subdivision.loop(EmbeddedData.genericHead(), 1), sub);
             waitUntil(() -> on(() -> !w.document().project().correspondences().isEmpty() && w.view().texture() != null), "the default project");
             session(w);
             List<Correspondence> start = edt(() -> w.document().project().correspondences().all());
@@ -119,8 +127,6 @@ class SourceChangesWindowTest {
             assertEquals(hw, s1.textureWidth());
 
             // the same head as an OBJ file: same vertices and triangles, the points stay
-            Path obj = dir.resolve("head.obj");
-            MeshIO.write(EmbeddedData.genericHead(), obj);
             List<Correspondence> beforeMesh = edt(() -> w.document().project().correspondences().all());
             edt(() -> w.openMesh(obj)).get(TIMEOUT_S, TimeUnit.SECONDS);
             waitUntil(() -> on(() -> w.meshName().equals("head.obj")), "the OBJ head shown");
@@ -140,8 +146,6 @@ class SourceChangesWindowTest {
             session(w);
 
             // another topology: the prompt's Cancel leaves the project as it is
-            Path sub = dir.resolve("subdivided.obj");
-            MeshIO.write(Subdivision.loop(EmbeddedData.genericHead(), 1), sub);
             String[] asked = {null};
             edt(() -> { w.sourceChanges().setMeshPrompt((o, m) -> { asked[0] = m; return SourceChanges.MeshChoice.CANCEL; }); return null; });
             edt(() -> w.openMesh(sub)).get(TIMEOUT_S, TimeUnit.SECONDS);

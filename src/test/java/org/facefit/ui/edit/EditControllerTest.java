@@ -249,7 +249,7 @@ class EditControllerTest {
 
     @Test
     void pickingFollowsTheRayAndSnapsToAVertex() {
-        EditFixture f = new EditFixture();
+        EditFixture f = new EditFixture(false); // picking reads the mesh only: no untangled map needed
         double sx = EditFixture.SIZE * 0.45, sy = EditFixture.SIZE * 0.47;
         SurfacePoint p = f.controller.picker().pick(f.model.mesh(), f.view, sx, sy);
         assertNotNull(p);

@@ -4,6 +4,7 @@ import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.correspond.TexturePoint;
 import org.facefit.data.EmbeddedData;
+import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Bounds;
 import org.facefit.project.Project;
 import org.facefit.render.Camera;
@@ -19,7 +20,16 @@ final class EditFixture {
     final EditController controller;
 
     EditFixture() {
-        model = SessionEditModel.of(Project.defaultProject(), EmbeddedData.genericHead(), TEXTURE, TEXTURE);
+        this(true);
+    }
+
+    /**
+     * @param untangle whether the session runs its untangle stage (as the application does); off only
+     *                 for tests that never look at the texture map (picking: rays and the mesh), where
+     *                 it would be the fixture's main cost (a cold untangle of the head, ~0.4 s)
+     */
+    EditFixture(boolean untangle) {
+        model = new SessionEditModel(new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), TEXTURE, TEXTURE).untangle(untangle));
         Camera camera = Camera.of(Camera.Preset.FRONT, Bounds.of(model.mesh())).zoom(0.5);
         view = ViewPort.fixed(camera, SIZE, SIZE);
         controller = new EditController(model, view, undo);

@@ -73,7 +73,7 @@ class EditWindowTest {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutS);
         while (on(() -> w.editTools().controller()) == null) {
             assertTrue(System.nanoTime() < end, "the mapping session never started");
-            Thread.sleep(50);
+            Thread.sleep(10);
         }
         return w;
     }
