@@ -1,0 +1,128 @@
+package org.facefit.texture;
+
+/**
+ * Fills pixels of an image smoothly from known pixels: a pull–push pyramid (Gortler, Grzeszczuk,
+ * Szeliski, Cohen, "The Lumigraph", SIGGRAPH 1996, §3.2.2 — weighted 2×2 averages up to one pixel,
+ * then each coarser level bilinearly interpolated into the holes of the finer one) gives every hole
+ * pixel a first value, then Gauss–Seidel sweeps of the discrete Laplace equation over the hole pixels
+ * (each the mean of its 4-neighbours that are known or holes) smooth the pyramid's blocks into a
+ * membrane (harmonic) interpolant of the hole's border.
+ *
+ * <p>Calling order: 1. mark {@code known} and {@code hole} pixels (disjoint; pixels in neither are
+ * ignored: they are no source and stay as they are), 2. {@link #fill}. Known pixels are never written.
+ */
+public final class MembraneFill {
+    /** Gauss–Seidel sweeps after the pyramid (enough to smooth a 2^k block for the hole sizes of a face photo). */
+    public static final int DEFAULT_SWEEPS = 60;
+
+    private MembraneFill() {
+    }
+
+    /**
+     * Writes a smooth fill into the {@code hole} pixels of {@code argb} (W·H packed ARGB, row-major,
+     * top first; alpha written opaque) from the {@code known} pixels. Returns the number of pixels
+     * filled (0 when there is no known pixel).
+     */
+    public static int fill(int[] argb, int width, int height, boolean[] known, boolean[] hole, int sweeps) {
+        int n = width * height;
+        if (argb.length != n || known.length != n || hole.length != n) throw new IllegalArgumentException("arrays must be " + width + "x" + height);
+        if (sweeps < 0) throw new IllegalArgumentException("sweeps " + sweeps + " < 0");
+        int holes = 0, knowns = 0;
+        for (int i = 0; i < n; i++) {
+            if (hole[i] && known[i]) throw new IllegalArgumentException("pixel " + (i % width) + "," + (i / width) + " is both known and a hole");
+            if (hole[i]) holes++;
+            if (known[i]) knowns++;
+        }
+        if (holes == 0 || knowns == 0) return 0;
+        float[][] col = new float[3][n];
+        for (int i = 0; i < n; i++) {
+            if (!known[i]) continue;
+            int p = argb[i];
+            col[0][i] = (p >>> 16) & 0xFF;
+            col[1][i] = (p >>> 8) & 0xFF;
+            col[2][i] = p & 0xFF;
+        }
+        float[] w = new float[n];
+        for (int i = 0; i < n; i++) w[i] = known[i] ? 1 : 0;
+        pullPush(col, w, width, height);
+        relax(col, width, height, known, hole, sweeps);
+        for (int i = 0; i < n; i++) {
+            if (!hole[i]) continue;
+            argb[i] = 0xFF000000 | (to8(col[0][i]) << 16) | (to8(col[1][i]) << 8) | to8(col[2][i]);
+        }
+        return holes;
+    }
+
+    private static int to8(float v) {
+        int r = Math.round(v);
+        return r < 0 ? 0 : Math.min(r, 255);
+    }
+
+    /** One level of the pyramid: colours (not premultiplied) and weights in [0, 1]. */
+    private static void pullPush(float[][] col, float[] w, int width, int height) {
+        if (width == 1 && height == 1) return;
+        int cw = (width + 1) / 2, ch = (height + 1) / 2;
+        float[][] cc = new float[3][cw * ch];
+        float[] cwt = new float[cw * ch];
+        for (int y = 0; y < height; y++) {
+            for (int x = 0; x < width; x++) {
+                int i = y * width + x;
+                float wi = w[i];
+                if (wi == 0) continue;
+                int j = (y / 2) * cw + x / 2;
+                cwt[j] += wi;
+                for (int c = 0; c < 3; c++) cc[c][j] += wi * col[c][i];
+            }
+        }
+        for (int j = 0; j < cwt.length; j++) {
+            if (cwt[j] == 0) continue;
+            for (int c = 0; c < 3; c++) cc[c][j] /= cwt[j];
+            cwt[j] = Math.min(1f, cwt[j]);
+        }
+        pullPush(cc, cwt, cw, ch);
+        // push: blend the finer level's partial values with the coarser level, bilinearly up-sampled
+        for (int y = 0; y < height; y++) {
+            double sy = Math.min(ch - 1, Math.max(0, (y + 0.5) / 2 - 0.5));
+            int y0 = (int) sy, y1 = Math.min(y0 + 1, ch - 1);
+            float fy = (float) (sy - y0);
+            for (int x = 0; x < width; x++) {
+                int i = y * width + x;
+                float wi = w[i];
+                if (wi >= 1) continue;
+                double sx = Math.min(cw - 1, Math.max(0, (x + 0.5) / 2 - 0.5));
+                int x0 = (int) sx, x1 = Math.min(x0 + 1, cw - 1);
+                float fx = (float) (sx - x0);
+                for (int c = 0; c < 3; c++) {
+                    float[] a = cc[c];
+                    float up = (a[y0 * cw + x0] * (1 - fx) + a[y0 * cw + x1] * fx) * (1 - fy)
+                            + (a[y1 * cw + x0] * (1 - fx) + a[y1 * cw + x1] * fx) * fy;
+                    col[c][i] = wi * col[c][i] + (1 - wi) * up;
+                }
+                w[i] = 1;
+            }
+        }
+    }
+
+    private static void relax(float[][] col, int width, int height, boolean[] known, boolean[] hole, int sweeps) {
+        int n = width * height;
+        int count = 0;
+        for (boolean h : hole) if (h) count++;
+        int[] ids = new int[count];
+        for (int i = 0, k = 0; i < n; i++) if (hole[i]) ids[k++] = i;
+        for (int s = 0; s < sweeps; s++) {
+            for (int i : ids) {
+                int x = i % width, y = i / width;
+                float r = 0, g = 0, b = 0;
+                int m = 0;
+                if (x > 0 && (known[i - 1] || hole[i - 1])) { r += col[0][i - 1]; g += col[1][i - 1]; b += col[2][i - 1]; m++; }
+                if (x + 1 < width && (known[i + 1] || hole[i + 1])) { r += col[0][i + 1]; g += col[1][i + 1]; b += col[2][i + 1]; m++; }
+                if (y > 0 && (known[i - width] || hole[i - width])) { r += col[0][i - width]; g += col[1][i - width]; b += col[2][i - width]; m++; }
+                if (y + 1 < height && (known[i + width] || hole[i + width])) { r += col[0][i + width]; g += col[1][i + width]; b += col[2][i + width]; m++; }
+                if (m == 0) continue;
+                col[0][i] = r / m;
+                col[1][i] = g / m;
+                col[2][i] = b / m;
+            }
+        }
+    }
+}

@@ -1,0 +1,257 @@
+package org.facefit.texture;
+
+import java.util.List;
+import org.facefit.imaging.RgbImage;
+import org.facefit.mapping.MappingSnapshot;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.VertexNormals;
+import org.facefit.param.MeshRegion;
+
+/**
+ * The rendering texture of a photo mapping: the photo with the pixels that only the rest of the head
+ * uses and that cannot show that part of the head replaced by a smooth fill from the usable pixels
+ * around them ({@link MembraneFill}).
+ *
+ * <p>Outside the face region the head gets UVs continuous with it ({@code param.RestOfHead}: the
+ * annulus between the face border and the neck, solved in the plane inverted about the border's UV
+ * centroid), so the jaw's sides, the neck and the back of the head sample whatever the photo shows
+ * around the face: hair above it (fine), but below it the collar and the clothes, at the sides the
+ * background. A frontal photo shows the head's surface only where it faces the camera, and skin only
+ * where its colour is skin's. The rule, per texture pixel covered by a rest-of-head triangle (pixel
+ * centres, {@link UvRaster}), is:
+ * <pre>
+ *   below the cut (y &lt; cutY):  unusable ⇔ n_z &lt; minForwardNormal ∨ chroma distance &gt; maxChromaDistance
+ *                                          ∨ luma distance &gt; maxLumaDistance
+ *   at or above it:           unusable ⇔ warmth &lt; minWarmth
+ *                                          ∧ Y ≥ median Y − darkLumaSigmas·σY
+ * </pre>
+ * and never in the face guard.
+ * with y and n_z the height and the forward (+z) component of the angle-weighted vertex normal
+ * ({@link VertexNormals}) interpolated at the pixel's surface point, cutY the height of the lowest
+ * point of the mouth contour. Below the mouth the head is jaw and neck: only skin, seen from the front,
+ * is usable (the collar, the clothes, the hidden underside of the jaw are not). Above it the head may
+ * show hair of any colour, so only what is clearly background is replaced: a pixel neither warm (skin-, brown-, blond- or red-hued) nor dark (wall, sky). The
+ * distances robust z-scores against the
+ * face's skin ({@link SkinStatistics}: median and 1.4826·MAD of Cb, Cr and Y over the pixels the face
+ * region's triangles cover). The face guard is every pixel inside the face border's UV polygon or
+ * covered by a face triangle, grown by {@link Config#faceGuardPx}: those pixels stay bit-identical (the
+ * guard's growth keeps bilinear samples of the face identical too). Pixels no triangle covers within
+ * {@link Config#bleedPx} of a filled pixel are filled as well, so mipmapped samples at the annulus's
+ * outer edge do not pull the clothes back in. Known (source) pixels are the pixels some triangle
+ * covers that the rule keeps.
+ *
+ * <p>Use: {@link #prepare(RgbImage, Mesh, MappingSnapshot, Config)} after the mapping settled (the
+ * UVs of the rest of the head change only when a face-border point moves); {@link Result#texture()}
+ * goes to the 3D view and the exported OBJ, the photo stays what the operator picks points on.
+ */
+public final class RestOfHeadFill {
+    /**
+     * A forward normal component below 0.25 (the surface turned more than 75.5° away from a frontal
+     * camera): a photo shows such a surface foreshortened at least 4×, if at all — below the mouth that
+     * is the underside of the jaw and the neck's sides, which the photo hides behind the chin.
+     */
+    public static final double MIN_FORWARD_NORMAL = 0.25;
+    /**
+     * Chroma farther than 4 robust σ from the face's skin median: not skin. (Measured on the default
+     * portrait: the cheeks and chin lie within 2.5σ, the white collar and the black suit beyond 6σ;
+     * 4 leaves room for the neck's shading.)
+     */
+    public static final double MAX_CHROMA_DISTANCE = 4.0;
+    /**
+     * Luma farther than 6 robust σ from the skin's median: a white or black area whose chroma happens to
+     * be near skin's (neutral grey is, when the skin is pale). Looser than the chroma bound since the
+     * neck below the chin is in shadow in most portraits.
+     */
+    public static final double MAX_LUMA_DISTANCE = 6.0;
+
+    /**
+     * Above the cut, a pixel whose chroma has less than half the skin's warmth
+     * ({@link SkinStatistics#warmth}) is background: on the default portrait the grey wall measures
+     * 0.15–0.31, the blond hair 0.87 and the skin 1.
+     */
+    public static final double MIN_WARMTH = 0.5;
+    /**
+     * Above the cut, pixels darker than the skin's median luma minus 2 robust σ are kept whatever their
+     * chroma: dark (black, dark brown) hair is neutral too, but a photo's background seldom is that dark.
+     */
+    public static final double DARK_LUMA_SIGMAS = 2.0;
+
+    /**
+     * Settings of the rule and the fill.
+     *
+     * @param minForwardNormal  below: the surface is turned away from the camera (see {@link #MIN_FORWARD_NORMAL})
+     * @param maxChromaDistance above: not skin (see {@link #MAX_CHROMA_DISTANCE})
+     * @param maxLumaDistance   above: not skin (see {@link #MAX_LUMA_DISTANCE})
+     * @param minWarmth         above the cut: a pixel less warm than this is background (see {@link #MIN_WARMTH})
+     * @param darkLumaSigmas    above the cut: pixels darker than median − this·σY are kept (see {@link #DARK_LUMA_SIGMAS})
+     * @param faceGuardPx       growth in pixels of the face's pixels that are never changed (1, the default, keeps bilinear samples inside the face exact)
+     * @param bleedPx           uncovered pixels within this distance (pixels, Chebyshev) of a filled one are filled too
+     * @param sweeps            Gauss–Seidel sweeps of {@link MembraneFill}
+     */
+    public record Config(double minForwardNormal, double maxChromaDistance, double maxLumaDistance,
+                         double minWarmth, double darkLumaSigmas, int faceGuardPx, int bleedPx, int sweeps) {
+        public static final Config DEFAULT = new Config(MIN_FORWARD_NORMAL, MAX_CHROMA_DISTANCE, MAX_LUMA_DISTANCE,
+                MIN_WARMTH, DARK_LUMA_SIGMAS, 1, 8, MembraneFill.DEFAULT_SWEEPS);
+
+        /** Throws IllegalArgumentException naming the first invalid setting. */
+        public Config checkValidity() {
+            if (!(minForwardNormal >= -1 && minForwardNormal <= 1)) throw new IllegalArgumentException("minForwardNormal " + minForwardNormal + " outside [-1, 1]");
+            if (!(maxChromaDistance > 0)) throw new IllegalArgumentException("maxChromaDistance " + maxChromaDistance + " must be > 0");
+            if (!(maxLumaDistance > 0)) throw new IllegalArgumentException("maxLumaDistance " + maxLumaDistance + " must be > 0");
+            if (faceGuardPx < 0 || bleedPx < 0 || sweeps < 0) throw new IllegalArgumentException("faceGuardPx, bleedPx and sweeps must be ≥ 0");
+            return this;
+        }
+    }
+
+    /**
+     * What {@link #prepare} made.
+     *
+     * @param texture     the rendering texture (a new image; the photo is not changed)
+     * @param restPixels  pixels covered by rest-of-head triangles outside the face guard
+     * @param filled      pixels filled because the rule calls them unusable
+     * @param bled        uncovered pixels filled next to them ({@link Config#bleedPx})
+     * @param cutY        the height below which the rule applies (mesh units)
+     * @param skin        the face's skin statistics (null when the face covers no pixel: nothing filled)
+     * @param filledMask  W·H, true where the texture differs from the photo (filled or bled)
+     */
+    public record Result(RgbImage texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin, boolean[] filledMask) {}
+
+    private RestOfHeadFill() {
+    }
+
+    /**
+     * The rendering texture for the current mapping in {@code snapshot}: face triangles =
+     * {@link MappingSnapshot#regionTriangles()}, UVs = {@link MappingSnapshot#uv()}, cutY =
+     * {@link #cutHeight}.
+     */
+    public static Result prepare(RgbImage photo, Mesh mesh, MappingSnapshot snapshot, Config config) {
+        return prepare(photo, mesh, snapshot.uv(), snapshot.regionTriangles(), cutHeight(snapshot.contours()), config);
+    }
+
+    /**
+     * The lowest height of the mouth contour (MOUTH_OUTER, else MOUTH_INNER) in {@code contours};
+     * without a mouth contour the mean height of the first contour (the region's border): the face's middle.
+     */
+    public static double cutHeight(List<MappingSnapshot.Contour> contours) {
+        for (String name : new String[] {"MOUTH_OUTER", "MOUTH_INNER"}) {
+            for (MappingSnapshot.Contour c : contours) {
+                if (!c.name().equals(name)) continue;
+                double min = Double.POSITIVE_INFINITY;
+                for (int k = 1; k < c.points3d().length; k += 3) min = Math.min(min, c.points3d()[k]);
+                return min;
+            }
+        }
+        if (contours.isEmpty()) throw new IllegalArgumentException("the mapping has no contour");
+        double[] p = contours.get(0).points3d();
+        double s = 0;
+        for (int k = 1; k < p.length; k += 3) s += p[k];
+        return s / (p.length / 3);
+    }
+
+    /**
+     * The rendering texture: {@code photo} with the unusable rest-of-head pixels filled (see the class
+     * comment).
+     *
+     * @param uv              #V by 2 UVs of the whole head (OBJ convention, v up)
+     * @param faceTriangleIds the face region's triangles (their pixels and the polygon of their outer
+     *                        boundary loop are kept)
+     * @param cutY            the rule applies below this height (mesh units)
+     */
+    public static Result prepare(RgbImage photo, Mesh mesh, double[] uv, int[] faceTriangleIds, double cutY, Config config) {
+        config.checkValidity();
+        if (uv.length != 2 * mesh.vertexCount()) throw new IllegalArgumentException("uv has " + uv.length / 2 + " vertices, the mesh " + mesh.vertexCount());
+        int w = photo.width(), h = photo.height(), n = w * h;
+        int[] src = photo.argb();
+        int[] tris = mesh.triangles();
+        double[] pos = mesh.positions();
+        boolean[] isFace = new boolean[mesh.triangleCount()];
+        for (int t : faceTriangleIds) isFace[t] = true;
+
+        boolean[] faceCovered = new boolean[n];
+        for (int t : faceTriangleIds) UvRaster.triangle(uv, tris, t, w, h, (x, y, b0, b1, b2) -> faceCovered[y * w + x] = true);
+        boolean[] guard = faceCovered.clone();
+        if (faceTriangleIds.length > 0) UvRaster.polygon(uv, MeshRegion.of(mesh, faceTriangleIds).outerLoop(pos), w, h, guard);
+        guard = dilate(guard, w, h, config.faceGuardPx(), null);
+        SkinStatistics skin = SkinStatistics.of(src, faceCovered);
+        int[] out = src.clone();
+        boolean[] changed = new boolean[n];
+        if (skin == null) return new Result(new RgbImage(w, h, out), 0, 0, 0, cutY, null, changed);
+
+        // per rest-covered pixel: the most camera-facing surface point over the triangles covering it
+        double[] normals = VertexNormals.compute(mesh);
+        float[] bestNz = new float[n];
+        float[] bestY = new float[n];
+        java.util.Arrays.fill(bestNz, Float.NaN);
+        for (int t = 0; t < isFace.length; t++) {
+            if (isFace[t]) continue;
+            int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
+            UvRaster.triangle(uv, tris, t, w, h, (x, y, b0, b1, b2) -> {
+                int i = y * w + x;
+                double nz = b0 * normals[3 * a + 2] + b1 * normals[3 * b + 2] + b2 * normals[3 * c + 2];
+                if (Float.isNaN(bestNz[i]) || nz > bestNz[i]) {
+                    bestNz[i] = (float) nz;
+                    bestY[i] = (float) (b0 * pos[3 * a + 1] + b1 * pos[3 * b + 1] + b2 * pos[3 * c + 1]);
+                }
+            });
+        }
+        boolean[] known = new boolean[n], hole = new boolean[n];
+        int rest = 0, filled = 0;
+        for (int i = 0; i < n; i++) {
+            boolean restCovered = !Float.isNaN(bestNz[i]);
+            if (faceCovered[i]) { known[i] = true; continue; }
+            if (!restCovered) continue;
+            boolean unusable = unusable(src[i], bestY[i] < cutY, bestNz[i], skin, config);
+            if (!guard[i]) rest++;
+            if (!unusable) known[i] = true;
+            else if (!guard[i]) { hole[i] = true; filled++; }
+        }
+        // uncovered pixels next to the holes: filled too, so mipmap levels do not bring the clothes back
+        boolean[] usedOrGuard = new boolean[n];
+        for (int i = 0; i < n; i++) usedOrGuard[i] = guard[i] || faceCovered[i] || !Float.isNaN(bestNz[i]);
+        boolean[] grown = dilate(hole, w, h, config.bleedPx(), usedOrGuard);
+        int bled = 0;
+        for (int i = 0; i < n; i++) if (grown[i] && !hole[i] && !usedOrGuard[i]) { hole[i] = true; bled++; }
+        MembraneFill.fill(out, w, h, known, hole, config.sweeps());
+        System.arraycopy(hole, 0, changed, 0, n);
+        return new Result(new RgbImage(w, h, out), rest, filled, bled, cutY, skin, changed);
+    }
+
+    /** The rule of the class comment for one pixel of colour {@code argb}. */
+    static boolean unusable(int argb, boolean belowCut, double nz, SkinStatistics skin, Config config) {
+        if (belowCut) {
+            return nz < config.minForwardNormal() || skin.chromaDistance(argb) > config.maxChromaDistance()
+                    || skin.lumaDistance(argb) > config.maxLumaDistance();
+        }
+        return skin.warmth(argb) < config.minWarmth()
+                && SkinStatistics.luma(argb) >= skin.medianY() - config.darkLumaSigmas() * skin.sigmaY();
+    }
+
+    /**
+     * {@code mask} grown by {@code r} pixels (8-neighbourhood, r steps); with {@code blocked} non-null
+     * the growth does not enter blocked pixels (the seeds stay).
+     */
+    static boolean[] dilate(boolean[] mask, int w, int h, int r, boolean[] blocked) {
+        boolean[] cur = mask.clone();
+        for (int s = 0; s < r; s++) {
+            boolean[] next = cur.clone();
+            for (int y = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    int i = y * w + x;
+                    if (cur[i] || (blocked != null && blocked[i])) continue;
+                    boolean hit = false;
+                    for (int dy = -1; dy <= 1 && !hit; dy++) {
+                        int yy = y + dy;
+                        if (yy < 0 || yy >= h) continue;
+                        for (int dx = -1; dx <= 1; dx++) {
+                            int xx = x + dx;
+                            if (xx >= 0 && xx < w && cur[yy * w + xx]) { hit = true; break; }
+                        }
+                    }
+                    next[i] = hit;
+                }
+            }
+            cur = next;
+        }
+        return cur;
+    }
+}
