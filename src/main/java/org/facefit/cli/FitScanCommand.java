@@ -100,7 +100,11 @@ public final class FitScanCommand implements Command {
             writeTransform(r, unitMm, dir, fitFile);
             project.setMeshSource(objFile.getFileName().toString());
             Path face = dir.resolve("face.png").toAbsolutePath();
-            if (Files.exists(face)) project.setTextureSource(parent.relativize(face).toString());
+            if (Files.exists(face)) {
+                project.setTextureSource(parent.relativize(face).toString());
+                // the scanner's 360° texture shows the whole head: render it as it is
+                project.setMapping(project.mapping().withFillOutside("off"));
+            }
             ProjectIO.write(project, outFile);
             double[] s = r.transform().scale();
             out.printf("fit-scan: %s init, %d ICP iterations; scale %.4f %.4f %.4f (x%.1f = mm per head unit); "

@@ -31,6 +31,7 @@ import org.facefit.render.Camera;
 import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
+import org.facefit.texture.RestOfHeadFill;
 
 /** {@code ./facefit map}: maps the project's texture onto its head, without and with templates (§4.3, §4.4). */
 public final class MapCommand implements Command {
@@ -46,12 +47,16 @@ public final class MapCommand implements Command {
                 (mapping.parameterization), barycentric mapping; the rest of the head continuous; folds
                 removed by a foldover-free untangling, feature points and contours kept) and again after the
                 curve templates (§4.4) were adjusted to the photo. Writes into DIR:
-                  head.obj/.mtl, head-templates.obj/.mtl, texture.png   the textured heads
+                  head.obj/.mtl, texture.png   the textured head; texture.png is the rendering
+                                     texture (the photo, outside the face filled: --fill-outside)
+                  head-templates.obj/.mtl, texture-templates.png   the same with templates
+                  photo.png                    the untouched photo (what the texture points refer to)
                   front.png side.png three-quarter.png                  renders without templates
                   templates-front.png templates-side.png templates-three-quarter.png   with templates
                   uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
                   metrics.json                 feature error (px), flips, degenerate triangles,
-                                               stretch L2/Linf, angle distortion, stage timings, counts
+                                               stretch L2/Linf, angle distortion, stage timings, counts,
+                                               fillOutside (mode, pixels filled, ms)
                 Options:
                   --out DIR          output folder (created if missing; required)
                   --project FILE     a project (.facefit.json); default: the embedded default project
@@ -69,6 +74,12 @@ public final class MapCommand implements Command {
                                      chain vertices between feature points placed on the texture
                                      segment by arc length (§4.3); false = only the feature points
                                      are constrained, chain vertices mapped like interior ones
+                  --fill-outside auto|off   override mapping.fillOutside: auto (the default for a
+                                     photo) = the pixels only the rest of the head uses that cannot
+                                     show it (below the mouth: not skin or turned away from the
+                                     camera; above: background) are filled smoothly from the usable
+                                     ones around, the face's pixels unchanged; off = render the
+                                     photo as it is (a scanner's 360-degree texture)
                 Correspondences inside the face region on no contour (a nose tip, a chin point) are
                 interior point constraints: they land on their texture points and the UVs around follow.
                 Correspondences outside the region (ears, ...) are ignored and counted in metrics.json
@@ -85,7 +96,7 @@ public final class MapCommand implements Command {
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("out").option("project").option("size").option("template")
-                .option("parameterization").option("interpolate-contours")
+                .option("parameterization").option("interpolate-contours").option("fill-outside")
                 .flag("no-templates").flag("direct").flag("no-untangle").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
         Path dir = Path.of(a.require("out"));
@@ -125,13 +136,17 @@ public final class MapCommand implements Command {
         metrics.put("controls", s.controlIds().length);
         putMappingOptions(metrics, s);
         boolean gl = true;
+        ObjectNode fill = metrics.putObject("fillOutside");
+        fill.put("mode", project.mapping().fillOutside());
         try {
-            Png.write(texture, dir.resolve("texture.png"));
+            Png.write(texture, dir.resolve("photo.png"));
+            RgbImage rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
+            Png.write(rendering, dir.resolve("texture.png"));
             MeshIO.writeObj(mesh, dir.resolve("head.obj"), "texture.png");
             metrics.set("withoutTemplates", qualityJson(json, s));
             metrics.set("timingsMs", timings(json, s));
             Png.write(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
-            gl = renders(mesh, texture, size, dir, "", err);
+            gl = renders(mesh, rendering, size, dir, "", err);
             if (!a.has("no-templates")) {
                 s.fitTemplates();
                 // a mouth the project stores closed (templates.mouth.open = false) is closed before its parameters apply
@@ -158,9 +173,11 @@ public final class MapCommand implements Command {
                 metrics.set("templates", tj);
                 metrics.set("withTemplates", qualityJson(json, s));
                 metrics.set("templateTimingsMs", timings(json, s));
-                MeshIO.writeObj(mesh, dir.resolve("head-templates.obj"), "texture.png");
+                RgbImage renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
+                Png.write(renderingT, dir.resolve("texture-templates.png"));
+                MeshIO.writeObj(mesh, dir.resolve("head-templates.obj"), "texture-templates.png");
                 Png.write(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
-                if (gl) renders(mesh, texture, size, dir, "templates-", err);
+                if (gl) renders(mesh, renderingT, size, dir, "templates-", err);
             }
             metrics.put("rendered", gl);
             json.writeValue(dir.resolve("metrics.json").toFile(), metrics);
@@ -184,7 +201,34 @@ public final class MapCommand implements Command {
             if (!v.equals("true") && !v.equals("false")) throw new CliException("--interpolate-contours: expected true or false, got '" + v + "'");
             interp = v.equals("true");
         }
-        return new MappingOptions(param, mo.region(), interp);
+        String fill = a.get("fill-outside", mo.fillOutside());
+        if (!MappingOptions.FILL_OUTSIDE_VALUES.contains(fill)) {
+            throw new CliException("--fill-outside: expected " + String.join(" or ", MappingOptions.FILL_OUTSIDE_VALUES) + ", got '" + fill + "'");
+        }
+        return new MappingOptions(param, mo.region(), interp, fill);
+    }
+
+    /**
+     * The texture the head is rendered and exported with: with mapping.fillOutside = auto the photo with the
+     * unusable rest-of-head pixels filled ({@link RestOfHeadFill}), else the photo; the figures go into {@code m}.
+     */
+    static RgbImage renderingTexture(MappingSession s, Mesh mesh, RgbImage photo, ObjectNode m) {
+        if (!s.project().mapping().fillsOutside()) {
+            m.put("filledPixels", 0);
+            return photo;
+        }
+        long t0 = System.nanoTime();
+        RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, mesh, s.snapshot(), RestOfHeadFill.Config.DEFAULT);
+        m.put("ms", (System.nanoTime() - t0) / 1e6);
+        m.put("restPixels", r.restPixels());
+        m.put("filledPixels", r.filled());
+        m.put("bledPixels", r.bled());
+        m.put("cutY", r.cutY());
+        if (r.skin() != null) {
+            m.putObject("skin").put("medianY", r.skin().medianY()).put("medianCb", r.skin().medianCb()).put("medianCr", r.skin().medianCr())
+                    .put("sigmaY", r.skin().sigmaY()).put("sigmaCb", r.skin().sigmaCb()).put("sigmaCr", r.skin().sigmaCr());
+        }
+        return r.texture();
     }
 
     /** metrics.json: the mapping options in use, the interior constraints and the ignored correspondences. */
@@ -193,6 +237,7 @@ public final class MapCommand implements Command {
         m.put("parameterization", s.weightKind().projectName());
         m.put("interpolateContours", s.interpolatesContours());
         m.put("region", s.project().mapping().region().name());
+        m.put("fillOutside", s.project().mapping().fillOutside());
         metrics.put("interiorConstraints", s.interiorConstraintIds().size());
         ArrayNode in = metrics.putArray("interiorConstraintIds");
         for (int id : s.interiorConstraintIds()) in.add(id);

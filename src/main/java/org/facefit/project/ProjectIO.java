@@ -43,7 +43,7 @@ public final class ProjectIO {
     /** The value of the {@code "format"} field. */
     public static final String FORMAT = "facefit-project";
     /** The format version this FaceFit writes and the newest it reads. */
-    public static final int VERSION = 1;
+    public static final int VERSION = 2;
 
     private static final ObjectMapper MAPPER = new ObjectMapper()
             .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
@@ -155,6 +155,7 @@ public final class ProjectIO {
         mapping.put("parameterization", p.mapping().parameterization());
         mapping.put("region", p.mapping().region().name());
         mapping.put("interpolateContours", p.mapping().interpolateContours());
+        mapping.put("fillOutside", p.mapping().fillOutside());
         return root;
     }
 
@@ -278,7 +279,7 @@ public final class ProjectIO {
 
         MappingOptions mapping(JsonNode n, String at) throws ProjectFormatException {
             ObjectNode o = object(n, at);
-            allowOnly(o, at, "parameterization", "region", "interpolateContours");
+            allowOnly(o, at, "parameterization", "region", "interpolateContours", "fillOutside");
             MappingOptions d = MappingOptions.defaults();
             String param = o.has("parameterization") ? string(o, at, "parameterization") : d.parameterization();
             if (!MappingOptions.PARAMETERIZATIONS.contains(param)) {
@@ -286,7 +287,12 @@ public final class ProjectIO {
             }
             FeatureContour.Name region = o.has("region") ? enumValue(FeatureContour.Name.class, string(o, at, "region"), at + ".region") : d.region();
             boolean interp = o.has("interpolateContours") ? bool(o, at, "interpolateContours") : d.interpolateContours();
-            return new MappingOptions(param, region, interp);
+            // version 1 files have no fillOutside: they get the default (auto)
+            String fill = o.has("fillOutside") ? string(o, at, "fillOutside") : d.fillOutside();
+            if (!MappingOptions.FILL_OUTSIDE_VALUES.contains(fill)) {
+                throw bad(at + ".fillOutside", "unknown value \"" + fill + "\" (known: " + String.join(", ", MappingOptions.FILL_OUTSIDE_VALUES) + ")");
+            }
+            return new MappingOptions(param, region, interp, fill);
         }
 
         // --- field helpers ---

@@ -149,6 +149,17 @@ public final class RestOfHeadFill {
     }
 
     /**
+     * The lowest height of the vertices {@code mouth} (a mouth contour's chain) at {@code positions}
+     * (#V by 3): the cut for {@link #prepare(RgbImage, Mesh, double[], int[], double, Config)}.
+     */
+    public static double cutHeight(double[] positions, int[] mouth) {
+        if (mouth.length == 0) throw new IllegalArgumentException("the mouth contour has no vertex");
+        double min = Double.POSITIVE_INFINITY;
+        for (int v : mouth) min = Math.min(min, positions[3 * v + 1]);
+        return min;
+    }
+
+    /**
      * The rendering texture: {@code photo} with the unusable rest-of-head pixels filled (see the class
      * comment).
      *

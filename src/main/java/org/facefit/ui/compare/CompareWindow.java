@@ -28,6 +28,7 @@ import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
+import org.facefit.texture.RestOfHeadFill;
 import org.facefit.ui.GLView;
 import org.facefit.ui.teach.TeachData;
 import org.facefit.ui.teach.TeachWorker;
@@ -79,6 +80,7 @@ public final class CompareWindow extends JFrame {
      */
     public static CompareWindow open(Window owner, Project project, MappingSession live) {
         CompareWindow w = new CompareWindow();
+        w.setFillOutside(project.mapping().fillsOutside());
         w.setLocationRelativeTo(owner);
         w.setVisible(true);
         TeachWorker.compute(project, data -> {
@@ -159,6 +161,7 @@ public final class CompareWindow extends JFrame {
         BufferedImage tex = ImageFiles.toBufferedImage(d.texture());
         without.setTexture(tex);
         with.setTexture(tex);
+        fillOutside(d);
         setMappings(w0, w1);
         // the template curves over each model (fitted left, changed right)
         List<org.facefit.render.Polyline> before = new java.util.ArrayList<>();
@@ -169,6 +172,45 @@ public final class CompareWindow extends JFrame {
             for (double[] c : d.remap().curvesAfter()) after.add(new org.facefit.render.Polyline(c, CURVE_RGB, 2f, false, true));
             with.updateRenderer(r -> r.setPolylines(after));
         }
+    }
+
+    private boolean fillOutside = true;
+
+    /** Whether the 3D views show the rendering texture (mapping.fillOutside auto; default) or the photo as it is. */
+    public void setFillOutside(boolean on) { fillOutside = on; }
+
+    /**
+     * Replaces the views' texture by the rendering texture of each side's mapping ({@link RestOfHeadFill},
+     * about 0.1 s at 512², so off the event thread). The UVs of the rest of the head follow only the face
+     * border, which a template drag does not move: the fill is not recomputed when the "with" side follows a session.
+     */
+    private void fillOutside(TeachData d) {
+        if (!fillOutside) return;
+        int[] mouth = null;
+        for (TeachData.Contour c : d.contours()) if (c.name().startsWith("MOUTH")) { mouth = c.vertices(); break; }
+        if (mouth == null) return;
+        int[] mouthVertices = mouth;
+        new javax.swing.SwingWorker<BufferedImage[], Void>() {
+            @Override protected BufferedImage[] doInBackground() {
+                Mesh m0 = Mesh.of(d.positions().clone(), d.triangles().clone());
+                BufferedImage t0 = ImageFiles.toBufferedImage(RestOfHeadFill.prepare(d.texture(), m0, d.uv(), d.regionTriangles(),
+                        RestOfHeadFill.cutHeight(d.positions(), mouthVertices), RestOfHeadFill.Config.DEFAULT).texture());
+                if (d.remap() == null) return new BufferedImage[] {t0, t0};
+                Mesh m1 = Mesh.of(d.remap().positionsAfter().clone(), d.triangles().clone());
+                BufferedImage t1 = ImageFiles.toBufferedImage(RestOfHeadFill.prepare(d.texture(), m1, d.remap().uvAfter(), d.regionTriangles(),
+                        RestOfHeadFill.cutHeight(d.remap().positionsAfter(), mouthVertices), RestOfHeadFill.Config.DEFAULT).texture());
+                return new BufferedImage[] {t0, t1};
+            }
+            @Override protected void done() {
+                try {
+                    BufferedImage[] t = get();
+                    without.setTexture(t[0]);
+                    with.setTexture(t[1]);
+                } catch (Exception e) {
+                    // keep the photo: the fill is cosmetic
+                }
+            }
+        }.execute();
     }
 
     /** Replaces the mappings shown (event thread); {@code withTemplates} may be null. */
