@@ -48,6 +48,7 @@ public final class EditTools {
     private final JFrame window;
     private final GLView view;
     private final ProjectDocument document;
+    private final RenderingTexture renderingTexture;
     private final JPanel side = new JPanel(new BorderLayout());
     private final JLabel message = new JLabel("Open a head and a photo to start mapping.");
     private final JMenu menu = new JMenu("Mapping");
@@ -72,6 +73,7 @@ public final class EditTools {
         this.window = window;
         this.view = view;
         this.document = document;
+        this.renderingTexture = new RenderingTexture(view::setTexture);
     }
 
     /**
@@ -133,6 +135,7 @@ public final class EditTools {
      */
     public void textureShown(BufferedImage image) {
         texture = image;
+        renderingTexture.photoShown(image);
         if (texturePanel != null) texturePanel.setImage(image);
         if (mesh != null) startSession();
     }
@@ -289,6 +292,9 @@ public final class EditTools {
         };
         view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
+        EditController shown = controller;
+        controller.addListener(() -> renderingTexture.update(shown, model.session()));
+        renderingTexture.update(controller, model.session());
         controller.addPreviewListener(this::updateCurves);
         updateView();
     }
