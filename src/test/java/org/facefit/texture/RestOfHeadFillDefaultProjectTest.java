@@ -19,8 +19,9 @@ import org.junit.jupiter.api.Test;
 class RestOfHeadFillDefaultProjectTest {
     /**
      * After the fill at least 90 % of the rest-of-head vertices below the mouth sample a colour within the
-     * skin statistics (the rule's own chroma and luma bounds); the rest are vertices in the face guard,
-     * whose pixels the fill must not change.
+     * skin statistics (the rule's own chroma and luma bounds). Not 100 %: a vertex next to the face guard
+     * samples guard pixels bilinearly, which the fill must not change, and the fill's colour is an average
+     * of its sources, not a skin sample.
      */
     static final double MIN_SKIN_FRACTION_AFTER = 0.9;
 
