@@ -16,7 +16,7 @@ class ArchitectureTest {
         "org.facefit.mesh..", "org.facefit.curve..", "org.facefit.template..", "org.facefit.param..",
         "org.facefit.deform..", "org.facefit.linalg..", "org.facefit.correspond..", "org.facefit.project..",
         "org.facefit.scanner..", "org.facefit.fit..", "org.facefit.data..", "org.facefit.quality..",
-        "org.facefit.imaging..", "org.facefit.files..", "org.facefit.mapping.."
+        "org.facefit.imaging..", "org.facefit.files..", "org.facefit.mapping..", "org.facefit.texture.."
     };
 
     private static final JavaClasses CLASSES = new ClassFileImporter()
