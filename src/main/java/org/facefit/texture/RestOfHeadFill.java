@@ -34,8 +34,8 @@ import org.facefit.param.MeshRegion;
  * distances robust z-scores against the
  * face's skin ({@link SkinStatistics}: median and 1.4826·MAD of Cb, Cr and Y over the pixels the face
  * region's triangles cover). The face guard is every pixel inside the face border's UV polygon or
- * covered by a face triangle, grown by {@link Config#faceGuardPx}: those pixels stay bit-identical (the
- * guard's growth keeps bilinear samples of the face identical too). Pixels no triangle covers within
+ * covered by a face triangle (grown by {@link Config#faceGuardPx}, 0 by default): those pixels stay
+ * bit-identical. Pixels no triangle covers within
  * {@link Config#bleedPx} of a filled pixel are filled as well, so mipmapped samples at the annulus's
  * outer edge do not pull the clothes back in. Known (source) pixels are the pixels some triangle
  * covers that the rule keeps.
@@ -84,14 +84,18 @@ public final class RestOfHeadFill {
      * @param maxLumaDistance   above: not skin (see {@link #MAX_LUMA_DISTANCE})
      * @param minWarmth         above the cut: a pixel less warm than this is background (see {@link #MIN_WARMTH})
      * @param darkLumaSigmas    above the cut: pixels darker than median − this·σY are kept (see {@link #DARK_LUMA_SIGMAS})
-     * @param faceGuardPx       growth in pixels of the face's pixels that are never changed (1, the default, keeps bilinear samples inside the face exact)
+     * @param faceGuardPx       growth in pixels of the face's pixels that are never changed: 0, the default, keeps
+     *                          exactly the pixels inside the face border's polygon and under face triangles; 1 would
+     *                          also keep bilinear samples within half a pixel of the border exact, but keeps the
+     *                          photo's background line along the cheek that the face border's pixels touch (on the
+     *                          default portrait a light streak on the jaw's side, stretched by the rest-of-head map)
      * @param bleedPx           uncovered pixels within this distance (pixels, Chebyshev) of a filled one are filled too
      * @param sweeps            Gauss–Seidel sweeps of {@link MembraneFill}
      */
     public record Config(double minForwardNormal, double maxChromaDistance, double maxLumaDistance,
                          double minWarmth, double darkLumaSigmas, int faceGuardPx, int bleedPx, int sweeps) {
         public static final Config DEFAULT = new Config(MIN_FORWARD_NORMAL, MAX_CHROMA_DISTANCE, MAX_LUMA_DISTANCE,
-                MIN_WARMTH, DARK_LUMA_SIGMAS, 1, 8, MembraneFill.DEFAULT_SWEEPS);
+                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS);
 
         /** Throws IllegalArgumentException naming the first invalid setting. */
         public Config checkValidity() {
