@@ -34,21 +34,39 @@ public final class MembraneFill {
             if (known[i]) knowns++;
         }
         if (holes == 0 || knowns == 0) return 0;
-        float[][] col = new float[3][n];
+        // work in the bounding box of the known and hole pixels (the rest is ignored anyway)
+        int x0 = width, y0 = height, x1 = -1, y1 = -1;
         for (int i = 0; i < n; i++) {
-            if (!known[i]) continue;
-            int p = argb[i];
-            col[0][i] = (p >>> 16) & 0xFF;
-            col[1][i] = (p >>> 8) & 0xFF;
-            col[2][i] = p & 0xFF;
+            if (!known[i] && !hole[i]) continue;
+            int x = i % width, y = i / width;
+            x0 = Math.min(x0, x); x1 = Math.max(x1, x);
+            y0 = Math.min(y0, y); y1 = Math.max(y1, y);
         }
-        float[] w = new float[n];
-        for (int i = 0; i < n; i++) w[i] = known[i] ? 1 : 0;
-        pullPush(col, w, width, height);
-        relax(col, width, height, known, hole, sweeps);
-        for (int i = 0; i < n; i++) {
-            if (!hole[i]) continue;
-            argb[i] = 0xFF000000 | (to8(col[0][i]) << 16) | (to8(col[1][i]) << 8) | to8(col[2][i]);
+        int bw = x1 - x0 + 1, bh = y1 - y0 + 1, bn = bw * bh;
+        float[][] col = new float[3][bn];
+        float[] w = new float[bn];
+        boolean[] bk = new boolean[bn], bhole = new boolean[bn];
+        for (int y = 0; y < bh; y++) {
+            for (int x = 0; x < bw; x++) {
+                int i = (y + y0) * width + x + x0, j = y * bw + x;
+                bk[j] = known[i];
+                bhole[j] = hole[i];
+                if (!known[i]) continue;
+                int p = argb[i];
+                col[0][j] = (p >>> 16) & 0xFF;
+                col[1][j] = (p >>> 8) & 0xFF;
+                col[2][j] = p & 0xFF;
+                w[j] = 1;
+            }
+        }
+        pullPush(col, w, bw, bh, bhole);
+        relax(col, bw, bh, bk, bhole, sweeps);
+        for (int y = 0; y < bh; y++) {
+            for (int x = 0; x < bw; x++) {
+                int j = y * bw + x;
+                if (!bhole[j]) continue;
+                argb[(y + y0) * width + x + x0] = 0xFF000000 | (to8(col[0][j]) << 16) | (to8(col[1][j]) << 8) | to8(col[2][j]);
+            }
         }
         return holes;
     }
@@ -58,8 +76,11 @@ public final class MembraneFill {
         return r < 0 ? 0 : Math.min(r, 255);
     }
 
-    /** One level of the pyramid: colours (not premultiplied) and weights in [0, 1]. */
-    private static void pullPush(float[][] col, float[] w, int width, int height) {
+    /**
+     * One level of the pyramid: colours (not premultiplied) and weights in [0, 1]. {@code only}, when
+     * not null, limits the push at this level to those pixels (the holes at the finest level).
+     */
+    private static void pullPush(float[][] col, float[] w, int width, int height, boolean[] only) {
         if (width == 1 && height == 1) return;
         int cw = (width + 1) / 2, ch = (height + 1) / 2;
         float[][] cc = new float[3][cw * ch];
@@ -79,7 +100,7 @@ public final class MembraneFill {
             for (int c = 0; c < 3; c++) cc[c][j] /= cwt[j];
             cwt[j] = Math.min(1f, cwt[j]);
         }
-        pullPush(cc, cwt, cw, ch);
+        pullPush(cc, cwt, cw, ch, null);
         // push: blend the finer level's partial values with the coarser level, bilinearly up-sampled
         for (int y = 0; y < height; y++) {
             double sy = Math.min(ch - 1, Math.max(0, (y + 0.5) / 2 - 0.5));
@@ -88,7 +109,7 @@ public final class MembraneFill {
             for (int x = 0; x < width; x++) {
                 int i = y * width + x;
                 float wi = w[i];
-                if (wi >= 1) continue;
+                if (wi >= 1 || (only != null && !only[i])) continue;
                 double sx = Math.min(cw - 1, Math.max(0, (x + 0.5) / 2 - 0.5));
                 int x0 = (int) sx, x1 = Math.min(x0 + 1, cw - 1);
                 float fx = (float) (sx - x0);
