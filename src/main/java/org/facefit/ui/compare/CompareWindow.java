@@ -181,7 +181,7 @@ public final class CompareWindow extends JFrame {
 
     /**
      * Replaces the views' texture by the rendering texture of each side's mapping ({@link RestOfHeadFill},
-     * about 0.1 s at 512², so off the event thread). The UVs of the rest of the head follow only the face
+     * 45–200 ms at 512², so off the event thread). The UVs of the rest of the head follow only the face
      * border, which a template drag does not move: the fill is not recomputed when the "with" side follows a session.
      */
     private void fillOutside(TeachData d) {

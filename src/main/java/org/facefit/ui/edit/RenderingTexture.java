@@ -15,7 +15,7 @@ import org.facefit.texture.RestOfHeadFill;
  * the photo with the unusable rest-of-head pixels filled) while the texture panel keeps the photo.
  * The fill is recomputed when the mapping has settled (not during a drag, not while the end of a drag
  * runs in the background) and some vertex's UV moved by at least {@link #REFRESH_PX} texture pixels
- * since the last fill; it runs off the event thread (about 0.1 s for the 512² portrait on the 3k head),
+ * since the last fill; it runs off the event thread (45–200 ms for the 512² portrait on a loaded 2-core machine),
  * a newer request winning over an older one.
  */
 final class RenderingTexture {
