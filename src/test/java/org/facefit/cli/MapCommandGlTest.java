@@ -26,7 +26,7 @@ class MapCommandGlTest {
         ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
         int code = Main.run(new String[] {"map", "--out", dir.toString(), "--size", "200x200"}, new PrintStream(out), new PrintStream(err));
         assertEquals(0, code, err.toString());
-        for (String f : new String[] {"head.obj", "head.mtl", "head-templates.obj", "texture.png", "uv.png", "uv-templates.png", "metrics.json"}) {
+        for (String f : new String[] {"head.obj", "head.mtl", "head-templates.obj", "texture.png", "photo.png", "texture-templates.png", "uv.png", "uv-templates.png", "metrics.json"}) {
             assertTrue(Files.size(dir.resolve(f)) > 0, f);
         }
         JsonNode m = new ObjectMapper().readTree(dir.resolve("metrics.json").toFile());
