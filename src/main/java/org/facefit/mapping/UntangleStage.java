@@ -19,7 +19,7 @@ import org.facefit.param.untangle.Untangler;
  * moves; {@link #isStale()} until the next run); {@link #invalidate} when the linear map changes in
  * ways a preview cannot follow (drag steps: the linear map is shown until the drag ends).
  *
- * <p>Reuse: a run whose linear UVs and mesh positions are within {@link #REUSE_UV} /
+ * <p>Reuse: a run with the same pins whose linear UVs and mesh positions are within {@link #REUSE_UV} /
  * {@link #REUSE_POSITION} of one of the last {@link #HISTORY} runs (undo, redo, a drag back to where it
  * started) returns that run's result shifted by the difference of the linear maps, instead of solving
  * again: L-BFGS amplifies round-off (a 1e-15 change of the input moved the result by 0.2 px), so this
@@ -33,7 +33,7 @@ final class UntangleStage {
     /** Past runs kept for reuse. */
     static final int HISTORY = 4;
 
-    private record Past(double[] positions, double[] linear, double[] untangled, Untangler.Result result) {}
+    private record Past(boolean[] pinned, double[] positions, double[] linear, double[] untangled, Untangler.Result result) {}
 
     private final java.util.ArrayDeque<Past> history = new java.util.ArrayDeque<>();
     private final Mesh mesh;
@@ -66,14 +66,14 @@ final class UntangleStage {
         for (int v : controlVertices) p[v] = true;
         for (int[] c : contours) for (int v : c) p[v] = true;
         for (int[] loop : topo.boundaryLoops()) for (int v : loop) p[v] = true;
-        if (pinned == null || !java.util.Arrays.equals(p, pinned)) history.clear();
         pinned = p;
         invalidate();
     }
 
     /**
-     * Untangles the linear UVs on the current mesh positions. Warm (after a run with the same pins and
-     * mesh positions — texture-point moves; after a template drag the head's shape changed and the
+     * Untangles the linear UVs on the current mesh positions. Warm (after a run on the same mesh
+     * positions — texture-point moves, and the first run after the pins changed: a correspondence
+     * added, deleted or undone; after a template drag the head's shape changed and the
      * old offset can leave slivers, so that run is cold):
      * from the previous result shifted by the change of the linear map, {@code linear + (U_prev −
      * L_prev)}, left as it is when already fold-free and else untangled locally; cold (first run, or
@@ -86,7 +86,7 @@ final class UntangleStage {
         stale = false;
         double[] pos = mesh.positions();
         for (Past p : history) {
-            if (maxDifference(p.positions, pos) > REUSE_POSITION || maxDifference(p.linear, linear) > REUSE_UV) continue;
+            if (!java.util.Arrays.equals(p.pinned, pinned) || maxDifference(p.positions, pos) > REUSE_POSITION || maxDifference(p.linear, linear) > REUSE_UV) continue;
             last = p.result;
             if (p.untangled == null) { untangled = null; return; }
             untangled = p.untangled.clone();
@@ -95,13 +95,18 @@ final class UntangleStage {
         }
         Untangler u = Untangler.precompute(pos, mesh.triangles(), pinned);
         double[] out = null;
-        Past prev = history.peekFirst();
+        Past prev = history.peekFirst(); // of any pins: the newest result is the best start
         if (warm && prev != null && prev.untangled != null && prev.linear.length == linear.length
                 && maxDifference(prev.positions, pos) <= REUSE_POSITION) {
-            // warm start: the previous fold-free map carried by the change of the linear map (pinned
-            // vertices: untangled = linear there, so they stay exact); usually fold-free already
+            // warm start: the previous fold-free map carried by the change of the linear map; pinned
+            // vertices take the linear map's values (untangled = linear there; after a pin change the
+            // newly pinned ones are not yet). Usually fold-free already, or nearly: a local solve.
             double[] guess = linear.clone();
-            for (int i = 0; i < guess.length; i++) guess[i] += prev.untangled[i] - prev.linear[i];
+            for (int v = 0; v < pinned.length; v++) {
+                if (pinned[v]) continue;
+                guess[2 * v] += prev.untangled[2 * v] - prev.linear[2 * v];
+                guess[2 * v + 1] += prev.untangled[2 * v + 1] - prev.linear[2 * v + 1];
+            }
             Untangler.Result r = u.solve(guess);
             if (r.foldFree()) { out = guess; last = r; }
         }
@@ -110,7 +115,7 @@ final class UntangleStage {
             last = u.solve(out);
         }
         untangled = last.badAfter() < last.badBefore() || last.badBefore() == 0 ? out : null;
-        history.addFirst(new Past(pos.clone(), linear.clone(), untangled == null ? null : untangled.clone(), last));
+        history.addFirst(new Past(pinned, pos.clone(), linear.clone(), untangled == null ? null : untangled.clone(), last));
         while (history.size() > HISTORY) history.removeLast();
     }
 
