@@ -219,12 +219,16 @@ public final class Untangler {
         int before = count(bad);
         double[] input = cfg.equals(LBFGS) ? null : uv.clone();
         int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
-        int now = before;
+        int now = before, badBeforeRound = before;
         while (now > 0 && rounds < cfg.maxRounds()) {
             rounds++;
             int[] var = new int[vertexCount];
             int[] zoneVerts = zone(bad, rings, var);
             if (zoneVerts.length == 0) break;
+            // stalled: the zone cannot grow any more (pinned contours around it) and the last round on
+            // it removed no bad triangle — further rounds repeat it (seconds at a wild correspondence)
+            if (rounds > 1 && zoneVerts.length == free && now >= badBeforeRound) { rounds--; break; }
+            badBeforeRound = now;
             free = zoneVerts.length;
             zoneTris = 0;
             // disjoint parts of the zone (mouth corners, eye corners, ears) are independent problems:

@@ -139,6 +139,31 @@ class UntanglerTest {
         assertEquals(r.badAfter(), r.pinnedBad());
     }
 
+    /**
+     * An impossible fold (the free vertex's pinned one-ring crosses itself): once a round on a zone
+     * that can no longer grow removed nothing, the untangler stops instead of repeating that round
+     * up to {@code maxRounds} times.
+     */
+    @Test
+    void stalledZoneStopsAfterARoundWithoutProgress() {
+        int n = 7;
+        double[] p = gridPositions(n);
+        int[] t = gridTriangles(n);
+        double[] uv = uvOf(p);
+        boolean[] pin = new boolean[n * n];
+        java.util.Arrays.fill(pin, true);
+        int c = 3 * n + 3;
+        pin[c] = false;
+        double h = 1.0 / (n - 1);
+        uv[2 * (c - 1)] += 2.5 * h; // left neighbour pushed right of the centre
+        uv[2 * (c + 1)] -= 2.5 * h; // right neighbour pushed left of it
+        Untangler u = Untangler.precompute(p, t, pin);
+        Untangler.Config cfg = Untangler.LBFGS;
+        Untangler.Result r = u.solve(uv, cfg);
+        assertTrue(r.badAfter() > 0, r.toString());
+        assertTrue(r.rounds() <= 2 && r.rounds() < cfg.maxRounds(), "rounds " + r.rounds() + " of at most " + cfg.maxRounds());
+    }
+
     @Test
     void energyGradientMatchesFiniteDifferences() {
         int n = 4;
