@@ -105,6 +105,8 @@ public final class SceneRenderer {
 
     private boolean initialised;
     private ShaderProgram surfaceProgram;
+    /** The surface without wireframe and per-triangle colours (the indexed path): no discard, so early depth tests. */
+    private ShaderProgram plainSurfaceProgram;
     private ShaderProgram backgroundProgram;
     private ShaderProgram pointProgram;
     private ShaderProgram lineProgram;
@@ -149,11 +151,14 @@ public final class SceneRenderer {
     private final Matrix4f view = new Matrix4f();
     private final Matrix4f proj = new Matrix4f();
     private final Matrix4f viewProj = new Matrix4f();
+    /** Per-pass timing while measuring ({@link #setPassTimes}), else null. */
+    private PassTimes passTimes;
 
     /** Compiles the shaders and creates the buffers. Needs a current OpenGL 3.3 core context. */
     public void init() {
         if (initialised) return;
         surfaceProgram = new ShaderProgram("surface", Shaders.SURFACE_VS, null, Shaders.SURFACE_FS);
+        plainSurfaceProgram = new ShaderProgram("plain surface", Shaders.plain(Shaders.SURFACE_VS), null, Shaders.plain(Shaders.SURFACE_FS));
         backgroundProgram = new ShaderProgram("background", Shaders.BACKGROUND_VS, null, Shaders.BACKGROUND_FS);
         pointProgram = new ShaderProgram("points", Shaders.OVERLAY_VS, null, Shaders.POINT_FS);
         lineProgram = new ShaderProgram("lines", Shaders.OVERLAY_VS, Shaders.LINE_GS, Shaders.LINE_FS);
@@ -374,6 +379,7 @@ public final class SceneRenderer {
         syncScalars();
         syncPoints();
         syncPolylines();
+        mark("upload");
         matrices(camera, width, height);
 
         glViewport(0, 0, width, height);
@@ -382,9 +388,12 @@ public final class SceneRenderer {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE);
+        mark("clear");
 
         drawBackground();
+        mark("background");
         if (mesh != null && (drewIndexed ? indexCount : cornerCount) > 0) drawSurface();
+        mark("surface");
         glBindVertexArray(0);
         glUseProgram(0);
         checkError("render surface");
@@ -400,12 +409,25 @@ public final class SceneRenderer {
         matrices(camera, width, height);
         glViewport(0, 0, width, height);
         glDisable(GL_BLEND);
+        mark("upload overlays");
         if (!lineRanges.isEmpty()) drawLines(width, height);
+        mark("curves");
         if (pointCount > 0) drawPoints();
+        mark("points");
         if (labelGlyphCount > 0) drawLabels(width, height);
+        mark("labels");
         glBindVertexArray(0);
         glUseProgram(0);
         checkError("render overlays");
+    }
+
+    /** Times the passes of each frame into {@code t} (measurements; each pass then ends with a glFinish), or null to stop. */
+    public void setPassTimes(PassTimes t) {
+        passTimes = t;
+    }
+
+    private void mark(String pass) {
+        if (passTimes != null) passTimes.mark(pass);
     }
 
     private void matrices(Camera camera, int width, int height) {
@@ -428,7 +450,7 @@ public final class SceneRenderer {
     private void drawSurface() {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
-        ShaderProgram p = surfaceProgram;
+        ShaderProgram p = drewIndexed ? plainSurfaceProgram : surfaceProgram;
         p.use();
         p.set("uView", view);
         p.set("uProj", proj);
@@ -801,6 +823,7 @@ public final class SceneRenderer {
     public void dispose() {
         if (!initialised) return;
         surfaceProgram.delete();
+        plainSurfaceProgram.delete();
         backgroundProgram.delete();
         pointProgram.delete();
         lineProgram.delete();

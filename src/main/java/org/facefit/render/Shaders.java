@@ -5,27 +5,42 @@ final class Shaders {
     private Shaders() {
     }
 
+    /**
+     * {@code source} with {@code #define PLAIN} after its version line: the surface shaders without the
+     * wireframe (barycentrics, {@code discard}) and per-triangle colours. A fragment shader without
+     * {@code discard} lets llvmpipe test depth before shading (early depth test), so hidden fragments
+     * cost almost nothing; the plain surface is the same arithmetic and the same picture.
+     */
+    static String plain(String source) {
+        int eol = source.indexOf('\n');
+        return source.substring(0, eol + 1) + "#define PLAIN\n" + source.substring(eol + 1);
+    }
+
     static final String SURFACE_VS = """
             #version 330 core
             layout(location = 0) in vec3 aPos;
             layout(location = 1) in vec3 aNormal;
             layout(location = 2) in vec2 aUv;
-            layout(location = 3) in vec2 aScalar;
             uniform mat4 uView;
             uniform mat4 uProj;
             out vec3 vNormal;
             out vec3 vViewPos;
             out vec2 vUv;
+            #ifndef PLAIN
+            layout(location = 3) in vec2 aScalar;
             out vec3 vBary;
             flat out vec2 vScalar;
+            #endif
             void main() {
                 vec4 p = uView * vec4(aPos, 1.0);
                 vViewPos = p.xyz;
                 vNormal = mat3(uView) * aNormal;   // the view matrix is rigid
                 vUv = aUv;
+            #ifndef PLAIN
                 int c = gl_VertexID % 3;            // one GL vertex per triangle corner
                 vBary = vec3(c == 0, c == 1, c == 2);
                 vScalar = aScalar;
+            #endif
                 gl_Position = uProj * p;
             }
             """;
@@ -35,8 +50,10 @@ final class Shaders {
             in vec3 vNormal;
             in vec3 vViewPos;
             in vec2 vUv;
+            #ifndef PLAIN
             in vec3 vBary;
             flat in vec2 vScalar;
+            #endif
             uniform int uMode;            // 0 shaded, 1 textured, 2 wireframe only
             uniform bool uHasTexture;
             uniform sampler2D uTexture;
@@ -51,19 +68,23 @@ final class Shaders {
             uniform vec3 uFillDir;
             out vec4 fragColor;
 
+            #ifndef PLAIN
             float edge() {
                 vec3 d = fwidth(vBary);
                 vec3 a = smoothstep(vec3(0.0), d * uWireWidth, vBary);
                 return 1.0 - min(min(a.x, a.y), a.z);
             }
+            #endif
 
             void main() {
+            #ifndef PLAIN
                 float e = edge();
                 if (uMode == 2) {
                     if (e < 0.5) discard;
                     fragColor = vec4(uWireColor, 1.0);
                     return;
                 }
+            #endif
                 vec3 n = normalize(vNormal);
                 if (!gl_FrontFacing) n = -n;       // inside of the head through the neck and eyes
                 vec3 v = normalize(-vViewPos);
@@ -73,17 +94,21 @@ final class Shaders {
                     albedo = texture(uTexture, vec2(vUv.x, 1.0 - vUv.y)).rgb;   // OBJ v is up, images are top-down
                     specular = 0.08;
                 }
+            #ifndef PLAIN
                 if (uHasScalars && vScalar.y > 0.5) {
                     float t = clamp((vScalar.x - uScalarRange.x) / max(uScalarRange.y - uScalarRange.x, 1e-20), 0.0, 1.0);
                     albedo = texture(uColorMap, vec2((t * 255.0 + 0.5) / 256.0, 0.5)).rgb;
                 }
+            #endif
                 // Lambert for a key and a fill light, Blinn-Phong highlight from the key.
                 float key = max(dot(n, uKeyDir), 0.0);
                 float fill = max(dot(n, uFillDir), 0.0);
                 vec3 h = normalize(uKeyDir + v);
                 float spec = key > 0.0 ? pow(max(dot(n, h), 0.0), 40.0) : 0.0;
                 vec3 col = albedo * (0.22 + 0.72 * key + 0.28 * fill) + vec3(specular * spec);
+            #ifndef PLAIN
                 if (uWireOverlay) col = mix(col, uWireColor, e);
+            #endif
                 fragColor = vec4(min(col, vec3(1.0)), 1.0);
             }
             """;

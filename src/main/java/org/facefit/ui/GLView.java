@@ -48,7 +48,9 @@ public final class GLView extends AWTGLCanvas {
     private boolean multisampleFallbackTried;
     private boolean failed;
     private java.util.function.Predicate<java.awt.event.MouseEvent> cameraFilter = e -> true;
-    private volatile long lastFrameNanos;
+    private volatile long lastFrameNanos, lastPaintNanos;
+    /** Per-pass frame timing while measuring, else null (see {@link #setPassTimes}). */
+    private org.facefit.render.PassTimes passTimes;
 
     /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
     static final int SAMPLES = 4;
@@ -124,8 +126,11 @@ public final class GLView extends AWTGLCanvas {
     @Override
     public void paintGL() {
         long t0 = System.nanoTime();
+        if (passTimes != null) passTimes.begin();
         drawFrame(interactive);
+        if (passTimes != null) passTimes.mark("(blit, state)");
         swapBuffers();
+        if (passTimes != null) passTimes.mark("swap");
         lastFrameNanos = System.nanoTime() - t0;
         paints.incrementAndGet();
         if (mesh != null && firstPaint.getCount() > 0) {
@@ -138,7 +143,9 @@ public final class GLView extends AWTGLCanvas {
     public void paint(Graphics g) {
         if (failed) return;
         try {
+            long t0 = System.nanoTime();
             render();
+            lastPaintNanos = System.nanoTime() - t0;
         } catch (RuntimeException e) {
             if (!multisampleFallbackTried && data.samples > 0 && context == 0) {
                 // No multisampled visual: try once more without.
@@ -174,6 +181,7 @@ public final class GLView extends AWTGLCanvas {
             interactiveTarget.bind();
             if (!renderer.renderSurface(camera, sw, sh)) return;
             interactiveTarget.blitTo(0, w, h);
+            if (passTimes != null) passTimes.mark("magnify blit");
             // The canvas's depth format need not match the target's (no depth blit): depth-tested overlays
             // show through the surface until the interaction ends; the editor's are drawn on top anyway.
             glClearDepth(1.0);
@@ -184,6 +192,7 @@ public final class GLView extends AWTGLCanvas {
             restTarget.bind();
             renderer.render(camera, w, h);
             restTarget.blitTo(0, w, h);
+            if (passTimes != null) passTimes.mark("MSAA resolve");
         } else {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             renderer.render(camera, w, h);
@@ -376,6 +385,18 @@ public final class GLView extends AWTGLCanvas {
             renderNow();
         });
     }
+
+    /**
+     * Times every pass of the following frames into {@code t} (each pass then ends with a glFinish, so
+     * frames get a little slower; for measurements), or null to stop. Event thread.
+     */
+    public void setPassTimes(org.facefit.render.PassTimes t) {
+        passTimes = t;
+        renderer.setPassTimes(t);
+    }
+
+    /** Duration of the last whole paint (canvas lock, make current, paintGL, unlock), nanoseconds. */
+    public long lastPaintNanos() { return lastPaintNanos; }
 
     /** Duration of the last paintGL (render + swap), nanoseconds. */
     public long lastFrameNanos() { return lastFrameNanos; }

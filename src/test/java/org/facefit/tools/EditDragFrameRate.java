@@ -39,6 +39,8 @@ public final class EditDragFrameRate {
 
     public static void main(String[] args) throws Exception {
         int levels = args.length > 0 ? Integer.parseInt(args[0]) : 2;
+        boolean whole = List.of(args).contains("--whole");
+        boolean profileDrag = List.of(args).contains("--profile");
         System.setProperty("facefit.noDialogs", "true");
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
@@ -63,7 +65,7 @@ public final class EditDragFrameRate {
             w.editTools().setMode(EditMode.TEMPLATE);
             FeatureTemplate t = c.model().template(MappingSession.MOUTH);
             Vector3d centre = t.frame().centre(new Vector3d());
-            w.view().moveCamera(cam -> cam.target(centre.x, centre.y, centre.z).distance(12 * t.halfWidth()));
+            if (!whole) w.view().moveCamera(cam -> cam.target(centre.x, centre.y, centre.z).distance(12 * t.halfWidth()));
             ParabolicCurve3D cv = t.curve("middle1");
             double[] p = new double[3];
             cv.frame().toWorld(0, cv.w(), cv.h(), p, 0);
@@ -93,13 +95,15 @@ public final class EditDragFrameRate {
         int moves0 = w.editTools().viewMouse().handledMoves();
         long moveNanos0 = w.editTools().viewMouse().moveNanos();
         int steps0 = dragSteps.size();
+        org.facefit.render.PassTimes dragPasses = new org.facefit.render.PassTimes();
+        if (profileDrag) on(() -> { w.view().setPassTimes(dragPasses); return null; });
         sampler.start();
         long t0 = System.nanoTime();
         for (int k = 1; k <= STEPS; k++) {
             int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
             robot.mouseMove(x, y + dy * STEP_PIXELS);
             robot.delay(STEP_DELAY_MS);
-            if (k == STEPS / 2) shot(robot, w, "drag-mid-" + vertices + ".png");
+            if (k == STEPS / 2) shot(robot, w, "drag-mid-" + vertices + (whole ? "-whole" : "") + ".png");
         }
         robot.waitForIdle();
         long t1 = System.nanoTime();
@@ -109,10 +113,11 @@ public final class EditDragFrameRate {
         long moveNanos = w.editTools().viewMouse().moveNanos() - moveNanos0;
         sampler.interrupt();
         sampler.join();
+        on(() -> { w.view().setPassTimes(null); return null; });
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
         Thread.sleep(1500);
-        shot(robot, w, "drag-rest-" + vertices + ".png");
+        shot(robot, w, "drag-rest-" + vertices + (whole ? "-whole" : "") + ".png");
         long stepSum = 0;
         List<Long> steps;
         synchronized (dragSteps) { steps = new ArrayList<>(dragSteps.subList(steps0, stepsAtEnd)); }
@@ -141,9 +146,24 @@ public final class EditDragFrameRate {
             }
             fast.add(String.format("%.2f ms at scale %.2f", mean(fs), scale));
         }
+        // Per pass (each ends with glFinish): interactive frames at the view's own scale, and rest frames.
+        List<String> passes = new ArrayList<>();
+        for (boolean inter : new boolean[] {true, false}) {
+            org.facefit.render.PassTimes pt = new org.facefit.render.PassTimes();
+            on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(inter); w.view().setPassTimes(pt); return null; });
+            List<Long> paintsAll = new ArrayList<>();
+            for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
+                int before = w.view().paintCount();
+                EventQueue.invokeAndWait(() -> w.view().repaint());
+                waitForFrame(w, before);
+                paintsAll.add(w.view().lastPaintNanos());
+            }
+            on(() -> { w.view().setPassTimes(null); return null; });
+            passes.add(String.format("%s frame, nothing changed, whole paint (lock + current + paintGL) %.2f ms: %s", inter ? "interactive" : "rest", mean(paintsAll), pt.snapshot()));
+        }
         on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
-        System.out.printf("vertices %d, triangles %d%n", vertices, c.model().mesh().triangleCount());
+        System.out.printf("vertices %d, triangles %d, view %s%n", vertices, c.model().mesh().triangleCount(), whole ? "whole head (front)" : "zoomed on the mouth");
         System.out.printf("drag: %.2f s, %d mouse positions sent, %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
                 seconds, STEPS, moves, paints, paints / seconds, steps.size(), steps.size() / seconds);
         System.out.printf("drag step (session, on the worker): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
@@ -151,6 +171,8 @@ public final class EditDragFrameRate {
         System.out.printf("frame (upload + draw + swap) during drag: mean %.2f ms over %d%n", mean(drawFrames), drawFrames.size());
         System.out.printf("frame without changes (draw + swap): mean %.2f ms over %d%n", mean(still), still.size());
         System.out.printf("interactive frame without changes, no MSAA: %s (view %d×%d)%n", String.join(", ", fast), w.view().framebufferWidth(), w.view().framebufferHeight());
+        if (profileDrag) System.out.printf("frames during drag, per pass (profiled run: frames are slower): %s%n", dragPasses.snapshot());
+        for (String line : passes) System.out.println(line);
         Map<MappingSession.Stage, Long> tm = session.timingsNanos();
         System.out.printf("last drag step stages: deform %.2f ms, re-flatten %.2f ms, remap %.2f ms%n",
                 tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
