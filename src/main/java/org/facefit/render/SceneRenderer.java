@@ -137,6 +137,12 @@ public final class SceneRenderer {
     private CornerFrames liveFrames;
     private int indexedVao, ixPositionVbo, ixNormalVbo, ixUvVbo, ixElementVbo;
     private IndexedLayout layout, uploadedLayout;
+    /** Clusters of the uploaded layout for culling ({@link SurfaceClusters}); its index order is the one uploaded. */
+    private SurfaceClusters clusters;
+    private boolean clusterCulling = !"false".equals(System.getProperty("facefit.clusterCulling"));
+    private int[] rangeFirst = new int[0], rangeCount = new int[0];
+    private int drawnTriangles;
+    private final org.joml.Vector3d eye = new org.joml.Vector3d();
     private long ixPositionsVersion = -1, ixTexCoordsVersion = -1;
     private int ixPositionFloats, ixNormalFloats, ixUvFloats, indexCount;
     private float[] ixPositionScratch, ixNormalScratch, ixUvScratch;
@@ -431,6 +437,7 @@ public final class SceneRenderer {
     }
 
     private void matrices(Camera camera, int width, int height) {
+        camera.eye(eye);
         camera.viewMatrix(view);
         camera.projectionMatrix(width, height, proj);
         proj.mul(view, viewProj);
@@ -474,11 +481,55 @@ public final class SceneRenderer {
         glActiveTexture(GL_TEXTURE0);
         if (drewIndexed) {
             glBindVertexArray(indexedVao);
-            glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, 0L);
+            drawIndexed();
         } else {
             glBindVertexArray(meshVao);
             glDrawArrays(GL_TRIANGLES, 0, cornerCount);
         }
+    }
+
+    /** The indexed surface: the clusters that can show ({@link SurfaceClusters#cull}), or all of it. */
+    private void drawIndexed() {
+        if (!clusterCulling || clusters == null) {
+            glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, 0L);
+            drawnTriangles = indexCount / 3;
+            return;
+        }
+        int n = clusters.clusterCount();
+        if (rangeFirst.length < n) {
+            rangeFirst = new int[n];
+            rangeCount = new int[n];
+        }
+        int ranges = clusters.cull(viewProj, (float) eye.x, (float) eye.y, (float) eye.z, rangeFirst, rangeCount);
+        drawnTriangles = clusters.visibleTriangles();
+        if (ranges == 0) return;
+        if (ranges == 1) {
+            glDrawElements(GL_TRIANGLES, 3 * rangeCount[0], GL_UNSIGNED_INT, 12L * rangeFirst[0]);
+            return;
+        }
+        try (org.lwjgl.system.MemoryStack stack = org.lwjgl.system.MemoryStack.stackPush()) {
+            java.nio.IntBuffer counts = stack.mallocInt(ranges);
+            org.lwjgl.PointerBuffer offsets = stack.mallocPointer(ranges);
+            for (int k = 0; k < ranges; k++) {
+                counts.put(k, 3 * rangeCount[k]);
+                offsets.put(k, 12L * rangeFirst[k]);
+            }
+            glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets);
+        }
+    }
+
+    /**
+     * Whether the indexed surface is drawn cluster by cluster, skipping those outside the view or facing
+     * away where no opening shows them ({@link SurfaceClusters}); the picture is the same either way.
+     * On by default (property {@code facefit.clusterCulling=false} switches the default off, for measurements).
+     */
+    public void setClusterCulling(boolean on) {
+        clusterCulling = on;
+    }
+
+    /** Triangles submitted by the last frame's surface draw (measurements). */
+    public int drawnTriangles() {
+        return drawnTriangles;
     }
 
     private void drawLines(int width, int height) {
@@ -573,7 +624,8 @@ public final class SceneRenderer {
             CornerFrames.Frame f = liveFrames.take();
             if (f != null) {
                 if (f.indexed == ix && ix) {
-                    uploadLayout(f.layout);
+                    uploadLayout(f.layout, f.positions);
+                    clusters.refresh(f.positions);
                     ixPositionFloats = uploadInPlace(ixPositionVbo, f.positions, ixPositionFloats);
                     ixNormalFloats = uploadInPlace(ixNormalVbo, f.normals, ixNormalFloats);
                     ixUvFloats = uploadInPlace(ixUvVbo, f.texCoords, ixUvFloats);
@@ -600,8 +652,9 @@ public final class SceneRenderer {
             boolean relayout = l != uploadedLayout;
             layout = l;
             if (relayout || mesh.positionsVersion() != ixPositionsVersion) {
-                uploadLayout(l);
                 ixPositionScratch = l.positions(mesh, ixPositionScratch);
+                uploadLayout(l, ixPositionScratch);
+                clusters.refresh(ixPositionScratch);
                 ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
                 ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
                 ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
@@ -631,12 +684,16 @@ public final class SceneRenderer {
         }
     }
 
-    /** Sends the index buffer of a layout that is not the one uploaded. */
-    private void uploadLayout(IndexedLayout l) {
+    /**
+     * Sends the index buffer of a layout that is not the one uploaded, in the order of its clusters
+     * ({@link SurfaceClusters}, binned by the GL vertex {@code positions} of the layout).
+     */
+    private void uploadLayout(IndexedLayout l, float[] positions) {
         if (l == uploadedLayout) return;
+        clusters = new SurfaceClusters(l.indices, positions, l.vertexOf);
         java.nio.IntBuffer ib = MemoryUtil.memAllocInt(Math.max(1, l.indices.length));
         try {
-            ib.put(l.indices).flip();
+            ib.put(clusters.indices).flip();
             glBindVertexArray(indexedVao);
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ixElementVbo);
             glBufferData(GL_ELEMENT_ARRAY_BUFFER, ib, GL_STATIC_DRAW);
@@ -837,6 +894,7 @@ public final class SceneRenderer {
         positionFloats = normalFloats = uvFloats = 0;
         ixPositionFloats = ixNormalFloats = ixUvFloats = 0;
         uploadedLayout = null;
+        clusters = null;
         indexCount = 0;
         ixPositionsVersion = ixTexCoordsVersion = -1;
         uploadedPositionsVersion = -1;

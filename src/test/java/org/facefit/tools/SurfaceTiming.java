@@ -48,11 +48,11 @@ public final class SurfaceTiming {
             long t0 = System.nanoTime();
             for (int i = 0; i < frames; i++) r.draw(cam, WIDTH, HEIGHT);
             double plain = (System.nanoTime() - t0) / 1e6 / frames;
-            System.out.printf("%d vertices, %d triangles, %s, %d×%d, no MSAA: frame %.2f ms (unprofiled); per pass: %s%n",
-                    head.vertexCount(), head.triangleCount(), whole ? "whole head" : "zoomed on the mouth", WIDTH, HEIGHT, plain, pt.snapshot());
+            System.out.printf("%d vertices, %d triangles (%d drawn), %s, %d×%d, no MSAA: frame %.2f ms (unprofiled); per pass: %s%n",
+                    head.vertexCount(), head.triangleCount(), s.drawnTriangles(), whole ? "whole head" : "zoomed on the mouth", WIDTH, HEIGHT, plain, pt.snapshot());
             java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
             java.nio.file.Files.createDirectories(dir);
-            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + ".png"));
+            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + ("false".equals(System.getProperty("facefit.clusterCulling")) ? "-unculled" : "") + ".png"));
         }
     }
 
