@@ -40,14 +40,47 @@ public final class DragWorker implements DragSteps {
     private Future<Throwable> runningFuture;
     private boolean active;
     private int stepsRun;
+    private volatile Future<?> preparing;
+    private volatile Thread worker;
 
     public DragWorker(Hooks hooks) {
         this.hooks = hooks;
         executor = Executors.newSingleThreadExecutor(r -> {
             Thread t = new Thread(r, "facefit-drag-step");
             t.setDaemon(true);
+            worker = t;
             return t;
         });
+    }
+
+    /**
+     * Runs {@code work} (building a drag's data ahead of it, {@code MappingSession.prepareDrag}) on the
+     * worker thread while no drag is active; a drag step submitted meanwhile runs after it. A failure is
+     * dropped: the drag then builds what it needs itself. Code that changes the model from another
+     * thread first calls {@link #awaitPrepared()}.
+     */
+    public void prepare(Runnable work) {
+        if (active || executor.isShutdown()) return;
+        preparing = executor.submit(() -> {
+            try {
+                work.run();
+            } catch (RuntimeException e) {
+                // Not fatal: the first drag step builds the window itself.
+            }
+        });
+    }
+
+    /** Waits until a {@link #prepare} has finished (at once on the worker itself, where none can be running). Any thread. */
+    public void awaitPrepared() {
+        Future<?> f = preparing;
+        if (f == null || f.isDone() || Thread.currentThread() == worker) return;
+        try {
+            f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } catch (ExecutionException | java.util.concurrent.CancellationException e) {
+            // prepare swallows its own failures; nothing to report
+        }
     }
 
     @Override

@@ -188,6 +188,7 @@ public final class EditController {
             case POINTS -> new PickMeshPointState(this);
             case TEMPLATE -> new PickTemplateState(this);
         });
+        prepareSelectedDrag();
         changed();
     }
 
@@ -250,7 +251,25 @@ public final class EditController {
     public void selectCurve(String template, String curve) {
         selectedTemplate = template;
         selectedCurve = curve;
+        prepareSelectedDrag();
         changed();
+    }
+
+    private java.util.function.Consumer<String> dragPreparer = t -> { };
+
+    /**
+     * Who builds a template's drag data ahead of the drag when it is selected in Template mode (the
+     * window: {@code MappingSession.prepareDrag} on the drag worker, off the event thread), so that the
+     * first drag step does not pay for it.
+     */
+    public void setDragPreparer(java.util.function.Consumer<String> p) {
+        dragPreparer = p == null ? t -> { } : p;
+    }
+
+    private void prepareSelectedDrag() {
+        if (mode == EditMode.TEMPLATE && !busy && selectedTemplate != null && model.templateNames().contains(selectedTemplate)) {
+            dragPreparer.accept(selectedTemplate);
+        }
     }
 
     /** Whether a plain template drag changes h (depth) instead of w. */

@@ -243,6 +243,12 @@ public final class EditTools {
             }
         });
         controller.setDragSteps(dragWorker);
+        DragWorker worker = dragWorker;
+        model.setBeforeChange(worker::awaitPrepared);
+        controller.setDragPreparer(name -> {
+            // Only a mapped session: prepareDrag would otherwise precompute, writing the mesh off the event thread.
+            if (model.session().isPrecomputed() && !model.session().isDragging()) worker.prepare(() -> model.session().prepareDrag(name));
+        });
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);

@@ -20,6 +20,13 @@ import org.facefit.template.FeatureTemplate;
 public final class SessionEditModel implements EditModel {
     private final MappingSession session;
     private String problem;
+    /** Runs before every change (waits for a drag preparation on another thread: {@link DragWorker#awaitPrepared}). */
+    private volatile Runnable beforeChange = () -> { };
+
+    /** Called at the start of every change of the session, on the changing thread. */
+    public void setBeforeChange(Runnable r) {
+        beforeChange = r == null ? () -> { } : r;
+    }
 
     /**
      * A session that has been precomputed and had its templates fitted (does both if not); template
@@ -60,6 +67,7 @@ public final class SessionEditModel implements EditModel {
 
     @Override
     public Correspondence addCorrespondence(SurfacePoint mesh, TexturePoint texture, String name, FeatureContour.Name contour, int position) {
+        beforeChange.run();
         Project p = session.project();
         if (contour != null && p.contour(contour).isPresent()) {
             int id = p.correspondences().nextId();
@@ -86,16 +94,19 @@ public final class SessionEditModel implements EditModel {
 
     @Override
     public void removeCorrespondence(int id) {
+        beforeChange.run();
         session.removeCorrespondence(id);
     }
 
     @Override
     public void moveTexturePoint(int id, TexturePoint p) {
+        beforeChange.run();
         session.moveTexturePoint(id, p.x(), p.y());
     }
 
     @Override
     public void moveMeshPoint(int id, SurfacePoint p) {
+        beforeChange.run();
         SurfacePoint old = correspondences().byId(id).mesh();
         try {
             session.moveMeshPoint(id, p);
@@ -107,6 +118,7 @@ public final class SessionEditModel implements EditModel {
 
     @Override
     public void restore(List<Correspondence> list, List<FeatureContour> contours) {
+        beforeChange.run();
         Project p = session.project();
         p.correspondences().clear();
         for (Correspondence c : list) p.correspondences().add(c);
@@ -142,17 +154,20 @@ public final class SessionEditModel implements EditModel {
 
     @Override
     public void dragTemplate(String name, double[] parameters) {
+        beforeChange.run();
         session.setTemplateParameters(name, parameters);
     }
 
     @Override
     public void endDrag() {
+        beforeChange.run();
         session.endDrag();
         for (String name : session.templateNames()) storeTemplate(name);
     }
 
     @Override
     public void setTemplate(String name, double[] parameters) {
+        beforeChange.run();
         session.setTemplateParameters(name, parameters);
         session.endDrag();
         storeTemplate(name);
@@ -164,6 +179,7 @@ public final class SessionEditModel implements EditModel {
     /** Opens or closes the template in the session ({@link MappingSession#setTemplateOpen}) and stores it in the project. */
     @Override
     public void setOpen(String name, boolean open) {
+        beforeChange.run();
         if (open == isOpen(name)) return;
         session.setTemplateOpen(name, open);
         storeTemplate(name);
