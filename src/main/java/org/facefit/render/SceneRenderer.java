@@ -142,6 +142,11 @@ public final class SceneRenderer {
     private boolean clusterCulling = !"false".equals(System.getProperty("facefit.clusterCulling"));
     private int[] rangeFirst = new int[0], rangeCount = new int[0];
     private int drawnTriangles;
+    /** The interactive level of detail ({@link InteractiveLod}): its own element buffer over the indexed vertex buffers. */
+    private int lodVao, lodElementVbo;
+    private SurfaceClusters lodClusters;
+    private IndexedLayout lodLayout;
+    private boolean interactiveLod;
     private final org.joml.Vector3d eye = new org.joml.Vector3d();
     private long ixPositionsVersion = -1, ixTexCoordsVersion = -1;
     private int ixPositionFloats, ixNormalFloats, ixUvFloats, indexCount;
@@ -185,6 +190,13 @@ public final class SceneRenderer {
         ixUvVbo = attribute(2, 2);
         ixElementVbo = glGenBuffers();
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ixElementVbo);
+        lodVao = glGenVertexArrays();
+        glBindVertexArray(lodVao);
+        share(ixPositionVbo, 0, 3);
+        share(ixNormalVbo, 1, 3);
+        share(ixUvVbo, 2, 2);
+        lodElementVbo = glGenBuffers();
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodElementVbo);
 
         emptyVao = glGenVertexArrays();
 
@@ -216,6 +228,13 @@ public final class SceneRenderer {
         glVertexAttribPointer(location, size, GL_FLOAT, false, 0, 0L);
         glEnableVertexAttribArray(location);
         return vbo;
+    }
+
+    /** Points attribute {@code location} of the bound VAO at an existing buffer. */
+    private static void share(int vbo, int location, int size) {
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glVertexAttribPointer(location, size, GL_FLOAT, false, 0, 0L);
+        glEnableVertexAttribArray(location);
     }
 
     private static int interleavedPositionColor() {
@@ -443,6 +462,11 @@ public final class SceneRenderer {
         proj.mul(view, viewProj);
     }
 
+    /**
+     * The gradient, first, without depth. (Drawing it after the surface at the far plane, so that only
+     * uncovered pixels are shaded, measured no faster on llvmpipe: the full-screen triangle's cost is
+     * its rasterisation, not its shading.)
+     */
     private void drawBackground() {
         glDisable(GL_DEPTH_TEST);
         glDepthMask(false);
@@ -490,9 +514,14 @@ public final class SceneRenderer {
 
     /** The indexed surface: the clusters that can show ({@link SurfaceClusters#cull}), or all of it. */
     private void drawIndexed() {
+        SurfaceClusters clusters = this.clusters;
+        if (interactiveLod && clusters != null && indexCount / 3 > LOD_MIN_TRIANGLES) {
+            clusters = lod();
+            glBindVertexArray(lodVao);
+        }
         if (!clusterCulling || clusters == null) {
-            glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, 0L);
-            drawnTriangles = indexCount / 3;
+            glDrawElements(GL_TRIANGLES, clusters == null ? indexCount : clusters.indices.length, GL_UNSIGNED_INT, 0L);
+            drawnTriangles = clusters == null ? indexCount / 3 : clusters.indices.length / 3;
             return;
         }
         int n = clusters.clusterCount();
@@ -516,6 +545,45 @@ public final class SceneRenderer {
             }
             glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets);
         }
+    }
+
+    /**
+     * The coarse surface of the uploaded layout, built on first use from the positions drawn then (see
+     * {@link InteractiveLod}) and uploaded into its own element buffer.
+     */
+    private SurfaceClusters lod() {
+        if (lodClusters != null && lodLayout == uploadedLayout) return lodClusters;
+        float[] p = clusters.positions();
+        int[] coarse = InteractiveLod.decimate(uploadedLayout.indices, p, LOD_TRIANGLES);
+        lodClusters = new SurfaceClusters(coarse, p, uploadedLayout.vertexOf);
+        lodClusters.refresh(p);
+        lodLayout = uploadedLayout;
+        java.nio.IntBuffer ib = MemoryUtil.memAllocInt(Math.max(1, coarse.length));
+        try {
+            ib.put(lodClusters.indices).flip();
+            glBindVertexArray(lodVao);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodElementVbo);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, ib, GL_STATIC_DRAW);
+        } finally {
+            MemoryUtil.memFree(ib);
+        }
+        return lodClusters;
+    }
+
+    /** Meshes above this many triangles get an interactive level of detail ({@link #setInteractiveLod}). */
+    public static final int LOD_MIN_TRIANGLES = 60_000;
+    /** About this many triangles in the interactive level of detail. */
+    public static final int LOD_TRIANGLES = 30_000;
+
+    /**
+     * While on, meshes above {@link #LOD_MIN_TRIANGLES} triangles draw a coarser surface of about
+     * {@link #LOD_TRIANGLES} triangles over the same vertices ({@link InteractiveLod}: the vertex buffers
+     * and their uploads are shared, so it follows a drag). For interactive frames only — the caller
+     * switches it off for every frame at rest. Plain (indexed) surface only; wireframe and heat-map draw
+     * the full mesh.
+     */
+    public void setInteractiveLod(boolean on) {
+        interactiveLod = on;
     }
 
     /**
@@ -626,6 +694,7 @@ public final class SceneRenderer {
                 if (f.indexed == ix && ix) {
                     uploadLayout(f.layout, f.positions);
                     clusters.refresh(f.positions);
+                    if (lodClusters != null) lodClusters.refresh(f.positions);
                     ixPositionFloats = uploadInPlace(ixPositionVbo, f.positions, ixPositionFloats);
                     ixNormalFloats = uploadInPlace(ixNormalVbo, f.normals, ixNormalFloats);
                     ixUvFloats = uploadInPlace(ixUvVbo, f.texCoords, ixUvFloats);
@@ -648,23 +717,31 @@ public final class SceneRenderer {
         }
         if (vertexNormalScratch == null || vertexNormalScratch.length != mesh.positions().length) vertexNormalScratch = new double[mesh.positions().length];
         if (ix) {
-            IndexedLayout l = IndexedLayout.of(mesh, layout);
-            boolean relayout = l != uploadedLayout;
-            layout = l;
-            if (relayout || mesh.positionsVersion() != ixPositionsVersion) {
-                ixPositionScratch = l.positions(mesh, ixPositionScratch);
-                uploadLayout(l, ixPositionScratch);
-                clusters.refresh(ixPositionScratch);
-                ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
-                ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
-                ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
-                ixPositionsVersion = mesh.positionsVersion();
-                uploads++;
-            }
-            if (relayout || mesh.texCoordsVersion() != ixTexCoordsVersion) {
-                ixUvScratch = l.texCoords(mesh, ixUvScratch);
-                ixUvFloats = uploadInPlace(ixUvVbo, ixUvScratch, ixUvFloats);
-                ixTexCoordsVersion = mesh.texCoordsVersion();
+            try {
+                IndexedLayout l = IndexedLayout.of(mesh, layout);
+                boolean relayout = l != uploadedLayout;
+                layout = l;
+                if (relayout || mesh.positionsVersion() != ixPositionsVersion) {
+                    ixPositionScratch = l.positions(mesh, ixPositionScratch);
+                    uploadLayout(l, ixPositionScratch);
+                    clusters.refresh(ixPositionScratch);
+                    if (lodClusters != null) lodClusters.refresh(ixPositionScratch);
+                    ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
+                    ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
+                    ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
+                    ixPositionsVersion = mesh.positionsVersion();
+                    uploads++;
+                }
+                if (relayout || mesh.texCoordsVersion() != ixTexCoordsVersion) {
+                    ixUvScratch = l.texCoords(mesh, ixUvScratch);
+                    ixUvFloats = uploadInPlace(ixUvVbo, ixUvScratch, ixUvFloats);
+                    ixTexCoordsVersion = mesh.texCoordsVersion();
+                }
+            } catch (ArrayIndexOutOfBoundsException e) {
+                // The mesh changed while this frame read it (a mapping session being built on the shown
+                // mesh in the background writes its UVs and positions): lay out and upload again next frame.
+                layout = null;
+                ixPositionsVersion = ixTexCoordsVersion = -1;
             }
             return;
         }
@@ -691,6 +768,8 @@ public final class SceneRenderer {
     private void uploadLayout(IndexedLayout l, float[] positions) {
         if (l == uploadedLayout) return;
         clusters = new SurfaceClusters(l.indices, positions, l.vertexOf);
+        lodClusters = null;
+        lodLayout = null;
         java.nio.IntBuffer ib = MemoryUtil.memAllocInt(Math.max(1, l.indices.length));
         try {
             ib.put(clusters.indices).flip();
@@ -886,7 +965,10 @@ public final class SceneRenderer {
         lineProgram.delete();
         labelProgram.delete();
         glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo, labelVbo, ixPositionVbo, ixNormalVbo, ixUvVbo, ixElementVbo});
-        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao, indexedVao});
+        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao, indexedVao, lodVao});
+        glDeleteBuffers(lodElementVbo);
+        lodClusters = null;
+        lodLayout = null;
         glDeleteTextures(new int[] {texture, colorMapTexture});
         initialised = false;
         if (staging != null) MemoryUtil.memFree(staging);

@@ -110,6 +110,9 @@ final class SurfaceClusters {
 
     int clusterCount() { return first.length - 1; }
 
+    /** The positions of the last {@link #refresh} (kept copy; null before the first). */
+    float[] positions() { return lastPositions; }
+
     /** Triangles drawn by the last {@link #cull}. */
     int visibleTriangles() { return visibleTriangles; }
 

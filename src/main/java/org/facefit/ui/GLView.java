@@ -61,6 +61,12 @@ public final class GLView extends AWTGLCanvas {
      */
     static final int INTERACTIVE_REDUCE_TRIANGLES = 20_000;
     static final double INTERACTIVE_SCALE = 0.5;
+    /**
+     * Interactive frames of meshes above {@link SceneRenderer#LOD_MIN_TRIANGLES} draw a coarser surface
+     * over the same vertices ({@code render.InteractiveLod}); frames at rest always the full mesh.
+     * Property {@code facefit.interactiveLod=false} switches it off.
+     */
+    private boolean interactiveLod = !"false".equals(System.getProperty("facefit.interactiveLod"));
     /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
     private final int restSamples;
     private org.facefit.render.RenderTarget restTarget, interactiveTarget;
@@ -155,6 +161,7 @@ public final class GLView extends AWTGLCanvas {
                 repaint();
             } else {
                 failed = true;
+                if (Boolean.getBoolean("facefit.debugPaint")) e.printStackTrace();
                 String msg = (context == 0 ? "OpenGL 3.3 is not available: " : "Drawing failed: ") + rootMessage(e);
                 errorListener.accept(msg);
             }
@@ -168,6 +175,7 @@ public final class GLView extends AWTGLCanvas {
      */
     private void drawFrame(boolean fast) {
         int w = framebufferWidth(), h = framebufferHeight();
+        renderer.setInteractiveLod(fast && interactiveLod);
         if (fast) {
             double s = interactiveScale();
             int sw = Math.max(1, (int) Math.round(w * s)), sh = Math.max(1, (int) Math.round(h * s));
@@ -224,6 +232,9 @@ public final class GLView extends AWTGLCanvas {
     }
 
     public boolean isInteractive() { return interactive; }
+
+    /** Whether interactive frames of dense meshes draw the coarse surface (measurements switch it). */
+    public void setInteractiveLod(boolean on) { interactiveLod = on; }
 
     /** Overrides the interactive resolution fraction (0.1..1; NaN: by mesh size), for measurements. */
     public void setInteractiveScale(double s) { interactiveScale = Double.isNaN(s) ? s : Math.max(0.1, Math.min(1, s)); }

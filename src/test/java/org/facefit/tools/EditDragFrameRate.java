@@ -44,8 +44,11 @@ public final class EditDragFrameRate {
         System.setProperty("facefit.noDialogs", "true");
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
-        w.view().firstPaint().await(60, TimeUnit.SECONDS);
-        w.view().onError(msg -> System.err.println("view error: " + msg));
+        on(() -> { w.view().onError(msg -> System.err.println("view error: " + msg)); return null; });
+        if (!w.view().firstPaint().await(60, TimeUnit.SECONDS)) {
+            System.err.println("the view drew no frame with the head in 60 s");
+            System.exit(2);
+        }
         waitForController(w, null);
         EditController first = on(() -> w.editTools().controller());
         Mesh head = levels == 0 ? null : Subdivision.loop(EmbeddedData.genericHead(), levels);
@@ -176,9 +179,37 @@ public final class EditDragFrameRate {
         Map<MappingSession.Stage, Long> tm = session.timingsNanos();
         System.out.printf("last drag step stages: deform %.2f ms, re-flatten %.2f ms, remap %.2f ms%n",
                 tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
+        System.out.flush();
+        exitWithWatchdog(w);
+    }
+
+    /**
+     * Disposes the window and exits; if that has not finished after {@link #EXIT_WATCHDOG_S} seconds
+     * (an exit once hung after the figures were printed, without a diagnosable stack), prints the Java
+     * threads' stacks to stderr and halts, so that a scripted run always ends.
+     */
+    static void exitWithWatchdog(MainWindow w) throws Exception {
+        Thread dog = new Thread(() -> {
+            try {
+                Thread.sleep(EXIT_WATCHDOG_S * 1000L);
+            } catch (InterruptedException e) {
+                return;
+            }
+            System.err.println("exit did not finish in " + EXIT_WATCHDOG_S + " s; threads:");
+            for (Map.Entry<Thread, StackTraceElement[]> e : Thread.getAllStackTraces().entrySet()) {
+                System.err.println("  " + e.getKey().getName() + " (" + e.getKey().getState() + ")");
+                for (StackTraceElement f : e.getValue()) System.err.println("      at " + f);
+            }
+            System.err.flush();
+            Runtime.getRuntime().halt(3);
+        }, "exit-watchdog");
+        dog.setDaemon(true);
+        dog.start();
         EventQueue.invokeAndWait(w::dispose);
         System.exit(0);
     }
+
+    static final int EXIT_WATCHDOG_S = 20;
 
     /** The 3D view as on screen, into target/screenshots/ (to look at the quality while dragging and at rest). */
     static void shot(Robot robot, MainWindow w, String name) throws Exception {
