@@ -15,7 +15,8 @@ import org.facefit.render.SceneRenderer;
  * Per-pass times of the editor's interactive frame, offscreen (OSMesa llvmpipe, no multisampling,
  * 700×653 like the main window's view), without a window: for A/B measurements of the renderer (not a
  * test; figures go to docs/benchmarks/render.md). Arguments: Loop levels (0 → 3,260 vertices, 2 → 51k),
- * {@code zoom} (the mouth, as {@link EditDragFrameRate}) or {@code whole}, frames (default 40).
+ * {@code zoom} (the mouth, as {@link EditDragFrameRate}) or {@code whole}, frames (default 40),
+ * {@code textured} or {@code shaded}, and {@code lod} to draw the interactive level of detail.
  * Writes the last frame to target/screenshots/surface-timing-LEVELS-VIEW.png.
  *
  * <pre>java -cp target/test-classes:target/classes:$(cat /tmp/cp.txt) org.facefit.tools.SurfaceTiming 2 zoom</pre>
@@ -37,6 +38,8 @@ public final class SurfaceTiming {
             s.setMesh(head);
             s.setTexture(photo);
             s.setMode(args.length > 3 && args[3].equals("shaded") ? SceneRenderer.Mode.SHADED : SceneRenderer.Mode.TEXTURED);
+            boolean lod = args.length > 4 && args[4].equals("lod");
+            s.setInteractiveLod(lod);
             for (int i = 0; i < 5; i++) r.draw(cam, WIDTH, HEIGHT);
             PassTimes pt = new PassTimes();
             s.setPassTimes(pt);
@@ -52,7 +55,7 @@ public final class SurfaceTiming {
                     head.vertexCount(), head.triangleCount(), s.drawnTriangles(), whole ? "whole head" : "zoomed on the mouth", WIDTH, HEIGHT, plain, pt.snapshot());
             java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
             java.nio.file.Files.createDirectories(dir);
-            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + ("false".equals(System.getProperty("facefit.clusterCulling")) ? "-unculled" : "") + ".png"));
+            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + (lod ? "-lod" : "") + ("false".equals(System.getProperty("facefit.clusterCulling")) ? "-unculled" : "") + ".png"));
         }
     }
 
