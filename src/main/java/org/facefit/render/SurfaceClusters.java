@@ -346,13 +346,27 @@ final class SurfaceClusters {
         int ranges = 0;
         visibleTriangles = 0;
         int open = -1;
+        if (order == null || order.length < clusterCount()) order = new long[clusterCount()];
+        int visible = 0;
         for (int c = 0; c < clusterCount(); c++) {
             float x = spheres[4 * c], y = spheres[4 * c + 1], z = spheres[4 * c + 2], r = spheres[4 * c + 3];
             boolean draw = frustum.testSphere(x, y, z, r);
             if (draw && eyeOutside && backFacing(c, eyeX, eyeY, eyeZ)) {
                 draw = overlapsLoop(viewProj, x, y, z, r, loopBoxes, q);
             }
-            if (draw) {
+            if (!draw) continue;
+            if (FRONT_TO_BACK) {
+                // Nearest first (distance of the sphere's near side; non-negative floats sort as their bits).
+                float d = (float) Math.max(0, Math.sqrt(sq(x - eyeX) + sq(y - eyeY) + sq(z - eyeZ)) - r);
+                order[visible++] = (long) Float.floatToIntBits(d) << 32 | c;
+            } else {
+                order[visible++] = c;
+            }
+        }
+        if (FRONT_TO_BACK) Arrays.sort(order, 0, visible);
+        for (int k = 0; k < visible; k++) {
+            int c = (int) order[k];
+            {
                 if (open >= 0 && rangeFirst[open] + rangeCount[open] == first[c]) {
                     rangeCount[open] += first[c + 1] - first[c];
                 } else {
@@ -365,6 +379,17 @@ final class SurfaceClusters {
         }
         return ranges;
     }
+
+    private long[] order;
+
+    private static double sq(double v) { return v * v; }
+
+    /**
+     * Visible clusters are drawn nearest first: with the plain shader llvmpipe tests depth before shading,
+     * so surface hidden behind nearer clusters (the back of the head behind the face) is not shaded.
+     * Property {@code facefit.frontToBack=false} keeps the buffer order (measurements).
+     */
+    static final boolean FRONT_TO_BACK = !"false".equals(System.getProperty("facefit.frontToBack"));
 
     /** Whether the eye is behind the plane of every triangle of cluster c (sphere + cone bound). */
     boolean backFacing(int c, float ex, float ey, float ez) {
