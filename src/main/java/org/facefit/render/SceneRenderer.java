@@ -105,6 +105,8 @@ public final class SceneRenderer {
 
     private boolean initialised;
     private ShaderProgram surfaceProgram;
+    /** The surface without wireframe and per-triangle colours (the indexed path): no discard, so early depth tests. */
+    private ShaderProgram plainSurfaceProgram;
     private ShaderProgram backgroundProgram;
     private ShaderProgram pointProgram;
     private ShaderProgram lineProgram;
@@ -135,6 +137,17 @@ public final class SceneRenderer {
     private CornerFrames liveFrames;
     private int indexedVao, ixPositionVbo, ixNormalVbo, ixUvVbo, ixElementVbo;
     private IndexedLayout layout, uploadedLayout;
+    /** Clusters of the uploaded layout for culling ({@link SurfaceClusters}); its index order is the one uploaded. */
+    private SurfaceClusters clusters;
+    private boolean clusterCulling = !"false".equals(System.getProperty("facefit.clusterCulling"));
+    private int[] rangeFirst = new int[0], rangeCount = new int[0];
+    private int drawnTriangles;
+    /** The interactive level of detail ({@link InteractiveLod}): its own element buffer over the indexed vertex buffers. */
+    private int lodVao, lodElementVbo;
+    private SurfaceClusters lodClusters;
+    private IndexedLayout lodLayout;
+    private boolean interactiveLod;
+    private final org.joml.Vector3d eye = new org.joml.Vector3d();
     private long ixPositionsVersion = -1, ixTexCoordsVersion = -1;
     private int ixPositionFloats, ixNormalFloats, ixUvFloats, indexCount;
     private float[] ixPositionScratch, ixNormalScratch, ixUvScratch;
@@ -149,11 +162,14 @@ public final class SceneRenderer {
     private final Matrix4f view = new Matrix4f();
     private final Matrix4f proj = new Matrix4f();
     private final Matrix4f viewProj = new Matrix4f();
+    /** Per-pass timing while measuring ({@link #setPassTimes}), else null. */
+    private PassTimes passTimes;
 
     /** Compiles the shaders and creates the buffers. Needs a current OpenGL 3.3 core context. */
     public void init() {
         if (initialised) return;
         surfaceProgram = new ShaderProgram("surface", Shaders.SURFACE_VS, null, Shaders.SURFACE_FS);
+        plainSurfaceProgram = new ShaderProgram("plain surface", Shaders.plain(Shaders.SURFACE_VS), null, Shaders.plain(Shaders.SURFACE_FS));
         backgroundProgram = new ShaderProgram("background", Shaders.BACKGROUND_VS, null, Shaders.BACKGROUND_FS);
         pointProgram = new ShaderProgram("points", Shaders.OVERLAY_VS, null, Shaders.POINT_FS);
         lineProgram = new ShaderProgram("lines", Shaders.OVERLAY_VS, Shaders.LINE_GS, Shaders.LINE_FS);
@@ -174,6 +190,13 @@ public final class SceneRenderer {
         ixUvVbo = attribute(2, 2);
         ixElementVbo = glGenBuffers();
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ixElementVbo);
+        lodVao = glGenVertexArrays();
+        glBindVertexArray(lodVao);
+        share(ixPositionVbo, 0, 3);
+        share(ixNormalVbo, 1, 3);
+        share(ixUvVbo, 2, 2);
+        lodElementVbo = glGenBuffers();
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodElementVbo);
 
         emptyVao = glGenVertexArrays();
 
@@ -205,6 +228,13 @@ public final class SceneRenderer {
         glVertexAttribPointer(location, size, GL_FLOAT, false, 0, 0L);
         glEnableVertexAttribArray(location);
         return vbo;
+    }
+
+    /** Points attribute {@code location} of the bound VAO at an existing buffer. */
+    private static void share(int vbo, int location, int size) {
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glVertexAttribPointer(location, size, GL_FLOAT, false, 0, 0L);
+        glEnableVertexAttribArray(location);
     }
 
     private static int interleavedPositionColor() {
@@ -374,6 +404,7 @@ public final class SceneRenderer {
         syncScalars();
         syncPoints();
         syncPolylines();
+        mark("upload");
         matrices(camera, width, height);
 
         glViewport(0, 0, width, height);
@@ -382,9 +413,12 @@ public final class SceneRenderer {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE);
+        mark("clear");
 
         drawBackground();
+        mark("background");
         if (mesh != null && (drewIndexed ? indexCount : cornerCount) > 0) drawSurface();
+        mark("surface");
         glBindVertexArray(0);
         glUseProgram(0);
         checkError("render surface");
@@ -400,20 +434,39 @@ public final class SceneRenderer {
         matrices(camera, width, height);
         glViewport(0, 0, width, height);
         glDisable(GL_BLEND);
+        mark("upload overlays");
         if (!lineRanges.isEmpty()) drawLines(width, height);
+        mark("curves");
         if (pointCount > 0) drawPoints();
+        mark("points");
         if (labelGlyphCount > 0) drawLabels(width, height);
+        mark("labels");
         glBindVertexArray(0);
         glUseProgram(0);
         checkError("render overlays");
     }
 
+    /** Times the passes of each frame into {@code t} (measurements; each pass then ends with a glFinish), or null to stop. */
+    public void setPassTimes(PassTimes t) {
+        passTimes = t;
+    }
+
+    private void mark(String pass) {
+        if (passTimes != null) passTimes.mark(pass);
+    }
+
     private void matrices(Camera camera, int width, int height) {
+        camera.eye(eye);
         camera.viewMatrix(view);
         camera.projectionMatrix(width, height, proj);
         proj.mul(view, viewProj);
     }
 
+    /**
+     * The gradient, first, without depth. (Drawing it after the surface at the far plane, so that only
+     * uncovered pixels are shaded, measured no faster on llvmpipe: the full-screen triangle's cost is
+     * its rasterisation, not its shading.)
+     */
     private void drawBackground() {
         glDisable(GL_DEPTH_TEST);
         glDepthMask(false);
@@ -428,7 +481,7 @@ public final class SceneRenderer {
     private void drawSurface() {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
-        ShaderProgram p = surfaceProgram;
+        ShaderProgram p = drewIndexed ? plainSurfaceProgram : surfaceProgram;
         p.use();
         p.set("uView", view);
         p.set("uProj", proj);
@@ -452,11 +505,99 @@ public final class SceneRenderer {
         glActiveTexture(GL_TEXTURE0);
         if (drewIndexed) {
             glBindVertexArray(indexedVao);
-            glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, 0L);
+            drawIndexed();
         } else {
             glBindVertexArray(meshVao);
             glDrawArrays(GL_TRIANGLES, 0, cornerCount);
         }
+    }
+
+    /** The indexed surface: the clusters that can show ({@link SurfaceClusters#cull}), or all of it. */
+    private void drawIndexed() {
+        SurfaceClusters clusters = this.clusters;
+        if (interactiveLod && clusters != null && indexCount / 3 > LOD_MIN_TRIANGLES) {
+            clusters = lod();
+            glBindVertexArray(lodVao);
+        }
+        if (!clusterCulling || clusters == null) {
+            glDrawElements(GL_TRIANGLES, clusters == null ? indexCount : clusters.indices.length, GL_UNSIGNED_INT, 0L);
+            drawnTriangles = clusters == null ? indexCount / 3 : clusters.indices.length / 3;
+            return;
+        }
+        int n = clusters.clusterCount();
+        if (rangeFirst.length < n) {
+            rangeFirst = new int[n];
+            rangeCount = new int[n];
+        }
+        int ranges = clusters.cull(viewProj, (float) eye.x, (float) eye.y, (float) eye.z, rangeFirst, rangeCount);
+        drawnTriangles = clusters.visibleTriangles();
+        if (ranges == 0) return;
+        if (ranges == 1) {
+            glDrawElements(GL_TRIANGLES, 3 * rangeCount[0], GL_UNSIGNED_INT, 12L * rangeFirst[0]);
+            return;
+        }
+        try (org.lwjgl.system.MemoryStack stack = org.lwjgl.system.MemoryStack.stackPush()) {
+            java.nio.IntBuffer counts = stack.mallocInt(ranges);
+            org.lwjgl.PointerBuffer offsets = stack.mallocPointer(ranges);
+            for (int k = 0; k < ranges; k++) {
+                counts.put(k, 3 * rangeCount[k]);
+                offsets.put(k, 12L * rangeFirst[k]);
+            }
+            glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets);
+        }
+    }
+
+    /**
+     * The coarse surface of the uploaded layout, built on first use from the positions drawn then (see
+     * {@link InteractiveLod}) and uploaded into its own element buffer.
+     */
+    private SurfaceClusters lod() {
+        if (lodClusters != null && lodLayout == uploadedLayout) return lodClusters;
+        float[] p = clusters.positions();
+        int[] coarse = InteractiveLod.decimate(uploadedLayout.indices, p, LOD_TRIANGLES);
+        lodClusters = new SurfaceClusters(coarse, p, uploadedLayout.vertexOf);
+        lodClusters.refresh(p);
+        lodLayout = uploadedLayout;
+        java.nio.IntBuffer ib = MemoryUtil.memAllocInt(Math.max(1, coarse.length));
+        try {
+            ib.put(lodClusters.indices).flip();
+            glBindVertexArray(lodVao);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lodElementVbo);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, ib, GL_STATIC_DRAW);
+        } finally {
+            MemoryUtil.memFree(ib);
+        }
+        return lodClusters;
+    }
+
+    /** Meshes above this many triangles get an interactive level of detail ({@link #setInteractiveLod}). */
+    public static final int LOD_MIN_TRIANGLES = 60_000;
+    /** About this many triangles in the interactive level of detail. */
+    public static final int LOD_TRIANGLES = 30_000;
+
+    /**
+     * While on, meshes above {@link #LOD_MIN_TRIANGLES} triangles draw a coarser surface of about
+     * {@link #LOD_TRIANGLES} triangles over the same vertices ({@link InteractiveLod}: the vertex buffers
+     * and their uploads are shared, so it follows a drag). For interactive frames only — the caller
+     * switches it off for every frame at rest. Plain (indexed) surface only; wireframe and heat-map draw
+     * the full mesh.
+     */
+    public void setInteractiveLod(boolean on) {
+        interactiveLod = on;
+    }
+
+    /**
+     * Whether the indexed surface is drawn cluster by cluster, skipping those outside the view or facing
+     * away where no opening shows them ({@link SurfaceClusters}); the picture is the same either way.
+     * On by default (property {@code facefit.clusterCulling=false} switches the default off, for measurements).
+     */
+    public void setClusterCulling(boolean on) {
+        clusterCulling = on;
+    }
+
+    /** Triangles submitted by the last frame's surface draw (measurements). */
+    public int drawnTriangles() {
+        return drawnTriangles;
     }
 
     private void drawLines(int width, int height) {
@@ -551,7 +692,9 @@ public final class SceneRenderer {
             CornerFrames.Frame f = liveFrames.take();
             if (f != null) {
                 if (f.indexed == ix && ix) {
-                    uploadLayout(f.layout);
+                    uploadLayout(f.layout, f.positions);
+                    clusters.refresh(f.positions);
+                    if (lodClusters != null) lodClusters.refresh(f.positions);
                     ixPositionFloats = uploadInPlace(ixPositionVbo, f.positions, ixPositionFloats);
                     ixNormalFloats = uploadInPlace(ixNormalVbo, f.normals, ixNormalFloats);
                     ixUvFloats = uploadInPlace(ixUvVbo, f.texCoords, ixUvFloats);
@@ -574,22 +717,31 @@ public final class SceneRenderer {
         }
         if (vertexNormalScratch == null || vertexNormalScratch.length != mesh.positions().length) vertexNormalScratch = new double[mesh.positions().length];
         if (ix) {
-            IndexedLayout l = IndexedLayout.of(mesh, layout);
-            boolean relayout = l != uploadedLayout;
-            layout = l;
-            if (relayout || mesh.positionsVersion() != ixPositionsVersion) {
-                uploadLayout(l);
-                ixPositionScratch = l.positions(mesh, ixPositionScratch);
-                ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
-                ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
-                ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
-                ixPositionsVersion = mesh.positionsVersion();
-                uploads++;
-            }
-            if (relayout || mesh.texCoordsVersion() != ixTexCoordsVersion) {
-                ixUvScratch = l.texCoords(mesh, ixUvScratch);
-                ixUvFloats = uploadInPlace(ixUvVbo, ixUvScratch, ixUvFloats);
-                ixTexCoordsVersion = mesh.texCoordsVersion();
+            try {
+                IndexedLayout l = IndexedLayout.of(mesh, layout);
+                boolean relayout = l != uploadedLayout;
+                layout = l;
+                if (relayout || mesh.positionsVersion() != ixPositionsVersion) {
+                    ixPositionScratch = l.positions(mesh, ixPositionScratch);
+                    uploadLayout(l, ixPositionScratch);
+                    clusters.refresh(ixPositionScratch);
+                    if (lodClusters != null) lodClusters.refresh(ixPositionScratch);
+                    ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
+                    ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
+                    ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
+                    ixPositionsVersion = mesh.positionsVersion();
+                    uploads++;
+                }
+                if (relayout || mesh.texCoordsVersion() != ixTexCoordsVersion) {
+                    ixUvScratch = l.texCoords(mesh, ixUvScratch);
+                    ixUvFloats = uploadInPlace(ixUvVbo, ixUvScratch, ixUvFloats);
+                    ixTexCoordsVersion = mesh.texCoordsVersion();
+                }
+            } catch (ArrayIndexOutOfBoundsException e) {
+                // The mesh changed while this frame read it (a mapping session being built on the shown
+                // mesh in the background writes its UVs and positions): lay out and upload again next frame.
+                layout = null;
+                ixPositionsVersion = ixTexCoordsVersion = -1;
             }
             return;
         }
@@ -609,12 +761,18 @@ public final class SceneRenderer {
         }
     }
 
-    /** Sends the index buffer of a layout that is not the one uploaded. */
-    private void uploadLayout(IndexedLayout l) {
+    /**
+     * Sends the index buffer of a layout that is not the one uploaded, in the order of its clusters
+     * ({@link SurfaceClusters}, binned by the GL vertex {@code positions} of the layout).
+     */
+    private void uploadLayout(IndexedLayout l, float[] positions) {
         if (l == uploadedLayout) return;
+        clusters = new SurfaceClusters(l.indices, positions, l.vertexOf);
+        lodClusters = null;
+        lodLayout = null;
         java.nio.IntBuffer ib = MemoryUtil.memAllocInt(Math.max(1, l.indices.length));
         try {
-            ib.put(l.indices).flip();
+            ib.put(clusters.indices).flip();
             glBindVertexArray(indexedVao);
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ixElementVbo);
             glBufferData(GL_ELEMENT_ARRAY_BUFFER, ib, GL_STATIC_DRAW);
@@ -801,12 +959,16 @@ public final class SceneRenderer {
     public void dispose() {
         if (!initialised) return;
         surfaceProgram.delete();
+        plainSurfaceProgram.delete();
         backgroundProgram.delete();
         pointProgram.delete();
         lineProgram.delete();
         labelProgram.delete();
         glDeleteBuffers(new int[] {positionVbo, normalVbo, uvVbo, scalarVbo, pointVbo, lineVbo, labelVbo, ixPositionVbo, ixNormalVbo, ixUvVbo, ixElementVbo});
-        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao, indexedVao});
+        glDeleteVertexArrays(new int[] {meshVao, emptyVao, pointVao, lineVao, labelVao, indexedVao, lodVao});
+        glDeleteBuffers(lodElementVbo);
+        lodClusters = null;
+        lodLayout = null;
         glDeleteTextures(new int[] {texture, colorMapTexture});
         initialised = false;
         if (staging != null) MemoryUtil.memFree(staging);
@@ -814,6 +976,7 @@ public final class SceneRenderer {
         positionFloats = normalFloats = uvFloats = 0;
         ixPositionFloats = ixNormalFloats = ixUvFloats = 0;
         uploadedLayout = null;
+        clusters = null;
         indexCount = 0;
         ixPositionsVersion = ixTexCoordsVersion = -1;
         uploadedPositionsVersion = -1;

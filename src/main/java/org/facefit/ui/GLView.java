@@ -48,7 +48,9 @@ public final class GLView extends AWTGLCanvas {
     private boolean multisampleFallbackTried;
     private boolean failed;
     private java.util.function.Predicate<java.awt.event.MouseEvent> cameraFilter = e -> true;
-    private volatile long lastFrameNanos;
+    private volatile long lastFrameNanos, lastPaintNanos;
+    /** Per-pass frame timing while measuring, else null (see {@link #setPassTimes}). */
+    private org.facefit.render.PassTimes passTimes;
 
     /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
     static final int SAMPLES = 4;
@@ -59,6 +61,12 @@ public final class GLView extends AWTGLCanvas {
      */
     static final int INTERACTIVE_REDUCE_TRIANGLES = 20_000;
     static final double INTERACTIVE_SCALE = 0.5;
+    /**
+     * Interactive frames of meshes above {@link SceneRenderer#LOD_MIN_TRIANGLES} draw a coarser surface
+     * over the same vertices ({@code render.InteractiveLod}); frames at rest always the full mesh.
+     * Property {@code facefit.interactiveLod=false} switches it off.
+     */
+    private boolean interactiveLod = !"false".equals(System.getProperty("facefit.interactiveLod"));
     /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
     private final int restSamples;
     private org.facefit.render.RenderTarget restTarget, interactiveTarget;
@@ -124,8 +132,11 @@ public final class GLView extends AWTGLCanvas {
     @Override
     public void paintGL() {
         long t0 = System.nanoTime();
+        if (passTimes != null) passTimes.begin();
         drawFrame(interactive);
+        if (passTimes != null) passTimes.mark("(blit, state)");
         swapBuffers();
+        if (passTimes != null) passTimes.mark("swap");
         lastFrameNanos = System.nanoTime() - t0;
         paints.incrementAndGet();
         if (mesh != null && firstPaint.getCount() > 0) {
@@ -138,7 +149,9 @@ public final class GLView extends AWTGLCanvas {
     public void paint(Graphics g) {
         if (failed) return;
         try {
+            long t0 = System.nanoTime();
             render();
+            lastPaintNanos = System.nanoTime() - t0;
         } catch (RuntimeException e) {
             if (!multisampleFallbackTried && data.samples > 0 && context == 0) {
                 // No multisampled visual: try once more without.
@@ -148,6 +161,7 @@ public final class GLView extends AWTGLCanvas {
                 repaint();
             } else {
                 failed = true;
+                if (Boolean.getBoolean("facefit.debugPaint")) e.printStackTrace();
                 String msg = (context == 0 ? "OpenGL 3.3 is not available: " : "Drawing failed: ") + rootMessage(e);
                 errorListener.accept(msg);
             }
@@ -161,6 +175,7 @@ public final class GLView extends AWTGLCanvas {
      */
     private void drawFrame(boolean fast) {
         int w = framebufferWidth(), h = framebufferHeight();
+        renderer.setInteractiveLod(fast && interactiveLod);
         if (fast) {
             double s = interactiveScale();
             int sw = Math.max(1, (int) Math.round(w * s)), sh = Math.max(1, (int) Math.round(h * s));
@@ -174,6 +189,7 @@ public final class GLView extends AWTGLCanvas {
             interactiveTarget.bind();
             if (!renderer.renderSurface(camera, sw, sh)) return;
             interactiveTarget.blitTo(0, w, h);
+            if (passTimes != null) passTimes.mark("magnify blit");
             // The canvas's depth format need not match the target's (no depth blit): depth-tested overlays
             // show through the surface until the interaction ends; the editor's are drawn on top anyway.
             glClearDepth(1.0);
@@ -184,6 +200,7 @@ public final class GLView extends AWTGLCanvas {
             restTarget.bind();
             renderer.render(camera, w, h);
             restTarget.blitTo(0, w, h);
+            if (passTimes != null) passTimes.mark("MSAA resolve");
         } else {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             renderer.render(camera, w, h);
@@ -215,6 +232,9 @@ public final class GLView extends AWTGLCanvas {
     }
 
     public boolean isInteractive() { return interactive; }
+
+    /** Whether interactive frames of dense meshes draw the coarse surface (measurements switch it). */
+    public void setInteractiveLod(boolean on) { interactiveLod = on; }
 
     /** Overrides the interactive resolution fraction (0.1..1; NaN: by mesh size), for measurements. */
     public void setInteractiveScale(double s) { interactiveScale = Double.isNaN(s) ? s : Math.max(0.1, Math.min(1, s)); }
@@ -376,6 +396,18 @@ public final class GLView extends AWTGLCanvas {
             renderNow();
         });
     }
+
+    /**
+     * Times every pass of the following frames into {@code t} (each pass then ends with a glFinish, so
+     * frames get a little slower; for measurements), or null to stop. Event thread.
+     */
+    public void setPassTimes(org.facefit.render.PassTimes t) {
+        passTimes = t;
+        renderer.setPassTimes(t);
+    }
+
+    /** Duration of the last whole paint (canvas lock, make current, paintGL, unlock), nanoseconds. */
+    public long lastPaintNanos() { return lastPaintNanos; }
 
     /** Duration of the last paintGL (render + swap), nanoseconds. */
     public long lastFrameNanos() { return lastFrameNanos; }
