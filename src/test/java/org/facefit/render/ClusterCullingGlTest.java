@@ -1,5 +1,6 @@
 package org.facefit.render;
 
+import org.facefit.mesh.Bounds;
 import static org.junit.jupiter.api.Assertions.*;
 
 import java.nio.file.Files;
@@ -78,8 +79,8 @@ class ClusterCullingGlTest {
         double w = b.maxX() - b.minX(), h = b.maxY() - b.minY(), d = b.maxZ() - b.minZ();
         switch (target) {
             // The mouth lies low on the front of the face; the character's left eye opening at +x, mid-height.
-            case "mouth" -> c.target(b.centerX(), b.minY() + 0.30 * h, b.maxZ() - 0.10 * d);
-            case "eye" -> c.target(b.centerX() + 0.18 * w, b.minY() + 0.50 * h, b.maxZ() - 0.17 * d);
+            case "mouth" -> c.target(b.centreX(), b.minY() + 0.30 * h, b.maxZ() - 0.10 * d);
+            case "eye" -> c.target(b.centreX() + 0.18 * w, b.minY() + 0.50 * h, b.maxZ() - 0.17 * d);
             default -> { }
         }
         return c.distance(c.distance() * distanceFactor);

@@ -1,5 +1,6 @@
 package org.facefit.render;
 
+import org.facefit.mesh.Bounds;
 import static org.junit.jupiter.api.Assertions.*;
 
 import java.util.Arrays;

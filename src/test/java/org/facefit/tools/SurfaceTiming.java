@@ -5,7 +5,7 @@ import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
-import org.facefit.render.Bounds;
+import org.facefit.mesh.Bounds;
 import org.facefit.render.Camera;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.PassTimes;
