@@ -30,6 +30,11 @@ final class UntangleStage {
     static final double REUSE_UV = 1e-7;
     /** Largest difference (mesh units) of a vertex position for which a previous result is reused. */
     static final double REUSE_POSITION = 1e-9;
+    /**
+     * Rings (at the embedded head's resolution; more on subdivided heads) around the vertices a shape
+     * change moved within which a warm start does not carry the previous offsets.
+     */
+    static final int SHAPE_CHANGE_RINGS = 2;
     /** Past runs kept for reuse. */
     static final int HISTORY = 4;
 
@@ -71,10 +76,10 @@ final class UntangleStage {
     }
 
     /**
-     * Untangles the linear UVs on the current mesh positions. Warm (after a run on the same mesh
-     * positions — texture-point moves, and the first run after the pins changed: a correspondence
-     * added, deleted or undone; after a template drag the head's shape changed and the
-     * old offset can leave slivers, so that run is cold):
+     * Untangles the linear UVs on the current mesh positions. Warm (after any run — texture-point
+     * moves, the first run after the pins changed: a correspondence added, deleted or undone; after a
+     * template drag the head's shape changed and old offsets there can leave slivers, so near the
+     * moved vertices the start is the linear map):
      * from the previous result shifted by the change of the linear map, {@code linear + (U_prev −
      * L_prev)}, left as it is when already fold-free and else untangled locally; cold (first run, or
      * when the warm start does not end fold-free): from the linear map. Kept only if it has fewer
@@ -97,13 +102,17 @@ final class UntangleStage {
         double[] out = null;
         Past prev = history.peekFirst(); // of any pins: the newest result is the best start
         if (warm && prev != null && prev.untangled != null && prev.linear.length == linear.length
-                && maxDifference(prev.positions, pos) <= REUSE_POSITION) {
+                && prev.positions.length == pos.length) {
             // warm start: the previous fold-free map carried by the change of the linear map; pinned
             // vertices take the linear map's values (untangled = linear there; after a pin change the
-            // newly pinned ones are not yet). Usually fold-free already, or nearly: a local solve.
+            // newly pinned ones are not yet). After a change of the head's shape (a template drag)
+            // only vertices whose surroundings kept their shape are carried: the old offsets where
+            // the shape changed leave slivers, so there the start is the linear map (untangled cold,
+            // locally). Usually fold-free already, or nearly: a local solve.
+            boolean[] carry = unchangedSurroundings(prev.positions, pos);
             double[] guess = linear.clone();
             for (int v = 0; v < pinned.length; v++) {
-                if (pinned[v]) continue;
+                if (pinned[v] || !carry[v]) continue;
                 guess[2 * v] += prev.untangled[2 * v] - prev.linear[2 * v];
                 guess[2 * v + 1] += prev.untangled[2 * v + 1] - prev.linear[2 * v + 1];
             }
@@ -117,6 +126,47 @@ final class UntangleStage {
         untangled = last.badAfter() < last.badBefore() || last.badBefore() == 0 ? out : null;
         history.addFirst(new Past(pinned, pos.clone(), linear.clone(), untangled == null ? null : untangled.clone(), last));
         while (history.size() > HISTORY) history.removeLast();
+    }
+
+    /**
+     * Vertices farther than {@link #SHAPE_CHANGE_RINGS} rings from every vertex that moved by more
+     * than {@link #REUSE_POSITION} between {@code before} and {@code after} (all of them when none moved).
+     */
+    private boolean[] unchangedSurroundings(double[] before, double[] after) {
+        int n = before.length / 3;
+        boolean[] carry = new boolean[n];
+        java.util.Arrays.fill(carry, true);
+        int[] front = new int[n];
+        int size = 0;
+        for (int v = 0; v < n; v++) {
+            for (int k = 0; k < 3; k++) {
+                if (Math.abs(before[3 * v + k] - after[3 * v + k]) > REUSE_POSITION) {
+                    carry[v] = false;
+                    front[size++] = v;
+                    break;
+                }
+            }
+        }
+        int rings = SHAPE_CHANGE_RINGS * Math.max(1, resolutionFactor());
+        for (int r = 0; r < rings && size > 0; r++) {
+            int[] next = new int[n];
+            int m = 0;
+            for (int i = 0; i < size; i++) {
+                int v = front[i];
+                for (int k = 0; k < topo.degree(v); k++) {
+                    int w = topo.neighbor(v, k);
+                    if (carry[w]) { carry[w] = false; next[m++] = w; }
+                }
+            }
+            front = next;
+            size = m;
+        }
+        return carry;
+    }
+
+    /** Rings per mesh resolution step, as {@link Untangler#resolutionFactor}: the embedded head's edge length is 1. */
+    private int resolutionFactor() {
+        return (int) Math.max(1, Math.round(Math.sqrt(mesh.triangleCount() / (double) Untangler.REFERENCE_TRIANGLES)));
     }
 
     private static double maxDifference(double[] a, double[] b) {
