@@ -34,7 +34,7 @@ final class UntangleStage {
      * Rings (at the embedded head's resolution; more on subdivided heads) around the vertices a shape
      * change moved within which a warm start does not carry the previous offsets.
      */
-    static final int SHAPE_CHANGE_RINGS = 2;
+    static final int SHAPE_CHANGE_RINGS = 8;
     /** Past runs kept for reuse. */
     static final int HISTORY = 4;
 
