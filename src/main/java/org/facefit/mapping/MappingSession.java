@@ -1013,7 +1013,7 @@ public final class MappingSession {
         time(Stage.FLAT_SOLVE, t1, ts);
         int[] rows = changedRows(window);
         // only the recomputed rows' UVs change (written by the same pass); the face border and the rest of the head stay put
-        mapper.updateRows(rows, flatUV, interpolation, uv);
+        mapper.updateRows(rows, flatUV, interpolation, uv, window);
         mapExact = false;
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
@@ -1214,6 +1214,9 @@ public final class MappingSession {
 
     /** Unknowns of the last drag's re-flatten window (0 before the first windowed step). */
     public int lastDragWindowUnknowns() { return lastWindowUnknowns; }
+
+    /** How the last windowed drag step solved its window (iterations, refactor), or null without a window. */
+    public LocalReflattener.StepStats lastDragSolve() { return local == null ? null : local.lastStep(); }
 
     /** Rows of M recomputed by the last drag step. */
     public int lastDragRowCount() { return lastDragRows; }

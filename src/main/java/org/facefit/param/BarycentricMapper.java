@@ -36,23 +36,13 @@ public final class BarycentricMapper {
     private final int[] rowOf;
     private final int totalPolygon;
     private ContourInterpolation interpolation;
-    // the row kernel's layout (structure of arrays, branch-free loops): loop l occupies the extended
-    // positions [extStart[l] − 1, extStart[l] + n_l]: a copy of its last vertex, its n_l vertices,
-    // a copy of its first; so every edge j→j+1 and every "previous" j−1 of a real position is a
-    // plain neighbour. Positions between loops pair unrelated vertices and are never read.
-    private final int extCount;
-    private final int[] extStart;
-    private final double[] ex, ey;         // flat polygon positions, extended
-    private final double[] ea, eb;         // interpolation weights 1 − w_B and w_B of each position
-    // runs of real positions with the same control pair (A, B): a row is one reduction per run
-    private int runCount;
-    private int[] runStart, runEnd, runA, runB;
-
-    /** Per-thread work arrays of the row kernel (#extended positions each). */
-    private static final class Scratch {
-        final double[] r, t, w;
-        Scratch(int n) { r = new double[n]; t = new double[n]; w = new double[n]; }
-    }
+    private final int[] slotVertex;    // mesh vertex of each slot
+    // the row kernel over every slot (MeanValueKernel: loops laid out with wrap-around copies,
+    // branch-free loops, one pair of sums per run of slots with the same control pair)
+    private final MeanValueKernel full;
+    // the drag step's split into a moving and a fixed part (null outside a windowed drag)
+    private DragRows drag;
+    private long lastExactRows, lastSplitRows;
 
     private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, int[][] polyRow,
                               int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation, double[] flatUV) {
@@ -70,12 +60,9 @@ public final class BarycentricMapper {
             System.arraycopy(polyRow[l], 0, slotRow, loopStart[l], polyRow[l].length);
         }
         slotA = new int[totalPolygon]; slotB = new int[totalPolygon]; slotWB = new double[totalPolygon];
-        int loops = polyVertex.length;
-        extStart = new int[loops];
-        for (int l = 0; l < loops; l++) extStart[l] = loopStart[l] + 2 * l + 1;
-        extCount = totalPolygon + 2 * loops;
-        ex = new double[extCount]; ey = new double[extCount];
-        ea = new double[extCount]; eb = new double[extCount];
+        slotVertex = new int[totalPolygon];
+        for (int l = 0; l < polyVertex.length; l++) System.arraycopy(polyVertex[l], 0, slotVertex, loopStart[l], polyVertex[l].length);
+        full = new MeanValueKernel(loopStart, null);
         this.rowOf = new int[meshVertices];
         Arrays.fill(rowOf, -1);
         for (int r = 0; r < vertices.length; r++) rowOf[vertices[r]] = r;
@@ -91,36 +78,11 @@ public final class BarycentricMapper {
             slotB[p] = ip.ctrlB(pr);
             slotWB[p] = ip.weightB(pr);
         }
-        // extended interpolation weights and the runs of equal control pairs
-        int[] rs = new int[totalPolygon], re = new int[totalPolygon], ra = new int[totalPolygon], rb = new int[totalPolygon];
-        int nr = 0;
-        for (int l = 0; l < polyVertex.length; l++) {
-            int b = loopStart[l], e = loopStart[l + 1], off = extStart[l] - b;
-            for (int p = b; p < e; p++) {
-                ea[p + off] = 1 - slotWB[p];
-                eb[p + off] = slotWB[p];
-                if (nr == 0 || p == b || slotA[p] != ra[nr - 1] || slotB[p] != rb[nr - 1]) {
-                    rs[nr] = p + off; ra[nr] = slotA[p]; rb[nr] = slotB[p]; nr++;
-                }
-                re[nr - 1] = p + off + 1;
-            }
-        }
-        runCount = nr;
-        runStart = Arrays.copyOf(rs, nr); runEnd = Arrays.copyOf(re, nr);
-        runA = Arrays.copyOf(ra, nr); runB = Arrays.copyOf(rb, nr);
+        full.setInterpolation(slotA, slotB, slotWB);
     }
 
     private void readPolygons(double[] flatUV) {
-        for (int l = 0; l < polyVertex.length; l++) {
-            int[] loop = polyVertex[l];
-            int b = loopStart[l], n = loop.length, x0 = extStart[l];
-            for (int k = 0; k < n; k++) {
-                ex[x0 + k] = flatUV[2 * loop[k]];
-                ey[x0 + k] = flatUV[2 * loop[k] + 1];
-            }
-            ex[x0 - 1] = ex[x0 + n - 1]; ey[x0 - 1] = ey[x0 + n - 1];
-            ex[x0 + n] = ex[x0]; ey[x0 + n] = ey[x0];
-        }
+        full.readPositions(slotVertex, flatUV);
     }
 
     /**
@@ -176,7 +138,7 @@ public final class BarycentricMapper {
         BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, polyRow, polygonRowOf, total, interpolation, flatUV);
         int[] all = new int[verts.length];
         for (int r = 0; r < all.length; r++) all[r] = r;
-        bm.computeRows(all, all.length, flatUV, null);
+        bm.computeRows(all, all.length, flatUV, null, null);
         return bm;
     }
 
@@ -190,7 +152,7 @@ public final class BarycentricMapper {
      * pair of sums per run of positions between the same two controls. {@code s}: the caller's
      * scratch (one per thread).
      */
-    private void rowInto(int r, double[] flatUV, double[] out, int off, Scratch s) {
+    private void rowInto(int r, double[] flatUV, double[] out, int off, MeanValueKernel.Scratch s) {
         Arrays.fill(out, off, off + controls, 0);
         int v = vertices[r];
         int pr = polygonRowOf[v];
@@ -199,38 +161,27 @@ public final class BarycentricMapper {
             out[off + interpolation.ctrlB(pr)] += interpolation.weightB(pr);
             return;
         }
-        double x = flatUV[2 * v], y = flatUV[2 * v + 1];
-        int n = extCount;
-        double[] ex = this.ex, ey = this.ey, rr = s.r, t = s.t, w = s.w;
-        for (int j = 0; j < n; j++) {
-            double ax = ex[j] - x, ay = ey[j] - y;
-            rr[j] = Math.sqrt(ax * ax + ay * ay);
-        }
-        // tan(α_j/2) = (a_j × a_{j+1}) / D_j, D_j = r_j r_{j+1} + a_j · a_{j+1}, a_j = p_j − x (signed
-        // angle); one division gives both 1/D_j and 1/r_j: q = 1/(r_j D_j), 1/D_j = r_j q, 1/r_j = D_j q
-        // (kept in w until the weights overwrite it)
-        for (int j = 0; j + 1 < n; j++) {
-            double ax = ex[j] - x, ay = ey[j] - y, bx = ex[j + 1] - x, by = ey[j + 1] - y;
-            double rj = rr[j], d = rj * rr[j + 1] + ax * bx + ay * by;
-            double q = 1 / (rj * d);
-            t[j] = (ax * by - ay * bx) * rj * q;
-            w[j] = d * q;
-        }
-        // w_j = (tan(α_{j−1}/2) + tan(α_j/2)) / r_j
-        for (int j = 1; j + 1 < n; j++) w[j] = (t[j - 1] + t[j]) * w[j];
-        double sum = 0;
-        for (int q = 0; q < runCount; q++) {
-            double sa = 0, sb = 0;
-            for (int j = runStart[q], e = runEnd[q]; j < e; j++) {
-                sa += w[j] * ea[j];
-                sb += w[j] * eb[j];
-            }
-            out[off + runA[q]] += sa;
-            out[off + runB[q]] += sb;
-            sum += sa + sb;
-        }
+        double sum = full.accumulate(flatUV[2 * v], flatUV[2 * v + 1], out, off, s);
         double inv = 1 / sum;
         for (int k = off, e = off + controls; k < e; k++) out[k] *= inv;
+    }
+
+    /**
+     * Row r of M as {@link #rowInto}, from the drag split: the moving part exactly plus the fixed
+     * part interpolated; false when the row had to be computed exactly (near the fixed polygon or off
+     * the grid; a polygon row counts as split).
+     */
+    private boolean splitRowInto(int r, double[] flatUV, double[] out, int off, MeanValueKernel.Scratch s, DragRows split, double[] acc) {
+        int v = vertices[r];
+        double x = flatUV[2 * v], y = flatUV[2 * v + 1];
+        if (polygonRowOf[v] >= 0) { rowInto(r, flatUV, out, off, s); return true; }
+        Arrays.fill(out, off, off + controls, 0);
+        double fixedSum = split.addFixed(x, y, out, off, acc);
+        if (Double.isNaN(fixedSum)) { rowInto(r, flatUV, out, off, s); return false; }
+        double sum = fixedSum + split.movingPart.accumulate(x, y, out, off, s);
+        double inv = 1 / sum;
+        for (int k = off, e = off + controls; k < e; k++) out[k] *= inv;
+        return true;
     }
 
     /**
@@ -265,6 +216,22 @@ public final class BarycentricMapper {
      * step's update and remap in one pass. {@code uv} null: rows only.
      */
     public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation, double[] uv) {
+        updateRows(vertices, flatUV, interpolation, uv, null);
+    }
+
+    /**
+     * As {@link #updateRows(int[], double[], ContourInterpolation, double[])} during a windowed drag
+     * whose flattening changes only at {@code window} (sorted mesh vertices, e.g.
+     * {@link LocalReflattener#windowVertices()}; kept by identity between calls): each row's mean
+     * value sums are split into the part of the polygon slots next to the window, computed exactly,
+     * and the part of all other slots, which does not move during the drag and is interpolated from
+     * a grid of exact evaluations over the window (cubic, to {@code TOL} well under 0.01 px at 512²:
+     * {@link DragRows}); rows near that fixed polygon part or off the grid are computed exactly. The
+     * split is rebuilt when the window changes or when a slot outside it moved or changed its
+     * interpolation (e.g. after the exact global flattening at the end of a drag). {@code window}
+     * null: every row exact, as the overload without it.
+     */
+    public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation, double[] uv, int[] window) {
         if (uv != null && current == null) throw new IllegalStateException("map first");
         if (uv != null && uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
         if (flatUV.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " flat coordinates, got " + flatUV.length);
@@ -272,8 +239,17 @@ public final class BarycentricMapper {
             throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and " + interpolation.controlCount()
                     + " controls, the mapper " + totalPolygon + " and " + controls);
         }
-        if (interpolation != this.interpolation) setInterpolation(interpolation);
+        boolean newInterpolation = interpolation != this.interpolation;
+        if (newInterpolation) setInterpolation(interpolation);
         readPolygons(flatUV);
+        if (window == null) {
+            drag = null;
+        } else if (drag == null || drag.moving != window || !drag.matches(slotVertex, flatUV, slotA, slotB, slotWB)) {
+            drag = new DragRows(window, loopStart, slotVertex, slotA, slotB, slotWB, controls, meshVertices, flatUV);
+            dragBuilds++;
+        } else {
+            drag.refresh(slotVertex, flatUV, slotA, slotB, slotWB, newInterpolation);
+        }
         int[] rows = new int[vertices.length];
         int n = 0;
         for (int v : vertices) {
@@ -284,15 +260,46 @@ public final class BarycentricMapper {
         // window are scattered over M's columns, one cache line per entry if written row by row.
         // Blocks are independent (distinct rows of M, own scratch), so large updates run them in
         // parallel on the common fork-join pool.
-        computeRows(rows, n, flatUV, uv);
+        DragRows split = window == null ? null : drag;
+        if (split != null) {
+            double[] xy = new double[2 * n];
+            for (int i = 0; i < n; i++) { int v = this.vertices[rows[i]]; xy[2 * i] = flatUV[2 * v]; xy[2 * i + 1] = flatUV[2 * v + 1]; }
+            split.prepare(xy, n, full.count, controls);
+            // rows in grid order: consecutive rows read neighbouring grid nodes (cache)
+            long[] key = new long[n];
+            for (int i = 0; i < n; i++) key[i] = ((long) split.order(xy[2 * i], xy[2 * i + 1]) << 32) | rows[i];
+            Arrays.sort(key);
+            for (int i = 0; i < n; i++) rows[i] = (int) key[i];
+        }
+        exactRows.set(0);
+        computeRows(rows, n, flatUV, uv, split);
+        lastExactRows = exactRows.get();
+        lastSplitRows = split == null ? 0 : n - lastExactRows;
     }
 
+    private final java.util.concurrent.atomic.AtomicLong exactRows = new java.util.concurrent.atomic.AtomicLong();
+    private int dragBuilds;
+
+    /** Rows of the last {@link #updateRows} computed over every polygon slot (all of them without a window). */
+    public long lastExactRowCount() { return lastExactRows; }
+    /** Rows of the last {@link #updateRows} with a window whose fixed polygon part was interpolated. */
+    public long lastSplitRowCount() { return lastSplitRows; }
+    /** How many moving/fixed splits {@link #updateRows} with a window has built (a new window, or the fixed part moved). */
+    public int dragSplitBuilds() { return dragBuilds; }
+    /** Polygon slots in the moving part of the current split (0 without one). */
+    public int dragMovingSlots() { return drag == null ? 0 : drag.movingSlots(); }
+    /** Grid nodes of the fixed part evaluated so far in the current split. */
+    public long dragGridNodes() { return drag == null ? 0 : drag.nodesComputed(); }
+
+    /** The current split (for probes in tests). */
+    DragRows dragRowsForProbe() { return drag; }
+
     /** Rows {@code rows[0..count)} (row indices) of M, in blocks, in parallel when there are many; their UVs too if uv is given. */
-    private void computeRows(int[] rows, int count, double[] flatUV, double[] uv) {
+    private void computeRows(int[] rows, int count, double[] flatUV, double[] uv, DragRows split) {
         int nb = (count + ROW_BLOCK - 1) / ROW_BLOCK;
         java.util.stream.IntStream blocks = java.util.stream.IntStream.range(0, nb);
         if (count >= PARALLEL_MIN_ROWS) blocks = blocks.parallel();
-        blocks.forEach(bi -> updateBlock(rows, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV, uv));
+        blocks.forEach(bi -> updateBlock(rows, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV, uv, split));
     }
 
     /** Rows per block of {@link #updateRows}. */
@@ -300,11 +307,18 @@ public final class BarycentricMapper {
     /** Below this many rows {@link #updateRows} stays on the calling thread. */
     private static final int PARALLEL_MIN_ROWS = 512;
 
-    private void updateBlock(int[] rows, int s0, int s1, double[] flatUV, double[] uv) {
+    private void updateBlock(int[] rows, int s0, int s1, double[] flatUV, double[] uv, DragRows split) {
         double[] tmp = new double[(s1 - s0) * controls];
-        Scratch sc = new Scratch(extCount);
+        MeanValueKernel.Scratch sc = new MeanValueKernel.Scratch(full.count);
         int nRows = this.vertices.length;
-        for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls, sc);
+        if (split == null) {
+            for (int i = s0; i < s1; i++) rowInto(rows[i], flatUV, tmp, (i - s0) * controls, sc);
+        } else {
+            double[] acc = new double[split.fixedControlCount()];
+            long exact = 0;
+            for (int i = s0; i < s1; i++) if (!splitRowInto(rows[i], flatUV, tmp, (i - s0) * controls, sc, split, acc)) exact++;
+            exactRows.addAndGet(exact);
+        }
         for (int k = 0; k < controls; k++) {
             int off = k * nRows;
             for (int i = s0; i < s1; i++) m[off + rows[i]] = tmp[(i - s0) * controls + k];

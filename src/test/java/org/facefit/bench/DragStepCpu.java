@@ -38,11 +38,14 @@ public final class DragStepCpu {
         System.out.printf("level %d: first step %.1f ms wall%n", level, (System.nanoTime() - w0) / 1e6);
         for (int i = 0; i < steps; i++) session.setTemplateParameters(MappingSession.MOUTH, i % 2 == 0 ? a : b);
         Map<MappingSession.Stage, Long> sums = new EnumMap<>(MappingSession.Stage.class);
+        long iterations = 0, refactors = 0;
         long p0 = os.getProcessCpuTime(), t0 = tm.getCurrentThreadCpuTime();
         w0 = System.nanoTime();
         for (int i = 0; i < steps; i++) {
             session.setTemplateParameters(MappingSession.MOUTH, i % 2 == 0 ? a : b);
             session.timingsNanos().forEach((k, v) -> sums.merge(k, v, Long::sum));
+            var st = session.lastDragSolve();
+            if (st != null) { iterations += st.iterations(); refactors += st.refactored() ? 1 : 0; }
         }
         double wall = (System.nanoTime() - w0) / 1e6 / steps;
         double proc = (os.getProcessCpuTime() - p0) / 1e6 / steps, thr = (tm.getCurrentThreadCpuTime() - t0) / 1e6 / steps;
@@ -50,8 +53,8 @@ public final class DragStepCpu {
         for (MappingSession.Stage s : new MappingSession.Stage[] {MappingSession.Stage.DEFORM, MappingSession.Stage.FLAT_SOLVE, MappingSession.Stage.MAP_ROWS, MappingSession.Stage.REMAP}) {
             sb.append(String.format(" %s=%.2f", s.name().toLowerCase(), sums.getOrDefault(s, 0L) / 1e6 / steps));
         }
-        System.out.printf("level %d drag step: wall %.2f ms, process CPU %.2f ms, thread CPU %.2f ms; wall stages%s; rows %d, window %d%n",
-                level, wall, proc, thr, sb, session.lastDragRowCount(), session.lastDragWindowUnknowns());
+        System.out.printf("level %d drag step: wall %.2f ms, process CPU %.2f ms, thread CPU %.2f ms; wall stages%s; rows %d, window %d, window iterations %.2f per step, refactors %d%n",
+                level, wall, proc, thr, sb, session.lastDragRowCount(), session.lastDragWindowUnknowns(), (double) iterations / steps, refactors);
         session.endDrag();
         int borderPoints = session.project().contour(org.facefit.correspond.FeatureContour.Name.FACE_BORDER).orElseThrow().size();
         for (String which : new String[] {"border", "mouth"}) {
