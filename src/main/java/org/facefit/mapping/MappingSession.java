@@ -1013,7 +1013,7 @@ public final class MappingSession {
         time(Stage.FLAT_SOLVE, t1, ts);
         int[] rows = changedRows(window);
         // only the recomputed rows' UVs change (written by the same pass); the face border and the rest of the head stay put
-        mapper.updateRows(rows, flatUV, interpolation, uv, window);
+        mapper.updateRows(rows, flatUV, interpolation, uv, splitDragRows ? window : null);
         mapExact = false;
         long t2 = System.nanoTime();
         time(Stage.MAP_ROWS, ts, t2);
@@ -1214,6 +1214,15 @@ public final class MappingSession {
 
     /** Unknowns of the last drag's re-flatten window (0 before the first windowed step). */
     public int lastDragWindowUnknowns() { return lastWindowUnknowns; }
+
+    private boolean splitDragRows = true;
+
+    /**
+     * Whether a windowed drag step computes its rows of M split into the moving polygon part (exact)
+     * and the fixed part (interpolated; {@code BarycentricMapper.updateRows} with a window) — the
+     * default — or over the whole polygon (exact, slower; for tests of the split).
+     */
+    MappingSession splitDragRows(boolean split) { this.splitDragRows = split; return this; }
 
     /** How the last windowed drag step solved its window (iterations, refactor), or null without a window. */
     public LocalReflattener.StepStats lastDragSolve() { return local == null ? null : local.lastStep(); }

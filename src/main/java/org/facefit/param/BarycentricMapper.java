@@ -265,11 +265,6 @@ public final class BarycentricMapper {
             double[] xy = new double[2 * n];
             for (int i = 0; i < n; i++) { int v = this.vertices[rows[i]]; xy[2 * i] = flatUV[2 * v]; xy[2 * i + 1] = flatUV[2 * v + 1]; }
             split.prepare(xy, n, full.count, controls);
-            // rows in grid order: consecutive rows read neighbouring grid nodes (cache)
-            long[] key = new long[n];
-            for (int i = 0; i < n; i++) key[i] = ((long) split.order(xy[2 * i], xy[2 * i + 1]) << 32) | rows[i];
-            Arrays.sort(key);
-            for (int i = 0; i < n; i++) rows[i] = (int) key[i];
         }
         exactRows.set(0);
         computeRows(rows, n, flatUV, uv, split);
@@ -290,9 +285,6 @@ public final class BarycentricMapper {
     public int dragMovingSlots() { return drag == null ? 0 : drag.movingSlots(); }
     /** Grid nodes of the fixed part evaluated so far in the current split. */
     public long dragGridNodes() { return drag == null ? 0 : drag.nodesComputed(); }
-
-    /** The current split (for probes in tests). */
-    DragRows dragRowsForProbe() { return drag; }
 
     /** Rows {@code rows[0..count)} (row indices) of M, in blocks, in parallel when there are many; their UVs too if uv is given. */
     private void computeRows(int[] rows, int count, double[] flatUV, double[] uv, DragRows split) {

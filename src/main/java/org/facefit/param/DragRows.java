@@ -129,12 +129,6 @@ final class DragRows {
         return iy * nx + ix;
     }
 
-    /** A sort key of a point: its cell, rows of cells in order (points off the grid last). */
-    int order(double x, double y) {
-        int c = cell(x, y);
-        return c < 0 ? Integer.MAX_VALUE : c;
-    }
-
     /**
      * Computes (in parallel when many) the grid nodes the given points need that are not known yet.
      * {@code xy}: the points' flat positions, interleaved; {@code count} points.

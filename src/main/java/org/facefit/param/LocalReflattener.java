@@ -187,6 +187,7 @@ public final class LocalReflattener {
         solver.precompute(local, perm);
         xu = new double[nw]; xv = new double[nw]; bu = new double[nw]; bv = new double[nw];
         ru = new double[nw]; rv = new double[nw]; du = new double[nw]; dv = new double[nw];
+        histCount = 0;
         // the mesh vertices written by solve, and the fixed outer ring (for callers and tests)
         int nwm = 0;
         int[] wm = new int[nw];
@@ -314,13 +315,15 @@ public final class LocalReflattener {
         double[] gu = par.solutionU(), gv = par.solutionV();
         int nw = windowRows.length;
         for (int i = 0; i < nw; i++) { xu[i] = gu[windowRows[i]]; xv[i] = gv[windowRows[i]]; }
+        boolean residualCurrent = mode == Mode.ITERATE && initialGuess();
         if (mode == Mode.REFACTOR) {
             solver.refactor(local);
             solver.solve(bu, bv, xu, xv);
             last = new StepStats(nw, 0, true, residual());
         } else {
-            iterate();
+            iterate(residualCurrent);
         }
+        remember();
         int[] unknownVertex = par.unknownVertexView();
         for (int i = 0; i < nw; i++) {
             int r = windowRows[i];
@@ -339,9 +342,9 @@ public final class LocalReflattener {
      * drifted a few steps from the factored ones, and each stall cost a refactorization (hundreds of
      * ms at 50k vertices); a Krylov method tolerates much larger drift.
      */
-    private void iterate() {
+    private void iterate(boolean residualCurrent) {
         int n = xu.length;
-        double res = residual();
+        double res = residualCurrent ? relativeResidual() : residual();
         int it = 0;
         if (res > tolerance) {
             Krylov k = krylov(n);
@@ -406,6 +409,92 @@ public final class LocalReflattener {
         } else {
             last = new StepStats(xu.length, it, false, res);
         }
+    }
+
+    /**
+     * Start of the iteration from the last steps' solutions: x = x₁ + Σ c_i (x_i − x_{i+1}) (x₁ the
+     * last solution, the current values), the c_i minimising the residual of the new system, per
+     * coordinate — a projection onto the recent solutions (as Fischer 1998, "Projection techniques
+     * for iterative solution of Ax = b with successive right-hand sides", for a matrix that changes
+     * slowly): a drag's smooth path gets its linear extrapolation, a drag back and forth the
+     * solution of the nearby earlier frame. Costs one product with A per difference (no LU solve);
+     * the history is dropped when the current values are not the last solution (e.g. after the
+     * global solve of {@code endDrag}).
+     */
+    private boolean initialGuess() {
+        int n = xu.length;
+        if (histCount == 0) return false;
+        for (int i = 0; i < n; i++) if (xu[i] != histU[0][i] || xv[i] != histV[0][i]) { histCount = 0; return false; }
+        int nd = histCount - 1;
+        if (nd == 0) return false;
+        residual();
+        if (projU == null || projU[0].length != n) { projU = new double[4 * (HISTORY - 1)][n]; projV = new double[4 * (HISTORY - 1)][n]; }
+        double[][] du0 = new double[nd][], dv0 = new double[nd][], zu = new double[nd][], zv = new double[nd][];
+        for (int k = 0; k < nd; k++) {
+            du0[k] = projU[k]; dv0[k] = projV[k]; zu[k] = projU[nd + k]; zv[k] = projV[nd + k];
+            for (int i = 0; i < n; i++) { du0[k][i] = histU[k][i] - histU[k + 1][i]; dv0[k][i] = histV[k][i] - histV[k + 1][i]; }
+            multiply(du0[k], dv0[k], zu[k], zv[k]);
+        }
+        project(du0, zu, ru, xu, nd, n);
+        project(dv0, zv, rv, xv, nd, n);
+        return true;
+    }
+
+    private double[][] projU, projV;
+
+    /** The relative residual of the current r (b − A x kept up to date by the caller). */
+    private double relativeResidual() {
+        int nw = xu.length;
+        double num = 0, den = 0;
+        for (int r = 0; r < nw; r++) {
+            num += ru[r] * ru[r] + rv[r] * rv[r];
+            den += bu[r] * bu[r] + bv[r] * bv[r];
+        }
+        return den == 0 ? Math.sqrt(num) : Math.sqrt(num / den);
+    }
+
+    /**
+     * Minimises |r − Σ c_k z_k| over c by modified Gram–Schmidt on the z_k (z_k = A d_k; a z nearly
+     * dependent on the earlier ones is dropped), then x += Σ c_k d_k and r −= Σ c_k z_k (r stays
+     * b − A x; the z_k and d_k are overwritten).
+     */
+    private static void project(double[][] d, double[][] z, double[] r, double[] x, int nd, int n) {
+        double[][] q = new double[nd][];
+        double[][] dq = new double[nd][];
+        double[] rr = r;
+        for (int k = 0; k < nd; k++) {
+            double[] qk = z[k], dk = d[k];
+            double z2 = dot(qk, qk, n);
+            for (int j = 0; j < k; j++) {
+                if (q[j] == null) continue;
+                double c = dot(q[j], qk, n);
+                for (int i = 0; i < n; i++) { qk[i] -= c * q[j][i]; dk[i] -= c * dq[j][i]; }
+            }
+            double nrm = Math.sqrt(dot(qk, qk, n));
+            if (!(nrm > 1e-6 * Math.sqrt(z2)) || nrm == 0) continue;
+            for (int i = 0; i < n; i++) { qk[i] /= nrm; dk[i] /= nrm; }
+            q[k] = qk;
+            dq[k] = dk;
+            double c = dot(qk, rr, n);
+            for (int i = 0; i < n; i++) { rr[i] -= c * qk[i]; x[i] += c * dk[i]; }
+        }
+    }
+
+    private static final int HISTORY = 3;
+    private double[][] histU, histV;
+    private int histCount;
+
+    /** Pushes the step's solution into the history of {@link #initialGuess}. */
+    private void remember() {
+        int n = xu.length;
+        if (histU == null || histU[0].length != n) { histU = new double[HISTORY][n]; histV = new double[HISTORY][n]; histCount = 0; }
+        double[] lu = histU[HISTORY - 1], lv = histV[HISTORY - 1];
+        System.arraycopy(histU, 0, histU, 1, HISTORY - 1);
+        System.arraycopy(histV, 0, histV, 1, HISTORY - 1);
+        histU[0] = lu; histV[0] = lv;
+        System.arraycopy(xu, 0, lu, 0, n);
+        System.arraycopy(xv, 0, lv, 0, n);
+        histCount = Math.min(HISTORY, histCount + 1);
     }
 
     /** BiCGSTAB's work vectors for both coordinates (kept between steps). */

@@ -65,7 +65,18 @@ public abstract class OneRingWeights {
         start[rows.length] = w;
         col = Arrays.copyOf(colTmp, w);
         weight = new double[w];
+        // per triangle entry the entries of its two other corners (no search per weight update)
+        cornerSlots = new int[2 * tris.length];
+        for (int r = 0; r < rows.length; r++) {
+            for (int q = triStart[r]; q < triStart[r + 1]; q++) {
+                int corner = tris[q], t = corner / 3, c = corner % 3;
+                cornerSlots[2 * q] = slot(start[r], start[r + 1], triangles[3 * t + (c + 1) % 3]);
+                cornerSlots[2 * q + 1] = slot(start[r], start[r + 1], triangles[3 * t + (c + 2) % 3]);
+            }
+        }
     }
+
+    private final int[] cornerSlots;
 
     /** Which kind these weights are. */
     public abstract WeightKind kind();
@@ -109,8 +120,8 @@ public abstract class OneRingWeights {
             double den = la * lb + ax * bx + ay * by + az * bz;
             if (la == 0 || lb == 0) throw new IllegalArgumentException("degenerate triangle " + t + ": repeated vertex position at " + i);
             double tanHalf = den > 0 ? sin / den : 1e12; // α = π only for a flat, folded-back triangle
-            weight[slot(s, e, j)] += tanHalf / la;
-            weight[slot(s, e, k)] += tanHalf / lb;
+            weight[cornerSlots[2 * q]] += tanHalf / la;
+            weight[cornerSlots[2 * q + 1]] += tanHalf / lb;
         }
     }
 
