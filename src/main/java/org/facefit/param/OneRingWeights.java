@@ -88,9 +88,27 @@ public abstract class OneRingWeights {
      */
     protected abstract void computeRow(double[] p, int r);
 
-    /** Recomputes the rows of the given vertices (those without a row are ignored). */
+    /**
+     * Recomputes the rows of the given vertices (those without a row are ignored); many rows (a drag
+     * step's deformed region at 50k vertices) in parallel blocks — rows are independent (each writes
+     * its own entries), so the result does not depend on the split.
+     */
     public void recompute(double[] positions, int[] vertices) {
-        for (int v : vertices) {
+        int n = vertices.length;
+        if (n < PARALLEL_MIN_ROWS) {
+            recompute(positions, vertices, 0, n);
+            return;
+        }
+        int blocks = (n + ROW_BLOCK - 1) / ROW_BLOCK;
+        java.util.stream.IntStream.range(0, blocks).parallel().forEach(b -> recompute(positions, vertices, b * ROW_BLOCK, Math.min(n, (b + 1) * ROW_BLOCK)));
+    }
+
+    /** Rows per parallel block of {@link #recompute(double[], int[])}, and the count below which it stays on the calling thread. */
+    private static final int ROW_BLOCK = 512, PARALLEL_MIN_ROWS = 2048;
+
+    private void recompute(double[] positions, int[] vertices, int from, int to) {
+        for (int i = from; i < to; i++) {
+            int v = vertices[i];
             int r = v < rowOf.length ? rowOf[v] : -1;
             if (r >= 0) computeRow(positions, r);
         }

@@ -71,19 +71,52 @@ public class DragStepBenchmark {
     }
 
     private double firstStepMs, secondDragFirstStepMs;
+    private int sweepStep;
+
+    /** Steps per leg of {@link #dragSweep}: a to b in this many equal steps (0.2 % of L each), then back. */
+    static final int SWEEP_LEG = 10;
+
+    /** Step i of a triangle wave between a and b, {@link #SWEEP_LEG} steps per leg. */
+    static double[] sweep(double[] a, double[] b, int i) {
+        int k = i % (2 * SWEEP_LEG);
+        double t = (double) (k <= SWEEP_LEG ? k : 2 * SWEEP_LEG - k) / SWEEP_LEG;
+        double[] p = new double[a.length];
+        for (int j = 0; j < a.length; j++) p[j] = a[j] + t * (b[j] - a[j]);
+        return p;
+    }
+
+    /**
+     * A drag as a mouse gives it: small steps in one direction (a → b in {@link #SWEEP_LEG} steps),
+     * then back — unlike {@link #dragStep}'s jumps between two states, where the window solve's
+     * start from the earlier steps' solutions finds the solution of two steps before.
+     */
+    @Benchmark
+    public Object dragSweep() {
+        session.setTemplateParameters(MappingSession.MOUTH, sweep(a, b, ++sweepStep));
+        record();
+        return session;
+    }
 
     @Benchmark
     public Object dragStep() {
         flip = !flip;
         session.setTemplateParameters(MappingSession.MOUTH, flip ? b : a);
+        record();
+        return session;
+    }
+
+    private void record() {
         Map<MappingSession.Stage, Long> t = session.timingsNanos();
         for (MappingSession.Stage s : new MappingSession.Stage[] {MappingSession.Stage.DEFORM, MappingSession.Stage.REFLATTEN, MappingSession.Stage.FLAT_SOLVE, MappingSession.Stage.MAP_ROWS, MappingSession.Stage.REMAP, MappingSession.Stage.EXTEND, MappingSession.Stage.DRAG_STEP}) {
             sums.merge(s, t.getOrDefault(s, 0L), Long::sum);
         }
         steps++;
         rows += session.lastDragRowCount();
-        return session;
+        var st = session.lastDragSolve();
+        if (st != null) iterations += st.iterations();
     }
+
+    private long iterations;
 
     @TearDown(Level.Trial)
     public void report() {
@@ -92,6 +125,7 @@ public class DragStepBenchmark {
         sb.append(String.format(" first_step(window factor, cold)=%.1f second_drag_first_step(window reused, cold)=%.1f", firstStepMs, secondDragFirstStepMs));
         sums.forEach((k, v) -> sb.append(' ').append(k.name().toLowerCase()).append('=').append(String.format("%.3f", v / 1e6 / steps)));
         sb.append(" rowsOfM=").append(steps == 0 ? 0 : rows / steps).append(" of ").append(session.regionTriangleCount()).append(" face triangles");
+        sb.append(String.format(" windowIterations=%.2f", steps == 0 ? 0 : (double) iterations / steps));
         sb.append(" window=").append(session.lastDragWindowUnknowns()).append(" of ").append(session.flatteningUnknowns()).append(" unknowns");
         System.out.println(sb);
     }

@@ -14,7 +14,8 @@ import org.facefit.project.Project;
  * A/B tool for a shared machine (not a JMH benchmark): the same mouth drag as
  * {@link DragStepBenchmark}, timed by CPU time (the process's, so both cores' work counts; and the
  * calling thread's) as well as wall time, so a comparison is not swamped by other users' load.
- * {@code java -cp ... org.facefit.bench.DragStepCpu LEVEL [STEPS]}; also times texture-point moves
+ * {@code java -cp ... org.facefit.bench.DragStepCpu LEVEL [STEPS [sweep]]} (sweep: the
+ * benchmark's {@code dragSweep} path instead of back and forth); also times texture-point moves
  * (a border point and a mouth point, as MappingBenchmark).
  */
 public final class DragStepCpu {
@@ -36,13 +37,14 @@ public final class DragStepCpu {
         long w0 = System.nanoTime();
         session.setTemplateParameters(MappingSession.MOUTH, b);
         System.out.printf("level %d: first step %.1f ms wall%n", level, (System.nanoTime() - w0) / 1e6);
-        for (int i = 0; i < steps; i++) session.setTemplateParameters(MappingSession.MOUTH, i % 2 == 0 ? a : b);
+        boolean sweep = args.length > 2 && args[2].equals("sweep");
+        for (int i = 0; i < steps; i++) session.setTemplateParameters(MappingSession.MOUTH, sweep ? DragStepBenchmark.sweep(a, b, i) : i % 2 == 0 ? a : b);
         Map<MappingSession.Stage, Long> sums = new EnumMap<>(MappingSession.Stage.class);
         long iterations = 0, refactors = 0;
         long p0 = os.getProcessCpuTime(), t0 = tm.getCurrentThreadCpuTime();
         w0 = System.nanoTime();
         for (int i = 0; i < steps; i++) {
-            session.setTemplateParameters(MappingSession.MOUTH, i % 2 == 0 ? a : b);
+            session.setTemplateParameters(MappingSession.MOUTH, sweep ? DragStepBenchmark.sweep(a, b, i) : i % 2 == 0 ? a : b);
             session.timingsNanos().forEach((k, v) -> sums.merge(k, v, Long::sum));
             var st = session.lastDragSolve();
             if (st != null) { iterations += st.iterations(); refactors += st.refactored() ? 1 : 0; }
@@ -53,7 +55,7 @@ public final class DragStepCpu {
         for (MappingSession.Stage s : new MappingSession.Stage[] {MappingSession.Stage.DEFORM, MappingSession.Stage.FLAT_SOLVE, MappingSession.Stage.MAP_ROWS, MappingSession.Stage.REMAP}) {
             sb.append(String.format(" %s=%.2f", s.name().toLowerCase(), sums.getOrDefault(s, 0L) / 1e6 / steps));
         }
-        System.out.printf("level %d drag step: wall %.2f ms, process CPU %.2f ms, thread CPU %.2f ms; wall stages%s; rows %d, window %d, window iterations %.2f per step, refactors %d%n",
+        System.out.printf((sweep ? "sweep " : "back and forth ") + "level %d drag step: wall %.2f ms, process CPU %.2f ms, thread CPU %.2f ms; wall stages%s; rows %d, window %d, window iterations %.2f per step, refactors %d%n",
                 level, wall, proc, thr, sb, session.lastDragRowCount(), session.lastDragWindowUnknowns(), (double) iterations / steps, refactors);
         session.endDrag();
         int borderPoints = session.project().contour(org.facefit.correspond.FeatureContour.Name.FACE_BORDER).orElseThrow().size();

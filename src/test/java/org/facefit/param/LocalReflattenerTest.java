@@ -53,6 +53,39 @@ class LocalReflattenerTest {
         }
     }
 
+    /**
+     * A solve to relative residual 1e-7 against a refactored (direct) solve of the same window
+     * system, texture pixels at 512²: the tolerance the session uses moves the UVs by far less
+     * than a hundredth of a pixel.
+     */
+    static final double TOL_ITERATED_PX = 0.01;
+
+    @Test
+    void startFromEarlierStepsNeedsNoIterationWhenTheDragReturns() {
+        MouthDrag d = new MouthDrag(0);
+        Flat f = flat(d);
+        LocalReflattener lr = new LocalReflattener(f.par()).tolerance(1e-7);
+        lr.precompute(d.moved, LocalReflattener.DEFAULT_MARGIN);
+        double[] uv = f.uv().clone();
+        double[] pa = d.deform(0.5), pb = d.deform(0.6);
+        lr.solve(pa, d.circle, uv);
+        lr.solve(pb, d.circle, uv);
+        assertTrue(lr.lastStep().iterations() > 0, "a jump needs iterations");
+        // back to a: the solution of two steps before is in the history
+        lr.solve(pa, d.circle, uv);
+        assertEquals(0, lr.lastStep().iterations(), "a return to an earlier frame needs no LU solve");
+        assertFalse(lr.lastStep().refactored());
+        double[] direct = f.uv().clone();
+        LocalReflattener ref = new LocalReflattener(flat(d).par()).mode(LocalReflattener.Mode.REFACTOR);
+        ref.precompute(d.moved, LocalReflattener.DEFAULT_MARGIN);
+        ref.solve(pa, d.circle, direct);
+        assertTrue(TEXTURE * d.maxDifference(uv, direct) < TOL_ITERATED_PX, TEXTURE * d.maxDifference(uv, direct) + " px");
+        // a smooth drag from the extrapolated starts ends at the same flattening as a direct solve
+        for (int k = 1; k <= 6; k++) lr.solve(d.deform(0.5 + 0.05 * k), d.circle, uv);
+        ref.solve(d.deform(0.8), d.circle, direct);
+        assertTrue(TEXTURE * d.maxDifference(uv, direct) < TOL_ITERATED_PX, TEXTURE * d.maxDifference(uv, direct) + " px");
+    }
+
     @Test
     void mouthDragMatchesTheGlobalReflattenWithinATenthOfAPixel() {
         MouthDrag d = new MouthDrag(0);
