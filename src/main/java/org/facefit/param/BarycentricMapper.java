@@ -225,8 +225,9 @@ public final class BarycentricMapper {
      * {@link LocalReflattener#windowVertices()}; kept by identity between calls): each row's mean
      * value sums are split into the part of the polygon slots next to the window, computed exactly,
      * and the part of all other slots, which does not move during the drag and is interpolated from
-     * a grid of exact evaluations over the window (cubic, to {@code TOL} well under 0.01 px at 512²:
-     * {@link DragRows}); rows near that fixed polygon part or off the grid are computed exactly. The
+     * a grid of exact evaluations over the window (cubic; {@link DragRows}: against the exact kernel
+     * 0.0002–0.005 px at 512² on the 3k–51k heads, tested to 0.01 px); rows near that fixed polygon
+     * part or off the grid are computed exactly. The
      * split is rebuilt when the window changes or when a slot outside it moved or changed its
      * interpolation (e.g. after the exact global flattening at the end of a drag). {@code window}
      * null: every row exact, as the overload without it.
