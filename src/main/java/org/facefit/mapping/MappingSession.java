@@ -152,14 +152,9 @@ public final class MappingSession {
     private boolean solved;
     private boolean restStale;       // a border texture point moved: the rest of the head waits for settle()/uvs()
     private boolean dragging;
-    // windowed re-flatten of the current drag (null: the global iterative path)
-    private LocalReflattener local;
-    private Parameterizer localOf;     // the flattener the window was built on
-    private TemplateSlot localSlot;    // the template whose deformed region it covers
-    private TemplateSlot localFailed;  // a template whose window failed in this drag (global path until endDrag)
-    private int[] window;              // mesh vertices the window writes
+    // windowed re-flatten of the drags (kept across drags of the same template)
+    private final DragWindow dragWindow = new DragWindow();
     private boolean flatExact = true;  // flatUV is the exact global flattening of the current positions
-    private int lastWindowUnknowns;
     /**
      * Mean edge length (dm) of the mouth template's deformed region on the embedded head (0.0302
      * measured with the default project; the resolution {@link LocalReflattener#DEFAULT_MARGIN} was measured at, docs/benchmarks/reflatten.md).
@@ -992,25 +987,24 @@ public final class MappingSession {
      * @return false when the global path must be taken (then nothing was changed)
      */
     private boolean reflattenLocally(TemplateSlot s, long t1) {
-        if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null || localFailed == s) return false;
+        if (variant != Variant.BARYCENTRIC || !s.insideFace || mapper == null || dragWindow.failed(s)) return false;
         double[] p = mesh.positions();
         try {
             if (!hasWindow(s)) {
                 if (!flatExact) return false; // mid-drag switch of template after a global step: keep it simple
                 buildWindow(s);
             }
-            local.solve(p, circle, flatUV);
+            dragWindow.solve(p, circle, flatUV);
         } catch (IllegalArgumentException e) {
             // the deformer moved a vertex outside the window's moved set: global path for this drag
-            local = null;
-            localSlot = null;
-            localFailed = s;
+            dragWindow.fail(s);
             return false;
         }
         flatExact = false;
         interpolation = ContourInterpolation.chordLength(p, polygons, featureIndexLists());
         long ts = System.nanoTime();
         time(Stage.FLAT_SOLVE, t1, ts);
+        int[] window = dragWindow.vertices();
         int[] rows = changedRows(window);
         // only the recomputed rows' UVs change (written by the same pass); the face border and the rest of the head stay put
         mapper.updateRows(rows, flatUV, interpolation, uv, splitDragRows ? window : null);
@@ -1027,26 +1021,15 @@ public final class MappingSession {
         return true;
     }
 
-    private boolean hasWindow(TemplateSlot s) { return local != null && localSlot == s && localOf == flattener; }
+    private boolean hasWindow(TemplateSlot s) { return dragWindow.has(s, flattener); }
 
     /** Builds and factors the drag window of a template (the "first step of a drag" cost). */
     private void buildWindow(TemplateSlot s) {
-        local = null;
-        LocalReflattener w = new LocalReflattener(flattener);
-        w.tolerance(DRAG_SOLVE_TOLERANCE);
-        w.precompute(s.applier.region().interior(), windowMargin(s));
-        local = w;
-        localSlot = s;
-        localOf = flattener;
-        window = w.windowVertices();
-        lastWindowUnknowns = w.windowUnknowns();
-        windowBuilds++;
+        dragWindow.build(s, flattener, s.applier.region().interior(), windowMargin(s), DRAG_SOLVE_TOLERANCE);
     }
 
-    private int windowBuilds;
-
     /** How many drag windows this session has built and factored (for tests of {@link #prepareDrag} and reuse). */
-    public int dragWindowBuilds() { return windowBuilds; }
+    public int dragWindowBuilds() { return dragWindow.builds(); }
 
     /**
      * Builds and factors the re-flatten window of a template ahead of its drag (0.4 s at 51k
@@ -1064,8 +1047,7 @@ public final class MappingSession {
         try {
             buildWindow(s);
         } catch (IllegalArgumentException e) {
-            local = null;
-            localSlot = null;
+            dragWindow.drop();
         }
     }
 
@@ -1188,8 +1170,8 @@ public final class MappingSession {
             flattener.solve(circle, flatUV);
             flatExact = true;
         }
-        // the window (local, localSlot, localOf, window) is kept for the next drag of the same template
-        localFailed = null;
+        // the window is kept for the next drag of the same template
+        dragWindow.clearFailure();
         if (!mapExact && mapper != null) {
             mapper = BarycentricMapper.precompute(flatUV, region, polygons, interpolation);
             rowFlat = flatUV.clone();
@@ -1213,7 +1195,7 @@ public final class MappingSession {
     }
 
     /** Unknowns of the last drag's re-flatten window (0 before the first windowed step). */
-    public int lastDragWindowUnknowns() { return lastWindowUnknowns; }
+    public int lastDragWindowUnknowns() { return dragWindow.lastUnknowns(); }
 
     private boolean splitDragRows = true;
 
@@ -1225,7 +1207,7 @@ public final class MappingSession {
     MappingSession splitDragRows(boolean split) { this.splitDragRows = split; return this; }
 
     /** How the last windowed drag step solved its window (iterations, refactor), or null without a window. */
-    public LocalReflattener.StepStats lastDragSolve() { return local == null ? null : local.lastStep(); }
+    public LocalReflattener.StepStats lastDragSolve() { return dragWindow.lastStep(); }
 
     /** Rows of M recomputed by the last drag step. */
     public int lastDragRowCount() { return lastDragRows; }
