@@ -480,7 +480,8 @@ public final class LocalReflattener {
         }
     }
 
-    private static final int HISTORY = 3;
+    /** Solutions kept for {@link #initialGuess} (the sweep of DragStepBenchmark: 0.5 iterations per step with 3, 0.2 with 4). */
+    private static final int HISTORY = 4;
     private double[][] histU, histV;
     private int histCount;
 
