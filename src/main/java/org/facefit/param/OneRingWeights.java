@@ -65,7 +65,18 @@ public abstract class OneRingWeights {
         start[rows.length] = w;
         col = Arrays.copyOf(colTmp, w);
         weight = new double[w];
+        // per triangle entry the entries of its two other corners (no search per weight update)
+        cornerSlots = new int[2 * tris.length];
+        for (int r = 0; r < rows.length; r++) {
+            for (int q = triStart[r]; q < triStart[r + 1]; q++) {
+                int corner = tris[q], t = corner / 3, c = corner % 3;
+                cornerSlots[2 * q] = slot(start[r], start[r + 1], triangles[3 * t + (c + 1) % 3]);
+                cornerSlots[2 * q + 1] = slot(start[r], start[r + 1], triangles[3 * t + (c + 2) % 3]);
+            }
+        }
     }
+
+    private final int[] cornerSlots;
 
     /** Which kind these weights are. */
     public abstract WeightKind kind();
@@ -77,9 +88,27 @@ public abstract class OneRingWeights {
      */
     protected abstract void computeRow(double[] p, int r);
 
-    /** Recomputes the rows of the given vertices (those without a row are ignored). */
+    /**
+     * Recomputes the rows of the given vertices (those without a row are ignored); many rows (a drag
+     * step's deformed region at 50k vertices) in parallel blocks — rows are independent (each writes
+     * its own entries), so the result does not depend on the split.
+     */
     public void recompute(double[] positions, int[] vertices) {
-        for (int v : vertices) {
+        int n = vertices.length;
+        if (n < PARALLEL_MIN_ROWS) {
+            recompute(positions, vertices, 0, n);
+            return;
+        }
+        int blocks = (n + ROW_BLOCK - 1) / ROW_BLOCK;
+        java.util.stream.IntStream.range(0, blocks).parallel().forEach(b -> recompute(positions, vertices, b * ROW_BLOCK, Math.min(n, (b + 1) * ROW_BLOCK)));
+    }
+
+    /** Rows per parallel block of {@link #recompute(double[], int[])}, and the count below which it stays on the calling thread. */
+    private static final int ROW_BLOCK = 512, PARALLEL_MIN_ROWS = 2048;
+
+    private void recompute(double[] positions, int[] vertices, int from, int to) {
+        for (int i = from; i < to; i++) {
+            int v = vertices[i];
             int r = v < rowOf.length ? rowOf[v] : -1;
             if (r >= 0) computeRow(positions, r);
         }
@@ -109,8 +138,8 @@ public abstract class OneRingWeights {
             double den = la * lb + ax * bx + ay * by + az * bz;
             if (la == 0 || lb == 0) throw new IllegalArgumentException("degenerate triangle " + t + ": repeated vertex position at " + i);
             double tanHalf = den > 0 ? sin / den : 1e12; // α = π only for a flat, folded-back triangle
-            weight[slot(s, e, j)] += tanHalf / la;
-            weight[slot(s, e, k)] += tanHalf / lb;
+            weight[cornerSlots[2 * q]] += tanHalf / la;
+            weight[cornerSlots[2 * q + 1]] += tanHalf / lb;
         }
     }
 
