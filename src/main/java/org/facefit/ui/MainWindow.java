@@ -34,6 +34,7 @@ public final class MainWindow extends JFrame {
     private final SourceChanges sources = new SourceChanges(this);
     private String meshName = "no mesh";
     private String textureName = "no texture";
+    private BufferedImage photo;
     private Theme theme;
 
     public MainWindow(Theme theme) {
@@ -94,11 +95,18 @@ public final class MainWindow extends JFrame {
 
     public void showTexture(BufferedImage image, String name) {
         textureName = name;
+        photo = image;
         view.setTexture(image);
         editTools.textureShown(image);
         status.showTexture(name, image.getWidth(), image.getHeight());
         if (view.mode() != ViewMode.TEXTURED) setMode(ViewMode.TEXTURED);
     }
+
+    /**
+     * The project's texture as read (the photo the operator picks on); the 3D view may show its
+     * rendering texture instead ({@link org.facefit.texture.RestOfHeadFill}, made in the background).
+     */
+    public BufferedImage photo() { return photo; }
 
     void updateTitle() {
         setTitle("FaceFit — " + document.displayName() + (document.isDirty() ? " (unsaved)" : "") + " — " + meshName);

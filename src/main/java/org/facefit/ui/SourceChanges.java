@@ -48,7 +48,7 @@ final class SourceChanges {
     String meshOpened(Path file, Mesh neu) {
         Project p = doc().project();
         Mesh old = window.editTools().restMesh();
-        SourceEdit.State before = SourceEdit.State.of(p, old, window.meshName(), window.view().texture(), window.textureName());
+        SourceEdit.State before = SourceEdit.State.of(p, old, window.meshName(), window.photo(), window.textureName());
         String note = "";
         if (old != null && !p.correspondences().isEmpty() && !ProjectSources.sameTopology(old, neu)) {
             int n = p.correspondences().size();
@@ -85,7 +85,7 @@ final class SourceChanges {
     /** As {@link #textureOpened(Path, BufferedImage)}; {@code withMesh}: the texture of a mesh just opened (its MTL), which joins that mesh's history. */
     String textureOpened(Path file, BufferedImage neu, boolean withMesh) {
         Project p = doc().project();
-        BufferedImage old = window.view().texture();
+        BufferedImage old = window.photo();
         SourceEdit.State before = SourceEdit.State.of(p, window.editTools().restMesh(), window.meshName(), old, window.textureName());
         String note = "";
         if (old != null && !p.correspondences().isEmpty() && (old.getWidth() != neu.getWidth() || old.getHeight() != neu.getHeight())) {

@@ -81,7 +81,7 @@ class SourceChangesWindowTest {
             waitUntil(() -> on(() -> !w.document().project().correspondences().isEmpty() && w.view().texture() != null), "the default project");
             session(w);
             List<Correspondence> start = edt(() -> w.document().project().correspondences().all());
-            BufferedImage shown = edt(() -> w.view().texture());
+            BufferedImage shown = edt(() -> w.photo()); // the photo (the 3D view shows its filled copy, made in the background)
 
             // a second PNG: the portrait at half its size
             int hw = shown.getWidth() / 2, hh = shown.getHeight() / 2;
@@ -117,7 +117,7 @@ class SourceChangesWindowTest {
             edt(() -> {
                 assertEquals(source0, w.document().project().textureSource());
                 assertEquals(start, w.document().project().correspondences().all(), "undo restores the texture points");
-                assertEquals(shown, w.view().texture());
+                assertEquals(shown, w.photo(), "undo brings back the photo");
                 return null;
             });
             assertEquals(shown.getWidth(), session(w).textureWidth());
