@@ -26,20 +26,32 @@ class DragRowsTest {
      */
     static final double MIN_SPLIT_FRACTION = 0.5;
 
+    /** A drag's starting state: the face flattened, its M and UVs, the window of the mouth's moved vertices. */
+    private record Start(MouthDrag d, Parameterizer par, double[] flat, ContourInterpolation ip, BarycentricMapper mapper, double[] uv, LocalReflattener lr) {
+        static Start of(int level, int margin) {
+            MouthDrag d = new MouthDrag(level);
+            Parameterizer par = new Parameterizer();
+            par.precompute(d.mesh.positions(), d.face, d.outer);
+            double[] flat = new double[2 * d.mesh.vertexCount()];
+            par.solve(d.circle, flat);
+            ContourInterpolation ip = ContourInterpolation.chordLength(d.mesh.positions(), d.loops, d.controlsOnLoops);
+            BarycentricMapper mapper = BarycentricMapper.precompute(flat, d.face, d.loops, ip);
+            double[] uv = new double[flat.length];
+            mapper.map(d.texturePoints(), uv);
+            LocalReflattener lr = new LocalReflattener(par);
+            lr.precompute(d.moved, margin);
+            return new Start(d, par, flat, ip, mapper, uv, lr);
+        }
+    }
+
     /** Max UV distance (px at 512²) between the split rows and a fresh exact precompute, over the window, along a cumulative drag. */
     private static double worstAlongDrag(int level, int steps) {
-        MouthDrag d = new MouthDrag(level);
-        Parameterizer par = new Parameterizer();
-        par.precompute(d.mesh.positions(), d.face, d.outer);
-        double[] flat = new double[2 * d.mesh.vertexCount()];
-        par.solve(d.circle, flat);
-        ContourInterpolation ip0 = ContourInterpolation.chordLength(d.mesh.positions(), d.loops, d.controlsOnLoops);
-        BarycentricMapper mapper = BarycentricMapper.precompute(flat, d.face, d.loops, ip0);
-        double[] tex = d.texturePoints();
-        double[] uv = new double[flat.length];
-        mapper.map(tex, uv);
-        LocalReflattener lr = new LocalReflattener(par);
-        lr.precompute(d.moved, LocalReflattener.DEFAULT_MARGIN << level);
+        Start st = Start.of(level, LocalReflattener.DEFAULT_MARGIN << level);
+        MouthDrag d = st.d();
+        Parameterizer par = st.par();
+        double[] flat = st.flat(), uv = st.uv(), tex = d.texturePoints();
+        BarycentricMapper mapper = st.mapper();
+        LocalReflattener lr = st.lr();
         int[] window = lr.windowVertices();
         double worst = 0;
         for (int s = 1; s <= steps; s++) {
@@ -68,17 +80,12 @@ class DragRowsTest {
 
     @Test
     void aMovedFixedSlotRebuildsTheSplit() {
-        MouthDrag d = new MouthDrag(0);
-        Parameterizer par = new Parameterizer();
-        par.precompute(d.mesh.positions(), d.face, d.outer);
-        double[] flat = new double[2 * d.mesh.vertexCount()];
-        par.solve(d.circle, flat);
-        ContourInterpolation ip = ContourInterpolation.chordLength(d.mesh.positions(), d.loops, d.controlsOnLoops);
-        BarycentricMapper mapper = BarycentricMapper.precompute(flat, d.face, d.loops, ip);
-        double[] uv = new double[flat.length];
-        mapper.map(d.texturePoints(), uv);
-        LocalReflattener lr = new LocalReflattener(par);
-        lr.precompute(d.moved, LocalReflattener.DEFAULT_MARGIN);
+        Start st = Start.of(0, LocalReflattener.DEFAULT_MARGIN);
+        MouthDrag d = st.d();
+        double[] flat = st.flat(), uv = st.uv();
+        ContourInterpolation ip = st.ip();
+        BarycentricMapper mapper = st.mapper();
+        LocalReflattener lr = st.lr();
         int[] window = lr.windowVertices();
         mapper.updateRows(window, flat, ip, uv, window);
         assertEquals(1, mapper.dragSplitBuilds());
@@ -105,18 +112,12 @@ class DragRowsTest {
     void rowsNearTheFixedPolygonAreExact() {
         // the whole face as rows: those next to the border and the eyes (outside the grid or too near
         // the fixed polygon) take the exact kernel and equal a fresh precompute to round-off
-        MouthDrag d = new MouthDrag(0);
-        Parameterizer par = new Parameterizer();
-        par.precompute(d.mesh.positions(), d.face, d.outer);
-        double[] flat = new double[2 * d.mesh.vertexCount()];
-        par.solve(d.circle, flat);
-        ContourInterpolation ip = ContourInterpolation.chordLength(d.mesh.positions(), d.loops, d.controlsOnLoops);
-        BarycentricMapper mapper = BarycentricMapper.precompute(flat, d.face, d.loops, ip);
-        double[] uv = new double[flat.length], before = new double[flat.length];
-        mapper.map(d.texturePoints(), uv);
-        mapper.map(d.texturePoints(), before);
-        LocalReflattener lr = new LocalReflattener(par);
-        lr.precompute(d.moved, LocalReflattener.DEFAULT_MARGIN);
+        Start st = Start.of(0, LocalReflattener.DEFAULT_MARGIN);
+        MouthDrag d = st.d();
+        double[] flat = st.flat(), uv = st.uv(), before = uv.clone();
+        ContourInterpolation ip = st.ip();
+        BarycentricMapper mapper = st.mapper();
+        LocalReflattener lr = st.lr();
         int[] all = d.face.vertices();
         mapper.updateRows(all, flat, ip, uv, lr.windowVertices());
         assertTrue(mapper.lastExactRowCount() > 0, "some rows are near the fixed polygon");
