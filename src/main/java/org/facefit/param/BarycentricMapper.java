@@ -171,6 +171,40 @@ public final class BarycentricMapper {
      * part interpolated; false when the row had to be computed exactly (near the fixed polygon or off
      * the grid; a polygon row counts as split).
      */
+    /**
+     * A drag step's rows as UVs only (M's rows are not written: the drag ends with a fresh
+     * {@link #precompute}): the moving part's sums over the controls, the fixed part's sums already
+     * contracted with the control points ({@link DragRows#addFixedUv}), {@code uv = (Σ_k s_k T_k) / Σ_k s_k};
+     * rows the split cannot serve are computed exactly, as in {@link #splitRowInto}.
+     */
+    private void uvOnlyBlock(int[] rows, int s0, int s1, double[] flatUV, double[] uv, DragRows split) {
+        double[] out = new double[controls], fixed = new double[3], cur = current;
+        MeanValueKernel.Scratch sc = new MeanValueKernel.Scratch(full.count);
+        long exact = 0;
+        for (int i = s0; i < s1; i++) {
+            int r = rows[i], v = vertices[r];
+            double x = flatUV[2 * v], y = flatUV[2 * v + 1];
+            double su, sv, sum;
+            if (polygonRowOf[v] < 0 && split.addFixedUv(x, y, fixed)) {
+                Arrays.fill(out, 0);
+                sum = fixed[2] + split.movingPart.accumulate(x, y, out, 0, sc);
+                su = fixed[0];
+                sv = fixed[1];
+            } else {
+                if (polygonRowOf[v] < 0) exact++;
+                rowInto(r, flatUV, out, 0, sc); // normalised
+                su = 0; sv = 0; sum = 1;
+            }
+            for (int k = 0; k < controls; k++) {
+                su += out[k] * cur[2 * k];
+                sv += out[k] * cur[2 * k + 1];
+            }
+            uv[2 * v] = su / sum;
+            uv[2 * v + 1] = sv / sum;
+        }
+        exactRows.addAndGet(exact);
+    }
+
     private boolean splitRowInto(int r, double[] flatUV, double[] out, int off, MeanValueKernel.Scratch s, DragRows split, double[] acc) {
         int v = vertices[r];
         double x = flatUV[2 * v], y = flatUV[2 * v + 1];
@@ -229,8 +263,11 @@ public final class BarycentricMapper {
      * 0.0002–0.005 px at 512² on the 3k–51k heads, tested to 0.01 px); rows near that fixed polygon
      * part or off the grid are computed exactly. The
      * split is rebuilt when the window changes or when a slot outside it moved or changed its
-     * interpolation (e.g. after the exact global flattening at the end of a drag). {@code window}
-     * null: every row exact, as the overload without it.
+     * interpolation (e.g. after the exact global flattening at the end of a drag). With {@code uv}
+     * given, only the listed vertices' UVs are written, not their rows of M (the fixed part's grid
+     * holds its sums contracted with the control points, 3 values per node instead of one per
+     * control): M is stale for those rows until the next {@link #precompute}, as the drag's end does.
+     * {@code window} null: every row exact, as the overload without it.
      */
     public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation, double[] uv, int[] window) {
         if (uv != null && current == null) throw new IllegalStateException("map first");
@@ -265,6 +302,7 @@ public final class BarycentricMapper {
         if (split != null) {
             double[] xy = new double[2 * n];
             for (int i = 0; i < n; i++) { int v = this.vertices[rows[i]]; xy[2 * i] = flatUV[2 * v]; xy[2 * i + 1] = flatUV[2 * v + 1]; }
+            if (uv != null) split.useControlPoints(current);
             split.prepare(xy, n, full.count, controls);
         }
         exactRows.set(0);
@@ -301,6 +339,7 @@ public final class BarycentricMapper {
     private static final int PARALLEL_MIN_ROWS = 512;
 
     private void updateBlock(int[] rows, int s0, int s1, double[] flatUV, double[] uv, DragRows split) {
+        if (split != null && uv != null) { uvOnlyBlock(rows, s0, s1, flatUV, uv, split); return; }
         double[] tmp = new double[(s1 - s0) * controls];
         MeanValueKernel.Scratch sc = new MeanValueKernel.Scratch(full.count);
         int nRows = this.vertices.length;

@@ -42,6 +42,10 @@ final class DragRows {
     private final int nx, ny;
     private final double[] values;      // node-major: values[node · ks + q]
     private final byte[] state;
+    // per node the fixed sums contracted with the texture points T (Σ_q s_q·T_q, Σ_q s_q): a drag step
+    // needs only a row's UV, 3 values to interpolate instead of ks
+    private double[] uvValues;          // node-major: 3 per node (u, v, weight)
+    private double[] uvFor;             // the control points uvValues were made with (null: none)
     private long nodesComputed;
 
     DragRows(int[] moving, int[] loopStart, int[] slotVertex, int[] slotA, int[] slotB, double[] slotWB,
@@ -171,7 +175,64 @@ final class DragRows {
         fixedPart.accumulate(x, y, tmp, 0, sc);
         double d = fixedPart.nearest(sc) - halfEdge;
         for (int q = 0; q < ks; q++) values[node * ks + q] = tmp[fixedControls[q]];
+        if (uvFor != null) contract(node);
         state[node] = d > NEAR_CELLS * h ? GOOD : BAD;
+    }
+
+    /** uvValues of one node from its values and {@link #uvFor}. */
+    private void contract(int node) {
+        double su = 0, sv = 0, sw = 0;
+        for (int q = 0; q < ks; q++) {
+            double val = values[node * ks + q];
+            int k = fixedControls[q];
+            su += val * uvFor[2 * k];
+            sv += val * uvFor[2 * k + 1];
+            sw += val;
+        }
+        uvValues[3 * node] = su;
+        uvValues[3 * node + 1] = sv;
+        uvValues[3 * node + 2] = sw;
+    }
+
+    /**
+     * The texture control points (#controls by 2) the UV-only interpolation ({@link #addFixedUv})
+     * contracts with; a change recontracts the nodes computed so far (O(#nodes · ks)).
+     */
+    void useControlPoints(double[] controlPoints) {
+        if (uvFor != null && Arrays.equals(uvFor, controlPoints)) return;
+        uvFor = controlPoints.clone();
+        if (uvValues == null) uvValues = new double[3 * state.length];
+        for (int node = 0; node < state.length; node++) if (state[node] == GOOD) contract(node);
+    }
+
+    /**
+     * The fixed part's interpolated sums at (x, y) contracted with the control points of
+     * {@link #useControlPoints}: {@code out[0..2] = (Σ s_q·T_q.u, Σ s_q·T_q.v, Σ s_q)}; false (nothing
+     * written) when the point must be computed exactly. {@link #prepare} first.
+     */
+    boolean addFixedUv(double x, double y, double[] out) {
+        int c = cell(x, y);
+        if (c < 0) return false;
+        for (int b = -1; b <= 2; b++) for (int a = -1; a <= 2; a++) if (state[c + b * nx + a] != GOOD) return false;
+        double tx = (x - x0) / h - (c % nx), ty = (y - y0) / h - (c / nx);
+        double xm = tx - 1, x2 = tx - 2, xp = tx + 1, ym = ty - 1, y2 = ty - 2, yp = ty + 1;
+        double[] lx = {-tx * xm * x2 / 6, xp * xm * x2 / 2, -xp * tx * x2 / 2, xp * tx * xm / 6};
+        double[] ly = {-ty * ym * y2 / 6, yp * ym * y2 / 2, -yp * ty * y2 / 2, yp * ty * ym / 6};
+        double su = 0, sv = 0, sw = 0;
+        double[] val = uvValues;
+        for (int b = 0; b < 4; b++) {
+            int o = 3 * (c - nx - 1 + b * nx);
+            for (int a = 0; a < 4; a++, o += 3) {
+                double w = ly[b] * lx[a];
+                su += w * val[o];
+                sv += w * val[o + 1];
+                sw += w * val[o + 2];
+            }
+        }
+        out[0] = su;
+        out[1] = sv;
+        out[2] = sw;
+        return true;
     }
 
     /**
