@@ -28,7 +28,7 @@ class DragPrepareTest {
         EventQueue.invokeAndWait(() -> {
             w.prepare(() -> {
                 started.countDown();
-                await(release);
+                DragWorkerTest.await(release);
                 log.add("prepare on " + (EventQueue.isDispatchThread() ? "edt" : Thread.currentThread().getName()));
             });
             w.submit(() -> log.add("step"), stepDone::countDown);
@@ -82,13 +82,5 @@ class DragPrepareTest {
         w.awaitPrepared();
         assertEquals(builds + 1, session.dragWindowBuilds(), "the mouth's window was built by the preparation");
         w.shutdown();
-    }
-
-    private static void await(CountDownLatch l) {
-        try {
-            l.await(TIMEOUT_S, TimeUnit.SECONDS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
     }
 }

@@ -64,7 +64,8 @@ class DragWorkerTest {
         w.shutdown();
     }
 
-    private static void await(CountDownLatch l) {
+    /** Waits up to the test's timeout for the latch (interrupts are kept). */
+    static void await(CountDownLatch l) {
         try {
             l.await(TIMEOUT_S, TimeUnit.SECONDS);
         } catch (InterruptedException e) {
