@@ -60,6 +60,11 @@ final class IndexedLayout {
                 && same(normalCorners, mesh.hasNormals() ? mesh.triangleNormals() : null);
     }
 
+    /** Whether {@code other} was built from the same triangles and corner indices (then it is the same layout). */
+    boolean sameAs(IndexedLayout other) {
+        return other == this || other != null && same(triangles, other.triangles) && same(texCorners, other.texCorners) && same(normalCorners, other.normalCorners);
+    }
+
     private static boolean same(int[] a, int[] b) {
         return a == b || Arrays.equals(a, b);
     }

@@ -155,6 +155,11 @@ public final class SceneRenderer {
     private boolean drewIndexed;
     private int positionFloats, normalFloats, uvFloats;
     private int uploads;
+    /** Attribute and texture writes so far: part of {@link SurfaceKey}, so that any new data redraws the surface. */
+    private long surfaceWrites;
+    /** What the last surface draw was made from, and how many surface draws and reuses there were. */
+    private SurfaceKey lastSurface;
+    private int surfaceDraws, surfaceReuses;
     /** Direct staging buffer for attribute uploads, grown when needed and kept. */
     private FloatBuffer staging;
     private int pointCount;
@@ -397,6 +402,19 @@ public final class SceneRenderer {
      * and put the overlays on top at full resolution (an interactive frame). Returns false for an empty viewport.
      */
     public boolean renderSurface(Camera camera, int width, int height) {
+        return renderSurface(camera, width, height, 0);
+    }
+
+    /**
+     * {@link #renderSurface(Camera, int, int)} into a framebuffer that keeps its pixels between frames
+     * (an offscreen target the caller draws nothing else into), named by {@code target} (any number the
+     * caller changes whenever that framebuffer is made anew; 0: none, always draw). When the last surface
+     * drawn went into the same {@code target} from the same state — mesh data, texture, mode, colours,
+     * level of detail, camera, size ({@link SurfaceKey}) — the framebuffer already holds this frame's
+     * surface and nothing is drawn: a frame in which only the overlays changed (the curve following the
+     * mouse between two drag steps) then costs the overlays and the blit alone.
+     */
+    public boolean renderSurface(Camera camera, int width, int height, long target) {
         if (!initialised) throw new IllegalStateException("SceneRenderer.init() was not called");
         if (width <= 0 || height <= 0) return false;
         syncMesh();
@@ -406,6 +424,15 @@ public final class SceneRenderer {
         syncPolylines();
         mark("upload");
         matrices(camera, width, height);
+        SurfaceKey key = new SurfaceKey(target, width, height, new Matrix4f(view), new Matrix4f(proj), mesh, surfaceWrites, mode, wireframeOverlay,
+                wireColor, wireWidth, surfaceColor, backgroundTop, backgroundBottom, interactiveLod, clusterCulling, scalars != null);
+        if (target != 0 && key.equals(lastSurface)) {
+            surfaceReuses++;
+            mark("surface (kept)");
+            return true;
+        }
+        lastSurface = key;
+        surfaceDraws++;
 
         glViewport(0, 0, width, height);
         glClearColor(0f, 0f, 0f, 1f);
@@ -445,6 +472,30 @@ public final class SceneRenderer {
         glUseProgram(0);
         checkError("render overlays");
     }
+
+    /** Everything a surface draw depends on (see {@link #renderSurface(Camera, int, int, long)}); the mesh by identity. */
+    private record SurfaceKey(long target, int width, int height, Matrix4f view, Matrix4f proj, Mesh mesh, long writes, Mode mode, boolean wire,
+                              int wireColor, float wireWidth, int surfaceColor, int backgroundTop, int backgroundBottom, boolean lod, boolean culling,
+                              boolean scalars) {
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof SurfaceKey k && target == k.target && width == k.width && height == k.height && view.equals(k.view) && proj.equals(k.proj)
+                    && mesh == k.mesh && writes == k.writes && mode == k.mode && wire == k.wire && wireColor == k.wireColor && wireWidth == k.wireWidth
+                    && surfaceColor == k.surfaceColor && backgroundTop == k.backgroundTop && backgroundBottom == k.backgroundBottom && lod == k.lod
+                    && culling == k.culling && scalars == k.scalars;
+        }
+
+        @Override
+        public int hashCode() {
+            return java.util.Objects.hash(target, width, height, writes);
+        }
+    }
+
+    /** Surfaces drawn so far (frames whose surface changed; tests and measurements). */
+    public int surfaceDraws() { return surfaceDraws; }
+
+    /** Frames that kept the surface already in their framebuffer ({@link #renderSurface(Camera, int, int, long)}). */
+    public int surfaceReuses() { return surfaceReuses; }
 
     /** Times the passes of each frame into {@code t} (measurements; each pass then ends with a glFinish), or null to stop. */
     public void setPassTimes(PassTimes t) {
@@ -726,6 +777,10 @@ public final class SceneRenderer {
                     uploadLayout(l, ixPositionScratch);
                     clusters.refresh(ixPositionScratch);
                     if (lodClusters != null) lodClusters.refresh(ixPositionScratch);
+                    if (relayout && indexCount / 3 > LOD_MIN_TRIANGLES) {
+                        lod(); // built with the mesh, not in the first interactive frame
+                        glBindVertexArray(0);
+                    }
                     ixNormalScratch = l.normals(mesh, ixNormalScratch, vertexNormalScratch);
                     ixPositionFloats = uploadInPlace(ixPositionVbo, ixPositionScratch, ixPositionFloats);
                     ixNormalFloats = uploadInPlace(ixNormalVbo, ixNormalScratch, ixNormalFloats);
@@ -766,7 +821,10 @@ public final class SceneRenderer {
      * ({@link SurfaceClusters}, binned by the GL vertex {@code positions} of the layout).
      */
     private void uploadLayout(IndexedLayout l, float[] positions) {
-        if (l == uploadedLayout) return;
+        // A drag's frames come with the drag worker's own layout object, equal to the one uploaded: keep
+        // the clusters and the level of detail (rebuilding them cost the first drag frame ≈ 0.3 s at 51k).
+        if (l == uploadedLayout || l.sameAs(uploadedLayout)) return;
+        surfaceWrites++;
         clusters = new SurfaceClusters(l.indices, positions, l.vertexOf);
         lodClusters = null;
         lodLayout = null;
@@ -801,6 +859,7 @@ public final class SceneRenderer {
 
     private void syncScalars() {
         if (!scalarsChanged) return;
+        surfaceWrites++;
         int f = mesh == null ? 0 : mesh.triangleCount();
         scalarScratch = CornerArrays.triangleScalars(scalars, f, scalarScratch);
         upload(scalarVbo, scalarScratch);
@@ -827,6 +886,7 @@ public final class SceneRenderer {
     private void syncTexture() {
         if (!textureChanged) return;
         textureChanged = false;
+        surfaceWrites++;
         if (texArgb == null) return;
         ByteBuffer buf = MemoryUtil.memAlloc(texWidth * texHeight * 4);
         try {
@@ -936,6 +996,7 @@ public final class SceneRenderer {
      * @return the floats the buffer now holds
      */
     private int uploadInPlace(int vbo, float[] data, int allocatedFloats) {
+        surfaceWrites++;
         int n = Math.max(1, data.length);
         if (staging == null || staging.capacity() < n) {
             if (staging != null) MemoryUtil.memFree(staging);

@@ -30,6 +30,19 @@ class IndexedLayoutTest {
     }
 
     @Test
+    void layoutsOfTheSameCornersAreTheSameAndOthersAreNot() {
+        Mesh m = CornerArraysTest.square();
+        IndexedLayout a = IndexedLayout.of(m, null), b = IndexedLayout.of(m, null);
+        org.junit.jupiter.api.Assertions.assertNotSame(a, b, "built twice (the drag worker keeps its own)");
+        org.junit.jupiter.api.Assertions.assertTrue(a.sameAs(b) && b.sameAs(a), "the same corners: the same layout");
+        int[] tc = m.triangleTexCoords().clone();
+        tc[5] = tc[2];
+        Mesh other = Mesh.builder(m.positions(), m.triangles().clone()).texCoords(m.texCoords(), tc).build();
+        org.junit.jupiter.api.Assertions.assertFalse(a.sameAs(IndexedLayout.of(other, null)), "one UV corner differs");
+        org.junit.jupiter.api.Assertions.assertFalse(a.sameAs(null));
+    }
+
+    @Test
     void aSeamSplitsAVertexIntoOneGlVertexPerUv() {
         double[] p = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
         int[] t = {0, 1, 2, 1, 3, 2};
