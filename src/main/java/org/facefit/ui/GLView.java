@@ -70,6 +70,8 @@ public final class GLView extends AWTGLCanvas {
     /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
     private final int restSamples;
     private org.facefit.render.RenderTarget restTarget, interactiveTarget;
+    /** Changes whenever {@link #interactiveTarget} is made anew (the renderer keeps a surface per target). */
+    private long interactiveSerial;
     private boolean interactive;
     private double interactiveScale = Double.NaN;
 
@@ -179,17 +181,16 @@ public final class GLView extends AWTGLCanvas {
         if (fast) {
             double s = interactiveScale();
             int sw = Math.max(1, (int) Math.round(w * s)), sh = Math.max(1, (int) Math.round(h * s));
-            if (sw == w && sh == h) {
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                renderer.render(camera, w, h);
-                return;
-            }
-            // The surface at reduced resolution, magnified; the overlays sharp on top at full resolution.
+            // The surface offscreen (possibly at reduced resolution), copied or magnified into the canvas;
+            // the overlays sharp on top at full resolution. The offscreen surface is kept: a frame in which
+            // only the overlays changed (the curve following the mouse between drag steps) does not redraw it.
+            org.facefit.render.RenderTarget before = interactiveTarget;
             interactiveTarget = sized(interactiveTarget, sw, sh, 0);
+            if (interactiveTarget != before) interactiveSerial++;
             interactiveTarget.bind();
-            if (!renderer.renderSurface(camera, sw, sh)) return;
+            if (!renderer.renderSurface(camera, sw, sh, interactiveSerial)) return;
             interactiveTarget.blitTo(0, w, h);
-            if (passTimes != null) passTimes.mark("magnify blit");
+            if (passTimes != null) passTimes.mark(sw == w && sh == h ? "copy blit" : "magnify blit");
             // The canvas's depth format need not match the target's (no depth blit): depth-tested overlays
             // show through the surface until the interaction ends; the editor's are drawn on top anyway.
             glClearDepth(1.0);
@@ -391,10 +392,33 @@ public final class GLView extends AWTGLCanvas {
     public void requestFrame() {
         if (frameRequested) return;
         frameRequested = true;
-        java.awt.EventQueue.invokeLater(() -> {
-            frameRequested = false;
-            renderNow();
-        });
+        long wait = lastFrameStart + frameIntervalNanos() - System.nanoTime();
+        if (wait <= 0) {
+            java.awt.EventQueue.invokeLater(this::requestedFrame);
+        } else {
+            javax.swing.Timer t = new javax.swing.Timer((int) Math.max(1, wait / 1_000_000), e -> requestedFrame());
+            t.setRepeats(false);
+            t.start();
+        }
+    }
+
+    private void requestedFrame() {
+        frameRequested = false;
+        lastFrameStart = System.nanoTime();
+        renderNow();
+    }
+
+    /**
+     * Requested frames ({@link #requestFrame}) start at most this often: {@value} ms, i.e. at most 40
+     * frames per second. Without a cap, a drag on a software renderer draws a frame for every mouse move
+     * (the curve overlay moved) and leaves too little of the processor for the drag steps that move
+     * the mesh; property {@code facefit.frameIntervalMs} overrides (measurements).
+     */
+    static final int FRAME_INTERVAL_MS = 25;
+    private long lastFrameStart = Long.MIN_VALUE / 2;
+
+    private static long frameIntervalNanos() {
+        return Integer.getInteger("facefit.frameIntervalMs", FRAME_INTERVAL_MS) * 1_000_000L;
     }
 
     /**
@@ -414,6 +438,9 @@ public final class GLView extends AWTGLCanvas {
 
     /** How many frames have been drawn (for tests and timing). */
     public int paintCount() { return paints.get(); }
+
+    /** Frames so far that drew the surface anew (the others kept it and drew only the overlays). Event thread. */
+    public int surfaceDrawCount() { return renderer.surfaceDraws(); }
     /** Released after the first frame that showed a mesh. */
     public CountDownLatch firstPaint() { return firstPaint; }
 

@@ -255,7 +255,7 @@ public final class EditTools {
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
-        texturePanel.setAfterMove(view::renderNow);
+        texturePanel.setAfterMove(view::requestFrame);
         CorrespondenceList list = new CorrespondenceList(controller);
         TemplatePanel templates = new TemplatePanel(controller);
         JPanel tools = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));

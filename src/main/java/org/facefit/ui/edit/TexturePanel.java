@@ -35,7 +35,7 @@ public final class TexturePanel extends JComponent {
     private int panX, panY;
     private Runnable afterTextureMove;
 
-    /** Runs after each texture-point drag step (the 3D view's immediate redraw). */
+    /** Runs after each texture-point drag step (asks the 3D view for a frame, GLView.requestFrame). */
     public void setAfterMove(Runnable r) { afterTextureMove = r; }
 
     public TexturePanel(EditController controller) {
