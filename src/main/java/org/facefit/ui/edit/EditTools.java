@@ -205,6 +205,29 @@ public final class EditTools {
         starting.execute();
     }
 
+    private static volatile boolean warmupStarted, warmupStop;
+
+    /**
+     * Once per process, when the first editor starts: a throwaway drag on a private session of the
+     * embedded head ({@link org.facefit.mapping.DragWarmup}) on a low-priority daemon thread, so the first
+     * real drag does not run while the JIT compiles its code. Stops at the first real drag. Property
+     * {@code facefit.warmup=false} switches it off (measurements).
+     */
+    private static void startWarmup() {
+        if (warmupStarted || "false".equals(System.getProperty("facefit.warmup"))) return;
+        warmupStarted = true;
+        Thread t = new Thread(() -> {
+            try {
+                org.facefit.mapping.DragWarmup.run(() -> warmupStop);
+            } catch (RuntimeException | LinkageError e) {
+                // Only an optimisation: a failure changes nothing for the user.
+            }
+        }, "facefit-warmup");
+        t.setDaemon(true);
+        t.setPriority(Thread.MIN_PRIORITY);
+        t.start();
+    }
+
     /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
     private void detach() {
         if (controller == null) return;
@@ -235,6 +258,7 @@ public final class EditTools {
         controller.setBackground(new SwingBackground());
         dragWorker = new DragWorker(new DragWorker.Hooks() {
             @Override public void begin() {
+                warmupStop = true;
                 view.setLiveFrames(frames);
                 view.setInteractive(true);
             }
@@ -246,6 +270,7 @@ public final class EditTools {
             }
         });
         controller.setDragSteps(dragWorker);
+        startWarmup();
         DragWorker worker = dragWorker;
         model.setBeforeChange(worker::awaitPrepared);
         controller.setDragPreparer(name -> {
