@@ -90,11 +90,26 @@ public final class EditDragFrameRate {
                 try { Thread.sleep(0, 200_000); } catch (InterruptedException e) { return; }
             }
         });
+        int warmDrags = List.of(args).contains("--warm") ? 1 : 0;
+        for (int d = 0; d < warmDrags; d++) {
+            // An unmeasured drag first (a user drags many times; this one warms the JIT), then its release.
+            robot.mouseMove(x, y);
+            robot.waitForIdle();
+            robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+            for (int k = 1; k <= STEPS; k++) {
+                robot.mouseMove(x, y + (k <= STEPS / 2 ? -k : -(STEPS - k)) * STEP_PIXELS);
+                robot.delay(STEP_DELAY_MS);
+            }
+            robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+            robot.waitForIdle();
+            waitForIdleEditor(w);
+        }
         robot.mouseMove(x, y);
         robot.waitForIdle();
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
         int paints0 = w.view().paintCount();
+        int surfaces0 = on(() -> w.view().surfaceDrawCount());
         int moves0 = w.editTools().viewMouse().handledMoves();
         long moveNanos0 = w.editTools().viewMouse().moveNanos();
         int steps0 = dragSteps.size();
@@ -102,6 +117,7 @@ public final class EditDragFrameRate {
         if (profileDrag) on(() -> { w.view().setPassTimes(dragPasses); return null; });
         sampler.start();
         long t0 = System.nanoTime();
+        long up0 = java.lang.management.ManagementFactory.getRuntimeMXBean().getUptime();
         for (int k = 1; k <= STEPS; k++) {
             int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
             robot.mouseMove(x, y + dy * STEP_PIXELS);
@@ -110,7 +126,9 @@ public final class EditDragFrameRate {
         }
         robot.waitForIdle();
         long t1 = System.nanoTime();
+        long up1 = java.lang.management.ManagementFactory.getRuntimeMXBean().getUptime();
         int paints = w.view().paintCount() - paints0;
+        int surfaces = on(() -> w.view().surfaceDrawCount()) - surfaces0;
         int moves = w.editTools().viewMouse().handledMoves() - moves0;
         int stepsAtEnd = dragSteps.size();
         long moveNanos = w.editTools().viewMouse().moveNanos() - moveNanos0;
@@ -169,6 +187,8 @@ public final class EditDragFrameRate {
         System.out.printf("vertices %d, triangles %d, view %s%n", vertices, c.model().mesh().triangleCount(), whole ? "whole head (front)" : "zoomed on the mouth");
         System.out.printf("drag: %.2f s, %d mouse positions sent, %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
                 seconds, STEPS, moves, paints, paints / seconds, steps.size(), steps.size() / seconds);
+        System.out.printf("(the drag ran from %d to %d ms of the JVM's uptime)%n", up0, up1);
+        System.out.printf("of the frames, %d drew the surface anew (%.1f per s), %d kept it (only the overlays changed)%n", surfaces, surfaces / seconds, paints - surfaces);
         System.out.printf("drag step (session, on the worker): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
         System.out.printf("event handling (state, overlays, submit; the step runs elsewhere): mean %.2f ms over %d%n", moveNanos / 1e6 / Math.max(1, moves), moves);
         System.out.printf("frame (upload + draw + swap) during drag: mean %.2f ms over %d%n", mean(drawFrames), drawFrames.size());
@@ -229,6 +249,17 @@ public final class EditDragFrameRate {
             }
             Thread.sleep(1);
         }
+    }
+
+    /** Waits until the editor has finished the end of a drag (the untangle after release runs in the background). */
+    static void waitForIdleEditor(MainWindow w) throws Exception {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(300);
+        Thread.sleep(200);
+        while (on(() -> w.editTools().controller().isBusy())) {
+            if (System.nanoTime() > end) throw new IllegalStateException("the drag's end never finished");
+            Thread.sleep(50);
+        }
+        Thread.sleep(500);
     }
 
     static double mean(List<Long> xs) {
