@@ -402,6 +402,16 @@ public final class GLView extends AWTGLCanvas {
         }
     }
 
+    /**
+     * While interacting, a repaint request (overlays and panels changed with each mouse move) becomes a
+     * paced {@link #requestFrame}: otherwise it would draw frames beyond the cap whenever the queue empties.
+     */
+    @Override
+    public void repaint(long tm, int x, int y, int width, int height) {
+        if (interactive && java.awt.EventQueue.isDispatchThread()) requestFrame();
+        else super.repaint(tm, x, y, width, height);
+    }
+
     private void requestedFrame() {
         frameRequested = false;
         lastFrameStart = System.nanoTime();
