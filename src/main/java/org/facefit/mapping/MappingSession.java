@@ -572,6 +572,20 @@ public final class MappingSession {
         }
     }
 
+    /**
+     * Untangles (at the end of a drag, in {@link #settle}, after an edit) consult {@code stop} between
+     * optimiser steps and end early once it is true: the linear map is then shown, {@link #isSettled()}
+     * is false and {@link #untangleStopped()} true, and the next {@link #settle()} untangles again.
+     * The editor stops a long untangle (≈ 20 s at 51k vertices after a drag) when the operator presses
+     * again instead of making the press wait. Null: never stop.
+     */
+    public void setUntangleStop(java.util.function.BooleanSupplier stop) {
+        untangle.stopWhen(stop);
+    }
+
+    /** Whether the last untangle was stopped early ({@link #setUntangleStop}). */
+    public boolean untangleStopped() { return untangle.stopped(); }
+
     /** Whether the shown UVs are the untangle stage's result for the current linear map. */
     public boolean isSettled() { return !restStale && (!untangle.enabled() || (untangle.present() && !untangle.isStale())); }
 

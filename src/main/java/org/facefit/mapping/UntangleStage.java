@@ -49,11 +49,23 @@ final class UntangleStage {
     private double[] untangled;
     private boolean stale;
     private Untangler.Result last;
+    private java.util.function.BooleanSupplier stop = () -> false;
+    private boolean stopped;
 
     UntangleStage(Mesh mesh, MeshTopology topo) {
         this.mesh = mesh;
         this.topo = topo;
     }
+
+    /**
+     * Runs consult {@code s} between optimiser steps and stop when it is true: the linear map is then
+     * shown ({@link #present()} false, so the session's {@code settle} untangles again) and
+     * {@link #stopped()} is true until the next run.
+     */
+    void stopWhen(java.util.function.BooleanSupplier s) { stop = s == null ? () -> false : s; }
+
+    /** Whether the last {@link #run} was stopped before it finished. */
+    boolean stopped() { return stopped; }
 
     void enabled(boolean on) {
         enabled = on;
@@ -84,9 +96,19 @@ final class UntangleStage {
      * L_prev)}, left as it is when already fold-free and else untangled locally; cold (first run, or
      * when the warm start does not end fold-free): from the linear map. Kept only if it has fewer
      * bad triangles than its start (else the linear map is shown). Deterministic for equal inputs and
-     * equal history.
+     * equal history. Stopped early ({@link #stopWhen}): nothing is kept and the linear map is shown.
      */
     void run(double[] linear) {
+        stopped = false;
+        try {
+            untangle(linear);
+        } catch (Untangler.Stopped e) {
+            invalidate();
+            stopped = true;
+        }
+    }
+
+    private void untangle(double[] linear) {
         if (!enabled || pinned == null) { invalidate(); return; }
         stale = false;
         double[] pos = mesh.positions();
@@ -98,7 +120,7 @@ final class UntangleStage {
             for (int i = 0; i < linear.length; i++) untangled[i] += linear[i] - p.linear[i];
             return;
         }
-        Untangler u = Untangler.precompute(pos, mesh.triangles(), pinned);
+        Untangler u = Untangler.precompute(pos, mesh.triangles(), pinned).stopWhen(stop);
         double[] out = null;
         Past prev = history.peekFirst(); // of any pins: the newest result is the best start
         if (warm && prev != null && prev.untangled != null && prev.linear.length == linear.length

@@ -147,10 +147,21 @@ public final class Untangler {
         public boolean foldFree() { return badAfter == 0; }
     }
 
+    /**
+     * Thrown by {@link #solve} when its stop condition ({@link #stopWhen}) turned true between two
+     * optimiser steps; the UVs passed in are then partly untangled and should be dropped.
+     */
+    public static final class Stopped extends RuntimeException {
+        Stopped() {
+            super("untangle stopped", null, false, false);
+        }
+    }
+
     private final double[] positions;
     private final int[] tris;
     private final int vertexCount;
     private final boolean[] pinned;
+    private java.util.function.BooleanSupplier stop = () -> false;
     private final int[] vtStart, vt;
 
     private Untangler(double[] positions, int[] tris, int vertexCount, boolean[] pinned, int[] vtStart, int[] vt) {
@@ -211,7 +222,21 @@ public final class Untangler {
      */
     public Result solve(double[] uv) { return solve(uv, resolutionFactor() < 2 ? LBFGS : DEFAULT); }
 
-    /** Untangles {@code uv} (#V by 2) in place with the given settings. */
+    /**
+     * Makes {@link #solve} consult {@code s} before every round and every ε step (a few L-BFGS
+     * iterations: milliseconds even at 50k vertices) and throw {@link Stopped} once it is true — the
+     * editor stops the untangle at the end of a drag when the operator presses again.
+     */
+    public Untangler stopWhen(java.util.function.BooleanSupplier s) {
+        stop = s == null ? () -> false : s;
+        return this;
+    }
+
+    private void checkStop() {
+        if (stop.getAsBoolean()) throw new Stopped();
+    }
+
+    /** Untangles {@code uv} (#V by 2) in place with the given settings; see {@link #stopWhen}. */
     public Result solve(double[] uv, Config cfg) {
         if (uv.length != 2 * vertexCount) throw new IllegalArgumentException(uv.length / 2 + " UVs for " + vertexCount + " vertices");
         int orient = orientation(uv);
@@ -221,6 +246,7 @@ public final class Untangler {
         int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
         int now = before, badBeforeRound = before;
         while (now > 0 && rounds < cfg.maxRounds()) {
+            checkStop();
             rounds++;
             int[] var = new int[vertexCount];
             int[] zoneVerts = zone(bad, rings, var);
@@ -242,7 +268,7 @@ public final class Untangler {
                 FoldoverFreeEnergy energy = new FoldoverFreeEnergy(positions, zt, partVar, uv, orient);
                 double[] x = new double[2 * part.length];
                 for (int k = 0; k < part.length; k++) { x[2 * k] = uv[2 * part[k]]; x[2 * k + 1] = uv[2 * part[k] + 1]; }
-                int[] counts = schedule(energy, x, cfg);
+                int[] counts = schedule(energy, x, cfg, this::checkStop);
                 outer += counts[0];
                 inner += counts[1];
                 evals += energy.evaluations();
@@ -268,7 +294,7 @@ public final class Untangler {
     }
 
     /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
-    private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg) {
+    private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg, Runnable checkStop) {
         boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= cfg.newtonMaxFree();
         Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
         ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
@@ -279,6 +305,7 @@ public final class Untangler {
         int outer = 0, inner = 0, stalled = 0;
         double best = minDet;
         for (; outer < cfg.maxOuter(); ) {
+            checkStop.run();
             outer++;
             double ePrev = energy.value(x);
             double e;

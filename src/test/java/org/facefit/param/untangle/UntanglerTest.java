@@ -76,6 +76,29 @@ class UntanglerTest {
     }
 
     @Test
+    void aStopConditionEndsTheSolveBetweenStepsAndALaterSolveFinishes() {
+        int n = 9;
+        double[] p = gridPositions(n);
+        double[] uv = uvOf(p);
+        int moved = 3 * n + 3;
+        uv[2 * moved] += 0.33;
+        uv[2 * moved + 1] += 0.21;
+        int[] asked = new int[1];
+        Untangler u = Untangler.precompute(p, gridTriangles(n), borderPinned(n)).stopWhen(() -> ++asked[0] < 0);
+        assertTrue(u.solve(uv.clone()).foldFree());
+        int checks = asked[0];
+        assertTrue(checks >= 2, "a solve asks before every round and ε step: " + checks);
+        asked[0] = 0;
+        int stopAt = checks / 2 + 1;
+        u.stopWhen(() -> ++asked[0] >= stopAt);
+        double[] first = uv.clone();
+        assertThrows(Untangler.Stopped.class, () -> u.solve(first));
+        assertEquals(stopAt, asked[0], "it stopped at the first question answered yes");
+        u.stopWhen(null);
+        assertTrue(u.solve(uv).foldFree(), "without the stop the same untangler finishes");
+    }
+
+    @Test
     void foldFreeMapIsLeftExactlyWhereItIs() {
         int n = 7;
         double[] p = gridPositions(n);
