@@ -52,6 +52,7 @@ public final class EditController {
         this.sink = sink;
         viewState = new IdleViewState(this);
         textureState = new PickTexturePointState(this);
+        model.setStop(() -> stopRequested);
         if (!model.templateNames().isEmpty()) {
             selectedTemplate = model.templateNames().get(0);
             List<String> curves = model.template(selectedTemplate).curveNames();
@@ -69,7 +70,7 @@ public final class EditController {
 
     private boolean busy;
 
-    /** True while slow mapping work runs in the background: presses are ignored. */
+    /** True while slow mapping work runs in the background: presses wait for it ({@link #stopBackground}). */
     public boolean isBusy() { return busy; }
 
     void setBusy(boolean b) {
@@ -133,17 +134,8 @@ public final class EditController {
      * mapping refuses is reported and leaves no edit.
      */
     void moveMeshPoint(int id, org.facefit.correspond.SurfacePoint before, org.facefit.correspond.SurfacePoint after) {
-        String[] failure = new String[1];
-        setBusy(true);
-        background.run(() -> {
-            try {
-                model.moveMeshPoint(id, after);
-            } catch (IllegalArgumentException e) {
-                failure[0] = e.getMessage();
-            }
-        }, () -> {
-            busy = false;
-            if (failure[0] != null) report("Cannot move point " + id + ": " + failure[0]);
+        finishInBackground(() -> model.moveMeshPoint(id, after), failure -> {
+            if (failure != null) report("Cannot move point " + id + ": " + failure);
             else post(new MoveMeshPointEdit(this, id, before, after));
         });
     }
@@ -151,24 +143,71 @@ public final class EditController {
     /**
      * Ends a drag of the mapping through {@link #background()}: {@code endDrag} refactors the
      * flattening, rebuilds M and untangles (about 0.3 s on the embedded head, seconds at 50k vertices),
-     * so in the window it runs off the event thread while presses are ignored ({@link #isBusy()});
-     * {@code then} runs on the event thread when it is done (the undo edit, the next state).
+     * so in the window it runs off the event thread ({@link #isBusy()}); a press meanwhile stops its
+     * untangle and waits for it ({@link #stopBackground}). {@code then} runs on the event thread when
+     * it is done (the undo edit, the next state).
      */
     void endDragInBackground(Runnable then) {
+        finishInBackground(model::endDrag, failure -> {
+            then.run();
+            if (failure != null) report("Could not finish the drag: " + failure);
+        });
+    }
+
+    /**
+     * After a release that left the mapping unsettled (a stopped untangle, see {@link #stopBackground})
+     * and started no background work of its own: finishes it in the background, stoppable in turn.
+     */
+    void settleIfNeeded() {
+        if (busy || viewState.isDragging() || textureState.isDragging() || model.isSettled()) return;
+        finishInBackground(model::settle, failure -> {
+            if (failure != null) report("Could not finish the mapping: " + failure);
+        });
+    }
+
+    /**
+     * Runs {@code work} through {@link #background()} while {@link #isBusy()}, then {@code done} on the
+     * event thread with the failure's message (null: none), then a press that came meanwhile
+     * ({@link #stopBackground}).
+     */
+    private void finishInBackground(Runnable work, java.util.function.Consumer<String> done) {
         setBusy(true);
+        stopRequested = false;
         String[] failure = new String[1];
         background.run(() -> {
             try {
-                model.endDrag();
+                work.run();
             } catch (RuntimeException e) {
                 failure[0] = e.getMessage() == null ? e.toString() : e.getMessage();
             }
         }, () -> {
             busy = false;
-            then.run();
-            if (failure[0] != null) report("Could not finish the drag: " + failure[0]);
+            boolean stopped = stopRequested && model.wasStopped();
+            stopRequested = false;
+            done.accept(failure[0]);
+            if (failure[0] == null && stopped) report("Untangle stopped for your next action: the folds show until it has run");
             changed();
+            Runnable next = afterBackground;
+            afterBackground = null;
+            if (next != null) next.run();
         });
+    }
+
+    private volatile boolean stopRequested;
+    private Runnable afterBackground;
+
+    /**
+     * A press while {@link #isBusy()}: asks the background work to stop early where it can (the
+     * untangle at the end of a drag stops within milliseconds; the linear map with its folds shows
+     * until the next release untangles again) and runs {@code then} on the event thread once the
+     * work has ended — the mouse replays the press. Only the newest {@code then} runs. Returns false
+     * when nothing runs in the background.
+     */
+    public boolean stopBackground(Runnable then) {
+        if (!busy) return false;
+        stopRequested = true;
+        afterBackground = then;
+        return true;
     }
 
     public void post(UndoableEdit e) {

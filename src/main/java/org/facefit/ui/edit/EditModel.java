@@ -70,6 +70,22 @@ public interface EditModel {
 
     void endDrag();
 
+    /**
+     * Slow post-processing started by {@link #endDrag()} (the session's untangle) consults {@code stop}
+     * and ends early once it is true, leaving the model unsettled ({@link #isSettled()}). Default: no
+     * such work.
+     */
+    default void setStop(java.util.function.BooleanSupplier stop) { }
+
+    /** Whether the last {@link #endDrag()} or {@link #settle()} was stopped early ({@link #setStop}). */
+    default boolean wasStopped() { return false; }
+
+    /** Whether the shown mapping is final (not a linear map waiting for its untangle). */
+    default boolean isSettled() { return true; }
+
+    /** Finishes the mapping where a stopped {@link #endDrag()} left it (the untangle); a no-op when settled. */
+    default void settle() { }
+
     /** Sets parameters outside a drag (spinners, undo/redo): deform + map once. */
     void setTemplate(String name, double[] parameters);
 

@@ -44,11 +44,36 @@ public final class EditMouse extends MouseAdapter {
 
     @Override
     public void mousePressed(MouseEvent e) {
-        if (!SwingUtilities.isLeftMouseButton(e) || controller.isBusy()) return;
+        if (!SwingUtilities.isLeftMouseButton(e)) return;
         if (!texture && controller.mode() == EditMode.VIEW) return;
-        pressed = true;
         double[] p = coords.convert(e);
+        if (controller.isBusy()) {
+            // Slow work from the last release (a 51k head's untangle: seconds): stop it, then press.
+            if (controller.stopBackground(this::replay)) {
+                deferred = new double[] {p[0], p[1], e.getClickCount(), e.getModifiersEx()};
+                deferredRelease = null;
+            }
+            return;
+        }
+        pressed = true;
         state().pressMouse(p[0], p[1], e.getClickCount(), e.getModifiersEx());
+    }
+
+    /** A press (x, y, clicks, modifiers) that came while the controller was busy, and its release if it came too. */
+    private double[] deferred, deferredRelease;
+
+    /** After the background work stopped: the press that stopped it, and its release if it is over. */
+    private void replay() {
+        double[] p = deferred, r = deferredRelease;
+        deferred = deferredRelease = null;
+        if (p == null || controller.isBusy()) return;
+        pressed = true;
+        state().pressMouse(p[0], p[1], (int) p[2], (int) p[3]);
+        if (r != null) {
+            pressed = false;
+            state().releaseMouse(r[0], r[1], (int) r[2]);
+            controller.settleIfNeeded();
+        }
     }
 
     @Override
@@ -75,11 +100,18 @@ public final class EditMouse extends MouseAdapter {
 
     @Override
     public void mouseReleased(MouseEvent e) {
-        if (!pressed || !SwingUtilities.isLeftMouseButton(e)) return;
+        if (!SwingUtilities.isLeftMouseButton(e)) return;
+        if (deferred != null) {
+            double[] p = coords.convert(e);
+            deferredRelease = new double[] {p[0], p[1], e.getModifiersEx()};
+            return;
+        }
+        if (!pressed) return;
         flushMove();
         pressed = false;
         double[] p = coords.convert(e);
         state().releaseMouse(p[0], p[1], e.getModifiersEx());
+        controller.settleIfNeeded();
     }
 
     /** Drag steps handled (tests, frame-rate measurements). */

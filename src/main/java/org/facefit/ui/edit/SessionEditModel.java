@@ -166,6 +166,21 @@ public final class SessionEditModel implements EditModel {
     }
 
     @Override
+    public void setStop(java.util.function.BooleanSupplier stop) { session.setUntangleStop(stop); }
+
+    @Override
+    public boolean wasStopped() { return session.untangleStopped(); }
+
+    @Override
+    public boolean isSettled() { return session.isSettled(); }
+
+    @Override
+    public void settle() {
+        beforeChange.run();
+        session.settle();
+    }
+
+    @Override
     public void setTemplate(String name, double[] parameters) {
         beforeChange.run();
         session.setTemplateParameters(name, parameters);
