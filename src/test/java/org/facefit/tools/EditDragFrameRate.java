@@ -139,6 +139,21 @@ public final class EditDragFrameRate {
         robot.waitForIdle();
         Thread.sleep(1500);
         shot(robot, w, "drag-rest-" + vertices + (whole ? "-whole" : "") + ".png");
+        // A press while the release's untangle still runs (seconds at 51k): how soon the editor handles it.
+        String pressDuringUntangle = "the release's untangle had ended within 1.5 s: no press measured";
+        if (on(c::isBusy)) {
+            long p0 = System.nanoTime();
+            robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+            long deadline = p0 + TimeUnit.SECONDS.toNanos(120);
+            while (!on(() -> c.viewState().isDragging()) && System.nanoTime() < deadline) Thread.sleep(2);
+            double handledMs = (System.nanoTime() - p0) / 1e6;
+            robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+            robot.waitForIdle();
+            long r0 = System.nanoTime();
+            waitForIdleEditor(w);
+            pressDuringUntangle = String.format("a press during the release's untangle started a drag after %.0f ms; that drag's own release then untangled in %.1f s",
+                    handledMs, (System.nanoTime() - r0) / 1e9 - 0.7);
+        }
         long stepSum = 0;
         List<Long> steps;
         synchronized (dragSteps) { steps = new ArrayList<>(dragSteps.subList(steps0, stepsAtEnd)); }
@@ -196,6 +211,7 @@ public final class EditDragFrameRate {
         System.out.printf("interactive frame without changes, no MSAA: %s (view %d×%d)%n", String.join(", ", fast), w.view().framebufferWidth(), w.view().framebufferHeight());
         if (profileDrag) System.out.printf("frames during drag, per pass (profiled run: frames are slower): %s%n", dragPasses.snapshot());
         for (String line : passes) System.out.println(line);
+        System.out.println(pressDuringUntangle);
         Map<MappingSession.Stage, Long> tm = session.timingsNanos();
         System.out.printf("last drag step stages: deform %.2f ms, re-flatten %.2f ms, remap %.2f ms%n",
                 tm.getOrDefault(MappingSession.Stage.DEFORM, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REFLATTEN, 0L) / 1e6, tm.getOrDefault(MappingSession.Stage.REMAP, 0L) / 1e6);
