@@ -392,19 +392,13 @@ public final class GLView extends AWTGLCanvas {
     public void requestFrame() {
         if (frameRequested) return;
         frameRequested = true;
-        long wait = lastFrameStart + frameIntervalNanos() - System.nanoTime();
-        if (wait <= 0) {
-            java.awt.EventQueue.invokeLater(this::requestedFrame);
-        } else {
-            javax.swing.Timer t = new javax.swing.Timer((int) Math.max(1, wait / 1_000_000), e -> requestedFrame());
-            t.setRepeats(false);
-            t.start();
-        }
+        java.awt.EventQueue.invokeLater(this::requestedFrame);
     }
 
     /**
      * While interacting, a repaint request (overlays and panels changed with each mouse move) becomes a
-     * paced {@link #requestFrame}: otherwise it would draw frames beyond the cap whenever the queue empties.
+     * {@link #requestFrame}, which collapses with the frame already asked for: as a separate paint event
+     * it drew the same state a second time whenever the queue emptied.
      */
     @Override
     public void repaint(long tm, int x, int y, int width, int height) {
@@ -414,21 +408,7 @@ public final class GLView extends AWTGLCanvas {
 
     private void requestedFrame() {
         frameRequested = false;
-        lastFrameStart = System.nanoTime();
         renderNow();
-    }
-
-    /**
-     * Requested frames ({@link #requestFrame}) start at most this often: {@value} ms, i.e. at most 40
-     * frames per second. Without a cap, a drag on a software renderer draws a frame for every mouse move
-     * (the curve overlay moved) and leaves too little of the processor for the drag steps that move
-     * the mesh; property {@code facefit.frameIntervalMs} overrides (measurements).
-     */
-    static final int FRAME_INTERVAL_MS = 25;
-    private long lastFrameStart = Long.MIN_VALUE / 2;
-
-    private static long frameIntervalNanos() {
-        return Integer.getInteger("facefit.frameIntervalMs", FRAME_INTERVAL_MS) * 1_000_000L;
     }
 
     /**

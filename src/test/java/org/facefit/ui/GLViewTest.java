@@ -10,7 +10,7 @@ import org.facefit.data.EmbeddedData;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
-/** The GL canvas on its own: context creation with and without a multisampled visual, the pacing of requested frames and the kept surface. */
+/** The GL canvas on its own: context creation with and without a multisampled visual, requested frames collapsing and the kept surface. */
 @Tag("window")
 class GLViewTest {
     static final long PAINT_TIMEOUT_S = 30;
@@ -43,16 +43,16 @@ class GLViewTest {
         }
     }
 
-    /** Requests for this long, as fast as the event thread takes them. */
-    static final long REQUEST_MS = 600;
+    /** Frame requests and repaints made in one event-thread task. */
+    static final int REQUESTS = 100;
 
     @Test
-    void requestedFramesArePacedAndKeepAnUnchangedSurface() throws Exception {
+    void requestedFramesCollapseAndKeepAnUnchangedSurface() throws Exception {
         GLView[] view = new GLView[1];
         JFrame[] frame = new JFrame[1];
         EventQueue.invokeAndWait(() -> {
             view[0] = new GLView();
-            frame[0] = new JFrame("GLViewTest pacing");
+            frame[0] = new JFrame("GLViewTest frames");
             frame[0].add(view[0]);
             frame[0].setSize(320, 320);
             frame[0].setVisible(true);
@@ -61,22 +61,24 @@ class GLViewTest {
         try {
             assertTrue(view[0].firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew");
             EventQueue.invokeAndWait(() -> view[0].setInteractive(true));
-            int paints0 = view[0].paintCount();
-            int[] surfaces0 = new int[1];
-            EventQueue.invokeAndWait(() -> surfaces0[0] = view[0].surfaceDrawCount());
-            long end = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(REQUEST_MS);
-            while (System.nanoTime() < end) {
-                EventQueue.invokeAndWait(view[0]::requestFrame);
-                Thread.sleep(1);
+            for (int round = 0; round < 3; round++) {
+                int paints0 = view[0].paintCount();
+                int[] surfaces = new int[1];
+                EventQueue.invokeAndWait(() -> {
+                    surfaces[0] = view[0].surfaceDrawCount();
+                    for (int i = 0; i < REQUESTS; i++) {
+                        view[0].requestFrame();
+                        view[0].repaint(); // while interacting: the same request
+                    }
+                });
+                long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(PAINT_TIMEOUT_S);
+                while (view[0].paintCount() == paints0 && System.nanoTime() < end) Thread.sleep(5);
+                Thread.sleep(300); // time for any further (wrong) frame
+                EventQueue.invokeAndWait(() -> { }); // and for the event queue to drain
+                assertEquals(1, view[0].paintCount() - paints0, "round " + round + ": " + 2 * REQUESTS + " requests in one task draw one frame");
+                int drawn = view[0].surfaceDrawCount() - surfaces[0];
+                assertTrue(drawn <= (round == 0 ? 1 : 0), "round " + round + ": nothing changed, so after the first interactive frame the surface is kept (drawn " + drawn + ")");
             }
-            Thread.sleep(2 * GLView.FRAME_INTERVAL_MS);
-            int paints = view[0].paintCount() - paints0;
-            int[] surfaces = new int[1];
-            EventQueue.invokeAndWait(() -> surfaces[0] = view[0].surfaceDrawCount() - surfaces0[0]);
-            long cap = REQUEST_MS / GLView.FRAME_INTERVAL_MS + 2;
-            assertTrue(paints >= 2, "requested frames were drawn: " + paints);
-            assertTrue(paints <= cap, paints + " frames in " + REQUEST_MS + " ms: more than one per " + GLView.FRAME_INTERVAL_MS + " ms");
-            assertTrue(surfaces[0] <= 1, "nothing changed between the frames: the surface is drawn at most once (for the first interactive frame), drawn " + surfaces[0]);
         } finally {
             EventQueue.invokeAndWait(frame[0]::dispose);
         }
