@@ -13,7 +13,8 @@ import java.util.Set;
  * mean — and a triangle survives, re-pointed at the kept vertices, when its three corners fall in three
  * different cells. Because the kept vertices are vertices of the full mesh, the coarse surface follows a
  * drag through the same vertex buffers (positions, normals and UVs uploaded once for both); only the
- * index list differs. Pure arithmetic, no GL; built once per layout from the positions at that time.
+ * index list differs. Vertices on the mesh's open boundary keep cells of their own, so openings keep their
+ * outline. Pure arithmetic, no GL; built once per layout from the positions at that time.
  */
 final class InteractiveLod {
     private InteractiveLod() {
@@ -26,6 +27,16 @@ final class InteractiveLod {
      * @return the coarse triangles (3 indices each, into the same GL vertices), winding kept
      */
     static int[] decimate(int[] indices, float[] positions, int targetTriangles) {
+        return decimate(indices, positions, targetTriangles, null);
+    }
+
+    /**
+     * As {@link #decimate(int[], float[], int)}, with the GL vertices where {@code exact} is true each in
+     * a cell of its own: every edge between two of them survives. The renderer passes the mesh's open
+     * boundary (the lips' inner edge, the eyes, the neck), so that an opening keeps its exact outline —
+     * with shared cells a mouth opening during a drag showed gaps along the inner lips.
+     */
+    static int[] decimate(int[] indices, float[] positions, int targetTriangles, boolean[] exact) {
         int f = indices.length / 3, n = positions.length / 3;
         if (targetTriangles >= f || n == 0) return indices.clone();
         double area = 0;
@@ -43,7 +54,8 @@ final class InteractiveLod {
         int[] cellOf = new int[n];
         for (int v = 0; v < n; v++) {
             long kx = (long) ((positions[3 * v] - lx) / cell), ky = (long) ((positions[3 * v + 1] - ly) / cell), kz = (long) ((positions[3 * v + 2] - lz) / cell);
-            long key = kx << 42 | ky << 21 | kz;
+            // grid keys are below 2^63 (21 bits an axis); an exact vertex gets a key of its own above them
+            long key = exact != null && exact[v] ? -1L - v : kx << 42 | ky << 21 | kz;
             Integer id = cellIds.get(key);
             if (id == null) {
                 id = cellIds.size();
@@ -90,6 +102,18 @@ final class InteractiveLod {
             out[m++] = keep[c];
         }
         return Arrays.copyOf(out, m);
+    }
+
+    /** Per GL vertex of {@code l}: whether its mesh vertex lies on the mesh's open boundary (all copies along a UV seam). */
+    static boolean[] boundaryVertices(IndexedLayout l) {
+        int n = l.vertexCount();
+        int meshVertices = 0;
+        for (int v : l.vertexOf) meshVertices = Math.max(meshVertices, v + 1);
+        boolean[] onLoop = new boolean[meshVertices];
+        for (int[] loop : BoundaryLoops.of(l.indices, l.vertexOf, n)) for (int g : loop) onLoop[l.vertexOf[g]] = true;
+        boolean[] out = new boolean[n];
+        for (int g = 0; g < n; g++) out[g] = onLoop[l.vertexOf[g]];
+        return out;
     }
 
     private static double area(int[] ix, float[] p, int t) {

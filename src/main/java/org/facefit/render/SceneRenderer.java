@@ -605,7 +605,7 @@ public final class SceneRenderer {
     private SurfaceClusters lod() {
         if (lodClusters != null && lodLayout == uploadedLayout) return lodClusters;
         float[] p = clusters.positions();
-        int[] coarse = InteractiveLod.decimate(uploadedLayout.indices, p, LOD_TRIANGLES);
+        int[] coarse = InteractiveLod.decimate(uploadedLayout.indices, p, LOD_TRIANGLES, InteractiveLod.boundaryVertices(uploadedLayout));
         lodClusters = new SurfaceClusters(coarse, p, uploadedLayout.vertexOf);
         lodClusters.refresh(p);
         lodLayout = uploadedLayout;

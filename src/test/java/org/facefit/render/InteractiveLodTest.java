@@ -52,6 +52,51 @@ class InteractiveLodTest {
     }
 
     @Test
+    void theOpenBoundaryKeepsEveryEdgeWhenMarkedExact() {
+        Mesh m = Subdivision.loop(EmbeddedData.genericHead(), 2);
+        IndexedLayout l = IndexedLayout.of(m, null);
+        float[] p = l.positions(m, null);
+        boolean[] exact = InteractiveLod.boundaryVertices(l);
+        int[][] loops = BoundaryLoops.of(l.indices, l.vertexOf, l.vertexCount());
+        Set<Long> coarseEdges = edges(InteractiveLod.decimate(l.indices, p, TARGET, exact), l.vertexOf);
+        Set<Long> plainEdges = edges(InteractiveLod.decimate(l.indices, p, TARGET), l.vertexOf);
+        int boundaryEdges = 0, keptPlain = 0;
+        for (long e : boundaryEdges(l.indices, l.vertexOf)) {
+            boundaryEdges++;
+            assertTrue(coarseEdges.contains(e), "boundary edge " + (e >> 32) + "–" + (int) e + " kept");
+            if (plainEdges.contains(e)) keptPlain++;
+        }
+        assertTrue(loops.length >= 3 && boundaryEdges > 300, loops.length + " loops, " + boundaryEdges + " boundary edges");
+        assertTrue(keptPlain < boundaryEdges, "without the exact vertices some boundary edges are lost (" + keptPlain + " of " + boundaryEdges + " kept): the test can fail");
+    }
+
+    /** Undirected edges of a triangle list between mesh vertices (GL vertices mapped by vertexOf), as (min << 32 | max). */
+    private static Set<Long> edges(int[] ix, int[] vertexOf) {
+        Set<Long> out = new HashSet<>();
+        for (int t = 0; t < ix.length / 3; t++) {
+            for (int k = 0; k < 3; k++) {
+                int a = vertexOf[ix[3 * t + k]], b = vertexOf[ix[3 * t + (k + 1) % 3]];
+                out.add((long) Math.min(a, b) << 32 | Math.max(a, b));
+            }
+        }
+        return out;
+    }
+
+    /** Edges of one triangle only, between mesh vertices (a UV seam is no boundary). */
+    private static Set<Long> boundaryEdges(int[] ix, int[] vertexOf) {
+        java.util.Map<Long, Integer> uses = new java.util.HashMap<>();
+        for (int t = 0; t < ix.length / 3; t++) {
+            for (int k = 0; k < 3; k++) {
+                int a = vertexOf[ix[3 * t + k]], b = vertexOf[ix[3 * t + (k + 1) % 3]];
+                uses.merge((long) Math.min(a, b) << 32 | Math.max(a, b), 1, Integer::sum);
+            }
+        }
+        Set<Long> out = new HashSet<>();
+        uses.forEach((e, c) -> { if (c == 1) out.add(e); });
+        return out;
+    }
+
+    @Test
     void aTargetAboveTheMeshKeepsItWhole() {
         Mesh m = EmbeddedData.genericHead();
         IndexedLayout l = IndexedLayout.of(m, null);
