@@ -41,6 +41,7 @@ public final class EditDragFrameRate {
         int levels = args.length > 0 ? Integer.parseInt(args[0]) : 2;
         boolean whole = List.of(args).contains("--whole");
         boolean profileDrag = List.of(args).contains("--profile");
+        int mouseHz = List.of(args).contains("--mouse-hz") ? Integer.parseInt(args[List.of(args).indexOf("--mouse-hz") + 1]) : 0;
         System.setProperty("facefit.noDialogs", "true");
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
@@ -118,11 +119,16 @@ public final class EditDragFrameRate {
         sampler.start();
         long t0 = System.nanoTime();
         long up0 = java.lang.management.ManagementFactory.getRuntimeMXBean().getUptime();
-        for (int k = 1; k <= STEPS; k++) {
-            int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
-            robot.mouseMove(x, y + dy * STEP_PIXELS);
-            robot.delay(STEP_DELAY_MS);
-            if (k == STEPS / 2) shot(robot, w, "drag-mid-" + vertices + (whole ? "-whole" : "") + ".png");
+        int sent = STEPS;
+        if (mouseHz > 0) {
+            sent = postedDrag(w, Math.round(peak.x), Math.round(peak.y), mouseHz);
+        } else {
+            for (int k = 1; k <= STEPS; k++) {
+                int dy = k <= STEPS / 2 ? -k : -(STEPS - k);
+                robot.mouseMove(x, y + dy * STEP_PIXELS);
+                robot.delay(STEP_DELAY_MS);
+                if (k == STEPS / 2) shot(robot, w, "drag-mid-" + vertices + (whole ? "-whole" : "") + ".png");
+            }
         }
         robot.waitForIdle();
         long t1 = System.nanoTime();
@@ -200,8 +206,8 @@ public final class EditDragFrameRate {
         on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
         System.out.printf("vertices %d, triangles %d, view %s%n", vertices, c.model().mesh().triangleCount(), whole ? "whole head (front)" : "zoomed on the mouth");
-        System.out.printf("drag: %.2f s, %d mouse positions sent, %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
-                seconds, STEPS, moves, paints, paints / seconds, steps.size(), steps.size() / seconds);
+        System.out.printf("drag: %.2f s, %d mouse positions sent (%s), %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
+                seconds, sent, mouseHz > 0 ? "posted, a " + mouseHz + " Hz mouse moving " + 2 * POSTED_PIXELS + " px in " + POSTED_SECONDS + " s" : "Robot", moves, paints, paints / seconds, steps.size(), steps.size() / seconds);
         System.out.printf("(the drag ran from %d to %d ms of the JVM's uptime)%n", up0, up1);
         System.out.printf("of the frames, %d drew the surface anew (%.1f per s), %d kept it (only the overlays changed)%n", surfaces, surfaces / seconds, paints - surfaces);
         System.out.printf("drag step (session, on the worker): mean %.2f ms over %d%n", stepSum / 1e6 / Math.max(1, steps.size()), steps.size());
@@ -246,6 +252,36 @@ public final class EditDragFrameRate {
     }
 
     static final int EXIT_WATCHDOG_S = 20;
+
+    /** The posted drag (--mouse-hz): up this many pixels and back, in this many seconds. */
+    static final int POSTED_PIXELS = 60;
+    static final double POSTED_SECONDS = 2.0;
+
+    /**
+     * A drag as a real mouse gives it, without the Robot: the Robot's every move is a round trip to
+     * the X server (which shares the two cores), so it sends only 25–45 positions per second under
+     * load. Here the path (up {@link #POSTED_PIXELS} and back in {@link #POSTED_SECONDS}) is sampled
+     * at {@code hz} and a MOUSE_DRAGGED event is posted to the view whenever the pixel changes (as X
+     * reports motion); press and release stay real (Robot). Returns the events posted.
+     */
+    static int postedDrag(MainWindow w, int x, int y, int hz) throws Exception {
+        java.awt.EventQueue q = java.awt.Toolkit.getDefaultToolkit().getSystemEventQueue();
+        long t0 = System.nanoTime(), period = 1_000_000_000L / hz;
+        int samples = (int) Math.round(POSTED_SECONDS * hz), last = 0, posted = 0;
+        for (int k = 1; k <= samples; k++) {
+            long due = t0 + k * period;
+            long wait = due - System.nanoTime();
+            if (wait > 0) Thread.sleep(wait / 1_000_000, (int) (wait % 1_000_000));
+            double t = (double) k / samples;
+            int dy = (int) Math.round(-POSTED_PIXELS * (t <= 0.5 ? 2 * t : 2 - 2 * t));
+            if (dy == last && k < samples) continue;
+            last = dy;
+            q.postEvent(new java.awt.event.MouseEvent(w.view(), java.awt.event.MouseEvent.MOUSE_DRAGGED, System.currentTimeMillis(),
+                    InputEvent.BUTTON1_DOWN_MASK, x, y + dy, 0, false, java.awt.event.MouseEvent.NOBUTTON));
+            posted++;
+        }
+        return posted;
+    }
 
     /** The 3D view as on screen, into target/screenshots/ (to look at the quality while dragging and at rest). */
     static void shot(Robot robot, MainWindow w, String name) throws Exception {
