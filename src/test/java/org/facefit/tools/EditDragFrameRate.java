@@ -35,7 +35,7 @@ import org.joml.Vector3f;
  * <pre>xvfb-run -a -s "-screen 0 1600x1000x24" java -cp target/test-classes:target/classes:$(cat /tmp/cp.txt) org.facefit.tools.EditDragFrameRate 2</pre>
  */
 public final class EditDragFrameRate {
-    static final int STEPS = 120, STEP_PIXELS = 1, STEP_DELAY_MS = 4, DRAW_ONLY_FRAMES = 30;
+    static final int STEPS = 120, STEP_PIXELS = 1, STEP_DELAY_MS = 4, DRAW_ONLY_FRAMES = 30, SHORT_DRAG_PIXELS = 20;
 
     public static void main(String[] args) throws Exception {
         int levels = args.length > 0 ? Integer.parseInt(args[0]) : 2;
@@ -145,8 +145,22 @@ public final class EditDragFrameRate {
         robot.waitForIdle();
         Thread.sleep(1500);
         shot(robot, w, "drag-rest-" + vertices + (whole ? "-whole" : "") + ".png");
-        // A press while the release's untangle still runs (seconds at 51k): how soon the editor handles it.
-        String pressDuringUntangle = "the release's untangle had ended within 1.5 s: no press measured";
+        // A press while a release's untangle still runs (seconds at 51k): how soon the editor handles it.
+        // The measured drag came back to its start (its untangle reuses the earlier map): drag up
+        // SHORT_DRAG_PIXELS and release, then press on the moved curve at once.
+        waitForIdleEditor(w);
+        robot.mouseMove(x, y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int k = 1; k <= SHORT_DRAG_PIXELS / 2; k++) {
+            robot.mouseMove(x, y - 2 * k);
+            robot.delay(20);
+        }
+        robot.delay(300);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        Thread.sleep(300);
+        robot.mouseMove(x, y - SHORT_DRAG_PIXELS);
+        String pressDuringUntangle = "the release's untangle had ended within 0.3 s: no press measured";
         if (on(c::isBusy)) {
             long p0 = System.nanoTime();
             robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
