@@ -491,6 +491,9 @@ public final class SceneRenderer {
         }
     }
 
+    /** Makes the next {@link #renderSurface(Camera, int, int, long)} draw even if nothing changed (measurements). */
+    public void redrawSurface() { lastSurface = null; }
+
     /** Surfaces drawn so far (frames whose surface changed; tests and measurements). */
     public int surfaceDraws() { return surfaceDraws; }
 

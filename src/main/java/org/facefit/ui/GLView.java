@@ -429,6 +429,9 @@ public final class GLView extends AWTGLCanvas {
     /** How many frames have been drawn (for tests and timing). */
     public int paintCount() { return paints.get(); }
 
+    /** Makes the next frame draw its surface even if nothing changed (measurements of the drawing itself). Event thread. */
+    public void redrawSurface() { renderer.redrawSurface(); }
+
     /** Frames so far that drew the surface anew (the others kept it and drew only the overlays). Event thread. */
     public int surfaceDrawCount() { return renderer.surfaceDraws(); }
     /** Released after the first frame that showed a mesh. */

@@ -189,33 +189,36 @@ public final class EditDragFrameRate {
             waitForFrame(w, before);
             still.add(w.view().lastFrameNanos());
         }
-        // The same while interacting (no multisampling; reduced resolution on large meshes).
+        // The same while interacting (no multisampling; reduced resolution on large meshes), the surface
+        // drawn each time (as in a frame after a drag step), and with it kept (a frame that moved only the overlays).
         List<String> fast = new ArrayList<>();
-        for (double scale : new double[] {1.0, 0.75, 0.5}) {
-            on(() -> { w.view().setInteractive(true); w.view().setInteractiveScale(scale); return null; });
+        for (double scale : new double[] {1.0, 0.75, 0.5, -0.5}) {
+            boolean kept = scale < 0;
+            on(() -> { w.view().setInteractive(true); w.view().setInteractiveScale(Math.abs(scale)); return null; });
             List<Long> fs = new ArrayList<>();
             for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
                 int before = w.view().paintCount();
-                EventQueue.invokeAndWait(() -> w.view().repaint());
+                EventQueue.invokeAndWait(() -> { if (!kept) w.view().redrawSurface(); w.view().requestFrame(); });
                 waitForFrame(w, before);
                 fs.add(w.view().lastFrameNanos());
             }
-            fast.add(String.format("%.2f ms at scale %.2f", mean(fs), scale));
+            fast.add(String.format(kept ? "%.2f ms at scale %.2f with the surface kept" : "%.2f ms at scale %.2f", mean(fs), Math.abs(scale)));
         }
         // Per pass (each ends with glFinish): interactive frames at the view's own scale, and rest frames.
         List<String> passes = new ArrayList<>();
-        for (boolean inter : new boolean[] {true, false}) {
+        for (String kind : new String[] {"interactive", "interactive (surface kept)", "rest"}) {
+            boolean inter = kind.startsWith("interactive"), kept = kind.contains("kept");
             org.facefit.render.PassTimes pt = new org.facefit.render.PassTimes();
             on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(inter); w.view().setPassTimes(pt); return null; });
             List<Long> paintsAll = new ArrayList<>();
             for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
                 int before = w.view().paintCount();
-                EventQueue.invokeAndWait(() -> w.view().repaint());
+                EventQueue.invokeAndWait(() -> { if (!kept) w.view().redrawSurface(); w.view().repaint(); });
                 waitForFrame(w, before);
                 paintsAll.add(w.view().lastPaintNanos());
             }
             on(() -> { w.view().setPassTimes(null); return null; });
-            passes.add(String.format("%s frame, nothing changed, whole paint (lock + current + paintGL) %.2f ms: %s", inter ? "interactive" : "rest", mean(paintsAll), pt.snapshot()));
+            passes.add(String.format("%s frame, nothing changed, whole paint (lock + current + paintGL) %.2f ms: %s", kind, mean(paintsAll), pt.snapshot()));
         }
         on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
