@@ -159,6 +159,12 @@ public final class EditDragFrameRate {
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
         Thread.sleep(300);
+        if (on(c::isBusy)) {
+            // the whole window while the release untangles (the panel says so)
+            java.awt.Rectangle r = on(w::getBounds);
+            java.nio.file.Files.createDirectories(java.nio.file.Path.of("target", "screenshots"));
+            javax.imageio.ImageIO.write(robot.createScreenCapture(r), "png", java.nio.file.Path.of("target", "screenshots", "untangling-" + vertices + ".png").toFile());
+        }
         robot.mouseMove(x, y - SHORT_DRAG_PIXELS);
         String pressDuringUntangle = "the release's untangle had ended within 0.3 s: no press measured";
         if (on(c::isBusy)) {

@@ -323,6 +323,7 @@ public final class EditTools {
         };
         view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
+        controller.addListener(this::showBusy);
         EditController shown = controller;
         controller.addListener(() -> renderingTexture.update(shown, model.session()));
         renderingTexture.update(controller, model.session());
@@ -333,6 +334,28 @@ public final class EditTools {
     private void updateView() {
         shownPoints = EditOverlays.points(controller);
         view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
+    }
+
+    /** Shown in the panel's message line while the controller finishes the last change in the background. */
+    static final String BUSY_MESSAGE = "Making the map fold-free… (a press stops it)";
+    private boolean shownBusy;
+    private String beforeBusy;
+
+    /**
+     * While the end of a drag untangles in the background (14 s on a 51k head) the view shows the
+     * linear map with its folds: say so, and that a press need not wait; afterwards the message from
+     * before comes back unless the controller reported something meanwhile.
+     */
+    private void showBusy() {
+        boolean busy = controller.isBusy();
+        if (busy == shownBusy) return;
+        shownBusy = busy;
+        if (busy) {
+            beforeBusy = message.getText();
+            message.setText(BUSY_MESSAGE);
+        } else if (BUSY_MESSAGE.equals(message.getText())) {
+            message.setText(beforeBusy);
+        }
     }
 
     /** A drag moved only the dragged curves: the points stay as drawn (the model may be busy on the worker). */
