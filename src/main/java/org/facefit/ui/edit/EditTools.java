@@ -157,11 +157,14 @@ public final class EditTools {
      * Builds the mapping session in the background for the shown mesh and texture, on the
      * document's project (the embedded default project when the document is still the empty one on
      * the embedded head). The mesh is first put back to its rest shape, so that the stored template
-     * parameters are applied once; builds run one at a time (the mesh is shared), a newer one wins.
-     * A progress window with Cancel appears when it takes long.
+     * parameters are applied once; builds run one at a time (the mesh is shared), a newer one wins:
+     * it cancels the one before, whose untangle (the longest part on a big head: seconds to a minute
+     * at 51k vertices, cold) then stops between optimiser steps instead of holding the mesh. A
+     * progress window with Cancel appears when it takes long; Cancel stops the untangle the same way.
      */
     private void startSession() {
         detach();
+        if (starting != null && !starting.isDone()) starting.cancel(false);
         if (texture == null || mesh == null) return;
         Project doc = document.project();
         boolean emptyDefault = doc.correspondences().isEmpty() && Project.EMBEDDED_HEAD.equals(doc.meshSource());
@@ -179,7 +182,12 @@ public final class EditTools {
                     if (isCancelled()) return null;
                     System.arraycopy(rest.positions(), 0, target.positions(), 0, rest.positions().length);
                     target.markPositionsChanged();
-                    return SessionEditModel.of(project, target, w, h);
+                    org.facefit.mapping.MappingSession session = new org.facefit.mapping.MappingSession(project, target, w, h);
+                    session.setUntangleStop(this::isCancelled);
+                    SessionEditModel m = new SessionEditModel(session);
+                    if (isCancelled()) return null;
+                    session.setUntangleStop(null);
+                    return m;
                 }
             }
 
