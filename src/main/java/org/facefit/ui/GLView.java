@@ -55,11 +55,12 @@ public final class GLView extends AWTGLCanvas {
     /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
     static final int SAMPLES = 4;
     /**
-     * During an interaction ({@link #setInteractive}) meshes with more triangles than this are drawn at
-     * {@link #INTERACTIVE_SCALE} of the resolution and magnified; smaller ones at full resolution. Either
-     * way without multisampling: on a software renderer (llvmpipe) 4× MSAA costs 2–3× per frame.
+     * During an interaction ({@link #setInteractive}) the surface is drawn at this fraction of the
+     * resolution and magnified, without multisampling (on a software renderer, llvmpipe, 4× MSAA costs
+     * 2–3× per frame); frames at rest are full resolution and multisampled. Measured on the embedded
+     * 3k head (docs/benchmarks/ui-edit.md): 36.0 / 34.4 frames per second of drag at ½ against 30.6 /
+     * 26.2 at full resolution (it was full resolution below 20,000 triangles before).
      */
-    static final int INTERACTIVE_REDUCE_TRIANGLES = 20_000;
     static final double INTERACTIVE_SCALE = 0.5;
     /**
      * Interactive frames of meshes above {@link SceneRenderer#LOD_MIN_TRIANGLES} draw a coarser surface
@@ -219,7 +220,7 @@ public final class GLView extends AWTGLCanvas {
         if (!Double.isNaN(interactiveScale)) return interactiveScale;
         String p = System.getProperty("facefit.interactiveScale");
         if (p != null) return Math.max(0.1, Math.min(1, Double.parseDouble(p)));
-        return mesh != null && mesh.triangleCount() > INTERACTIVE_REDUCE_TRIANGLES ? INTERACTIVE_SCALE : 1;
+        return INTERACTIVE_SCALE;
     }
 
     /**
