@@ -47,24 +47,28 @@ class StopUntangleControllerTest {
         return new MouseEvent(source, id, System.currentTimeMillis(), InputEvent.BUTTON1_DOWN_MASK, (int) Math.round(x), (int) Math.round(y), 1, false, MouseEvent.BUTTON1);
     }
 
-    @Test
-    void aPressDuringTheReleaseUntangleStopsItAndIsThenHandled() {
-        EditFixture f = new EditFixture();
-        EditController c = f.controller;
-        HeldBackground bg = new HeldBackground();
+    private final EditFixture f = new EditFixture();
+    private final EditController c = f.controller;
+    private final HeldBackground bg = new HeldBackground();
+    private final EditMouse mouse = new EditMouse(c, false, e -> new double[] {e.getX(), e.getY()}, () -> { });
+
+    /** Template mode, the mouth's middle1 dragged up {@link #DRAG_PX} and released: its end (M, untangle) is held. */
+    private void releasedDrag() {
         c.setBackground(bg);
         c.setMode(EditMode.TEMPLATE);
-        EditMouse mouse = new EditMouse(c, false, e -> new double[] {e.getX(), e.getY()}, () -> { });
         ParabolicCurve3D curve = f.model.template(MappingSession.MOUTH).curve("middle1");
         Vector3f peak = EditControllerTest.peakOnScreen(f, curve);
-
-        // a first drag, released: its end (M, untangle) is held in the background
         mouse.mousePressed(event(MouseEvent.MOUSE_PRESSED, peak.x, peak.y));
         assertInstanceOf(DragTemplateState.class, c.viewState());
         mouse.mouseDragged(event(MouseEvent.MOUSE_DRAGGED, peak.x, peak.y - DRAG_PX));
         flushMoves();
         mouse.mouseReleased(event(MouseEvent.MOUSE_RELEASED, peak.x, peak.y - DRAG_PX));
         assertTrue(c.isBusy() && bg.holding(), "the end of the drag runs in the background");
+    }
+
+    @Test
+    void aPressDuringTheReleaseUntangleStopsItAndIsThenHandled() {
+        releasedDrag();
 
         // the operator presses the curve again meanwhile: not yet handled
         Vector3f peak2 = EditControllerTest.peakOnScreen(f, f.model.template(MappingSession.MOUTH).curve("middle1"));
@@ -92,18 +96,7 @@ class StopUntangleControllerTest {
 
     @Test
     void aClickDuringTheUntangleIsReplayedAndTheMappingSettlesAfterIt() {
-        EditFixture f = new EditFixture();
-        EditController c = f.controller;
-        HeldBackground bg = new HeldBackground();
-        c.setBackground(bg);
-        c.setMode(EditMode.TEMPLATE);
-        EditMouse mouse = new EditMouse(c, false, e -> new double[] {e.getX(), e.getY()}, () -> { });
-        Vector3f peak = EditControllerTest.peakOnScreen(f, f.model.template(MappingSession.MOUTH).curve("middle1"));
-        mouse.mousePressed(event(MouseEvent.MOUSE_PRESSED, peak.x, peak.y));
-        mouse.mouseDragged(event(MouseEvent.MOUSE_DRAGGED, peak.x, peak.y - DRAG_PX));
-        flushMoves();
-        mouse.mouseReleased(event(MouseEvent.MOUSE_RELEASED, peak.x, peak.y - DRAG_PX));
-        assertTrue(bg.holding());
+        releasedDrag();
 
         // a click on empty background (press and release) while the job waits
         mouse.mousePressed(event(MouseEvent.MOUSE_PRESSED, 5, 5));
