@@ -55,6 +55,7 @@ public final class EditMouse extends MouseAdapter {
             }
             return;
         }
+        deferred = deferredRelease = null; // one that another surface's press superseded is dropped
         pressed = true;
         state().pressMouse(p[0], p[1], e.getClickCount(), e.getModifiersEx());
     }

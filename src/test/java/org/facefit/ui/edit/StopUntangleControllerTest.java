@@ -111,6 +111,24 @@ class StopUntangleControllerTest {
         assertEquals(1, f.undo.postedCount(), "the click posts no edit");
     }
 
+    @Test
+    void aPressOnTheOtherSurfaceSupersedesAndTheFirstMouseStillWorksAfterwards() {
+        releasedDrag();
+        EditMouse textureMouse = new EditMouse(c, true, e -> new double[] {e.getX(), e.getY()}, () -> { });
+        mouse.mousePressed(event(MouseEvent.MOUSE_PRESSED, 5, 5));
+        textureMouse.mousePressed(event(MouseEvent.MOUSE_PRESSED, 1, 1));
+        textureMouse.mouseReleased(event(MouseEvent.MOUSE_RELEASED, 1, 1));
+        bg.finish(); // the newest press (the texture panel's) is replayed, then a settle starts
+        if (bg.holding()) bg.finish();
+        assertFalse(c.isBusy());
+        // the 3D view's mouse has a dropped deferral: its next click must be handled in full
+        Vector3f peak = EditControllerTest.peakOnScreen(f, f.model.template(MappingSession.MOUTH).curve("middle1"));
+        mouse.mousePressed(event(MouseEvent.MOUSE_PRESSED, peak.x, peak.y));
+        assertInstanceOf(DragTemplateState.class, c.viewState());
+        mouse.mouseReleased(event(MouseEvent.MOUSE_RELEASED, peak.x, peak.y));
+        assertFalse(c.viewState() instanceof DragTemplateState, "the release reached the state");
+    }
+
     /** EditMouse coalesces drags through the event queue: run what it queued. */
     private static void flushMoves() {
         try {
