@@ -25,11 +25,7 @@ class GLViewTest {
         EventQueue.invokeAndWait(() -> {
             view[0] = new GLView(IMPOSSIBLE_SAMPLES);
             view[0].onError(error::set);
-            frame[0] = new JFrame("GLViewTest");
-            frame[0].add(view[0]);
-            frame[0].setSize(320, 320);
-            frame[0].setVisible(true);
-            view[0].setMesh(EmbeddedData.genericHead());
+            frame[0] = showHead(view[0], "GLViewTest");
         });
         try {
             assertTrue(view[0].firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew; error: " + error.get());
@@ -43,6 +39,16 @@ class GLViewTest {
         }
     }
 
+    /** Event thread: {@code view} in a visible 320 × 320 frame, showing the embedded head. */
+    private static JFrame showHead(GLView view, String title) {
+        JFrame f = new JFrame(title);
+        f.add(view);
+        f.setSize(320, 320);
+        f.setVisible(true);
+        view.setMesh(EmbeddedData.genericHead());
+        return f;
+    }
+
     /** Frame requests and repaints made in one event-thread task. */
     static final int REQUESTS = 100;
 
@@ -52,11 +58,7 @@ class GLViewTest {
         JFrame[] frame = new JFrame[1];
         EventQueue.invokeAndWait(() -> {
             view[0] = new GLView();
-            frame[0] = new JFrame("GLViewTest frames");
-            frame[0].add(view[0]);
-            frame[0].setSize(320, 320);
-            frame[0].setVisible(true);
-            view[0].setMesh(EmbeddedData.genericHead());
+            frame[0] = showHead(view[0], "GLViewTest frames");
         });
         try {
             assertTrue(view[0].firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew");
