@@ -49,6 +49,8 @@ class GLViewTest {
         return f;
     }
 
+    /** No frame for this long: the window's own first paints are over. */
+    static final long QUIET_MS = 400;
     /** Frame requests and repaints made in one event-thread task. */
     static final int REQUESTS = 100;
 
@@ -63,6 +65,13 @@ class GLViewTest {
         try {
             assertTrue(view[0].firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew");
             EventQueue.invokeAndWait(() -> view[0].setInteractive(true));
+            // The window's own paint events (first show, expose) may still come: wait until none has for a while.
+            long quietUntil = System.nanoTime() + TimeUnit.SECONDS.toNanos(PAINT_TIMEOUT_S);
+            for (int seen = -1; seen != view[0].paintCount() && System.nanoTime() < quietUntil; ) {
+                seen = view[0].paintCount();
+                Thread.sleep(QUIET_MS);
+                EventQueue.invokeAndWait(() -> { });
+            }
             for (int round = 0; round < 3; round++) {
                 int paints0 = view[0].paintCount();
                 int[] surfaces = new int[1];
