@@ -28,9 +28,9 @@ import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
+import org.facefit.teach.TeachData;
 import org.facefit.texture.RestOfHeadFill;
 import org.facefit.ui.GLView;
-import org.facefit.ui.teach.TeachData;
 import org.facefit.ui.teach.TeachWorker;
 
 /**

@@ -10,6 +10,10 @@ import java.util.List;
 
 import javax.imageio.ImageIO;
 
+import org.facefit.teach.Stage;
+import org.facefit.teach.StageTable;
+import org.facefit.teach.TeachData;
+
 /**
  * Writes a stage's picture (PNG) and numbers (CSV) to a directory: {@code teach-N-name.png} and
  * {@code teach-N-name.csv}. Headless (Java2D only), used by the stepper's Export button, the

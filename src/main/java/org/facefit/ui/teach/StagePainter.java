@@ -14,6 +14,9 @@ import java.util.List;
 import java.util.Locale;
 
 import org.facefit.image.ImageFiles;
+import org.facefit.teach.Stage;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 
 /**
  * Draws one stage of the stepper with Java2D into a {@link BufferedImage} (the canvas and the PNG

@@ -11,6 +11,8 @@ import org.facefit.cli.CliException;
 import org.facefit.cli.Command;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 
 /** {@code ./facefit teach --out DIR [--project FILE]}: exports every stage of the teaching stepper (PNG + CSV), headless. */
 public final class TeachCommand implements Command {

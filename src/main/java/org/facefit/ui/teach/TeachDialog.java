@@ -29,6 +29,10 @@ import javax.swing.KeyStroke;
 import javax.swing.table.DefaultTableModel;
 
 import org.facefit.project.Project;
+import org.facefit.teach.Stage;
+import org.facefit.teach.StageTable;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 
 /**
  * The teaching stepper (issue 4 item 3): walks through the mapping of the current project stage by

@@ -4,6 +4,8 @@ import java.io.IOException;
 import java.util.function.Consumer;
 import javax.swing.SwingWorker;
 import org.facefit.project.Project;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 
 /**
  * Computes a project's teaching data ({@link TeachPipeline#compute}) off the event thread, on a copy

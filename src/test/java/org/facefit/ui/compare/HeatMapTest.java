@@ -3,8 +3,8 @@ package org.facefit.ui.compare;
 import static org.junit.jupiter.api.Assertions.*;
 
 import org.facefit.quality.MappingQuality;
-import org.facefit.ui.teach.TeachData;
-import org.facefit.ui.teach.TeachPipeline;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 import org.facefit.project.Project;
 import org.junit.jupiter.api.Test;
 

@@ -13,6 +13,8 @@ import java.util.Set;
 import javax.imageio.ImageIO;
 
 import org.facefit.project.Project;
+import org.facefit.teach.Stage;
+import org.facefit.teach.TeachData;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 import org.facefit.cli.CliException;
+import org.facefit.teach.Stage;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

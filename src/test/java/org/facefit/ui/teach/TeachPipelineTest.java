@@ -3,6 +3,8 @@ package org.facefit.ui.teach;
 import static org.junit.jupiter.api.Assertions.*;
 
 import org.facefit.project.Project;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 

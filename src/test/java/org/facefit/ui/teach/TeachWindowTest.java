@@ -19,6 +19,9 @@ import javax.swing.JComponent;
 import javax.swing.KeyStroke;
 
 import org.facefit.project.Project;
+import org.facefit.teach.Stage;
+import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachPipeline;
 import org.facefit.ui.compare.CompareWindow;
 import org.facefit.ui.compare.DistortionMetric;
 import org.facefit.ui.compare.HeatMap;

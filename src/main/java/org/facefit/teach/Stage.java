@@ -1,4 +1,4 @@
-package org.facefit.ui.teach;
+package org.facefit.teach;
 
 /**
  * The stages of the teaching stepper, in order, each with a title, a short explanation and its

@@ -1,4 +1,4 @@
-package org.facefit.ui.teach;
+package org.facefit.teach;
 
 import java.util.List;
 
