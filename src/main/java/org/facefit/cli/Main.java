@@ -1,54 +1,59 @@
 package org.facefit.cli;
 
 import java.io.PrintStream;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 
 /**
- * The entry point of {@code facefit.jar}. With no arguments it opens the desktop application; with a
- * subcommand it runs that job headless. Every failure the user can act on prints one line and exits
- * non-zero; an unexpected one prints one line too, and the stack trace only with {@code FACEFIT_DEBUG=1}.
+ * The headless command line: dispatches {@code ./facefit COMMAND [...]} to its {@link Command},
+ * prints {@code --help}, {@code --version} and each command's usage. Every failure the user can act
+ * on prints one line and exits non-zero; an unexpected one prints one line too, and the stack trace
+ * only with {@code FACEFIT_DEBUG=1}.
+ *
+ * <p>The jar's entry point is {@code org.facefit.launch.Launcher}: it opens the desktop application
+ * or calls {@link #run(String[], List, PrintStream, PrintStream)} with {@link #commands(Command...)}
+ * and the commands it composes from other packages (the {@code teach} command with the stepper's
+ * painter). This package never sees the desktop application.
  */
 public final class Main {
     private Main() {
     }
 
-    /** Every subcommand. Add new ones here. */
-    static List<Command> commands() {
-        return List.of(
-                // subcommands are registered here, one line each
+    /**
+     * Every headless subcommand: the ones of this package, one line each (add new ones here), then
+     * {@code composed}, the ones the launcher builds from other packages.
+     */
+    public static List<Command> commands(Command... composed) {
+        List<Command> all = new ArrayList<>(List.of(
                 new InfoCommand(),
                 new RenderCommand(),
                 new MapCommand(),
                 new ScannerSimCommand(),
                 new ScanCommand(),
                 new ScanImportCommand(),
-                new FitScanCommand(),
-                new org.facefit.ui.teach.TeachCommand()
-        );
+                new FitScanCommand()
+        ));
+        all.addAll(List.of(composed));
+        return all;
     }
 
-    public static void main(String[] args) {
-        int code = run(args, System.out, System.err);
-        if (code != 0 || args.length > 0) {
-            System.exit(code);
-        }
-    }
-
-    /** Runs FaceFit with the given arguments; returns the exit code. Used by the tests, too. */
+    /** Runs the headless command line with this package's own commands; returns the exit code. Used by the tests. */
     public static int run(String[] args, PrintStream out, PrintStream err) {
+        return run(args, commands(), out, err);
+    }
+
+    /** Runs the headless command line with the given commands; returns the exit code. */
+    public static int run(String[] args, List<Command> commands, PrintStream out, PrintStream err) {
         Map<String, Command> byName = new TreeMap<>();
-        for (Command c : commands()) byName.put(c.name(), c);
-        if (args.length == 0 || args[0].equals("gui") || args[0].equals("open")) {
-            return launchGui(Arrays.asList(args).subList(Math.min(1, args.length), args.length), err);
-        }
-        String first = args[0];
-        if (first.equals("--help") || first.equals("-h") || first.equals("help")) {
+        for (Command c : commands) byName.put(c.name(), c);
+        if (args.length == 0 || args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help")) {
             out.print(help(byName));
             return 0;
         }
+        String first = args[0];
         if (first.equals("--version")) {
             out.println("FaceFit " + version());
             return 0;
@@ -77,22 +82,6 @@ public final class Main {
         }
     }
 
-    private static int launchGui(List<String> files, PrintStream err) {
-        try {
-            Class<?> app = Class.forName("org.facefit.ui.FaceFitApp");
-            app.getMethod("launch", List.class).invoke(null, files);
-            return 0;
-        } catch (ClassNotFoundException e) {
-            err.println("facefit: this build has no desktop application yet (see ./facefit --help)");
-            return 1;
-        } catch (ReflectiveOperationException e) {
-            Throwable cause = e.getCause() != null ? e.getCause() : e;
-            err.println("facefit: could not open the application: " + cause.getMessage());
-            if (debug()) cause.printStackTrace(err);
-            return 1;
-        }
-    }
-
     static String help(Map<String, Command> byName) {
         StringBuilder sb = new StringBuilder();
         sb.append("FaceFit ").append(version()).append(" — turns a generic 3D head into a particular person's head.\n\n");
@@ -111,7 +100,8 @@ public final class Main {
         return v != null ? v : "0.1.0-SNAPSHOT";
     }
 
-    static boolean debug() {
+    /** True when {@code FACEFIT_DEBUG=1}: internal errors print their stack trace. */
+    public static boolean debug() {
         return "1".equals(System.getenv("FACEFIT_DEBUG"));
     }
 }

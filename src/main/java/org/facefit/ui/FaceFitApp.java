@@ -20,7 +20,7 @@ import org.facefit.imaging.Png;
 import org.facefit.mesh.Mesh;
 
 /**
- * Starts the desktop application. {@code org.facefit.cli.Main} calls {@link #launch(List)} when
+ * Starts the desktop application. {@code org.facefit.launch.Launcher} calls {@link #launch(List)} when
  * {@code ./facefit} has no arguments or is {@code ./facefit gui FILE...}.
  *
  * <p>The embedded head and photo are read on a background thread while the event thread builds the

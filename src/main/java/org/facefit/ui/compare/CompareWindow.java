@@ -2,6 +2,7 @@ package org.facefit.ui.compare;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
+import java.awt.EventQueue;
 import java.awt.GridLayout;
 import java.awt.Window;
 import java.awt.event.ActionEvent;
@@ -29,9 +30,9 @@ import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
 import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachJob;
 import org.facefit.texture.RestOfHeadFill;
 import org.facefit.ui.GLView;
-import org.facefit.ui.teach.TeachWorker;
 
 /**
  * Compare and judge (issue 4 item 5): the mapping without templates and with templates side by side
@@ -83,7 +84,7 @@ public final class CompareWindow extends JFrame {
         w.setFillOutside(project.mapping().fillsOutside());
         w.setLocationRelativeTo(owner);
         w.setVisible(true);
-        TeachWorker.compute(project, data -> {
+        TeachJob.start(project, EventQueue::invokeLater, data -> {
             w.show(data);
             if (live != null) {
                 w.withTitle.setText("with templates: the editor's current model (Fig. 9c)");

@@ -11,6 +11,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 
 import org.facefit.teach.Stage;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
 
@@ -25,30 +26,27 @@ public final class StageExporter {
 
     private StageExporter() { }
 
-    /** The files written for one stage. */
-    public record Written(Stage stage, Path png, Path csv, int rows) {}
-
     /** Exports one stage into {@code dir} (created if missing). */
-    public static Written export(Stage stage, TeachData data, Path dir) throws IOException {
+    public static StageFile export(Stage stage, TeachData data, Path dir) throws IOException {
         return export(stage, data, new StagePainter(data), dir);
     }
 
     /** Exports every stage into {@code dir}. */
-    public static List<Written> exportAll(TeachData data, Path dir) throws IOException {
+    public static List<StageFile> exportAll(TeachData data, Path dir) throws IOException {
         StagePainter painter = new StagePainter(data);
-        List<Written> out = new ArrayList<>();
+        List<StageFile> out = new ArrayList<>();
         for (Stage s : Stage.values()) out.add(export(s, data, painter, dir));
         return out;
     }
 
-    static Written export(Stage stage, TeachData data, StagePainter painter, Path dir) throws IOException {
+    static StageFile export(Stage stage, TeachData data, StagePainter painter, Path dir) throws IOException {
         Files.createDirectories(dir);
         Path png = dir.resolve(stage.fileStem() + ".png");
         Path csv = dir.resolve(stage.fileStem() + ".csv");
         writePng(painter.render(stage, WIDTH, HEIGHT), png);
         StageTable t = StageTable.of(stage, data);
         Files.writeString(csv, t.toCsv(), StandardCharsets.UTF_8);
-        return new Written(stage, png, csv, t.rows().size());
+        return new StageFile(stage, png, csv, t.rows().size());
     }
 
     /** Writes a PNG, failing with the file name if no writer accepts it. */

@@ -2,6 +2,7 @@ package org.facefit.ui.teach;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
+import java.awt.EventQueue;
 import java.awt.Graphics;
 import java.awt.Window;
 import java.awt.event.ActionEvent;
@@ -30,8 +31,10 @@ import javax.swing.table.DefaultTableModel;
 
 import org.facefit.project.Project;
 import org.facefit.teach.Stage;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
+import org.facefit.teach.TeachJob;
 import org.facefit.teach.TeachPipeline;
 
 /**
@@ -57,7 +60,7 @@ public final class TeachDialog extends JDialog {
     public static TeachDialog open(Window owner, Project project) {
         TeachDialog d = new TeachDialog(owner);
         d.setVisible(true);
-        TeachWorker.compute(project, d::setData, problem -> {
+        TeachJob.start(project, EventQueue::invokeLater, d::setData, problem -> {
             d.position.setText("cannot map this project: " + problem);
             d.errors.accept("Cannot map this project: " + problem);
         });
@@ -169,7 +172,7 @@ public final class TeachDialog extends JDialog {
         fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
         if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
         try {
-            List<StageExporter.Written> w = export(fc.getSelectedFile().toPath(), all);
+            List<StageFile> w = export(fc.getSelectedFile().toPath(), all);
             position.setText("exported " + w.size() * 2 + " files to " + fc.getSelectedFile());
         } catch (Exception e) {
             errors.accept("Export failed: " + e.getMessage());
@@ -177,7 +180,7 @@ public final class TeachDialog extends JDialog {
     }
 
     /** Exports the current stage (or all) into dir. */
-    public List<StageExporter.Written> export(Path dir, boolean all) throws java.io.IOException {
+    public List<StageFile> export(Path dir, boolean all) throws java.io.IOException {
         return all ? StageExporter.exportAll(data, dir) : List.of(StageExporter.export(stage, data, painter, dir));
     }
 

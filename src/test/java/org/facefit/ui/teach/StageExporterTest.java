@@ -14,6 +14,7 @@ import javax.imageio.ImageIO;
 
 import org.facefit.project.Project;
 import org.facefit.teach.Stage;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.TeachData;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -36,9 +37,9 @@ class StageExporterTest {
 
     @Test
     void everyStageWritesPngAndCsv(@TempDir Path dir) throws Exception {
-        List<StageExporter.Written> written = StageExporter.exportAll(data, dir);
+        List<StageFile> written = StageExporter.exportAll(data, dir);
         assertEquals(Stage.values().length, written.size());
-        for (StageExporter.Written w : written) {
+        for (StageFile w : written) {
             BufferedImage img = ImageIO.read(w.png().toFile());
             assertNotNull(img, w.png() + " is not a PNG");
             assertEquals(StageExporter.WIDTH, img.getWidth());
@@ -78,7 +79,7 @@ class StageExporterTest {
 
     @Test
     void weightsCsvReproducesTheVertexFromItsFlattenedNeighbours(@TempDir Path dir) throws Exception {
-        StageExporter.Written w = StageExporter.export(Stage.WEIGHTS, data, dir);
+        StageFile w = StageExporter.export(Stage.WEIGHTS, data, dir);
         List<List<String>> rows = parseCsv(Files.readString(w.csv()));
         List<String> h = rows.remove(0);
         int lam = h.indexOf("lambda_ij"), fx = h.indexOf("flat_x"), fy = h.indexOf("flat_y");
@@ -97,7 +98,7 @@ class StageExporterTest {
 
     @Test
     void uvCsvRoundTripsExactly(@TempDir Path dir) throws Exception {
-        StageExporter.Written w = StageExporter.export(Stage.UVS, data, dir);
+        StageFile w = StageExporter.export(Stage.UVS, data, dir);
         List<List<String>> rows = parseCsv(Files.readString(w.csv()));
         rows.remove(0);
         for (List<String> r : rows) {

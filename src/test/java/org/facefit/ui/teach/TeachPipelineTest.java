@@ -3,6 +3,7 @@ package org.facefit.ui.teach;
 import static org.junit.jupiter.api.Assertions.*;
 
 import org.facefit.project.Project;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachPipeline;
 import org.junit.jupiter.api.BeforeAll;
@@ -79,7 +80,7 @@ class TeachPipelineTest {
         assertTrue(d.templates().isEmpty());
         assertNull(d.remap());
         assertEquals(1, d.transfer().loopStarts().length - 1, "only the border polygon");
-        for (StageExporter.Written w : StageExporter.exportAll(d, dir)) assertTrue(java.nio.file.Files.size(w.png()) > 0);
+        for (StageFile w : StageExporter.exportAll(d, dir)) assertTrue(java.nio.file.Files.size(w.png()) > 0);
     }
 
     @Test

@@ -14,6 +14,7 @@ import org.facefit.data.EmbeddedData;
 import org.facefit.mapping.MappingSession;
 import org.facefit.project.Project;
 import org.facefit.teach.Stage;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachPipeline;
@@ -77,7 +78,7 @@ class TeachUserDragTest {
         String csv = StageTable.of(Stage.REMAP, d).toCsv();
         assertTrue(csv.contains("source,fitted,project"), csv);
         assertTrue(csv.contains("mouth.w_middle2," + m.before() + "," + m.after()), csv);
-        StageExporter.Written w = StageExporter.export(Stage.REMAP, d, dir);
+        StageFile w = StageExporter.export(Stage.REMAP, d, dir);
         assertNotNull(ImageIO.read(w.png().toFile()));
         assertEquals(csv, Files.readString(w.csv()));
     }

@@ -20,6 +20,7 @@ import javax.swing.KeyStroke;
 
 import org.facefit.project.Project;
 import org.facefit.teach.Stage;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachPipeline;
 import org.facefit.ui.compare.CompareWindow;
@@ -120,7 +121,7 @@ class TeachWindowTest {
         capture(dialog.getBounds(), "teach-4-weights-clicked.png");
         // Export stage… writes the clicked vertex's weights
         Path out = Files.createTempDirectory("teach-export");
-        AtomicReference<java.util.List<StageExporter.Written>> written = new AtomicReference<>();
+        AtomicReference<java.util.List<StageFile>> written = new AtomicReference<>();
         EventQueue.invokeAndWait(() -> {
             try { written.set(dialog.export(out, false)); } catch (java.io.IOException e) { throw new java.io.UncheckedIOException(e); }
         });

@@ -1,4 +1,4 @@
-package org.facefit.ui.teach;
+package org.facefit.cli;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -6,16 +6,33 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 
-import org.facefit.cli.Args;
-import org.facefit.cli.CliException;
-import org.facefit.cli.Command;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
+import org.facefit.teach.StageFile;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachPipeline;
 
-/** {@code ./facefit teach --out DIR [--project FILE]}: exports every stage of the teaching stepper (PNG + CSV), headless. */
+/**
+ * {@code ./facefit teach --out DIR [--project FILE]}: exports every stage of the teaching stepper
+ * (PNG + CSV), headless. The command parses the arguments and runs {@link TeachPipeline} (core); the
+ * stage pictures are painted by the stepper's own painter in {@code ui.teach}, which this package
+ * must not see, so the writing of the files is handed in as an {@link Exporter} by the launcher
+ * ({@code org.facefit.launch.Launcher}) that composes the command line. The exported PNGs are thus
+ * the very pictures the stepper shows.
+ */
 public final class TeachCommand implements Command {
+    private final Exporter exporter;
+
+    /** Writes the picture and numbers of every stage of {@code data} into {@code dir} (created if missing). */
+    @FunctionalInterface
+    public interface Exporter {
+        List<StageFile> exportAll(TeachData data, Path dir) throws IOException;
+    }
+
+    public TeachCommand(Exporter exporter) {
+        this.exporter = exporter;
+    }
+
     @Override public String name() { return "teach"; }
 
     @Override public String summary() { return "export the teaching stepper's stages (PNG + CSV) headless"; }
@@ -63,7 +80,7 @@ public final class TeachCommand implements Command {
             throw new CliException("cannot map " + a.get("project", "the default project") + ": " + e.getMessage());
         }
         try {
-            for (StageExporter.Written w : StageExporter.exportAll(data, dir)) {
+            for (StageFile w : exporter.exportAll(data, dir)) {
                 out.println(w.png() + "  " + w.csv() + " (" + w.rows() + " rows)");
             }
         } catch (IOException e) {
