@@ -45,7 +45,7 @@ class StageExporterTest {
             assertEquals(StageExporter.WIDTH, img.getWidth());
             assertEquals(StageExporter.HEIGHT, img.getHeight());
             Set<Integer> colours = new HashSet<>();
-            int drawn = 0, bg = StagePainter.BG.getRGB() & 0xFFFFFF;
+            int drawn = 0, bg = StageDraw.BG.getRGB() & 0xFFFFFF;
             for (int y = 0; y < img.getHeight(); y += 2) for (int x = 0; x < img.getWidth(); x += 2) {
                 int c = img.getRGB(x, y) & 0xFFFFFF;
                 colours.add(c);
