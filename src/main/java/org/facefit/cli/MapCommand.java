@@ -22,6 +22,7 @@ import org.facefit.mapping.UvOverlay;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
+import org.facefit.param.untangle.Untangler;
 import org.facefit.project.MappingOptions;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
@@ -279,7 +280,7 @@ public final class MapCommand implements Command {
             ObjectNode lin = n.putObject("linear");
             put(lin.putObject("wholeHead"), s.linearQuality(false));
             put(lin.putObject("face"), s.linearQuality(true));
-            org.facefit.param.untangle.Untangler.Result r = s.untangleResult();
+            Untangler.Result r = s.untangleResult();
             if (r != null) {
                 n.putObject("untangle").put("badBefore", r.badBefore()).put("badAfter", r.badAfter()).put("rounds", r.rounds())
                         .put("freeVerticesLastRound", r.freeVertices()).put("epsilonSteps", r.outerIterations())

@@ -56,7 +56,9 @@ public final class TeachCommand implements Command {
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("out").option("project").option("vertex").parse(argv);
-        if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit teach --help)");
+        if (!a.positional().isEmpty()) {
+            throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit teach --help)");
+        }
         Path dir = Path.of(a.require("out"));
         if (Files.exists(dir) && !Files.isDirectory(dir)) throw new CliException(dir + ": exists and is not a folder");
         Project project;
@@ -71,7 +73,9 @@ public final class TeachCommand implements Command {
             int vertex = a.intValue("vertex", -1, -1, in.mesh().vertexCount() - 1);
             data = TeachPipeline.compute(in.mesh(), in.texture(), project, -1);
             if (vertex >= 0) {
-                if (!TeachPipeline.isInterior(data, vertex)) throw new CliException("--vertex " + vertex + ": not an interior vertex of the face region");
+                if (!TeachPipeline.isInterior(data, vertex)) {
+                    throw new CliException("--vertex " + vertex + ": not an interior vertex of the face region");
+                }
                 data = TeachPipeline.withVertex(data, vertex);
             }
         } catch (IOException e) {

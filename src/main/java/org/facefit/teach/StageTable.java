@@ -1,7 +1,9 @@
 package org.facefit.teach;
 
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 
 import org.facefit.quality.MappingQuality;
 
@@ -17,21 +19,24 @@ public record StageTable(List<String> header, List<List<String>> rows) {
         List<List<String>> rows = new ArrayList<>();
         return switch (stage) {
             case FEATURES -> {
-                for (TeachData.Feature f : d.features()) rows.add(row(f.id(), f.name(), f.vertex(), f.x(), f.y(), f.z(), f.texX(), f.texY()));
+                for (TeachData.Feature f : d.features()) {
+                    rows.add(row(f.id(), f.name(), f.vertex(), f.x(), f.y(), f.z(), f.texX(), f.texY()));
+                }
                 yield new StageTable(List.of("id", "name", "vertex", "x", "y", "z", "tex_x", "tex_y"), rows);
             }
             case CONTOURS -> {
                 for (TeachData.Contour c : d.contours()) {
-                    java.util.Set<Integer> feat = new java.util.HashSet<>();
+                    Set<Integer> feat = new HashSet<>();
                     for (int i : c.featureIndex()) feat.add(i);
                     for (int k = 0; k < c.size(); k++) {
-                        rows.add(row(c.name(), k, c.vertices()[k], c.arcLength()[k], c.texturePx()[2 * k], c.texturePx()[2 * k + 1], feat.contains(k) ? 1 : 0));
+                        rows.add(row(c.name(), k, c.vertices()[k], c.arcLength()[k], c.texturePx()[2 * k], c.texturePx()[2 * k + 1],
+                                feat.contains(k) ? 1 : 0));
                     }
                 }
                 yield new StageTable(List.of("contour", "k", "vertex", "arc_length", "tex_x", "tex_y", "is_feature"), rows);
             }
             case FLATTENED -> {
-                java.util.Set<Integer> border = new java.util.HashSet<>();
+                Set<Integer> border = new HashSet<>();
                 for (int v : d.border().vertices()) border.add(v);
                 for (int v : d.regionVertices()) rows.add(row(v, d.flatUV()[2 * v], d.flatUV()[2 * v + 1], border.contains(v) ? 1 : 0));
                 yield new StageTable(List.of("vertex", "flat_x", "flat_y", "on_border"), rows);
@@ -40,16 +45,19 @@ public record StageTable(List<String> header, List<List<String>> rows) {
                 TeachData.VertexWeights w = d.weights();
                 for (int j = 0; j < w.ring().length; j++) {
                     int n = w.ring()[j];
-                    rows.add(row(w.vertex(), j, n, w.angles()[j], w.lengths()[j], w.w()[j], w.lambda()[j], d.flatUV()[2 * n], d.flatUV()[2 * n + 1]));
+                    rows.add(row(w.vertex(), j, n, w.angles()[j], w.lengths()[j], w.w()[j], w.lambda()[j],
+                            d.flatUV()[2 * n], d.flatUV()[2 * n + 1]));
                 }
-                yield new StageTable(List.of("vertex", "j", "neighbour", "alpha_j_rad", "length", "w_ij", "lambda_ij", "flat_x", "flat_y"), rows);
+                yield new StageTable(List.of("vertex", "j", "neighbour", "alpha_j_rad", "length", "w_ij", "lambda_ij", "flat_x", "flat_y"),
+                        rows);
             }
             case TRANSFER -> {
                 TeachData.Transfer t = d.transfer();
                 int loop = 0;
                 for (int p = 0; p < t.polygonSize(); p++) {
                     while (p >= t.loopStarts()[loop + 1]) loop++;
-                    rows.add(row(p, loop, t.polygonVertices()[p], t.flatPolygon()[2 * p], t.flatPolygon()[2 * p + 1], t.mu()[p], t.texPolygon()[2 * p], t.texPolygon()[2 * p + 1]));
+                    rows.add(row(p, loop, t.polygonVertices()[p], t.flatPolygon()[2 * p], t.flatPolygon()[2 * p + 1], t.mu()[p],
+                            t.texPolygon()[2 * p], t.texPolygon()[2 * p + 1]));
                 }
                 yield new StageTable(List.of("p", "loop", "vertex", "flat_x", "flat_y", "mu_p", "tex_u", "tex_v"), rows);
             }
@@ -67,7 +75,9 @@ public record StageTable(List<String> header, List<List<String>> rows) {
             }
             case TEMPLATE -> {
                 for (TeachData.TemplateFit t : d.templates()) {
-                    for (int i = 0; i < t.parameters().size(); i++) rows.add(row(t.name(), t.parameters().get(i), t.values()[i], t.rms(), t.max()));
+                    for (int i = 0; i < t.parameters().size(); i++) {
+                        rows.add(row(t.name(), t.parameters().get(i), t.values()[i], t.rms(), t.max()));
+                    }
                 }
                 yield new StageTable(List.of("template", "parameter", "value", "fit_rms", "fit_max"), rows);
             }

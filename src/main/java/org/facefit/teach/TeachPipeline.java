@@ -1,16 +1,22 @@
 package org.facefit.teach;
 
+import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Optional;
 import java.util.HashMap;
 import java.util.Map;
+import java.util.Set;
 
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mapping.ProjectTemplates;
+import org.facefit.project.ProjectIO;
 import org.facefit.template.TemplateFitter;
 
 import org.facefit.correspond.Correspondence;
@@ -39,6 +45,15 @@ import org.facefit.quality.MappingQuality;
  * {@link #compute(Mesh, RgbImage, Project, int)} (or {@link #compute(Project)} for both).
  */
 public final class TeachPipeline {
+    /** Relative change of the demo remap stage's parameter (the lower lip's w: 1 doubles its bend). */
+    public static final double DEFAULT_REMAP_FACTOR = 1.0;
+
+    /**
+     * A stored parameter counts as dragged when it differs from the fit by more than this (decimetres):
+     * the project stores doubles exactly, so an undragged template compares equal up to the fit's
+     * round-off, far below any drag (a pixel on the screen is about 1e-3 dm).
+     */
+    static final double DRAGGED_TOLERANCE = 1e-9;
 
     private TeachPipeline() { }
 
@@ -50,9 +65,9 @@ public final class TeachPipeline {
      * computation never sees later edits.
      */
     public static Project copyOf(Project p) throws IOException {
-        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
-        org.facefit.project.ProjectIO.write(p, out);
-        return org.facefit.project.ProjectIO.read(new java.io.ByteArrayInputStream(out.toByteArray()), "project", p.baseDirectory());
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ProjectIO.write(p, out);
+        return ProjectIO.read(new ByteArrayInputStream(out.toByteArray()), "project", p.baseDirectory());
     }
 
     /** Reads the project's mesh and texture (embedded or from files). */
@@ -84,9 +99,6 @@ public final class TeachPipeline {
     public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex) {
         return compute(mesh, texture, project, chosenVertex, DEFAULT_REMAP_FACTOR);
     }
-
-    /** Relative change of the demo remap stage's parameter (the lower lip's w: 1 doubles its bend). */
-    public static final double DEFAULT_REMAP_FACTOR = 1.0;
 
     /**
      * Runs a {@link MappingSession} on a copy of the mesh, then derives the per-vertex explanations.
@@ -173,13 +185,6 @@ public final class TeachPipeline {
     }
 
     /**
-     * A stored parameter counts as dragged when it differs from the fit by more than this (decimetres):
-     * the project stores doubles exactly, so an undragged template compares equal up to the fit's
-     * round-off, far below any drag (a pixel on the screen is about 1e-3 dm).
-     */
-    static final double DRAGGED_TOLERANCE = 1e-9;
-
-    /**
      * The user's drag: the project's stored template settings ({@code templates.<name>}, written on
      * every template edit in the app) applied on top of the fit, as the editor does on opening. Null
      * when no template differs from its fit (then the stage falls back to the demo).
@@ -200,7 +205,8 @@ public final class TeachPipeline {
                 if (Math.abs(p[i] - f[i]) <= DRAGGED_TOLERANCE) continue;
                 TeachData.Change c = new TeachData.Change(name, names.get(i), f[i], p[i]);
                 changes.add(c);
-                if (main == null || main.parameter().equals("open") || Math.abs(c.after() - c.before()) > Math.abs(main.after() - main.before())) main = c;
+                boolean larger = main == null || Math.abs(c.after() - c.before()) > Math.abs(main.after() - main.before());
+                if (larger || main.parameter().equals("open")) main = c;
             }
         }
         if (main == null) return null;
@@ -249,7 +255,7 @@ public final class TeachPipeline {
         TeachData.Transfer old = d.transfer();
         List<int[]> loops = new ArrayList<>();
         int[] s = old.loopStarts();
-        for (int l = 0; l + 1 < s.length; l++) loops.add(java.util.Arrays.copyOfRange(old.polygonVertices(), s[l], s[l + 1]));
+        for (int l = 0; l + 1 < s.length; l++) loops.add(Arrays.copyOfRange(old.polygonVertices(), s[l], s[l + 1]));
         return new TeachData(d.positions(), d.triangles(), d.texture(), d.features(), d.contours(), d.borderIndex(),
                 d.regionTriangles(), d.regionVertices(), d.flatUV(), d.uv(), d.quality(),
                 weightsOf(d.positions(), region, v), transferOf(v, d.flatUV(), loops, old.texPolygon()), d.templates(), d.remap());
@@ -257,7 +263,7 @@ public final class TeachPipeline {
 
     /** Whether vertex v is inside the region and on none of its boundary loops (so it has a full mean-value row). */
     public static boolean isInterior(TeachData d, int v) {
-        if (java.util.Arrays.binarySearch(d.regionVertices(), v) < 0) return false;
+        if (Arrays.binarySearch(d.regionVertices(), v) < 0) return false;
         for (TeachData.Contour c : d.contours()) for (int u : c.vertices()) if (u == v) return false;
         return true;
     }
@@ -270,7 +276,7 @@ public final class TeachPipeline {
     }
 
     private static int centralVertex(MeshRegion region, List<int[]> loops, double[] flat) {
-        java.util.Set<Integer> onLoop = new java.util.HashSet<>();
+        Set<Integer> onLoop = new HashSet<>();
         for (int[] l : loops) for (int v : l) onLoop.add(v);
         for (int[] l : region.boundaryLoops()) for (int v : l) onLoop.add(v);
         int best = -1;
@@ -332,7 +338,10 @@ public final class TeachPipeline {
         return new TeachData.VertexWeights(v, ring, ang, len, w, lam);
     }
 
-    /** Mean value coordinates (Hormann–Floater 2006) of the flattened vertex w.r.t. the flattened loops, applied to the texture polygon. */
+    /**
+     * Mean value coordinates (Hormann–Floater 2006) of the flattened vertex w.r.t. the flattened loops,
+     * applied to the texture polygon.
+     */
     static TeachData.Transfer transferOf(int v, double[] flat, List<int[]> loops, double[] texPolygon) {
         int total = 0;
         int[] starts = new int[loops.size() + 1];
@@ -353,7 +362,7 @@ public final class TeachPipeline {
         double outerArea = -1;
         double[] area = new double[loops.size()];
         for (int l = 0; l < loops.size(); l++) {
-            area[l] = BoundaryMapping.signedArea(java.util.Arrays.copyOfRange(fp, 2 * starts[l], 2 * starts[l + 1]));
+            area[l] = BoundaryMapping.signedArea(Arrays.copyOfRange(fp, 2 * starts[l], 2 * starts[l + 1]));
             if (Math.abs(area[l]) > outerArea) { outerArea = Math.abs(area[l]); outer = l; }
         }
         double[] mu = new double[total];

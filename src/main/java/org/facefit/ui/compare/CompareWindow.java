@@ -1,13 +1,19 @@
 package org.facefit.ui.compare;
 
 import java.awt.BorderLayout;
+import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.EventQueue;
 import java.awt.GridLayout;
 import java.awt.Window;
 import java.awt.event.ActionEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
 import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.CountDownLatch;
 
 import javax.swing.AbstractAction;
@@ -23,19 +29,22 @@ import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.SwingConstants;
 import javax.swing.SwingUtilities;
+import javax.swing.SwingWorker;
 
 import org.facefit.image.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
+import org.facefit.render.Camera;
+import org.facefit.render.Polyline;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachJob;
 import org.facefit.texture.RestOfHeadFill;
 import org.facefit.ui.GLView;
 
 /**
- * Compare and judge (issue 4 item 5): the mapping without templates and with templates side by side
+ * Compare and judge: the mapping without templates and with templates side by side
  * in two 3D views (the paper's Fig. 9b vs 9c), an optional per-triangle distortion heat-map
  * (L2 / L∞ stretch, σ1/σ2) with its legend, and the mappings' numbers. Keys: H heat-map, M next
  * metric, L log/linear, Z zoom on the mouth / whole head. {@link #setMappings} (or
@@ -69,6 +78,7 @@ public final class CompareWindow extends JFrame {
     private Mapping a, b;
     private boolean zoomed;
     private final CountDownLatch ready = new CountDownLatch(1);
+    private boolean fillOutside = true;
 
     /** Computes the project's mapping, and with a template changed (the teaching pipeline's remap), in the background. */
     public static CompareWindow open(Window owner, Project project) {
@@ -136,7 +146,7 @@ public final class CompareWindow extends JFrame {
         setSize(1400, 900);
     }
 
-    private static JPanel titled(java.awt.Component c, JLabel title) {
+    private static JPanel titled(Component c, JLabel title) {
         JPanel p = new JPanel(new BorderLayout());
         p.add(title, BorderLayout.NORTH);
         p.add(c, BorderLayout.CENTER);
@@ -157,7 +167,7 @@ public final class CompareWindow extends JFrame {
         Mapping w0 = new Mapping(d.positions(), d.triangles(), d.uv(), d.quality(), d.regionTriangles(), focus);
         Mapping w1 = d.remap() == null ? null
                 : new Mapping(d.remap().positionsAfter(), d.triangles(), d.remap().uvAfter(), d.remap().qualityAfter(), d.regionTriangles(), focus);
-        if (d.remap() != null) withTitle.setText(String.format(java.util.Locale.ROOT, "with templates: %s %s %.4f → %.4f (Fig. 9c)",
+        if (d.remap() != null) withTitle.setText(String.format(Locale.ROOT, "with templates: %s %s %.4f → %.4f (Fig. 9c)",
                 d.remap().template(), d.remap().parameter(), d.remap().before(), d.remap().after()));
         BufferedImage tex = ImageFiles.toBufferedImage(d.texture());
         without.setTexture(tex);
@@ -165,17 +175,15 @@ public final class CompareWindow extends JFrame {
         fillOutside(d);
         setMappings(w0, w1);
         // the template curves over each model (fitted left, changed right)
-        List<org.facefit.render.Polyline> before = new java.util.ArrayList<>();
-        for (TeachData.TemplateFit t : d.templates()) for (double[] c : t.curves()) before.add(new org.facefit.render.Polyline(c, CURVE_RGB, 2f, false, true));
+        List<Polyline> before = new ArrayList<>();
+        for (TeachData.TemplateFit t : d.templates()) for (double[] c : t.curves()) before.add(new Polyline(c, CURVE_RGB, 2f, false, true));
         without.updateRenderer(r -> r.setPolylines(before));
         if (d.remap() != null) {
-            List<org.facefit.render.Polyline> after = new java.util.ArrayList<>();
-            for (double[] c : d.remap().curvesAfter()) after.add(new org.facefit.render.Polyline(c, CURVE_RGB, 2f, false, true));
+            List<Polyline> after = new ArrayList<>();
+            for (double[] c : d.remap().curvesAfter()) after.add(new Polyline(c, CURVE_RGB, 2f, false, true));
             with.updateRenderer(r -> r.setPolylines(after));
         }
     }
-
-    private boolean fillOutside = true;
 
     /** Whether the 3D views show the rendering texture (mapping.fillOutside auto; default) or the photo as it is. */
     public void setFillOutside(boolean on) { fillOutside = on; }
@@ -191,7 +199,7 @@ public final class CompareWindow extends JFrame {
         for (TeachData.Contour c : d.contours()) if (c.name().startsWith("MOUTH")) { mouth = c.vertices(); break; }
         if (mouth == null) return;
         int[] mouthVertices = mouth;
-        new javax.swing.SwingWorker<BufferedImage[], Void>() {
+        new SwingWorker<BufferedImage[], Void>() {
             @Override protected BufferedImage[] doInBackground() {
                 Mesh m0 = Mesh.of(d.positions().clone(), d.triangles().clone());
                 BufferedImage t0 = ImageFiles.toBufferedImage(RestOfHeadFill.prepare(d.texture(), m0, d.uv(), d.regionTriangles(),
@@ -241,8 +249,8 @@ public final class CompareWindow extends JFrame {
             SwingUtilities.invokeLater(() -> setMappings(a, now));
         };
         session.addListener(l);
-        addWindowListener(new java.awt.event.WindowAdapter() {
-            @Override public void windowClosed(java.awt.event.WindowEvent e) { session.removeListener(l); }
+        addWindowListener(new WindowAdapter() {
+            @Override public void windowClosed(WindowEvent e) { session.removeListener(l); }
         });
     }
 
@@ -264,7 +272,7 @@ public final class CompareWindow extends JFrame {
             view.setMesh(mesh);
         } else {
             // keep the camera: setMesh refits, so restore it afterwards
-            org.facefit.render.Camera keep = new org.facefit.render.Camera(view.camera());
+            Camera keep = new Camera(view.camera());
             view.setMesh(mesh);
             view.moveCamera(c -> c.set(keep));
         }
@@ -294,7 +302,7 @@ public final class CompareWindow extends JFrame {
     private HeatMap rangeOf(DistortionMetric dm, HeatMap.Scale sc, HeatMap.Range rg) {
         double[] va = dm.values(a.quality());
         double[] vb = b == null ? new double[0] : dm.values(b.quality());
-        double[] both = java.util.Arrays.copyOf(va, va.length + vb.length);
+        double[] both = Arrays.copyOf(va, va.length + vb.length);
         System.arraycopy(vb, 0, both, va.length, vb.length);
         return HeatMap.of(both, null, both.length, sc, rg);
     }
@@ -312,7 +320,7 @@ public final class CompareWindow extends JFrame {
         for (GLView v : List.of(without, with)) {
             if (!zoomed) { v.refit(); continue; }
             double[] f = a.focus();
-            v.moveCamera(c -> c.preset(org.facefit.render.Camera.Preset.FRONT)
+            v.moveCamera(c -> c.preset(Camera.Preset.FRONT)
                     .target((f[0] + f[3]) / 2, (f[1] + f[4]) / 2, (f[2] + f[5]) / 2)
                     .distance(2.2 * Math.max(f[3] - f[0], f[4] - f[1]) / Math.tan(Math.toRadians(c.fovYDegrees()) / 2) / 2));
         }

@@ -18,6 +18,9 @@ import org.facefit.render.ColorMap;
  * @param clipped    whether [min, max] is a percentile range (values outside take the end colours)
  */
 public record HeatMap(float[] scalars, double min, double max, Scale scale, int nanCount, boolean clipped) {
+    /** The colour map of the overlay and legend. */
+    public static final ColorMap COLORS = ColorMap.HEAT;
+
     /** Linear or logarithmic colour scale. */
     public enum Scale { LINEAR, LOG }
 
@@ -32,9 +35,6 @@ public record HeatMap(float[] scalars, double min, double max, Scale scale, int 
     public static HeatMap of(double[] values, int[] triangleIds, int meshTriangles, Scale scale) {
         return of(values, triangleIds, meshTriangles, scale, Range.FULL);
     }
-
-    /** The colour map of the overlay and legend. */
-    public static final ColorMap COLORS = ColorMap.HEAT;
 
     /**
      * @param values          one value per measured triangle

@@ -1,6 +1,7 @@
 package org.facefit.ui.edit;
 
 import java.awt.event.InputEvent;
+import java.util.Arrays;
 import org.facefit.curve.CurveFrame;
 import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.template.FeatureTemplate;
@@ -134,7 +135,7 @@ public final class DragTemplateState extends EditState {
         controller.setViewState(controller.idleViewState());
         double[] end = params.clone();
         controller.endDragInBackground(() -> {
-            if (!java.util.Arrays.equals(start, end)) {
+            if (!Arrays.equals(start, end)) {
                 controller.post(new TemplateEdit("Drag " + template + " " + curve, controller, template, start, end));
             }
         });

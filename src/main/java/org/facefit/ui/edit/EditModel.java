@@ -1,6 +1,7 @@
 package org.facefit.ui.edit;
 
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.Correspondences;
 import org.facefit.correspond.FeatureContour;
@@ -75,7 +76,7 @@ public interface EditModel {
      * and ends early once it is true, leaving the model unsettled ({@link #isSettled()}). Default: no
      * such work.
      */
-    default void setStop(java.util.function.BooleanSupplier stop) { }
+    default void setStop(BooleanSupplier stop) { }
 
     /** Whether the last {@link #endDrag()} or {@link #settle()} was stopped early ({@link #setStop}). */
     default boolean wasStopped() { return false; }

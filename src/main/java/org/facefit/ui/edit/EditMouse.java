@@ -25,6 +25,8 @@ public final class EditMouse extends MouseAdapter {
     private boolean pressed;
     private int moves;
     private long moveNanos;
+    /** A press (x, y, clicks, modifiers) that came while the controller was busy, and its release if it came too. */
+    private double[] deferred, deferredRelease;
 
     EditMouse(EditController controller, boolean texture, Coordinates coords) {
         this(controller, texture, coords, () -> { });
@@ -59,9 +61,6 @@ public final class EditMouse extends MouseAdapter {
         pressed = true;
         state().pressMouse(p[0], p[1], e.getClickCount(), e.getModifiersEx());
     }
-
-    /** A press (x, y, clicks, modifiers) that came while the controller was busy, and its release if it came too. */
-    private double[] deferred, deferredRelease;
 
     /** After the background work stopped: the press that stopped it, and its release if it is over. */
     private void replay() {

@@ -9,6 +9,7 @@ import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.util.EnumMap;
+import java.util.List;
 import java.util.Map;
 import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
@@ -31,10 +32,14 @@ import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import org.facefit.correspond.FeatureContour;
+import org.facefit.mapping.DragWarmup;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
+import org.facefit.render.CornerFrames;
+import org.facefit.render.OverlayPoint;
 import org.facefit.ui.GLView;
+import org.facefit.ui.doc.ProgressDialog;
 import org.facefit.ui.doc.ProjectDocument;
 
 /**
@@ -45,6 +50,9 @@ import org.facefit.ui.doc.ProjectDocument;
  * default project when the document has no correspondences) and posts edits to the document.
  */
 public final class EditTools {
+    /** Shown in the panel's message line while the controller finishes the last change in the background. */
+    static final String BUSY_MESSAGE = "Making the map fold-free… (a press stops it)";
+    private static volatile boolean warmupStarted, warmupStop;
     private final JFrame window;
     private final GLView view;
     private final ProjectDocument document;
@@ -65,9 +73,11 @@ public final class EditTools {
     private final Object buildLock = new Object();
     private EditMouse viewMouse;
     private DragWorker dragWorker;
-    private final org.facefit.render.CornerFrames frames = new org.facefit.render.CornerFrames();
-    private java.util.List<org.facefit.render.OverlayPoint> shownPoints = java.util.List.of();
+    private final CornerFrames frames = new CornerFrames();
+    private List<OverlayPoint> shownPoints = List.of();
     private MouseAdapter popupMouse;
+    private boolean shownBusy;
+    private String beforeBusy;
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
         this.window = window;
@@ -172,7 +182,7 @@ public final class EditTools {
         int w = texture.getWidth(), h = texture.getHeight();
         Mesh target = mesh, rest = restShape;
         message.setText("Preparing the mapping…");
-        org.facefit.ui.doc.ProgressDialog progress = org.facefit.ui.doc.ProgressDialog.after(window, "Preparing the mapping", 1500, () -> {
+        ProgressDialog progress = ProgressDialog.after(window, "Preparing the mapping", 1500, () -> {
             if (starting != null) starting.cancel(false);
         });
         starting = new SwingWorker<>() {
@@ -182,7 +192,7 @@ public final class EditTools {
                     if (isCancelled()) return null;
                     System.arraycopy(rest.positions(), 0, target.positions(), 0, rest.positions().length);
                     target.markPositionsChanged();
-                    org.facefit.mapping.MappingSession session = new org.facefit.mapping.MappingSession(project, target, w, h);
+                    MappingSession session = new MappingSession(project, target, w, h);
                     session.setUntangleStop(this::isCancelled);
                     SessionEditModel m = new SessionEditModel(session);
                     if (isCancelled()) return null;
@@ -213,8 +223,6 @@ public final class EditTools {
         starting.execute();
     }
 
-    private static volatile boolean warmupStarted, warmupStop;
-
     /**
      * Once per process, when the first editor starts: a throwaway drag on a private session of the
      * embedded head ({@link org.facefit.mapping.DragWarmup}) on a low-priority daemon thread, so the first
@@ -226,7 +234,7 @@ public final class EditTools {
         warmupStarted = true;
         Thread t = new Thread(() -> {
             try {
-                org.facefit.mapping.DragWarmup.run(() -> warmupStop);
+                DragWarmup.run(() -> warmupStop);
             } catch (RuntimeException | LinkageError e) {
                 // Only an optimisation: a failure changes nothing for the user.
             }
@@ -246,7 +254,7 @@ public final class EditTools {
         view.removeMouseListener(viewMouse);
         view.removeMouseMotionListener(viewMouse);
         view.removeMouseListener(popupMouse);
-        view.setOverlays(java.util.List.of(), EditOverlays.POINT_DIAMETER, java.util.List.of());
+        view.setOverlays(List.of(), EditOverlays.POINT_DIAMETER, List.of());
         controller = null;
         texturePanel = null;
         for (JRadioButtonMenuItem item : modeItems.values()) item.setEnabled(false);
@@ -343,11 +351,6 @@ public final class EditTools {
         shownPoints = EditOverlays.points(controller);
         view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
     }
-
-    /** Shown in the panel's message line while the controller finishes the last change in the background. */
-    static final String BUSY_MESSAGE = "Making the map fold-free… (a press stops it)";
-    private boolean shownBusy;
-    private String beforeBusy;
 
     /**
      * While the end of a drag untangles in the background (14 s on a 51k head) the view shows the

@@ -1,6 +1,7 @@
 package org.facefit.ui.edit;
 
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.Correspondences;
 import org.facefit.correspond.FeatureContour;
@@ -166,7 +167,7 @@ public final class SessionEditModel implements EditModel {
     }
 
     @Override
-    public void setStop(java.util.function.BooleanSupplier stop) { session.setUntangleStop(stop); }
+    public void setStop(BooleanSupplier stop) { session.setUntangleStop(stop); }
 
     @Override
     public boolean wasStopped() { return session.untangleStopped(); }

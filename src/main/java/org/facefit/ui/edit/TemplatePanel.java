@@ -1,5 +1,6 @@
 package org.facefit.ui.edit;
 
+import java.awt.Component;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
@@ -80,7 +81,7 @@ public final class TemplatePanel extends JPanel {
             }
             String t = controller.selectedTemplate();
             boolean any = t != null;
-            for (java.awt.Component c : getComponents()) c.setEnabled(any);
+            for (Component c : getComponents()) c.setEnabled(any);
             if (!any) return;
             template.setSelectedItem(t);
             FeatureTemplate tpl = controller.model().template(t);
@@ -115,7 +116,7 @@ public final class TemplatePanel extends JPanel {
         return s;
     }
 
-    private void row(int y, String label, java.awt.Component field) {
+    private void row(int y, String label, Component field) {
         add(new JLabel(label), constraints(0, y));
         GridBagConstraints c = constraints(1, y);
         c.weightx = 1;

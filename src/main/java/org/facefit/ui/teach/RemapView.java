@@ -33,7 +33,9 @@ final class RemapView implements StageView {
         s.textured(img, left, vl, d.positions(), d.uv(), 1.0);
         s.textured(img, right, vr, m.positionsAfter(), m.uvAfter(), 1.0);
         g.setStroke(new BasicStroke(2f));
-        for (TeachData.TemplateFit t : d.templates()) if (t.name().equals(m.template())) StageDraw.drawCurves(g, vl, t.curves(), StageDraw.TEMPLATE);
+        for (TeachData.TemplateFit t : d.templates()) {
+            if (t.name().equals(m.template())) StageDraw.drawCurves(g, vl, t.curves(), StageDraw.TEMPLATE);
+        }
         StageDraw.drawCurves(g, vr, m.curvesAfter(), StageDraw.TEMPLATE);
         g.setColor(Color.DARK_GRAY);
         g.drawLine(left.x + left.width, left.y, left.x + left.width, left.y + left.height);
@@ -54,7 +56,8 @@ final class RemapView implements StageView {
             double pad = 0.5 * Math.max(maxX - minX, maxY - minY);
             List<Integer> in = new ArrayList<>();
             for (int vi = 0; vi < p.length / 3; vi++) {
-                if (p[3 * vi] >= minX - pad && p[3 * vi] <= maxX + pad && p[3 * vi + 1] >= minY - pad && p[3 * vi + 1] <= maxY + pad) in.add(vi);
+                boolean inX = p[3 * vi] >= minX - pad && p[3 * vi] <= maxX + pad;
+                if (inX && p[3 * vi + 1] >= minY - pad && p[3 * vi + 1] <= maxY + pad) in.add(vi);
             }
             return in.stream().mapToInt(Integer::intValue).toArray();
         }
@@ -64,11 +67,14 @@ final class RemapView implements StageView {
     private static String caption(TeachData.Remap m, boolean before) {
         if (m == null) return before ? "before" : "after";
         if (m.demo()) {
-            return before ? String.format(Locale.ROOT, "demo (nothing dragged) before: %s %s = %.4f", m.template(), m.parameter(), m.before())
+            return before
+                    ? String.format(Locale.ROOT, "demo (nothing dragged) before: %s %s = %.4f", m.template(), m.parameter(), m.before())
                     : String.format(Locale.ROOT, "demo after: %s = %.4f, remapped", m.parameter(), m.after());
         }
         int n = m.changes().size();
-        if (m.parameter().equals("open")) return before ? "fitted: " + m.template() + " open" : "your drag: " + m.template() + " closed, remapped";
+        if (m.parameter().equals("open")) {
+            return before ? "fitted: " + m.template() + " open" : "your drag: " + m.template() + " closed, remapped";
+        }
         return before ? String.format(Locale.ROOT, "fitted: %s %s = %.4f", m.template(), m.parameter(), m.before())
                 : String.format(Locale.ROOT, "your drag: %s = %.4f%s, remapped", m.parameter(), m.after(),
                         n > 1 ? " (+" + (n - 1) + " more)" : "");

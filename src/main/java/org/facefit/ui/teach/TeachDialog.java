@@ -9,6 +9,7 @@ import java.awt.event.ActionEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
+import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
@@ -22,6 +23,7 @@ import javax.swing.JDialog;
 import javax.swing.JEditorPane;
 import javax.swing.JFileChooser;
 import javax.swing.JLabel;
+import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JSplitPane;
@@ -38,7 +40,7 @@ import org.facefit.teach.TeachJob;
 import org.facefit.teach.TeachPipeline;
 
 /**
- * The teaching stepper (issue 4 item 3): walks through the mapping of the current project stage by
+ * The teaching stepper: walks through the mapping of the current project stage by
  * stage — a 2D picture ({@link StagePainter}), the explanation and equation (HTML), the stage's
  * numbers (table) — with Previous/Next (buttons, ←/→, Page Up/Down, Home/End) and Export (PNG + CSV
  * of the stage, or of all stages, into a chosen folder). In the flattened, weights and transfer
@@ -52,9 +54,10 @@ public final class TeachDialog extends JDialog {
     private final JEditorPane text = new JEditorPane("text/html", "");
     private final DefaultTableModel table = new DefaultTableModel();
     private final JLabel position = new JLabel();
-    private final JButton prev = new JButton("◀ Previous"), next = new JButton("Next ▶"), export = new JButton("Export stage…"), exportAll = new JButton("Export all…");
+    private final JButton prev = new JButton("◀ Previous"), next = new JButton("Next ▶"),
+            export = new JButton("Export stage…"), exportAll = new JButton("Export all…");
     private final CountDownLatch ready = new CountDownLatch(1);
-    private Consumer<String> errors = msg -> javax.swing.JOptionPane.showMessageDialog(this, msg, "Teaching stepper", javax.swing.JOptionPane.ERROR_MESSAGE);
+    private Consumer<String> errors = msg -> JOptionPane.showMessageDialog(this, msg, "Teaching stepper", JOptionPane.ERROR_MESSAGE);
 
     /** A stepper that computes the project's stages in the background and shows them when done. */
     public static TeachDialog open(Window owner, Project project) {
@@ -180,7 +183,7 @@ public final class TeachDialog extends JDialog {
     }
 
     /** Exports the current stage (or all) into dir. */
-    public List<StageFile> export(Path dir, boolean all) throws java.io.IOException {
+    public List<StageFile> export(Path dir, boolean all) throws IOException {
         return all ? StageExporter.exportAll(data, dir) : List.of(StageExporter.export(stage, data, painter, dir));
     }
 

@@ -12,6 +12,7 @@ import javax.swing.KeyStroke;
 import org.facefit.mapping.MappingSession;
 import org.facefit.project.Project;
 import org.facefit.ui.compare.CompareWindow;
+import org.facefit.ui.edit.EditTools;
 
 /**
  * The "Teach" menu: the teaching stepper (Ctrl+Shift+T) and Compare without/with templates
@@ -43,7 +44,7 @@ public final class TeachMenu {
     public JMenu menu() { return menu; }
 
     /** The editor's session once it has started, else null (for the main window's menu line). */
-    public static MappingSession liveSession(org.facefit.ui.edit.EditTools tools) {
+    public static MappingSession liveSession(EditTools tools) {
         if (tools == null || tools.starting() == null || !tools.starting().isDone() || tools.starting().isCancelled()) return null;
         try {
             return tools.starting().get().session();

@@ -29,7 +29,9 @@ final class TemplateView implements StageView {
         for (TeachData.TemplateFit t : d.templates()) StageDraw.drawCurves(g, v, t.curves(), StageDraw.TEMPLATE);
         for (TeachData.Contour c : d.contours()) {
             if (c == d.border()) continue;
-            for (int vi : c.vertices()) StageDraw.dot(g, v.sx(d.positions()[3 * vi]), v.sy(d.positions()[3 * vi + 1]), 4, StageDraw.CONTOUR, null);
+            for (int vi : c.vertices()) {
+                StageDraw.dot(g, v.sx(d.positions()[3 * vi]), v.sy(d.positions()[3 * vi + 1]), 4, StageDraw.CONTOUR, null);
+            }
         }
         if (d.templates().isEmpty()) { StageDraw.message(g, r, "no mouth or eye contour: no template to fit"); return; }
         // the fitted parameters (non-zero ones; a closed mouth has no upper/lower curves)

@@ -22,7 +22,8 @@ final class TransferView implements StageView {
         flatSide(s, g, p.left());
         textureSide(s, StageDraw.clip(g, p.right()), p.right());
         TeachData.Transfer tr = s.data().transfer();
-        StageDraw.caption(g, p.width(), "μ_p of vertex " + tr.vertex() + " w.r.t. the flattened polygon", "same μ_p on the texture polygon");
+        StageDraw.caption(g, p.width(), "μ_p of vertex " + tr.vertex() + " w.r.t. the flattened polygon",
+                "same μ_p on the texture polygon");
     }
 
     private static void flatSide(StageScene s, Graphics2D g, Rectangle r) {

@@ -21,7 +21,8 @@ final class WeightsView implements StageView {
     public void paint(StageScene s, Graphics2D g, BufferedImage img, Panels p) {
         FlattenedView.flat(s, g, p.left(), true);
         ring(s, g, p.right());
-        StageDraw.caption(g, p.width(), "flattened region (click a vertex)", "one-ring of vertex " + s.data().weights().vertex() + ": λ_ij");
+        StageDraw.caption(g, p.width(), "flattened region (click a vertex)",
+                "one-ring of vertex " + s.data().weights().vertex() + ": λ_ij");
     }
 
     /** The one-ring of the chosen vertex, zoomed, in the flattened domain. */
@@ -57,12 +58,17 @@ final class WeightsView implements StageView {
             StageDraw.dot(g, x, y, 7, StageDraw.BORDER, null);
             double dx = x - cx, dy = y - cy, len = Math.max(1, Math.hypot(dx, dy));
             g.setColor(StageDraw.TEXT);
-            g.drawString(String.format(Locale.ROOT, "λ=%.3f", w.lambda()[j]), (float) (x + 14 * dx / len) - 20, (float) (y + 14 * dy / len) + 4);
+            g.drawString(String.format(Locale.ROOT, "λ=%.3f", w.lambda()[j]),
+                    (float) (x + 14 * dx / len) - 20, (float) (y + 14 * dy / len) + 4);
         }
         StageDraw.dot(g, cx, cy, 10, StageDraw.CHOSEN, null);
         double[] u = d.flatUV();
         double sum = 0, rx = 0, ry = 0;
-        for (int j = 0; j < n; j++) { sum += w.lambda()[j]; rx += w.lambda()[j] * u[2 * w.ring()[j]]; ry += w.lambda()[j] * u[2 * w.ring()[j] + 1]; }
+        for (int j = 0; j < n; j++) {
+            sum += w.lambda()[j];
+            rx += w.lambda()[j] * u[2 * w.ring()[j]];
+            ry += w.lambda()[j] * u[2 * w.ring()[j] + 1];
+        }
         g.setColor(StageDraw.TEXT);
         g.setFont(g.getFont().deriveFont(Font.PLAIN, 13f));
         int ty = r.y + r.height - 48;
