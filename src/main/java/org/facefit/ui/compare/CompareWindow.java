@@ -61,7 +61,8 @@ public final class CompareWindow extends JFrame {
      * @param qualityTriangles mesh triangle id of each of the quality's per-triangle values
      * @param focus            a box to zoom on (min x, y, z, max x, y, z) or null
      */
-    public record Mapping(double[] positions, int[] triangles, double[] uv, MappingQuality quality, int[] qualityTriangles, double[] focus) {}
+    public record Mapping(double[] positions, int[] triangles, double[] uv, MappingQuality quality, int[] qualityTriangles,
+                          double[] focus) {}
 
     /** Colour of the template curves drawn over the models. */
     static final int CURVE_RGB = 0x00B7FF;
@@ -166,7 +167,8 @@ public final class CompareWindow extends JFrame {
         double[] focus = mouthBox(d);
         Mapping w0 = new Mapping(d.positions(), d.triangles(), d.uv(), d.quality(), d.regionTriangles(), focus);
         Mapping w1 = d.remap() == null ? null
-                : new Mapping(d.remap().positionsAfter(), d.triangles(), d.remap().uvAfter(), d.remap().qualityAfter(), d.regionTriangles(), focus);
+                : new Mapping(d.remap().positionsAfter(), d.triangles(), d.remap().uvAfter(), d.remap().qualityAfter(),
+                        d.regionTriangles(), focus);
         if (d.remap() != null) withTitle.setText(String.format(Locale.ROOT, "with templates: %s %s %.4f → %.4f (Fig. 9c)",
                 d.remap().template(), d.remap().parameter(), d.remap().before(), d.remap().after()));
         BufferedImage tex = ImageFiles.toBufferedImage(d.texture());
@@ -261,7 +263,8 @@ public final class CompareWindow extends JFrame {
 
     private Mapping current(MappingSession session, int[] regionTriangles) {
         Mesh m = session.mesh();
-        return new Mapping(m.positions().clone(), m.triangles().clone(), session.uvs(), session.faceQuality(), regionTriangles, a == null ? null : a.focus());
+        return new Mapping(m.positions().clone(), m.triangles().clone(), session.uvs(), session.faceQuality(), regionTriangles,
+                a == null ? null : a.focus());
     }
 
     private void showMesh(GLView view, Mapping m, boolean fit) {
@@ -331,7 +334,12 @@ public final class CompareWindow extends JFrame {
             if (!c.name().startsWith("MOUTH")) continue;
             double[] p = d.positions();
             double[] box = {1e9, 1e9, 1e9, -1e9, -1e9, -1e9};
-            for (int v : c.vertices()) for (int k = 0; k < 3; k++) { box[k] = Math.min(box[k], p[3 * v + k]); box[3 + k] = Math.max(box[3 + k], p[3 * v + k]); }
+            for (int v : c.vertices()) {
+                for (int k = 0; k < 3; k++) {
+                    box[k] = Math.min(box[k], p[3 * v + k]);
+                    box[3 + k] = Math.max(box[3 + k], p[3 * v + k]);
+                }
+            }
             return box;
         }
         return null;

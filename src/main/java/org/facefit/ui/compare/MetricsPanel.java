@@ -24,11 +24,13 @@ public final class MetricsPanel extends JLabel {
     public MappingQuality with() { return with; }
 
     static String html(MappingQuality a, MappingQuality b) {
-        StringBuilder sb = new StringBuilder("<html><table cellpadding=2><tr><th align=left>face mapping</th><th>without templates</th><th>with templates</th></tr>");
+        StringBuilder sb = new StringBuilder("<html><table cellpadding=2><tr><th align=left>face mapping</th>"
+                + "<th>without templates</th><th>with templates</th></tr>");
         row(sb, "feature error mean (px)", a == null ? null : a.featureErrorMeanPx(), b == null ? null : b.featureErrorMeanPx());
         row(sb, "feature error max (px)", a == null ? null : a.featureErrorMaxPx(), b == null ? null : b.featureErrorMaxPx());
         row(sb, "flipped triangles", a == null ? null : (double) a.flippedTriangles(), b == null ? null : (double) b.flippedTriangles());
-        row(sb, "degenerate triangles", a == null ? null : (double) a.degenerateTriangles(), b == null ? null : (double) b.degenerateTriangles());
+        row(sb, "degenerate triangles", a == null ? null : (double) a.degenerateTriangles(),
+                b == null ? null : (double) b.degenerateTriangles());
         row(sb, "stretch L2", a == null ? null : a.stretchL2(), b == null ? null : b.stretchL2());
         row(sb, "stretch L∞", a == null ? null : a.stretchLInf(), b == null ? null : b.stretchLInf());
         row(sb, "angle distortion mean", a == null ? null : a.angleDistortionMean(), b == null ? null : b.angleDistortionMean());
@@ -37,7 +39,8 @@ public final class MetricsPanel extends JLabel {
     }
 
     private static void row(StringBuilder sb, String name, Double a, Double b) {
-        sb.append("<tr><td>").append(name).append("</td><td align=right>").append(cell(a)).append("</td><td align=right>").append(cell(b)).append("</td></tr>");
+        sb.append("<tr><td>").append(name).append("</td><td align=right>").append(cell(a))
+                .append("</td><td align=right>").append(cell(b)).append("</td></tr>");
     }
 
     private static String cell(Double x) {

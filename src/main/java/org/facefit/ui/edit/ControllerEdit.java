@@ -34,10 +34,14 @@ abstract class ControllerEdit<T> extends AbstractUndoableEdit {
     protected T afterValue() { return after; }
 
     @Override
-    public boolean canUndo() { return super.canUndo() && controller().isLive() && !controller().isBusy() && !controller().viewState().isDragging(); }
+    public boolean canUndo() {
+        return super.canUndo() && controller().isLive() && !controller().isBusy() && !controller().viewState().isDragging();
+    }
 
     @Override
-    public boolean canRedo() { return super.canRedo() && controller().isLive() && !controller().isBusy() && !controller().viewState().isDragging(); }
+    public boolean canRedo() {
+        return super.canRedo() && controller().isLive() && !controller().isBusy() && !controller().viewState().isDragging();
+    }
 
     @Override
     public void undo() {

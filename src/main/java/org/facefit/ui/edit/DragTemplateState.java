@@ -52,7 +52,9 @@ public final class DragTemplateState extends EditState {
         iL = t.parameterNames().indexOf("L");
         iW = t.parameterNames().indexOf("w_" + curve);
         iH = t.parameterNames().indexOf("h_" + curve);
-        if (iL < 0 || iW < 0 || iH < 0) throw new IllegalArgumentException("template " + template + " has no parameters for curve " + curve);
+        if (iL < 0 || iW < 0 || iH < 0) {
+            throw new IllegalArgumentException("template " + template + " has no parameters for curve " + curve);
+        }
         ParabolicCurve3D cv = t.curve(curve);
         CurveFrame f = cv.frame();
         double[] peak = new double[3];

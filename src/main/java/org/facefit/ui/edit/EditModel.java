@@ -39,7 +39,10 @@ public interface EditModel {
     /** Adds a correspondence at the end of the list and, if {@code contour} is not null, at {@code position} in that contour. */
     Correspondence addCorrespondence(SurfacePoint mesh, TexturePoint texture, String name, FeatureContour.Name contour, int position);
 
-    /** Removes a correspondence and its place in the contours; an IllegalArgumentException (one line) if a contour would become too small, nothing changed. */
+    /**
+     * Removes a correspondence and its place in the contours; an IllegalArgumentException (one line)
+     * if a contour would become too small, nothing changed.
+     */
     void removeCorrespondence(int id);
 
     /** Moves a texture end: the cheap remap (no re-flattening). */

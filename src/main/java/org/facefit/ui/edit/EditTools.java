@@ -32,7 +32,6 @@ import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import org.facefit.correspond.FeatureContour;
-import org.facefit.mapping.DragWarmup;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
@@ -52,7 +51,6 @@ import org.facefit.ui.doc.ProjectDocument;
 public final class EditTools {
     /** Shown in the panel's message line while the controller finishes the last change in the background. */
     static final String BUSY_MESSAGE = "Making the map fold-free… (a press stops it)";
-    private static volatile boolean warmupStarted, warmupStop;
     private final JFrame window;
     private final GLView view;
     private final ProjectDocument document;
@@ -223,27 +221,6 @@ public final class EditTools {
         starting.execute();
     }
 
-    /**
-     * Once per process, when the first editor starts: a throwaway drag on a private session of the
-     * embedded head ({@link org.facefit.mapping.DragWarmup}) on a low-priority daemon thread, so the first
-     * real drag does not run while the JIT compiles its code. Stops at the first real drag. Property
-     * {@code facefit.warmup=false} switches it off (measurements).
-     */
-    private static void startWarmup() {
-        if (warmupStarted || "false".equals(System.getProperty("facefit.warmup"))) return;
-        warmupStarted = true;
-        Thread t = new Thread(() -> {
-            try {
-                DragWarmup.run(() -> warmupStop);
-            } catch (RuntimeException | LinkageError e) {
-                // Only an optimisation: a failure changes nothing for the user.
-            }
-        }, "facefit-warmup");
-        t.setDaemon(true);
-        t.setPriority(Thread.MIN_PRIORITY);
-        t.start();
-    }
-
     /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
     private void detach() {
         if (controller == null) return;
@@ -274,7 +251,7 @@ public final class EditTools {
         controller.setBackground(new SwingBackground());
         dragWorker = new DragWorker(new DragWorker.Hooks() {
             @Override public void begin() {
-                warmupStop = true;
+                JitWarmup.stop();
                 view.setLiveFrames(frames);
                 view.setInteractive(true);
             }
@@ -286,7 +263,7 @@ public final class EditTools {
             }
         });
         controller.setDragSteps(dragWorker);
-        startWarmup();
+        JitWarmup.startOnce();
         DragWorker worker = dragWorker;
         model.setBeforeChange(worker::awaitPrepared);
         controller.setDragPreparer(name -> {

@@ -12,7 +12,10 @@ public final class MoveTexturePointEdit extends ControllerEdit<TexturePoint> {
     }
 
     @Override
-    protected void restore(TexturePoint value, boolean forward) { controller().model().moveTexturePoint(id, value); controller().model().endDrag(); }
+    protected void restore(TexturePoint value, boolean forward) {
+        controller().model().moveTexturePoint(id, value);
+        controller().model().endDrag();
+    }
 
     @Override
     public String getPresentationName() { return "Move texture point " + id; }

@@ -37,7 +37,9 @@ public final class PickTexturePointState extends EditState {
             controller.setPending(null);
             controller.select(c.id());
             controller.post(new CorrespondencesEdit("Add point " + c.id(), controller, before, Snapshot.of(m)));
-            if (m.problem() != null) controller.report("Point " + c.id() + " added, but the mapping fails: " + m.problem() + " (Ctrl+Z undoes)");
+            if (m.problem() != null) {
+                controller.report("Point " + c.id() + " added, but the mapping fails: " + m.problem() + " (Ctrl+Z undoes)");
+            }
             return;
         }
         int id = controller.texturePointAt(x, y);

@@ -67,7 +67,8 @@ public final class SessionEditModel implements EditModel {
     @Override public List<FeatureContour> contours() { return session.project().contours(); }
 
     @Override
-    public Correspondence addCorrespondence(SurfacePoint mesh, TexturePoint texture, String name, FeatureContour.Name contour, int position) {
+    public Correspondence addCorrespondence(SurfacePoint mesh, TexturePoint texture, String name, FeatureContour.Name contour,
+                                            int position) {
         beforeChange.run();
         Project p = session.project();
         if (contour != null && p.contour(contour).isPresent()) {

@@ -140,7 +140,8 @@ public final class TexturePanel extends JComponent {
             return;
         }
         if (!fitted) fit();
-        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, scale >= 2 ? RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR : RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION,
+                scale >= 2 ? RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR : RenderingHints.VALUE_INTERPOLATION_BILINEAR);
         g.drawImage(image, new AffineTransform(scale, 0, 0, scale, tx, ty), null);
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setFont(getFont() != null ? getFont().deriveFont(Font.BOLD, 10f) : new Font(Font.SANS_SERIF, Font.BOLD, 10));
