@@ -33,6 +33,14 @@ class TeachCommandTest {
     }
 
     @Test
+    void helpListsTheComposedCommand() {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        assertEquals(0, Launcher.run(new String[] {"--help"}, new PrintStream(out), System.err));
+        assertTrue(out.toString().contains("teach "), out.toString());
+        assertTrue(out.toString().contains("render "), out.toString());
+    }
+
+    @Test
     void badVertexIsOneLine(@TempDir Path dir) {
         // vertex 0 of the head is at the back of the skull, outside the face region
         CliException e = assertThrows(CliException.class, () -> teach().run(List.of("--out", dir.toString(), "--vertex", "999999"), System.out, System.err));
