@@ -14,9 +14,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
 import org.facefit.mesh.Bounds;
@@ -110,7 +110,7 @@ public final class MapCommand implements Command {
         }
         project.setMapping(mappingOptions(project.mapping(), a));
         Mesh mesh = loadMesh(project);
-        RgbImage texture = loadTexture(project);
+        InterleavedU8 texture = loadTexture(project);
         try {
             Files.createDirectories(dir);
         } catch (IOException e) {
@@ -124,7 +124,7 @@ public final class MapCommand implements Command {
         metrics.put("vertices", mesh.vertexCount());
         metrics.put("triangles", mesh.triangleCount());
         metrics.put("correspondences", project.correspondences().size());
-        MappingSession s = new MappingSession(project, mesh, texture.width(), texture.height());
+        MappingSession s = new MappingSession(project, mesh, texture.width, texture.height);
         if (a.has("direct")) s.variant(MappingSession.Variant.DIRECT);
         if (a.has("no-untangle")) s.untangle(false);
         try {
@@ -139,13 +139,13 @@ public final class MapCommand implements Command {
         ObjectNode fill = metrics.putObject("fillOutside");
         fill.put("mode", project.mapping().fillOutside());
         try {
-            Png.write(texture, dir.resolve("photo.png"));
-            RgbImage rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
-            Png.write(rendering, dir.resolve("texture.png"));
+            ImageFiles.writePng(texture, dir.resolve("photo.png"));
+            InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
+            ImageFiles.writePng(rendering, dir.resolve("texture.png"));
             MeshIO.writeObj(mesh, dir.resolve("head.obj"), "texture.png");
             metrics.set("withoutTemplates", qualityJson(json, s));
             metrics.set("timingsMs", timings(json, s));
-            Png.write(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
+            ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
             gl = renders(mesh, rendering, size, dir, "", err);
             if (!a.has("no-templates")) {
                 s.fitTemplates();
@@ -173,10 +173,10 @@ public final class MapCommand implements Command {
                 metrics.set("templates", tj);
                 metrics.set("withTemplates", qualityJson(json, s));
                 metrics.set("templateTimingsMs", timings(json, s));
-                RgbImage renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
-                Png.write(renderingT, dir.resolve("texture-templates.png"));
+                InterleavedU8 renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
+                ImageFiles.writePng(renderingT, dir.resolve("texture-templates.png"));
                 MeshIO.writeObj(mesh, dir.resolve("head-templates.obj"), "texture-templates.png");
-                Png.write(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
+                ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
                 if (gl) renders(mesh, renderingT, size, dir, "templates-", err);
             }
             metrics.put("rendered", gl);
@@ -212,7 +212,7 @@ public final class MapCommand implements Command {
      * The texture the head is rendered and exported with: with mapping.fillOutside = auto the photo with the
      * unusable rest-of-head pixels filled ({@link RestOfHeadFill}), else the photo; the figures go into {@code m}.
      */
-    static RgbImage renderingTexture(MappingSession s, Mesh mesh, RgbImage photo, ObjectNode m) {
+    static InterleavedU8 renderingTexture(MappingSession s, Mesh mesh, InterleavedU8 photo, ObjectNode m) {
         if (!s.project().mapping().fillsOutside()) {
             m.put("filledPixels", 0);
             return photo;
@@ -307,7 +307,7 @@ public final class MapCommand implements Command {
         return n;
     }
 
-    private static boolean renders(Mesh mesh, RgbImage texture, int[] size, Path dir, String prefix, PrintStream err) throws IOException {
+    private static boolean renders(Mesh mesh, InterleavedU8 texture, int[] size, Path dir, String prefix, PrintStream err) throws IOException {
         Map<Camera.Preset, String> views = new LinkedHashMap<>();
         views.put(Camera.Preset.FRONT, "front");
         views.put(Camera.Preset.LEFT_SIDE, "side");
@@ -315,8 +315,8 @@ public final class MapCommand implements Command {
         try {
             for (Map.Entry<Camera.Preset, String> v : views.entrySet()) {
                 Camera camera = Camera.of(v.getKey(), Bounds.of(mesh));
-                RgbImage img = OffscreenRenderer.render(mesh, texture, camera, SceneRenderer.Mode.TEXTURED, false, size[0], size[1]);
-                Png.write(img, dir.resolve(prefix + v.getValue() + ".png"));
+                InterleavedU8 img = OffscreenRenderer.render(mesh, texture, camera, SceneRenderer.Mode.TEXTURED, false, size[0], size[1]);
+                ImageFiles.writePng(img, dir.resolve(prefix + v.getValue() + ".png"));
             }
             return true;
         } catch (GlUnavailableException e) {
@@ -334,10 +334,10 @@ public final class MapCommand implements Command {
         }
     }
 
-    private static RgbImage loadTexture(Project p) throws CliException {
+    private static InterleavedU8 loadTexture(Project p) throws CliException {
         if (p.textureSource().equals(Project.EMBEDDED_PORTRAIT)) {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-                return Png.read(in, EmbeddedData.PHOTO_PNG);
+                return ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
             } catch (IOException e) {
                 throw new IllegalStateException("embedded photo unreadable: " + e.getMessage(), e);
             }

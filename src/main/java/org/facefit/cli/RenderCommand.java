@@ -10,9 +10,9 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.ObjReader;
@@ -70,7 +70,7 @@ public final class RenderCommand implements Command {
 
         Mesh mesh = a.has("mesh") ? readMesh(a.path("mesh")) : EmbeddedData.genericHead();
         if (mesh.triangleCount() == 0) throw new CliException(a.get("mesh", "mesh") + ": has no triangles");
-        RgbImage texture = null;
+        InterleavedU8 texture = null;
         if (mode == SceneRenderer.Mode.TEXTURED) {
             if (!mesh.hasTexCoords()) throw new CliException(a.get("mesh", "mesh") + ": has no texture coordinates (vt), so it cannot be textured; use --mode shaded");
             texture = a.has("texture") ? readTexture(a.path("texture")) : embeddedPhoto();
@@ -78,7 +78,7 @@ public final class RenderCommand implements Command {
             readTexture(a.path("texture"));   // a bad file is still an error worth reporting
         }
 
-        RgbImage image;
+        InterleavedU8 image;
         try {
             Camera camera = new Camera().preset(preset).fit(Bounds.of(mesh), size[0], size[1]);
             image = OffscreenRenderer.render(mesh, texture, camera, mode, a.has("wireframe"), size[0], size[1]);
@@ -86,7 +86,7 @@ public final class RenderCommand implements Command {
             throw new CliException(e.getMessage(), 1);
         }
         try {
-            Png.write(image, outFile);
+            ImageFiles.writePng(image, outFile);
         } catch (IOException e) {
             throw new CliException("cannot write " + outFile + ": " + describe(e), 1);
         }
@@ -137,7 +137,7 @@ public final class RenderCommand implements Command {
         }
     }
 
-    private static RgbImage readTexture(Path p) throws CliException {
+    private static InterleavedU8 readTexture(Path p) throws CliException {
         try {
             return ImageFiles.read(p);
         } catch (IOException e) {
@@ -145,9 +145,9 @@ public final class RenderCommand implements Command {
         }
     }
 
-    private static RgbImage embeddedPhoto() {
+    private static InterleavedU8 embeddedPhoto() {
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            return Png.read(in, EmbeddedData.PHOTO_PNG);
+            return ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         } catch (IOException e) {
             throw new IllegalStateException("embedded photo unreadable: " + e.getMessage(), e);
         }

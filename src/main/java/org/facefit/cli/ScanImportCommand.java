@@ -1,7 +1,8 @@
 package org.facefit.cli;
 
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.scanner.PointCloudFiles;
 import org.facefit.scanner.ScanImport;
 
@@ -44,10 +45,10 @@ public final class ScanImportCommand implements Command {
         if (!(unit > 0)) throw new CliException("--unit-mm must be positive");
         if (!(faceX >= 0 && faceX <= 1)) throw new CliException("--face-x must be in [0, 1], got " + faceX);
         try {
-            RgbImage image = ImageFiles.read(tex);
+            InterleavedU8 image = ImageFiles.read(tex);
             double[] points = PointCloudFiles.read(pts);
             ScanImport.write(image, points, unit, faceX, dir);
-            out.println("scan-import: " + points.length / 3 + " points and a " + image.width() + "x" + image.height() + " texture into " + dir);
+            out.println("scan-import: " + points.length / 3 + " points and a " + image.width + "x" + image.height + " texture into " + dir);
             return 0;
         } catch (IOException e) {
             throw new CliException(e.getMessage(), 1);

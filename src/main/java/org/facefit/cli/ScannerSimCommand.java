@@ -3,8 +3,9 @@ package org.facefit.cli;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
 import org.facefit.fit.ScanLandmarks;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.scanner.FaultPlan;
@@ -68,16 +69,16 @@ public final class ScannerSimCommand implements Command {
         }
         double[] scale = parseScale(a.get("scale", "1,1,1"));
         Mesh mesh;
-        RgbImage texture;
+        InterleavedU8 texture;
         try {
             Path m = a.path("mesh");
             mesh = m == null ? (a.path("texture") == null ? DefaultMapping.texturedHead() : EmbeddedData.genericHead()) : MeshIO.read(m);
             Path t = a.path("texture");
             if (t != null) {
-                texture = Png.read(t);
+                texture = ImageFiles.read(t);
             } else if (m == null) {
                 try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-                    texture = Png.read(in, EmbeddedData.PHOTO_PNG);
+                    texture = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
                 }
             } else {
                 texture = null;

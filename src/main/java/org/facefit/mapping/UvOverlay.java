@@ -1,6 +1,7 @@
 package org.facefit.mapping;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 /**
  * Draws a UV mesh over a texture image (core, no AWT): edges as 1-pixel lines, flipped triangles'
@@ -18,9 +19,9 @@ public final class UvOverlay {
      * @param flipped   per triangle, or null
      * @param pointsPx  #P by 2 texture pixels (y down), or null
      */
-    public static RgbImage draw(RgbImage texture, int[] triangles, double[] uv, boolean[] flipped, double[] pointsPx) {
-        RgbImage img = texture.copy();
-        int w = img.width(), h = img.height();
+    public static InterleavedU8 draw(InterleavedU8 texture, int[] triangles, double[] uv, boolean[] flipped, double[] pointsPx) {
+        InterleavedU8 img = texture.clone();
+        int w = img.width, h = img.height;
         for (int pass = 0; pass < 2; pass++) {
             for (int t = 0; t < triangles.length / 3; t++) {
                 boolean f = flipped != null && flipped[t];
@@ -42,14 +43,14 @@ public final class UvOverlay {
     }
 
     /** A line in pixel coordinates (pixel (i, j) covers [i, i+1) × [j, j+1)), clipped to the image. */
-    static void line(RgbImage img, double x0, double y0, double x1, double y1, int argb) {
+    static void line(InterleavedU8 img, double x0, double y0, double x1, double y1, int argb) {
         double len = Math.max(Math.abs(x1 - x0), Math.abs(y1 - y0));
         if (!(len < 1e5)) return; // wild coordinates: skip
         int n = (int) Math.ceil(len) + 1;
         for (int i = 0; i <= n; i++) {
             double s = (double) i / n;
             int x = (int) Math.floor(x0 + s * (x1 - x0)), y = (int) Math.floor(y0 + s * (y1 - y0));
-            if (x >= 0 && y >= 0 && x < img.width() && y < img.height()) img.set(x, y, argb);
+            if (x >= 0 && y >= 0 && x < img.width && y < img.height) Rgba.set(img, x, y, argb);
         }
     }
 }

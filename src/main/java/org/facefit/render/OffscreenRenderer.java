@@ -1,7 +1,8 @@
 package org.facefit.render;
 
 import java.awt.image.BufferedImage;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.lwjgl.opengl.GL11C;
@@ -65,7 +66,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     }
 
     /** Draws one frame and reads it back (row 0 at the top). */
-    public RgbImage render(Camera camera, int width, int height) {
+    public InterleavedU8 render(Camera camera, int width, int height) {
         RenderTarget t = target(width, height);
         scene.render(camera, width, height);
         return t.readRgbImage();
@@ -83,13 +84,13 @@ public final class OffscreenRenderer implements AutoCloseable {
      *
      * @param texture may be {@code null}; used in {@link SceneRenderer.Mode#TEXTURED}
      */
-    public static RgbImage render(Mesh mesh, RgbImage texture, Camera.Preset preset,
+    public static InterleavedU8 render(Mesh mesh, InterleavedU8 texture, Camera.Preset preset,
                                        SceneRenderer.Mode mode, boolean wireOverlay, int width, int height) {
         return render(mesh, texture, new Camera().preset(preset).fit(Bounds.of(mesh), width, height), mode, wireOverlay, width, height);
     }
 
     /** One image of {@code mesh} through {@code camera}. */
-    public static RgbImage render(Mesh mesh, RgbImage texture, Camera camera,
+    public static InterleavedU8 render(Mesh mesh, InterleavedU8 texture, Camera camera,
                                        SceneRenderer.Mode mode, boolean wireOverlay, int width, int height) {
         try (OffscreenRenderer r = new OffscreenRenderer()) {
             r.scene.setMesh(mesh);

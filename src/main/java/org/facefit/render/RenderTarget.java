@@ -4,7 +4,8 @@ import static org.lwjgl.opengl.GL33C.*;
 
 import java.awt.image.BufferedImage;
 import java.nio.ByteBuffer;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.lwjgl.system.MemoryUtil;
 
 /**
@@ -111,8 +112,8 @@ public final class RenderTarget {
     }
 
     /** {@link #readArgb()} as the core's image type. */
-    public RgbImage readRgbImage() {
-        return new RgbImage(width, height, readArgb());
+    public InterleavedU8 readRgbImage() {
+        return Rgba.fromArgb(width, height, readArgb());
     }
 
     /**

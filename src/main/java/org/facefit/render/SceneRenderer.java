@@ -8,7 +8,8 @@ import java.nio.FloatBuffer;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.joml.Matrix4f;
 import org.joml.Vector3f;
@@ -287,10 +288,10 @@ public final class SceneRenderer {
         textureChanged = true;
     }
 
-    /** The texture (row 0 at the top, as in {@link RgbImage}); {@code null} removes it. The pixels are copied. */
-    public void setTexture(RgbImage image) {
+    /** The texture (row 0 at the top, as in {@link InterleavedU8}); {@code null} removes it. The pixels are copied. */
+    public void setTexture(InterleavedU8 image) {
         if (image == null) setTexture(0, 0, null);
-        else setTexture(image.width(), image.height(), image.argb());
+        else setTexture(image.width, image.height, Rgba.toArgb(image));
     }
 
     /** The texture from an AWT image; {@code null} removes it. */

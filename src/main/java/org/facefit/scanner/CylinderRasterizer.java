@@ -1,6 +1,7 @@
 package org.facefit.scanner;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 /**
  * What a rotating-arm scanner sees of a textured mesh: the cylindrical range map and 360° texture.
@@ -24,7 +25,7 @@ public final class CylinderRasterizer {
      * @param texture    the texture image or null (colours are then mid grey)
      */
     public static CylindricalScan render(double[] positions, int[] triangles, double[] texCoords, int[] cornerUv,
-                                         RgbImage texture, int steps, int rows, double yMinMm, double yMaxMm) {
+                                         InterleavedU8 texture, int steps, int rows, double yMinMm, double yMaxMm) {
         CylindricalScan scan = new CylindricalScan(steps, rows, yMinMm, yMaxMm);
         double dy = (yMaxMm - yMinMm) / rows;
         double[] u = new double[3], v = new double[3], p = new double[9], uv = new double[6];
@@ -86,7 +87,7 @@ public final class CylinderRasterizer {
                     if (!Double.isNaN(old) && old >= rad) continue;
                     int color = 0x808080;
                     if (textured) {
-                        color = texture.sampleUv(w0 * uv[0] + w1 * uv[2] + w2 * uv[4], w0 * uv[1] + w1 * uv[3] + w2 * uv[5]);
+                        color = Rgba.sampleUv(texture, w0 * uv[0] + w1 * uv[2] + w2 * uv[4], w0 * uv[1] + w1 * uv[3] + w2 * uv[5]);
                     }
                     scan.set(step, r, rad, color);
                 }

@@ -1,6 +1,7 @@
 package org.facefit.scanner;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 import java.util.Arrays;
 
@@ -126,11 +127,11 @@ public final class CylindricalScan {
      * The 360° texture, #steps wide and #rows high, with the face in the middle: image column c shows
      * step (c + steps/2) mod steps, so θ runs from −180° at the left edge to +180° at the right.
      */
-    public RgbImage texture() {
-        RgbImage img = new RgbImage(steps, rows);
+    public InterleavedU8 texture() {
+        InterleavedU8 img = Rgba.create(steps, rows);
         for (int r = 0; r < rows; r++) {
             for (int c = 0; c < steps; c++) {
-                img.set(c, r, 0xFF000000 | color(stepOfColumn(c), r));
+                Rgba.set(img, c, r, 0xFF000000 | color(stepOfColumn(c), r));
             }
         }
         return img;

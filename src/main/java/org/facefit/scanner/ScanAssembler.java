@@ -2,8 +2,9 @@ package org.facefit.scanner;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
@@ -64,19 +65,19 @@ public final class ScanAssembler {
     }
 
     /** The face region of the 360° texture. */
-    public static RgbImage faceTexture(CylindricalScan scan, double halfAngleDeg) {
-        RgbImage all = scan.texture();
+    public static InterleavedU8 faceTexture(CylindricalScan scan, double halfAngleDeg) {
+        InterleavedU8 all = scan.texture();
         int[] r = faceRect(scan, halfAngleDeg);
-        RgbImage out = new RgbImage(r[2], r[3]);
-        for (int y = 0; y < r[3]; y++) for (int x = 0; x < r[2]; x++) out.set(x, y, all.get(r[0] + x, r[1] + y));
+        InterleavedU8 out = Rgba.create(r[2], r[3]);
+        for (int y = 0; y < r[3]; y++) for (int x = 0; x < r[2]; x++) Rgba.set(out, x, y, Rgba.get(all, r[0] + x, r[1] + y));
         return out;
     }
 
     /** Writes texture.png, face.png, range.pfm, points.ply and scan.json into {@code dir}. */
     public static void writeAll(CylindricalScan scan, Path dir) throws IOException {
         Files.createDirectories(dir);
-        Png.write(scan.texture(), dir.resolve("texture.png"));
-        Png.write(faceTexture(scan, FACE_HALF_ANGLE_DEG), dir.resolve("face.png"));
+        ImageFiles.writePng(scan.texture(), dir.resolve("texture.png"));
+        ImageFiles.writePng(faceTexture(scan, FACE_HALF_ANGLE_DEG), dir.resolve("face.png"));
         writePfm(scan, dir.resolve("range.pfm"));
         int[] colors = new int[scan.validCount()];
         double[] pts = scan.points(colors);

@@ -2,8 +2,9 @@ package org.facefit.scanner;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -25,20 +26,20 @@ public final class ScanImport {
      * @param unitMm      mm per point unit (1 for mm, 10 for cm, 1000 for m)
      * @param faceCentreX column of the face centre as a fraction of the width
      */
-    public static void write(RgbImage texture, double[] points, double unitMm, double faceCentreX, Path dir) throws IOException {
+    public static void write(InterleavedU8 texture, double[] points, double unitMm, double faceCentreX, Path dir) throws IOException {
         if (!(faceCentreX >= 0 && faceCentreX <= 1)) throw new IllegalArgumentException("face centre must be in [0, 1], got " + faceCentreX);
         Files.createDirectories(dir);
-        int w = texture.width(), h = texture.height();
+        int w = texture.width, h = texture.height;
         // Roll the image so that the face is in the middle, as in FaceFit's own texture.png.
         int shift = (int) Math.round((0.5 - faceCentreX) * w);
-        RgbImage rolled = new RgbImage(w, h);
-        for (int y = 0; y < h; y++) for (int x = 0; x < w; x++) rolled.set(Math.floorMod(x + shift, w), y, texture.get(x, y));
-        Png.write(rolled, dir.resolve("texture.png"));
+        InterleavedU8 rolled = Rgba.create(w, h);
+        for (int y = 0; y < h; y++) for (int x = 0; x < w; x++) Rgba.set(rolled, Math.floorMod(x + shift, w), y, Rgba.get(texture, x, y));
+        ImageFiles.writePng(rolled, dir.resolve("texture.png"));
         int half = (int) Math.round(ScanAssembler.FACE_HALF_ANGLE_DEG / 360.0 * w);
         int x0 = Math.max(0, w / 2 - half), x1 = Math.min(w, w / 2 + half + 1);
-        RgbImage face = new RgbImage(x1 - x0, h);
-        for (int y = 0; y < h; y++) for (int x = x0; x < x1; x++) face.set(x - x0, y, rolled.get(x, y));
-        Png.write(face, dir.resolve("face.png"));
+        InterleavedU8 face = Rgba.create(x1 - x0, h);
+        for (int y = 0; y < h; y++) for (int x = x0; x < x1; x++) Rgba.set(face, x - x0, y, Rgba.get(rolled, x, y));
+        ImageFiles.writePng(face, dir.resolve("face.png"));
         double[] mm = points.clone();
         for (int i = 0; i < mm.length; i++) mm[i] *= unitMm;
         PointCloudFiles.writePly(mm, null, dir.resolve("points.ply"));

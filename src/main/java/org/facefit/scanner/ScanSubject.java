@@ -1,6 +1,7 @@
 package org.facefit.scanner;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 
 /**
@@ -13,7 +14,7 @@ import org.facefit.mesh.Mesh;
  */
 public final class ScanSubject {
     private final Mesh mesh;
-    private final RgbImage texture;
+    private final InterleavedU8 texture;
     private final double unitMm;
     private final double[] centre = new double[3];
     private final double[] scale;
@@ -25,7 +26,7 @@ public final class ScanSubject {
      * @param unitMm mm per mesh unit (100 for decimetres)
      * @param scale  per-axis scale (x, y, z) applied after centring, or null for (1, 1, 1)
      */
-    public ScanSubject(Mesh mesh, RgbImage texture, double unitMm, double[] scale) {
+    public ScanSubject(Mesh mesh, InterleavedU8 texture, double unitMm, double[] scale) {
         this.mesh = mesh;
         this.texture = texture;
         this.unitMm = unitMm;
@@ -68,7 +69,7 @@ public final class ScanSubject {
     }
 
     public Mesh mesh() { return mesh; }
-    public RgbImage texture() { return texture; }
+    public InterleavedU8 texture() { return texture; }
     public double yMinMm() { return yMinMm; }
     public double yMaxMm() { return yMaxMm; }
     public double unitMm() { return unitMm; }

@@ -1,7 +1,8 @@
 package org.facefit.texture;
 
 import java.util.List;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.VertexNormals;
@@ -40,7 +41,7 @@ import org.facefit.param.MeshRegion;
  * outer edge do not pull the clothes back in. Known (source) pixels are the pixels some triangle
  * covers that the rule keeps.
  *
- * <p>Use: {@link #prepare(RgbImage, Mesh, MappingSnapshot, Config)} after the mapping settled (the
+ * <p>Use: {@link #prepare(InterleavedU8, Mesh, MappingSnapshot, Config)} after the mapping settled (the
  * UVs of the rest of the head change only when a face-border point moves); {@link Result#texture()}
  * goes to the 3D view and the exported OBJ, the photo stays what the operator picks points on.
  */
@@ -118,7 +119,7 @@ public final class RestOfHeadFill {
      * @param skin        the face's skin statistics (null when the face covers no pixel: nothing filled)
      * @param filledMask  W·H, true where the texture differs from the photo (filled or bled)
      */
-    public record Result(RgbImage texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin, boolean[] filledMask) {}
+    public record Result(InterleavedU8 texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin, boolean[] filledMask) {}
 
     private RestOfHeadFill() {
     }
@@ -128,7 +129,7 @@ public final class RestOfHeadFill {
      * {@link MappingSnapshot#regionTriangles()}, UVs = {@link MappingSnapshot#uv()}, cutY =
      * {@link #cutHeight}.
      */
-    public static Result prepare(RgbImage photo, Mesh mesh, MappingSnapshot snapshot, Config config) {
+    public static Result prepare(InterleavedU8 photo, Mesh mesh, MappingSnapshot snapshot, Config config) {
         return prepare(photo, mesh, snapshot.uv(), snapshot.regionTriangles(), cutHeight(snapshot.contours()), config);
     }
 
@@ -154,7 +155,7 @@ public final class RestOfHeadFill {
 
     /**
      * The lowest height of the vertices {@code mouth} (a mouth contour's chain) at {@code positions}
-     * (#V by 3): the cut for {@link #prepare(RgbImage, Mesh, double[], int[], double, Config)}.
+     * (#V by 3): the cut for {@link #prepare(InterleavedU8, Mesh, double[], int[], double, Config)}.
      */
     public static double cutHeight(double[] positions, int[] mouth) {
         if (mouth.length == 0) throw new IllegalArgumentException("the mouth contour has no vertex");
@@ -172,11 +173,11 @@ public final class RestOfHeadFill {
      *                        boundary loop are kept)
      * @param cutY            the rule applies below this height (mesh units)
      */
-    public static Result prepare(RgbImage photo, Mesh mesh, double[] uv, int[] faceTriangleIds, double cutY, Config config) {
+    public static Result prepare(InterleavedU8 photo, Mesh mesh, double[] uv, int[] faceTriangleIds, double cutY, Config config) {
         config.checkValidity();
         if (uv.length != 2 * mesh.vertexCount()) throw new IllegalArgumentException("uv has " + uv.length / 2 + " vertices, the mesh " + mesh.vertexCount());
-        int w = photo.width(), h = photo.height(), n = w * h;
-        int[] src = photo.argb();
+        int w = photo.width, h = photo.height, n = w * h;
+        int[] src = Rgba.toArgb(photo);
         int[] tris = mesh.triangles();
         double[] pos = mesh.positions();
         boolean[] isFace = new boolean[mesh.triangleCount()];
@@ -190,7 +191,7 @@ public final class RestOfHeadFill {
         SkinStatistics skin = SkinStatistics.of(src, faceCovered);
         int[] out = src.clone();
         boolean[] changed = new boolean[n];
-        if (skin == null) return new Result(new RgbImage(w, h, out), 0, 0, 0, cutY, null, changed);
+        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed);
 
         // per rest-covered pixel: the most camera-facing surface point over the triangles covering it
         double[] normals = VertexNormals.compute(mesh);
@@ -228,7 +229,7 @@ public final class RestOfHeadFill {
         for (int i = 0; i < n; i++) if (grown[i] && !hole[i] && !usedOrGuard[i]) { hole[i] = true; bled++; }
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
         System.arraycopy(hole, 0, changed, 0, n);
-        return new Result(new RgbImage(w, h, out), rest, filled, bled, cutY, skin, changed);
+        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed);
     }
 
     /** The rule of the class comment for one pixel of colour {@code argb}. */

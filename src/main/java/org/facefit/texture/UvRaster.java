@@ -4,7 +4,7 @@ package org.facefit.texture;
  * Scan conversion of mesh triangles in texture space: the pixels whose centres a triangle's UVs
  * cover, with the barycentric coordinates of each centre. Pixel (x, y) (column x, row y from the
  * top) has its centre at texture position u = (x + ½)/W, v = 1 − (y + ½)/H, the convention of
- * {@link org.facefit.imaging.RgbImage#sampleUv}.
+ * {@link org.facefit.image.Rgba#sampleUv}.
  */
 public final class UvRaster {
     /** Receives one covered pixel and the barycentric coordinates of its centre in the triangle. */

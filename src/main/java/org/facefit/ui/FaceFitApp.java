@@ -15,8 +15,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import javax.imageio.ImageIO;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.Png;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
 
 /**
@@ -42,7 +41,7 @@ public final class FaceFitApp {
         static Defaults load() {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
                 // The project's own PNG decoder: exact, and no ImageIO start-up on the way to the first frame.
-                BufferedImage photo = ImageFiles.toBufferedImage(Png.read(in, "embedded photo"));
+                BufferedImage photo = ImageFiles.toBufferedImage(ImageFiles.read(in, "embedded photo"));
                 return new Defaults(EmbeddedData.genericHead(), photo);
             } catch (IOException e) {
                 throw new java.io.UncheckedIOException(e);

@@ -6,7 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Optional;
-import org.facefit.image.ImageFiles;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Material;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshFormatException;

@@ -3,7 +3,7 @@ package org.facefit.ui;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
-import org.facefit.image.ImageFiles;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 

@@ -14,8 +14,7 @@ import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.Png;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.project.Project;
 import org.facefit.ui.doc.DocumentFiles;
 import org.facefit.ui.doc.LongTask;
@@ -89,7 +88,7 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
         if (tex != null) window.loadTexture(tex);
         else LongTask.of(window, "Loading the portrait", pr -> {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-                return ImageFiles.toBufferedImage(Png.read(in, "embedded photo"));
+                return ImageFiles.toBufferedImage(ImageFiles.read(in, "embedded photo"));
             }
         }).onSuccess((BufferedImage img) -> window.showTexture(img, "astronaut_eileen_collins_nasa_pd.png")).start();
     }

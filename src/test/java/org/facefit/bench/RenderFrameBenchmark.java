@@ -2,7 +2,8 @@ package org.facefit.bench;
 
 import java.util.concurrent.TimeUnit;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
@@ -62,7 +63,7 @@ public class RenderFrameBenchmark {
     }
 
     @Benchmark
-    public RgbImage drawAndReadBack() {
+    public InterleavedU8 drawAndReadBack() {
         return renderer.render(camera, size, size);
     }
 

@@ -4,8 +4,9 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.util.concurrent.TimeUnit;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
@@ -33,23 +34,23 @@ public class RestOfHeadFillBenchmark {
     @Param({"0", "1"})
     public int level;
 
-    private RgbImage photo;
+    private InterleavedU8 photo;
     private Mesh mesh;
     private MappingSnapshot snap;
 
     @Setup
     public void setup() throws IOException {
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
         mesh = level == 0 ? EmbeddedData.genericHead() : Subdivision.loop(EmbeddedData.genericHead(), level);
-        MappingSession s = new MappingSession(Project.defaultProject(), mesh, photo.width(), photo.height());
+        MappingSession s = new MappingSession(Project.defaultProject(), mesh, photo.width, photo.height);
         s.solve();
         snap = s.snapshot();
     }
 
     @Benchmark
-    public RgbImage prepare() {
+    public InterleavedU8 prepare() {
         return RestOfHeadFill.prepare(photo, mesh, snap, RestOfHeadFill.Config.DEFAULT).texture();
     }
 }

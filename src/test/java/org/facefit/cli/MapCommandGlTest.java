@@ -9,8 +9,9 @@ import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -37,10 +38,10 @@ class MapCommandGlTest {
         }
         assertTrue(m.get("rendered").asBoolean());
         for (String v : new String[] {"front", "side", "three-quarter", "templates-front", "templates-side", "templates-three-quarter"}) {
-            RgbImage img = Png.read(dir.resolve(v + ".png"));
-            int bg = img.get(0, 0), differ = 0;
-            for (int y = 0; y < img.height(); y++) for (int x = 0; x < img.width(); x++) if (img.get(x, y) != bg) differ++;
-            assertTrue(differ > MIN_HEAD_FRACTION * img.width() * img.height(), v + ": " + differ + " head pixels");
+            InterleavedU8 img = ImageFiles.read(dir.resolve(v + ".png"));
+            int bg = Rgba.get(img, 0, 0), differ = 0;
+            for (int y = 0; y < img.height; y++) for (int x = 0; x < img.width; x++) if (Rgba.get(img, x, y) != bg) differ++;
+            assertTrue(differ > MIN_HEAD_FRACTION * img.width * img.height, v + ": " + differ + " head pixels");
         }
     }
 

@@ -7,8 +7,9 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -26,10 +27,10 @@ class RenderCommandGlTest {
                 new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
         assertEquals(0, code, err.toString(StandardCharsets.UTF_8));
         assertTrue(Files.size(out) > 0);
-        RgbImage img = Png.read(out);
-        assertEquals(120, img.width());
-        assertEquals(90, img.height());
+        InterleavedU8 img = ImageFiles.read(out);
+        assertEquals(120, img.width);
+        assertEquals(90, img.height);
         // The corner shows the background gradient's top colour; the centre shows the head, which differs from it.
-        assertNotEquals(img.get(0, 0), img.get(60, 45));
+        assertNotEquals(Rgba.get(img, 0, 0), Rgba.get(img, 60, 45));
     }
 }

@@ -11,8 +11,9 @@ import java.io.InputStream;
 import java.io.PrintStream;
 import java.util.List;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.MappingOptions;
@@ -39,26 +40,26 @@ class RestOfHeadFillCliTest {
 
     @Test
     void offIsTheIdentityAndAutoIsRecorded() throws Exception {
-        RgbImage photo;
+        InterleavedU8 photo;
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
-        int[] before = photo.argb().clone();
+        int[] before = Rgba.toArgb(photo).clone();
         Mesh mesh = EmbeddedData.genericHead();
         Project p = Project.defaultProject();
         p.setMapping(p.mapping().withFillOutside("off"));
-        MappingSession s = new MappingSession(p, mesh, photo.width(), photo.height());
+        MappingSession s = new MappingSession(p, mesh, photo.width, photo.height);
         s.solve();
         ObjectNode m = new ObjectMapper().createObjectNode();
         assertSame(photo, MapCommand.renderingTexture(s, mesh, photo, m), "off: the photo itself");
         assertEquals(0, m.get("filledPixels").asInt());
         p.setMapping(p.mapping().withFillOutside("auto"));
         ObjectNode m2 = new ObjectMapper().createObjectNode();
-        RgbImage filled = MapCommand.renderingTexture(s, mesh, photo, m2);
+        InterleavedU8 filled = MapCommand.renderingTexture(s, mesh, photo, m2);
         assertTrue(m2.get("filledPixels").asInt() > 0, m2.toString());
         assertTrue(m2.has("ms") && m2.has("cutY") && m2.has("skin"), m2.toString());
-        assertTrue(!java.util.Arrays.equals(before, filled.argb()));
-        assertTrue(java.util.Arrays.equals(before, photo.argb()), "the photo is never changed");
+        assertTrue(!java.util.Arrays.equals(before, Rgba.toArgb(filled)));
+        assertTrue(java.util.Arrays.equals(before, Rgba.toArgb(photo)), "the photo is never changed");
         ObjectNode opts = new ObjectMapper().createObjectNode();
         MapCommand.putMappingOptions(opts, s);
         assertEquals("auto", opts.get("mapping").get("fillOutside").asText());

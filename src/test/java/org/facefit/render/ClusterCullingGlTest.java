@@ -6,8 +6,9 @@ import static org.junit.jupiter.api.Assertions.*;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
 import org.junit.jupiter.api.AfterAll;
@@ -57,16 +58,16 @@ class ClusterCullingGlTest {
         Camera cam = camera(Double.parseDouble(s[1]), Double.parseDouble(s[2]), Double.parseDouble(s[3]), s[4]);
         SceneRenderer scene = r.scene();
         scene.setClusterCulling(false);
-        RgbImage full = r.render(cam, WIDTH, HEIGHT);
+        InterleavedU8 full = r.render(cam, WIDTH, HEIGHT);
         int all = scene.drawnTriangles();
         scene.setClusterCulling(true);
-        RgbImage culled = r.render(cam, WIDTH, HEIGHT);
+        InterleavedU8 culled = r.render(cam, WIDTH, HEIGHT);
         int drawn = scene.drawnTriangles();
         assertEquals(head.triangleCount(), all, "unculled draw submits every triangle");
         assertTrue(drawn <= all, "culling submits at most every triangle");
         Path views = Path.of("target", "cluster-views");
         Files.createDirectories(views);
-        Png.write(culled, views.resolve(s[0] + "-" + drawn + "-of-" + all + ".png"));
+        ImageFiles.writePng(culled, views.resolve(s[0] + "-" + drawn + "-of-" + all + ".png"));
         assertSame(s[0], full, culled);
         if (s[0].equals("back") || s[0].startsWith("mouth-zoom")) {
             assertTrue(drawn < all, s[0] + ": something is culled (" + drawn + " of " + all + " drawn)");
@@ -86,9 +87,9 @@ class ClusterCullingGlTest {
         return c.distance(c.distance() * distanceFactor);
     }
 
-    static void assertSame(String name, RgbImage expected, RgbImage actual) throws Exception {
-        int n = expected.width() * expected.height();
-        int[] a = actual.argb(), e = expected.argb();
+    static void assertSame(String name, InterleavedU8 expected, InterleavedU8 actual) throws Exception {
+        int n = expected.width * expected.height;
+        int[] a = Rgba.toArgb(actual), e = Rgba.toArgb(expected);
         int[] diff = new int[n];
         int differing = 0, worst = 0;
         for (int i = 0; i < n; i++) {
@@ -105,9 +106,9 @@ class ClusterCullingGlTest {
         if (differing > MAX_DIFFERING_PIXELS) {
             Path dir = Path.of("target", "cluster-failures");
             Files.createDirectories(dir);
-            Png.write(expected, dir.resolve(name + "-unculled.png"));
-            Png.write(actual, dir.resolve(name + "-culled.png"));
-            Png.write(new RgbImage(expected.width(), expected.height(), diff), dir.resolve(name + "-diff.png"));
+            ImageFiles.writePng(expected, dir.resolve(name + "-unculled.png"));
+            ImageFiles.writePng(actual, dir.resolve(name + "-culled.png"));
+            ImageFiles.writePng(Rgba.fromArgb(expected.width, expected.height, diff), dir.resolve(name + "-diff.png"));
             fail(name + ": " + differing + " pixels differ by more than " + CHANNEL_TOLERANCE + " (worst " + worst + "); images in " + dir.toAbsolutePath());
         }
     }

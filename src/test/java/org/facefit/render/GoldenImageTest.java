@@ -5,8 +5,9 @@ import java.io.InputStream;
 import java.util.ArrayList;
 import java.util.List;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.AfterAll;
@@ -21,14 +22,14 @@ class GoldenImageTest {
     static final int SIZE = 256;
     private static OffscreenRenderer renderer;
     private static Mesh head;
-    private static RgbImage photo;
+    private static InterleavedU8 photo;
 
     @BeforeAll
     static void open() throws IOException {
         renderer = new OffscreenRenderer();
         head = EmbeddedData.genericHead();
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
     }
 
@@ -41,7 +42,7 @@ class GoldenImageTest {
     void reset() {
         SceneRenderer s = renderer.scene();
         s.setMesh(head);
-        s.setTexture((RgbImage) null);
+        s.setTexture((InterleavedU8) null);
         s.setMode(SceneRenderer.Mode.SHADED);
         s.setWireframeOverlay(false);
         s.clearTriangleScalars();

@@ -6,8 +6,9 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 /**
  * Compares rendered images with the PNGs committed in {@code src/test/resources/golden/}. Run with
@@ -26,13 +27,13 @@ final class GoldenImages {
     private GoldenImages() {
     }
 
-    static void assertMatches(String name, RgbImage actual) throws IOException {
+    static void assertMatches(String name, InterleavedU8 actual) throws IOException {
         if (Boolean.getBoolean(UPDATE_PROPERTY)) {
             Files.createDirectories(SOURCE_DIR);
-            Png.write(actual, SOURCE_DIR.resolve(name + ".png"));
+            ImageFiles.writePng(actual, SOURCE_DIR.resolve(name + ".png"));
             return;
         }
-        RgbImage golden;
+        InterleavedU8 golden;
         try (InputStream in = GoldenImages.class.getResourceAsStream("/golden/" + name + ".png")) {
             if (in == null) {
                 Path out = writeFailure(name + "-actual.png", actual);
@@ -40,15 +41,15 @@ final class GoldenImages {
                         + " (generate with -D" + UPDATE_PROPERTY + "=true)");
                 return;
             }
-            golden = Png.read(in, "golden/" + name + ".png");
+            golden = ImageFiles.read(in, "golden/" + name + ".png");
         }
-        if (golden.width() != actual.width() || golden.height() != actual.height()) {
+        if (golden.width != actual.width || golden.height != actual.height) {
             Path out = writeFailure(name + "-actual.png", actual);
-            fail("golden " + name + " is " + golden.width() + "×" + golden.height() + ", actual " + actual.width() + "×"
-                    + actual.height() + "; actual written to " + out.toAbsolutePath());
+            fail("golden " + name + " is " + golden.width + "×" + golden.height + ", actual " + actual.width + "×"
+                    + actual.height + "; actual written to " + out.toAbsolutePath());
         }
-        int n = actual.width() * actual.height();
-        int[] a = actual.argb(), g = golden.argb();
+        int n = actual.width * actual.height;
+        int[] a = Rgba.toArgb(actual), g = Rgba.toArgb(golden);
         int[] diff = new int[n];
         int differing = 0;
         int worst = 0;
@@ -67,16 +68,16 @@ final class GoldenImages {
         double fraction = differing / (double) n;
         if (fraction > MAX_DIFFERING_FRACTION) {
             Path act = writeFailure(name + "-actual.png", actual);
-            writeFailure(name + "-diff.png", new RgbImage(actual.width(), actual.height(), diff));
+            writeFailure(name + "-diff.png", Rgba.fromArgb(actual.width, actual.height, diff));
             fail(String.format("%s: %.2f%% of pixels differ by more than %d (allowed %.2f%%, worst %d); actual and diff (red = differing) in %s",
                     name, 100 * fraction, PIXEL_TOLERANCE, 100 * MAX_DIFFERING_FRACTION, worst, act.getParent().toAbsolutePath()));
         }
     }
 
-    private static Path writeFailure(String file, RgbImage img) throws IOException {
+    private static Path writeFailure(String file, InterleavedU8 img) throws IOException {
         Files.createDirectories(FAILURE_DIR);
         Path p = FAILURE_DIR.resolve(file);
-        Png.write(img, p);
+        ImageFiles.writePng(img, p);
         return p;
     }
 }

@@ -4,7 +4,8 @@ import static org.junit.jupiter.api.Assertions.*;
 
 import java.util.List;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.AfterAll;
@@ -68,7 +69,7 @@ class SurfaceReuseGlTest {
         int reuses = s.surfaceReuses();
         assertFalse(frame(), "nothing changed: the surface is kept");
         assertEquals(reuses + 1, s.surfaceReuses());
-        RgbImage kept = target.readRgbImage();
+        InterleavedU8 kept = target.readRgbImage();
         token++; // a new framebuffer name: must draw
         assertTrue(frame());
         assertIdentical(target.readRgbImage(), kept);
@@ -80,11 +81,11 @@ class SurfaceReuseGlTest {
         Bounds b = Bounds.of(head);
         s.setPoints(List.of(new OverlayPoint(b.centreX(), b.centreY(), b.maxZ(), 0xFF0000)), 12f, true);
         assertFalse(frame(), "a new overlay point alone keeps the surface");
-        RgbImage kept = target.readRgbImage();
+        InterleavedU8 kept = target.readRgbImage();
         token++;
         assertTrue(frame());
         assertIdentical(target.readRgbImage(), kept);
-        int red = kept.argb()[(HEIGHT / 2) * WIDTH + WIDTH / 2];
+        int red = Rgba.toArgb(kept)[(HEIGHT / 2) * WIDTH + WIDTH / 2];
         assertEquals(0xFF0000, red & 0xFFFFFF, "the point is drawn over the kept surface");
         s.setPoints(List.of(), 12f, true);
     }
@@ -110,7 +111,7 @@ class SurfaceReuseGlTest {
         assertTrue(frame(), "background");
         s.setBackground(SceneRenderer.DEFAULT_BACKGROUND_TOP, SceneRenderer.DEFAULT_BACKGROUND_BOTTOM);
         assertTrue(frame());
-        s.setTexture(new RgbImage(4, 4, new int[16]));
+        s.setTexture(Rgba.fromArgb(4, 4, new int[16]));
         assertTrue(frame(), "texture");
         s.setWireframeOverlay(true);
         assertTrue(frame(), "wireframe");
@@ -135,8 +136,8 @@ class SurfaceReuseGlTest {
         assertTrue(frame(), "after a draw elsewhere the kept target is drawn again");
     }
 
-    static void assertIdentical(RgbImage expected, RgbImage actual) {
-        int[] e = expected.argb(), a = actual.argb();
+    static void assertIdentical(InterleavedU8 expected, InterleavedU8 actual) {
+        int[] e = Rgba.toArgb(expected), a = Rgba.toArgb(actual);
         int differing = 0;
         for (int i = 0; i < e.length; i++) {
             int d = Math.max(Math.abs(((a[i] >> 16) & 255) - ((e[i] >> 16) & 255)),

@@ -1,6 +1,7 @@
 package org.facefit.scanner;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -49,8 +50,8 @@ class CylinderScanTest {
     void cylinderHasConstantRadiusAndTextureFollowsAngle() {
         double[][] c = cylinder();
         int[] tri = ints(c[2]);
-        RgbImage tex = new RgbImage(256, 4);
-        for (int x = 0; x < 256; x++) for (int y = 0; y < 4; y++) tex.setRgb(x, y, x, 0, 255 - x);
+        InterleavedU8 tex = Rgba.create(256, 4);
+        for (int x = 0; x < 256; x++) for (int y = 0; y < 4; y++) Rgba.setRgb(tex, x, y, x, 0, 255 - x);
         CylindricalScan s = CylinderRasterizer.render(c[0], tri, c[1], tri, tex, 60, 20, -40, 40);
         assertEquals(60 * 20, s.validCount(), "every sample within the cylinder's height sees it");
         for (int r = 0; r < 20; r++) {

@@ -3,8 +3,9 @@ package org.facefit.scanner;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import org.facefit.cli.Main;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -41,9 +42,9 @@ class ScanCliSerialTest {
             assertTrue(err2.toString().contains("already holds a scan (90 of 90 steps)"), err2.toString());
             assertEquals(1, err2.toString().strip().lines().count());
         }
-        RgbImage tex = Png.read(scanDir.resolve("texture.png"));
-        assertEquals(90, tex.width());
-        assertEquals(64, tex.height());
+        InterleavedU8 tex = ImageFiles.read(scanDir.resolve("texture.png"));
+        assertEquals(90, tex.width);
+        assertEquals(64, tex.height);
         for (String f : new String[] {"face.png", "range.pfm", "points.ply", "scan.json"}) assertTrue(Files.exists(scanDir.resolve(f)), f);
 
         Path proj = tmp.resolve("out/p2.json");

@@ -1,8 +1,9 @@
 package org.facefit.scanner;
 
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -40,9 +41,9 @@ class SerialScanTest {
 
     @BeforeAll
     static void loadSubject() throws IOException {
-        RgbImage photo;
+        InterleavedU8 photo;
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
         subject = new ScanSubject(EmbeddedData.genericHead(), photo, 100, new double[] {1.05, 0.97, 1.02});
     }

@@ -6,8 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.io.InputStream;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
@@ -26,7 +27,7 @@ class RestOfHeadFillDefaultProjectTest {
     static final double MIN_SKIN_FRACTION_AFTER = 0.9;
 
     static Mesh mesh;
-    static RgbImage photo;
+    static InterleavedU8 photo;
     static MappingSnapshot snap;
     static RestOfHeadFill.Result result;
 
@@ -34,16 +35,16 @@ class RestOfHeadFillDefaultProjectTest {
     static void map() throws IOException {
         mesh = EmbeddedData.genericHead();
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
-        MappingSession s = new MappingSession(Project.defaultProject(), mesh, photo.width(), photo.height());
+        MappingSession s = new MappingSession(Project.defaultProject(), mesh, photo.width, photo.height);
         s.solve();
         snap = s.snapshot();
         result = RestOfHeadFill.prepare(photo, mesh, snap, RestOfHeadFill.Config.DEFAULT);
     }
 
     /** Fraction of the rest-of-head vertices below the cut whose texture sample is within the skin statistics. */
-    static double skinFraction(RgbImage texture) {
+    static double skinFraction(InterleavedU8 texture) {
         boolean[] face = new boolean[mesh.vertexCount()];
         int[] t = mesh.triangles();
         for (int f : snap.regionTriangles()) for (int c = 0; c < 3; c++) face[t[3 * f + c]] = true;
@@ -53,7 +54,7 @@ class RestOfHeadFillDefaultProjectTest {
         for (int v = 0; v < mesh.vertexCount(); v++) {
             if (face[v] || mesh.y(v) >= result.cutY()) continue;
             n++;
-            int c = texture.sampleUv(uv[2 * v], uv[2 * v + 1]);
+            int c = Rgba.sampleUv(texture, uv[2 * v], uv[2 * v + 1]);
             if (skin.chromaDistance(c) <= RestOfHeadFill.MAX_CHROMA_DISTANCE && skin.lumaDistance(c) <= RestOfHeadFill.MAX_LUMA_DISTANCE) ok++;
         }
         assertTrue(n > 100, "the head has a jaw and a neck below the mouth: " + n + " vertices");
@@ -70,17 +71,18 @@ class RestOfHeadFillDefaultProjectTest {
 
     @Test
     void facePixelsAreBitIdentical() {
-        int w = photo.width(), h = photo.height();
+        int w = photo.width, h = photo.height;
         int[] checked = {0};
         for (int f : snap.regionTriangles()) {
             UvRaster.triangle(snap.uv(), mesh.triangles(), f, w, h, (x, y, b0, b1, b2) -> {
-                assertEquals(photo.get(x, y), result.texture().get(x, y), "face pixel " + x + "," + y);
+                assertEquals(Rgba.get(photo, x, y), Rgba.get(result.texture(), x, y), "face pixel " + x + "," + y);
                 checked[0]++;
             });
         }
         assertTrue(checked[0] > 1000, "the face covers pixels: " + checked[0]);
         // and every pixel the fill did not mark is the photo's
-        for (int i = 0; i < w * h; i++) if (!result.filledMask()[i]) assertEquals(photo.argb()[i], result.texture().argb()[i]);
+        int[] photoPx = Rgba.toArgb(photo), texturePx = Rgba.toArgb(result.texture());
+        for (int i = 0; i < w * h; i++) if (!result.filledMask()[i]) assertEquals(photoPx[i], texturePx[i]);
     }
 
     @Test

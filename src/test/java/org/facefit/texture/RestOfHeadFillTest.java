@@ -6,7 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.Test;
 
@@ -55,12 +56,12 @@ class RestOfHeadFillTest {
     }
 
     /** Skin with noise everywhere, a white block in the lower half (rows 40–55, columns 20–43). */
-    static RgbImage photo() {
+    static InterleavedU8 photo() {
         Random r = new Random(7);
-        RgbImage img = new RgbImage(SIZE, SIZE);
+        InterleavedU8 img = Rgba.create(SIZE, SIZE);
         for (int y = 0; y < SIZE; y++) for (int x = 0; x < SIZE; x++) {
-            if (y >= 40 && y <= 55 && x >= 20 && x <= 43) img.setRgb(x, y, 255, 255, 255);
-            else img.setRgb(x, y, SKIN[0] + r.nextInt(2 * NOISE + 1) - NOISE, SKIN[1] + r.nextInt(2 * NOISE + 1) - NOISE, SKIN[2] + r.nextInt(2 * NOISE + 1) - NOISE);
+            if (y >= 40 && y <= 55 && x >= 20 && x <= 43) Rgba.setRgb(img, x, y, 255, 255, 255);
+            else Rgba.setRgb(img, x, y, SKIN[0] + r.nextInt(2 * NOISE + 1) - NOISE, SKIN[1] + r.nextInt(2 * NOISE + 1) - NOISE, SKIN[2] + r.nextInt(2 * NOISE + 1) - NOISE);
         }
         return img;
     }
@@ -68,13 +69,13 @@ class RestOfHeadFillTest {
     @Test
     void whiteBlockUsedOnlyByTheRestIsFilledWithSkinAndTheFaceIsUnchanged() {
         Mesh m = grid();
-        RgbImage photo = photo();
-        RgbImage before = photo.copy();
+        InterleavedU8 photo = photo();
+        InterleavedU8 before = photo.clone();
         RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, m, uvOf(m), upperHalf(m), 0.5, RestOfHeadFill.Config.DEFAULT);
-        assertTrue(java.util.Arrays.equals(before.argb(), photo.argb()), "the photo itself is not changed");
+        assertTrue(java.util.Arrays.equals(Rgba.toArgb(before), Rgba.toArgb(photo)), "the photo itself is not changed");
         assertEquals(16 * 24, r.filled(), "exactly the white block is unusable (all of it lies below the cut, facing the camera)");
         for (int y = 0; y < SIZE; y++) for (int x = 0; x < SIZE; x++) {
-            int got = r.texture().get(x, y), was = photo.get(x, y);
+            int got = Rgba.get(r.texture(), x, y), was = Rgba.get(photo, x, y);
             boolean block = y >= 40 && y <= 55 && x >= 20 && x <= 43;
             if (block) {
                 for (int c = 0; c < 3; c++) {
@@ -92,32 +93,32 @@ class RestOfHeadFillTest {
     @Test
     void aBlockInTheFaceIsNeverTouched() {
         Mesh m = grid();
-        RgbImage photo = photo();
+        InterleavedU8 photo = photo();
         // the same white block, now in the face half (rows 8–23)
-        for (int y = 8; y <= 23; y++) for (int x = 20; x <= 43; x++) photo.setRgb(x, y, 255, 255, 255);
+        for (int y = 8; y <= 23; y++) for (int x = 20; x <= 43; x++) Rgba.setRgb(photo, x, y, 255, 255, 255);
         RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, m, uvOf(m), upperHalf(m), 0.5, RestOfHeadFill.Config.DEFAULT);
-        for (int y = 0; y < SIZE / 2; y++) for (int x = 0; x < SIZE; x++) assertEquals(photo.get(x, y), r.texture().get(x, y), "face pixel " + x + "," + y);
+        for (int y = 0; y < SIZE / 2; y++) for (int x = 0; x < SIZE; x++) assertEquals(Rgba.get(photo, x, y), Rgba.get(r.texture(), x, y), "face pixel " + x + "," + y);
     }
 
     @Test
     void aboveTheCutOnlyBackgroundIsReplaced() {
         Mesh m = grid();
-        RgbImage photo = photo();
+        InterleavedU8 photo = photo();
         // lower half: a warm brown "hair" band (rows 34–37) and a grey "wall" block (rows 44–51), all above a cut at y = −1
-        for (int y = 34; y <= 37; y++) for (int x = 0; x < SIZE; x++) photo.setRgb(x, y, 110, 85, 55);
-        for (int y = 44; y <= 51; y++) for (int x = 10; x <= 30; x++) photo.setRgb(x, y, 205, 200, 198);
-        for (int y = 40; y <= 55; y++) for (int x = 20; x <= 43; x++) if (!(y >= 44 && y <= 51 && x <= 30)) photo.setRgb(x, y, SKIN[0], SKIN[1], SKIN[2]);
+        for (int y = 34; y <= 37; y++) for (int x = 0; x < SIZE; x++) Rgba.setRgb(photo, x, y, 110, 85, 55);
+        for (int y = 44; y <= 51; y++) for (int x = 10; x <= 30; x++) Rgba.setRgb(photo, x, y, 205, 200, 198);
+        for (int y = 40; y <= 55; y++) for (int x = 20; x <= 43; x++) if (!(y >= 44 && y <= 51 && x <= 30)) Rgba.setRgb(photo, x, y, SKIN[0], SKIN[1], SKIN[2]);
         RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, m, uvOf(m), upperHalf(m), -1, RestOfHeadFill.Config.DEFAULT);
-        for (int x = 0; x < SIZE; x++) for (int y = 34; y <= 37; y++) assertEquals(photo.get(x, y), r.texture().get(x, y), "hair " + x + "," + y + " stays");
+        for (int x = 0; x < SIZE; x++) for (int y = 34; y <= 37; y++) assertEquals(Rgba.get(photo, x, y), Rgba.get(r.texture(), x, y), "hair " + x + "," + y + " stays");
         assertEquals(8 * 21, r.filled(), "the grey block is background");
     }
 
     @Test
     void noFaceMeansNoChange() {
         Mesh m = grid();
-        RgbImage photo = photo();
+        InterleavedU8 photo = photo();
         RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, m, uvOf(m), new int[0], 0.5, RestOfHeadFill.Config.DEFAULT);
         assertEquals(0, r.filled());
-        assertTrue(java.util.Arrays.equals(photo.argb(), r.texture().argb()));
+        assertTrue(java.util.Arrays.equals(Rgba.toArgb(photo), Rgba.toArgb(r.texture())));
     }
 }

@@ -1,8 +1,9 @@
 package org.facefit.tools;
 
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
 import org.facefit.mesh.Bounds;
@@ -31,7 +32,7 @@ public final class SurfaceTiming {
         Mesh head = EmbeddedData.genericHead();
         if (levels > 0) head = Subdivision.loop(head, levels);
         head = withPlanarUvs(head);
-        RgbImage photo = Png.read(EmbeddedData.open(EmbeddedData.PHOTO_PNG), "photo");
+        InterleavedU8 photo = ImageFiles.read(EmbeddedData.open(EmbeddedData.PHOTO_PNG), "photo");
         Camera cam = whole ? zoomedOut(head) : mouth(head);
         try (OffscreenRenderer r = new OffscreenRenderer(0)) {
             SceneRenderer s = r.scene();
@@ -55,7 +56,7 @@ public final class SurfaceTiming {
                     head.vertexCount(), head.triangleCount(), s.drawnTriangles(), whole ? "whole head" : "zoomed on the mouth", WIDTH, HEIGHT, plain, pt.snapshot());
             java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
             java.nio.file.Files.createDirectories(dir);
-            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + (lod ? "-lod" : "") + ("false".equals(System.getProperty("facefit.clusterCulling")) ? "-unculled" : "") + ".png"));
+            ImageFiles.writePng(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + (lod ? "-lod" : "") + ("false".equals(System.getProperty("facefit.clusterCulling")) ? "-unculled" : "") + ".png"));
         }
     }
 

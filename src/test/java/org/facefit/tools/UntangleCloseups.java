@@ -2,8 +2,9 @@ package org.facefit.tools;
 
 import java.nio.file.Path;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
 import org.facefit.project.Project;
@@ -12,7 +13,7 @@ import org.facefit.quality.MappingQuality;
 /** Tool (not a test): close-ups of the UV mesh at the mouth and eye corners, linear vs untangled. Args: upscaled texture PNG, scale, out dir. */
 public final class UntangleCloseups {
     public static void main(String[] a) throws Exception {
-        RgbImage tex = Png.read(Path.of(a[0]));
+        InterleavedU8 tex = ImageFiles.read(Path.of(a[0]));
         int scale = Integer.parseInt(a[1]);
         Path out = Path.of(a[2]);
         MappingSession s = new MappingSession(Project.defaultProject(), EmbeddedData.genericHead(), 512, 512);
@@ -21,8 +22,8 @@ public final class UntangleCloseups {
         for (int i = 0; i < px.length; i++) px[i] *= scale;
         int[] tris = s.mesh().triangles();
         MappingQuality q = s.quality();
-        Png.write(UvOverlay.draw(tex, tris, s.uvs(), q.triangleFlipped(), px), out.resolve("untangled.png"));
+        ImageFiles.writePng(UvOverlay.draw(tex, tris, s.uvs(), q.triangleFlipped(), px), out.resolve("untangled.png"));
         s.untangle(false);
-        Png.write(UvOverlay.draw(tex, tris, s.uvs(), s.quality().triangleFlipped(), px), out.resolve("linear.png"));
+        ImageFiles.writePng(UvOverlay.draw(tex, tris, s.uvs(), s.quality().triangleFlipped(), px), out.resolve("linear.png"));
     }
 }

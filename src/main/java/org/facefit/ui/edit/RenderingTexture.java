@@ -3,8 +3,9 @@ package org.facefit.ui.edit;
 import java.awt.image.BufferedImage;
 import java.util.function.Consumer;
 import javax.swing.SwingWorker;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
@@ -24,7 +25,7 @@ final class RenderingTexture {
 
     private final Consumer<BufferedImage> show;
     private BufferedImage photoImage;
-    private RgbImage photo;
+    private InterleavedU8 photo;
     private double[] filledUv;
     private boolean filledShown;
     private int generation;
@@ -51,13 +52,13 @@ final class RenderingTexture {
             filledUv = null;
             return;
         }
-        if (photo.width() != session.textureWidth() || photo.height() != session.textureHeight()) return;
+        if (photo.width != session.textureWidth() || photo.height != session.textureHeight()) return;
         double[] uv = session.uvs();
-        if (filledUv != null && largestMovePx(filledUv, uv, photo.width(), photo.height()) < REFRESH_PX) return;
+        if (filledUv != null && largestMovePx(filledUv, uv, photo.width, photo.height) < REFRESH_PX) return;
         MappingSnapshot snap = session.snapshot();
         filledUv = snap.uv();
         Mesh mesh = Mesh.of(session.mesh().positions().clone(), session.mesh().triangles().clone());
-        RgbImage source = photo;
+        InterleavedU8 source = photo;
         int mine = ++generation;
         new SwingWorker<BufferedImage, Void>() {
             @Override protected BufferedImage doInBackground() {

@@ -12,8 +12,9 @@ import javax.swing.JOptionPane;
 import javax.swing.JTextArea;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.project.Project;
 import org.facefit.scanner.PointCloudFiles;
 import org.facefit.scanner.ScanImport;
@@ -129,7 +130,7 @@ public final class ScanMenu {
         Path texture = tex.getSelectedFile().toPath(), cloud = pts.getSelectedFile().toPath();
         LongTask.<Path>of(owner, "Importing the scan", p -> {
             p.update(-1, "Reading " + texture.getFileName() + "…");
-            RgbImage img = ImageFiles.read(texture);
+            InterleavedU8 img = ImageFiles.read(texture);
             p.check();
             p.update(-1, "Reading " + cloud.getFileName() + "…");
             double[] xyz = PointCloudFiles.read(cloud);

@@ -2,7 +2,8 @@ package org.facefit.ui.teach;
 
 import java.awt.image.BufferedImage;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 
 /**
  * A small z-buffered rasterizer of the textured head in an orthographic front view (x right, y up,
@@ -15,7 +16,7 @@ final class SoftwareRaster {
      * Draws the triangles into {@code img} within the view; texture sampled bilinearly at the per-vertex
      * {@code uv} (v up), shaded by the normal's z for depth cues. Back-facing triangles are skipped.
      */
-    static void drawTextured(BufferedImage img, View2D view, double[] pos, int[] tris, double[] uv, RgbImage tex) {
+    static void drawTextured(BufferedImage img, View2D view, double[] pos, int[] tris, double[] uv, InterleavedU8 tex) {
         int w = img.getWidth(), h = img.getHeight();
         int[] out = new int[w * h];
         drawTextured(out, w, h, 0, 0, view, pos, tris, uv, tex);
@@ -26,10 +27,10 @@ final class SoftwareRaster {
      * Draws into {@code out} (w by h ARGB, row-major; untouched pixels stay 0 = transparent) whose
      * top-left pixel is screen pixel (offX, offY) of the view.
      */
-    static void drawTextured(int[] out, int w, int h, int offX, int offY, View2D view, double[] pos, int[] tris, double[] uv, RgbImage tex) {
+    static void drawTextured(int[] out, int w, int h, int offX, int offY, View2D view, double[] pos, int[] tris, double[] uv, InterleavedU8 tex) {
         double[] zbuf = new double[w * h];
-        int[] texPx = tex.argb();
-        int tw = tex.width(), th = tex.height();
+        int[] texPx = Rgba.toArgb(tex);
+        int tw = tex.width, th = tex.height;
         java.util.Arrays.fill(zbuf, Double.NEGATIVE_INFINITY);
         for (int f = 0; f < tris.length / 3; f++) {
             int a = tris[3 * f], b = tris[3 * f + 1], c = tris[3 * f + 2];

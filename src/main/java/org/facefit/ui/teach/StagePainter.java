@@ -13,7 +13,7 @@ import java.awt.image.BufferedImage;
 import java.util.List;
 import java.util.Locale;
 
-import org.facefit.image.ImageFiles;
+import org.facefit.image.io.ImageFiles;
 
 /**
  * Draws one stage of the stepper with Java2D into a {@link BufferedImage} (the canvas and the PNG
@@ -142,7 +142,7 @@ public final class StagePainter {
         }
         TeachData.Transfer tr = d.transfer();
         double[] tp = tr.texPolygon();
-        int w = d.texture().width(), h = d.texture().height();
+        int w = d.texture().width, h = d.texture().height;
         spokes(g, tr, tp, x -> v.sx(x * w), y -> v.sy((1 - y) * h), tr.uv()[0], tr.uv()[1]);
         polygons(g, tr, tp, x -> v.sx(x * w), y -> v.sy((1 - y) * h));
         dot(g, v.sx(tr.uv()[0] * w), v.sy((1 - tr.uv()[1]) * h), 8, CHOSEN, null);
@@ -226,7 +226,7 @@ public final class StagePainter {
         BufferedImage t = texImage();
         View2D v = textureView(r);
         g.drawImage(t, (int) v.sx(0), (int) v.sy(0), (int) (t.getWidth() * v.scale), (int) (t.getHeight() * v.scale), null);
-        int w = d.texture().width(), h = d.texture().height();
+        int w = d.texture().width, h = d.texture().height;
         double[] uv = d.uv();
         int[] tri = d.triangles();
         g.setColor(new Color(255, 255, 255, 150));
@@ -371,10 +371,10 @@ public final class StagePainter {
             minX = Math.min(minX, f.texX()); maxX = Math.max(maxX, f.texX());
             minY = Math.min(minY, f.texY()); maxY = Math.max(maxY, f.texY());
         }
-        if (d.features().isEmpty()) return new View2D(0, 0, d.texture().width(), d.texture().height(), r, false, 10);
+        if (d.features().isEmpty()) return new View2D(0, 0, d.texture().width, d.texture().height, r, false, 10);
         double pad = 0.25 * Math.max(maxX - minX, maxY - minY);
-        return new View2D(Math.max(0, minX - pad), Math.max(0, minY - pad), Math.min(d.texture().width(), maxX + pad),
-                Math.min(d.texture().height(), maxY + pad), r, false, 10);
+        return new View2D(Math.max(0, minX - pad), Math.max(0, minY - pad), Math.min(d.texture().width, maxX + pad),
+                Math.min(d.texture().height, maxY + pad), r, false, 10);
     }
 
     private void texturedWhole(BufferedImage img, Rectangle r, double[] pos, double[] uv) {

@@ -2,7 +2,8 @@ package org.facefit.ui.teach;
 
 import java.util.List;
 
-import org.facefit.imaging.RgbImage;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.quality.MappingQuality;
 
 /**
@@ -25,7 +26,7 @@ import org.facefit.quality.MappingQuality;
  * @param templates        fitted templates (§4.4), possibly empty
  * @param remap            the user's template drag (or a demo change) and the remapped texture (§4.5), or null without templates
  */
-public record TeachData(double[] positions, int[] triangles, RgbImage texture, List<Feature> features,
+public record TeachData(double[] positions, int[] triangles, InterleavedU8 texture, List<Feature> features,
                         List<Contour> contours, int borderIndex, int[] regionTriangles, int[] regionVertices,
                         double[] flatUV, double[] uv, MappingQuality quality,
                         VertexWeights weights, Transfer transfer, List<TemplateFit> templates, Remap remap) {

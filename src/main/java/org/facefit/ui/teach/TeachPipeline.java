@@ -15,8 +15,9 @@ import org.facefit.template.TemplateFitter;
 
 import org.facefit.correspond.Correspondence;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.param.BoundaryMapping;
@@ -36,14 +37,14 @@ import org.facefit.quality.MappingQuality;
  * the formulas, independently of the library, and cross-checked against {@code param.MeanValueWeights}.
  *
  * <p>Headless: no AWT, no GL. Calling order: {@link #load(Project)} (reads mesh and image),
- * {@link #compute(Mesh, RgbImage, Project, int)} (or {@link #compute(Project)} for both).
+ * {@link #compute(Mesh, InterleavedU8, Project, int)} (or {@link #compute(Project)} for both).
  */
 public final class TeachPipeline {
 
     private TeachPipeline() { }
 
     /** Mesh and texture of a project. */
-    public record Inputs(Mesh mesh, RgbImage texture) {}
+    public record Inputs(Mesh mesh, InterleavedU8 texture) {}
 
     /**
      * A copy of a project (through its file format), taken on the caller's thread so that a background
@@ -59,18 +60,18 @@ public final class TeachPipeline {
     public static Inputs load(Project project) throws IOException {
         Mesh mesh = Project.EMBEDDED_HEAD.equals(project.meshSource())
                 ? EmbeddedData.genericHead() : MeshIO.read(project.resolve(project.meshSource()));
-        RgbImage image;
+        InterleavedU8 image;
         if (Project.EMBEDDED_PORTRAIT.equals(project.textureSource())) {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-                image = Png.read(in, EmbeddedData.PHOTO_PNG);
+                image = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
             }
         } else {
-            image = Png.read(project.resolve(project.textureSource()));
+            image = ImageFiles.read(project.resolve(project.textureSource()));
         }
         return new Inputs(mesh, image);
     }
 
-    /** {@link #load} then {@link #compute(Mesh, RgbImage, Project, int)} with the default vertex. */
+    /** {@link #load} then {@link #compute(Mesh, InterleavedU8, Project, int)} with the default vertex. */
     public static TeachData compute(Project project) throws IOException {
         Inputs in = load(project);
         return compute(in.mesh(), in.texture(), project, -1);
@@ -81,7 +82,7 @@ public final class TeachPipeline {
      *                     vertex of the region near the centre of the flattened disc
      * @throws IllegalArgumentException if the project has no FACE_BORDER contour
      */
-    public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex) {
+    public static TeachData compute(Mesh mesh, InterleavedU8 texture, Project project, int chosenVertex) {
         return compute(mesh, texture, project, chosenVertex, DEFAULT_REMAP_FACTOR);
     }
 
@@ -94,9 +95,9 @@ public final class TeachPipeline {
      * @param remapFactor when the project's templates are as fitted (nothing dragged), the demo remap stage
      *                    multiplies one mouth parameter by {@code 1 + remapFactor}
      */
-    public static TeachData compute(Mesh mesh, RgbImage texture, Project project, int chosenVertex, double remapFactor) {
+    public static TeachData compute(Mesh mesh, InterleavedU8 texture, Project project, int chosenVertex, double remapFactor) {
         Mesh work = mesh.copy();
-        MappingSession session = new MappingSession(project, work, texture.width(), texture.height());
+        MappingSession session = new MappingSession(project, work, texture.width, texture.height);
         session.precompute();
         session.solve();
         MappingSnapshot snap = session.snapshot();
@@ -223,11 +224,11 @@ public final class TeachPipeline {
         return best >= 0 ? best : names.size() - 1;
     }
 
-    private static double[] toUv(double[] px, RgbImage tex) {
+    private static double[] toUv(double[] px, InterleavedU8 tex) {
         double[] uv = new double[px.length];
         for (int k = 0; k < px.length / 2; k++) {
-            uv[2 * k] = px[2 * k] / tex.width();
-            uv[2 * k + 1] = 1 - px[2 * k + 1] / tex.height();
+            uv[2 * k] = px[2 * k] / tex.width;
+            uv[2 * k + 1] = 1 - px[2 * k + 1] / tex.height;
         }
         return uv;
     }

@@ -8,9 +8,9 @@ import java.awt.image.BufferedImage;
 import java.io.InputStream;
 import java.util.concurrent.TimeUnit;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.ui.MainWindow;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -39,23 +39,24 @@ class RestOfHeadFillWindowTest {
 
     @Test
     void theViewShowsTheFilledTextureAndTheFaceIsThePhotos() throws Exception {
-        RgbImage photo;
+        InterleavedU8 photo;
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
         int changed;
-        RgbImage shown;
+        InterleavedU8 shown;
         do {
             BufferedImage img = EditWindowTest.on(() -> window.view().texture());
             shown = ImageFiles.fromBufferedImage(img);
             changed = 0;
-            for (int i = 0; i < photo.argb().length; i++) if (shown.argb()[i] != photo.argb()[i]) changed++;
+            int[] shownPx = Rgba.toArgb(shown), photoPx = Rgba.toArgb(photo);
+            for (int i = 0; i < photoPx.length; i++) if (shownPx[i] != photoPx[i]) changed++;
             if (changed >= MIN_CHANGED_PIXELS) break;
             Thread.sleep(100);
         } while (System.nanoTime() < end);
         assertTrue(changed >= MIN_CHANGED_PIXELS, "the view's texture is the filled one: " + changed + " pixels differ from the photo");
         // a pixel in the middle of the face (the nose, texture px ≈ (225, 110) on the portrait) is the photo's
-        assertEquals(photo.get(225, 110), shown.get(225, 110));
+        assertEquals(Rgba.get(photo, 225, 110), Rgba.get(shown, 225, 110));
     }
 }

@@ -6,8 +6,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.UUID;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.Png;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.scanner.FaultPlan;
 import org.facefit.scanner.JSerialCommLink;
 import org.facefit.scanner.ScanSubject;
@@ -43,9 +44,9 @@ final class Pty implements AutoCloseable {
     }
 
     static ScanSubject subject() throws IOException {
-        RgbImage photo;
+        InterleavedU8 photo;
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            photo = Png.read(in, EmbeddedData.PHOTO_PNG);
+            photo = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
         }
         return new ScanSubject(EmbeddedData.genericHead(), photo, 100, new double[] {1.05, 0.97, 1.02});
     }

@@ -6,8 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
-import org.facefit.image.ImageFiles;
-import org.facefit.imaging.RgbImage;
+import org.facefit.image.io.ImageFiles;
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
 import org.facefit.scanner.ScanStore;
 import org.facefit.scanner.ScanSubject;
 import org.facefit.scanner.ScannerClient;
@@ -46,12 +47,12 @@ class ScanControllerSerialTest {
         ScanPreview p = c.preview();
         assertEquals(STEPS, p.filledCount());
         // The preview shows exactly the assembled texture (same column layout, same colours).
-        RgbImage tex = ImageFiles.read(folder.resolve("texture.png"));
-        assertEquals(STEPS, tex.width());
-        assertEquals(ROWS, tex.height());
+        InterleavedU8 tex = ImageFiles.read(folder.resolve("texture.png"));
+        assertEquals(STEPS, tex.width);
+        assertEquals(ROWS, tex.height);
         for (int y = 0; y < ROWS; y++) {
             for (int x = 0; x < STEPS; x++) {
-                assertEquals(tex.get(x, y) & 0xFFFFFF, p.texture().getRGB(x, y) & 0xFFFFFF, "pixel " + x + "," + y);
+                assertEquals(Rgba.get(tex, x, y) & 0xFFFFFF, p.texture().getRGB(x, y) & 0xFFFFFF, "pixel " + x + "," + y);
             }
         }
         int withRange = 0;

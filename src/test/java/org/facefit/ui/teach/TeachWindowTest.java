@@ -190,7 +190,7 @@ class TeachWindowTest {
     @Order(4)
     void metricsFollowALiveSession() throws Exception {
         TeachPipeline.Inputs in = TeachPipeline.load(Project.defaultProject());
-        org.facefit.mapping.MappingSession session = new org.facefit.mapping.MappingSession(Project.defaultProject(), in.mesh(), in.texture().width(), in.texture().height());
+        org.facefit.mapping.MappingSession session = new org.facefit.mapping.MappingSession(Project.defaultProject(), in.mesh(), in.texture().width, in.texture().height);
         session.solve();
         session.fitTemplates();
         compare.follow(session);

@@ -1,4 +1,4 @@
-package org.facefit.imaging;
+package org.facefit.image.io;
 
 import java.io.IOException;
 

@@ -1,0 +1,219 @@
+package org.facefit.image.io;
+
+import boofcv.struct.image.InterleavedU8;
+import java.awt.image.BufferedImage;
+import java.awt.image.ColorModel;
+import java.awt.image.ComponentColorModel;
+import java.awt.image.Raster;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Iterator;
+import java.util.Locale;
+import javax.imageio.IIOException;
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.event.IIOReadWarningListener;
+import javax.imageio.stream.ImageInputStream;
+import javax.imageio.stream.MemoryCacheImageInputStream;
+import org.facefit.files.AtomicFiles;
+import org.facefit.image.Rgba;
+
+/**
+ * The one adapter between image files and the core's images ({@link Rgba}: BoofCV
+ * {@link InterleavedU8}, RGBA): reads PNG, JPEG, BMP (and GIF, whatever {@link ImageIO} decodes),
+ * writes PNG, JPEG or BMP by the file's extension. The only core place that uses {@code javax.imageio}
+ * and {@code java.awt.image}.
+ *
+ * <p>Reading: the header's width and height are read first ({@link ImageReader#getWidth} on the
+ * stream, no pixel decoded) and checked against {@link #MAX_PIXELS} before any pixel is allocated.
+ * Samples are taken as stored in the file, without colour management: grey PNGs give their stored
+ * grey (ImageIO's {@code getRGB} would gamma-convert them as linear grey), 16-bit samples their high
+ * byte, palettes their entries. Every failure is an {@link ImageFormatException} whose one-line message
+ * names the file and the problem (not an image, too large, truncated data, a corrupt chunk as the
+ * decoder reports it).
+ *
+ * <p>Writing goes through {@link AtomicFiles}: a reader sees the old or the complete new file. Opaque
+ * images are written as RGB, translucent ones as RGBA (PNG only; JPEG and BMP drop alpha).
+ *
+ * <p>No own PNG codec is kept: measured against the hand-written one this adapter replaced (JDK 17,
+ * 2 shared cores, 22 Dec 2026, best of 5 after warm-up) ImageIO decodes the embedded 512×512 portrait
+ * in 27–32 ms (own 20–30 ms) and encodes an 800×800 render in 76–113 ms (own 135–208 ms); its files
+ * are larger (300 KB against 148 KB for that render: it filters less cleverly), which no caller
+ * minds. 16-bit files keep the behaviour the own codec had (high byte).
+ */
+public final class ImageFiles {
+    /** The largest image read: 2^28 pixels (16384 × 16384), 1 GiB as RGBA. */
+    public static final long MAX_PIXELS = 1L << 28;
+
+    private ImageFiles() {
+    }
+
+    /**
+     * Reads an image file into a new RGBA image.
+     *
+     * @throws NoSuchFileException   the file does not exist
+     * @throws ImageFormatException a one-line message naming the file and the problem
+     */
+    public static InterleavedU8 read(Path file) throws IOException {
+        String name = file.toString();
+        if (!Files.isRegularFile(file)) {
+            if (!Files.exists(file)) throw new NoSuchFileException(name, null, "no such image file");
+            throw new ImageFormatException(name, -1, "not a regular file");
+        }
+        try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
+            return read(in, name);
+        }
+    }
+
+    /**
+     * Reads an image from {@code in} (not closed) into a new RGBA image; {@code name} stands for the
+     * source in error messages.
+     *
+     * @throws ImageFormatException a one-line message naming the source and the problem
+     */
+    public static InterleavedU8 read(InputStream in, String name) throws IOException {
+        try (ImageInputStream iis = new MemoryCacheImageInputStream(in)) {
+            return read(iis, name);
+        }
+    }
+
+    private static InterleavedU8 read(ImageInputStream in, String name) throws IOException {
+        if (in == null) throw new ImageFormatException(name, -1, "cannot open the file");
+        Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+        if (!readers.hasNext()) throw new ImageFormatException(name, -1, "not an image in a known format (PNG, JPEG, BMP, GIF)");
+        ImageReader reader = readers.next();
+        try {
+            reader.setInput(in, true, true);
+            return decode(reader, name);
+        } finally {
+            reader.dispose();
+        }
+    }
+
+    private static InterleavedU8 decode(ImageReader reader, String name) throws ImageFormatException {
+        String format = format(reader);
+        int w, h;
+        try {
+            w = reader.getWidth(0);
+            h = reader.getHeight(0);
+        } catch (IOException | RuntimeException e) {
+            throw new ImageFormatException(name, -1, "cannot read the " + format + " header (" + problem(e) + ")");
+        }
+        if (w <= 0 || h <= 0) throw new ImageFormatException(name, -1, format + " header gives an image of " + w + "x" + h + " pixels");
+        if ((long) w * h > MAX_PIXELS) {
+            throw new ImageFormatException(name, -1, "image of " + w + "x" + h + " pixels is too large (limit " + MAX_PIXELS + " pixels)");
+        }
+        String[] truncated = new String[1];
+        reader.addIIOReadWarningListener(new IIOReadWarningListener() {
+            @Override
+            public void warningOccurred(ImageReader source, String warning) {
+                if (warning != null && warning.toLowerCase(Locale.ROOT).contains("premature end")) truncated[0] = warning;
+            }
+        });
+        BufferedImage img;
+        try {
+            img = reader.read(0);
+        } catch (IIOException e) {
+            throw new ImageFormatException(name, -1, "corrupt or truncated " + format + " data (" + problem(e) + ")");
+        } catch (IOException | RuntimeException e) {
+            throw new ImageFormatException(name, -1, "cannot decode the " + format + " data (" + problem(e) + ")");
+        }
+        if (truncated[0] != null) throw new ImageFormatException(name, -1, "truncated " + format + " data (" + truncated[0] + ")");
+        return fromBufferedImage(img);
+    }
+
+    private static String format(ImageReader reader) {
+        try {
+            return reader.getFormatName().toUpperCase(Locale.ROOT);
+        } catch (IOException e) {
+            return "image";
+        }
+    }
+
+    /** The innermost message of {@code e}'s causes, on one line. */
+    private static String problem(Throwable e) {
+        StringBuilder s = new StringBuilder();
+        for (Throwable t = e; t != null; t = t.getCause()) {
+            String m = t.getMessage() == null ? t.getClass().getSimpleName() : t.getMessage();
+            if (s.indexOf(m) < 0) s.append(s.length() == 0 ? "" : ": ").append(m);
+            if (t.getCause() == t) break;
+        }
+        return s.toString().replace('\n', ' ');
+    }
+
+    /**
+     * Writes {@code image} atomically as PNG, JPEG ({@code .jpg}, {@code .jpeg}) or BMP by the file's
+     * extension (PNG for any other).
+     */
+    public static void write(InterleavedU8 image, Path file) throws IOException {
+        String format = formatOf(file);
+        boolean alpha = format.equals("png") && !Rgba.isOpaque(image);
+        BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        AtomicFiles.write(file, out -> encode(b, format, out, file));
+    }
+
+    /** Writes {@code image} atomically as PNG (whatever the extension). */
+    public static void writePng(InterleavedU8 image, Path file) throws IOException {
+        boolean alpha = !Rgba.isOpaque(image);
+        BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        AtomicFiles.write(file, out -> encode(b, "png", out, file));
+    }
+
+    private static void encode(BufferedImage b, String format, OutputStream out, Path file) throws IOException {
+        if (!ImageIO.write(b, format, out)) throw new IOException(file + ": no " + format.toUpperCase(Locale.ROOT) + " writer");
+    }
+
+    private static String formatOf(Path file) {
+        String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (n.endsWith(".jpg") || n.endsWith(".jpeg")) return "jpeg";
+        if (n.endsWith(".bmp")) return "bmp";
+        return "png";
+    }
+
+    /**
+     * Converts any BufferedImage to an RGBA image: component images (grey, grey + alpha, RGB, RGBA,
+     * 8 or 16 bits) by their stored samples (16-bit ones by the high byte), all others (palettes,
+     * packed pixels) through {@link BufferedImage#getRGB}.
+     */
+    public static InterleavedU8 fromBufferedImage(BufferedImage img) {
+        int w = img.getWidth(), h = img.getHeight();
+        ColorModel cm = img.getColorModel();
+        Raster r = img.getRaster();
+        int bands = r.getNumBands();
+        if (cm instanceof ComponentColorModel && bands >= 1 && bands <= 4 && cm.getNumColorComponents() == (bands >= 3 ? 3 : 1)) {
+            InterleavedU8 out = new InterleavedU8(w, h, Rgba.BANDS);
+            int shift = Math.max(0, r.getSampleModel().getSampleSize(0) - 8);
+            int[] row = new int[w * bands];
+            byte[] d = out.data;
+            boolean grey = bands <= 2, alpha = bands == 2 || bands == 4;
+            for (int y = 0; y < h; y++) {
+                r.getPixels(0, y, w, 1, row);
+                int k = out.getIndex(0, y);
+                for (int x = 0, s = 0; x < w; x++, s += bands, k += Rgba.BANDS) {
+                    int rr = row[s] >>> shift;
+                    d[k] = (byte) rr;
+                    d[k + 1] = (byte) (grey ? rr : row[s + 1] >>> shift);
+                    d[k + 2] = (byte) (grey ? rr : row[s + 2] >>> shift);
+                    d[k + 3] = (byte) (alpha ? row[s + bands - 1] >>> shift : 0xFF);
+                }
+            }
+            return out;
+        }
+        return Rgba.fromArgb(w, h, img.getRGB(0, 0, w, h, null, 0, w));
+    }
+
+    /** Converts to a new TYPE_INT_ARGB BufferedImage (for display in Swing). */
+    public static BufferedImage toBufferedImage(InterleavedU8 image) {
+        return toBufferedImage(image, BufferedImage.TYPE_INT_ARGB);
+    }
+
+    private static BufferedImage toBufferedImage(InterleavedU8 image, int type) {
+        BufferedImage b = new BufferedImage(image.width, image.height, type);
+        b.setRGB(0, 0, image.width, image.height, Rgba.toArgb(image), 0, image.width);
+        return b;
+    }
+}
