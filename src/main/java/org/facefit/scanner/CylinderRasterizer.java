@@ -2,6 +2,7 @@ package org.facefit.scanner;
 
 import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
+import org.facefit.image.TriangleRaster;
 
 /**
  * What a rotating-arm scanner sees of a textured mesh: the cylindrical range map and 360° texture.
@@ -9,9 +10,11 @@ import org.facefit.image.Rgba;
  * vertical axis x = z = 0; every covered sample gets the exact radius where the horizontal ray from
  * the axis at (θ, y) meets the triangle's plane, and the largest radius wins (a z-buffer in cylinder
  * space: the scanner looks inwards and sees the outermost surface). The colour is the texture sampled
- * at the UV interpolated with the triangle's (θ, y) barycentric coordinates.
+ * at the UV interpolated with the triangle's (θ, y) barycentric coordinates. The samples are the
+ * lattice points (column, row) of {@link TriangleRaster}.
  */
 public final class CylinderRasterizer {
+    /** A small tolerance so that samples exactly on a shared edge (the midline at θ = 0) are not lost. */
     private static final double EDGE_EPS = 1e-9;
 
     private CylinderRasterizer() {
@@ -30,6 +33,8 @@ public final class CylinderRasterizer {
         double dy = (yMaxMm - yMinMm) / rows;
         double[] u = new double[3], v = new double[3], p = new double[9], uv = new double[6];
         boolean textured = texture != null && texCoords != null && cornerUv != null;
+        // columns reach from −steps/2 to 3·steps/2 once a triangle is unwrapped across θ = ±π
+        TriangleRaster raster = new TriangleRaster(-steps, 2 * steps, 0, rows - 1, TriangleRaster.LATTICE, EDGE_EPS);
         for (int t = 0; t < triangles.length / 3; t++) {
             double umax = -Double.MAX_VALUE;
             for (int k = 0; k < 3; k++) {
@@ -59,39 +64,30 @@ public final class CylinderRasterizer {
             double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
             double d = nx * p[0] + ny * p[1] + nz * p[2];
             double rmax = Math.max(Math.hypot(p[0], p[2]), Math.max(Math.hypot(p[3], p[5]), Math.hypot(p[6], p[8])));
-            int c0 = (int) Math.ceil(umin), c1 = (int) Math.floor(umax);
-            int r0 = Math.max(0, (int) Math.ceil(Math.min(v[0], Math.min(v[1], v[2]))));
-            int r1 = Math.min(rows - 1, (int) Math.floor(Math.max(v[0], Math.max(v[1], v[2]))));
-            for (int c = c0; c <= c1; c++) {
+            double norm = Math.sqrt(nx * nx + ny * ny + nz * nz);
+            raster.fill(u[0], v[0], u[1], v[1], u[2], v[2], (c, r, w0, w1, w2) -> {
                 int step = Math.floorMod(c, steps);
                 double theta = 2 * Math.PI * step / steps;
                 double sx = Math.sin(theta), cz = Math.cos(theta);
-                for (int r = r0; r <= r1; r++) {
-                    double w1 = ((c - u[0]) * (v[2] - v[0]) - (u[2] - u[0]) * (r - v[0])) / area;
-                    double w2 = ((u[1] - u[0]) * (r - v[0]) - (c - u[0]) * (v[1] - v[0])) / area;
-                    double w0 = 1 - w1 - w2;
-                    // A small tolerance so that samples exactly on a shared edge (the midline at θ = 0) are not lost.
-                    if (w0 < -EDGE_EPS || w1 < -EDGE_EPS || w2 < -EDGE_EPS) continue;
-                    double y = yMaxMm - (r + 0.5) * dy;
-                    double den = nx * sx + nz * cz;
-                    double rad;
-                    if (Math.abs(den) > 1e-12 * Math.sqrt(nx * nx + ny * ny + nz * nz)) {
-                        rad = (d - ny * y) / den;
-                    } else {
-                        rad = w0 * Math.hypot(p[0], p[2]) + w1 * Math.hypot(p[3], p[5]) + w2 * Math.hypot(p[6], p[8]);
-                    }
-                    // The distance from the axis is convex, so on the triangle it is at most a vertex's.
-                    rad = Math.min(rad, rmax);
-                    if (!(rad > 0)) continue;
-                    double old = scan.radius(step, r);
-                    if (!Double.isNaN(old) && old >= rad) continue;
-                    int color = 0x808080;
-                    if (textured) {
-                        color = Rgba.sampleUv(texture, w0 * uv[0] + w1 * uv[2] + w2 * uv[4], w0 * uv[1] + w1 * uv[3] + w2 * uv[5]);
-                    }
-                    scan.set(step, r, rad, color);
+                double y = yMaxMm - (r + 0.5) * dy;
+                double den = nx * sx + nz * cz;
+                double rad;
+                if (Math.abs(den) > 1e-12 * norm) {
+                    rad = (d - ny * y) / den;
+                } else {
+                    rad = w0 * Math.hypot(p[0], p[2]) + w1 * Math.hypot(p[3], p[5]) + w2 * Math.hypot(p[6], p[8]);
                 }
-            }
+                // The distance from the axis is convex, so on the triangle it is at most a vertex's.
+                rad = Math.min(rad, rmax);
+                if (!(rad > 0)) return;
+                double old = scan.radius(step, r);
+                if (!Double.isNaN(old) && old >= rad) return;
+                int color = 0x808080;
+                if (textured) {
+                    color = Rgba.sampleUv(texture, w0 * uv[0] + w1 * uv[2] + w2 * uv[4], w0 * uv[1] + w1 * uv[3] + w2 * uv[5]);
+                }
+                scan.set(step, r, rad, color);
+            });
         }
         return scan;
     }

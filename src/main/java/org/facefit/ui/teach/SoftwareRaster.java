@@ -4,6 +4,7 @@ import java.awt.image.BufferedImage;
 
 import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
+import org.facefit.image.TriangleRaster;
 
 /**
  * A small z-buffered rasterizer of the textured head in an orthographic front view (x right, y up,
@@ -32,36 +33,26 @@ final class SoftwareRaster {
         int[] texPx = Rgba.toArgb(tex);
         int tw = tex.width, th = tex.height;
         java.util.Arrays.fill(zbuf, Double.NEGATIVE_INFINITY);
+        TriangleRaster raster = TriangleRaster.pixels(w, h, 0);
         for (int f = 0; f < tris.length / 3; f++) {
             int a = tris[3 * f], b = tris[3 * f + 1], c = tris[3 * f + 2];
             double ax = view.sx(pos[3 * a]) - offX, ay = view.sy(pos[3 * a + 1]) - offY;
             double bx = view.sx(pos[3 * b]) - offX, by = view.sy(pos[3 * b + 1]) - offY;
             double cx = view.sx(pos[3 * c]) - offX, cy = view.sy(pos[3 * c + 1]) - offY;
-            double area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+            double area = TriangleRaster.signedArea(ax, ay, bx, by, cx, cy);
             // screen y points down, so a counter-clockwise (front-facing) triangle has negative area here
             if (area >= 0) continue;
             double shade = shade(pos, a, b, c);
-            int x0 = Math.max(0, (int) Math.floor(Math.min(ax, Math.min(bx, cx))));
-            int x1 = Math.min(w - 1, (int) Math.ceil(Math.max(ax, Math.max(bx, cx))));
-            int y0 = Math.max(0, (int) Math.floor(Math.min(ay, Math.min(by, cy))));
-            int y1 = Math.min(h - 1, (int) Math.ceil(Math.max(ay, Math.max(by, cy))));
-            for (int y = y0; y <= y1; y++) {
-                for (int x = x0; x <= x1; x++) {
-                    double px = x + 0.5, py = y + 0.5;
-                    double l0 = ((bx - px) * (cy - py) - (cx - px) * (by - py)) / area;
-                    double l1 = ((cx - px) * (ay - py) - (ax - px) * (cy - py)) / area;
-                    double l2 = 1 - l0 - l1;
-                    if (l0 < 0 || l1 < 0 || l2 < 0) continue;
-                    double z = l0 * pos[3 * a + 2] + l1 * pos[3 * b + 2] + l2 * pos[3 * c + 2];
-                    if (z <= zbuf[y * w + x]) continue;
-                    zbuf[y * w + x] = z;
-                    double u = l0 * uv[2 * a] + l1 * uv[2 * b] + l2 * uv[2 * c];
-                    double v = l0 * uv[2 * a + 1] + l1 * uv[2 * b + 1] + l2 * uv[2 * c + 1];
-                    int rgb = bilinear(texPx, tw, th, u * tw - 0.5, (1 - v) * th - 0.5);
-                    int r = (int) (((rgb >> 16) & 255) * shade), g = (int) (((rgb >> 8) & 255) * shade), bl = (int) ((rgb & 255) * shade);
-                    out[y * w + x] = 0xFF000000 | r << 16 | g << 8 | bl;
-                }
-            }
+            raster.fill(ax, ay, bx, by, cx, cy, (x, y, l0, l1, l2) -> {
+                double z = l0 * pos[3 * a + 2] + l1 * pos[3 * b + 2] + l2 * pos[3 * c + 2];
+                if (z <= zbuf[y * w + x]) return;
+                zbuf[y * w + x] = z;
+                double u = l0 * uv[2 * a] + l1 * uv[2 * b] + l2 * uv[2 * c];
+                double v = l0 * uv[2 * a + 1] + l1 * uv[2 * b + 1] + l2 * uv[2 * c + 1];
+                int rgb = bilinear(texPx, tw, th, u * tw - 0.5, (1 - v) * th - 0.5);
+                int r = (int) (((rgb >> 16) & 255) * shade), g = (int) (((rgb >> 8) & 255) * shade), bl = (int) ((rgb & 255) * shade);
+                out[y * w + x] = 0xFF000000 | r << 16 | g << 8 | bl;
+            });
         }
     }
 
