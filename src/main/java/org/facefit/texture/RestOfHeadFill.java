@@ -188,7 +188,7 @@ public final class RestOfHeadFill {
         boolean[] guard = faceCovered.clone();
         if (faceTriangleIds.length > 0) UvRaster.polygon(uv, MeshRegion.of(mesh, faceTriangleIds).outerLoop(pos), w, h, guard);
         guard = dilate(guard, w, h, config.faceGuardPx(), null);
-        SkinStatistics skin = SkinStatistics.of(src, faceCovered);
+        SkinStatistics skin = SkinStatistics.of(photo, faceCovered);
         int[] out = src.clone();
         boolean[] changed = new boolean[n];
         if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed);

@@ -1,12 +1,19 @@
 package org.facefit.texture;
 
-import java.util.Arrays;
+import boofcv.alg.color.ColorYuv;
+import boofcv.struct.image.InterleavedU8;
+import org.ddogleg.sorting.QuickSelect;
 
 /**
  * Robust colour statistics of a set of pixels (the face region's skin): per channel of YCbCr
  * (ITU-R BT.601, full range 0–255) the median and the scaled median absolute deviation
  * σ = 1.4826·MAD (equal to the standard deviation for normally distributed values), so a lip, an
  * eyebrow or a strand of hair inside the face does not move them.
+ *
+ * <p>The colour conversion is BoofCV's {@link ColorYuv} (Y = 0.299R + 0.587G + 0.114B,
+ * U = 0.492(B − Y), V = 0.877(R − Y)), rescaled to full-range YCbCr, Cb = 128 + 0.5(B − Y)/(1 − 0.114),
+ * Cr = 128 + 0.5(R − Y)/(1 − 0.299): the σ floor and the warmth's neutral point are defined in those
+ * units. Medians are order statistics found by DDogleg's {@link QuickSelect} (linear time, exact).
  *
  * @param medianY  median luma
  * @param medianCb median blue-difference chroma
@@ -26,16 +33,28 @@ public record SkinStatistics(double medianY, double medianCb, double medianCr,
      */
     public static final double MIN_SIGMA = 2.0;
 
-    /** Statistics of the pixels of {@code argb} whose {@code mask} entry is true; null if there are none. */
-    public static SkinStatistics of(int[] argb, boolean[] mask) {
+    /** Cb per unit of BoofCV's U: (0.5 / (1 − 0.114)) / 0.492. */
+    private static final double CB_PER_U = 0.5 / (1 - 0.114) / 0.492;
+    /** Cr per unit of BoofCV's V: (0.5 / (1 − 0.299)) / 0.877. */
+    private static final double CR_PER_V = 0.5 / (1 - 0.299) / 0.877;
+
+    /**
+     * Statistics of the pixels of {@code photo} (RGBA, {@link org.facefit.image.Rgba}) whose
+     * {@code mask} entry (W·H, row-major) is true; null if there are none.
+     */
+    public static SkinStatistics of(InterleavedU8 photo, boolean[] mask) {
+        int w = photo.width;
+        if (mask.length != w * photo.height) throw new IllegalArgumentException("mask of " + mask.length + " for a " + w + "x" + photo.height + " image");
         int n = 0;
         for (boolean b : mask) if (b) n++;
         if (n == 0) return null;
         double[] y = new double[n], cb = new double[n], cr = new double[n];
         double[] ycc = new double[3];
-        for (int i = 0, k = 0; i < argb.length; i++) {
+        byte[] d = photo.data;
+        for (int i = 0, k = 0; i < mask.length; i++) {
             if (!mask[i]) continue;
-            ycbcr(argb[i], ycc);
+            int at = photo.getIndex(i % w, i / w);
+            ycbcr(d[at] & 0xFF, d[at + 1] & 0xFF, d[at + 2] & 0xFF, ycc);
             y[k] = ycc[0];
             cb[k] = ycc[1];
             cr[k++] = ycc[2];
@@ -46,10 +65,13 @@ public record SkinStatistics(double medianY, double medianCb, double medianCr,
 
     /** Full-range BT.601 YCbCr of a packed ARGB pixel into {@code dest} (Y, Cb, Cr); returns dest. */
     public static double[] ycbcr(int argb, double[] dest) {
-        int r = (argb >>> 16) & 0xFF, g = (argb >>> 8) & 0xFF, b = argb & 0xFF;
-        dest[0] = 0.299 * r + 0.587 * g + 0.114 * b;
-        dest[1] = 128 - 0.168736 * r - 0.331264 * g + 0.5 * b;
-        dest[2] = 128 + 0.5 * r - 0.418688 * g - 0.081312 * b;
+        return ycbcr((argb >>> 16) & 0xFF, (argb >>> 8) & 0xFF, argb & 0xFF, dest);
+    }
+
+    private static double[] ycbcr(int r, int g, int b, double[] dest) {
+        ColorYuv.rgbToYuv(r, g, b, dest);
+        dest[1] = 128 + CB_PER_U * dest[1];
+        dest[2] = 128 + CR_PER_V * dest[2];
         return dest;
     }
 
@@ -84,11 +106,16 @@ public record SkinStatistics(double medianY, double medianCb, double medianCr,
         return Math.abs(c[0] - medianY) / sigmaY;
     }
 
+    /** The median of {@code a} (not changed). */
     private static double median(double[] a) {
         double[] s = a.clone();
-        Arrays.sort(s);
         int n = s.length;
-        return n % 2 == 1 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+        double upper = QuickSelect.select(s, n / 2, n);
+        if (n % 2 == 1) return upper;
+        // QuickSelect leaves the n/2 smallest values in front of position n/2: the lower middle is their largest
+        double lower = s[0];
+        for (int i = 1; i < n / 2; i++) lower = Math.max(lower, s[i]);
+        return 0.5 * (lower + upper);
     }
 
     private static double sigma(double[] a, double med) {
