@@ -1,12 +1,20 @@
 package org.facefit.texture;
 
+import boofcv.alg.filter.misc.AverageDownSampleOps;
+import boofcv.alg.interpolate.InterpolatePixelS;
+import boofcv.alg.misc.PixelMath;
+import boofcv.factory.interpolate.FactoryInterpolation;
+import boofcv.struct.border.BorderType;
+import boofcv.struct.image.GrayF32;
+
 /**
  * Fills pixels of an image smoothly from known pixels: a pull–push pyramid (Gortler, Grzeszczuk,
  * Szeliski, Cohen, "The Lumigraph", SIGGRAPH 1996, §3.2.2 — weighted 2×2 averages up to one pixel,
  * then each coarser level bilinearly interpolated into the holes of the finer one) gives every hole
  * pixel a first value, then Gauss–Seidel sweeps of the discrete Laplace equation over the hole pixels
  * (each the mean of its 4-neighbours that are known or holes) smooth the pyramid's blocks into a
- * membrane (harmonic) interpolant of the hole's border.
+ * membrane (harmonic) interpolant of the hole's border. The pyramid's levels are BoofCV {@link GrayF32}
+ * planes, down-sampled and interpolated by BoofCV.
  *
  * <p>Calling order: 1. mark {@code known} and {@code hole} pixels (disjoint; pixels in neither are
  * ignored: they are no source and stay as they are), 2. {@link #fill}. Known pixels are never written.
@@ -43,8 +51,8 @@ public final class MembraneFill {
             y0 = Math.min(y0, y); y1 = Math.max(y1, y);
         }
         int bw = x1 - x0 + 1, bh = y1 - y0 + 1, bn = bw * bh;
-        float[][] col = new float[3][bn];
-        float[] w = new float[bn];
+        GrayF32[] col = {new GrayF32(bw, bh), new GrayF32(bw, bh), new GrayF32(bw, bh)};
+        GrayF32 w = new GrayF32(bw, bh);
         boolean[] bk = new boolean[bn], bhole = new boolean[bn];
         for (int y = 0; y < bh; y++) {
             for (int x = 0; x < bw; x++) {
@@ -53,19 +61,19 @@ public final class MembraneFill {
                 bhole[j] = hole[i];
                 if (!known[i]) continue;
                 int p = argb[i];
-                col[0][j] = (p >>> 16) & 0xFF;
-                col[1][j] = (p >>> 8) & 0xFF;
-                col[2][j] = p & 0xFF;
-                w[j] = 1;
+                col[0].data[j] = (p >>> 16) & 0xFF;
+                col[1].data[j] = (p >>> 8) & 0xFF;
+                col[2].data[j] = p & 0xFF;
+                w.data[j] = 1;
             }
         }
-        pullPush(col, w, bw, bh, bhole);
-        relax(col, bw, bh, bk, bhole, sweeps);
+        pullPush(col, w, bhole);
+        relax(new float[][] {col[0].data, col[1].data, col[2].data}, bw, bh, bk, bhole, sweeps);
         for (int y = 0; y < bh; y++) {
             for (int x = 0; x < bw; x++) {
                 int j = y * bw + x;
                 if (!bhole[j]) continue;
-                argb[(y + y0) * width + x + x0] = 0xFF000000 | (to8(col[0][j]) << 16) | (to8(col[1][j]) << 8) | to8(col[2][j]);
+                argb[(y + y0) * width + x + x0] = 0xFF000000 | (to8(col[0].data[j]) << 16) | (to8(col[1].data[j]) << 8) | to8(col[2].data[j]);
             }
         }
         return holes;
@@ -79,49 +87,51 @@ public final class MembraneFill {
     /**
      * One level of the pyramid: colours (not premultiplied) and weights in [0, 1]. {@code only}, when
      * not null, limits the push at this level to those pixels (the holes at the finest level).
+     *
+     * <p>Pull: BoofCV's 2×2 box mean ({@link AverageDownSampleOps}) of the premultiplied colours divided
+     * by that of the weights is the weighted mean Σwc/Σw (the block's pixel count cancels); the coarse
+     * weight is min(1, Σw). Push: BoofCV's bilinear interpolation of the coarser level, clamped at the
+     * border, at the finer pixel's centre.
      */
-    private static void pullPush(float[][] col, float[] w, int width, int height, boolean[] only) {
+    private static void pullPush(GrayF32[] col, GrayF32 w, boolean[] only) {
+        int width = w.width, height = w.height;
         if (width == 1 && height == 1) return;
-        int cw = (width + 1) / 2, ch = (height + 1) / 2;
-        float[][] cc = new float[3][cw * ch];
-        float[] cwt = new float[cw * ch];
-        for (int y = 0; y < height; y++) {
-            for (int x = 0; x < width; x++) {
-                int i = y * width + x;
-                float wi = w[i];
-                if (wi == 0) continue;
-                int j = (y / 2) * cw + x / 2;
-                cwt[j] += wi;
-                for (int c = 0; c < 3; c++) cc[c][j] += wi * col[c][i];
+        int cw = AverageDownSampleOps.downSampleSize(width, 2), ch = AverageDownSampleOps.downSampleSize(height, 2);
+        GrayF32 cwt = new GrayF32(cw, ch);
+        AverageDownSampleOps.down(w, 2, cwt);
+        GrayF32 premultiplied = new GrayF32(width, height);
+        GrayF32[] cc = new GrayF32[3];
+        for (int c = 0; c < 3; c++) {
+            PixelMath.multiply(col[c], w, premultiplied);
+            cc[c] = new GrayF32(cw, ch);
+            AverageDownSampleOps.down(premultiplied, 2, cc[c]);
+            for (int j = 0; j < cw * ch; j++) if (cwt.data[j] != 0) cc[c].data[j] /= cwt.data[j];
+        }
+        for (int y = 0; y < ch; y++) {
+            int rows = Math.min(2, height - 2 * y);
+            for (int x = 0; x < cw; x++) {
+                int j = y * cw + x;
+                cwt.data[j] = Math.min(1f, cwt.data[j] * rows * Math.min(2, width - 2 * x));
             }
         }
-        for (int j = 0; j < cwt.length; j++) {
-            if (cwt[j] == 0) continue;
-            for (int c = 0; c < 3; c++) cc[c][j] /= cwt[j];
-            cwt[j] = Math.min(1f, cwt[j]);
-        }
-        pullPush(cc, cwt, cw, ch, null);
+        pullPush(cc, cwt, null);
         // push: blend the finer level's partial values with the coarser level, bilinearly up-sampled
-        for (int y = 0; y < height; y++) {
-            double sy = Math.min(ch - 1, Math.max(0, (y + 0.5) / 2 - 0.5));
-            int y0 = (int) sy, y1 = Math.min(y0 + 1, ch - 1);
-            float fy = (float) (sy - y0);
-            for (int x = 0; x < width; x++) {
-                int i = y * width + x;
-                float wi = w[i];
-                if (wi >= 1 || (only != null && !only[i])) continue;
-                double sx = Math.min(cw - 1, Math.max(0, (x + 0.5) / 2 - 0.5));
-                int x0 = (int) sx, x1 = Math.min(x0 + 1, cw - 1);
-                float fx = (float) (sx - x0);
-                for (int c = 0; c < 3; c++) {
-                    float[] a = cc[c];
-                    float up = (a[y0 * cw + x0] * (1 - fx) + a[y0 * cw + x1] * fx) * (1 - fy)
-                            + (a[y1 * cw + x0] * (1 - fx) + a[y1 * cw + x1] * fx) * fy;
-                    col[c][i] = wi * col[c][i] + (1 - wi) * up;
+        InterpolatePixelS<GrayF32> up = FactoryInterpolation.bilinearPixelS(GrayF32.class, BorderType.EXTENDED);
+        for (int c = 0; c < 3; c++) {
+            up.setImage(cc[c]);
+            float[] fine = col[c].data;
+            for (int y = 0; y < height; y++) {
+                float sy = (float) Math.min(ch - 1, Math.max(0, (y + 0.5) / 2 - 0.5));
+                for (int x = 0; x < width; x++) {
+                    int i = y * width + x;
+                    float wi = w.data[i];
+                    if (wi >= 1 || (only != null && !only[i])) continue;
+                    float sx = (float) Math.min(cw - 1, Math.max(0, (x + 0.5) / 2 - 0.5));
+                    fine[i] = wi * fine[i] + (1 - wi) * up.get(sx, sy);
                 }
-                w[i] = 1;
             }
         }
+        for (int i = 0; i < width * height; i++) if (only == null || only[i]) w.data[i] = Math.max(w.data[i], 1);
     }
 
     private static void relax(float[][] col, int width, int height, boolean[] known, boolean[] hole, int sweeps) {
