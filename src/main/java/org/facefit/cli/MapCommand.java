@@ -1,5 +1,6 @@
 package org.facefit.cli;
 
+import boofcv.struct.image.InterleavedU8;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -15,8 +16,6 @@ import java.util.Locale;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
 import org.facefit.mesh.Bounds;

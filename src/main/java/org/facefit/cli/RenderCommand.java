@@ -1,5 +1,6 @@
 package org.facefit.cli;
 
+import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintStream;
@@ -11,8 +12,6 @@ import java.util.List;
 import java.util.Locale;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.ObjReader;

@@ -2,7 +2,6 @@ package org.facefit.cli;
 
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.scanner.PointCloudFiles;
 import org.facefit.scanner.ScanImport;
 

@@ -5,7 +5,6 @@ import org.facefit.fit.HeadScanFit;
 import org.facefit.fit.ScanLandmarks;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.scanner.FaultPlan;

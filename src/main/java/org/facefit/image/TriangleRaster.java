@@ -39,8 +39,8 @@ public final class TriangleRaster {
      */
     public TriangleRaster(int xMin, int xMax, int yMin, int yMax, double offset, double edgeEps) {
         if (!(edgeEps >= 0)) throw new IllegalArgumentException("edgeEps " + edgeEps + " must be >= 0");
-        if (Math.max(Math.abs((long) xMin), Math.max(Math.abs((long) xMax), Math.max(Math.abs((long) yMin), Math.abs((long) yMax)))) > LIMIT) {
-            throw new IllegalArgumentException("grid bounds beyond ±2^30");
+        for (long bound : new long[] {xMin, xMax, yMin, yMax}) {
+            if (Math.abs(bound) > LIMIT) throw new IllegalArgumentException("grid bound " + bound + " beyond ±2^30");
         }
         this.xMin = xMin;
         this.xMax = xMax;

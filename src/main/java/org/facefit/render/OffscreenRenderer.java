@@ -2,7 +2,6 @@ package org.facefit.render;
 
 import java.awt.image.BufferedImage;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.lwjgl.opengl.GL11C;

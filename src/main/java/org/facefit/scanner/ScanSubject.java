@@ -1,7 +1,6 @@
 package org.facefit.scanner;
 
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 
 /**

@@ -73,7 +73,8 @@ public final class MembraneFill {
             for (int x = 0; x < bw; x++) {
                 int j = y * bw + x;
                 if (!bhole[j]) continue;
-                argb[(y + y0) * width + x + x0] = 0xFF000000 | (to8(col[0].data[j]) << 16) | (to8(col[1].data[j]) << 8) | to8(col[2].data[j]);
+                argb[(y + y0) * width + x + x0] =
+                        0xFF000000 | (to8(col[0].data[j]) << 16) | (to8(col[1].data[j]) << 8) | to8(col[2].data[j]);
             }
         }
         return holes;

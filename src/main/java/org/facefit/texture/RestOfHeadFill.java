@@ -1,7 +1,7 @@
 package org.facefit.texture;
 
-import java.util.List;
 import boofcv.struct.image.InterleavedU8;
+import java.util.List;
 import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
@@ -119,7 +119,8 @@ public final class RestOfHeadFill {
      * @param skin        the face's skin statistics (null when the face covers no pixel: nothing filled)
      * @param filledMask  W·H, true where the texture differs from the photo (filled or bled)
      */
-    public record Result(InterleavedU8 texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin, boolean[] filledMask) {}
+    public record Result(InterleavedU8 texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin,
+                         boolean[] filledMask) {}
 
     private RestOfHeadFill() {
     }

@@ -44,7 +44,9 @@ public record SkinStatistics(double medianY, double medianCb, double medianCr,
      */
     public static SkinStatistics of(InterleavedU8 photo, boolean[] mask) {
         int w = photo.width;
-        if (mask.length != w * photo.height) throw new IllegalArgumentException("mask of " + mask.length + " for a " + w + "x" + photo.height + " image");
+        if (mask.length != w * photo.height) {
+            throw new IllegalArgumentException("mask of " + mask.length + " for a " + w + "x" + photo.height + " image");
+        }
         int n = 0;
         for (boolean b : mask) if (b) n++;
         if (n == 0) return null;

@@ -1,9 +1,8 @@
 package org.facefit.bench;
 
+import boofcv.struct.image.InterleavedU8;
 import java.util.concurrent.TimeUnit;
 import org.facefit.data.EmbeddedData;
-import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;

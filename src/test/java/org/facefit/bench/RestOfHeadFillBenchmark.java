@@ -1,12 +1,11 @@
 package org.facefit.bench;
 
+import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import java.io.InputStream;
 import java.util.concurrent.TimeUnit;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;

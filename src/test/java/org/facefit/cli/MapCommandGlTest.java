@@ -3,15 +3,15 @@ package org.facefit.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import boofcv.struct.image.InterleavedU8;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
+import org.facefit.image.io.ImageFiles;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

@@ -2,14 +2,14 @@ package org.facefit.cli;
 
 import static org.junit.jupiter.api.Assertions.*;
 
+import boofcv.struct.image.InterleavedU8;
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
+import org.facefit.image.io.ImageFiles;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

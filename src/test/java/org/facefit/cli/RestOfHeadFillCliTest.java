@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import boofcv.struct.image.InterleavedU8;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.ByteArrayOutputStream;
@@ -11,9 +12,8 @@ import java.io.InputStream;
 import java.io.PrintStream;
 import java.util.List;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.MappingOptions;

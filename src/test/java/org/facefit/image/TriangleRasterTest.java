@@ -45,7 +45,8 @@ class TriangleRasterTest {
     @Test
     void boundsClipAndDegenerateTrianglesVisitNothing() {
         List<int[]> seen = new ArrayList<>();
-        new TriangleRaster(2, 3, 0, 100, TriangleRaster.PIXEL_CENTRES, 0).fill(-50, -50, 50, -50, 0, 50, (x, y, l0, l1, l2) -> seen.add(new int[] {x, y}));
+        TriangleRaster strip = new TriangleRaster(2, 3, 0, 100, TriangleRaster.PIXEL_CENTRES, 0);
+        strip.fill(-50, -50, 50, -50, 0, 50, (x, y, l0, l1, l2) -> seen.add(new int[] {x, y}));
         assertTrue(!seen.isEmpty() && seen.stream().allMatch(p -> p[0] >= 2 && p[0] <= 3 && p[1] >= 0));
         TriangleRaster r = TriangleRaster.pixels(10, 10, EDGE_EPS);
         r.fill(1, 1, 5, 5, 9, 9, (x, y, l0, l1, l2) -> { throw new AssertionError("collinear"); });

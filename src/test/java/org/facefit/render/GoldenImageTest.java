@@ -7,7 +7,6 @@ import java.util.List;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.AfterAll;

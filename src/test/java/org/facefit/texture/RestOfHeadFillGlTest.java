@@ -2,14 +2,14 @@ package org.facefit.texture;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.facefit.data.EmbeddedData;
-import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;

@@ -3,10 +3,10 @@ package org.facefit.texture;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import boofcv.struct.image.InterleavedU8;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
-import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.junit.jupiter.api.Test;

@@ -3,7 +3,6 @@ package org.facefit.tools;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
 import org.facefit.mesh.Bounds;

@@ -1,10 +1,9 @@
 package org.facefit.tools;
 
+import boofcv.struct.image.InterleavedU8;
 import java.nio.file.Path;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
-import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
 import org.facefit.project.Project;

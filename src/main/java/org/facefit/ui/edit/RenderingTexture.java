@@ -5,7 +5,6 @@ import java.util.function.Consumer;
 import javax.swing.SwingWorker;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;

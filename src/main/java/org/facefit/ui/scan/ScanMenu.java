@@ -14,7 +14,6 @@ import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.project.Project;
 import org.facefit.scanner.PointCloudFiles;
 import org.facefit.scanner.ScanImport;

@@ -3,7 +3,6 @@ package org.facefit.ui.teach;
 import java.util.List;
 
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.quality.MappingQuality;
 
 /**

@@ -17,7 +17,6 @@ import org.facefit.correspond.Correspondence;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.param.BoundaryMapping;

@@ -8,7 +8,6 @@ import java.util.UUID;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
-import org.facefit.image.Rgba;
 import org.facefit.scanner.FaultPlan;
 import org.facefit.scanner.JSerialCommLink;
 import org.facefit.scanner.ScanSubject;
