@@ -17,7 +17,7 @@ import org.junit.jupiter.api.Test;
  * <ul>
  *   <li>the core (geometry, numerics, mapping, the document, the teaching data) never touches AWT,
  *       Swing or LWJGL, so that it runs and is tested without a display or a GPU; the image file
- *       adapters ({@link #IMAGE_ADAPTERS}) may use {@code java.awt.image} and {@code javax.imageio}
+ *       adapter ({@link #IMAGE_ADAPTER_PACKAGE}) may use {@code java.awt.image} and {@code javax.imageio}
  *       and nothing else of AWT;</li>
  *   <li>the core never reaches into the application (render, ui, cli, launch);</li>
  *   <li>the command line (cli) and the desktop application (ui) do not see each other: only the
@@ -30,17 +30,15 @@ class ArchitectureTest {
         "org.facefit.mesh..", "org.facefit.curve..", "org.facefit.template..", "org.facefit.param..",
         "org.facefit.deform..", "org.facefit.linalg..", "org.facefit.correspond..", "org.facefit.project..",
         "org.facefit.scanner..", "org.facefit.fit..", "org.facefit.data..", "org.facefit.quality..",
-        "org.facefit.imaging..", "org.facefit.files..", "org.facefit.mapping..", "org.facefit.texture..",
+        "org.facefit.files..", "org.facefit.mapping..", "org.facefit.texture..",
         "org.facefit.teach..", "org.facefit.settings..", "org.facefit.image.."
     };
 
     /**
-     * The core's image file adapters: they read and write image files through {@code javax.imageio}
-     * and so meet {@code java.awt.image.BufferedImage}. The package {@code image.io}, and
-     * {@code image.ImageFiles}, the adapter that lives outside it on this branch.
+     * The core's image file adapter: it reads and writes image files through {@code javax.imageio}
+     * and so meets {@code java.awt.image.BufferedImage}, and nothing else of AWT.
      */
     static final String IMAGE_ADAPTER_PACKAGE = "org.facefit.image.io..";
-    static final String[] IMAGE_ADAPTER_CLASSES = {"org.facefit.image.ImageFiles"};
 
     /**
      * Dependencies the cycle rule ignores. {@code ui.GLView}, the GL canvas, lives in the ui root
@@ -58,7 +56,6 @@ class ArchitectureTest {
     void coreIsFreeOfDisplayAndGl() {
         noClasses().that().resideInAnyPackage(CORE)
                 .and().resideOutsideOfPackage(IMAGE_ADAPTER_PACKAGE)
-                .and().doNotHaveFullyQualifiedName(IMAGE_ADAPTER_CLASSES[0])
                 .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.swing..", "org.lwjgl..", "org.lwjglx..")
                 .because("the core must run without a display (DEVELOPERS.md, Standards: Code)")
                 .allowEmptyShould(true)
@@ -67,7 +64,7 @@ class ArchitectureTest {
 
     @Test
     void imageAdaptersUseOnlyImagesOfAwt() {
-        noClasses().that().resideInAPackage(IMAGE_ADAPTER_PACKAGE).or().haveFullyQualifiedName(IMAGE_ADAPTER_CLASSES[0])
+        noClasses().that().resideInAPackage(IMAGE_ADAPTER_PACKAGE)
                 .should().dependOnClassesThat(resideInAnyPackage("java.awt..", "javax.swing..", "org.lwjgl..", "org.lwjglx..")
                         .and(not(resideInAnyPackage("java.awt.image.."))))
                 .because("image files pass through one adapter that meets AWT only as BufferedImage and ImageIO")

@@ -1,8 +1,8 @@
 package org.facefit.bench;
 
+import boofcv.struct.image.InterleavedU8;
 import java.util.concurrent.TimeUnit;
 import org.facefit.data.EmbeddedData;
-import org.facefit.imaging.RgbImage;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
@@ -62,7 +62,7 @@ public class RenderFrameBenchmark {
     }
 
     @Benchmark
-    public RgbImage drawAndReadBack() {
+    public InterleavedU8 drawAndReadBack() {
         return renderer.render(camera, size, size);
     }
 

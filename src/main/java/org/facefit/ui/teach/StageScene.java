@@ -7,7 +7,7 @@ import java.awt.geom.Path2D;
 import java.awt.image.BufferedImage;
 import java.util.Arrays;
 
-import org.facefit.image.ImageFiles;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.teach.TeachData;
 
 /**
@@ -104,10 +104,10 @@ final class StageScene {
             minX = Math.min(minX, f.texX()); maxX = Math.max(maxX, f.texX());
             minY = Math.min(minY, f.texY()); maxY = Math.max(maxY, f.texY());
         }
-        if (d.features().isEmpty()) return new View2D(0, 0, d.texture().width(), d.texture().height(), r, false, 10);
+        if (d.features().isEmpty()) return new View2D(0, 0, d.texture().width, d.texture().height, r, false, 10);
         double pad = 0.25 * Math.max(maxX - minX, maxY - minY);
-        return new View2D(Math.max(0, minX - pad), Math.max(0, minY - pad), Math.min(d.texture().width(), maxX + pad),
-                Math.min(d.texture().height(), maxY + pad), r, false, 10);
+        return new View2D(Math.max(0, minX - pad), Math.max(0, minY - pad), Math.min(d.texture().width, maxX + pad),
+                Math.min(d.texture().height, maxY + pad), r, false, 10);
     }
 
     /** Draws the texture in its {@link #textureView} of r; returns that view. */

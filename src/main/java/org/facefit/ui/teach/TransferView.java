@@ -43,7 +43,7 @@ final class TransferView implements StageView {
         View2D v = s.drawTexture(g, r);
         TeachData.Transfer tr = d.transfer();
         double[] tp = tr.texPolygon();
-        int w = d.texture().width(), h = d.texture().height();
+        int w = d.texture().width, h = d.texture().height;
         spokes(g, tr, tp, x -> v.sx(x * w), y -> v.sy((1 - y) * h), tr.uv()[0], tr.uv()[1]);
         polygons(g, tr, tp, x -> v.sx(x * w), y -> v.sy((1 - y) * h));
         StageDraw.dot(g, v.sx(tr.uv()[0] * w), v.sy((1 - tr.uv()[1]) * h), 8, StageDraw.CHOSEN, null);

@@ -20,7 +20,7 @@ final class UvsView implements StageView {
     private static void uvMesh(StageScene s, Graphics2D g, Rectangle r) {
         TeachData d = s.data();
         View2D v = s.drawTexture(g, r);
-        int w = d.texture().width(), h = d.texture().height();
+        int w = d.texture().width, h = d.texture().height;
         double[] uv = d.uv();
         int[] tri = d.triangles();
         g.setColor(new Color(255, 255, 255, 150));
