@@ -26,11 +26,10 @@ public final class SparseSolver {
     public enum Kind { SPD, GENERAL }
 
     private int n = -1;
-    private int[] perm, inv;
+    private int[] perm;
     private Kind kind;
     private LinearSolverSparse<DMatrixSparseCSC, DMatrixRMaj> solver;
-    private DMatrixSparseCSC permuted;
-    private int[] mapToPermuted;
+    private PermutedMatrix permuted;
     private DMatrixRMaj bw, xw;
     private DMatrixRMaj bMulti, xMulti;
 
@@ -47,13 +46,10 @@ public final class SparseSolver {
      * @throws IllegalStateException if the factorization fails (A singular, or not SPD for Kind.SPD)
      */
     public void precompute(DMatrixSparseCSC a, int[] permutation, Kind kind) {
-        if (a.numRows != a.numCols) throw new IllegalArgumentException("matrix must be square, is " + a.numRows + " by " + a.numCols);
-        if (!Ordering.isPermutation(permutation, a.numCols)) throw new IllegalArgumentException("not a permutation of 0.." + (a.numCols - 1));
+        permuted = new PermutedMatrix(a, permutation);
         this.n = a.numCols;
         this.kind = kind;
         this.perm = permutation.clone();
-        this.inv = Ordering.inverse(perm);
-        buildPermuted(a);
         solver = kind == Kind.SPD ? LinearSolverFactory_DSCC.cholesky(FillReducing.NONE) : LinearSolverFactory_DSCC.lu(FillReducing.NONE);
         factor();
         bw = new DMatrixRMaj(n, 1);
@@ -66,8 +62,7 @@ public final class SparseSolver {
      */
     public void refactor(DMatrixSparseCSC a) {
         if (n < 0) throw new IllegalStateException("precompute first");
-        if (a.numCols != n || a.nz_length != mapToPermuted.length) throw new IllegalArgumentException("pattern changed: precompute again");
-        for (int p = 0; p < a.nz_length; p++) permuted.nz_values[mapToPermuted[p]] = a.nz_values[p];
+        permuted.updateValues(a);
         if (kind == Kind.SPD) {
             // same pattern: Cholesky's symbolic analysis (elimination tree, column counts) is kept
             solver.setStructureLocked(true);
@@ -78,53 +73,11 @@ public final class SparseSolver {
     }
 
     private void factor() {
-        DMatrixSparseCSC copy = solver.modifiesA() ? permuted.copy() : permuted;
+        DMatrixSparseCSC b = permuted.matrix();
+        DMatrixSparseCSC copy = solver.modifiesA() ? b.copy() : b;
         if (!solver.setA(copy)) {
             throw new IllegalStateException(kind == Kind.SPD ? "Cholesky failed: matrix is not symmetric positive definite" : "LU failed: matrix is singular");
         }
-    }
-
-    private void buildPermuted(DMatrixSparseCSC a) {
-        int[] count = new int[n + 1];
-        for (int j = 0; j < n; j++) count[inv[j] + 1] += a.col_idx[j + 1] - a.col_idx[j];
-        for (int j = 0; j < n; j++) count[j + 1] += count[j];
-        permuted = new DMatrixSparseCSC(n, n, a.nz_length);
-        permuted.nz_length = a.nz_length;
-        System.arraycopy(count, 0, permuted.col_idx, 0, n + 1);
-        int[] fill = java.util.Arrays.copyOf(count, n);
-        mapToPermuted = new int[a.nz_length];
-        // new column c = inv[j]; place entries then sort each column by row, keeping the map
-        for (int j = 0; j < n; j++) {
-            int c = inv[j];
-            for (int p = a.col_idx[j]; p < a.col_idx[j + 1]; p++) {
-                int q = fill[c]++;
-                permuted.nz_rows[q] = inv[a.nz_rows[p]];
-                permuted.nz_values[q] = a.nz_values[p];
-                mapToPermuted[p] = q;
-            }
-        }
-        // insertion sort per column (columns are short) with the inverse map kept in step
-        int[] back = new int[a.nz_length];
-        for (int p = 0; p < a.nz_length; p++) back[mapToPermuted[p]] = p;
-        for (int c = 0; c < n; c++) {
-            int s = permuted.col_idx[c], e = permuted.col_idx[c + 1];
-            for (int i = s + 1; i < e; i++) {
-                int r = permuted.nz_rows[i], b = back[i];
-                double v = permuted.nz_values[i];
-                int k = i - 1;
-                while (k >= s && permuted.nz_rows[k] > r) {
-                    permuted.nz_rows[k + 1] = permuted.nz_rows[k];
-                    permuted.nz_values[k + 1] = permuted.nz_values[k];
-                    back[k + 1] = back[k];
-                    k--;
-                }
-                permuted.nz_rows[k + 1] = r;
-                permuted.nz_values[k + 1] = v;
-                back[k + 1] = b;
-            }
-        }
-        for (int q = 0; q < a.nz_length; q++) mapToPermuted[back[q]] = q;
-        permuted.indicesSorted = true;
     }
 
     /** Solves {@code A x = b} (length n each; b is not modified; x may not alias b). */

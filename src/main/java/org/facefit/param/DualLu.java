@@ -3,6 +3,7 @@ package org.facefit.param;
 import java.util.Arrays;
 import org.ejml.data.DMatrixSparseCSC;
 import org.ejml.sparse.csc.decomposition.lu.LuUpLooking_DSCC;
+import org.facefit.linalg.PermutedMatrix;
 
 /**
  * Sparse LU (EJML's up-looking LU with row pivoting, on a symmetrically permuted copy of A) whose
@@ -17,47 +18,16 @@ import org.ejml.sparse.csc.decomposition.lu.LuUpLooking_DSCC;
 final class DualLu {
     private int n = -1;
     private int[] perm;
-    private DMatrixSparseCSC permuted;
-    private int[] mapToPermuted;
+    private PermutedMatrix permuted;
     private int[] pinv, lp, li, up, ui, ldiag, udiag;
     private double[] lx, ux, y;
     private long factorNonZeros;
 
-    /** Permutes A symmetrically by {@code permutation} (new index i = old perm[i]) and factors it. */
+    /** Permutes A symmetrically by {@code permutation} (new index i = old perm[i], see {@link PermutedMatrix}) and factors it. */
     void precompute(DMatrixSparseCSC a, int[] permutation) {
-        if (a.numRows != a.numCols || permutation.length != a.numCols) throw new IllegalArgumentException("square matrix and a permutation of its size expected");
+        permuted = new PermutedMatrix(a, permutation);
         n = a.numCols;
         perm = permutation.clone();
-        int[] inv = new int[n];
-        for (int i = 0; i < n; i++) inv[perm[i]] = i;
-        // column j of A becomes column inv[j]; each column's rows sorted, with the entry map kept
-        int[] count = new int[n + 1];
-        for (int j = 0; j < n; j++) count[inv[j] + 1] += a.col_idx[j + 1] - a.col_idx[j];
-        for (int j = 0; j < n; j++) count[j + 1] += count[j];
-        permuted = new DMatrixSparseCSC(n, n, a.nz_length);
-        permuted.nz_length = a.nz_length;
-        System.arraycopy(count, 0, permuted.col_idx, 0, n + 1);
-        int[] fill = Arrays.copyOf(count, n);
-        mapToPermuted = new int[a.nz_length];
-        long[] key = new long[a.nz_length];
-        for (int j = 0; j < n; j++) {
-            int c = inv[j];
-            for (int p = a.col_idx[j]; p < a.col_idx[j + 1]; p++) {
-                int q = fill[c]++;
-                key[q] = ((long) inv[a.nz_rows[p]] << 32) | p;
-            }
-        }
-        for (int c = 0; c < n; c++) {
-            int s = count[c], e = count[c + 1];
-            Arrays.sort(key, s, e);
-            for (int q = s; q < e; q++) {
-                int p = (int) key[q];
-                permuted.nz_rows[q] = (int) (key[q] >>> 32);
-                permuted.nz_values[q] = a.nz_values[p];
-                mapToPermuted[p] = q;
-            }
-        }
-        permuted.indicesSorted = true;
         y = new double[2 * n];
         factor();
     }
@@ -65,14 +35,13 @@ final class DualLu {
     /** Refactors after A's values changed (same pattern as at {@link #precompute}). */
     void refactor(DMatrixSparseCSC a) {
         if (n < 0) throw new IllegalStateException("precompute first");
-        if (a.numCols != n || a.nz_length != mapToPermuted.length) throw new IllegalArgumentException("pattern changed: precompute again");
-        for (int p = 0; p < a.nz_length; p++) permuted.nz_values[mapToPermuted[p]] = a.nz_values[p];
+        permuted.updateValues(a);
         factor();
     }
 
     private void factor() {
         LuUpLooking_DSCC lu = new LuUpLooking_DSCC(null);
-        if (!lu.decompose(permuted.copy())) throw new IllegalStateException("LU failed: matrix is singular");
+        if (!lu.decompose(permuted.matrix().copy())) throw new IllegalStateException("LU failed: matrix is singular");
         DMatrixSparseCSC l = lu.getL(), u = lu.getU();
         pinv = lu.getPinv().clone();
         lp = Arrays.copyOf(l.col_idx, n + 1); li = Arrays.copyOf(l.nz_rows, l.nz_length); lx = Arrays.copyOf(l.nz_values, l.nz_length);

@@ -3,6 +3,7 @@ package org.facefit.param;
 import java.util.Arrays;
 import org.ejml.data.DMatrixSparseCSC;
 import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.TwoColumns;
 
 /**
  * Windowed re-flatten for interactive drags (FaceFit paper §4.4: template drag → deformation →
@@ -30,8 +31,9 @@ import org.facefit.linalg.MinimumDegree;
  * {@link Parameterizer#solve} for the exact global flattening (the refactor may run in the
  * background; until then the windowed result is shown).
  *
- * <p>Solving the window: {@link Mode#ITERATE} (default) runs defect correction preconditioned by the
- * drag-start factorization, warm-started from the last values; {@link Mode#REFACTOR} refactors the
+ * <p>Solving the window: {@link Mode#ITERATE} (default) runs BiCGSTAB ({@link DualBiCgStab})
+ * preconditioned by the drag-start factorization, started from a projection onto the last steps'
+ * solutions ({@link SolutionHistory}); {@link Mode#REFACTOR} refactors the
  * window matrix (same pattern, same ordering) each step. Which is faster: docs/benchmarks/reflatten.md.
  */
 public final class LocalReflattener {
@@ -67,7 +69,9 @@ public final class LocalReflattener {
     private int[] diagL;
     private DMatrixSparseCSC local;
     private final DualLu solver = new DualLu();
-    private double[] xu, xv, bu, bv, ru, rv, du, dv;
+    private final DualBiCgStab bicg = new DualBiCgStab();
+    private final SolutionHistory history = new SolutionHistory();
+    private double[] xu, xv, bu, bv, ru, rv;
     private int[] windowMeshVertices;
     private int[] ringVertices;
     private StepStats last;
@@ -186,8 +190,8 @@ public final class LocalReflattener {
         int[] perm = new MinimumDegree().order(local);
         solver.precompute(local, perm);
         xu = new double[nw]; xv = new double[nw]; bu = new double[nw]; bv = new double[nw];
-        ru = new double[nw]; rv = new double[nw]; du = new double[nw]; dv = new double[nw];
-        histCount = 0;
+        ru = new double[nw]; rv = new double[nw];
+        history.clear();
         // the mesh vertices written by solve, and the fixed outer ring (for callers and tests)
         int nwm = 0;
         int[] wm = new int[nw];
@@ -315,7 +319,7 @@ public final class LocalReflattener {
         double[] gu = par.solutionU(), gv = par.solutionV();
         int nw = windowRows.length;
         for (int i = 0; i < nw; i++) { xu[i] = gu[windowRows[i]]; xv[i] = gv[windowRows[i]]; }
-        boolean residualCurrent = mode == Mode.ITERATE && initialGuess();
+        boolean residualCurrent = mode == Mode.ITERATE && history.initialGuess(local, bu, bv, xu, xv, ru, rv);
         if (mode == Mode.REFACTOR) {
             solver.refactor(local);
             solver.solve(bu, bv, xu, xv);
@@ -323,7 +327,7 @@ public final class LocalReflattener {
         } else {
             iterate(residualCurrent);
         }
-        remember();
+        history.remember(xu, xv);
         int[] unknownVertex = par.unknownVertexView();
         for (int i = 0; i < nw; i++) {
             int r = windowRows[i];
@@ -335,71 +339,14 @@ public final class LocalReflattener {
     }
 
     /**
-     * BiCGSTAB (van der Vorst 1992, "Bi-CGSTAB: a fast and smoothly converging variant of Bi-CG"),
-     * preconditioned by the drag-start factorization, for u and v in lockstep (one two-column
-     * triangular solve serves both); refactors the window when it does not reach the tolerance in
-     * {@code maxIterations}. Plain defect correction with that LU stalled once the weights had
-     * drifted a few steps from the factored ones, and each stall cost a refactorization (hundreds of
-     * ms at 50k vertices); a Krylov method tolerates much larger drift.
+     * {@link DualBiCgStab} preconditioned by the drag-start factorization; refactors the window when
+     * it does not reach the tolerance in {@code maxIterations}.
      */
     private void iterate(boolean residualCurrent) {
-        int n = xu.length;
-        double res = residualCurrent ? relativeResidual() : residual();
+        double res = residualCurrent ? TwoColumns.relativeResidual(bu, bv, ru, rv, xu.length) : residual();
         int it = 0;
         if (res > tolerance) {
-            Krylov k = krylov(n);
-            System.arraycopy(ru, 0, k.hu, 0, n);
-            System.arraycopy(rv, 0, k.hv, 0, n);
-            java.util.Arrays.fill(k.pu, 0); java.util.Arrays.fill(k.pv, 0);
-            java.util.Arrays.fill(k.vu, 0); java.util.Arrays.fill(k.vv, 0);
-            double rhoU = 1, rhoV = 1, alU = 1, alV = 1, omU = 1, omV = 1;
-            double bn2 = 0;
-            for (int r = 0; r < n; r++) bn2 += bu[r] * bu[r] + bv[r] * bv[r];
-            double scale = bn2 == 0 ? 1 : 1 / bn2;
-            while (it < maxIterations) {
-                double r1U = dot(k.hu, ru, n), r1V = dot(k.hv, rv, n);
-                if (r1U == 0 && r1V == 0) break;
-                double beU = rhoU == 0 || omU == 0 ? 0 : (r1U / rhoU) * (alU / omU);
-                double beV = rhoV == 0 || omV == 0 ? 0 : (r1V / rhoV) * (alV / omV);
-                for (int r = 0; r < n; r++) {
-                    k.pu[r] = ru[r] + beU * (k.pu[r] - omU * k.vu[r]);
-                    k.pv[r] = rv[r] + beV * (k.pv[r] - omV * k.vv[r]);
-                }
-                solver.solve(k.pu, k.pv, du, dv); // p̂ = M⁻¹p
-                multiply(du, dv, k.vu, k.vv);     // v = A p̂
-                double hvU = dot(k.hu, k.vu, n), hvV = dot(k.hv, k.vv, n);
-                alU = hvU == 0 ? 0 : r1U / hvU;
-                alV = hvV == 0 ? 0 : r1V / hvV;
-                for (int r = 0; r < n; r++) {
-                    xu[r] += alU * du[r];
-                    xv[r] += alV * dv[r];
-                    k.su[r] = ru[r] - alU * k.vu[r];
-                    k.sv[r] = rv[r] - alV * k.vv[r];
-                }
-                rhoU = r1U;
-                rhoV = r1V;
-                it++;
-                double s2 = dot(k.su, k.su, n) + dot(k.sv, k.sv, n);
-                if (Math.sqrt(s2 * scale) <= tolerance) {
-                    System.arraycopy(k.su, 0, ru, 0, n);
-                    System.arraycopy(k.sv, 0, rv, 0, n);
-                    break;
-                }
-                solver.solve(k.su, k.sv, du, dv); // ŝ = M⁻¹s
-                multiply(du, dv, k.tu, k.tv);     // t = A ŝ
-                double ttU = dot(k.tu, k.tu, n), ttV = dot(k.tv, k.tv, n);
-                omU = ttU == 0 ? 0 : dot(k.tu, k.su, n) / ttU;
-                omV = ttV == 0 ? 0 : dot(k.tv, k.sv, n) / ttV;
-                for (int r = 0; r < n; r++) {
-                    xu[r] += omU * du[r];
-                    xv[r] += omV * dv[r];
-                    ru[r] = k.su[r] - omU * k.tu[r];
-                    rv[r] = k.sv[r] - omV * k.tv[r];
-                }
-                double r2 = dot(ru, ru, n) + dot(rv, rv, n);
-                if (Math.sqrt(r2 * scale) <= tolerance) break;
-                if (omU == 0 && omV == 0) break; // breakdown: refactor below
-            }
+            it = bicg.iterate(local, solver, bu, bv, xu, xv, ru, rv, tolerance, maxIterations);
             res = residual(); // the true residual, not the recurrence's
         }
         if (res > tolerance) {
@@ -411,151 +358,9 @@ public final class LocalReflattener {
         }
     }
 
-    /**
-     * Start of the iteration from the last steps' solutions: x = x₁ + Σ c_i (x_i − x_{i+1}) (x₁ the
-     * last solution, the current values), the c_i minimising the residual of the new system, per
-     * coordinate — a projection onto the recent solutions (as Fischer 1998, "Projection techniques
-     * for iterative solution of Ax = b with successive right-hand sides", for a matrix that changes
-     * slowly): a drag's smooth path gets its linear extrapolation, a drag back and forth the
-     * solution of the nearby earlier frame. Costs one product with A per difference (no LU solve);
-     * the history is dropped when the current values are not the last solution (e.g. after the
-     * global solve of {@code endDrag}).
-     */
-    private boolean initialGuess() {
-        int n = xu.length;
-        if (histCount == 0) return false;
-        for (int i = 0; i < n; i++) if (xu[i] != histU[0][i] || xv[i] != histV[0][i]) { histCount = 0; return false; }
-        int nd = histCount - 1;
-        if (nd == 0) return false;
-        residual();
-        if (projU == null || projU[0].length != n) { projU = new double[4 * (HISTORY - 1)][n]; projV = new double[4 * (HISTORY - 1)][n]; }
-        double[][] du0 = new double[nd][], dv0 = new double[nd][], zu = new double[nd][], zv = new double[nd][];
-        for (int k = 0; k < nd; k++) {
-            du0[k] = projU[k]; dv0[k] = projV[k]; zu[k] = projU[nd + k]; zv[k] = projV[nd + k];
-            for (int i = 0; i < n; i++) { du0[k][i] = histU[k][i] - histU[k + 1][i]; dv0[k][i] = histV[k][i] - histV[k + 1][i]; }
-            multiply(du0[k], dv0[k], zu[k], zv[k]);
-        }
-        project(du0, zu, ru, xu, nd, n);
-        project(dv0, zv, rv, xv, nd, n);
-        return true;
-    }
-
-    private double[][] projU, projV;
-
-    /** The relative residual of the current r (b − A x kept up to date by the caller). */
-    private double relativeResidual() {
-        int nw = xu.length;
-        double num = 0, den = 0;
-        for (int r = 0; r < nw; r++) {
-            num += ru[r] * ru[r] + rv[r] * rv[r];
-            den += bu[r] * bu[r] + bv[r] * bv[r];
-        }
-        return den == 0 ? Math.sqrt(num) : Math.sqrt(num / den);
-    }
-
-    /**
-     * Minimises |r − Σ c_k z_k| over c by modified Gram–Schmidt on the z_k (z_k = A d_k; a z nearly
-     * dependent on the earlier ones is dropped), then x += Σ c_k d_k and r −= Σ c_k z_k (r stays
-     * b − A x; the z_k and d_k are overwritten).
-     */
-    private static void project(double[][] d, double[][] z, double[] r, double[] x, int nd, int n) {
-        double[][] q = new double[nd][];
-        double[][] dq = new double[nd][];
-        double[] rr = r;
-        for (int k = 0; k < nd; k++) {
-            double[] qk = z[k], dk = d[k];
-            double z2 = dot(qk, qk, n);
-            for (int j = 0; j < k; j++) {
-                if (q[j] == null) continue;
-                double c = dot(q[j], qk, n);
-                for (int i = 0; i < n; i++) { qk[i] -= c * q[j][i]; dk[i] -= c * dq[j][i]; }
-            }
-            double nrm = Math.sqrt(dot(qk, qk, n));
-            if (!(nrm > 1e-6 * Math.sqrt(z2)) || nrm == 0) continue;
-            for (int i = 0; i < n; i++) { qk[i] /= nrm; dk[i] /= nrm; }
-            q[k] = qk;
-            dq[k] = dk;
-            double c = dot(qk, rr, n);
-            for (int i = 0; i < n; i++) { rr[i] -= c * qk[i]; x[i] += c * dk[i]; }
-        }
-    }
-
-    /** Solutions kept for {@link #initialGuess} (the sweep of DragStepBenchmark: 0.5 iterations per step with 3, 0.2 with 4). */
-    private static final int HISTORY = 4;
-    private double[][] histU, histV;
-    private int histCount;
-
-    /** Pushes the step's solution into the history of {@link #initialGuess}. */
-    private void remember() {
-        int n = xu.length;
-        if (histU == null || histU[0].length != n) { histU = new double[HISTORY][n]; histV = new double[HISTORY][n]; histCount = 0; }
-        double[] lu = histU[HISTORY - 1], lv = histV[HISTORY - 1];
-        System.arraycopy(histU, 0, histU, 1, HISTORY - 1);
-        System.arraycopy(histV, 0, histV, 1, HISTORY - 1);
-        histU[0] = lu; histV[0] = lv;
-        System.arraycopy(xu, 0, lu, 0, n);
-        System.arraycopy(xv, 0, lv, 0, n);
-        histCount = Math.min(HISTORY, histCount + 1);
-    }
-
-    /** BiCGSTAB's work vectors for both coordinates (kept between steps). */
-    private static final class Krylov {
-        final double[] hu, hv, pu, pv, vu, vv, su, sv, tu, tv;
-        Krylov(int n) {
-            hu = new double[n]; hv = new double[n]; pu = new double[n]; pv = new double[n]; vu = new double[n];
-            vv = new double[n]; su = new double[n]; sv = new double[n]; tu = new double[n]; tv = new double[n];
-        }
-    }
-
-    private Krylov krylovWork;
-
-    private Krylov krylov(int n) {
-        if (krylovWork == null || krylovWork.hu.length != n) krylovWork = new Krylov(n);
-        return krylovWork;
-    }
-
-    private static double dot(double[] a, double[] b, int n) {
-        double s = 0;
-        for (int i = 0; i < n; i++) s += a[i] * b[i];
-        return s;
-    }
-
-    /** y = A_WW·x on the window, both coordinates. */
-    private void multiply(double[] x1, double[] x2, double[] y1, double[] y2) {
-        int nw = xu.length;
-        java.util.Arrays.fill(y1, 0, nw, 0);
-        java.util.Arrays.fill(y2, 0, nw, 0);
-        for (int c = 0; c < nw; c++) {
-            double a = x1[c], b = x2[c];
-            for (int p = local.col_idx[c]; p < local.col_idx[c + 1]; p++) {
-                int r = local.nz_rows[p];
-                double val = local.nz_values[p];
-                y1[r] += val * a;
-                y2[r] += val * b;
-            }
-        }
-    }
-
     /** r = b − A_WW x on the window; the relative residual. */
     private double residual() {
-        int nw = xu.length;
-        System.arraycopy(bu, 0, ru, 0, nw);
-        System.arraycopy(bv, 0, rv, 0, nw);
-        for (int c = 0; c < nw; c++) {
-            double xc = xu[c], yc = xv[c];
-            for (int p = local.col_idx[c]; p < local.col_idx[c + 1]; p++) {
-                int r = local.nz_rows[p];
-                double val = local.nz_values[p];
-                ru[r] -= val * xc;
-                rv[r] -= val * yc;
-            }
-        }
-        double num = 0, den = 0;
-        for (int r = 0; r < nw; r++) {
-            num += ru[r] * ru[r] + rv[r] * rv[r];
-            den += bu[r] * bu[r] + bv[r] * bv[r];
-        }
-        return den == 0 ? Math.sqrt(num) : Math.sqrt(num / den);
+        return TwoColumns.residual(local, bu, bv, xu, xv, ru, rv);
     }
 
     /** Mesh vertices whose UVs {@link #solve} writes (the window's free vertices), sorted (a copy). */

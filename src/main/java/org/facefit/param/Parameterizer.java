@@ -3,12 +3,14 @@ package org.facefit.param;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Objects;
 import org.ejml.data.DMatrixSparseCSC;
 import org.facefit.linalg.GeometricNestedDissection;
 import org.facefit.linalg.MinimumDegree;
 import org.facefit.linalg.Ordering;
 import org.facefit.linalg.ReverseCuthillMcKee;
 import org.facefit.linalg.SparseSolver;
+import org.facefit.linalg.TwoColumns;
 
 /**
  * Floater's convex-combination parameterization (Floater 1997) of a {@link MeshRegion}: the
@@ -93,7 +95,7 @@ public final class Parameterizer {
      * at the next {@link #precompute}.
      */
     public Parameterizer weights(WeightKind kind) {
-        this.weightKind = java.util.Objects.requireNonNull(kind, "kind");
+        this.weightKind = Objects.requireNonNull(kind, "kind");
         return this;
     }
 
@@ -231,15 +233,18 @@ public final class Parameterizer {
 
     private void assemble() {
         int nu = diagPos.length;
-        for (int r = 0; r < nu; r++) {
-            double sum = 0;
-            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
-                double wq = weights.weight(q);
-                sum += wq;
-                if (entryA[q] >= 0) a.nz_values[entryA[q]] = -wq;
-            }
-            a.nz_values[diagPos[r]] = sum;
+        for (int r = 0; r < nu; r++) assembleRow(r);
+    }
+
+    /** Row r of A from the current weights: {@code Σ_k w_rk} on the diagonal, {@code −w_rj} at the unknown neighbours. */
+    private void assembleRow(int r) {
+        double sum = 0;
+        for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
+            double wq = weights.weight(q);
+            sum += wq;
+            if (entryA[q] >= 0) a.nz_values[entryA[q]] = -wq;
         }
+        a.nz_values[diagPos[r]] = sum;
     }
 
     private void buildIncidence() {
@@ -318,24 +323,7 @@ public final class Parameterizer {
 
     /** Sets ru, rv = b − A x and returns the combined relative residual. */
     private double residual() {
-        int nu = xu.length;
-        System.arraycopy(bu, 0, ru, 0, nu);
-        System.arraycopy(bv, 0, rv, 0, nu);
-        for (int c = 0; c < nu; c++) {
-            double xc = xu[c], yc = xv[c];
-            for (int p = a.col_idx[c]; p < a.col_idx[c + 1]; p++) {
-                int r = a.nz_rows[p];
-                double val = a.nz_values[p];
-                ru[r] -= val * xc;
-                rv[r] -= val * yc;
-            }
-        }
-        double num = 0, den = 0;
-        for (int r = 0; r < nu; r++) {
-            num += ru[r] * ru[r] + rv[r] * rv[r];
-            den += bu[r] * bu[r] + bv[r] * bv[r];
-        }
-        return den == 0 ? Math.sqrt(num) : Math.sqrt(num / den);
+        return TwoColumns.residual(a, bu, bv, xu, xv, ru, rv);
     }
 
     /**
@@ -427,15 +415,7 @@ public final class Parameterizer {
 
     /** Re-assembles the rows of A of the given unknowns from the current weights; marks the factorization stale. */
     void assembleRows(int[] rows) {
-        for (int r : rows) {
-            double sum = 0;
-            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
-                double wq = weights.weight(q);
-                sum += wq;
-                if (entryA[q] >= 0) a.nz_values[entryA[q]] = -wq;
-            }
-            a.nz_values[diagPos[r]] = sum;
-        }
+        for (int r : rows) assembleRow(r);
         dirty = true;
     }
 

@@ -1,5 +1,8 @@
 package org.facefit.param.untangle;
 
+import java.util.Arrays;
+import java.util.HashMap;
+import java.util.Map;
 import org.ejml.data.DMatrixSparseCSC;
 import org.ejml.data.DMatrixSparseTriplet;
 import org.ejml.ops.DConvertMatrixStruct;
@@ -93,7 +96,7 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
     /** χ(D, ε) = (D + sqrt(ε² + D²)) / 2 (the paper's regularisation): positive, → max(D, 0) as ε → 0. */
     public static double chi(double d, double e) { return (d + Math.sqrt(e * e + d * d)) / 2; }
 
-    double u(double[] x, int v, int d) {
+    private double u(double[] x, int v, int d) {
         int k = var[v];
         return k >= 0 ? x[2 * k + d] : fixedUv[2 * v + d];
     }
@@ -102,18 +105,29 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
     public double minDet(double[] x) {
         double m = Double.POSITIVE_INFINITY;
         int f = w.length;
-        for (int t = 0; t < f; t++) m = Math.min(m, det(x, t));
+        double[] j = new double[4];
+        for (int t = 0; t < f; t++) m = Math.min(m, det(x, t, j));
         return m;
     }
 
     /** Triangles with det J ≤ 0 at {@code x}. */
     public int invertedCount(double[] x) {
         int n = 0;
-        for (int t = 0; t < w.length; t++) if (det(x, t) <= 0) n++;
+        double[] j = new double[4];
+        for (int t = 0; t < w.length; t++) if (det(x, t, j) <= 0) n++;
         return n;
     }
 
-    private double det(double[] x, int t) {
+    private double det(double[] x, int t, double[] j) {
+        jacobian(x, t, j);
+        return j[0] * j[3] - j[1] * j[2];
+    }
+
+    /**
+     * The Jacobian J = [[a, b], [c, d]] of triangle t at the unknowns {@code x}, row-major into
+     * {@code j}: (a, b) the reference gradient of u, (c, d) that of v.
+     */
+    void jacobian(double[] x, int t, double[] j) {
         double a = 0, b = 0, c = 0, d = 0;
         for (int q = 0; q < 3; q++) {
             int v = tris[3 * t + q];
@@ -123,25 +137,22 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
             c += vv * gx[3 * t + q];
             d += vv * gy[3 * t + q];
         }
-        return a * d - b * c;
+        j[0] = a;
+        j[1] = b;
+        j[2] = c;
+        j[3] = d;
     }
 
     /** E_ε and its gradient, summed in triangle order (deterministic). */
     @Override
     public double evaluate(double[] x, double[] grad) {
         evaluations++;
-        java.util.Arrays.fill(grad, 0);
+        Arrays.fill(grad, 0);
         double eps2 = eps * eps, e = 0;
+        double[] j = new double[4];
         for (int t = 0; t < w.length; t++) {
-            double a = 0, b = 0, c = 0, d = 0;
-            for (int q = 0; q < 3; q++) {
-                int v = tris[3 * t + q];
-                double uu = u(x, v, 0), vv = u(x, v, 1);
-                a += uu * gx[3 * t + q];
-                b += uu * gy[3 * t + q];
-                c += vv * gx[3 * t + q];
-                d += vv * gy[3 * t + q];
-            }
+            jacobian(x, t, j);
+            double a = j[0], b = j[1], c = j[2], d = j[3];
             double det = a * d - b * c;
             double root = Math.sqrt(eps2 + det * det);
             double chi = (det + root) / 2;
@@ -173,7 +184,7 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
      * @param unknowns the number of free vertices (x has 2·unknowns entries)
      */
     public Lbfgs.Preconditioner stiffnessPreconditioner(int unknowns) {
-        java.util.HashMap<Long, Double> entries = new java.util.HashMap<>();
+        HashMap<Long, Double> entries = new HashMap<>();
         double[] diag = new double[unknowns];
         for (int t = 0; t < w.length; t++) {
             for (int a = 0; a < 3; a++) {
@@ -193,7 +204,7 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         DMatrixSparseTriplet k = new DMatrixSparseTriplet(unknowns, unknowns, entries.size() + unknowns);
         // a tiny shift keeps K definite where reference triangles are degenerate
         for (int i = 0; i < unknowns; i++) k.addItem(i, i, diag[i] + STIFFNESS_SHIFT * mean);
-        for (java.util.Map.Entry<Long, Double> e : entries.entrySet()) k.addItem((int) (e.getKey() / unknowns), (int) (e.getKey() % unknowns), e.getValue());
+        for (Map.Entry<Long, Double> e : entries.entrySet()) k.addItem((int) (e.getKey() / unknowns), (int) (e.getKey() % unknowns), e.getValue());
         DMatrixSparseCSC csc = DConvertMatrixStruct.convert(k, (DMatrixSparseCSC) null);
         SparseSolver solver = new SparseSolver();
         solver.precompute(csc, new MinimumDegree(), SparseSolver.Kind.SPD);

@@ -1,6 +1,7 @@
 package org.facefit.param.untangle;
 
 import java.util.Arrays;
+import java.util.stream.IntStream;
 import org.ejml.data.DMatrixSparseCSC;
 import org.facefit.linalg.MinimumDegree;
 import org.facefit.linalg.Ordering;
@@ -30,6 +31,10 @@ final class ProjectedNewton {
     static final double ARMIJO = 1e-4;
     /** Largest number of step halvings. */
     static final int MAX_BACKTRACKS = 40;
+    /** Triangles per parallel chunk of {@link #assemble}. */
+    static final int CHUNK = 1024;
+    /** Time spent in assembly, factorization and solve, summed over every instance (ns; for benchmarks). */
+    static long T_ASSEMBLE, T_FACTOR, T_SOLVE;
 
     private final FoldoverFreeEnergy energy;
     private final int n;                  // 2·unknowns
@@ -128,8 +133,6 @@ final class ProjectedNewton {
         return p;
     }
 
-    static long T_ASSEMBLE, T_FACTOR, T_SOLVE;
-
     /** Cholesky factorizations so far. */
     int factorizations() { return factorizations; }
 
@@ -202,7 +205,7 @@ final class ProjectedNewton {
     private void assemble(double[] x) {
         int f = energy.w.length;
         int chunks = (f + CHUNK - 1) / CHUNK;
-        if (chunks > 1) java.util.stream.IntStream.range(0, chunks).parallel().forEach(ch -> blocks(x, ch * CHUNK, Math.min(f, (ch + 1) * CHUNK)));
+        if (chunks > 1) IntStream.range(0, chunks).parallel().forEach(ch -> blocks(x, ch * CHUNK, Math.min(f, (ch + 1) * CHUNK)));
         else blocks(x, 0, f);
         Arrays.fill(h.nz_values, 0, h.nz_length, 0);
         for (int q = 0; q < slot.length; q++) {
@@ -210,9 +213,6 @@ final class ProjectedNewton {
             if (sl >= 0) h.nz_values[sl] += block[q];
         }
     }
-
-    /** Triangles per parallel chunk of {@link #assemble}. */
-    static final int CHUNK = 1024;
 
     /** The weighted, projected 6 by 6 Hessian blocks of triangles [from, to) into {@link #block}. */
     private void blocks(double[] x, int from, int to) {
@@ -225,15 +225,8 @@ final class ProjectedNewton {
             boolean any = false;
             for (int q = 0; q < 3; q++) any |= energy.var[tris[3 * t + q]] >= 0;
             if (!any) continue;
-            double a = 0, bb = 0, c = 0, d = 0;
-            for (int q = 0; q < 3; q++) {
-                int v = tris[3 * t + q];
-                double uu = energy.u(x, v, 0), vv = energy.u(x, v, 1);
-                a += uu * gx[3 * t + q];
-                bb += uu * gy[3 * t + q];
-                c += vv * gx[3 * t + q];
-                d += vv * gy[3 * t + q];
-            }
+            energy.jacobian(x, t, jv);
+            double a = jv[0], bb = jv[1], c = jv[2], d = jv[3];
             double det = a * d - bb * c;
             double root = Math.sqrt(eps2 + det * det);
             double chi = (det + root) / 2;
@@ -241,7 +234,6 @@ final class ProjectedNewton {
             double c2 = eps2 / (2 * root * root * root); // χ''
             double tr = a * a + bb * bb + c * c + d * d;
             double num = (1 - th) * tr + th * (det * det + 1);
-            jv[0] = a; jv[1] = bb; jv[2] = c; jv[3] = d;
             dg[0] = d; dg[1] = -c; dg[2] = -bb; dg[3] = a; // ∇D
             // ∇N = 2(1−θ) j + 2θ D ∇D;  ∇χ = χ' ∇D
             for (int i = 0; i < 4; i++) gn[i] = 2 * (1 - th) * jv[i] + 2 * th * det * dg[i];
