@@ -1,7 +1,7 @@
 package org.facefit.cli;
 
 import org.facefit.data.EmbeddedData;
-import org.facefit.fit.HeadScanFit;
+import org.facefit.correspond.HeadLandmarks;
 import org.facefit.fit.ScanLandmarks;
 import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
@@ -127,7 +127,7 @@ public final class ScannerSimCommand implements Command {
     private void writeLandmarks(ScanSubject subject, Path file, boolean embedded) throws CliException {
         if (!embedded) throw new CliException("--landmarks-out knows the landmarks of the embedded head only");
         Map<String, double[]> lm = new LinkedHashMap<>();
-        for (Map.Entry<String, Integer> e : HeadScanFit.headLandmarks().entrySet()) lm.put(e.getKey(), subject.vertexInScanner(e.getValue()));
+        for (Map.Entry<String, Integer> e : HeadLandmarks.embedded().all().entrySet()) lm.put(e.getKey(), subject.vertexInScanner(e.getValue()));
         try {
             ScanLandmarks.write(file, lm);
         } catch (IOException e) {

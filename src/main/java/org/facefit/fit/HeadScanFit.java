@@ -1,18 +1,10 @@
 package org.facefit.fit;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import org.facefit.data.EmbeddedData;
-import org.facefit.mesh.Mesh;
-
-import java.io.IOException;
-import java.io.InputStream;
-import java.io.UncheckedIOException;
 import java.util.ArrayList;
-import java.util.Iterator;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.facefit.correspond.HeadLandmarks;
+import org.facefit.mesh.Mesh;
 
 /**
  * Scales the generic head to a range scan (FaceFit paper §3: "the range data … are used to scale the
@@ -38,21 +30,6 @@ public final class HeadScanFit {
      */
     public record Result(ScaledRigid initial, ScaledRigid transform, Residuals residuals, int iterations,
                          String initialisation, Mesh fitted) {
-    }
-
-    /** The embedded head's landmark vertex ids (name → vertex of {@link EmbeddedData#genericHead()}). */
-    public static Map<String, Integer> headLandmarks() {
-        try (InputStream in = EmbeddedData.open(EmbeddedData.HEAD_LANDMARKS_HEURISTIC)) {
-            JsonNode n = new ObjectMapper().readTree(in).path("landmarks_head_only_idx");
-            Map<String, Integer> out = new LinkedHashMap<>();
-            for (Iterator<Map.Entry<String, JsonNode>> it = n.fields(); it.hasNext(); ) {
-                Map.Entry<String, JsonNode> e = it.next();
-                out.put(e.getKey(), e.getValue().asInt());
-            }
-            return out;
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
     }
 
     /**
@@ -99,6 +76,7 @@ public final class HeadScanFit {
     /**
      * Fits the head to the scan points.
      *
+     * @param head          the embedded head (its landmark vertices are {@link HeadLandmarks#embedded()})
      * @param scanLandmarks name → scan position (mm), or null/empty to start from bounding boxes
      * @param anisotropic   after the similarity ICP, also fit a scale per head axis
      */
@@ -107,8 +85,9 @@ public final class HeadScanFit {
         ScaledRigid init;
         String how;
         if (scanLandmarks != null && !scanLandmarks.isEmpty()) {
-            init = initialFromLandmarks(head, headLandmarks(), scanLandmarks, unitMm);
-            long shared = headLandmarks().keySet().stream().filter(scanLandmarks::containsKey).count();
+            Map<String, Integer> headIds = HeadLandmarks.embedded().all();
+            init = initialFromLandmarks(head, headIds, scanLandmarks, unitMm);
+            long shared = headIds.keySet().stream().filter(scanLandmarks::containsKey).count();
             how = "landmarks (" + shared + ")";
         } else {
             init = initialFromBounds(head.positions(), scanPoints);

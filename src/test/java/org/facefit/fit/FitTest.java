@@ -1,5 +1,6 @@
 package org.facefit.fit;
 
+import org.facefit.correspond.HeadLandmarks;
 import org.facefit.data.EmbeddedData;
 import org.facefit.mesh.Mesh;
 import org.facefit.scanner.CylindricalScan;
@@ -120,7 +121,7 @@ class FitTest {
         // Landmarks the simulator knows, slightly off as if picked by hand.
         Map<String, double[]> lm = new HashMap<>();
         Random rnd = new Random(5);
-        for (Map.Entry<String, Integer> e : HeadScanFit.headLandmarks().entrySet()) {
+        for (Map.Entry<String, Integer> e : HeadLandmarks.embedded().all().entrySet()) {
             double[] p = subject.vertexInScanner(e.getValue());
             for (int a = 0; a < 3; a++) p[a] += rnd.nextGaussian();
             lm.put(e.getKey(), p);
