@@ -18,6 +18,8 @@ import org.facefit.data.EmbeddedData;
 import org.facefit.image.ImageFiles;
 import org.facefit.imaging.Png;
 import org.facefit.mesh.Mesh;
+import org.facefit.settings.Settings;
+import org.facefit.ui.doc.Dialogs;
 
 /**
  * Starts the desktop application. {@code org.facefit.cli.Main} calls {@link #launch(List)} when
@@ -56,6 +58,7 @@ public final class FaceFitApp {
             throw new IllegalStateException("no display to open a window on (is DISPLAY set?); "
                     + "the headless commands are listed by ./facefit --help");
         }
+        Dialogs.use(Dialogs.swing());
         MainWindow w;
         try {
             w = open(files.stream().map(Path::of).toList());
@@ -75,7 +78,8 @@ public final class FaceFitApp {
 
     /**
      * Opens the main window without waiting for it to close: on the given files, or on the embedded
-     * head and photo when there are none. Returns once the window is visible.
+     * head and photo when there are none. Returns once the window is visible. Its questions go to
+     * the {@link Dialogs} service in use (tests install {@link Dialogs#headless()} first).
      */
     public static MainWindow open(List<Path> files) throws InterruptedException, InvocationTargetException {
         timing("launch");
@@ -124,15 +128,15 @@ public final class FaceFitApp {
     }
 
     private static Theme themeForThisRun() {
-        String t = System.getProperty("facefit.theme");
-        if ("dark".equalsIgnoreCase(t)) return Theme.DARK;
-        if ("light".equalsIgnoreCase(t)) return Theme.LIGHT;
+        String t = Settings.theme().orElse("");
+        if (t.equals("dark")) return Theme.DARK;
+        if (t.equals("light")) return Theme.LIGHT;
         return Theme.remembered();
     }
 
     private static void whenHeadDrawn(MainWindow w) {
         timing("head drawn");
-        String shot = System.getProperty("facefit.screenshot");
+        String shot = Settings.screenshot().orElse(null);
         if (shot == null) return;
         Thread t = new Thread(() -> {
             try {
@@ -159,7 +163,7 @@ public final class FaceFitApp {
     }
 
     static void timing(String what) {
-        if (!Boolean.getBoolean("facefit.timing")) return;
+        if (!Settings.timing()) return;
         long ms = System.currentTimeMillis() - ManagementFactory.getRuntimeMXBean().getStartTime();
         System.err.println("facefit: " + what + " " + ms + " ms after JVM start");
     }

@@ -9,11 +9,11 @@ import java.nio.file.Path;
 import java.util.List;
 import javax.swing.JFrame;
 import javax.swing.JMenuBar;
-import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.SwingUtilities;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshReadResult;
+import org.facefit.ui.doc.Dialogs;
 
 /**
  * FaceFit's main window: the 3D view, the menus (File, View, Help) and the status bar. It holds
@@ -194,11 +194,7 @@ public final class MainWindow extends JFrame {
 
     /** A one-line problem for the user; never a stack trace. */
     public void showError(String title, String message) {
-        if (Boolean.getBoolean("facefit.noDialogs")) {
-            status.message(message);
-            return;
-        }
-        JOptionPane.showMessageDialog(this, message, title, JOptionPane.ERROR_MESSAGE);
+        if (!Dialogs.current().error(this, title, message)) status.message(message);
     }
 
     public GLView view() { return view; }

@@ -7,6 +7,7 @@ import java.util.Locale;
 import javax.swing.JOptionPane;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
+import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.doc.ProjectDocument;
 import org.facefit.ui.doc.ProjectSources;
 
@@ -102,12 +103,11 @@ final class SourceChanges {
     }
 
     private static MeshChoice askMesh(Component owner, String message) {
-        if (Boolean.getBoolean("facefit.noDialogs")) return MeshChoice.CANCEL;
         Object[] options = {"Re-attach to nearest vertices", "Clear all points", "Cancel"};
-        int a = JOptionPane.showOptionDialog(owner, "<html><body style='width:420px'>" + message
+        int a = Dialogs.current().choose(owner, "Another mesh", "<html><body style='width:420px'>" + message
                         + "<br><br>Re-attach: each point's mesh end moves to the nearest vertex of the new mesh (right for a "
                         + "remeshed or subdivided copy of the same head). Clear: the project starts without points.</body></html>",
-                "Another mesh", JOptionPane.DEFAULT_OPTION, JOptionPane.WARNING_MESSAGE, null, options, options[2]);
+                options, 2, JOptionPane.WARNING_MESSAGE);
         return a == 0 ? MeshChoice.REATTACH : a == 1 ? MeshChoice.CLEAR : MeshChoice.CANCEL;
     }
 }

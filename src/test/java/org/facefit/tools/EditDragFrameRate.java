@@ -18,6 +18,7 @@ import org.facefit.mesh.Subdivision;
 import org.facefit.template.FeatureTemplate;
 import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
+import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.edit.EditController;
 import org.facefit.ui.edit.EditMode;
 import org.facefit.ui.edit.SessionEditModel;
@@ -42,7 +43,7 @@ public final class EditDragFrameRate {
         boolean whole = List.of(args).contains("--whole");
         boolean profileDrag = List.of(args).contains("--profile");
         int mouseHz = List.of(args).contains("--mouse-hz") ? Integer.parseInt(args[List.of(args).indexOf("--mouse-hz") + 1]) : 0;
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
         on(() -> { w.view().onError(msg -> System.err.println("view error: " + msg)); return null; });

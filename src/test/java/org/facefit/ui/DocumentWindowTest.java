@@ -17,6 +17,7 @@ import javax.swing.JMenuItem;
 import javax.swing.undo.AbstractUndoableEdit;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
+import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.doc.DocumentFiles;
 import org.facefit.ui.doc.ProjectDocument;
 import org.junit.jupiter.api.Tag;
@@ -70,7 +71,7 @@ class DocumentWindowTest {
 
     @Test
     void menusSaveOpenUndoAndClosePrompt() throws Exception {
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         String previousRecoveryDir = System.getProperty("facefit.recoveryDir");
         System.setProperty("facefit.recoveryDir", dir.resolve("recovery").toString());
         MainWindow w = FaceFitApp.open(List.of());

@@ -14,6 +14,7 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import org.facefit.render.Camera;
+import org.facefit.ui.doc.Dialogs;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
@@ -57,7 +58,7 @@ class MainWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         System.setProperty("facefit.theme", "light");
         Files.createDirectories(SHOTS);
         robot = new Robot();

@@ -21,6 +21,7 @@ import org.facefit.mesh.Subdivision;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
+import org.facefit.ui.doc.Dialogs;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -68,7 +69,7 @@ class SourceChangesWindowTest {
 
     @Test
     void openTextureAndOpenMeshChangeTheProject() throws Exception {
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         System.setProperty("facefit.recoveryDir", dir.resolve("recovery").toString());
         MainWindow w = FaceFitApp.open(List.of());
         try {

@@ -240,19 +240,16 @@ public final class DocumentFiles {
         return true;
     }
 
-    // ----- the Swing dialogs (replaced in tests) -----
+    // ----- the questions, put through the dialog service -----
 
     static Answer askUnsaved(Component owner, String name, String action) {
-        if (Boolean.getBoolean("facefit.noDialogs")) return Answer.CANCEL;
         Object[] options = {"Save", "Don't save", "Cancel"};
-        int r = JOptionPane.showOptionDialog(owner, "Save the changes to " + name + " before " + action + "?\n"
-                        + "If you don't save, your changes will be lost.", "Unsaved changes",
-                JOptionPane.YES_NO_CANCEL_OPTION, JOptionPane.WARNING_MESSAGE, null, options, options[0]);
+        int r = Dialogs.current().choose(owner, "Unsaved changes", "Save the changes to " + name + " before " + action + "?\n"
+                + "If you don't save, your changes will be lost.", options, 0, JOptionPane.WARNING_MESSAGE);
         return r == 0 ? Answer.SAVE : r == 1 ? Answer.DONT_SAVE : Answer.CANCEL;
     }
 
     static RecoveryChoice askRecovery(Component owner, List<RecoveryStore.Entry> entries) {
-        if (Boolean.getBoolean("facefit.noDialogs")) return new RecoveryChoice(RecoveryChoice.Action.LATER, null);
         JList<String> list = new JList<>(entries.stream().map(RecoveryStore.Entry::describe).toArray(String[]::new));
         list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         list.setSelectedIndex(0);
@@ -260,8 +257,7 @@ public final class DocumentFiles {
         Object[] message = {"FaceFit did not exit normally. Unsaved work was kept:", new JScrollPane(list),
                 "Restore opens the selected copy; Discard deletes it; Later keeps it for the next start."};
         Object[] options = {"Restore", "Discard", "Later"};
-        int r = JOptionPane.showOptionDialog(owner, message, "Recover unsaved work", JOptionPane.YES_NO_CANCEL_OPTION,
-                JOptionPane.QUESTION_MESSAGE, null, options, options[0]);
+        int r = Dialogs.current().choose(owner, "Recover unsaved work", message, options, 0, JOptionPane.QUESTION_MESSAGE);
         int i = Math.max(0, list.getSelectedIndex());
         if (r == 0) return new RecoveryChoice(RecoveryChoice.Action.RESTORE, entries.get(i));
         if (r == 1) return new RecoveryChoice(RecoveryChoice.Action.DISCARD, entries.get(i));

@@ -2,7 +2,9 @@ package org.facefit.ui.doc;
 
 import java.nio.file.Path;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.prefs.Preferences;
+import org.facefit.settings.Settings;
 
 /**
  * Preferences of the document handling (node {@code org/facefit/ui}, shared with the window):
@@ -22,15 +24,7 @@ public final class DocumentPrefs {
     }
 
     public static int autosaveSeconds() {
-        String p = System.getProperty("facefit.autosaveSeconds");
-        if (p != null) {
-            try {
-                return Math.max(1, Integer.parseInt(p.trim()));
-            } catch (NumberFormatException e) {
-                // fall through to the preference
-            }
-        }
-        return Math.max(1, node().getInt("autosave.seconds", DEFAULT_AUTOSAVE_SECONDS));
+        return Settings.autosaveSeconds().orElseGet(() -> Math.max(1, node().getInt("autosave.seconds", DEFAULT_AUTOSAVE_SECONDS)));
     }
 
     public static void setAutosaveSeconds(int s) {
@@ -38,8 +32,8 @@ public final class DocumentPrefs {
     }
 
     public static Path recoveryDir() {
-        String p = System.getProperty("facefit.recoveryDir");
-        if (p != null && !p.isBlank()) return Path.of(p);
+        Optional<String> p = Settings.recoveryDir();
+        if (p.isPresent()) return Path.of(p.get());
         String pref = node().get("recovery.dir", null);
         if (pref != null && !pref.isBlank()) return Path.of(pref);
         return platformRecoveryDir();

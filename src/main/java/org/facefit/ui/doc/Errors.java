@@ -1,10 +1,13 @@
 package org.facefit.ui.doc;
 
 import java.awt.Component;
+import java.io.UncheckedIOException;
+import java.lang.reflect.InvocationTargetException;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.FileSystemException;
 import java.nio.file.NoSuchFileException;
-import javax.swing.JOptionPane;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.ExecutionException;
 
 /** One clear line for a failure, never a stack trace; and how the app shows it. */
 public final class Errors {
@@ -16,8 +19,8 @@ public final class Errors {
      * or JSON path; file-system errors get the file named; anything else its message (or its kind).
      */
     public static String describe(Throwable t) {
-        while ((t instanceof java.util.concurrent.ExecutionException || t instanceof java.lang.reflect.InvocationTargetException
-                || t instanceof java.io.UncheckedIOException || t instanceof java.util.concurrent.CompletionException) && t.getCause() != null) {
+        while ((t instanceof ExecutionException || t instanceof InvocationTargetException
+                || t instanceof UncheckedIOException || t instanceof CompletionException) && t.getCause() != null) {
             t = t.getCause();
         }
         if (t instanceof NoSuchFileException e) return e.getFile() + ": no such file";
@@ -32,12 +35,8 @@ public final class Errors {
         return nl < 0 ? m : m.substring(0, nl);
     }
 
-    /** An error dialog, or a line on stderr under {@code -Dfacefit.noDialogs=true} (tests). */
+    /** An error dialog ({@link Dialogs#error}), or a line on stderr where the dialog service shows none. */
     public static void show(Component owner, String title, String message) {
-        if (Boolean.getBoolean("facefit.noDialogs") || java.awt.GraphicsEnvironment.isHeadless()) {
-            System.err.println("facefit: " + title + ": " + message);
-            return;
-        }
-        JOptionPane.showMessageDialog(owner, message, title, JOptionPane.ERROR_MESSAGE);
+        if (!Dialogs.current().error(owner, title, message)) System.err.println("facefit: " + title + ": " + message);
     }
 }

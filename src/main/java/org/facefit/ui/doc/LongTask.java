@@ -1,12 +1,15 @@
 package org.facefit.ui.doc;
 
 import java.awt.Component;
+import java.io.InterruptedIOException;
+import java.nio.channels.ClosedByInterruptException;
 import java.util.List;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
+import javax.swing.JDialog;
 import javax.swing.SwingWorker;
 
 /**
@@ -22,7 +25,7 @@ import javax.swing.SwingWorker;
  * <p>A small dialog with a progress bar and Cancel appears when the work lasts longer than
  * {@link #dialogDelayMs} (default 700 ms), so short work does not flash a window. Failures become one
  * line through {@link Errors#describe(Throwable)} given to the {@code onError} callback (default: a
- * message dialog, or {@code System.err} under {@code facefit.noDialogs}). Callbacks run on the event thread.
+ * message dialog, or {@code System.err} where the {@link Dialogs} service shows none). Callbacks run on the event thread.
  */
 public final class LongTask<T> {
     /** What the work reports through and checks for cancellation. */
@@ -128,7 +131,7 @@ public final class LongTask<T> {
     }
 
     /** The progress dialog, once shown (tests). */
-    javax.swing.JDialog dialog() { return dialog == null ? null : dialog.dialog(); }
+    JDialog dialog() { return dialog == null ? null : dialog.dialog(); }
 
     private record Step(double fraction, String stage) {
     }
@@ -188,8 +191,8 @@ public final class LongTask<T> {
                 }
             } catch (ExecutionException e) {
                 Throwable c = e.getCause();
-                if (c instanceof Cancelled || c instanceof CancelledUnchecked || (cancelled && (c instanceof InterruptedException || c instanceof java.io.InterruptedIOException
-                        || c instanceof java.nio.channels.ClosedByInterruptException))) {
+                if (c instanceof Cancelled || c instanceof CancelledUnchecked || (cancelled && (c instanceof InterruptedException || c instanceof InterruptedIOException
+                        || c instanceof ClosedByInterruptException))) {
                     outcome = Outcome.CANCELLED;
                     message = title + ": cancelled";
                 } else {

@@ -222,7 +222,7 @@ public final class EditTools {
      * {@code facefit.warmup=false} switches it off (measurements).
      */
     private static void startWarmup() {
-        if (warmupStarted || "false".equals(System.getProperty("facefit.warmup"))) return;
+        if (warmupStarted || !org.facefit.settings.Settings.warmup()) return;
         warmupStarted = true;
         Thread t = new Thread(() -> {
             try {

@@ -4,6 +4,8 @@ import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import java.awt.GridLayout;
 import java.awt.Window;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
@@ -16,7 +18,6 @@ import javax.swing.JButton;
 import javax.swing.JDialog;
 import javax.swing.JFileChooser;
 import javax.swing.JLabel;
-import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JProgressBar;
 import javax.swing.JSpinner;
@@ -29,6 +30,7 @@ import javax.swing.event.DocumentListener;
 import org.facefit.scanner.ScanStore;
 import org.facefit.scanner.ScannerClient;
 import org.facefit.scanner.SerialLink;
+import org.facefit.ui.doc.Dialogs;
 
 /**
  * Scan… : the connection, the scan folder and size, Scan / Resume / Discard / Cancel, a progress
@@ -61,9 +63,9 @@ public final class ScanDialog extends JDialog {
     public ScanDialog(Window owner) {
         super(owner, "Scan a head", ModalityType.MODELESS);
         setDefaultCloseOperation(DO_NOTHING_ON_CLOSE);
-        addWindowListener(new java.awt.event.WindowAdapter() {
+        addWindowListener(new WindowAdapter() {
             @Override
-            public void windowClosing(java.awt.event.WindowEvent e) {
+            public void windowClosing(WindowEvent e) {
                 closeIfIdle();
             }
         });
@@ -235,11 +237,7 @@ public final class ScanDialog extends JDialog {
 
     private void discardPartial() {
         Path f = folder();
-        if (!Boolean.getBoolean("facefit.noDialogs")) {
-            int r = JOptionPane.showConfirmDialog(this, "Delete the partial scan in " + f + "?", "Discard partial scan",
-                    JOptionPane.OK_CANCEL_OPTION, JOptionPane.WARNING_MESSAGE);
-            if (r != JOptionPane.OK_OPTION) return;
-        }
+        if (!Dialogs.current().confirm(this, "Discard partial scan", "Delete the partial scan in " + f + "?")) return;
         try {
             ScanStore.discard(f);
             status.setText("Discarded the partial scan");

@@ -27,6 +27,7 @@ import org.facefit.mapping.MappingSession;
 import org.facefit.template.FeatureTemplate;
 import org.facefit.template.MouthTemplate;
 import org.facefit.ui.MainWindow;
+import org.facefit.ui.doc.Dialogs;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
@@ -67,7 +68,7 @@ class DragWorkerWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         System.setProperty("facefit.theme", "light");
         Files.createDirectories(SHOTS);
         robot = new Robot();

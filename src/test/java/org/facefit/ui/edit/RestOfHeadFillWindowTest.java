@@ -12,6 +12,7 @@ import org.facefit.image.ImageFiles;
 import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
 import org.facefit.ui.MainWindow;
+import org.facefit.ui.doc.Dialogs;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
@@ -28,7 +29,7 @@ class RestOfHeadFillWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         window = EditWindowTest.openDefaultWindow(TIMEOUT_S);
     }
 

@@ -14,6 +14,7 @@ import java.util.TreeSet;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import org.facefit.scanner.ScannerClient;
+import org.facefit.ui.doc.Dialogs;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -39,7 +40,7 @@ class ScanDialogWindowTest {
 
     @Test
     void smallScanFillsTheLivePreview() throws Exception {
-        System.setProperty("facefit.noDialogs", "true");
+        Dialogs.use(Dialogs.headless());
         if (Boolean.getBoolean("facefit.test.flatlaf")) EventQueue.invokeAndWait(com.formdev.flatlaf.FlatLightLaf::setup);
         Path folder = dir.resolve("scan");
         try (Pty pty = new Pty().simulator(Pty.subject(), STEP_MS)) {
