@@ -1,5 +1,7 @@
 package org.facefit.fit;
 
+import java.util.Arrays;
+
 /**
  * Iterative closest point, point-to-point (Besl and McKay 1992), each step solved in closed form by
  * {@link Umeyama}: match every moved source point to its nearest target point (k-d tree), reject
@@ -114,7 +116,7 @@ public final class Icp {
     /** Inlier threshold: outlierFactor × median, further cut to the trimFraction quantile. */
     private double threshold(double[] dist) {
         double[] s = dist.clone();
-        java.util.Arrays.sort(s);
+        Arrays.sort(s);
         double med = s[s.length / 2];
         double byMedian = config.outlierFactor() * Math.max(med, 1e-12);
         int keep = Math.max(3, (int) Math.ceil(config.trimFraction() * s.length)) - 1;

@@ -1,5 +1,6 @@
 package org.facefit.linalg;
 
+import java.util.Arrays;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -41,7 +42,7 @@ public final class GeometricNestedDissection implements Ordering {
         int[] verts = new int[g.n];
         for (int i = 0; i < g.n; i++) verts[i] = i;
         int[] side = new int[g.n];
-        java.util.Arrays.fill(side, -1);
+        Arrays.fill(side, -1);
         int[] perm = new int[g.n];
         int[] cursor = {0};
         dissect(g, verts, 0, g.n, side, perm, cursor, new int[g.n]);
@@ -78,7 +79,7 @@ public final class GeometricNestedDissection implements Ordering {
             for (int p = g.start[v]; p < g.start[v + 1] && !touches; p++) touches = side[g.adj[p]] == 1;
             if (touches) tmp[sepCount++] = v; else verts[lowEnd++] = v;
         }
-        int[] sep = java.util.Arrays.copyOf(tmp, sepCount);
+        int[] sep = Arrays.copyOf(tmp, sepCount);
         for (int k = from; k < to; k++) side[verts[k]] = -1;
         for (int v : sep) side[v] = -1;
         // move the upper half down to follow the lower half without the separator

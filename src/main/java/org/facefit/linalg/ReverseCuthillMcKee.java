@@ -1,5 +1,6 @@
 package org.facefit.linalg;
 
+import java.util.Arrays;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -19,7 +20,7 @@ public final class ReverseCuthillMcKee implements Ordering {
         int[] perm = new int[n];
         boolean[] visited = new boolean[n];
         int[] dist = new int[n];
-        java.util.Arrays.fill(dist, -1);
+        Arrays.fill(dist, -1);
         int[] queue = new int[n];
         int filled = 0;
         for (int s = 0; s < n; s++) {

@@ -1,5 +1,6 @@
 package org.facefit.linalg;
 
+import java.util.Arrays;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -33,7 +34,7 @@ public final class SymmetricGraph {
         int[] start = new int[n + 1];
         for (int i = 0; i < n; i++) start[i + 1] = start[i] + count[i];
         int[] raw = new int[start[n]];
-        int[] fill = java.util.Arrays.copyOf(start, n);
+        int[] fill = Arrays.copyOf(start, n);
         for (int j = 0; j < n; j++) {
             for (int p = a.col_idx[j]; p < a.col_idx[j + 1]; p++) {
                 int i = a.nz_rows[p];
@@ -44,7 +45,7 @@ public final class SymmetricGraph {
         int[] outStart = new int[n + 1];
         int w = 0;
         for (int v = 0; v < n; v++) {
-            java.util.Arrays.sort(raw, start[v], start[v + 1]);
+            Arrays.sort(raw, start[v], start[v + 1]);
             outStart[v] = w;
             int last = -1;
             for (int p = start[v]; p < start[v + 1]; p++) {
@@ -52,7 +53,7 @@ public final class SymmetricGraph {
             }
         }
         outStart[n] = w;
-        return new SymmetricGraph(n, outStart, java.util.Arrays.copyOf(raw, w));
+        return new SymmetricGraph(n, outStart, Arrays.copyOf(raw, w));
     }
 
     public int size() { return n; }

@@ -1,5 +1,7 @@
 package org.facefit.mesh;
 
+import java.util.Locale;
+
 /**
  * An axis-aligned box in model space (decimetres), e.g. of a mesh's finite vertex positions
  * (NaN/Inf coordinates are skipped). The one bounding-box type of the program: the core uses it for
@@ -57,6 +59,6 @@ public record Bounds(double minX, double minY, double minZ, double maxX, double 
 
     @Override
     public String toString() {
-        return String.format(java.util.Locale.ROOT, "[%.6g, %.6g, %.6g] .. [%.6g, %.6g, %.6g]", minX, minY, minZ, maxX, maxY, maxZ);
+        return String.format(Locale.ROOT, "[%.6g, %.6g, %.6g] .. [%.6g, %.6g, %.6g]", minX, minY, minZ, maxX, maxY, maxZ);
     }
 }

@@ -1,5 +1,7 @@
 package org.facefit.mesh;
 
+import java.util.Arrays;
+
 /**
  * Connected components of a mesh, by triangles (joined across shared edges, including non-manifold
  * ones) and by vertices (joined by edges; an unreferenced vertex is a component of its own).
@@ -79,7 +81,7 @@ public final class ConnectedComponents {
         /** Writes dense labels in order of first element; skipped elements get −1. Returns the count. */
         int label(int[] out, boolean[] skip) {
             int[] rootLabel = new int[parent.length];
-            java.util.Arrays.fill(rootLabel, -1);
+            Arrays.fill(rootLabel, -1);
             int n = 0;
             for (int i = 0; i < parent.length; i++) {
                 if (skip != null && skip[i]) { out[i] = -1; continue; }

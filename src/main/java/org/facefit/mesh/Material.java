@@ -1,5 +1,7 @@
 package org.facefit.mesh;
 
+import java.util.Objects;
+
 /**
  * A surface material as read from an MTL file: a name, a diffuse colour and an optional diffuse
  * texture. {@code diffuseTexture} is the path as written in the MTL file (resolve it against the MTL
@@ -7,7 +9,7 @@ package org.facefit.mesh;
  */
 public record Material(String name, double[] diffuseColor, String diffuseTexture) {
     public Material {
-        java.util.Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(name, "name");
         if (diffuseColor == null) diffuseColor = new double[] {0.8, 0.8, 0.8};
         if (diffuseColor.length != 3) throw new IllegalArgumentException("diffuse colour needs 3 components");
     }

@@ -1,5 +1,6 @@
 package org.facefit.mesh;
 
+import java.util.Arrays;
 import org.joml.Vector3dc;
 
 /**
@@ -214,7 +215,7 @@ public final class RayMeshIntersector {
             } else {
                 int l = n + 1, r = right[n];
                 double dl = boxEntry(l, ox, oy, oz, ix, iy, iz, best), dr = boxEntry(r, ox, oy, oz, ix, iy, iz, best);
-                if (sp + 2 > stack.length) stack = java.util.Arrays.copyOf(stack, stack.length * 2);
+                if (sp + 2 > stack.length) stack = Arrays.copyOf(stack, stack.length * 2);
                 // Push the farther child first so the nearer one is searched first.
                 if (dl <= dr) {
                     if (dr != Double.POSITIVE_INFINITY) stack[sp++] = r;
@@ -277,7 +278,7 @@ public final class RayMeshIntersector {
             } else {
                 int l = n + 1, rr = right[n];
                 double dl = boxDistance2(l, px, py, pz), dr = boxDistance2(rr, px, py, pz);
-                if (sp + 2 > stack.length) stack = java.util.Arrays.copyOf(stack, stack.length * 2);
+                if (sp + 2 > stack.length) stack = Arrays.copyOf(stack, stack.length * 2);
                 if (dl <= dr) { stack[sp++] = rr; stack[sp++] = l; } else { stack[sp++] = l; stack[sp++] = rr; }
             }
         }

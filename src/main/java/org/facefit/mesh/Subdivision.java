@@ -1,5 +1,7 @@
 package org.facefit.mesh;
 
+import java.util.function.IntUnaryOperator;
+
 /**
  * Subdivision by 4-to-1 triangle splits: every edge gets a new vertex, every triangle four children.
  *
@@ -163,7 +165,7 @@ public final class Subdivision {
      * Writes the four children of every triangle: corners {@code v} from {@code corners}, edge points
      * from {@code mid} (indexed by the corner that starts the edge).
      */
-    private static void splitCorners(int[] corners, int nf, java.util.function.IntUnaryOperator mid, int[] out) {
+    private static void splitCorners(int[] corners, int nf, IntUnaryOperator mid, int[] out) {
         for (int t = 0; t < nf; t++) {
             int v0 = corners[3 * t], v1 = corners[3 * t + 1], v2 = corners[3 * t + 2];
             int m0 = mid.applyAsInt(3 * t), m1 = mid.applyAsInt(3 * t + 1), m2 = mid.applyAsInt(3 * t + 2);

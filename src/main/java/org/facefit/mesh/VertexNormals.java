@@ -1,5 +1,7 @@
 package org.facefit.mesh;
 
+import java.util.Arrays;
+
 /**
  * Angle-weighted vertex normals (Thürmer and Wüthrich 1998): each triangle adds its unit normal
  * times its interior angle at the vertex, so the result does not depend on how a surface is
@@ -19,7 +21,7 @@ public final class VertexNormals {
      */
     public static double[] compute(double[] positions, int[] triangles, int vertexCount, double[] dest) {
         double[] n = dest != null && dest.length == 3 * vertexCount ? dest : new double[3 * vertexCount];
-        java.util.Arrays.fill(n, 0);
+        Arrays.fill(n, 0);
         double[] fn = new double[3];
         int f = triangles.length / 3;
         for (int t = 0; t < f; t++) {

@@ -2,6 +2,8 @@ package org.facefit.param;
 
 import java.util.Arrays;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.stream.IntStream;
 
 /**
  * The texture mapping of the FaceFit paper §4.3: each vertex of the flattened region gets its mean
@@ -43,6 +45,12 @@ public final class BarycentricMapper {
     // the drag step's split into a moving and a fixed part (null outside a windowed drag)
     private DragRows drag;
     private long lastExactRows, lastSplitRows;
+    private final AtomicLong exactRows = new AtomicLong();
+    private int dragBuilds;
+    /** Rows per block of {@link #updateRows}. */
+    private static final int ROW_BLOCK = 256;
+    /** Below this many rows {@link #updateRows} stays on the calling thread. */
+    private static final int PARALLEL_MIN_ROWS = 512;
 
     private BarycentricMapper(int meshVertices, int[] vertices, int controls, int[][] polyVertex, int[][] polyRow,
                               int[] polygonRowOf, int totalPolygon, ContourInterpolation interpolation, double[] flatUV) {
@@ -311,9 +319,6 @@ public final class BarycentricMapper {
         lastSplitRows = split == null ? 0 : n - lastExactRows;
     }
 
-    private final java.util.concurrent.atomic.AtomicLong exactRows = new java.util.concurrent.atomic.AtomicLong();
-    private int dragBuilds;
-
     /** Rows of the last {@link #updateRows} computed over every polygon slot (all of them without a window). */
     public long lastExactRowCount() { return lastExactRows; }
     /** Rows of the last {@link #updateRows} with a window whose fixed polygon part was interpolated. */
@@ -328,15 +333,10 @@ public final class BarycentricMapper {
     /** Rows {@code rows[0..count)} (row indices) of M, in blocks, in parallel when there are many; their UVs too if uv is given. */
     private void computeRows(int[] rows, int count, double[] flatUV, double[] uv, DragRows split) {
         int nb = (count + ROW_BLOCK - 1) / ROW_BLOCK;
-        java.util.stream.IntStream blocks = java.util.stream.IntStream.range(0, nb);
+        IntStream blocks = IntStream.range(0, nb);
         if (count >= PARALLEL_MIN_ROWS) blocks = blocks.parallel();
         blocks.forEach(bi -> updateBlock(rows, bi * ROW_BLOCK, Math.min(count, (bi + 1) * ROW_BLOCK), flatUV, uv, split));
     }
-
-    /** Rows per block of {@link #updateRows}. */
-    private static final int ROW_BLOCK = 256;
-    /** Below this many rows {@link #updateRows} stays on the calling thread. */
-    private static final int PARALLEL_MIN_ROWS = 512;
 
     private void updateBlock(int[] rows, int s0, int s1, double[] flatUV, double[] uv, DragRows split) {
         if (split != null && uv != null) { uvOnlyBlock(rows, s0, s1, flatUV, uv, split); return; }

@@ -1,5 +1,7 @@
 package org.facefit.param;
 
+import java.util.Arrays;
+
 /**
  * Places a boundary loop of a 3D mesh on a convex 2D curve by chord length (the 3D length of the
  * boundary edges): the convex-boundary condition under which Floater's parameterization is an
@@ -77,7 +79,7 @@ public final class BoundaryMapping {
         int n = points.length / 2;
         Integer[] order = new Integer[n];
         for (int i = 0; i < n; i++) order[i] = i;
-        java.util.Arrays.sort(order, (a, b) -> points[2 * a] != points[2 * b] ? Double.compare(points[2 * a], points[2 * b]) : Double.compare(points[2 * a + 1], points[2 * b + 1]));
+        Arrays.sort(order, (a, b) -> points[2 * a] != points[2 * b] ? Double.compare(points[2 * a], points[2 * b]) : Double.compare(points[2 * a + 1], points[2 * b + 1]));
         int[] hull = new int[2 * n + 1];
         int k = 0;
         for (int pass = 0; pass < 2; pass++) {

@@ -1,5 +1,6 @@
 package org.facefit.param;
 
+import java.util.ArrayList;
 import java.util.List;
 
 /**
@@ -86,7 +87,7 @@ public final class ContourInterpolation {
      */
     public static List<int[]> featurePolygons(List<int[]> loops, List<int[]> controlsOnLoops) {
         if (loops.size() != controlsOnLoops.size()) throw new IllegalArgumentException(loops.size() + " loops but " + controlsOnLoops.size() + " control lists");
-        List<int[]> out = new java.util.ArrayList<>();
+        List<int[]> out = new ArrayList<>();
         for (int l = 0; l < loops.size(); l++) {
             int[] loop = loops.get(l), ctl = controlsOnLoops.get(l);
             int[] coarse = new int[ctl.length];
@@ -98,7 +99,7 @@ public final class ContourInterpolation {
 
     /** Per loop the indices 0 … n−1: every loop vertex a control. */
     public static List<int[]> everyVertex(List<int[]> loops) {
-        List<int[]> out = new java.util.ArrayList<>();
+        List<int[]> out = new ArrayList<>();
         for (int[] l : loops) {
             int[] ix = new int[l.length];
             for (int k = 0; k < ix.length; k++) ix[k] = k;

@@ -1,6 +1,7 @@
 package org.facefit.param;
 
 import java.util.Arrays;
+import java.util.stream.IntStream;
 
 /**
  * Rows of M during a windowed drag ({@link BarycentricMapper#updateRows(int[], double[], ContourInterpolation, double[], int[])}):
@@ -28,6 +29,7 @@ final class DragRows {
     /** Cells of padding around the window's bounding box (rows move a little during a drag). */
     private static final int PAD_CELLS = 4;
     private static final byte UNKNOWN = 0, GOOD = 1, BAD = 2;
+    private static final int NODE_BLOCK = 128;
 
     final int[] moving;                 // the window's vertices (the identity the caller keys on)
     final MeanValueKernel movingPart, fixedPart;
@@ -157,7 +159,7 @@ final class DragRows {
         final int[] list = need;
         final int total = nn;
         int blocks = (total + NODE_BLOCK - 1) / NODE_BLOCK;
-        java.util.stream.IntStream s = java.util.stream.IntStream.range(0, blocks);
+        IntStream s = IntStream.range(0, blocks);
         if (blocks > 1) s = s.parallel();
         s.forEach(bi -> {
             MeanValueKernel.Scratch sc = new MeanValueKernel.Scratch(scratchSize);
@@ -166,8 +168,6 @@ final class DragRows {
         });
         nodesComputed += total;
     }
-
-    private static final int NODE_BLOCK = 128;
 
     private void computeNode(int node, MeanValueKernel.Scratch sc, double[] tmp) {
         double x = x0 + (node % nx) * h, y = y0 + (node / nx) * h;

@@ -1,6 +1,7 @@
 package org.facefit.param;
 
 import java.util.Arrays;
+import java.util.stream.IntStream;
 
 /**
  * Sparse rows of one-ring weights {@code w_ij} of a triangle mesh, for the convex-combination
@@ -23,6 +24,9 @@ public abstract class OneRingWeights {
     private final int[] triStart, tris;
     /** #F by 3 triangles the rows were built over. */
     protected final int[] triangles;
+    private final int[] cornerSlots;
+    /** Rows per parallel block of {@link #recompute(double[], int[])}, and the count below which it stays on the calling thread. */
+    private static final int ROW_BLOCK = 512, PARALLEL_MIN_ROWS = 2048;
 
     /** Builds the pattern for the given row vertices over #F by 3 {@code triangles} (ids below {@code vertexCount}); subclasses then call {@link #recomputeAll}. */
     protected OneRingWeights(int[] triangles, int vertexCount, int[] rows) {
@@ -76,8 +80,6 @@ public abstract class OneRingWeights {
         }
     }
 
-    private final int[] cornerSlots;
-
     /** Which kind these weights are. */
     public abstract WeightKind kind();
 
@@ -100,11 +102,8 @@ public abstract class OneRingWeights {
             return;
         }
         int blocks = (n + ROW_BLOCK - 1) / ROW_BLOCK;
-        java.util.stream.IntStream.range(0, blocks).parallel().forEach(b -> recompute(positions, vertices, b * ROW_BLOCK, Math.min(n, (b + 1) * ROW_BLOCK)));
+        IntStream.range(0, blocks).parallel().forEach(b -> recompute(positions, vertices, b * ROW_BLOCK, Math.min(n, (b + 1) * ROW_BLOCK)));
     }
-
-    /** Rows per parallel block of {@link #recompute(double[], int[])}, and the count below which it stays on the calling thread. */
-    private static final int ROW_BLOCK = 512, PARALLEL_MIN_ROWS = 2048;
 
     private void recompute(double[] positions, int[] vertices, int from, int to) {
         for (int i = from; i < to; i++) {

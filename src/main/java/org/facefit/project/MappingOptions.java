@@ -1,5 +1,6 @@
 package org.facefit.project;
 
+import java.util.List;
 import java.util.Objects;
 import org.facefit.correspond.FeatureContour;
 
@@ -19,12 +20,12 @@ import org.facefit.correspond.FeatureContour;
  */
 public record MappingOptions(String parameterization, FeatureContour.Name region, boolean interpolateContours, String fillOutside) {
     /** The {@code fillOutside} values a project file may hold. */
-    public static final java.util.List<String> FILL_OUTSIDE_VALUES = java.util.List.of("auto", "off");
+    public static final List<String> FILL_OUTSIDE_VALUES = List.of("auto", "off");
     /** The default {@code fillOutside}: fill (a photo shows the head from the front only). */
     public static final String DEFAULT_FILL_OUTSIDE = "auto";
 
     /** The parameterization names a project file may hold. */
-    public static final java.util.List<String> PARAMETERIZATIONS = java.util.List.of("shape-preserving", "mean-value", "uniform");
+    public static final List<String> PARAMETERIZATIONS = List.of("shape-preserving", "mean-value", "uniform");
 
     /**
      * The default flattening: {@code "mean-value"} — what every FaceFit before the option was honoured

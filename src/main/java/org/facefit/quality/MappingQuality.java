@@ -1,5 +1,7 @@
 package org.facefit.quality;
 
+import java.util.Locale;
+
 /**
  * How good a texture mapping is, immutable. Per-triangle arrays (for a heat map) are copied in and
  * out. Built by {@link MappingQualityMeter}.
@@ -39,7 +41,7 @@ public record MappingQuality(
 
     /** One line for logs and the CLI. */
     public String summary() {
-        return String.format(java.util.Locale.ROOT,
+        return String.format(Locale.ROOT,
                 "feature error mean %.3f px max %.3f px; flipped %d, degenerate %d; stretch L2 %.4f Linf %.4f; angle distortion mean %.4f max %.4f",
                 featureErrorMeanPx, featureErrorMaxPx, flippedTriangles, degenerateTriangles, stretchL2, stretchLInf, angleDistortionMean, angleDistortionMax);
     }

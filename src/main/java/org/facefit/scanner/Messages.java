@@ -10,9 +10,6 @@ import java.nio.charset.StandardCharsets;
  * unless noted; strings are one length byte then UTF-8.
  */
 public final class Messages {
-    private Messages() {
-    }
-
     /** Radius unit on the wire: 1 count = 0.01 mm. */
     public static final double RADIUS_UNIT_MM = 0.01;
     /** Vertical extent unit on the wire: 1 count = 1 µm (signed 32-bit). */
@@ -20,6 +17,9 @@ public final class Messages {
 
     /** Capability bits of {@link Ident#capabilities()}. */
     public static final int CAP_RANGE = 1, CAP_TEXTURE = 2, CAP_RESEND = 4;
+
+    private Messages() {
+    }
 
     /**
      * IDENT: model, firmware, limits, capabilities, the vertical extent of the scanned cylinder and the

@@ -9,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -57,7 +58,7 @@ public final class PointCloudFiles {
             if (!l.startsWith("v ") && !l.startsWith("v\t")) continue;
             String[] t = l.split("\\s+");
             if (t.length < 4) throw new IOException(file + ": line " + (i + 1) + ": vertex needs x y z");
-            if (3 * n + 3 > out.length) out = java.util.Arrays.copyOf(out, out.length * 2);
+            if (3 * n + 3 > out.length) out = Arrays.copyOf(out, out.length * 2);
             for (int a = 0; a < 3; a++) {
                 try {
                     out[3 * n + a] = Double.parseDouble(t[1 + a]);
@@ -68,7 +69,7 @@ public final class PointCloudFiles {
             n++;
         }
         if (n == 0) throw new IOException(file + ": no vertices ('v' lines)");
-        return java.util.Arrays.copyOf(out, 3 * n);
+        return Arrays.copyOf(out, 3 * n);
     }
 
     private record Prop(String name, String type) {

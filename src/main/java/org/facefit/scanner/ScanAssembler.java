@@ -10,6 +10,7 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -99,7 +100,7 @@ public final class ScanAssembler {
      */
     public static void writePfm(CylindricalScan scan, Path file) throws IOException {
         try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file))) {
-            out.write(("Pf\n" + scan.steps() + " " + scan.rows() + "\n-1.0\n").getBytes(java.nio.charset.StandardCharsets.US_ASCII));
+            out.write(("Pf\n" + scan.steps() + " " + scan.rows() + "\n-1.0\n").getBytes(StandardCharsets.US_ASCII));
             ByteBuffer b = ByteBuffer.allocate(4 * scan.steps()).order(ByteOrder.LITTLE_ENDIAN);
             for (int r = scan.rows() - 1; r >= 0; r--) {
                 b.clear();

@@ -1,5 +1,6 @@
 package org.facefit.scanner;
 
+import com.fasterxml.jackson.core.JsonProcessingException;
 import org.facefit.files.AtomicFiles;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -11,6 +12,7 @@ import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.BitSet;
+import java.util.stream.IntStream;
 
 /**
  * A scan on disk, written as it arrives so that a partial scan is never lost (docs/scanner.md).
@@ -77,7 +79,7 @@ public final class ScanStore {
         JsonNode n;
         try {
             n = JSON.readTree(mf.toFile());
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+        } catch (JsonProcessingException e) {
             throw new IOException(mf + ": not valid JSON at line " + e.getLocation().getLineNr() + ": " + e.getOriginalMessage());
         }
         if (!FORMAT.equals(n.path("format").asText())) throw new IOException(mf + ": \"format\" is not \"" + FORMAT + "\"");
@@ -161,7 +163,7 @@ public final class ScanStore {
 
     /** Steps missing a range profile or a texture strip, ascending. */
     public synchronized int[] missingSteps() {
-        return java.util.stream.IntStream.range(0, steps).filter(s -> !isComplete(s)).toArray();
+        return IntStream.range(0, steps).filter(s -> !isComplete(s)).toArray();
     }
 
     public synchronized int completeCount() {

@@ -37,6 +37,7 @@ public final class ScannerSimulator implements Runnable {
     private boolean stalled;
     private boolean firstTurnDone;
     private boolean disconnected;
+    private final byte[] readBuf = new byte[1024];
 
     /**
      * @param stepDelayMs time the arm takes per step (0 = as fast as the line allows)
@@ -231,8 +232,6 @@ public final class ScannerSimulator implements Runnable {
         }
         link.write(frame, 0, frame.length);
     }
-
-    private final byte[] readBuf = new byte[1024];
 
     private Frame poll(int timeoutMs) throws IOException {
         if (inbox.isEmpty()) {

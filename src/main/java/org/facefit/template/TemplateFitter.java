@@ -1,6 +1,7 @@
 package org.facefit.template;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -212,7 +213,7 @@ public final class TemplateFitter {
             // Jacobian by central differences in θ = (dL, dcx, dcy, dcz [frame axes], ry, rz)
             for (int k = 0; k < 6; k++) {
                 double step = k < 4 ? 1e-6 * l : 1e-6;
-                java.util.Arrays.fill(theta, 0);
+                Arrays.fill(theta, 0);
                 theta[k] = step;
                 residuals(perturbFrame(frame, theta, outHint), l + theta[0], pts, rp, null);
                 theta[k] = -step;

@@ -17,6 +17,8 @@ final class AsciiNumbers {
 
     /** The result of {@link #parseDouble} for text that is not a decimal number. */
     static final double SYNTAX_ERROR = Double.NaN;
+    /** Value returned by {@link #parseLong} for text that is not an integer. */
+    static final long NOT_AN_INTEGER = Long.MIN_VALUE;
 
     private AsciiNumbers() {
     }
@@ -104,9 +106,6 @@ final class AsciiNumbers {
         int c = b[i] | 0x20;
         return c == 'n' || c == 'i';
     }
-
-    /** Value returned by {@link #parseLong} for text that is not an integer. */
-    static final long NOT_AN_INTEGER = Long.MIN_VALUE;
 
     /** Parses {@code [+-]digits}; saturates at ±2^62 so huge values stay out of range but not wrong-signed. */
     static long parseLong(byte[] b, int start, int end) {

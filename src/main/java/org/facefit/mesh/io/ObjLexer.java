@@ -2,6 +2,7 @@ package org.facefit.mesh.io;
 
 import java.io.IOException;
 import java.io.InputStream;
+import java.util.Arrays;
 
 /**
  * Cuts an OBJ/MTL byte stream into statements without making a String per line: each call of
@@ -27,6 +28,8 @@ final class ObjLexer {
     int len;
     /** 1-based line on which the current statement starts. */
     long line;
+    /** A CR was the last line end: a directly following LF belongs to it. */
+    private boolean skipLf;
 
     ObjLexer(InputStream in, String name) throws IOException {
         this.in = in;
@@ -47,9 +50,6 @@ final class ObjLexer {
             ioLen = n;
         }
     }
-
-    /** A CR was the last line end: a directly following LF belongs to it. */
-    private boolean skipLf;
 
     /** Advances to the next non-blank statement; false at the end of the input. */
     boolean next() throws IOException {
@@ -113,7 +113,7 @@ final class ObjLexer {
             throw MeshFormatException.atLine(name, line,
                     "statement longer than " + MAX_STATEMENT + " bytes (binary data or missing line ends?)");
         }
-        buf = java.util.Arrays.copyOf(buf, Math.min(MAX_STATEMENT, 2 * buf.length));
+        buf = Arrays.copyOf(buf, Math.min(MAX_STATEMENT, 2 * buf.length));
     }
 
     static boolean isSpace(byte b) {

@@ -7,6 +7,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -260,9 +261,9 @@ public final class ObjReader {
             int vCount = v.size() / 3, tCount = vt.size() / 2, nCount = vn.size() / 3;
             while (token()) {
                 if (n == fv.length) {
-                    fv = java.util.Arrays.copyOf(fv, 2 * n);
-                    ft = java.util.Arrays.copyOf(ft, 2 * n);
-                    fn = java.util.Arrays.copyOf(fn, 2 * n);
+                    fv = Arrays.copyOf(fv, 2 * n);
+                    ft = Arrays.copyOf(ft, 2 * n);
+                    fn = Arrays.copyOf(fn, 2 * n);
                 }
                 int cornerEnd = te;
                 int s1 = -1, s2 = -1;

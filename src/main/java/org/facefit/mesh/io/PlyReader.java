@@ -37,6 +37,7 @@ public final class PlyReader {
     static final int MAX_FACE_CORNERS = 1 << 15;
     /** Longest list accepted in a skipped property. */
     static final long MAX_LIST = 1L << 24;
+    private static final int ROLE_NONE = -1, X = 0, Y = 1, Z = 2, NX = 3, NY = 4, NZ = 5, U = 6, V = 7, R = 8, G = 9, B = 10;
 
     private PlyReader() {
     }
@@ -118,8 +119,6 @@ public final class PlyReader {
             this.line = line;
         }
     }
-
-    private static final int ROLE_NONE = -1, X = 0, Y = 1, Z = 2, NX = 3, NY = 4, NZ = 5, U = 6, V = 7, R = 8, G = 9, B = 10;
 
     private static final class Parser {
         private final ByteSource in;

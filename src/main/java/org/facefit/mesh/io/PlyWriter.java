@@ -11,6 +11,7 @@ import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.util.Arrays;
 import org.facefit.mesh.Mesh;
 
 /**
@@ -39,7 +40,7 @@ public final class PlyWriter {
         int v = mesh.vertexCount();
         int[] tri = mesh.triangles();
         int[] first = new int[v];
-        java.util.Arrays.fill(first, -1);
+        Arrays.fill(first, -1);
         double[] out = new double[dim * v];
         for (int k = 0; k < tri.length; k++) {
             int vi = tri[k], ci = corners[k];

@@ -4,6 +4,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import java.util.logging.Level;
 import java.util.logging.Logger;
 
@@ -43,6 +44,28 @@ public final class Untangler {
 
     /** The ε schedule's progress per step at level FINE (java.util.logging; off by default). */
     private static final Logger LOG = Logger.getLogger(Untangler.class.getName());
+    /** Triangles of the mesh {@link Config#initialRings} was tuned on (the embedded head). */
+    public static final int REFERENCE_TRIANGLES = 6388;
+    /**
+     * The defaults (docs/benchmarks/untangle.md): L-BFGS, 2 iterations per ε (the ε schedule's
+     * frequent updates do the work), 12 rings (× the resolution factor), schedule settled at 1e-4.
+     * A solve with other settings than {@link #LBFGS} that does not end fold-free is redone from its
+     * input with {@link #LBFGS}.
+     */
+    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.LBFGS, 8000, 0.9, 20, 2);
+
+    /** L-BFGS with more work per ε: 6 rings, 30 iterations per ε, settled at 1e-5 (docs/benchmarks/untangle.md). */
+    public static final Config LBFGS = DEFAULT.withInitialRings(6).withMaxInner(30).withInnerRelTol(1e-9).withSettled(1e-5);
+
+    /** Projected Newton per ε ({@link ProjectedNewton}; parts over {@link Config#newtonMaxFree} free vertices use L-BFGS). */
+    public static final Config NEWTON = DEFAULT.withMethod(Method.NEWTON);
+
+    private final double[] positions;
+    private final int[] tris;
+    private final int vertexCount;
+    private final boolean[] pinned;
+    private BooleanSupplier stop = () -> false;
+    private final int[] vtStart, vt;
 
     /**
      * Settings of {@link #solve} (immutable; start from {@link #DEFAULT}, {@link #LBFGS} or
@@ -105,9 +128,6 @@ public final class Untangler {
         public Config withFallbackInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, v); }
     }
 
-    /** Triangles of the mesh {@link Config#initialRings} was tuned on (the embedded head). */
-    public static final int REFERENCE_TRIANGLES = 6388;
-
     /**
      * The ring counts scale with the mesh's resolution: a Loop subdivision halves the edges and
      * quadruples the triangles, so the same zone in mesh units has twice the rings:
@@ -127,20 +147,6 @@ public final class Untangler {
     /** The minimiser used for each ε of the schedule. */
     public enum Method { LBFGS, NEWTON }
 
-    /**
-     * The defaults (docs/benchmarks/untangle.md): L-BFGS, 2 iterations per ε (the ε schedule's
-     * frequent updates do the work), 12 rings (× the resolution factor), schedule settled at 1e-4.
-     * A solve with other settings than {@link #LBFGS} that does not end fold-free is redone from its
-     * input with {@link #LBFGS}.
-     */
-    public static final Config DEFAULT = new Config(12, 2, 6, 60, 2, 1e-7, 1e-4, 1000, Method.LBFGS, 8000, 0.9, 20, 2);
-
-    /** The first version's settings: L-BFGS, 6 rings, 30 iterations per ε, settled at 1e-5 (docs/benchmarks/untangle.md). */
-    public static final Config LBFGS = DEFAULT.withInitialRings(6).withMaxInner(30).withInnerRelTol(1e-9).withSettled(1e-5);
-
-    /** Projected Newton per ε ({@link ProjectedNewton}; parts over {@link Config#newtonMaxFree} free vertices use L-BFGS). */
-    public static final Config NEWTON = DEFAULT.withMethod(Method.NEWTON);
-
     /** What a {@link #solve} did ({@code lbfgsIterations}: inner iterations, L-BFGS or Newton steps). */
     public record Result(int badBefore, int badAfter, int freeVertices, int zoneTriangles, int rounds,
                          int outerIterations, int lbfgsIterations, int evaluations, int pinnedBad) {
@@ -156,13 +162,6 @@ public final class Untangler {
             super("untangle stopped", null, false, false);
         }
     }
-
-    private final double[] positions;
-    private final int[] tris;
-    private final int vertexCount;
-    private final boolean[] pinned;
-    private java.util.function.BooleanSupplier stop = () -> false;
-    private final int[] vtStart, vt;
 
     private Untangler(double[] positions, int[] tris, int vertexCount, boolean[] pinned, int[] vtStart, int[] vt) {
         this.positions = positions;
@@ -227,7 +226,7 @@ public final class Untangler {
      * iterations: milliseconds even at 50k vertices) and throw {@link Stopped} once it is true — the
      * editor stops the untangle at the end of a drag when the operator presses again.
      */
-    public Untangler stopWhen(java.util.function.BooleanSupplier s) {
+    public Untangler stopWhen(BooleanSupplier s) {
         stop = s == null ? () -> false : s;
         return this;
     }
@@ -280,7 +279,7 @@ public final class Untangler {
         }
         if (now > 0 && input != null) {
             // a fast schedule stranded a part (stall exit each round): start again from the input
-            // with the first version's L-BFGS schedule
+            // with the slower, more thorough L-BFGS schedule
             System.arraycopy(input, 0, uv, 0, uv.length);
             Result r = solve(uv, LBFGS);
             return new Result(before, r.badAfter(), r.freeVertices(), r.zoneTriangles(), rounds + r.rounds(), outer + r.outerIterations(),

@@ -8,6 +8,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
+import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import org.facefit.project.ProjectIO;
 
@@ -91,7 +92,7 @@ public final class Autosave {
             try {
                 session.write(bytes, original, title);
             } catch (IOException e) {
-                javax.swing.SwingUtilities.invokeLater(() -> onProblem.accept("could not write the recovery copy: " + Errors.describe(e)));
+                SwingUtilities.invokeLater(() -> onProblem.accept("could not write the recovery copy: " + Errors.describe(e)));
             }
         });
     }

@@ -2,6 +2,10 @@ package org.facefit.ui.doc;
 
 import java.awt.BorderLayout;
 import java.awt.Component;
+import java.awt.Dialog;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
+import java.awt.GraphicsEnvironment;
 import java.awt.Window;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
@@ -39,7 +43,7 @@ public final class ProgressDialog {
     /** Schedules the window to appear after {@code delayMs} (negative: never); Cancel calls {@code onCancel}. */
     public static ProgressDialog after(Component owner, String title, int delayMs, Runnable onCancel) {
         ProgressDialog d = new ProgressDialog(owner, title, delayMs, onCancel);
-        if (delayMs >= 0 && !java.awt.GraphicsEnvironment.isHeadless()) d.timer.start();
+        if (delayMs >= 0 && !GraphicsEnvironment.isHeadless()) d.timer.start();
         return d;
     }
 
@@ -66,12 +70,12 @@ public final class ProgressDialog {
     private void show() {
         if (closed) return;
         Window w = owner instanceof Window ow ? ow : owner == null ? null : SwingUtilities.getWindowAncestor(owner);
-        dialog = new JDialog(w, title, java.awt.Dialog.ModalityType.MODELESS);
+        dialog = new JDialog(w, title, Dialog.ModalityType.MODELESS);
         JPanel p = new JPanel(new BorderLayout(8, 8));
         p.setBorder(BorderFactory.createEmptyBorder(12, 12, 12, 12));
         if (" ".equals(stage.getText())) stage.setText(title + "…");
         p.add(stage, BorderLayout.NORTH);
-        bar.setPreferredSize(new java.awt.Dimension(320, 16));
+        bar.setPreferredSize(new Dimension(320, 16));
         p.add(bar, BorderLayout.CENTER);
         JButton cancel = new JButton("Cancel");
         cancel.setName("progress.cancel");
@@ -80,7 +84,7 @@ public final class ProgressDialog {
             stage.setText("Cancelling…");
             onCancel.run();
         });
-        JPanel south = new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.RIGHT, 0, 0));
+        JPanel south = new JPanel(new FlowLayout(FlowLayout.RIGHT, 0, 0));
         south.add(cancel);
         p.add(south, BorderLayout.SOUTH);
         dialog.setContentPane(p);

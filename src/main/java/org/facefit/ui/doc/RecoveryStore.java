@@ -16,6 +16,8 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.time.Instant;
+import java.time.ZoneId;
+import java.time.format.DateTimeFormatter;
 import java.time.format.DateTimeParseException;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -50,8 +52,8 @@ public final class RecoveryStore {
     public record Entry(String id, Path projectFile, Path manifestFile, Path original, Instant savedAt, String title) {
         /** "head.facefit.json (/home/…/head.facefit.json), saved 2026-12-13 02:40" or "Untitled, saved …". */
         public String describe() {
-            String when = savedAt == null ? "unknown time" : java.time.format.DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss", Locale.ROOT)
-                    .withZone(java.time.ZoneId.systemDefault()).format(savedAt);
+            String when = savedAt == null ? "unknown time" : DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss", Locale.ROOT)
+                    .withZone(ZoneId.systemDefault()).format(savedAt);
             return title + (original != null ? " (" + original + ")" : " (never saved)") + ", autosaved " + when;
         }
     }

@@ -1,5 +1,6 @@
 package org.facefit.ui.scan;
 
+import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import java.io.IOException;
 import java.util.List;
@@ -32,12 +33,12 @@ final class ConnectionPanel extends JPanel {
     private final JLabel ident = new JLabel("not identified");
 
     ConnectionPanel() {
-        super(new java.awt.BorderLayout(0, 2));
+        super(new BorderLayout(0, 2));
         JPanel row = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 2));
-        add(row, java.awt.BorderLayout.CENTER);
+        add(row, BorderLayout.CENTER);
         JPanel identRow = new JPanel(new FlowLayout(FlowLayout.LEFT, 8, 0));
         identRow.add(ident);
-        add(identRow, java.awt.BorderLayout.SOUTH);
+        add(identRow, BorderLayout.SOUTH);
         port.setEditable(true);
         port.setName("scan.port");
         port.setPrototypeDisplayValue("/dev/ttyUSB0 — USB serial adapter xx");
@@ -157,7 +158,7 @@ final class ConnectionPanel extends JPanel {
 
     String identText() { return ident.getText(); }
 
-    void showIdent(org.facefit.scanner.Messages.Ident id) {
+    void showIdent(Messages.Ident id) {
         ident.setText(id.model() + ", firmware " + id.firmware() + ", up to " + id.maxSteps() + " × " + id.maxRows());
     }
 }

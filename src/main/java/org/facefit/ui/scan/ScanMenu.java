@@ -3,6 +3,7 @@ package org.facefit.ui.scan;
 import java.awt.Component;
 import java.awt.Window;
 import java.awt.event.KeyEvent;
+import java.io.IOException;
 import java.nio.file.Path;
 import javax.swing.JCheckBox;
 import javax.swing.JFileChooser;
@@ -168,7 +169,7 @@ public final class ScanMenu {
                         ScanFit.apply(o, doc, () -> host.showProject(doc.project()));
                         String note = doc.project().correspondences().isEmpty() ? "" : "; the texture points refer to the old texture: re-pick them";
                         host.status(String.format("Fitted: rms %.2f mm (Edit → Undo reverts)%s", o.result().residuals().rms(), note));
-                    } catch (java.io.IOException e) {
+                    } catch (IOException e) {
                         Errors.show(owner, "Fit head to scan", Errors.describe(e));
                     }
                 }).start();

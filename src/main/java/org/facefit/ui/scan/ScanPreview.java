@@ -1,6 +1,7 @@
 package org.facefit.ui.scan;
 
 import java.awt.image.BufferedImage;
+import java.util.Arrays;
 import java.util.BitSet;
 import org.facefit.scanner.Messages;
 
@@ -33,7 +34,7 @@ public final class ScanPreview {
         texture = new BufferedImage(steps, rows, BufferedImage.TYPE_INT_RGB);
         range = new BufferedImage(steps, rows, BufferedImage.TYPE_INT_RGB);
         radius = new float[steps * rows];
-        java.util.Arrays.fill(radius, Float.NaN);
+        Arrays.fill(radius, Float.NaN);
         for (int y = 0; y < rows; y++) {
             for (int x = 0; x < steps; x++) {
                 texture.setRGB(x, y, EMPTY);
