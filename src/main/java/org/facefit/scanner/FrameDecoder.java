@@ -1,6 +1,8 @@
 package org.facefit.scanner;
 
 import java.util.Arrays;
+import java.util.Queue;
+import java.util.function.Consumer;
 
 /**
  * Turns a received byte stream into {@link Frame}s (docs/scanner-protocol.md §2.2). It never throws
@@ -19,6 +21,21 @@ public final class FrameDecoder {
         void onFrame(Frame frame);
 
         void onError(DecodeError error);
+
+        /** A listener that adds every frame to {@code inbox} and hands each decoding error to {@code onError}. */
+        static Listener queueing(Queue<Frame> inbox, Consumer<DecodeError> onError) {
+            return new Listener() {
+                @Override
+                public void onFrame(Frame frame) {
+                    inbox.add(frame);
+                }
+
+                @Override
+                public void onError(DecodeError error) {
+                    onError.accept(error);
+                }
+            };
+        }
     }
 
     private final Listener listener;

@@ -54,18 +54,10 @@ public final class ScannerClient {
         this.link = link;
         this.config = config;
         this.listener = listener == null ? ScanListener.NONE : listener;
-        this.decoder = new FrameDecoder(new FrameDecoder.Listener() {
-            @Override
-            public void onFrame(Frame frame) {
-                inbox.add(frame);
-            }
-
-            @Override
-            public void onError(DecodeError error) {
-                lastError = error;
-                ScannerClient.this.listener.warning(link.name() + ": " + error.message());
-            }
-        });
+        this.decoder = new FrameDecoder(FrameDecoder.Listener.queueing(inbox, error -> {
+            lastError = error;
+            ScannerClient.this.listener.warning(link.name() + ": " + error.message());
+        }));
     }
 
     public State state() {

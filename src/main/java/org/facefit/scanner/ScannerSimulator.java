@@ -58,17 +58,8 @@ public final class ScannerSimulator implements Runnable {
         this.faults = faults == null ? FaultPlan.NONE : faults;
         this.random = new Random(this.faults.seed());
         this.stepDelayMs = stepDelayMs;
-        this.decoder = new FrameDecoder(new FrameDecoder.Listener() {
-            @Override
-            public void onFrame(Frame frame) {
-                inbox.add(frame);
-            }
-
-            @Override
-            public void onError(DecodeError error) {
-                // A real scanner ignores line noise; the host retries.
-            }
-        });
+        // A real scanner ignores line noise; the host retries.
+        this.decoder = new FrameDecoder(FrameDecoder.Listener.queueing(inbox, error -> { }));
     }
 
     /** Asks {@link #run()} to return. */
