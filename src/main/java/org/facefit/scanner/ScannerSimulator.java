@@ -37,6 +37,7 @@ public final class ScannerSimulator implements Runnable {
     private boolean stalled;
     private boolean firstTurnDone;
     private boolean disconnected;
+    private final byte[] readBuf = new byte[1024];
 
     /**
      * @param stepDelayMs time the arm takes per step (0 = as fast as the line allows)
@@ -57,17 +58,8 @@ public final class ScannerSimulator implements Runnable {
         this.faults = faults == null ? FaultPlan.NONE : faults;
         this.random = new Random(this.faults.seed());
         this.stepDelayMs = stepDelayMs;
-        this.decoder = new FrameDecoder(new FrameDecoder.Listener() {
-            @Override
-            public void onFrame(Frame frame) {
-                inbox.add(frame);
-            }
-
-            @Override
-            public void onError(DecodeError error) {
-                // A real scanner ignores line noise; the host retries.
-            }
-        });
+        // A real scanner ignores line noise; the host retries.
+        this.decoder = new FrameDecoder(FrameDecoder.Listener.queueing(inbox, error -> { }));
     }
 
     /** Asks {@link #run()} to return. */
@@ -231,8 +223,6 @@ public final class ScannerSimulator implements Runnable {
         }
         link.write(frame, 0, frame.length);
     }
-
-    private final byte[] readBuf = new byte[1024];
 
     private Frame poll(int timeoutMs) throws IOException {
         if (inbox.isEmpty()) {

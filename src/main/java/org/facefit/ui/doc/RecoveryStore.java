@@ -5,23 +5,23 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
-import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
 import java.nio.channels.FileLock;
 import java.nio.channels.OverlappingFileLockException;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.time.Instant;
+import java.time.ZoneId;
+import java.time.format.DateTimeFormatter;
 import java.time.format.DateTimeParseException;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import java.util.UUID;
+import org.facefit.files.AtomicFiles;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
 
@@ -50,8 +50,8 @@ public final class RecoveryStore {
     public record Entry(String id, Path projectFile, Path manifestFile, Path original, Instant savedAt, String title) {
         /** "head.facefit.json (/home/…/head.facefit.json), saved 2026-12-13 02:40" or "Untitled, saved …". */
         public String describe() {
-            String when = savedAt == null ? "unknown time" : java.time.format.DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss", Locale.ROOT)
-                    .withZone(java.time.ZoneId.systemDefault()).format(savedAt);
+            String when = savedAt == null ? "unknown time" : DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss", Locale.ROOT)
+                    .withZone(ZoneId.systemDefault()).format(savedAt);
             return title + (original != null ? " (" + original + ")" : " (never saved)") + ", autosaved " + when;
         }
     }
@@ -144,21 +144,7 @@ public final class RecoveryStore {
 
     /** Writes {@code bytes} to {@code target}: temporary file in the same folder, fsync, atomic rename. */
     static void writeAtomically(Path target, byte[] bytes) throws IOException {
-        Path tmp = Files.createTempFile(target.getParent(), "." + target.getFileName() + ".", ".tmp");
-        try {
-            try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING)) {
-                ByteBuffer b = ByteBuffer.wrap(bytes);
-                while (b.hasRemaining()) ch.write(b);
-                ch.force(true);
-            }
-            try {
-                Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFiles.write(target, bytes, true);
     }
 
     /** One running window's recovery copy. Thread-safe (writes come from the autosave thread). */
