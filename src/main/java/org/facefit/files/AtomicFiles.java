@@ -41,16 +41,28 @@ public final class AtomicFiles {
     }
 
     /**
+     * Writes bytes atomically and durably (fsync) into a file only its owner may read (rw-------),
+     * whatever the file it replaces allowed: autosaved recovery copies of a subject's project.
+     */
+    public static void writeOwnerOnly(Path target, byte[] data) throws IOException {
+        write(target, out -> out.write(data), true, true);
+    }
+
+    /**
      * Writes atomically; with {@code fsync} the data reaches the disk before the rename, so that a
      * power cut leaves the old or the new file, never an empty one (used for scans as they arrive).
      */
     public static void write(Path target, Content content, boolean fsync) throws IOException {
+        write(target, content, fsync, false);
+    }
+
+    private static void write(Path target, Content content, boolean fsync, boolean ownerOnly) throws IOException {
         Path abs = target.toAbsolutePath();
         Path dir = abs.getParent();
         Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
         try {
-            keepPermissions(abs, tmp);
+            if (!ownerOnly) keepPermissions(abs, tmp);
             try (FileOutputStream file = new FileOutputStream(tmp.toFile());
                  OutputStream out = new BufferedOutputStream(file, 1 << 16)) {
                 content.writeTo(out);

@@ -144,7 +144,7 @@ public final class RecoveryStore {
 
     /** Writes {@code bytes} to {@code target}: temporary file in the same folder, fsync, atomic rename. */
     static void writeAtomically(Path target, byte[] bytes) throws IOException {
-        AtomicFiles.write(target, bytes, true);
+        AtomicFiles.writeOwnerOnly(target, bytes);
     }
 
     /** One running window's recovery copy. Thread-safe (writes come from the autosave thread). */
