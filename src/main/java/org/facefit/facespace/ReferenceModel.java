@@ -1,0 +1,95 @@
+package org.facefit.facespace;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.util.Collections;
+import java.util.EnumMap;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import org.facefit.data.EmbeddedData;
+import org.facefit.mesh.Mesh;
+
+/**
+ * The reference (standard) face of the paper's §2: the embedded generic head with its eight
+ * {@link ContourCurve}s as vertex chains, the Farkas landmarks the anthropometric constraints use
+ * (code → vertex id) and the {@link FaceRegion}s of the two-level hierarchy as vertex sets. Read from
+ * {@value #RESOURCE} (described, with renders, in docs/facespace.md).
+ */
+public final class ReferenceModel {
+    public static final String RESOURCE = "/org/facefit/data/facespace/reference.json";
+    public static final String FORMAT = "facefit-reference-face";
+    public static final int VERSION = 1;
+
+    private final Mesh mesh;
+    private final Map<String, Integer> landmarks;
+    private final EnumMap<ContourCurve, int[]> curves;
+    private final EnumMap<FaceRegion, int[]> regions;
+
+    ReferenceModel(Mesh mesh, Map<String, Integer> landmarks, EnumMap<ContourCurve, int[]> curves, EnumMap<FaceRegion, int[]> regions) {
+        this.mesh = mesh;
+        this.landmarks = Collections.unmodifiableMap(new LinkedHashMap<>(landmarks));
+        this.curves = curves;
+        this.regions = regions;
+    }
+
+    /** The bundled reference face on a fresh copy of the embedded head. */
+    public static ReferenceModel embedded() {
+        try (InputStream in = EmbeddedData.open(RESOURCE)) {
+            return read(in, RESOURCE, EmbeddedData.genericHead());
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /** Reads a reference file for the given mesh; every vertex id is checked against it. */
+    public static ReferenceModel read(InputStream in, String name, Mesh mesh) throws IOException {
+        JsonNode root = new ObjectMapper().readTree(in);
+        if (!FORMAT.equals(root.path("format").asText())) throw new IOException(name + ": not a " + FORMAT + " file");
+        if (root.path("version").asInt() != VERSION) throw new IOException(name + ": unsupported version " + root.path("version"));
+        Map<String, Integer> lm = new LinkedHashMap<>();
+        for (Map.Entry<String, JsonNode> e : root.path("landmarks").properties()) {
+            lm.put(e.getKey(), vertex(e.getValue(), mesh, name, "landmark " + e.getKey()));
+        }
+        EnumMap<ContourCurve, int[]> cs = new EnumMap<>(ContourCurve.class);
+        for (ContourCurve c : ContourCurve.values()) {
+            JsonNode vs = root.path("curves").path(c.name()).path("vertices");
+            if (vs.size() < 2) throw new IOException(name + ": curve " + c + " is missing or has fewer than 2 vertices");
+            cs.put(c, ids(vs, mesh, name, "curve " + c));
+        }
+        EnumMap<FaceRegion, int[]> rs = new EnumMap<>(FaceRegion.class);
+        for (FaceRegion r : FaceRegion.values()) {
+            JsonNode vs = root.path("regions").path(r.name());
+            if (vs.size() < 1) throw new IOException(name + ": region " + r + " is missing or empty");
+            rs.put(r, ids(vs, mesh, name, "region " + r));
+        }
+        return new ReferenceModel(mesh, lm, cs, rs);
+    }
+
+    private static int[] ids(JsonNode vs, Mesh mesh, String name, String what) throws IOException {
+        int[] a = new int[vs.size()];
+        for (int i = 0; i < a.length; i++) a[i] = vertex(vs.get(i), mesh, name, what);
+        return a;
+    }
+
+    private static int vertex(JsonNode n, Mesh mesh, String name, String what) throws IOException {
+        if (!n.canConvertToInt() || n.intValue() < 0 || n.intValue() >= mesh.vertexCount()) {
+            throw new IOException(name + ": " + what + ": " + n + " is not a vertex of the " + mesh.vertexCount() + "-vertex mesh");
+        }
+        return n.intValue();
+    }
+
+    /** The reference mesh (its positions are the reference face). */
+    public Mesh mesh() { return mesh; }
+
+    /** Farkas landmark code → vertex id. */
+    public Map<String, Integer> landmarks() { return landmarks; }
+
+    /** A curve's vertex chain (a copy). */
+    public int[] curve(ContourCurve c) { return curves.get(c).clone(); }
+
+    /** A region's vertices, ascending (a copy). */
+    public int[] region(FaceRegion r) { return regions.get(r).clone(); }
+}
