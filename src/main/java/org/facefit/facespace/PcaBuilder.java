@@ -1,0 +1,112 @@
+package org.facefit.facespace;
+
+import java.util.List;
+import org.ejml.data.DMatrixRMaj;
+import org.ejml.dense.row.CommonOps_DDRM;
+import org.ejml.dense.row.SingularOps_DDRM;
+import org.ejml.dense.row.factory.DecompositionFactory_DDRM;
+import org.ejml.interfaces.decomposition.SingularValueDecomposition_F64;
+
+/**
+ * Builds a {@link PcaSpace} from faces in the reference topology (Blanz and Vetter's morphable model,
+ * the paper's §2). With n faces of d coordinates, the centred data X (n × d) gives the covariance
+ * C = XᵀX / (n − 1). When n ≤ d the eigenvectors come from the small Gram matrix G = XXᵀ
+ * (n × n): G v = σ² v gives the mode u = Xᵀv / σ with variance σ² / (n − 1); otherwise from C itself.
+ * Both decompositions are EJML SVDs. Modes are kept, by decreasing variance, until they explain
+ * {@code keepFraction} of the total variance; modes with variance below {@link #NULL_VARIANCE}
+ * times the largest are never kept.
+ */
+public final class PcaBuilder {
+    /** The default share of the variance the kept modes explain. */
+    public static final double DEFAULT_KEEP = 0.98;
+    /** Relative variance below which a mode is numerical noise. */
+    public static final double NULL_VARIANCE = 1e-12;
+
+    private PcaBuilder() {
+    }
+
+    /**
+     * @param faces        whole-face flat positions, all of one vertex count
+     * @param vertices     the vertices the space covers
+     * @param keepFraction in (0, 1]: 1 keeps every non-null mode
+     */
+    public static PcaSpace build(List<double[]> faces, int[] vertices, double keepFraction) {
+        if (!(keepFraction > 0 && keepFraction <= 1)) throw new IllegalArgumentException("keep fraction must be in (0, 1], got " + keepFraction);
+        int n = faces.size(), d = 3 * vertices.length;
+        if (n < 2) throw new IllegalArgumentException("a PCA space needs at least 2 faces, got " + n);
+        DMatrixRMaj x = new DMatrixRMaj(n, d);
+        double[] mean = new double[d];
+        for (int f = 0; f < n; f++) {
+            double[] p = faces.get(f);
+            for (int i = 0; i < vertices.length; i++) {
+                for (int c = 0; c < 3; c++) {
+                    double v = p[3 * vertices[i] + c];
+                    x.unsafe_set(f, 3 * i + c, v);
+                    mean[3 * i + c] += v / n;
+                }
+            }
+        }
+        for (int f = 0; f < n; f++) for (int j = 0; j < d; j++) x.unsafe_set(f, j, x.unsafe_get(f, j) - mean[j]);
+        double[] lambda;
+        double[][] modes;
+        if (n <= d) {
+            DMatrixRMaj g = new DMatrixRMaj(n, n);
+            CommonOps_DDRM.multTransB(x, x, g);
+            DMatrixRMaj[] eig = symmetricEigen(g);
+            DMatrixRMaj v = eig[0];
+            lambda = new double[n];
+            modes = new double[n][];
+            for (int i = 0; i < n; i++) {
+                double s2 = eig[1].get(i);
+                lambda[i] = s2 / (n - 1);
+                double[] u = new double[d];
+                if (s2 > 0) {
+                    double inv = 1 / Math.sqrt(s2);
+                    for (int f = 0; f < n; f++) {
+                        double w = v.unsafe_get(f, i) * inv;
+                        if (w == 0) continue;
+                        for (int j = 0; j < d; j++) u[j] += w * x.unsafe_get(f, j);
+                    }
+                }
+                modes[i] = u;
+            }
+        } else {
+            DMatrixRMaj c = new DMatrixRMaj(d, d);
+            CommonOps_DDRM.multTransA(x, x, c);
+            DMatrixRMaj[] eig = symmetricEigen(c);
+            lambda = new double[d];
+            modes = new double[d][d];
+            for (int i = 0; i < d; i++) {
+                lambda[i] = eig[1].get(i) / (n - 1);
+                for (int j = 0; j < d; j++) modes[i][j] = eig[0].unsafe_get(j, i);
+            }
+        }
+        double total = 0;
+        for (double l : lambda) total += Math.max(0, l);
+        int k = 0;
+        double acc = 0;
+        while (k < lambda.length && lambda[k] > NULL_VARIANCE * lambda[0] && (k == 0 || acc < keepFraction * total * (1 - 1e-12))) {
+            acc += lambda[k];
+            k++;
+        }
+        double[][] kept = new double[k][];
+        double[] keptLambda = new double[k];
+        for (int i = 0; i < k; i++) {
+            kept[i] = modes[i];
+            keptLambda[i] = lambda[i];
+        }
+        return new PcaSpace(vertices, mean, kept, keptLambda, total, n);
+    }
+
+    /** Eigenvectors (columns) and eigenvalues (a column vector), descending, of a symmetric positive semi-definite matrix. */
+    private static DMatrixRMaj[] symmetricEigen(DMatrixRMaj a) {
+        SingularValueDecomposition_F64<DMatrixRMaj> svd = DecompositionFactory_DDRM.svd(a.numRows, a.numCols, true, false, false);
+        if (!svd.decompose(a.copy())) throw new IllegalStateException("SVD did not converge");
+        DMatrixRMaj u = svd.getU(null, false);
+        DMatrixRMaj w = svd.getW(null);
+        SingularOps_DDRM.descendingOrder(u, false, w, null, false);
+        DMatrixRMaj values = new DMatrixRMaj(a.numRows, 1);
+        for (int i = 0; i < a.numRows; i++) values.set(i, w.get(i, i));
+        return new DMatrixRMaj[] {u, values};
+    }
+}
