@@ -41,12 +41,13 @@ public final class MorphTarget {
             lineNo++;
             line = line.trim();
             if (line.isEmpty() || line.startsWith("#")) continue;
-            String[] p = line.split("\\s+");
-            if (p.length != 4) throw new IOException(name + ": line " + lineNo + ": expected 'index dx dy dz', got '" + line + "'");
+            String[] p = fields(line);
+            if (p == null) throw new IOException(name + ": line " + lineNo + ": expected 'index dx dy dz', got '" + line + "'");
             int head;
             double dx, dy, dz;
             try {
                 head = map.headVertex(Integer.parseInt(p[0]));
+                if (head < 0) continue;
                 dx = Double.parseDouble(p[1]);
                 dy = Double.parseDouble(p[2]);
                 dz = Double.parseDouble(p[3]);
@@ -68,6 +69,21 @@ public final class MorphTarget {
             n++;
         }
         return new MorphTarget(name, Arrays.copyOf(vs, n), Arrays.copyOf(ds, 3 * n));
+    }
+
+    /** The four whitespace-separated fields of a trimmed line, or null when there are not four. */
+    private static String[] fields(String line) {
+        String[] out = new String[4];
+        int n = 0, i = 0, len = line.length();
+        while (i < len) {
+            while (i < len && Character.isWhitespace(line.charAt(i))) i++;
+            if (i == len) break;
+            int start = i;
+            while (i < len && !Character.isWhitespace(line.charAt(i))) i++;
+            if (n == 4) return null;
+            out[n++] = line.substring(start, i);
+        }
+        return n == 4 ? out : null;
     }
 
     public String name() { return name; }

@@ -48,38 +48,22 @@ public final class PcaBuilder {
         }
         for (int f = 0; f < n; f++) for (int j = 0; j < d; j++) x.unsafe_set(f, j, x.unsafe_get(f, j) - mean[j]);
         double[] lambda;
-        double[][] modes;
-        if (n <= d) {
+        DMatrixRMaj vectors;
+        boolean gram = n <= d;
+        if (gram) {
             DMatrixRMaj g = new DMatrixRMaj(n, n);
             CommonOps_DDRM.multTransB(x, x, g);
             DMatrixRMaj[] eig = symmetricEigen(g);
-            DMatrixRMaj v = eig[0];
+            vectors = eig[0];
             lambda = new double[n];
-            modes = new double[n][];
-            for (int i = 0; i < n; i++) {
-                double s2 = eig[1].get(i);
-                lambda[i] = s2 / (n - 1);
-                double[] u = new double[d];
-                if (s2 > 0) {
-                    double inv = 1 / Math.sqrt(s2);
-                    for (int f = 0; f < n; f++) {
-                        double w = v.unsafe_get(f, i) * inv;
-                        if (w == 0) continue;
-                        for (int j = 0; j < d; j++) u[j] += w * x.unsafe_get(f, j);
-                    }
-                }
-                modes[i] = u;
-            }
+            for (int i = 0; i < n; i++) lambda[i] = eig[1].get(i) / (n - 1);
         } else {
             DMatrixRMaj c = new DMatrixRMaj(d, d);
             CommonOps_DDRM.multTransA(x, x, c);
             DMatrixRMaj[] eig = symmetricEigen(c);
+            vectors = eig[0];
             lambda = new double[d];
-            modes = new double[d][d];
-            for (int i = 0; i < d; i++) {
-                lambda[i] = eig[1].get(i) / (n - 1);
-                for (int j = 0; j < d; j++) modes[i][j] = eig[0].unsafe_get(j, i);
-            }
+            for (int i = 0; i < d; i++) lambda[i] = eig[1].get(i) / (n - 1);
         }
         double total = 0;
         for (double l : lambda) total += Math.max(0, l);
@@ -89,11 +73,22 @@ public final class PcaBuilder {
             acc += lambda[k];
             k++;
         }
-        double[][] kept = new double[k][];
+        double[][] kept = new double[k][d];
         double[] keptLambda = new double[k];
         for (int i = 0; i < k; i++) {
-            kept[i] = modes[i];
             keptLambda[i] = lambda[i];
+            double[] u = kept[i];
+            if (gram) {
+                // u = Xᵀ v / σ with σ² = (n − 1) λ, the Gram eigenvalue
+                double inv = 1 / Math.sqrt(lambda[i] * (n - 1));
+                for (int f = 0; f < n; f++) {
+                    double w = vectors.unsafe_get(f, i) * inv;
+                    if (w == 0) continue;
+                    for (int j = 0; j < d; j++) u[j] += w * x.unsafe_get(f, j);
+                }
+            } else {
+                for (int j = 0; j < d; j++) u[j] = vectors.unsafe_get(j, i);
+            }
         }
         return new PcaSpace(vertices, mean, kept, keptLambda, total, n);
     }

@@ -1,10 +1,12 @@
 package org.facefit.facespace;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
+import java.util.stream.IntStream;
 
 /**
  * Samples a population of faces in the reference topology from MakeHuman targets: the stand-in
@@ -75,6 +77,18 @@ public final class PopulationSampler {
         List<double[]> out = new ArrayList<>(config.count());
         for (int i = 0; i < config.count(); i++) out.add(face(rng, config));
         return out;
+    }
+
+    /**
+     * The faces of a population with their pose removed: each rigidly aligned to the reference on the
+     * vertices of all face regions ({@link RigidAlignment}).
+     */
+    public List<double[]> sampleAligned(Config config, ReferenceModel reference) {
+        List<double[]> faces = sample(config);
+        int[] face = Arrays.stream(FaceRegion.values()).flatMapToInt(r -> IntStream.of(reference.region(r))).toArray();
+        double[] ref = reference.mesh().positions();
+        for (double[] f : faces) RigidAlignment.alignInPlace(f, ref, face);
+        return faces;
     }
 
     private double[] face(SplittableRandom rng, Config c) {
