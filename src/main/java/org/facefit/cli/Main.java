@@ -26,6 +26,8 @@ public final class Main {
                 new ScanCommand(),
                 new ScanImportCommand(),
                 new FitScanCommand(),
+                new FaceSpaceCommand(),
+                new MeasureCommand(),
                 new org.facefit.ui.teach.TeachCommand()
         );
     }

@@ -1,0 +1,166 @@
+package org.facefit.cli;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import org.facefit.anthropometry.AnthropometryTable;
+import org.facefit.anthropometry.FaceMeasurer;
+import org.facefit.anthropometry.SourceSet;
+import org.facefit.facespace.FaceRegion;
+import org.facefit.facespace.FaceSpace;
+import org.facefit.facespace.FaceSpaceIO;
+import org.facefit.facespace.PcaBuilder;
+import org.facefit.facespace.PcaSpace;
+import org.facefit.facespace.PopulationSampler;
+import org.facefit.facespace.ReferenceModel;
+import org.facefit.facespace.TargetLibrary;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshIO;
+
+/**
+ * {@code ./facefit facespace build|info|sample}: builds the two-level face space (global PCA and one
+ * per region) from the built-in MakeHuman population, describes a face-space file, and samples a
+ * face from it as a mesh in the reference topology.
+ */
+public final class FaceSpaceCommand implements Command {
+    @Override
+    public String name() {
+        return "facespace";
+    }
+
+    @Override
+    public String summary() {
+        return "build, describe or sample the PCA face space (global and per region)";
+    }
+
+    @Override
+    public String usage() {
+        return """
+                Usage: ./facefit facespace build --makehuman [--count N] [--seed S] [--keep F] [--targets DIR] --out FS
+                       ./facefit facespace info FS
+                       ./facefit facespace sample FS [--seed S] --out face.obj
+
+                build   samples N faces (default 200) from the bundled MakeHuman targets with seed S
+                        (default 1), aligns each rigidly to the reference face, and builds a global PCA
+                        space and one per face region, each keeping the modes that explain F of the
+                        variance (default 0.98). --targets DIR reads the targets from a folder laid
+                        out like shared/data/makehuman-targets instead.
+                info    vertex and face counts, and per space its modes, variances and explained share
+                        (cumulative), plus the anthropometry of the mean face (Weinberg 2016 norms).
+                sample  a random face of the global space (coefficients ~ N(0, variance), clamped to
+                        ±3 SD, seed S, default 1), written as OBJ or PLY in the reference topology.
+
+                Exit codes: 0 done, 1 unreadable or bad file, 2 bad arguments.
+                """;
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
+        if (args.isEmpty()) throw new CliException("needs a subcommand: build, info or sample (see ./facefit facespace --help)");
+        List<String> rest = args.subList(1, args.size());
+        return switch (args.get(0)) {
+            case "build" -> build(rest, out);
+            case "info" -> info(rest, out);
+            case "sample" -> sample(rest, out);
+            default -> throw new CliException("unknown subcommand '" + args.get(0) + "' (build, info or sample)");
+        };
+    }
+
+    private int build(List<String> args, PrintStream out) throws CliException {
+        Args a = new Args(name() + " build").flag("makehuman").option("count").option("seed").option("keep").option("targets").option("out")
+                .parse(args);
+        if (!a.has("makehuman")) throw new CliException("build needs a population source: --makehuman");
+        if (!a.positional().isEmpty()) throw new CliException("build takes no file arguments, got " + a.positional().get(0));
+        Path outFile = Path.of(a.require("out"));
+        int count = a.intValue("count", PopulationSampler.Config.DEFAULT_COUNT, 2, 100_000);
+        long seed = a.intValue("seed", (int) PopulationSampler.Config.DEFAULT_SEED, Integer.MIN_VALUE, Integer.MAX_VALUE);
+        double keep = a.doubleValue("keep", PcaBuilder.DEFAULT_KEEP);
+        if (!(keep > 0 && keep <= 1)) throw new CliException("--keep must be in (0, 1], got " + keep);
+        Path targets = a.path("targets");
+        TargetLibrary lib;
+        try {
+            lib = targets == null ? TargetLibrary.embedded() : TargetLibrary.fromDirectory(targets);
+        } catch (IOException e) {
+            throw new CliException((targets == null ? "bundled targets" : targets.toString()) + ": " + e.getMessage(), 1);
+        }
+        ReferenceModel ref = ReferenceModel.embedded();
+        long t0 = System.nanoTime();
+        List<double[]> faces = new PopulationSampler(lib, ref.mesh().positions())
+                .sampleAligned(PopulationSampler.Config.defaults().withCount(count).withSeed(seed), ref);
+        FaceSpace fs = FaceSpace.build(faces, ref, keep);
+        try {
+            FaceSpaceIO.write(fs, outFile);
+        } catch (IOException e) {
+            throw new CliException(outFile + ": cannot write: " + e.getMessage(), 1);
+        }
+        out.printf(Locale.ROOT, "built %s from %d faces (seed %d) in %.1f s: global %d modes", outFile, count, seed, (System.nanoTime() - t0) / 1e9,
+                fs.global().modeCount());
+        for (FaceRegion r : FaceRegion.values()) out.printf(Locale.ROOT, ", %s %d", r.name().toLowerCase(Locale.ROOT), fs.region(r).modeCount());
+        out.println();
+        return 0;
+    }
+
+    static FaceSpace load(Path file) throws CliException {
+        try {
+            return FaceSpaceIO.read(file);
+        } catch (IOException e) {
+            String m = e.getMessage();
+            throw new CliException(m != null && m.startsWith(file.toString()) ? m : file + ": " + m, 1);
+        }
+    }
+
+    private int info(List<String> args, PrintStream out) throws CliException {
+        List<String> files = new Args(name() + " info").parse(args).positional();
+        if (files.size() != 1) throw new CliException("info needs exactly one face-space file, got " + files.size());
+        Path file = Path.of(files.get(0));
+        FaceSpace fs = load(file);
+        out.println("file:        " + file);
+        out.println("vertices:    " + fs.vertexCount());
+        out.println("faces:       " + fs.global().sampleCount());
+        out.printf(Locale.ROOT, "keep:        %.4f of the variance per space%n", fs.keepFraction());
+        describe("global", fs.global(), out);
+        for (FaceRegion r : FaceRegion.values()) describe(r.name().toLowerCase(Locale.ROOT), fs.region(r), out);
+        ReferenceModel ref = ReferenceModel.embedded();
+        if (ref.mesh().vertexCount() == fs.vertexCount()) {
+            FaceMeasurer m = new FaceMeasurer(AnthropometryTable.embedded().constraintSet(SourceSet.WEINBERG_2016, "F"), 100);
+            out.println("anthropometry of the mean face:");
+            out.print(m.measure(fs.meanFace(), ref.landmarks()).toTable());
+        }
+        return 0;
+    }
+
+    private static void describe(String name, PcaSpace s, PrintStream out) {
+        out.printf(Locale.ROOT, "%s: %d vertices, %d modes, total variance %.6g%n", name, s.vertexCount(), s.modeCount(), s.totalVariance());
+        for (int i = 0; i < s.modeCount(); i++) {
+            out.printf(Locale.ROOT, "  mode %3d  variance %.6g  sd %.4g  explained %.4f%n", i + 1, s.variance(i), Math.sqrt(s.variance(i)), s.explained(i + 1));
+        }
+    }
+
+    private int sample(List<String> args, PrintStream out) throws CliException {
+        Args a = new Args(name() + " sample").option("seed").option("out").parse(args);
+        if (a.positional().size() != 1) throw new CliException("sample needs exactly one face-space file, got " + a.positional().size());
+        Path file = Path.of(a.positional().get(0));
+        Path outFile = Path.of(a.require("out"));
+        long seed = a.intValue("seed", 1, Integer.MIN_VALUE, Integer.MAX_VALUE);
+        FaceSpace fs = load(file);
+        ReferenceModel ref = ReferenceModel.embedded();
+        if (ref.mesh().vertexCount() != fs.vertexCount()) {
+            throw new CliException(file + ": has " + fs.vertexCount() + " vertices, the reference head " + ref.mesh().vertexCount(), 1);
+        }
+        Mesh mesh = ref.mesh().copy();
+        double[] p = fs.sample(seed);
+        System.arraycopy(p, 0, mesh.positions(), 0, p.length);
+        mesh.markPositionsChanged();
+        try {
+            if (outFile.getParent() != null) Files.createDirectories(outFile.getParent());
+            MeshIO.write(mesh, outFile);
+        } catch (IOException e) {
+            throw new CliException(outFile + ": cannot write: " + e.getMessage(), 1);
+        }
+        out.println("wrote " + outFile + " (seed " + seed + ")");
+        return 0;
+    }
+}

@@ -1,0 +1,77 @@
+package org.facefit.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code ./facefit facespace …} and {@code ./facefit measure}, run in-process through {@link Main#run}. */
+class FaceSpaceCommandTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void buildInfoSampleMeasure() throws IOException {
+        Path fs = dir.resolve("small.fs");
+        InfoCommandTest.Run b = InfoCommandTest.run("facespace", "build", "--makehuman", "--count", "12", "--seed", "5", "--out", fs.toString());
+        assertEquals(0, b.code(), b.err());
+        assertTrue(b.out().startsWith("built " + fs + " from 12 faces (seed 5)"), b.out());
+        InfoCommandTest.Run info = InfoCommandTest.run("facespace", "info", fs.toString());
+        assertEquals(0, info.code(), info.err());
+        assertTrue(info.out().contains("vertices:    3260"), info.out());
+        assertTrue(info.out().contains("faces:       12"), info.out());
+        assertTrue(info.out().contains("global: 3260 vertices"), info.out());
+        assertTrue(info.out().contains("anthropometry of the mean face:"), info.out());
+        Path obj = dir.resolve("face.obj");
+        InfoCommandTest.Run s = InfoCommandTest.run("facespace", "sample", fs.toString(), "--seed", "9", "--out", obj.toString());
+        assertEquals(0, s.code(), s.err());
+        Mesh face = MeshIO.read(obj);
+        assertEquals(3260, face.vertexCount());
+        Path json = dir.resolve("m.json");
+        InfoCommandTest.Run m = InfoCommandTest.run("measure", obj.toString(), "--json", json.toString());
+        assertEquals(0, m.code(), m.err());
+        assertTrue(m.out().contains("ex-ex (mm)"), m.out());
+        JsonNode root = new ObjectMapper().readTree(json.toFile());
+        assertEquals("weinberg2016", root.get("source").asText());
+        assertEquals(20, root.get("measurements").size());
+        assertTrue(root.get("measurements").get(0).get("z").isNumber());
+    }
+
+    @Test
+    void badInputGivesOneLineNamingTheFile() throws IOException {
+        Path junk = dir.resolve("junk.fs");
+        Files.writeString(junk, "hello");
+        InfoCommandTest.Run r = InfoCommandTest.run("facespace", "info", junk.toString());
+        assertEquals(1, r.code());
+        assertEquals("facefit facespace: " + junk + ": at byte 0: file ends while reading the magic number (8 bytes needed, 5 left)\n", r.err());
+        Path missing = dir.resolve("none.fs");
+        r = InfoCommandTest.run("facespace", "sample", missing.toString(), "--out", dir.resolve("x.obj").toString());
+        assertEquals(1, r.code());
+        assertEquals("facefit facespace: " + missing + ": no such file\n", r.err());
+        Path tetra = dir.resolve("t.obj");
+        Files.writeString(tetra, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
+        r = InfoCommandTest.run("measure", tetra.toString());
+        assertEquals(1, r.code());
+        assertEquals("facefit measure: " + tetra + ": has 4 vertices, the reference topology 3260 (give --landmarks for other meshes)\n", r.err());
+        Path lm = dir.resolve("lm.json");
+        Files.writeString(lm, "{\"ex_r\": 0, \"ex_l\": 7}");
+        r = InfoCommandTest.run("measure", tetra.toString(), "--landmarks", lm.toString());
+        assertEquals(1, r.code());
+        assertEquals("facefit measure: " + tetra + ": landmark ex_l is vertex 7, but the mesh has 4 vertices\n", r.err());
+        Files.writeString(lm, "{\"ex_r\": 0, \"ex_l\": 1}");
+        r = InfoCommandTest.run("measure", tetra.toString(), "--landmarks", lm.toString(), "--mm-per-unit", "10");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("(no landmark en_r)"), r.out());
+        r = InfoCommandTest.run("facespace", "build", "--out", dir.resolve("y.fs").toString());
+        assertEquals(2, r.code());
+        assertEquals("facefit facespace: build needs a population source: --makehuman\n", r.err());
+    }
+}
