@@ -59,7 +59,7 @@ public final class FaceSpaceSheets {
     static BufferedImage view(Mesh reference, double[] positions, HeadViews.View view, String label) {
         Mesh m = reference.copy();
         System.arraycopy(positions, 0, m.positions(), 0, positions.length);
-        HeadViews hv = new HeadViews(m, view, CELL, CELL, view == HeadViews.View.FRONT ? 0 : 0.4, 7.1, 1.25);
+        HeadViews hv = new HeadViews(m, view, CELL, CELL, view == HeadViews.View.FRONT ? 0 : 0.35, 7.1, 1.4);
         Graphics2D g = hv.image().createGraphics();
         g.setColor(Color.DARK_GRAY);
         g.drawString(label, 6, 16);
