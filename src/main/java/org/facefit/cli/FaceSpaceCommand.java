@@ -16,6 +16,8 @@ import org.facefit.facespace.PcaBuilder;
 import org.facefit.facespace.PcaSpace;
 import org.facefit.facespace.PopulationSampler;
 import org.facefit.facespace.ReferenceModel;
+import org.facefit.facespace.ScanAligner;
+import org.facefit.facespace.ScanFolderImport;
 import org.facefit.facespace.TargetLibrary;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
@@ -39,7 +41,7 @@ public final class FaceSpaceCommand implements Command {
     @Override
     public String usage() {
         return """
-                Usage: ./facefit facespace build --makehuman [--count N] [--seed S] [--keep F] [--targets DIR] --out FS
+                Usage: ./facefit facespace build (--makehuman [--count N] [--seed S] [--targets DIR] | --from DIR) [--keep F] --out FS
                        ./facefit facespace info FS
                        ./facefit facespace sample FS [--seed S] --out face.obj
 
@@ -48,6 +50,10 @@ public final class FaceSpaceCommand implements Command {
                         space and one per face region, each keeping the modes that explain F of the
                         variance (default 0.98). --targets DIR reads the targets from a folder laid
                         out like shared/data/makehuman-targets instead.
+                        --from DIR imports a folder of OBJ/PLY faces instead: a mesh with NAME.landmarks.json
+                        beside it (Farkas codes -> [x, y, z]) is aligned by landmark similarity, RBF warp
+                        and closest-point projection; one without must have the reference's vertices.
+                        Each file is reported (residuals) or rejected with a reason; the rest go on.
                 info    vertex and face counts, and per space its modes, variances and explained share
                         (cumulative), plus the anthropometry of the mean face (Weinberg 2016 norms).
                 sample  a random face of the global space (coefficients ~ N(0, variance), clamped to
@@ -70,15 +76,16 @@ public final class FaceSpaceCommand implements Command {
     }
 
     private int build(List<String> args, PrintStream out) throws CliException {
-        Args a = new Args(name() + " build").flag("makehuman").option("count").option("seed").option("keep").option("targets").option("out")
-                .parse(args);
-        if (!a.has("makehuman")) throw new CliException("build needs a population source: --makehuman");
+        Args a = new Args(name() + " build").flag("makehuman").option("from").option("count").option("seed").option("keep").option("targets")
+                .option("out").parse(args);
+        if (a.has("makehuman") == a.has("from")) throw new CliException("build needs one population source: --makehuman or --from DIR");
         if (!a.positional().isEmpty()) throw new CliException("build takes no file arguments, got " + a.positional().get(0));
         Path outFile = Path.of(a.require("out"));
         int count = a.intValue("count", PopulationSampler.Config.DEFAULT_COUNT, 2, 100_000);
         long seed = a.intValue("seed", (int) PopulationSampler.Config.DEFAULT_SEED, Integer.MIN_VALUE, Integer.MAX_VALUE);
         double keep = a.doubleValue("keep", PcaBuilder.DEFAULT_KEEP);
         if (!(keep > 0 && keep <= 1)) throw new CliException("--keep must be in (0, 1], got " + keep);
+        if (a.has("from")) return buildFrom(a.path("from"), outFile, keep, out);
         Path targets = a.path("targets");
         TargetLibrary lib;
         try {
@@ -90,17 +97,41 @@ public final class FaceSpaceCommand implements Command {
         long t0 = System.nanoTime();
         List<double[]> faces = new PopulationSampler(lib, ref.mesh().positions())
                 .sampleAligned(PopulationSampler.Config.defaults().withCount(count).withSeed(seed), ref);
-        FaceSpace fs = FaceSpace.build(faces, ref, keep);
+        FaceSpace fs = write(FaceSpace.build(faces, ref, keep), outFile);
+        out.printf(Locale.ROOT, "built %s from %d faces (seed %d) in %.1f s: ", outFile, count, seed, (System.nanoTime() - t0) / 1e9);
+        out.println(modes(fs));
+        return 0;
+    }
+
+    private int buildFrom(Path dir, Path outFile, double keep, PrintStream out) throws CliException {
+        ReferenceModel ref = ReferenceModel.embedded();
+        ScanFolderImport.Result r;
+        try {
+            r = ScanFolderImport.run(dir, ref, ScanAligner.DEFAULT_LAMBDA);
+        } catch (IOException e) {
+            throw new CliException(e.getMessage(), 1);
+        }
+        r.accepted().forEach(out::println);
+        for (String line : r.rejected()) out.println("rejected " + line);
+        if (r.faces().size() < 2) throw new CliException(dir + ": " + r.faces().size() + " usable faces, a face space needs at least 2", 1);
+        FaceSpace fs = write(FaceSpace.build(r.faces(), ref, keep), outFile);
+        out.println("built " + outFile + " from " + r.faces().size() + " faces (" + r.rejected().size() + " rejected): " + modes(fs));
+        return 0;
+    }
+
+    private static FaceSpace write(FaceSpace fs, Path outFile) throws CliException {
         try {
             FaceSpaceIO.write(fs, outFile);
         } catch (IOException e) {
             throw new CliException(outFile + ": cannot write: " + e.getMessage(), 1);
         }
-        out.printf(Locale.ROOT, "built %s from %d faces (seed %d) in %.1f s: global %d modes", outFile, count, seed, (System.nanoTime() - t0) / 1e9,
-                fs.global().modeCount());
-        for (FaceRegion r : FaceRegion.values()) out.printf(Locale.ROOT, ", %s %d", r.name().toLowerCase(Locale.ROOT), fs.region(r).modeCount());
-        out.println();
-        return 0;
+        return fs;
+    }
+
+    private static String modes(FaceSpace fs) {
+        StringBuilder sb = new StringBuilder("global " + fs.global().modeCount() + " modes");
+        for (FaceRegion r : FaceRegion.values()) sb.append(", ").append(r.name().toLowerCase(Locale.ROOT)).append(' ').append(fs.region(r).modeCount());
+        return sb.toString();
     }
 
     static FaceSpace load(Path file) throws CliException {

@@ -21,7 +21,7 @@ import org.facefit.mesh.Mesh;
  * <p>Calling order: construct with the reference, then {@link #align} each scan.
  */
 public final class ScanAligner {
-    /** The default RBF regularisation λ (mesh units): small enough that landmarks land within 1e-6, large enough to damp near-repeated centres. */
+    /** The default RBF regularisation λ (mesh units): landmarks still land within 1e-6, near-repeated centres are damped. */
     public static final double DEFAULT_LAMBDA = 1e-6;
     /** Fewest landmarks shared by scan and reference. */
     public static final int MIN_LANDMARKS = 5;

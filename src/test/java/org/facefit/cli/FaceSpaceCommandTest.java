@@ -8,7 +8,12 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import org.facefit.facespace.ReferenceModel;
+import org.facefit.fit.ScanLandmarks;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.Subdivision;
 import org.facefit.mesh.io.MeshIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -46,6 +51,40 @@ class FaceSpaceCommandTest {
     }
 
     @Test
+    void buildFromFolderAlignsReportsAndRejects() throws IOException {
+        Path scans = Files.createDirectories(dir.resolve("scans"));
+        ReferenceModel ref = ReferenceModel.embedded();
+        MeshIO.write(ref.mesh(), scans.resolve("a_reference.obj"));
+        Mesh big = ref.mesh().copy();
+        for (int i = 0; i < big.positions().length; i++) big.positions()[i] *= 1.05;
+        MeshIO.write(big, scans.resolve("b_bigger.obj"));
+        Mesh moved = Mesh.of(big.positions().clone(), big.triangles());
+        for (int v = 0; v < moved.vertexCount(); v++) moved.positions()[3 * v] += 0.5;
+        Mesh retri = Subdivision.midpoint(moved, 1);
+        MeshIO.write(retri, scans.resolve("c_scan.obj"));
+        Map<String, double[]> lm = new LinkedHashMap<>();
+        for (Map.Entry<String, Integer> e : ref.landmarks().entrySet()) {
+            int v = e.getValue();
+            lm.put(e.getKey(), new double[] {moved.x(v), moved.y(v), moved.z(v)});
+        }
+        ScanLandmarks.write(scans.resolve("c_scan.landmarks.json"), lm);
+        Files.writeString(scans.resolve("d_small.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        Files.writeString(scans.resolve("e_nan.obj"), Files.readString(scans.resolve("a_reference.obj")).replaceFirst("v [^\\n]*", "v nan 0 0"));
+        Path fs = dir.resolve("from.fs");
+        InfoCommandTest.Run r = InfoCommandTest.run("facespace", "build", "--from", scans.toString(), "--out", fs.toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains(scans.resolve("c_scan.obj") + ": aligned on 38 landmarks"), r.out());
+        assertTrue(r.out().contains("rejected " + scans.resolve("d_small.obj") + ": has 3 vertices, the reference 3260, and no landmark file d_small.landmarks.json"),
+                r.out());
+        assertTrue(r.out().contains("rejected " + scans.resolve("e_nan.obj")), r.out());
+        assertTrue(r.out().contains("from 3 faces (2 rejected)"), r.out());
+        Path empty = Files.createDirectories(dir.resolve("empty"));
+        r = InfoCommandTest.run("facespace", "build", "--from", empty.toString(), "--out", fs.toString());
+        assertEquals(1, r.code());
+        assertEquals("facefit facespace: " + empty + ": no OBJ or PLY files\n", r.err());
+    }
+
+    @Test
     void badInputGivesOneLineNamingTheFile() throws IOException {
         Path junk = dir.resolve("junk.fs");
         Files.writeString(junk, "hello");
@@ -72,6 +111,6 @@ class FaceSpaceCommandTest {
         assertTrue(r.out().contains("(no landmark en_r)"), r.out());
         r = InfoCommandTest.run("facespace", "build", "--out", dir.resolve("y.fs").toString());
         assertEquals(2, r.code());
-        assertEquals("facefit facespace: build needs a population source: --makehuman\n", r.err());
+        assertEquals("facefit facespace: build needs one population source: --makehuman or --from DIR\n", r.err());
     }
 }

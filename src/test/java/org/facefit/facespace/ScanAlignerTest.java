@@ -20,7 +20,10 @@ class ScanAlignerTest {
     private static final double LANDMARKS = 1e-6;
     /** A similarity of the reference, re-triangulated, comes back to round-off. */
     private static final double EXACT = 1e-7;
-    /** With a smooth non-rigid bump of 2 mm amplitude: RMS vertex error over the face regions, in dm (0.5 mm; measured 0.43 mm, 1.6 mm over the whole head, where the back is far from every landmark). */
+    /**
+     * With a smooth non-rigid bump of 2 mm amplitude: RMS vertex error over the face regions, in dm
+     * (0.5 mm; measured 0.43 mm, and 1.6 mm over the whole head, whose back is far from every landmark).
+     */
     private static final double BUMP_RMS = 0.005;
 
     private static ReferenceModel ref;
