@@ -45,7 +45,8 @@ public final class AnthropometryTable {
     }
 
     /** Reads the three tables (landmarks.csv, measurements.csv, proportions.csv). */
-    public static AnthropometryTable read(InputStream landmarkCsv, InputStream measurementCsv, InputStream proportionCsv) throws IOException {
+    public static AnthropometryTable read(InputStream landmarkCsv, InputStream measurementCsv,
+            InputStream proportionCsv) throws IOException {
         Map<String, LandmarkDefinition> lm = new LinkedHashMap<>();
         for (Map<String, String> r : Csv.read(landmarkCsv, "landmarks.csv")) {
             lm.put(r.get("code"), new LandmarkDefinition(r.get("code"), r.get("name"), r.get("description")));

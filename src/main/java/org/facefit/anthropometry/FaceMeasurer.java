@@ -60,10 +60,12 @@ public final class FaceMeasurer {
         for (int i = 0; i < p.length; i++) {
             Integer v = lm.get(codes.get(i));
             if (v == null) return AnthropometryReport.MeasuredValue.missing(m, "no landmark " + codes.get(i));
-            if (v < 0 || 3 * v + 2 >= pos.length) return AnthropometryReport.MeasuredValue.missing(m, "landmark " + codes.get(i) + " is vertex " + v + ", outside the mesh");
+            if (v < 0 || 3 * v + 2 >= pos.length) return AnthropometryReport.MeasuredValue.missing(m, "landmark " + codes.get(i)
+                    + " is vertex " + v + ", outside the mesh");
             p[i] = new double[] {pos[3 * v] * mmPerUnit, pos[3 * v + 1] * mmPerUnit, pos[3 * v + 2] * mmPerUnit};
             for (double c : p[i]) {
-                if (!Double.isFinite(c)) return AnthropometryReport.MeasuredValue.missing(m, "landmark " + codes.get(i) + " has a non-finite coordinate");
+                if (!Double.isFinite(c)) return AnthropometryReport.MeasuredValue.missing(m, "landmark " + codes.get(i)
+                        + " has a non-finite coordinate");
             }
         }
         double value;

@@ -76,8 +76,8 @@ public final class FaceSpaceCommand implements Command {
     }
 
     private int build(List<String> args, PrintStream out) throws CliException {
-        Args a = new Args(name() + " build").flag("makehuman").option("from").option("count").option("seed").option("keep").option("targets")
-                .option("out").parse(args);
+        Args a = new Args(name() + " build").flag("makehuman").option("from").option("count").option("seed").option("keep")
+                .option("targets").option("out").parse(args);
         if (a.has("makehuman") == a.has("from")) throw new CliException("build needs one population source: --makehuman or --from DIR");
         if (!a.positional().isEmpty()) throw new CliException("build takes no file arguments, got " + a.positional().get(0));
         Path outFile = Path.of(a.require("out"));
@@ -130,7 +130,9 @@ public final class FaceSpaceCommand implements Command {
 
     private static String modes(FaceSpace fs) {
         StringBuilder sb = new StringBuilder("global " + fs.global().modeCount() + " modes");
-        for (FaceRegion r : FaceRegion.values()) sb.append(", ").append(r.name().toLowerCase(Locale.ROOT)).append(' ').append(fs.region(r).modeCount());
+        for (FaceRegion r : FaceRegion.values()) {
+            sb.append(", ").append(r.name().toLowerCase(Locale.ROOT)).append(' ').append(fs.region(r).modeCount());
+        }
         return sb.toString();
     }
 
@@ -164,9 +166,11 @@ public final class FaceSpaceCommand implements Command {
     }
 
     private static void describe(String name, PcaSpace s, PrintStream out) {
-        out.printf(Locale.ROOT, "%s: %d vertices, %d modes, total variance %.6g%n", name, s.vertexCount(), s.modeCount(), s.totalVariance());
+        out.printf(Locale.ROOT, "%s: %d vertices, %d modes, total variance %.6g%n", name, s.vertexCount(), s.modeCount(),
+                s.totalVariance());
         for (int i = 0; i < s.modeCount(); i++) {
-            out.printf(Locale.ROOT, "  mode %3d  variance %.6g  sd %.4g  explained %.4f%n", i + 1, s.variance(i), Math.sqrt(s.variance(i)), s.explained(i + 1));
+            out.printf(Locale.ROOT, "  mode %3d  variance %.6g  sd %.4g  explained %.4f%n", i + 1, s.variance(i),
+                    Math.sqrt(s.variance(i)), s.explained(i + 1));
         }
     }
 

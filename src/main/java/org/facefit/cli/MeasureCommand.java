@@ -60,7 +60,8 @@ public final class MeasureCommand implements Command {
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("landmarks").option("source").option("sex").option("mm-per-unit").option("json").parse(args);
-        if (a.positional().size() != 1) throw new CliException("needs exactly one mesh file, got " + a.positional().size() + " (see ./facefit measure --help)");
+        if (a.positional().size() != 1) throw new CliException("needs exactly one mesh file, got " + a.positional().size()
+                + " (see ./facefit measure --help)");
         Path file = Path.of(a.positional().get(0));
         SourceSet source;
         try {
@@ -82,7 +83,8 @@ public final class MeasureCommand implements Command {
         for (Map.Entry<String, Integer> e : landmarks.entrySet()) {
             int v = e.getValue();
             if (v < 0 || v >= mesh.vertexCount()) {
-                throw new CliException(file + ": landmark " + e.getKey() + " is vertex " + v + ", but the mesh has " + mesh.vertexCount() + " vertices", 1);
+                throw new CliException(file + ": landmark " + e.getKey() + " is vertex " + v + ", but the mesh has "
+                        + mesh.vertexCount() + " vertices", 1);
             }
             if (!Double.isFinite(mesh.x(v)) || !Double.isFinite(mesh.y(v)) || !Double.isFinite(mesh.z(v))) {
                 throw new CliException(file + ": landmark " + e.getKey() + " (vertex " + v + ") has a NaN or infinite coordinate", 1);
@@ -113,7 +115,8 @@ public final class MeasureCommand implements Command {
         if (file == null) {
             ReferenceModel ref = ReferenceModel.embedded();
             if (mesh.vertexCount() != ref.mesh().vertexCount()) {
-                throw new CliException(meshFile + ": has " + mesh.vertexCount() + " vertices, the reference topology " + ref.mesh().vertexCount()
+                throw new CliException(meshFile + ": has " + mesh.vertexCount() + " vertices, the reference topology "
+                        + ref.mesh().vertexCount()
                         + " (give --landmarks for other meshes)", 1);
             }
             return ref.landmarks();
@@ -125,10 +128,12 @@ public final class MeasureCommand implements Command {
             throw new CliException(file + ": cannot read landmarks: " + e.getMessage().lines().findFirst().orElse(""), 1);
         }
         JsonNode lm = root != null && root.has("landmarks") ? root.get("landmarks") : root;
-        if (lm == null || !lm.isObject() || lm.isEmpty()) throw new CliException(file + ": expected a JSON object of landmark code -> vertex id", 1);
+        if (lm == null || !lm.isObject() || lm.isEmpty()) throw new CliException(file
+                + ": expected a JSON object of landmark code -> vertex id", 1);
         Map<String, Integer> out = new LinkedHashMap<>();
         for (Map.Entry<String, JsonNode> e : lm.properties()) {
-            if (!e.getValue().canConvertToInt()) throw new CliException(file + ": landmark " + e.getKey() + " is not a vertex id: " + e.getValue(), 1);
+            if (!e.getValue().canConvertToInt()) throw new CliException(file + ": landmark " + e.getKey() + " is not a vertex id: "
+                    + e.getValue(), 1);
             out.put(e.getKey(), e.getValue().intValue());
         }
         return out;

@@ -100,7 +100,8 @@ public final class FaceSpaceIO {
             PcaSpace s = space(c, nv, space);
             if (i == 0) {
                 if (!space.equals(GLOBAL)) throw new FaceSpaceFormatException(name, start, "the first space is " + space + ", not GLOBAL");
-                if (s.vertexCount() != nv) throw new FaceSpaceFormatException(name, start, "the global space covers " + s.vertexCount() + " of " + nv + " vertices");
+                if (s.vertexCount() != nv) throw new FaceSpaceFormatException(name, start, "the global space covers "
+                        + s.vertexCount() + " of " + nv + " vertices");
                 global = s;
             } else {
                 FaceRegion r;
@@ -156,7 +157,8 @@ public final class FaceSpaceIO {
 
         void need(long bytes, String what) throws FaceSpaceFormatException {
             if (b.remaining() < bytes) {
-                throw new FaceSpaceFormatException(name, b.position(), "file ends while reading " + what + " (" + bytes + " bytes needed, " + b.remaining() + " left)");
+                throw new FaceSpaceFormatException(name, b.position(), "file ends while reading " + what + " (" + bytes
+                        + " bytes needed, " + b.remaining() + " left)");
             }
         }
 

@@ -31,7 +31,8 @@ public final class PcaBuilder {
      * @param keepFraction in (0, 1]: 1 keeps every non-null mode
      */
     public static PcaSpace build(List<double[]> faces, int[] vertices, double keepFraction) {
-        if (!(keepFraction > 0 && keepFraction <= 1)) throw new IllegalArgumentException("keep fraction must be in (0, 1], got " + keepFraction);
+        if (!(keepFraction > 0 && keepFraction <= 1)) throw new IllegalArgumentException("keep fraction must be in (0, 1], got "
+                + keepFraction);
         int n = faces.size(), d = 3 * vertices.length;
         if (n < 2) throw new IllegalArgumentException("a PCA space needs at least 2 faces, got " + n);
         DMatrixRMaj x = new DMatrixRMaj(n, d);

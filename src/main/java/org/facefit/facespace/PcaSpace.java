@@ -93,7 +93,8 @@ public final class PcaSpace {
 
     /** The subset's coordinates s̄ + Σ c_i·u_i (fewer coefficients than modes use the first ones). */
     public double[] reconstruct(double[] coefficients) {
-        if (coefficients.length > modes.length) throw new IllegalArgumentException(coefficients.length + " coefficients for " + modes.length + " modes");
+        if (coefficients.length > modes.length) throw new IllegalArgumentException(coefficients.length + " coefficients for "
+                + modes.length + " modes");
         double[] s = mean.clone();
         for (int i = 0; i < coefficients.length; i++) {
             double c = coefficients[i];
@@ -143,6 +144,7 @@ public final class PcaSpace {
     @Override
     public String toString() {
         return "PcaSpace[" + vertices.length + " vertices, " + modes.length + " modes, explained "
-                + String.format(Locale.ROOT, "%.4f", explained(modes.length)) + ", variances " + Arrays.toString(Arrays.copyOf(variances, Math.min(3, variances.length))) + "…]";
+                + String.format(Locale.ROOT, "%.4f", explained(modes.length)) + ", variances "
+                        + Arrays.toString(Arrays.copyOf(variances, Math.min(3, variances.length))) + "…]";
     }
 }

@@ -54,7 +54,9 @@ public final class ScanAligner {
      * @throws IllegalArgumentException with a one-line reason when the scan cannot be aligned
      */
     public Result align(Mesh scan, Map<String, double[]> landmarks) {
-        for (double x : scan.positions()) if (!Double.isFinite(x)) throw new IllegalArgumentException("the scan has NaN or infinite coordinates");
+        for (double x : scan.positions()) {
+            if (!Double.isFinite(x)) throw new IllegalArgumentException("the scan has NaN or infinite coordinates");
+        }
         if (scan.triangleCount() == 0) throw new IllegalArgumentException("the scan has no triangles");
         List<String> codes = new ArrayList<>();
         Set<Integer> used = new HashSet<>();
@@ -63,12 +65,14 @@ public final class ScanAligner {
             if (p == null || p.length != 3 || !Double.isFinite(p[0]) || !Double.isFinite(p[1]) || !Double.isFinite(p[2])) {
                 throw new IllegalArgumentException("landmark " + code + " has no finite position");
             }
-            if (!reference.landmarks().containsKey(code)) throw new IllegalArgumentException("unknown landmark " + code + " (the reference has "
+            if (!reference.landmarks().containsKey(code)) throw new IllegalArgumentException("unknown landmark " + code
+                    + " (the reference has "
                     + String.join(", ", reference.landmarks().keySet()) + ")");
             // codes on one reference vertex (se = n, sto = sts) would repeat an RBF centre
             if (used.add(reference.landmarks().get(code))) codes.add(code);
         }
-        if (codes.size() < MIN_LANDMARKS) throw new IllegalArgumentException("needs at least " + MIN_LANDMARKS + " landmarks, got " + codes.size());
+        if (codes.size() < MIN_LANDMARKS) throw new IllegalArgumentException("needs at least " + MIN_LANDMARKS + " landmarks, got "
+                + codes.size());
         double[] ref = reference.mesh().positions();
         int n = codes.size();
         double[] src = new double[3 * n], dst = new double[3 * n];

@@ -63,7 +63,8 @@ public final class ScanFolderImport {
                             r.landmarks().size(), r.meanResidual(), r.maxResidual()));
                 } else {
                     if (mesh.vertexCount() != reference.mesh().vertexCount()) {
-                        throw new IllegalArgumentException("has " + mesh.vertexCount() + " vertices, the reference " + reference.mesh().vertexCount()
+                        throw new IllegalArgumentException("has " + mesh.vertexCount() + " vertices, the reference "
+                                + reference.mesh().vertexCount()
                                 + ", and no landmark file " + lm.getFileName());
                     }
                     double[] p = mesh.positions().clone();

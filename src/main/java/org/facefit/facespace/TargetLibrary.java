@@ -25,7 +25,8 @@ public final class TargetLibrary {
     /** The MakeHuman groups whose modifiers shape the face. */
     public static final List<String> GROUPS = List.of("head", "forehead", "eyebrows", "eyes", "nose", "mouth", "chin", "cheek");
     /** Modifiers that move or turn the head as a whole instead of shaping it. */
-    public static final Set<String> RIGID = Set.of("head-trans-in|out", "head-trans-down|up", "head-trans-backward|forward", "head-angle-in|out");
+    public static final Set<String> RIGID = Set.of("head-trans-in|out", "head-trans-down|up", "head-trans-backward|forward",
+            "head-angle-in|out");
     public static final List<String> ETHNICITIES = List.of("african", "asian", "caucasian");
     /** The face units used (shapes, not gaze, blink, jaw opening or tongue). */
     public static final List<String> FACE_UNITS = List.of("browDownLeft", "browDownRight", "browInnerUp", "browOuterUpLeft",
@@ -45,7 +46,8 @@ public final class TargetLibrary {
     private final List<MorphTarget> maleMacros;
     private final List<MorphTarget> faceUnits;
 
-    private TargetLibrary(List<Modifier> modifiers, List<MorphTarget> femaleMacros, List<MorphTarget> maleMacros, List<MorphTarget> faceUnits) {
+    private TargetLibrary(List<Modifier> modifiers, List<MorphTarget> femaleMacros, List<MorphTarget> maleMacros,
+            List<MorphTarget> faceUnits) {
         this.modifiers = List.copyOf(modifiers);
         this.femaleMacros = List.copyOf(femaleMacros);
         this.maleMacros = List.copyOf(maleMacros);

@@ -48,7 +48,9 @@ public final class ThinPlateWarp {
         for (int k = 0; k < 3; k++) {
             for (int i = 0; i < n; i++) weights[i][k] = sol.get(i, k);
             for (int r = 0; r < 4; r++) affine[r][k] = sol.get(n + r, k);
-            if (!Double.isFinite(affine[0][k])) throw new IllegalArgumentException("the landmarks do not determine a warp (coplanar or repeated)");
+            if (!Double.isFinite(affine[0][k])) {
+                throw new IllegalArgumentException("the landmarks do not determine a warp (coplanar or repeated)");
+            }
         }
     }
 

@@ -107,7 +107,8 @@ class FaceMeasurerTest {
     void badRowsNameTheFileAndRow() {
         String lm = "code,name,description\nen_r,a,a\n";
         String ms = "id,from,to,kind,sex,mean,sd,unit,source\nx,en_r,zz,width,M,1,1,mm,S\n";
-        IOException e = assertThrows(IOException.class, () -> AnthropometryTable.read(in(lm), in(ms), in("id,numerator,denominator,sex,mean,sd,source\n")));
+        IOException e = assertThrows(IOException.class, () -> AnthropometryTable.read(in(lm), in(ms),
+                in("id,numerator,denominator,sex,mean,sd,source\n")));
         assertEquals("measurements.csv: row 2 uses unknown landmark zz", e.getMessage());
     }
 

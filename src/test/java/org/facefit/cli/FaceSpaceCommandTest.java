@@ -26,7 +26,8 @@ class FaceSpaceCommandTest {
     @Test
     void buildInfoSampleMeasure() throws IOException {
         Path fs = dir.resolve("small.fs");
-        InfoCommandTest.Run b = InfoCommandTest.run("facespace", "build", "--makehuman", "--count", "12", "--seed", "5", "--out", fs.toString());
+        InfoCommandTest.Run b = InfoCommandTest.run("facespace", "build", "--makehuman", "--count", "12", "--seed", "5", "--out",
+                fs.toString());
         assertEquals(0, b.code(), b.err());
         assertTrue(b.out().startsWith("built " + fs + " from 12 faces (seed 5)"), b.out());
         InfoCommandTest.Run info = InfoCommandTest.run("facespace", "info", fs.toString());
@@ -69,12 +70,14 @@ class FaceSpaceCommandTest {
         }
         ScanLandmarks.write(scans.resolve("c_scan.landmarks.json"), lm);
         Files.writeString(scans.resolve("d_small.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-        Files.writeString(scans.resolve("e_nan.obj"), Files.readString(scans.resolve("a_reference.obj")).replaceFirst("v [^\\n]*", "v nan 0 0"));
+        Files.writeString(scans.resolve("e_nan.obj"), Files.readString(scans.resolve("a_reference.obj")).replaceFirst("v [^\\n]*",
+                "v nan 0 0"));
         Path fs = dir.resolve("from.fs");
         InfoCommandTest.Run r = InfoCommandTest.run("facespace", "build", "--from", scans.toString(), "--out", fs.toString());
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().contains(scans.resolve("c_scan.obj") + ": aligned on 38 landmarks"), r.out());
-        assertTrue(r.out().contains("rejected " + scans.resolve("d_small.obj") + ": has 3 vertices, the reference 3260, and no landmark file d_small.landmarks.json"),
+        assertTrue(r.out().contains("rejected " + scans.resolve("d_small.obj")
+                + ": has 3 vertices, the reference 3260, and no landmark file d_small.landmarks.json"),
                 r.out());
         assertTrue(r.out().contains("rejected " + scans.resolve("e_nan.obj")), r.out());
         assertTrue(r.out().contains("from 3 faces (2 rejected)"), r.out());
@@ -90,7 +93,8 @@ class FaceSpaceCommandTest {
         Files.writeString(junk, "hello");
         InfoCommandTest.Run r = InfoCommandTest.run("facespace", "info", junk.toString());
         assertEquals(1, r.code());
-        assertEquals("facefit facespace: " + junk + ": at byte 0: file ends while reading the magic number (8 bytes needed, 5 left)\n", r.err());
+        assertEquals("facefit facespace: " + junk + ": at byte 0: file ends while reading the magic number (8 bytes needed, 5 left)\n",
+                r.err());
         Path missing = dir.resolve("none.fs");
         r = InfoCommandTest.run("facespace", "sample", missing.toString(), "--out", dir.resolve("x.obj").toString());
         assertEquals(1, r.code());
@@ -99,7 +103,8 @@ class FaceSpaceCommandTest {
         Files.writeString(tetra, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
         r = InfoCommandTest.run("measure", tetra.toString());
         assertEquals(1, r.code());
-        assertEquals("facefit measure: " + tetra + ": has 4 vertices, the reference topology 3260 (give --landmarks for other meshes)\n", r.err());
+        assertEquals("facefit measure: " + tetra
+                + ": has 4 vertices, the reference topology 3260 (give --landmarks for other meshes)\n", r.err());
         Path lm = dir.resolve("lm.json");
         Files.writeString(lm, "{\"ex_r\": 0, \"ex_l\": 7}");
         r = InfoCommandTest.run("measure", tetra.toString(), "--landmarks", lm.toString());

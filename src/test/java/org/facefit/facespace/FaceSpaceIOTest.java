@@ -29,7 +29,8 @@ class FaceSpaceIOTest {
         for (int f = 0; f < 7; f++) faces.add(r.doubles(3 * nv).toArray());
         PcaSpace global = PcaBuilder.build(faces, IntStream.range(0, nv).toArray(), 0.98);
         EnumMap<FaceRegion, PcaSpace> regions = new EnumMap<>(FaceRegion.class);
-        for (FaceRegion reg : FaceRegion.values()) regions.put(reg, PcaBuilder.build(faces, new int[] {reg.ordinal(), reg.ordinal() + 10}, 0.98));
+        for (FaceRegion reg : FaceRegion.values()) regions.put(reg, PcaBuilder.build(faces, new int[] {reg.ordinal(), reg.ordinal()
+                + 10}, 0.98));
         return new FaceSpace(nv, 0.98, global, regions);
     }
 
@@ -65,7 +66,8 @@ class FaceSpaceIOTest {
         // header 28 bytes, then "GLOBAL" (4 + 6), three counts (12) and the total variance (8): the arrays start at 58
         Files.write(f, Arrays.copyOf(good, 100));
         FaceSpaceFormatException e = assertThrows(FaceSpaceFormatException.class, () -> FaceSpaceIO.read(f));
-        assertEquals(f + ": at byte 58: file ends while reading the arrays of GLOBAL (" + (4 * 20 + 8 * (60 + 6 + 6 * 60)) + " bytes needed, 42 left)",
+        assertEquals(f + ": at byte 58: file ends while reading the arrays of GLOBAL (" + (4 * 20 + 8 * (60 + 6 + 6 * 60))
+                + " bytes needed, 42 left)",
                 e.getMessage());
         byte[] magic = good.clone();
         magic[0] = 'X';

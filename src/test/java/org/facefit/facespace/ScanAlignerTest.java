@@ -123,7 +123,8 @@ class ScanAlignerTest {
         int faceCount = 0;
         for (FaceRegion reg : FaceRegion.values()) {
             for (int v : ref.region(reg)) {
-                for (int k = 0; k < 3; k++) faceSum += (e[3 * v + k] - r.positions()[3 * v + k]) * (e[3 * v + k] - r.positions()[3 * v + k]);
+                for (int k = 0; k < 3; k++) faceSum += (e[3 * v + k] - r.positions()[3 * v + k]) * (e[3 * v + k] - r.positions()[3 * v
+                        + k]);
                 faceCount++;
             }
         }
@@ -140,12 +141,15 @@ class ScanAlignerTest {
         ScanAligner al = new ScanAligner(ref, ScanAligner.DEFAULT_LAMBDA);
         Map<String, double[]> few = new LinkedHashMap<>();
         few.put("prn", lm.get("prn"));
-        assertEquals("needs at least 5 landmarks, got 1", assertThrows(IllegalArgumentException.class, () -> al.align(scan, few)).getMessage());
+        assertEquals("needs at least 5 landmarks, got 1", assertThrows(IllegalArgumentException.class, () -> al.align(scan,
+                few)).getMessage());
         Map<String, double[]> unknown = new LinkedHashMap<>(lm);
         unknown.put("zz", new double[] {0, 0, 0});
-        assertTrue(assertThrows(IllegalArgumentException.class, () -> al.align(scan, unknown)).getMessage().startsWith("unknown landmark zz"));
+        assertTrue(assertThrows(IllegalArgumentException.class, () -> al.align(scan,
+                unknown)).getMessage().startsWith("unknown landmark zz"));
         Mesh nan = scan.copy();
         nan.positions()[5] = Double.NaN;
-        assertEquals("the scan has NaN or infinite coordinates", assertThrows(IllegalArgumentException.class, () -> al.align(nan, lm)).getMessage());
+        assertEquals("the scan has NaN or infinite coordinates", assertThrows(IllegalArgumentException.class, () -> al.align(nan,
+                lm)).getMessage());
     }
 }

@@ -31,7 +31,8 @@ public final class PopulationCheck {
         long t2 = System.nanoTime();
         FaceSpace fs = FaceSpace.build(faces, ref, PcaBuilder.DEFAULT_KEEP);
         long t3 = System.nanoTime();
-        System.out.printf(Locale.ROOT, "load targets %.2f s, sample %.2f s, build %.2f s%n", (t1 - t0) / 1e9, (t2 - t1) / 1e9, (t3 - t2) / 1e9);
+        System.out.printf(Locale.ROOT, "load targets %.2f s, sample %.2f s, build %.2f s%n", (t1 - t0) / 1e9, (t2 - t1) / 1e9,
+                (t3 - t2) / 1e9);
         System.out.println("global: " + fs.global());
         for (FaceRegion r : FaceRegion.values()) System.out.println(r + ": " + fs.region(r));
         for (String sex : new String[] {"F", "M"}) {
@@ -58,7 +59,8 @@ public final class PopulationCheck {
                     sex, 100.0 * in / all, all, 100.0 * inP / allP, allP);
             AnthropometryReport refRep = m.measure(ref.mesh().positions(), ref.landmarks());
             for (int i = 0; i < nm; i++) {
-                System.out.printf(Locale.ROOT, "  %-10s reference %7.2f mm (z %5.2f)   population mean z %5.2f%n", set.measurements().get(i).id(),
+                System.out.printf(Locale.ROOT, "  %-10s reference %7.2f mm (z %5.2f)   population mean z %5.2f%n",
+                        set.measurements().get(i).id(),
                         refRep.measurements().get(i).value(), refRep.measurements().get(i).z(), zsum[i] / faces.size());
             }
         }

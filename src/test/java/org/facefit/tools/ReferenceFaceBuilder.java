@@ -14,9 +14,12 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.EnumMap;
+import java.util.HashMap;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.TreeSet;
 import org.facefit.correspond.ContourPath;
 import org.facefit.correspond.FeatureContour;
@@ -49,8 +52,14 @@ public final class ReferenceFaceBuilder {
     private final HeadLandmarks checked = HeadLandmarks.embedded();
     private final double[][] photo;
     private final JsonNode regions;
-
     private final int[][] quadNeighbours;
+    private double[] sim;
+    private HeadViews frontView;
+
+    static final Color[] CURVE_COLORS = {new Color(0, 120, 255), new Color(0, 160, 80), new Color(150, 90, 0), new Color(150, 90, 0),
+        new Color(220, 0, 160), new Color(255, 120, 0), new Color(230, 40, 40), new Color(120, 0, 200)};
+    static final Color[] REGION_COLORS = {new Color(0, 120, 255), new Color(150, 90, 0), new Color(220, 0, 160), new Color(230, 40, 40),
+        new Color(0, 170, 80), new Color(255, 160, 0), new Color(0, 180, 200), new Color(120, 0, 200)};
 
     ReferenceFaceBuilder() throws Exception {
         quadNeighbours = quadGraph();
@@ -153,8 +162,8 @@ public final class ReferenceFaceBuilder {
 
     /** The edges of the OBJ's quads (the triangulation's diagonals left out), as neighbour lists. */
     int[][] quadGraph() {
-        Map<Long, Integer> faceOfEdge = new java.util.HashMap<>();
-        java.util.Set<Long> diagonal = new java.util.HashSet<>();
+        Map<Long, Integer> faceOfEdge = new HashMap<>();
+        Set<Long> diagonal = new HashSet<>();
         int[] tri = head.triangles(), src = head.triangleSourceFaces();
         for (int t = 0; t < head.triangleCount(); t++) {
             for (int k = 0; k < 3; k++) {
@@ -285,8 +294,6 @@ public final class ReferenceFaceBuilder {
         return p;
     }
 
-    private double[] sim;
-
     /** Photo pixel → head front-view (x, y), by the similarity of DefaultDataBuilder.faceBorder. */
     double[] toHead(double[] px) {
         if (sim == null) {
@@ -325,8 +332,6 @@ public final class ReferenceFaceBuilder {
         }
         return best;
     }
-
-    private HeadViews frontView;
 
     HeadViews front() {
         if (frontView == null) frontView = new HeadViews(head, HeadViews.View.FRONT, 1200, 1200, 0, 7.25, 1.25);
@@ -438,15 +443,11 @@ public final class ReferenceFaceBuilder {
         return r;
     }
 
-    static final Color[] CURVE_COLORS = {new Color(0, 120, 255), new Color(0, 160, 80), new Color(150, 90, 0), new Color(150, 90, 0),
-        new Color(220, 0, 160), new Color(255, 120, 0), new Color(230, 40, 40), new Color(120, 0, 200)};
-    static final Color[] REGION_COLORS = {new Color(0, 120, 255), new Color(150, 90, 0), new Color(220, 0, 160), new Color(230, 40, 40),
-        new Color(0, 170, 80), new Color(255, 160, 0), new Color(0, 180, 200), new Color(120, 0, 200)};
-
     void images(Map<String, Integer> lm, EnumMap<ContourCurve, int[]> curves, EnumMap<FaceRegion, int[]> regs) throws Exception {
         Files.createDirectories(IMAGES);
         record Win(String name, HeadViews.View view, double cx, double cy, double half) { }
-        for (Win w : List.of(new Win("front", HeadViews.View.FRONT, 0, 7.1, 1.1), new Win("side", HeadViews.View.SIDE_RIGHT, 0.75, 7.1, 1.1),
+        for (Win w : List.of(new Win("front", HeadViews.View.FRONT, 0, 7.1, 1.1), new Win("side", HeadViews.View.SIDE_RIGHT, 0.75, 7.1,
+                1.1),
                 new Win("mouth-nose", HeadViews.View.FRONT, 0, 6.78, 0.35), new Win("eye", HeadViews.View.FRONT, -0.3, 7.38, 0.3))) {
             HeadViews hv = new HeadViews(head, w.view(), 1000, 1000, w.cx(), w.cy(), w.half());
             int i = 0;
@@ -455,7 +456,8 @@ public final class ReferenceFaceBuilder {
             hv.caption("reference face: 8 contour curves and " + lm.size() + " landmarks (" + w.name() + ")");
             hv.write(IMAGES.resolve("facespace-curves-" + w.name() + ".png"));
         }
-        for (Win w : List.of(new Win("front", HeadViews.View.FRONT, 0, 7.1, 1.1), new Win("side", HeadViews.View.SIDE_RIGHT, 0.75, 7.1, 1.1))) {
+        for (Win w : List.of(new Win("front", HeadViews.View.FRONT, 0, 7.1, 1.1), new Win("side", HeadViews.View.SIDE_RIGHT, 0.75, 7.1,
+                1.1))) {
             HeadViews hv = new HeadViews(head, w.view(), 1000, 1000, w.cx(), w.cy(), w.half());
             Graphics2D g = hv.image().createGraphics();
             int i = 0;
