@@ -34,7 +34,9 @@ public final class Main {
                 new ScannerSimCommand(),
                 new ScanCommand(),
                 new ScanImportCommand(),
-                new FitScanCommand()
+                new FitScanCommand(),
+                new FaceSpaceCommand(),
+                new MeasureCommand()
         ));
         all.addAll(List.of(composed));
         return all;

@@ -18,6 +18,8 @@ final class AboutDialog {
             "/org/facefit/data/head/LICENSE_CC0.md",
             "/org/facefit/data/photo/PROVENANCE.md",
             "/org/facefit/data/photo/LICENSE_vladmandic_human_MIT.txt",
+            "/org/facefit/data/anthropometry/PROVENANCE.md",
+            "/org/facefit/data/makehuman-targets/PROVENANCE.md",
     };
     static final String LIBRARIES = """
             Libraries:
