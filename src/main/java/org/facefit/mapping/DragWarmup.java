@@ -32,7 +32,8 @@ public final class DragWarmup {
 
     /**
      * Runs the warm-up: builds and maps a session of the embedded head, drags the mouth template
-     * {@link #STEPS} steps (length × (1 + t), the other parameters + 0.1·t, t up to {@link #SWEEP}) and releases it. Stops early (between steps) when {@code stop} turns true.
+     * {@link #STEPS} steps (length × (1 + t), the other parameters + 0.1·t, t up to {@link #SWEEP}) and
+     * releases it. Stops early (between steps) when {@code stop} turns true.
      *
      * @return the drag steps run
      */

@@ -143,6 +143,18 @@ final class FaceLayout {
         return out;
     }
 
+    /** Correspondence ids of the interior point constraints, in control order. */
+    List<Integer> interiorIds() {
+        List<Integer> out = new ArrayList<>();
+        for (InteriorConstraints.Point p : interiorPoints) out.add(p.id());
+        return out;
+    }
+
+    /** Mesh vertices the interior constraints pin (a vertex point's vertex, a triangle point's corners off contours), sorted. */
+    int[] interiorVertices() {
+        return interiorPoints.stream().flatMapToInt(p -> Arrays.stream(p.own())).sorted().distinct().toArray();
+    }
+
     /** Controls on the region border: the first this many. */
     int borderControlCount() { return contours.get(0).contour().ids().size(); }
 

@@ -130,7 +130,7 @@ final class FaceMap {
 
     /**
      * Maps the face (timed as {@code stage}) and, when {@code extendRest}, the rest of the head
-     * (timed as {@link Stage#EXTEND}; no longer pending).
+     * (timed as {@link Stage#EXTEND}; then not pending).
      */
     void remap(Stage stage, boolean extendRest) {
         long t0 = System.nanoTime();

@@ -18,7 +18,7 @@ import org.facefit.param.Parameterizer;
 import org.facefit.param.WeightKind;
 
 /**
- * Interior point constraints of the mapping (issue 3: "extra interior point constraints"): a
+ * Interior point constraints of the mapping: a
  * correspondence inside the face region but on no contour bounding it (a nose tip, a chin point)
  * pulls the UVs around it so that its mesh point lands on its texture point.
  *
@@ -131,7 +131,8 @@ final class InteriorConstraints {
         }
         DMatrixSparseCSC l = DConvertMatrixStruct.convert(t, (DMatrixSparseCSC) null);
         SparseSolver solver = new SparseSolver();
-        solver.precompute(l, ordering == Parameterizer.OrderingKind.NATURAL ? Ordering.NATURAL : new MinimumDegree(), SparseSolver.Kind.GENERAL);
+        Ordering order = ordering == Parameterizer.OrderingKind.NATURAL ? Ordering.NATURAL : new MinimumDegree();
+        solver.precompute(l, order, SparseSolver.Kind.GENERAL);
         int n = points.size();
         double[][] k = new double[n][];
         double[][] src = new double[2][nu], mid = new double[2][nu], sol = new double[2][nu];
@@ -180,7 +181,9 @@ final class InteriorConstraints {
         for (int c = 0; c < n; c++) {
             int p = c;
             for (int r = c + 1; r < n; r++) if (Math.abs(m[r][c]) > Math.abs(m[p][c])) p = r;
-            if (Math.abs(m[p][c]) < 1e-12) throw new IllegalArgumentException("interior constraints are not independent (constraint " + c + ")");
+            if (Math.abs(m[p][c]) < 1e-12) {
+                throw new IllegalArgumentException("interior constraints are not independent (constraint " + c + ")");
+            }
             double[] t = m[c]; m[c] = m[p]; m[p] = t;
             double d = m[c][c];
             for (int j = 0; j < 2 * n; j++) m[c][j] /= d;

@@ -1,6 +1,5 @@
 package org.facefit.mapping;
 
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
@@ -22,40 +21,35 @@ import org.facefit.template.TemplateFitter;
 
 /**
  * The texture mapping of the FaceFit paper (§4.3, §4.4) as one object that the CLI and the desktop
- * app drive: a facade over the mapping's parts, with one explicit {@link SessionState}.
+ * app drive: a facade over parts with one job each, in one explicit {@link SessionState}.
  *
- * <p>Data flow. Picking → correspondences (the {@link Project}; {@link CorrespondenceEdits}) →
- * {@link FaceLayout} (mesh and texture contours, face region, controls) → parameterization
- * ({@link FaceMap}: Floater flattening, the linear map {@code UV = M·T}, interior constraints, the
- * rest of the head) → UVs ({@link UntangleStage} makes them fold-free; {@link ShownMap} writes them
- * to the mesh). Drag → template parameters ({@link TemplateSet}, {@link PhotoTemplateFit}) →
- * deformation → re-parameterization → remap ({@link TemplateDrag}, {@link DragWindow}) → untangle
- * at {@link #endDrag()}. {@link MappingReport} measures and snapshots; {@link StageClock} times the
- * stages and tells the {@link Listener}s.
+ * <p>Data flow: picking → correspondences → parameterization → UVs; drag → template parameters →
+ * deformation → re-parameterization → remap → untangle. The parts, in that order:
+ * <ul>
+ * <li>the {@link Project}'s correspondences, edited through {@link CorrespondenceEdits};</li>
+ * <li>{@link FaceLayout}: mesh and texture contours ({@link MappedContour}), face region, controls;</li>
+ * <li>{@link FaceMap}: Floater flattening, the linear map {@code UV = M·T}, the interior constraints
+ *     ({@link InteriorConstraints}), the rest of the head;</li>
+ * <li>{@link UntangleStage} makes the UVs fold-free, {@link ShownMap} writes them to the mesh;</li>
+ * <li>{@link TemplateSet} ({@link TemplateSlot}, {@link PhotoTemplateFit}): the fitted templates;</li>
+ * <li>{@link TemplateDrag} (with {@link DragWindow}): drag step, re-flatten, remap, end of drag;</li>
+ * <li>{@link MappingReport}: quality and snapshots; {@link StageClock}: timings and {@link Listener}s.</li>
+ * </ul>
  *
- * <p>Calling order:
- * <ol>
- * <li>{@code new MappingSession(project, mesh, textureWidth, textureHeight)}: the session keeps the
- *     project and the mesh and writes into them (positions during template drags, UVs after every
- *     solve; their version counters are bumped).</li>
- * <li>{@link #precompute()} (layout, flattening, M, rest-of-head factorization; called lazily), then
- *     {@link #solve()}: the UVs, written to the mesh and returned as #V by 2; {@link #linearUvs()} is
- *     the linear map before the untangle stage ({@link #untangle(boolean)} switches that stage off).</li>
- * <li>Interaction: {@link #moveTexturePoint} (rank-one M·T; the shown map follows the linear change,
- *     {@link #settle()} on release untangles again); {@link #moveMeshPoint},
- *     {@link #addCorrespondence}, {@link #removeCorrespondence} precompute and solve again.</li>
- * <li>Templates (§4.4): {@link #fitTemplates()}; {@link #setTemplateParameters} is one drag step,
- *     {@link #endDrag()} makes flattening and map exact; {@link #templateState()} /
- *     {@link #restoreTemplateState} for undo; {@link #setTemplateOpen} opens or closes the mouth.</li>
- * <li>{@link #quality()}, {@link #snapshot()}, {@link #meanValueWeights(int)}, {@link #timingsNanos()}.</li>
- * </ol>
+ * <p>Calling order: {@code new MappingSession(project, mesh, textureWidth, textureHeight)} (the
+ * session writes the mesh's positions during template drags and its UVs after every solve, bumping
+ * their version counters); {@link #solve()} (precomputes lazily; #V by 2 UVs; {@link #linearUvs()}
+ * before the untangle stage, which {@link #untangle(boolean)} switches off); interaction:
+ * {@link #moveTexturePoint} then {@link #settle()} on release, {@link #moveMeshPoint},
+ * {@link #addCorrespondence}, {@link #removeCorrespondence}; templates: {@link #fitTemplates()},
+ * {@link #setTemplateParameters} per drag step, {@link #endDrag()} on release,
+ * {@link #templateState()} / {@link #restoreTemplateState} for undo, {@link #setTemplateOpen};
+ * {@link #quality()}, {@link #snapshot()}, {@link #timingsNanos()}.
  *
  * <p>Conventions: texture points in pixels (x right, y down, as in the project file); UVs in OBJ
  * convention {@code u = x/width, v = 1 − y/height}. The project's {@code mapping.parameterization}
  * chooses the flattening weights ({@link WeightKind}), {@code mapping.interpolateContours} whether
- * contour chain vertices are interpolated on the texture. Correspondences inside the region on no
- * contour bounding it are interior point constraints ({@link InteriorConstraints}); those outside
- * it do not drive the mapping ({@link #ignoredCorrespondences()}). Not thread-safe.
+ * contour chain vertices are interpolated on the texture. Not thread-safe.
  */
 public final class MappingSession {
     /** Barycentric (the paper's) or direct mapping. */
@@ -121,8 +115,13 @@ public final class MappingSession {
     public int textureHeight() { return height; }
     public Variant variant() { return variant; }
     public Parameterizer.OrderingKind ordering() { return ordering; }
-    /** Where the session is in its lifecycle (see {@link SessionState} for the transitions). */
+    public void addListener(Listener l) { clock.addListener(l); }
+    public void removeListener(Listener l) { clock.removeListener(l); }
+    /** Where the session is in its lifecycle ({@link SessionState} lists the transitions). */
     public SessionState state() { return state; }
+    public boolean isPrecomputed() { return state.precomputed(); }
+    /** Duration of the last run of each stage, nanoseconds (System.nanoTime). */
+    public Map<Stage, Long> timingsNanos() { return clock.timings(); }
 
     /** Selects the variant; takes effect at the next {@link #precompute()} (called lazily by {@link #solve()}). */
     public MappingSession variant(Variant v) {
@@ -136,18 +135,12 @@ public final class MappingSession {
         return this;
     }
 
-    public void addListener(Listener l) { clock.addListener(l); }
-    public void removeListener(Listener l) { clock.removeListener(l); }
-
-    /** Whether {@link #precompute()} is up to date. */
-    public boolean isPrecomputed() { return state.precomputed(); }
+    // ------------------------------------------------------------------ precompute, solve, untangle
 
     /**
-     * Builds layout, flattening, the linear map and the rest-of-head factorization for the current
-     * mesh positions and correspondences ({@link FaceLayout}, {@link FaceMap#precompute}).
+     * Builds {@link FaceLayout}, flattening, M and the rest-of-head factorization ({@link FaceMap#precompute}).
      *
-     * @throws IllegalArgumentException (one line) when the project cannot be mapped: no region contour,
-     *                                  unknown vertex, contours not connected on the mesh, …
+     * @throws IllegalArgumentException (one line) when the project cannot be mapped: no region contour, …
      */
     public void precompute() {
         state = SessionState.EMPTY;
@@ -160,21 +153,14 @@ public final class MappingSession {
 
     /** Maps (precomputing first if needed), writes the mesh's UVs and returns a copy, #V by 2. */
     public double[] solve() {
-        if (!state.precomputed()) precompute();
-        map.remap(Stage.MAP, true);
-        shown.write();
+        ensurePrecomputed();
+        shown.remapAndUntangle();
         if (!state.dragging()) state = SessionState.MAPPED;
-        shown.untangleAndWrite();
         return shown.uvs().clone();
     }
 
-    private void ensurePrecomputed() {
-        if (!state.precomputed()) precompute();
-    }
-
-    private void ensureMapped() {
-        if (!state.mapped()) solve();
-    }
+    private void ensurePrecomputed() { if (!state.precomputed()) precompute(); }
+    private void ensureMapped() { if (!state.mapped()) solve(); }
 
     /** A copy of the current UVs (#V by 2); solves first if needed, extends a pending rest of the head. */
     public double[] uvs() {
@@ -197,64 +183,29 @@ public final class MappingSession {
         return this;
     }
 
-    /** Warm untangles (on by default): see {@link UntangleStage#run}; off, every untangle equals a fresh solve. */
-    public MappingSession warmUntangle(boolean on) {
-        untangle.warm(on);
-        return this;
-    }
-
+    /** Warm untangles (on by default, see {@link UntangleStage#run}); off, every untangle equals a fresh solve. */
+    public MappingSession warmUntangle(boolean on) { untangle.warm(on); return this; }
     public boolean isUntangleOn() { return untangle.enabled(); }
-
-    /**
-     * Ends an interactive texture-point move (mouse release): recomputes the linear map in full (bit
-     * for bit a fresh {@link #solve()}'s, not the rank-one updates' round-off) and untangles it. A
-     * no-op when nothing moved since the last untangle.
-     */
-    public void settle() {
-        if (!state.mapped()) return;
-        if (map.restPending && !untangle.enabled()) shown.refreshRest();
-        if (untangle.isStale() || (untangle.enabled() && !untangle.present()) || map.restPending) {
-            map.restPending = false;
-            untangle.invalidate();
-            map.remap(Stage.MAP, true);
-            shown.write();
-            shown.untangleAndWrite();
-        }
-    }
-
-    /**
-     * Untangles consult {@code stop} between optimiser steps and end early once it is true (the linear
-     * map is then shown, {@link #untangleStopped()} is true and the next {@link #settle()} untangles
-     * again): the editor stops a long untangle when the operator presses again. Null: never stop.
-     */
+    /** Ends a texture-point move (mouse release): {@link ShownMap#settle}; equals a fresh solve. */
+    public void settle() { if (state.mapped()) shown.settle(); }
+    /** Untangles end early once {@code stop} is true ({@link UntangleStage#stopWhen}); null: never stop. */
     public void setUntangleStop(BooleanSupplier stop) { untangle.stopWhen(stop); }
-
     /** Whether the last untangle was stopped early ({@link #setUntangleStop}). */
     public boolean untangleStopped() { return untangle.stopped(); }
-
     /** Whether the shown UVs are the untangle stage's result for the current linear map. */
-    public boolean isSettled() {
-        return !map.restPending && (!untangle.enabled() || (untangle.present() && !untangle.isStale()));
-    }
-
+    public boolean isSettled() { return shown.isSettled(); }
     /** What the last untangle did (null before the first). */
     public Untangler.Result untangleResult() { return untangle.lastResult(); }
 
-    /**
-     * Moves a texture point (pixels) of the project and remaps the face, rank one ({@link FaceMap#moveTexturePoint}).
-     * A pending rest of the head is extended by {@link #settle()}, {@link #endDrag()} or {@link #uvs()}.
-     */
+    // ------------------------------------------------------------------ correspondences
+
+    /** Moves a texture point (pixels) and remaps the face, rank one ({@link FaceMap#moveTexturePoint}). */
     public void moveTexturePoint(int id, double x, double y) {
         project.correspondences().moveTexturePoint(id, new TexturePoint(x, y));
         if (!state.precomputed()) { solve(); return; }
         long t0 = System.nanoTime();
-        boolean mapped = state.mapped();
-        double[] before = untangle.present() && mapped ? map.uv.clone() : null;
-        if (!map.moveTexturePoint(id, x, y, mapped)) return;
-        if (before != null) untangle.preview(before, map.uv);
-        else untangle.invalidate();
-        shown.write();
-        if (!mapped) state = SessionState.MAPPED;
+        if (!shown.moveTexturePoint(id, x, y, state.mapped())) return;
+        if (!state.mapped()) state = SessionState.MAPPED;
         clock.timeSince(Stage.TEXTURE_REMAP, t0);
         clock.fire(Stage.TEXTURE_REMAP);
     }
@@ -273,7 +224,7 @@ public final class MappingSession {
         return id;
     }
 
-    /** Adds a correspondence on no contour (an interior constraint inside the face, else ignored), re-maps; returns its id. */
+    /** Adds a correspondence on no contour (inside the face an interior constraint, else ignored); returns its id. */
     public int addInteriorCorrespondence(SurfacePoint meshPoint, TexturePoint texturePoint, String name) {
         int id = project.correspondences().add(meshPoint, texturePoint, name).id();
         remapAfterEdit();
@@ -291,59 +242,43 @@ public final class MappingSession {
         solve();
     }
 
-    /** The flattening weights in use ({@code mapping.parameterization}, read at precompute). */
+    // ------------------------------------------------------------------ the layout (precomputes if needed)
+
+    /** The flattening weights in use ({@code mapping.parameterization}). */
     public WeightKind weightKind() { ensurePrecomputed(); return map.weightKind; }
-
-    /** Whether chain vertices between feature points are interpolated on the texture ({@code mapping.interpolateContours}). */
+    /** Whether chain vertices between feature points are interpolated ({@code mapping.interpolateContours}). */
     public boolean interpolatesContours() { ensurePrecomputed(); return map.layout.interpolateContours; }
-
-    /** Correspondence ids of the interior point constraints: controls {@code [contour controls, #controls)}, in order. */
-    public List<Integer> interiorConstraintIds() {
-        ensurePrecomputed();
-        List<Integer> out = new ArrayList<>();
-        for (InteriorConstraints.Point p : map.layout.interiorPoints) out.add(p.id());
-        return out;
-    }
-
-    /** Mesh vertices the interior constraints pin (a fold-free post-process must keep them), sorted. */
-    public int[] interiorConstraintVertices() {
-        ensurePrecomputed();
-        return map.layout.interiorPoints.stream().flatMapToInt(p -> Arrays.stream(p.own())).sorted().distinct().toArray();
-    }
-
-    /** Ids of correspondences that do not drive the mapping (outside the region, or on a contour off its feature points). */
+    /** Ids of correspondences that do not drive the mapping (outside the region, …). */
     public List<Integer> ignoredCorrespondences() { ensurePrecomputed(); return map.layout.ignored; }
-
     /** Correspondence ids of the mapping's control points, in control order. */
     public int[] controlIds() { ensurePrecomputed(); return map.layout.controlIds.clone(); }
+    public int regionTriangleCount() { ensurePrecomputed(); return map.layout.region.triangleIds().length; }
+    /** Unknowns of the flattening system. */
+    public int flatteningUnknowns() { ensurePrecomputed(); return map.flattener.unknownCount(); }
+    /** Correspondence ids of the interior point constraints: controls {@code [contour controls, #controls)}, in order. */
+    public List<Integer> interiorConstraintIds() { ensurePrecomputed(); return map.layout.interiorIds(); }
+    /** Mesh vertices the interior constraints pin (a fold-free post-process must keep them), sorted. */
+    public int[] interiorConstraintVertices() { ensurePrecomputed(); return map.layout.interiorVertices(); }
+
+    // ------------------------------------------------------------------ report (solves if needed)
 
     /** Quality of the current UVs over all triangles (feature error against the controls' texture points). */
-    public MappingQuality quality() {
-        uvs();
-        return report.quality(mesh.triangles());
-    }
-
-    /** Quality over the face region's triangles only. */
-    public MappingQuality faceQuality() {
-        ensurePrecomputed();
-        int[] triangles = map.layout.region.triangles();
-        uvs();
-        return report.quality(triangles);
-    }
-
+    public MappingQuality quality() { uvs(); return report.quality(mesh.triangles()); }
     /** Quality of the linear map (before the untangle stage), over all triangles or the face region's. */
-    public MappingQuality linearQuality(boolean faceOnly) {
-        uvs();
-        return report.linearQuality(faceOnly);
-    }
+    public MappingQuality linearQuality(boolean faceOnly) { uvs(); return report.linearQuality(faceOnly); }
+    /** Every stage's data as copies. */
+    public MappingSnapshot snapshot() { uvs(); return report.snapshot(TEMPLATE_SAMPLES); }
+    /** The mean value weights (Floater 2003) of one vertex over its neighbours, on the current positions. */
+    public MappingSnapshot.VertexWeights meanValueWeights(int vertex) { return report.meanValueWeights(vertex); }
+    /** Quality over the face region's triangles only. */
+    public MappingQuality faceQuality() { uvs(); return report.quality(map.layout.region.triangles()); }
+
+    // ------------------------------------------------------------------ templates
 
     /** Fits the templates ({@link TemplateSet#fit}) from the current shape; the mesh is not moved. */
     public void fitTemplates() {
         ensurePrecomputed();
-        long t0 = System.nanoTime();
-        templates.fit(map.layout, project, TEMPLATE_REGION_RADIUS);
-        clock.timeSince(Stage.FIT_TEMPLATES, t0);
-        clock.fire(Stage.FIT_TEMPLATES);
+        templates.fit(map.layout, project, TEMPLATE_REGION_RADIUS, clock);
     }
 
     /** Template parameters read off the photo ({@link PhotoTemplateFit}); does not change the session. */
@@ -358,7 +293,6 @@ public final class MappingSession {
     public FeatureTemplate template(String name) { return templates.slot(name).live.copy(); }
     /** Parameter names of a template ({@code L, w_<curve>, h_<curve>, …}). */
     public List<String> templateParameterNames(String name) { return templates.slot(name).live.parameterNames(); }
-    /** Current parameters of a template. */
     public double[] templateParameters(String name) { return templates.slot(name).live.parameters(); }
     /** Parameters found by the fit, in the template's current open/closed state. */
     public double[] fittedTemplateParameters(String name) { return templates.fittedParameters(name); }
@@ -366,76 +300,22 @@ public final class MappingSession {
     public boolean isTemplateOpen(String name) { return templates.slot(name).live.isOpen(); }
     /** RMS / max distance of the fit. */
     public TemplateFitter.Result templateFit(String name) { return templates.slot(name).fit; }
+    /** The undoable state: every template's parameters. */
+    public TemplateState templateState() { return templates.state(); }
 
     /**
-     * Opens or closes a template (the mouth, §4.4). Closing merges middle curves 1 and 2 at their mean,
-     * as one drag step and {@link #endDrag()}; opening splits them into two equal curves (shape, mesh
-     * and UVs unchanged). The parameter names follow the state. A no-op when already in that state;
-     * an IllegalArgumentException for a template that cannot be closed (an eye).
+     * Opens or closes the mouth (§4.4): closing merges middle curves 1 and 2 at their mean as one drag
+     * step and {@link #endDrag()}; opening splits them (mesh unchanged). Eyes cannot: IllegalArgumentException.
      */
     public void setTemplateOpen(String name, boolean open) {
         TemplateSlot s = templates.slot(name);
-        if (!s.live.canClose()) {
-            throw new IllegalArgumentException("template '" + name + "' cannot be opened or closed (only the mouth)");
-        }
-        if (open == s.live.isOpen()) return;
+        if (!templates.needsSwitch(name, open)) return;
         if (!open) {
-            FeatureTemplate merged = s.live.copy();
-            merged.setOpen(false);
-            setTemplateParameters(name, merged.expanded().parameters());
+            setTemplateParameters(name, templates.mergedShape(name));
             endDrag();
         }
         s.live.setOpen(open);
     }
-
-    /**
-     * One drag step ({@link TemplateDrag#step}): sets a template's parameters, deforms the mesh,
-     * re-flattens and remaps. Parameters equal to the current ones leave everything unchanged.
-     */
-    public void setTemplateParameters(String name, double[] params) {
-        TemplateSlot s = templates.slot(name);
-        templates.checkParameters(name, params);
-        if (Arrays.equals(params, s.live.parameters())) return;
-        ensurePrecomputed();
-        if (!state.mapped()) solve();
-        state = drag.step(s, params, state);
-    }
-
-    /**
-     * Builds and factors the re-flatten window of a template ahead of its drag, so the first drag step
-     * does not (0.4 s at 51k vertices); kept for later drags of the same template until another is
-     * dragged or the mapping is precomputed again. No-op for templates on the global path or when built.
-     */
-    public void prepareDrag(String name) {
-        TemplateSlot s = templates.slot(name);
-        ensurePrecomputed();
-        if (!state.mapped()) solve();
-        drag.prepare(s, state);
-    }
-
-    /** Ends a template drag ({@link TemplateDrag#end}); without one it is {@link #settle()} (a texture-point drag's end). */
-    public void endDrag() {
-        if (!state.dragging()) { settle(); return; }
-        drag.end(state);
-        state = SessionState.MAPPED;
-    }
-
-    /** How many drag windows this session has built and factored. */
-    public int dragWindowBuilds() { return drag.windowBuilds(); }
-    /** Unknowns of the last drag's re-flatten window (0 before the first windowed step). */
-    public int lastDragWindowUnknowns() { return drag.windowUnknowns(); }
-    /** How the last windowed drag step solved its window (iterations, refactor), or null without a window. */
-    public LocalReflattener.StepStats lastDragSolve() { return drag.lastSolve(); }
-    /** Rows of M recomputed by the last drag step. */
-    public int lastDragRowCount() { return drag.lastRowCount(); }
-    /** Whether a drag step happened since the last {@link #endDrag()}. */
-    public boolean isDragging() { return state.dragging(); }
-
-    /** Windowed drag rows of M split into moving and fixed parts (default) or computed whole (for tests). */
-    MappingSession splitDragRows(boolean split) { drag.splitRows(split); return this; }
-
-    /** The undoable state: every template's parameters. */
-    public TemplateState templateState() { return templates.state(); }
 
     /**
      * Restores a state from {@link #templateState()} (as drag steps, then {@link #endDrag()}). A vector
@@ -453,21 +333,43 @@ public final class MappingSession {
         endDrag();
     }
 
-    /** Every stage's data as copies (precomputes and solves first if needed). */
-    public MappingSnapshot snapshot() {
-        uvs();
-        return report.snapshot(TEMPLATE_SAMPLES);
+    // ------------------------------------------------------------------ template drag
+
+    /** One drag step ({@link TemplateDrag#step}); parameters equal to the current ones change nothing. */
+    public void setTemplateParameters(String name, double[] params) {
+        TemplateSlot s = templates.slot(name);
+        templates.checkParameters(name, params);
+        if (Arrays.equals(params, s.live.parameters())) return;
+        ensurePrecomputed();
+        if (!state.mapped()) solve();
+        state = drag.step(s, params, state);
     }
 
-    /** The mean value weights (Floater 2003) of one vertex over its neighbours, on the current positions. */
-    public MappingSnapshot.VertexWeights meanValueWeights(int vertex) { return report.meanValueWeights(vertex); }
+    /** Builds a template's re-flatten window ahead of its drag ({@link TemplateDrag#prepare}; 0.4 s at 51k vertices). */
+    public void prepareDrag(String name) {
+        TemplateSlot s = templates.slot(name);
+        ensurePrecomputed();
+        if (!state.mapped()) solve();
+        drag.prepare(s, state);
+    }
 
-    /** Duration of the last run of each stage, nanoseconds (System.nanoTime). */
-    public Map<Stage, Long> timingsNanos() { return clock.timings(); }
+    /** Ends a template drag ({@link TemplateDrag#end}); without one it is {@link #settle()} (a texture-point drag's end). */
+    public void endDrag() {
+        if (!state.dragging()) { settle(); return; }
+        drag.end(state);
+        state = SessionState.MAPPED;
+    }
 
-    /** Number of face-region triangles (precomputes if needed). */
-    public int regionTriangleCount() { ensurePrecomputed(); return map.layout.region.triangleIds().length; }
-
-    /** Unknowns of the flattening system. */
-    public int flatteningUnknowns() { ensurePrecomputed(); return map.flattener.unknownCount(); }
+    /** Whether a drag step happened since the last {@link #endDrag()}. */
+    public boolean isDragging() { return state.dragging(); }
+    /** How many drag windows this session has built and factored. */
+    public int dragWindowBuilds() { return drag.windowBuilds(); }
+    /** Unknowns of the last drag's re-flatten window (0 before the first windowed step). */
+    public int lastDragWindowUnknowns() { return drag.windowUnknowns(); }
+    /** How the last windowed drag step solved its window (iterations, refactor), or null without a window. */
+    public LocalReflattener.StepStats lastDragSolve() { return drag.lastSolve(); }
+    /** Rows of M recomputed by the last drag step. */
+    public int lastDragRowCount() { return drag.lastRowCount(); }
+    /** Windowed drag rows of M split into moving and fixed parts (default) or computed whole (for tests). */
+    MappingSession splitDragRows(boolean split) { drag.splitRows(split); return this; }
 }

@@ -29,6 +29,47 @@ final class ShownMap {
     /** The shown UVs (#V by 2; not a copy). */
     double[] uvs() { return untangle.shown(map.uv); }
 
+    /** Maps the face and the rest of the head in full, untangles and writes the result. */
+    void remapAndUntangle() {
+        map.remap(Stage.MAP, true);
+        write();
+        untangleAndWrite();
+    }
+
+    /**
+     * Ends an interactive texture-point move: recomputes the linear map in full (bit for bit a fresh
+     * solve's, not the rank-one updates' round-off) and untangles it; a no-op when nothing moved since
+     * the last untangle. Off, the untangle stage only extends a pending rest of the head.
+     */
+    void settle() {
+        if (map.restPending && !untangle.enabled()) refreshRest();
+        if (untangle.isStale() || (untangle.enabled() && !untangle.present()) || map.restPending) {
+            map.restPending = false;
+            untangle.invalidate();
+            remapAndUntangle();
+        }
+    }
+
+    /** Whether the shown UVs are the untangle stage's result for the current linear map. */
+    boolean isSettled() {
+        return !map.restPending && (!untangle.enabled() || (untangle.present() && !untangle.isStale()));
+    }
+
+    /**
+     * Moves a texture point in the linear map ({@link FaceMap#moveTexturePoint}); the shown map
+     * follows the linear change (an untangle preview, O(#V), no solve) and is written.
+     *
+     * @return false when the point drives no control (nothing changed)
+     */
+    boolean moveTexturePoint(int id, double x, double y, boolean mapped) {
+        double[] before = untangle.present() && mapped ? map.uv.clone() : null;
+        if (!map.moveTexturePoint(id, x, y, mapped)) return false;
+        if (before != null) untangle.preview(before, map.uv);
+        else untangle.invalidate();
+        write();
+        return true;
+    }
+
     /** Untangles the linear map (extending the rest of the head first when pending) and writes the result. */
     void untangleAndWrite() {
         map.extendPendingRest();

@@ -240,7 +240,7 @@ final class TemplateDrag {
         return Math.max(1, (int) Math.round(WINDOW_MARGIN_WIDTH / (sum / n)));
     }
 
-    /** Of {@code candidates}, the vertices whose flat position moved more than the tolerance since their row of M, plus contour vertices. */
+    /** Of {@code candidates}, the vertices that moved in the flattening since their row of M, plus the contour vertices. */
     private int[] changedRows(int[] candidates) {
         int[] rows = new int[candidates.length];
         int n = selectMovedRows(candidates, rows);

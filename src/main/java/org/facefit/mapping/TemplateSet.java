@@ -10,6 +10,7 @@ import org.facefit.curve.CurveFrame;
 import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.deform.LaplacianDeformer;
 import org.facefit.deform.RegionOfInterest;
+import org.facefit.mapping.MappingSession.Stage;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.MeshTopology;
 import org.facefit.project.Project;
@@ -43,7 +44,8 @@ final class TemplateSet {
      * eyes: en_/ex_, else the contour's extreme vertices in x) from the current shape, replacing any
      * fitted before, and precomputes their deformations ({@code radius}·L around each contour).
      */
-    void fit(FaceLayout layout, Project project, double radius) {
+    void fit(FaceLayout layout, Project project, double radius, StageClock clock) {
+        long t0 = System.nanoTime();
         slots.clear();
         for (MappedContour cd : layout.contours) {
             switch (cd.contour().name()) {
@@ -60,6 +62,8 @@ final class TemplateSet {
                 default -> { }
             }
         }
+        clock.timeSince(Stage.FIT_TEMPLATES, t0);
+        clock.fire(Stage.FIT_TEMPLATES);
     }
 
     private void fit(FaceLayout layout, Project project, double radius, String name, FeatureTemplate t, MappedContour cd,
@@ -130,6 +134,29 @@ final class TemplateSet {
         t.setParameters(s.fitted);
         t.setOpen(false);
         return t.parameters();
+    }
+
+    /**
+     * Whether opening ({@code open}) or closing a template changes its state.
+     *
+     * @throws IllegalArgumentException for a template that cannot be closed (an eye)
+     */
+    boolean needsSwitch(String name, boolean open) {
+        TemplateSlot s = slot(name);
+        if (!s.live.canClose()) {
+            throw new IllegalArgumentException("template '" + name + "' cannot be opened or closed (only the mouth)");
+        }
+        return open != s.live.isOpen();
+    }
+
+    /**
+     * The open template's parameters for the shape of its closed state: middle curves 1 and 2 merged
+     * at their mean (w_middle = (w_middle1 + w_middle2)/2, likewise h), expanded back to five curves.
+     */
+    double[] mergedShape(String name) {
+        FeatureTemplate merged = slot(name).live.copy();
+        merged.setOpen(false);
+        return merged.expanded().parameters();
     }
 
     /** Checks a parameter vector for a template: its length and finite values. */

@@ -1,5 +1,6 @@
 package org.facefit.mapping;
 
+import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
 
@@ -11,7 +12,7 @@ public record TemplateState(Map<String, double[]> parameters) {
     public TemplateState {
         Map<String, double[]> m = new LinkedHashMap<>();
         parameters.forEach((k, v) -> m.put(k, v.clone()));
-        parameters = java.util.Collections.unmodifiableMap(m);
+        parameters = Collections.unmodifiableMap(m);
     }
 
     /** A copy of one template's parameters, or null. */

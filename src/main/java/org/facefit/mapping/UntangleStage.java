@@ -1,6 +1,9 @@
 package org.facefit.mapping;
 
+import java.util.ArrayDeque;
+import java.util.Arrays;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.MeshTopology;
 import org.facefit.param.untangle.Untangler;
@@ -40,7 +43,7 @@ final class UntangleStage {
 
     private record Past(boolean[] pinned, double[] positions, double[] linear, double[] untangled, Untangler.Result result) {}
 
-    private final java.util.ArrayDeque<Past> history = new java.util.ArrayDeque<>();
+    private final ArrayDeque<Past> history = new ArrayDeque<>();
     private final Mesh mesh;
     private final MeshTopology topo;
     private boolean enabled = true;
@@ -49,7 +52,7 @@ final class UntangleStage {
     private double[] untangled;
     private boolean stale;
     private Untangler.Result last;
-    private java.util.function.BooleanSupplier stop = () -> false;
+    private BooleanSupplier stop = () -> false;
     private boolean stopped;
 
     UntangleStage(Mesh mesh, MeshTopology topo) {
@@ -62,7 +65,7 @@ final class UntangleStage {
      * shown ({@link #present()} false, so the session's {@code settle} untangles again) and
      * {@link #stopped()} is true until the next run.
      */
-    void stopWhen(java.util.function.BooleanSupplier s) { stop = s == null ? () -> false : s; }
+    void stopWhen(BooleanSupplier s) { stop = s == null ? () -> false : s; }
 
     /** Whether the last {@link #run} was stopped before it finished. */
     boolean stopped() { return stopped; }
@@ -113,7 +116,8 @@ final class UntangleStage {
         stale = false;
         double[] pos = mesh.positions();
         for (Past p : history) {
-            if (!java.util.Arrays.equals(p.pinned, pinned) || maxDifference(p.positions, pos) > REUSE_POSITION || maxDifference(p.linear, linear) > REUSE_UV) continue;
+            boolean samePins = Arrays.equals(p.pinned, pinned);
+            if (!samePins || maxDifference(p.positions, pos) > REUSE_POSITION || maxDifference(p.linear, linear) > REUSE_UV) continue;
             last = p.result;
             if (p.untangled == null) { untangled = null; return; }
             untangled = p.untangled.clone();
@@ -157,7 +161,7 @@ final class UntangleStage {
     private boolean[] unchangedSurroundings(double[] before, double[] after) {
         int n = before.length / 3;
         boolean[] carry = new boolean[n];
-        java.util.Arrays.fill(carry, true);
+        Arrays.fill(carry, true);
         int[] front = new int[n];
         int size = 0;
         for (int v = 0; v < n; v++) {
