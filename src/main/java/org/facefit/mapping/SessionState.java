@@ -12,7 +12,8 @@ package org.facefit.mapping;
  *  DRAG_WINDOW, DRAG_GLOBAL ──drag step──▶ DRAG_WINDOW | DRAG_GLOBAL
  *  DRAG_WINDOW, DRAG_GLOBAL ──endDrag──▶ MAPPED
  *  any ──precompute──▶ PRECOMPUTED   (a drag under way ends without its refactorization)
- *  any ──variant, ordering, mesh-point or correspondence edit──▶ EMPTY (then solved again at once)
+ *  any ──variant, ordering──▶ EMPTY
+ *  any ──mesh-point or correspondence edit──▶ EMPTY ──precompute, solve──▶ MAPPED (at once)
  * </pre>
  * A drag step is preceded by {@code precompute} and {@code solve} when the state is EMPTY or
  * PRECOMPUTED; {@code solve} and {@code moveTexturePoint} in a drag state keep it.
