@@ -233,7 +233,7 @@ class MappingSessionTest {
         for (int i = 0; i < uv.length; i++) assertEquals(uv[i], back[i], TOL_REVERT_UV, "uv " + i);
     }
 
-    /** A drag step recomputes only the rows of M whose flat position moved (DRAG_FLAT_TOLERANCE); its UVs
+    /** A drag step recomputes only the rows of M whose flat position moved (TemplateDrag.FLAT_TOLERANCE); its UVs
      *  stay within half a texture pixel of the exact map that endDrag rebuilds. */
     static final double TOL_DRAG_APPROX_PX = 0.5;
 
