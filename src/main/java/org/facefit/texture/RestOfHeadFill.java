@@ -7,6 +7,7 @@ import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.VertexNormals;
 import org.facefit.param.MeshRegion;
+import java.util.Arrays;
 
 /**
  * The rendering texture of a photo mapping: the photo with the pixels that only the rest of the head
@@ -198,7 +199,7 @@ public final class RestOfHeadFill {
         double[] normals = VertexNormals.compute(mesh);
         float[] bestNz = new float[n];
         float[] bestY = new float[n];
-        java.util.Arrays.fill(bestNz, Float.NaN);
+        Arrays.fill(bestNz, Float.NaN);
         for (int t = 0; t < isFace.length; t++) {
             if (isFace[t]) continue;
             int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];

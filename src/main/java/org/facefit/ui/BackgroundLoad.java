@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.concurrent.ExecutionException;
 import java.util.function.Consumer;
 import javax.swing.SwingWorker;
+import org.facefit.ui.doc.ProgressDialog;
 
 /**
  * Reads one file off the event thread, with the status bar showing progress, and hands the result
@@ -21,7 +22,7 @@ final class BackgroundLoad<T> extends SwingWorker<T, Void> {
     private final Path file;
     private final Reader<T> reader;
     private final Consumer<T> done;
-    private org.facefit.ui.doc.ProgressDialog progress;
+    private ProgressDialog progress;
 
     private BackgroundLoad(MainWindow window, Path file, Reader<T> reader, Consumer<T> done) {
         this.window = window;
@@ -33,7 +34,7 @@ final class BackgroundLoad<T> extends SwingWorker<T, Void> {
     static <T> BackgroundLoad<T> start(MainWindow window, Path file, Reader<T> reader, Consumer<T> done) {
         BackgroundLoad<T> w = new BackgroundLoad<>(window, file, reader, done);
         window.status().startBusy("Opening " + file.getFileName() + "…");
-        w.progress = org.facefit.ui.doc.ProgressDialog.after(window, "Opening " + file.getFileName(), 700, () -> w.cancel(true));
+        w.progress = ProgressDialog.after(window, "Opening " + file.getFileName(), 700, () -> w.cancel(true));
         w.execute();
         return w;
     }

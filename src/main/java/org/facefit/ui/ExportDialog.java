@@ -7,6 +7,9 @@ import javax.imageio.ImageIO;
 import javax.swing.JFileChooser;
 import javax.swing.SwingWorker;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import java.io.IOException;
+import java.util.concurrent.ExecutionException;
+import org.facefit.mesh.Mesh;
 
 /** File → Export…: a textured OBJ (+ MTL + PNG) of the head, or a PNG screenshot of the view. */
 final class ExportDialog {
@@ -44,7 +47,7 @@ final class ExportDialog {
     void screenshot(Path png) {
         try {
             BufferedImage img = window.view().snapshot();
-            if (!ImageIO.write(img, "png", png.toFile())) throw new java.io.IOException("no PNG writer");
+            if (!ImageIO.write(img, "png", png.toFile())) throw new IOException("no PNG writer");
             window.status().message("Saved screenshot " + png);
         } catch (Exception e) {
             window.showError("Export failed", FileReaders.describe(png, e));
@@ -52,7 +55,7 @@ final class ExportDialog {
     }
 
     void texturedObj(Path obj) {
-        org.facefit.mesh.Mesh mesh = window.view().mesh();
+        Mesh mesh = window.view().mesh();
         BufferedImage tex = window.view().texture();
         window.status().startBusy("Exporting " + obj.getFileName() + "…");
         new SwingWorker<Path[], Void>() {
@@ -66,7 +69,7 @@ final class ExportDialog {
                 window.status().endBusy();
                 try {
                     window.status().message("Exported " + get().length + " files next to " + obj);
-                } catch (java.util.concurrent.ExecutionException e) {
+                } catch (ExecutionException e) {
                     window.showError("Export failed", FileReaders.describe(obj, e.getCause()));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();

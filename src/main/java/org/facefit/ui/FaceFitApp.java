@@ -19,6 +19,11 @@ import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
 import org.facefit.settings.Settings;
 import org.facefit.ui.doc.Dialogs;
+import java.awt.GraphicsEnvironment;
+import java.awt.Image;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.io.UncheckedIOException;
 
 /**
  * Starts the desktop application. {@code org.facefit.launch.Launcher} calls {@link #launch(List)} when
@@ -46,14 +51,14 @@ public final class FaceFitApp {
                 BufferedImage photo = ImageFiles.toBufferedImage(ImageFiles.read(in, "embedded photo"));
                 return new Defaults(EmbeddedData.genericHead(), photo);
             } catch (IOException e) {
-                throw new java.io.UncheckedIOException(e);
+                throw new UncheckedIOException(e);
             }
         }
     }
 
     /** Opens the main window and blocks until it is closed. */
     public static void launch(List<String> files) throws InterruptedException, InvocationTargetException {
-        if (java.awt.GraphicsEnvironment.isHeadless()) {
+        if (GraphicsEnvironment.isHeadless()) {
             throw new IllegalStateException("no display to open a window on (is DISPLAY set?); "
                     + "the headless commands are listed by ./facefit --help");
         }
@@ -66,9 +71,9 @@ public final class FaceFitApp {
             throw new IllegalStateException(c.getMessage() != null ? c.getMessage() : c.toString(), c);
         }
         CountDownLatch closed = new CountDownLatch(1);
-        EventQueue.invokeAndWait(() -> w.addWindowListener(new java.awt.event.WindowAdapter() {
+        EventQueue.invokeAndWait(() -> w.addWindowListener(new WindowAdapter() {
             @Override
-            public void windowClosed(java.awt.event.WindowEvent e) {
+            public void windowClosed(WindowEvent e) {
                 closed.countDown();
             }
         }));
@@ -143,8 +148,8 @@ public final class FaceFitApp {
                 Rectangle[] r = new Rectangle[1];
                 EventQueue.invokeAndWait(() -> r[0] = w.getBounds());
                 // Device pixels on a HiDPI screen: the largest variant of the capture.
-                java.util.List<java.awt.Image> variants = new Robot().createMultiResolutionScreenCapture(r[0]).getResolutionVariants();
-                java.awt.Image best = variants.get(variants.size() - 1);
+                List<Image> variants = new Robot().createMultiResolutionScreenCapture(r[0]).getResolutionVariants();
+                Image best = variants.get(variants.size() - 1);
                 BufferedImage img = new BufferedImage(best.getWidth(null), best.getHeight(null), BufferedImage.TYPE_INT_RGB);
                 img.getGraphics().drawImage(best, 0, 0, null);
                 Path p = Path.of(shot);

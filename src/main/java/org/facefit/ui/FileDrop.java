@@ -6,6 +6,13 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.TransferHandler;
+import java.awt.Component;
+import java.awt.datatransfer.UnsupportedFlavorException;
+import java.awt.dnd.DnDConstants;
+import java.awt.dnd.DropTarget;
+import java.awt.dnd.DropTargetAdapter;
+import java.awt.dnd.DropTargetDropEvent;
+import java.io.IOException;
 
 /** Drop mesh files (.obj, .ply) and images (.png, .jpg, .jpeg, .bmp) onto the window to open them. */
 final class FileDrop extends TransferHandler {
@@ -16,11 +23,11 @@ final class FileDrop extends TransferHandler {
     }
 
     /** The GL canvas is heavyweight and needs a drop target of its own. */
-    void installOn(java.awt.Component heavyweight) {
-        new java.awt.dnd.DropTarget(heavyweight, java.awt.dnd.DnDConstants.ACTION_COPY, new java.awt.dnd.DropTargetAdapter() {
+    void installOn(Component heavyweight) {
+        new DropTarget(heavyweight, DnDConstants.ACTION_COPY, new DropTargetAdapter() {
             @Override
-            public void drop(java.awt.dnd.DropTargetDropEvent e) {
-                e.acceptDrop(java.awt.dnd.DnDConstants.ACTION_COPY);
+            public void drop(DropTargetDropEvent e) {
+                e.acceptDrop(DnDConstants.ACTION_COPY);
                 boolean ok = importData(new TransferSupport(heavyweight, e.getTransferable()));
                 e.dropComplete(ok);
             }
@@ -41,7 +48,7 @@ final class FileDrop extends TransferHandler {
             for (Object o : files) if (o instanceof File f) paths.add(f.toPath());
             window.open(paths);
             return true;
-        } catch (java.awt.datatransfer.UnsupportedFlavorException | java.io.IOException e) {
+        } catch (UnsupportedFlavorException | IOException e) {
             window.status().message("Drop failed: " + e.getMessage());
             return false;
         }

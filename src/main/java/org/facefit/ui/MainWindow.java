@@ -14,6 +14,15 @@ import javax.swing.SwingUtilities;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshReadResult;
 import org.facefit.ui.doc.Dialogs;
+import java.awt.Insets;
+import java.awt.event.WindowEvent;
+import org.facefit.project.Project;
+import org.facefit.ui.doc.DocumentFiles;
+import org.facefit.ui.doc.EditMenu;
+import org.facefit.ui.doc.ProjectDocument;
+import org.facefit.ui.edit.EditTools;
+import org.facefit.ui.scan.ScanMenu;
+import org.facefit.ui.teach.TeachMenu;
 
 /**
  * FaceFit's main window: the 3D view, the menus (File, View, Help) and the status bar. It holds
@@ -26,11 +35,11 @@ public final class MainWindow extends JFrame {
     private final RecentFiles recent = new RecentFiles(Theme.prefs());
     private final FileMenu fileMenu;
     /** The open project; one per window, its content replaced by New/Open/Restore. */
-    private final org.facefit.ui.doc.ProjectDocument document = new org.facefit.ui.doc.ProjectDocument(org.facefit.project.Project.empty());
-    private final org.facefit.ui.doc.EditMenu editMenu = new org.facefit.ui.doc.EditMenu(document);
+    private final ProjectDocument document = new ProjectDocument(Project.empty());
+    private final EditMenu editMenu = new EditMenu(document);
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
-    private final org.facefit.ui.edit.EditTools editTools;
+    private final EditTools editTools;
     private final SourceChanges sources = new SourceChanges(this);
     private String meshName = "no mesh";
     private String textureName = "no texture";
@@ -54,12 +63,12 @@ public final class MainWindow extends JFrame {
         JMenuBar bar = new JMenuBar();
         bar.add(fileMenu.menu());
         bar.add(editMenu.menu());
-        bar.add(new org.facefit.ui.scan.ScanMenu(this, documentWindow).menu());
+        bar.add(new ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
-        bar.add(new org.facefit.ui.teach.TeachMenu(this, () -> document.project().correspondences().isEmpty() ? org.facefit.project.Project.defaultProject() : document.project(), () -> org.facefit.ui.teach.TeachMenu.liveSession(editTools())).menu());
+        bar.add(new TeachMenu(this, () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(), () -> TeachMenu.liveSession(editTools())).menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
-        editTools = org.facefit.ui.edit.EditTools.install(this, view, document);
+        editTools = EditTools.install(this, view, document);
         editMenu.installExtraKeys(content);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
@@ -78,7 +87,7 @@ public final class MainWindow extends JFrame {
         setMinimumSize(new Dimension(800, 560));
         GraphicsConfiguration gc = getGraphicsConfiguration();
         Rectangle screen = gc.getBounds();
-        java.awt.Insets in = getToolkit().getScreenInsets(gc);
+        Insets in = getToolkit().getScreenInsets(gc);
         int w = screen.width - in.left - in.right, h = screen.height - in.top - in.bottom;
         setSize(Math.max(800, (int) (w * 0.7)), Math.max(560, (int) (h * 0.7)));
         setLocationRelativeTo(null);
@@ -198,15 +207,15 @@ public final class MainWindow extends JFrame {
     }
 
     public GLView view() { return view; }
-    public org.facefit.ui.edit.EditTools editTools() { return editTools; }
-    public org.facefit.ui.doc.ProjectDocument document() { return document; }
-    public org.facefit.ui.doc.EditMenu editMenu() { return editMenu; }
-    public org.facefit.ui.doc.DocumentFiles documentFiles() { return documentWindow.files(); }
+    public EditTools editTools() { return editTools; }
+    public ProjectDocument document() { return document; }
+    public EditMenu editMenu() { return editMenu; }
+    public DocumentFiles documentFiles() { return documentWindow.files(); }
     WindowDocument documentWindow() { return documentWindow; }
 
     /** Closes as the close box does: the unsaved-changes prompt first. */
     public void requestClose() {
-        dispatchEvent(new java.awt.event.WindowEvent(this, java.awt.event.WindowEvent.WINDOW_CLOSING));
+        dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING));
     }
     StatusBar status() { return status; }
     RecentFiles recent() { return recent; }

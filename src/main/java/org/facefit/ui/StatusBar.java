@@ -11,6 +11,7 @@ import javax.swing.JProgressBar;
 import javax.swing.JSeparator;
 import javax.swing.SwingConstants;
 import org.facefit.mesh.Mesh;
+import java.awt.Dimension;
 
 /** The strip under the view: mesh and texture in use, the GL renderer, progress and messages. */
 final class StatusBar extends JPanel {
@@ -28,7 +29,7 @@ final class StatusBar extends JPanel {
         setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
         progress.setIndeterminate(true);
         progress.setVisible(false);
-        progress.setPreferredSize(new java.awt.Dimension(120, 14));
+        progress.setPreferredSize(new Dimension(120, 14));
         JPanel left = new JPanel();
         left.setOpaque(false);
         left.setLayout(new BoxLayout(left, BoxLayout.X_AXIS));
@@ -37,7 +38,7 @@ final class StatusBar extends JPanel {
         left.add(texture);
         left.add(separator());
         left.add(message);
-        left.setMinimumSize(new java.awt.Dimension(0, 0));
+        left.setMinimumSize(new Dimension(0, 0));
         JPanel right = new JPanel();
         right.setOpaque(false);
         right.setLayout(new BoxLayout(right, BoxLayout.X_AXIS));
@@ -57,7 +58,7 @@ final class StatusBar extends JPanel {
         JPanel p = new JPanel(new FlowLayout(FlowLayout.CENTER, 6, 0));
         p.setOpaque(false);
         JSeparator s = new JSeparator(SwingConstants.VERTICAL);
-        s.setPreferredSize(new java.awt.Dimension(2, 14));
+        s.setPreferredSize(new Dimension(2, 14));
         p.add(s);
         p.setMaximumSize(p.getPreferredSize());
         return p;

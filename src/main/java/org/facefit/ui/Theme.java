@@ -5,6 +5,7 @@ import com.formdev.flatlaf.FlatLaf;
 import com.formdev.flatlaf.FlatLightLaf;
 import java.util.prefs.Preferences;
 import org.facefit.render.SceneRenderer;
+import java.awt.Window;
 
 /** Light or dark FlatLaf, remembered in the user's preferences. */
 enum Theme {
@@ -38,7 +39,7 @@ enum Theme {
     void install() {
         if (this == DARK) FlatDarkLaf.setup();
         else FlatLightLaf.setup();
-        if (java.awt.Window.getWindows().length > 0) FlatLaf.updateUI();
+        if (Window.getWindows().length > 0) FlatLaf.updateUI();
     }
 
     static Preferences prefs() {

@@ -5,6 +5,7 @@ import java.awt.image.BufferedImage;
 import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
 import org.facefit.image.TriangleRaster;
+import java.util.Arrays;
 
 /**
  * A small z-buffered rasterizer of the textured head in an orthographic front view (x right, y up,
@@ -32,7 +33,7 @@ final class SoftwareRaster {
         double[] zbuf = new double[w * h];
         int[] texPx = Rgba.toArgb(tex);
         int tw = tex.width, th = tex.height;
-        java.util.Arrays.fill(zbuf, Double.NEGATIVE_INFINITY);
+        Arrays.fill(zbuf, Double.NEGATIVE_INFINITY);
         TriangleRaster raster = TriangleRaster.pixels(w, h, 0);
         for (int f = 0; f < tris.length / 3; f++) {
             int a = tris[3 * f], b = tris[3 * f + 1], c = tris[3 * f + 2];
