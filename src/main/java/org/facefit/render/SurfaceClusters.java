@@ -61,6 +61,8 @@ final class SurfaceClusters {
     private float[] lastPositions;
     private float minX, minY, minZ, maxX, maxY, maxZ;
     private int visibleTriangles;
+    /** Culling's scratch: per visible cluster its distance bits and index, sorted nearest first. */
+    private long[] order;
 
     /**
      * @param indices      GL triangles (3 per triangle) over the GL vertices
@@ -335,6 +337,8 @@ final class SurfaceClusters {
      * The clusters to draw for a camera, as ranges of {@link #indices} in triangles: fills
      * {@code rangeFirst[k]}, {@code rangeCount[k]} (arrays of at least {@link #clusterCount()}) with
      * adjacent visible clusters merged, and returns the number of ranges. Needs a {@link #refresh} first.
+     * Visible clusters come nearest first: with the plain shader llvmpipe tests depth before shading, so
+     * surface hidden behind nearer clusters (the back of the head behind the face) is not shaded.
      */
     int cull(Matrix4fc viewProj, float eyeX, float eyeY, float eyeZ, int[] rangeFirst, int[] rangeCount) {
         if (lastPositions == null) throw new IllegalStateException("SurfaceClusters.refresh was never called");
@@ -355,41 +359,26 @@ final class SurfaceClusters {
                 draw = overlapsLoop(viewProj, x, y, z, r, loopBoxes, q);
             }
             if (!draw) continue;
-            if (FRONT_TO_BACK) {
-                // Nearest first (distance of the sphere's near side; non-negative floats sort as their bits).
-                float d = (float) Math.max(0, Math.sqrt(sq(x - eyeX) + sq(y - eyeY) + sq(z - eyeZ)) - r);
-                order[visible++] = (long) Float.floatToIntBits(d) << 32 | c;
-            } else {
-                order[visible++] = c;
-            }
+            // Nearest first (distance of the sphere's near side; non-negative floats sort as their bits).
+            float d = (float) Math.max(0, Math.sqrt(sq(x - eyeX) + sq(y - eyeY) + sq(z - eyeZ)) - r);
+            order[visible++] = (long) Float.floatToIntBits(d) << 32 | c;
         }
-        if (FRONT_TO_BACK) Arrays.sort(order, 0, visible);
+        Arrays.sort(order, 0, visible);
         for (int k = 0; k < visible; k++) {
             int c = (int) order[k];
-            {
-                if (open >= 0 && rangeFirst[open] + rangeCount[open] == first[c]) {
-                    rangeCount[open] += first[c + 1] - first[c];
-                } else {
-                    open = ranges++;
-                    rangeFirst[open] = first[c];
-                    rangeCount[open] = first[c + 1] - first[c];
-                }
-                visibleTriangles += first[c + 1] - first[c];
+            if (open >= 0 && rangeFirst[open] + rangeCount[open] == first[c]) {
+                rangeCount[open] += first[c + 1] - first[c];
+            } else {
+                open = ranges++;
+                rangeFirst[open] = first[c];
+                rangeCount[open] = first[c + 1] - first[c];
             }
+            visibleTriangles += first[c + 1] - first[c];
         }
         return ranges;
     }
 
-    private long[] order;
-
     private static double sq(double v) { return v * v; }
-
-    /**
-     * Visible clusters are drawn nearest first: with the plain shader llvmpipe tests depth before shading,
-     * so surface hidden behind nearer clusters (the back of the head behind the face) is not shaded.
-     * Property {@code facefit.frontToBack=false} keeps the buffer order (measurements).
-     */
-    static final boolean FRONT_TO_BACK = !"false".equals(System.getProperty("facefit.frontToBack"));
 
     /** Whether the eye is behind the plane of every triangle of cluster c (sphere + cone bound). */
     boolean backFacing(int c, float ex, float ey, float ez) {
