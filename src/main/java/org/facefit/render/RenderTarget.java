@@ -86,7 +86,7 @@ public final class RenderTarget {
         try {
             glPixelStorei(GL_PACK_ALIGNMENT, 1);
             glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, buf);
-            SceneRenderer.checkError("glReadPixels");
+            GlUploads.checkError("glReadPixels");
             int[] out = new int[width * height];
             for (int y = 0; y < height; y++) {
                 int row = (height - 1 - y) * width;

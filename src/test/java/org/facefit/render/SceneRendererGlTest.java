@@ -168,7 +168,7 @@ class SceneRendererGlTest {
         r.scene().setPoints(List.of(new OverlayPoint(0, 0, 0, 0x00FF00, 8)), diameter, true);
         RgbImage img = r.render(camera, SIZE, SIZE);
         Vector3f w = camera.project(0, 0, 0, SIZE, SIZE, new Vector3f());
-        int s = SceneRenderer.LABEL_SCALE;
+        int s = LabelPass.SCALE;
         // In continuous window coordinates the digit's 4×6-cell box starts diameter/2 + 1 pixels right of
         // the point and its top is diameter/2 + 1 + 3 cells above it. Glyph "8" has its whole top row lit
         // and the middle of its second row dark.
