@@ -1,5 +1,6 @@
 package org.facefit.render;
 
+import java.util.Arrays;
 import org.facefit.mesh.Mesh;
 
 /**
@@ -73,7 +74,7 @@ final class CornerArrays {
         double[] p = mesh.positions();
         int[] t = mesh.triangles();
         double[] n = scratch != null && scratch.length == p.length ? scratch : new double[p.length];
-        java.util.Arrays.fill(n, 0);
+        Arrays.fill(n, 0);
         for (int f = 0; f < t.length; f += 3) {
             int a = 3 * t[f], b = 3 * t[f + 1], c = 3 * t[f + 2];
             double ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
@@ -105,7 +106,7 @@ final class CornerArrays {
         int[] t = mesh.triangles();
         float[] out = sized(dest, t.length * 2);
         if (!mesh.hasTexCoords()) {
-            java.util.Arrays.fill(out, 0f);
+            Arrays.fill(out, 0f);
             return out;
         }
         double[] uv = mesh.texCoords();

@@ -4,6 +4,7 @@ import static org.lwjgl.glfw.GLFW.*;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.facefit.settings.Settings;
 import org.lwjgl.glfw.GLFWErrorCallback;
 import org.lwjgl.opengl.GL;
 import org.lwjgl.opengl.GL11C;
@@ -27,6 +28,8 @@ public final class OffscreenContext implements AutoCloseable {
     /** Which context API served. */
     public enum Api { OSMESA, EGL }
 
+    /** System property choosing the context API: {@code auto} (OSMesa, then EGL), {@code osmesa} or {@code egl}. */
+    public static final String API_PROPERTY = Settings.OFFSCREEN_API;
     private static final String OSMESA_LIBRARY = "libOSMesa.so.8";
     private static boolean glLoaded;
     private static Api loadedApi;
@@ -79,15 +82,12 @@ public final class OffscreenContext implements AutoCloseable {
         }
     }
 
-    /** System property choosing the context API: {@code auto} (OSMesa, then EGL), {@code osmesa} or {@code egl}. */
-    public static final String API_PROPERTY = "facefit.offscreen.api";
-
     private static List<Api> requestedOrder() {
-        String v = System.getProperty(API_PROPERTY, "auto").trim().toLowerCase(java.util.Locale.ROOT);
+        String v = Settings.offscreenApi();
         return switch (v) {
             case "osmesa" -> List.of(Api.OSMESA);
             case "egl" -> List.of(Api.EGL);
-            case "auto", "" -> List.of(Api.OSMESA, Api.EGL);
+            case "auto" -> List.of(Api.OSMESA, Api.EGL);
             default -> throw new GlUnavailableException(API_PROPERTY + " must be auto, osmesa or egl, got '" + v + "'");
         };
     }

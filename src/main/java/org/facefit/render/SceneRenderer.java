@@ -159,7 +159,8 @@ public final class SceneRenderer {
         Mesh mesh = geometry.mesh();
         if (values != null) {
             if (mesh == null || values.length != mesh.triangleCount()) {
-                throw new IllegalArgumentException("per-triangle values: " + values.length + ", triangles: " + (mesh == null ? 0 : mesh.triangleCount()));
+                throw new IllegalArgumentException("per-triangle values: " + values.length
+                        + ", triangles: " + (mesh == null ? 0 : mesh.triangleCount()));
             }
             if (!(max > min)) throw new IllegalArgumentException("scalar range needs max > min, got " + min + ".." + max);
         }

@@ -2,20 +2,6 @@ package org.facefit.render;
 
 /** The GLSL 330 core sources of {@link SceneRenderer}. */
 final class Shaders {
-    private Shaders() {
-    }
-
-    /**
-     * {@code source} with {@code #define PLAIN} after its version line: the surface shaders without the
-     * wireframe (barycentrics, {@code discard}) and per-triangle colours. A fragment shader without
-     * {@code discard} lets llvmpipe test depth before shading (early depth test), so hidden fragments
-     * cost almost nothing; the plain surface is the same arithmetic and the same picture.
-     */
-    static String plain(String source) {
-        int eol = source.indexOf('\n');
-        return source.substring(0, eol + 1) + "#define PLAIN\n" + source.substring(eol + 1);
-    }
-
     static final String SURFACE_VS = """
             #version 330 core
             layout(location = 0) in vec3 aPos;
@@ -238,4 +224,18 @@ final class Shaders {
                 fragColor = vec4(on ? uTextColor : uBoxColor, 1.0);
             }
             """;
+
+    private Shaders() {
+    }
+
+    /**
+     * {@code source} with {@code #define PLAIN} after its version line: the surface shaders without the
+     * wireframe (barycentrics, {@code discard}) and per-triangle colours. A fragment shader without
+     * {@code discard} lets llvmpipe test depth before shading (early depth test), so hidden fragments
+     * cost almost nothing; the plain surface is the same arithmetic and the same picture.
+     */
+    static String plain(String source) {
+        int eol = source.indexOf('\n');
+        return source.substring(0, eol + 1) + "#define PLAIN\n" + source.substring(eol + 1);
+    }
 }

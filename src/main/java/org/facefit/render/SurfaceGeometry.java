@@ -145,7 +145,8 @@ final class SurfaceGeometry {
             }
             return;
         }
-        if (vertexNormalScratch == null || vertexNormalScratch.length != mesh.positions().length) vertexNormalScratch = new double[mesh.positions().length];
+        int coordinates = mesh.positions().length;
+        if (vertexNormalScratch == null || vertexNormalScratch.length != coordinates) vertexNormalScratch = new double[coordinates];
         if (ix) {
             indexed.sync(mesh, uploads, vertexNormalScratch);
             return;

@@ -19,7 +19,8 @@ final class SurfaceTexture {
             this.argb = null;
         } else {
             if (width <= 0 || height <= 0 || argb.length != width * height) {
-                throw new IllegalArgumentException("texture " + width + "×" + height + " needs " + (long) width * height + " pixels, got " + argb.length);
+                throw new IllegalArgumentException("texture " + width + "×" + height + " needs " + (long) width * height
+                        + " pixels, got " + argb.length);
             }
             this.width = width;
             this.height = height;
