@@ -37,7 +37,7 @@ final class CameraMouse extends MouseAdapter {
             lastY = e.getY();
             return;
         }
-        view.setInteractive(true);
+        view.scheduler().setInteractive(true);
         int dx = e.getX() - lastX, dy = e.getY() - lastY;
         lastX = e.getX();
         lastY = e.getY();
@@ -50,7 +50,7 @@ final class CameraMouse extends MouseAdapter {
 
     @Override
     public void mouseReleased(MouseEvent e) {
-        view.setInteractive(false);
+        view.scheduler().setInteractive(false);
     }
 
     @Override

@@ -7,14 +7,21 @@ import java.awt.Graphics;
 import java.awt.GraphicsConfiguration;
 import java.awt.geom.AffineTransform;
 import java.awt.image.BufferedImage;
+import java.awt.EventQueue;
+import java.awt.event.MouseEvent;
 import java.nio.ByteBuffer;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.atomic.AtomicInteger;
+import java.util.List;
 import java.util.function.Consumer;
+import java.util.function.Predicate;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.render.Camera;
+import org.facefit.render.CornerFrames;
+import org.facefit.render.OverlayPoint;
+import org.facefit.render.Polyline;
+import org.facefit.render.RenderTarget;
 import org.facefit.render.SceneRenderer;
+import org.facefit.settings.Settings;
 import org.lwjgl.opengl.GL;
 import org.lwjgl.opengl.awt.AWTGLCanvas;
 import org.lwjgl.opengl.awt.GLData;
@@ -26,17 +33,28 @@ import org.lwjgl.system.MemoryUtil;
  * The framebuffer is sized from the component size times the screen's scale factors, so HiDPI screens
  * get full-resolution pixels. Drawing is the shared {@link SceneRenderer}; the camera is a
  * {@link Camera}. All methods are for the event thread.
+ *
+ * <p>Frames at rest are multisampled; interactive frames ({@link FrameScheduler}) draw the surface at
+ * reduced resolution into a kept offscreen target, with the coarser surface of dense meshes
+ * ({@link SceneRenderer#setInteractiveLod}), and the overlays sharp on top. Tests and measuring tools
+ * read frame counts and timings from {@link #diagnostics()}.
  */
 public final class GLView extends AWTGLCanvas {
     /** The fitted bounding sphere is loose around a head; come this much closer after a fit. */
     static final double FIT_TIGHTEN = 0.8;
+    /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
+    static final int SAMPLES = 4;
+
+    private final Camera camera = new Camera();
+    private final FrameScheduler scheduler = new FrameScheduler(this::renderNow, this::repaint);
+    private final ViewDiagnostics diagnostics = new ViewDiagnostics(() -> this.renderer);
+    /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
+    private final int restSamples;
     private SceneRenderer renderer = new SceneRenderer();
     private boolean rendererDisposed;
-    private int backgroundTop = Theme.LIGHT.viewTop, backgroundBottom = Theme.LIGHT.viewBottom;
-    private final Camera camera = new Camera();
+    private int backgroundTop = Theme.LIGHT.viewTop;
+    private int backgroundBottom = Theme.LIGHT.viewBottom;
     private Bounds bounds;
-    private final AtomicInteger paints = new AtomicInteger();
-    private final CountDownLatch firstPaint = new CountDownLatch(1);
     private ViewMode mode = ViewMode.TEXTURED;
     private boolean edgeOverlay;
     private Mesh mesh;
@@ -47,38 +65,15 @@ public final class GLView extends AWTGLCanvas {
     private Runnable firstPaintListener = () -> { };
     private boolean multisampleFallbackTried;
     private boolean failed;
-    private java.util.function.Predicate<java.awt.event.MouseEvent> cameraFilter = e -> true;
-    private volatile long lastFrameNanos, lastPaintNanos;
-    /** Per-pass frame timing while measuring, else null (see {@link #setPassTimes}). */
-    private org.facefit.render.PassTimes passTimes;
-
-    /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
-    static final int SAMPLES = 4;
-    /**
-     * During an interaction ({@link #setInteractive}) the surface is drawn at this fraction of the
-     * resolution and magnified, without multisampling (on a software renderer, llvmpipe, 4× MSAA costs
-     * 2–3× per frame); frames at rest are full resolution and multisampled. Measured on the embedded
-     * 3k head (docs/benchmarks/ui-edit.md): 36.0 / 34.4 frames per second of drag at ½ against 30.6 /
-     * 26.2 at full resolution (it was full resolution below 20,000 triangles before).
-     */
-    static final double INTERACTIVE_SCALE = 0.5;
-    /**
-     * Interactive frames of meshes above {@link SceneRenderer#LOD_MIN_TRIANGLES} draw a coarser surface
-     * over the same vertices ({@code render.InteractiveLod}); frames at rest always the full mesh.
-     * Property {@code facefit.interactiveLod=false} switches it off.
-     */
-    private boolean interactiveLod = !"false".equals(System.getProperty("facefit.interactiveLod"));
-    /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
-    private final int restSamples;
-    private org.facefit.render.RenderTarget restTarget, interactiveTarget;
+    private Predicate<MouseEvent> cameraFilter = e -> true;
+    private RenderTarget restTarget;
+    private RenderTarget interactiveTarget;
     /** Changes whenever {@link #interactiveTarget} is made anew (the renderer keeps a surface per target). */
     private long interactiveSerial;
-    private boolean interactive;
-    private double interactiveScale = Double.NaN;
 
     /** The main view: a canvas without multisampling, frames at rest drawn {@link #SAMPLES}× multisampled offscreen. */
     public GLView() {
-        this(0, Integer.getInteger("facefit.viewSamples", SAMPLES));
+        this(0, Settings.viewSamples(SAMPLES));
     }
 
     /** A view asking for {@code samples} (0 = none) multisamples; if the screen has none, it retries without. */
@@ -129,23 +124,18 @@ public final class GLView extends AWTGLCanvas {
         renderer.setWireframeOverlay(edgeOverlay);
         if (effective.samples > 0) glEnable(GL_MULTISAMPLE);
         String info = glRenderer;
-        java.awt.EventQueue.invokeLater(() -> glInfoListener.accept(info));
+        EventQueue.invokeLater(() -> glInfoListener.accept(info));
     }
 
     @Override
     public void paintGL() {
         long t0 = System.nanoTime();
-        if (passTimes != null) passTimes.begin();
-        drawFrame(interactive);
-        if (passTimes != null) passTimes.mark("(blit, state)");
+        diagnostics.beginFrame();
+        drawFrame(scheduler.isInteractive());
+        diagnostics.mark("(blit, state)");
         swapBuffers();
-        if (passTimes != null) passTimes.mark("swap");
-        lastFrameNanos = System.nanoTime() - t0;
-        paints.incrementAndGet();
-        if (mesh != null && firstPaint.getCount() > 0) {
-            firstPaint.countDown();
-            firstPaintListener.run();
-        }
+        diagnostics.mark("swap");
+        if (diagnostics.painted(System.nanoTime() - t0, mesh != null)) firstPaintListener.run();
     }
 
     @Override
@@ -154,7 +144,7 @@ public final class GLView extends AWTGLCanvas {
         try {
             long t0 = System.nanoTime();
             render();
-            lastPaintNanos = System.nanoTime() - t0;
+            diagnostics.paintTook(System.nanoTime() - t0);
         } catch (RuntimeException e) {
             if (!multisampleFallbackTried && data.samples > 0 && context == 0) {
                 // No multisampled visual: try once more without.
@@ -164,7 +154,7 @@ public final class GLView extends AWTGLCanvas {
                 repaint();
             } else {
                 failed = true;
-                if (Boolean.getBoolean("facefit.debugPaint")) e.printStackTrace();
+                if (Settings.debugPaint()) e.printStackTrace();
                 String msg = (context == 0 ? "OpenGL 3.3 is not available: " : "Drawing failed: ") + rootMessage(e);
                 errorListener.accept(msg);
             }
@@ -178,20 +168,20 @@ public final class GLView extends AWTGLCanvas {
      */
     private void drawFrame(boolean fast) {
         int w = framebufferWidth(), h = framebufferHeight();
-        renderer.setInteractiveLod(fast && interactiveLod);
+        renderer.setInteractiveLod(fast);
         if (fast) {
-            double s = interactiveScale();
+            double s = scheduler.interactiveScale();
             int sw = Math.max(1, (int) Math.round(w * s)), sh = Math.max(1, (int) Math.round(h * s));
             // The surface offscreen (possibly at reduced resolution), copied or magnified into the canvas;
             // the overlays sharp on top at full resolution. The offscreen surface is kept: a frame in which
             // only the overlays changed (the curve following the mouse between drag steps) does not redraw it.
-            org.facefit.render.RenderTarget before = interactiveTarget;
+            RenderTarget before = interactiveTarget;
             interactiveTarget = sized(interactiveTarget, sw, sh, 0);
             if (interactiveTarget != before) interactiveSerial++;
             interactiveTarget.bind();
             if (!renderer.renderSurface(camera, sw, sh, interactiveSerial)) return;
             interactiveTarget.blitTo(0, w, h);
-            if (passTimes != null) passTimes.mark(sw == w && sh == h ? "copy blit" : "magnify blit");
+            diagnostics.mark(sw == w && sh == h ? "copy blit" : "magnify blit");
             // The canvas's depth format need not match the target's (no depth blit): depth-tested overlays
             // show through the surface until the interaction ends; the editor's are drawn on top anyway.
             glClearDepth(1.0);
@@ -202,47 +192,30 @@ public final class GLView extends AWTGLCanvas {
             restTarget.bind();
             renderer.render(camera, w, h);
             restTarget.blitTo(0, w, h);
-            if (passTimes != null) passTimes.mark("MSAA resolve");
+            diagnostics.mark("MSAA resolve");
         } else {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             renderer.render(camera, w, h);
         }
     }
 
-    private static org.facefit.render.RenderTarget sized(org.facefit.render.RenderTarget t, int w, int h, int samples) {
+    private static RenderTarget sized(RenderTarget t, int w, int h, int samples) {
         if (t != null && t.width() == w && t.height() == h) return t;
         if (t != null) t.dispose();
-        return new org.facefit.render.RenderTarget(w, h, samples);
+        return new RenderTarget(w, h, samples);
     }
 
-    /** Fraction of the resolution drawn while interacting (property {@code facefit.interactiveScale} overrides). */
-    double interactiveScale() {
-        if (!Double.isNaN(interactiveScale)) return interactiveScale;
-        String p = System.getProperty("facefit.interactiveScale");
-        if (p != null) return Math.max(0.1, Math.min(1, Double.parseDouble(p)));
-        return INTERACTIVE_SCALE;
-    }
+    /** When frames are drawn: interactions, collapsing frame requests. */
+    public FrameScheduler scheduler() { return scheduler; }
+
+    /** Frame counts and timings, for tests and measurements. */
+    public ViewDiagnostics diagnostics() { return diagnostics; }
 
     /**
-     * Marks the start or end of an interaction (a drag): frames are drawn fast (no multisampling,
-     * reduced resolution on large meshes) until it ends; the end redraws at full quality.
+     * Live mesh frames from the thread that owns the mesh during a drag, or null to read the mesh again
+     * (see {@link SceneRenderer#setLiveFrames}).
      */
-    public void setInteractive(boolean on) {
-        if (interactive == on) return;
-        interactive = on;
-        if (!on) repaint();
-    }
-
-    public boolean isInteractive() { return interactive; }
-
-    /** Whether interactive frames of dense meshes draw the coarse surface (measurements switch it). */
-    public void setInteractiveLod(boolean on) { interactiveLod = on; }
-
-    /** Overrides the interactive resolution fraction (0.1..1; NaN: by mesh size), for measurements. */
-    public void setInteractiveScale(double s) { interactiveScale = Double.isNaN(s) ? s : Math.max(0.1, Math.min(1, s)); }
-
-    /** Live mesh frames from the thread that owns the mesh during a drag, or null to read the mesh again (see {@link SceneRenderer#setLiveFrames}). */
-    public void setLiveFrames(org.facefit.render.CornerFrames frames) {
+    public void setLiveFrames(CornerFrames frames) {
         renderer.setLiveFrames(frames);
     }
 
@@ -365,78 +338,35 @@ public final class GLView extends AWTGLCanvas {
     }
 
     /** Marker discs and polylines drawn over the surface (the editor's feature points and template curves). */
-    public void setOverlays(java.util.List<org.facefit.render.OverlayPoint> points, float diameterPixels, java.util.List<org.facefit.render.Polyline> lines) {
+    public void setOverlays(List<OverlayPoint> points, float diameterPixels, List<Polyline> lines) {
         renderer.setPoints(points, diameterPixels, true);
         renderer.setPolylines(lines);
         repaint();
     }
 
     /** Decides which mouse drags move the camera (an editor takes the left button in its modes). */
-    public void setCameraFilter(java.util.function.Predicate<java.awt.event.MouseEvent> f) { cameraFilter = f; }
-    boolean cameraAccepts(java.awt.event.MouseEvent e) { return cameraFilter.test(e); }
+    public void setCameraFilter(Predicate<MouseEvent> f) { cameraFilter = f; }
+
+    boolean cameraAccepts(MouseEvent e) { return cameraFilter.test(e); }
+
     /**
-     * Draws now, on the calling (event) thread. A drag calls this after each step: AWT dispatches paint
-     * events only when no other events wait, so under a stream of mouse drags {@link #repaint()} would starve.
+     * Draws now, on the calling (event) thread: AWT dispatches paint events only when no other events
+     * wait, so under a stream of mouse drags {@link #repaint()} would starve ({@link FrameScheduler}).
      */
-    public void renderNow() {
+    private void renderNow() {
         if (isShowing()) paint(null);
-    }
-
-    private boolean frameRequested;
-
-    /**
-     * Draws soon, once, on the event thread: requests made before the frame is drawn collapse into it.
-     * Unlike {@link #repaint()} (a low-priority paint event that a stream of mouse drags starves) the
-     * frame is an ordinary event, so it takes turns with the mouse: the view shows the newest state at
-     * the rate it can draw, however often mouse moves and finished drag steps ask.
-     */
-    public void requestFrame() {
-        if (frameRequested) return;
-        frameRequested = true;
-        java.awt.EventQueue.invokeLater(this::requestedFrame);
     }
 
     /**
      * While interacting, a repaint request (overlays and panels changed with each mouse move) becomes a
-     * {@link #requestFrame}, which collapses with the frame already asked for: as a separate paint event
-     * it drew the same state a second time whenever the queue emptied.
+     * {@link FrameScheduler#requestFrame}, which collapses with the frame already asked for. (The canvas's
+     * constructor may repaint before the scheduler exists.)
      */
     @Override
     public void repaint(long tm, int x, int y, int width, int height) {
-        if (interactive && java.awt.EventQueue.isDispatchThread()) requestFrame();
+        if (scheduler != null && scheduler.collapsesRepaints()) scheduler.requestFrame();
         else super.repaint(tm, x, y, width, height);
     }
-
-    private void requestedFrame() {
-        frameRequested = false;
-        renderNow();
-    }
-
-    /**
-     * Times every pass of the following frames into {@code t} (each pass then ends with a glFinish, so
-     * frames get a little slower; for measurements), or null to stop. Event thread.
-     */
-    public void setPassTimes(org.facefit.render.PassTimes t) {
-        passTimes = t;
-        renderer.setPassTimes(t);
-    }
-
-    /** Duration of the last whole paint (canvas lock, make current, paintGL, unlock), nanoseconds. */
-    public long lastPaintNanos() { return lastPaintNanos; }
-
-    /** Duration of the last paintGL (render + swap), nanoseconds. */
-    public long lastFrameNanos() { return lastFrameNanos; }
-
-    /** How many frames have been drawn (for tests and timing). */
-    public int paintCount() { return paints.get(); }
-
-    /** Makes the next frame draw its surface even if nothing changed (measurements of the drawing itself). Event thread. */
-    public void redrawSurface() { renderer.redrawSurface(); }
-
-    /** Frames so far that drew the surface anew (the others kept it and drew only the overlays). Event thread. */
-    public int surfaceDrawCount() { return renderer.surfaceDraws(); }
-    /** Released after the first frame that showed a mesh. */
-    public CountDownLatch firstPaint() { return firstPaint; }
 
     public void onGlInfo(Consumer<String> l) { glInfoListener = l; }
     public void onError(Consumer<String> l) { errorListener = l; }

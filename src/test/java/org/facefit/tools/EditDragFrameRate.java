@@ -46,7 +46,7 @@ public final class EditDragFrameRate {
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
         on(() -> { w.view().onError(msg -> System.err.println("view error: " + msg)); return null; });
-        if (!w.view().firstPaint().await(60, TimeUnit.SECONDS)) {
+        if (!w.view().diagnostics().firstPaint().await(60, TimeUnit.SECONDS)) {
             System.err.println("the view drew no frame with the head in 60 s");
             System.exit(2);
         }
@@ -81,12 +81,12 @@ public final class EditDragFrameRate {
         // Sample the view's frame times as frames appear.
         List<Long> frames = new ArrayList<>();
         Thread sampler = new Thread(() -> {
-            int seen = w.view().paintCount();
+            int seen = w.view().diagnostics().paintCount();
             while (!Thread.currentThread().isInterrupted()) {
-                int n = w.view().paintCount();
+                int n = w.view().diagnostics().paintCount();
                 if (n != seen) {
                     seen = n;
-                    synchronized (frames) { frames.add(w.view().lastFrameNanos()); }
+                    synchronized (frames) { frames.add(w.view().diagnostics().lastFrameNanos()); }
                 }
                 try { Thread.sleep(0, 200_000); } catch (InterruptedException e) { return; }
             }
@@ -109,13 +109,13 @@ public final class EditDragFrameRate {
         robot.waitForIdle();
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
-        int paints0 = w.view().paintCount();
-        int surfaces0 = on(() -> w.view().surfaceDrawCount());
+        int paints0 = w.view().diagnostics().paintCount();
+        int surfaces0 = on(() -> w.view().diagnostics().surfaceDrawCount());
         int moves0 = w.editTools().viewMouse().handledMoves();
         long moveNanos0 = w.editTools().viewMouse().moveNanos();
         int steps0 = dragSteps.size();
         org.facefit.render.PassTimes dragPasses = new org.facefit.render.PassTimes();
-        if (profileDrag) on(() -> { w.view().setPassTimes(dragPasses); return null; });
+        if (profileDrag) on(() -> { w.view().diagnostics().setPassTimes(dragPasses); return null; });
         sampler.start();
         long t0 = System.nanoTime();
         long up0 = java.lang.management.ManagementFactory.getRuntimeMXBean().getUptime();
@@ -133,14 +133,14 @@ public final class EditDragFrameRate {
         robot.waitForIdle();
         long t1 = System.nanoTime();
         long up1 = java.lang.management.ManagementFactory.getRuntimeMXBean().getUptime();
-        int paints = w.view().paintCount() - paints0;
-        int surfaces = on(() -> w.view().surfaceDrawCount()) - surfaces0;
+        int paints = w.view().diagnostics().paintCount() - paints0;
+        int surfaces = on(() -> w.view().diagnostics().surfaceDrawCount()) - surfaces0;
         int moves = w.editTools().viewMouse().handledMoves() - moves0;
         int stepsAtEnd = dragSteps.size();
         long moveNanos = w.editTools().viewMouse().moveNanos() - moveNanos0;
         sampler.interrupt();
         sampler.join();
-        on(() -> { w.view().setPassTimes(null); return null; });
+        on(() -> { w.view().diagnostics().setPassTimes(null); return null; });
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
         Thread.sleep(1500);
@@ -190,23 +190,23 @@ public final class EditDragFrameRate {
         frames.clear();
         List<Long> still = new ArrayList<>();
         for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
-            int before = w.view().paintCount();
+            int before = w.view().diagnostics().paintCount();
             EventQueue.invokeAndWait(() -> w.view().repaint());
             waitForFrame(w, before);
-            still.add(w.view().lastFrameNanos());
+            still.add(w.view().diagnostics().lastFrameNanos());
         }
         // The same while interacting (no multisampling; reduced resolution on large meshes), the surface
         // drawn each time (as in a frame after a drag step), and with it kept (a frame that moved only the overlays).
         List<String> fast = new ArrayList<>();
         for (double scale : new double[] {1.0, 0.75, 0.5, -0.5}) {
             boolean kept = scale < 0;
-            on(() -> { w.view().setInteractive(true); w.view().setInteractiveScale(Math.abs(scale)); return null; });
+            on(() -> { w.view().scheduler().setInteractive(true); w.view().scheduler().setInteractiveScale(Math.abs(scale)); return null; });
             List<Long> fs = new ArrayList<>();
             for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
-                int before = w.view().paintCount();
-                EventQueue.invokeAndWait(() -> { if (!kept) w.view().redrawSurface(); w.view().requestFrame(); });
+                int before = w.view().diagnostics().paintCount();
+                EventQueue.invokeAndWait(() -> { if (!kept) w.view().diagnostics().redrawSurface(); w.view().scheduler().requestFrame(); });
                 waitForFrame(w, before);
-                fs.add(w.view().lastFrameNanos());
+                fs.add(w.view().diagnostics().lastFrameNanos());
             }
             fast.add(String.format(kept ? "%.2f ms at scale %.2f with the surface kept" : "%.2f ms at scale %.2f", mean(fs), Math.abs(scale)));
         }
@@ -215,18 +215,18 @@ public final class EditDragFrameRate {
         for (String kind : new String[] {"interactive", "interactive (surface kept)", "rest"}) {
             boolean inter = kind.startsWith("interactive"), kept = kind.contains("kept");
             org.facefit.render.PassTimes pt = new org.facefit.render.PassTimes();
-            on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(inter); w.view().setPassTimes(pt); return null; });
+            on(() -> { w.view().scheduler().setInteractiveScale(Double.NaN); w.view().scheduler().setInteractive(inter); w.view().diagnostics().setPassTimes(pt); return null; });
             List<Long> paintsAll = new ArrayList<>();
             for (int i = 0; i < DRAW_ONLY_FRAMES; i++) {
-                int before = w.view().paintCount();
-                EventQueue.invokeAndWait(() -> { if (!kept) w.view().redrawSurface(); w.view().repaint(); });
+                int before = w.view().diagnostics().paintCount();
+                EventQueue.invokeAndWait(() -> { if (!kept) w.view().diagnostics().redrawSurface(); w.view().repaint(); });
                 waitForFrame(w, before);
-                paintsAll.add(w.view().lastPaintNanos());
+                paintsAll.add(w.view().diagnostics().lastPaintNanos());
             }
-            on(() -> { w.view().setPassTimes(null); return null; });
+            on(() -> { w.view().diagnostics().setPassTimes(null); return null; });
             passes.add(String.format("%s frame, nothing changed, whole paint (lock + current + paintGL) %.2f ms: %s", kind, mean(paintsAll), pt.snapshot()));
         }
-        on(() -> { w.view().setInteractiveScale(Double.NaN); w.view().setInteractive(false); return null; });
+        on(() -> { w.view().scheduler().setInteractiveScale(Double.NaN); w.view().scheduler().setInteractive(false); return null; });
         double seconds = (t1 - t0) / 1e9;
         System.out.printf("vertices %d, triangles %d, view %s%n", vertices, c.model().mesh().triangleCount(), whole ? "whole head (front)" : "zoomed on the mouth");
         System.out.printf("drag: %.2f s, %d mouse positions sent (%s), %d handled by the editor, %d frames presented → %.1f fps; %d drag steps completed → %.1f steps/s%n",
@@ -317,7 +317,7 @@ public final class EditDragFrameRate {
     /** Waits for a frame after {@code before}; a view that stopped drawing (its paint failed) ends the tool with a message. */
     static void waitForFrame(MainWindow w, int before) throws InterruptedException {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
-        while (w.view().paintCount() == before) {
+        while (w.view().diagnostics().paintCount() == before) {
             if (System.nanoTime() > end) {
                 System.err.println("the view drew no frame in 30 s (see 'view error' above)");
                 System.exit(2);

@@ -1,5 +1,7 @@
 package org.facefit.tools;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import org.facefit.data.EmbeddedData;
 import org.facefit.imaging.Png;
 import org.facefit.imaging.RgbImage;
@@ -53,9 +55,9 @@ public final class SurfaceTiming {
             double plain = (System.nanoTime() - t0) / 1e6 / frames;
             System.out.printf("%d vertices, %d triangles (%d drawn), %s, %d×%d, no MSAA: frame %.2f ms (unprofiled); per pass: %s%n",
                     head.vertexCount(), head.triangleCount(), s.drawnTriangles(), whole ? "whole head" : "zoomed on the mouth", WIDTH, HEIGHT, plain, pt.snapshot());
-            java.nio.file.Path dir = java.nio.file.Path.of("target", "screenshots");
-            java.nio.file.Files.createDirectories(dir);
-            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + (lod ? "-lod" : "") + ("false".equals(System.getProperty("facefit.clusterCulling")) ? "-unculled" : "") + ".png"));
+            Path dir = Path.of("target", "screenshots");
+            Files.createDirectories(dir);
+            Png.write(r.render(cam, WIDTH, HEIGHT), dir.resolve("surface-timing-" + levels + "-" + (whole ? "whole" : "zoom") + (lod ? "-lod" : "") + ".png"));
         }
     }
 

@@ -28,7 +28,7 @@ class GLViewTest {
             frame[0] = showHead(view[0], "GLViewTest");
         });
         try {
-            assertTrue(view[0].firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew; error: " + error.get());
+            assertTrue(view[0].diagnostics().firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew; error: " + error.get());
             assertNull(error.get());
             // On X11 lwjgl3-awt settles for the nearest visual itself; elsewhere GLView retries without
             // multisampling (fellBackWithoutMultisampling). Either way a context must come out.
@@ -63,31 +63,31 @@ class GLViewTest {
             frame[0] = showHead(view[0], "GLViewTest frames");
         });
         try {
-            assertTrue(view[0].firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew");
-            EventQueue.invokeAndWait(() -> view[0].setInteractive(true));
+            assertTrue(view[0].diagnostics().firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "never drew");
+            EventQueue.invokeAndWait(() -> view[0].scheduler().setInteractive(true));
             // The window's own paint events (first show, expose) may still come: wait until none has for a while.
             long quietUntil = System.nanoTime() + TimeUnit.SECONDS.toNanos(PAINT_TIMEOUT_S);
-            for (int seen = -1; seen != view[0].paintCount() && System.nanoTime() < quietUntil; ) {
-                seen = view[0].paintCount();
+            for (int seen = -1; seen != view[0].diagnostics().paintCount() && System.nanoTime() < quietUntil; ) {
+                seen = view[0].diagnostics().paintCount();
                 Thread.sleep(QUIET_MS);
                 EventQueue.invokeAndWait(() -> { });
             }
             for (int round = 0; round < 3; round++) {
-                int paints0 = view[0].paintCount();
+                int paints0 = view[0].diagnostics().paintCount();
                 int[] surfaces = new int[1];
                 EventQueue.invokeAndWait(() -> {
-                    surfaces[0] = view[0].surfaceDrawCount();
+                    surfaces[0] = view[0].diagnostics().surfaceDrawCount();
                     for (int i = 0; i < REQUESTS; i++) {
-                        view[0].requestFrame();
+                        view[0].scheduler().requestFrame();
                         view[0].repaint(); // while interacting: the same request
                     }
                 });
                 long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(PAINT_TIMEOUT_S);
-                while (view[0].paintCount() == paints0 && System.nanoTime() < end) Thread.sleep(5);
+                while (view[0].diagnostics().paintCount() == paints0 && System.nanoTime() < end) Thread.sleep(5);
                 Thread.sleep(300); // time for any further (wrong) frame
                 EventQueue.invokeAndWait(() -> { }); // and for the event queue to drain
-                assertEquals(1, view[0].paintCount() - paints0, "round " + round + ": " + 2 * REQUESTS + " requests in one task draw one frame");
-                int drawn = view[0].surfaceDrawCount() - surfaces[0];
+                assertEquals(1, view[0].diagnostics().paintCount() - paints0, "round " + round + ": " + 2 * REQUESTS + " requests in one task draw one frame");
+                int drawn = view[0].diagnostics().surfaceDrawCount() - surfaces[0];
                 assertTrue(drawn <= (round == 0 ? 1 : 0), "round " + round + ": nothing changed, so after the first interactive frame the surface is kept (drawn " + drawn + ")");
             }
         } finally {

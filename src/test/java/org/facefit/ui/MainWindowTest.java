@@ -62,7 +62,7 @@ class MainWindowTest {
         Files.createDirectories(SHOTS);
         robot = new Robot();
         window = FaceFitApp.open(List.of());
-        assertTrue(window.view().firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        assertTrue(window.view().diagnostics().firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
     }
 
     @AfterAll
@@ -301,14 +301,14 @@ class MainWindowTest {
     }
 
     static void clickViewItem(String text) throws Exception {
-        int before = window.view().paintCount();
+        int before = window.view().diagnostics().paintCount();
         EventQueue.invokeAndWait(() -> window.viewMenu().item(text).doClick(0));
         waitForPaintAfter(before);
     }
 
     static void waitForPaintAfter(int count) throws InterruptedException {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(PAINT_TIMEOUT_S);
-        while (window.view().paintCount() <= count) {
+        while (window.view().diagnostics().paintCount() <= count) {
             if (System.nanoTime() > end) fail("the view did not repaint");
             Thread.sleep(10);
         }
@@ -316,7 +316,7 @@ class MainWindowTest {
 
     /** Forces a fresh frame, waits for it, and reads the window from the screen. */
     static BufferedImage settleAndCaptureWindow(String name) throws Exception {
-        int before = window.view().paintCount();
+        int before = window.view().diagnostics().paintCount();
         EventQueue.invokeAndWait(() -> window.view().repaint());
         waitForPaintAfter(before);
         robot.waitForIdle();

@@ -268,13 +268,13 @@ public final class EditTools {
             @Override public void begin() {
                 warmupStop = true;
                 view.setLiveFrames(frames);
-                view.setInteractive(true);
+                view.scheduler().setInteractive(true);
             }
             @Override public void captured() { frames.capture(model.mesh()); }
-            @Override public void shown() { view.requestFrame(); }
+            @Override public void shown() { view.scheduler().requestFrame(); }
             @Override public void end() {
                 view.setLiveFrames(null);
-                view.setInteractive(false);
+                view.scheduler().setInteractive(false);
             }
         });
         controller.setDragSteps(dragWorker);
@@ -288,7 +288,7 @@ public final class EditTools {
         controller.onProblem(message::setText);
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
-        texturePanel.setAfterMove(view::requestFrame);
+        texturePanel.setAfterMove(view.scheduler()::requestFrame);
         CorrespondenceList list = new CorrespondenceList(controller);
         TemplatePanel templates = new TemplatePanel(controller);
         JPanel tools = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
@@ -322,7 +322,7 @@ public final class EditTools {
         side.add(message, BorderLayout.SOUTH);
         message.setText("Points: click the head, then the photo. Template: drag a curve (Alt: depth, Shift: width).");
         side.revalidate();
-        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view::requestFrame);
+        viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view.scheduler()::requestFrame);
         view.addMouseListener(viewMouse);
         view.addMouseMotionListener(viewMouse);
         popupMouse = new MouseAdapter() {

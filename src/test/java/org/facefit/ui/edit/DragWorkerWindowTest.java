@@ -187,10 +187,10 @@ class DragWorkerWindowTest {
     }
 
     static BufferedImage capture(Rectangle r, String name) throws Exception {
-        int before = on(() -> window.view().paintCount());
+        int before = on(() -> window.view().diagnostics().paintCount());
         EventQueue.invokeAndWait(() -> window.view().repaint());
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (on(() -> window.view().paintCount()) <= before && System.nanoTime() < end) Thread.sleep(10);
+        while (on(() -> window.view().diagnostics().paintCount()) <= before && System.nanoTime() < end) Thread.sleep(10);
         robot.waitForIdle();
         robot.delay(150);
         BufferedImage img = robot.createScreenCapture(r);

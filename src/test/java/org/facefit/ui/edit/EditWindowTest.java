@@ -69,7 +69,7 @@ class EditWindowTest {
     /** The main window on the default project, once the head is drawn and the mapping session runs. */
     static MainWindow openDefaultWindow(long timeoutS) throws Exception {
         MainWindow w = FaceFitApp.open(List.of());
-        assertTrue(w.view().firstPaint().await(timeoutS, TimeUnit.SECONDS), "the head was never drawn");
+        assertTrue(w.view().diagnostics().firstPaint().await(timeoutS, TimeUnit.SECONDS), "the head was never drawn");
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutS);
         while (on(() -> w.editTools().controller()) == null) {
             assertTrue(System.nanoTime() < end, "the mapping session never started");
@@ -257,10 +257,10 @@ class EditWindowTest {
     }
 
     static void settle() throws Exception {
-        int before = on(() -> window.view().paintCount());
+        int before = on(() -> window.view().diagnostics().paintCount());
         EventQueue.invokeAndWait(() -> window.view().repaint());
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (on(() -> window.view().paintCount()) <= before && System.nanoTime() < end) Thread.sleep(10);
+        while (on(() -> window.view().diagnostics().paintCount()) <= before && System.nanoTime() < end) Thread.sleep(10);
         robot.waitForIdle();
         robot.delay(150);
     }

@@ -140,8 +140,8 @@ class TeachWindowTest {
             compare.setVisible(true);
             compare.show(data);
         });
-        assertTrue(compare.withoutView().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "left view never drew");
-        assertTrue(compare.withView().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "right view never drew");
+        assertTrue(compare.withoutView().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "left view never drew");
+        assertTrue(compare.withView().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "right view never drew");
         EventQueue.invokeAndWait(() -> compare.setZoomed(true));
         robot.waitForIdle();
         capture(compare.getBounds(), "compare-mouth.png");
