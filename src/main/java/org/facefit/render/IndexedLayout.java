@@ -10,7 +10,7 @@ import org.facefit.mesh.Mesh;
  * of once per triangle corner, and an upload of changed positions, normals and UVs is about #V instead
  * of #F·3 entries. Pure arithmetic, no GL; rebuilt only when the mesh's triangles or corner indices change.
  */
-final class IndexedLayout {
+final class IndexedLayout implements VertexLayout {
     private final int[] triangles, texCorners, normalCorners;
     /** Per GL vertex: the mesh vertex, its UV index (-1: none), its normal index (-1: smooth). */
     final int[] vertexOf, uvOf, normalOf;
@@ -71,8 +71,8 @@ final class IndexedLayout {
 
     int vertexCount() { return vertexOf.length; }
 
-    /** GL vertices × 3 positions. */
-    float[] positions(Mesh mesh, float[] dest) {
+    @Override
+    public float[] positions(Mesh mesh, float[] dest) {
         double[] p = mesh.positions();
         float[] out = sized(dest, 3 * vertexOf.length);
         for (int g = 0; g < vertexOf.length; g++) {
@@ -84,8 +84,9 @@ final class IndexedLayout {
         return out;
     }
 
-    /** GL vertices × 3 unit normals: the mesh's own where it has them, else smooth area-weighted ones ({@link CornerArrays#smoothVertexNormals}). */
-    float[] normals(Mesh mesh, float[] dest, double[] vertexScratch) {
+    /** The mesh's own normals where it has them, else smooth area-weighted ones ({@link CornerArrays#smoothVertexNormals}). */
+    @Override
+    public float[] normals(Mesh mesh, float[] dest, double[] vertexScratch) {
         float[] out = sized(dest, 3 * vertexOf.length);
         double[] n = normalCorners != null ? mesh.normals() : CornerArrays.smoothVertexNormals(mesh, vertexScratch);
         for (int g = 0; g < vertexOf.length; g++) {
@@ -103,8 +104,8 @@ final class IndexedLayout {
         return out;
     }
 
-    /** GL vertices × 2 UVs (zeros without UVs). */
-    float[] texCoords(Mesh mesh, float[] dest) {
+    @Override
+    public float[] texCoords(Mesh mesh, float[] dest) {
         float[] out = sized(dest, 2 * vertexOf.length);
         if (texCorners == null || !mesh.hasTexCoords()) {
             Arrays.fill(out, 0f);

@@ -29,9 +29,6 @@ final class IndexedSurface {
     private SurfaceClusters lodClusters;
     private IndexedLayout lodLayout;
     private int indexCount;
-    private float[] positionScratch;
-    private float[] normalScratch;
-    private float[] uvScratch;
     private int[] rangeFirst = new int[0];
     private int[] rangeCount = new int[0];
     private int drawnTriangles;
@@ -61,25 +58,17 @@ final class IndexedSurface {
             IndexedLayout l = IndexedLayout.of(mesh, layout);
             boolean relayout = l != uploadedLayout;
             layout = l;
-            if (relayout || mesh.positionsVersion() != streams.positionsVersion) {
-                positionScratch = l.positions(mesh, positionScratch);
-                uploadLayout(l, positionScratch, up);
-                clusters.refresh(positionScratch);
-                if (lodClusters != null) lodClusters.refresh(positionScratch);
+            float[] p = streams.syncPositions(mesh, l, relayout, up, vertexNormalScratch);
+            if (p != null) {
+                uploadLayout(l, p, up);
+                clusters.refresh(p);
+                if (lodClusters != null) lodClusters.refresh(p);
                 if (relayout && indexCount / 3 > LOD_MIN_TRIANGLES) {
                     lod(); // built with the mesh, not in the first interactive frame
                     glBindVertexArray(0);
                 }
-                normalScratch = l.normals(mesh, normalScratch, vertexNormalScratch);
-                streams.uploadPositions(up, positionScratch, normalScratch);
-                streams.positionsVersion = mesh.positionsVersion();
-                up.uploadedMesh();
             }
-            if (relayout || mesh.texCoordsVersion() != streams.texCoordsVersion) {
-                uvScratch = l.texCoords(mesh, uvScratch);
-                streams.uploadTexCoords(up, uvScratch);
-                streams.texCoordsVersion = mesh.texCoordsVersion();
-            }
+            streams.syncTexCoords(mesh, l, relayout, up);
         } catch (ArrayIndexOutOfBoundsException e) {
             // The mesh changed while this frame read it (a mapping session being built on the shown
             // mesh in the background writes its UVs and positions): lay out and upload again next frame.
@@ -93,11 +82,7 @@ final class IndexedSurface {
         uploadLayout(f.layout, f.positions, up);
         clusters.refresh(f.positions);
         if (lodClusters != null) lodClusters.refresh(f.positions);
-        streams.uploadPositions(up, f.positions, f.normals);
-        streams.uploadTexCoords(up, f.texCoords);
-        streams.positionsVersion = f.positionsVersion;
-        streams.texCoordsVersion = f.texCoordsVersion;
-        up.uploadedMesh();
+        streams.take(f, up);
     }
 
     /**

@@ -5,7 +5,7 @@ import org.joml.Vector3fc;
 
 /**
  * A picking ray in model space: {@code origin + t * direction}, {@code t >= 0}; the direction is unit
- * length. Feed it to {@code org.joml.Intersectionf.intersectRayTriangle}.
+ * length. Feed it to JOML's {@code Intersectionf.intersectRayTriangle}.
  */
 public record Ray(Vector3fc origin, Vector3fc direction) {
     public Ray {

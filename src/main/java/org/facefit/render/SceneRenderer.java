@@ -218,11 +218,6 @@ public final class SceneRenderer {
         geometry.setLiveFrames(frames);
     }
 
-    /** Whether the surface is drawn through shared vertices ({@link SurfaceGeometry}). */
-    boolean indexedPath() {
-        return SurfaceGeometry.indexedPath(style.wireframe(), geometry.hasScalars());
-    }
-
     // ---------------------------------------------------------------- drawing
 
     /**

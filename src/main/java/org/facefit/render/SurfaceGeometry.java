@@ -29,9 +29,6 @@ final class SurfaceGeometry {
     private ColorMap colorMap = ColorMap.HEAT;
     private boolean scalarsChanged = true;
     private int cornerCount;
-    private float[] positionScratch;
-    private float[] normalScratch;
-    private float[] uvScratch;
     private float[] scalarScratch;
     private double[] vertexNormalScratch;
     private CornerFrames liveFrames;
@@ -133,12 +130,8 @@ final class SurfaceGeometry {
                 if (f.indexed == ix && ix) {
                     indexed.take(f, uploads);
                 } else if (f.indexed == ix) {
-                    corners.uploadPositions(uploads, f.positions, f.normals);
-                    corners.uploadTexCoords(uploads, f.texCoords);
-                    corners.positionsVersion = f.positionsVersion;
-                    corners.texCoordsVersion = f.texCoordsVersion;
+                    corners.take(f, uploads);
                     cornerCount = f.vertexCount();
-                    uploads.uploadedMesh();
                 }
                 // A frame of the other kind (the mode changed mid-drag) is dropped; the next one follows.
                 liveFrames.recycle(f);
@@ -151,19 +144,10 @@ final class SurfaceGeometry {
             indexed.sync(mesh, uploads, vertexNormalScratch);
             return;
         }
-        if (mesh.positionsVersion() != corners.positionsVersion) {
-            positionScratch = CornerArrays.positions(mesh, positionScratch);
-            normalScratch = CornerArrays.normals(mesh, normalScratch, vertexNormalScratch);
-            corners.uploadPositions(uploads, positionScratch, normalScratch);
-            corners.positionsVersion = mesh.positionsVersion();
+        if (corners.syncPositions(mesh, VertexLayout.CORNERS, false, uploads, vertexNormalScratch) != null) {
             cornerCount = mesh.triangles().length;
-            uploads.uploadedMesh();
         }
-        if (mesh.texCoordsVersion() != corners.texCoordsVersion) {
-            uvScratch = CornerArrays.texCoords(mesh, uvScratch);
-            corners.uploadTexCoords(uploads, uvScratch);
-            corners.texCoordsVersion = mesh.texCoordsVersion();
-        }
+        corners.syncTexCoords(mesh, VertexLayout.CORNERS, false, uploads);
     }
 
     /** Uploads the per-triangle values and their colour map, if they changed. */

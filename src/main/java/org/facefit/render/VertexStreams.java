@@ -2,12 +2,15 @@ package org.facefit.render;
 
 import static org.lwjgl.opengl.GL33C.*;
 
+import org.facefit.mesh.Mesh;
+
 /**
  * One vertex array of the surface: positions (location 0), normals (1) and UVs (2) in their own
  * buffers, with the mesh versions they were filled at and the floats each buffer holds (so an upload of
  * the same size writes into the existing storage). The surface keeps two of these over the same
- * shaders ({@link SurfaceGeometry}): one GL vertex per triangle corner, with per-triangle values at
- * location 3, and shared vertices drawn through an element buffer.
+ * shaders ({@link SurfaceGeometry}), filled the same way from a {@link VertexLayout}: one GL vertex per
+ * triangle corner, with per-triangle values at location 3, and shared vertices drawn through an element
+ * buffer.
  */
 final class VertexStreams {
     final int vao;
@@ -21,6 +24,9 @@ final class VertexStreams {
     private int positionFloats;
     private int normalFloats;
     private int uvFloats;
+    private float[] positionScratch;
+    private float[] normalScratch;
+    private float[] uvScratch;
 
     private VertexStreams(boolean indexed) {
         vao = glGenVertexArrays();
@@ -51,13 +57,40 @@ final class VertexStreams {
         positionsVersion = texCoordsVersion = -1;
     }
 
-    void uploadPositions(GlUploads up, float[] p, float[] n) {
-        positionFloats = up.inPlace(positions, p, positionFloats);
-        normalFloats = up.inPlace(normals, n, normalFloats);
+    /**
+     * Uploads positions and normals of {@code mesh} through {@code layout} when its positions changed
+     * since the last upload, or {@code always}; returns the positions uploaded, or null.
+     */
+    float[] syncPositions(Mesh mesh, VertexLayout layout, boolean always, GlUploads up, double[] vertexNormalScratch) {
+        if (!always && mesh.positionsVersion() == positionsVersion) return null;
+        positionScratch = layout.positions(mesh, positionScratch);
+        normalScratch = layout.normals(mesh, normalScratch, vertexNormalScratch);
+        uploadPositions(up, positionScratch, normalScratch);
+        positionsVersion = mesh.positionsVersion();
+        up.uploadedMesh();
+        return positionScratch;
     }
 
-    void uploadTexCoords(GlUploads up, float[] uv) {
-        uvFloats = up.inPlace(texCoords, uv, uvFloats);
+    /** Uploads the UVs of {@code mesh} through {@code layout} when they changed since the last upload, or {@code always}. */
+    void syncTexCoords(Mesh mesh, VertexLayout layout, boolean always, GlUploads up) {
+        if (!always && mesh.texCoordsVersion() == texCoordsVersion) return;
+        uvScratch = layout.texCoords(mesh, uvScratch);
+        uvFloats = up.inPlace(texCoords, uvScratch, uvFloats);
+        texCoordsVersion = mesh.texCoordsVersion();
+    }
+
+    /** Uploads a frame handed over by the thread that owns the mesh (laid out as these streams are). */
+    void take(CornerFrames.Frame f, GlUploads up) {
+        uploadPositions(up, f.positions, f.normals);
+        uvFloats = up.inPlace(texCoords, f.texCoords, uvFloats);
+        positionsVersion = f.positionsVersion;
+        texCoordsVersion = f.texCoordsVersion;
+        up.uploadedMesh();
+    }
+
+    private void uploadPositions(GlUploads up, float[] p, float[] n) {
+        positionFloats = up.inPlace(positions, p, positionFloats);
+        normalFloats = up.inPlace(normals, n, normalFloats);
     }
 
     void delete() {
