@@ -24,6 +24,7 @@ import java.awt.Image;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.UncheckedIOException;
+import org.facefit.ui.view.StartupTiming;
 
 /**
  * Starts the desktop application. {@code org.facefit.launch.Launcher} calls {@link #launch(List)} when
@@ -167,8 +168,6 @@ public final class FaceFitApp {
     }
 
     static void timing(String what) {
-        if (!Settings.timing()) return;
-        long ms = System.currentTimeMillis() - ManagementFactory.getRuntimeMXBean().getStartTime();
-        System.err.println("facefit: " + what + " " + ms + " ms after JVM start");
+        StartupTiming.mark(what);
     }
 }

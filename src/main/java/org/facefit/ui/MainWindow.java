@@ -23,6 +23,8 @@ import org.facefit.ui.doc.ProjectDocument;
 import org.facefit.ui.edit.EditTools;
 import org.facefit.ui.scan.ScanMenu;
 import org.facefit.ui.teach.TeachMenu;
+import org.facefit.ui.view.GLView;
+import org.facefit.ui.view.ViewMode;
 
 /**
  * FaceFit's main window: the 3D view, the menus (File, View, Help) and the status bar. It holds

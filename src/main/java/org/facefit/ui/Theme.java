@@ -6,10 +6,11 @@ import com.formdev.flatlaf.FlatLightLaf;
 import java.util.prefs.Preferences;
 import org.facefit.render.SceneRenderer;
 import java.awt.Window;
+import org.facefit.ui.view.GLView;
 
 /** Light or dark FlatLaf, remembered in the user's preferences. */
 enum Theme {
-    LIGHT(0x8A94A3, 0x4C5461), DARK(SceneRenderer.DEFAULT_BACKGROUND_TOP, SceneRenderer.DEFAULT_BACKGROUND_BOTTOM);
+    LIGHT(GLView.LIGHT_BACKGROUND_TOP, GLView.LIGHT_BACKGROUND_BOTTOM), DARK(SceneRenderer.DEFAULT_BACKGROUND_TOP, SceneRenderer.DEFAULT_BACKGROUND_BOTTOM);
 
     private static final String KEY = "theme";
     /**

@@ -10,6 +10,7 @@ import javax.swing.JMenuItem;
 import javax.swing.JRadioButtonMenuItem;
 import javax.swing.KeyStroke;
 import org.facefit.render.Camera;
+import org.facefit.ui.view.ViewMode;
 
 /**
  * View: drawing mode (S shaded, T textured, W wireframe), the wireframe overlay, camera presets

@@ -2,7 +2,6 @@ package org.facefit.arch;
 
 import static com.tngtech.archunit.base.DescribedPredicate.not;
 import static com.tngtech.archunit.core.domain.JavaClass.Predicates.resideInAnyPackage;
-import static com.tngtech.archunit.core.domain.properties.HasName.Predicates.name;
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.classes;
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
 import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.slices;
@@ -22,7 +21,7 @@ import org.junit.jupiter.api.Test;
  *   <li>the core never reaches into the application (render, ui, cli, launch);</li>
  *   <li>the command line (cli) and the desktop application (ui) do not see each other: only the
  *       launcher (package {@code launch}) composes them;</li>
- *   <li>no cycle between packages, with the exceptions listed in {@link #CYCLE_EXCEPTIONS}.</li>
+ *   <li>no cycle between packages.</li>
  * </ul>
  */
 class ArchitectureTest {
@@ -39,14 +38,6 @@ class ArchitectureTest {
      * and so meets {@code java.awt.image.BufferedImage}, and nothing else of AWT.
      */
     static final String IMAGE_ADAPTER_PACKAGE = "org.facefit.image.io..";
-
-    /**
-     * Dependencies the cycle rule ignores. {@code ui.GLView}, the GL canvas, lives in the ui root
-     * package next to the main window that composes the ui sub-packages (edit, teach, compare), which
-     * show their models in a GLView: every ui sub-package that uses it forms a cycle with the root.
-     * It goes when the canvas moves out of the ui root (render owns the canvas).
-     */
-    static final String[] CYCLE_EXCEPTIONS = {"org.facefit.ui.GLView"};
 
     private static final JavaClasses CLASSES = new ClassFileImporter()
             .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
@@ -98,7 +89,6 @@ class ArchitectureTest {
     void noCyclesBetweenPackages() {
         slices().matching("org.facefit.(**)")
                 .should().beFreeOfCycles()
-                .ignoreDependency(resideInAnyPackage("org.facefit.ui.."), name(CYCLE_EXCEPTIONS[0]))
                 .because("each package builds on the ones below it")
                 .check(CLASSES);
     }

@@ -23,6 +23,7 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
+import org.facefit.ui.view.ViewMode;
 
 /**
  * The real main window under Xvfb: opens it on the embedded head and photo, waits for the GL canvas

@@ -41,7 +41,7 @@ import org.facefit.render.Polyline;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachJob;
 import org.facefit.texture.RestOfHeadFill;
-import org.facefit.ui.GLView;
+import org.facefit.ui.view.GLView;
 
 /**
  * Compare and judge: the mapping without templates and with templates side by side

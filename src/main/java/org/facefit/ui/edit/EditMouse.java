@@ -4,6 +4,7 @@ import java.awt.EventQueue;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import javax.swing.SwingUtilities;
+import org.facefit.ui.view.GLView;
 
 /**
  * Feeds AWT mouse events of a surface (the 3D view or the texture panel) to the controller's current

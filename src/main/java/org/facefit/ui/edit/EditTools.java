@@ -37,7 +37,7 @@ import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.render.CornerFrames;
 import org.facefit.render.OverlayPoint;
-import org.facefit.ui.GLView;
+import org.facefit.ui.view.GLView;
 import org.facefit.ui.doc.ProgressDialog;
 import org.facefit.ui.doc.ProjectDocument;
 

@@ -17,6 +17,7 @@ import java.awt.image.BufferedImage;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import org.facefit.correspond.Correspondence;
+import org.facefit.ui.view.GLView;
 
 /**
  * The texture with its feature points (Java2D). Wheel zooms about the cursor, right- or middle-drag pans,

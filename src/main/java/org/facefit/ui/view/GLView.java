@@ -1,4 +1,4 @@
-package org.facefit.ui;
+package org.facefit.ui.view;
 
 import static org.lwjgl.opengl.GL33C.*;
 
@@ -40,6 +40,8 @@ import org.lwjgl.system.MemoryUtil;
  * read frame counts and timings from {@link #diagnostics()}.
  */
 public final class GLView extends AWTGLCanvas {
+    /** The light theme's background gradient, top and bottom (0xRRGGBB), until a theme sets one. */
+    public static final int LIGHT_BACKGROUND_TOP = 0x8A94A3, LIGHT_BACKGROUND_BOTTOM = 0x4C5461;
     /** The fitted bounding sphere is loose around a head; come this much closer after a fit. */
     static final double FIT_TIGHTEN = 0.8;
     /** Multisampling of a frame at rest: the view's own offscreen framebuffer, resolved into the canvas. */
@@ -52,8 +54,8 @@ public final class GLView extends AWTGLCanvas {
     private final int restSamples;
     private SceneRenderer renderer = new SceneRenderer();
     private boolean rendererDisposed;
-    private int backgroundTop = Theme.LIGHT.viewTop;
-    private int backgroundBottom = Theme.LIGHT.viewBottom;
+    private int backgroundTop = LIGHT_BACKGROUND_TOP;
+    private int backgroundBottom = LIGHT_BACKGROUND_BOTTOM;
     private Bounds bounds;
     private ViewMode mode = ViewMode.TEXTURED;
     private boolean edgeOverlay;
@@ -109,7 +111,7 @@ public final class GLView extends AWTGLCanvas {
     public void initGL() {
         GL.createCapabilities();
         glRenderer = glGetString(GL_RENDERER) + " (OpenGL " + glGetString(GL_VERSION) + ")";
-        FaceFitApp.timing("GL context created");
+        StartupTiming.mark("GL context created");
         if (rendererDisposed) {
             // Re-added to a window after removeNotify: a new context needs a new renderer.
             renderer = new SceneRenderer();
@@ -119,7 +121,7 @@ public final class GLView extends AWTGLCanvas {
             rendererDisposed = false;
         }
         renderer.init();
-        FaceFitApp.timing("renderer initialised");
+        StartupTiming.mark("renderer initialised");
         renderer.setMode(mode.renderMode());
         renderer.setWireframeOverlay(edgeOverlay);
         if (effective.samples > 0) glEnable(GL_MULTISAMPLE);

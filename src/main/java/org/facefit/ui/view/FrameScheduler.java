@@ -1,4 +1,4 @@
-package org.facefit.ui;
+package org.facefit.ui.view;
 
 import java.awt.EventQueue;
 import org.facefit.settings.Settings;

@@ -1,4 +1,4 @@
-package org.facefit.ui;
+package org.facefit.ui.view;
 
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicInteger;

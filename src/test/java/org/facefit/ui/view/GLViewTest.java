@@ -1,4 +1,4 @@
-package org.facefit.ui;
+package org.facefit.ui.view;
 
 import static org.junit.jupiter.api.Assertions.*;
 
