@@ -27,9 +27,10 @@ import org.facefit.ui.view.GLView;
 import org.facefit.ui.view.ViewMode;
 
 /**
- * FaceFit's main window: the 3D view, the menus (File, View, Help) and the status bar. It holds
- * what is shown (a mesh and a texture, each with its name); reading files goes through
- * {@link BackgroundLoad}. Event thread only.
+ * FaceFit's main window: the 3D view ({@link GLView}), the editor's side panel, the status bar and
+ * the menus File, Edit (undo/redo), Scan, View, Teach and Help, with Mapping added by the editor
+ * ({@link EditTools}). It holds what is shown (a mesh and a texture, each with its name); reading
+ * files goes through {@link BackgroundLoad}. Event thread only.
  */
 public final class MainWindow extends JFrame {
     private final GLView view = new GLView();
@@ -67,7 +68,9 @@ public final class MainWindow extends JFrame {
         bar.add(editMenu.menu());
         bar.add(new ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
-        bar.add(new TeachMenu(this, () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(), () -> TeachMenu.liveSession(editTools())).menu());
+        bar.add(new TeachMenu(this,
+                () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(),
+                () -> TeachMenu.liveSession(editTools())).menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
