@@ -2,6 +2,7 @@ package org.facefit.cli;
 
 import java.io.IOException;
 import java.io.PrintStream;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -12,6 +13,7 @@ import org.facefit.anthropometry.SourceSet;
 import org.facefit.facespace.FaceRegion;
 import org.facefit.facespace.FaceSpace;
 import org.facefit.facespace.FaceSpaceIO;
+import org.facefit.facespace.FaceSpaces;
 import org.facefit.facespace.PcaBuilder;
 import org.facefit.facespace.PcaSpace;
 import org.facefit.facespace.PopulationSampler;
@@ -42,8 +44,8 @@ public final class FaceSpaceCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit facespace build (--makehuman [--count N] [--seed S] [--targets DIR] | --from DIR) [--keep F] --out FS
-                       ./facefit facespace info FS
-                       ./facefit facespace sample FS [--seed S] --out face.obj
+                       ./facefit facespace info [FS]
+                       ./facefit facespace sample [FS] [--seed S] --out face.obj
 
                 build   samples N faces (default 200) from the bundled MakeHuman targets with seed S
                         (default 1), aligns each rigidly to the reference face, and builds a global PCA
@@ -58,6 +60,8 @@ public final class FaceSpaceCommand implements Command {
                         (cumulative), plus the anthropometry of the mean face (Weinberg 2016 norms).
                 sample  a random face of the global space (coefficients ~ N(0, variance), clamped to
                         ±3 SD, seed S, default 1), written as OBJ or PLY in the reference topology.
+                Without FS, info and sample use the default face space (the built-in population,
+                200 faces, seed 1): built once (about 5 s) and cached in the user's cache folder.
 
                 Exit codes: 0 done, 1 unreadable or bad file, 2 bad arguments.
                 """;
@@ -145,12 +149,21 @@ public final class FaceSpaceCommand implements Command {
         }
     }
 
+    /** The default face space; says so when it has to be built first. */
+    static FaceSpace loadDefault(PrintStream out) throws CliException {
+        if (!FaceSpaces.isCached()) out.println("building the default face space once (about 5 s), cached at " + FaceSpaces.defaultFile());
+        try {
+            return FaceSpaces.defaultSpace();
+        } catch (UncheckedIOException e) {
+            throw new CliException("default face space: " + e.getMessage(), 1);
+        }
+    }
+
     private int info(List<String> args, PrintStream out) throws CliException {
         List<String> files = new Args(name() + " info").parse(args).positional();
-        if (files.size() != 1) throw new CliException("info needs exactly one face-space file, got " + files.size());
-        Path file = Path.of(files.get(0));
-        FaceSpace fs = load(file);
-        out.println("file:        " + file);
+        if (files.size() > 1) throw new CliException("info takes at most one face-space file, got " + files.size());
+        FaceSpace fs = files.isEmpty() ? loadDefault(out) : load(Path.of(files.get(0)));
+        out.println("file:        " + (files.isEmpty() ? "default, " + FaceSpaces.defaultFile() : files.get(0)));
         out.println("vertices:    " + fs.vertexCount());
         out.println("faces:       " + fs.global().sampleCount());
         out.printf(Locale.ROOT, "keep:        %.4f of the variance per space%n", fs.keepFraction());
@@ -176,11 +189,11 @@ public final class FaceSpaceCommand implements Command {
 
     private int sample(List<String> args, PrintStream out) throws CliException {
         Args a = new Args(name() + " sample").option("seed").option("out").parse(args);
-        if (a.positional().size() != 1) throw new CliException("sample needs exactly one face-space file, got " + a.positional().size());
-        Path file = Path.of(a.positional().get(0));
+        if (a.positional().size() > 1) throw new CliException("sample takes at most one face-space file, got " + a.positional().size());
         Path outFile = Path.of(a.require("out"));
         long seed = a.intValue("seed", 1, Integer.MIN_VALUE, Integer.MAX_VALUE);
-        FaceSpace fs = load(file);
+        String file = a.positional().isEmpty() ? "default face space" : a.positional().get(0);
+        FaceSpace fs = a.positional().isEmpty() ? loadDefault(out) : load(Path.of(file));
         ReferenceModel ref = ReferenceModel.embedded();
         if (ref.mesh().vertexCount() != fs.vertexCount()) {
             throw new CliException(file + ": has " + fs.vertexCount() + " vertices, the reference head " + ref.mesh().vertexCount(), 1);

@@ -19,6 +19,7 @@ import java.util.Optional;
  *   <li>{@code facefit.viewSamples=N} — multisampling of the 3D view at rest.</li>
  *   <li>{@code facefit.offscreen.api=auto|osmesa|egl} — the offscreen OpenGL context.</li>
  *   <li>{@code facefit.debugPaint=true} — print the stack trace of a failed paint of the 3D view.</li>
+ *   <li>{@code facefit.cacheDir=DIR} — the folder for FaceFit's rebuildable caches (e.g. the default face space).</li>
  * </ul>
  */
 public final class Settings {
@@ -32,6 +33,7 @@ public final class Settings {
     public static final String VIEW_SAMPLES = "facefit.viewSamples";
     public static final String OFFSCREEN_API = "facefit.offscreen.api";
     public static final String DEBUG_PAINT = "facefit.debugPaint";
+    public static final String CACHE_DIR = "facefit.cacheDir";
 
     private Settings() {
     }
@@ -87,6 +89,11 @@ public final class Settings {
 
     public static boolean debugPaint() {
         return flag(DEBUG_PAINT, false);
+    }
+
+    /** The cache folder given on the command line, if any. */
+    public static Optional<String> cacheDir() {
+        return text(CACHE_DIR);
     }
 
     private static Optional<String> text(String key) {

@@ -7,10 +7,12 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.facefit.facespace.FaceSpace;
 import org.facefit.facespace.FaceSpaceIO;
+import org.facefit.facespace.FaceSpaces;
 import org.facefit.facespace.PcaBuilder;
 import org.facefit.facespace.PopulationSampler;
 import org.facefit.facespace.ReferenceModel;
 import org.facefit.facespace.TargetLibrary;
+import org.facefit.settings.Settings;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Mode;
@@ -20,7 +22,10 @@ import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.TearDown;
 
-/** The face space of the 3k head from the default population (200 faces): build, load, project. */
+/**
+ * The face space of the 3k head from the default population (200 faces): build, load (a file, and
+ * the default space from the user cache, in a temporary cache folder), project.
+ */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
@@ -29,6 +34,7 @@ public class FaceSpaceBenchmark {
     List<double[]> faces;
     FaceSpace space;
     Path file;
+    Path cache;
     double[] face;
 
     @Setup
@@ -40,11 +46,18 @@ public class FaceSpaceBenchmark {
         file = Files.createTempFile("facefit-bench", ".fs");
         FaceSpaceIO.write(space, file);
         face = space.sample(7);
+        cache = Files.createTempDirectory("facefit-bench-cache");
+        System.setProperty(Settings.CACHE_DIR, cache.toString());
+        FaceSpaceIO.write(space, FaceSpaces.defaultFile());
     }
 
     @TearDown
     public void tearDown() throws IOException {
         Files.deleteIfExists(file);
+        Files.deleteIfExists(FaceSpaces.defaultFile());
+        Files.deleteIfExists(FaceSpaces.defaultFile().getParent());
+        Files.deleteIfExists(cache);
+        System.clearProperty(Settings.CACHE_DIR);
     }
 
     /** Global and eight regional PCA spaces from 200 faces (sampling excluded). */
@@ -57,6 +70,12 @@ public class FaceSpaceBenchmark {
     @Benchmark
     public FaceSpace load() throws IOException {
         return FaceSpaceIO.read(file);
+    }
+
+    /** The default space as a new process gets it: version key (CRC of the bundled inputs), cache file read. */
+    @Benchmark
+    public FaceSpace loadDefault() {
+        return FaceSpaces.loadDefault();
     }
 
     /** Coefficients of one face in the global space. */

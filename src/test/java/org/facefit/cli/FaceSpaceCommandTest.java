@@ -10,11 +10,13 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.facefit.facespace.FaceSpaces;
 import org.facefit.facespace.ReferenceModel;
 import org.facefit.fit.ScanLandmarks;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
 import org.facefit.mesh.io.MeshIO;
+import org.facefit.settings.Settings;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -36,6 +38,8 @@ class FaceSpaceCommandTest {
         assertTrue(info.out().contains("faces:       12"), info.out());
         assertTrue(info.out().contains("global: 3260 vertices"), info.out());
         assertTrue(info.out().contains("anthropometry of the mean face:"), info.out());
+        String sep = System.getProperty("line.separator");
+        assertTrue(info.out().startsWith("file:        " + fs + sep), info.out());
         Path obj = dir.resolve("face.obj");
         InfoCommandTest.Run s = InfoCommandTest.run("facespace", "sample", fs.toString(), "--seed", "9", "--out", obj.toString());
         assertEquals(0, s.code(), s.err());
@@ -49,6 +53,29 @@ class FaceSpaceCommandTest {
         assertEquals("weinberg2016", root.get("source").asText());
         assertEquals(20, root.get("measurements").size());
         assertTrue(root.get("measurements").get(0).get("z").isNumber());
+    }
+
+    @Test
+    void infoAndSampleWithoutAFileUseTheCachedDefaultSpace() throws IOException {
+        System.setProperty(Settings.CACHE_DIR, dir.resolve("cache").toString());
+        try {
+            InfoCommandTest.Run b = InfoCommandTest.run("facespace", "build", "--makehuman", "--count", "6", "--out",
+                    FaceSpaces.defaultFile().toString());
+            assertEquals(0, b.code(), b.err());
+            InfoCommandTest.Run info = InfoCommandTest.run("facespace", "info");
+            assertEquals(0, info.code(), info.err());
+            assertTrue(info.out().startsWith("file:        default, " + FaceSpaces.defaultFile()), info.out());
+            assertTrue(info.out().contains("faces:       6"), info.out());
+            Path obj = dir.resolve("default-sample.obj");
+            InfoCommandTest.Run s = InfoCommandTest.run("facespace", "sample", "--out", obj.toString());
+            assertEquals(0, s.code(), s.err());
+            assertEquals(3260, MeshIO.read(obj).vertexCount());
+            InfoCommandTest.Run two = InfoCommandTest.run("facespace", "info", "a.fs", "b.fs");
+            assertEquals(2, two.code());
+            assertTrue(two.err().contains("info takes at most one face-space file, got 2"), two.err());
+        } finally {
+            System.clearProperty(Settings.CACHE_DIR);
+        }
     }
 
     @Test
