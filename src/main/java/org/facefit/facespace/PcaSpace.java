@@ -82,13 +82,31 @@ public final class PcaSpace {
         double[] s = gather(positions);
         for (int j = 0; j < s.length; j++) s[j] -= mean[j];
         double[] c = new double[modes.length];
-        for (int i = 0; i < modes.length; i++) {
-            double[] u = modes[i];
-            double d = 0;
-            for (int j = 0; j < s.length; j++) d += u[j] * s[j];
-            c[i] = d;
+        int i = 0;
+        // four modes per pass: four independent sums share each load of s (the JIT does not reorder one sum)
+        for (; i + 4 <= modes.length; i += 4) {
+            double[] u0 = modes[i], u1 = modes[i + 1], u2 = modes[i + 2], u3 = modes[i + 3];
+            double d0 = 0, d1 = 0, d2 = 0, d3 = 0;
+            for (int j = 0; j < s.length; j++) {
+                double x = s[j];
+                d0 += u0[j] * x;
+                d1 += u1[j] * x;
+                d2 += u2[j] * x;
+                d3 += u3[j] * x;
+            }
+            c[i] = d0;
+            c[i + 1] = d1;
+            c[i + 2] = d2;
+            c[i + 3] = d3;
         }
+        for (; i < modes.length; i++) c[i] = dot(modes[i], s);
         return c;
+    }
+
+    private static double dot(double[] u, double[] s) {
+        double d = 0;
+        for (int j = 0; j < s.length; j++) d += u[j] * s[j];
+        return d;
     }
 
     /** The subset's coordinates s̄ + Σ c_i·u_i (fewer coefficients than modes use the first ones). */
