@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import org.facefit.anthropometry.AnthropometryReport;
 import org.facefit.anthropometry.AnthropometryTable;
 import org.facefit.anthropometry.FaceMeasurer;
 import org.facefit.anthropometry.SourceSet;
@@ -23,6 +24,7 @@ import org.facefit.facespace.ScanFolderImport;
 import org.facefit.facespace.TargetLibrary;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
+import org.facefit.render.GlUnavailableException;
 
 /**
  * {@code ./facefit facespace build|info|sample}: builds the two-level face space (global PCA and one
@@ -44,7 +46,7 @@ public final class FaceSpaceCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit facespace build (--makehuman [--count N] [--seed S] [--targets DIR] | --from DIR) [--keep F] --out FS
-                       ./facefit facespace info [FS]
+                       ./facefit facespace info [FS] [--out DIR]
                        ./facefit facespace sample [FS] [--seed S] --out face.obj
 
                 build   samples N faces (default 200) from the bundled MakeHuman targets with seed S
@@ -58,6 +60,10 @@ public final class FaceSpaceCommand implements Command {
                         Each file is reported (residuals) or rejected with a reason; the rest go on.
                 info    vertex and face counts, and per space its modes, variances and explained share
                         (cumulative), plus the anthropometry of the mean face (Weinberg 2016 norms).
+                        --out DIR also writes variance.png (explained variance per mode, global and
+                        per region), modes-global.png (mean and ±3 SD of the first 3 global modes,
+                        front and side), modes-regions.png (each region's first mode on the mean
+                        face) and mean-anthropometry.txt/.json. The renders need offscreen OpenGL.
                 sample  a random face of the global space (coefficients ~ N(0, variance), clamped to
                         ±3 SD, seed S, default 1), written as OBJ or PLY in the reference topology.
                 Without FS, info and sample use the default face space (the built-in population,
@@ -73,7 +79,7 @@ public final class FaceSpaceCommand implements Command {
         List<String> rest = args.subList(1, args.size());
         return switch (args.get(0)) {
             case "build" -> build(rest, out);
-            case "info" -> info(rest, out);
+            case "info" -> info(rest, out, err);
             case "sample" -> sample(rest, out);
             default -> throw new CliException("unknown subcommand '" + args.get(0) + "' (build, info or sample)");
         };
@@ -159,8 +165,9 @@ public final class FaceSpaceCommand implements Command {
         }
     }
 
-    private int info(List<String> args, PrintStream out) throws CliException {
-        List<String> files = new Args(name() + " info").parse(args).positional();
+    private int info(List<String> args, PrintStream out, PrintStream err) throws CliException {
+        Args a = new Args(name() + " info").option("out").parse(args);
+        List<String> files = a.positional();
         if (files.size() > 1) throw new CliException("info takes at most one face-space file, got " + files.size());
         FaceSpace fs = files.isEmpty() ? loadDefault(out) : load(Path.of(files.get(0)));
         out.println("file:        " + (files.isEmpty() ? "default, " + FaceSpaces.defaultFile() : files.get(0)));
@@ -170,12 +177,40 @@ public final class FaceSpaceCommand implements Command {
         describe("global", fs.global(), out);
         for (FaceRegion r : FaceRegion.values()) describe(r.name().toLowerCase(Locale.ROOT), fs.region(r), out);
         ReferenceModel ref = ReferenceModel.embedded();
+        AnthropometryReport report = null;
         if (ref.mesh().vertexCount() == fs.vertexCount()) {
             FaceMeasurer m = new FaceMeasurer(AnthropometryTable.embedded().constraintSet(SourceSet.WEINBERG_2016, "F"), 100);
+            report = m.measure(fs.meanFace(), ref.landmarks());
             out.println("anthropometry of the mean face:");
-            out.print(m.measure(fs.meanFace(), ref.landmarks()).toTable());
+            out.print(report.toTable());
         }
-        return 0;
+        return a.has("out") ? writeImages(fs, ref, report, a.path("out"), out, err) : 0;
+    }
+
+    private static int writeImages(FaceSpace fs, ReferenceModel ref, AnthropometryReport report, Path dir, PrintStream out,
+                                   PrintStream err) throws CliException {
+        FaceSpaceImages images = new FaceSpaceImages(fs, ref, dir);
+        int code = 0;
+        try {
+            Files.createDirectories(dir);
+            images.writePlot();
+            if (report != null) images.writeAnthropometry(report);
+            if (report != null) {
+                try {
+                    images.writeRenders();
+                } catch (GlUnavailableException e) {
+                    err.println("no mode renders: " + e.getMessage());
+                    code = 1;
+                }
+            } else {
+                err.println("no mode renders: the space has " + fs.vertexCount() + " vertices, the reference head "
+                        + ref.mesh().vertexCount());
+            }
+        } catch (IOException e) {
+            throw new CliException(dir + ": cannot write: " + e.getMessage(), 1);
+        }
+        images.written().forEach(f -> out.println("wrote " + f));
+        return code;
     }
 
     private static void describe(String name, PcaSpace s, PrintStream out) {
