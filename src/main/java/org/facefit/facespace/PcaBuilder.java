@@ -52,9 +52,7 @@ public final class PcaBuilder {
         DMatrixRMaj vectors;
         boolean gram = n <= d;
         if (gram) {
-            DMatrixRMaj g = new DMatrixRMaj(n, n);
-            CommonOps_DDRM.multTransB(x, x, g);
-            DMatrixRMaj[] eig = symmetricEigen(g);
+            DMatrixRMaj[] eig = symmetricEigen(gram(x));
             vectors = eig[0];
             lambda = new double[n];
             for (int i = 0; i < n; i++) lambda[i] = eig[1].get(i) / (n - 1);
@@ -92,6 +90,34 @@ public final class PcaBuilder {
             }
         }
         return new PcaSpace(vertices, mean, kept, keptLambda, total, n);
+    }
+
+    /**
+     * The Gram matrix XXᵀ of the rows of x: only the upper triangle is computed (then mirrored), each
+     * entry as four interleaved partial sums, which the JIT keeps in flight together.
+     */
+    static DMatrixRMaj gram(DMatrixRMaj x) {
+        int n = x.numRows, d = x.numCols;
+        double[] a = x.data;
+        DMatrixRMaj g = new DMatrixRMaj(n, n);
+        for (int f = 0; f < n; f++) {
+            int rf = f * d;
+            for (int h = f; h < n; h++) {
+                int rh = h * d, j = 0;
+                double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+                for (; j + 4 <= d; j += 4) {
+                    s0 += a[rf + j] * a[rh + j];
+                    s1 += a[rf + j + 1] * a[rh + j + 1];
+                    s2 += a[rf + j + 2] * a[rh + j + 2];
+                    s3 += a[rf + j + 3] * a[rh + j + 3];
+                }
+                for (; j < d; j++) s0 += a[rf + j] * a[rh + j];
+                double v = (s0 + s1) + (s2 + s3);
+                g.unsafe_set(f, h, v);
+                g.unsafe_set(h, f, v);
+            }
+        }
+        return g;
     }
 
     /** Eigenvectors (columns) and eigenvalues (a column vector), descending, of a symmetric positive semi-definite matrix. */

@@ -7,6 +7,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import java.util.stream.IntStream;
+import org.ejml.data.DMatrixRMaj;
+import org.ejml.dense.row.CommonOps_DDRM;
 import org.junit.jupiter.api.Test;
 
 class PcaBuilderTest {
@@ -114,5 +116,18 @@ class PcaBuilderTest {
             }
         }
         assertTrue(changed, "the region moved");
+    }
+
+    @Test
+    void gramMatrixEqualsXTimesXTransposed() {
+        Random r = new Random(4);
+        for (int d : new int[] {1, 3, 4, 13}) {
+            DMatrixRMaj x = new DMatrixRMaj(7, d);
+            for (int i = 0; i < x.data.length; i++) x.data[i] = r.nextGaussian();
+            DMatrixRMaj expected = new DMatrixRMaj(7, 7);
+            CommonOps_DDRM.multTransB(x, x, expected);
+            DMatrixRMaj g = PcaBuilder.gram(x);
+            for (int i = 0; i < 49; i++) assertEquals(expected.data[i], g.data[i], 1e-12, "d = " + d + ", entry " + i);
+        }
     }
 }
