@@ -4,10 +4,10 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Locale;
 import java.util.function.Supplier;
 import java.util.zip.CRC32;
 import org.facefit.data.EmbeddedData;
@@ -41,7 +41,7 @@ public final class FaceSpaces {
     public static synchronized FaceSpace defaultSpace() {
         Path file = defaultFile();
         if (memo == null || !file.equals(memoFile)) {
-            memo = loadOrBuild(file, FaceSpaces::buildDefault);
+            memo = loadDefault();
             memoFile = file;
         }
         return memo;
@@ -54,7 +54,20 @@ public final class FaceSpaces {
      * @throws UncheckedIOException when the bundled data cannot be read (a broken installation)
      */
     public static FaceSpace loadDefault() {
-        return loadOrBuild(defaultFile(), FaceSpaces::buildDefault);
+        Path file = defaultFile();
+        boolean cached = Files.isRegularFile(file);
+        FaceSpace fs = loadOrBuild(file, FaceSpaces::buildDefault);
+        if (!cached && Files.isRegularFile(file)) removeStale(file);
+        return fs;
+    }
+
+    /** Deletes the default spaces of other keys beside {@code current} (older versions of FaceFit's). */
+    private static void removeStale(Path current) {
+        try (DirectoryStream<Path> old = Files.newDirectoryStream(current.getParent(), "default-*.fs")) {
+            for (Path p : old) if (!p.equals(current)) Files.deleteIfExists(p);
+        } catch (IOException e) {
+            // stale copies only cost disk space
+        }
     }
 
     /** Reads {@code file}, or builds with {@code builder} and writes the result there (atomically). */
@@ -98,12 +111,20 @@ public final class FaceSpaces {
         return FaceSpace.build(faces, ref, PcaBuilder.DEFAULT_KEEP);
     }
 
-    /** The version key: recipe, format, configuration and a CRC-32 of the bundled inputs. */
+    /**
+     * The version key: recipe, format, configuration and a CRC-32 of the bundled inputs. Built with
+     * a StringBuilder, not the record's toString or String.format, whose first call in a process
+     * costs about 100 ms of bootstrap.
+     */
     static String key() {
+        PopulationSampler.Config c = PopulationSampler.Config.defaults();
+        StringBuilder recipe = new StringBuilder().append('r').append(RECIPE).append(" f").append(FaceSpaceIO.VERSION);
+        for (double v : new double[] {c.count(), c.seed(), c.sigma(), c.asymmetry(), c.shapeChance(), c.shapeMax(), c.unitSigma(),
+                PcaBuilder.DEFAULT_KEEP}) {
+            recipe.append(' ').append(v);
+        }
         CRC32 crc = new CRC32();
-        String recipe = "r" + RECIPE + " f" + FaceSpaceIO.VERSION + " " + PopulationSampler.Config.defaults() + " keep "
-                + PcaBuilder.DEFAULT_KEEP;
-        crc.update(recipe.getBytes(StandardCharsets.UTF_8));
+        crc.update(recipe.toString().getBytes(StandardCharsets.UTF_8));
         for (String r : List.of(ReferenceModel.RESOURCE, EmbeddedData.HEAD_OBJ, TargetLibrary.EMBEDDED_DIR + TargetLibrary.MODIFIERS)) {
             try (InputStream in = EmbeddedData.open(r)) {
                 crc.update(in.readAllBytes());
@@ -111,6 +132,7 @@ public final class FaceSpaces {
                 throw new UncheckedIOException(r + ": " + e.getMessage(), e);
             }
         }
-        return String.format(Locale.ROOT, "r%d-%08x", RECIPE, crc.getValue());
+        String hex = Long.toHexString(crc.getValue());
+        return new StringBuilder("r").append(RECIPE).append('-').append("00000000", hex.length(), 8).append(hex).toString();
     }
 }

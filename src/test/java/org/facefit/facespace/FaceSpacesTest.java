@@ -30,6 +30,8 @@ class FaceSpacesTest {
         System.setProperty(Settings.CACHE_DIR, dir.toString());
         Path file = FaceSpaces.defaultFile();
         assertTrue(file.startsWith(dir), file.toString());
+        Path stale = Files.createDirectories(file.getParent()).resolve("default-r0-00000000.fs");
+        Files.writeString(stale, "an older version's space");
         assertTrue(file.getFileName().toString().matches("default-r" + FaceSpaces.RECIPE + "-[0-9a-f]{8}\\.fs"), file.toString());
         assertFalse(FaceSpaces.isCached());
         FaceSpace built = FaceSpaces.loadDefault();
@@ -42,7 +44,7 @@ class FaceSpacesTest {
         FaceSpace read = FaceSpaces.loadDefault();
         assertArrayEquals(bytes, FaceSpaceIO.encode(read));
         try (var files = Files.list(file.getParent())) {
-            assertEquals(1, files.count(), "no temporary file left behind");
+            assertEquals(1, files.count(), "no temporary file or stale version left behind");
         }
     }
 
