@@ -31,7 +31,8 @@ class ArchitectureTest {
         "org.facefit.deform..", "org.facefit.linalg..", "org.facefit.correspond..", "org.facefit.project..",
         "org.facefit.scanner..", "org.facefit.fit..", "org.facefit.data..", "org.facefit.quality..",
         "org.facefit.files..", "org.facefit.mapping..", "org.facefit.texture..",
-        "org.facefit.teach..", "org.facefit.settings..", "org.facefit.image.."
+        "org.facefit.teach..", "org.facefit.settings..", "org.facefit.image..", "org.facefit.facespace..",
+        "org.facefit.anthropometry.."
     };
 
     /**
