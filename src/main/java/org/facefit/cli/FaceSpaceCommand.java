@@ -25,6 +25,7 @@ import org.facefit.facespace.TargetLibrary;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.render.GlUnavailableException;
+import org.facefit.teach.space.FaceSpaceLesson;
 
 /**
  * {@code ./facefit facespace build|info|sample}: builds the two-level face space (global PCA and one
@@ -48,6 +49,7 @@ public final class FaceSpaceCommand implements Command {
                 Usage: ./facefit facespace build (--makehuman [--count N] [--seed S] [--targets DIR] | --from DIR) [--keep F] --out FS
                        ./facefit facespace info [FS] [--out DIR]
                        ./facefit facespace sample [FS] [--seed S] --out face.obj
+                       ./facefit facespace teach [FS] --out DIR
 
                 build   samples N faces (default 200) from the bundled MakeHuman targets with seed S
                         (default 1), aligns each rigidly to the reference face, and builds a global PCA
@@ -66,7 +68,10 @@ public final class FaceSpaceCommand implements Command {
                         face) and mean-anthropometry.txt/.json. The renders need offscreen OpenGL.
                 sample  a random face of the global space (coefficients ~ N(0, variance), clamped to
                         ±3 SD, seed S, default 1), written as OBJ or PLY in the reference topology.
-                Without FS, info and sample use the default face space (the built-in population,
+                teach   the face-space lesson (curves, population, mean and modes, regions, landmarks,
+                        a proportion): teach-space-N-stage.csv and .html per stage into DIR, on the
+                        first 24 faces of the built-in population.
+                Without FS, info, sample and teach use the default face space (the built-in population,
                 200 faces, seed 1): built once (about 5 s) and cached in the user's cache folder.
 
                 Exit codes: 0 done, 1 unreadable or bad file, 2 bad arguments.
@@ -75,13 +80,14 @@ public final class FaceSpaceCommand implements Command {
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
-        if (args.isEmpty()) throw new CliException("needs a subcommand: build, info or sample (see ./facefit facespace --help)");
+        if (args.isEmpty()) throw new CliException("needs a subcommand: build, info, sample or teach (see ./facefit facespace --help)");
         List<String> rest = args.subList(1, args.size());
         return switch (args.get(0)) {
             case "build" -> build(rest, out);
             case "info" -> info(rest, out, err);
             case "sample" -> sample(rest, out);
-            default -> throw new CliException("unknown subcommand '" + args.get(0) + "' (build, info or sample)");
+            case "teach" -> teach(rest, out);
+            default -> throw new CliException("unknown subcommand '" + args.get(0) + "' (build, info, sample or teach)");
         };
     }
 
@@ -220,6 +226,32 @@ public final class FaceSpaceCommand implements Command {
             out.printf(Locale.ROOT, "  mode %3d  variance %.6g  sd %.4g  explained %.4f%n", i + 1, s.variance(i),
                     Math.sqrt(s.variance(i)), s.explained(i + 1));
         }
+    }
+
+    private int teach(List<String> args, PrintStream out) throws CliException {
+        Args a = new Args(name() + " teach").option("out").parse(args);
+        if (a.positional().size() > 1) throw new CliException("teach takes at most one face-space file, got " + a.positional().size());
+        Path dir = Path.of(a.require("out"));
+        FaceSpace fs = a.positional().isEmpty() ? loadDefault(out) : load(Path.of(a.positional().get(0)));
+        ReferenceModel ref = ReferenceModel.embedded();
+        if (ref.mesh().vertexCount() != fs.vertexCount()) {
+            throw new CliException(a.positional().get(0) + ": has " + fs.vertexCount() + " vertices, the reference head "
+                    + ref.mesh().vertexCount(), 1);
+        }
+        TargetLibrary lib;
+        try {
+            lib = TargetLibrary.embedded();
+        } catch (IOException e) {
+            throw new CliException("bundled targets: " + e.getMessage(), 1);
+        }
+        List<double[]> faces = new PopulationSampler(lib, ref.mesh().positions())
+                .sampleAligned(PopulationSampler.Config.defaults().withCount(FaceSpaceLesson.FACES), ref);
+        try {
+            FaceSpaceTeachExport.write(FaceSpaceLesson.of(ref, fs, faces), dir).forEach(out::println);
+        } catch (IOException e) {
+            throw new CliException(dir + ": cannot write: " + e.getMessage(), 1);
+        }
+        return 0;
     }
 
     private int sample(List<String> args, PrintStream out) throws CliException {

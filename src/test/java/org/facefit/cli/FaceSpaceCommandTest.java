@@ -17,6 +17,7 @@ import org.facefit.mesh.Mesh;
 import org.facefit.mesh.Subdivision;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.settings.Settings;
+import org.facefit.teach.space.FaceSpaceStage;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -40,6 +41,15 @@ class FaceSpaceCommandTest {
         assertTrue(info.out().contains("anthropometry of the mean face:"), info.out());
         String sep = System.getProperty("line.separator");
         assertTrue(info.out().startsWith("file:        " + fs + sep), info.out());
+        Path lesson = dir.resolve("lesson");
+        InfoCommandTest.Run t = InfoCommandTest.run("facespace", "teach", fs.toString(), "--out", lesson.toString());
+        assertEquals(0, t.code(), t.err());
+        for (FaceSpaceStage st : FaceSpaceStage.values()) {
+            assertTrue(Files.readString(lesson.resolve(st.fileStem() + ".html")).contains(st.title()), st.name());
+            assertTrue(Files.readString(lesson.resolve(st.fileStem() + ".csv")).lines().count() > 1, st.name());
+        }
+        assertTrue(t.out().contains(lesson.resolve("teach-space-2-population.csv") + "  " + lesson.resolve(
+                "teach-space-2-population.html") + " (24 rows)"), t.out());
         Path obj = dir.resolve("face.obj");
         InfoCommandTest.Run s = InfoCommandTest.run("facespace", "sample", fs.toString(), "--seed", "9", "--out", obj.toString());
         assertEquals(0, s.code(), s.err());
