@@ -21,9 +21,9 @@ public enum FaceSpaceStage {
     MODES("Mean and modes",
             "Principal component analysis of the aligned faces (Blanz and Vetter's morphable model): the mean face and "
                     + "orthonormal modes by decreasing variance, kept until they explain the keep fraction. A face is the mean "
-                    + "plus a weighted sum of modes; a slider per mode moves one coefficient within &plusmn;3&sigma;.",
-            "S = S&#772; + &Sigma;<sub>i</sub> c<sub>i</sub> u<sub>i</sub>, &nbsp; c<sub>i</sub> = u<sub>i</sub>&middot;(S &minus; S&#772;),"
-                    + " &nbsp; var(c<sub>i</sub>) = &lambda;<sub>i</sub>"),
+                    + "plus a weighted sum of modes; moving one coefficient within &plusmn;3&sigma; shows what that mode changes.",
+            "S = S&#772; + &Sigma;<sub>i</sub> c<sub>i</sub> u<sub>i</sub>, "
+                    + "&nbsp; c<sub>i</sub> = u<sub>i</sub>&middot;(S &minus; S&#772;), &nbsp; var(c<sub>i</sub>) = &lambda;<sub>i</sub>"),
     REGIONS("Regions",
             "The bottom level of the paper's Fig. 2: a PCA space per face region (eyes, eyebrows, nose, mouth, cheeks, "
                     + "forehead, chin, face border) over the region's vertices only; projecting into a region's space changes "
