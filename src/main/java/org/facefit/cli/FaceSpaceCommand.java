@@ -2,16 +2,19 @@ package org.facefit.cli;
 
 import java.io.IOException;
 import java.io.PrintStream;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import org.facefit.anthropometry.AnthropometryReport;
 import org.facefit.anthropometry.AnthropometryTable;
 import org.facefit.anthropometry.FaceMeasurer;
 import org.facefit.anthropometry.SourceSet;
 import org.facefit.facespace.FaceRegion;
 import org.facefit.facespace.FaceSpace;
 import org.facefit.facespace.FaceSpaceIO;
+import org.facefit.facespace.FaceSpaces;
 import org.facefit.facespace.PcaBuilder;
 import org.facefit.facespace.PcaSpace;
 import org.facefit.facespace.PopulationSampler;
@@ -21,6 +24,8 @@ import org.facefit.facespace.ScanFolderImport;
 import org.facefit.facespace.TargetLibrary;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
+import org.facefit.render.GlUnavailableException;
+import org.facefit.teach.space.FaceSpaceLesson;
 
 /**
  * {@code ./facefit facespace build|info|sample}: builds the two-level face space (global PCA and one
@@ -42,8 +47,9 @@ public final class FaceSpaceCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit facespace build (--makehuman [--count N] [--seed S] [--targets DIR] | --from DIR) [--keep F] --out FS
-                       ./facefit facespace info FS
-                       ./facefit facespace sample FS [--seed S] --out face.obj
+                       ./facefit facespace info [FS] [--out DIR]
+                       ./facefit facespace sample [FS] [--seed S] --out face.obj
+                       ./facefit facespace teach [FS] --out DIR
 
                 build   samples N faces (default 200) from the bundled MakeHuman targets with seed S
                         (default 1), aligns each rigidly to the reference face, and builds a global PCA
@@ -56,8 +62,17 @@ public final class FaceSpaceCommand implements Command {
                         Each file is reported (residuals) or rejected with a reason; the rest go on.
                 info    vertex and face counts, and per space its modes, variances and explained share
                         (cumulative), plus the anthropometry of the mean face (Weinberg 2016 norms).
+                        --out DIR also writes variance.png (explained variance per mode, global and
+                        per region), modes-global.png (mean and ±3 SD of the first 3 global modes,
+                        front and side), modes-regions.png (each region's first mode on the mean
+                        face) and mean-anthropometry.txt/.json. The renders need offscreen OpenGL.
                 sample  a random face of the global space (coefficients ~ N(0, variance), clamped to
                         ±3 SD, seed S, default 1), written as OBJ or PLY in the reference topology.
+                teach   the face-space lesson (curves, population, mean and modes, regions, landmarks,
+                        a proportion): teach-space-N-stage.csv and .html per stage into DIR, on the
+                        first 24 faces of the built-in population.
+                Without FS, info, sample and teach use the default face space (the built-in population,
+                200 faces, seed 1): built once (about 5 s) and cached in the user's cache folder.
 
                 Exit codes: 0 done, 1 unreadable or bad file, 2 bad arguments.
                 """;
@@ -65,13 +80,14 @@ public final class FaceSpaceCommand implements Command {
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
-        if (args.isEmpty()) throw new CliException("needs a subcommand: build, info or sample (see ./facefit facespace --help)");
+        if (args.isEmpty()) throw new CliException("needs a subcommand: build, info, sample or teach (see ./facefit facespace --help)");
         List<String> rest = args.subList(1, args.size());
         return switch (args.get(0)) {
             case "build" -> build(rest, out);
-            case "info" -> info(rest, out);
+            case "info" -> info(rest, out, err);
             case "sample" -> sample(rest, out);
-            default -> throw new CliException("unknown subcommand '" + args.get(0) + "' (build, info or sample)");
+            case "teach" -> teach(rest, out);
+            default -> throw new CliException("unknown subcommand '" + args.get(0) + "' (build, info, sample or teach)");
         };
     }
 
@@ -145,24 +161,62 @@ public final class FaceSpaceCommand implements Command {
         }
     }
 
-    private int info(List<String> args, PrintStream out) throws CliException {
-        List<String> files = new Args(name() + " info").parse(args).positional();
-        if (files.size() != 1) throw new CliException("info needs exactly one face-space file, got " + files.size());
-        Path file = Path.of(files.get(0));
-        FaceSpace fs = load(file);
-        out.println("file:        " + file);
+    /** The default face space; says so when it has to be built first. */
+    static FaceSpace loadDefault(PrintStream out) throws CliException {
+        if (!FaceSpaces.isCached()) out.println("building the default face space once (about 5 s), cached at " + FaceSpaces.defaultFile());
+        try {
+            return FaceSpaces.defaultSpace();
+        } catch (UncheckedIOException e) {
+            throw new CliException("default face space: " + e.getMessage(), 1);
+        }
+    }
+
+    private int info(List<String> args, PrintStream out, PrintStream err) throws CliException {
+        Args a = new Args(name() + " info").option("out").parse(args);
+        List<String> files = a.positional();
+        if (files.size() > 1) throw new CliException("info takes at most one face-space file, got " + files.size());
+        FaceSpace fs = files.isEmpty() ? loadDefault(out) : load(Path.of(files.get(0)));
+        out.println("file:        " + (files.isEmpty() ? "default, " + FaceSpaces.defaultFile() : files.get(0)));
         out.println("vertices:    " + fs.vertexCount());
         out.println("faces:       " + fs.global().sampleCount());
         out.printf(Locale.ROOT, "keep:        %.4f of the variance per space%n", fs.keepFraction());
         describe("global", fs.global(), out);
         for (FaceRegion r : FaceRegion.values()) describe(r.name().toLowerCase(Locale.ROOT), fs.region(r), out);
         ReferenceModel ref = ReferenceModel.embedded();
+        AnthropometryReport report = null;
         if (ref.mesh().vertexCount() == fs.vertexCount()) {
             FaceMeasurer m = new FaceMeasurer(AnthropometryTable.embedded().constraintSet(SourceSet.WEINBERG_2016, "F"), 100);
+            report = m.measure(fs.meanFace(), ref.landmarks());
             out.println("anthropometry of the mean face:");
-            out.print(m.measure(fs.meanFace(), ref.landmarks()).toTable());
+            out.print(report.toTable());
         }
-        return 0;
+        return a.has("out") ? writeImages(fs, ref, report, a.path("out"), out, err) : 0;
+    }
+
+    private static int writeImages(FaceSpace fs, ReferenceModel ref, AnthropometryReport report, Path dir, PrintStream out,
+                                   PrintStream err) throws CliException {
+        FaceSpaceImages images = new FaceSpaceImages(fs, ref, dir);
+        int code = 0;
+        try {
+            Files.createDirectories(dir);
+            images.writePlot();
+            if (report != null) images.writeAnthropometry(report);
+            if (report != null) {
+                try {
+                    images.writeRenders();
+                } catch (GlUnavailableException e) {
+                    err.println("no mode renders: " + e.getMessage());
+                    code = 1;
+                }
+            } else {
+                err.println("no mode renders: the space has " + fs.vertexCount() + " vertices, the reference head "
+                        + ref.mesh().vertexCount());
+            }
+        } catch (IOException e) {
+            throw new CliException(dir + ": cannot write: " + e.getMessage(), 1);
+        }
+        images.written().forEach(f -> out.println("wrote " + f));
+        return code;
     }
 
     private static void describe(String name, PcaSpace s, PrintStream out) {
@@ -174,13 +228,39 @@ public final class FaceSpaceCommand implements Command {
         }
     }
 
+    private int teach(List<String> args, PrintStream out) throws CliException {
+        Args a = new Args(name() + " teach").option("out").parse(args);
+        if (a.positional().size() > 1) throw new CliException("teach takes at most one face-space file, got " + a.positional().size());
+        Path dir = Path.of(a.require("out"));
+        FaceSpace fs = a.positional().isEmpty() ? loadDefault(out) : load(Path.of(a.positional().get(0)));
+        ReferenceModel ref = ReferenceModel.embedded();
+        if (ref.mesh().vertexCount() != fs.vertexCount()) {
+            throw new CliException(a.positional().get(0) + ": has " + fs.vertexCount() + " vertices, the reference head "
+                    + ref.mesh().vertexCount(), 1);
+        }
+        TargetLibrary lib;
+        try {
+            lib = TargetLibrary.embedded();
+        } catch (IOException e) {
+            throw new CliException("bundled targets: " + e.getMessage(), 1);
+        }
+        List<double[]> faces = new PopulationSampler(lib, ref.mesh().positions())
+                .sampleAligned(PopulationSampler.Config.defaults().withCount(FaceSpaceLesson.FACES), ref);
+        try {
+            FaceSpaceTeachExport.write(FaceSpaceLesson.of(ref, fs, faces), dir).forEach(out::println);
+        } catch (IOException e) {
+            throw new CliException(dir + ": cannot write: " + e.getMessage(), 1);
+        }
+        return 0;
+    }
+
     private int sample(List<String> args, PrintStream out) throws CliException {
         Args a = new Args(name() + " sample").option("seed").option("out").parse(args);
-        if (a.positional().size() != 1) throw new CliException("sample needs exactly one face-space file, got " + a.positional().size());
-        Path file = Path.of(a.positional().get(0));
+        if (a.positional().size() > 1) throw new CliException("sample takes at most one face-space file, got " + a.positional().size());
         Path outFile = Path.of(a.require("out"));
         long seed = a.intValue("seed", 1, Integer.MIN_VALUE, Integer.MAX_VALUE);
-        FaceSpace fs = load(file);
+        String file = a.positional().isEmpty() ? "default face space" : a.positional().get(0);
+        FaceSpace fs = a.positional().isEmpty() ? loadDefault(out) : load(Path.of(file));
         ReferenceModel ref = ReferenceModel.embedded();
         if (ref.mesh().vertexCount() != fs.vertexCount()) {
             throw new CliException(file + ": has " + fs.vertexCount() + " vertices, the reference head " + ref.mesh().vertexCount(), 1);
