@@ -102,7 +102,8 @@ public final class BarycentricMapper {
      *                      as {@code interpolation}'s polygon vertices, loop after loop
      * @param interpolation texture polygon as a function of the control points
      */
-    public static BarycentricMapper precompute(double[] flatUV, MeshRegion region, List<int[]> polygons, ContourInterpolation interpolation) {
+    public static BarycentricMapper precompute(double[] flatUV, MeshRegion region, List<int[]> polygons,
+            ContourInterpolation interpolation) {
         return precompute(flatUV, polygons, interpolation, region.vertices(), region.meshVertexCount(), region.vertices());
     }
 
@@ -111,7 +112,8 @@ public final class BarycentricMapper {
                                                 int[] regionVertices, int nv, int[] rowVertices) {
         int total = 0;
         for (int[] p : polygons) total += p.length;
-        if (total != interpolation.polygonVertexCount()) throw new IllegalArgumentException(total + " polygon vertices but the interpolation has " + interpolation.polygonVertexCount());
+        if (total != interpolation.polygonVertexCount()) throw new IllegalArgumentException(total
+                + " polygon vertices but the interpolation has " + interpolation.polygonVertexCount());
         int[] verts = rowVertices;
         int c = interpolation.controlCount();
         // polygon positions in the flat domain, loops oriented so the domain lies to their left:
@@ -129,7 +131,8 @@ public final class BarycentricMapper {
             polyRow[l] = new int[loop.length];
             polyVertex[l] = loop.clone();
             for (int k = 0; k < loop.length; k++) {
-                if (Arrays.binarySearch(regionVertices, loop[k]) < 0) throw new IllegalArgumentException("polygon vertex " + loop[k] + " is not in the region");
+                if (Arrays.binarySearch(regionVertices, loop[k]) < 0) throw new IllegalArgumentException("polygon vertex " + loop[k]
+                        + " is not in the region");
                 poly[l][2 * k] = flatUV[2 * loop[k]];
                 poly[l][2 * k + 1] = flatUV[2 * loop[k] + 1];
                 polyRow[l][k] = base + k;
@@ -279,10 +282,13 @@ public final class BarycentricMapper {
      */
     public void updateRows(int[] vertices, double[] flatUV, ContourInterpolation interpolation, double[] uv, int[] window) {
         if (uv != null && current == null) throw new IllegalStateException("map first");
-        if (uv != null && uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
-        if (flatUV.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " flat coordinates, got " + flatUV.length);
+        if (uv != null && uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices
+                + " uv coordinates, got " + uv.length);
+        if (flatUV.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices
+                + " flat coordinates, got " + flatUV.length);
         if (interpolation.polygonVertexCount() != totalPolygon || interpolation.controlCount() != controls) {
-            throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and " + interpolation.controlCount()
+            throw new IllegalArgumentException("interpolation has " + interpolation.polygonVertexCount() + " polygon vertices and "
+                    + interpolation.controlCount()
                     + " controls, the mapper " + totalPolygon + " and " + controls);
         }
         boolean newInterpolation = interpolation != this.interpolation;
@@ -375,7 +381,8 @@ public final class BarycentricMapper {
      */
     public void mapRows(int[] vertices, double[] uv) {
         if (current == null) throw new IllegalStateException("map first");
-        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
+        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices
+                + " uv coordinates, got " + uv.length);
         int n = this.vertices.length;
         for (int v : vertices) {
             int r = v >= 0 && v < meshVertices ? rowOf[v] : -1;
@@ -406,8 +413,10 @@ public final class BarycentricMapper {
 
     /** Writes the UVs of the region's vertices (#V by 2 {@code uv}) from #controls by 2 texture points: UV = M · T. */
     public void map(double[] controlPoints, double[] uv) {
-        if (controlPoints.length != 2 * controls) throw new IllegalArgumentException("expected " + 2 * controls + " control coordinates, got " + controlPoints.length);
-        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
+        if (controlPoints.length != 2 * controls) throw new IllegalArgumentException("expected " + 2 * controls
+                + " control coordinates, got " + controlPoints.length);
+        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices
+                + " uv coordinates, got " + uv.length);
         current = controlPoints.clone();
         int n = vertices.length;
         for (int r = 0; r < n; r++) { uv[2 * vertices[r]] = 0; uv[2 * vertices[r] + 1] = 0; }

@@ -79,7 +79,8 @@ public final class BoundaryMapping {
         int n = points.length / 2;
         Integer[] order = new Integer[n];
         for (int i = 0; i < n; i++) order[i] = i;
-        Arrays.sort(order, (a, b) -> points[2 * a] != points[2 * b] ? Double.compare(points[2 * a], points[2 * b]) : Double.compare(points[2 * a + 1], points[2 * b + 1]));
+        Arrays.sort(order, (a, b) -> points[2 * a] != points[2 * b] ? Double.compare(points[2 * a], points[2 * b])
+                : Double.compare(points[2 * a + 1], points[2 * b + 1]));
         int[] hull = new int[2 * n + 1];
         int k = 0;
         for (int pass = 0; pass < 2; pass++) {

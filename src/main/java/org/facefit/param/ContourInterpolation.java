@@ -39,7 +39,8 @@ public final class ContourInterpolation {
      *                        points (at least one); controls are numbered loop by loop in this order
      */
     public static ContourInterpolation chordLength(double[] positions, List<int[]> loops, List<int[]> controlsOnLoops) {
-        if (loops.size() != controlsOnLoops.size()) throw new IllegalArgumentException(loops.size() + " loops but " + controlsOnLoops.size() + " control lists");
+        if (loops.size() != controlsOnLoops.size()) throw new IllegalArgumentException(loops.size() + " loops but " + controlsOnLoops.size()
+                + " control lists");
         int total = 0;
         for (int[] l : loops) total += l.length;
         int[] ca = new int[total], cb = new int[total];
@@ -86,7 +87,8 @@ public final class ContourInterpolation {
      * mapped like interior vertices.
      */
     public static List<int[]> featurePolygons(List<int[]> loops, List<int[]> controlsOnLoops) {
-        if (loops.size() != controlsOnLoops.size()) throw new IllegalArgumentException(loops.size() + " loops but " + controlsOnLoops.size() + " control lists");
+        if (loops.size() != controlsOnLoops.size()) throw new IllegalArgumentException(loops.size() + " loops but " + controlsOnLoops.size()
+                + " control lists");
         List<int[]> out = new ArrayList<>();
         for (int l = 0; l < loops.size(); l++) {
             int[] loop = loops.get(l), ctl = controlsOnLoops.get(l);
@@ -121,7 +123,8 @@ public final class ContourInterpolation {
 
     /** The polygon (#polygon vertices by 2) from the controls (#controls by 2). */
     public double[] apply(double[] controls2d) {
-        if (controls2d.length != 2 * controls) throw new IllegalArgumentException("expected " + 2 * controls + " control coordinates, got " + controls2d.length);
+        if (controls2d.length != 2 * controls) throw new IllegalArgumentException("expected " + 2 * controls + " control coordinates, got "
+                + controls2d.length);
         double[] out = new double[2 * ctrlA.length];
         for (int p = 0; p < ctrlA.length; p++) {
             double f = weightB[p];

@@ -23,12 +23,17 @@ public final class DirectMapper {
      * @param positions #V by 3 mesh positions
      * @param polygons  loops of region vertices, numbered as the interpolation's polygon vertices
      */
-    public static DirectMapper precompute(double[] positions, MeshRegion region, List<int[]> polygons, ContourInterpolation interpolation, Parameterizer.OrderingKind ordering) {
+    public static DirectMapper precompute(double[] positions, MeshRegion region, List<int[]> polygons, ContourInterpolation interpolation,
+            Parameterizer.OrderingKind ordering) {
         return precompute(positions, region, polygons, interpolation, ordering, WeightKind.MEAN_VALUE);
     }
 
-    /** As {@link #precompute(double[], MeshRegion, List, ContourInterpolation, Parameterizer.OrderingKind)} with the interior system's weights. */
-    public static DirectMapper precompute(double[] positions, MeshRegion region, List<int[]> polygons, ContourInterpolation interpolation, Parameterizer.OrderingKind ordering, WeightKind weights) {
+    /**
+     * As {@link #precompute(double[], MeshRegion, List, ContourInterpolation, Parameterizer.OrderingKind)} with the interior system's
+     * weights.
+     */
+    public static DirectMapper precompute(double[] positions, MeshRegion region, List<int[]> polygons, ContourInterpolation interpolation,
+            Parameterizer.OrderingKind ordering, WeightKind weights) {
         int total = 0;
         for (int[] l : polygons) total += l.length;
         int[] c = new int[total];

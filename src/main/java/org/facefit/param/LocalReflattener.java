@@ -129,7 +129,8 @@ public final class LocalReflattener {
         int nm = 0;
         int[] mv = new int[movedVertices.length];
         for (int v : movedVertices) {
-            if (v < 0 || v >= nv) throw new IllegalArgumentException("moved vertex " + v + " is not a vertex of the mesh (0.." + (nv - 1) + ")");
+            if (v < 0 || v >= nv) throw new IllegalArgumentException("moved vertex " + v
+                    + " is not a vertex of the mesh (0.." + (nv - 1) + ")");
             // a vertex outside the region does not enter the flattening
             if (inRegion[v] && !isMoved[v]) { isMoved[v] = true; mv[nm++] = v; }
         }
@@ -307,8 +308,10 @@ public final class LocalReflattener {
      */
     public void solve(double[] positions, double[] constrainedUV, double[] uv) {
         if (local == null) throw new IllegalStateException("precompute first");
-        if (weights != par.weightsView()) throw new IllegalStateException("the parameterizer was precomputed again: precompute the window again");
-        if (constrainedUV.length != 2 * par.constrainedCount()) throw new IllegalArgumentException("expected " + 2 * par.constrainedCount() + " constrained coordinates, got " + constrainedUV.length);
+        if (weights != par.weightsView()) throw new IllegalStateException(
+                "the parameterizer was precomputed again: precompute the window again");
+        if (constrainedUV.length != 2 * par.constrainedCount()) throw new IllegalArgumentException("expected " + 2 * par.constrainedCount()
+                + " constrained coordinates, got " + constrainedUV.length);
         int nv = par.meshVertexCount();
         if (uv.length != 2 * nv) throw new IllegalArgumentException("expected " + 2 * nv + " uv coordinates, got " + uv.length);
         par.moveVertices(positions, moved, isMoved);

@@ -138,7 +138,9 @@ final class MeanValueKernel {
         return sum;
     }
 
-    /** Smallest distance from (x, y) to a position of this kernel (pads included), after {@link #accumulate} of that point with {@code s}. */
+    /**
+     * Smallest distance from (x, y) to a position of this kernel (pads included), after {@link #accumulate} of that point with {@code s}.
+     */
     double nearest(Scratch s) {
         double m = Double.POSITIVE_INFINITY;
         for (int j = 0; j < count; j++) m = Math.min(m, s.r[j]);

@@ -69,7 +69,8 @@ public final class MeshRegion {
         for (int[] c : contours) {
             for (int k = 0; k < c.length; k++) {
                 int a = c[k], b = c[(k + 1) % c.length];
-                if (topology.edgeBetween(a, b) < 0) throw new IllegalArgumentException("contour step " + a + "→" + b + " is not a mesh edge");
+                if (topology.edgeBetween(a, b) < 0) throw new IllegalArgumentException("contour step " + a + "→" + b
+                        + " is not a mesh edge");
                 blocked.add(key(a, b));
             }
         }

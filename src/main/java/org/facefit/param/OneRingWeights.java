@@ -28,7 +28,10 @@ public abstract class OneRingWeights {
     /** Rows per parallel block of {@link #recompute(double[], int[])}, and the count below which it stays on the calling thread. */
     private static final int ROW_BLOCK = 512, PARALLEL_MIN_ROWS = 2048;
 
-    /** Builds the pattern for the given row vertices over #F by 3 {@code triangles} (ids below {@code vertexCount}); subclasses then call {@link #recomputeAll}. */
+    /**
+     * Builds the pattern for the given row vertices over #F by 3 {@code triangles} (ids below {@code vertexCount}); subclasses then call
+     * {@link #recomputeAll}.
+     */
     protected OneRingWeights(int[] triangles, int vertexCount, int[] rows) {
         this.triangles = triangles;
         this.rowVertex = rows.clone();

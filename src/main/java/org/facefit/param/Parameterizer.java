@@ -112,12 +112,14 @@ public final class Parameterizer {
      */
     public void precompute(double[] positions, MeshRegion region, int[] constrained) {
         meshVertices = region.meshVertexCount();
-        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got " + positions.length);
+        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got "
+                + positions.length);
         this.constrained = constrained.clone();
         this.regionVertices = region.vertices();
         boolean[] isC = new boolean[meshVertices];
         for (int v : constrained) {
-            if (v < 0 || v >= meshVertices || !region.contains(v)) throw new IllegalArgumentException("constrained vertex " + v + " is not in the region");
+            if (v < 0 || v >= meshVertices || !region.contains(v)) throw new IllegalArgumentException("constrained vertex " + v
+                    + " is not in the region");
             if (isC[v]) throw new IllegalArgumentException("constrained vertex " + v + " given twice");
             isC[v] = true;
         }
@@ -265,8 +267,10 @@ public final class Parameterizer {
      */
     public void solve(double[] constrainedUV, double[] uv) {
         if (a == null) throw new IllegalStateException("precompute first");
-        if (constrainedUV.length != 2 * constrained.length) throw new IllegalArgumentException("expected " + 2 * constrained.length + " constrained coordinates, got " + constrainedUV.length);
-        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices + " uv coordinates, got " + uv.length);
+        if (constrainedUV.length != 2 * constrained.length) throw new IllegalArgumentException("expected " + 2 * constrained.length
+                + " constrained coordinates, got " + constrainedUV.length);
+        if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices
+                + " uv coordinates, got " + uv.length);
         int nu = diagPos.length;
         for (int r = 0; r < nu; r++) {
             double su = 0, sv = 0;
@@ -333,7 +337,8 @@ public final class Parameterizer {
      */
     public void updateGeometry(double[] positions) {
         if (a == null) throw new IllegalStateException("precompute first");
-        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got " + positions.length);
+        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got "
+                + positions.length);
         boolean[] affected = new boolean[augVertices];
         int nAffected = 0;
         int[] list = new int[augVertices];
@@ -402,11 +407,14 @@ public final class Parameterizer {
      * @throws IllegalArgumentException naming the first region vertex outside {@code moved} that moved
      */
     void moveVertices(double[] positions, int[] moved, boolean[] isMoved) {
-        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got " + positions.length);
+        if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got "
+                + positions.length);
         for (int v : regionVertices) {
             if (isMoved[v]) continue;
-            if (augPos[3 * v] != positions[3 * v] || augPos[3 * v + 1] != positions[3 * v + 1] || augPos[3 * v + 2] != positions[3 * v + 2]) {
-                throw new IllegalArgumentException("vertex " + v + " moved but is not in the window's moved set: precompute the window again");
+            if (augPos[3 * v] != positions[3 * v] || augPos[3 * v + 1] != positions[3 * v + 1]
+                    || augPos[3 * v + 2] != positions[3 * v + 2]) {
+                throw new IllegalArgumentException("vertex " + v
+                        + " moved but is not in the window's moved set: precompute the window again");
             }
         }
         for (int v : moved) System.arraycopy(positions, 3 * v, augPos, 3 * v, 3);

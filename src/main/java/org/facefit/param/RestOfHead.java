@@ -97,7 +97,8 @@ public final class RestOfHead {
         int[] only = new int[k];
         k = 0;
         for (int v : ov) if (!region.contains(v)) only[k++] = v;
-        return new RestOfHead(outside, b, borderAll, neck, dist, t, nearest, BoundaryMapping.loopLength(p, b), only, par, mesh.vertexCount());
+        return new RestOfHead(outside, b, borderAll, neck, dist, t, nearest, BoundaryMapping.loopLength(p, b), only, par,
+                mesh.vertexCount());
     }
 
     private static double d(double[] p, int a, int b) {

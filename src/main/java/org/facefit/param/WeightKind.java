@@ -8,7 +8,10 @@ import java.util.Locale;
  * 2003 Thm.): every row is a convex combination of the neighbours.
  */
 public enum WeightKind {
-    /** Floater 1997, "Parametrization and smooth approximation of surface triangulations" (CAGD 14) — the FaceFit paper's §4.3; {@link ShapePreservingWeights}. */
+    /**
+     * Floater 1997, "Parametrization and smooth approximation of surface triangulations" (CAGD 14) — the FaceFit paper's §4.3;
+     * {@link ShapePreservingWeights}.
+     */
     SHAPE_PRESERVING("shape-preserving"),
     /** Floater 2003, "Mean value coordinates" (CAGD 20), Eq. 5; {@link MeanValueWeights}. */
     MEAN_VALUE("mean-value"),

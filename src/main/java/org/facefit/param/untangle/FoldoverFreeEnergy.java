@@ -60,8 +60,10 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         double[] qx = new double[3], qy = new double[3];
         for (int t = 0; t < f; t++) {
             int i = triangles[3 * t], j = triangles[3 * t + 1], k = triangles[3 * t + 2];
-            double e1x = positions[3 * j] - positions[3 * i], e1y = positions[3 * j + 1] - positions[3 * i + 1], e1z = positions[3 * j + 2] - positions[3 * i + 2];
-            double e2x = positions[3 * k] - positions[3 * i], e2y = positions[3 * k + 1] - positions[3 * i + 1], e2z = positions[3 * k + 2] - positions[3 * i + 2];
+            double e1x = positions[3 * j] - positions[3 * i], e1y = positions[3 * j + 1] - positions[3 * i + 1], e1z = positions[3 * j + 2]
+                    - positions[3 * i + 2];
+            double e2x = positions[3 * k] - positions[3 * i], e2y = positions[3 * k + 1] - positions[3 * i + 1], e2z = positions[3 * k + 2]
+                    - positions[3 * i + 2];
             double l1 = Math.sqrt(e1x * e1x + e1y * e1y + e1z * e1z);
             double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
             double twiceArea = Math.sqrt(nx * nx + ny * ny + nz * nz);
@@ -77,7 +79,8 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
             }
             w[t] = twiceArea / 2;
             area3 += twiceArea / 2;
-            areaUv += orientation * ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1]) - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2;
+            areaUv += orientation * ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1])
+                    - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2;
         }
         // scale the reference by s (areas by s²) so Σ s²A = Σ A_uv: gradients scale by 1/s
         double s = areaUv > 0 && area3 > 0 ? Math.sqrt(areaUv / area3) : 1;
@@ -204,7 +207,8 @@ public final class FoldoverFreeEnergy implements Lbfgs.Objective {
         DMatrixSparseTriplet k = new DMatrixSparseTriplet(unknowns, unknowns, entries.size() + unknowns);
         // a tiny shift keeps K definite where reference triangles are degenerate
         for (int i = 0; i < unknowns; i++) k.addItem(i, i, diag[i] + STIFFNESS_SHIFT * mean);
-        for (Map.Entry<Long, Double> e : entries.entrySet()) k.addItem((int) (e.getKey() / unknowns), (int) (e.getKey() % unknowns), e.getValue());
+        for (Map.Entry<Long, Double> e : entries.entrySet()) k.addItem((int) (e.getKey() / unknowns),
+                (int) (e.getKey() % unknowns), e.getValue());
         DMatrixSparseCSC csc = DConvertMatrixStruct.convert(k, (DMatrixSparseCSC) null);
         SparseSolver solver = new SparseSolver();
         solver.precompute(csc, new MinimumDegree(), SparseSolver.Kind.SPD);

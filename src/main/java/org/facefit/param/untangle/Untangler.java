@@ -104,28 +104,45 @@ public final class Untangler {
      *                     {@code newtonMaxFree}; 2
      */
     public record Config(int initialRings, int ringGrowth, int maxRounds, int maxOuter, int maxInner, double innerRelTol, double settled,
-                         int preconditionAbove, Method method, int newtonMaxFree, double newtonSigmaFloor, int polishSteps, int fallbackInner) {
+                         int preconditionAbove, Method method, int newtonMaxFree, double newtonSigmaFloor, int polishSteps,
+                         int fallbackInner) {
         public Config {
             if (initialRings < 1 || ringGrowth < 1 || maxRounds < 1 || maxOuter < 1 || maxInner < 1 || !(innerRelTol >= 0) || !(settled > 0)
-                    || method == null || newtonMaxFree < 0 || !(newtonSigmaFloor >= 0 && newtonSigmaFloor < 1) || polishSteps < 0 || fallbackInner < 1)
+                    || method == null || newtonMaxFree < 0 || !(newtonSigmaFloor >= 0 && newtonSigmaFloor < 1) || polishSteps < 0
+                    || fallbackInner < 1)
                 throw new IllegalArgumentException(String.format(
-                        "bad untangler settings: rings %d×%d, rounds %d, outer %d, inner %d, innerRelTol %g, settled %g, %s, newtonMaxFree %d, sigma floor %g, polish %d, fallback inner %d",
-                        initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner));
+                        "bad untangler settings: rings %d×%d, rounds %d, outer %d, inner %d, innerRelTol %g, settled %g, %s, "
+                        + "newtonMaxFree %d, sigma floor %g, polish %d, fallback inner %d",
+                        initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, method, newtonMaxFree,
+                        newtonSigmaFloor, polishSteps, fallbackInner));
         }
 
-        public Config withInitialRings(int v) { return new Config(v, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withRingGrowth(int v) { return new Config(initialRings, v, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withMaxRounds(int v) { return new Config(initialRings, ringGrowth, v, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withMaxOuter(int v) { return new Config(initialRings, ringGrowth, maxRounds, v, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withMaxInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, v, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withInnerRelTol(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, v, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withSettled(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, v, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withPreconditionAbove(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, v, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withMethod(Method v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, v, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withNewtonMaxFree(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, v, newtonSigmaFloor, polishSteps, fallbackInner); }
-        public Config withNewtonSigmaFloor(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, v, polishSteps, fallbackInner); }
-        public Config withPolishSteps(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, v, fallbackInner); }
-        public Config withFallbackInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, v); }
+        public Config withInitialRings(int v) { return new Config(v, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, settled,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withRingGrowth(int v) { return new Config(initialRings, v, maxRounds, maxOuter, maxInner, innerRelTol, settled,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMaxRounds(int v) { return new Config(initialRings, ringGrowth, v, maxOuter, maxInner, innerRelTol, settled,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMaxOuter(int v) { return new Config(initialRings, ringGrowth, maxRounds, v, maxInner, innerRelTol, settled,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMaxInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, v, innerRelTol, settled,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withInnerRelTol(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, v, settled,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withSettled(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol, v,
+                preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withPreconditionAbove(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol,
+                settled, v, method, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withMethod(Method v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol,
+                settled, preconditionAbove, v, newtonMaxFree, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withNewtonMaxFree(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol,
+                settled, preconditionAbove, method, v, newtonSigmaFloor, polishSteps, fallbackInner); }
+        public Config withNewtonSigmaFloor(double v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner,
+                innerRelTol, settled, preconditionAbove, method, newtonMaxFree, v, polishSteps, fallbackInner); }
+        public Config withPolishSteps(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol,
+                settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, v, fallbackInner); }
+        public Config withFallbackInner(int v) { return new Config(initialRings, ringGrowth, maxRounds, maxOuter, maxInner, innerRelTol,
+                settled, preconditionAbove, method, newtonMaxFree, newtonSigmaFloor, polishSteps, v); }
     }
 
     /**
@@ -139,7 +156,8 @@ public final class Untangler {
 
     /** Profiling counters (ms) since the last call, for tools. */
     public static String profile() {
-        String r = String.format("assemble %.0f factor %.0f solve %.0f", ProjectedNewton.T_ASSEMBLE / 1e6, ProjectedNewton.T_FACTOR / 1e6, ProjectedNewton.T_SOLVE / 1e6);
+        String r = String.format("assemble %.0f factor %.0f solve %.0f", ProjectedNewton.T_ASSEMBLE / 1e6, ProjectedNewton.T_FACTOR / 1e6,
+                ProjectedNewton.T_SOLVE / 1e6);
         ProjectedNewton.T_ASSEMBLE = ProjectedNewton.T_FACTOR = ProjectedNewton.T_SOLVE = 0;
         return r;
     }
@@ -297,7 +315,8 @@ public final class Untangler {
         boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= cfg.newtonMaxFree();
         Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
         ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
-        if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove()) opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
+        if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove())
+            opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
         double minDet = energy.minDet(x);
         double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
         energy.epsilon(eps);
@@ -324,7 +343,8 @@ public final class Untangler {
             double sigma = Math.max(1 - e / ePrev, newton ? cfg.newtonSigmaFloor() : SIGMA_FLOOR);
             minDet = energy.minDet(x);
             if (LOG.isLoggable(Level.FINE)) {
-                LOG.fine(String.format("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d", x.length / 2, eps, e, sigma, minDet, inner));
+                LOG.fine(String.format("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d", x.length / 2, eps, e,
+                        sigma, minDet, inner));
             }
             double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
             if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
