@@ -16,7 +16,8 @@ public record Bounds(double minX, double minY, double minZ, double maxX, double 
     public static final Bounds EMPTY = new Bounds(Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN);
 
     public Bounds {
-        boolean empty = Double.isNaN(minX) && Double.isNaN(minY) && Double.isNaN(minZ) && Double.isNaN(maxX) && Double.isNaN(maxY) && Double.isNaN(maxZ);
+        boolean empty = Double.isNaN(minX) && Double.isNaN(minY) && Double.isNaN(minZ) && Double.isNaN(maxX) && Double.isNaN(maxY)
+                && Double.isNaN(maxZ);
         if (!empty && !(minX <= maxX && minY <= maxY && minZ <= maxZ)) {
             throw new IllegalArgumentException("invalid bounds: min (" + minX + ", " + minY + ", " + minZ
                     + ") max (" + maxX + ", " + maxY + ", " + maxZ + ")");

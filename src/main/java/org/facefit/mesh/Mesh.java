@@ -84,8 +84,10 @@ public final class Mesh {
     }
 
     private void checkShapes() {
-        if (positions.length % 3 != 0) throw new IllegalArgumentException("positions length " + positions.length + " is not a multiple of 3");
-        if (triangles.length % 3 != 0) throw new IllegalArgumentException("triangles length " + triangles.length + " is not a multiple of 3");
+        if (positions.length % 3 != 0) throw new IllegalArgumentException("positions length " + positions.length
+                + " is not a multiple of 3");
+        if (triangles.length % 3 != 0) throw new IllegalArgumentException("triangles length " + triangles.length
+                + " is not a multiple of 3");
         int v = positions.length / 3;
         for (int i = 0; i < triangles.length; i++) {
             if (triangles[i] < 0 || triangles[i] >= v) {
@@ -94,17 +96,22 @@ public final class Mesh {
         }
         checkCorners(texCoords, 2, triangleTexCoords, "texCoords");
         checkCorners(normals, 3, triangleNormals, "normals");
-        if (triangleGroups.length != triangles.length / 3) throw new IllegalArgumentException("triangleGroups length differs from the triangle count");
-        for (int g : triangleGroups) if (g < 0 || g >= groups.size()) throw new IllegalArgumentException("triangle group " + g + " of " + groups.size());
-        if (triangleSourceFaces.length != triangles.length / 3) throw new IllegalArgumentException("triangleSourceFaces length differs from the triangle count");
-        if (vertexColors != null && vertexColors.length != positions.length) throw new IllegalArgumentException("vertexColors length " + vertexColors.length + ", expected " + positions.length);
+        if (triangleGroups.length != triangles.length / 3) throw new IllegalArgumentException(
+                "triangleGroups length differs from the triangle count");
+        for (int g : triangleGroups) if (g < 0 || g >= groups.size()) throw new IllegalArgumentException("triangle group " + g
+                + " of " + groups.size());
+        if (triangleSourceFaces.length != triangles.length / 3) throw new IllegalArgumentException(
+                "triangleSourceFaces length differs from the triangle count");
+        if (vertexColors != null && vertexColors.length != positions.length) throw new IllegalArgumentException("vertexColors length "
+                + vertexColors.length + ", expected " + positions.length);
     }
 
     private void checkCorners(double[] values, int dim, int[] corners, String what) {
         if ((values == null) != (corners == null)) throw new IllegalArgumentException(what + " and their corner indices go together");
         if (values == null) return;
         if (values.length % dim != 0) throw new IllegalArgumentException(what + " length is not a multiple of " + dim);
-        if (corners.length != triangles.length) throw new IllegalArgumentException(what + " corner indices: " + corners.length + ", expected " + triangles.length);
+        if (corners.length != triangles.length) throw new IllegalArgumentException(what + " corner indices: " + corners.length
+                + ", expected " + triangles.length);
         int n = values.length / dim;
         for (int c : corners) if (c < 0 || c >= n) throw new IllegalArgumentException(what + " index " + c + " of " + n);
     }

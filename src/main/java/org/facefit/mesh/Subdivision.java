@@ -60,7 +60,8 @@ public final class Subdivision {
         MeshTopology topo = MeshTopology.of(mesh);
         int nv = mesh.vertexCount(), nf = mesh.triangleCount(), ne = topo.edgeCount();
         for (int t = 0; t < nf; t++) {
-            if (topo.isDegenerate(t)) throw new IllegalArgumentException("triangle " + t + " repeats a vertex; repair the mesh before subdividing");
+            if (topo.isDegenerate(t)) throw new IllegalArgumentException("triangle " + t
+                    + " repeats a vertex; repair the mesh before subdividing");
         }
         double[] x = mesh.positions();
         int[] tri = mesh.triangles();

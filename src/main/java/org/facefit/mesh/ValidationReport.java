@@ -19,11 +19,13 @@ public final class ValidationReport {
     public enum Kind {
         NON_FINITE_COORDINATES("vertex with NaN/Inf coordinates", "vertices with NaN/Inf coordinates", "vertex"),
         NON_MANIFOLD_EDGES("non-manifold edge (more than 2 triangles)", "non-manifold edges (more than 2 triangles)", "edge"),
-        NON_MANIFOLD_VERTICES("non-manifold vertex (bow-tie: more than one fan)", "non-manifold vertices (bow-tie: more than one fan)", "vertex"),
+        NON_MANIFOLD_VERTICES("non-manifold vertex (bow-tie: more than one fan)",
+                "non-manifold vertices (bow-tie: more than one fan)", "vertex"),
         UNREFERENCED_VERTICES("unreferenced vertex", "unreferenced vertices", "vertex"),
         DEGENERATE_TRIANGLES("degenerate triangle (repeated vertex index)", "degenerate triangles (repeated vertex index)", "triangle"),
         ZERO_AREA_TRIANGLES("zero-area triangle", "zero-area triangles", "triangle"),
-        DUPLICATE_TRIANGLES("duplicate triangle (same vertices as an earlier one)", "duplicate triangles (same vertices as an earlier one)", "triangle"),
+        DUPLICATE_TRIANGLES("duplicate triangle (same vertices as an earlier one)",
+                "duplicate triangles (same vertices as an earlier one)", "triangle"),
         INCONSISTENT_ORIENTATION("edge traversed the same way by both its triangles (inconsistent orientation)",
                 "edges traversed the same way by both their triangles (inconsistent orientation)", "edge");
 
@@ -105,13 +107,15 @@ public final class ValidationReport {
         StringBuilder sb = new StringBuilder();
         sb.append(String.format(Locale.ROOT, "%d vertices, %d triangles, %d edges%n", vertexCount, triangleCount, edgeCount));
         sb.append(boundaryLoopLengths.length).append(boundaryLoopLengths.length == 1 ? " boundary loop" : " boundary loops");
-        if (boundaryLoopLengths.length > 0) sb.append(" (lengths ").append(Arrays.toString(boundaryLoopLengths).replaceAll("[\\[\\]]", "")).append(')');
+        if (boundaryLoopLengths.length > 0) sb.append(" (lengths ")
+                .append(Arrays.toString(boundaryLoopLengths).replaceAll("[\\[\\]]", "")).append(')');
         sb.append(String.format("%n"));
         sb.append(componentCount).append(componentCount == 1 ? " component" : " components").append(String.format("%n"));
         if (problems.isEmpty()) {
             sb.append(String.format("no problems found%n"));
         } else {
-            sb.append(problems.size()).append(problems.size() == 1 ? " kind of problem found:" : " kinds of problem found:").append(String.format("%n"));
+            sb.append(problems.size()).append(problems.size() == 1 ? " kind of problem found:" : " kinds of problem found:")
+                    .append(String.format("%n"));
             for (Problem p : problems) sb.append("  ").append(p.describe()).append(String.format("%n"));
         }
         return sb.toString();
