@@ -37,9 +37,11 @@ public record MappingOptions(String parameterization, FeatureContour.Name region
     public MappingOptions {
         Objects.requireNonNull(parameterization, "parameterization");
         Objects.requireNonNull(region, "region");
-        if (!PARAMETERIZATIONS.contains(parameterization)) throw new IllegalArgumentException("unknown parameterization \"" + parameterization + "\" (known: " + String.join(", ", PARAMETERIZATIONS) + ")");
+        if (!PARAMETERIZATIONS.contains(parameterization)) throw new IllegalArgumentException("unknown parameterization \""
+                + parameterization + "\" (known: " + String.join(", ", PARAMETERIZATIONS) + ")");
         Objects.requireNonNull(fillOutside, "fillOutside");
-        if (!FILL_OUTSIDE_VALUES.contains(fillOutside)) throw new IllegalArgumentException("unknown fillOutside \"" + fillOutside + "\" (known: " + String.join(", ", FILL_OUTSIDE_VALUES) + ")");
+        if (!FILL_OUTSIDE_VALUES.contains(fillOutside)) throw new IllegalArgumentException("unknown fillOutside \"" + fillOutside
+                + "\" (known: " + String.join(", ", FILL_OUTSIDE_VALUES) + ")");
     }
 
     /** Options with the default {@code fillOutside} ({@value #DEFAULT_FILL_OUTSIDE}). */

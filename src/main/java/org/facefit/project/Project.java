@@ -118,7 +118,8 @@ public final class Project {
     public List<String> problems() {
         List<String> out = new ArrayList<>();
         for (FeatureContour c : contours.values()) {
-            for (int id : c.ids()) if (!correspondences.contains(id)) out.add("contour " + c.name() + " refers to missing correspondence " + id);
+            for (int id : c.ids()) if (!correspondences.contains(id)) out.add("contour " + c.name()
+                    + " refers to missing correspondence " + id);
         }
         return out;
     }

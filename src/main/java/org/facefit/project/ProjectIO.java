@@ -66,7 +66,8 @@ public final class ProjectIO {
         } catch (ProjectFormatException e) {
             throw e;
         } catch (IOException e) {
-            String why = Files.isDirectory(file) ? "is a folder, not a project file" : "cannot be read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")";
+            String why = Files.isDirectory(file) ? "is a folder, not a project file" : "cannot be read (" + e.getClass().getSimpleName()
+                    + ": " + e.getMessage() + ")";
             throw new ProjectFormatException(name, null, 0, 0, why);
         }
     }
@@ -82,7 +83,8 @@ public final class ProjectIO {
         } catch (JsonProcessingException e) {
             JsonLocation loc = e.getLocation();
             String msg = firstLine(e.getOriginalMessage());
-            if (loc != null) throw new ProjectFormatException(displayName, null, loc.getLineNr(), loc.getColumnNr(), "JSON syntax error: " + msg);
+            if (loc != null) throw new ProjectFormatException(displayName, null, loc.getLineNr(), loc.getColumnNr(),
+                    "JSON syntax error: " + msg);
             throw new ProjectFormatException(displayName, null, 0, 0, "JSON syntax error: " + msg);
         }
         if (root == null || root.isMissingNode()) throw new ProjectFormatException(displayName, null, 0, 0, "the file is empty");
@@ -97,7 +99,8 @@ public final class ProjectIO {
         int nl = s.indexOf('\n');
         String line = nl < 0 ? s : s.substring(0, nl);
         if (line.startsWith("Trailing token")) return "unexpected content after the end of the top-level object";
-        return line.replaceAll("\\s*\\(start marker at \\[Source: [^;]*; line: (\\d+), column: (\\d+)\\]\\)", " (opened at line $1, column $2)");
+        return line.replaceAll("\\s*\\(start marker at \\[Source: [^;]*; line: (\\d+), column: (\\d+)\\]\\)",
+                " (opened at line $1, column $2)");
     }
 
     /** Writes the project atomically (temporary file in the same folder, then rename). */
@@ -174,10 +177,12 @@ public final class ProjectIO {
         Project project(JsonNode root) throws ProjectFormatException {
             ObjectNode o = object(root, "$");
             String format = string(o, "$", "format");
-            if (!FORMAT.equals(format)) throw bad("$.format", "expected \"" + FORMAT + "\", found \"" + format + "\" (not a FaceFit project file)");
+            if (!FORMAT.equals(format)) throw bad("$.format", "expected \"" + FORMAT + "\", found \"" + format
+                    + "\" (not a FaceFit project file)");
             int version = integer(o, "$", "version");
             if (version > VERSION) {
-                throw bad("$.version", "format version " + version + " is newer than this FaceFit reads (up to " + VERSION + "); open it with a newer FaceFit");
+                throw bad("$.version", "format version " + version + " is newer than this FaceFit reads (up to " + VERSION
+                        + "); open it with a newer FaceFit");
             }
             if (version < 1) throw bad("$.version", "format version " + version + " does not exist (versions start at 1)");
             allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping");
@@ -253,7 +258,8 @@ public final class ProjectIO {
             for (int i = 0; i < ids.size(); i++) {
                 String ia = at + ".ids[" + i + "]";
                 JsonNode v = ids.get(i);
-                if (!v.isIntegralNumber() || !v.canConvertToInt()) throw bad(ia, "expected a correspondence id (integer), found " + describe(v));
+                if (!v.isIntegralNumber() || !v.canConvertToInt()) throw bad(ia,
+                        "expected a correspondence id (integer), found " + describe(v));
                 int id = v.intValue();
                 if (!p.correspondences().contains(id)) throw bad(ia, "no correspondence has id " + id);
                 if (!seen.add(id)) throw bad(ia, "id " + id + " repeats in the contour");
@@ -283,14 +289,17 @@ public final class ProjectIO {
             MappingOptions d = MappingOptions.defaults();
             String param = o.has("parameterization") ? string(o, at, "parameterization") : d.parameterization();
             if (!MappingOptions.PARAMETERIZATIONS.contains(param)) {
-                throw bad(at + ".parameterization", "unknown parameterization \"" + param + "\" (known: " + String.join(", ", MappingOptions.PARAMETERIZATIONS) + ")");
+                throw bad(at + ".parameterization", "unknown parameterization \"" + param + "\" (known: "
+                        + String.join(", ", MappingOptions.PARAMETERIZATIONS) + ")");
             }
-            FeatureContour.Name region = o.has("region") ? enumValue(FeatureContour.Name.class, string(o, at, "region"), at + ".region") : d.region();
+            FeatureContour.Name region = o.has("region")
+                    ? enumValue(FeatureContour.Name.class, string(o, at, "region"), at + ".region") : d.region();
             boolean interp = o.has("interpolateContours") ? bool(o, at, "interpolateContours") : d.interpolateContours();
             // version 1 files have no fillOutside: they get the default (auto)
             String fill = o.has("fillOutside") ? string(o, at, "fillOutside") : d.fillOutside();
             if (!MappingOptions.FILL_OUTSIDE_VALUES.contains(fill)) {
-                throw bad(at + ".fillOutside", "unknown value \"" + fill + "\" (known: " + String.join(", ", MappingOptions.FILL_OUTSIDE_VALUES) + ")");
+                throw bad(at + ".fillOutside", "unknown value \"" + fill + "\" (known: "
+                        + String.join(", ", MappingOptions.FILL_OUTSIDE_VALUES) + ")");
             }
             return new MappingOptions(param, region, interp, fill);
         }

@@ -16,7 +16,8 @@ public record TemplateSettings(boolean open, Map<String, Double> parameters) {
         Objects.requireNonNull(parameters, "parameters");
         TreeMap<String, Double> copy = new TreeMap<>();
         for (Map.Entry<String, Double> e : parameters.entrySet()) {
-            if (e.getValue() == null || !Double.isFinite(e.getValue())) throw new IllegalArgumentException("template parameter " + e.getKey() + " must be a finite number");
+            if (e.getValue() == null || !Double.isFinite(e.getValue())) throw new IllegalArgumentException("template parameter "
+                    + e.getKey() + " must be a finite number");
             copy.put(e.getKey(), e.getValue());
         }
         parameters = Collections.unmodifiableMap(copy);
