@@ -9,7 +9,8 @@ import java.util.Locale;
  * @param featureErrorMeanPx   mean distance, in texture pixels, of the feature vertices' UVs from their texture points
  * @param featureErrorMaxPx    the largest such distance
  * @param flippedTriangles     triangles whose UV orientation is opposite to the majority's
- * @param degenerateTriangles  triangles of (near) zero UV area, |A_uv| below {@link MappingQualityMeter#DEGENERATE_RELATIVE_AREA} times the mean
+ * @param degenerateTriangles  triangles of (near) zero UV area, |A_uv| below {@link MappingQualityMeter#DEGENERATE_RELATIVE_AREA}
+ *                             times the mean
  * @param stretchL2            Sander et al. 2001 L2 stretch over the surface, normalised so an isometry up to scale gives 1
  * @param stretchLInf          Sander et al. 2001 L∞ stretch (worst Γ), same normalisation
  * @param angleDistortionMean  mean of σ1/σ2 (ratio of the singular values of the map's Jacobian; 1 = conformal)
@@ -42,7 +43,9 @@ public record MappingQuality(
     /** One line for logs and the CLI. */
     public String summary() {
         return String.format(Locale.ROOT,
-                "feature error mean %.3f px max %.3f px; flipped %d, degenerate %d; stretch L2 %.4f Linf %.4f; angle distortion mean %.4f max %.4f",
-                featureErrorMeanPx, featureErrorMaxPx, flippedTriangles, degenerateTriangles, stretchL2, stretchLInf, angleDistortionMean, angleDistortionMax);
+                "feature error mean %.3f px max %.3f px; flipped %d, degenerate %d; stretch L2 %.4f Linf %.4f; "
+                        + "angle distortion mean %.4f max %.4f",
+                featureErrorMeanPx, featureErrorMaxPx, flippedTriangles, degenerateTriangles, stretchL2, stretchLInf, angleDistortionMean,
+                angleDistortionMax);
     }
 }

@@ -27,11 +27,13 @@ public final class MappingQualityMeter {
      */
     public static MappingQuality measure(double[] positions, int[] triangles, double[] uv,
             int[] featureVertices, double[] featureTargets, int textureWidth, int textureHeight) {
-        if (featureTargets.length != 2 * featureVertices.length) throw new IllegalArgumentException(featureVertices.length + " features but " + featureTargets.length / 2 + " targets");
+        if (featureTargets.length != 2 * featureVertices.length) throw new IllegalArgumentException(featureVertices.length
+                + " features but " + featureTargets.length / 2 + " targets");
         double errSum = 0, errMax = 0;
         for (int k = 0; k < featureVertices.length; k++) {
             int v = featureVertices[k];
-            double e = Math.hypot((uv[2 * v] - featureTargets[2 * k]) * textureWidth, (uv[2 * v + 1] - featureTargets[2 * k + 1]) * textureHeight);
+            double e = Math.hypot((uv[2 * v] - featureTargets[2 * k]) * textureWidth,
+                    (uv[2 * v + 1] - featureTargets[2 * k + 1]) * textureHeight);
             errSum += e;
             errMax = Math.max(errMax, e);
         }
@@ -41,7 +43,8 @@ public final class MappingQualityMeter {
         int positive = 0;
         for (int t = 0; t < f; t++) {
             int i = triangles[3 * t], j = triangles[3 * t + 1], k = triangles[3 * t + 2];
-            area2[t] = ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1]) - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2;
+            area2[t] = ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1])
+                    - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2;
             meanAbs += Math.abs(area2[t]) / f;
             if (area2[t] > 0) positive++;
         }
