@@ -36,7 +36,8 @@ abstract class AbstractTemplate implements FeatureTemplate {
     }
 
     private static void checkHalfWidth(double l) {
-        if (!(l > 0) || !Double.isFinite(l)) throw new IllegalArgumentException("template half-width L must be positive and finite, got " + l);
+        if (!(l > 0) || !Double.isFinite(l)) throw new IllegalArgumentException(
+                "template half-width L must be positive and finite, got " + l);
     }
 
     /** Slot indices of the current curves, in order. */
@@ -104,8 +105,10 @@ abstract class AbstractTemplate implements FeatureTemplate {
 
     @Override public void setParameters(double[] p) {
         int[] a = activeSlots();
-        if (p.length != 1 + 2 * a.length) throw new IllegalArgumentException(kind() + " template has " + (1 + 2 * a.length) + " parameters " + parameterNames() + ", got " + p.length);
-        for (double v : p) if (!Double.isFinite(v)) throw new IllegalArgumentException("template parameters must be finite: " + Arrays.toString(p));
+        if (p.length != 1 + 2 * a.length) throw new IllegalArgumentException(kind() + " template has " + (1 + 2 * a.length) + " parameters "
+                + parameterNames() + ", got " + p.length);
+        for (double v : p) if (!Double.isFinite(v)) throw new IllegalArgumentException("template parameters must be finite: "
+                + Arrays.toString(p));
         setHalfWidth(p[0]);
         for (int i = 0; i < a.length; i++) setCurveHeights(nameOf(a[i]), p[1 + 2 * i], p[2 + 2 * i]);
     }

@@ -98,7 +98,8 @@ public final class TemplateApplier {
         for (Map.Entry<String, int[]> e : contour.entrySet()) {
             ParabolicCurve3D c = f.curve(e.getKey());
             for (int v : e.getValue()) {
-                if (v < 0 || v >= mesh.vertexCount()) throw new IllegalArgumentException("contour vertex " + v + " is not one of the mesh's " + mesh.vertexCount() + " vertices");
+                if (v < 0 || v >= mesh.vertexCount()) throw new IllegalArgumentException("contour vertex " + v
+                        + " is not one of the mesh's " + mesh.vertexCount() + " vertices");
                 if (!seen.add(v)) continue;
                 double t = c.closestParameter(p[3 * v], p[3 * v + 1], p[3 * v + 2]);
                 bindings.add(new Binding(v, e.getKey(), t / l));
@@ -132,7 +133,8 @@ public final class TemplateApplier {
     private void handleTargets(FeatureTemplate given, double[] out) {
         FeatureTemplate template = given.expanded();
         if (!template.curveNames().equals(curveNames)) {
-            throw new IllegalArgumentException("template has curves " + template.curveNames() + " but was precomputed with " + curveNames + " (state changed?)");
+            throw new IllegalArgumentException("template has curves " + template.curveNames() + " but was precomputed with " + curveNames
+                    + " (state changed?)");
         }
         double l = template.halfWidth();
         double[] q = new double[3];

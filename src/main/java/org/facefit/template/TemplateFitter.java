@@ -91,7 +91,8 @@ public final class TemplateFitter {
             if (loop[i] == cornerA) ia = i;
             if (loop[i] == cornerB) ib = i;
         }
-        if (ia < 0 || ib < 0) throw new IllegalArgumentException("corner vertex " + (ia < 0 ? cornerA : cornerB) + " is not on the contour");
+        if (ia < 0 || ib < 0) throw new IllegalArgumentException("corner vertex " + (ia < 0 ? cornerA : cornerB)
+                + " is not on the contour");
         if (ia == ib) throw new IllegalArgumentException("the two corners are the same vertex " + cornerA);
         int n = loop.length;
         List<Integer> forward = new ArrayList<>(), backward = new ArrayList<>();
@@ -130,7 +131,8 @@ public final class TemplateFitter {
      * @param pointsPerCurve curve name → #N by 3 world points (curves without points keep their w, h)
      * @param outHint        out of the face (fixes the rotation about x)
      */
-    public Result fit(FeatureTemplate template, Map<String, double[]> pointsPerCurve, double[] cornerA, double[] cornerB, Vector3dc outHint) {
+    public Result fit(FeatureTemplate template, Map<String, double[]> pointsPerCurve, double[] cornerA, double[] cornerB,
+            Vector3dc outHint) {
         Objects.requireNonNull(cornerA, "cornerA");
         Objects.requireNonNull(cornerB, "cornerB");
         Vector3d a = new Vector3d(cornerA[0], cornerA[1], cornerA[2]), b = new Vector3d(cornerB[0], cornerB[1], cornerB[2]);
@@ -192,7 +194,8 @@ public final class TemplateFitter {
         return all;
     }
 
-    private Result run(FeatureTemplate template, Map<String, double[]> ppc, CurveFrame frame0, double l0, Vector3dc outHint, boolean refine) {
+    private Result run(FeatureTemplate template, Map<String, double[]> ppc, CurveFrame frame0, double l0,
+            Vector3dc outHint, boolean refine) {
         Map<String, double[]> pts = new LinkedHashMap<>(ppc);
         concat(template, pts);
         int m = 0;
