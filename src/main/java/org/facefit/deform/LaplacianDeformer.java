@@ -112,7 +112,8 @@ public final class LaplacianDeformer {
      */
     public void precompute(Mesh mesh, MeshTopology topo, RegionOfInterest roi, int[] handleVertices) {
         int n = mesh.vertexCount();
-        if (roi.meshVertexCount() != n || topo.vertexCount() != n) throw new IllegalArgumentException("region of interest or topology belongs to another mesh");
+        if (roi.meshVertexCount() != n || topo.vertexCount() != n) throw new IllegalArgumentException(
+                "region of interest or topology belongs to another mesh");
         this.rest = null; // not usable until precompute completes
         this.vertexCount = n;
         double[] restShape = mesh.positions().clone();
@@ -156,13 +157,15 @@ public final class LaplacianDeformer {
             for (int k = 0; k < nf; k++) fIndex[ordered[k]] = k;
             sys = build(mesh, topo, region, fIndex, hIndex, nf, nh);
             CholeskyUpLooking_DSCC chol = new CholeskyUpLooking_DSCC();
-            if (!chol.decompose(sys[0])) throw new IllegalStateException("Laplacian system is not positive definite (a free part of the region touches no constraint?)");
+            if (!chol.decompose(sys[0])) throw new IllegalStateException(
+                    "Laplacian system is not positive definite (a free part of the region touches no constraint?)");
             factor = chol.getL();
             diag = new int[nf];
             for (int j = 0; j < nf; j++) {
                 diag[j] = -1;
                 for (int q = factor.col_idx[j]; q < factor.col_idx[j + 1]; q++) if (factor.nz_rows[q] == j) diag[j] = q;
-                if (diag[j] < 0 || !(factor.nz_values[diag[j]] > 0)) throw new IllegalStateException("Cholesky factor has no positive diagonal in column " + j);
+                if (diag[j] < 0 || !(factor.nz_values[diag[j]] > 0)) throw new IllegalStateException(
+                        "Cholesky factor has no positive diagonal in column " + j);
             }
         } else {
             factor = null;
@@ -345,7 +348,8 @@ public final class LaplacianDeformer {
     public void solveInto(double[] handleTargets, double[] dest) {
         if (rest == null) throw new IllegalStateException("precompute first");
         int nh = handles.length;
-        if (handleTargets.length != 3 * nh) throw new IllegalArgumentException("expected " + nh + " handle targets (#H by 3), got " + handleTargets.length + " values");
+        if (handleTargets.length != 3 * nh) throw new IllegalArgumentException("expected " + nh + " handle targets (#H by 3), got "
+                + handleTargets.length + " values");
         if (dest.length != 3 * vertexCount) throw new IllegalArgumentException("destination is not #V by 3");
         for (int i = 0; i < nh; i++) {
             int v = handles[i];

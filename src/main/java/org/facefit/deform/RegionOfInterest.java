@@ -49,7 +49,8 @@ public final class RegionOfInterest {
 
     private static void checkSeeds(int[] seeds, int n) {
         if (seeds.length == 0) throw new IllegalArgumentException("region of interest needs at least one seed vertex");
-        for (int s : seeds) if (s < 0 || s >= n) throw new IllegalArgumentException("seed vertex " + s + " is not one of the mesh's " + n + " vertices");
+        for (int s : seeds) if (s < 0 || s >= n) throw new IllegalArgumentException("seed vertex " + s
+                + " is not one of the mesh's " + n + " vertices");
     }
 
     /** The seeds and every vertex within {@code k} ≥ 0 edge rings of one. */
