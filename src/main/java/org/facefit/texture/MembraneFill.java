@@ -33,11 +33,13 @@ public final class MembraneFill {
      */
     public static int fill(int[] argb, int width, int height, boolean[] known, boolean[] hole, int sweeps) {
         int n = width * height;
-        if (argb.length != n || known.length != n || hole.length != n) throw new IllegalArgumentException("arrays must be " + width + "x" + height);
+        if (argb.length != n || known.length != n || hole.length != n) throw new IllegalArgumentException("arrays must be "
+                + width + "x" + height);
         if (sweeps < 0) throw new IllegalArgumentException("sweeps " + sweeps + " < 0");
         int holes = 0, knowns = 0;
         for (int i = 0; i < n; i++) {
-            if (hole[i] && known[i]) throw new IllegalArgumentException("pixel " + (i % width) + "," + (i / width) + " is both known and a hole");
+            if (hole[i] && known[i]) throw new IllegalArgumentException("pixel " + (i % width) + "," + (i / width)
+                    + " is both known and a hole");
             if (hole[i]) holes++;
             if (known[i]) knowns++;
         }
@@ -148,8 +150,12 @@ public final class MembraneFill {
                 int m = 0;
                 if (x > 0 && (known[i - 1] || hole[i - 1])) { r += col[0][i - 1]; g += col[1][i - 1]; b += col[2][i - 1]; m++; }
                 if (x + 1 < width && (known[i + 1] || hole[i + 1])) { r += col[0][i + 1]; g += col[1][i + 1]; b += col[2][i + 1]; m++; }
-                if (y > 0 && (known[i - width] || hole[i - width])) { r += col[0][i - width]; g += col[1][i - width]; b += col[2][i - width]; m++; }
-                if (y + 1 < height && (known[i + width] || hole[i + width])) { r += col[0][i + width]; g += col[1][i + width]; b += col[2][i + width]; m++; }
+                if (y > 0 && (known[i - width] || hole[i - width])) {
+                    r += col[0][i - width]; g += col[1][i - width]; b += col[2][i - width]; m++;
+                }
+                if (y + 1 < height && (known[i + width] || hole[i + width])) {
+                    r += col[0][i + width]; g += col[1][i + width]; b += col[2][i + width]; m++;
+                }
                 if (m == 0) continue;
                 col[0][i] = r / m;
                 col[1][i] = g / m;

@@ -32,8 +32,8 @@ import java.util.Arrays;
  * ({@link VertexNormals}) interpolated at the pixel's surface point, cutY the height of the lowest
  * point of the mouth contour. Below the mouth the head is jaw and neck: only skin, seen from the front,
  * is usable (the collar, the clothes, the hidden underside of the jaw are not). Above it the head may
- * show hair of any colour, so only what is clearly background is replaced: a pixel neither warm (skin-, brown-, blond- or red-hued) nor dark (wall, sky). The
- * distances robust z-scores against the
+ * show hair of any colour, so only what is clearly background is replaced: a pixel neither warm (skin-,
+ * brown-, blond- or red-hued) nor dark (wall, sky). The distances robust z-scores against the
  * face's skin ({@link SkinStatistics}: median and 1.4826·MAD of Cb, Cr and Y over the pixels the face
  * region's triangles cover). The face guard is every pixel inside the face border's UV polygon or
  * covered by a face triangle (grown by {@link Config#faceGuardPx}, 0 by default): those pixels stay
@@ -101,10 +101,12 @@ public final class RestOfHeadFill {
 
         /** Throws IllegalArgumentException naming the first invalid setting. */
         public Config checkValidity() {
-            if (!(minForwardNormal >= -1 && minForwardNormal <= 1)) throw new IllegalArgumentException("minForwardNormal " + minForwardNormal + " outside [-1, 1]");
+            if (!(minForwardNormal >= -1 && minForwardNormal <= 1)) throw new IllegalArgumentException("minForwardNormal "
+                    + minForwardNormal + " outside [-1, 1]");
             if (!(maxChromaDistance > 0)) throw new IllegalArgumentException("maxChromaDistance " + maxChromaDistance + " must be > 0");
             if (!(maxLumaDistance > 0)) throw new IllegalArgumentException("maxLumaDistance " + maxLumaDistance + " must be > 0");
-            if (faceGuardPx < 0 || bleedPx < 0 || sweeps < 0) throw new IllegalArgumentException("faceGuardPx, bleedPx and sweeps must be ≥ 0");
+            if (faceGuardPx < 0 || bleedPx < 0 || sweeps < 0) throw new IllegalArgumentException(
+                    "faceGuardPx, bleedPx and sweeps must be ≥ 0");
             return this;
         }
     }
@@ -177,7 +179,8 @@ public final class RestOfHeadFill {
      */
     public static Result prepare(InterleavedU8 photo, Mesh mesh, double[] uv, int[] faceTriangleIds, double cutY, Config config) {
         config.checkValidity();
-        if (uv.length != 2 * mesh.vertexCount()) throw new IllegalArgumentException("uv has " + uv.length / 2 + " vertices, the mesh " + mesh.vertexCount());
+        if (uv.length != 2 * mesh.vertexCount()) throw new IllegalArgumentException("uv has " + uv.length / 2 + " vertices, the mesh "
+                + mesh.vertexCount());
         int w = photo.width, h = photo.height, n = w * h;
         int[] src = Rgba.toArgb(photo);
         int[] tris = mesh.triangles();
