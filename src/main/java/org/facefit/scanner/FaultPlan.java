@@ -33,7 +33,8 @@ public record FaultPlan(double dropRate, double crcRate, double garbageRate, int
                 else if (it.startsWith("stallms:")) stallMs = Integer.parseInt(it.substring(8));
                 else if (it.startsWith("disconnect@")) disconnect = Integer.parseInt(it.substring(11));
                 else if (it.startsWith("seed:")) seed = Long.parseLong(it.substring(5));
-                else throw new IllegalArgumentException("unknown fault '" + it + "' (drop:P, crc:P, garbage:P, stall@K, stallms:MS, disconnect@K, seed:S)");
+                else throw new IllegalArgumentException("unknown fault '" + it
+                        + "' (drop:P, crc:P, garbage:P, stall@K, stallms:MS, disconnect@K, seed:S)");
             } catch (NumberFormatException e) {
                 throw new IllegalArgumentException("bad number in fault '" + it + "'");
             }

@@ -25,7 +25,8 @@ public final class Messages {
      * IDENT: model, firmware, limits, capabilities, the vertical extent of the scanned cylinder and the
      * scanner's state (so that IDENTIFY doubles as a status probe during a scan).
      */
-    public record Ident(String model, String firmware, int maxSteps, int maxRows, int capabilities, double yMinMm, double yMaxMm, int state) {
+    public record Ident(String model, String firmware, int maxSteps, int maxRows, int capabilities, double yMinMm,
+            double yMaxMm, int state) {
         public static final int IDLE = 0, HOMING = 1, SCANNING = 2;
 
         public byte[] encode() {
@@ -46,7 +47,8 @@ public final class Messages {
         public static Ident decode(byte[] p) throws ProtocolException {
             ByteBuffer b = wrap(p);
             try {
-                Ident id = new Ident(getString(b), getString(b), u16(b), u16(b), b.get() & 0xFF, b.getInt() * Y_UNIT_MM, b.getInt() * Y_UNIT_MM, b.get() & 0xFF);
+                Ident id = new Ident(getString(b), getString(b), u16(b), u16(b), b.get() & 0xFF, b.getInt() * Y_UNIT_MM,
+                        b.getInt() * Y_UNIT_MM, b.get() & 0xFF);
                 end(b, "IDENT");
                 return id;
             } catch (BufferUnderflowException e) {
@@ -143,7 +145,8 @@ public final class Messages {
             int step = u16(b), rows = u16(b);
             int maskLen = (rows + 7) / 8;
             if (p.length != 4 + maskLen + 2 * rows) {
-                throw new ProtocolException("RANGE_PROFILE for " + rows + " rows must be " + (4 + maskLen + 2 * rows) + " bytes, got " + p.length);
+                throw new ProtocolException("RANGE_PROFILE for " + rows + " rows must be " + (4 + maskLen + 2 * rows)
+                        + " bytes, got " + p.length);
             }
             byte[] mask = new byte[maskLen];
             b.get(mask);
@@ -174,7 +177,8 @@ public final class Messages {
             if (p.length < 4) throw new ProtocolException("TEXTURE_STRIP payload too short (" + p.length + " bytes)");
             ByteBuffer b = wrap(p);
             int step = u16(b), rows = u16(b);
-            if (p.length != 4 + 3 * rows) throw new ProtocolException("TEXTURE_STRIP for " + rows + " rows must be " + (4 + 3 * rows) + " bytes, got " + p.length);
+            if (p.length != 4 + 3 * rows) throw new ProtocolException("TEXTURE_STRIP for " + rows + " rows must be " + (4 + 3 * rows)
+                    + " bytes, got " + p.length);
             int[] rgb = new int[rows];
             for (int r = 0; r < rows; r++) rgb[r] = ((b.get() & 0xFF) << 16) | ((b.get() & 0xFF) << 8) | (b.get() & 0xFF);
             return new TextureStrip(step, rows, rgb);

@@ -134,7 +134,8 @@ public final class PointCloudFiles {
             if (rows.length < n) throw new IOException(file + ": PLY promises " + n + " vertices, has " + rows.length + " lines");
             for (int i = 0; i < n; i++) {
                 String[] t = rows[i].trim().split("\\s+");
-                if (t.length < props.size()) throw new IOException(file + ": line " + (line + i + 1) + ": " + props.size() + " values expected");
+                if (t.length < props.size()) throw new IOException(file + ": line " + (line + i + 1) + ": " + props.size()
+                        + " values expected");
                 try {
                     out[3 * i] = Double.parseDouble(t[ix]);
                     out[3 * i + 1] = Double.parseDouble(t[iy]);
@@ -157,7 +158,8 @@ public final class PointCloudFiles {
             stride += size(props.get(i).type(), file);
         }
         if ((long) stride * n > all.length - pos) {
-            throw new IOException(file + ": byte " + all.length + ": PLY promises " + n + " vertices of " + stride + " bytes, file ends early");
+            throw new IOException(file + ": byte " + all.length + ": PLY promises " + n + " vertices of " + stride
+                    + " bytes, file ends early");
         }
         ByteBuffer b = ByteBuffer.wrap(all).order(order);
         int[] ids = {ix, iy, iz};

@@ -143,7 +143,8 @@ public final class ScanAssembler {
             throw new IOException(file + ": bad PFM header '" + tok[1] + " " + tok[2] + "'");
         }
         if ((long) w * h * 4 != all.length - pos) {
-            throw new IOException(file + ": byte " + pos + ": PFM of " + w + "x" + h + " needs " + (4L * w * h) + " data bytes, file has " + (all.length - pos));
+            throw new IOException(file + ": byte " + pos + ": PFM of " + w + "x" + h + " needs " + (4L * w * h) + " data bytes, file has "
+                    + (all.length - pos));
         }
         ByteBuffer b = ByteBuffer.wrap(all, pos, all.length - pos).order(scale < 0 ? ByteOrder.LITTLE_ENDIAN : ByteOrder.BIG_ENDIAN);
         float[] out = new float[w * h];

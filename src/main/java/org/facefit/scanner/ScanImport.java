@@ -27,7 +27,8 @@ public final class ScanImport {
      * @param faceCentreX column of the face centre as a fraction of the width
      */
     public static void write(InterleavedU8 texture, double[] points, double unitMm, double faceCentreX, Path dir) throws IOException {
-        if (!(faceCentreX >= 0 && faceCentreX <= 1)) throw new IllegalArgumentException("face centre must be in [0, 1], got " + faceCentreX);
+        if (!(faceCentreX >= 0 && faceCentreX <= 1)) throw new IllegalArgumentException(
+                "face centre must be in [0, 1], got " + faceCentreX);
         Files.createDirectories(dir);
         int w = texture.width, h = texture.height;
         // Roll the image so that the face is in the middle, as in FaceFit's own texture.png.
@@ -47,7 +48,8 @@ public final class ScanImport {
         ObjectNode n = json.createObjectNode();
         n.put("format", "facefit-scan-assembly").put("version", 1).put("imported", true).put("textureWidth", w)
                 .put("textureHeight", h).put("points", mm.length / 3).put("unitMmOfSource", unitMm).put("faceCentreXOfSource", faceCentreX);
-        n.putObject("faceRect").put("x", x0).put("y", 0).put("width", x1 - x0).put("height", h).put("halfAngleDeg", ScanAssembler.FACE_HALF_ANGLE_DEG);
+        n.putObject("faceRect").put("x", x0).put("y", 0).put("width", x1 - x0).put("height", h)
+                .put("halfAngleDeg", ScanAssembler.FACE_HALF_ANGLE_DEG);
         ScanStore.writeAtomically(dir.resolve("scan.json"), json.writerWithDefaultPrettyPrinter().writeValueAsBytes(n));
     }
 }

@@ -31,7 +31,8 @@ public final class ScanSubject {
         this.unitMm = unitMm;
         this.scale = scale == null ? new double[] {1, 1, 1} : scale.clone();
         double[] p = mesh.positions();
-        double[] lo = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE}, hi = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
+        double[] lo = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE},
+                hi = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
         for (int i = 0; i < p.length; i++) {
             lo[i % 3] = Math.min(lo[i % 3], p[i]);
             hi[i % 3] = Math.max(hi[i % 3], p[i]);

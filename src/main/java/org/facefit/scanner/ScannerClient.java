@@ -98,7 +98,8 @@ public final class ScannerClient {
                     failNak(f, s);
                 }
             }
-            if (attempt < config.retries()) listener.warning(link.name() + ": no IDENT within " + config.replyTimeoutMs() + " ms, asking again");
+            if (attempt < config.retries()) listener.warning(link.name() + ": no IDENT within " + config.replyTimeoutMs()
+                    + " ms, asking again");
         }
         throw fail("no answer to IDENTIFY after " + (config.retries() + 1) + " tries of " + config.replyTimeoutMs()
                 + " ms" + lastErrorSuffix() + " (is the scanner on, the port and baud rate right?)");
@@ -153,7 +154,8 @@ public final class ScannerClient {
             }
             if (attempt < config.retries()) listener.warning(link.name() + ": homing not confirmed, sending HOME again");
         }
-        throw fail("homing did not finish within " + config.homeTimeoutMs() + " ms (" + (config.retries() + 1) + " tries)" + lastErrorSuffix());
+        throw fail("homing did not finish within " + config.homeTimeoutMs() + " ms (" + (config.retries() + 1) + " tries)"
+                + lastErrorSuffix());
     }
 
     /** A full 360° scan into a new store, then RESEND for any steps lost on the way. */
