@@ -36,10 +36,12 @@ public final class HeadScanFit {
      * The similarity taking head landmark vertices onto scan landmarks, over the names both maps
      * share (at least 3 needed).
      */
-    public static ScaledRigid initialFromLandmarks(Mesh head, Map<String, Integer> headIds, Map<String, double[]> scanLandmarks, double unitMm) {
+    public static ScaledRigid initialFromLandmarks(Mesh head, Map<String, Integer> headIds,
+            Map<String, double[]> scanLandmarks, double unitMm) {
         List<String> names = new ArrayList<>();
         for (String k : headIds.keySet()) if (scanLandmarks.containsKey(k)) names.add(k);
-        if (names.size() < 3) throw new IllegalArgumentException("need at least 3 landmarks shared by the head and the scan, have " + names.size());
+        if (names.size() < 3) throw new IllegalArgumentException(
+                "need at least 3 landmarks shared by the head and the scan, have " + names.size());
         double[] src = new double[3 * names.size()], dst = new double[3 * names.size()];
         for (int i = 0; i < names.size(); i++) {
             int v = headIds.get(names.get(i));

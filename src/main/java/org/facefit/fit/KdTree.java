@@ -25,7 +25,8 @@ public final class KdTree {
 
     private void build(int lo, int hi) {
         if (hi - lo <= LEAF) return;
-        double[] min = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE}, max = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
+        double[] min = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE},
+                max = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
         for (int i = lo; i < hi; i++) {
             for (int a = 0; a < 3; a++) {
                 double v = pts[3 * idx[i] + a];

@@ -11,7 +11,8 @@ package org.facefit.fit;
  * @param translation (tx, ty, tz)
  */
 public record ScaledRigid(double[] rotation, double[] scale, double[] translation) {
-    public static final ScaledRigid IDENTITY = new ScaledRigid(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, new double[] {1, 1, 1}, new double[3]);
+    public static final ScaledRigid IDENTITY = new ScaledRigid(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1},
+            new double[] {1, 1, 1}, new double[3]);
 
     public ScaledRigid {
         if (rotation.length != 9 || scale.length != 3 || translation.length != 3) throw new IllegalArgumentException("shapes 9, 3, 3");
@@ -63,7 +64,8 @@ public record ScaledRigid(double[] rotation, double[] scale, double[] translatio
     /** The 4 × 4 homogeneous matrix, row-major. */
     public double[] matrix4() {
         double[] l = linear();
-        return new double[] {l[0], l[1], l[2], translation[0], l[3], l[4], l[5], translation[1], l[6], l[7], l[8], translation[2], 0, 0, 0, 1};
+        return new double[] {l[0], l[1], l[2], translation[0], l[3], l[4], l[5], translation[1], l[6], l[7], l[8],
+                translation[2], 0, 0, 0, 1};
     }
 
     /** The rotation angle of R in radians. */

@@ -107,7 +107,8 @@ public final class Umeyama {
     }
 
     private double[] mean(double[] dst) {
-        if (dst.length != src.length) throw new IllegalArgumentException("source has " + src.length / 3 + " points, target " + dst.length / 3);
+        if (dst.length != src.length) throw new IllegalArgumentException("source has " + src.length / 3
+                + " points, target " + dst.length / 3);
         double[] my = new double[3];
         for (int i = 0; i < dst.length / 3; i++) for (int a = 0; a < 3; a++) my[a] += weight(i) * dst[3 * i + a];
         for (int a = 0; a < 3; a++) my[a] /= wsum;
