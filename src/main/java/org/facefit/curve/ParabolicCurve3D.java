@@ -37,9 +37,11 @@ public final class ParabolicCurve3D {
      */
     public ParabolicCurve3D(CurveFrame frame, double halfWidth, double w, double h, double u0, double u1) {
         this.frame = Objects.requireNonNull(frame, "frame");
-        if (!(halfWidth > 0) || !Double.isFinite(halfWidth)) throw new IllegalArgumentException("curve half-width L must be positive and finite, got " + halfWidth);
+        if (!(halfWidth > 0) || !Double.isFinite(halfWidth)) throw new IllegalArgumentException(
+                "curve half-width L must be positive and finite, got " + halfWidth);
         if (!Double.isFinite(w) || !Double.isFinite(h)) throw new IllegalArgumentException("curve heights w, h must be finite");
-        if (!(u0 >= -1 && u0 <= u1 && u1 <= 1)) throw new IllegalArgumentException("curve range [" + u0 + ", " + u1 + "] is not inside [-1, 1]");
+        if (!(u0 >= -1 && u0 <= u1 && u1 <= 1)) throw new IllegalArgumentException("curve range [" + u0 + ", " + u1
+                + "] is not inside [-1, 1]");
         this.halfWidth = halfWidth;
         this.w = w;
         this.h = h;
