@@ -38,7 +38,8 @@ public final class ContourPath {
      * @throws IllegalArgumentException if two consecutive feature points are not connected on the mesh
      */
     public static ContourPath through(Mesh mesh, MeshTopology topology, List<SurfacePoint> points, boolean closed) {
-        if (points.size() < (closed ? 3 : 2)) throw new IllegalArgumentException("a contour needs at least " + (closed ? 3 : 2) + " points");
+        if (points.size() < (closed ? 3 : 2)) throw new IllegalArgumentException("a contour needs at least "
+                + (closed ? 3 : 2) + " points");
         int p = points.size();
         int[] snapped = new int[p];
         for (int i = 0; i < p; i++) snapped[i] = points.get(i).nearestVertex(mesh);

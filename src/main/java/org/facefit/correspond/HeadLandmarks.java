@@ -56,7 +56,8 @@ public final class HeadLandmarks {
     /** The vertex of a landmark; throws if the name is unknown. */
     public int vertex(String name) {
         Integer v = landmarks.get(name);
-        if (v == null) throw new IllegalArgumentException("no landmark \"" + name + "\" (known: " + String.join(", ", landmarks.keySet()) + ")");
+        if (v == null) throw new IllegalArgumentException("no landmark \"" + name + "\" (known: "
+                + String.join(", ", landmarks.keySet()) + ")");
         return v;
     }
 

@@ -94,7 +94,8 @@ public final class TextureContour {
 
     /** All #C texture contour points, flat x0 y0 x1 y1 …, in texture pixels. */
     public double[] points(List<TexturePoint> features) {
-        if (features.size() != featureCount) throw new IllegalArgumentException(features.size() + " texture feature points for " + featureCount + " mesh feature points");
+        if (features.size() != featureCount) throw new IllegalArgumentException(features.size() + " texture feature points for "
+                + featureCount + " mesh feature points");
         double[] out = new double[2 * vertices.length];
         for (int k = 0; k < vertices.length; k++) {
             TexturePoint q = point(k, features);
