@@ -24,7 +24,8 @@ public final class GeometricNestedDissection implements Ordering {
     }
 
     public GeometricNestedDissection(double[] coords, int dim, int leafSize) {
-        if (dim < 1 || coords.length % dim != 0) throw new IllegalArgumentException("coords length " + coords.length + " is not a multiple of dim " + dim);
+        if (dim < 1 || coords.length % dim != 0) throw new IllegalArgumentException("coords length " + coords.length
+                + " is not a multiple of dim " + dim);
         if (leafSize < 1) throw new IllegalArgumentException("leafSize must be positive: " + leafSize);
         this.coords = coords;
         this.dim = dim;

@@ -65,7 +65,8 @@ public final class PermutedMatrix {
      * @throws IllegalArgumentException if A's size or number of entries differ from the constructor's
      */
     public void updateValues(DMatrixSparseCSC a) {
-        if (a.numCols != permuted.numCols || a.nz_length != mapToPermuted.length) throw new IllegalArgumentException("pattern changed: precompute again");
+        if (a.numCols != permuted.numCols || a.nz_length != mapToPermuted.length) throw new IllegalArgumentException(
+                "pattern changed: precompute again");
         for (int p = 0; p < a.nz_length; p++) permuted.nz_values[mapToPermuted[p]] = a.nz_values[p];
     }
 }

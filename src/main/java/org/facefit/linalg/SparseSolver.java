@@ -76,7 +76,8 @@ public final class SparseSolver {
         DMatrixSparseCSC b = permuted.matrix();
         DMatrixSparseCSC copy = solver.modifiesA() ? b.copy() : b;
         if (!solver.setA(copy)) {
-            throw new IllegalStateException(kind == Kind.SPD ? "Cholesky failed: matrix is not symmetric positive definite" : "LU failed: matrix is singular");
+            throw new IllegalStateException(kind == Kind.SPD ? "Cholesky failed: matrix is not symmetric positive definite"
+                    : "LU failed: matrix is singular");
         }
     }
 
