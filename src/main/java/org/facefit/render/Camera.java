@@ -79,7 +79,8 @@ public final class Camera {
 
     /** Sets the vertical field of view in degrees (1..170). */
     public Camera perspective(double fovYDegrees) {
-        if (!(fovYDegrees >= 1 && fovYDegrees <= 170)) throw new IllegalArgumentException("field of view must be 1..170 degrees, got " + fovYDegrees);
+        if (!(fovYDegrees >= 1 && fovYDegrees <= 170)) throw new IllegalArgumentException(
+                "field of view must be 1..170 degrees, got " + fovYDegrees);
         fovY = Math.toRadians(fovYDegrees);
         return this;
     }

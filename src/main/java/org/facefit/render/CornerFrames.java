@@ -44,7 +44,8 @@ public final class CornerFrames {
             f = free.poll();
         }
         if (f == null) f = new Frame();
-        if (f.vertexNormals == null || f.vertexNormals.length != mesh.positions().length) f.vertexNormals = new double[mesh.positions().length];
+        if (f.vertexNormals == null || f.vertexNormals.length != mesh.positions().length)
+            f.vertexNormals = new double[mesh.positions().length];
         f.indexed = indexed;
         if (f.indexed) {
             layout = IndexedLayout.of(mesh, layout);

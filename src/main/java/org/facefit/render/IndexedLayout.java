@@ -62,7 +62,8 @@ final class IndexedLayout implements VertexLayout {
 
     /** Whether {@code other} was built from the same triangles and corner indices (then it is the same layout). */
     boolean sameAs(IndexedLayout other) {
-        return other == this || other != null && same(triangles, other.triangles) && same(texCorners, other.texCorners) && same(normalCorners, other.normalCorners);
+        return other == this || other != null && same(triangles, other.triangles) && same(texCorners, other.texCorners)
+                && same(normalCorners, other.normalCorners);
     }
 
     private static boolean same(int[] a, int[] b) {

@@ -53,7 +53,8 @@ final class InteractiveLod {
         Map<Long, Integer> cellIds = new HashMap<>();
         int[] cellOf = new int[n];
         for (int v = 0; v < n; v++) {
-            long kx = (long) ((positions[3 * v] - lx) / cell), ky = (long) ((positions[3 * v + 1] - ly) / cell), kz = (long) ((positions[3 * v + 2] - lz) / cell);
+            long kx = (long) ((positions[3 * v] - lx) / cell), ky = (long) ((positions[3 * v + 1] - ly) / cell),
+                    kz = (long) ((positions[3 * v + 2] - lz) / cell);
             // grid keys are below 2^63 (21 bits an axis); an exact vertex gets a key of its own above them
             long key = exact != null && exact[v] ? -1L - v : kx << 42 | ky << 21 | kz;
             Integer id = cellIds.get(key);
@@ -78,7 +79,8 @@ final class InteractiveLod {
         Arrays.fill(keep, -1);
         for (int v = 0; v < n; v++) {
             int c = cellOf[v];
-            double dx = positions[3 * v] - mean[3 * c] / count[c], dy = positions[3 * v + 1] - mean[3 * c + 1] / count[c], dz = positions[3 * v + 2] - mean[3 * c + 2] / count[c];
+            double dx = positions[3 * v] - mean[3 * c] / count[c], dy = positions[3 * v + 1] - mean[3 * c + 1] / count[c],
+                    dz = positions[3 * v + 2] - mean[3 * c + 2] / count[c];
             double d = dx * dx + dy * dy + dz * dz;
             if (keep[c] < 0 || d < best[c]) {
                 keep[c] = v;

@@ -61,7 +61,8 @@ public final class OffscreenContext implements AutoCloseable {
             List<Api> order = requestedOrder();
             if (loadedApi != null) {
                 // LWJGL binds its GL function loader once per process.
-                if (!order.contains(loadedApi)) throw new GlUnavailableException("this JVM already loaded OpenGL through " + loadedApi + " and cannot switch to " + order);
+                if (!order.contains(loadedApi)) throw new GlUnavailableException("this JVM already loaded OpenGL through " + loadedApi
+                        + " and cannot switch to " + order);
                 order = List.of(loadedApi);
             }
             List<String> reasons = new ArrayList<>();
@@ -184,7 +185,8 @@ public final class OffscreenContext implements AutoCloseable {
 
     private void checkThread() {
         if (window == 0L) throw new IllegalStateException("offscreen context is closed");
-        if (Thread.currentThread() != owner) throw new IllegalStateException("offscreen context used from thread " + Thread.currentThread().getName() + ", created on " + owner.getName());
+        if (Thread.currentThread() != owner) throw new IllegalStateException("offscreen context used from thread "
+                + Thread.currentThread().getName() + ", created on " + owner.getName());
     }
 
     @Override

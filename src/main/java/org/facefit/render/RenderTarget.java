@@ -27,7 +27,8 @@ public final class RenderTarget {
 
     /** @param samples 0 or 1 for none, else the MSAA sample count (clamped to what the driver allows) */
     public RenderTarget(int width, int height, int samples) {
-        if (width <= 0 || height <= 0 || width > 16384 || height > 16384) throw new IllegalArgumentException("render size must be 1..16384 a side, got " + width + "×" + height);
+        if (width <= 0 || height <= 0 || width > 16384 || height > 16384) throw new IllegalArgumentException(
+                "render size must be 1..16384 a side, got " + width + "×" + height);
         this.width = width;
         this.height = height;
         int max = glGetInteger(GL_MAX_SAMPLES);
@@ -61,7 +62,8 @@ public final class RenderTarget {
 
     private static void checkComplete(String which) {
         int status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE) throw new IllegalStateException(which + " framebuffer incomplete: 0x" + Integer.toHexString(status));
+        if (status != GL_FRAMEBUFFER_COMPLETE) throw new IllegalStateException(which + " framebuffer incomplete: 0x"
+                + Integer.toHexString(status));
     }
 
     public int width() { return width; }

@@ -127,13 +127,15 @@ final class SurfaceClusters {
 
     /** Recomputes the bounds of every cluster with a vertex that moved since the last call (all, the first time). */
     void refresh(float[] positions) {
-        if (positions.length != 3 * vertexCount) throw new IllegalArgumentException("positions of " + positions.length / 3 + " vertices for clusters of " + vertexCount);
+        if (positions.length != 3 * vertexCount) throw new IllegalArgumentException("positions of " + positions.length / 3
+                + " vertices for clusters of " + vertexCount);
         if (lastPositions == null) {
             lastPositions = positions.clone();
         } else {
             for (int v = 0; v < vertexCount; v++) {
                 int i = 3 * v;
-                if (positions[i] != lastPositions[i] || positions[i + 1] != lastPositions[i + 1] || positions[i + 2] != lastPositions[i + 2]) {
+                if (positions[i] != lastPositions[i] || positions[i + 1] != lastPositions[i + 1]
+                        || positions[i + 2] != lastPositions[i + 2]) {
                     for (int k = vcStart[v]; k < vcStart[v + 1]; k++) dirty[vcList[k]] = true;
                     lastPositions[i] = positions[i];
                     lastPositions[i + 1] = positions[i + 1];
