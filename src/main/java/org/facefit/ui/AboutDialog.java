@@ -40,7 +40,8 @@ final class AboutDialog {
         String v = AboutDialog.class.getPackage().getImplementationVersion();
         sb.append("FaceFit ").append(v != null ? v : "0.1.0-SNAPSHOT").append('\n');
         sb.append("Turns a generic 3D head into a particular person's head by texture-mapping feedback.\n");
-        sb.append("Java ").append(System.getProperty("java.version")).append(" (").append(System.getProperty("java.vendor")).append(")\n\n");
+        sb.append("Java ").append(System.getProperty("java.version")).append(" (")
+                .append(System.getProperty("java.vendor")).append(")\n\n");
         sb.append(LIBRARIES).append('\n');
         sb.append("Bundled data\n============\n\n");
         for (String doc : DATA_DOCS) {

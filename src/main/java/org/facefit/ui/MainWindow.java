@@ -67,7 +67,8 @@ public final class MainWindow extends JFrame {
         bar.add(editMenu.menu());
         bar.add(new ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
-        bar.add(new TeachMenu(this, () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(), () -> TeachMenu.liveSession(editTools())).menu());
+        bar.add(new TeachMenu(this, () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(),
+                () -> TeachMenu.liveSession(editTools())).menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);

@@ -53,7 +53,8 @@ final class SourceChanges {
         String note = "";
         if (old != null && !p.correspondences().isEmpty() && !ProjectSources.sameTopology(old, neu)) {
             int n = p.correspondences().size();
-            String msg = file.getFileName() + " has " + neu.vertexCount() + " vertices and " + neu.triangleCount() + " triangles; the project's mesh has "
+            String msg = file.getFileName() + " has " + neu.vertexCount() + " vertices and " + neu.triangleCount()
+                    + " triangles; the project's mesh has "
                     + old.vertexCount() + " and " + old.triangleCount() + ". The mesh ends of the project's " + n
                     + " points are not valid on it (a point needs both ends, so texture points alone cannot be kept).";
             switch (meshPrompt.ask(window, msg)) {
@@ -83,7 +84,10 @@ final class SourceChanges {
         return textureOpened(file, neu, false);
     }
 
-    /** As {@link #textureOpened(Path, BufferedImage)}; {@code withMesh}: the texture of a mesh just opened (its MTL), which joins that mesh's history. */
+    /**
+     * As {@link #textureOpened(Path, BufferedImage)}; {@code withMesh}: the texture of a mesh just opened (its MTL), which joins that
+     * mesh's history.
+     */
     String textureOpened(Path file, BufferedImage neu, boolean withMesh) {
         Project p = doc().project();
         BufferedImage old = window.photo();

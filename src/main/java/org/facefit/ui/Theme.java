@@ -10,7 +10,8 @@ import org.facefit.ui.view.GLView;
 
 /** Light or dark FlatLaf, remembered in the user's preferences. */
 enum Theme {
-    LIGHT(GLView.LIGHT_BACKGROUND_TOP, GLView.LIGHT_BACKGROUND_BOTTOM), DARK(SceneRenderer.DEFAULT_BACKGROUND_TOP, SceneRenderer.DEFAULT_BACKGROUND_BOTTOM);
+    LIGHT(GLView.LIGHT_BACKGROUND_TOP, GLView.LIGHT_BACKGROUND_BOTTOM),
+            DARK(SceneRenderer.DEFAULT_BACKGROUND_TOP, SceneRenderer.DEFAULT_BACKGROUND_BOTTOM);
 
     private static final String KEY = "theme";
     /**

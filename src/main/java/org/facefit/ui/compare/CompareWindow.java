@@ -208,7 +208,8 @@ public final class CompareWindow extends JFrame {
                         RestOfHeadFill.cutHeight(d.positions(), mouthVertices), RestOfHeadFill.Config.DEFAULT).texture());
                 if (d.remap() == null) return new BufferedImage[] {t0, t0};
                 Mesh m1 = Mesh.of(d.remap().positionsAfter().clone(), d.triangles().clone());
-                BufferedImage t1 = ImageFiles.toBufferedImage(RestOfHeadFill.prepare(d.texture(), m1, d.remap().uvAfter(), d.regionTriangles(),
+                BufferedImage t1 = ImageFiles.toBufferedImage(RestOfHeadFill.prepare(d.texture(), m1, d.remap().uvAfter(),
+                        d.regionTriangles(),
                         RestOfHeadFill.cutHeight(d.remap().positionsAfter(), mouthVertices), RestOfHeadFill.Config.DEFAULT).texture());
                 return new BufferedImage[] {t0, t1};
             }
@@ -244,7 +245,8 @@ public final class CompareWindow extends JFrame {
     public void follow(MappingSession session) {
         int[][] region = {session.snapshot().regionTriangles()};
         MappingSession.Listener l = stage -> {
-            if (stage != MappingSession.Stage.DRAG_STEP && stage != MappingSession.Stage.END_DRAG && stage != MappingSession.Stage.TEXTURE_REMAP
+            if (stage != MappingSession.Stage.DRAG_STEP && stage != MappingSession.Stage.END_DRAG
+                    && stage != MappingSession.Stage.TEXTURE_REMAP
                     && stage != MappingSession.Stage.UNTANGLE) return; // UNTANGLE: a settled texture-point move
             if (stage == MappingSession.Stage.END_DRAG) region[0] = session.snapshot().regionTriangles();
             Mapping now = current(session, region[0]);

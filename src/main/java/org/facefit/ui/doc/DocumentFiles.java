@@ -134,7 +134,8 @@ public final class DocumentFiles {
         host.rememberRecent(file);
         host.showProject(p);
         List<String> problems = p.problems();
-        host.status("Opened " + file.getFileName() + (problems.isEmpty() ? "" : " — " + problems.size() + " problem(s): " + problems.get(0)));
+        host.status("Opened " + file.getFileName()
+                + (problems.isEmpty() ? "" : " — " + problems.size() + " problem(s): " + problems.get(0)));
         return true;
     }
 

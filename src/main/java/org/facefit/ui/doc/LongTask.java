@@ -191,7 +191,8 @@ public final class LongTask<T> {
                 }
             } catch (ExecutionException e) {
                 Throwable c = e.getCause();
-                if (c instanceof Cancelled || c instanceof CancelledUnchecked || (cancelled && (c instanceof InterruptedException || c instanceof InterruptedIOException
+                if (c instanceof Cancelled || c instanceof CancelledUnchecked
+                        || (cancelled && (c instanceof InterruptedException || c instanceof InterruptedIOException
                         || c instanceof ClosedByInterruptException))) {
                     outcome = Outcome.CANCELLED;
                     message = title + ": cancelled";

@@ -51,7 +51,8 @@ public final class ProjectSources {
 
     /** Multiplies every texture point's x by {@code sx} and y by {@code sy} (pixels, origin at the top-left corner). */
     public static void scaleTexturePoints(Project p, double sx, double sy) {
-        if (!(sx > 0) || !(sy > 0) || !Double.isFinite(sx) || !Double.isFinite(sy)) throw new IllegalArgumentException("texture scale must be positive, got " + sx + " × " + sy);
+        if (!(sx > 0) || !(sy > 0) || !Double.isFinite(sx) || !Double.isFinite(sy)) throw new IllegalArgumentException(
+                "texture scale must be positive, got " + sx + " × " + sy);
         for (Correspondence c : p.correspondences().all()) {
             p.correspondences().moveTexturePoint(c.id(), new TexturePoint(c.texture().x() * sx, c.texture().y() * sy));
         }

@@ -20,7 +20,8 @@ final class SwingDialogs implements Dialogs {
 
     @Override
     public int choose(Component owner, String title, Object message, Object[] options, int initial, int messageType) {
-        return JOptionPane.showOptionDialog(owner, message, title, JOptionPane.DEFAULT_OPTION, messageType, null, options, options[initial]);
+        return JOptionPane.showOptionDialog(owner, message, title, JOptionPane.DEFAULT_OPTION, messageType, null,
+                options, options[initial]);
     }
 
     @Override

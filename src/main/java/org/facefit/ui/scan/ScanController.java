@@ -142,7 +142,8 @@ public final class ScanController {
             ScannerClient.Result r;
             try {
                 if (cancelled) {
-                    end(Outcome.CANCELLED, "cancelled; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir());
+                    end(Outcome.CANCELLED, "cancelled; " + store.completeCount() + " of " + store.steps()
+                            + " steps kept in " + store.dir());
                     return;
                 }
                 c.home();
@@ -152,7 +153,8 @@ public final class ScanController {
                 drawNew(store);
             }
             if (r.state() == ScannerClient.State.CANCELLED) {
-                end(Outcome.CANCELLED, "cancelled; " + r.complete() + " of " + r.steps() + " steps kept in " + store.dir() + " (Resume completes it)");
+                end(Outcome.CANCELLED, "cancelled; " + r.complete() + " of " + r.steps() + " steps kept in " + store.dir()
+                        + " (Resume completes it)");
                 return;
             }
             listener.status("Assembling texture, range map and point cloud…");

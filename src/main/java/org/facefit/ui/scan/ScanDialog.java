@@ -253,7 +253,8 @@ public final class ScanDialog extends JDialog {
         try {
             link = connection.open();
         } catch (IOException | RuntimeException e) {
-            status.setText("✗ " + connection.portName() + ": " + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()));
+            status.setText("✗ " + connection.portName() + ": "
+                    + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()));
             return;
         }
         connection.remember();

@@ -36,7 +36,8 @@ public final class ScanFit {
             return String.format("Start: %s; %d ICP iterations%nScale (width, height, depth): %.4f  %.4f  %.4f%n"
                             + "Residuals: rms %.2f mm, median %.2f mm, max %.2f mm; %.0f %% of the vertices within the inlier distance",
                     result.initialisation(), result.iterations(), s[0] / UNIT_MM, s[1] / UNIT_MM, s[2] / UNIT_MM,
-                    result.residuals().rms(), result.residuals().median(), result.residuals().max(), 100 * result.residuals().inlierFraction());
+                    result.residuals().rms(), result.residuals().median(), result.residuals().max(),
+                    100 * result.residuals().inlierFraction());
         }
     }
 
@@ -51,7 +52,8 @@ public final class ScanFit {
             if (!ScanStore.exists(scanDir)) throw new IOException(scanDir + " holds no scan (no points.ply, no manifest.json)");
             ScanStore store = ScanStore.open(scanDir);
             if (store.missingSteps().length > 0) {
-                throw new IOException("the scan in " + scanDir + " is partial (" + store.completeCount() + " of " + store.steps() + " steps): resume it first");
+                throw new IOException("the scan in " + scanDir + " is partial (" + store.completeCount() + " of " + store.steps()
+                        + " steps): resume it first");
             }
             ScanAssembler.writeAll(ScanAssembler.assemble(store), scanDir);
         }
@@ -59,7 +61,8 @@ public final class ScanFit {
         if (points.length < 30) throw new IOException(ply + " has only " + points.length / 3 + " points");
         progress.check();
         progress.update(-1, "Reading the head…");
-        Mesh head = Project.isEmbedded(project.meshSource()) ? EmbeddedData.genericHead() : MeshIO.read(project.resolve(project.meshSource()));
+        Mesh head = Project.isEmbedded(project.meshSource()) ? EmbeddedData.genericHead()
+                : MeshIO.read(project.resolve(project.meshSource()));
         Map<String, double[]> landmarks = null;
         Path lm = scanDir.resolve("landmarks.json");
         if (Files.exists(lm) && head.vertexCount() == EmbeddedData.genericHead().vertexCount()) landmarks = ScanLandmarks.read(lm);

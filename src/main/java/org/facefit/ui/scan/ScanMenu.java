@@ -75,7 +75,8 @@ public final class ScanMenu {
             try {
                 p.settings();
                 p.remember();
-                host.status("Scanner: " + p.portName() + (p.identText().startsWith("✗") || p.identText().startsWith("not") ? "" : " — " + p.identText()));
+                host.status("Scanner: " + p.portName()
+                        + (p.identText().startsWith("✗") || p.identText().startsWith("not") ? "" : " — " + p.identText()));
             } catch (IllegalArgumentException e) {
                 Errors.show(owner, "Connect to the scanner", e.getMessage());
             }
@@ -167,7 +168,8 @@ public final class ScanMenu {
                     try {
                         ProjectDocument doc = host.document();
                         ScanFit.apply(o, doc, () -> host.showProject(doc.project()));
-                        String note = doc.project().correspondences().isEmpty() ? "" : "; the texture points refer to the old texture: re-pick them";
+                        String note = doc.project().correspondences().isEmpty() ? ""
+                                : "; the texture points refer to the old texture: re-pick them";
                         host.status(String.format("Fitted: rms %.2f mm (Edit → Undo reverts)%s", o.result().residuals().rms(), note));
                     } catch (IOException e) {
                         Errors.show(owner, "Fit head to scan", Errors.describe(e));
