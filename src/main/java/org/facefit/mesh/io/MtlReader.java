@@ -16,7 +16,9 @@ import org.facefit.mesh.Material;
  * its options ({@code -s u v w}, {@code -o u v w}, {@code -t}, {@code -mm base gain}, {@code -bm},
  * {@code -blendu on}, …) before the file name; the file name is the rest of the statement, so names
  * with spaces work. Other statements (Ka, Ks, Ns, d, illum, other maps) are skipped. Same lexical rules
- * as {@link ObjReader} (shared {@link ObjLexer}).
+ * as {@link ObjReader} (shared {@link ObjLexer}). A {@code newmtl} without a name is skipped with a
+ * warning (with its statements); other problems are errors, which {@link ObjReader} turns into a
+ * warning that skips the library.
  */
 public final class MtlReader {
     /** Materials plus warnings. */
@@ -44,6 +46,7 @@ public final class MtlReader {
         String current = null;
         double[] kd = null;
         String map = null;
+        boolean unnamed = false; // inside a 'newmtl' without a name: its statements are skipped
         Cursor c = new Cursor(lex);
         while (lex.next()) {
             c.pos = 0;
@@ -51,9 +54,15 @@ public final class MtlReader {
             if (c.is("newmtl")) {
                 if (current != null) out.add(new Material(current, kd, map));
                 current = c.rest();
-                if (current.isEmpty()) throw MeshFormatException.atLine(name, lex.line, "'newmtl' without a name");
+                unnamed = current.isEmpty();
+                if (unnamed) {
+                    warnings.add(name + ", line " + lex.line + ": 'newmtl' without a name; that material is skipped");
+                    current = null;
+                }
                 kd = null;
                 map = null;
+            } else if (unnamed) {
+                continue;
             } else if (c.is("Kd")) {
                 if (current == null) throw MeshFormatException.atLine(name, lex.line, "'Kd' before any 'newmtl'");
                 double[] rgb = new double[3];

@@ -1,14 +1,19 @@
 package org.facefit.mesh.io;
 
+import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.SequenceInputStream;
+import java.nio.charset.Charset;
+import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 
 /**
  * Cuts an OBJ/MTL byte stream into statements without making a String per line: each call of
  * {@link #next()} leaves one logical statement in {@link #buf}{@code [0, len)}, with comments removed,
- * CR / LF / CRLF line ends, a trailing backslash joining the next physical line, and a UTF-8 byte
- * order mark skipped. Statements longer than {@link #MAX_STATEMENT} bytes and control bytes that
+ * CR / LF / CRLF line ends, a trailing backslash joining the next physical line, a UTF-8 byte
+ * order mark skipped and UTF-16 text with a byte order mark decoded ({@link Utf16ToUtf8}), both
+ * noted in {@link #encodingNote()}. Statements longer than {@link #MAX_STATEMENT} bytes and control bytes that
  * never occur in text are errors, so a binary file or a file without line ends fails fast instead of
  * filling the memory.
  */
@@ -16,7 +21,8 @@ final class ObjLexer {
     /** Longest accepted statement in bytes (after joining continuation lines). */
     static final int MAX_STATEMENT = 64 * 1024;
 
-    private final InputStream in;
+    private InputStream in;
+    private String encodingNote;
     private final String name;
     private final byte[] io = new byte[1 << 16];
     private int ioPos, ioLen;
@@ -35,7 +41,21 @@ final class ObjLexer {
         this.in = in;
         this.name = name;
         fill();
-        if (ioLen >= 3 && (io[0] & 0xFF) == 0xEF && (io[1] & 0xFF) == 0xBB && (io[2] & 0xFF) == 0xBF) ioPos = 3;
+        if (ioLen >= 3 && (io[0] & 0xFF) == 0xEF && (io[1] & 0xFF) == 0xBB && (io[2] & 0xFF) == 0xBF) {
+            ioPos = 3;
+            encodingNote = "UTF-8 byte order mark skipped";
+        } else if (ioLen >= 2 && ((io[0] & 0xFF) == 0xFF && (io[1] & 0xFF) == 0xFE || (io[0] & 0xFF) == 0xFE && (io[1] & 0xFF) == 0xFF)) {
+            Charset cs = (io[0] & 0xFF) == 0xFF ? StandardCharsets.UTF_16LE : StandardCharsets.UTF_16BE;
+            InputStream rest = new SequenceInputStream(new ByteArrayInputStream(io, 2, ioLen - 2), in);
+            this.in = new Utf16ToUtf8(rest, cs);
+            encodingNote = "UTF-16 text (" + cs.name() + " byte order mark) decoded; OBJ files are usually UTF-8";
+            fill();
+        }
+    }
+
+    /** What was noticed about the text encoding (a byte order mark, UTF-16), or null for plain UTF-8. */
+    String encodingNote() {
+        return encodingNote;
     }
 
     private void fill() throws IOException {

@@ -33,8 +33,9 @@ import org.facefit.mesh.Mesh;
  *       {@link Mesh.Group}s; {@code mtllib} (read with {@link MtlReader} when reading from a file);
  *       {@code s} and other statements (l, p, curves) are skipped, unknown ones with a warning.</li>
  * </ul>
- * Lexical rules: UTF-8 (with or without a byte order mark), CR, LF or CRLF, {@code #} comments, blank
- * lines, a trailing backslash continues a statement on the next line.
+ * Lexical rules: UTF-8 (a byte order mark is skipped with a warning; UTF-16 with a byte order mark is
+ * decoded, with a warning), CR, LF or CRLF, {@code #} comments, blank lines, a trailing backslash
+ * continues a statement on the next line.
  *
  * <p>Decisions on doubtful input:
  * <ul>
@@ -43,9 +44,12 @@ import org.facefit.mesh.Mesh;
  *   <li>Across faces: if some faces have texture coordinates and others none, the texture coordinates
  *       are dropped with a warning (the mesh type holds UVs for all corners or none); likewise normals
  *       and vertex colours.</li>
+ *   <li>Warnings, where FaceFit can do without what is wrong (docs/mesh-formats.md): texture-coordinate
+ *       or normal indices that point past their lists drop that attribute; a material library that
+ *       cannot be read is skipped.</li>
  *   <li>Errors, each naming file, line and problem ({@link MeshFormatException}): non-numbers, NaN or
- *       infinite values, indices 0 or out of range, faces with fewer than 3 corners, statements over
- *       {@link ObjLexer#MAX_STATEMENT} bytes, binary data.</li>
+ *       infinite values, vertex indices 0 or out of range, faces with fewer than 3 corners, no geometry
+ *       at all (a file of vertices only is a point cloud: read, with a warning), statements over {@link ObjLexer#MAX_STATEMENT} bytes, binary data.</li>
  * </ul>
  */
 public final class ObjReader {
@@ -95,6 +99,9 @@ public final class ObjReader {
         private final IntArray triG = new IntArray(1 << 10), src = new IntArray(1 << 10);
         private long facesWithT, facesWithN;
         private int faceCount;
+        // corner indices that point past the vt / vn lists: {count, first line}; the attribute is dropped
+        private final long[] danglingT = new long[2], danglingN = new long[2];
+        private String firstDanglingT, firstDanglingN;
 
         private final List<Mesh.Group> groups = new ArrayList<>();
         private final Map<Mesh.Group, Integer> groupIndex = new HashMap<>();
@@ -256,6 +263,26 @@ public final class ObjReader {
             return (int) resolved;
         }
 
+        /**
+         * A texture-coordinate or normal index: out of range (or 0) is counted as dangling and
+         * returns -1, since FaceFit can drop the attribute and keep the geometry.
+         */
+        private int attributeIndex(String what, int count, long[] dangling, boolean normal) throws MeshFormatException {
+            long i = AsciiNumbers.parseLong(lex.buf, ts, te);
+            if (i == AsciiNumbers.NOT_AN_INTEGER) {
+                throw error("bad " + what + " index '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
+            }
+            long resolved = i > 0 ? i - 1 : count + i;
+            if (i != 0 && resolved >= 0 && resolved < count) return (int) resolved;
+            if (dangling[0]++ == 0) {
+                dangling[1] = lex.line;
+                String m = what + " index " + i + (i == 0 ? " (OBJ indices start at 1)" : " is out of range (" + count + " defined so far)");
+                if (normal) firstDanglingN = m;
+                else firstDanglingT = m;
+            }
+            return -1;
+        }
+
         private void face() throws IOException {
             int n = 0, form = -1;
             int vCount = v.size() / 3, tCount = vt.size() / 2, nCount = vn.size() / 3;
@@ -285,7 +312,7 @@ public final class ObjReader {
                     ts = s1 + 1;
                     te = s2 >= 0 ? s2 : cornerEnd;
                     if (te > ts) {
-                        ft[n] = index("texture coordinate", tCount);
+                        ft[n] = attributeIndex("texture coordinate", tCount, danglingT, false);
                         hasT = true;
                     } else if (s2 < 0) {
                         throw error("face corner '" + AsciiNumbers.show(lex.buf, cornerStart, cornerEnd) + "' ends with '/'");
@@ -294,7 +321,7 @@ public final class ObjReader {
                         ts = s2 + 1;
                         te = cornerEnd;
                         if (te == ts) throw error("face corner '" + AsciiNumbers.show(lex.buf, cornerStart, cornerEnd) + "' ends with '/'");
-                        fn[n] = index("normal", nCount);
+                        fn[n] = attributeIndex("normal", nCount, danglingN, true);
                         hasN = true;
                     }
                 }
@@ -348,6 +375,19 @@ public final class ObjReader {
 
         private MeshReadResult finish() throws IOException {
             int vCount = v.size() / 3;
+            if (faceCount == 0 && vCount == 0) throw MeshFormatException.inFile(name, "no geometry: no 'v' and no 'f' statement");
+            if (faceCount == 0) warnings.add(name + ": no faces: " + vCount + " vertices only (a point cloud, not a surface)");
+            if (lex.encodingNote() != null) warnings.add(name + ", line 1: " + lex.encodingNote());
+            if (danglingT[0] > 0) {
+                warnings.add(name + ", line " + danglingT[1] + ": " + firstDanglingT + " (" + danglingT[0]
+                        + " corners in all); texture coordinates dropped, geometry kept");
+                facesWithT = 0;
+            }
+            if (danglingN[0] > 0) {
+                warnings.add(name + ", line " + danglingN[1] + ": " + firstDanglingN + " (" + danglingN[0]
+                        + " corners in all); normals dropped, geometry kept");
+                facesWithN = 0;
+            }
             Mesh.Builder b = Mesh.builder(v.toArray(), tri.toArray());
             if (groups.isEmpty()) groups.add(new Mesh.Group("default", null));
             b.triangleGroups(triG.toArray(), groups).triangleSourceFaces(src.toArray());
@@ -395,7 +435,13 @@ public final class ObjReader {
                         warnings.add(name + ": material library '" + lib + "' not found next to the OBJ file");
                         continue;
                     }
-                    MtlReader.Result r = MtlReader.readWithWarnings(p);
+                    MtlReader.Result r;
+                    try {
+                        r = MtlReader.readWithWarnings(p);
+                    } catch (MeshFormatException e) {
+                        warnings.add(e.getMessage() + "; material library '" + lib + "' skipped, geometry kept");
+                        continue;
+                    }
                     warnings.addAll(r.warnings());
                     for (Material m : r.materials()) byName.putIfAbsent(m.name(), m);
                 }

@@ -109,7 +109,7 @@ final class PlyParser {
                 if (in.peek() == '\n') in.read();
                 return sb.toString();
             }
-            if (c < 0x20 && c != '\t' || c >= 0x7F) {
+            if (c < 0x20 && c != '\t' || c == 0x7F) { // bytes >= 0x80: UTF-8 text in comments
                 throw headerError(String.format("binary data (byte 0x%02X) in the header", c));
             }
             if (sb.length() > 4096) throw headerError("header line longer than 4096 characters");
@@ -177,10 +177,17 @@ final class PlyParser {
                     if (!sawFormat) throw headerError("no 'format' line before end_header");
                     return;
                 }
-                default -> throw headerError("unknown header keyword '" + t[0] + "'");
+                default -> {
+                    // exporters write free text without 'comment' (Blender 2.4x: "Created by Blender3D 247 - …")
+                    warnings.add(name + ", line " + line + ": unknown header line '" + shorten(l) + "' skipped");
+                }
             }
             line++;
         }
+    }
+
+    private static String shorten(String l) {
+        return l.length() <= 60 ? l : l.substring(0, 57) + "...";
     }
 
     // ------------------------------------------------------------ data
@@ -480,6 +487,8 @@ final class PlyParser {
             pos = new double[0];
             vertexCount = 0;
         }
+        if (vertexCount == 0 && faceCount == 0) throw MeshFormatException.inFile(name, "no geometry: no vertex and no face");
+        if (faceCount == 0) warnings.add(name + ": no faces: " + vertexCount + " vertices only (a point cloud, not a surface)");
         Mesh.Builder b = Mesh.builder(pos, tri.toArray()).triangleSourceFaces(src.toArray());
         if (hasCornerUv) {
             int[] c = new int[tri.size()];

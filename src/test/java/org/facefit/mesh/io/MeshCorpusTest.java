@@ -97,7 +97,6 @@ class MeshCorpusTest {
         "face_two_vertices.obj | 5 | a face needs at least 3 vertices, got 2",
         "mixed_corner_forms.obj | 5 | has a different form",
         "too_many_slashes.obj | 4 | more than two '/'",
-        "vt_out_of_range.obj | 5 | texture coordinate index 2 is out of range (1 defined so far)",
         "v_too_few.obj | 2 | 'v' needs 3 coordinates, got 2",
         "binary_garbage.obj | 2 | binary data (byte 0x00)",
         "bad_index_text.obj | 4 | bad vertex index 'three'",
