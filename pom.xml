@@ -25,6 +25,8 @@
     <junit.version>5.14.5</junit.version>
     <jmh.version>1.37</jmh.version>
     <archunit.version>1.5.0</archunit.version>
+    <!-- test only: the independent glTF reader that checks GlbWriter's output -->
+    <jgltf.version>2.0.4</jgltf.version>
     <!-- Test groups that need OpenGL or a display run in forks of their own (see surefire below). -->
     <!-- tests never touch the user's recovery folder or preferences (autosaves, recent files) -->
     <surefire.fork.args>-Xmx2g -Dfacefit.recoveryDir=${project.build.directory}/test-recovery -Djava.util.prefs.userRoot=${project.build.directory}/test-prefs</surefire.fork.args>
@@ -87,6 +89,13 @@
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><scope>test</scope></dependency>
     <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><version>${archunit.version}</version><scope>test</scope></dependency>
+    <dependency>
+      <groupId>de.javagl</groupId><artifactId>jgltf-model</artifactId><version>${jgltf.version}</version><scope>test</scope>
+      <!-- it asks for Jackson 2.13; the application's Jackson serves it (dependencyConvergence) -->
+      <exclusions>
+        <exclusion><groupId>com.fasterxml.jackson.core</groupId><artifactId>*</artifactId></exclusion>
+      </exclusions>
+    </dependency>
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId><version>${jmh.version}</version><scope>test</scope></dependency>
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><version>${jmh.version}</version><scope>test</scope></dependency>
   </dependencies>

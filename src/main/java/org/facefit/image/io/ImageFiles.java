@@ -5,6 +5,7 @@ import java.awt.image.BufferedImage;
 import java.awt.image.ColorModel;
 import java.awt.image.ComponentColorModel;
 import java.awt.image.Raster;
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
@@ -161,6 +162,15 @@ public final class ImageFiles {
         boolean alpha = !Rgba.isOpaque(image);
         BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
         AtomicFiles.write(file, out -> encode(b, "png", out, file));
+    }
+
+    /** {@code image} encoded as PNG in memory (to embed it in another file, such as a binary glTF). */
+    public static byte[] pngBytes(InterleavedU8 image) throws IOException {
+        boolean alpha = !Rgba.isOpaque(image);
+        BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        if (!ImageIO.write(b, "png", out)) throw new IOException("no PNG writer");
+        return out.toByteArray();
     }
 
     private static void encode(BufferedImage b, String format, OutputStream out, Path file) throws IOException {

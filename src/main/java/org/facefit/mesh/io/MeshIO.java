@@ -1,20 +1,40 @@
 package org.facefit.mesh.io;
 
+import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 import java.util.Locale;
+import java.util.Set;
 import org.facefit.mesh.Mesh;
 
 /**
- * Reading and writing meshes by file name: the one entry point for the application.
+ * Reading and writing meshes by file: the one entry point for the application, the commands and
+ * project files.
  *
- * <p>Reading sniffs the content first (a file whose first line is {@code ply} is PLY, whatever its
- * name), then goes by extension ({@code .obj}, {@code .ply}). Writing goes by extension: {@code .obj}
- * (with an MTL when the mesh has materials), {@code .ply} (binary little endian). All writes are atomic.
+ * <p>Reading goes by content first, whatever the name ({@link #sniff}): {@code ply} on the first line
+ * is PLY, the magic {@code glTF} is binary glTF, a size of exactly 84 + 50 × (count at byte 80) is
+ * binary STL, a JSON object is glTF, {@code solid} is ASCII STL. Then by extension ({@code .obj},
+ * {@code .ply}, {@code .stl}, {@code .gltf}, {@code .glb}), so that a damaged file is reported by its
+ * own reader; a file with another extension is read as OBJ when its first statement is an OBJ one.
+ * What each reader keeps and warns about: docs/mesh-formats.md.
+ *
+ * <p>Writing goes by extension: {@code .obj} (with an MTL when the mesh has materials), {@code .ply}
+ * (binary little endian), {@code .stl} (binary), {@code .glb} (binary glTF). All writes are atomic.
  */
 public final class MeshIO {
+    /** The formats read, by the name of their usual extension. */
+    public enum Format { OBJ, PLY, STL, GLTF, GLB }
+
+    /** Extensions of the files {@link #read} understands. */
+    public static final Set<String> EXTENSIONS = Set.of("obj", "ply", "stl", "gltf", "glb");
+
+    private static final Set<String> OBJ_KEYWORDS = Set.of("v", "vt", "vn", "f", "o", "g", "s", "mtllib", "usemtl", "#");
+
     private MeshIO() {
     }
 
@@ -23,21 +43,76 @@ public final class MeshIO {
     }
 
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
-        if (isPly(file)) return PlyReader.readWithWarnings(file);
-        String ext = extension(file);
-        return switch (ext) {
-            case "obj" -> ObjReader.readWithWarnings(file);
-            case "ply" -> PlyReader.readWithWarnings(file); // reports what is wrong with its first line
-            default -> throw MeshFormatException.inFile(MeshFormatException.name(file),
-                    "unknown mesh format '." + ext + "' (expected .obj or .ply)");
+        Format f = sniff(file);
+        if (f == null) {
+            String ext = extension(file);
+            throw MeshFormatException.inFile(MeshFormatException.name(file),
+                    "unknown mesh format '." + ext + "' (expected .obj, .ply, .stl, .gltf or .glb)");
+        }
+        return switch (f) {
+            case OBJ -> ObjReader.readWithWarnings(file);
+            case PLY -> PlyReader.readWithWarnings(file);
+            case STL -> StlReader.readWithWarnings(file);
+            case GLTF, GLB -> GltfReader.readWithWarnings(file);
         };
     }
 
-    private static boolean isPly(Path file) throws IOException {
-        try (InputStream in = Files.newInputStream(file)) {
-            byte[] b = in.readNBytes(5);
-            return b.length >= 4 && b[0] == 'p' && b[1] == 'l' && b[2] == 'y' && (b[3] == '\n' || b[3] == '\r' || b[3] == ' ');
+    /** The format of a file by its content, then its extension; null when neither says. */
+    public static Format sniff(Path file) throws IOException {
+        byte[] head;
+        long size;
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+            size = ch.size();
+            ByteBuffer b = ByteBuffer.allocate((int) Math.min(size, 512));
+            while (b.hasRemaining() && ch.read(b) >= 0) {
+                // fill the first bytes
+            }
+            head = b.array();
         }
+        Format byContent = byContent(head, size);
+        if (byContent != null) return byContent;
+        return switch (extension(file)) {
+            case "obj" -> Format.OBJ;
+            case "ply" -> Format.PLY; // its reader says what is wrong with the first line
+            case "stl" -> Format.STL;
+            case "gltf" -> Format.GLTF;
+            case "glb" -> Format.GLB;
+            default -> looksLikeObj(head) ? Format.OBJ : null;
+        };
+    }
+
+    static Format byContent(byte[] b, long size) {
+        int n = b.length;
+        if (n >= 4 && b[0] == 'p' && b[1] == 'l' && b[2] == 'y' && (b[3] == '\n' || b[3] == '\r' || b[3] == ' ')) return Format.PLY;
+        if (n >= 4 && b[0] == 'g' && b[1] == 'l' && b[2] == 'T' && b[3] == 'F') return Format.GLB;
+        if (n >= 84) {
+            long count = ByteBuffer.wrap(b, 80, 4).order(ByteOrder.LITTLE_ENDIAN).getInt() & 0xFFFFFFFFL;
+            if (StlReader.isBinarySize(size, count)) return Format.STL;
+        }
+        int i = firstText(b);
+        if (i < n && b[i] == '{') return Format.GLTF;
+        if (startsWith(b, i, "solid") && (i + 5 >= n || b[i + 5] <= ' ')) return Format.STL;
+        return null;
+    }
+
+    /** Index of the first byte after a UTF-8 byte order mark and white space. */
+    private static int firstText(byte[] b) {
+        int i = b.length >= 3 && (b[0] & 0xFF) == 0xEF && (b[1] & 0xFF) == 0xBB && (b[2] & 0xFF) == 0xBF ? 3 : 0;
+        while (i < b.length && (b[i] == ' ' || b[i] == '\t' || b[i] == '\r' || b[i] == '\n')) i++;
+        return i;
+    }
+
+    private static boolean startsWith(byte[] b, int at, String s) {
+        if (at + s.length() > b.length) return false;
+        for (int k = 0; k < s.length(); k++) if (b[at + k] != s.charAt(k)) return false;
+        return true;
+    }
+
+    private static boolean looksLikeObj(byte[] b) {
+        int i = firstText(b), e = i;
+        if (i < b.length && b[i] == '#') return true;
+        while (e < b.length && b[e] > ' ') e++;
+        return OBJ_KEYWORDS.contains(new String(b, i, e - i, StandardCharsets.US_ASCII));
     }
 
     static String extension(Path file) {
@@ -47,17 +122,24 @@ public final class MeshIO {
         return dot < 0 ? "" : s.substring(dot + 1).toLowerCase(Locale.ROOT);
     }
 
-    /** Writes by extension: .obj or .ply (binary little endian). */
+    /** Writes by extension: .obj, .ply (binary little endian), .stl (binary) or .glb (untextured). */
     public static void write(Mesh mesh, Path file) throws IOException {
         switch (extension(file)) {
             case "obj" -> ObjWriter.write(mesh, file, null);
             case "ply" -> PlyWriter.write(mesh, file, PlyWriter.Encoding.BINARY_LITTLE_ENDIAN);
-            default -> throw new IOException(file + ": unknown mesh format (use .obj or .ply)");
+            case "stl" -> StlWriter.write(mesh, file);
+            case "glb" -> GlbWriter.write(mesh, null, file);
+            default -> throw new IOException(file + ": unknown mesh format (use .obj, .ply, .stl or .glb)");
         }
     }
 
     /** Writes an OBJ plus an MTL whose material refers to {@code textureFileName} (relative to the OBJ folder). */
     public static void writeObj(Mesh mesh, Path objPath, String textureFileName) throws IOException {
         ObjWriter.write(mesh, objPath, textureFileName);
+    }
+
+    /** Writes a binary glTF with one material whose base colour is {@code texture} (embedded PNG), or none if null. */
+    public static void writeGlb(Mesh mesh, InterleavedU8 texture, Path file) throws IOException {
+        GlbWriter.write(mesh, texture, file);
     }
 }

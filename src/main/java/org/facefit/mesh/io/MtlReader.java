@@ -3,7 +3,6 @@ package org.facefit.mesh.io;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
@@ -47,7 +46,7 @@ public final class MtlReader {
         double[] kd = null;
         String map = null;
         boolean unnamed = false; // inside a 'newmtl' without a name: its statements are skipped
-        Cursor c = new Cursor(lex);
+        StatementCursor c = new StatementCursor(lex);
         while (lex.next()) {
             c.pos = 0;
             if (!c.token()) continue;
@@ -91,7 +90,7 @@ public final class MtlReader {
     }
 
     /** Skips map options and returns the file name (the rest of the statement). */
-    private static String textureFile(Cursor c, String name, long line) throws MeshFormatException {
+    private static String textureFile(StatementCursor c, String name, long line) throws MeshFormatException {
         while (true) {
             int save = c.pos;
             if (!c.token()) throw MeshFormatException.atLine(name, line, "'map_Kd' without a file name");
@@ -146,49 +145,5 @@ public final class MtlReader {
             return null;
         }
         return null;
-    }
-
-    /** A token cursor over the lexer's statement bytes. */
-    private static final class Cursor {
-        final ObjLexer lex;
-        int pos, ts, te;
-
-        Cursor(ObjLexer lex) {
-            this.lex = lex;
-        }
-
-        boolean token() {
-            while (pos < lex.len && ObjLexer.isSpace(lex.buf[pos])) pos++;
-            if (pos >= lex.len) return false;
-            ts = pos;
-            while (pos < lex.len && !ObjLexer.isSpace(lex.buf[pos])) pos++;
-            te = pos;
-            return true;
-        }
-
-        boolean is(String k) {
-            if (te - ts != k.length()) return false;
-            for (int i = 0; i < k.length(); i++) if (lex.buf[ts + i] != k.charAt(i)) return false;
-            return true;
-        }
-
-        String text() {
-            return new String(lex.buf, ts, te - ts, StandardCharsets.UTF_8);
-        }
-
-        String rest() {
-            int s = pos, e = lex.len;
-            while (s < e && ObjLexer.isSpace(lex.buf[s])) s++;
-            while (e > s && ObjLexer.isSpace(lex.buf[e - 1])) e--;
-            return new String(lex.buf, s, e - s, StandardCharsets.UTF_8);
-        }
-
-        double number(String file, String what) throws MeshFormatException {
-            double d = AsciiNumbers.parseDouble(lex.buf, ts, te);
-            if (!Double.isFinite(d)) {
-                throw MeshFormatException.atLine(file, lex.line, what + " is not a finite number: '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
-            }
-            return d;
-        }
     }
 }

@@ -309,10 +309,10 @@ class MeshCorpusTest {
 
     @Test
     void unknownExtensionIsAClearError() throws IOException {
-        Path f = dir.resolve("mesh.stl");
-        Files.writeString(f, "solid x\n");
+        Path f = dir.resolve("mesh.xyz");
+        Files.writeString(f, "hello x\n");
         MeshFormatException e = assertThrows(MeshFormatException.class, () -> MeshIO.read(f));
-        assertTrue(e.getMessage().startsWith(f + ": unknown mesh format '.stl'"), e.getMessage());
+        assertTrue(e.getMessage().startsWith(f + ": unknown mesh format '.xyz'"), e.getMessage());
     }
 
     @Test
