@@ -46,7 +46,9 @@ public final class InfoCommand implements Command {
                 found: NaN/Inf coordinates, non-manifold edges and vertices, unreferenced vertices,
                 degenerate, zero-area and duplicate triangles, inconsistent orientation.
 
-                MESH  a Wavefront OBJ or PLY file (read with MeshIO; its warnings are listed too)
+                MESH  an OBJ, PLY, STL, glTF (.gltf) or binary glTF (.glb) file, recognised by its
+                      content; what could be read but not kept is listed as warnings, one a line
+                      (docs/mesh-formats.md)
 
                 Exit codes: 0 no problems, 3 problems found, 1 unreadable file, 2 bad arguments.
                 """;
@@ -62,7 +64,8 @@ public final class InfoCommand implements Command {
         MeshTopology topo = MeshTopology.of(mesh);
         ValidationReport report = MeshValidation.validate(mesh, topo, MeshValidation.DEFAULT_RELATIVE_AREA_TOLERANCE);
         print(file, mesh, report, out);
-        for (String w : read.warnings()) out.println("warning:     " + w);
+        out.println("warnings:    " + (read.warnings().isEmpty() ? "none" : read.warnings().size()));
+        for (String w : read.warnings()) out.println("  warning: " + w);
         return report.isClean() ? 0 : EXIT_PROBLEMS;
     }
 

@@ -14,7 +14,8 @@ import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
-import org.facefit.mesh.io.ObjReader;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.mesh.io.MeshReadResult;
 import org.facefit.render.Camera;
 import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
@@ -43,11 +44,14 @@ public final class RenderCommand implements Command {
 
                 Options:
                   --out FILE         the PNG to write (required)
-                  --mesh FILE        an OBJ mesh (default: the embedded generic head, with its own UVs)
+                  --mesh FILE        an OBJ, PLY, STL, glTF or GLB mesh, recognised by its content
+                                     (default: the embedded generic head, with its own UVs); a glTF's
+                                     embedded base-colour texture is used when --texture is not given
                   --texture FILE     an image (PNG, JPEG, ...) mapped by the mesh's UVs
                                      (default in textured mode: the embedded NASA portrait)
                   --mode MODE        shaded | textured | wireframe
-                                     (default: textured when --texture is given, else shaded)
+                                     (default: textured when --texture is given or the mesh
+                                     carries a texture, else shaded)
                   --wireframe        draw the triangle edges over the surface
                   --view VIEW        front | side | three-quarter (default front); side looks at the
                                      character's left (+x), three-quarter is halfway from the front
@@ -61,18 +65,22 @@ public final class RenderCommand implements Command {
                 .option("size").flag("wireframe").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit render --help)");
         Path outFile = Path.of(a.require("out"));
-        SceneRenderer.Mode mode = mode(a.get("mode", a.has("texture") ? "textured" : "shaded"));
+        SceneRenderer.Mode asked = a.has("mode") ? mode(a.get("mode", "")) : null;
         Camera.Preset preset = view(a.get("view", "front"));
         int[] size = size(a.get("size", "800x800"));
         Path outDir = outFile.toAbsolutePath().getParent();
         if (outDir != null && !Files.isDirectory(outDir)) throw new CliException(outFile + ": the folder " + outDir + " does not exist");
+        MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err) : null;
+        boolean carriesTexture = read != null && read.texture() != null;
+        SceneRenderer.Mode mode = asked != null ? asked : a.has("texture") || carriesTexture ? SceneRenderer.Mode.TEXTURED : SceneRenderer.Mode.SHADED;
 
-        Mesh mesh = a.has("mesh") ? readMesh(a.path("mesh")) : EmbeddedData.genericHead();
+        Mesh mesh = read != null ? read.mesh() : EmbeddedData.genericHead();
         if (mesh.triangleCount() == 0) throw new CliException(a.get("mesh", "mesh") + ": has no triangles");
         InterleavedU8 texture = null;
         if (mode == SceneRenderer.Mode.TEXTURED) {
             if (!mesh.hasTexCoords()) throw new CliException(a.get("mesh", "mesh") + ": has no texture coordinates (vt), so it cannot be textured; use --mode shaded");
-            texture = a.has("texture") ? readTexture(a.path("texture")) : embeddedPhoto();
+            if (a.has("texture")) texture = readTexture(a.path("texture"));
+            else texture = carriesTexture ? read.texture() : embeddedPhoto();
         } else if (a.has("texture")) {
             readTexture(a.path("texture"));   // a bad file is still an error worth reporting
         }
@@ -126,9 +134,11 @@ public final class RenderCommand implements Command {
         }
     }
 
-    private static Mesh readMesh(Path p) throws CliException {
+    private static MeshReadResult readMesh(Path p, PrintStream err) throws CliException {
         try {
-            return ObjReader.read(p);
+            MeshReadResult r = MeshIO.readWithWarnings(p);
+            for (String w : r.warnings()) err.println("warning: " + w);
+            return r;
         } catch (IOException e) {
             throw new CliException(describe(e), 2);
         } catch (IllegalArgumentException e) {

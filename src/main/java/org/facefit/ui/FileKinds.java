@@ -3,10 +3,11 @@ package org.facefit.ui;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
+import org.facefit.mesh.io.MeshIO;
 
 /** Which files the window opens as meshes and which as textures, by extension. */
 final class FileKinds {
-    static final Set<String> MESH = Set.of("obj", "ply");
+    static final Set<String> MESH = MeshIO.EXTENSIONS;
     static final Set<String> IMAGE = Set.of("png", "jpg", "jpeg", "bmp");
 
     private FileKinds() {

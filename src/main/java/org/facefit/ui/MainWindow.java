@@ -118,7 +118,7 @@ public final class MainWindow extends JFrame {
             if (FileKinds.isMesh(f)) openMesh(f);
             else if (FileKinds.isImage(f)) openTexture(f);
             else if (FileKinds.isProject(f)) documentWindow.files().open(f);
-            else showError("Cannot open file", f + ": not a mesh (.obj, .ply) or an image (.png, .jpg, .jpeg, .bmp)");
+            else showError("Cannot open file", f + ": not a mesh (.obj, .ply, .stl, .gltf, .glb) or an image (.png, .jpg, .jpeg, .bmp)");
         }
     }
 

@@ -1,0 +1,87 @@
+package org.facefit.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import boofcv.struct.image.InterleavedU8;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.SurfacePoint;
+import org.facefit.data.EmbeddedData;
+import org.facefit.image.Rgba;
+import org.facefit.image.io.ImageFiles;
+import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.MeshIO;
+import org.facefit.project.Project;
+import org.facefit.project.ProjectIO;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code render --mesh} and {@code map --project} on STL and binary glTF heads (OSMesa). */
+@Tag("gl")
+class MeshFormatsGlTest {
+    @TempDir
+    Path dir;
+
+    private static InterleavedU8 photo() throws Exception {
+        try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+            return ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
+        }
+    }
+
+    @Test
+    void rendersStlShadedAndGlbWithItsOwnTexture() throws Exception {
+        Mesh head = EmbeddedData.genericHead();
+        Path stl = dir.resolve("head.stl"), glb = dir.resolve("head.glb");
+        MeshIO.write(head, stl);
+        MeshIO.writeGlb(head, photo(), glb);
+        for (Path mesh : new Path[] {stl, glb}) {
+            Path out = dir.resolve(mesh.getFileName() + ".png");
+            InfoCommandTest.Run r = InfoCommandTest.run("render", "--mesh", mesh.toString(), "--size", "96x96", "--out", out.toString());
+            assertEquals(0, r.code(), r.err());
+            assertTrue(r.out().contains(mesh == glb ? "textured" : "shaded"), r.out());
+            InterleavedU8 img = ImageFiles.read(out);
+            assertNotEquals(Rgba.get(img, 0, 0), Rgba.get(img, 48, 48), "the head is in the middle");
+        }
+    }
+
+    /**
+     * The points of a project picked on {@code from}, moved to the same corners of {@code to}: STL
+     * keeps the triangles but numbers the welded vertices in the order of their first corner.
+     */
+    private static void renumberPointsFor(Project p, Mesh from, Mesh to) {
+        int[] map = new int[from.vertexCount()];
+        for (int c = 0; c < from.triangles().length; c++) map[from.triangles()[c]] = to.triangles()[c];
+        for (Correspondence c : p.correspondences().all()) {
+            SurfacePoint s = c.mesh();
+            int v = s.vertex() >= 0 ? map[s.vertex()] : s.vertex();
+            p.correspondences().moveMeshPoint(c.id(), new SurfacePoint(v, s.triangle(), s.b0(), s.b1(), s.b2()));
+        }
+    }
+
+    @Test
+    void mapsProjectsWhoseMeshIsGlbOrStl() throws Exception {
+        Mesh head = EmbeddedData.genericHead();
+        MeshIO.writeGlb(head, null, dir.resolve("head.glb"));
+        MeshIO.write(head, dir.resolve("head.stl"));
+        for (String mesh : new String[] {"head.glb", "head.stl"}) {
+            Project p = Project.defaultProject();
+            p.setMeshSource(mesh);
+            renumberPointsFor(p, head, MeshIO.read(dir.resolve(mesh)));
+            Path project = dir.resolve(mesh + ".json");
+            ProjectIO.write(p, project);
+            Path out = dir.resolve("out-" + mesh);
+            InfoCommandTest.Run r = InfoCommandTest.run("map", "--project", project.toString(), "--size", "64x64", "--no-templates", "--out", out.toString());
+            assertEquals(0, r.code(), mesh + ": " + r.err());
+            JsonNode m = new ObjectMapper().readTree(out.resolve("metrics.json").toFile());
+            assertTrue(m.get("withoutTemplates").get("wholeHead").get("featureErrorMaxPx").asDouble() < MapCommandGlTest.MAX_FEATURE_ERROR_PX, mesh);
+            assertTrue(Files.size(out.resolve("head.obj")) > 0);
+        }
+    }
+}
