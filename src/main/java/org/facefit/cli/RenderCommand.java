@@ -72,7 +72,8 @@ public final class RenderCommand implements Command {
         if (outDir != null && !Files.isDirectory(outDir)) throw new CliException(outFile + ": the folder " + outDir + " does not exist");
         MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err) : null;
         boolean carriesTexture = read != null && read.texture() != null;
-        SceneRenderer.Mode mode = asked != null ? asked : a.has("texture") || carriesTexture ? SceneRenderer.Mode.TEXTURED : SceneRenderer.Mode.SHADED;
+        SceneRenderer.Mode mode = asked != null ? asked
+                : a.has("texture") || carriesTexture ? SceneRenderer.Mode.TEXTURED : SceneRenderer.Mode.SHADED;
 
         Mesh mesh = read != null ? read.mesh() : EmbeddedData.genericHead();
         if (mesh.triangleCount() == 0) throw new CliException(a.get("mesh", "mesh") + ": has no triangles");

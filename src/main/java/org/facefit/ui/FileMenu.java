@@ -42,7 +42,8 @@ final class FileMenu {
     }
 
     private void chooseMesh() {
-        Path p = choose("Open mesh", new FileNameExtensionFilter("Meshes (.obj, .ply, .stl, .gltf, .glb)", "obj", "ply", "stl", "gltf", "glb"));
+        Path p = choose("Open mesh", new FileNameExtensionFilter("Meshes (.obj, .ply, .stl, .gltf, .glb)",
+                "obj", "ply", "stl", "gltf", "glb"));
         if (p != null) window.openMesh(p);
     }
 

@@ -56,14 +56,18 @@ final class GltfDocument {
         int version = b.getInt(4);
         long length = b.getInt(8) & 0xFFFFFFFFL;
         if (version != 2) throw MeshFormatException.atByte(name, 4, "GLB version " + version + "; only 2 is read");
-        if (length > b.capacity()) throw MeshFormatException.atByte(name, 8, "GLB declares " + length + " bytes, the file has " + b.capacity());
+        if (length > b.capacity()) {
+            throw MeshFormatException.atByte(name, 8, "GLB declares " + length + " bytes, the file has " + b.capacity());
+        }
         JsonNode json = null;
         ByteBuffer bin = null;
         int at = 12;
         while (at + 8 <= length) {
             long chunkLength = b.getInt(at) & 0xFFFFFFFFL;
             int type = b.getInt(at + 4);
-            if (at + 8 + chunkLength > length) throw MeshFormatException.atByte(name, at, "chunk of " + chunkLength + " bytes runs past the end");
+            if (at + 8 + chunkLength > length) {
+                throw MeshFormatException.atByte(name, at, "chunk of " + chunkLength + " bytes runs past the end");
+            }
             int start = at + 8;
             if (type == CHUNK_JSON && json == null) {
                 json = json(b.array(), start, (int) chunkLength, name);
@@ -86,7 +90,8 @@ final class GltfDocument {
         } catch (JsonProcessingException e) {
             long line = e.getLocation() == null ? -1 : e.getLocation().getLineNr();
             String why = e.getOriginalMessage().lines().findFirst().orElse("bad JSON");
-            throw line > 0 ? MeshFormatException.atLine(name, line, "glTF JSON: " + why) : MeshFormatException.inFile(name, "glTF JSON: " + why);
+            throw line > 0 ? MeshFormatException.atLine(name, line, "glTF JSON: " + why)
+                    : MeshFormatException.inFile(name, "glTF JSON: " + why);
         }
     }
 
@@ -160,7 +165,8 @@ final class GltfDocument {
         ByteBuffer b = buffer(checkIndex(buffer, "buffers", "buffer view " + i));
         long off = v.path("byteOffset").asLong(0), len = v.path("byteLength").asLong(-1);
         if (off < 0 || len < 0 || off + len > b.capacity()) {
-            throw error("buffer view " + i + " (offset " + off + ", length " + len + ") lies outside buffer " + buffer + " of " + b.capacity() + " bytes");
+            throw error("buffer view " + i + " (offset " + off + ", length " + len + ") lies outside buffer " + buffer
+                    + " of " + b.capacity() + " bytes");
         }
         return b.slice((int) off, (int) len).order(ByteOrder.LITTLE_ENDIAN);
     }
@@ -199,7 +205,9 @@ final class GltfDocument {
         JsonNode a = get("accessors", i, what);
         String at = "accessor " + i + " (" + what + ")";
         int comps = components(a.path("type").asText(""));
-        if (comps != wantComponents) throw error(at + " has type '" + a.path("type").asText("") + "', expected " + wantComponents + " components");
+        if (comps != wantComponents) {
+            throw error(at + " has type '" + a.path("type").asText("") + "', expected " + wantComponents + " components");
+        }
         int ct = a.path("componentType").asInt(-1), cs = size(ct);
         if (cs < 0) throw error(at + " has an unknown componentType " + ct);
         if (a.has("sparse")) throw error(at + " is sparse, which is not read");

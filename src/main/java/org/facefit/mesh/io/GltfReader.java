@@ -75,7 +75,8 @@ public final class GltfReader {
         if (primitivesWithNormals == primitives) {
             b.normals(nrm.toArray(), corners.clone());
         } else if (primitivesWithNormals > 0) {
-            warnings.add(doc.name + ": " + (primitives - primitivesWithNormals) + " of " + primitives + " primitives have no NORMAL; normals dropped");
+            warnings.add(doc.name + ": " + (primitives - primitivesWithNormals) + " of " + primitives
+                    + " primitives have no NORMAL; normals dropped");
         }
         b.materials(new ArrayList<>(materials.values()));
         return new MeshReadResult(b.build(), warnings, texture);
@@ -119,7 +120,9 @@ public final class GltfReader {
         if (!a.isArray() || a.size() != n) throw doc.error(what + " needs " + n + " numbers");
         double[] out = new double[n];
         for (int k = 0; k < n; k++) {
-            if (!a.get(k).isNumber() || !Double.isFinite(a.get(k).asDouble())) throw doc.error(what + " value " + (k + 1) + " is not a finite number");
+            if (!a.get(k).isNumber() || !Double.isFinite(a.get(k).asDouble())) {
+                throw doc.error(what + " value " + (k + 1) + " is not a finite number");
+            }
             out[k] = a.get(k).asDouble();
         }
         return out;

@@ -49,7 +49,8 @@ import org.facefit.mesh.Mesh;
  *       cannot be read is skipped.</li>
  *   <li>Errors, each naming file, line and problem ({@link MeshFormatException}): non-numbers, NaN or
  *       infinite values, vertex indices 0 or out of range, faces with fewer than 3 corners, no geometry
- *       at all (a file of vertices only is a point cloud: read, with a warning), statements over {@link ObjLexer#MAX_STATEMENT} bytes, binary data.</li>
+ *       at all (a file of vertices only is a point cloud: read, with a warning), statements over
+ *       {@link ObjLexer#MAX_STATEMENT} bytes, binary data.</li>
  * </ul>
  */
 public final class ObjReader {
@@ -90,7 +91,7 @@ public final class ObjReader {
         private final ObjLexer lex;
         private final String name;
         private final Path mtlFolder;
-        private final Warnings warnings;
+        private final WarningList warnings;
 
         private final DoubleArray v = new DoubleArray(1 << 12), vt = new DoubleArray(1 << 12), vn = new DoubleArray(1 << 12);
         private final DoubleArray colors = new DoubleArray(16);
@@ -122,7 +123,7 @@ public final class ObjReader {
             this.lex = new ObjLexer(in, name);
             this.name = name;
             this.mtlFolder = mtlFolder;
-            this.warnings = new Warnings(MAX_WARNINGS);
+            this.warnings = new WarningList(MAX_WARNINGS);
         }
 
         private MeshFormatException error(String problem) {
@@ -276,7 +277,8 @@ public final class ObjReader {
             if (i != 0 && resolved >= 0 && resolved < count) return (int) resolved;
             if (dangling[0]++ == 0) {
                 dangling[1] = lex.line;
-                String m = what + " index " + i + (i == 0 ? " (OBJ indices start at 1)" : " is out of range (" + count + " defined so far)");
+                String m = what + " index " + i
+                        + (i == 0 ? " (OBJ indices start at 1)" : " is out of range (" + count + " defined so far)");
                 if (normal) firstDanglingN = m;
                 else firstDanglingT = m;
             }
@@ -455,32 +457,6 @@ public final class ObjReader {
                 }
             }
             return new ArrayList<>(byName.values());
-        }
-    }
-
-    /** Collects warnings up to a limit and then counts the rest. */
-    static final class Warnings {
-        private final int max;
-        private final List<String> list = new ArrayList<>();
-        private int dropped;
-
-        Warnings(int max) {
-            this.max = max;
-        }
-
-        void add(String w) {
-            if (list.size() < max) list.add(w);
-            else dropped++;
-        }
-
-        void addAll(List<String> ws) {
-            for (String w : ws) add(w);
-        }
-
-        List<String> list() {
-            List<String> l = new ArrayList<>(list);
-            if (dropped > 0) l.add("… and " + dropped + " more warnings");
-            return l;
         }
     }
 }

@@ -177,17 +177,11 @@ final class PlyParser {
                     if (!sawFormat) throw headerError("no 'format' line before end_header");
                     return;
                 }
-                default -> {
-                    // exporters write free text without 'comment' (Blender 2.4x: "Created by Blender3D 247 - …")
-                    warnings.add(name + ", line " + line + ": unknown header line '" + shorten(l) + "' skipped");
-                }
+                // exporters write free text without 'comment' (Blender 2.4x: "Created by Blender3D 247 - …")
+                default -> warnings.add(name + ", line " + line + ": unknown header line '" + l.substring(0, Math.min(l.length(), 60)) + "' skipped");
             }
             line++;
         }
-    }
-
-    private static String shorten(String l) {
-        return l.length() <= 60 ? l : l.substring(0, 57) + "...";
     }
 
     // ------------------------------------------------------------ data

@@ -130,7 +130,8 @@ public final class StlReader {
         if (inLoop) throw MeshFormatException.atLine(name, lex.line, "file ends inside a facet");
         if (facets == 0) throw MeshFormatException.inFile(name, "no facets");
         if (groups.isEmpty()) groups.add(new Mesh.Group("default", null));
-        Mesh m = Mesh.builder(w.positions(), tri.toArray()).triangleGroups(triG.toArray(), groups).triangleSourceFaces(src.toArray()).build();
+        Mesh m = Mesh.builder(w.positions(), tri.toArray()).triangleGroups(triG.toArray(), groups)
+                .triangleSourceFaces(src.toArray()).build();
         return new MeshReadResult(m, warnings);
     }
 }
