@@ -23,7 +23,7 @@ final class ControlsDialog {
             {"Ctrl+E", "export a textured OBJ or a screenshot"},
             {"Ctrl+Q", "quit"},
             {"F1", "this page"},
-            {"Drop files on the window", "open meshes (.obj, .ply) and textures (.png, .jpg, .bmp)"},
+            {"Drop files on the window", "open meshes (.obj, .ply, .stl, .gltf, .glb) and textures (.png, .jpg, .bmp)"},
     };
 
     private ControlsDialog() {

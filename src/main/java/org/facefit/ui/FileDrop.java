@@ -7,7 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import javax.swing.TransferHandler;
 
-/** Drop mesh files (.obj, .ply) and images (.png, .jpg, .jpeg, .bmp) onto the window to open them. */
+/** Drop mesh files (.obj, .ply, .stl, .gltf, .glb) and images (.png, .jpg, .jpeg, .bmp) onto the window to open them. */
 final class FileDrop extends TransferHandler {
     private final MainWindow window;
 
