@@ -77,10 +77,12 @@ class MeshFormatsGlTest {
             Path project = dir.resolve(mesh + ".json");
             ProjectIO.write(p, project);
             Path out = dir.resolve("out-" + mesh);
-            InfoCommandTest.Run r = InfoCommandTest.run("map", "--project", project.toString(), "--size", "64x64", "--no-templates", "--out", out.toString());
+            InfoCommandTest.Run r = InfoCommandTest.run("map", "--project", project.toString(), "--size", "64x64", "--no-templates",
+                    "--out", out.toString());
             assertEquals(0, r.code(), mesh + ": " + r.err());
             JsonNode m = new ObjectMapper().readTree(out.resolve("metrics.json").toFile());
-            assertTrue(m.get("withoutTemplates").get("wholeHead").get("featureErrorMaxPx").asDouble() < MapCommandGlTest.MAX_FEATURE_ERROR_PX, mesh);
+            double error = m.get("withoutTemplates").get("wholeHead").get("featureErrorMaxPx").asDouble();
+            assertTrue(error < MapCommandGlTest.MAX_FEATURE_ERROR_PX, mesh + ": " + error);
             assertTrue(Files.size(out.resolve("head.obj")) > 0);
         }
     }

@@ -23,6 +23,8 @@ final class GltfDocument {
     static final int GLB_MAGIC = 0x46546C67; // "glTF"
     static final int CHUNK_JSON = 0x4E4F534A, CHUNK_BIN = 0x004E4942;
     static final int FLOAT = 5126, BYTE = 5120, UNSIGNED_BYTE = 5121, SHORT = 5122, UNSIGNED_SHORT = 5123, UNSIGNED_INT = 5125;
+    /** Largest accessor without a buffer view (all zeros) accepted. */
+    static final int MAX_ZERO_ELEMENTS = 1 << 24;
     private static final ObjectMapper MAPPER = new ObjectMapper();
 
     final String name;
@@ -214,8 +216,10 @@ final class GltfDocument {
         int count = a.path("count").asInt(-1);
         if (count < 1) throw error(at + " has count " + count);
         if ((long) count * comps > Integer.MAX_VALUE - 16) throw error(at + " is too large: " + count);
-        double[] out = new double[count * comps];
-        if (!a.has("bufferView")) return out; // all zeros, as the specification says
+        if (!a.has("bufferView")) { // all zeros, as the specification says; bounded, as nothing backs the count
+            if (count > MAX_ZERO_ELEMENTS) throw error(at + " has no buffer view and a count of " + count);
+            return new double[count * comps];
+        }
         ByteBuffer v = view(a.path("bufferView").asInt(-1), at);
         int elem = cs * comps;
         int stride = get("bufferViews", a.path("bufferView").asInt(), at).path("byteStride").asInt(elem);
@@ -224,6 +228,7 @@ final class GltfDocument {
             throw error(at + ": " + count + " elements of " + elem + " bytes (stride " + stride + ", offset " + off
                     + ") do not fit in its buffer view of " + v.capacity() + " bytes");
         }
+        double[] out = new double[count * comps]; // after the range check: the data backs the count
         boolean norm = a.path("normalized").asBoolean(false);
         for (int e = 0; e < count; e++) {
             int p = (int) off + e * stride;

@@ -177,8 +177,8 @@ final class PlyParser {
                     if (!sawFormat) throw headerError("no 'format' line before end_header");
                     return;
                 }
-                // exporters write free text without 'comment' (Blender 2.4x: "Created by Blender3D 247 - …")
-                default -> warnings.add(name + ", line " + line + ": unknown header line '" + l.substring(0, Math.min(l.length(), 60)) + "' skipped");
+                default -> warnings.add(name + ", line " + line + ": unknown header line '"
+                        + l.substring(0, Math.min(l.length(), 60)) + "' skipped");
             }
             line++;
         }

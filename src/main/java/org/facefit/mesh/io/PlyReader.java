@@ -21,7 +21,10 @@ import org.facefit.mesh.Mesh;
  * {@code vertex_indices} (or {@code vertex_index}) list of any count and index type, triangulated by
  * {@link Triangulator}; an optional per-corner {@code texcoord} list (u v pairs, as MeshLab writes)
  * becomes per-corner texture coordinates. Every other element and property (including lists) is
- * skipped. A file without faces is a point cloud: a mesh with no triangles.
+ * skipped. A file without faces is a point cloud: a mesh with no triangles (with a warning); a file
+ * with neither vertices nor faces is an error. Header lines that are no PLY keyword are skipped with a
+ * warning: exporters write free text without {@code comment} (Blender 2.47: "Created by Blender3D
+ * 247 - …").
  *
  * <p>Types: char, uchar, short, ushort, int, uint, float, double and the aliases int8, uint8, int16,
  * uint16, int32, uint32, float32, float64. Errors ({@link MeshFormatException}) name the line of the

@@ -97,7 +97,8 @@ class MeshLeniencyTest {
         Path p = write("broken.obj", "mtllib broken.mtl\nusemtl skin\n" + QUAD + "f 1 2 3\n");
         MeshReadResult r = MeshIO.readWithWarnings(p);
         assertEquals(1, r.mesh().triangleCount());
-        assertTrue(has(r, dir.resolve("broken.mtl") + ", line 2: 'Kd' value is not a finite number: 'red'; material library 'broken.mtl' skipped"),
+        assertTrue(has(r, dir.resolve("broken.mtl") + ", line 2: 'Kd' value is not a finite number: 'red';"
+                + " material library 'broken.mtl' skipped"),
                 r.warnings().toString());
     }
 
@@ -138,7 +139,8 @@ class MeshLeniencyTest {
 
     @Test
     void emptyPlyIsAnError() throws IOException {
-        Path p = write("empty.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
+        Path p = write("empty.ply", "ply\nformat ascii 1.0\nelement vertex 0\n"
+                + "property float x\nproperty float y\nproperty float z\nend_header\n");
         MeshFormatException e = assertThrows(MeshFormatException.class, () -> MeshIO.read(p));
         assertTrue(e.problem().contains("no geometry"), e.getMessage());
     }

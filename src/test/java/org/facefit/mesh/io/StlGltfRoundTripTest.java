@@ -107,7 +107,8 @@ class StlGltfRoundTripTest {
         MeshFormatException e = assertThrows(MeshFormatException.class, () -> MeshIO.read(empty));
         assertTrue(e.getMessage().equals(empty + ": no facets"), e.getMessage());
         Path nan = dir.resolve("nan.stl");
-        Files.writeString(nan, "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid\n");
+        Files.writeString(nan, "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 0 0\nvertex 0 1 0\n"
+                + "endloop\nendfacet\nendsolid\n");
         e = assertThrows(MeshFormatException.class, () -> MeshIO.read(nan));
         assertEquals(5, e.line(), e.getMessage());
         assertTrue(e.problem().contains("not a finite number"), e.getMessage());
