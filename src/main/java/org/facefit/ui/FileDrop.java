@@ -14,7 +14,7 @@ import java.awt.dnd.DropTargetAdapter;
 import java.awt.dnd.DropTargetDropEvent;
 import java.io.IOException;
 
-/** Drop mesh files (.obj, .ply) and images (.png, .jpg, .jpeg, .bmp) onto the window to open them. */
+/** Drop mesh files (.obj, .ply, .stl, .gltf, .glb) and images (.png, .jpg, .jpeg, .bmp) onto the window to open them. */
 final class FileDrop extends TransferHandler {
     private final MainWindow window;
 

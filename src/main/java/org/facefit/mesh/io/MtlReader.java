@@ -3,7 +3,6 @@ package org.facefit.mesh.io;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
@@ -16,7 +15,9 @@ import org.facefit.mesh.Material;
  * its options ({@code -s u v w}, {@code -o u v w}, {@code -t}, {@code -mm base gain}, {@code -bm},
  * {@code -blendu on}, …) before the file name; the file name is the rest of the statement, so names
  * with spaces work. Other statements (Ka, Ks, Ns, d, illum, other maps) are skipped. Same lexical rules
- * as {@link ObjReader} (shared {@link ObjLexer}).
+ * as {@link ObjReader} (shared {@link ObjLexer}). A {@code newmtl} without a name is skipped with a
+ * warning (with its statements); other problems are errors, which {@link ObjReader} turns into a
+ * warning that skips the library.
  */
 public final class MtlReader {
     /** Materials plus warnings. */
@@ -44,16 +45,23 @@ public final class MtlReader {
         String current = null;
         double[] kd = null;
         String map = null;
-        Cursor c = new Cursor(lex);
+        boolean unnamed = false; // inside a 'newmtl' without a name: its statements are skipped
+        StatementCursor c = new StatementCursor(lex);
         while (lex.next()) {
             c.pos = 0;
             if (!c.token()) continue;
             if (c.is("newmtl")) {
                 if (current != null) out.add(new Material(current, kd, map));
                 current = c.rest();
-                if (current.isEmpty()) throw MeshFormatException.atLine(name, lex.line, "'newmtl' without a name");
+                unnamed = current.isEmpty();
+                if (unnamed) {
+                    warnings.add(name + ", line " + lex.line + ": 'newmtl' without a name; that material is skipped");
+                    current = null;
+                }
                 kd = null;
                 map = null;
+            } else if (unnamed) {
+                continue;
             } else if (c.is("Kd")) {
                 if (current == null) throw MeshFormatException.atLine(name, lex.line, "'Kd' before any 'newmtl'");
                 double[] rgb = new double[3];
@@ -82,7 +90,7 @@ public final class MtlReader {
     }
 
     /** Skips map options and returns the file name (the rest of the statement). */
-    private static String textureFile(Cursor c, String name, long line) throws MeshFormatException {
+    private static String textureFile(StatementCursor c, String name, long line) throws MeshFormatException {
         while (true) {
             int save = c.pos;
             if (!c.token()) throw MeshFormatException.atLine(name, line, "'map_Kd' without a file name");
@@ -137,49 +145,5 @@ public final class MtlReader {
             return null;
         }
         return null;
-    }
-
-    /** A token cursor over the lexer's statement bytes. */
-    private static final class Cursor {
-        final ObjLexer lex;
-        int pos, ts, te;
-
-        Cursor(ObjLexer lex) {
-            this.lex = lex;
-        }
-
-        boolean token() {
-            while (pos < lex.len && ObjLexer.isSpace(lex.buf[pos])) pos++;
-            if (pos >= lex.len) return false;
-            ts = pos;
-            while (pos < lex.len && !ObjLexer.isSpace(lex.buf[pos])) pos++;
-            te = pos;
-            return true;
-        }
-
-        boolean is(String k) {
-            if (te - ts != k.length()) return false;
-            for (int i = 0; i < k.length(); i++) if (lex.buf[ts + i] != k.charAt(i)) return false;
-            return true;
-        }
-
-        String text() {
-            return new String(lex.buf, ts, te - ts, StandardCharsets.UTF_8);
-        }
-
-        String rest() {
-            int s = pos, e = lex.len;
-            while (s < e && ObjLexer.isSpace(lex.buf[s])) s++;
-            while (e > s && ObjLexer.isSpace(lex.buf[e - 1])) e--;
-            return new String(lex.buf, s, e - s, StandardCharsets.UTF_8);
-        }
-
-        double number(String file, String what) throws MeshFormatException {
-            double d = AsciiNumbers.parseDouble(lex.buf, ts, te);
-            if (!Double.isFinite(d)) {
-                throw MeshFormatException.atLine(file, lex.line, what + " is not a finite number: '" + AsciiNumbers.show(lex.buf, ts, te) + "'");
-            }
-            return d;
-        }
     }
 }
