@@ -28,7 +28,8 @@ import org.facefit.render.SceneRenderer;
 /**
  * The files of {@code facespace info --out DIR}: the explained-variance plot, offscreen renders of
  * the mean and ±3σ of the first global modes (front and side) and of each region's first mode on
- * the mean face (framed on the region), and the anthropometry of the mean face as text and JSON.
+ * the mean face (framed on the region, blended into the face by {@link ReferenceModel#regionWeights}
+ * so that it fades out at the region's border), and the anthropometry of the mean face as text and JSON.
  */
 final class FaceSpaceImages {
     static final int CELL = 260, GLOBAL_MODES = 3, LABEL = 0x1A1A1A;
@@ -100,10 +101,11 @@ final class FaceSpaceImages {
         double[] mean = fs.meanFace();
         for (int k = 0; k < regions.length; k++) {
             PcaSpace s = fs.region(regions[k]);
+            double[] weights = ref.regionWeights(regions[k]);
             Bounds frame = widened(Bounds.of(s.gather(mean)), 0.35);
             for (int t = -1; t <= 1; t++) {
                 double[] p = mean.clone();
-                if (s.modeCount() > 0) s.scatter(s.reconstruct(new double[] {t * SIGMAS * Math.sqrt(s.variance(0))}), p);
+                if (s.modeCount() > 0) s.blend(s.reconstruct(new double[] {t * SIGMAS * Math.sqrt(s.variance(0))}), weights, p);
                 for (int v = 0; v < VIEWS.length; v++) {
                     InterleavedU8 cell = render(r, p, VIEWS[v], frame);
                     if (v == 0) label(cell, regions[k].name().replace('_', ' ') + " m1 " + step(t));

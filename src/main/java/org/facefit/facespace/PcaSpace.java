@@ -123,16 +123,49 @@ public final class PcaSpace {
         return s;
     }
 
-    /** A copy of a whole face whose covered vertices are replaced by their projection into this space. */
+    /**
+     * A copy of a whole face whose covered vertices are replaced by their projection into this space
+     * (exact: a population member with every mode kept comes back to round-off).
+     */
     public double[] projectFace(double[] positions) {
         double[] out = positions.clone();
         scatter(reconstruct(project(positions)), out);
         return out;
     }
 
-    /** Writes subset coordinates into whole-face positions. */
+    /**
+     * A copy of a whole face whose covered vertices move towards their projection by their weights:
+     * the blended form of {@link #projectFace(double[])} (see {@link #blend}).
+     */
+    public double[] projectFace(double[] positions, double[] weights) {
+        double[] out = positions.clone();
+        blend(reconstruct(project(positions)), weights, out);
+        return out;
+    }
+
+    /** Writes subset coordinates into whole-face positions (exact: every covered vertex takes its new value). */
     public void scatter(double[] subset, double[] positions) {
         for (int i = 0; i < vertices.length; i++) System.arraycopy(subset, 3 * i, positions, 3 * vertices[i], 3);
+    }
+
+    /**
+     * Writes subset coordinates into whole-face positions, blended: covered vertex i moves from its
+     * current position p_i by w_i·(s_i − p_i), so the face keeps p_i where w_i = 0 and takes s_i where
+     * w_i = 1. With {@link RegionWeights} (0 on the region's border ring, rising smoothly to 1 inside)
+     * a regional result fades into its surroundings: the paper's §3.2 edits one region of Fig. 2's
+     * hierarchy without tearing the surface at the region's border. Vertices outside the space are
+     * never touched.
+     *
+     * @param weights one weight per covered vertex, in the order of {@link #vertices()}
+     */
+    public void blend(double[] subset, double[] weights, double[] positions) {
+        if (weights.length != vertices.length) throw new IllegalArgumentException(weights.length + " weights for "
+                + vertices.length + " vertices");
+        for (int i = 0; i < vertices.length; i++) {
+            double w = weights[i];
+            int o = 3 * vertices[i];
+            for (int c = 0; c < 3; c++) positions[o + c] += w * (subset[3 * i + c] - positions[o + c]);
+        }
     }
 
     /** RMS and largest vertex distance between a face's covered vertices and their projection, in mesh units. */

@@ -11,6 +11,7 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshTopology;
 
 /**
  * The reference (standard) face of the paper's §2: the embedded generic head with its eight
@@ -27,6 +28,8 @@ public final class ReferenceModel {
     private final Map<String, Integer> landmarks;
     private final EnumMap<ContourCurve, int[]> curves;
     private final EnumMap<FaceRegion, int[]> regions;
+    private final EnumMap<FaceRegion, double[]> weights = new EnumMap<>(FaceRegion.class);
+    private MeshTopology topology;
 
     ReferenceModel(Mesh mesh, Map<String, Integer> landmarks, EnumMap<ContourCurve, int[]> curves, EnumMap<FaceRegion, int[]> regions) {
         this.mesh = mesh;
@@ -92,4 +95,13 @@ public final class ReferenceModel {
 
     /** A region's vertices, ascending (a copy). */
     public int[] region(FaceRegion r) { return regions.get(r).clone(); }
+
+    /**
+     * A region's blend weights ({@link RegionWeights}, {@value RegionWeights#DEFAULT_RINGS} rings), one
+     * per vertex of {@link #region}, in its order (a copy): 0 on the region's border ring, 1 inside.
+     */
+    public synchronized double[] regionWeights(FaceRegion r) {
+        if (topology == null) topology = MeshTopology.of(mesh);
+        return weights.computeIfAbsent(r, k -> RegionWeights.of(topology, regions.get(k), RegionWeights.DEFAULT_RINGS)).clone();
+    }
 }
