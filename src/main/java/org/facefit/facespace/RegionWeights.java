@@ -6,7 +6,9 @@ import org.facefit.mesh.MeshTopology;
 /**
  * Per-vertex blend weights of a face region, so that a regional change of the two-level face space
  * (the paper's §2 and §3.2, Fig. 2: one PCA space per region under the global one) fades into the
- * rest of the face instead of leaving a step at the region's border.
+ * rest of the face instead of leaving a step at the region's border. The paper's working-region
+ * mode (§3.2) replaces region r by its rectified version F_r, its projection into r's PCA space, and
+ * does not say how F_r meets the unchanged rest of the face; this fall-off is FaceFit's answer.
  * <p>
  * The rule: the region's <em>border ring</em> is its vertices with a mesh neighbour outside the
  * region; a vertex's ring number d is its edge-graph distance to the border ring, counted inside
@@ -16,7 +18,9 @@ import org.facefit.mesh.MeshTopology;
  * both ends. A part without a border ring (it covers a whole closed component) has weight 1.
  * Applied to the displacement of a regional reconstruction from the face being edited
  * ({@link PcaSpace#blend}), the change is exactly 0 on the border ring and outside the region and
- * grows smoothly to the full regional change in the interior.
+ * grows smoothly to the full regional change in the interior. Regions only one or two rings deep
+ * (on the reference head: cheeks, forehead, chin, face border) have no room for the fall-off and
+ * still show a crease one or two edges in (docs/facespace.md gives the figures).
  */
 public final class RegionWeights {
     /** The default width of the fall-off, in rings from the border ring. */
