@@ -13,10 +13,12 @@ import org.facefit.mapping.MappingSession;
 import org.facefit.project.Project;
 import org.facefit.ui.compare.CompareWindow;
 import org.facefit.ui.edit.EditTools;
+import org.facefit.ui.teach.space.FaceSpaceDialog;
 
 /**
  * The "Teach" menu: the teaching stepper (Ctrl+Shift+T) and Compare without/with templates
- * (Ctrl+Shift+C), both on the project the supplier returns (the main window's current project).
+ * (Ctrl+Shift+C), both on the project the supplier returns (the main window's current project), and
+ * the face-space lesson (Ctrl+Shift+F) on the default face space.
  */
 public final class TeachMenu {
     private final JMenu menu = new JMenu("Teach");
@@ -37,8 +39,13 @@ public final class TeachMenu {
         JMenuItem compare = new JMenuItem("Compare without / with templates…");
         compare.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_C, ctrl));
         compare.addActionListener(e -> CompareWindow.open(owner, project.get(), live.get()));
+        JMenuItem space = new JMenuItem("Face-space lesson…");
+        space.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_F, ctrl));
+        space.addActionListener(e -> FaceSpaceDialog.open(owner));
         menu.add(stepper);
         menu.add(compare);
+        menu.addSeparator();
+        menu.add(space);
     }
 
     public JMenu menu() { return menu; }

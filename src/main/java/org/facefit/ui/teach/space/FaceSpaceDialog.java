@@ -1,0 +1,315 @@
+package org.facefit.ui.teach.space;
+
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.GridLayout;
+import java.awt.Window;
+import java.awt.event.ActionEvent;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Hashtable;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutionException;
+
+import javax.swing.AbstractAction;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JComponent;
+import javax.swing.JDialog;
+import javax.swing.JEditorPane;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JList;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JScrollPane;
+import javax.swing.JSlider;
+import javax.swing.JSplitPane;
+import javax.swing.JTable;
+import javax.swing.KeyStroke;
+import javax.swing.ListSelectionModel;
+import javax.swing.SwingWorker;
+import javax.swing.table.DefaultTableModel;
+
+import org.facefit.facespace.FaceSpaces;
+import org.facefit.facespace.PcaSpace;
+import org.facefit.facespace.TargetLibrary;
+import org.facefit.teach.StageTable;
+import org.facefit.teach.space.FaceSpaceLesson;
+import org.facefit.teach.space.FaceSpaceStage;
+import org.facefit.teach.space.FaceSpaceTables;
+import org.facefit.ui.doc.Dialogs;
+
+/**
+ * The face-space lesson (the second paper's §2) as a stepper: a stage list and Previous/Next
+ * (buttons, ←/→, Page Up/Down, Home/End; Escape closes), the stage's picture ({@link SpacePainter}),
+ * its explanation and equation, its table, and Export (PNG + CSV of the stage or of all). In the mean
+ * and modes stage a slider per global mode (−3…+3 SD) re-shapes the face live; the proportion stage
+ * measures the sliders' face. The default face space is loaded (built the first time) off the event
+ * thread while a progress bar runs.
+ */
+public final class FaceSpaceDialog extends JDialog {
+    private static final String TITLE = "Face-space lesson — crafting faces (paper 001, §2)";
+    /** Slider steps per standard deviation. */
+    static final int STEPS = 10;
+
+    private FaceSpaceStage stage = FaceSpaceStage.CURVES;
+    private SpacePainter painter;
+    private final Canvas canvas = new Canvas();
+    private final JList<FaceSpaceStage> list = new JList<>(FaceSpaceStage.values());
+    private final JEditorPane text = new JEditorPane("text/html", "");
+    private final DefaultTableModel table = new DefaultTableModel();
+    private final JLabel position = new JLabel();
+    private final JProgressBar progress = new JProgressBar();
+    private final JPanel sliderPanel = new JPanel();
+    private final List<JSlider> sliders = new ArrayList<>();
+    private final JButton prev = new JButton("◀ Previous"), next = new JButton("Next ▶"), reset = new JButton("Mean face"),
+            export = new JButton("Export stage…"), exportAll = new JButton("Export all…");
+    private final CountDownLatch ready = new CountDownLatch(1);
+
+    /** A lesson window that loads the default face space in the background and shows it when done. */
+    public static FaceSpaceDialog open(Window owner) {
+        FaceSpaceDialog d = new FaceSpaceDialog(owner);
+        d.setVisible(true);
+        d.load();
+        return d;
+    }
+
+    public FaceSpaceDialog(Window owner) {
+        super(owner, TITLE, ModalityType.MODELESS);
+        text.setEditable(false);
+        text.setBorder(BorderFactory.createEmptyBorder(6, 8, 6, 8));
+        JTable grid = new JTable(table);
+        grid.setAutoResizeMode(JTable.AUTO_RESIZE_OFF);
+        JSplitPane side = new JSplitPane(JSplitPane.VERTICAL_SPLIT, new JScrollPane(text), new JScrollPane(grid));
+        side.setResizeWeight(0.5);
+        side.setPreferredSize(new Dimension(360, 700));
+        side.setMinimumSize(new Dimension(260, 200));
+        JPanel view = new JPanel(new BorderLayout());
+        view.add(canvas, BorderLayout.CENTER);
+        view.add(sliderPanel, BorderLayout.SOUTH);
+        JSplitPane main = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, view, side);
+        main.setResizeWeight(1);
+        // arrows step the stages through the window's bindings, so the list and sliders take no focus
+        list.setFocusable(false);
+        list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        list.setCellRenderer((l, s, i, selected, focus) -> stageCell(s, selected));
+        list.addListSelectionListener(e -> {
+            if (!e.getValueIsAdjusting() && list.getSelectedValue() != null && list.getSelectedValue() != stage) {
+                setStage(list.getSelectedValue());
+            }
+        });
+        JPanel buttons = new JPanel();
+        for (JComponent c : new JComponent[] {prev, position, next, reset, export, exportAll, progress}) buttons.add(c);
+        for (JButton b : new JButton[] {prev, next, reset, export, exportAll}) b.setFocusable(false);
+        getContentPane().add(new JScrollPane(list), BorderLayout.WEST);
+        getContentPane().add(main, BorderLayout.CENTER);
+        getContentPane().add(buttons, BorderLayout.SOUTH);
+        prev.addActionListener(e -> previous());
+        next.addActionListener(e -> next());
+        reset.addActionListener(e -> resetModes());
+        export.addActionListener(e -> chooseAndExport(false));
+        exportAll.addActionListener(e -> chooseAndExport(true));
+        key("LEFT", this::previous);
+        key("PAGE_UP", this::previous);
+        key("UP", this::previous);
+        key("RIGHT", this::next);
+        key("PAGE_DOWN", this::next);
+        key("DOWN", this::next);
+        key("HOME", () -> setStage(FaceSpaceStage.values()[0]));
+        key("END", () -> setStage(FaceSpaceStage.values()[FaceSpaceStage.values().length - 1]));
+        key("ESCAPE", this::dispose);
+        text.setText(stage.html());
+        sliderPanel.setVisible(false);
+        enableButtons();
+        pack();
+        setLocationRelativeTo(owner);
+    }
+
+    private static JLabel stageCell(FaceSpaceStage s, boolean selected) {
+        JLabel l = new JLabel(s.number() + ". " + s.title());
+        l.setBorder(BorderFactory.createEmptyBorder(4, 8, 4, 8));
+        l.setOpaque(selected);
+        if (selected) l.setBackground(new Color(0xC8D8F0));
+        return l;
+    }
+
+    private void key(String name, Runnable r) {
+        getRootPane().getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(name), name);
+        getRootPane().getActionMap().put(name, new AbstractAction() {
+            @Override public void actionPerformed(ActionEvent e) { r.run(); }
+        });
+    }
+
+    /** Loads the default face space and the lesson off the event thread. */
+    void load() {
+        position.setText(FaceSpaces.isCached() ? "loading the default face space…"
+                : "building the default face space (the first time takes a few seconds)…");
+        progress.setIndeterminate(true);
+        new SwingWorker<FaceSpaceLesson, Void>() {
+            @Override protected FaceSpaceLesson doInBackground() throws IOException {
+                return FaceSpaceLesson.defaults(TargetLibrary.embedded());
+            }
+
+            @Override protected void done() {
+                progress.setIndeterminate(false);
+                progress.setVisible(false);
+                try {
+                    setLesson(get());
+                } catch (InterruptedException | ExecutionException e) {
+                    Throwable c = e.getCause() != null ? e.getCause() : e;
+                    String msg = "Cannot load the face space: " + c.getMessage();
+                    position.setText(msg);
+                    Dialogs.current().error(FaceSpaceDialog.this, "Face-space lesson", msg);
+                }
+            }
+        }.execute();
+    }
+
+    /** Shows a lesson (event thread): sliders for its first global modes, the current stage drawn. */
+    public void setLesson(FaceSpaceLesson lesson) {
+        painter = new SpacePainter(lesson, new ModeSliders(lesson.space(), ModeSliders.DEFAULT_COUNT));
+        buildSliders(lesson.space().global());
+        progress.setVisible(false);
+        setStage(stage);
+        ready.countDown();
+    }
+
+    private void buildSliders(PcaSpace g) {
+        sliderPanel.removeAll();
+        sliders.clear();
+        int n = painter.sliders().count();
+        sliderPanel.setLayout(new GridLayout(1, Math.max(1, n), 6, 0));
+        Hashtable<Integer, JLabel> labels = new Hashtable<>();
+        for (int k = -3; k <= 3; k++) labels.put(k * STEPS, new JLabel((k > 0 ? "+" : "") + k + "σ"));
+        for (int i = 0; i < n; i++) {
+            int mode = i;
+            JSlider s = new JSlider((int) (-ModeSliders.LIMIT * STEPS), (int) (ModeSliders.LIMIT * STEPS), 0);
+            s.setMajorTickSpacing(STEPS);
+            s.setPaintTicks(true);
+            s.setLabelTable(labels);
+            s.setPaintLabels(true);
+            s.setFocusable(false);
+            s.setBorder(BorderFactory.createTitledBorder(String.format(Locale.ROOT, "mode %d (%.0f%%)", i + 1,
+                    100 * g.variance(i) / g.totalVariance())));
+            s.addChangeListener(e -> {
+                painter.sliders().set(mode, s.getValue() / (double) STEPS);
+                canvas.refresh();
+            });
+            sliders.add(s);
+            sliderPanel.add(s);
+        }
+        sliderPanel.revalidate();
+    }
+
+    public FaceSpaceStage stage() { return stage; }
+
+    /** Counts down once a lesson is shown. */
+    public CountDownLatch ready() { return ready; }
+
+    /** The slider of global mode i (0-based). */
+    public JSlider modeSlider(int i) { return sliders.get(i); }
+
+    /** Number of mode sliders (0 before a lesson is shown). */
+    public int modeSliderCount() { return sliders.size(); }
+
+    public void next() { if (stage.ordinal() + 1 < FaceSpaceStage.values().length) setStage(FaceSpaceStage.values()[stage.ordinal() + 1]); }
+
+    public void previous() { if (stage.ordinal() > 0) setStage(FaceSpaceStage.values()[stage.ordinal() - 1]); }
+
+    public void setStage(FaceSpaceStage s) {
+        stage = s;
+        list.setSelectedValue(s, true);
+        text.setText(s.html());
+        text.setCaretPosition(0);
+        if (painter != null) {
+            StageTable t = FaceSpaceTables.of(s, painter.lesson());
+            table.setDataVector(t.rows().stream().map(r -> r.toArray()).toArray(Object[][]::new), t.header().toArray());
+            position.setText(s.number() + " / " + FaceSpaceStage.values().length + ": " + s.title()
+                    + (s == FaceSpaceStage.MODES ? "  (move the sliders)" : ""));
+        }
+        sliderPanel.setVisible(painter != null && s == FaceSpaceStage.MODES);
+        enableButtons();
+        canvas.refresh();
+    }
+
+    /** All mode sliders back to zero: the mean face. */
+    public void resetModes() {
+        for (JSlider s : sliders) s.setValue(0);
+    }
+
+    private void enableButtons() {
+        boolean has = painter != null;
+        prev.setEnabled(has && stage.ordinal() > 0);
+        next.setEnabled(has && stage.ordinal() + 1 < FaceSpaceStage.values().length);
+        reset.setEnabled(has);
+        export.setEnabled(has);
+        exportAll.setEnabled(has);
+    }
+
+    private void chooseAndExport(boolean all) {
+        JFileChooser fc = new JFileChooser();
+        fc.setDialogTitle(all ? "Export all stages to folder" : "Export " + stage.fileStem() + ".png/.csv to folder");
+        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        try {
+            List<SpaceExporter.Written> w = export(fc.getSelectedFile().toPath(), all);
+            position.setText("exported " + w.size() * 2 + " files to " + fc.getSelectedFile());
+        } catch (IOException e) {
+            String msg = "Export failed: " + e.getMessage();
+            if (!Dialogs.current().error(this, "Face-space lesson", msg)) position.setText(msg);
+        }
+    }
+
+    /** Exports the current stage (or all) into dir as PNG + CSV; returns the PNG files written. */
+    public List<Path> exportFiles(Path dir, boolean all) throws IOException {
+        return export(dir, all).stream().map(SpaceExporter.Written::png).toList();
+    }
+
+    private List<SpaceExporter.Written> export(Path dir, boolean all) throws IOException {
+        if (painter == null) throw new IOException("no lesson shown yet");
+        return all ? SpaceExporter.exportAll(painter, dir) : List.of(SpaceExporter.export(stage, painter, dir));
+    }
+
+    /** The picture currently shown (canvas size), or null before a lesson is shown. */
+    public BufferedImage canvasImage() { return canvas.image(); }
+
+    private final class Canvas extends JComponent {
+        private BufferedImage image;
+
+        Canvas() {
+            setPreferredSize(new Dimension(960, 600));
+            setMinimumSize(new Dimension(320, 240));
+        }
+
+        void refresh() {
+            image = null;
+            repaint();
+        }
+
+        BufferedImage image() {
+            if (painter == null) return null;
+            int w = Math.max(200, getWidth()), h = Math.max(150, getHeight());
+            if (image == null || image.getWidth() != w || image.getHeight() != h) image = painter.render(stage, w, h);
+            return image;
+        }
+
+        @Override protected void paintComponent(Graphics g) {
+            BufferedImage img = image();
+            if (img == null) {
+                g.setColor(getBackground());
+                g.fillRect(0, 0, getWidth(), getHeight());
+                g.setColor(getForeground());
+                g.drawString(position.getText(), 20, 30);
+                return;
+            }
+            g.drawImage(img, 0, 0, null);
+        }
+    }
+}
