@@ -187,7 +187,10 @@ public final class FaceSpaceDialog extends JDialog {
         int n = painter.sliders().count();
         sliderPanel.setLayout(new GridLayout(1, Math.max(1, n), 6, 0));
         Hashtable<Integer, JLabel> labels = new Hashtable<>();
-        for (int k = -3; k <= 3; k++) labels.put(k * STEPS, new JLabel((k > 0 ? "+" : "") + k + "σ"));
+        int limit = (int) ModeSliders.LIMIT;
+        labels.put(-limit * STEPS, new JLabel("−" + limit + "σ"));
+        labels.put(0, new JLabel("0"));
+        labels.put(limit * STEPS, new JLabel("+" + limit + "σ"));
         for (int i = 0; i < n; i++) {
             int mode = i;
             JSlider s = new JSlider((int) (-ModeSliders.LIMIT * STEPS), (int) (ModeSliders.LIMIT * STEPS), 0);

@@ -25,6 +25,8 @@ import org.facefit.teach.space.FaceSpaceStage;
 final class SpacePainter {
     /** Columns of the population grid. */
     static final int GRID_COLUMNS = 6;
+    /** Margin of the mean-and-modes views, as a share of the panel's smaller side. */
+    static final double MODE_ROOM = 0.12;
     private static final int TOP = 34;
 
     private final FaceSpaceLesson lesson;
@@ -116,10 +118,11 @@ final class SpacePainter {
 
     private void modes(BufferedImage img, Graphics2D g, Rectangle left, Rectangle right) {
         double[] mean = lesson.space().meanFace(), s = sliders.face();
-        FaceView vm = front(mean, left);
+        // both sides framed on the mean with room to spare, so that a larger face still fits and sizes compare
+        double room = MODE_ROOM * Math.min(left.width, left.height);
+        FaceView vm = FaceView.fit(FaceView.Side.FRONT, mean, face, left, room);
         FaceRaster.draw(img, vm, mean, tris, null);
-        // the same scale and centre on both sides, shifted by half a picture: differences show as shape
-        FaceView vs = front(mean, right);
+        FaceView vs = FaceView.fit(FaceView.Side.FRONT, mean, face, right, room);
         FaceRaster.draw(img, vs, s, tris, displacementColours(mean, s));
         g.setFont(SpaceDraw.LABEL);
         SpaceDraw.halo(g, "mean face S\u0304", left.x + 12, left.y + 18);
