@@ -136,6 +136,10 @@ class FaceSpaceWindowTest {
             assertEquals(0, SpacePainterTest.meanChange(before.get(), dialog.canvasImage()), "Mean face brings the mean back");
         });
 
+        EventQueue.invokeAndWait(() -> dialog.modeSlider(1).setValue(dialog.modeSlider(1).getMaximum()));
+        capture(dialog.getBounds(), "teach-space-3-modes-mode2.png");
+        EventQueue.invokeAndWait(dialog::resetModes);
+
         Path out = Files.createTempDirectory("space-export");
         AtomicReference<List<Path>> written = new AtomicReference<>();
         EventQueue.invokeAndWait(() -> {
