@@ -7,6 +7,8 @@ import java.awt.Graphics;
 import java.awt.GridLayout;
 import java.awt.Window;
 import java.awt.event.ActionEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
@@ -84,6 +86,8 @@ public final class FaceSpaceDialog extends JDialog {
     public FaceSpaceDialog(Window owner) {
         super(owner, TITLE, ModalityType.MODELESS);
         text.setEditable(false);
+        // the explanation would take the arrows for its caret: the canvas keeps the focus instead
+        text.setFocusable(false);
         text.setBorder(BorderFactory.createEmptyBorder(6, 8, 6, 8));
         JTable grid = new JTable(table);
         grid.setAutoResizeMode(JTable.AUTO_RESIZE_OFF);
@@ -140,11 +144,19 @@ public final class FaceSpaceDialog extends JDialog {
         return l;
     }
 
+    /**
+     * Binds a key in the whole window and, first, on the canvas: the split pane round the canvas binds
+     * the arrows and Home/End to its divider, and an ancestor's binding beats the window's.
+     */
     private void key(String name, Runnable r) {
-        getRootPane().getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(name), name);
-        getRootPane().getActionMap().put(name, new AbstractAction() {
+        AbstractAction a = new AbstractAction() {
             @Override public void actionPerformed(ActionEvent e) { r.run(); }
-        });
+        };
+        for (JComponent c : new JComponent[] {getRootPane(), canvas}) {
+            int when = c == canvas ? JComponent.WHEN_FOCUSED : JComponent.WHEN_IN_FOCUSED_WINDOW;
+            c.getInputMap(when).put(KeyStroke.getKeyStroke(name), name);
+            c.getActionMap().put(name, a);
+        }
     }
 
     /** Loads the default face space and the lesson off the event thread. */
@@ -280,6 +292,9 @@ public final class FaceSpaceDialog extends JDialog {
         return all ? SpaceExporter.exportAll(painter, dir) : List.of(SpaceExporter.export(stage, painter, dir));
     }
 
+    /** The component the stage's picture is drawn on (tests click it to focus the window). */
+    JComponent canvas() { return canvas; }
+
     /** The picture currently shown (canvas size), or null before a lesson is shown. */
     public BufferedImage canvasImage() { return canvas.image(); }
 
@@ -289,6 +304,11 @@ public final class FaceSpaceDialog extends JDialog {
         Canvas() {
             setPreferredSize(new Dimension(960, 600));
             setMinimumSize(new Dimension(320, 240));
+            // the window's key bindings need a focus owner in it: the canvas, first in the focus order
+            setFocusable(true);
+            addMouseListener(new MouseAdapter() {
+                @Override public void mousePressed(MouseEvent e) { requestFocusInWindow(); }
+            });
         }
 
         void refresh() {

@@ -6,10 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.EventQueue;
+import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
 import java.awt.Window;
-import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -21,11 +23,9 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 
 import javax.imageio.ImageIO;
-import javax.swing.JComponent;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.JSlider;
-import javax.swing.KeyStroke;
 
 import org.facefit.project.Project;
 import org.facefit.settings.Settings;
@@ -39,7 +39,7 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The face-space lesson on screen (Xvfb), opened from the Teach menu: steps through every stage
- * with the window's key bindings, moves the first mode slider and checks the drawn face changed,
+ * with real key presses (the robot), moves the first mode slider and checks the drawn face changed,
  * exports a stage, and closes with Escape. Screenshots: target/screenshots/teach-space-*.png.
  */
 @Tag("window")
@@ -49,6 +49,8 @@ class FaceSpaceWindowTest {
     /** A stage on screen has at least this many colours (not blank). */
     static final int MIN_COLOURS = 150;
     static final long TIMEOUT_S = 120;
+    /** How long the window may take to get the keyboard focus. */
+    static final long FOCUS_S = 10;
     static final Path SHOTS = Path.of("target", "screenshots");
 
     static Robot robot;
@@ -95,15 +97,15 @@ class FaceSpaceWindowTest {
             assertEquals(s, shown.get());
             BufferedImage shot = capture(dialog.getBounds(), s.fileStem() + ".png");
             assertTrue(SpacePainterTest.colours(shot) >= MIN_COLOURS, s + ": the stage looks blank");
-            EventQueue.invokeAndWait(() -> press(dialog, "RIGHT"));
+            type(dialog, KeyEvent.VK_RIGHT);
         }
-        EventQueue.invokeAndWait(() -> press(dialog, "RIGHT"));
+        type(dialog, KeyEvent.VK_RIGHT);
         EventQueue.invokeAndWait(() -> assertEquals(FaceSpaceStage.PROPORTION, dialog.stage(), "Right stops at the end"));
-        EventQueue.invokeAndWait(() -> press(dialog, "HOME"));
+        type(dialog, KeyEvent.VK_HOME);
         EventQueue.invokeAndWait(() -> assertEquals(FaceSpaceStage.CURVES, dialog.stage()));
-        EventQueue.invokeAndWait(() -> press(dialog, "END"));
+        type(dialog, KeyEvent.VK_END);
         EventQueue.invokeAndWait(() -> assertEquals(FaceSpaceStage.PROPORTION, dialog.stage()));
-        EventQueue.invokeAndWait(() -> press(dialog, "LEFT"));
+        type(dialog, KeyEvent.VK_LEFT);
         EventQueue.invokeAndWait(() -> assertEquals(FaceSpaceStage.LANDMARKS, dialog.stage()));
 
         // the mean and modes: +3 SD on the first mode re-shapes the face on the canvas
@@ -152,17 +154,37 @@ class FaceSpaceWindowTest {
         assertEquals(List.of(out.resolve("teach-space-3-modes.png")), written.get());
         assertTrue(Files.isRegularFile(out.resolve("teach-space-3-modes.csv")));
 
-        EventQueue.invokeAndWait(() -> press(dialog, "ESCAPE"));
+        type(dialog, KeyEvent.VK_ESCAPE);
         AtomicBoolean showing = new AtomicBoolean(true);
         EventQueue.invokeAndWait(() -> showing.set(dialog.isDisplayable()));
         assertFalse(showing.get(), "Escape closes the lesson");
     }
 
-    private static void press(FaceSpaceDialog d, String key) {
-        JComponent root = d.getRootPane();
-        Object name = root.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).get(KeyStroke.getKeyStroke(key));
-        assertNotNull(name, "no binding for " + key);
-        root.getActionMap().get(name).actionPerformed(new ActionEvent(root, ActionEvent.ACTION_PERFORMED, key));
+    /** A real key press (the robot) in the focused lesson window. */
+    private static void type(FaceSpaceDialog d, int key) throws Exception {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(FOCUS_S);
+        AtomicBoolean focused = new AtomicBoolean();
+        while (true) {
+            EventQueue.invokeAndWait(() -> focused.set(d.isFocused() && d.getFocusOwner() != null));
+            if (focused.get()) break;
+            assertTrue(System.nanoTime() < end, "the lesson window never got the keyboard focus");
+            // a click on the canvas focuses it, as a user's would (Xvfb has no window manager)
+            AtomicReference<Point> at = new AtomicReference<>();
+            EventQueue.invokeAndWait(() -> {
+                Point p = d.canvas().getLocationOnScreen();
+                at.set(new Point(p.x + d.canvas().getWidth() / 2, p.y + 10));
+            });
+            robot.mouseMove(at.get().x, at.get().y);
+            robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+            robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+            robot.waitForIdle();
+            Thread.sleep(50);
+        }
+        robot.keyPress(key);
+        robot.keyRelease(key);
+        robot.waitForIdle();
+        // the key's action runs on the event thread: let it finish before the caller looks
+        EventQueue.invokeAndWait(() -> { });
     }
 
     private static BufferedImage capture(Rectangle r, String name) throws Exception {
