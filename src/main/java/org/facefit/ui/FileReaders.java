@@ -26,8 +26,17 @@ final class FileReaders {
         return MeshIO.readWithWarnings(file);
     }
 
+    /**
+     * An image file, or the texture embedded in a mesh file (a {@code .glb}, or a {@code .gltf} with a
+     * data URI): a project whose texture is the one its mesh carries names the mesh file.
+     */
     static BufferedImage image(Path file) throws IOException {
         checkReadable(file);
+        if (FileKinds.isMesh(file)) {
+            MeshReadResult r = MeshIO.readWithWarnings(file);
+            if (r.texture() == null) throw new IOException(file + ": has no embedded texture");
+            return ImageFiles.toBufferedImage(r.texture());
+        }
         return ImageFiles.toBufferedImage(ImageFiles.read(file));
     }
 

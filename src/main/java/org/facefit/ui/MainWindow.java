@@ -7,10 +7,12 @@ import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Optional;
 import javax.swing.JFrame;
 import javax.swing.JMenuBar;
 import javax.swing.JPanel;
 import javax.swing.SwingUtilities;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshReadResult;
 import org.facefit.ui.doc.Dialogs;
@@ -44,6 +46,10 @@ public final class MainWindow extends JFrame {
     private final ViewMenu viewMenu;
     private final EditTools editTools;
     private final SourceChanges sources = new SourceChanges(this);
+    private final MessagesWindow messages = new MessagesWindow(this);
+    /** The warnings of the last mesh read, and its file name (for the messages window). */
+    private List<String> lastWarnings = List.of();
+    private String lastWarningsFile = "";
     private String meshName = "no mesh";
     private String textureName = "no texture";
     private BufferedImage photo;
@@ -140,7 +146,8 @@ public final class MainWindow extends JFrame {
      * File → Open mesh…: reads a mesh in the background and makes it the project's mesh
      * ({@link SourceChanges}: the document is modified; a mesh of other vertices/triangles asks what to
      * do with the points, and Cancel leaves everything as it was). Its material's texture (MTL
-     * {@code map_Kd}) comes with it and becomes the project's texture too.
+     * {@code map_Kd}, a glTF's image file) comes with it and becomes the project's texture too, as
+     * does a texture embedded in the file (a {@code .glb}), a second undoable step either way.
      */
     public BackgroundLoad<MeshReadResult> openMesh(Path file) {
         return BackgroundLoad.start(this, file, FileReaders::mesh, r -> {
@@ -150,7 +157,9 @@ public final class MainWindow extends JFrame {
                 return;
             }
             meshLoaded(file, r, change);
-            FileReaders.materialTexture(r.mesh(), file).ifPresent(t -> openTexture(t, true));
+            Optional<Path> material = FileReaders.materialTexture(r.mesh(), file);
+            if (material.isPresent()) openTexture(material.get(), true);
+            else if (r.texture() != null) embeddedTextureOpened(file, r);
         });
     }
 
@@ -182,7 +191,27 @@ public final class MainWindow extends JFrame {
         recent.add(file);
         fileMenu.refreshRecent();
         List<String> w = r.warnings();
-        status.message(line + (w.isEmpty() ? "" : " — " + w.size() + " warning(s): " + w.get(0)));
+        lastWarnings = w;
+        lastWarningsFile = file.getFileName().toString();
+        if (w.isEmpty()) status.message(line);
+        else status.messageWithDetails(line + " — " + w.get(0), w.size(), this::showMessages);
+        if (messages.isVisible()) showMessages();
+    }
+
+    /** The texture a mesh file carries inside it becomes the project's texture (the project names the mesh file). */
+    private void embeddedTextureOpened(Path file, MeshReadResult r) {
+        BufferedImage img = ImageFiles.toBufferedImage(r.texture());
+        String change = sources.textureOpened(file, img, true);
+        showTexture(img, file.getFileName().toString());
+        String line = "Using the " + img.getWidth() + " × " + img.getHeight() + " texture embedded in " + file.getFileName()
+                + ": " + change;
+        if (r.warnings().isEmpty()) status.message(line);
+        else status.messageWithDetails(line, r.warnings().size(), this::showMessages);
+    }
+
+    /** The messages window with every warning of the last mesh read (the status bar's "N warnings…"). */
+    void showMessages() {
+        messages.show(lastWarningsFile, lastWarnings);
     }
 
     private void textureLoaded(Path file, BufferedImage img, String line) {
@@ -230,4 +259,5 @@ public final class MainWindow extends JFrame {
     ViewMenu viewMenu() { return viewMenu; }
     SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
+    MessagesWindow messages() { return messages; }
 }

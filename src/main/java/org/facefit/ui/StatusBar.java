@@ -4,6 +4,7 @@ import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import javax.swing.BorderFactory;
 import javax.swing.Box;
+import javax.swing.JButton;
 import javax.swing.BoxLayout;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
@@ -19,6 +20,11 @@ final class StatusBar extends JPanel {
     private final JLabel texture = new JLabel("no texture");
     private final JLabel gl = new JLabel("OpenGL: starting");
     private final JLabel message = new JLabel(" ");
+    /**
+     * "N warnings…" before the message (never clipped by a long one): opens the list of the last file's
+     * warnings; shown only while the message is about them.
+     */
+    private final JButton details = new JButton();
     private final JProgressBar progress = new JProgressBar();
     private int busy;
 
@@ -37,6 +43,7 @@ final class StatusBar extends JPanel {
         left.add(separator());
         left.add(texture);
         left.add(separator());
+        left.add(details);
         left.add(message);
         left.setMinimumSize(new Dimension(0, 0));
         JPanel right = new JPanel();
@@ -52,6 +59,10 @@ final class StatusBar extends JPanel {
         texture.setName("status.texture");
         message.setName("status.message");
         gl.setName("status.gl");
+        details.setName("status.details");
+        details.putClientProperty("JButton.buttonType", "borderless");
+        details.setToolTipText("List every warning of the file (file and line), with Copy");
+        details.setVisible(false);
     }
 
     private static JPanel separator() {
@@ -81,6 +92,17 @@ final class StatusBar extends JPanel {
 
     void message(String text) {
         message.setText(text == null || text.isEmpty() ? " " : text);
+        details.setVisible(false);
+    }
+
+    /** A message about a file read with {@code count} warnings: the "N warnings…" button before it runs {@code open}. */
+    void messageWithDetails(String text, int count, Runnable open) {
+        message(text);
+        details.setText(count == 1 ? "1 warning…" : count + " warnings…");
+        for (var l : details.getActionListeners()) details.removeActionListener(l);
+        details.addActionListener(e -> open.run());
+        details.setVisible(true);
+        revalidate();
     }
 
     /** Shows a running task; calls nest. */
@@ -100,4 +122,5 @@ final class StatusBar extends JPanel {
     String meshText() { return mesh.getText(); }
     String textureText() { return texture.getText(); }
     String messageText() { return message.getText(); }
+    JButton detailsButton() { return details; }
 }

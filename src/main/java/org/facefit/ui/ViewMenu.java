@@ -15,7 +15,8 @@ import org.facefit.ui.view.ViewMode;
 /**
  * View: drawing mode (S shaded, T textured, W wireframe), the wireframe overlay, camera presets
  * (1 front, 2 side, 3 three-quarter), F fit, reset, and the light/dark theme. The single-key
- * accelerators work whenever the window has the focus.
+ * accelerators work whenever the window has the focus. Messages… lists the warnings of the last mesh
+ * read ({@link MessagesWindow}).
  */
 final class ViewMenu {
     private final MainWindow window;
@@ -46,6 +47,11 @@ final class ViewMenu {
         menu.add(camera("Three-quarter", KeyEvent.VK_3, () -> window.view().preset(Camera.Preset.THREE_QUARTER)));
         menu.add(camera("Fit to view", KeyEvent.VK_F, () -> window.view().refit()));
         menu.add(camera("Reset camera", KeyEvent.VK_R, () -> window.view().fit()));
+        menu.addSeparator();
+        JMenuItem messages = new JMenuItem("Messages…");
+        messages.setName("view.messages");
+        messages.addActionListener(e -> window.showMessages());
+        menu.add(messages);
         menu.addSeparator();
         ButtonGroup tg = new ButtonGroup();
         for (Theme t : Theme.values()) {
