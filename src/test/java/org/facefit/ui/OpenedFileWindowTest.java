@@ -4,6 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.awt.Component;
+import java.awt.Container;
 import java.awt.EventQueue;
 import java.awt.Rectangle;
 import java.awt.Robot;
@@ -16,6 +18,7 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import javax.swing.JList;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.io.MeshIO;
@@ -51,7 +54,8 @@ class OpenedFileWindowTest {
     @BeforeAll
     static void open() throws Exception {
         Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.recoveryDir", dir.resolve("recovery").toString());
+        // outside the temporary folder: the closing window's last autosave may still be writing when it is deleted
+        System.setProperty("facefit.recoveryDir", Files.createTempDirectory("facefit-recovery").toString());
         Files.createDirectories(SHOTS);
         w = FaceFitApp.open(List.of());
         SourceChangesWindowTest.waitUntil(() -> SourceChangesWindowTest.on(
@@ -110,12 +114,18 @@ class OpenedFileWindowTest {
         robot.delay(300);
         shot(robot, edt(() -> w.messages().getBounds()), "messages-window.png");
         shot(robot, edt(() -> w.getBounds()), "messages-main-window.png");
-        edt(() -> { w.messages().toFront(); w.messages().requestFocus(); return null; });
-        robot.waitForIdle();
-        robot.delay(200);
-        robot.keyPress(KeyEvent.VK_ESCAPE);
-        robot.keyRelease(KeyEvent.VK_ESCAPE);
+        // Escape as a key event on the list (Swing's key bindings; without a window manager the focus may stay elsewhere)
+        edt(() -> {
+            JList<?> list = (JList<?>) find(w.messages(), "messages.list");
+            list.dispatchEvent(new KeyEvent(list, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_ESCAPE,
+                    KeyEvent.CHAR_UNDEFINED));
+            return null;
+        });
         SourceChangesWindowTest.waitUntil(() -> SourceChangesWindowTest.on(() -> !w.messages().isShowing()), "Escape closes it");
+        // View → Messages… opens it again with the same list
+        edt(() -> { w.viewMenu().item("Messages…").doClick(); return null; });
+        SourceChangesWindowTest.waitUntil(() -> SourceChangesWindowTest.on(() -> w.messages().isShowing()), "View → Messages…");
+        edt(() -> { assertEquals(expected, w.messages().lines()); w.messages().setVisible(false); return null; });
     }
 
     @Test
@@ -129,7 +139,8 @@ class OpenedFileWindowTest {
         MeshIO.writeGlb(EmbeddedData.genericHead(), ImageFiles.fromBufferedImage(tex), glb);
 
         edt(() -> w.openMesh(glb)).get(TIMEOUT_S, TimeUnit.SECONDS);
-        SourceChangesWindowTest.waitUntil(() -> SourceChangesWindowTest.on(() -> w.textureName().equals("textured.glb")), "the texture shown");
+        SourceChangesWindowTest.waitUntil(() -> SourceChangesWindowTest.on(() -> w.textureName().equals("textured.glb")),
+                "the texture shown");
         edt(() -> {
             BufferedImage shown = w.photo();
             assertEquals(TEX_W, shown.getWidth());
@@ -157,6 +168,14 @@ class OpenedFileWindowTest {
         // Undo (the texture step): the portrait again
         edt(() -> { w.document().undo(); return null; });
         edt(() -> { assertFalse(w.textureName().equals("textured.glb"), w.textureName()); return null; });
+    }
+
+    static Component find(Container c, String name) {
+        for (Component k : c.getComponents()) {
+            if (name.equals(k.getName())) return k;
+            if (k instanceof Container kc && find(kc, name) != null) return find(kc, name);
+        }
+        return null;
     }
 
     static void shot(Robot robot, Rectangle r, String name) throws Exception {
