@@ -32,6 +32,7 @@ import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
 import org.facefit.texture.RestOfHeadFill;
+import org.facefit.mesh.io.TextureFiles;
 
 /** {@code ./facefit map}: maps the project's texture onto its head, without and with templates (§4.3, §4.4). */
 public final class MapCommand implements Command {
@@ -343,7 +344,7 @@ public final class MapCommand implements Command {
             }
         }
         try {
-            return ImageFiles.read(p.resolve(p.textureSource()));
+            return TextureFiles.read(p.resolve(p.textureSource()));
         } catch (IOException e) {
             throw new CliException(RenderCommand.describe(e), 2);
         }

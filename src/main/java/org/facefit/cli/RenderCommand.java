@@ -20,6 +20,7 @@ import org.facefit.render.Camera;
 import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
+import org.facefit.mesh.io.TextureFiles;
 
 /** {@code ./facefit render}: one offscreen image of a mesh (default: the embedded head) as PNG. */
 public final class RenderCommand implements Command {
@@ -149,7 +150,7 @@ public final class RenderCommand implements Command {
 
     private static InterleavedU8 readTexture(Path p) throws CliException {
         try {
-            return ImageFiles.read(p);
+            return TextureFiles.read(p);
         } catch (IOException e) {
             throw new CliException(describe(e), 2);
         }

@@ -30,6 +30,7 @@ import org.facefit.param.MeanValueWeights;
 import org.facefit.param.MeshRegion;
 import org.facefit.project.Project;
 import org.facefit.quality.MappingQuality;
+import org.facefit.mesh.io.TextureFiles;
 
 /**
  * Runs the mapping of the FaceFit paper §4.3–4.5 on a project with a {@link MappingSession} and
@@ -80,7 +81,7 @@ public final class TeachPipeline {
                 image = ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
             }
         } else {
-            image = ImageFiles.read(project.resolve(project.textureSource()));
+            image = TextureFiles.read(project.resolve(project.textureSource()));
         }
         return new Inputs(mesh, image);
     }

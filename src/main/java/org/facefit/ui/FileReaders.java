@@ -12,6 +12,7 @@ import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshFormatException;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.mesh.io.MeshReadResult;
+import org.facefit.mesh.io.TextureFiles;
 
 /**
  * Reads the files the window opens. Every failure is an {@link IOException} whose message names the
@@ -32,12 +33,7 @@ final class FileReaders {
      */
     static BufferedImage image(Path file) throws IOException {
         checkReadable(file);
-        if (FileKinds.isMesh(file)) {
-            MeshReadResult r = MeshIO.readWithWarnings(file);
-            if (r.texture() == null) throw new IOException(file + ": has no embedded texture");
-            return ImageFiles.toBufferedImage(r.texture());
-        }
-        return ImageFiles.toBufferedImage(ImageFiles.read(file));
+        return ImageFiles.toBufferedImage(TextureFiles.read(file));
     }
 
     /** The first material texture of a mesh read from {@code objFile} that exists on disk. */

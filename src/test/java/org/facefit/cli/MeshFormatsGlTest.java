@@ -86,4 +86,41 @@ class MeshFormatsGlTest {
             assertTrue(Files.size(out.resolve("head.obj")) > 0);
         }
     }
+
+    /** The app may save a project whose texture is a GLB's embedded image; the command line maps it. */
+    @Test
+    void mapsAProjectWhoseTextureIsEmbeddedInAGlb() throws Exception {
+        Mesh head = EmbeddedData.genericHead();
+        InterleavedU8 photo = photo();
+        MeshIO.writeGlb(head, photo, dir.resolve("textured.glb"));
+        Project p = Project.defaultProject();
+        p.setTextureSource("textured.glb");
+        Path project = dir.resolve("glb-texture.json");
+        ProjectIO.write(p, project);
+        Path out = dir.resolve("out-glb-texture");
+        InfoCommandTest.Run r = InfoCommandTest.run("map", "--project", project.toString(), "--size", "64x64", "--no-templates",
+                "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        InterleavedU8 written = ImageFiles.read(out.resolve("photo.png"));
+        assertEquals(photo.width, written.width);
+        assertEquals(photo.height, written.height);
+        for (int y = 0; y < photo.height; y += 37) {
+            for (int x = 0; x < photo.width; x += 41) {
+                assertEquals(Rgba.get(photo, x, y), Rgba.get(written, x, y), "photo pixel " + x + "," + y);
+            }
+        }
+    }
+
+    @Test
+    void aGlbWithoutTextureIsNamedAsSuch() throws Exception {
+        MeshIO.writeGlb(EmbeddedData.genericHead(), null, dir.resolve("bare.glb"));
+        Project p = Project.defaultProject();
+        p.setTextureSource("bare.glb");
+        Path project = dir.resolve("bare.json");
+        ProjectIO.write(p, project);
+        InfoCommandTest.Run r = InfoCommandTest.run("map", "--project", project.toString(), "--size", "64x64", "--no-templates",
+                "--out", dir.resolve("out-bare").toString());
+        assertNotEquals(0, r.code());
+        assertTrue(r.err().contains("bare.glb") && r.err().contains("no embedded texture"), r.err());
+    }
 }
