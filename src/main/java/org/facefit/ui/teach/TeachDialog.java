@@ -5,7 +5,6 @@ import java.awt.Dimension;
 import java.awt.EventQueue;
 import java.awt.Graphics;
 import java.awt.Window;
-import java.awt.event.ActionEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
@@ -15,7 +14,6 @@ import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.function.Consumer;
 
-import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JComponent;
@@ -28,7 +26,6 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JSplitPane;
 import javax.swing.JTable;
-import javax.swing.KeyStroke;
 import javax.swing.table.DefaultTableModel;
 
 import org.facefit.project.Project;
@@ -38,6 +35,7 @@ import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachJob;
 import org.facefit.teach.TeachPipeline;
+import org.facefit.ui.stepper.StepperKeys;
 
 /**
  * The teaching stepper: walks through the mapping of the current project stage by
@@ -94,13 +92,8 @@ public final class TeachDialog extends JDialog {
         next.addActionListener(e -> next());
         export.addActionListener(e -> chooseAndExport(false));
         exportAll.addActionListener(e -> chooseAndExport(true));
-        key("LEFT", this::previous);
-        key("PAGE_UP", this::previous);
-        key("RIGHT", this::next);
-        key("PAGE_DOWN", this::next);
-        key("HOME", () -> setStage(Stage.values()[0]));
-        key("END", () -> setStage(Stage.values()[Stage.values().length - 1]));
-        key("ESCAPE", this::dispose);
+        StepperKeys.install(getRootPane(), canvas, new StepperKeys.Actions(this::previous, this::next,
+                () -> setStage(Stage.values()[0]), () -> setStage(Stage.values()[Stage.values().length - 1]), this::dispose));
         canvas.addMouseListener(new MouseAdapter() {
             @Override public void mouseClicked(MouseEvent e) { pick(e.getX(), e.getY()); }
         });
@@ -108,13 +101,6 @@ public final class TeachDialog extends JDialog {
         enableButtons();
         pack();
         setLocationRelativeTo(owner);
-    }
-
-    private void key(String name, Runnable r) {
-        getRootPane().getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(name), name);
-        getRootPane().getActionMap().put(name, new AbstractAction() {
-            @Override public void actionPerformed(ActionEvent e) { r.run(); }
-        });
     }
 
     /** Shows computed data (event thread). */

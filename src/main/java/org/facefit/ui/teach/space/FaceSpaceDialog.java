@@ -6,7 +6,6 @@ import java.awt.Dimension;
 import java.awt.Graphics;
 import java.awt.GridLayout;
 import java.awt.Window;
-import java.awt.event.ActionEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
@@ -19,7 +18,6 @@ import java.util.Locale;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutionException;
 
-import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JComponent;
@@ -34,7 +32,6 @@ import javax.swing.JScrollPane;
 import javax.swing.JSlider;
 import javax.swing.JSplitPane;
 import javax.swing.JTable;
-import javax.swing.KeyStroke;
 import javax.swing.ListSelectionModel;
 import javax.swing.SwingWorker;
 import javax.swing.table.DefaultTableModel;
@@ -47,6 +44,7 @@ import org.facefit.teach.space.FaceSpaceLesson;
 import org.facefit.teach.space.FaceSpaceStage;
 import org.facefit.teach.space.FaceSpaceTables;
 import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.stepper.StepperKeys;
 
 /**
  * The face-space lesson (the second paper's §2) as a stepper: a stage list and Previous/Next
@@ -120,15 +118,9 @@ public final class FaceSpaceDialog extends JDialog {
         reset.addActionListener(e -> resetModes());
         export.addActionListener(e -> chooseAndExport(false));
         exportAll.addActionListener(e -> chooseAndExport(true));
-        key("LEFT", this::previous);
-        key("PAGE_UP", this::previous);
-        key("UP", this::previous);
-        key("RIGHT", this::next);
-        key("PAGE_DOWN", this::next);
-        key("DOWN", this::next);
-        key("HOME", () -> setStage(FaceSpaceStage.values()[0]));
-        key("END", () -> setStage(FaceSpaceStage.values()[FaceSpaceStage.values().length - 1]));
-        key("ESCAPE", this::dispose);
+        FaceSpaceStage[] stages = FaceSpaceStage.values();
+        StepperKeys.install(getRootPane(), canvas, new StepperKeys.Actions(this::previous, this::next,
+                () -> setStage(stages[0]), () -> setStage(stages[stages.length - 1]), this::dispose));
         text.setText(stage.html());
         sliderPanel.setVisible(false);
         enableButtons();
@@ -148,17 +140,6 @@ public final class FaceSpaceDialog extends JDialog {
      * Binds a key in the whole window and, first, on the canvas: the split pane round the canvas binds
      * the arrows and Home/End to its divider, and an ancestor's binding beats the window's.
      */
-    private void key(String name, Runnable r) {
-        AbstractAction a = new AbstractAction() {
-            @Override public void actionPerformed(ActionEvent e) { r.run(); }
-        };
-        for (JComponent c : new JComponent[] {getRootPane(), canvas}) {
-            int when = c == canvas ? JComponent.WHEN_FOCUSED : JComponent.WHEN_IN_FOCUSED_WINDOW;
-            c.getInputMap(when).put(KeyStroke.getKeyStroke(name), name);
-            c.getActionMap().put(name, a);
-        }
-    }
-
     /** Loads the default face space and the lesson off the event thread. */
     void load() {
         position.setText(FaceSpaces.isCached() ? "loading the default face space…"
