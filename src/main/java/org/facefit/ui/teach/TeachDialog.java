@@ -3,7 +3,6 @@ package org.facefit.ui.teach;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.EventQueue;
-import java.awt.Graphics;
 import java.awt.Window;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
@@ -16,7 +15,6 @@ import java.util.function.Consumer;
 
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
-import javax.swing.JComponent;
 import javax.swing.JDialog;
 import javax.swing.JEditorPane;
 import javax.swing.JFileChooser;
@@ -35,6 +33,7 @@ import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachJob;
 import org.facefit.teach.TeachPipeline;
+import org.facefit.ui.stepper.StagePicture;
 import org.facefit.ui.stepper.StepperKeys;
 
 /**
@@ -48,7 +47,8 @@ public final class TeachDialog extends JDialog {
     private TeachData data;
     private StagePainter painter;
     private Stage stage = Stage.FEATURES;
-    private final Canvas canvas = new Canvas();
+    private final StagePicture canvas = new StagePicture(new Dimension(1000, 640),
+            (w, h) -> painter == null ? null : painter.render(stage, w, h), () -> "computing the mapping…");
     private final JEditorPane text = new JEditorPane("text/html", "");
     private final DefaultTableModel table = new DefaultTableModel();
     private final JLabel position = new JLabel();
@@ -132,8 +132,7 @@ public final class TeachDialog extends JDialog {
                     + (s == Stage.WEIGHTS || s == Stage.TRANSFER || s == Stage.FLATTENED ? "  (click a vertex)" : ""));
         }
         enableButtons();
-        canvas.invalidateImage();
-        canvas.repaint();
+        canvas.refresh();
     }
 
     private void enableButtons() {
@@ -175,35 +174,4 @@ public final class TeachDialog extends JDialog {
 
     /** The picture currently shown (canvas size). */
     public BufferedImage canvasImage() { return canvas.image(); }
-
-    private final class Canvas extends JComponent {
-        private BufferedImage image;
-
-        Canvas() {
-            setPreferredSize(new Dimension(1000, 640));
-            setMinimumSize(new Dimension(320, 240));
-            setFocusable(true);
-        }
-
-        void invalidateImage() { image = null; }
-
-        BufferedImage image() {
-            int w = Math.max(200, getWidth()), h = Math.max(150, getHeight());
-            if (painter == null) return null;
-            if (image == null || image.getWidth() != w || image.getHeight() != h) image = painter.render(stage, w, h);
-            return image;
-        }
-
-        @Override protected void paintComponent(Graphics g) {
-            BufferedImage img = image();
-            if (img == null) {
-                g.setColor(getBackground());
-                g.fillRect(0, 0, getWidth(), getHeight());
-                g.setColor(getForeground());
-                g.drawString("computing the mapping…", 20, 30);
-                return;
-            }
-            g.drawImage(img, 0, 0, null);
-        }
-    }
 }

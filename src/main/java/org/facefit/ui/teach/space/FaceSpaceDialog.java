@@ -3,11 +3,8 @@ package org.facefit.ui.teach.space;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Dimension;
-import java.awt.Graphics;
 import java.awt.GridLayout;
 import java.awt.Window;
-import java.awt.event.MouseAdapter;
-import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
@@ -44,6 +41,7 @@ import org.facefit.teach.space.FaceSpaceLesson;
 import org.facefit.teach.space.FaceSpaceStage;
 import org.facefit.teach.space.FaceSpaceTables;
 import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.stepper.StagePicture;
 import org.facefit.ui.stepper.StepperKeys;
 
 /**
@@ -61,11 +59,12 @@ public final class FaceSpaceDialog extends JDialog {
 
     private FaceSpaceStage stage = FaceSpaceStage.CURVES;
     private SpacePainter painter;
-    private final Canvas canvas = new Canvas();
     private final JList<FaceSpaceStage> list = new JList<>(FaceSpaceStage.values());
     private final JEditorPane text = new JEditorPane("text/html", "");
     private final DefaultTableModel table = new DefaultTableModel();
     private final JLabel position = new JLabel();
+    private final StagePicture canvas = new StagePicture(new Dimension(960, 600),
+            (w, h) -> painter == null ? null : painter.render(stage, w, h), () -> position.getText());
     private final JProgressBar progress = new JProgressBar();
     private final JPanel sliderPanel = new JPanel();
     private final List<JSlider> sliders = new ArrayList<>();
@@ -136,10 +135,6 @@ public final class FaceSpaceDialog extends JDialog {
         return l;
     }
 
-    /**
-     * Binds a key in the whole window and, first, on the canvas: the split pane round the canvas binds
-     * the arrows and Home/End to its divider, and an ancestor's binding beats the window's.
-     */
     /** Loads the default face space and the lesson off the event thread. */
     void load() {
         position.setText(FaceSpaces.isCached() ? "loading the default face space…"
@@ -278,42 +273,4 @@ public final class FaceSpaceDialog extends JDialog {
 
     /** The picture currently shown (canvas size), or null before a lesson is shown. */
     public BufferedImage canvasImage() { return canvas.image(); }
-
-    private final class Canvas extends JComponent {
-        private BufferedImage image;
-
-        Canvas() {
-            setPreferredSize(new Dimension(960, 600));
-            setMinimumSize(new Dimension(320, 240));
-            // the window's key bindings need a focus owner in it: the canvas, first in the focus order
-            setFocusable(true);
-            addMouseListener(new MouseAdapter() {
-                @Override public void mousePressed(MouseEvent e) { requestFocusInWindow(); }
-            });
-        }
-
-        void refresh() {
-            image = null;
-            repaint();
-        }
-
-        BufferedImage image() {
-            if (painter == null) return null;
-            int w = Math.max(200, getWidth()), h = Math.max(150, getHeight());
-            if (image == null || image.getWidth() != w || image.getHeight() != h) image = painter.render(stage, w, h);
-            return image;
-        }
-
-        @Override protected void paintComponent(Graphics g) {
-            BufferedImage img = image();
-            if (img == null) {
-                g.setColor(getBackground());
-                g.fillRect(0, 0, getWidth(), getHeight());
-                g.setColor(getForeground());
-                g.drawString(position.getText(), 20, 30);
-                return;
-            }
-            g.drawImage(img, 0, 0, null);
-        }
-    }
 }
