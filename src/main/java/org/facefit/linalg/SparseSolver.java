@@ -18,8 +18,10 @@ import org.ejml.sparse.csc.factory.LinearSolverFactory_DSCC;
  * <p>The ordering is applied symmetrically, {@code B = P A Pᵀ} with {@code B(i,j) = A(perm[i],
  * perm[j])}, and B is factored by EJML with {@code FillReducing.NONE}: EJML has no fill-reducing
  * ordering of its own and its permutation path has a known bug (EJML issue 207), so it is never
- * handed a permutation. SPD matrices use Cholesky (up-looking), others LU with partial pivoting.
- * Not thread-safe (the workspaces are shared).
+ * handed a permutation. SPD matrices use Cholesky (up-looking). Other matrices that are row or
+ * column diagonally dominant (convex combination maps) use {@link SymmetricPatternLu}, LU without
+ * pivoting whose symbolic analysis is kept by {@link #refactor}; the rest EJML's LU with partial
+ * pivoting. Not thread-safe (the workspaces are shared).
  */
 public final class SparseSolver {
     /** Which factorization to use. */
@@ -32,6 +34,7 @@ public final class SparseSolver {
     private PermutedMatrix permuted;
     private DMatrixRMaj bw, xw;
     private DMatrixRMaj bMulti, xMulti;
+    private SymmetricPatternLu noPivot;
 
     /** Orders A with {@code ordering}, then factors it (see {@link #precompute(DMatrixSparseCSC, int[], Kind)}). */
     public void precompute(DMatrixSparseCSC a, Ordering ordering, Kind kind) {
@@ -50,8 +53,21 @@ public final class SparseSolver {
         this.n = a.numCols;
         this.kind = kind;
         this.perm = permutation.clone();
-        solver = kind == Kind.SPD ? LinearSolverFactory_DSCC.cholesky(FillReducing.NONE) : LinearSolverFactory_DSCC.lu(FillReducing.NONE);
-        factor();
+        noPivot = null;
+        solver = null;
+        if (kind == Kind.GENERAL && diagonallyDominant(permuted.matrix())) {
+            SymmetricPatternLu lu = new SymmetricPatternLu();
+            try {
+                lu.precompute(permuted.matrix());
+                noPivot = lu;
+            } catch (IllegalStateException e) {
+                noPivot = null; // a tiny pivot: factor with pivoting below
+            }
+        }
+        if (noPivot == null) {
+            solver = kind == Kind.SPD ? LinearSolverFactory_DSCC.cholesky(FillReducing.NONE) : LinearSolverFactory_DSCC.lu(FillReducing.NONE);
+            factor();
+        }
         bw = new DMatrixRMaj(n, 1);
         xw = new DMatrixRMaj(n, 1);
     }
@@ -63,6 +79,17 @@ public final class SparseSolver {
     public void refactor(DMatrixSparseCSC a) {
         if (n < 0) throw new IllegalStateException("precompute first");
         permuted.updateValues(a);
+        if (noPivot != null) {
+            try {
+                noPivot.refactor(permuted.matrix());
+                return;
+            } catch (IllegalStateException e) {
+                noPivot = null;
+                solver = LinearSolverFactory_DSCC.lu(FillReducing.NONE);
+                factor();
+                return;
+            }
+        }
         if (kind == Kind.SPD) {
             // same pattern: Cholesky's symbolic analysis (elimination tree, column counts) is kept
             solver.setStructureLocked(true);
@@ -70,6 +97,29 @@ public final class SparseSolver {
             solver = LinearSolverFactory_DSCC.lu(FillReducing.NONE); // pivoting: the structure may change
         }
         factor();
+    }
+
+    /** Whether every diagonal entry is nonzero and A is weakly diagonally dominant by rows or by columns. */
+    static boolean diagonallyDominant(DMatrixSparseCSC b) {
+        int n = b.numCols;
+        double[] rowOff = new double[n], diag = new double[n];
+        boolean byColumns = true;
+        for (int j = 0; j < n; j++) {
+            double off = 0;
+            for (int q = b.col_idx[j]; q < b.col_idx[j + 1]; q++) {
+                int i = b.nz_rows[q];
+                double v = Math.abs(b.nz_values[q]);
+                if (i == j) diag[j] += v;
+                else { off += v; rowOff[i] += v; }
+            }
+            if (off > diag[j]) byColumns = false;
+        }
+        boolean byRows = true;
+        for (int i = 0; i < n; i++) {
+            if (!(diag[i] > 0)) return false;
+            if (rowOff[i] > diag[i] * (1 + 1e-12)) byRows = false;
+        }
+        return byRows || byColumns;
     }
 
     private void factor() {
@@ -86,6 +136,11 @@ public final class SparseSolver {
         check(b.length, x.length);
         double[] bd = bw.data;
         for (int i = 0; i < n; i++) bd[i] = b[perm[i]];
+        if (noPivot != null) {
+            noPivot.solve(bd);
+            for (int i = 0; i < n; i++) x[perm[i]] = bd[i];
+            return;
+        }
         solver.solve(bw, xw);
         double[] xd = xw.data;
         for (int i = 0; i < n; i++) x[perm[i]] = xd[i];
@@ -96,6 +151,10 @@ public final class SparseSolver {
         if (b.length != x.length) throw new IllegalArgumentException(b.length + " right-hand sides but " + x.length + " solutions");
         int m = b.length;
         if (m == 0) return;
+        if (noPivot != null) {
+            solveNoPivot(b, x);
+            return;
+        }
         if (bMulti == null || bMulti.numCols != m || bMulti.numRows != n) {
             bMulti = new DMatrixRMaj(n, m);
             xMulti = new DMatrixRMaj(n, m);
@@ -106,6 +165,19 @@ public final class SparseSolver {
         }
         solver.solve(bMulti, xMulti);
         for (int k = 0; k < m; k++) for (int i = 0; i < n; i++) x[k][perm[i]] = xMulti.data[i * m + k];
+    }
+
+    private void solveNoPivot(double[][] b, double[][] x) {
+        int k = 0;
+        for (; k + 1 < b.length; k += 2) {
+            check(b[k].length, x[k].length);
+            check(b[k + 1].length, x[k + 1].length);
+            double[] b0 = bw.data, b1 = xw.data;
+            for (int i = 0; i < n; i++) { b0[i] = b[k][perm[i]]; b1[i] = b[k + 1][perm[i]]; }
+            noPivot.solve(b0, b1);
+            for (int i = 0; i < n; i++) { x[k][perm[i]] = b0[i]; x[k + 1][perm[i]] = b1[i]; }
+        }
+        if (k < b.length) solve(b[k], x[k]);
     }
 
     private void check(int bl, int xl) {
@@ -122,6 +194,7 @@ public final class SparseSolver {
     /** Nonzeros of the factor: L for Cholesky, L + U for LU (the fill, for benchmarks). */
     public long factorNonZeros() {
         if (n < 0) throw new IllegalStateException("precompute first");
+        if (noPivot != null) return noPivot.nonZeros();
         Object d = solver.getDecomposition();
         if (d instanceof CholeskyUpLooking_DSCC c) return c.getL().nz_length;
         if (d instanceof LuUpLooking_DSCC lu) return (long) lu.getL().nz_length + lu.getU().nz_length;

@@ -40,6 +40,9 @@ public final class Parameterizer {
     /** How the last {@link #solve} was done. */
     public record SolveStats(boolean direct, int iterations, double relativeResidual) {}
 
+    /** Wall time of the stages of the last {@link #precompute}, in milliseconds (weights include assembling A). */
+    public record PrecomputeTimes(double weightsMs, double orderingMs, double factorMs) {}
+
     private final OrderingKind orderingKind;
     private double tolerance = 1e-10;
     private int maxIterations = 30;
@@ -63,6 +66,7 @@ public final class Parameterizer {
     private boolean haveSolution;
     private int[] vtStart, vt;
     private SolveStats lastStats = new SolveStats(true, 0, 0);
+    private PrecomputeTimes lastTimes = new PrecomputeTimes(0, 0, 0);
 
     /** With minimum degree, the ordering with the least LU fill measured here (docs/benchmarks/param.md). */
     public Parameterizer() {
@@ -159,12 +163,17 @@ public final class Parameterizer {
         for (int v : regionVertices) if (!isC[v]) { unknownIndex[v] = nu; uv[nu++] = v; }
         for (int h = 0; h < filledLoops.size(); h++) { unknownIndex[meshVertices + h] = nu; uv[nu++] = meshVertices + h; }
         unknownVertex = Arrays.copyOf(uv, nu);
+        long t0 = System.nanoTime();
         weights = weightKind.create(augPos, augTris, augVertices, unknownVertex);
         buildPattern(nu);
         assemble();
         buildIncidence();
+        long t1 = System.nanoTime();
         int[] perm = ordering(nu).order(a);
+        long t2 = System.nanoTime();
         solver.precompute(a, perm, SparseSolver.Kind.GENERAL);
+        long t3 = System.nanoTime();
+        lastTimes = new PrecomputeTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6);
         dirty = false;
         haveSolution = false;
         xu = new double[nu]; xv = new double[nu]; bu = new double[nu]; bv = new double[nu];
@@ -427,6 +436,8 @@ public final class Parameterizer {
         dirty = true;
     }
 
+    /** Stage times of the last {@link #precompute}. */
+    public PrecomputeTimes lastPrecomputeTimes() { return lastTimes; }
     /** How the last solve went (direct or iterative, iterations, relative residual). */
     public SolveStats lastSolve() { return lastStats; }
     /** Number of unknowns (free region vertices plus virtual hole vertices). */
