@@ -67,7 +67,8 @@ public final class FlattenCommand implements Command {
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
-        Args a = new Args(name()).option("boundary").option("weights").option("out").option("metrics").option("repeat").option("ordering").flag("untangle").parse(args);
+        Args a = new Args(name()).option("boundary").option("weights").option("out").option("metrics").option("repeat").option("ordering")
+                .flag("untangle").parse(args);
         if (a.positional().size() != 1) throw new CliException("needs exactly one mesh file, got " + a.positional().size()
                 + " (see ./facefit flatten --help)");
         Path file = Path.of(a.positional().get(0));

@@ -65,7 +65,8 @@ public final class SparseSolver {
             }
         }
         if (noPivot == null) {
-            solver = kind == Kind.SPD ? LinearSolverFactory_DSCC.cholesky(FillReducing.NONE) : LinearSolverFactory_DSCC.lu(FillReducing.NONE);
+            solver = kind == Kind.SPD ? LinearSolverFactory_DSCC.cholesky(FillReducing.NONE)
+                    : LinearSolverFactory_DSCC.lu(FillReducing.NONE);
             factor();
         }
         bw = new DMatrixRMaj(n, 1);

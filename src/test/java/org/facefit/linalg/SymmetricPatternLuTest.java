@@ -36,7 +36,10 @@ class SymmetricPatternLuTest {
 
     private static void assertClose(double[] want, double[] got) {
         double scale = 0, err = 0;
-        for (int i = 0; i < want.length; i++) { scale = Math.max(scale, Math.abs(want[i])); err = Math.max(err, Math.abs(want[i] - got[i])); }
+        for (int i = 0; i < want.length; i++) {
+            scale = Math.max(scale, Math.abs(want[i]));
+            err = Math.max(err, Math.abs(want[i] - got[i]));
+        }
         assertTrue(err <= TOL_AGREEMENT * scale, "max error " + err + " against |x|∞ " + scale);
     }
 
