@@ -1,5 +1,7 @@
 package org.facefit.cli;
 
+import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
@@ -47,6 +49,9 @@ public final class Args {
                     value = name.substring(eq + 1);
                     name = name.substring(0, eq);
                 }
+                if (values.containsKey(name) || setFlags.contains(name)) {
+                    throw new CliException(command + ": option --" + name + " is given twice (give it once)");
+                }
                 if (flags.contains(name)) {
                     if (value != null) throw new CliException(command + ": option --" + name + " takes no value");
                     setFlags.add(name);
@@ -55,6 +60,7 @@ public final class Args {
                         if (i + 1 >= args.size()) throw new CliException(command + ": option --" + name + " needs a value");
                         value = args.get(++i);
                     }
+                    if (value.isBlank()) throw new CliException(command + ": option --" + name + " needs a value, got an empty one");
                     values.put(name, value);
                 } else {
                     throw new CliException(command + ": unknown option --" + name + " (see ./facefit " + command + " --help)");
@@ -107,6 +113,31 @@ public final class Args {
         } catch (NumberFormatException e) {
             throw new CliException(command + ": --" + name + " needs a number, got '" + v + "'");
         }
+    }
+
+    /**
+     * Refuses an output file that is one of the inputs (the same file, whatever the spelling or link),
+     * so that a command never replaces what it reads.
+     */
+    public void requireOutputNotInput(String outOption, String... inputOptions) throws CliException {
+        Path out = path(outOption);
+        if (out == null) return;
+        for (String in : inputOptions) {
+            Path p = path(in);
+            if (p != null && sameFile(out, p)) {
+                throw new CliException(command + ": --" + outOption + " " + out + " is the input --" + in + " " + p
+                        + "; writing it would replace the input (choose another output)");
+            }
+        }
+    }
+
+    static boolean sameFile(Path a, Path b) {
+        try {
+            if (Files.exists(a) && Files.exists(b)) return Files.isSameFile(a, b);
+        } catch (IOException e) {
+            // fall through to comparing the spelling
+        }
+        return a.toAbsolutePath().normalize().equals(b.toAbsolutePath().normalize());
     }
 
     public List<String> positional() {

@@ -3,6 +3,7 @@ package org.facefit.cli;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.facefit.files.AtomicFiles;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
 import org.facefit.fit.ScanLandmarks;
@@ -133,7 +134,7 @@ public final class FitScanCommand implements Command {
         putTransform(n.putObject("initial"), r.initial());
         n.putObject("residualsMm").put("rms", r.residuals().rms()).put("median", r.residuals().median())
                 .put("max", r.residuals().max()).put("inlierFraction", r.residuals().inlierFraction()).put("vertices", r.residuals().count());
-        json.writerWithDefaultPrettyPrinter().writeValue(file.toFile(), n);
+        AtomicFiles.write(file, json.writerWithDefaultPrettyPrinter().writeValueAsBytes(n), true);
     }
 
     private static void putTransform(ObjectNode n, ScaledRigid t) {

@@ -7,6 +7,7 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import org.facefit.files.InputFiles;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Material;
 import org.facefit.mesh.Mesh;
@@ -70,13 +71,14 @@ public final class InfoCommand implements Command {
     }
 
     static MeshReadResult read(Path file) throws CliException {
-        if (Files.isDirectory(file)) throw new CliException(file + ": is a directory, not a mesh file", 1);
         try {
             return MeshIO.readWithWarnings(file);
         } catch (MeshFormatException e) {
             throw new CliException(e.getMessage(), 1);
         } catch (NoSuchFileException e) {
             throw new CliException(file + ": no such file", 1);
+        } catch (InputFiles.NotRegularFileException e) {
+            throw new CliException(e.getMessage(), 1);
         } catch (IOException e) {
             throw new CliException(file + ": cannot read: " + e.getMessage(), 1);
         }

@@ -15,6 +15,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
+import org.facefit.files.AtomicFiles;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
@@ -37,6 +38,9 @@ import org.facefit.mesh.io.TextureFiles;
 /** {@code ./facefit map}: maps the project's texture onto its head, without and with templates (§4.3, §4.4). */
 public final class MapCommand implements Command {
     @Override public String name() { return "map"; }
+
+    /** The largest template parameter accepted, in head sizes (largest side of the bounding box). */
+    static final double TEMPLATE_LIMIT_HEAD_SIZES = 10;
 
     @Override public String summary() { return "texture-map a project's photo onto its head (without and with templates), renders + metrics.json"; }
 
@@ -160,7 +164,10 @@ public final class MapCommand implements Command {
                     TemplateSettings stored = project.template(name).orElse(null);
                     if (stored != null) for (Map.Entry<String, Double> e : stored.parameters().entrySet()) p[index(names, name, e.getKey())] = e.getValue();
                     Map<String, Double> o = overrides.remove(name);
-                    if (o != null) for (Map.Entry<String, Double> e : o.entrySet()) p[index(names, name, e.getKey())] = e.getValue();
+                    if (o != null) for (Map.Entry<String, Double> e : o.entrySet()) {
+                        checkScale(name + "." + e.getKey(), e.getValue(), mesh);
+                        p[index(names, name, e.getKey())] = e.getValue();
+                    }
                     ObjectNode one = tj.putObject(name);
                     double[] fitted = s.fittedTemplateParameters(name);
                     for (int i = 0; i < names.size(); i++) {
@@ -181,7 +188,7 @@ public final class MapCommand implements Command {
                 if (gl) renders(mesh, renderingT, size, dir, "templates-", err);
             }
             metrics.put("rendered", gl);
-            json.writeValue(dir.resolve("metrics.json").toFile(), metrics);
+            AtomicFiles.write(dir.resolve("metrics.json"), json.writeValueAsBytes(metrics), true);
         } catch (IOException e) {
             throw new CliException("cannot write into " + dir + ": " + RenderCommand.describe(e), 1);
         }
@@ -251,6 +258,16 @@ public final class MapCommand implements Command {
         int i = names.indexOf(param);
         if (i < 0) throw new CliException("template " + template + " has no parameter '" + param + "' (it has " + names + ")");
         return i;
+    }
+
+    /** Template parameters are lengths on the head (Eq. 2): one beyond ten head sizes is a typing error, not a face. */
+    static void checkScale(String what, double v, Mesh mesh) throws CliException {
+        Bounds b = Bounds.of(mesh);
+        double size = Math.max(b.sizeX(), Math.max(b.sizeY(), b.sizeZ()));
+        if (Math.abs(v) > TEMPLATE_LIMIT_HEAD_SIZES * size) {
+            throw new CliException("--template: " + what + "=" + v + " is more than " + (int) TEMPLATE_LIMIT_HEAD_SIZES
+                    + " times the head's size (" + String.format(Locale.ROOT, "%.4g", size) + ")");
+        }
     }
 
     static Map<String, Map<String, Double>> overrides(String list) throws CliException {

@@ -1,5 +1,6 @@
 package org.facefit.cli;
 
+import org.facefit.files.InputFiles;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -123,7 +124,7 @@ public final class MeasureCommand implements Command {
         }
         JsonNode root;
         try {
-            root = new ObjectMapper().readTree(Files.readAllBytes(file));
+            root = new ObjectMapper().readTree(InputFiles.readAllBytes(file));
         } catch (IOException e) {
             throw new CliException(file + ": cannot read landmarks: " + e.getMessage().lines().findFirst().orElse(""), 1);
         }

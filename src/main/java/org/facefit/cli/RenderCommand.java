@@ -65,6 +65,7 @@ public final class RenderCommand implements Command {
         Args a = new Args(name()).option("out").option("mesh").option("texture").option("mode").option("view")
                 .option("size").flag("wireframe").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit render --help)");
+        a.requireOutputNotInput("out", "mesh", "texture");
         Path outFile = Path.of(a.require("out"));
         SceneRenderer.Mode asked = a.has("mode") ? mode(a.get("mode", "")) : null;
         Camera.Preset preset = view(a.get("view", "front"));

@@ -2,7 +2,9 @@ package org.facefit.correspond;
 
 import java.util.ArrayList;
 import java.util.Collections;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.NoSuchElementException;
 import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -30,6 +32,9 @@ public final class Correspondences {
 
     private final List<Correspondence> list = new ArrayList<>();
     private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+    /** Id to position in {@link #list}; rebuilt lazily after a change that shifts positions. */
+    private final Map<Integer, Integer> positions = new HashMap<>();
+    private boolean positionsValid = true;
     private int nextId;
     private long version;
 
@@ -48,8 +53,13 @@ public final class Correspondences {
 
     /** Position of the correspondence with this id in the order, or -1. */
     public int indexOf(int id) {
-        for (int i = 0; i < list.size(); i++) if (list.get(i).id() == id) return i;
-        return -1;
+        if (!positionsValid) {
+            positions.clear();
+            for (int i = 0; i < list.size(); i++) positions.put(list.get(i).id(), i);
+            positionsValid = true;
+        }
+        Integer i = positions.get(id);
+        return i == null ? -1 : i;
     }
 
     public boolean contains(int id) { return indexOf(id) >= 0; }
@@ -80,6 +90,8 @@ public final class Correspondences {
         if (contains(c.id())) throw new IllegalArgumentException("correspondence id " + c.id() + " is already in use");
         if (index < 0 || index > list.size()) throw new IndexOutOfBoundsException(index);
         list.add(index, c);
+        if (index == list.size() - 1) positions.put(c.id(), index);
+        else positionsValid = false;
         nextId = Math.max(nextId, c.id() + 1);
         fire(new Change(Kind.ADDED, index, null, c));
     }
@@ -108,6 +120,7 @@ public final class Correspondences {
         if (newIndex < 0 || newIndex >= list.size()) throw new IndexOutOfBoundsException(newIndex);
         Correspondence c = list.remove(i);
         list.add(newIndex, c);
+        positionsValid = false;
         fire(new Change(Kind.MOVED_IN_ORDER, newIndex, c, c));
     }
 
@@ -116,6 +129,7 @@ public final class Correspondences {
         int i = indexOf(id);
         if (i < 0) throw new NoSuchElementException("no correspondence with id " + id);
         Correspondence c = list.remove(i);
+        positionsValid = false;
         fire(new Change(Kind.REMOVED, i, c, null));
         return c;
     }
@@ -123,6 +137,8 @@ public final class Correspondences {
     /** Removes all; ids keep counting up. */
     public void clear() {
         list.clear();
+        positions.clear();
+        positionsValid = true;
         fire(new Change(Kind.CLEARED, 0, null, null));
     }
 

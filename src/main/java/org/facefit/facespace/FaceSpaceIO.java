@@ -1,5 +1,6 @@
 package org.facefit.facespace;
 
+import org.facefit.files.InputFiles;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteBuffer;
@@ -66,7 +67,7 @@ public final class FaceSpaceIO {
     /** Reads a face-space file. */
     public static FaceSpace read(Path file) throws IOException {
         if (!Files.isRegularFile(file)) throw new IOException(file + ": no such file");
-        return decode(ByteBuffer.wrap(Files.readAllBytes(file)), file.toString());
+        return decode(ByteBuffer.wrap(InputFiles.readAllBytes(file)), file.toString());
     }
 
     /** Reads a face space from a stream (e.g. a bundled resource). */

@@ -1,5 +1,6 @@
 package org.facefit.facespace;
 
+import org.facefit.files.InputFiles;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.FileNotFoundException;
@@ -69,7 +70,7 @@ public final class TargetLibrary {
         return load(rel -> {
             Path p = dir.resolve(rel);
             if (!Files.isRegularFile(p)) throw new FileNotFoundException(p.toString());
-            return Files.newInputStream(p);
+            return InputFiles.newInputStream(p);
         }, HeadIndexMap.embedded());
     }
 

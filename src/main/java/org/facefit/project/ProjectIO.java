@@ -1,5 +1,6 @@
 package org.facefit.project;
 
+import org.facefit.files.InputFiles;
 import org.facefit.files.AtomicFiles;
 
 import com.fasterxml.jackson.core.JsonLocation;
@@ -56,13 +57,15 @@ public final class ProjectIO {
     /** Reads a project file; relative sources in it resolve against its folder. */
     public static Project read(Path file) throws IOException {
         String name = file.toString();
-        try (InputStream in = Files.newInputStream(file)) {
+        try (InputStream in = InputFiles.newInputStream(file)) {
             Path dir = file.toAbsolutePath().getParent();
             return read(in, name, dir);
         } catch (NoSuchFileException e) {
             throw new ProjectFormatException(name, null, 0, 0, "no such file");
         } catch (AccessDeniedException e) {
             throw new ProjectFormatException(name, null, 0, 0, "permission denied");
+        } catch (InputFiles.NotRegularFileException e) {
+            throw new ProjectFormatException(name, null, 0, 0, e.getReason());
         } catch (ProjectFormatException e) {
             throw e;
         } catch (IOException e) {
@@ -186,7 +189,15 @@ public final class ProjectIO {
             }
             if (version < 1) throw bad("$.version", "format version " + version + " does not exist (versions start at 1)");
             allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping");
-            Project p = new Project(nonBlank(o, "$", "mesh"), nonBlank(o, "$", "texture"));
+            String mesh = nonBlank(o, "$", "mesh"), texture = nonBlank(o, "$", "texture");
+            if (Project.isEmbedded(mesh) && !mesh.equals(Project.EMBEDDED_HEAD)) {
+                throw bad("$.mesh", "unknown embedded mesh \"" + mesh + "\" (the one embedded mesh is \"" + Project.EMBEDDED_HEAD + "\")");
+            }
+            if (Project.isEmbedded(texture) && !texture.equals(Project.EMBEDDED_PORTRAIT)) {
+                throw bad("$.texture", "unknown embedded texture \"" + texture + "\" (the one embedded texture is \""
+                        + Project.EMBEDDED_PORTRAIT + "\")");
+            }
+            Project p = new Project(mesh, texture);
             ArrayNode cs = array(require(o, "$", "correspondences"), "$.correspondences");
             for (int i = 0; i < cs.size(); i++) {
                 String at = "$.correspondences[" + i + "]";

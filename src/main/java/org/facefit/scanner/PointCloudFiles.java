@@ -1,5 +1,7 @@
 package org.facefit.scanner;
 
+import org.facefit.files.AtomicFiles;
+import org.facefit.files.InputFiles;
 import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -28,7 +30,7 @@ public final class PointCloudFiles {
         h.append("element vertex ").append(n).append("\nproperty float x\nproperty float y\nproperty float z\n");
         if (rgb != null) h.append("property uchar red\nproperty uchar green\nproperty uchar blue\n");
         h.append("end_header\n");
-        try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file))) {
+        AtomicFiles.write(file, out -> {
             out.write(h.toString().getBytes(StandardCharsets.US_ASCII));
             ByteBuffer b = ByteBuffer.allocate(15).order(ByteOrder.LITTLE_ENDIAN);
             for (int i = 0; i < n; i++) {
@@ -37,7 +39,7 @@ public final class PointCloudFiles {
                 if (rgb != null) b.put((byte) (rgb[i] >> 16)).put((byte) (rgb[i] >> 8)).put((byte) rgb[i]);
                 out.write(b.array(), 0, b.position());
             }
-        }
+        });
     }
 
     /** Reads points from a .ply or .obj file (by extension). */
@@ -77,7 +79,7 @@ public final class PointCloudFiles {
 
     /** The x, y, z of the {@code vertex} element of an ascii or binary PLY file. */
     public static double[] readPly(Path file) throws IOException {
-        byte[] all = Files.readAllBytes(file);
+        byte[] all = InputFiles.readAllBytes(file);
         int pos = 0, line = 0;
         String format = null;
         List<Prop> props = new ArrayList<>();

@@ -1,5 +1,7 @@
 package org.facefit.scanner;
 
+import org.facefit.files.AtomicFiles;
+import org.facefit.files.InputFiles;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.facefit.image.io.ImageFiles;
@@ -100,7 +102,7 @@ public final class ScanAssembler {
      * top as PFM requires), in the column order of {@link CylindricalScan#texture()}.
      */
     public static void writePfm(CylindricalScan scan, Path file) throws IOException {
-        try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file))) {
+        AtomicFiles.write(file, out -> {
             out.write(("Pf\n" + scan.steps() + " " + scan.rows() + "\n-1.0\n").getBytes(StandardCharsets.US_ASCII));
             ByteBuffer b = ByteBuffer.allocate(4 * scan.steps()).order(ByteOrder.LITTLE_ENDIAN);
             for (int r = scan.rows() - 1; r >= 0; r--) {
@@ -108,12 +110,12 @@ public final class ScanAssembler {
                 for (int c = 0; c < scan.steps(); c++) b.putFloat((float) scan.radius(scan.stepOfColumn(c), r));
                 out.write(b.array());
             }
-        }
+        });
     }
 
     /** Reads a range map written by {@link #writePfm} back (radius per texture pixel, row 0 on top). */
     public static float[] readPfm(Path file, int[] sizeOut) throws IOException {
-        byte[] all = Files.readAllBytes(file);
+        byte[] all = InputFiles.readAllBytes(file);
         int pos = 0;
         String[] tok = new String[3];
         for (int t = 0; t < 3; t++) {

@@ -1,5 +1,6 @@
 package org.facefit.scanner;
 
+import org.facefit.files.InputFiles;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import org.facefit.files.AtomicFiles;
 
@@ -134,7 +135,7 @@ public final class ScanStore {
     /** Reads back the range profile of a stored step. */
     public Messages.RangeProfile range(int step) throws IOException {
         try {
-            return Messages.RangeProfile.decode(Files.readAllBytes(rangeFile(step)));
+            return Messages.RangeProfile.decode(InputFiles.readAllBytes(rangeFile(step)));
         } catch (ProtocolException e) {
             throw new IOException(rangeFile(step) + ": " + e.getMessage());
         }
@@ -143,7 +144,7 @@ public final class ScanStore {
     /** Reads back the texture strip of a stored step. */
     public Messages.TextureStrip texture(int step) throws IOException {
         try {
-            return Messages.TextureStrip.decode(Files.readAllBytes(textureFile(step)));
+            return Messages.TextureStrip.decode(InputFiles.readAllBytes(textureFile(step)));
         } catch (ProtocolException e) {
             throw new IOException(textureFile(step) + ": " + e.getMessage());
         }

@@ -17,10 +17,12 @@ import java.util.Locale;
 import javax.imageio.IIOException;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
+import javax.imageio.ImageTypeSpecifier;
 import javax.imageio.event.IIOReadWarningListener;
 import javax.imageio.stream.ImageInputStream;
 import javax.imageio.stream.MemoryCacheImageInputStream;
 import org.facefit.files.AtomicFiles;
+import org.facefit.files.InputFiles;
 import org.facefit.image.Rgba;
 
 /**
@@ -47,8 +49,13 @@ import org.facefit.image.Rgba;
  * minds. 16-bit files keep the behaviour the own codec had (high byte).
  */
 public final class ImageFiles {
-    /** The largest image read: 2^28 pixels (16384 × 16384), 1 GiB as RGBA. */
-    public static final long MAX_PIXELS = 1L << 28;
+    /**
+     * The largest image read: 2^26 pixels (8192 × 8192), 256 MiB as RGBA. With the decoder's own
+     * raster (at most {@link #MAX_DECODED_BYTES}) a read stays under 1 GB whatever the file declares.
+     */
+    public static final long MAX_PIXELS = 1L << 26;
+    /** The largest raster a decoder may allocate, from the header's size and sample depth: 512 MiB. */
+    public static final long MAX_DECODED_BYTES = 1L << 29;
 
     private ImageFiles() {
     }
@@ -61,9 +68,12 @@ public final class ImageFiles {
      */
     public static InterleavedU8 read(Path file) throws IOException {
         String name = file.toString();
-        if (!Files.isRegularFile(file)) {
-            if (!Files.exists(file)) throw new NoSuchFileException(name, null, "no such image file");
-            throw new ImageFormatException(name, -1, "not a regular file");
+        try {
+            InputFiles.requireRegularFile(file);
+        } catch (NoSuchFileException e) {
+            throw new NoSuchFileException(name, null, "no such image file");
+        } catch (InputFiles.NotRegularFileException e) {
+            throw new ImageFormatException(name, -1, e.getReason());
         }
         try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
             return read(in, name);
@@ -84,6 +94,7 @@ public final class ImageFiles {
 
     private static InterleavedU8 read(ImageInputStream in, String name) throws IOException {
         if (in == null) throw new ImageFormatException(name, -1, "cannot open the file");
+        if (PngChunks.isPng(in)) PngChunks.check(in, name);
         Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
         if (!readers.hasNext()) throw new ImageFormatException(name, -1, "not an image in a known format (PNG, JPEG, BMP, GIF)");
         ImageReader reader = readers.next();
@@ -108,6 +119,11 @@ public final class ImageFiles {
         if ((long) w * h > MAX_PIXELS) {
             throw new ImageFormatException(name, -1, "image of " + w + "x" + h + " pixels is too large (limit " + MAX_PIXELS + " pixels)");
         }
+        long bytes = decodedBytes(reader, w, h);
+        if (bytes > MAX_DECODED_BYTES) {
+            throw new ImageFormatException(name, -1, "image of " + w + "x" + h + " pixels needs " + (bytes >> 20)
+                    + " MiB to decode (limit " + (MAX_DECODED_BYTES >> 20) + " MiB)");
+        }
         String[] truncated = new String[1];
         reader.addIIOReadWarningListener(new IIOReadWarningListener() {
             @Override
@@ -120,11 +136,37 @@ public final class ImageFiles {
             img = reader.read(0);
         } catch (IIOException e) {
             throw new ImageFormatException(name, -1, "corrupt or truncated " + format + " data (" + problem(e) + ")");
+        } catch (java.io.EOFException | IndexOutOfBoundsException e) {
+            throw new ImageFormatException(name, -1, "truncated " + format + " data (the file ends before the last pixel row)");
         } catch (IOException | RuntimeException e) {
             throw new ImageFormatException(name, -1, "cannot decode the " + format + " data (" + problem(e) + ")");
         }
         if (truncated[0] != null) throw new ImageFormatException(name, -1, "truncated " + format + " data (" + truncated[0] + ")");
         return fromBufferedImage(img);
+    }
+
+    /**
+     * The bytes the decoder's raster will take, from the header's first image type (bits of all
+     * samples of a pixel); 8 bytes a pixel (16-bit RGBA, the most ImageIO allocates) when the type
+     * cannot be read without decoding.
+     */
+    private static long decodedBytes(ImageReader reader, int w, int h) {
+        int bits = 64;
+        try {
+            ImageTypeSpecifier t = reader.getRawImageType(0);
+            if (t == null) {
+                Iterator<ImageTypeSpecifier> it = reader.getImageTypes(0);
+                t = it.hasNext() ? it.next() : null;
+            }
+            if (t != null) {
+                int sum = 0;
+                for (int size : t.getSampleModel().getSampleSize()) sum += size;
+                bits = Math.max(sum, 8);
+            }
+        } catch (IOException | RuntimeException e) {
+            // keep the worst case
+        }
+        return (long) w * h * bits / 8;
     }
 
     private static String format(ImageReader reader) {

@@ -1,5 +1,6 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -45,7 +46,7 @@ final class GltfDocument {
 
     /** Reads a .gltf (JSON) or .glb (binary) file by its first bytes. */
     static GltfDocument read(Path file) throws IOException {
-        byte[] all = Files.readAllBytes(file);
+        byte[] all = InputFiles.readAllBytes(file);
         String name = MeshFormatException.name(file);
         Path folder = file.toAbsolutePath().getParent();
         ByteBuffer b = ByteBuffer.wrap(all).order(ByteOrder.LITTLE_ENDIAN);
@@ -154,7 +155,7 @@ final class GltfDocument {
     private byte[] readRelative(String uri, String what) throws IOException {
         Path p = relative(uri, what);
         try {
-            return Files.readAllBytes(p);
+            return InputFiles.readAllBytes(p);
         } catch (NoSuchFileException e) {
             throw error(what + ": file '" + uri + "' not found next to the glTF file");
         }

@@ -1,5 +1,6 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -7,7 +8,6 @@ import java.nio.ByteOrder;
 import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.Locale;
 import java.util.Set;
 import org.facefit.mesh.Mesh;
@@ -61,7 +61,7 @@ public final class MeshIO {
     public static Format sniff(Path file) throws IOException {
         byte[] head;
         long size;
-        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+        try (FileChannel ch = InputFiles.openChannel(file)) {
             size = ch.size();
             ByteBuffer b = ByteBuffer.allocate((int) Math.min(size, 512));
             while (b.hasRemaining() && ch.read(b) >= 0) {

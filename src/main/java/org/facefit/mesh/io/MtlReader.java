@@ -1,5 +1,6 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -32,7 +33,7 @@ public final class MtlReader {
     }
 
     public static Result readWithWarnings(Path file) throws IOException {
-        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+        try (InputStream in = new BufferedInputStream(InputFiles.newInputStream(file))) {
             return readWithWarnings(in, file.toString());
         }
     }

@@ -1,5 +1,6 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -72,7 +73,7 @@ public final class ObjReader {
 
     /** Reads an OBJ file and the MTL files it names (relative to its folder), with warnings. */
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
-        try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+        try (InputStream in = new BufferedInputStream(InputFiles.newInputStream(file), 1 << 16)) {
             Path dir = file.toAbsolutePath().getParent();
             return readWithWarnings(in, MeshFormatException.name(file), dir);
         }

@@ -1,11 +1,11 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.ArrayList;
 import java.util.List;
 import org.facefit.mesh.Mesh;
@@ -50,7 +50,7 @@ public final class PlyReader {
     }
 
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
-        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+        try (FileChannel ch = InputFiles.openChannel(file)) {
             return new PlyParser(ch, MeshFormatException.name(file), ch.size()).parse();
         }
     }

@@ -1,5 +1,6 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -8,7 +9,6 @@ import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -42,7 +42,7 @@ public final class StlReader {
 
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
         String name = MeshFormatException.name(file);
-        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+        try (FileChannel ch = InputFiles.openChannel(file)) {
             long size = ch.size();
             ByteSource in = new ByteSource(ch);
             in.order(ByteOrder.LITTLE_ENDIAN);
@@ -52,7 +52,7 @@ public final class StlReader {
                 if (isBinarySize(size, count)) return binary(in, name, count);
             }
         }
-        try (InputStream in = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+        try (InputStream in = new BufferedInputStream(InputFiles.newInputStream(file), 1 << 16)) {
             return ascii(in, name);
         }
     }
