@@ -72,7 +72,7 @@ public final class InfoCommand implements Command {
 
     static MeshReadResult read(Path file) throws CliException {
         try {
-            return MeshIO.readWithWarnings(file);
+            return MeshIO.readAsStored(file);
         } catch (MeshFormatException e) {
             throw new CliException(e.getMessage(), 1);
         } catch (NoSuchFileException e) {

@@ -16,6 +16,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
 import org.facefit.files.AtomicFiles;
+import org.facefit.files.OutputFolder;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
@@ -104,7 +105,7 @@ public final class MapCommand implements Command {
                 .option("parameterization").option("interpolate-contours").option("fill-outside")
                 .flag("no-templates").flag("direct").flag("no-untangle").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
-        Path dir = Path.of(a.require("out"));
+        Path outDir = Path.of(a.require("out"));
         int[] size = RenderCommand.size(a.get("size", "800x800"));
         Map<String, Map<String, Double>> overrides = overrides(a.get("template", ""));
         Project project;
@@ -115,12 +116,10 @@ public final class MapCommand implements Command {
         }
         project.setMapping(mappingOptions(project.mapping(), a));
         Mesh mesh = loadMesh(project);
-        InterleavedU8 texture = loadTexture(project);
-        try {
-            Files.createDirectories(dir);
-        } catch (IOException e) {
-            throw new CliException("cannot create " + dir + ": " + RenderCommand.describe(e), 1);
+        for (Map.Entry<String, Map<String, Double>> t : overrides.entrySet()) {
+            for (Map.Entry<String, Double> e : t.getValue().entrySet()) checkScale(t.getKey() + "." + e.getKey(), e.getValue(), mesh);
         }
+        InterleavedU8 texture = loadTexture(project);
         ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode metrics = json.createObjectNode();
         metrics.put("mesh", project.meshSource());
@@ -143,7 +142,14 @@ public final class MapCommand implements Command {
         boolean gl = true;
         ObjectNode fill = metrics.putObject("fillOutside");
         fill.put("mode", project.mapping().fillOutside());
+        OutputFolder folder;
         try {
+            folder = OutputFolder.begin(outDir);
+        } catch (IOException e) {
+            throw new CliException("cannot create " + outDir + ": " + RenderCommand.describe(e), 1);
+        }
+        Path dir = folder.dir();
+        try (folder) {
             ImageFiles.writePng(texture, dir.resolve("photo.png"));
             InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
@@ -164,10 +170,7 @@ public final class MapCommand implements Command {
                     TemplateSettings stored = project.template(name).orElse(null);
                     if (stored != null) for (Map.Entry<String, Double> e : stored.parameters().entrySet()) p[index(names, name, e.getKey())] = e.getValue();
                     Map<String, Double> o = overrides.remove(name);
-                    if (o != null) for (Map.Entry<String, Double> e : o.entrySet()) {
-                        checkScale(name + "." + e.getKey(), e.getValue(), mesh);
-                        p[index(names, name, e.getKey())] = e.getValue();
-                    }
+                    if (o != null) for (Map.Entry<String, Double> e : o.entrySet()) p[index(names, name, e.getKey())] = e.getValue();
                     ObjectNode one = tj.putObject(name);
                     double[] fitted = s.fittedTemplateParameters(name);
                     for (int i = 0; i < names.size(); i++) {
@@ -189,11 +192,12 @@ public final class MapCommand implements Command {
             }
             metrics.put("rendered", gl);
             AtomicFiles.write(dir.resolve("metrics.json"), json.writeValueAsBytes(metrics), true);
+            folder.commit();
         } catch (IOException e) {
-            throw new CliException("cannot write into " + dir + ": " + RenderCommand.describe(e), 1);
+            throw new CliException("cannot write into " + outDir + ": " + RenderCommand.describe(e), 1);
         }
         MappingQuality q = s.quality();
-        out.println("mapped " + mesh.vertexCount() + " vertices into " + dir + ": " + q.summary());
+        out.println("mapped " + mesh.vertexCount() + " vertices into " + outDir + ": " + q.summary());
         return 0;
     }
 

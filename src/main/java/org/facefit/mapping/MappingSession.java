@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.function.BooleanSupplier;
+import org.facefit.correspond.TexturePointChecks;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.correspond.TexturePoint;
@@ -145,6 +146,7 @@ public final class MappingSession {
     public void precompute() {
         state = SessionState.EMPTY;
         drag.abandon();
+        TexturePointChecks.check(project.correspondences(), width, height);
         FaceLayout layout = FaceLayout.build(project, mesh, topo, clock);
         map.precompute(layout, project, variant, ordering);
         untangle.pins(layout.controlVertex, layout.polygons);

@@ -18,6 +18,8 @@ public final class MeshValidation {
      * (the head's smallest triangle has 4e-7 of its diagonal²) yet above round-off of collinear points.
      */
     public static final double DEFAULT_RELATIVE_AREA_TOLERANCE = 1e-14;
+    /** The largest coordinate magnitude accepted: 10^9 (a kilometre in micrometres). */
+    public static final double MAX_COORDINATE = 1e9;
 
     private MeshValidation() {
     }
@@ -40,6 +42,10 @@ public final class MeshValidation {
         Collector c = new Collector();
         for (int v = 0; v < nv; v++) if (nonFinite[v]) c.add(v);
         c.report(ValidationReport.Kind.NON_FINITE_COORDINATES, problems);
+
+        c = new Collector();
+        for (int v = 0; v < nv; v++) if (!nonFinite[v] && absurd(x, v) >= 0) c.add(v);
+        c.report(ValidationReport.Kind.ABSURD_COORDINATES, problems);
 
         c = new Collector();
         for (int e = 0; e < topo.edgeCount(); e++) if (topo.edgeTriangleCount(e) > 2) c.add(e);
@@ -87,6 +93,28 @@ public final class MeshValidation {
         for (int i = 0; i < lengths.length; i++) lengths[i] = loops.get(i).length;
         int components = ConnectedComponents.ofTriangles(topo).count();
         return new ValidationReport(nv, nf, topo.edgeCount(), components, lengths, problems, relativeAreaTolerance);
+    }
+
+    /**
+     * The index (0, 1, 2) of the first coordinate of vertex {@code v} beyond ±{@link #MAX_COORDINATE},
+     * or -1. Finite coordinates that large make squared lengths and areas overflow or swamp every
+     * other vertex's precision: no head is measured in such units.
+     */
+    public static int absurd(double[] x, int v) {
+        for (int k = 0; k < 3; k++) if (Math.abs(x[3 * v + k]) > MAX_COORDINATE) return k;
+        return -1;
+    }
+
+    /**
+     * The first vertex with a NaN, infinite or absurd ({@link #absurd}) coordinate, or -1: such a
+     * mesh cannot be mapped, rendered or fitted.
+     */
+    public static int firstUnusableVertex(Mesh mesh) {
+        double[] x = mesh.positions();
+        for (int v = 0; v < mesh.vertexCount(); v++) {
+            if (!Double.isFinite(x[3 * v]) || !Double.isFinite(x[3 * v + 1]) || !Double.isFinite(x[3 * v + 2]) || absurd(x, v) >= 0) return v;
+        }
+        return -1;
     }
 
     static boolean[] nonFiniteVertices(double[] x) {

@@ -18,6 +18,8 @@ public final class ValidationReport {
     /** The kinds of problem, each about vertices, edges or triangles. */
     public enum Kind {
         NON_FINITE_COORDINATES("vertex with NaN/Inf coordinates", "vertices with NaN/Inf coordinates", "vertex"),
+        ABSURD_COORDINATES("vertex with a coordinate beyond ±" + MeshValidation.MAX_COORDINATE + " (arithmetic on it overflows)",
+                "vertices with a coordinate beyond ±" + MeshValidation.MAX_COORDINATE + " (arithmetic on them overflows)", "vertex"),
         NON_MANIFOLD_EDGES("non-manifold edge (more than 2 triangles)", "non-manifold edges (more than 2 triangles)", "edge"),
         NON_MANIFOLD_VERTICES("non-manifold vertex (bow-tie: more than one fan)",
                 "non-manifold vertices (bow-tie: more than one fan)", "vertex"),

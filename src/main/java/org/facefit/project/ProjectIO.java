@@ -65,7 +65,7 @@ public final class ProjectIO {
         } catch (AccessDeniedException e) {
             throw new ProjectFormatException(name, null, 0, 0, "permission denied");
         } catch (InputFiles.NotRegularFileException e) {
-            throw new ProjectFormatException(name, null, 0, 0, e.getReason());
+            throw new ProjectFormatException(name, null, 0, 0, Files.isDirectory(file) ? "is a folder, not a project file" : e.getReason());
         } catch (ProjectFormatException e) {
             throw e;
         } catch (IOException e) {

@@ -22,7 +22,7 @@ final class BoundaryLoops {
      * @return per loop the GL vertices on it (one per mesh vertex)
      */
     static int[][] of(int[] indices, int[] meshVertexOf, int glVertices) {
-        Map<Long, Integer> uses = new HashMap<>();
+        EdgeTable uses = new EdgeTable(indices.length);
         int meshVertices = 0;
         int[] rep = new int[0];
         for (int i = 0; i < indices.length; i++) meshVertices = Math.max(meshVertices, mesh(indices[i], meshVertexOf) + 1);
@@ -33,18 +33,17 @@ final class BoundaryLoops {
                 int g = indices[3 * t + k];
                 int a = mesh(g, meshVertexOf), b = mesh(indices[3 * t + (k + 1) % 3], meshVertexOf);
                 if (rep[a] < 0) rep[a] = g;
-                uses.merge(key(a, b), 1, Integer::sum);
+                uses.add(EdgeTable.key(a, b), 1);
             }
         }
         int[] parent = new int[meshVertices];
         Arrays.fill(parent, -1);
-        for (Map.Entry<Long, Integer> e : uses.entrySet()) {
-            if (e.getValue() != 1) continue;
-            int a = (int) (e.getKey() >>> 32), b = (int) (long) e.getKey();
+        uses.forEach((a, b, count) -> {
+            if (count != 1) return;
             if (parent[a] < 0) parent[a] = a;
             if (parent[b] < 0) parent[b] = b;
             parent[find(parent, a)] = find(parent, b);
-        }
+        });
         Map<Integer, List<Integer>> groups = new HashMap<>();
         for (int v = 0; v < meshVertices; v++) {
             if (parent[v] >= 0) groups.computeIfAbsent(find(parent, v), r -> new ArrayList<>()).add(rep[v]);
@@ -57,11 +56,6 @@ final class BoundaryLoops {
 
     private static int mesh(int g, int[] meshVertexOf) {
         return meshVertexOf == null ? g : meshVertexOf[g];
-    }
-
-    private static long key(int a, int b) {
-        int lo = Math.min(a, b), hi = Math.max(a, b);
-        return ((long) lo << 32) | (hi & 0xFFFFFFFFL);
     }
 
     private static int find(int[] parent, int v) {

@@ -1,8 +1,6 @@
 package org.facefit.render;
 
 import java.util.Arrays;
-import java.util.HashMap;
-import java.util.Map;
 
 /**
  * How {@link SurfaceClusters} splits a surface: breadth-first patches over shared edges, grown from seeds
@@ -56,22 +54,23 @@ final class ClusterGrowth {
 
     /** Neighbour of triangle t across its edge k (corners k, k + 1), or −1; edges shared by more than two triangles count as open. */
     private static int[] adjacency(int[] ix, int[] meshVertexOf, int f) {
-        Map<Long, Integer> firstUse = new HashMap<>(4 * f);
+        EdgeTable firstUse = new EdgeTable(3 * f);
         int[] adj = new int[3 * f];
         Arrays.fill(adj, -1);
         for (int t = 0; t < f; t++) {
             for (int k = 0; k < 3; k++) {
                 int a = ix[3 * t + k], b = ix[3 * t + (k + 1) % 3];
                 if (meshVertexOf != null) { a = meshVertexOf[a]; b = meshVertexOf[b]; }
-                long key = ((long) Math.min(a, b) << 32) | Math.max(a, b);
-                Integer other = firstUse.putIfAbsent(key, 3 * t + k);
-                if (other != null && other >= 0) {
+                long key = EdgeTable.key(a, b);
+                int other = firstUse.get(key, -2);
+                if (other == -2) {
+                    firstUse.put(key, 3 * t + k);
+                } else if (other >= 0) {
                     adj[3 * t + k] = other / 3;
                     adj[other] = t;
                     firstUse.put(key, -1);
-                } else if (other != null) {
-                    // A third triangle on the edge: leave it unconnected.
                 }
+                // other == -1: a third triangle on the edge, left unconnected
             }
         }
         return adj;
@@ -102,11 +101,11 @@ final class ClusterGrowth {
         for (int t = 0; t < f; t++) {
             int a = 3 * ix[3 * t], b = 3 * ix[3 * t + 1], c = 3 * ix[3 * t + 2];
             float cx = (p[a] + p[b] + p[c]) / 3, cy = (p[a + 1] + p[b + 1] + p[c + 1]) / 3, cz = (p[a + 2] + p[b + 2] + p[c + 2]) / 3;
-            keys[t] = morton((int) ((cx - lx) * sx), (int) ((cy - ly) * sy), (int) ((cz - lz) * sz)) << 20 | t;   // t < 2^20
+            keys[t] = morton((int) ((cx - lx) * sx), (int) ((cy - ly) * sy), (int) ((cz - lz) * sz)) << 31 | t;   // 30 + 31 bits
         }
         Arrays.sort(keys);
         int[] order = new int[f];
-        for (int k = 0; k < f; k++) order[k] = (int) (keys[k] & 0xFFFFF);
+        for (int k = 0; k < f; k++) order[k] = (int) (keys[k] & 0x7FFFFFFFL);
         return order;
     }
 

@@ -105,10 +105,31 @@ final class GlUploads {
     }
 
     /**
+     * {@code argb} (w × h) resampled to nw × nh by the nearest pixel: a texture beyond the GPU's
+     * largest side is shown at that side; texture coordinates are relative, so the mapping is unchanged.
+     */
+    static int[] resample(int[] argb, int w, int h, int nw, int nh) {
+        int[] out = new int[nw * nh];
+        for (int y = 0; y < nh; y++) {
+            int sy = (int) Math.min(h - 1, ((long) y * h + h / 2) / nh);
+            for (int x = 0; x < nw; x++) out[y * nw + x] = argb[sy * w + (int) Math.min(w - 1, ((long) x * w + w / 2) / nw)];
+        }
+        return out;
+    }
+
+    /**
      * The image texture from {@code width × height} ARGB pixels, row 0 at the top, mipmapped. Rows go up
      * in the order given (row 0 = top of the image = texture t 0); the shader flips v.
      */
     static void image(int texture, int width, int height, int[] argb) {
+        int max = glGetInteger(GL_MAX_TEXTURE_SIZE);
+        if (max > 0 && (width > max || height > max)) {
+            double s = (double) max / Math.max(width, height);
+            int w = Math.max(1, Math.min(max, (int) Math.round(width * s))), h = Math.max(1, Math.min(max, (int) Math.round(height * s)));
+            argb = resample(argb, width, height, w, h);
+            width = w;
+            height = h;
+        }
         ByteBuffer buf = MemoryUtil.memAlloc(width * height * 4);
         try {
             for (int p : argb) {

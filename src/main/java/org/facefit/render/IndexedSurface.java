@@ -5,7 +5,7 @@ import static org.lwjgl.opengl.GL33C.*;
 import java.nio.IntBuffer;
 import org.facefit.mesh.Mesh;
 import org.lwjgl.PointerBuffer;
-import org.lwjgl.system.MemoryStack;
+import org.lwjgl.system.MemoryUtil;
 
 /**
  * The plain surface drawn through shared vertices ({@link IndexedLayout}): its vertex streams, the index
@@ -29,6 +29,8 @@ final class IndexedSurface {
     private SurfaceClusters lodClusters;
     private IndexedLayout lodLayout;
     private int indexCount;
+    private IntBuffer rangeCounts;
+    private PointerBuffer rangeOffsets;
     private int[] rangeFirst = new int[0];
     private int[] rangeCount = new int[0];
     private int drawnTriangles;
@@ -147,18 +149,30 @@ final class IndexedSurface {
             glDrawElements(GL_TRIANGLES, 3 * rangeCount[0], GL_UNSIGNED_INT, 12L * rangeFirst[0]);
             return;
         }
-        try (MemoryStack stack = MemoryStack.stackPush()) {
-            IntBuffer counts = stack.mallocInt(ranges);
-            PointerBuffer offsets = stack.mallocPointer(ranges);
-            for (int k = 0; k < ranges; k++) {
-                counts.put(k, 3 * rangeCount[k]);
-                offsets.put(k, 12L * rangeFirst[k]);
-            }
-            glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets);
+        if (rangeCounts == null || rangeCounts.capacity() < ranges) {
+            freeRanges();
+            rangeCounts = MemoryUtil.memAllocInt(n);
+            rangeOffsets = MemoryUtil.memAllocPointer(n);
         }
+        IntBuffer counts = rangeCounts.limit(ranges);
+        PointerBuffer offsets = rangeOffsets.limit(ranges);
+        for (int k = 0; k < ranges; k++) {
+            counts.put(k, 3 * rangeCount[k]);
+            offsets.put(k, 12L * rangeFirst[k]);
+        }
+        glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_INT, offsets);
+    }
+
+    /** The native range lists of {@link #draw} (off the LWJGL stack: a big mesh has more ranges than it holds). */
+    private void freeRanges() {
+        if (rangeCounts != null) MemoryUtil.memFree(rangeCounts);
+        if (rangeOffsets != null) MemoryUtil.memFree(rangeOffsets);
+        rangeCounts = null;
+        rangeOffsets = null;
     }
 
     void delete() {
+        freeRanges();
         streams.delete();
         glDeleteVertexArrays(lodVao);
         glDeleteBuffers(lodElements);

@@ -74,7 +74,6 @@ final class SurfaceClusters {
      */
     SurfaceClusters(int[] indices, float[] positions, int[] meshVertexOf) {
         int f = indices.length / 3;
-        if (f >= 1 << 20) throw new IllegalArgumentException("too many triangles for clustering: " + f);
         vertexCount = positions.length / 3;
         int[] cuts = new int[f + 1];
         int[] order = ClusterGrowth.grow(indices, positions, meshVertexOf, f, cuts);

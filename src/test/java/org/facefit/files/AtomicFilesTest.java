@@ -49,4 +49,33 @@ class AtomicFilesTest {
         assertEquals("rw-------", PosixFilePermissions.toString(Files.getPosixFilePermissions(f)));
         assertArrayEquals(new byte[] {2}, Files.readAllBytes(f));
     }
+
+    /** The id of a process that has ended (started and waited for). */
+    private static long deadPid() throws IOException, InterruptedException {
+        Process p = new ProcessBuilder("true").start();
+        p.waitFor();
+        return p.pid();
+    }
+
+    @Test
+    void temporaryFilesOfEndedProcessesAreRemovedByTheNextWrite() throws Exception {
+        long dead = deadPid();
+        long alive = ProcessHandle.current().pid();
+        Path staleSame = Files.writeString(dir.resolve(".a.txt." + dead + ".123.tmp"), "half");
+        Path staleOther = Files.writeString(dir.resolve(".b.png." + dead + ".456.tmp"), "half");
+        Path running = Files.writeString(dir.resolve(".c.obj." + alive + ".789.tmp"), "in progress");
+        Path users = Files.writeString(dir.resolve(".notes.tmp"), "a user's file");
+        AtomicFiles.write(dir.resolve("a.txt"), "x".getBytes(StandardCharsets.UTF_8), false);
+        assertEquals(false, Files.exists(staleSame), "the same target's leftover is removed");
+        AtomicFiles.removeStale(dir);
+        assertEquals(false, Files.exists(staleOther), "any target's leftover of an ended process is removed");
+        assertEquals(true, Files.exists(running), "a running process's temporary file stays");
+        assertEquals(true, Files.exists(users), "a file without a process id stays");
+    }
+
+    @Test
+    void pidIsReadFromTheTemporaryName() {
+        assertEquals(4242, AtomicFiles.pidOf(".head.obj.4242.998877.tmp"));
+        assertEquals(-1, AtomicFiles.pidOf(".notes.tmp"));
+    }
 }

@@ -115,10 +115,7 @@ public final class ImageFiles {
         } catch (IOException | RuntimeException e) {
             throw new ImageFormatException(name, -1, "cannot read the " + format + " header (" + problem(e) + ")");
         }
-        if (w <= 0 || h <= 0) throw new ImageFormatException(name, -1, format + " header gives an image of " + w + "x" + h + " pixels");
-        if ((long) w * h > MAX_PIXELS) {
-            throw new ImageFormatException(name, -1, "image of " + w + "x" + h + " pixels is too large (limit " + MAX_PIXELS + " pixels)");
-        }
+        checkSize(name, format, w, h);
         long bytes = decodedBytes(reader, w, h);
         if (bytes > MAX_DECODED_BYTES) {
             throw new ImageFormatException(name, -1, "image of " + w + "x" + h + " pixels needs " + (bytes >> 20)
@@ -143,6 +140,14 @@ public final class ImageFiles {
         }
         if (truncated[0] != null) throw new ImageFormatException(name, -1, "truncated " + format + " data (" + truncated[0] + ")");
         return fromBufferedImage(img);
+    }
+
+    /** Refuses a header size that is empty or beyond {@link #MAX_PIXELS}. */
+    static void checkSize(String name, String format, int w, int h) throws ImageFormatException {
+        if (w <= 0 || h <= 0) throw new ImageFormatException(name, -1, format + " header gives an image of " + w + "x" + h + " pixels");
+        if ((long) w * h > MAX_PIXELS) {
+            throw new ImageFormatException(name, -1, "image of " + w + "x" + h + " pixels is too large (limit " + MAX_PIXELS + " pixels)");
+        }
     }
 
     /**

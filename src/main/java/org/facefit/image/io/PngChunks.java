@@ -12,7 +12,8 @@ import javax.imageio.stream.ImageInputStream;
  * and that this decoder does not know), one IHDR first, at least one IDAT, an IEND at the end. The
  * image decoder skips CRCs and unknown chunks, which would show a damaged file as if it were whole.
  *
- * <p>Streams through the file with a small buffer: no chunk is held in memory.
+ * <p>Streams through the file with a small buffer: no chunk is held in memory. The IHDR's size is
+ * checked against the limits ({@link ImageFiles#checkSize}) as soon as it is read.
  */
 final class PngChunks {
     static final byte[] SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
@@ -59,13 +60,13 @@ final class PngChunks {
                 readFully(in, type, 4, name, at, "chunk type");
                 String t = new String(type, java.nio.charset.StandardCharsets.ISO_8859_1);
                 if (!t.chars().allMatch(c -> (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'))) {
-                    throw new ImageFormatException(name, at, "PNG chunk type is not four letters (damaged file)");
+                    throw new ImageFormatException(name, -1, at(at) + "PNG chunk type is not four letters (damaged file)");
                 }
-                if (length > MAX_LENGTH) throw new ImageFormatException(name, at, "PNG chunk " + t + " declares " + length + " bytes (damaged file)");
-                if (first && !t.equals("IHDR")) throw new ImageFormatException(name, at, "PNG does not start with an IHDR chunk (found " + t + ")");
+                if (length > MAX_LENGTH) throw new ImageFormatException(name, -1, at(at) + "PNG chunk " + t + " declares " + length + " bytes (damaged file)");
+                if (first && !t.equals("IHDR")) throw new ImageFormatException(name, -1, at(at) + "PNG does not start with an IHDR chunk (found " + t + ")");
                 first = false;
                 if (Character.isUpperCase(t.charAt(0)) && !CRITICAL.contains(t)) {
-                    throw new ImageFormatException(name, at, "PNG has an unknown critical chunk " + t + "; it cannot be decoded faithfully");
+                    throw new ImageFormatException(name, -1, at(at) + "PNG has an unknown critical chunk " + t + "; it cannot be decoded faithfully");
                 }
                 crc.reset();
                 crc.update(type);
@@ -77,11 +78,12 @@ final class PngChunks {
                 }
                 long stored = readUInt(in, name, at, "CRC of chunk " + t);
                 if (stored != crc.getValue()) {
-                    throw new ImageFormatException(name, at, "PNG chunk " + t + " is damaged (CRC " + hex(stored) + ", computed " + hex(crc.getValue()) + ")");
+                    throw new ImageFormatException(name, -1, at(at) + "PNG chunk " + t + " is damaged (CRC " + hex(stored) + ", computed " + hex(crc.getValue()) + ")");
                 }
+                if (t.equals("IHDR") && length >= 8) ImageFiles.checkSize(name, "PNG", ihdrInt(buf, 0), ihdrInt(buf, 4));
                 if (t.equals("IDAT")) idat = true;
                 if (t.equals("IEND")) {
-                    if (!idat) throw new ImageFormatException(name, at, "PNG has no image data (no IDAT chunk)");
+                    if (!idat) throw new ImageFormatException(name, -1, at(at) + "PNG has no image data (no IDAT chunk)");
                     return;
                 }
             }
@@ -90,8 +92,16 @@ final class PngChunks {
         }
     }
 
+    private static String at(long offset) {
+        return "byte " + offset + ": ";
+    }
+
     private static String hex(long v) {
         return String.format("%08x", v);
+    }
+
+    private static int ihdrInt(byte[] b, int at) {
+        return (b[at] & 0xFF) << 24 | (b[at + 1] & 0xFF) << 16 | (b[at + 2] & 0xFF) << 8 | (b[at + 3] & 0xFF);
     }
 
     private static long readUInt(ImageInputStream in, String name, long at, String what) throws IOException {
@@ -109,7 +119,7 @@ final class PngChunks {
                 got += r;
             }
         } catch (EOFException e) {
-            throw new ImageFormatException(name, at, "truncated PNG: the file ends in the " + what + " (no IEND chunk)");
+            throw new ImageFormatException(name, -1, at(at) + "truncated PNG: the file ends in the " + what + " (no IEND chunk)");
         }
     }
 }

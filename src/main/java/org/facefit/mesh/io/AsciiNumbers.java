@@ -120,7 +120,7 @@ final class AsciiNumbers {
         for (; i < end; i++) {
             int d = b[i] - '0';
             if (d < 0 || d > 9) return NOT_AN_INTEGER;
-            if (v < (1L << 62)) v = v * 10 + d;
+            v = v <= (1L << 62) / 10 ? Math.min(1L << 62, v * 10 + d) : 1L << 62;
         }
         return neg ? -v : v;
     }

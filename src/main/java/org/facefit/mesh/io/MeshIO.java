@@ -11,6 +11,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshValidation;
 
 /**
  * Reading and writing meshes by file: the one entry point for the application, the commands and
@@ -42,7 +43,25 @@ public final class MeshIO {
         return readWithWarnings(file).mesh();
     }
 
+    /**
+     * Reads a mesh to use it (map, render, fit): one with a NaN, infinite or absurd coordinate
+     * ({@link MeshValidation#firstUnusableVertex}) is refused with the vertex named.
+     */
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
+        MeshReadResult r = readAsStored(file);
+        Mesh m = r.mesh();
+        int v = MeshValidation.firstUnusableVertex(m);
+        if (v >= 0) {
+            double[] x = m.positions();
+            throw MeshFormatException.inFile(MeshFormatException.name(file), "vertex " + (v + 1) + " has the coordinates ("
+                    + x[3 * v] + ", " + x[3 * v + 1] + ", " + x[3 * v + 2] + "): NaN, infinite or beyond ±"
+                    + MeshValidation.MAX_COORDINATE + "; './facefit info' lists every such vertex");
+        }
+        return r;
+    }
+
+    /** Reads a mesh as stored, whatever its coordinates (to inspect it: {@code info}). */
+    public static MeshReadResult readAsStored(Path file) throws IOException {
         Format f = sniff(file);
         if (f == null) {
             String ext = extension(file);

@@ -134,6 +134,20 @@ public final class MtlReader {
      * Finds an {@code mtllib} file: first the whole argument as one file name (names with spaces), then
      * each space-separated name (the statement may list several). Returns null if none exists.
      */
+    /**
+     * Whether {@code lib} names a file in {@code folder} or below it: an absolute path or one that
+     * climbs out ({@code ../../etc/passwd}) is not followed; an OBJ from elsewhere must not make
+     * FaceFit read files it was not given.
+     */
+    static boolean staysInside(Path folder, String lib) {
+        try {
+            Path base = folder.toAbsolutePath().normalize();
+            return base.resolve(lib).normalize().startsWith(base);
+        } catch (InvalidPathException e) {
+            return true;   // resolve() reports it as not found
+        }
+    }
+
     static Path resolve(Path folder, String lib) {
         try {
             Path whole = folder.resolve(lib);

@@ -260,7 +260,7 @@ public final class ObjReader {
             long resolved = i > 0 ? i - 1 : count + i;
             if (i == 0) throw error(what + " index 0 (OBJ indices start at 1)");
             if (resolved < 0 || resolved >= count) {
-                throw error(what + " index " + i + " is out of range (" + count + " defined so far)");
+                throw error(what + " index " + AsciiNumbers.show(lex.buf, ts, te) + " is out of range (" + count + " defined so far)");
             }
             return (int) resolved;
         }
@@ -433,6 +433,10 @@ public final class ObjReader {
             Map<String, Material> byName = new LinkedHashMap<>();
             if (mtlFolder != null) {
                 for (String lib : mtllibs) {
+                    if (!MtlReader.staysInside(mtlFolder, lib)) {
+                        warnings.add(name + ": material library '" + lib + "' lies outside the OBJ file's folder; not followed");
+                        continue;
+                    }
                     Path p = MtlReader.resolve(mtlFolder, lib);
                     if (p == null) {
                         warnings.add(name + ": material library '" + lib + "' not found next to the OBJ file");
