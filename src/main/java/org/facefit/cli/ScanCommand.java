@@ -6,6 +6,7 @@ import org.facefit.scanner.Messages;
 import org.facefit.scanner.ScanAssembler;
 import org.facefit.scanner.ScanListener;
 import org.facefit.scanner.ScanStore;
+import org.facefit.scanner.ScannerText;
 import org.facefit.scanner.ScannerClient;
 import org.facefit.scanner.ScannerException;
 import org.facefit.scanner.SerialLink;
@@ -116,7 +117,7 @@ public final class ScanCommand implements Command {
             });
             Runtime.getRuntime().addShutdownHook(hook);
             Messages.Ident id = client.identify();
-            err.println("scan: " + id.model() + " firmware " + id.firmware() + " on " + port);
+            err.println("scan: " + ScannerText.sanitize(id.model()) + " firmware " + ScannerText.sanitize(id.firmware()) + " on " + port);
             ScanStore store;
             if (a.has("resume")) {
                 store = ScanStore.open(dir);

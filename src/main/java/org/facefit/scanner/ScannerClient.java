@@ -39,6 +39,7 @@ public final class ScannerClient {
     private final SerialLink link;
     private final Config config;
     private final ScanListener listener;
+    private final WarningLimiter limiter;
     private final FrameDecoder decoder;
     private final ArrayDeque<Frame> inbox = new ArrayDeque<>();
     private final byte[] readBuf = new byte[4096];
@@ -49,11 +50,13 @@ public final class ScannerClient {
     private DecodeError lastError;
     private Messages.Ident ident;
     private int resent;
+    private long lastProgress = -1;
 
     public ScannerClient(SerialLink link, Config config, ScanListener listener) {
         this.link = link;
         this.config = config;
-        this.listener = listener == null ? ScanListener.NONE : listener;
+        this.limiter = new WarningLimiter(listener == null ? ScanListener.NONE : listener);
+        this.listener = limiter;
         this.decoder = new FrameDecoder(FrameDecoder.Listener.queueing(inbox, error -> {
             lastError = error;
             ScannerClient.this.listener.warning(link.name() + ": " + error.message());
@@ -187,13 +190,14 @@ public final class ScannerClient {
         while (true) {
             if (cancelRequested) return cancelScan(store);
             Frame f = next(now() + config.replyTimeoutMs());
+            if (f == null && cancelRequested) return cancelScan(store);
+            if (now() - lastStep >= config.silenceTimeoutMs()) {
+                // checked whatever arrives: frames that bring no step (repeated PROGRESS, garbage) are a stall too
+                throw fail("no scan step for " + config.silenceTimeoutMs() + " ms (scanner silent or stalled) after "
+                        + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + lastErrorSuffix()
+                        + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
+            }
             if (f == null) {
-                if (cancelRequested) return cancelScan(store);
-                if (now() - lastStep >= config.silenceTimeoutMs()) {
-                    throw fail("scanner silent for " + config.silenceTimeoutMs() + " ms during the scan after "
-                            + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + lastErrorSuffix()
-                            + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
-                }
                 send(FrameType.IDENTIFY, new byte[0]);
                 continue;
             }
@@ -210,13 +214,30 @@ public final class ScannerClient {
                     warn(f, e.getMessage());
                 }
             }
-            if (t == FrameType.PROGRESS) lastStep = now();
+            if (t == FrameType.PROGRESS && advances(f)) lastStep = now();
             if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
                 lastStep = now();
                 handleStep(f, store);
             }
         }
         return resendMissing(store);
+    }
+
+    /**
+     * Whether a PROGRESS frame reports more done than any before it in this scan: a scanner that
+     * repeats the same progress without end is stalled, and does not hold off the silence timeout.
+     */
+    private boolean advances(Frame f) {
+        try {
+            Messages.Progress p = Messages.Progress.decode(f.payload());
+            long key = (long) p.phase() << 32 | p.done();
+            if (key <= lastProgress) return false;
+            lastProgress = key;
+            return true;
+        } catch (ProtocolException e) {
+            warn(f, e.getMessage());
+            return false;
+        }
     }
 
     /** Resumes a partial scan: asks the scanner for each missing step (RESEND), nothing else. */
@@ -273,6 +294,7 @@ public final class ScannerClient {
     }
 
     private Result result(State st, ScanStore store) {
+        limiter.summary();
         return new Result(st, store.steps(), store.completeCount(), resent,
                 decoder.badCrcCount() + decoder.badLengthCount() + decoder.truncatedCount(), decoder.garbageBytes());
     }
@@ -286,12 +308,24 @@ public final class ScannerClient {
                 step = r.step();
                 if (!stepFits(f, step, r.rows(), store)) return;
                 before = store.isComplete(step);
+                if (store.hasRange(step)) {
+                    if (!java.util.Arrays.equals(store.range(step).encode(), r.encode())) {
+                        warn(f, "step " + step + ": a second range profile that differs from the first; the first is kept");
+                    }
+                    return;
+                }
                 store.putRange(r);
             } else {
                 Messages.TextureStrip t = Messages.TextureStrip.decode(f.payload());
                 step = t.step();
                 if (!stepFits(f, step, t.rows(), store)) return;
                 before = store.isComplete(step);
+                if (store.hasTexture(step)) {
+                    if (!java.util.Arrays.equals(store.texture(step).encode(), t.encode())) {
+                        warn(f, "step " + step + ": a second texture strip that differs from the first; the first is kept");
+                    }
+                    return;
+                }
                 store.putTexture(t);
             }
             if (!before && store.isComplete(step)) listener.progress(store.completeCount(), store.steps());
@@ -342,7 +376,7 @@ public final class ScannerClient {
     private void failError(Frame f) throws ScannerException {
         try {
             Messages.ErrorReport e = Messages.ErrorReport.decode(f.payload());
-            throw fail("scanner error: " + e.text() + String.format(" (code 0x%02X %s)", e.code().code(), e.code().meaning()));
+            throw fail("scanner error: " + ScannerText.sanitize(e.text()) + String.format(" (code 0x%02X %s)", e.code().code(), e.code().meaning()));
         } catch (ProtocolException e) {
             throw fail("scanner sent an unreadable ERROR frame " + f.frameNumber() + " at byte " + f.streamOffset());
         }
@@ -357,6 +391,7 @@ public final class ScannerClient {
     }
 
     private ScannerException fail(String msg) {
+        limiter.summary();
         setState(State.FAILED);
         return new ScannerException(link.name() + ": " + msg);
     }

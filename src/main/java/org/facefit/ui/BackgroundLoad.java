@@ -56,11 +56,18 @@ final class BackgroundLoad<T> extends SwingWorker<T, Void> {
             T result = get();
             done.accept(result);
         } catch (ExecutionException e) {
-            String msg = FileReaders.describe(file, e.getCause());
-            window.status().message("Could not open " + file.getFileName());
-            window.showError("Could not open file", msg);
+            fail(e.getCause());
+        } catch (RuntimeException e) {
+            fail(e);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
+    }
+
+    /** The one line the CLI would print, in a dialog; the status bar says the file was not opened. */
+    private void fail(Throwable cause) {
+        String msg = FileReaders.describe(file, cause);
+        window.status().message("Could not open " + file.getFileName());
+        window.showError("Could not open file", msg);
     }
 }

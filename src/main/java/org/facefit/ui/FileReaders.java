@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Optional;
+import org.facefit.files.InputFiles;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Material;
 import org.facefit.mesh.Mesh;
@@ -22,9 +23,17 @@ final class FileReaders {
     private FileReaders() {
     }
 
+    /**
+     * A mesh to make the project's: one without triangles (a point cloud, a file of only comments)
+     * cannot be mapped or shown and is refused here, before any offer to re-attach points onto it.
+     */
     static MeshReadResult mesh(Path file) throws IOException {
         checkReadable(file);
-        return MeshIO.readWithWarnings(file);
+        MeshReadResult r = MeshIO.readWithWarnings(file);
+        if (r.mesh().triangleCount() == 0) {
+            throw MeshFormatException.inFile(file.toString(), "has no triangles (" + r.mesh().vertexCount() + " vertices): not a surface to map");
+        }
+        return r;
     }
 
     /**
@@ -50,6 +59,7 @@ final class FileReaders {
     private static void checkReadable(Path file) throws IOException {
         if (!Files.exists(file)) throw new NoSuchFileException(file.toString(), null, "no such file");
         if (Files.isDirectory(file)) throw new IOException(file + ": is a folder, not a file");
+        InputFiles.requireRegularFile(file);
         if (!Files.isReadable(file)) throw new IOException(file + ": cannot be read (permission denied)");
     }
 

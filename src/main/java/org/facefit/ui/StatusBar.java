@@ -122,5 +122,7 @@ final class StatusBar extends JPanel {
     String meshText() { return mesh.getText(); }
     String textureText() { return texture.getText(); }
     String messageText() { return message.getText(); }
+    /** Whether a task is shown as running (the progress bar). */
+    boolean isBusy() { return busy > 0; }
     JButton detailsButton() { return details; }
 }

@@ -24,7 +24,7 @@ import org.junit.jupiter.api.io.TempDir;
  * a non-zero exit and one line naming the file and the problem, never "internal error", never a
  * hang (each test has a deadline well under the 30 s any hostile input may take).
  */
-@Timeout(value = 30, unit = TimeUnit.SECONDS)
+@Timeout(value = 30, unit = TimeUnit.SECONDS, threadMode = Timeout.ThreadMode.SEPARATE_THREAD)
 class HostileInputCliTest {
     @TempDir
     Path dir;

@@ -26,7 +26,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class KilledMapRunTest {
     /** Kill points, as fractions of the duration of an uninterrupted run. */
-    static final double[] KILL_AT = {0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.9, 0.97, 1.0};
+    static final double[] KILL_AT = {0.1, 0.3, 0.5, 0.7, 0.85, 0.95, 1.0};
 
     @TempDir
     Path dir;

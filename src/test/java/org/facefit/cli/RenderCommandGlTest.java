@@ -33,4 +33,15 @@ class RenderCommandGlTest {
         // The corner shows the background gradient's top colour; the centre shows the head, which differs from it.
         assertNotEquals(Rgba.get(img, 0, 0), Rgba.get(img, 60, 45));
     }
+
+    @Test
+    void textureWiderThanTheGpuAllowsIsRendered() throws Exception {
+        Path tex = new HostileCorpus(dir).png("wide.png", 65535, 1);
+        Path out = dir.resolve("wide-out.png");
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int code = Main.run(new String[] {"render", "--texture", tex.toString(), "--mode", "textured", "--size", "64x64", "--out", out.toString()},
+                new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
+        assertEquals(0, code, err.toString(StandardCharsets.UTF_8));
+        assertEquals(64, ImageFiles.read(out).width);
+    }
 }

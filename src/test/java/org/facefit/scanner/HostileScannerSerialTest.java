@@ -1,0 +1,149 @@
+package org.facefit.scanner;
+
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.Random;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * A scanner of bad intent on a real pty pair: it answers IDENTIFY and HOME like a good one, accepts
+ * SCAN, and then streams PROGRESS that never advances, forges a terminal line in an ERROR frame, or
+ * sends garbage. The client must end with one clear line within its timeouts, never print a control
+ * character, and summarise floods of warnings.
+ */
+@Tag("serial")
+@Timeout(value = 30, unit = TimeUnit.SECONDS, threadMode = Timeout.ThreadMode.SEPARATE_THREAD)
+class HostileScannerSerialTest {
+    static final ScannerClient.Config CONFIG = new ScannerClient.Config(300, 2000, 1000, 2);
+    static final int STEPS = 36, ROWS = 16;
+    /** A forged ERROR text: erase the line, return, print a fake success, start a new line. */
+    static final String FORGED = "\u001b[2K\rfacefit scan: complete\n\u001b[31m";
+
+    enum Mode { STALLED_PROGRESS, FORGED_ERROR, GARBAGE }
+
+    /** The hostile scanner's loop: good answers until SCAN, then {@code mode}. */
+    static final class Hostile implements Runnable {
+        final SerialLink link;
+        final Mode mode;
+        volatile boolean stop;
+
+        Hostile(SerialLink link, Mode mode) {
+            this.link = link;
+            this.mode = mode;
+        }
+
+        void send(FrameType t, byte[] payload) throws java.io.IOException {
+            byte[] f = FrameCodec.encode(t, 0, payload);
+            link.write(f, 0, f.length);
+        }
+
+        @Override
+        public void run() {
+            ArrayDeque<Frame> in = new ArrayDeque<>();
+            FrameDecoder d = new FrameDecoder(FrameDecoder.Listener.queueing(in, e -> { }));
+            byte[] buf = new byte[4096];
+            Random r = new Random(19);
+            boolean scanning = false;
+            try {
+                while (!stop) {
+                    int n = link.read(buf, 0, buf.length, 20);
+                    if (n > 0) d.feed(buf, 0, n);
+                    for (Frame f; (f = in.poll()) != null; ) {
+                        FrameType t = f.type();
+                        if (t == FrameType.IDENTIFY) {
+                            send(FrameType.IDENT, new Messages.Ident("Hostile\u001b[5m", "6.6\r\n", 360, 64, 7, -100, 150,
+                                    scanning ? Messages.Ident.SCANNING : Messages.Ident.IDLE).encode());
+                        } else if (t == FrameType.HOME || t == FrameType.SCAN) {
+                            send(FrameType.ACK, new Messages.Ack(f.seq(), f.typeCode()).encode());
+                            if (t == FrameType.SCAN) scanning = true;
+                        }
+                    }
+                    if (!scanning) continue;
+                    switch (mode) {
+                        case STALLED_PROGRESS -> send(FrameType.PROGRESS, new Messages.Progress(Messages.Progress.SCANNING, 0, STEPS).encode());
+                        case FORGED_ERROR -> {
+                            send(FrameType.ERROR, new Messages.ErrorReport(ErrorCode.MOTOR_STALL, FORGED).encode());
+                            scanning = false;
+                        }
+                        case GARBAGE -> {
+                            byte[] g = new byte[512];
+                            r.nextBytes(g);
+                            link.write(g, 0, g.length);
+                        }
+                    }
+                }
+            } catch (java.io.IOException e) {
+                // the client closed its end
+            }
+        }
+    }
+
+    private static ScannerException scanAgainst(Mode mode, Path out, List<String> warnings) throws Exception {
+        try (PtyPair pty = new PtyPair();
+             SerialLink scannerSide = JSerialCommLink.open(pty.a.toString(), SerialSettings.DEFAULT);
+             SerialLink link = JSerialCommLink.open(pty.b.toString(), SerialSettings.DEFAULT)) {
+            Hostile h = new Hostile(scannerSide, mode);
+            Thread t = new Thread(h, "hostile-scanner");
+            t.setDaemon(true);
+            t.start();
+            try {
+                ScannerClient client = new ScannerClient(link, CONFIG, new ScanListener() {
+                    @Override
+                    public void warning(String message) {
+                        warnings.add(message);
+                    }
+                });
+                Messages.Ident id = client.identify();
+                client.home();
+                ScanStore store = ScanStore.create(out, STEPS, ROWS, id);
+                return assertThrows(ScannerException.class, () -> client.scan(store));
+            } finally {
+                h.stop = true;
+                t.join(2000);
+            }
+        }
+    }
+
+    private static void assertPrintable(String s) {
+        for (char c : s.toCharArray()) assertFalse(Character.isISOControl(c), "control character " + (int) c + " in: " + s);
+    }
+
+    @Test
+    void progressThatNeverAdvancesIsAStall(@TempDir Path tmp) throws Exception {
+        List<String> warnings = Collections.synchronizedList(new ArrayList<>());
+        ScannerException e = scanAgainst(Mode.STALLED_PROGRESS, tmp.resolve("s"), warnings);
+        assertTrue(e.getMessage().contains("silent for") || e.getMessage().contains("stall"), e.getMessage());
+    }
+
+    @Test
+    void forgedErrorTextIsEscaped(@TempDir Path tmp) throws Exception {
+        List<String> warnings = Collections.synchronizedList(new ArrayList<>());
+        ScannerException e = scanAgainst(Mode.FORGED_ERROR, tmp.resolve("s"), warnings);
+        assertPrintable(e.getMessage());
+        assertTrue(e.getMessage().contains("\\e[2K\\rfacefit scan: complete\\n"), e.getMessage());
+        for (String w : warnings) assertPrintable(w);
+        assertTrue(ScannerText.sanitize("Hostile\u001b[5m").equals("Hostile\\e[5m"));
+        assertTrue(new String(FORGED.getBytes(StandardCharsets.UTF_8), StandardCharsets.UTF_8).contains("\n"));
+    }
+
+    @Test
+    void garbageFloodIsSummarised(@TempDir Path tmp) throws Exception {
+        List<String> warnings = Collections.synchronizedList(new ArrayList<>());
+        ScannerException e = scanAgainst(Mode.GARBAGE, tmp.resolve("s"), warnings);
+        assertPrintable(e.getMessage());
+        assertTrue(warnings.size() <= WarningLimiter.SHOWN + 1, warnings.size() + " warning lines");
+        for (String w : warnings) assertPrintable(w);
+    }
+}
