@@ -102,10 +102,17 @@ final class HostileCorpus {
         return bytes("truncated.png", Arrays.copyOf(whole, whole.length - 20));
     }
 
-    /** A small file declaring w × h (a decompression bomb when large): the rows are all alike and deflate to little. */
+    /**
+     * A small file declaring w × h (a decompression bomb when large), with valid chunks and CRCs; its
+     * IDAT holds the first {@link #BOMB_ROWS} rows only, since the decoder must refuse it from the
+     * header before it reads any (deflating all 20000 rows costs a test half a minute).
+     */
     Path pngBomb(String name, int w, int h) throws IOException {
-        return png(name, w, h);
+        return bytes(name, png(chunk("IHDR", ihdr(w, h), null), chunk("IDAT", idat(w, Math.min(h, BOMB_ROWS)), null),
+                chunk("IEND", new byte[0], null)));
     }
+
+    static final int BOMB_ROWS = 64;
 
     // ---- JPEG, BMP ----
 
