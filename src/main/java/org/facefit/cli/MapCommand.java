@@ -15,6 +15,8 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
+import org.facefit.files.AtomicFiles;
+import org.facefit.files.OutputFolder;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
@@ -37,6 +39,9 @@ import org.facefit.mesh.io.TextureFiles;
 /** {@code ./facefit map}: maps the project's texture onto its head, without and with templates (§4.3, §4.4). */
 public final class MapCommand implements Command {
     @Override public String name() { return "map"; }
+
+    /** The largest template parameter accepted, in head sizes (largest side of the bounding box). */
+    static final double TEMPLATE_LIMIT_HEAD_SIZES = 10;
 
     @Override public String summary() { return "texture-map a project's photo onto its head (without and with templates), renders + metrics.json"; }
 
@@ -100,7 +105,7 @@ public final class MapCommand implements Command {
                 .option("parameterization").option("interpolate-contours").option("fill-outside")
                 .flag("no-templates").flag("direct").flag("no-untangle").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
-        Path dir = Path.of(a.require("out"));
+        Path outDir = Path.of(a.require("out"));
         int[] size = RenderCommand.size(a.get("size", "800x800"));
         Map<String, Map<String, Double>> overrides = overrides(a.get("template", ""));
         Project project;
@@ -111,12 +116,10 @@ public final class MapCommand implements Command {
         }
         project.setMapping(mappingOptions(project.mapping(), a));
         Mesh mesh = loadMesh(project);
-        InterleavedU8 texture = loadTexture(project);
-        try {
-            Files.createDirectories(dir);
-        } catch (IOException e) {
-            throw new CliException("cannot create " + dir + ": " + RenderCommand.describe(e), 1);
+        for (Map.Entry<String, Map<String, Double>> t : overrides.entrySet()) {
+            for (Map.Entry<String, Double> e : t.getValue().entrySet()) checkScale(t.getKey() + "." + e.getKey(), e.getValue(), mesh);
         }
+        InterleavedU8 texture = loadTexture(project);
         ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode metrics = json.createObjectNode();
         metrics.put("mesh", project.meshSource());
@@ -139,7 +142,14 @@ public final class MapCommand implements Command {
         boolean gl = true;
         ObjectNode fill = metrics.putObject("fillOutside");
         fill.put("mode", project.mapping().fillOutside());
+        OutputFolder folder;
         try {
+            folder = OutputFolder.begin(outDir);
+        } catch (IOException e) {
+            throw new CliException("cannot create " + outDir + ": " + RenderCommand.describe(e), 1);
+        }
+        Path dir = folder.dir();
+        try (folder) {
             ImageFiles.writePng(texture, dir.resolve("photo.png"));
             InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
@@ -181,12 +191,13 @@ public final class MapCommand implements Command {
                 if (gl) renders(mesh, renderingT, size, dir, "templates-", err);
             }
             metrics.put("rendered", gl);
-            json.writeValue(dir.resolve("metrics.json").toFile(), metrics);
+            AtomicFiles.write(dir.resolve("metrics.json"), json.writeValueAsBytes(metrics), true);
+            folder.commit();
         } catch (IOException e) {
-            throw new CliException("cannot write into " + dir + ": " + RenderCommand.describe(e), 1);
+            throw new CliException("cannot write into " + outDir + ": " + RenderCommand.describe(e), 1);
         }
         MappingQuality q = s.quality();
-        out.println("mapped " + mesh.vertexCount() + " vertices into " + dir + ": " + q.summary());
+        out.println("mapped " + mesh.vertexCount() + " vertices into " + outDir + ": " + q.summary());
         return 0;
     }
 
@@ -251,6 +262,16 @@ public final class MapCommand implements Command {
         int i = names.indexOf(param);
         if (i < 0) throw new CliException("template " + template + " has no parameter '" + param + "' (it has " + names + ")");
         return i;
+    }
+
+    /** Template parameters are lengths on the head (Eq. 2): one beyond ten head sizes is a typing error, not a face. */
+    static void checkScale(String what, double v, Mesh mesh) throws CliException {
+        Bounds b = Bounds.of(mesh);
+        double size = Math.max(b.sizeX(), Math.max(b.sizeY(), b.sizeZ()));
+        if (Math.abs(v) > TEMPLATE_LIMIT_HEAD_SIZES * size) {
+            throw new CliException("--template: " + what + "=" + v + " is more than " + (int) TEMPLATE_LIMIT_HEAD_SIZES
+                    + " times the head's size (" + String.format(Locale.ROOT, "%.4g", size) + ")");
+        }
     }
 
     static Map<String, Map<String, Double>> overrides(String list) throws CliException {

@@ -1,5 +1,6 @@
 package org.facefit.mesh.io;
 
+import org.facefit.files.InputFiles;
 import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -7,10 +8,10 @@ import java.nio.ByteOrder;
 import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.Locale;
 import java.util.Set;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.MeshValidation;
 
 /**
  * Reading and writing meshes by file: the one entry point for the application, the commands and
@@ -42,7 +43,25 @@ public final class MeshIO {
         return readWithWarnings(file).mesh();
     }
 
+    /**
+     * Reads a mesh to use it (map, render, fit): one with a NaN, infinite or absurd coordinate
+     * ({@link MeshValidation#firstUnusableVertex}) is refused with the vertex named.
+     */
     public static MeshReadResult readWithWarnings(Path file) throws IOException {
+        MeshReadResult r = readAsStored(file);
+        Mesh m = r.mesh();
+        int v = MeshValidation.firstUnusableVertex(m);
+        if (v >= 0) {
+            double[] x = m.positions();
+            throw MeshFormatException.inFile(MeshFormatException.name(file), "vertex " + (v + 1) + " has the coordinates ("
+                    + x[3 * v] + ", " + x[3 * v + 1] + ", " + x[3 * v + 2] + "): NaN, infinite or beyond ±"
+                    + MeshValidation.MAX_COORDINATE + "; './facefit info' lists every such vertex");
+        }
+        return r;
+    }
+
+    /** Reads a mesh as stored, whatever its coordinates (to inspect it: {@code info}). */
+    public static MeshReadResult readAsStored(Path file) throws IOException {
         Format f = sniff(file);
         if (f == null) {
             String ext = extension(file);
@@ -61,7 +80,7 @@ public final class MeshIO {
     public static Format sniff(Path file) throws IOException {
         byte[] head;
         long size;
-        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+        try (FileChannel ch = InputFiles.openChannel(file)) {
             size = ch.size();
             ByteBuffer b = ByteBuffer.allocate((int) Math.min(size, 512));
             while (b.hasRemaining() && ch.read(b) >= 0) {
