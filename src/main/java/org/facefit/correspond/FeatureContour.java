@@ -25,6 +25,13 @@ public record FeatureContour(Name name, boolean closed, List<Integer> ids) {
 
     public int size() { return ids.size(); }
 
+    /**
+     * Whether this contour is drawn on the surface rather than around an opening: the lips' outline
+     * {@link Name#MOUTH_OUTER} (the paper's upper and lower mouth curves, §4.4 Fig. 6). Such a contour
+     * bounds no hole of the mapped region; its feature points are interior point constraints.
+     */
+    public boolean isOutline() { return name == Name.MOUTH_OUTER; }
+
     /** The same contour with another list of ids. */
     public FeatureContour withIds(List<Integer> newIds) { return new FeatureContour(name, closed, newIds); }
 

@@ -88,7 +88,7 @@ final class FaceLayout {
         List<MappedContour> contours = new ArrayList<>();
         contours.add(contourData(project, mesh, topo, border));
         for (FeatureContour fc : project.contours()) {
-            if (fc.name() == regionName || !fc.closed()) continue;
+            if (fc.name() == regionName || !fc.closed() || fc.isOutline()) continue;
             contours.add(contourData(project, mesh, topo, fc));
         }
         long t1 = System.nanoTime();

@@ -208,4 +208,14 @@ final class FaceMap {
         }
         throw new IllegalArgumentException("vertex " + v + " is on no contour");
     }
+
+    /**
+     * The texture point (pixels) of a vertex: on a mapped contour its contour point
+     * ({@link #texturePointOfVertex}), elsewhere (the lips' outline, whose feature points are interior
+     * constraints) where the current map puts it.
+     */
+    double[] texturePointOrMapped(int v) {
+        for (MappedContour cd : layout.contours) for (int u : cd.path().vertices()) if (u == v) return texturePointOfVertex(v);
+        return new double[] {uv[2 * v] * width, (1 - uv[2 * v + 1]) * height};
+    }
 }

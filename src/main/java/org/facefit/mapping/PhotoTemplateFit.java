@@ -13,7 +13,8 @@ import org.joml.Vector3d;
  * by the ratio of the 3D to the texture distance between the eye templates' centres (1:1 with the
  * fitted mouth width when there are not two eyes). Then L = half the scaled corner distance and, per
  * curve, w by the same linear least squares as {@link TemplateFitter} (w = Σφb/Σφ², φ = 1 − (a/L)²);
- * h (depth, not visible in a photo) is kept.
+ * h (depth, not visible in a photo) is kept. Vertices of the lips' outline, whose feature points
+ * are interior constraints rather than contour controls, are read where the map puts them.
  */
 final class PhotoTemplateFit {
     private PhotoTemplateFit() {
@@ -50,7 +51,7 @@ final class PhotoTemplateFit {
         for (Map.Entry<String, int[]> c : s.contour.entrySet()) {
             double num = 0, den = 0;
             for (int v : c.getValue()) {
-                double[] tp = map.texturePointOfVertex(v);
+                double[] tp = map.texturePointOrMapped(v);
                 double px = tp[0] - ox, py = -(tp[1] - oy);
                 double a = sc * (px * ex + py * ey), b = sc * (-px * ey + py * ex);
                 double phi = 1 - (a / l) * (a / l);

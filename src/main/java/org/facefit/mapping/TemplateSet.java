@@ -5,7 +5,9 @@ import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.facefit.correspond.ContourPath;
 import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.FeatureContour;
 import org.facefit.curve.CurveFrame;
 import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.deform.LaplacianDeformer;
@@ -23,7 +25,8 @@ import org.joml.Vector3d;
 
 /**
  * The feature templates of a session (FaceFit paper §4.4), by name: a {@link MouthTemplate} fitted
- * to the mouth contour and an {@link EyeTemplate} to each eye contour, each with the precomputed
+ * to the mouth opening (MOUTH_INNER: the middle curves) and the lips' outline (MOUTH_OUTER, when the
+ * project has one: upper1, upper2 and lower), and an {@link EyeTemplate} to each eye contour, each with the precomputed
  * Laplacian deformation of a geodesic region around its contour ({@link TemplateSlot}). Fitting
  * reads the mesh and does not move it; the drag ({@link TemplateDrag}) changes the live parameters.
  */
@@ -49,12 +52,8 @@ final class TemplateSet {
         slots.clear();
         for (MappedContour cd : layout.contours) {
             switch (cd.contour().name()) {
-                case MOUTH_INNER, MOUTH_OUTER -> {
-                    if (!slots.containsKey(MappingSession.MOUTH)) {
-                        fit(layout, project, radius, MappingSession.MOUTH, new MouthTemplate(CurveFrame.IDENTITY, 1), cd,
-                                "ch_r", "ch_l", MouthTemplate.MIDDLE1, MouthTemplate.MIDDLE2);
-                    }
-                }
+                case MOUTH_INNER -> fit(layout, project, radius, MappingSession.MOUTH, new MouthTemplate(CurveFrame.IDENTITY, 1), cd,
+                        "ch_r", "ch_l", MouthTemplate.MIDDLE1, MouthTemplate.MIDDLE2);
                 case LEFT_EYE -> fit(layout, project, radius, MappingSession.LEFT_EYE, new EyeTemplate(CurveFrame.IDENTITY, 1),
                         cd, "en_l", "ex_l", EyeTemplate.UPPER, EyeTemplate.LOWER);
                 case RIGHT_EYE -> fit(layout, project, radius, MappingSession.RIGHT_EYE, new EyeTemplate(CurveFrame.IDENTITY, 1),
@@ -87,6 +86,7 @@ final class TemplateSet {
         Map<String, int[]> contour = new LinkedHashMap<>();
         contour.put(upperCurve, h.upper());
         contour.put(lowerCurve, h.lower());
+        if (t instanceof MouthTemplate) contour.putAll(lipsOutline(project, a, b));
         Map<String, double[]> pts = new LinkedHashMap<>();
         contour.forEach((k, v) -> pts.put(k, TemplateFitter.points(mesh, v)));
         TemplateFitter.Result r = new TemplateFitter().fit(t, pts, point(a), point(b), OUT);
@@ -98,6 +98,42 @@ final class TemplateSet {
         for (int v : layout.outer) onBorder[v] = true;
         for (int v : roi.vertices()) inside &= layout.region.contains(v) && !onBorder[v];
         slots.put(name, new TemplateSlot(t, contour, ap, r, new int[] {a, b}, inside));
+    }
+
+    /**
+     * The upper1, upper2 and lower curves' vertices on the project's {@code MOUTH_OUTER} contour (the
+     * lips' outline, §4.4 Fig. 6): its mesh path split at the vertices nearest the mouth corners
+     * {@code a} and {@code b}, the upper half split again at the philtrum
+     * ({@link TemplateFitter#splitAtPhiltrum}). Empty without such a contour.
+     */
+    private Map<String, int[]> lipsOutline(Project project, int a, int b) {
+        Map<String, int[]> out = new LinkedHashMap<>();
+        FeatureContour fc = project.contour(FeatureContour.Name.MOUTH_OUTER).orElse(null);
+        if (fc == null || !fc.closed()) return out;
+        int[] loop;
+        try {
+            loop = ContourPath.of(mesh, topo, fc, project.correspondences()).vertices();
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("contour MOUTH_OUTER: " + e.getMessage(), e);
+        }
+        int oa = nearestOnLoop(loop, a), ob = nearestOnLoop(loop, b);
+        if (oa == ob) throw new IllegalArgumentException("contour MOUTH_OUTER: both mouth corners are nearest its vertex " + oa);
+        TemplateFitter.Halves h = TemplateFitter.splitClosedContour(mesh, loop, oa, ob, UP);
+        TemplateFitter.Philtrum p = TemplateFitter.splitAtPhiltrum(mesh, h.upper(), UP);
+        out.put(MouthTemplate.UPPER1, p.upper1());
+        out.put(MouthTemplate.UPPER2, p.upper2());
+        out.put(MouthTemplate.LOWER, h.lower());
+        return out;
+    }
+
+    private int nearestOnLoop(int[] loop, int v) {
+        int best = loop[0];
+        double bd = Double.POSITIVE_INFINITY;
+        for (int u : loop) {
+            double d = Math.pow(mesh.x(u) - mesh.x(v), 2) + Math.pow(mesh.y(u) - mesh.y(v), 2) + Math.pow(mesh.z(u) - mesh.z(v), 2);
+            if (d < bd) { bd = d; best = u; }
+        }
+        return best;
     }
 
     private int namedVertex(Project project, MappedContour cd, String name) {

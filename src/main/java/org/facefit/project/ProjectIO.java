@@ -43,7 +43,7 @@ public final class ProjectIO {
     /** The value of the {@code "format"} field. */
     public static final String FORMAT = "facefit-project";
     /** The format version this FaceFit writes and the newest it reads. */
-    public static final int VERSION = 2;
+    public static final int VERSION = 3;
 
     private static final ObjectMapper MAPPER = new ObjectMapper()
             .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
@@ -203,6 +203,7 @@ public final class ProjectIO {
                     if (!seen.add(c.name())) throw bad(at + ".name", "contour " + c.name() + " appears twice");
                     p.setContour(c);
                 }
+                upgradeMouthOutline(p, version);
             }
             if (o.has("templates")) {
                 ObjectNode t = object(o.get("templates"), "$.templates");
@@ -214,6 +215,19 @@ public final class ProjectIO {
             }
             if (o.has("mapping")) p.setMapping(mapping(o.get("mapping"), "$.mapping"));
             return p;
+        }
+
+        /**
+         * Versions 1 and 2 gave a MOUTH_OUTER contour no meaning of its own: it bounded the mouth
+         * opening as MOUTH_INNER does. From version 3 it is the lips' outline; an older file's
+         * MOUTH_OUTER without a MOUTH_INNER is read as the MOUTH_INNER it stood for.
+         */
+        void upgradeMouthOutline(Project p, int version) {
+            if (version >= 3 || p.contour(FeatureContour.Name.MOUTH_INNER).isPresent()) return;
+            p.contour(FeatureContour.Name.MOUTH_OUTER).ifPresent(outer -> {
+                p.removeContour(FeatureContour.Name.MOUTH_OUTER);
+                p.setContour(new FeatureContour(FeatureContour.Name.MOUTH_INNER, outer.closed(), outer.ids()));
+            });
         }
 
         Correspondence correspondence(JsonNode n, String at) throws ProjectFormatException {

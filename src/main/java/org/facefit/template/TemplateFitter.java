@@ -118,6 +118,37 @@ public final class TemplateFitter {
         throw new IllegalArgumentException("no boundary loop passes through both vertices " + cornerA + " and " + cornerB);
     }
 
+    /** The upper lip's outline split at the philtrum: corner A to the right peak, the left peak to corner B. */
+    public record Philtrum(int[] upper1, int[] upper2) {}
+
+    /**
+     * Splits the upper half of the lips' outline (a chain from corner A to corner B, as
+     * {@link #splitClosedContour} gives it) at the philtrum (FaceFit paper §4.4, Fig. 6): on each
+     * side of the midpoint between the corners (along A→B) the vertex highest along {@code up} is
+     * that side's peak of Cupid's bow; upper1 runs from A to the first peak, upper2 from the second
+     * peak to B, and the dip between the peaks belongs to neither. Chains of fewer than 4 vertices,
+     * or without a vertex on one side, split at their middle vertex (both halves hold it).
+     */
+    public static Philtrum splitAtPhiltrum(Mesh mesh, int[] upper, Vector3dc up) {
+        int n = upper.length;
+        int a = upper[0], b = upper[n - 1];
+        double ax = mesh.x(b) - mesh.x(a), ay = mesh.y(b) - mesh.y(a), az = mesh.z(b) - mesh.z(a);
+        double mid = 0.5 * (along(mesh, a, ax, ay, az) + along(mesh, b, ax, ay, az));
+        int pr = -1, pl = -1;
+        for (int i = 1; i < n - 1; i++) {
+            int v = upper[i];
+            double s = along(mesh, v, ax, ay, az), hgt = along(mesh, v, up.x(), up.y(), up.z());
+            if (s < mid && (pr < 0 || hgt > along(mesh, upper[pr], up.x(), up.y(), up.z()))) pr = i;
+            if (s >= mid && (pl < 0 || hgt > along(mesh, upper[pl], up.x(), up.y(), up.z()))) pl = i;
+        }
+        if (n < 4 || pr < 0 || pl < 0 || pr >= pl) pr = pl = n / 2;
+        return new Philtrum(Arrays.copyOfRange(upper, 0, pr + 1), Arrays.copyOfRange(upper, pl, n));
+    }
+
+    private static double along(Mesh mesh, int v, double dx, double dy, double dz) {
+        return mesh.x(v) * dx + mesh.y(v) * dy + mesh.z(v) * dz;
+    }
+
     private static double meanAlong(Mesh mesh, int[] vs, Vector3dc d) {
         double s = 0;
         for (int v : vs) s += mesh.x(v) * d.x() + mesh.y(v) * d.y() + mesh.z(v) * d.z();

@@ -54,7 +54,9 @@ class MapCommandGlTest {
         JsonNode m = new ObjectMapper().readTree(dir.resolve("metrics.json").toFile());
         assertEquals("shape-preserving", m.get("mapping").get("parameterization").asText());
         assertEquals(false, m.get("mapping").get("interpolateContours").asBoolean());
-        assertEquals(0, m.get("interiorConstraints").asInt());
+        // the lips' outline points: interior constraints of the default project
+        assertEquals(org.facefit.project.Project.defaultProject().contour(org.facefit.correspond.FeatureContour.Name.MOUTH_OUTER)
+                .orElseThrow().size(), m.get("interiorConstraints").asInt());
         assertTrue(m.get("withoutTemplates").get("wholeHead").get("featureErrorMaxPx").asDouble() < MAX_FEATURE_ERROR_PX);
     }
 }

@@ -63,8 +63,10 @@ class MapCommandTest {
         MapCommand.putMappingOptions(m, s);
         assertEquals("shape-preserving", m.get("mapping").get("parameterization").asText());
         assertEquals(false, m.get("mapping").get("interpolateContours").asBoolean());
-        assertEquals(1, m.get("interiorConstraints").asInt());
-        assertEquals(nose, m.get("interiorConstraintIds").get(0).asInt());
+        // the lips' outline points and the nose tip: all inside the face, on no contour bounding it
+        int outline = p.contour(org.facefit.correspond.FeatureContour.Name.MOUTH_OUTER).orElseThrow().size();
+        assertEquals(outline + 1, m.get("interiorConstraints").asInt());
+        assertEquals(nose, m.get("interiorConstraintIds").get(outline).asInt());
         assertEquals(0, m.get("ignoredCorrespondences").asInt());
     }
 

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.facefit.correspond.HeadLandmarks;
+import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.correspond.TexturePoint;
 import org.facefit.data.EmbeddedData;
@@ -48,6 +49,18 @@ class InteriorConstraintsTest {
     static double[] px(double[] uv, int v) { return new double[] {uv[2 * v] * SIZE, (1 - uv[2 * v + 1]) * SIZE}; }
 
     /** The linear stage (untangle off): these tests are about the linear map M·T with interior constraints. */
+    /**
+     * The default project without the lips' outline (MOUTH_OUTER), whose feature points are interior
+     * constraints of their own: these tests place every interior constraint themselves.
+     */
+    static Project base() {
+        Project p = Project.defaultProject();
+        FeatureContour outline = p.contour(FeatureContour.Name.MOUTH_OUTER).orElseThrow();
+        p.removeContour(FeatureContour.Name.MOUTH_OUTER);
+        for (int id : outline.ids()) p.correspondences().remove(id);
+        return p;
+    }
+
     static MappingSession session(Project p) { return new MappingSession(p, EmbeddedData.genericHead(), SIZE, SIZE).untangle(false); }
 
     /** The default project plus a nose-tip correspondence OFFSET_PX off where the plain mapping puts it; returns its id. */
@@ -58,12 +71,12 @@ class InteriorConstraintsTest {
 
     @Test
     void aNoseTipCorrespondenceLandsOnItsTexturePointAndTheRestFollowsSmoothly() {
-        MappingSession plain = session(Project.defaultProject());
+        MappingSession plain = session(base());
         double[] uv0 = plain.solve();
         int flips0 = plain.faceQuality().flippedTriangles();
         double[] before = px(uv0, NOSE_TIP);
 
-        Project p = Project.defaultProject();
+        Project p = base();
         int id = addNoseTip(p, before);
         MappingSession s = session(p);
         double[] uv = s.solve();
@@ -104,11 +117,11 @@ class InteriorConstraintsTest {
 
     @Test
     void noseTipAndChinTogetherBothLandWithoutNewFlips() {
-        MappingSession plain = session(Project.defaultProject());
+        MappingSession plain = session(base());
         double[] uv0 = plain.solve();
         int flips0 = plain.faceQuality().flippedTriangles();
         int chin = HeadLandmarks.embedded().vertex("pg");
-        Project p = Project.defaultProject();
+        Project p = base();
         int nose = addNoseTip(p, px(uv0, NOSE_TIP));
         double[] c0 = px(uv0, chin);
         int chinId = p.correspondences().add(SurfacePoint.ofVertex(chin), new TexturePoint(c0[0] - 0.8 * OFFSET_PX, c0[1] + 0.6 * OFFSET_PX), "pg").id();
@@ -128,9 +141,9 @@ class InteriorConstraintsTest {
 
     @Test
     void movingTexturePointsStaysRankOneAndEqualsAFullSolve() {
-        double[] before = px(session(Project.defaultProject()).solve(), NOSE_TIP);
+        double[] before = px(session(base()).solve(), NOSE_TIP);
         for (MappingSession.Variant variant : MappingSession.Variant.values()) {
-            Project p = Project.defaultProject();
+            Project p = base();
             int nose = addNoseTip(p, before);
             MappingSession s = session(p).variant(variant);
             s.solve();
@@ -140,7 +153,7 @@ class InteriorConstraintsTest {
             TexturePoint tn = p.correspondences().byId(nose).texture();
             s.moveTexturePoint(nose, tn.x() - 2, tn.y() + 1);
             double[] fast = s.uvs();
-            Project q = Project.defaultProject();
+            Project q = base();
             addNoseTip(q, before);
             q.correspondences().moveTexturePoint(contourId, new TexturePoint(tc.x() + 3, tc.y() + 2));
             q.correspondences().moveTexturePoint(nose, new TexturePoint(tn.x() - 2, tn.y() + 1));
@@ -155,7 +168,7 @@ class InteriorConstraintsTest {
     @Test
     void aPointOnATriangleLandsExactlyAndPointsOutsideTheFaceAreIgnored() {
         Mesh head = EmbeddedData.genericHead();
-        MappingSession plain = session(Project.defaultProject());
+        MappingSession plain = session(base());
         double[] uv0 = plain.solve();
         // a triangle of the nose tip, at barycentric (0.2, 0.3, 0.5)
         int tri = -1;
@@ -163,7 +176,7 @@ class InteriorConstraintsTest {
         double[] b = {0.2, 0.3, 0.5};
         double x = 0, y = 0;
         for (int c = 0; c < 3; c++) { double[] q = px(uv0, head.vertex(tri, c)); x += b[c] * q[0]; y += b[c] * q[1]; }
-        Project p = Project.defaultProject();
+        Project p = base();
         int id = p.correspondences().add(SurfacePoint.onTriangle(tri, b[0], b[1], b[2]), new TexturePoint(x + 3, y - 4), null).id();
         // the rightmost vertex of the head (an ear): outside the face region
         int ear = 0;
@@ -184,7 +197,7 @@ class InteriorConstraintsTest {
 
     @Test
     void addingAndRemovingAnInteriorCorrespondenceThroughTheSession() {
-        MappingSession s = session(Project.defaultProject());
+        MappingSession s = session(base());
         double[] before = px(s.solve(), NOSE_TIP);
         int controls = s.controlIds().length;
         int id = s.addInteriorCorrespondence(SurfacePoint.ofVertex(NOSE_TIP), new TexturePoint(before[0] + 2, before[1] + 2), "prn");
@@ -202,8 +215,8 @@ class InteriorConstraintsTest {
 
     @Test
     void theConstraintHoldsThroughATemplateDrag() {
-        double[] before = px(session(Project.defaultProject()).solve(), NOSE_TIP);
-        Project p = Project.defaultProject();
+        double[] before = px(session(base()).solve(), NOSE_TIP);
+        Project p = base();
         int id = addNoseTip(p, before);
         MappingSession s = session(p);
         s.solve();

@@ -22,10 +22,11 @@ class MappingSessionTest {
      * Regression bound on the LINEAR stage (untangle off), not the acceptance criterion: the
      * barycentric map folds triangles at the mouth and outer eye corners (286 of 3582 face triangles
      * measured with the holes closed by {@link org.facefit.param.HoleTriangulation} for the
-     * flattening, 330 with the centroid fans; see docs/mapping.md). The untangle stage removes them
-     * ({@link #issue3NoFlippedTriangle}).
+     * flattening, 330 with the centroid fans; see docs/mapping.md); 317 with the lips' outline
+     * (MOUTH_OUTER, 18 interior point constraints whose biharmonic pull folds a few more lip
+     * triangles). The untangle stage removes them ({@link #issue3NoFlippedTriangle}).
      */
-    static final int MAX_FACE_FLIPS = 300;
+    static final int MAX_FACE_FLIPS = 330;
     /**
      * Regression bound on the face's L2 stretch (Sander et al. 2001), dominated by the worst UV
      * triangles: 5.8 measured with the hole triangulation, 4392 with the centroid fans (nearly
@@ -72,8 +73,8 @@ class MappingSessionTest {
     /** Interior point constraints (a nose-tip control) are controls too: pinned by the untangle stage. */
     @Test
     void interiorConstraintStaysExactAndTheMapFoldFree() {
-        double[] plain = InteriorConstraintsTest.px(InteriorConstraintsTest.session(Project.defaultProject()).solve(), InteriorConstraintsTest.NOSE_TIP);
-        Project p = Project.defaultProject();
+        double[] plain = InteriorConstraintsTest.px(InteriorConstraintsTest.session(InteriorConstraintsTest.base()).solve(), InteriorConstraintsTest.NOSE_TIP);
+        Project p = InteriorConstraintsTest.base();
         int nose = InteriorConstraintsTest.addNoseTip(p, plain);
         MappingSession s = new MappingSession(p, EmbeddedData.genericHead(), 512, 512);
         s.solve();

@@ -38,8 +38,9 @@ class DefaultProjectTest {
 
     @Test
     void hasClosedMouthEyeAndBorderContoursOfSensibleSize() {
-        int[][] sizes = {{8, 12}, {8, 12}, {12, 16}, {20, 30}};
-        FeatureContour.Name[] names = {FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.MOUTH_INNER, FeatureContour.Name.FACE_BORDER};
+        int[][] sizes = {{8, 12}, {8, 12}, {12, 16}, {14, 24}, {20, 30}};
+        FeatureContour.Name[] names = {FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.MOUTH_INNER,
+            FeatureContour.Name.MOUTH_OUTER, FeatureContour.Name.FACE_BORDER};
         for (int i = 0; i < names.length; i++) {
             FeatureContour c = P.contour(names[i]).orElseThrow();
             assertTrue(c.closed(), names[i] + " is closed");

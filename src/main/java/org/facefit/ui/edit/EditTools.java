@@ -288,7 +288,7 @@ public final class EditTools {
         }
         modeButtons.get(EditMode.VIEW).setSelected(true);
         JComboBox<Object> contour = new JComboBox<>(new Object[] {"(no contour)", FeatureContour.Name.MOUTH_INNER,
-            FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
+            FeatureContour.Name.MOUTH_OUTER, FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
         contour.setToolTipText("Points added go to this contour, after the selected point");
         contour.addActionListener(e -> controller.setActiveContour(contour.getSelectedItem() instanceof FeatureContour.Name n ? n : null));
         tools.add(contour);

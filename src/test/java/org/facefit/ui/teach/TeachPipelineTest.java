@@ -43,7 +43,14 @@ class TeachPipelineTest {
     }
 
     @Test
-    void transferReproducesTheMappedUv() {
+    void transferReproducesTheMappedUv() throws Exception {
+        // the paper's transfer (contour polygons only): on the default project without the lips' outline,
+        // whose points are interior point constraints that add a correction field to the transferred UVs
+        Project plain = Project.defaultProject();
+        org.facefit.correspond.FeatureContour outline = plain.contour(org.facefit.correspond.FeatureContour.Name.MOUTH_OUTER).orElseThrow();
+        plain.removeContour(outline.name());
+        for (int id : outline.ids()) plain.correspondences().remove(id);
+        TeachData data = TeachPipeline.compute(plain);
         TeachData.Transfer t = data.transfer();
         double sum = 0;
         for (double m : t.mu()) sum += m;
