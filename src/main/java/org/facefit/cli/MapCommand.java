@@ -31,6 +31,7 @@ import org.facefit.render.Camera;
 import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
+import org.facefit.texture.OpeningCaps;
 import org.facefit.texture.RestOfHeadFill;
 import org.facefit.mesh.io.TextureFiles;
 
@@ -143,11 +144,13 @@ public final class MapCommand implements Command {
             ImageFiles.writePng(texture, dir.resolve("photo.png"));
             InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
-            MeshIO.writeObj(mesh, dir.resolve("head.obj"), "texture.png");
+            OpeningCaps.Result caps = capped(s, mesh);
+            metrics.putObject("openingCaps").put("openings", caps.openings()).put("addedTriangles", caps.addedTriangles());
+            MeshIO.writeObj(caps.mesh(), dir.resolve("head.obj"), "texture.png");
             metrics.set("withoutTemplates", qualityJson(json, s));
             metrics.set("timingsMs", timings(json, s));
             ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
-            gl = renders(mesh, rendering, size, dir, "", err);
+            gl = renders(caps.mesh(), rendering, size, dir, "", err);
             if (!a.has("no-templates")) {
                 s.fitTemplates();
                 // a mouth the project stores closed (templates.mouth.open = false) is closed before its parameters apply
@@ -176,9 +179,10 @@ public final class MapCommand implements Command {
                 metrics.set("templateTimingsMs", timings(json, s));
                 InterleavedU8 renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
                 ImageFiles.writePng(renderingT, dir.resolve("texture-templates.png"));
-                MeshIO.writeObj(mesh, dir.resolve("head-templates.obj"), "texture-templates.png");
+                Mesh cappedT = capped(s, mesh).mesh();
+                MeshIO.writeObj(cappedT, dir.resolve("head-templates.obj"), "texture-templates.png");
                 ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
-                if (gl) renders(mesh, renderingT, size, dir, "templates-", err);
+                if (gl) renders(cappedT, renderingT, size, dir, "templates-", err);
             }
             metrics.put("rendered", gl);
             json.writeValue(dir.resolve("metrics.json").toFile(), metrics);
@@ -188,6 +192,14 @@ public final class MapCommand implements Command {
         MappingQuality q = s.quality();
         out.println("mapped " + mesh.vertexCount() + " vertices into " + dir + ": " + q.summary());
         return 0;
+    }
+
+    /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */
+    static OpeningCaps.Result capped(MappingSession s, Mesh mesh) {
+        boolean[] inFace = new boolean[mesh.vertexCount()];
+        int[] tris = mesh.triangles();
+        for (int t : s.snapshot().regionTriangles()) for (int c = 0; c < 3; c++) inFace[tris[3 * t + c]] = true;
+        return OpeningCaps.build(mesh, s.uvs(), inFace);
     }
 
     /** The project's mapping options with --parameterization / --interpolate-contours applied. */
