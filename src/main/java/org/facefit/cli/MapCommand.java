@@ -50,7 +50,8 @@ public final class MapCommand implements Command {
                 removed by a foldover-free untangling, feature points and contours kept) and again after the
                 curve templates (§4.4) were adjusted to the photo. Writes into DIR:
                   head.obj/.mtl, texture.png   the textured head; texture.png is the rendering
-                                     texture (the photo, outside the face filled: --fill-outside)
+                                     texture (the photo, outside the face filled: --fill-outside);
+                                     caps behind the mouth and eyes show the photo inside them
                   head-templates.obj/.mtl, texture-templates.png   the same with templates
                   photo.png                    the untouched photo (what the texture points refer to)
                   front.png side.png three-quarter.png                  renders without templates
