@@ -25,8 +25,11 @@ class MappingOptionsSessionTest {
     static final double MIN_OFF_SEGMENT_PX = 0.5;
     /** Two parameterizations differ in the face interior by at least this much somewhere (UV units; 1e-3 ≈ 0.5 px). */
     static final double MIN_UV_DIFFERENCE = 1e-3;
-    /** Regression bound on the face flips of each option on the default project (286–312 measured, docs/mapping.md; uniform 707–735). */
-    static final int MAX_FACE_FLIPS_CONVEX = 320, MAX_FACE_FLIPS_UNIFORM = 760;
+    /**
+     * Regression bound on the linear stage's face flips of each option on the default project, whose lips' outline
+     * points are interior constraints (mean-value 317, shape-preserving 392, uniform 860 measured).
+     */
+    static final int MAX_FACE_FLIPS_CONVEX = 410, MAX_FACE_FLIPS_UNIFORM = 900;
 
     static MappingSession session(String parameterization, boolean interpolate) {
         Project p = Project.defaultProject();
