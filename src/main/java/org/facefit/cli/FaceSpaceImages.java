@@ -101,8 +101,8 @@ final class FaceSpaceImages {
         double[] mean = fs.meanFace();
         for (int k = 0; k < regions.length; k++) {
             PcaSpace s = fs.region(regions[k]);
-            double[] weights = ref.regionWeights(regions[k]);
-            Bounds frame = widened(Bounds.of(s.gather(mean)), 0.35);
+            double[] weights = ref.regionWeights(regions[k], s.vertices());
+            Bounds frame = widened(Bounds.of(own(mean, ref.region(regions[k]))), 0.35);
             for (int t = -1; t <= 1; t++) {
                 double[] p = mean.clone();
                 if (s.modeCount() > 0) s.blend(s.reconstruct(new double[] {t * SIGMAS * Math.sqrt(s.variance(0))}), weights, p);
@@ -128,6 +128,13 @@ final class FaceSpaceImages {
         InterleavedU8 img = Rgba.create(columns * CELL, rows * CELL);
         Draw.fillRect(img, 0, 0, img.width, img.height, 0xFFFFFF);
         return img;
+    }
+
+    /** The flat positions of the given vertices. */
+    private static double[] own(double[] positions, int[] vertices) {
+        double[] p = new double[3 * vertices.length];
+        for (int i = 0; i < vertices.length; i++) System.arraycopy(positions, 3 * vertices[i], p, 3 * i, 3);
+        return p;
     }
 
     private static Bounds widened(Bounds b, double share) {

@@ -29,7 +29,7 @@ public final class FaceSpace {
      * Builds both levels.
      *
      * @param faces        whole-face flat positions in the reference topology
-     * @param reference    gives the regions' vertex sets
+     * @param reference    gives the regions' vertex sets ({@link ReferenceModel#regionSupport})
      * @param keepFraction share of the variance each space's kept modes explain ({@link PcaBuilder#DEFAULT_KEEP})
      */
     public static FaceSpace build(List<double[]> faces, ReferenceModel reference, double keepFraction) {
@@ -41,7 +41,7 @@ public final class FaceSpace {
         }
         PcaSpace global = PcaBuilder.build(faces, IntStream.range(0, nv).toArray(), keepFraction);
         EnumMap<FaceRegion, PcaSpace> regions = new EnumMap<>(FaceRegion.class);
-        for (FaceRegion r : FaceRegion.values()) regions.put(r, PcaBuilder.build(faces, reference.region(r), keepFraction));
+        for (FaceRegion r : FaceRegion.values()) regions.put(r, PcaBuilder.build(faces, reference.regionSupport(r), keepFraction));
         return new FaceSpace(nv, keepFraction, global, regions);
     }
 

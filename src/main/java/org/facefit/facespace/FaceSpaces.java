@@ -26,7 +26,7 @@ import org.facefit.files.UserCache;
  */
 public final class FaceSpaces {
     /** Version of the recipe (the sampler's and the builder's code, the bundled targets). */
-    public static final int RECIPE = 1;
+    public static final int RECIPE = 2;
     private static final String FOLDER = "facespace";
     private static FaceSpace memo;
     private static Path memoFile;
@@ -120,7 +120,7 @@ public final class FaceSpaces {
         PopulationSampler.Config c = PopulationSampler.Config.defaults();
         StringBuilder recipe = new StringBuilder().append('r').append(RECIPE).append(" f").append(FaceSpaceIO.VERSION);
         for (double v : new double[] {c.count(), c.seed(), c.sigma(), c.asymmetry(), c.shapeChance(), c.shapeMax(), c.unitSigma(),
-                PcaBuilder.DEFAULT_KEEP}) {
+                PcaBuilder.DEFAULT_KEEP, RegionSupport.DEFAULT_BAND, RegionSupport.FOREHEAD_BAND}) {
             recipe.append(' ').append(v);
         }
         CRC32 crc = new CRC32();

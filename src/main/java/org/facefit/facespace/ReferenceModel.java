@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
+import java.util.Arrays;
 import java.util.Collections;
 import java.util.EnumMap;
 import java.util.LinkedHashMap;
@@ -28,7 +29,7 @@ public final class ReferenceModel {
     private final Map<String, Integer> landmarks;
     private final EnumMap<ContourCurve, int[]> curves;
     private final EnumMap<FaceRegion, int[]> regions;
-    private final EnumMap<FaceRegion, double[]> weights = new EnumMap<>(FaceRegion.class);
+    private final EnumMap<FaceRegion, RegionSupport> supports = new EnumMap<>(FaceRegion.class);
     private MeshTopology topology;
 
     ReferenceModel(Mesh mesh, Map<String, Integer> landmarks, EnumMap<ContourCurve, int[]> curves, EnumMap<FaceRegion, int[]> regions) {
@@ -93,15 +94,42 @@ public final class ReferenceModel {
     /** A curve's vertex chain (a copy). */
     public int[] curve(ContourCurve c) { return curves.get(c).clone(); }
 
-    /** A region's vertices, ascending (a copy). */
+    /**
+     * A region's own vertices, ascending (a copy): the disjoint segmentation of docs/facespace.md,
+     * drawn in the region pictures. Its PCA space covers the wider {@link #regionSupport}.
+     */
     public int[] region(FaceRegion r) { return regions.get(r).clone(); }
 
     /**
-     * A region's blend weights ({@link RegionWeights}, {@value RegionWeights#DEFAULT_RINGS} rings), one
-     * per vertex of {@link #region}, in its order (a copy): 0 on the region's border ring, 1 inside.
+     * The vertices of a region's PCA space, ascending (a copy): the region widened by
+     * {@link RegionSupport#band} of surface, so neighbouring regions' supports overlap
+     * ({@link RegionSupport}).
      */
-    public synchronized double[] regionWeights(FaceRegion r) {
+    public int[] regionSupport(FaceRegion r) { return support(r).vertices(); }
+
+    /**
+     * A region's blend weights ({@link RegionSupport}), one per vertex of {@link #regionSupport}, in
+     * its order (a copy): 1 on the region's own vertices, falling smoothly to 0 at the band's edge.
+     */
+    public double[] regionWeights(FaceRegion r) { return support(r).weights(); }
+
+    /**
+     * A region's blend weights for any vertex list (say, that of a region space read from a file
+     * built with another support): each vertex's {@link RegionSupport} weight, 0 off the support.
+     */
+    public double[] regionWeights(FaceRegion r, int[] vertices) {
+        RegionSupport s = support(r);
+        int[] vs = s.vertices();
+        double[] w = s.weights(), out = new double[vertices.length];
+        for (int i = 0; i < vertices.length; i++) {
+            int k = Arrays.binarySearch(vs, vertices[i]);
+            out[i] = k >= 0 ? w[k] : 0;
+        }
+        return out;
+    }
+
+    private synchronized RegionSupport support(FaceRegion r) {
         if (topology == null) topology = MeshTopology.of(mesh);
-        return weights.computeIfAbsent(r, k -> RegionWeights.of(topology, regions.get(k), RegionWeights.DEFAULT_RINGS)).clone();
+        return supports.computeIfAbsent(r, k -> RegionSupport.of(topology, mesh.positions(), regions.get(k), RegionSupport.band(k)));
     }
 }

@@ -12,7 +12,9 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * The blended regional change on the reference head: zero on the border ring and outside the region,
+ * The ring fall-off inside a disjoint region (the rule of {@link RegionWeights}; the face space
+ * itself blends over the wider supports of {@link RegionSupport}, see RegionSupportTest): the
+ * blended regional change on the reference head, zero on the border ring and outside the region,
  * and continuous across the border, measured on each region's first mode at +3 SD on the mean face.
  */
 class RegionWeightsTest {
@@ -35,13 +37,14 @@ class RegionWeightsTest {
     private static ReferenceModel reference;
     private static MeshTopology topology;
     private static FaceSpace space;
+    private static List<double[]> faces;
 
     @BeforeAll
     static void load() throws IOException {
         reference = ReferenceModel.embedded();
         topology = MeshTopology.of(reference.mesh());
         PopulationSampler s = new PopulationSampler(TargetLibrary.embedded(), reference.mesh().positions());
-        List<double[]> faces = s.sampleAligned(PopulationSampler.Config.defaults().withCount(12).withSeed(1), reference);
+        faces = s.sampleAligned(PopulationSampler.Config.defaults().withCount(12).withSeed(1), reference);
         space = FaceSpace.build(faces, reference, PcaBuilder.DEFAULT_KEEP);
     }
 
@@ -49,7 +52,7 @@ class RegionWeightsTest {
     void weightsAreZeroOnTheBorderRingAndOneInside() {
         for (FaceRegion r : FaceRegion.values()) {
             int[] region = reference.region(r);
-            double[] w = reference.regionWeights(r);
+            double[] w = RegionWeights.of(topology, region, RegionWeights.DEFAULT_RINGS);
             int[] ring = RegionWeights.ringNumbers(topology, region);
             boolean interior = false;
             for (int i = 0; i < region.length; i++) {
@@ -79,11 +82,11 @@ class RegionWeightsTest {
         double[] mean = space.meanFace();
         StringBuilder report = new StringBuilder();
         for (FaceRegion r : FaceRegion.values()) {
-            PcaSpace s = space.region(r);
+            PcaSpace s = PcaBuilder.build(faces, reference.region(r), PcaBuilder.DEFAULT_KEEP);
             double[] rec = s.reconstruct(new double[] {3 * Math.sqrt(s.variance(0))});
             double[] exact = mean.clone(), blended = mean.clone();
             s.scatter(rec, exact);
-            s.blend(rec, reference.regionWeights(r), blended);
+            s.blend(rec, RegionWeights.of(topology, reference.region(r), RegionWeights.DEFAULT_RINGS), blended);
             int[] ring = RegionWeights.ringNumbers(topology, reference.region(r));
             for (int v = 0; v < topology.vertexCount(); v++) {
                 if (ring[v] > 0) continue;
