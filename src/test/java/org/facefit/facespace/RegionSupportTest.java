@@ -87,7 +87,9 @@ class RegionSupportTest {
                 s.blend(rec, reference.regionWeights(r), p);
                 for (int v = 0; v < topology.vertexCount(); v++) {
                     if (in[v]) continue;
-                    for (int c = 0; c < 3; c++) assertEquals(mean[3 * v + c], p[3 * v + c], 0.0, r + ": vertex " + v + " off the support moved");
+                    for (int c = 0; c < 3; c++) {
+                        assertEquals(mean[3 * v + c], p[3 * v + c], 0.0, r + ": vertex " + v + " off the support moved");
+                    }
                 }
                 worst = Math.max(worst, crease(mean, s.vertices(), rec, reference.regionWeights(r)));
                 double[] q = disjoint.reconstruct(new double[] {sign * 3 * Math.sqrt(disjoint.variance(0))});

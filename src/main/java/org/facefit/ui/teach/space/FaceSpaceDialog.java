@@ -4,6 +4,7 @@ import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Dimension;
 import java.awt.GridLayout;
+import java.awt.Rectangle;
 import java.awt.Window;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -17,6 +18,7 @@ import java.util.concurrent.ExecutionException;
 
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import javax.swing.JComboBox;
 import javax.swing.JComponent;
 import javax.swing.JDialog;
 import javax.swing.JEditorPane;
@@ -30,9 +32,11 @@ import javax.swing.JSlider;
 import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.ListSelectionModel;
+import javax.swing.Scrollable;
 import javax.swing.SwingWorker;
 import javax.swing.table.DefaultTableModel;
 
+import org.facefit.facespace.FaceRegion;
 import org.facefit.facespace.FaceSpaces;
 import org.facefit.facespace.PcaSpace;
 import org.facefit.facespace.TargetLibrary;
@@ -48,7 +52,8 @@ import org.facefit.ui.stepper.StepperKeys;
  * The face-space lesson (the second paper's §2) as a stepper: a stage list and Previous/Next
  * (buttons, ←/→, Page Up/Down, Home/End; Escape closes), the stage's picture ({@link SpacePainter}),
  * its explanation and equation, its table, and Export (PNG + CSV of the stage or of all). In the mean
- * and modes stage a slider per global mode (−3…+3 SD) re-shapes the face live; the proportion stage
+ * and modes stage a slider per kept mode (−3…+3 SD) of the global space or of a chosen region's space
+ * re-shapes the face live; the proportion stage
  * measures the sliders' face. The default face space is loaded (built the first time) off the event
  * thread while a progress bar runs.
  */
@@ -56,6 +61,8 @@ public final class FaceSpaceDialog extends JDialog {
     private static final String TITLE = "Face-space lesson — crafting faces (paper 001, §2)";
     /** Slider steps per standard deviation. */
     static final int STEPS = 10;
+    /** Sliders per row. */
+    static final int PER_ROW = 6;
 
     private FaceSpaceStage stage = FaceSpaceStage.CURVES;
     private SpacePainter painter;
@@ -66,7 +73,9 @@ public final class FaceSpaceDialog extends JDialog {
     private final StagePicture canvas = new StagePicture(new Dimension(960, 600),
             (w, h) -> painter == null ? null : painter.render(stage, w, h), () -> position.getText());
     private final JProgressBar progress = new JProgressBar();
-    private final JPanel sliderPanel = new JPanel();
+    private final JPanel sliderPanel = new JPanel(new BorderLayout());
+    private final JPanel sliderGrid = new WidthTrackingPanel();
+    private final JComboBox<String> level = new JComboBox<>();
     private final List<JSlider> sliders = new ArrayList<>();
     private final JButton prev = new JButton("◀ Previous"), next = new JButton("Next ▶"), reset = new JButton("Mean face"),
             export = new JButton("Export stage…"), exportAll = new JButton("Export all…");
@@ -94,6 +103,17 @@ public final class FaceSpaceDialog extends JDialog {
         side.setMinimumSize(new Dimension(260, 200));
         JPanel view = new JPanel(new BorderLayout());
         view.add(canvas, BorderLayout.CENTER);
+        JPanel levelRow = new JPanel();
+        levelRow.add(new JLabel("Sliders for the modes of:"));
+        levelRow.add(level);
+        level.setFocusable(false);
+        level.addActionListener(e -> levelChosen());
+        JScrollPane sliderScroll = new JScrollPane(sliderGrid, JScrollPane.VERTICAL_SCROLLBAR_AS_NEEDED,
+                JScrollPane.HORIZONTAL_SCROLLBAR_NEVER);
+        sliderScroll.setPreferredSize(new Dimension(900, 150));
+        sliderScroll.getVerticalScrollBar().setUnitIncrement(24);
+        sliderPanel.add(levelRow, BorderLayout.NORTH);
+        sliderPanel.add(sliderScroll, BorderLayout.CENTER);
         view.add(sliderPanel, BorderLayout.SOUTH);
         JSplitPane main = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, view, side);
         main.setResizeWeight(1);
@@ -162,18 +182,25 @@ public final class FaceSpaceDialog extends JDialog {
 
     /** Shows a lesson (event thread): sliders for its first global modes, the current stage drawn. */
     public void setLesson(FaceSpaceLesson lesson) {
-        painter = new SpacePainter(lesson, new ModeSliders(lesson.space(), ModeSliders.DEFAULT_COUNT));
-        buildSliders(lesson.space().global());
+        painter = new SpacePainter(lesson, new ModeSliders(lesson.space(), lesson.reference(), Integer.MAX_VALUE));
+        level.removeAllItems();
+        level.addItem("global");
+        for (FaceRegion r : FaceRegion.values()) level.addItem(r.name().toLowerCase(Locale.ROOT).replace('_', ' '));
+        level.setSelectedIndex(0);
+        buildSliders();
         progress.setVisible(false);
         setStage(stage);
         ready.countDown();
     }
 
-    private void buildSliders(PcaSpace g) {
-        sliderPanel.removeAll();
+    /** A slider per kept mode of the selected level (global or a region), in rows of {@value #PER_ROW}. */
+    private void buildSliders() {
+        sliderGrid.removeAll();
         sliders.clear();
-        int n = painter.sliders().count();
-        sliderPanel.setLayout(new GridLayout(1, Math.max(1, n), 6, 0));
+        ModeSliders ms = painter.sliders();
+        PcaSpace g = ms.selectedSpace();
+        int n = ms.count();
+        sliderGrid.setLayout(new GridLayout(0, PER_ROW, 6, 0));
         Hashtable<Integer, JLabel> labels = new Hashtable<>();
         int limit = (int) ModeSliders.LIMIT;
         labels.put(-limit * STEPS, new JLabel("−" + limit + "σ"));
@@ -181,7 +208,8 @@ public final class FaceSpaceDialog extends JDialog {
         labels.put(limit * STEPS, new JLabel("+" + limit + "σ"));
         for (int i = 0; i < n; i++) {
             int mode = i;
-            JSlider s = new JSlider((int) (-ModeSliders.LIMIT * STEPS), (int) (ModeSliders.LIMIT * STEPS), 0);
+            JSlider s = new JSlider((int) (-ModeSliders.LIMIT * STEPS), (int) (ModeSliders.LIMIT * STEPS),
+                    (int) Math.round(ms.get(i) * STEPS));
             s.setMajorTickSpacing(STEPS);
             s.setPaintTicks(true);
             s.setLabelTable(labels);
@@ -194,9 +222,28 @@ public final class FaceSpaceDialog extends JDialog {
                 canvas.refresh();
             });
             sliders.add(s);
-            sliderPanel.add(s);
+            sliderGrid.add(s);
         }
         sliderPanel.revalidate();
+        sliderPanel.repaint();
+    }
+
+    /**
+     * Selects the level the sliders move (null: the global space) and shows a slider per kept mode
+     * of it; every level keeps its values.
+     */
+    public void selectLevel(FaceRegion region) {
+        level.setSelectedIndex(region == null ? 0 : 1 + region.ordinal());
+    }
+
+    private void levelChosen() {
+        if (painter == null || level.getSelectedIndex() < 0) return;
+        int i = level.getSelectedIndex();
+        FaceRegion r = i == 0 ? null : FaceRegion.values()[i - 1];
+        if (r == painter.sliders().selected() && !sliders.isEmpty()) return;
+        painter.sliders().select(r);
+        buildSliders();
+        canvas.refresh();
     }
 
     public FaceSpaceStage stage() { return stage; }
@@ -204,7 +251,7 @@ public final class FaceSpaceDialog extends JDialog {
     /** Counts down once a lesson is shown. */
     public CountDownLatch ready() { return ready; }
 
-    /** The slider of global mode i (0-based). */
+    /** The slider of mode i (0-based) of the selected level. */
     public JSlider modeSlider(int i) { return sliders.get(i); }
 
     /** Number of mode sliders (0 before a lesson is shown). */
@@ -230,9 +277,11 @@ public final class FaceSpaceDialog extends JDialog {
         canvas.refresh();
     }
 
-    /** All mode sliders back to zero: the mean face. */
+    /** All mode sliders of every level back to zero: the mean face. */
     public void resetModes() {
         for (JSlider s : sliders) s.setValue(0);
+        if (painter != null) painter.sliders().reset();
+        canvas.refresh();
     }
 
     private void enableButtons() {
@@ -268,9 +317,25 @@ public final class FaceSpaceDialog extends JDialog {
         return all ? SpaceExporter.exportAll(painter, dir) : List.of(SpaceExporter.export(stage, painter, dir));
     }
 
+    /** The level chooser: index 0 the global space, 1 + r.ordinal() region r. */
+    JComboBox<String> levelBox() { return level; }
+
     /** The component the stage's picture is drawn on (tests click it to focus the window). */
     JComponent canvas() { return canvas; }
 
     /** The picture currently shown (canvas size), or null before a lesson is shown. */
     public BufferedImage canvasImage() { return canvas.image(); }
+
+    /** A panel that takes its scroll pane's width (rows wrap; only the height scrolls). */
+    private static final class WidthTrackingPanel extends JPanel implements Scrollable {
+        @Override public Dimension getPreferredScrollableViewportSize() { return getPreferredSize(); }
+
+        @Override public int getScrollableUnitIncrement(Rectangle r, int orientation, int direction) { return 24; }
+
+        @Override public int getScrollableBlockIncrement(Rectangle r, int orientation, int direction) { return r.height; }
+
+        @Override public boolean getScrollableTracksViewportWidth() { return true; }
+
+        @Override public boolean getScrollableTracksViewportHeight() { return false; }
+    }
 }

@@ -12,6 +12,7 @@ import java.util.TreeSet;
 
 import org.facefit.facespace.ContourCurve;
 import org.facefit.facespace.FaceRegion;
+import org.facefit.facespace.PcaSpace;
 import org.facefit.teach.space.FaceSpaceLesson;
 import org.facefit.teach.space.FaceSpaceStage;
 
@@ -27,6 +28,8 @@ final class SpacePainter {
     static final int GRID_COLUMNS = 6;
     /** Margin of the mean-and-modes views, as a share of the panel's smaller side. */
     static final double MODE_ROOM = 0.12;
+    /** Coefficients written above the sliders' face. */
+    static final int SHOWN_COEFFICIENTS = 8;
     private static final int TOP = 34;
 
     private final FaceSpaceLesson lesson;
@@ -118,6 +121,8 @@ final class SpacePainter {
 
     private void modes(BufferedImage img, Graphics2D g, Rectangle left, Rectangle right) {
         double[] mean = lesson.space().meanFace(), s = sliders.face();
+        PcaSpace sel = sliders.selectedSpace();
+        String name = sliders.selected() == null ? "global" : sliders.selected().name().toLowerCase(Locale.ROOT).replace('_', ' ');
         // both sides framed on the mean with room to spare, so that a larger face still fits and sizes compare
         double room = MODE_ROOM * Math.min(left.width, left.height);
         FaceView vm = FaceView.fit(FaceView.Side.FRONT, mean, face, left, room);
@@ -126,14 +131,15 @@ final class SpacePainter {
         FaceRaster.draw(img, vs, s, tris, displacementColours(mean, s));
         g.setFont(SpaceDraw.LABEL);
         SpaceDraw.halo(g, "mean face S\u0304", left.x + 12, left.y + 18);
-        StringBuilder c = new StringBuilder("S\u0304 + \u03a3 c\u1d62\u221a\u03bb\u1d62 u\u1d62 with c =");
-        for (int i = 0; i < sliders.count(); i++) c.append(String.format(Locale.ROOT, " %+.1f", sliders.get(i)));
+        StringBuilder c = new StringBuilder("S\u0304 + \u03a3 c\u1d62\u221a\u03bb\u1d62 u\u1d62 (" + name + ") with c =");
+        for (int i = 0; i < Math.min(sliders.count(), SHOWN_COEFFICIENTS); i++) c.append(String.format(Locale.ROOT, " %+.1f", sliders.get(i)));
+        if (sliders.count() > SHOWN_COEFFICIENTS) c.append(" \u2026");
         SpaceDraw.halo(g, c.toString(), right.x + 12, right.y + 18);
         SpaceDraw.halo(g, "colour: distance to the mean, 0 (skin) to " + String.format(Locale.ROOT, "%.1f mm", maxMm(mean, s))
                 + " (red)", right.x + 12, right.y + 36);
-        SpaceDraw.caption(g, "3. Mean and modes: " + lesson.space().global().modeCount() + " global modes keep "
-                + String.format(Locale.ROOT, "%.0f%%", 100 * lesson.space().global().explained(lesson.space().global().modeCount()))
-                + " of the variance; the sliders move the first " + sliders.count());
+        SpaceDraw.caption(g, "3. Mean and modes: " + sel.modeCount() + " " + name + " modes keep "
+                + String.format(Locale.ROOT, "%.0f%%", 100 * sel.explained(sel.modeCount()))
+                + " of the variance; the sliders move " + sliders.count() + (sliders.selected() == null ? "" : ", faded in"));
     }
 
     private double maxMm(double[] a, double[] b) {

@@ -27,6 +27,9 @@ import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.JSlider;
 
+import org.facefit.facespace.FaceRegion;
+import org.facefit.facespace.FaceSpace;
+import org.facefit.facespace.FaceSpaces;
 import org.facefit.project.Project;
 import org.facefit.settings.Settings;
 import org.facefit.teach.space.FaceSpaceStage;
@@ -40,6 +43,7 @@ import org.junit.jupiter.api.Test;
 /**
  * The face-space lesson on screen (Xvfb), opened from the Teach menu: steps through every stage
  * with real key presses (the robot), moves the first mode slider and checks the drawn face changed,
+ * does the same on a region's level (a slider per kept mode, global and regional),
  * exports a stage, and closes with Escape. Screenshots: target/screenshots/teach-space-*.png.
  */
 @Tag("window")
@@ -141,6 +145,35 @@ class FaceSpaceWindowTest {
         EventQueue.invokeAndWait(() -> dialog.modeSlider(1).setValue(dialog.modeSlider(1).getMaximum()));
         capture(dialog.getBounds(), "teach-space-3-modes-mode2.png");
         EventQueue.invokeAndWait(dialog::resetModes);
+
+        // a region's level: a slider per kept mode of the chin's space; its +3 SD changes the face,
+        // the global level keeps its own (zero) values, and Mean face clears every level
+        FaceSpace space = FaceSpaces.defaultSpace();
+        EventQueue.invokeAndWait(() -> {
+            assertEquals(space.global().modeCount(), dialog.modeSliderCount(), "a slider per global mode");
+            dialog.levelBox().setSelectedIndex(1 + FaceRegion.CHIN.ordinal());
+        });
+        robot.waitForIdle();
+        EventQueue.invokeAndWait(() -> {
+            assertEquals(space.region(FaceRegion.CHIN).modeCount(), dialog.modeSliderCount(), "a slider per chin mode");
+            assertTrue(dialog.modeSlider(0).isShowing(), "the chin's sliders are visible");
+            dialog.modeSlider(0).setValue(dialog.modeSlider(0).getMaximum());
+            after.set(dialog.canvasImage());
+        });
+        double regional = SpacePainterTest.meanChange(before.get(), after.get());
+        assertTrue(regional >= MIN_MEAN_CHANGE, "+3 SD of the chin's mode 1 changed the canvas by only " + regional);
+        capture(dialog.getBounds(), "teach-space-3-modes-chin.png");
+        EventQueue.invokeAndWait(() -> dialog.levelBox().setSelectedIndex(0));
+        robot.waitForIdle();
+        EventQueue.invokeAndWait(() -> {
+            assertEquals(space.global().modeCount(), dialog.modeSliderCount(), "back to the global sliders");
+            assertEquals(0, dialog.modeSlider(0).getValue(), "the global level kept its value");
+            assertTrue(SpacePainterTest.meanChange(before.get(), dialog.canvasImage()) >= MIN_MEAN_CHANGE, "the chin change stays");
+            dialog.resetModes();
+        });
+        robot.waitForIdle();
+        EventQueue.invokeAndWait(() -> assertEquals(0, SpacePainterTest.meanChange(before.get(), dialog.canvasImage()),
+                "Mean face clears the regional sliders too"));
 
         Path out = Files.createTempDirectory("space-export");
         AtomicReference<List<Path>> written = new AtomicReference<>();

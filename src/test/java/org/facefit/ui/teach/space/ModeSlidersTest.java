@@ -7,10 +7,15 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.EnumMap;
+import java.util.List;
 
 import org.facefit.facespace.FaceRegion;
 import org.facefit.facespace.FaceSpace;
+import org.facefit.facespace.PcaBuilder;
 import org.facefit.facespace.PcaSpace;
+import org.facefit.facespace.PopulationSampler;
+import org.facefit.facespace.ReferenceModel;
+import org.facefit.facespace.TargetLibrary;
 import org.junit.jupiter.api.Test;
 
 /** The mode sliders' face on a synthetic two-mode space of three vertices (no AWT). */
@@ -63,5 +68,41 @@ class ModeSlidersTest {
         s.set(1, -7);
         assertEquals(-ModeSliders.LIMIT, s.get(1));
         assertThrows(IllegalArgumentException.class, () -> s.set(0, Double.NaN));
+    }
+
+    @Test
+    void aRegionalSliderFadesItsModeInAndAddsToTheGlobalOnes() throws java.io.IOException {
+        ReferenceModel ref = ReferenceModel.embedded();
+        List<double[]> faces = new PopulationSampler(TargetLibrary.embedded(), ref.mesh().positions())
+                .sampleAligned(PopulationSampler.Config.defaults().withCount(8).withSeed(3), ref);
+        FaceSpace fs = FaceSpace.build(faces, ref, PcaBuilder.DEFAULT_KEEP);
+        ModeSliders s = new ModeSliders(fs, ref, Integer.MAX_VALUE);
+        assertEquals(fs.global().modeCount(), s.count(), "a slider per global mode");
+        PcaSpace nose = fs.region(FaceRegion.NOSE);
+        assertEquals(nose.modeCount(), s.count(FaceRegion.NOSE), "a slider per nose mode");
+        s.set(0, 1);
+        double[] global = s.face().clone();
+        s.select(FaceRegion.NOSE);
+        assertEquals(nose.modeCount(), s.count());
+        assertEquals(0.0, s.get(0), "each level has its own values");
+        s.set(0, 2);
+        double[] both = s.face();
+        double[] w = ref.regionWeights(FaceRegion.NOSE);
+        int[] vs = nose.vertices();
+        boolean[] in = new boolean[ref.mesh().vertexCount()];
+        for (int i = 0; i < vs.length; i++) {
+            in[vs[i]] = true;
+            for (int c = 0; c < 3; c++) {
+                double expected = global[3 * vs[i] + c] + w[i] * 2 * Math.sqrt(nose.variance(0)) * nose.mode(0, 3 * i + c);
+                assertEquals(expected, both[3 * vs[i] + c], TOL, "support vertex " + vs[i]);
+            }
+        }
+        for (int v = 0; v < in.length; v++) {
+            if (in[v]) continue;
+            for (int c = 0; c < 3; c++) assertEquals(global[3 * v + c], both[3 * v + c], 0.0, "vertex " + v + " off the nose's support");
+        }
+        s.reset();
+        assertTrue(s.atMean());
+        assertArrayEquals(fs.meanFace(), s.face(), TOL);
     }
 }
