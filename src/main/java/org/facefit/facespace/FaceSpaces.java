@@ -125,7 +125,8 @@ public final class FaceSpaces {
         }
         CRC32 crc = new CRC32();
         crc.update(recipe.toString().getBytes(StandardCharsets.UTF_8));
-        for (String r : List.of(ReferenceModel.RESOURCE, EmbeddedData.HEAD_OBJ, TargetLibrary.EMBEDDED_DIR + TargetLibrary.MODIFIERS)) {
+        for (String r : List.of(ReferenceModel.RESOURCE, EmbeddedData.HEAD_OBJ, TargetLibrary.EMBEDDED_DIR + TargetLibrary.MODIFIERS,
+                PopulationSampler.MEANS_RESOURCE)) {
             try (InputStream in = EmbeddedData.open(r)) {
                 crc.update(in.readAllBytes());
             } catch (IOException e) {

@@ -1,5 +1,10 @@
 package org.facefit.facespace;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashMap;
@@ -7,6 +12,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
 import java.util.stream.IntStream;
+import org.facefit.data.EmbeddedData;
 
 /**
  * Samples a population of faces in the reference topology from MakeHuman targets: the stand-in
@@ -17,8 +23,9 @@ import java.util.stream.IntStream;
  * <li><b>macro</b>: ethnicity weights (w_african, w_asian, w_caucasian) ~ Dirichlet(1, 1, 1) and a
  *     gender g ~ U(0, 1); adds Σ_e w_e·((1 − g)·female_e + g·male_e) (MakeHuman's own mixing);</li>
  * <li><b>region modifiers</b> (head, forehead, eyebrows, eyes, nose, mouth, chin, cheek; rigid moves
- *     excluded): a pair's weight ~ N(0, σ²) clamped to [−1, 1]; the left and right modifiers of one
- *     feature share that weight plus an asymmetry ~ N(0, (aσ)²) each; a single-target modifier
+ *     excluded): a pair's weight ~ N(μ_k, σ²) clamped to [−1, 1], μ_k the feature's mean weight
+ *     fitted to the anthropometric norms ({@link NormFit}, bundled in {@link #MEANS_RESOURCE}); the
+ *     left and right modifiers of one feature share that weight plus an asymmetry ~ N(0, (aσ)²) each; a single-target modifier
  *     (head-oval, head-round …) is on with probability p, weight ~ U(0, h);</li>
  * <li><b>face units</b>: each on with probability 1/2, weight |N(0, σ_u²)| clamped to [0, 1].</li>
  * </ul>
@@ -39,9 +46,9 @@ public final class PopulationSampler {
         public static final int DEFAULT_COUNT = 200;
         public static final long DEFAULT_SEED = 1;
 
-        /** The defaults: 200 faces, seed 1, σ 0.35, a 0.25, p 1/3, h 0.5, σ_u 0.15. */
+        /** The defaults: 200 faces, seed 1, σ 0.3, a 0.25, p 1/3, h 0.5, σ_u 0.15. */
         public static Config defaults() {
-            return new Config(DEFAULT_COUNT, DEFAULT_SEED, 0.35, 0.25, 1.0 / 3, 0.5, 0.15);
+            return new Config(DEFAULT_COUNT, DEFAULT_SEED, 0.3, 0.25, 1.0 / 3, 0.5, 0.15);
         }
 
         public Config withCount(int n) { return new Config(n, seed, sigma, asymmetry, shapeChance, shapeMax, unitSigma); }
@@ -58,16 +65,49 @@ public final class PopulationSampler {
         }
     }
 
+    /** The bundled mean weights of the region modifiers ({@link NormFit}, written by org.facefit.tools.NormFitBuilder). */
+    public static final String MEANS_RESOURCE = "/org/facefit/data/facespace/modifier-means.json";
+
     private final TargetLibrary library;
     private final double[] base;
+    private final Map<String, Double> means;
 
     /**
+     * A sampler round the bundled, norm-fitted mean weights ({@link #MEANS_RESOURCE}).
+     *
      * @param library the targets
      * @param base    the reference head's #V by 3 positions, flat
      */
     public PopulationSampler(TargetLibrary library, double[] base) {
+        this(library, base, embeddedMeans());
+    }
+
+    /**
+     * @param library the targets
+     * @param base    the reference head's #V by 3 positions, flat
+     * @param means   feature key ({@link #featureKey}) → mean weight of the region modifiers; absent keys 0
+     */
+    public PopulationSampler(TargetLibrary library, double[] base, Map<String, Double> means) {
         this.library = library;
         this.base = base.clone();
+        this.means = Map.copyOf(means);
+    }
+
+    /** The bundled mean weights (feature key → weight). */
+    public static Map<String, Double> embeddedMeans() {
+        try (InputStream in = EmbeddedData.open(MEANS_RESOURCE)) {
+            JsonNode w = new ObjectMapper().readTree(in).path("means");
+            Map<String, Double> m = new HashMap<>();
+            for (Map.Entry<String, JsonNode> e : w.properties()) m.put(e.getKey(), e.getValue().doubleValue());
+            return m;
+        } catch (IOException e) {
+            throw new UncheckedIOException(MEANS_RESOURCE + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** The key a modifier's weight is drawn under: its name, without the l-/r- of a sided one (both sides share it). */
+    public static String featureKey(Modifier m) {
+        return m.side() == 'm' ? m.name() : m.name().substring(2);
     }
 
     /** The faces of a population, each a fresh #V by 3 array. */
@@ -112,10 +152,11 @@ public final class PopulationSampler {
                 continue;
             }
             double weight;
+            double mean = means.getOrDefault(featureKey(m), 0.0);
             if (m.side() == 'm') {
-                weight = c.sigma() * gaussian(rng);
+                weight = mean + c.sigma() * gaussian(rng);
             } else {
-                double common = shared.computeIfAbsent(m.name().substring(2), k -> c.sigma() * gaussian(rng));
+                double common = shared.computeIfAbsent(featureKey(m), k -> mean + c.sigma() * gaussian(rng));
                 weight = common + c.asymmetry() * c.sigma() * gaussian(rng);
             }
             m.apply(p, weight);

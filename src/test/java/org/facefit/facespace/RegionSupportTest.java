@@ -19,8 +19,8 @@ class RegionSupportTest {
     /**
      * Bound on the crease measure ({@link #crease}) of every region's first mode at ±3 SD. Measured
      * on 12 faces (seed 1), supports → disjoint regions with the four-ring inner fall-off: eyes
-     * 0.076 → 0.143, eyebrows 0.064 → 0.204, nose 0.070 → 0.140, mouth 0.069 → 0.156, cheeks
-     * 0.098 → 0.327, forehead 0.137 → 0.231, chin 0.152 → 0.585, face border 0.077 → 0.654.
+     * 0.066 → 0.138, eyebrows 0.064 → 0.205, nose 0.069 → 0.116, mouth 0.070 → 0.148, cheeks
+     * 0.081 → 0.327, forehead 0.137 → 0.233, chin 0.139 → 0.605, face border 0.096 → 0.658.
      */
     static final double CREASE = 0.16;
     /** And each region's crease measure at most this share of the disjoint region's with the ring fall-off. */

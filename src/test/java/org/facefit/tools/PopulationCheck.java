@@ -1,6 +1,8 @@
 package org.facefit.tools;
 
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Locale;
 import org.facefit.anthropometry.AnthropometryReport;
 import org.facefit.anthropometry.AnthropometryTable;
@@ -20,12 +22,23 @@ import org.facefit.facespace.TargetLibrary;
  * the figures of docs/facespace.md.
  */
 public final class PopulationCheck {
+    /** The measurement groups of the report. */
+    static final Map<String, List<String>> GROUPS = new LinkedHashMap<>();
+
+    static {
+        GROUPS.put("eyes", List.of("ex-ex", "en-en", "ex-en"));
+        GROUPS.put("face", List.of("n-gn", "zy-zy", "go-go", "ft-ft"));
+        GROUPS.put("nose", List.of("sbal-sbal", "al-al", "n-prn", "n-sn", "ac-prn", "sn-prn"));
+        GROUPS.put("lips", List.of("sti-li", "sn-ls", "ch-ch", "cph-cph", "sn-sts", "ls-sts", "li-sl"));
+    }
+
     public static void main(String[] args) throws Exception {
         long t0 = System.nanoTime();
         ReferenceModel ref = ReferenceModel.embedded();
         TargetLibrary lib = TargetLibrary.embedded();
         long t1 = System.nanoTime();
         PopulationSampler.Config cfg = PopulationSampler.Config.defaults();
+        // an optional σ of the region modifiers, to compare spreads
         if (args.length > 0) cfg = new PopulationSampler.Config(200, 1, Double.parseDouble(args[0]), 0.25, 1.0 / 3, 0.5, 0.15);
         List<double[]> faces = new PopulationSampler(lib, ref.mesh().positions()).sampleAligned(cfg, ref);
         long t2 = System.nanoTime();
@@ -34,6 +47,8 @@ public final class PopulationCheck {
         System.out.printf(Locale.ROOT, "load targets %.2f s, sample %.2f s, build %.2f s%n", (t1 - t0) / 1e9, (t2 - t1) / 1e9,
                 (t3 - t2) / 1e9);
         System.out.println("global: " + fs.global());
+        System.out.printf(Locale.ROOT, "total variance: global %.4f (mesh units², summed over coordinates)%n",
+                fs.global().totalVariance());
         for (FaceRegion r : FaceRegion.values()) System.out.println(r + ": " + fs.region(r));
         for (String sex : new String[] {"F", "M"}) {
             ConstraintSet set = AnthropometryTable.embedded().constraintSet(SourceSet.WEINBERG_2016, sex);
@@ -57,6 +72,19 @@ public final class PopulationCheck {
             }
             System.out.printf(Locale.ROOT, "%s: measurements within ±2 SD %.1f %% (%d values), proportions %.1f %% (%d)%n",
                     sex, 100.0 * in / all, all, 100.0 * inP / allP, allP);
+            for (Map.Entry<String, List<String>> g : GROUPS.entrySet()) {
+                int gin = 0, gall = 0;
+                for (double[] f : faces) {
+                    AnthropometryReport rep = m.measure(f, ref.landmarks());
+                    for (AnthropometryReport.MeasuredValue v : rep.measurements()) {
+                        if (!g.getValue().contains(v.measurement().id())) continue;
+                        gall++;
+                        if (Math.abs(v.z()) <= 2) gin++;
+                    }
+                }
+                System.out.printf(Locale.ROOT, "  %-6s %5.1f %% within ±2 SD (%d values: %s)%n", g.getKey(), 100.0 * gin / gall, gall,
+                        String.join(", ", g.getValue()));
+            }
             AnthropometryReport refRep = m.measure(ref.mesh().positions(), ref.landmarks());
             for (int i = 0; i < nm; i++) {
                 System.out.printf(Locale.ROOT, "  %-10s reference %7.2f mm (z %5.2f)   population mean z %5.2f%n",

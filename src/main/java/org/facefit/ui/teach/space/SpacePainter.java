@@ -132,7 +132,9 @@ final class SpacePainter {
         g.setFont(SpaceDraw.LABEL);
         SpaceDraw.halo(g, "mean face S\u0304", left.x + 12, left.y + 18);
         StringBuilder c = new StringBuilder("S\u0304 + \u03a3 c\u1d62\u221a\u03bb\u1d62 u\u1d62 (" + name + ") with c =");
-        for (int i = 0; i < Math.min(sliders.count(), SHOWN_COEFFICIENTS); i++) c.append(String.format(Locale.ROOT, " %+.1f", sliders.get(i)));
+        for (int i = 0; i < Math.min(sliders.count(), SHOWN_COEFFICIENTS); i++) {
+            c.append(String.format(Locale.ROOT, " %+.1f", sliders.get(i)));
+        }
         if (sliders.count() > SHOWN_COEFFICIENTS) c.append(" \u2026");
         SpaceDraw.halo(g, c.toString(), right.x + 12, right.y + 18);
         SpaceDraw.halo(g, "colour: distance to the mean, 0 (skin) to " + String.format(Locale.ROOT, "%.1f mm", maxMm(mean, s))
