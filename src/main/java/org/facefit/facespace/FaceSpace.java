@@ -39,9 +39,14 @@ public final class FaceSpace {
                 throw new IllegalArgumentException("face " + i + " has " + faces.get(i).length / 3 + " vertices, the reference " + nv);
             }
         }
-        PcaSpace global = PcaBuilder.build(faces, IntStream.range(0, nv).toArray(), keepFraction);
+        FaceRegion[] rs = FaceRegion.values();
+        int[][] sets = new int[1 + rs.length][];
+        sets[0] = IntStream.range(0, nv).toArray();
+        for (FaceRegion r : rs) sets[1 + r.ordinal()] = reference.regionSupport(r);
+        PcaSpace[] spaces = PcaBuilder.buildAll(faces, sets, keepFraction);
+        PcaSpace global = spaces[0];
         EnumMap<FaceRegion, PcaSpace> regions = new EnumMap<>(FaceRegion.class);
-        for (FaceRegion r : FaceRegion.values()) regions.put(r, PcaBuilder.build(faces, reference.regionSupport(r), keepFraction));
+        for (FaceRegion r : rs) regions.put(r, spaces[1 + r.ordinal()]);
         return new FaceSpace(nv, keepFraction, global, regions);
     }
 

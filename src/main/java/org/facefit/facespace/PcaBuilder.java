@@ -1,6 +1,9 @@
 package org.facefit.facespace;
 
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import org.ejml.data.DMatrixRMaj;
 import org.ejml.dense.row.CommonOps_DDRM;
 import org.ejml.dense.row.SingularOps_DDRM;
@@ -35,8 +38,56 @@ public final class PcaBuilder {
                 + keepFraction);
         int n = faces.size(), d = 3 * vertices.length;
         if (n < 2) throw new IllegalArgumentException("a PCA space needs at least 2 faces, got " + n);
-        DMatrixRMaj x = new DMatrixRMaj(n, d);
         double[] mean = new double[d];
+        DMatrixRMaj x = centred(faces, vertices, mean);
+        return n <= d ? fromGram(x, mean, vertices, gram(x), keepFraction) : fromCovariance(x, mean, vertices, keepFraction);
+    }
+
+    /**
+     * Builds the spaces of several vertex sets of the same faces (the global set and the overlapping
+     * region supports of {@link FaceSpace}), each exactly as {@link #build} would: the Gram matrix of
+     * a set is the sum of the Gram matrices of its <em>cells</em> (the vertices that belong to the
+     * same sets), so the shared vertices' products are computed once.
+     */
+    public static PcaSpace[] buildAll(List<double[]> faces, int[][] sets, double keepFraction) {
+        if (!(keepFraction > 0 && keepFraction <= 1)) throw new IllegalArgumentException("keep fraction must be in (0, 1], got "
+                + keepFraction);
+        int n = faces.size();
+        if (n < 2) throw new IllegalArgumentException("a PCA space needs at least 2 faces, got " + n);
+        if (sets.length > 63) throw new IllegalArgumentException("at most 63 vertex sets, got " + sets.length);
+        int nv = faces.get(0).length / 3;
+        long[] mask = new long[nv];
+        for (int s = 0; s < sets.length; s++) for (int v : sets[s]) mask[v] |= 1L << s;
+        Map<Long, List<Integer>> cells = new LinkedHashMap<>();
+        for (int v = 0; v < nv; v++) if (mask[v] != 0) cells.computeIfAbsent(mask[v], k -> new ArrayList<>()).add(v);
+        List<Long> cellMasks = new ArrayList<>();
+        List<DMatrixRMaj> cellGrams = new ArrayList<>();
+        for (Map.Entry<Long, List<Integer>> e : cells.entrySet()) {
+            int[] vs = e.getValue().stream().mapToInt(Integer::intValue).toArray();
+            cellMasks.add(e.getKey());
+            cellGrams.add(gram(centred(faces, vs, new double[3 * vs.length])));
+        }
+        PcaSpace[] out = new PcaSpace[sets.length];
+        for (int s = 0; s < sets.length; s++) {
+            int d = 3 * sets[s].length;
+            if (n > d) {
+                out[s] = build(faces, sets[s], keepFraction);
+                continue;
+            }
+            DMatrixRMaj g = new DMatrixRMaj(n, n);
+            for (int c = 0; c < cellGrams.size(); c++) {
+                if ((cellMasks.get(c) & (1L << s)) != 0) CommonOps_DDRM.addEquals(g, cellGrams.get(c));
+            }
+            double[] mean = new double[d];
+            out[s] = fromGram(centred(faces, sets[s], mean), mean, sets[s], g, keepFraction);
+        }
+        return out;
+    }
+
+    /** The centred data X (n × 3|vertices|) of the faces' given vertices; the mean goes into {@code mean}. */
+    private static DMatrixRMaj centred(List<double[]> faces, int[] vertices, double[] mean) {
+        int n = faces.size(), d = 3 * vertices.length;
+        DMatrixRMaj x = new DMatrixRMaj(n, d);
         for (int f = 0; f < n; f++) {
             double[] p = faces.get(f);
             for (int i = 0; i < vertices.length; i++) {
@@ -48,48 +99,66 @@ public final class PcaBuilder {
             }
         }
         for (int f = 0; f < n; f++) for (int j = 0; j < d; j++) x.unsafe_set(f, j, x.unsafe_get(f, j) - mean[j]);
-        double[] lambda;
-        DMatrixRMaj vectors;
-        boolean gram = n <= d;
-        if (gram) {
-            DMatrixRMaj[] eig = symmetricEigen(gram(x));
-            vectors = eig[0];
-            lambda = new double[n];
-            for (int i = 0; i < n; i++) lambda[i] = eig[1].get(i) / (n - 1);
-        } else {
-            DMatrixRMaj c = new DMatrixRMaj(d, d);
-            CommonOps_DDRM.multTransA(x, x, c);
-            DMatrixRMaj[] eig = symmetricEigen(c);
-            vectors = eig[0];
-            lambda = new double[d];
-            for (int i = 0; i < d; i++) lambda[i] = eig[1].get(i) / (n - 1);
+        return x;
+    }
+
+    /** Modes from the Gram matrix G = XXᵀ (n ≤ d): G v = σ² v gives u = Xᵀv / σ. */
+    private static PcaSpace fromGram(DMatrixRMaj x, double[] mean, int[] vertices, DMatrixRMaj g, double keepFraction) {
+        int n = x.numRows, d = x.numCols;
+        DMatrixRMaj[] eig = symmetricEigen(g);
+        double[] lambda = new double[n];
+        for (int i = 0; i < n; i++) lambda[i] = eig[1].get(i) / (n - 1);
+        int k = kept(lambda, keepFraction);
+        double[][] modes = new double[k][d];
+        double[] keptLambda = new double[k];
+        for (int i = 0; i < k; i++) {
+            keptLambda[i] = lambda[i];
+            double[] u = modes[i];
+            // u = Xᵀ v / σ with σ² = (n − 1) λ, the Gram eigenvalue
+            double inv = 1 / Math.sqrt(lambda[i] * (n - 1));
+            for (int f = 0; f < n; f++) {
+                double w = eig[0].unsafe_get(f, i) * inv;
+                if (w == 0) continue;
+                for (int j = 0; j < d; j++) u[j] += w * x.unsafe_get(f, j);
+            }
         }
+        return new PcaSpace(vertices, mean, modes, keptLambda, total(lambda), n);
+    }
+
+    /** Modes from the covariance C = XᵀX / (n − 1) (n > d). */
+    private static PcaSpace fromCovariance(DMatrixRMaj x, double[] mean, int[] vertices, double keepFraction) {
+        int n = x.numRows, d = x.numCols;
+        DMatrixRMaj c = new DMatrixRMaj(d, d);
+        CommonOps_DDRM.multTransA(x, x, c);
+        DMatrixRMaj[] eig = symmetricEigen(c);
+        double[] lambda = new double[d];
+        for (int i = 0; i < d; i++) lambda[i] = eig[1].get(i) / (n - 1);
+        int k = kept(lambda, keepFraction);
+        double[][] modes = new double[k][d];
+        double[] keptLambda = new double[k];
+        for (int i = 0; i < k; i++) {
+            keptLambda[i] = lambda[i];
+            for (int j = 0; j < d; j++) modes[i][j] = eig[0].unsafe_get(j, i);
+        }
+        return new PcaSpace(vertices, mean, modes, keptLambda, total(lambda), n);
+    }
+
+    private static double total(double[] lambda) {
         double total = 0;
         for (double l : lambda) total += Math.max(0, l);
+        return total;
+    }
+
+    /** Modes kept by decreasing variance until they explain the keep fraction; never null modes. */
+    private static int kept(double[] lambda, double keepFraction) {
+        double total = total(lambda);
         int k = 0;
         double acc = 0;
         while (k < lambda.length && lambda[k] > NULL_VARIANCE * lambda[0] && (k == 0 || acc < keepFraction * total * (1 - 1e-12))) {
             acc += lambda[k];
             k++;
         }
-        double[][] kept = new double[k][d];
-        double[] keptLambda = new double[k];
-        for (int i = 0; i < k; i++) {
-            keptLambda[i] = lambda[i];
-            double[] u = kept[i];
-            if (gram) {
-                // u = Xᵀ v / σ with σ² = (n − 1) λ, the Gram eigenvalue
-                double inv = 1 / Math.sqrt(lambda[i] * (n - 1));
-                for (int f = 0; f < n; f++) {
-                    double w = vectors.unsafe_get(f, i) * inv;
-                    if (w == 0) continue;
-                    for (int j = 0; j < d; j++) u[j] += w * x.unsafe_get(f, j);
-                }
-            } else {
-                for (int j = 0; j < d; j++) u[j] = vectors.unsafe_get(j, i);
-            }
-        }
-        return new PcaSpace(vertices, mean, kept, keptLambda, total, n);
+        return k;
     }
 
     /**

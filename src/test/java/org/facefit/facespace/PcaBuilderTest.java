@@ -130,4 +130,26 @@ class PcaBuilderTest {
             for (int i = 0; i < 49; i++) assertEquals(expected.data[i], g.data[i], 1e-12, "d = " + d + ", entry " + i);
         }
     }
+
+    @Test
+    void overlappingSetsBuiltTogetherEqualTheirSeparateBuilds() {
+        Random r = new Random(17);
+        int vertices = 60, n = 15;
+        List<double[]> faces = new ArrayList<>();
+        for (int f = 0; f < n; f++) faces.add(r.doubles(3 * vertices).toArray());
+        int[][] sets = {IntStream.range(0, vertices).toArray(), IntStream.range(0, 30).toArray(), IntStream.range(20, 50).toArray(),
+            {1, 2}};
+        PcaSpace[] together = PcaBuilder.buildAll(faces, sets, 0.9);
+        for (int s = 0; s < sets.length; s++) {
+            PcaSpace alone = PcaBuilder.build(faces, sets[s], 0.9);
+            assertEquals(alone.modeCount(), together[s].modeCount(), "set " + s + " modes");
+            for (int i = 0; i < alone.modeCount(); i++) {
+                assertEquals(alone.variance(i), together[s].variance(i), ROUND_OFF, "set " + s + " variance " + i);
+                double dot = 0;
+                for (int j = 0; j < 3 * sets[s].length; j++) dot += alone.mode(i, j) * together[s].mode(i, j);
+                assertEquals(1.0, Math.abs(dot), 1e-9, "set " + s + " mode " + i + " (up to sign)");
+            }
+            assertEquals(alone.totalVariance(), together[s].totalVariance(), ROUND_OFF, "set " + s + " total");
+        }
+    }
 }
