@@ -36,7 +36,8 @@ public final class Main {
                 new ScanImportCommand(),
                 new FitScanCommand(),
                 new FaceSpaceCommand(),
-                new MeasureCommand()
+                new MeasureCommand(),
+                new CraftCommand()
         ));
         all.addAll(List.of(composed));
         return all;
