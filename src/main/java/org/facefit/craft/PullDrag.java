@@ -21,7 +21,7 @@ import org.facefit.facespace.ContourCurve;
  * matrix of Eq. 2 does not change while the segment grows, and one factorisation serves the drag.
  * The landmarks among the C1 vertices carry the FAE terms of Eq. 1 ({@link AnthropometricTargets}):
  * a landmark's weight W is split into (1 − α)W for its C1 target and αW for its FAE targets, each
- * faded by its peeling weight w and by f = min(1, ‖D‖ / h_0) (target v' + f·w·(t − v')), so the
+ * faded by its peeling weight w and by f = min(1, ‖D‖ / (h_0 / 4)) (target v' + f·w·(t − v')), so the
  * matrix is the same with or without FAE, a landmark off the moving segment is not disturbed, and
  * a click without a pull changes nothing.
  *
@@ -30,6 +30,8 @@ import org.facefit.facespace.ContourCurve;
  * ({@link CraftRectifier}). Steps are absolute: D is the total pull since the drag began.
  */
 public final class PullDrag {
+    /** FAE fades in over this share of h_0 of pull distance. */
+    static final double FAE_FADE = 0.25;
     private final PullHandle handle;
     private final PullMode mode;
     private final double[] before;
@@ -127,7 +129,7 @@ public final class PullDrag {
         pull = d.clone();
         double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
         double[] t = new double[3], pulled = new double[3];
-        double fade = Math.min(1, len / segmentStart);
+        double fade = Math.min(1, len / (FAE_FADE * segmentStart));
         for (int c = 0; c < constrained.length; c++) {
             int v = constrained[c];
             double wi = chainPos[c] < 0 ? 1 : soi.weight(chainPos[c], len);
