@@ -73,7 +73,8 @@ public final class CraftScriptReader {
             if (pulls == null) throw new CraftScriptException(name + ": no \"pulls\" array");
             return new CraftScript(name, mode, steps, fae, pulls);
         } catch (JsonProcessingException e) {
-            throw new CraftScriptException(at(name, e.getLocation()) + ": not valid JSON: " + e.getOriginalMessage().lines().findFirst().orElse(""));
+            throw new CraftScriptException(at(name, e.getLocation()) + ": not valid JSON: "
+                    + e.getOriginalMessage().lines().findFirst().orElse("").replaceAll(" \\(for [A-Za-z]+ starting at .*$", ""));
         } catch (IOException e) {
             throw new CraftScriptException(name + ": " + e.getMessage());
         }
