@@ -30,16 +30,23 @@ public record CraftFace(Mesh mesh, MeshTopology topology, EnumMap<ContourCurve, 
         return new CraftFace(m, MeshTopology.of(m), cs, ref.landmarks());
     }
 
-    /** The reference face midpoint-subdivided {@code levels} times (3,260 → ~13k → ~51k vertices). */
+    /**
+     * The reference face midpoint-subdivided {@code levels} times (3,260 → ~13k → ~51k vertices), its
+     * curves refined through the new edge vertices; pulls on it are solved directly on all its
+     * vertices. {@link Refinement#of} gives the same face with the coarse level kept for solving.
+     */
     public static CraftFace subdivided(ReferenceModel ref, int levels) {
         CraftFace f = of(ref);
-        for (int l = 0; l < levels; l++) {
-            Mesh fine = Subdivision.midpoint(f.mesh, 1);
-            EnumMap<ContourCurve, int[]> cs = new EnumMap<>(ContourCurve.class);
-            for (ContourCurve c : ContourCurve.values()) cs.put(c, refine(f.curves.get(c), c.closed(), f.topology, f.mesh.vertexCount()));
-            f = new CraftFace(fine, MeshTopology.of(fine), cs, f.landmarks);
-        }
+        for (int l = 0; l < levels; l++) f = subdivideOnce(f);
         return f;
+    }
+
+    /** One level of midpoint subdivision. */
+    static CraftFace subdivideOnce(CraftFace f) {
+        Mesh fine = Subdivision.midpoint(f.mesh, 1);
+        EnumMap<ContourCurve, int[]> cs = new EnumMap<>(ContourCurve.class);
+        for (ContourCurve c : ContourCurve.values()) cs.put(c, refine(f.curves.get(c), c.closed(), f.topology, f.mesh.vertexCount()));
+        return new CraftFace(fine, MeshTopology.of(fine), cs, f.landmarks);
     }
 
     /** Inserts the edge vertex V + e between consecutive chain vertices joined by edge e. */

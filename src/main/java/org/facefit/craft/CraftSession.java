@@ -38,7 +38,8 @@ public final class CraftSession {
     private final CraftRectifier rectifier;
     private final Deque<Snapshot> undo = new ArrayDeque<>(), redo = new ArrayDeque<>();
     private List<CraftGesture> gestures = new ArrayList<>();
-    private PullDrag drag;
+    private final Refinement refinement;
+    private CraftDrag drag;
 
     private record Snapshot(double[] positions, List<CraftGesture> gestures) {
     }
@@ -55,7 +56,20 @@ public final class CraftSession {
 
     /** A session on any craft face (e.g. {@link CraftFace#subdivided}); {@code rectifier} may be null. */
     public CraftSession(CraftFace face, CraftRectifier rectifier, ConstraintSet norms, CraftOptions options) {
+        this(face, null, rectifier, norms, options);
+    }
+
+    /**
+     * A session on a subdivided face whose pulls are solved on its coarse level ({@link RefinedDrag}):
+     * curve points index the coarse chains, a pulled vertex is mapped by {@link Refinement#coarseVertex}.
+     */
+    public CraftSession(Refinement refinement, CraftRectifier rectifier, ConstraintSet norms, CraftOptions options) {
+        this(refinement.fine(), refinement, rectifier, norms, options);
+    }
+
+    private CraftSession(CraftFace face, Refinement refinement, CraftRectifier rectifier, ConstraintSet norms, CraftOptions options) {
         this.face = face;
+        this.refinement = refinement;
         this.standard = face.mesh().positions().clone();
         this.options = options;
         this.norms = norms;
@@ -80,29 +94,32 @@ public final class CraftSession {
     public CraftOptions options() { return options; }
 
     /** Starts pulling point {@code index} of {@code curve}'s chain. */
-    public PullDrag beginCurvePull(ContourCurve curve, int index, PullMode mode) {
-        int[] chain = face.curve(curve);
+    public CraftDrag beginCurvePull(ContourCurve curve, int index, PullMode mode) {
+        int[] chain = (refinement == null ? face : refinement.coarse()).curve(curve);
         if (index < 0 || index >= chain.length) throw new IllegalArgumentException("curve " + curve + " has points 0.." + (chain.length - 1)
                 + ", not " + index);
         return begin(PullHandle.curvePoint(curve, index, chain[index]), mode);
     }
 
     /** Starts pulling anywhere: one vertex. */
-    public PullDrag beginVertexPull(int vertex, PullMode mode) {
-        return begin(PullHandle.anywhere(vertex), mode);
+    public CraftDrag beginVertexPull(int vertex, PullMode mode) {
+        int n = face.mesh().vertexCount();
+        if (vertex < 0 || vertex >= n) throw new IllegalArgumentException("vertex " + vertex + " is not one of the face's " + n + " vertices");
+        return begin(PullHandle.anywhere(refinement == null ? vertex : refinement.coarseVertex(vertex)), mode);
     }
 
-    private PullDrag begin(PullHandle h, PullMode mode) {
+    private CraftDrag begin(PullHandle h, PullMode mode) {
         if (drag != null) throw new IllegalStateException("a pull is already in progress");
-        drag = new PullDrag(face, face.mesh().positions(), h, mode, options, norms, rectifier);
+        drag = refinement == null ? new PullDrag(face, face.mesh().positions(), h, mode, options, norms, rectifier)
+                : new RefinedDrag(refinement, face.mesh().positions(), h, mode, options, norms, rectifier);
         return drag;
     }
 
     /** Whether a gesture is open. */
     public boolean isPulling() { return drag != null; }
 
-    /** The open gesture's drag (for its stages), or null. */
-    public PullDrag currentDrag() { return drag; }
+    /** The open gesture's drag (for its stages: a {@link PullDrag}, or a {@link RefinedDrag} on a refined face), or null. */
+    public CraftDrag currentDrag() { return drag; }
 
     /** One drag step with the total pull {@code d} (x y z); the face is updated and returned (a copy). */
     public double[] drag(double dx, double dy, double dz) {

@@ -29,7 +29,7 @@ import org.facefit.facespace.ContourCurve;
  * the C1 and FAE right-hand side, one solve ({@link LaplacianSystem}), then the mode's rectification
  * ({@link CraftRectifier}). Steps are absolute: D is the total pull since the drag began.
  */
-public final class PullDrag {
+public final class PullDrag implements CraftDrag {
     /** FAE fades in over this share of h_0 of pull distance. */
     static final double FAE_FADE = 0.25;
     private final PullHandle handle;
@@ -116,14 +116,17 @@ public final class PullDrag {
     }
 
     /** The grabbed handle. */
+    @Override
     public PullHandle handle() { return handle; }
 
+    @Override
     public PullMode mode() { return mode; }
 
     /**
      * One drag step: the face for a total pull {@code d} (x y z, mesh units) of the grabbed point since
      * the drag began (a new array).
      */
+    @Override
     public double[] step(double[] d) {
         for (double x : d) if (!Double.isFinite(x)) throw new IllegalArgumentException("the pull has a non-finite component");
         pull = d.clone();
@@ -157,6 +160,7 @@ public final class PullDrag {
     }
 
     /** The face at the start of the drag (a copy). */
+    @Override
     public double[] before() { return before.clone(); }
 
     /** The result of the last step (a copy; the face before the drag when no step was made). */
@@ -166,6 +170,7 @@ public final class PullDrag {
     public double[] raw() { return estimate.clone(); }
 
     /** The last step's total pull (a copy). */
+    @Override
     public double[] pull() { return pull.clone(); }
 
     /** The surface region of interest. */

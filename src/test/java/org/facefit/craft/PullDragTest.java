@@ -78,4 +78,27 @@ class PullDragTest {
         assertTrue(big > small, "segment " + small + " → " + big + " points");
         assertEquals(1, s.weight(chain.length / 2, 0.05), 1e-12);
     }
+
+    @Test
+    void aRefinedPullIsTheCoarsePullSubdivided() {
+        Refinement r = Refinement.of(CraftFace.of(REF), 1);
+        CraftFace fine = r.fine();
+        double[] before = fine.mesh().positions().clone();
+        int[] chain = r.coarse().curve(ContourCurve.NOSE);
+        PullHandle h = PullHandle.curvePoint(ContourCurve.NOSE, 9, chain[9]);
+        RefinedDrag d = new RefinedDrag(r, before, h, PullMode.NONE, CraftOptions.defaults(), norms(), null);
+        double[] out = d.step(new double[] {0, -0.02, 0.04});
+        double[] coarse = d.coarseDrag().result();
+        int n0 = coarse.length / 3;
+        for (int i = 0; i < coarse.length; i++) assertEquals(coarse[i], out[i], 0, "coarse vertex coordinate " + i);
+        org.facefit.mesh.MeshTopology t = r.coarse().topology();
+        for (int e = 0; e < t.edgeCount(); e++) {
+            for (int c = 0; c < 3; c++) {
+                double mid = 0.5 * (coarse[3 * t.edgeA(e) + c] + coarse[3 * t.edgeB(e) + c]);
+                assertEquals(mid, out[3 * (n0 + e) + c], 1e-12, "edge vertex " + (n0 + e));
+            }
+        }
+        assertEquals(chain[9], r.coarseVertex(chain[9]));
+        assertEquals(t.edgeA(5), r.coarseVertex(n0 + 5));
+    }
 }
