@@ -118,4 +118,18 @@ class PullModesTest {
         t.restore(back);
         assertTrue(Arrays.equals(s.positions(), t.positions()));
     }
+
+    @Test
+    void stagesOfOnePullHoldEveryMode() {
+        CraftFace face = CraftFace.of(PullDragTest.REF);
+        int[] chain = face.curve(ContourCurve.LOWER_LIP);
+        PullStages st = PullStages.of(face, face.mesh().positions(), PullHandle.curvePoint(ContourCurve.LOWER_LIP, 16, chain[16]),
+                new double[] {0, -0.03, 0.01}, 4, CraftOptions.defaults(), PullDragTest.norms(),
+                new CraftRectifier(SPACE, PullDragTest.REF));
+        assertEquals(PullMode.values().length, st.byMode().size());
+        assertEquals(FaceRegion.MOUTH, st.region());
+        assertTrue(st.roi().length > st.constrained().length && st.constrained().length > 3);
+        assertEquals(1, Arrays.stream(st.peel()).max().orElse(0), 1e-12);
+        assertTrue(!Arrays.equals(st.byMode().get(PullMode.NONE), st.byMode().get(PullMode.GLOBAL)));
+    }
 }
