@@ -140,10 +140,13 @@ public final class CraftCommand implements Command {
             t.put("faceSpaceSample", targetSeed);
             t.put("meanDistanceBeforeMm", FaceDistance.mean(before, target) * MM_PER_UNIT);
             t.put("meanDistanceAfterMm", FaceDistance.mean(after, target) * MM_PER_UNIT);
+            // a baseline: the standard face projected into the global space, without any pull
+            t.put("standardProjectedMm", FaceDistance.mean(space.global().projectFace(before), target) * MM_PER_UNIT);
             t.put("faceMeanDistanceBeforeMm", FaceDistance.mean(before, target, FaceDistance.faceVertices(ref)) * MM_PER_UNIT);
             t.put("faceMeanDistanceAfterMm", FaceDistance.mean(after, target, FaceDistance.faceVertices(ref)) * MM_PER_UNIT);
-            out.printf(java.util.Locale.ROOT, "mean vertex distance to sample %d: %.2f mm before, %.2f mm after (face regions: %.2f → %.2f mm)%n",
-                    targetSeed, t.get("meanDistanceBeforeMm").asDouble(), t.get("meanDistanceAfterMm").asDouble(),
+            out.printf(java.util.Locale.ROOT, "mean vertex distance to sample %d: %.2f mm before, %.2f mm after (standard face projected: %.2f mm;"
+                    + " face regions: %.2f → %.2f mm)%n", targetSeed, t.get("meanDistanceBeforeMm").asDouble(), t.get("meanDistanceAfterMm").asDouble(),
+                    t.get("standardProjectedMm").asDouble(),
                     t.get("faceMeanDistanceBeforeMm").asDouble(), t.get("faceMeanDistanceAfterMm").asDouble());
         }
         summary.set("state", CraftStateIO.toJson(session.state(), om));
