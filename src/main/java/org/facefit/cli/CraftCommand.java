@@ -75,7 +75,8 @@ public final class CraftCommand implements Command {
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("script").option("mode").option("target-sample").option("out").flag("no-render").parse(args);
-        if (!a.positional().isEmpty()) throw new CliException("unexpected argument " + a.positional().get(0) + " (see ./facefit craft --help)");
+        if (!a.positional().isEmpty()) throw new CliException("unexpected argument "
+                + a.positional().get(0) + " (see ./facefit craft --help)");
         Path scriptFile = Path.of(a.require("script"));
         Path dir = Path.of(a.require("out"));
         PullMode override = null;
@@ -144,8 +145,9 @@ public final class CraftCommand implements Command {
             t.put("standardProjectedMm", FaceDistance.mean(space.global().projectFace(before), target) * MM_PER_UNIT);
             t.put("faceMeanDistanceBeforeMm", FaceDistance.mean(before, target, FaceDistance.faceVertices(ref)) * MM_PER_UNIT);
             t.put("faceMeanDistanceAfterMm", FaceDistance.mean(after, target, FaceDistance.faceVertices(ref)) * MM_PER_UNIT);
-            out.printf(java.util.Locale.ROOT, "mean vertex distance to sample %d: %.2f mm before, %.2f mm after (standard face projected: %.2f mm;"
-                    + " face regions: %.2f → %.2f mm)%n", targetSeed, t.get("meanDistanceBeforeMm").asDouble(), t.get("meanDistanceAfterMm").asDouble(),
+            out.printf(java.util.Locale.ROOT, "mean vertex distance to sample %d: %.2f mm before, %.2f mm after"
+                    + " (standard face projected: %.2f mm; face regions: %.2f → %.2f mm)%n", targetSeed,
+                    t.get("meanDistanceBeforeMm").asDouble(), t.get("meanDistanceAfterMm").asDouble(),
                     t.get("standardProjectedMm").asDouble(),
                     t.get("faceMeanDistanceBeforeMm").asDouble(), t.get("faceMeanDistanceAfterMm").asDouble());
         }
@@ -159,7 +161,8 @@ public final class CraftCommand implements Command {
             Mesh face = session.mesh();
             ObjWriter.write(face, dir.resolve("face.obj"));
             GlbWriter.write(face, null, dir.resolve("face.glb"));
-            AtomicFiles.write(dir.resolve("measurements.json"), (measurements.toPrettyString() + "\n").getBytes(StandardCharsets.UTF_8), false);
+            AtomicFiles.write(dir.resolve("measurements.json"), (measurements.toPrettyString() + "\n").getBytes(StandardCharsets.UTF_8),
+                    false);
             AtomicFiles.write(dir.resolve("craft.json"), (summary.toPrettyString() + "\n").getBytes(StandardCharsets.UTF_8), false);
             if (!a.has("no-render")) CraftImages.write(ref, before, after, dir);
         } catch (GlUnavailableException e) {

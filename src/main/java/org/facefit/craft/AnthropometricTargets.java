@@ -57,7 +57,8 @@ public final class AnthropometricTargets {
                 if (!distance(num) || !distance(den)) continue;
                 double cv = cv(p, num, den);
                 double w = Math.max(0.1, Math.min(10, Math.pow(0.05 / cv, 2)));
-                Measurement own = involves(num, code) && !involves(den, code) ? num : involves(den, code) && !involves(num, code) ? den : null;
+                boolean inNum = involves(num, code), inDen = involves(den, code);
+                Measurement own = inNum && !inDen ? num : inDen && !inNum ? den : null;
                 if (own == null) continue;
                 Measurement other = own == num ? den : num;
                 Integer co = landmarks.get(coCode(own, code));

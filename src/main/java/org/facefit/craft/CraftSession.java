@@ -104,7 +104,9 @@ public final class CraftSession {
     /** Starts pulling anywhere: one vertex. */
     public CraftDrag beginVertexPull(int vertex, PullMode mode) {
         int n = face.mesh().vertexCount();
-        if (vertex < 0 || vertex >= n) throw new IllegalArgumentException("vertex " + vertex + " is not one of the face's " + n + " vertices");
+        if (vertex < 0 || vertex >= n) {
+            throw new IllegalArgumentException("vertex " + vertex + " is not one of the face's " + n + " vertices");
+        }
         return begin(PullHandle.anywhere(refinement == null ? vertex : refinement.coarseVertex(vertex)), mode);
     }
 

@@ -71,7 +71,8 @@ public final class CraftStateIO {
             try {
                 int v = g.path("vertex").asInt(-1);
                 if (v < 0 || v >= vertexCount) throw new IOException("vertex " + g.path("vertex") + " out of range");
-                PullHandle h = g.has("curve") ? PullHandle.curvePoint(ContourCurve.valueOf(g.get("curve").asText()), g.path("point").asInt(), v)
+                PullHandle h = g.has("curve")
+                        ? PullHandle.curvePoint(ContourCurve.valueOf(g.get("curve").asText()), g.path("point").asInt(), v)
                         : PullHandle.anywhere(v);
                 JsonNode d = g.path("pull");
                 if (d.size() != 3) throw new IOException("pull must have 3 numbers");

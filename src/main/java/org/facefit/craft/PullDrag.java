@@ -91,7 +91,8 @@ public final class PullDrag implements CraftDrag {
         weight = options.constraintWeight();
         faeShare = options.faeShare();
         segmentStart = options.segmentStart();
-        fae = norms == null || faeShare == 0 ? AnthropometricTargets.none() : AnthropometricTargets.of(norms, face.landmarks(), constrained);
+        fae = norms == null || faeShare == 0 ? AnthropometricTargets.none()
+                : AnthropometricTargets.of(norms, face.landmarks(), constrained);
         termsOf = new int[constrained.length][];
         for (int c = 0; c < constrained.length; c++) {
             final int v = constrained[c];

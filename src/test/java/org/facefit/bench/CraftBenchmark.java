@@ -62,7 +62,9 @@ public class CraftBenchmark {
     public void setUp() {
         ReferenceModel ref = ReferenceModel.embedded();
         boolean direct = solve.equals("DIRECT");
-        if (direct && levels > 0 && mode != PullMode.NONE) throw new IllegalStateException("DIRECT solves have no face space: use mode NONE");
+        if (direct && levels > 0 && mode != PullMode.NONE) {
+            throw new IllegalStateException("DIRECT solves have no face space: use mode NONE");
+        }
         refinement = Refinement.of(CraftFace.of(ref), levels);
         face = direct ? CraftFace.subdivided(ref, levels) : refinement.fine();
         positions = face.mesh().positions().clone();
@@ -74,7 +76,8 @@ public class CraftBenchmark {
         drag = start();
         long t1 = System.nanoTime();
         PullDrag d = drag instanceof RefinedDrag r ? r.coarseDrag() : (PullDrag) drag;
-        System.out.printf("%n[craft] levels=%d mode=%s solve=%s vertices=%d roi=%d unknowns=%d constrained=%d faeTerms=%d factorNnz=%d start=%.1f ms%n",
+        System.out.printf("%n[craft] levels=%d mode=%s solve=%s vertices=%d roi=%d unknowns=%d constrained=%d faeTerms=%d"
+                + " factorNnz=%d start=%.1f ms%n",
                 levels, mode, solve, face.mesh().vertexCount(), d.roi().size(), d.roi().interior().length, d.constrained().length,
                 d.fae().terms().size(), d.factorNonZeros(), (t1 - t0) / 1e6);
     }

@@ -60,13 +60,15 @@ class CraftCommandTest {
     @Test
     void badScriptsGiveOneLineWithTheirPosition() throws IOException {
         String[][] cases = {
-            {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [\n  {\"curve\": \"NOSEY\", \"point\": 1, \"move_mm\": [0, 0, 1]}]}",
+            {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [\n"
+                + "  {\"curve\": \"NOSEY\", \"point\": 1, \"move_mm\": [0, 0, 1]}]}",
                 ":2:3: pull 1: unknown curve \"NOSEY\""},
             {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [\n {\"vertex\": 1, \"move_mm\": [0, 0, 1]},\n"
                     + "  {\"vertex\": 1, \"move_mm\": [0, NaN, 1]}]}", ":3:3: pull 2: move_mm[1] is NaN, not a finite number"},
             {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [{\"vertex\": 99999, \"move_mm\": [0, 0, 1]}]}",
                 ":1:60: pull 1: vertex 99999 is out of range (the face has vertices 0..3259)"},
-            {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [{\"curve\": \"NOSE\", \"point\": 40, \"move_mm\": [0, 0, 1]}]}",
+            {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": "
+                + "[{\"curve\": \"NOSE\", \"point\": 40, \"move_mm\": [0, 0, 1]}]}",
                 ": pull 1: curve NOSE has points 0..18, \"point\" is 40"},
             {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [\n{\"vertex\": 1, \"move_mm\": [0, 0, 1]]}",
                 ":2:35: not valid JSON: Unexpected close marker"},
@@ -75,7 +77,8 @@ class CraftCommandTest {
         int k = 0;
         for (String[] c : cases) {
             Path s = write("bad" + k++ + ".json", c[0]);
-            InfoCommandTest.Run r = InfoCommandTest.run("craft", "--script", s.toString(), "--no-render", "--out", dir.resolve("o").toString());
+            InfoCommandTest.Run r = InfoCommandTest.run("craft", "--script", s.toString(), "--no-render", "--out",
+                    dir.resolve("o").toString());
             assertEquals(1, r.code(), c[0]);
             String line = r.err().strip();
             assertEquals(1, line.lines().count(), line);

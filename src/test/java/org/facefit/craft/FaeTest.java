@@ -39,7 +39,8 @@ class FaeTest {
         int checked = 0;
         for (AnthropometricTargets.Term t : d.fae().terms()) {
             double z0 = z(r0, t.proportion()), zOff = z(rOff, t.proportion()), zOn = z(rOn, t.proportion());
-            why.append(String.format(java.util.Locale.ROOT, "%s: standard %.2f, pulled without FAE %.2f, with FAE %.2f%n", t.proportion(), z0,
+            why.append(String.format(java.util.Locale.ROOT, "%s: standard %.2f, pulled without FAE %.2f, with FAE %.2f%n",
+                    t.proportion(), z0,
                     zOff, zOn));
             if (Math.abs(zOff) > Math.abs(z0) + 0.5) {
                 checked++;

@@ -70,7 +70,8 @@ class PullModesTest {
             assertTrue(changedInside > 10, mode + ": only " + changedInside + " region vertices changed");
             int g = PullDragTest.REF.curve(ContourCurve.LOWER_LIP)[16];
             double moved = before[3 * g + 1] - out[3 * g + 1];
-            System.out.printf("%s: lower lip point moved %.2f mm down for a 3 mm pull; %d region vertices changed%n", mode.id(), moved * 100,
+            System.out.printf("%s: lower lip point moved %.2f mm down for a 3 mm pull; %d region vertices changed%n", mode.id(),
+                    moved * 100,
                     changedInside);
             assertTrue(moved > MIN_FOLLOW * -d[1], mode + ": moved " + moved);
         }

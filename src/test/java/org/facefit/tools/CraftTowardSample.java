@@ -47,7 +47,8 @@ public final class CraftTowardSample {
         StringBuilder json = new StringBuilder();
         json.append("{\"format\": \"facefit-craft-script\", \"version\": 1, \"mode\": \"global\", \"steps\": 4,\n");
         json.append(" \"comment\": \"").append(pulls).append(" pulls from the standard face towards face-space sample ").append(seed)
-                .append(" (./facefit craft --script this --target-sample ").append(seed).append("); written by org.facefit.tools.CraftTowardSample\",\n");
+                .append(" (./facefit craft --script this --target-sample ").append(seed)
+                .append("); written by org.facefit.tools.CraftTowardSample\",\n");
         json.append(" \"pulls\": [\n");
         System.out.printf(Locale.ROOT, "start: %.3f mm%n", 100 * FaceDistance.mean(s.positions(), target));
         for (int k = 0; k < pulls; k++) {

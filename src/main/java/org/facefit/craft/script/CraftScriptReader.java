@@ -96,12 +96,15 @@ public final class CraftScriptReader {
         if (!n.isObject()) throw new CraftScriptException(where + ": a pull is an object with \"curve\" and \"point\", or \"vertex\"");
         for (Map.Entry<String, JsonNode> e : n.properties()) {
             if (!List.of("curve", "point", "vertex", "move_mm", "mode", "comment").contains(e.getKey())) {
-                throw new CraftScriptException(where + ": unknown key \"" + e.getKey() + "\" (known: curve, point, vertex, move_mm, mode, comment)");
+                throw new CraftScriptException(where + ": unknown key \"" + e.getKey()
+                        + "\" (known: curve, point, vertex, move_mm, mode, comment)");
             }
         }
         ContourCurve curve = null;
         int point = -1, vertex = -1;
-        if (n.has("curve") == n.has("vertex")) throw new CraftScriptException(where + ": give either \"curve\" (with \"point\") or \"vertex\"");
+        if (n.has("curve") == n.has("vertex")) {
+            throw new CraftScriptException(where + ": give either \"curve\" (with \"point\") or \"vertex\"");
+        }
         if (n.has("curve")) {
             String c = n.get("curve").asText();
             try {
@@ -126,7 +129,9 @@ public final class CraftScriptReader {
             vertex = v.intValue();
         }
         JsonNode m = n.get("move_mm");
-        if (m == null || !m.isArray() || m.size() != 3) throw new CraftScriptException(where + ": \"move_mm\" must be [x, y, z] in millimetres");
+        if (m == null || !m.isArray() || m.size() != 3) {
+            throw new CraftScriptException(where + ": \"move_mm\" must be [x, y, z] in millimetres");
+        }
         double[] move = new double[3];
         for (int i = 0; i < 3; i++) {
             JsonNode c = m.get(i);
