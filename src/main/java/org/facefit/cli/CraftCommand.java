@@ -13,7 +13,12 @@ import org.facefit.anthropometry.AnthropometryTable;
 import org.facefit.anthropometry.ConstraintSet;
 import org.facefit.anthropometry.FaceMeasurer;
 import org.facefit.anthropometry.SourceSet;
+import org.facefit.craft.CraftFace;
 import org.facefit.craft.CraftOptions;
+import org.facefit.craft.CraftRectifier;
+import org.facefit.craft.PullHandle;
+import org.facefit.craft.PullStages;
+import org.facefit.craft.script.ScriptPull;
 import org.facefit.craft.CraftSession;
 import org.facefit.craft.CraftStateIO;
 import org.facefit.craft.FaceDistance;
@@ -64,7 +69,9 @@ public final class CraftCommand implements Command {
                 --mode           none, working-region, regional or global: overrides every pull's mode
                 --target-sample  also report the mean vertex distance to the face space's sample SEED
                                  before and after (what examples/craft/*.json were written for)
-                --no-render      skip before.png and after.png (no OpenGL needed)
+                --teach DIR      also export the stages of the script's first pull (ROI, SOI, FAE targets,
+                                 the result in every mode) as CSV and teach-craft-4-modes.png
+                --no-render      skip the PNG files (no OpenGL needed)
                 --out            the folder: face.obj, face.glb, before.png, after.png, measurements.json,
                                  craft.json (pulls, distances, the crafted face's state)
 
@@ -72,9 +79,23 @@ public final class CraftCommand implements Command {
                 """;
     }
 
+    /** The stages of the script's first pull, from the standard face. */
+    private static PullStages firstPullStages(CraftScript script, CraftSession session, ReferenceModel ref, FaceSpace space,
+            ConstraintSet norms) {
+        ScriptPull p = script.pulls().get(0);
+        CraftFace face = CraftFace.of(ref);
+        PullHandle h = p.curve() != null ? PullHandle.curvePoint(p.curve(), p.point(), face.curve(p.curve())[p.point()])
+                : PullHandle.anywhere(p.vertex());
+        double[] d = p.moveMm();
+        for (int i = 0; i < 3; i++) d[i] /= MM_PER_UNIT;
+        return PullStages.of(face, session.standardFace(), h, d, script.steps(), session.options(), script.fae() ? norms : null,
+                new CraftRectifier(space, ref));
+    }
+
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
-        Args a = new Args(name()).option("script").option("mode").option("target-sample").option("out").flag("no-render").parse(args);
+        Args a = new Args(name()).option("script").option("mode").option("target-sample").option("out").option("teach").flag("no-render")
+                .parse(args);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument "
                 + a.positional().get(0) + " (see ./facefit craft --help)");
         Path scriptFile = Path.of(a.require("script"));
@@ -165,6 +186,10 @@ public final class CraftCommand implements Command {
                     false);
             AtomicFiles.write(dir.resolve("craft.json"), (summary.toPrettyString() + "\n").getBytes(StandardCharsets.UTF_8), false);
             if (!a.has("no-render")) CraftImages.write(ref, before, after, dir);
+            if (a.get("teach", null) != null && !script.pulls().isEmpty()) {
+                CraftTeachExport.write(firstPullStages(script, session, ref, space, norms), ref, Path.of(a.get("teach", null)),
+                        !a.has("no-render"));
+            }
         } catch (GlUnavailableException e) {
             throw new CliException(e.getMessage(), 1);
         } catch (IOException e) {

@@ -25,17 +25,22 @@ final class CraftImages {
 
     /** Renders both faces (needs offscreen OpenGL: GlUnavailableException otherwise). */
     static void write(ReferenceModel ref, double[] before, double[] after, Path dir) throws IOException {
-        int[] face = FaceDistance.faceVertices(ref);
-        double[] pts = new double[3 * face.length];
-        for (int i = 0; i < face.length; i++) System.arraycopy(before, 3 * face[i], pts, 3 * i, 3);
-        Bounds b = Bounds.of(pts);
-        double m = 0.25 * Math.max(b.sizeX(), b.sizeY());
-        Bounds frame = new Bounds(b.minX() - m, b.minY() - m, b.minZ() - m, b.maxX() + m, b.maxY() + m, b.maxZ() + m);
+        Bounds frame = frame(ref, before);
         try (OffscreenRenderer r = new OffscreenRenderer()) {
             r.scene().setMode(SceneRenderer.Mode.SHADED);
             ImageFiles.writePng(sheet(r, ref, before, frame, "before"), dir.resolve("before.png"));
             ImageFiles.writePng(sheet(r, ref, after, frame, "after"), dir.resolve("after.png"));
         }
+    }
+
+    /** The face regions' bounds on {@code positions}, widened by a quarter. */
+    static Bounds frame(ReferenceModel ref, double[] positions) {
+        int[] face = FaceDistance.faceVertices(ref);
+        double[] pts = new double[3 * face.length];
+        for (int i = 0; i < face.length; i++) System.arraycopy(positions, 3 * face[i], pts, 3 * i, 3);
+        Bounds b = Bounds.of(pts);
+        double m = 0.25 * Math.max(b.sizeX(), b.sizeY());
+        return new Bounds(b.minX() - m, b.minY() - m, b.minZ() - m, b.maxX() + m, b.maxY() + m, b.maxZ() + m);
     }
 
     static InterleavedU8 sheet(OffscreenRenderer r, ReferenceModel ref, double[] positions, Bounds frame, String label) {

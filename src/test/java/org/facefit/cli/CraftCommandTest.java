@@ -58,6 +58,21 @@ class CraftCommandTest {
     }
 
     @Test
+    void teachExportsTheFirstPullsStages() throws IOException {
+        Path s = write("pulls.json", SCRIPT);
+        Path teach = dir.resolve("teach");
+        InfoCommandTest.Run r = InfoCommandTest.run("craft", "--script", s.toString(), "--no-render", "--teach", teach.toString(), "--out",
+                dir.resolve("o").toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(Files.readAllLines(teach.resolve("teach-craft-1-roi.csv")).size() > 100);
+        assertTrue(Files.readAllLines(teach.resolve("teach-craft-2-soi.csv")).size() > 5);
+        assertTrue(Files.readAllLines(teach.resolve("teach-craft-3-fae.csv")).size() > 2, "the nose outline carries landmarks");
+        java.util.List<String> modes = Files.readAllLines(teach.resolve("teach-craft-4-modes.csv"));
+        assertEquals(5, modes.size(), modes.toString());
+        assertTrue(modes.get(4).startsWith("global,"), modes.toString());
+    }
+
+    @Test
     void badScriptsGiveOneLineWithTheirPosition() throws IOException {
         String[][] cases = {
             {"{\"format\": \"facefit-craft-script\", \"version\": 1, \"pulls\": [\n"
