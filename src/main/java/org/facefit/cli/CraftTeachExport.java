@@ -49,8 +49,8 @@ final class CraftTeachExport {
         double[] ft = st.faeTargets();
         for (int k = 0; k < st.faeTerms().size(); k++) {
             AnthropometricTargets.Term term = st.faeTerms().get(k);
-            fae.append(String.format(Locale.ROOT, "%s,%s,%d,%d,%.4f,%.4f,%.6f,%.6f,%.6f%n", term.proportion(), term.landmark(), term.vertex(),
-                    term.coVertex(), term.norm(), term.relativeWeight(), ft[3 * k], ft[3 * k + 1], ft[3 * k + 2]));
+            fae.append(String.format(Locale.ROOT, "%s,%s,%d,%d,%.4f,%.4f,%.6f,%.6f,%.6f%n", term.proportion(), term.landmark(),
+                    term.vertex(), term.coVertex(), term.norm(), term.relativeWeight(), ft[3 * k], ft[3 * k + 1], ft[3 * k + 2]));
         }
         csv(dir, "teach-craft-3-fae.csv", fae);
         StringBuilder modes = new StringBuilder("mode,grabbed_x,grabbed_y,grabbed_z,largest_change_mm\n");
