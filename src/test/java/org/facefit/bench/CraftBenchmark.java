@@ -44,8 +44,8 @@ public class CraftBenchmark {
     @Param({"NONE", "GLOBAL"})
     public PullMode mode;
 
-    /** COARSE: solved on the 3k level and carried up ({@link RefinedDrag}); DIRECT: on every fine vertex (mode NONE only). */
-    @Param({"COARSE", "DIRECT"})
+    /** COARSE: solved on the 3k level and carried up ({@link RefinedDrag}); DIRECT (pass -p solve=DIRECT -p mode=NONE): on every fine vertex. */
+    @Param({"COARSE"})
     public String solve;
 
     private Refinement refinement;
