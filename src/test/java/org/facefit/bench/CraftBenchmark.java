@@ -44,7 +44,10 @@ public class CraftBenchmark {
     @Param({"NONE", "GLOBAL"})
     public PullMode mode;
 
-    /** COARSE: solved on the 3k level and carried up ({@link RefinedDrag}); DIRECT (pass -p solve=DIRECT -p mode=NONE): on every fine vertex. */
+    /**
+     * COARSE: solved on the 3k level and carried up ({@link RefinedDrag}); DIRECT (pass
+     * {@code -p solve=DIRECT -p mode=NONE}): on every fine vertex.
+     */
     @Param({"COARSE"})
     public String solve;
 
