@@ -37,7 +37,8 @@ public final class Main {
                 new FitScanCommand(),
                 new FaceSpaceCommand(),
                 new MeasureCommand(),
-                new FlattenCommand()
+                new FlattenCommand(),
+                new CraftCommand()
         ));
         all.addAll(List.of(composed));
         return all;
