@@ -50,13 +50,17 @@ public final class MapCommand implements Command {
                 curve templates (§4.4) were adjusted to the photo. Writes into DIR:
                   head.obj/.mtl, texture.png   the textured head; texture.png is the rendering
                                      texture (the photo, outside the face filled: --fill-outside)
+                  head.glb                     glTF 2.0 binary: the head with texture.png embedded
+                  head.ply                     binary PLY with the same UVs (texture: texture.png)
                   head-templates.obj/.mtl, texture-templates.png   the same with templates
+                  head-templates.glb, head-templates.ply          (likewise)
                   photo.png                    the untouched photo (what the texture points refer to)
                   front.png side.png three-quarter.png                  renders without templates
                   templates-front.png templates-side.png templates-three-quarter.png   with templates
                   uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
                   metrics.json                 feature error (px), flips, degenerate triangles,
-                                               stretch L2/Linf, angle distortion, stage timings, counts,
+                                               stretch L2/Linf, angle distortion (each for the
+                                               wholeHead and the face region), stage timings, counts,
                                                fillOutside (mode, pixels filled, ms)
                 Options:
                   --out DIR          output folder (created if missing; required)
@@ -144,6 +148,8 @@ public final class MapCommand implements Command {
             InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
             MeshIO.writeObj(mesh, dir.resolve("head.obj"), "texture.png");
+            MeshIO.writeGlb(mesh, rendering, dir.resolve("head.glb"));
+            MeshIO.write(mesh, dir.resolve("head.ply"));
             metrics.set("withoutTemplates", qualityJson(json, s));
             metrics.set("timingsMs", timings(json, s));
             ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
@@ -177,6 +183,8 @@ public final class MapCommand implements Command {
                 InterleavedU8 renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
                 ImageFiles.writePng(renderingT, dir.resolve("texture-templates.png"));
                 MeshIO.writeObj(mesh, dir.resolve("head-templates.obj"), "texture-templates.png");
+                MeshIO.writeGlb(mesh, renderingT, dir.resolve("head-templates.glb"));
+                MeshIO.write(mesh, dir.resolve("head-templates.ply"));
                 ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
                 if (gl) renders(mesh, renderingT, size, dir, "templates-", err);
             }
@@ -186,7 +194,9 @@ public final class MapCommand implements Command {
             throw new CliException("cannot write into " + dir + ": " + RenderCommand.describe(e), 1);
         }
         MappingQuality q = s.quality();
-        out.println("mapped " + mesh.vertexCount() + " vertices into " + dir + ": " + q.summary());
+        out.println("mapped " + mesh.vertexCount() + " vertices into " + dir);
+        out.println("  whole head:  " + q.summary());
+        out.println("  face region: " + s.faceQuality().summary());
         return 0;
     }
 

@@ -25,10 +25,9 @@ public final class Launcher {
     }
 
     public static void main(String[] args) {
-        int code = run(args, System.out, System.err);
-        if (code != 0 || args.length > 0) {
-            System.exit(code);
-        }
+        // Exit as soon as the work is done: after the window closed, pools and timers (autosave, drag and
+        // untangle workers, AWT's own shutdown) would otherwise keep the JVM alive for seconds.
+        System.exit(run(args, System.out, System.err));
     }
 
     /** Runs FaceFit with the given arguments; returns the exit code (the application's once its window closed). */

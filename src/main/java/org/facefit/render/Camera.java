@@ -24,7 +24,13 @@ public final class Camera {
         /** From the character's left (+x), looking along -x. */
         LEFT_SIDE(90, 0),
         /** Halfway between front and the character's left, slightly from above. */
-        THREE_QUARTER(40, 12);
+        THREE_QUARTER(40, 12),
+        /** From behind (-z). */
+        BACK(180, 0),
+        /** From the character's right (-x), looking along +x. */
+        RIGHT_SIDE(-90, 0),
+        /** From above, as steep as the pitch limit allows (the face towards the bottom of the view). */
+        TOP(0, 89);
 
         private final double yawDeg;
         private final double pitchDeg;
@@ -53,6 +59,7 @@ public final class Camera {
     private double distance = 5;
     private double fovY = Math.toRadians(30);
     private double sceneRadius = 1.5;
+    private boolean orthographic;
 
     public Camera() {
     }
@@ -69,6 +76,7 @@ public final class Camera {
         distance = o.distance;
         fovY = o.fovY;
         sceneRadius = o.sceneRadius;
+        orthographic = o.orthographic;
         return this;
     }
 
@@ -84,6 +92,17 @@ public final class Camera {
         fovY = Math.toRadians(fovYDegrees);
         return this;
     }
+
+    /**
+     * Orthographic (parallel) projection instead of perspective: the view shows, at every depth, the
+     * extent that the perspective view shows at the target's depth, so fit, pan and zoom keep working.
+     */
+    public Camera orthographic(boolean on) {
+        orthographic = on;
+        return this;
+    }
+
+    public boolean isOrthographic() { return orthographic; }
 
     /** Turns to a preset's yaw and pitch; target and distance stay. */
     public Camera preset(Preset p) {
@@ -211,6 +230,10 @@ public final class Camera {
     /** Eye-to-clip matrix for a viewport {@code width} by {@code height} (OpenGL depth range -1..1). */
     public Matrix4f projectionMatrix(int width, int height, Matrix4f dest) {
         float aspect = (float) Math.max(1, width) / Math.max(1, height);
+        if (orthographic) {
+            float halfH = (float) (distance * Math.tan(fovY / 2)), halfW = halfH * aspect;
+            return dest.setOrtho(-halfW, halfW, -halfH, halfH, (float) near(), (float) far());
+        }
         return dest.setPerspective((float) fovY, aspect, (float) near(), (float) far());
     }
 
@@ -245,7 +268,8 @@ public final class Camera {
 
     @Override
     public String toString() {
-        return String.format("Camera[target (%.3f, %.3f, %.3f), yaw %.1f°, pitch %.1f°, distance %.3f, fov %.1f°]",
-                target.x, target.y, target.z, Math.toDegrees(yaw), Math.toDegrees(pitch), distance, Math.toDegrees(fovY));
+        return String.format("Camera[target (%.3f, %.3f, %.3f), yaw %.1f°, pitch %.1f°, distance %.3f, fov %.1f°%s]",
+                target.x, target.y, target.z, Math.toDegrees(yaw), Math.toDegrees(pitch), distance, Math.toDegrees(fovY),
+                orthographic ? ", orthographic" : "");
     }
 }

@@ -91,14 +91,14 @@ public record StageTable(List<String> header, List<List<String>> rows) {
                     rows.add(row("source", "fitted", m.demo() ? "demo" : "project"));
                     for (TeachData.Change c : m.changes()) rows.add(row(c.template() + "." + c.parameter(), c.before(), c.after()));
                     rows.add(row("moved_coordinates", 0, moved));
-                    rows.add(row("feature_error_mean_px", a.featureErrorMeanPx(), b.featureErrorMeanPx()));
-                    rows.add(row("feature_error_max_px", a.featureErrorMaxPx(), b.featureErrorMaxPx()));
-                    rows.add(row("flipped", a.flippedTriangles(), b.flippedTriangles()));
-                    rows.add(row("degenerate", a.degenerateTriangles(), b.degenerateTriangles()));
-                    rows.add(row("stretch_l2", a.stretchL2(), b.stretchL2()));
-                    rows.add(row("stretch_linf", a.stretchLInf(), b.stretchLInf()));
-                    rows.add(row("angle_distortion_mean", a.angleDistortionMean(), b.angleDistortionMean()));
-                    rows.add(row("angle_distortion_max", a.angleDistortionMax(), b.angleDistortionMax()));
+                    rows.add(row("face_feature_error_mean_px", a.featureErrorMeanPx(), b.featureErrorMeanPx()));
+                    rows.add(row("face_feature_error_max_px", a.featureErrorMaxPx(), b.featureErrorMaxPx()));
+                    rows.add(row("face_flipped", a.flippedTriangles(), b.flippedTriangles()));
+                    rows.add(row("face_degenerate", a.degenerateTriangles(), b.degenerateTriangles()));
+                    rows.add(row("face_stretch_l2", a.stretchL2(), b.stretchL2()));
+                    rows.add(row("face_stretch_linf", a.stretchLInf(), b.stretchLInf()));
+                    rows.add(row("face_angle_distortion_mean", a.angleDistortionMean(), b.angleDistortionMean()));
+                    rows.add(row("face_angle_distortion_max", a.angleDistortionMax(), b.angleDistortionMax()));
                 }
                 yield new StageTable(List.of("quantity", "before", "after"), rows);
             }

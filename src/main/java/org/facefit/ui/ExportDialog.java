@@ -10,8 +10,12 @@ import javax.swing.filechooser.FileNameExtensionFilter;
 import java.io.IOException;
 import java.util.concurrent.ExecutionException;
 import org.facefit.mesh.Mesh;
+import org.facefit.ui.doc.ProjectFolder;
 
-/** File → Export…: a textured OBJ (+ MTL + PNG) of the head, or a PNG screenshot of the view. */
+/**
+ * File → Export…: the head as glTF 2.0 (.glb, texture embedded), PLY (+ PNG) or a textured OBJ (+ MTL +
+ * PNG) ({@link HeadExport}), or a PNG screenshot of the view. The chooser opens in the project's folder.
+ */
 final class ExportDialog {
     private final MainWindow window;
 
@@ -24,19 +28,30 @@ final class ExportDialog {
             window.showError("Export", "Nothing to export: open a mesh first.");
             return;
         }
-        JFileChooser fc = new JFileChooser();
+        JFileChooser fc = new JFileChooser(ProjectFolder.of(window.document()).toFile());
         fc.setDialogTitle("Export");
-        FileNameExtensionFilter obj = new FileNameExtensionFilter("Textured OBJ (.obj + .mtl + .png)", "obj");
+        java.util.Map<javax.swing.filechooser.FileFilter, HeadExport.Format> formats = new java.util.LinkedHashMap<>();
+        for (HeadExport.Format f : HeadExport.Format.values()) {
+            FileNameExtensionFilter filter = new FileNameExtensionFilter(f.description, f.extension);
+            formats.put(filter, f);
+            fc.addChoosableFileFilter(filter);
+        }
         FileNameExtensionFilter shot = new FileNameExtensionFilter("Screenshot of the view (.png)", "png");
-        fc.addChoosableFileFilter(obj);
         fc.addChoosableFileFilter(shot);
         fc.setAcceptAllFileFilterUsed(false);
-        fc.setFileFilter(obj);
-        fc.setSelectedFile(new File("head.obj"));
+        fc.setFileFilter(formats.keySet().iterator().next());
+        fc.setSelectedFile(new File("head.glb"));
+        fc.addPropertyChangeListener(JFileChooser.FILE_FILTER_CHANGED_PROPERTY, e -> {
+            HeadExport.Format f = formats.get(fc.getFileFilter());
+            fc.setSelectedFile(new File("head." + (f == null ? "png" : f.extension)));
+        });
         if (fc.showSaveDialog(window) != JFileChooser.APPROVE_OPTION) return;
         Path target = fc.getSelectedFile().toPath();
         if (fc.getFileFilter() == shot) screenshot(withExtension(target, "png"));
-        else texturedObj(withExtension(target, "obj"));
+        else {
+            HeadExport.Format f = formats.get(fc.getFileFilter());
+            export(withExtension(target, f.extension), f);
+        }
     }
 
     private static Path withExtension(Path p, String ext) {
@@ -54,27 +69,33 @@ final class ExportDialog {
         }
     }
 
-    void texturedObj(Path obj) {
+    /** Writes the shown head in the background; the status bar says what was written, a dialog what failed. */
+    SwingWorker<Path[], Void> export(Path obj, HeadExport.Format format) {
         Mesh mesh = window.view().mesh();
         BufferedImage tex = window.view().texture();
         window.status().startBusy("Exporting " + obj.getFileName() + "…");
-        new SwingWorker<Path[], Void>() {
+        SwingWorker<Path[], Void> w = new SwingWorker<>() {
             @Override
             protected Path[] doInBackground() throws Exception {
-                return TexturedObjExport.write(mesh, tex, obj);
+                return HeadExport.write(mesh, tex, obj, format);
             }
 
             @Override
             protected void done() {
                 window.status().endBusy();
                 try {
-                    window.status().message("Exported " + get().length + " files next to " + obj);
+                    Path[] files = get();
+                    window.status().message(files.length == 1 ? "Exported " + obj : "Exported " + files.length + " files: " + obj
+                            + " and beside it " + java.util.Arrays.stream(files).skip(1).map(p -> p.getFileName().toString())
+                            .collect(java.util.stream.Collectors.joining(", ")));
                 } catch (ExecutionException e) {
                     window.showError("Export failed", FileReaders.describe(obj, e.getCause()));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }
             }
-        }.execute();
+        };
+        w.execute();
+        return w;
     }
 }

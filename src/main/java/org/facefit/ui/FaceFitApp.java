@@ -44,26 +44,34 @@ public final class FaceFitApp {
     private FaceFitApp() {
     }
 
-    /** The head and photo FaceFit opens with. */
-    record Defaults(Mesh head, BufferedImage photo) {
+    /**
+     * The head and photo FaceFit opens with, and the default project's mapping from the last run
+     * ({@link StartMapCache}) when its inputs and the code are the same: then the head already carries
+     * the mapped UVs and {@code mapped} is the rendering texture, or null.
+     */
+    record Defaults(Mesh head, BufferedImage photo, BufferedImage mapped) {
         static Defaults load() {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
                 // The project's own PNG decoder: exact, and no ImageIO start-up on the way to the first frame.
                 BufferedImage photo = ImageFiles.toBufferedImage(ImageFiles.read(in, "embedded photo"));
-                return new Defaults(EmbeddedData.genericHead(), photo);
+                Mesh head = EmbeddedData.genericHead();
+                StartMapCache.Entry cached = StartMapCache.read(head.vertexCount()).orElse(null);
+                if (cached != null) head.setTexCoords(cached.uv(), head.triangles().clone());
+                return new Defaults(head, photo, cached == null ? null : cached.texture());
             } catch (IOException e) {
                 throw new UncheckedIOException(e);
             }
         }
     }
 
-    /** Opens the main window and blocks until it is closed. */
+    /** Opens the main window and blocks until it is closed (then the caller exits the JVM: no thread keeps it waiting). */
     public static void launch(List<String> files) throws InterruptedException, InvocationTargetException {
         if (GraphicsEnvironment.isHeadless()) {
             throw new IllegalStateException("no display to open a window on (is DISPLAY set?); "
                     + "the headless commands are listed by ./facefit --help");
         }
         Dialogs.use(Dialogs.swing());
+        if (Settings.timing()) Runtime.getRuntime().addShutdownHook(new Thread(() -> timing("JVM exit"), "facefit-timing"));
         MainWindow w;
         try {
             w = open(files.stream().map(Path::of).toList());
@@ -79,6 +87,7 @@ public final class FaceFitApp {
             }
         }));
         closed.await();
+        timing("window closed");
     }
 
     /**
@@ -114,7 +123,10 @@ public final class FaceFitApp {
                 timing("default head and photo read");
                 w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
-                w.status().message("Default head and photo");
+                if (d.mapped() != null) w.view().setTexture(d.mapped());
+                w.status().message(d.mapped() != null ? "Default project (the mapping of the last run; the editor is being prepared)"
+                        : "Default head and photo");
+                StartMapWriter.whenMapped(w, d.photo(), d.mapped() == null);
             }
             // After the defaults are shown, so a restored project's mesh and texture stay on top.
             w.documentFiles().offerRecovery();

@@ -10,23 +10,46 @@ import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import org.facefit.ui.doc.ProjectFolder;
 
-/** File: open a mesh or a texture, export, recent files, quit. */
+/**
+ * File: Open… (Ctrl+O: a project, mesh or photo by the file's type), the project items, Open mesh…,
+ * Open photo…, recent files, export, preferences, quit. Every dialog opens in the project's folder
+ * ({@link ProjectFolder}).
+ */
 final class FileMenu {
     private final MainWindow window;
     private final JMenu menu = new JMenu("File");
     private final JMenu recentMenu = new JMenu("Recent files");
+    private static final FileNameExtensionFilter MESHES = new FileNameExtensionFilter("Meshes (.obj, .ply, .stl, .gltf, .glb)",
+            "obj", "ply", "stl", "gltf", "glb");
+    private static final FileNameExtensionFilter PHOTOS = new FileNameExtensionFilter("Photos (.png, .jpg, .jpeg, .bmp)",
+            "png", "jpg", "jpeg", "bmp");
     private Path lastFolder;
 
     FileMenu(MainWindow window) {
         this.window = window;
         menu.setMnemonic(KeyEvent.VK_F);
+        JMenuItem any = item("Open…", KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK, this::chooseAny);
+        any.setName("file.open");
+        menu.add(any);
         window.documentWindow().addItemsTo(menu);
-        menu.add(item("Open mesh…", KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK, this::chooseMesh));
-        menu.add(item("Open texture…", KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK, this::chooseTexture));
+        JMenuItem mesh = new JMenuItem("Open mesh…");
+        mesh.setName("file.openMesh");
+        mesh.addActionListener(e -> chooseMesh());
+        menu.add(mesh);
+        JMenuItem photo = item("Open photo…", KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK, this::chooseTexture);
+        photo.setName("file.openPhoto");
+        menu.add(photo);
         menu.add(recentMenu);
         menu.addSeparator();
-        menu.add(item("Export…", KeyEvent.VK_E, InputEvent.CTRL_DOWN_MASK, () -> new ExportDialog(window).show()));
+        JMenuItem export = item("Export…", KeyEvent.VK_E, InputEvent.CTRL_DOWN_MASK, () -> new ExportDialog(window).show());
+        export.setName("file.export");
+        menu.add(export);
+        JMenuItem prefs = new JMenuItem("Preferences…");
+        prefs.setName("file.preferences");
+        prefs.addActionListener(e -> PreferencesDialog.show(window));
+        menu.add(prefs);
         menu.addSeparator();
         menu.add(item("Quit", KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK, window::requestClose));
         refreshRecent();
@@ -41,21 +64,43 @@ final class FileMenu {
         return i;
     }
 
+    private void chooseAny() {
+        FileNameExtensionFilter all = new FileNameExtensionFilter("Projects, meshes and photos",
+                "json", "obj", "ply", "stl", "gltf", "glb", "png", "jpg", "jpeg", "bmp");
+        JFileChooser fc = chooser("Open a project, mesh or photo");
+        fc.addChoosableFileFilter(all);
+        fc.addChoosableFileFilter(new FileNameExtensionFilter("Projects (.facefit.json)", "json"));
+        fc.addChoosableFileFilter(MESHES);
+        fc.addChoosableFileFilter(PHOTOS);
+        fc.setFileFilter(all);
+        Path p = show(fc);
+        if (p != null) window.open(List.of(p));
+    }
+
     private void chooseMesh() {
-        Path p = choose("Open mesh", new FileNameExtensionFilter("Meshes (.obj, .ply, .stl, .gltf, .glb)",
-                "obj", "ply", "stl", "gltf", "glb"));
+        Path p = choose("Open mesh", MESHES);
         if (p != null) window.openMesh(p);
     }
 
     private void chooseTexture() {
-        Path p = choose("Open texture", new FileNameExtensionFilter("Images (.png, .jpg, .jpeg, .bmp)", "png", "jpg", "jpeg", "bmp"));
+        Path p = choose("Open photo", PHOTOS);
         if (p != null) window.openTexture(p);
     }
 
     private Path choose(String title, FileNameExtensionFilter filter) {
-        JFileChooser fc = new JFileChooser(lastFolder != null ? lastFolder.toFile() : null);
-        fc.setDialogTitle(title);
+        JFileChooser fc = chooser(title);
         fc.setFileFilter(filter);
+        return show(fc);
+    }
+
+    /** A chooser in the project's folder (or the last one used while the project is untitled). */
+    private JFileChooser chooser(String title) {
+        JFileChooser fc = new JFileChooser(ProjectFolder.of(window.document(), lastFolder).toFile());
+        fc.setDialogTitle(title);
+        return fc;
+    }
+
+    private Path show(JFileChooser fc) {
         if (fc.showOpenDialog(window) != JFileChooser.APPROVE_OPTION) return null;
         Path p = fc.getSelectedFile().toPath();
         lastFolder = p.getParent();

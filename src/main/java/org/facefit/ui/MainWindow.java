@@ -80,11 +80,23 @@ public final class MainWindow extends JFrame {
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
+        editTools.onMappingProgress(busy -> {
+            if (busy) {
+                status.startBusy("Preparing the mapping…");
+                return;
+            }
+            status.endBusy();
+            String m = status.messageText();
+            if (m.startsWith("Preparing the mapping") || m.startsWith("Default project") || m.startsWith("Default head")) {
+                status.message("Mapping ready: Points and Template modes are on");
+            }
+        });
         editMenu.installExtraKeys(content);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
         drop.installOn(view);
         view.onGlInfo(status::showGl);
+        status.onMessageClick(() -> messages.showLog(status.log()));
         view.onError(msg -> SwingUtilities.invokeLater(() -> {
             status.message(msg);
             showError("3D view unavailable", msg);
@@ -132,13 +144,16 @@ public final class MainWindow extends JFrame {
         setTitle("FaceFit — " + document.displayName() + (document.isDirty() ? " (unsaved)" : "") + " — " + meshName);
     }
 
-    /** Opens each file as a mesh or a texture by its extension. */
+    /** Opens each file as a mesh, a photo or a project, by its extension or else its content ({@link FileKinds}). */
     public void open(List<Path> files) {
         for (Path f : files) {
-            if (FileKinds.isMesh(f)) openMesh(f);
-            else if (FileKinds.isImage(f)) openTexture(f);
-            else if (FileKinds.isProject(f)) documentWindow.files().open(f);
-            else showError("Cannot open file", f + ": not a mesh (.obj, .ply, .stl, .gltf, .glb) or an image (.png, .jpg, .jpeg, .bmp)");
+            switch (FileKinds.kind(f)) {
+                case MESH -> openMesh(f);
+                case IMAGE -> openTexture(f);
+                case PROJECT -> documentWindow.files().open(f);
+                default -> showError("Cannot open file", f + ": not a mesh (.obj, .ply, .stl, .gltf, .glb), a photo (.png, .jpg, .jpeg, .bmp)"
+                        + " or a project (.facefit.json)");
+            }
         }
     }
 

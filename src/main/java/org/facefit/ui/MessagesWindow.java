@@ -84,6 +84,20 @@ final class MessagesWindow extends JDialog {
         toFront();
     }
 
+    /** Shows every status-bar message of this session, oldest first (a click on the status bar's message). */
+    void showLog(List<String> messages) {
+        lines = List.copyOf(messages);
+        list.setListData(lines.toArray(new String[0]));
+        header.setText(lines.size() + " status message" + (lines.size() == 1 ? "" : "s") + " of this session, oldest first");
+        setTitle("Messages — status bar");
+        if (!isVisible()) {
+            setLocationRelativeTo(getOwner());
+            setVisible(true);
+        }
+        toFront();
+        if (!lines.isEmpty()) list.ensureIndexIsVisible(lines.size() - 1);
+    }
+
     /** The text Copy puts on the clipboard: the selected lines, or all when none is selected. */
     String copyText() {
         List<String> selected = list.getSelectedValuesList();

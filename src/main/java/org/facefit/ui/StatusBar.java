@@ -11,7 +11,9 @@ import javax.swing.JPanel;
 import javax.swing.JProgressBar;
 import javax.swing.JSeparator;
 import javax.swing.SwingConstants;
+import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
+import org.facefit.ui.doc.UserPrefs;
 import java.awt.Dimension;
 
 /** The strip under the view: mesh and texture in use, the GL renderer, progress and messages. */
@@ -27,6 +29,10 @@ final class StatusBar extends JPanel {
     private final JButton details = new JButton();
     private final JProgressBar progress = new JProgressBar();
     private int busy;
+    /** Every message shown, oldest first, with the time (at most {@link #LOG_SIZE}). */
+    private final java.util.ArrayDeque<String> log = new java.util.ArrayDeque<>();
+    static final int LOG_SIZE = 500;
+    private static final java.time.format.DateTimeFormatter TIME = java.time.format.DateTimeFormatter.ofPattern("HH:mm:ss");
 
     StatusBar() {
         // What is shown and the messages on the left (clipped when the window is narrow); progress and
@@ -77,10 +83,17 @@ final class StatusBar extends JPanel {
 
     void showMesh(String name, Mesh m) {
         mesh.setText(String.format("%s — %,d vertices, %,d triangles", name, m.vertexCount(), m.triangleCount()));
+        UserPrefs.Units u = UserPrefs.units();
+        Bounds b = Bounds.of(m);
+        double k = u.millimetres();
+        mesh.setToolTipText(b.isEmpty() ? mesh.getText() : String.format(java.util.Locale.ROOT,
+                "<html>%s<br>size %.0f × %.0f × %.0f mm (mesh in %s: File → Preferences…)</html>", escape(mesh.getText()),
+                (b.maxX() - b.minX()) * k, (b.maxY() - b.minY()) * k, (b.maxZ() - b.minZ()) * k, u.symbol()));
     }
 
     void showTexture(String name, int width, int height) {
         texture.setText(String.format("%s — %d × %d", name, width, height));
+        texture.setToolTipText("The photo: " + texture.getText());
     }
 
     void showGl(String renderer) {
@@ -90,9 +103,33 @@ final class StatusBar extends JPanel {
         gl.setToolTipText(renderer);
     }
 
+    /** Shows a message; its tooltip is the whole text (the label clips a long one) and it joins the {@link #log()}. */
     void message(String text) {
         message.setText(text == null || text.isEmpty() ? " " : text);
+        message.setToolTipText(text == null || text.isBlank() ? null : "<html><p width=600>" + escape(text)
+                + "</p><br><i>Click: every message of this session</i></html>");
+        if (text != null && !text.isBlank()) {
+            log.addLast(java.time.LocalTime.now().format(TIME) + "  " + text);
+            while (log.size() > LOG_SIZE) log.removeFirst();
+        }
         details.setVisible(false);
+    }
+
+    private static String escape(String s) {
+        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+    }
+
+    /** The messages of this session, oldest first, each with its time. */
+    java.util.List<String> log() { return java.util.List.copyOf(log); }
+
+    /** A click on the message runs {@code open} (the window shows the {@link #log()}). */
+    void onMessageClick(Runnable open) {
+        message.addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mouseClicked(java.awt.event.MouseEvent e) {
+                open.run();
+            }
+        });
     }
 
     /** A message about a file read with {@code count} warnings: the "N warnings…" button before it runs {@code open}. */

@@ -14,7 +14,8 @@ import org.facefit.ui.view.ViewMode;
 
 /**
  * View: drawing mode (S shaded, T textured, W wireframe), the wireframe overlay, camera presets
- * (1 front, 2 side, 3 three-quarter), F fit, reset, and the light/dark theme. The single-key
+ * (1 front, 2 left side, 3 three-quarter, 4 back, 5 right side, 6 top), O orthographic / perspective,
+ * F fit, reset, and the light/dark theme. The single-key
  * accelerators work whenever the window has the focus. Messages… lists the warnings of the last mesh
  * read ({@link MessagesWindow}).
  */
@@ -24,6 +25,7 @@ final class ViewMenu {
     private final Map<ViewMode, JRadioButtonMenuItem> modes = new EnumMap<>(ViewMode.class);
     private final Map<Theme, JRadioButtonMenuItem> themes = new EnumMap<>(Theme.class);
     private final JCheckBoxMenuItem overlay = new JCheckBoxMenuItem("Wireframe overlay");
+    private final JCheckBoxMenuItem ortho = new JCheckBoxMenuItem("Orthographic");
 
     ViewMenu(MainWindow window) {
         this.window = window;
@@ -45,6 +47,13 @@ final class ViewMenu {
         menu.add(camera("Front", KeyEvent.VK_1, () -> window.view().preset(Camera.Preset.FRONT)));
         menu.add(camera("Side", KeyEvent.VK_2, () -> window.view().preset(Camera.Preset.LEFT_SIDE)));
         menu.add(camera("Three-quarter", KeyEvent.VK_3, () -> window.view().preset(Camera.Preset.THREE_QUARTER)));
+        menu.add(camera("Back", KeyEvent.VK_4, () -> window.view().preset(Camera.Preset.BACK)));
+        menu.add(camera("Right side", KeyEvent.VK_5, () -> window.view().preset(Camera.Preset.RIGHT_SIDE)));
+        menu.add(camera("Top", KeyEvent.VK_6, () -> window.view().preset(Camera.Preset.TOP)));
+        ortho.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_O, 0));
+        ortho.setName("view.orthographic");
+        ortho.addActionListener(e -> window.view().setOrthographic(ortho.isSelected()));
+        menu.add(ortho);
         menu.add(camera("Fit to view", KeyEvent.VK_F, () -> window.view().refit()));
         menu.add(camera("Reset camera", KeyEvent.VK_R, () -> window.view().fit()));
         menu.addSeparator();

@@ -36,6 +36,7 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
         window.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosing(WindowEvent e) {
+                org.facefit.ui.view.StartupTiming.mark("quit requested");
                 if (files.requestClose()) window.dispose();
             }
 
@@ -44,6 +45,7 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
                 // Closed without the prompt (dispose() from code): keep unsaved work in the recovery
                 // copy, and stop the timers so they do not keep the application alive.
                 files.autosave().saveNow();
+                files.autosave().flush(); // the JVM exits right after the window closed
                 files.autosave().stop();
             }
         });

@@ -24,12 +24,22 @@ class RecentFilesTest {
         for (int i = 0; i < RecentFiles.MAX + 3; i++) r.add(Path.of("/data/f" + i + ".obj"));
         r.add(Path.of("/data/f5.obj"));
         List<Path> l = r.list();
-        assertEquals(RecentFiles.MAX, l.size());
+        assertEquals(r.count(), l.size());
         assertEquals(Path.of("/data/f5.obj"), l.get(0));
         assertEquals(Path.of("/data/f" + (RecentFiles.MAX + 2) + ".obj"), l.get(1));
         assertEquals(l.size(), l.stream().distinct().count());
         r.clear();
         assertEquals(List.of(), new RecentFiles(node).list());
+    }
+
+    @Test
+    void theMenuListsAsManyAsThePreferenceSays() {
+        RecentFiles r = new RecentFiles(node);
+        for (int i = 0; i < 10; i++) r.add(Path.of("/data/g" + i + ".obj"));
+        node.putInt("recent.count", 3);
+        assertEquals(List.of(Path.of("/data/g9.obj"), Path.of("/data/g8.obj"), Path.of("/data/g7.obj")), r.list());
+        node.putInt("recent.count", 10);
+        assertEquals(10, r.list().size(), "entries beyond a smaller count are kept");
     }
 
     @Test

@@ -19,6 +19,7 @@ import java.util.concurrent.CountDownLatch;
 import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import org.facefit.ui.doc.EscapeCloses;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
 import javax.swing.JComponent;
@@ -109,6 +110,7 @@ public final class CompareWindow extends JFrame {
     public CompareWindow() {
         super("Compare — mapping without / with templates");
         setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        EscapeCloses.install(this);
         scale.setSelectedItem(HeatMap.Scale.LOG);
         JPanel views = new JPanel(new GridLayout(1, 2, 4, 0));
         views.add(titled(without, withoutTitle));

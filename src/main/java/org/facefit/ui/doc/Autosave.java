@@ -111,6 +111,7 @@ public final class Autosave {
 
     /** Waits for the writes queued so far (tests; and before exit). */
     public void flush() {
+        if (writer.isShutdown()) return;
         Future<?> f = writer.submit(() -> { });
         try {
             f.get(10, TimeUnit.SECONDS);

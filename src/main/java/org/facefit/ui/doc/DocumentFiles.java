@@ -110,7 +110,7 @@ public final class DocumentFiles {
     /** File → Open project…: the chooser, then {@link #open(Path)}. */
     public boolean openChosen() {
         if (!confirmUnsaved("opening another project")) return false;
-        Path p = chooser.chooseOpen(owner, lastFolder);
+        Path p = chooser.chooseOpen(owner, ProjectFolder.of(doc, lastFolder));
         return p != null && read(p);
     }
 
@@ -148,7 +148,7 @@ public final class DocumentFiles {
     /** File → Save As…: the chooser, then an atomic write. False if cancelled or failed. */
     public boolean saveAs() {
         String suggested = doc.isUntitled() ? "untitled" + EXTENSION : doc.displayName();
-        Path p = chooser.chooseSave(owner, lastFolder != null ? lastFolder : doc.file().map(Path::getParent).orElse(null), suggested);
+        Path p = chooser.chooseSave(owner, ProjectFolder.of(doc, lastFolder), suggested);
         if (p == null) return false;
         String n = p.getFileName().toString().toLowerCase(Locale.ROOT);
         if (!n.endsWith(".json")) p = p.resolveSibling(p.getFileName() + EXTENSION);

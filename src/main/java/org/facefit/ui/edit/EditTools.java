@@ -38,7 +38,6 @@ import org.facefit.project.Project;
 import org.facefit.render.CornerFrames;
 import org.facefit.render.OverlayPoint;
 import org.facefit.ui.view.GLView;
-import org.facefit.ui.doc.ProgressDialog;
 import org.facefit.ui.doc.ProjectDocument;
 
 /**
@@ -76,6 +75,8 @@ public final class EditTools {
     private MouseAdapter popupMouse;
     private boolean shownBusy;
     private String beforeBusy;
+    /** Told true when a mapping starts being prepared and false when it is done (event thread). */
+    private java.util.function.Consumer<Boolean> mappingProgress = busy -> { };
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
         this.window = window;
@@ -101,6 +102,9 @@ public final class EditTools {
     public EditMouse viewMouse() { return viewMouse; }
     /** The worker running template drag steps (measurements and tests), or null before a session. */
     public DragWorker dragWorker() { return dragWorker; }
+
+    /** Where the preparation of a mapping is shown (the window's status bar): true at its start, false at its end. */
+    public void onMappingProgress(java.util.function.Consumer<Boolean> progress) { mappingProgress = progress; }
 
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
@@ -167,8 +171,8 @@ public final class EditTools {
      * the embedded head). The mesh is first put back to its rest shape, so that the stored template
      * parameters are applied once; builds run one at a time (the mesh is shared), a newer one wins:
      * it cancels the one before, whose untangle (the longest part on a big head: seconds to a minute
-     * at 51k vertices, cold) then stops between optimiser steps instead of holding the mesh. A
-     * progress window with Cancel appears when it takes long; Cancel stops the untangle the same way.
+     * at 51k vertices, cold) then stops between optimiser steps instead of holding the mesh. No modal
+     * window: the panel's message line says it, and {@link #onMappingProgress} (the status bar) shows progress.
      */
     private void startSession() {
         detach();
@@ -180,9 +184,7 @@ public final class EditTools {
         int w = texture.getWidth(), h = texture.getHeight();
         Mesh target = mesh, rest = restShape;
         message.setText("Preparing the mapping…");
-        ProgressDialog progress = ProgressDialog.after(window, "Preparing the mapping", 1500, () -> {
-            if (starting != null) starting.cancel(false);
-        });
+        mappingProgress.accept(true);
         starting = new SwingWorker<>() {
             @Override
             protected SessionEditModel doInBackground() {
@@ -201,7 +203,7 @@ public final class EditTools {
 
             @Override
             protected void done() {
-                progress.close();
+                mappingProgress.accept(false);
                 if (starting != this) return; // another mesh came meanwhile
                 if (isCancelled()) {
                     message.setText("Preparing the mapping was cancelled; open the mesh or texture again to map.");

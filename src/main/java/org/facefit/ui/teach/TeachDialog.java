@@ -2,6 +2,7 @@ package org.facefit.ui.teach;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
+import java.awt.FlowLayout;
 import java.awt.EventQueue;
 import java.awt.Window;
 import java.awt.event.MouseAdapter;
@@ -23,7 +24,6 @@ import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JSplitPane;
-import javax.swing.JTable;
 import javax.swing.table.DefaultTableModel;
 
 import org.facefit.project.Project;
@@ -33,6 +33,7 @@ import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachJob;
 import org.facefit.teach.TeachPipeline;
+import org.facefit.ui.stepper.ReadableTable;
 import org.facefit.ui.stepper.StagePicture;
 import org.facefit.ui.stepper.StepperKeys;
 
@@ -72,20 +73,32 @@ public final class TeachDialog extends JDialog {
         super(owner, "Teaching stepper — FaceFit mapping (§4.3–4.5)", ModalityType.MODELESS);
         text.setEditable(false);
         text.setBorder(BorderFactory.createEmptyBorder(6, 8, 6, 8));
-        JTable grid = new JTable(table);
-        grid.setAutoResizeMode(JTable.AUTO_RESIZE_OFF);
+        ReadableTable grid = new ReadableTable(table);
         JSplitPane side = new JSplitPane(JSplitPane.VERTICAL_SPLIT, new JScrollPane(text), new JScrollPane(grid));
         side.setResizeWeight(0.55);
         side.setPreferredSize(new Dimension(380, 700));
         side.setMinimumSize(new Dimension(300, 200));
         JSplitPane main = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, canvas, side);
         main.setResizeWeight(1);
-        JPanel buttons = new JPanel();
-        buttons.add(prev);
-        buttons.add(position);
-        buttons.add(next);
-        buttons.add(export);
-        buttons.add(exportAll);
+        // Previous and Next stay where they are whatever the stage's title; the keys do the stepping, so
+        // the buttons take no focus from the picture.
+        JPanel nav = new JPanel(new FlowLayout(FlowLayout.LEFT));
+        nav.add(prev);
+        nav.add(next);
+        JPanel files = new JPanel(new FlowLayout(FlowLayout.RIGHT));
+        files.add(export);
+        files.add(exportAll);
+        JPanel buttons = new JPanel(new BorderLayout());
+        buttons.add(nav, BorderLayout.WEST);
+        buttons.add(position, BorderLayout.CENTER);
+        buttons.add(files, BorderLayout.EAST);
+        position.setMinimumSize(new Dimension(0, 0));
+        for (JButton b : new JButton[] {prev, next, export, exportAll}) b.setFocusable(false);
+        prev.setToolTipText("The stage before (← ↑ Page Up; Home: the first)");
+        next.setToolTipText("The next stage (→ ↓ Page Down; End: the last)");
+        export.setToolTipText("Write this stage's picture (PNG) and numbers (CSV) into a folder");
+        exportAll.setToolTipText("Write every stage's picture and numbers into a folder");
+        canvas.setToolTipText("The stage's picture; in the flattened, weights and transfer stages a click chooses a vertex");
         getContentPane().add(main, BorderLayout.CENTER);
         getContentPane().add(buttons, BorderLayout.SOUTH);
         prev.addActionListener(e -> previous());
@@ -101,6 +114,11 @@ public final class TeachDialog extends JDialog {
         enableButtons();
         pack();
         setLocationRelativeTo(owner);
+        // The keys work from the moment the window opens: the picture has the focus, not the text or the table.
+        setFocusTraversalPolicy(new javax.swing.LayoutFocusTraversalPolicy() {
+            @Override
+            public java.awt.Component getInitialComponent(java.awt.Window w) { return canvas; }
+        });
     }
 
     /** Shows computed data (event thread). */
@@ -130,6 +148,7 @@ public final class TeachDialog extends JDialog {
             table.setDataVector(t.rows().stream().map(r -> r.toArray()).toArray(Object[][]::new), t.header().toArray());
             position.setText(s.number() + " / " + Stage.values().length + ": " + s.title()
                     + (s == Stage.WEIGHTS || s == Stage.TRANSFER || s == Stage.FLATTENED ? "  (click a vertex)" : ""));
+            position.setToolTipText(position.getText());
         }
         enableButtons();
         canvas.refresh();

@@ -333,6 +333,12 @@ public final class GLView extends AWTGLCanvas {
         refit();
     }
 
+    /** Orthographic (parallel) or perspective projection; the framing stays. */
+    public void setOrthographic(boolean on) {
+        camera.orthographic(on);
+        repaint();
+    }
+
     /** Runs a camera change and redraws. */
     public void moveCamera(Consumer<Camera> change) {
         change.accept(camera);

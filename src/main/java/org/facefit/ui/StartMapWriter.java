@@ -1,0 +1,47 @@
+package org.facefit.ui;
+
+import java.awt.image.BufferedImage;
+import javax.swing.SwingWorker;
+import org.facefit.image.io.ImageFiles;
+import org.facefit.mapping.MappingSession;
+import org.facefit.mapping.MappingSnapshot;
+import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
+import org.facefit.texture.RestOfHeadFill;
+import org.facefit.ui.view.StartupTiming;
+
+/**
+ * At start: marks when the editor's mapping of the default project is ready ({@code facefit.timing}),
+ * and, when {@link StartMapCache} had no entry, stores this mapping for the next start — the UVs on
+ * the event thread, the rendering texture ({@link RestOfHeadFill}, as the view shows it) on a
+ * background thread. Only an unedited default project on the embedded head is stored.
+ */
+final class StartMapWriter {
+    private StartMapWriter() {
+    }
+
+    static void whenMapped(MainWindow w, BufferedImage photo, boolean store) {
+        SwingWorker<?, ?> starting = w.editTools().starting();
+        if (starting == null) return;
+        starting.addPropertyChangeListener(e -> {
+            if (!"state".equals(e.getPropertyName()) || e.getNewValue() != SwingWorker.StateValue.DONE || starting.isCancelled()) return;
+            StartupTiming.mark("mapping ready");
+            MappingSession s = w.document().mappingSession();
+            if (!store || s == null || w.document().isDirty() || !s.isSettled()
+                    || !Project.EMBEDDED_HEAD.equals(s.project().meshSource()) || !Project.EMBEDDED_PORTRAIT.equals(s.project().textureSource())
+                    || photo.getWidth() != s.textureWidth() || photo.getHeight() != s.textureHeight()) return;
+            double[] uv = s.uvs();
+            MappingSnapshot snap = s.snapshot();
+            Mesh mesh = Mesh.of(s.mesh().positions().clone(), s.mesh().triangles().clone());
+            boolean fill = s.project().mapping().fillsOutside();
+            Thread t = new Thread(() -> {
+                BufferedImage tex = fill ? ImageFiles.toBufferedImage(RestOfHeadFill.prepare(ImageFiles.fromBufferedImage(photo), mesh, snap,
+                        RestOfHeadFill.Config.DEFAULT).texture()) : photo;
+                StartMapCache.write(new StartMapCache.Entry(uv, tex));
+            }, "facefit-start-map-cache");
+            t.setDaemon(true);
+            t.setPriority(Thread.MIN_PRIORITY);
+            t.start();
+        });
+    }
+}
