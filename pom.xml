@@ -29,7 +29,7 @@
     <jgltf.version>2.0.4</jgltf.version>
     <!-- Test groups that need OpenGL or a display run in forks of their own (see surefire below). -->
     <!-- tests never touch the user's recovery folder or preferences (autosaves, recent files) -->
-    <surefire.fork.args>-Xmx2g -Dfacefit.recoveryDir=${project.build.directory}/test-recovery -Djava.util.prefs.userRoot=${project.build.directory}/test-prefs</surefire.fork.args>
+    <surefire.fork.args>-Xmx2g -Dfacefit.recoveryDir=${project.build.directory}/test-recovery -Djava.util.prefs.userRoot=${project.build.directory}/test-prefs -Dfacefit.cacheDir=${project.build.directory}/test-cache</surefire.fork.args>
   </properties>
 
   <dependencyManagement>

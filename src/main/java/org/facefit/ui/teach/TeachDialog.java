@@ -191,6 +191,9 @@ public final class TeachDialog extends JDialog {
         return all ? StageExporter.exportAll(data, dir) : List.of(StageExporter.export(stage, data, painter, dir));
     }
 
+    /** The Next button (tests: it stays where it is from stage to stage). */
+    JButton nextButton() { return next; }
+
     /** The picture currently shown (canvas size). */
     public BufferedImage canvasImage() { return canvas.image(); }
 }
