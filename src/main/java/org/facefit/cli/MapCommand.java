@@ -336,7 +336,7 @@ public final class MapCommand implements Command {
         }
     }
 
-    private static Mesh loadMesh(Project p) throws CliException {
+    static Mesh loadMesh(Project p) throws CliException {
         if (p.meshSource().equals(Project.EMBEDDED_HEAD)) return EmbeddedData.genericHead();
         try {
             return MeshIO.read(p.resolve(p.meshSource()));
@@ -345,7 +345,7 @@ public final class MapCommand implements Command {
         }
     }
 
-    private static InterleavedU8 loadTexture(Project p) throws CliException {
+    static InterleavedU8 loadTexture(Project p) throws CliException {
         if (p.textureSource().equals(Project.EMBEDDED_PORTRAIT)) {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
                 return ImageFiles.read(in, EmbeddedData.PHOTO_PNG);

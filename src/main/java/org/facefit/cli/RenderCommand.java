@@ -41,29 +41,38 @@ public final class RenderCommand implements Command {
         return """
                 Usage: ./facefit render [options] --out OUT.png
 
-                Renders a mesh with OpenGL offscreen (Mesa OSMesa or EGL; no display needed).
+                Renders a mesh with OpenGL offscreen (Mesa OSMesa or EGL; no display needed). Without
+                --mesh it renders a project's mapped head (default: the embedded default project), as the
+                app and `map` show it: the photo mapped onto the head, the rest of the head filled.
 
                 Options:
                   --out FILE         the PNG to write (required)
-                  --mesh FILE        an OBJ, PLY, STL, glTF or GLB mesh, recognised by its content
-                                     (default: the embedded generic head, with its own UVs); a glTF's
-                                     embedded base-colour texture is used when --texture is not given
+                  --project FILE     the project whose mapped head is rendered (default: the embedded
+                                     default project)
+                  --mesh FILE        an OBJ, PLY, STL, glTF or GLB mesh, recognised by its content,
+                                     rendered with its own UVs (no mapping); a glTF's embedded
+                                     base-colour texture is used when --texture is not given
+                  --unmapped         the embedded generic head with its own UVs (no mapping)
                   --texture FILE     an image (PNG, JPEG, ...) mapped by the mesh's UVs
-                                     (default in textured mode: the embedded NASA portrait)
+                                     (default in textured mode: the embedded NASA portrait; with a
+                                     project: its rendering texture)
                   --mode MODE        shaded | textured | wireframe
-                                     (default: textured when --texture is given or the mesh
-                                     carries a texture, else shaded)
+                                     (default: textured for a project, when --texture is given or
+                                     the mesh carries a texture, else shaded)
                   --wireframe        draw the triangle edges over the surface
-                  --view VIEW        front | side | three-quarter (default front); side looks at the
-                                     character's left (+x), three-quarter is halfway from the front
+                  --view VIEW        front | side | three-quarter | back | right | top (default front);
+                                     side looks at the character's left (+x), three-quarter is
+                                     halfway from the front
                   --size WxH         image size in pixels (default 800x800, at most 4096 a side)
                 """;
     }
 
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
-        Args a = new Args(name()).option("out").option("mesh").option("texture").option("mode").option("view")
-                .option("size").flag("wireframe").parse(argv);
+        Args a = new Args(name()).option("out").option("mesh").option("project").option("texture").option("mode").option("view")
+                .option("size").flag("wireframe").flag("unmapped").parse(argv);
+        if (a.has("mesh") && a.has("project")) throw new CliException("--mesh and --project: give one (a project names its mesh)");
+        if (a.has("unmapped") && a.has("project")) throw new CliException("--unmapped and --project: give one");
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit render --help)");
         Path outFile = Path.of(a.require("out"));
         SceneRenderer.Mode asked = a.has("mode") ? mode(a.get("mode", "")) : null;
@@ -71,7 +80,8 @@ public final class RenderCommand implements Command {
         int[] size = size(a.get("size", "800x800"));
         Path outDir = outFile.toAbsolutePath().getParent();
         if (outDir != null && !Files.isDirectory(outDir)) throw new CliException(outFile + ": the folder " + outDir + " does not exist");
-        MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err) : null;
+        boolean mapped = !a.has("mesh") && !a.has("unmapped");
+        MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err) : mapped ? MappedHead.of(a.has("project") ? a.path("project") : null) : null;
         boolean carriesTexture = read != null && read.texture() != null;
         SceneRenderer.Mode mode = asked != null ? asked
                 : a.has("texture") || carriesTexture ? SceneRenderer.Mode.TEXTURED : SceneRenderer.Mode.SHADED;
@@ -118,7 +128,10 @@ public final class RenderCommand implements Command {
             case "front" -> Camera.Preset.FRONT;
             case "side", "left", "left-side" -> Camera.Preset.LEFT_SIDE;
             case "three-quarter", "threequarter", "3/4" -> Camera.Preset.THREE_QUARTER;
-            default -> throw new CliException("--view must be front, side or three-quarter, got '" + s + "'");
+            case "back" -> Camera.Preset.BACK;
+            case "right", "right-side" -> Camera.Preset.RIGHT_SIDE;
+            case "top" -> Camera.Preset.TOP;
+            default -> throw new CliException("--view must be front, side, three-quarter, back, right or top, got '" + s + "'");
         };
     }
 

@@ -35,7 +35,7 @@ class RenderCommandArgsTest {
     void refusesBadArguments() {
         String out = dir.resolve("o.png").toString();
         oneLine(run(2)[1], "--out is required");
-        oneLine(run(2, "--out", out, "--view", "top")[1], "--view");
+        oneLine(run(2, "--out", out, "--view", "diagonal")[1], "--view");
         oneLine(run(2, "--out", out, "--mode", "glossy")[1], "--mode");
         oneLine(run(2, "--out", out, "--size", "12")[1], "800x600");
         oneLine(run(2, "--out", out, "--size", "0x10")[1], "1..");
