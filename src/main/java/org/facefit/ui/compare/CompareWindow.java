@@ -111,6 +111,13 @@ public final class CompareWindow extends JFrame {
         super("Compare — mapping without / with templates");
         setDefaultCloseOperation(DISPOSE_ON_CLOSE);
         EscapeCloses.install(this);
+        heat.setToolTipText("Colour each face triangle by the chosen distortion (H)");
+        metric.setToolTipText("The per-triangle distortion the heat-map shows, over the face region (M: next)");
+        scale.setToolTipText("Logarithmic or linear colour scale (L)");
+        range.setToolTipText("The values the colours span: robust (percentiles) or the full range");
+        zoom.setToolTipText("Frame the mouth, or the whole head again (Z)");
+        metrics.setToolTipText("Face region only: the triangles inside the face border (map's summary also gives the whole head)");
+        legend.setToolTipText("The heat-map's colours and the values they stand for");
         scale.setSelectedItem(HeatMap.Scale.LOG);
         JPanel views = new JPanel(new GridLayout(1, 2, 4, 0));
         views.add(titled(without, withoutTitle));
