@@ -23,9 +23,13 @@ public final class ReadableTable extends JTable {
         super(model);
         setAutoResizeMode(AUTO_RESIZE_OFF);
         getTableHeader().setReorderingAllowed(false);
-        model.addTableModelListener(e -> {
-            if (e.getFirstRow() == javax.swing.event.TableModelEvent.HEADER_ROW) fitColumns();
-        });
+    }
+
+    /** After the table rebuilt its columns for new data, sizes them. */
+    @Override
+    public void tableChanged(javax.swing.event.TableModelEvent e) {
+        super.tableChanged(e);
+        if (e == null || e.getFirstRow() == javax.swing.event.TableModelEvent.HEADER_ROW) fitColumns();
     }
 
     @Override
@@ -49,7 +53,8 @@ public final class ReadableTable extends JTable {
 
     /** Sizes every column to its header and its widest value among the first {@link #ROWS_MEASURED} rows. */
     public void fitColumns() {
-        for (int c = 0; c < getColumnCount(); c++) {
+        if (getTableHeader() == null) return; // during construction
+        for (int c = 0; c < getColumnModel().getColumnCount(); c++) {
             TableColumn col = getColumnModel().getColumn(c);
             TableCellRenderer hr = col.getHeaderRenderer() != null ? col.getHeaderRenderer() : getTableHeader().getDefaultRenderer();
             Component h = hr.getTableCellRendererComponent(this, col.getHeaderValue(), false, false, -1, c);
