@@ -81,7 +81,8 @@ public final class RenderCommand implements Command {
         Path outDir = outFile.toAbsolutePath().getParent();
         if (outDir != null && !Files.isDirectory(outDir)) throw new CliException(outFile + ": the folder " + outDir + " does not exist");
         boolean mapped = !a.has("mesh") && !a.has("unmapped");
-        MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err) : mapped ? MappedHead.of(a.has("project") ? a.path("project") : null) : null;
+        MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err)
+                : mapped ? MappedHead.of(a.has("project") ? a.path("project") : null) : null;
         boolean carriesTexture = read != null && read.texture() != null;
         SceneRenderer.Mode mode = asked != null ? asked
                 : a.has("texture") || carriesTexture ? SceneRenderer.Mode.TEXTURED : SceneRenderer.Mode.SHADED;

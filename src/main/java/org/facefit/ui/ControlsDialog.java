@@ -115,7 +115,9 @@ final class ControlsDialog {
         StringBuilder sb = new StringBuilder("<html><body style='font-family:sans-serif'>");
         for (Section s : sections()) {
             sb.append("<h3>").append(s.title()).append("</h3><table cellpadding=2>");
-            for (String[] r : s.rows()) sb.append("<tr><td valign=top><b>").append(r[0]).append("</b></td><td>").append(r[1]).append("</td></tr>");
+            for (String[] r : s.rows()) {
+                sb.append("<tr><td valign=top><b>").append(r[0]).append("</b></td><td>").append(r[1]).append("</td></tr>");
+            }
             sb.append("</table>");
         }
         Path docs = docsFolder();

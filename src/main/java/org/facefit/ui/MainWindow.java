@@ -151,8 +151,8 @@ public final class MainWindow extends JFrame {
                 case MESH -> openMesh(f);
                 case IMAGE -> openTexture(f);
                 case PROJECT -> documentWindow.files().open(f);
-                default -> showError("Cannot open file", f + ": not a mesh (.obj, .ply, .stl, .gltf, .glb), a photo (.png, .jpg, .jpeg, .bmp)"
-                        + " or a project (.facefit.json)");
+                default -> showError("Cannot open file", f + ": not a mesh (.obj, .ply, .stl, .gltf, .glb), "
+                        + "a photo (.png, .jpg, .jpeg, .bmp) or a project (.facefit.json)");
             }
         }
     }

@@ -28,15 +28,16 @@ final class StartMapWriter {
             StartupTiming.mark("mapping ready");
             MappingSession s = w.document().mappingSession();
             if (!store || s == null || w.document().isDirty() || !s.isSettled()
-                    || !Project.EMBEDDED_HEAD.equals(s.project().meshSource()) || !Project.EMBEDDED_PORTRAIT.equals(s.project().textureSource())
+                    || !Project.EMBEDDED_HEAD.equals(s.project().meshSource())
+                    || !Project.EMBEDDED_PORTRAIT.equals(s.project().textureSource())
                     || photo.getWidth() != s.textureWidth() || photo.getHeight() != s.textureHeight()) return;
             double[] uv = s.uvs();
             MappingSnapshot snap = s.snapshot();
             Mesh mesh = Mesh.of(s.mesh().positions().clone(), s.mesh().triangles().clone());
             boolean fill = s.project().mapping().fillsOutside();
             Thread t = new Thread(() -> {
-                BufferedImage tex = fill ? ImageFiles.toBufferedImage(RestOfHeadFill.prepare(ImageFiles.fromBufferedImage(photo), mesh, snap,
-                        RestOfHeadFill.Config.DEFAULT).texture()) : photo;
+                BufferedImage tex = fill ? ImageFiles.toBufferedImage(RestOfHeadFill.prepare(ImageFiles.fromBufferedImage(photo),
+                        mesh, snap, RestOfHeadFill.Config.DEFAULT).texture()) : photo;
                 StartMapCache.write(new StartMapCache.Entry(uv, tex));
             }, "facefit-start-map-cache");
             t.setDaemon(true);

@@ -46,9 +46,10 @@ class RenderCommandGlTest {
         PrintStream e = new PrintStream(err, true, StandardCharsets.UTF_8);
         Path mapped = dir.resolve("mapped.png"), own = dir.resolve("own-uvs.png"), map = dir.resolve("map");
         assertEquals(0, Main.run(new String[] {"render", "--out", mapped.toString(), "--size", "96x96"}, quiet, e), err.toString());
-        assertEquals(0, Main.run(new String[] {"render", "--unmapped", "--mode", "textured", "--out", own.toString(), "--size", "96x96"}, quiet, e),
-                err.toString());
-        assertEquals(0, Main.run(new String[] {"map", "--out", map.toString(), "--size", "96x96", "--no-templates"}, quiet, e), err.toString());
+        String[] unmapped = {"render", "--unmapped", "--mode", "textured", "--out", own.toString(), "--size", "96x96"};
+        assertEquals(0, Main.run(unmapped, quiet, e), err.toString());
+        String[] mapRun = {"map", "--out", map.toString(), "--size", "96x96", "--no-templates"};
+        assertEquals(0, Main.run(mapRun, quiet, e), err.toString());
         InterleavedU8 a = ImageFiles.read(mapped), b = ImageFiles.read(map.resolve("front.png")), c = ImageFiles.read(own);
         assertTrue(meanDifference(a, b) < TOL_SAME_MEAN, "render = map's front view: " + meanDifference(a, b));
         assertTrue(meanDifference(a, c) > MIN_DIFFERENT_MEAN, "the head's own UVs give another picture: " + meanDifference(a, c));

@@ -129,7 +129,8 @@ class WorkbenchWindowTest {
         byte[] bytes = new byte[png.remaining()];
         png.get(bytes);
         assertArrayEquals(Rgba.toArgb(ImageFiles.fromBufferedImage(texture)),
-                Rgba.toArgb(ImageFiles.read(new ByteArrayInputStream(bytes), "embedded texture")), "the texture the view shows is embedded");
+                Rgba.toArgb(ImageFiles.read(new ByteArrayInputStream(bytes), "embedded texture")),
+                "the texture the view shows is embedded");
     }
 
     @Test

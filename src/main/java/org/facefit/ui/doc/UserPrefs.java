@@ -57,7 +57,9 @@ public final class UserPrefs {
     }
 
     public static void setDepthModifier(String m) {
-        if (!DEPTH_MODIFIERS.contains(m)) throw new IllegalArgumentException("depth modifier must be one of " + DEPTH_MODIFIERS + ", got " + m);
+        if (!DEPTH_MODIFIERS.contains(m)) {
+            throw new IllegalArgumentException("depth modifier must be one of " + DEPTH_MODIFIERS + ", got " + m);
+        }
         DocumentPrefs.node().put("depthModifier", m);
     }
 
