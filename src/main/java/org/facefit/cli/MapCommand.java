@@ -57,13 +57,17 @@ public final class MapCommand implements Command {
                   head.obj/.mtl, texture.png   the textured head; texture.png is the rendering
                                      texture (the photo, outside the face filled: --fill-outside);
                                      caps behind the mouth and eyes show the photo inside them
+                  head.glb                     glTF 2.0 binary: the head with texture.png embedded
+                  head.ply                     binary PLY with the same UVs (texture: texture.png)
                   head-templates.obj/.mtl, texture-templates.png   the same with templates
+                  head-templates.glb, head-templates.ply          (likewise)
                   photo.png                    the untouched photo (what the texture points refer to)
                   front.png side.png three-quarter.png                  renders without templates
                   templates-front.png templates-side.png templates-three-quarter.png   with templates
                   uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
                   metrics.json                 feature error (px), flips, degenerate triangles,
-                                               stretch L2/Linf, angle distortion, stage timings, counts,
+                                               stretch L2/Linf, angle distortion (each for the
+                                               wholeHead and the face region), stage timings, counts,
                                                fillOutside (mode, pixels filled, ms)
                 Options:
                   --out DIR          output folder (created if missing; required)
@@ -158,6 +162,8 @@ public final class MapCommand implements Command {
             OpeningCaps.Result caps = capped(s, mesh);
             metrics.putObject("openingCaps").put("openings", caps.openings()).put("addedTriangles", caps.addedTriangles());
             MeshIO.writeObj(caps.mesh(), dir.resolve("head.obj"), "texture.png");
+            MeshIO.writeGlb(caps.mesh(), rendering, dir.resolve("head.glb"));
+            MeshIO.write(caps.mesh(), dir.resolve("head.ply"));
             metrics.set("withoutTemplates", qualityJson(json, s));
             metrics.set("timingsMs", timings(json, s));
             ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
@@ -192,6 +198,8 @@ public final class MapCommand implements Command {
                 ImageFiles.writePng(renderingT, dir.resolve("texture-templates.png"));
                 Mesh cappedT = capped(s, mesh).mesh();
                 MeshIO.writeObj(cappedT, dir.resolve("head-templates.obj"), "texture-templates.png");
+                MeshIO.writeGlb(cappedT, renderingT, dir.resolve("head-templates.glb"));
+                MeshIO.write(cappedT, dir.resolve("head-templates.ply"));
                 ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
                 if (gl) renders(cappedT, renderingT, size, dir, "templates-", err);
             }
@@ -202,7 +210,9 @@ public final class MapCommand implements Command {
             throw new CliException("cannot write into " + outDir + ": " + RenderCommand.describe(e), 1);
         }
         MappingQuality q = s.quality();
-        out.println("mapped " + mesh.vertexCount() + " vertices into " + outDir + ": " + q.summary());
+        out.println("mapped " + mesh.vertexCount() + " vertices into " + outDir);
+        out.println("  whole head:  " + q.summary());
+        out.println("  face region: " + s.faceQuality().summary());
         return 0;
     }
 
@@ -360,7 +370,7 @@ public final class MapCommand implements Command {
         }
     }
 
-    private static Mesh loadMesh(Project p) throws CliException {
+    static Mesh loadMesh(Project p) throws CliException {
         if (p.meshSource().equals(Project.EMBEDDED_HEAD)) return EmbeddedData.genericHead();
         try {
             return MeshIO.read(p.resolve(p.meshSource()));
@@ -369,7 +379,7 @@ public final class MapCommand implements Command {
         }
     }
 
-    private static InterleavedU8 loadTexture(Project p) throws CliException {
+    static InterleavedU8 loadTexture(Project p) throws CliException {
         if (p.textureSource().equals(Project.EMBEDDED_PORTRAIT)) {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
                 return ImageFiles.read(in, EmbeddedData.PHOTO_PNG);

@@ -19,6 +19,7 @@ import java.util.concurrent.CountDownLatch;
 import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import org.facefit.ui.doc.EscapeCloses;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
 import javax.swing.JComponent;
@@ -109,6 +110,14 @@ public final class CompareWindow extends JFrame {
     public CompareWindow() {
         super("Compare — mapping without / with templates");
         setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        EscapeCloses.install(this);
+        heat.setToolTipText("Colour each face triangle by the chosen distortion (H)");
+        metric.setToolTipText("The per-triangle distortion the heat-map shows, over the face region (M: next)");
+        scale.setToolTipText("Logarithmic or linear colour scale (L)");
+        range.setToolTipText("The values the colours span: robust (percentiles) or the full range");
+        zoom.setToolTipText("Frame the mouth, or the whole head again (Z)");
+        metrics.setToolTipText("Face region only: the triangles inside the face border (map's summary also gives the whole head)");
+        legend.setToolTipText("The heat-map's colours and the values they stand for");
         scale.setSelectedItem(HeatMap.Scale.LOG);
         JPanel views = new JPanel(new GridLayout(1, 2, 4, 0));
         views.add(titled(without, withoutTitle));
