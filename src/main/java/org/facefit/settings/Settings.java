@@ -20,6 +20,8 @@ import java.util.Optional;
  *   <li>{@code facefit.offscreen.api=auto|osmesa|egl} — the offscreen OpenGL context.</li>
  *   <li>{@code facefit.debugPaint=true} — print the stack trace of a failed paint of the 3D view.</li>
  *   <li>{@code facefit.cacheDir=DIR} — the folder for FaceFit's rebuildable caches (e.g. the default face space).</li>
+ *   <li>{@code facefit.depthModifier=ctrl|alt|meta|altgraph} — the key held while dragging a template curve to change its
+ *       depth h (overrides the preference; default Ctrl).</li>
  * </ul>
  */
 public final class Settings {
@@ -34,6 +36,7 @@ public final class Settings {
     public static final String OFFSCREEN_API = "facefit.offscreen.api";
     public static final String DEBUG_PAINT = "facefit.debugPaint";
     public static final String CACHE_DIR = "facefit.cacheDir";
+    public static final String DEPTH_MODIFIER = "facefit.depthModifier";
 
     private Settings() {
     }
@@ -94,6 +97,11 @@ public final class Settings {
     /** The cache folder given on the command line, if any. */
     public static Optional<String> cacheDir() {
         return text(CACHE_DIR);
+    }
+
+    /** The depth-drag modifier given on the command line, lower case, if any. */
+    public static Optional<String> depthModifier() {
+        return text(DEPTH_MODIFIER).map(s -> s.toLowerCase(Locale.ROOT));
     }
 
     private static Optional<String> text(String key) {

@@ -14,7 +14,8 @@ import org.joml.Vector3f;
  * <ul>
  * <li>plain drag: the curve's {@code w} — its peak follows the mouse along the projection of the frame's
  *     y axis (up in the face plane);</li>
- * <li>Alt (or the depth toggle {@link EditController#depthDrag()}): {@code h}, the height out of the face:
+ * <li>the {@link DepthModifier} (Ctrl unless configured), or the depth toggle {@link EditController#depthDrag()}:
+ *     {@code h}, the height out of the face:
  *     moving up by one pixel adds the model length one pixel spans at the peak;</li>
  * <li>Shift: {@code L}, the half-width, along the projected x axis, growing when the mouse moves away
  *     from the template centre.</li>
@@ -38,6 +39,7 @@ public final class DragTemplateState extends EditState {
     private final double syX, syY, sxX, sxY;
     private final double widthSign;
     private double lastX, lastY;
+    private final DepthModifier depthKey = DepthModifier.current();
     /** The curves drawn during the drag: a copy of the template with the newest parameters (event thread). */
     private final FeatureTemplate preview;
 
@@ -95,7 +97,7 @@ public final class DragTemplateState extends EditState {
         if ((modifiers & InputEvent.SHIFT_DOWN_MASK) != 0) {
             double s2 = sxX * sxX + sxY * sxY;
             params[iL] = Math.max(MIN_HALF_WIDTH, params[iL] + widthSign * (dx * sxX + dy * sxY) / s2);
-        } else if ((modifiers & InputEvent.ALT_DOWN_MASK) != 0 || controller.depthDrag()) {
+        } else if (depthKey.isDown(modifiers) || controller.depthDrag()) {
             params[iH] -= dy / Math.hypot(syX, syY);
         } else {
             params[iW] += (dx * syX + dy * syY) / (syX * syX + syY * syY);

@@ -44,6 +44,9 @@ public final class EditController {
     /** The controller that took over when the window rebuilt the session (EditTools), or null. */
     private EditController successor;
     private boolean retired;
+    /** The template curve under the mouse in Template mode (drawn highlighted), or null. */
+    private CurveHit hover;
+    private Consumer<CurveHit> hoverListener = h -> { };
 
     /** A template curve near a window point. */
     public record CurveHit(String template, String curve, double distancePixels) { }
@@ -164,6 +167,7 @@ public final class EditController {
 
     public void setMode(EditMode m) {
         viewState.escape();
+        if (m != EditMode.TEMPLATE) hover = null;
         mode = m;
         setViewState(idleViewState());
         prepareSelectedDrag();
@@ -282,6 +286,40 @@ public final class EditController {
 
     /** The template curve whose projected polyline passes nearest (x, y), within {@link #CURVE_PICK_RADIUS}; null if none. */
     public CurveHit curveAt(double x, double y) { return picking.curveAt(x, y); }
+
+    /**
+     * The curve a press at (x, y) drags: the one chosen in the Curve box ({@link #selectedCurve()}) when it
+     * passes within {@link #CURVE_PICK_RADIUS} (the mouth's curves start stacked on the lip line), else the nearest.
+     */
+    public CurveHit curveForPress(double x, double y) {
+        String t = selectedTemplate(), c = selectedCurve();
+        if (t != null && c != null && model.templateNames().contains(t) && model.template(t).curveNames().contains(c)) {
+            double d = picking.screenDistance(model.template(t).curve(c).sampleByArcLength(CURVE_SAMPLES), x, y);
+            if (d <= CURVE_PICK_RADIUS) return new CurveHit(t, c, d);
+        }
+        return curveAt(x, y);
+    }
+
+    /** The curve under the mouse (Template mode, no button held), or null. */
+    public CurveHit hoverCurve() { return hover; }
+
+    /** The mouse moved over the 3D view with no button held: highlights the curve a press would drag. */
+    public void hoverAt(double x, double y) {
+        CurveHit h = mode == EditMode.TEMPLATE && !work.isBusy() && !viewState.isDragging() ? curveForPress(x, y) : null;
+        setHover(h);
+    }
+
+    void setHover(CurveHit h) {
+        boolean same = h == null ? hover == null
+                : hover != null && h.template().equals(hover.template()) && h.curve().equals(hover.curve());
+        hover = h;
+        if (same) return;
+        hoverListener.accept(h);
+        changed();
+    }
+
+    /** Hears the curve under the mouse change (null: none). */
+    public void onHover(Consumer<CurveHit> l) { hoverListener = l == null ? h -> { } : l; }
 
     // ------------------------------------------------------------ commands (menus, keys, spinners)
 

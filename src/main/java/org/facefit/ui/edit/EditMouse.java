@@ -115,6 +115,16 @@ public final class EditMouse extends MouseAdapter {
         controller.settleIfNeeded();
     }
 
+    @Override
+    public void mouseMoved(MouseEvent e) {
+        if (!texture && !pressed) controller.hoverAt(e.getX(), e.getY());
+    }
+
+    @Override
+    public void mouseExited(MouseEvent e) {
+        if (!texture && !pressed) controller.setHover(null);
+    }
+
     /** Drag steps handled (tests, frame-rate measurements). */
     public int handledMoves() { return moves; }
 

@@ -13,7 +13,7 @@ import org.facefit.template.FeatureTemplate;
 public final class EditOverlays {
     /** Marker size in pixels. */
     public static final float POINT_DIAMETER = 9f;
-    static final float CURVE_WIDTH = 2f, SELECTED_CURVE_WIDTH = 4f;
+    static final float CURVE_WIDTH = 2f, SELECTED_CURVE_WIDTH = 4f, HOVER_CURVE_WIDTH = 5f;
 
     private EditOverlays() { }
 
@@ -38,7 +38,7 @@ public final class EditOverlays {
         return out;
     }
 
-    /** Template curves (only in template mode): the selected one wider and white. */
+    /** Template curves (only in template mode): the selected one wider and white, the one under the mouse yellow and on top. */
     public static List<Polyline> curves(EditController c) {
         List<Polyline> out = new ArrayList<>();
         if (c.mode() != EditMode.TEMPLATE) return out;
@@ -51,6 +51,14 @@ public final class EditOverlays {
                 boolean sel = t.equals(c.selectedTemplate()) && names.get(i).equals(c.selectedCurve());
                 out.add(new Polyline(curves.get(i).sampleByArcLength(EditController.CURVE_SAMPLES),
                         sel ? Palette.SELECTED : Palette.CURVE, sel ? SELECTED_CURVE_WIDTH : CURVE_WIDTH, false, true));
+            }
+        }
+        EditController.CurveHit h = c.hoverCurve();
+        if (h != null && m.templateNames().contains(h.template())) {
+            FeatureTemplate tpl = c.templateForDrawing(h.template());
+            if (tpl.curveNames().contains(h.curve())) {
+                out.add(new Polyline(tpl.curve(h.curve()).sampleByArcLength(EditController.CURVE_SAMPLES), Palette.HOVER,
+                        HOVER_CURVE_WIDTH, false, true));
             }
         }
         return out;

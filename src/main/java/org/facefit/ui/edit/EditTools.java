@@ -26,7 +26,6 @@ import javax.swing.JPanel;
 import javax.swing.JPopupMenu;
 import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JScrollPane;
-import javax.swing.JSplitPane;
 import javax.swing.JToggleButton;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
@@ -51,12 +50,17 @@ import org.facefit.ui.doc.ProjectDocument;
 public final class EditTools {
     /** Shown in the panel's message line while the controller finishes the last change in the background. */
     static final String BUSY_MESSAGE = "Making the map fold-free… (a press stops it)";
+    /** Width of the east column (points table, template panel), pixels. */
+    static final int SIDE_WIDTH = 300;
     private final JFrame window;
     private final GLView view;
     private final ProjectDocument document;
     private final RenderingTexture renderingTexture;
+    /** The column at the window's east side: the points table and the template panel. */
     private final JPanel side = new JPanel(new BorderLayout());
-    private final JLabel message = new JLabel("Open a head and a photo to start mapping.");
+    private final TextureWorkspace workspace = new TextureWorkspace();
+    private WorkbenchSplit split;
+    private final javax.swing.JTextArea message = new javax.swing.JTextArea("Open a head and a photo to start mapping.");
     private final JMenu menu = new JMenu("Mapping");
     private final Map<EditMode, JToggleButton> modeButtons = new EnumMap<>(EditMode.class);
     private final Map<EditMode, JRadioButtonMenuItem> modeItems = new EnumMap<>(EditMode.class);
@@ -96,6 +100,10 @@ public final class EditTools {
 
     public EditController controller() { return controller; }
     public TexturePanel texturePanel() { return texturePanel; }
+    /** The texture workspace beside the 3D view. */
+    public TextureWorkspace workspace() { return workspace; }
+    /** The split between the 3D view and the texture workspace. */
+    public WorkbenchSplit split() { return split; }
     public JMenu menu() { return menu; }
     /** The 3D view's editing mouse (drag-step counts and times for measurements). */
     public EditMouse viewMouse() { return viewMouse; }
@@ -108,8 +116,21 @@ public final class EditTools {
     private void buildShell() {
         message.setBorder(BorderFactory.createEmptyBorder(4, 6, 4, 6));
         side.add(message, BorderLayout.SOUTH);
-        side.setPreferredSize(new Dimension(420, 600));
-        window.getContentPane().add(side, BorderLayout.EAST);
+        side.setPreferredSize(new Dimension(SIDE_WIDTH, 600));
+        side.setMinimumSize(new Dimension(SIDE_WIDTH, 200));
+        message.setLineWrap(true);
+        message.setWrapStyleWord(true);
+        message.setEditable(false);
+        message.setOpaque(false);
+        message.setRows(3);
+        message.setName("edit.message");
+        java.awt.Container content = window.getContentPane();
+        content.remove(view);
+        view.setMinimumSize(new Dimension(200, 200));
+        workspace.setMinimumSize(new Dimension(200, 200));
+        split = new WorkbenchSplit(view, workspace, WorkbenchSplit.node());
+        content.add(split, BorderLayout.CENTER);
+        content.add(side, BorderLayout.EAST);
         ButtonGroup group = new ButtonGroup();
         for (EditMode m : EditMode.values()) {
             JRadioButtonMenuItem item = new JRadioButtonMenuItem(m.label());
@@ -240,6 +261,8 @@ public final class EditTools {
         side.add(message, BorderLayout.SOUTH);
         side.revalidate();
         side.repaint();
+        workspace.clear();
+        modeButtons.clear();
     }
 
     private void start(SessionEditModel model) {
@@ -271,41 +294,15 @@ public final class EditTools {
             if (model.session().isPrecomputed() && !model.session().isDragging()) worker.prepare(() -> model.session().prepareDrag(name));
         });
         controller.onProblem(message::setText);
+        controller.onHover(h -> {
+            if (h != null) message.setText("Under the mouse: " + h.template() + " " + h.curve() + " — a press drags it ("
+                    + DepthModifier.current().label() + ": depth h, Shift: width L). Where curves lie on one another, the Curve box chooses.");
+        });
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
         texturePanel.setAfterMove(view.scheduler()::requestFrame);
-        CorrespondenceList list = new CorrespondenceList(controller);
-        TemplatePanel templates = new TemplatePanel(controller);
-        JPanel tools = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
-        ButtonGroup group = new ButtonGroup();
-        for (EditMode m : EditMode.values()) {
-            JToggleButton b = new JToggleButton(m.label());
-            b.addActionListener(e -> setMode(m));
-            group.add(b);
-            tools.add(b);
-            modeButtons.put(m, b);
-            modeItems.get(m).setEnabled(true);
-        }
-        modeButtons.get(EditMode.VIEW).setSelected(true);
-        JComboBox<Object> contour = new JComboBox<>(new Object[] {"(no contour)", FeatureContour.Name.MOUTH_INNER,
-            FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
-        contour.setToolTipText("Points added go to this contour, after the selected point");
-        contour.addActionListener(e -> controller.setActiveContour(contour.getSelectedItem() instanceof FeatureContour.Name n ? n : null));
-        tools.add(contour);
-        JCheckBox snap = new JCheckBox("Snap");
-        snap.addActionListener(e -> controller.picker().setSnapping(snap.isSelected()));
-        tools.add(snap);
-        JPanel lower = new JPanel(new BorderLayout());
-        JScrollPane scroll = new JScrollPane(list);
-        scroll.setPreferredSize(new Dimension(400, 150));
-        lower.add(scroll, BorderLayout.CENTER);
-        lower.add(templates, BorderLayout.SOUTH);
-        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, texturePanel, lower);
-        split.setResizeWeight(0.5);
-        side.add(tools, BorderLayout.NORTH);
-        side.add(split, BorderLayout.CENTER);
-        side.add(message, BorderLayout.SOUTH);
-        message.setText("Points: click the head, then the photo. Template: drag a curve (Alt: depth, Shift: width).");
+        buildPanels();
+        message.setText("Points: click the head, then the photo. Template: drag a curve (" + DepthModifier.current().label() + ": depth, Shift: width).");
         side.revalidate();
         viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view.scheduler()::requestFrame);
         view.addMouseListener(viewMouse);
@@ -322,6 +319,43 @@ public final class EditTools {
         renderingTexture.update(controller, model.session());
         controller.addPreviewListener(this::updateCurves);
         updateView();
+    }
+
+    /** The tool row of the texture workspace and the east column (points table, templates) for the new controller. */
+    private void buildPanels() {
+        JPanel tools = workspace.toolRow();
+        tools.removeAll();
+        ButtonGroup group = new ButtonGroup();
+        for (EditMode m : EditMode.values()) {
+            JToggleButton b = new JToggleButton(m.label());
+            b.setName("mode." + m.name().toLowerCase(java.util.Locale.ROOT));
+            b.addActionListener(e -> setMode(m));
+            group.add(b);
+            tools.add(b);
+            modeButtons.put(m, b);
+            modeItems.get(m).setEnabled(true);
+        }
+        modeButtons.get(EditMode.VIEW).setSelected(true);
+        JComboBox<Object> contour = new JComboBox<>(new Object[] {"(no contour)", FeatureContour.Name.MOUTH_INNER,
+            FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
+        contour.setToolTipText("Points added go to this contour, after the selected point");
+        contour.addActionListener(e -> controller.setActiveContour(contour.getSelectedItem() instanceof FeatureContour.Name n ? n : null));
+        tools.add(contour);
+        JCheckBox snap = new JCheckBox("Snap");
+        snap.setToolTipText("Mesh points snap to the nearest vertex");
+        snap.addActionListener(e -> controller.picker().setSnapping(snap.isSelected()));
+        tools.add(snap);
+        workspace.show(texturePanel, controller);
+        CorrespondenceList list = new CorrespondenceList(controller);
+        TemplatePanel templates = new TemplatePanel(controller);
+        JScrollPane scroll = new JScrollPane(list);
+        scroll.setPreferredSize(new Dimension(SIDE_WIDTH, 150));
+        scroll.setMinimumSize(new Dimension(SIDE_WIDTH, 120));
+        side.add(scroll, BorderLayout.CENTER);
+        JPanel south = new JPanel(new BorderLayout());
+        south.add(templates, BorderLayout.NORTH);
+        south.add(message, BorderLayout.SOUTH);
+        side.add(south, BorderLayout.SOUTH);
     }
 
     private void updateView() {

@@ -10,6 +10,8 @@ public final class Palette {
     public static final int SELECTED = 0xFFFFFF;
     /** Template curves that are not selected. */
     public static final int CURVE = 0x30D0FF;
+    /** The template curve under the mouse. */
+    public static final int HOVER = 0xFFD000;
     /** A mesh point waiting for its texture end. */
     public static final int PENDING = 0xFF8000;
 

@@ -27,7 +27,7 @@ public final class TemplatePanel extends JPanel {
     private final JComboBox<String> curve = new JComboBox<>();
     private final JSpinner l = spinner(), w = spinner(), h = spinner();
     private final JCheckBox open = new JCheckBox("Open mouth");
-    private final JCheckBox depth = new JCheckBox("Drag changes depth h (or hold Alt)");
+    private final JCheckBox depth = new JCheckBox("Drag changes depth h (or hold " + DepthModifier.current().label() + ")");
     private boolean updating;
 
     public TemplatePanel(EditController controller) {

@@ -20,21 +20,28 @@ import org.facefit.correspond.Correspondence;
 import org.facefit.ui.view.GLView;
 
 /**
- * The texture with its feature points (Java2D). Wheel zooms about the cursor, right- or middle-drag pans,
- * double-right-click fits; left clicks go to the controller's texture state in texture pixels
- * (sub-pixel: the image pixel (i, j) covers [i, i+1) × [j, j+1)).
+ * The texture with its feature points (Java2D), the surface of the {@link TextureWorkspace}. Wheel zooms
+ * about the cursor, right- or middle-drag pans, {@link #fit()} shows the whole texture and
+ * {@link #actualSize()} one texture pixel per screen pixel; left clicks go to the controller's texture
+ * state in texture pixels (sub-pixel: the image pixel (i, j) covers [i, i+1) × [j, j+1)). Markers grow
+ * with the zoom between {@link #MIN_MARKER} and {@link #MAX_MARKER} pixels; their numbers may be hidden;
+ * a loupe in the corner magnifies the selected point's neighbourhood ({@link TextureLoupe}). With the
+ * Point set tool ({@link PointSetState}) the selection, its anchors and the band are drawn too.
  */
 public final class TexturePanel extends JComponent {
     /** Each wheel notch zooms by this factor. */
     static final double ZOOM_PER_NOTCH = 1.2;
     static final double MIN_SCALE = 0.05, MAX_SCALE = 64;
-    static final int MARKER_RADIUS = 5;
+    /** Marker radius in texture pixels, kept between {@link #MIN_MARKER} and {@link #MAX_MARKER} screen pixels. */
+    static final double MARKER_TEXELS = 1.2;
+    static final double MIN_MARKER = 2.5, MAX_MARKER = 6;
     private final EditController controller;
     private BufferedImage image;
     private double scale = 1, tx, ty;
     private boolean fitted;
     private int panX, panY;
     private Runnable afterTextureMove;
+    private boolean labels = true, loupe = true;
 
     /** Runs after each texture-point drag step (asks the 3D view for a frame, GLView.requestFrame). */
     public void setAfterMove(Runnable r) { afterTextureMove = r; }
@@ -86,6 +93,33 @@ public final class TexturePanel extends JComponent {
     }
 
     public BufferedImage image() { return image; }
+
+    /** Shows or hides the points' numbers. */
+    public void setLabels(boolean on) { labels = on; repaint(); }
+    public boolean labels() { return labels; }
+
+    /** Shows or hides the loupe over the selected point. */
+    public void setLoupe(boolean on) { loupe = on; repaint(); }
+    public boolean loupe() { return loupe; }
+
+    /** Marker radius on screen at the current zoom. */
+    double markerRadius() { return Math.max(MIN_MARKER, Math.min(MAX_MARKER, MARKER_TEXELS * scale)); }
+
+    /** One texture pixel per screen pixel, about the selected point (else the panel's centre). */
+    public void actualSize() {
+        if (image == null) return;
+        int id = controller.selectedId();
+        Point2D c = id >= 0 && controller.model().correspondences().contains(id)
+                ? toComponent(controller.model().correspondences().byId(id).texture().x(), controller.model().correspondences().byId(id).texture().y())
+                : new Point2D.Double(getWidth() / 2.0, getHeight() / 2.0);
+        Point2D t = toTexture(c.getX(), c.getY());
+        scale = 1;
+        fitted = true;
+        tx = getWidth() / 2.0 - t.getX();
+        ty = getHeight() / 2.0 - t.getY();
+        updatePickRadius();
+        repaint();
+    }
     public double scale() { return scale; }
 
     /** Texture pixels of a component point. */
@@ -146,19 +180,31 @@ public final class TexturePanel extends JComponent {
         g.drawImage(image, new AffineTransform(scale, 0, 0, scale, tx, ty), null);
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setFont(getFont() != null ? getFont().deriveFont(Font.BOLD, 10f) : new Font(Font.SANS_SERIF, Font.BOLD, 10));
+        PointSetState set = controller.textureState() instanceof PointSetState s ? s : null;
+        java.util.Set<Integer> inSet = set == null ? java.util.Set.of() : set.selected();
+        double r0 = markerRadius();
         for (Correspondence c : controller.model().correspondences().all()) {
             Point2D p = toComponent(c.texture().x(), c.texture().y());
             boolean sel = c.id() == controller.selectedId();
-            int r = sel ? MARKER_RADIUS + 2 : MARKER_RADIUS;
+            double r = sel ? r0 + 2 : r0;
             Ellipse2D disc = new Ellipse2D.Double(p.getX() - r, p.getY() - r, 2 * r, 2 * r);
             g.setColor(new Color(sel ? Palette.SELECTED : Palette.of(c.id())));
             g.fill(disc);
             g.setColor(Color.BLACK);
             g.setStroke(new BasicStroke(1f));
             g.draw(disc);
-            g.setColor(Color.WHITE);
-            g.drawString(Integer.toString(c.id()), (float) (p.getX() + r + 1), (float) (p.getY() - r));
+            if (inSet.contains(c.id())) {
+                g.setColor(new Color(Palette.SELECTED));
+                double q = r + 2.5;
+                g.draw(new Ellipse2D.Double(p.getX() - q, p.getY() - q, 2 * q, 2 * q));
+            }
+            if (labels) {
+                g.setColor(Color.WHITE);
+                g.drawString(Integer.toString(c.id()), (float) (p.getX() + r + 1), (float) (p.getY() - r));
+            }
         }
+        if (set != null) PointSetOverlay.paint(g, set, this);
+        if (loupe) TextureLoupe.paint(g, this, controller);
         if (controller.pending() != null) {
             g.setColor(new Color(Palette.PENDING));
             g.drawString("Click the texture point for the new mesh point (Esc cancels)", 8, getHeight() - 8);
