@@ -81,6 +81,8 @@ public final class MainWindow extends JFrame {
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
         editMenu.installExtraKeys(content);
+        editMenu.onReport(status::message);
+        editTools.onSessionStarted(editMenu::update);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
         drop.installOn(view);

@@ -15,10 +15,11 @@ import org.facefit.ui.doc.ProjectSources;
  * File → Open mesh… / Open texture… as changes of the project ({@link ProjectSources}): the
  * project's {@code mesh} / {@code texture} reference becomes the opened file, the document is
  * modified (title, unsaved-changes prompt, autosave) and the mapping session is rebuilt by the
- * editor when the window shows the new data. One undoable edit ({@link SourceEdit}); the history
- * before it is cleared ({@link ProjectDocument#postEditDiscardingHistory}), since those edits refer to
- * the old mesh or the old texture's pixels. A mesh whose vertices or triangles differ from the
- * project's asks first, since its points' mesh ends become invalid. Event thread only.
+ * editor when the window shows the new data. One undoable edit ({@link SourceEdit}) that joins the
+ * history: the edits before it refer to the old mesh or texture, and undo reaches them only after this
+ * one has brought that mesh or texture back (the editor's edits follow the rebuilt session,
+ * {@code EditController#current()}). A mesh whose vertices or triangles differ from the project's asks
+ * first, since its points' mesh ends become invalid. Event thread only.
  */
 final class SourceChanges {
     /** What to do with the points when the new mesh is not the project's mesh. */
@@ -42,8 +43,7 @@ final class SourceChanges {
     private ProjectDocument doc() { return window.document(); }
 
     /**
-     * A mesh was read from {@code file}: makes it the project's mesh as one undoable edit (the history
-     * before it is cleared: it refers to the old mesh). Returns the line for the status bar, or null
+     * A mesh was read from {@code file}: makes it the project's mesh as one undoable edit. Returns the line for the status bar, or null
      * when the user cancelled (nothing changed).
      */
     String meshOpened(Path file, Mesh neu) {
@@ -71,13 +71,12 @@ final class SourceChanges {
         }
         p.setMeshSource(ProjectSources.sourceFor(p, file));
         SourceEdit.State after = SourceEdit.State.of(p, neu.copy(), file.getFileName().toString(), before.texture(), before.textureName());
-        doc().postEditDiscardingHistory(new SourceEdit(window, "open mesh " + file.getFileName(), before, after, true));
+        doc().postEdit(new SourceEdit(window, "open mesh " + file.getFileName(), before, after, true));
         return "The project's mesh is now " + file.getFileName() + note + " (Undo brings the previous one back)";
     }
 
     /**
-     * A texture was read from {@code file}: makes it the project's texture as one undoable edit (the
-     * history before it is cleared). Texture points are in pixels: on an image of another size than
+     * A texture was read from {@code file}: makes it the project's texture as one undoable edit. Texture points are in pixels: on an image of another size than
      * the one shown they are scaled by the size ratio. Returns the line for the status bar.
      */
     String textureOpened(Path file, BufferedImage neu) {
@@ -101,8 +100,7 @@ final class SourceChanges {
         p.setTextureSource(ProjectSources.sourceFor(p, file));
         SourceEdit.State after = SourceEdit.State.of(p, before.mesh(), before.meshName(), neu, file.getFileName().toString());
         SourceEdit edit = new SourceEdit(window, "open texture " + file.getFileName(), before, after, false);
-        if (withMesh) doc().postEdit(edit);
-        else doc().postEditDiscardingHistory(edit);
+        doc().postEdit(edit);
         return "The project's texture is now " + file.getFileName() + note + " (Undo brings the previous one back)";
     }
 

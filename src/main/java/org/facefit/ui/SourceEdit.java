@@ -9,6 +9,7 @@ import org.facefit.correspond.FeatureContour;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.project.TemplateSettings;
+import org.facefit.ui.doc.ReportedEdit;
 
 /**
  * File → Open mesh… / Open texture… as one undoable edit: the project's mesh and texture references,
@@ -16,7 +17,7 @@ import org.facefit.project.TemplateSettings;
  * or cleared) before and after, and the mesh (rest shape) and image to show again. Undo and redo put
  * one state back and show its mesh and/or texture, which rebuilds the mapping session.
  */
-final class SourceEdit extends AbstractUndoableEdit {
+final class SourceEdit extends AbstractUndoableEdit implements ReportedEdit {
     /** Everything the change touches. {@code mesh} is a rest-shape copy that is never shown itself. */
     record State(String meshSource, String textureSource, List<Correspondence> points, List<FeatureContour> contours,
                  Map<String, TemplateSettings> templates, Mesh mesh, String meshName, BufferedImage texture, String textureName) {
@@ -71,4 +72,14 @@ final class SourceEdit extends AbstractUndoableEdit {
 
     @Override
     public String getPresentationName() { return name; }
+
+    @Override
+    public String afterUndo() { return "Undone: " + name + " — " + what(before); }
+
+    @Override
+    public String afterRedo() { return "Redone: " + name + " — " + what(after); }
+
+    private String what(State s) {
+        return meshChanged ? "the mesh is " + s.meshName() + " again" : "the texture is " + s.textureName() + " again";
+    }
 }

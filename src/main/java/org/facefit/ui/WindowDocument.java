@@ -105,6 +105,12 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
     }
 
     @Override
+    public void replacePoints(String why) {
+        window.editTools().workspace().setPointSet(true);
+        window.status().message(why + " — the Point set tool is on: drag the L, R, M anchors onto the eyes and mouth of the new texture");
+    }
+
+    @Override
     public void error(String title, String message) {
         window.status().message(message);
         window.showError(title, message);

@@ -11,6 +11,8 @@ import javax.swing.JComponent;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
+import javax.swing.undo.UndoableEdit;
+import java.util.function.Consumer;
 
 /**
  * Edit: Undo (Ctrl+Z) and Redo (Ctrl+Shift+Z, also Ctrl+Y) of the {@link ProjectDocument}'s history.
@@ -22,12 +24,13 @@ public final class EditMenu {
     private final JMenu menu = new JMenu("Edit");
     private final Action undo;
     private final Action redo;
+    private Consumer<String> reporter = s -> { };
 
     public EditMenu(ProjectDocument doc) {
         this.doc = doc;
         int ctrl = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
-        undo = action("Undo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl), doc::undo);
-        redo = action("Redo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl | InputEvent.SHIFT_DOWN_MASK), doc::redo);
+        undo = action("Undo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl), () -> step(true));
+        redo = action("Redo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl | InputEvent.SHIFT_DOWN_MASK), () -> step(false));
         menu.setMnemonic(KeyEvent.VK_E);
         JMenuItem u = menu.add(undo);
         u.setName("edit.undo");
@@ -35,6 +38,30 @@ public final class EditMenu {
         r.setName("edit.redo");
         doc.addListener((d, c) -> update());
         update();
+    }
+
+    /** Where the line saying what an undo or redo did goes (the status bar). */
+    public void onReport(Consumer<String> r) { reporter = r == null ? s -> { } : r; }
+
+    /**
+     * Undoes or redoes one step and reports it: the edit's own line ({@link ReportedEdit}) or "Undone: name" /
+     * "Redone: name"; a step that cannot run now (the mapping is being rebuilt) is reported too.
+     */
+    public void step(boolean back) {
+        UndoableEdit e = back ? doc.editToUndo() : doc.editToRedo();
+        if (e == null) {
+            reporter.accept(back ? "Nothing to undo" : "Nothing to redo");
+            return;
+        }
+        long revision = doc.revision();
+        if (back) doc.undo();
+        else doc.redo();
+        if (doc.revision() == revision) {
+            reporter.accept("Cannot " + (back ? "undo " : "redo ") + e.getPresentationName() + " yet: the mapping is being prepared");
+            return;
+        }
+        if (e instanceof ReportedEdit r) reporter.accept(back ? r.afterUndo() : r.afterRedo());
+        else reporter.accept((back ? "Undone: " : "Redone: ") + e.getPresentationName());
     }
 
     public JMenu menu() { return menu; }

@@ -142,6 +142,12 @@ public final class ProjectDocument {
     public String undoPresentationName() { return undo.getUndoPresentationName(); }
     public String redoPresentationName() { return undo.getRedoPresentationName(); }
 
+    /** The edit the next {@link #undo()} undoes (it may not be undoable just now, {@link #canUndo()}), or null. */
+    public UndoableEdit editToUndo() { return undo.toBeUndone(); }
+
+    /** The edit the next {@link #redo()} redoes, or null. */
+    public UndoableEdit editToRedo() { return undo.toBeRedone(); }
+
     /** Undoes the last edit; does nothing if there is none. */
     public void undo() {
         if (!undo.canUndo()) return;
@@ -251,6 +257,8 @@ public final class ProjectDocument {
     /** An UndoManager that exposes where its cursor is. */
     static final class History extends UndoManager {
         UndoableEdit toBeUndone() { return editToBeUndone(); }
+
+        UndoableEdit toBeRedone() { return editToBeRedone(); }
 
         boolean isBeforeCursor(UndoableEdit e) {
             UndoableEdit cursor = editToBeUndone();

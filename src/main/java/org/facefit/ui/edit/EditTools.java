@@ -79,6 +79,7 @@ public final class EditTools {
     private List<OverlayPoint> shownPoints = List.of();
     private MouseAdapter popupMouse;
     private boolean shownBusy;
+    private Runnable sessionStarted = () -> { };
     private String beforeBusy;
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
@@ -109,6 +110,9 @@ public final class EditTools {
     public EditMouse viewMouse() { return viewMouse; }
     /** The worker running template drag steps (measurements and tests), or null before a session. */
     public DragWorker dragWorker() { return dragWorker; }
+
+    /** Runs each time a mapping session is ready (the Edit menu: undo steps waiting for it can run now). */
+    public void onSessionStarted(Runnable r) { sessionStarted = r == null ? () -> { } : r; }
 
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
@@ -233,6 +237,7 @@ public final class EditTools {
                     if (project != document.project()) document.replace(project, null, false);
                     document.setMappingSession(m.session());
                     start(m);
+                    sessionStarted.run();
                 } catch (Exception e) {
                     Throwable t = e.getCause() != null ? e.getCause() : e;
                     message.setText("No mapping for this mesh: " + t.getMessage());

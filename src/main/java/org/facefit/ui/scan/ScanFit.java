@@ -3,7 +3,11 @@ package org.facefit.ui.scan;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
 import java.util.Map;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.TexturePoint;
+import org.facefit.scanner.FaceTextureRule;
 import javax.swing.undo.AbstractUndoableEdit;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
@@ -22,14 +26,19 @@ import org.facefit.ui.doc.ProjectDocument;
  * Fit head to scan: the project's head is scaled onto a scan folder's point cloud
  * ({@link HeadScanFit}: landmarks or bounding boxes, then ICP — Umeyama 1991 for each similarity
  * step), and applied to the project as one undoable edit: the mesh becomes the fitted head (written
- * as {@code fitted-head.obj} in the scan folder) and the texture the scan's {@code face.png}.
+ * as {@code fitted-head.obj} in the scan folder) and the texture the scan's {@code face.png}. The
+ * project's texture points move onto {@code face.png} by the same alignment: each point's mesh end
+ * on the fitted head, in the scanner's frame, goes through the scan's cylindrical rule
+ * ({@link FaceTextureRule}) — the pixel of face.png that the scanner saw there. When that is not
+ * possible (no scan.json, a point off face.png) the points stay and the outcome says why.
  */
 public final class ScanFit {
     /** Millimetres per head unit (the head is in decimetres). */
     public static final double UNIT_MM = 100;
 
     /** The fit, ready to apply. */
-    public record Outcome(HeadScanFit.Result result, Path scanDir, Path fittedObj, Path faceTexture) {
+    public record Outcome(HeadScanFit.Result result, Path scanDir, Path fittedObj, Path faceTexture,
+                          Map<Integer, TexturePoint> texturePoints, String texturePointsNote) {
         /** Residuals and scales, one line each, for the operator. */
         public String summary() {
             double[] s = result.transform().scale();
@@ -71,7 +80,39 @@ public final class ScanFit {
         HeadScanFit.Result r = HeadScanFit.fit(head, points, landmarks, anisotropic, Icp.Config.DEFAULT, UNIT_MM);
         progress.check();
         Path face = scanDir.resolve("face.png");
-        return new Outcome(r, scanDir, scanDir.resolve("fitted-head.obj"), Files.exists(face) ? face : null);
+        Map<Integer, TexturePoint> moved = null;
+        String note;
+        if (!Files.exists(face)) note = "the scan has no face.png: the texture and its points stay as they were";
+        else if (project.correspondences().isEmpty()) note = "the project has no points to place on face.png";
+        else {
+            try {
+                moved = placeOnFace(project, r.fitted(), FaceTextureRule.read(scanDir));
+                note = moved.size() + " texture points placed on face.png by the fit";
+            } catch (IOException | IllegalArgumentException e) {
+                note = "the texture points could not be placed on face.png (" + e.getMessage() + "): re-place them";
+            }
+        }
+        return new Outcome(r, scanDir, scanDir.resolve("fitted-head.obj"), Files.exists(face) ? face : null, moved, note);
+    }
+
+    /**
+     * Each point's mesh end on the fitted head (head units, scanner frame once × {@link #UNIT_MM}) as a pixel of
+     * face.png; an IllegalArgumentException naming the first point that falls off the image.
+     */
+    static Map<Integer, TexturePoint> placeOnFace(Project project, Mesh fitted, FaceTextureRule rule) {
+        Map<Integer, TexturePoint> out = new LinkedHashMap<>();
+        double[] p = new double[3];
+        for (Correspondence c : project.correspondences().all()) {
+            if (!c.mesh().isValidFor(fitted)) throw new IllegalArgumentException("point " + c.id() + " is not on the fitted head");
+            c.mesh().position(fitted, p);
+            double[] px = rule.facePixel(p[0] * UNIT_MM, p[1] * UNIT_MM, p[2] * UNIT_MM);
+            if (!rule.insideFace(px)) {
+                throw new IllegalArgumentException(String.format("point %d lands at (%.1f, %.1f), off the %d × %d face.png",
+                        c.id(), px[0], px[1], rule.faceWidth(), rule.faceHeight()));
+            }
+            out.put(c.id(), new TexturePoint(px[0], px[1]));
+        }
+        return out;
     }
 
     /**
@@ -82,16 +123,21 @@ public final class ScanFit {
         MeshIO.write(o.result().fitted(), o.fittedObj());
         Project p = doc.project();
         String oldMesh = p.meshSource(), oldTexture = p.textureSource();
+        Map<Integer, TexturePoint> oldPoints = new LinkedHashMap<>();
+        for (Correspondence c : p.correspondences().all()) oldPoints.put(c.id(), c.texture());
+        Map<Integer, TexturePoint> newPoints = o.faceTexture() != null && o.texturePoints() != null ? o.texturePoints() : oldPoints;
         String newMesh = o.fittedObj().toAbsolutePath().toString();
         String newTexture = o.faceTexture() != null ? o.faceTexture().toAbsolutePath().toString() : oldTexture;
         p.setMeshSource(newMesh);
         p.setTextureSource(newTexture);
+        movePoints(p, newPoints);
         doc.postEdit(new AbstractUndoableEdit() {
             @Override
             public void undo() {
                 super.undo();
                 p.setMeshSource(oldMesh);
                 p.setTextureSource(oldTexture);
+                movePoints(p, oldPoints);
                 reshow.run();
             }
 
@@ -100,6 +146,7 @@ public final class ScanFit {
                 super.redo();
                 p.setMeshSource(newMesh);
                 p.setTextureSource(newTexture);
+                movePoints(p, newPoints);
                 reshow.run();
             }
 
@@ -109,5 +156,9 @@ public final class ScanFit {
             }
         });
         reshow.run();
+    }
+
+    private static void movePoints(Project p, Map<Integer, TexturePoint> points) {
+        points.forEach((id, t) -> { if (p.correspondences().contains(id)) p.correspondences().moveTexturePoint(id, t); });
     }
 }

@@ -5,12 +5,10 @@ import java.awt.Window;
 import java.awt.event.KeyEvent;
 import java.io.IOException;
 import java.nio.file.Path;
-import javax.swing.JCheckBox;
 import javax.swing.JFileChooser;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.JOptionPane;
-import javax.swing.JTextArea;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.facefit.image.io.ImageFiles;
@@ -35,6 +33,9 @@ public final class ScanMenu {
         void showProject(Project p);
 
         void status(String message);
+
+        /** The texture points do not fit the new texture: take the operator to re-place them (the Point set tool), saying why. */
+        default void replacePoints(String why) { status(why); }
     }
 
     private final Component owner;
@@ -144,36 +145,25 @@ public final class ScanMenu {
         }).start();
     }
 
-    /** Chooses a scan folder (the last scan by default), fits, shows the residuals and applies on OK. */
+    /**
+     * Fit head to scan: one window with the folder (the last scan by default), the option, the result and a
+     * preview of the texture points on face.png ({@link ScanFitDialog}); Apply applies it as one undoable
+     * edit and says in the status bar what happened to the points; when they could not be placed, the
+     * editor is taken to re-place them ({@link Host#replacePoints}).
+     */
     void fit() {
-        Path dir = lastScan;
-        if (dir == null || JOptionPane.showConfirmDialog(owner, "Fit the head to the scan in " + dir + "?", "Fit head to scan",
-                JOptionPane.YES_NO_OPTION) != JOptionPane.YES_OPTION) {
-            dir = chooseFolder("Fit head to scan: the scan folder");
-        }
-        if (dir == null) return;
-        Path scanDir = dir;
-        JCheckBox aniso = new JCheckBox("Also scale width, height and depth separately (anisotropic)", true);
-        if (JOptionPane.showConfirmDialog(owner, aniso, "Fit head to scan", JOptionPane.OK_CANCEL_OPTION) != JOptionPane.OK_OPTION) return;
-        Project project = host.document().project();
-        LongTask.<ScanFit.Outcome>of(owner, "Fitting the head to the scan", p -> ScanFit.compute(project, scanDir, aniso.isSelected(), p))
-                .onSuccess(o -> {
-                    JTextArea text = new JTextArea(o.summary());
-                    text.setEditable(false);
-                    text.setOpaque(false);
-                    Object[] options = {"Apply to the project", "Don't apply"};
-                    int r = JOptionPane.showOptionDialog(owner, text, "Head fitted to " + scanDir.getFileName(), JOptionPane.YES_NO_OPTION,
-                            JOptionPane.INFORMATION_MESSAGE, null, options, options[0]);
-                    if (r != 0) return;
-                    try {
-                        ProjectDocument doc = host.document();
-                        ScanFit.apply(o, doc, () -> host.showProject(doc.project()));
-                        String note = doc.project().correspondences().isEmpty() ? ""
-                                : "; the texture points refer to the old texture: re-pick them";
-                        host.status(String.format("Fitted: rms %.2f mm (Edit → Undo reverts)%s", o.result().residuals().rms(), note));
-                    } catch (IOException e) {
-                        Errors.show(owner, "Fit head to scan", Errors.describe(e));
-                    }
-                }).start();
+        ScanFitDialog d = new ScanFitDialog(owner, lastScan, host.document().project(), o -> {
+            try {
+                ProjectDocument doc = host.document();
+                ScanFit.apply(o, doc, () -> host.showProject(doc.project()));
+                boolean points = !doc.project().correspondences().isEmpty();
+                boolean placed = o.texturePoints() != null;
+                host.status(String.format("Fitted: rms %.2f mm; %s (Edit → Undo reverts)", o.result().residuals().rms(), o.texturePointsNote()));
+                if (points && !placed && o.faceTexture() != null) host.replacePoints(o.texturePointsNote());
+            } catch (IOException e) {
+                Errors.show(owner, "Fit head to scan", Errors.describe(e));
+            }
+        });
+        d.setVisible(true);
     }
 }

@@ -5,7 +5,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Map;
 import java.util.concurrent.atomic.AtomicInteger;
+import org.facefit.correspond.Correspondence;
+import org.facefit.correspond.TexturePoint;
+import org.facefit.scanner.FaceTextureRule;
 import org.facefit.mesh.io.MeshIO;
 import org.facefit.project.Project;
 import org.facefit.scanner.ScanAssembler;
@@ -19,6 +23,11 @@ import org.junit.jupiter.api.io.TempDir;
 class ScanFitTest {
     /** The simulated person is the generic head scaled by these factors (width, height, depth). */
     static final double[] TRUE_SCALE = {1.05, 0.97, 1.02};
+    /**
+     * face.png pixels between a texture point placed by the fit and where the scanner saw that point of the
+     * simulated person: about a column (4° at 90 steps) for the fit's residual.
+     */
+    static final double TOL_PLACED_PX = 1.5;
     /** Scale error allowed from a 90 × 72 cylindrical sampling and bounding-box start. */
     static final double TOL_SCALE = 0.03;
 
@@ -58,5 +67,37 @@ class ScanFitTest {
         assertTrue(!doc.isDirty());
         doc.redo();
         assertEquals(o.fittedObj().toAbsolutePath().toString(), doc.project().meshSource());
+    }
+
+    @Test
+    void texturePointsArePlacedOnFacePngByTheFitAndUndoPutsThemBack() throws Exception {
+        ScanSubject subject = Pty.subject();
+        ScanAssembler.writeAll(subject.render(90, 72), dir);
+        ProjectDocument doc = new ProjectDocument(Project.defaultProject());
+        Map<Integer, TexturePoint> portrait = new java.util.LinkedHashMap<>();
+        for (Correspondence c : doc.project().correspondences().all()) portrait.put(c.id(), c.texture());
+        ScanFit.Outcome o = ScanFit.compute(doc.project(), dir, true, NO_CANCEL);
+        assertEquals(portrait.size(), o.texturePoints().size(), o.texturePointsNote());
+        FaceTextureRule rule = FaceTextureRule.read(dir);
+        double worst = 0;
+        int worstId = -1;
+        for (Correspondence c : doc.project().correspondences().all()) {
+            double[] truth = new double[3];
+            double[] p = new double[3];
+            c.mesh().position(subject.mesh(), p);
+            subject.toScanner(p[0], p[1], p[2], truth, 0);
+            double[] px = rule.facePixel(truth[0], truth[1], truth[2]);
+            TexturePoint placed = o.texturePoints().get(c.id());
+            double d = Math.hypot(placed.x() - px[0], placed.y() - px[1]);
+            if (d > worst) {
+                worst = d;
+                worstId = c.id();
+            }
+        }
+        assertTrue(worst <= TOL_PLACED_PX, "point " + worstId + " is " + worst + " px from where the scanner saw it");
+        ScanFit.apply(o, doc, () -> { });
+        for (Correspondence c : doc.project().correspondences().all()) assertEquals(o.texturePoints().get(c.id()), c.texture());
+        doc.undo();
+        for (Correspondence c : doc.project().correspondences().all()) assertEquals(portrait.get(c.id()), c.texture());
     }
 }
