@@ -83,6 +83,7 @@ public final class MainWindow extends JFrame {
         editMenu.installExtraKeys(content);
         editMenu.onReport(status::message);
         editTools.onSessionStarted(editMenu::update);
+        editTools.onStatus(status::message);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
         drop.installOn(view);

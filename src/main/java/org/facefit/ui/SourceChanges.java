@@ -97,6 +97,7 @@ final class SourceChanges {
             ProjectSources.scaleTexturePoints(p, sx, sy);
             note = String.format(Locale.ROOT, "; texture points scaled ×%.4g, ×%.4g to its size", sx, sy);
         }
+        if (old != null && !p.correspondences().isEmpty() && !withMesh) note += "; " + window.editTools().workspace().offerAlignment();
         p.setTextureSource(ProjectSources.sourceFor(p, file));
         SourceEdit.State after = SourceEdit.State.of(p, before.mesh(), before.meshName(), neu, file.getFileName().toString());
         SourceEdit edit = new SourceEdit(window, "open texture " + file.getFileName(), before, after, false);

@@ -2,7 +2,6 @@ package org.facefit.ui.edit;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
-import java.awt.FlowLayout;
 import java.awt.event.ActionEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
@@ -14,23 +13,19 @@ import java.util.Map;
 import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
 import javax.swing.ButtonGroup;
-import javax.swing.JCheckBox;
 import javax.swing.JCheckBoxMenuItem;
-import javax.swing.JComboBox;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
-import javax.swing.JLabel;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.JPanel;
-import javax.swing.JPopupMenu;
 import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JScrollPane;
 import javax.swing.JToggleButton;
+import java.util.function.Consumer;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
-import org.facefit.correspond.FeatureContour;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
@@ -80,6 +75,7 @@ public final class EditTools {
     private MouseAdapter popupMouse;
     private boolean shownBusy;
     private Runnable sessionStarted = () -> { };
+    private Consumer<String> status = s -> { };
     private String beforeBusy;
 
     private EditTools(JFrame window, GLView view, ProjectDocument document) {
@@ -110,6 +106,9 @@ public final class EditTools {
     public EditMouse viewMouse() { return viewMouse; }
     /** The worker running template drag steps (measurements and tests), or null before a session. */
     public DragWorker dragWorker() { return dragWorker; }
+
+    /** Where the outcome of each mapping build goes besides the editor's line (the status bar). */
+    public void onStatus(Consumer<String> s) { status = s == null ? x -> { } : s; }
 
     /** Runs each time a mapping session is ready (the Edit menu: undo steps waiting for it can run now). */
     public void onSessionStarted(Runnable r) { sessionStarted = r == null ? () -> { } : r; }
@@ -230,6 +229,7 @@ public final class EditTools {
                 if (starting != this) return; // another mesh came meanwhile
                 if (isCancelled()) {
                     message.setText("Preparing the mapping was cancelled; open the mesh or texture again to map.");
+                    status.accept(message.getText());
                     return;
                 }
                 try {
@@ -238,9 +238,14 @@ public final class EditTools {
                     document.setMappingSession(m.session());
                     start(m);
                     sessionStarted.run();
+                    if (m.session().project().correspondences().size() > 0) {
+                        status.accept("Mapping ready: " + m.session().project().correspondences().size() + " points on a "
+                                + w + " × " + h + " texture" + (m.problem() != null ? "; " + m.problem() : ""));
+                    }
                 } catch (Exception e) {
                     Throwable t = e.getCause() != null ? e.getCause() : e;
                     message.setText("No mapping for this mesh: " + t.getMessage());
+                    status.accept(message.getText());
                 }
             }
         };
@@ -312,10 +317,7 @@ public final class EditTools {
         viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view.scheduler()::requestFrame);
         view.addMouseListener(viewMouse);
         view.addMouseMotionListener(viewMouse);
-        popupMouse = new MouseAdapter() {
-            @Override public void mousePressed(MouseEvent e) { popup(e); }
-            @Override public void mouseReleased(MouseEvent e) { popup(e); }
-        };
+        popupMouse = new PointPopup(controller, view);
         view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
         controller.addListener(this::showBusy);
@@ -328,28 +330,9 @@ public final class EditTools {
 
     /** The tool row of the texture workspace and the east column (points table, templates) for the new controller. */
     private void buildPanels() {
-        JPanel tools = workspace.toolRow();
-        tools.removeAll();
-        ButtonGroup group = new ButtonGroup();
-        for (EditMode m : EditMode.values()) {
-            JToggleButton b = new JToggleButton(m.label());
-            b.setName("mode." + m.name().toLowerCase(java.util.Locale.ROOT));
-            b.addActionListener(e -> setMode(m));
-            group.add(b);
-            tools.add(b);
-            modeButtons.put(m, b);
-            modeItems.get(m).setEnabled(true);
-        }
-        modeButtons.get(EditMode.VIEW).setSelected(true);
-        JComboBox<Object> contour = new JComboBox<>(new Object[] {"(no contour)", FeatureContour.Name.MOUTH_INNER,
-            FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
-        contour.setToolTipText("Points added go to this contour, after the selected point");
-        contour.addActionListener(e -> controller.setActiveContour(contour.getSelectedItem() instanceof FeatureContour.Name n ? n : null));
-        tools.add(contour);
-        JCheckBox snap = new JCheckBox("Snap");
-        snap.setToolTipText("Mesh points snap to the nearest vertex");
-        snap.addActionListener(e -> controller.picker().setSnapping(snap.isSelected()));
-        tools.add(snap);
+        modeButtons.clear();
+        modeButtons.putAll(workspace.installTools(controller, this::setMode));
+        for (EditMode m : EditMode.values()) modeItems.get(m).setEnabled(true);
         workspace.show(texturePanel, controller);
         CorrespondenceList list = new CorrespondenceList(controller);
         TemplatePanel templates = new TemplatePanel(controller);
@@ -388,18 +371,6 @@ public final class EditTools {
     /** A drag moved only the dragged curves: the points stay as drawn (the model may be busy on the worker). */
     private void updateCurves() {
         view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
-    }
-
-    private void popup(MouseEvent e) {
-        if (!e.isPopupTrigger() || controller == null || controller.mode() != EditMode.POINTS) return;
-        int id = controller.meshPointAt(e.getX(), e.getY());
-        if (id < 0) return;
-        controller.select(id);
-        JPopupMenu p = new JPopupMenu();
-        JMenuItem del = new JMenuItem("Delete point " + id);
-        del.addActionListener(a -> controller.deleteSelection());
-        p.add(del);
-        p.show(view, e.getX(), e.getY());
     }
 
     public void setMode(EditMode m) {

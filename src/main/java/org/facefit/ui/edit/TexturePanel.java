@@ -32,6 +32,8 @@ public final class TexturePanel extends JComponent {
     /** Each wheel notch zooms by this factor. */
     static final double ZOOM_PER_NOTCH = 1.2;
     static final double MIN_SCALE = 0.05, MAX_SCALE = 64;
+    /** {@link #fitPoints()} leaves this fraction of the points' extent free on each side. */
+    static final double FACE_MARGIN = 0.35;
     /** Marker radius in texture pixels, kept between {@link #MIN_MARKER} and {@link #MAX_MARKER} screen pixels. */
     static final double MARKER_TEXELS = 1.2;
     static final double MIN_MARKER = 2.5, MAX_MARKER = 6;
@@ -161,6 +163,27 @@ public final class TexturePanel extends JComponent {
         repaint();
     }
 
+    /** The texture points' bounding box with a margin of {@link #FACE_MARGIN} of its size, centred (the whole texture without points). */
+    public void fitPoints() {
+        var all = controller.model().correspondences().all();
+        if (image == null || getWidth() == 0) return;
+        if (all.size() < 2) { fit(); return; }
+        double x0 = Double.POSITIVE_INFINITY, y0 = x0, x1 = Double.NEGATIVE_INFINITY, y1 = x1;
+        for (Correspondence c : all) {
+            x0 = Math.min(x0, c.texture().x());
+            x1 = Math.max(x1, c.texture().x());
+            y0 = Math.min(y0, c.texture().y());
+            y1 = Math.max(y1, c.texture().y());
+        }
+        double w = Math.max(1, x1 - x0) * (1 + 2 * FACE_MARGIN), h = Math.max(1, y1 - y0) * (1 + 2 * FACE_MARGIN);
+        scale = Math.max(MIN_SCALE, Math.min(MAX_SCALE, Math.min(getWidth() / w, getHeight() / h)));
+        tx = getWidth() / 2.0 - (x0 + x1) / 2 * scale;
+        ty = getHeight() / 2.0 - (y0 + y1) / 2 * scale;
+        fitted = true;
+        updatePickRadius();
+        repaint();
+    }
+
     private void updatePickRadius() {
         controller.setTexturePickRadius(EditController.POINT_PICK_RADIUS / scale);
     }
@@ -174,7 +197,7 @@ public final class TexturePanel extends JComponent {
             g.dispose();
             return;
         }
-        if (!fitted) fit();
+        if (!fitted) fitPoints();
         g.setRenderingHint(RenderingHints.KEY_INTERPOLATION,
                 scale >= 2 ? RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR : RenderingHints.VALUE_INTERPOLATION_BILINEAR);
         g.drawImage(image, new AffineTransform(scale, 0, 0, scale, tx, ty), null);

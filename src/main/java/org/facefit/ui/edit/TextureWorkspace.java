@@ -3,7 +3,14 @@ package org.facefit.ui.edit;
 import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import java.awt.GridLayout;
+import java.util.EnumMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.function.Consumer;
+import javax.swing.ButtonGroup;
 import javax.swing.JButton;
+import javax.swing.JComboBox;
+import org.facefit.correspond.FeatureContour;
 import javax.swing.JCheckBox;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
@@ -13,22 +20,26 @@ import javax.swing.SwingConstants;
 
 /**
  * The texture workspace beside the 3D view: the editor's tool row (modes, contour, snap), a row of
- * texture controls (Fit, 1:1, Labels, Loupe, Point set, All) and the {@link TexturePanel} of the
+ * texture controls (Fit, Face, 1:1, Labels, Loupe, Point set, All) and the {@link TexturePanel} of the
  * current session. The options outlive a session rebuilt on another photo.
  */
 public final class TextureWorkspace extends JPanel {
     private final JPanel toolRow = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
-    private final JButton fit = new JButton("Fit"), actual = new JButton("1:1"), all = new JButton("All");
+    private final JButton fit = new JButton("Fit"), face = new JButton("Face"), actual = new JButton("1:1"), all = new JButton("All");
     private final JCheckBox labels = new JCheckBox("Labels", true), loupe = new JCheckBox("Loupe", true);
     private final JToggleButton pointSet = new JToggleButton("Point set");
     private final JLabel empty = new JLabel("Open a head and a photo to place points.", SwingConstants.CENTER);
     private TexturePanel panel;
     private EditController controller;
+    private AnchorSuggester suggester = AnchorSuggester.NONE;
+    private boolean alignPending;
 
     public TextureWorkspace() {
         super(new BorderLayout());
         JPanel viewRow = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
         fit.setToolTipText("Show the whole texture (also: double right-click)");
+        face.setToolTipText("Show the texture points with a margin (the face)");
+        face.setName("texture.face");
         actual.setToolTipText("One texture pixel per screen pixel, about the selected point");
         labels.setToolTipText("Show the points' numbers");
         loupe.setToolTipText("Magnify the selected point's neighbourhood in the corner");
@@ -42,12 +53,13 @@ public final class TextureWorkspace extends JPanel {
         loupe.setName("texture.loupe");
         pointSet.setName("texture.pointSet");
         all.setName("texture.all");
-        for (JComponent c : new JComponent[] {fit, actual, labels, loupe, pointSet, all}) {
+        for (JComponent c : new JComponent[] {fit, face, actual, labels, loupe, pointSet, all}) {
             c.putClientProperty("JComponent.minimumWidth", 0);
             if (c instanceof javax.swing.AbstractButton b) b.setMargin(new java.awt.Insets(2, 6, 2, 6));
             viewRow.add(c);
         }
         fit.addActionListener(e -> { if (panel != null) panel.fit(); });
+        face.addActionListener(e -> { if (panel != null) panel.fitPoints(); });
         actual.addActionListener(e -> { if (panel != null) panel.actualSize(); });
         labels.addActionListener(e -> { if (panel != null) panel.setLabels(labels.isSelected()); });
         loupe.addActionListener(e -> { if (panel != null) panel.setLoupe(loupe.isSelected()); });
@@ -65,8 +77,47 @@ public final class TextureWorkspace extends JPanel {
         setControlsEnabled(false);
     }
 
-    /** The row the editor puts its mode buttons, contour box and snap switch in. */
-    public JPanel toolRow() { return toolRow; }
+    /**
+     * Fills the tool row for a session's controller: the mode buttons (returned; {@code setMode} runs on a
+     * press), the contour box (where added points go) and Snap.
+     */
+    Map<EditMode, JToggleButton> installTools(EditController c, Consumer<EditMode> setMode) {
+        toolRow.removeAll();
+        Map<EditMode, JToggleButton> buttons = new EnumMap<>(EditMode.class);
+        ButtonGroup group = new ButtonGroup();
+        for (EditMode m : EditMode.values()) {
+            JToggleButton b = new JToggleButton(m.label());
+            b.setName("mode." + m.name().toLowerCase(Locale.ROOT));
+            b.addActionListener(e -> setMode.accept(m));
+            group.add(b);
+            toolRow.add(b);
+            buttons.put(m, b);
+        }
+        buttons.get(EditMode.VIEW).setSelected(true);
+        JComboBox<Object> contour = new JComboBox<>(new Object[] {"(no contour)", FeatureContour.Name.MOUTH_INNER,
+            FeatureContour.Name.LEFT_EYE, FeatureContour.Name.RIGHT_EYE, FeatureContour.Name.FACE_BORDER});
+        contour.setToolTipText("Points added go to this contour, after the selected point");
+        contour.addActionListener(e -> c.setActiveContour(contour.getSelectedItem() instanceof FeatureContour.Name n ? n : null));
+        toolRow.add(contour);
+        JCheckBox snap = new JCheckBox("Snap");
+        snap.setToolTipText("Mesh points snap to the nearest vertex");
+        snap.addActionListener(e -> c.picker().setSnapping(snap.isSelected()));
+        toolRow.add(snap);
+        return buttons;
+    }
+
+    /** Who suggests where the anchors go on a new photo (a face detector); {@link AnchorSuggester#NONE} by default. */
+    public void setAnchorSuggester(AnchorSuggester s) { suggester = s == null ? AnchorSuggester.NONE : s; }
+
+    /**
+     * Another photo was opened while the project has points: the next session opens with the Point set tool on
+     * (the anchors ready to drag onto the eyes and mouth), or with the suggester's anchors applied as one
+     * undoable edit. Returns the line that offers it.
+     */
+    public String offerAlignment() {
+        alignPending = true;
+        return "drag the L, R, M anchors of the Point set onto the eyes and mouth to align the points (Point set off: keep them)";
+    }
 
     /** The panel of the current session, or null. */
     public TexturePanel panel() { return panel; }
@@ -83,7 +134,17 @@ public final class TextureWorkspace extends JPanel {
         p.setLoupe(loupe.isSelected());
         add(p, BorderLayout.CENTER);
         setControlsEnabled(true);
-        if (pointSet.isSelected()) setPointSet(true);
+        if (alignPending) {
+            alignPending = false;
+            setPointSet(true);
+            PointSetState s = (PointSetState) c.textureState();
+            double[] anchors = s.anchors();
+            if (anchors != null && p.image() != null) {
+                suggester.anchorsFor(p.image(), anchors).ifPresent(a -> s.moveAnchorsTo(a, "Align point set to the face"));
+            }
+        } else if (pointSet.isSelected()) {
+            setPointSet(true);
+        }
         revalidate();
         repaint();
     }
@@ -115,6 +176,6 @@ public final class TextureWorkspace extends JPanel {
     }
 
     private void setControlsEnabled(boolean on) {
-        for (JComponent c : new JComponent[] {fit, actual, labels, loupe, pointSet, all}) c.setEnabled(on);
+        for (JComponent c : new JComponent[] {fit, face, actual, labels, loupe, pointSet, all}) c.setEnabled(on);
     }
 }

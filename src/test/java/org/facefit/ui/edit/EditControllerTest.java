@@ -81,21 +81,25 @@ class EditControllerTest {
     }
 
     @Test
-    void shiftDragChangesLAndAltDragChangesH() {
+    void shiftDragChangesLAndCtrlDragChangesH() {
+        System.clearProperty("facefit.depthModifier");
         EditFixture f = new EditFixture();
         EditController c = f.controller;
         c.setMode(EditMode.TEMPLATE);
         FeatureTemplate t0 = f.model.template(MappingSessionNames.MOUTH);
         Vector3f peak = peakOnScreen(f, t0.curve("middle1"));
         String name = c.curveAt(peak.x, peak.y).curve();
+        c.selectCurve(MappingSessionNames.MOUTH, name);
         peak = peakOnScreen(f, t0.curve(name));
+        int depth = DepthModifier.current().mask();
+        assertEquals(InputEvent.CTRL_DOWN_MASK, depth, "Ctrl by default: desktops take Alt+drag");
 
-        c.viewState().pressMouse(peak.x, peak.y, 1, InputEvent.ALT_DOWN_MASK);
-        c.viewState().moveMouse(peak.x, peak.y - 5, InputEvent.ALT_DOWN_MASK);
-        c.viewState().releaseMouse(peak.x, peak.y - 5, InputEvent.ALT_DOWN_MASK);
+        c.viewState().pressMouse(peak.x, peak.y, 1, depth);
+        c.viewState().moveMouse(peak.x, peak.y - 5, depth);
+        c.viewState().releaseMouse(peak.x, peak.y - 5, depth);
         FeatureTemplate t1 = f.model.template(MappingSessionNames.MOUTH);
-        assertTrue(t1.curve(name).h() > t0.curve(name).h(), "Alt+up raises h");
-        assertEquals(t0.curve(name).w(), t1.curve(name).w(), TOL_PARAMS, "Alt leaves w");
+        assertTrue(t1.curve(name).h() > t0.curve(name).h(), "Ctrl+up raises h");
+        assertEquals(t0.curve(name).w(), t1.curve(name).w(), TOL_PARAMS, "Ctrl leaves w");
 
         Vector3f p1 = peakOnScreen(f, t1.curve(name));
         c.viewState().pressMouse(p1.x, p1.y, 1, InputEvent.SHIFT_DOWN_MASK);
@@ -103,6 +107,19 @@ class EditControllerTest {
         c.viewState().escape();
         assertEquals(t1.halfWidth(), f.model.template(MappingSessionNames.MOUTH).halfWidth(), TOL_PARAMS, "escape restores L");
         assertEquals(1, f.undo.postedCount(), "a cancelled drag posts nothing");
+
+        Vector3f p2 = peakOnScreen(f, f.model.template(MappingSessionNames.MOUTH).curve(name));
+        c.viewState().pressMouse(p2.x, p2.y, 1, InputEvent.ALT_DOWN_MASK);
+        c.viewState().moveMouse(p2.x, p2.y - 5, InputEvent.ALT_DOWN_MASK);
+        c.viewState().releaseMouse(p2.x, p2.y - 5, InputEvent.ALT_DOWN_MASK);
+        FeatureTemplate t2 = f.model.template(MappingSessionNames.MOUTH);
+        assertEquals(t1.curve(name).h(), t2.curve(name).h(), TOL_PARAMS, "Alt is not the depth key unless configured");
+        try {
+            System.setProperty("facefit.depthModifier", "alt");
+            assertEquals(DepthModifier.ALT, DepthModifier.current(), "facefit.depthModifier chooses the key");
+        } finally {
+            System.clearProperty("facefit.depthModifier");
+        }
     }
 
     @Test
