@@ -11,7 +11,7 @@ import java.awt.geom.Rectangle2D;
 /** Draws the Point set tool's band and its three anchor handles (E: left eye, E: right eye, M: mouth) over the texture. */
 final class PointSetOverlay {
     /** Radius of an anchor handle, screen pixels. */
-    static final double HANDLE = 7;
+    static final double HANDLE = 8;
     private static final Color ANCHOR = new Color(0xFFD000);
     private static final String[] NAMES = {"L", "R", "M"};
 
@@ -39,13 +39,15 @@ final class PointSetOverlay {
             else tri.lineTo(p.getX(), p.getY());
         }
         tri.closePath();
-        g.setColor(new Color(0xFF, 0xD0, 0x00, 140));
+        g.setColor(new Color(0xFF, 0xD0, 0x00, 200));
         g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 4f, new float[] {6f, 4f}, 0f));
         g.draw(tri);
         g.setStroke(new BasicStroke(2f));
         for (int k = 0; k < 3; k++) {
             Point2D p = panel.toComponent(an[2 * k], an[2 * k + 1]);
             Ellipse2D h = new Ellipse2D.Double(p.getX() - HANDLE, p.getY() - HANDLE, 2 * HANDLE, 2 * HANDLE);
+            g.setColor(new Color(0xFF, 0xD0, 0x00, 90));
+            g.fill(h);
             g.setColor(Color.BLACK);
             g.draw(h);
             g.setColor(ANCHOR);

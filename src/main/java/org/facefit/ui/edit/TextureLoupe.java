@@ -25,7 +25,7 @@ final class TextureLoupe {
     static void paint(Graphics2D g0, TexturePanel panel, EditController controller) {
         int id = controller.selectedId();
         if (panel.image() == null || id < 0 || !controller.model().correspondences().contains(id)) return;
-        if (panel.getWidth() < 3 * SIZE || panel.getHeight() < 2 * SIZE) return;
+        if (panel.getWidth() < 2 * SIZE || panel.getHeight() < 2 * SIZE) return;
         TexturePoint p = controller.model().correspondences().byId(id).texture();
         double k = Math.max(MIN_PIXELS_PER_TEXEL, Math.min(MAX_PIXELS_PER_TEXEL, panel.scale() * MAGNIFICATION));
         int x0 = panel.getWidth() - SIZE - MARGIN, y0 = MARGIN;
