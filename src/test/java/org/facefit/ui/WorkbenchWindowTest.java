@@ -244,6 +244,8 @@ class WorkbenchWindowTest {
         Path a = write(scaled(photo, 1.25, false), "larger.png"), b = write(scaled(photo, 0.8, true), "mirrored-smaller.png");
         on(() -> window.openTexture(a)).get(TIMEOUT_S, TimeUnit.SECONDS);
         awaitTexture("larger.png");
+        assertTrue(on(() -> window.editTools().workspace().pointSetOn()), "another photo offers the Point set to align the points");
+        assertTrue(on(() -> window.status().messageText()).contains("anchors"), on(() -> window.status().messageText()));
         Map<Integer, TexturePoint> onA = points(on(() -> window.editTools().controller()));
         on(() -> window.openTexture(b)).get(TIMEOUT_S, TimeUnit.SECONDS);
         awaitTexture("mirrored-smaller.png");

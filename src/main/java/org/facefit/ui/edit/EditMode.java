@@ -6,7 +6,7 @@ public enum EditMode {
     VIEW("View"),
     /** Place, move and delete feature points and associate them with texture points. */
     POINTS("Points"),
-    /** Select a template curve and drag its w, h (Alt) or L (Shift). */
+    /** Select a template curve and drag its w, h (the {@link DepthModifier}, Ctrl by default) or L (Shift). */
     TEMPLATE("Template");
 
     private final String label;

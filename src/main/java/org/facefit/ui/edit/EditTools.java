@@ -107,7 +107,7 @@ public final class EditTools {
     /** The worker running template drag steps (measurements and tests), or null before a session. */
     public DragWorker dragWorker() { return dragWorker; }
 
-    /** Where the outcome of each mapping build goes besides the editor's line (the status bar). */
+    /** Where a mapping build that failed, was cancelled or has a problem is reported besides the editor's line (the status bar). */
     public void onStatus(Consumer<String> s) { status = s == null ? x -> { } : s; }
 
     /** Runs each time a mapping session is ready (the Edit menu: undo steps waiting for it can run now). */
@@ -238,10 +238,8 @@ public final class EditTools {
                     document.setMappingSession(m.session());
                     start(m);
                     sessionStarted.run();
-                    if (m.session().project().correspondences().size() > 0) {
-                        status.accept("Mapping ready: " + m.session().project().correspondences().size() + " points on a "
-                                + w + " × " + h + " texture" + (m.problem() != null ? "; " + m.problem() : ""));
-                    }
+                    // Success is the editor's line; the status bar keeps what the operator did (a fit, an open, an undo).
+                    if (m.problem() != null) status.accept("The mapping has a problem: " + m.problem());
                 } catch (Exception e) {
                     Throwable t = e.getCause() != null ? e.getCause() : e;
                     message.setText("No mapping for this mesh: " + t.getMessage());
