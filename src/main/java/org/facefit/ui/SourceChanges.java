@@ -76,7 +76,8 @@ final class SourceChanges {
     }
 
     /**
-     * A texture was read from {@code file}: makes it the project's texture as one undoable edit. Texture points are in pixels: on an image of another size than
+     * A texture was read from {@code file}: makes it the project's texture as one undoable edit. Texture points are
+     * in pixels: on an image of another size than
      * the one shown they are scaled by the size ratio. Returns the line for the status bar.
      */
     String textureOpened(Path file, BufferedImage neu) {

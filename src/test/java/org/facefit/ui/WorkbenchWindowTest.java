@@ -134,6 +134,7 @@ class WorkbenchWindowTest {
             return new Point(o.x + (int) Math.round(p.getX()), o.y + (int) Math.round(p.getY()));
         });
         double scale = on(tp::scale);
+        awaitNotBusy(c);
         drag(grab.x, grab.y, grab.x + SET_DX, grab.y + SET_DY, 0);
         awaitNotBusy(c);
         shot("workbench-point-set.png");
@@ -152,7 +153,7 @@ class WorkbenchWindowTest {
     }
 
     @Test
-    @Order(3)
+    @Order(4)
     void aPressDragsTheCurveChosenInTheCurveBoxWhereCurvesLieOnOneAnother() throws Exception {
         EditController c = closeUpOnMouth();
         String mouth = MappingSession.MOUTH;
@@ -195,7 +196,7 @@ class WorkbenchWindowTest {
     }
 
     @Test
-    @Order(4)
+    @Order(5)
     void ctrlDragChangesTheDepthNotTheHeight() throws Exception {
         EditController c = closeUpOnMouth();
         String mouth = MappingSession.MOUTH, curve = org.facefit.template.MouthTemplate.UPPER1;
@@ -208,7 +209,8 @@ class WorkbenchWindowTest {
         drag(x, y, x, y - DRAG_PIXELS, KeyEvent.VK_CONTROL);
         awaitNotBusy(c);
         FeatureTemplate t1 = on(() -> c.model().template(mouth));
-        assertTrue(t1.curve(curve).h() > t0.curve(curve).h(), "Ctrl+drag up raised h: " + t0.curve(curve).h() + " → " + t1.curve(curve).h());
+        assertTrue(t1.curve(curve).h() > t0.curve(curve).h(),
+                "Ctrl+drag up raised h: " + t0.curve(curve).h() + " → " + t1.curve(curve).h());
         assertEquals(t0.curve(curve).w(), t1.curve(curve).w(), 0, "and left w alone");
         assertTrue(on(() -> window.isShowing()), "the window was not moved away by the gesture");
         ctrlZ();
@@ -217,7 +219,7 @@ class WorkbenchWindowTest {
     }
 
     @Test
-    @Order(5)
+    @Order(3)
     void undoGoesBackAcrossTwoPhotosOpenedInARow() throws Exception {
         EditController c0 = on(() -> window.editTools().controller());
         TexturePanel tp = on(() -> window.editTools().texturePanel());
@@ -232,6 +234,8 @@ class WorkbenchWindowTest {
             Point o = tp.getLocationOnScreen();
             return new Point(o.x + (int) Math.round(p.getX()), o.y + (int) Math.round(p.getY()));
         });
+        // A press while the last change still settles in the background stops it and is replayed at the release.
+        awaitNotBusy(c0);
         drag(grab.x, grab.y, grab.x + 3, grab.y + 2, 0);
         awaitNotBusy(c0);
         Map<Integer, TexturePoint> dragged = points(c0);
@@ -264,7 +268,8 @@ class WorkbenchWindowTest {
         EditController last = on(() -> window.editTools().controller());
         awaitNotBusy(last);
         assertEquals(start, points(last), "and the drag made before both photos is undone");
-        assertTrue(on(() -> window.status().messageText()).startsWith("Undone: Move texture point " + id), on(() -> window.status().messageText()));
+        String line = on(() -> window.status().messageText());
+        assertTrue(line.startsWith("Undone: Move texture point " + id), line);
         shot("workbench-after-undo.png");
     }
 

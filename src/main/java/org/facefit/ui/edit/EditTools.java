@@ -304,13 +304,15 @@ public final class EditTools {
         controller.onProblem(message::setText);
         controller.onHover(h -> {
             if (h != null) message.setText("Under the mouse: " + h.template() + " " + h.curve() + " — a press drags it ("
-                    + DepthModifier.current().label() + ": depth h, Shift: width L). Where curves lie on one another, the Curve box chooses.");
+                    + DepthModifier.current().label() + ": depth h, Shift: width L). Where curves lie on one another, "
+                    + "the Curve box chooses.");
         });
         texturePanel = new TexturePanel(controller);
         texturePanel.setImage(texture);
         texturePanel.setAfterMove(view.scheduler()::requestFrame);
         buildPanels();
-        message.setText("Points: click the head, then the photo. Template: drag a curve (" + DepthModifier.current().label() + ": depth, Shift: width).");
+        message.setText("Points: click the head, then the photo. Template: drag a curve ("
+                + DepthModifier.current().label() + ": depth, Shift: width).");
         side.revalidate();
         viewMouse = new EditMouse(controller, false, e -> new double[] {e.getX(), e.getY()}, view.scheduler()::requestFrame);
         view.addMouseListener(viewMouse);

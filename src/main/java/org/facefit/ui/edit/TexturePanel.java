@@ -111,8 +111,9 @@ public final class TexturePanel extends JComponent {
     public void actualSize() {
         if (image == null) return;
         int id = controller.selectedId();
-        Point2D c = id >= 0 && controller.model().correspondences().contains(id)
-                ? toComponent(controller.model().correspondences().byId(id).texture().x(), controller.model().correspondences().byId(id).texture().y())
+        var points = controller.model().correspondences();
+        Point2D c = id >= 0 && points.contains(id)
+                ? toComponent(points.byId(id).texture().x(), points.byId(id).texture().y())
                 : new Point2D.Double(getWidth() / 2.0, getHeight() / 2.0);
         Point2D t = toTexture(c.getX(), c.getY());
         scale = 1;

@@ -158,7 +158,8 @@ public final class ScanMenu {
                 ScanFit.apply(o, doc, () -> host.showProject(doc.project()));
                 boolean points = !doc.project().correspondences().isEmpty();
                 boolean placed = o.texturePoints() != null;
-                host.status(String.format("Fitted: rms %.2f mm; %s (Edit → Undo reverts)", o.result().residuals().rms(), o.texturePointsNote()));
+                host.status(String.format("Fitted: rms %.2f mm; %s (Edit → Undo reverts)", o.result().residuals().rms(),
+                        o.texturePointsNote()));
                 if (points && !placed && o.faceTexture() != null) host.replacePoints(o.texturePointsNote());
             } catch (IOException e) {
                 Errors.show(owner, "Fit head to scan", Errors.describe(e));

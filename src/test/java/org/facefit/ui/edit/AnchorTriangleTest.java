@@ -39,7 +39,8 @@ class AnchorTriangleTest {
     void anchorsOnALineAreRefused() {
         double[] line = {0, 0, 1, 1, 2, 2};
         assertEquals(0, AnchorTriangle.shape(line), TOL);
-        assertThrows(IllegalArgumentException.class, () -> AnchorTriangle.carry(line, line, Map.of(1, new double[] {0, 1}), new LinkedHashMap<>()));
+        assertThrows(IllegalArgumentException.class,
+                () -> AnchorTriangle.carry(line, line, Map.of(1, new double[] {0, 1}), new LinkedHashMap<>()));
     }
 
     @Test
