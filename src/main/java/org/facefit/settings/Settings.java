@@ -20,8 +20,8 @@ import java.util.Optional;
  *   <li>{@code facefit.offscreen.api=auto|osmesa|egl} — the offscreen OpenGL context.</li>
  *   <li>{@code facefit.debugPaint=true} — print the stack trace of a failed paint of the 3D view.</li>
  *   <li>{@code facefit.cacheDir=DIR} — the folder for FaceFit's rebuildable caches (e.g. the default face space).</li>
- *   <li>{@code facefit.depthModifier=alt|ctrl|meta|ctrl+shift} — the modifier of a template drag that moves the depth h, for
- *       this run (overrides the preference {@code depthModifier}).</li>
+ *   <li>{@code facefit.depthModifier=ctrl|alt|meta|altgraph} — the key held while dragging a template curve to change its
+ *       depth h (overrides the preference; default Ctrl).</li>
  * </ul>
  */
 public final class Settings {
@@ -99,9 +99,9 @@ public final class Settings {
         return text(CACHE_DIR);
     }
 
-    /** The depth modifier given on the command line, lower case, if any. */
+    /** The depth-drag modifier given on the command line, lower case, if any. */
     public static Optional<String> depthModifier() {
-        return text(DEPTH_MODIFIER).map(v -> v.toLowerCase(Locale.ROOT));
+        return text(DEPTH_MODIFIER).map(s -> s.toLowerCase(Locale.ROOT));
     }
 
     private static Optional<String> text(String key) {

@@ -7,7 +7,7 @@ import org.facefit.settings.Settings;
 /**
  * The operator's preferences (Edit → Preferences…), in the node {@code org/facefit/ui} beside the
  * document's ({@link DocumentPrefs}): {@code units} (the length unit of mesh files, for the sizes the
- * window shows), {@code depthModifier} (the modifier of a template drag that moves the depth h;
+ * window shows), {@code drag.depthModifier} (the modifier of a template drag that moves the depth h;
  * system property {@code facefit.depthModifier} overrides it), {@code recent.count} (entries of
  * File → Recent files) and the autosave interval ({@link DocumentPrefs#autosaveSeconds()}).
  */
@@ -31,8 +31,10 @@ public final class UserPrefs {
     }
 
     /** Modifiers a desktop leaves to applications on a drag, for the depth h (Alt+drag moves windows on many Linux desktops). */
-    public static final List<String> DEPTH_MODIFIERS = List.of("ctrl", "alt", "meta", "ctrl+shift");
+    public static final List<String> DEPTH_MODIFIERS = List.of("ctrl", "alt", "meta", "altgraph");
     public static final String DEFAULT_DEPTH_MODIFIER = "ctrl";
+    /** The preference key, shared with the editor's {@code DepthModifier}. */
+    public static final String DEPTH_MODIFIER_KEY = "drag.depthModifier";
     public static final int DEFAULT_RECENT = 8, MAX_RECENT = 30;
     /** The embedded MakeHuman head is in decimetres. */
     public static final Units DEFAULT_UNITS = Units.DECIMETRES;
@@ -52,7 +54,7 @@ public final class UserPrefs {
 
     /** One of {@link #DEPTH_MODIFIERS}: the system property, else the preference, else {@value #DEFAULT_DEPTH_MODIFIER}. */
     public static String depthModifier() {
-        String v = Settings.depthModifier().orElseGet(() -> DocumentPrefs.node().get("depthModifier", DEFAULT_DEPTH_MODIFIER));
+        String v = Settings.depthModifier().orElseGet(() -> DocumentPrefs.node().get(DEPTH_MODIFIER_KEY, DEFAULT_DEPTH_MODIFIER));
         return DEPTH_MODIFIERS.contains(v) ? v : DEFAULT_DEPTH_MODIFIER;
     }
 
@@ -60,7 +62,7 @@ public final class UserPrefs {
         if (!DEPTH_MODIFIERS.contains(m)) {
             throw new IllegalArgumentException("depth modifier must be one of " + DEPTH_MODIFIERS + ", got " + m);
         }
-        DocumentPrefs.node().put("depthModifier", m);
+        DocumentPrefs.node().put(DEPTH_MODIFIER_KEY, m);
     }
 
     /** Entries of File → Recent files, 1..{@value #MAX_RECENT}. */
