@@ -21,6 +21,8 @@
     <boofcv.version>1.1.7</boofcv.version>
     <jserialcomm.version>2.11.4</jserialcomm.version>
     <jackson.version>2.23.0</jackson.version>
+    <!-- 1.23.2: the last release served with natives for Linux, macOS and Windows in one jar (1.24.x lacks macOS) -->
+    <onnxruntime.version>1.23.2</onnxruntime.version>
     <flatlaf.version>3.8</flatlaf.version>
     <junit.version>5.14.5</junit.version>
     <jmh.version>1.37</jmh.version>
@@ -85,6 +87,7 @@
     <dependency><groupId>org.boofcv</groupId><artifactId>boofcv-io</artifactId><version>${boofcv.version}</version></dependency>
     <dependency><groupId>com.fazecast</groupId><artifactId>jSerialComm</artifactId><version>${jserialcomm.version}</version></dependency>
     <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId><version>${jackson.version}</version></dependency>
+    <dependency><groupId>com.microsoft.onnxruntime</groupId><artifactId>onnxruntime</artifactId><version>${onnxruntime.version}</version></dependency>
     <dependency><groupId>com.formdev</groupId><artifactId>flatlaf</artifactId><version>${flatlaf.version}</version></dependency>
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><scope>test</scope></dependency>
