@@ -36,7 +36,9 @@ public final class Main {
                 new ScanImportCommand(),
                 new FitScanCommand(),
                 new FaceSpaceCommand(),
-                new MeasureCommand()
+                new MeasureCommand(),
+                new LandmarksCommand(),
+                new NewProjectCommand()
         ));
         all.addAll(List.of(composed));
         return all;

@@ -61,6 +61,10 @@ public final class MapCommand implements Command {
                 Options:
                   --out DIR          output folder (created if missing; required)
                   --project FILE     a project (.facefit.json); default: the embedded default project
+                  --photo FILE       no project: the default project's points suggested on this photo
+                                     (face landmarks, docs/landmarks-suggest.md); no face: exit 3
+                  --mesh FILE        with --photo: this head instead of the embedded one, its points
+                                     found on its front render
                   --size WxH         render size in pixels (default 800x800)
                   --no-templates     skip the "with templates" mapping and renders
                   --no-untangle      keep the linear map (with its folded triangles)
@@ -96,7 +100,7 @@ public final class MapCommand implements Command {
 
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
-        Args a = new Args(name()).option("out").option("project").option("size").option("template")
+        Args a = new Args(name()).option("out").option("project").option("photo").option("mesh").option("size").option("template")
                 .option("parameterization").option("interpolate-contours").option("fill-outside")
                 .flag("no-templates").flag("direct").flag("no-untangle").parse(argv);
         if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit map --help)");
@@ -108,6 +112,15 @@ public final class MapCommand implements Command {
             project = a.has("project") ? ProjectIO.read(a.path("project")) : Project.defaultProject();
         } catch (IOException e) {
             throw new CliException(RenderCommand.describe(e), 2);
+        }
+        if (a.has("photo")) {
+            if (a.has("project")) throw new CliException("--photo and --project exclude each other (see ./facefit map --help)");
+            PhotoSuggestion ps = PhotoSuggestion.of(a.path("photo")).requireFace();
+            out.println(ps.summary());
+            project = ps.project();
+            if (a.has("mesh")) MeshSuggestion.place(project, a.path("mesh"), out);
+        } else if (a.has("mesh")) {
+            throw new CliException("--mesh needs --photo (see ./facefit map --help)");
         }
         project.setMapping(mappingOptions(project.mapping(), a));
         Mesh mesh = loadMesh(project);

@@ -27,9 +27,33 @@ final class MeshLandmarker {
         return new CropWindow(d.centreX(), d.centreY(), Math.max(d.width(), d.height()) * FACE_SCALE, angle);
     }
 
+    /**
+     * MediaPipe's tracking crop from landmarks: the centre of their axis-aligned bounding box, the
+     * rotation of the outer eye corners 33 → 263, the box's longer side enlarged by {@link #FACE_SCALE}.
+     */
+    static CropWindow window(FaceLandmarks lm) {
+        double x0 = Double.POSITIVE_INFINITY, y0 = x0, x1 = Double.NEGATIVE_INFINITY, y1 = x1;
+        for (int i = 0; i < FaceLandmarks.MESH_POINTS; i++) {
+            x0 = Math.min(x0, lm.x(i));
+            x1 = Math.max(x1, lm.x(i));
+            y0 = Math.min(y0, lm.y(i));
+            y1 = Math.max(y1, lm.y(i));
+        }
+        double angle = Math.atan2(lm.y(263) - lm.y(33), lm.x(263) - lm.x(33));
+        return new CropWindow((x0 + x1) / 2, (y0 + y1) / 2, Math.max(x1 - x0, y1 - y0) * FACE_SCALE, angle);
+    }
+
     /** Landmarks of the face in the detection. */
     FaceLandmarks landmarks(InterleavedU8 photo, Detection d) {
-        CropWindow w = window(d);
+        return landmarks(photo, d, window(d));
+    }
+
+    /** Landmarks again, in the crop that the first landmarks give (less dependent on the detector's box). */
+    FaceLandmarks refine(InterleavedU8 photo, FaceLandmarks first) {
+        return landmarks(photo, first.detection(), window(first));
+    }
+
+    private FaceLandmarks landmarks(InterleavedU8 photo, Detection d, CropWindow w) {
         int n = FaceModels.MESH_SIZE;
         float[][] out = models.runMesh(w.tensor(photo, n, 0f, 1f, false, false));
         double[] xyz = new double[3 * FaceLandmarks.POINTS];

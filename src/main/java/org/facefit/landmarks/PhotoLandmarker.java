@@ -8,8 +8,11 @@ import java.util.Optional;
 
 /**
  * Face landmarks on a photo: detection on the whole frame, a second, closer detection pass when the
- * face is small in the frame (or none was found: the frame in overlapping half-size windows), the
- * largest face's 468 landmarks and irises ({@link MeshLandmarker}), the other faces listed.
+ * face is small in the frame or none was found (a window {@link #CLOSER_WINDOW} times each face's
+ * box, and the frame in 3 × 3 overlapping half-size windows, for faces too small at 128²), the
+ * largest face's 468 landmarks and irises ({@link MeshLandmarker}), run once in the detection's crop
+ * and once more in the crop those landmarks give (MediaPipe's tracking crop: the result depends
+ * less on the detector's box), the other faces listed.
  * Holds no state but the shared {@link FaceModels}.
  */
 public final class PhotoLandmarker {
@@ -28,28 +31,41 @@ public final class PhotoLandmarker {
         this.mesh = new MeshLandmarker(models);
     }
 
-    /** Every face the detector finds (both passes merged), largest first. */
+    /** Every face the detector finds (both passes), largest first. */
     public List<Detection> detect(InterleavedU8 photo) {
         double side = Math.max(photo.width, photo.height);
-        List<Detection> all = new ArrayList<>(detector.detect(photo));
-        Optional<Detection> largest = all.stream().max(Comparator.comparingDouble(Detection::area));
-        if (largest.isEmpty()) {
+        List<Detection> faces = new ArrayList<>(detector.detect(photo));
+        if (faces.stream().allMatch(d -> Math.max(d.width(), d.height()) < SMALL_FACE * side)) {
+            List<Detection> found = new ArrayList<>();
             double half = side / 2;
             for (int j = 0; j < 3; j++) {
                 for (int i = 0; i < 3; i++) {
                     double cx = half / 2 + i * (photo.width - half) / 2, cy = half / 2 + j * (photo.height - half) / 2;
-                    all.addAll(detector.detect(photo, new CropWindow(cx, cy, half, 0)));
+                    found.addAll(detector.detect(photo, new CropWindow(cx, cy, half, 0)));
                 }
             }
-        } else if (Math.max(largest.get().width(), largest.get().height()) < SMALL_FACE * side) {
-            for (Detection d : List.copyOf(all)) {
-                double s = Math.max(d.width(), d.height()) * CLOSER_WINDOW;
-                all.addAll(detector.detect(photo, new CropWindow(d.centreX(), d.centreY(), s, 0)));
+            for (Detection d : FaceDetector.weightedNms(found)) {
+                if (faces.stream().noneMatch(f -> f.iou(d) > FaceDetector.NMS_IOU)) faces.add(d);
+            }
+            faces.replaceAll(d -> closer(photo, d));
+        }
+        faces.sort(Comparator.comparingDouble(Detection::area).reversed());
+        return faces;
+    }
+
+    /** The detection again in a window {@link #CLOSER_WINDOW} times its box, or itself when that finds nothing there. */
+    private Detection closer(InterleavedU8 photo, Detection d) {
+        double s = Math.max(d.width(), d.height()) * CLOSER_WINDOW;
+        Detection best = d;
+        double bestIou = FaceDetector.NMS_IOU;
+        for (Detection c : detector.detect(photo, new CropWindow(d.centreX(), d.centreY(), s, 0))) {
+            double iou = c.iou(d);
+            if (iou > bestIou) {
+                bestIou = iou;
+                best = c;
             }
         }
-        List<Detection> merged = new ArrayList<>(FaceDetector.weightedNms(all));
-        merged.sort(Comparator.comparingDouble(Detection::area).reversed());
-        return merged;
+        return best;
     }
 
     /** Landmarks of the largest face that the landmark model accepts; the other detections listed. */
@@ -58,6 +74,7 @@ public final class PhotoLandmarker {
         for (int i = 0; i < faces.size(); i++) {
             FaceLandmarks lm = mesh.landmarks(photo, faces.get(i));
             if (lm.presence() >= MIN_PRESENCE) {
+                lm = mesh.refine(photo, lm);
                 List<Detection> others = new ArrayList<>(faces);
                 others.remove(i);
                 return new LandmarkResult(photo.width, photo.height, Optional.of(lm), others);
