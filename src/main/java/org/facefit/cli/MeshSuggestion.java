@@ -41,7 +41,7 @@ final class MeshSuggestion {
         }
         if (!r.found()) throw new CliException(what + ": " + LandmarkResult.NO_FACE + " on its front render", PhotoSuggestion.NO_FACE_EXIT);
         List<SuggestedPoint> pts = PointSuggester.embedded().suggest(r.require());
-        return MeshPointFinder.lift(pts, view::pick);
+        return MeshPointFinder.lift(pts, view::pick, view.depthTolerance(), view::rim);
     }
 
     /** Reads the mesh, finds its points and moves the project's mesh side onto it. */
