@@ -43,17 +43,17 @@ final class MeshLandmarker {
         return new CropWindow((x0 + x1) / 2, (y0 + y1) / 2, Math.max(x1 - x0, y1 - y0) * FACE_SCALE, angle);
     }
 
-    /** Landmarks of the face in the detection. */
-    FaceLandmarks landmarks(InterleavedU8 photo, Detection d) {
-        return landmarks(photo, d, window(d));
+    /** Landmarks of the face in the detection; {@code irises} false leaves points 468–477 at the eye centres. */
+    FaceLandmarks landmarks(InterleavedU8 photo, Detection d, boolean irises) {
+        return landmarks(photo, d, window(d), irises);
     }
 
     /** Landmarks again, in the crop that the first landmarks give (less dependent on the detector's box). */
     FaceLandmarks refine(InterleavedU8 photo, FaceLandmarks first) {
-        return landmarks(photo, first.detection(), window(first));
+        return landmarks(photo, first.detection(), window(first), true);
     }
 
-    private FaceLandmarks landmarks(InterleavedU8 photo, Detection d, CropWindow w) {
+    private FaceLandmarks landmarks(InterleavedU8 photo, Detection d, CropWindow w, boolean withIrises) {
         int n = FaceModels.MESH_SIZE;
         float[][] out = models.runMesh(w.tensor(photo, n, 0f, 1f, false, false));
         double[] xyz = new double[3 * FaceLandmarks.POINTS];
@@ -63,9 +63,19 @@ final class MeshLandmarker {
             xyz[3 * i + 1] = w.photoY(u, v);
             xyz[3 * i + 2] = out[0][3 * i + 2] / n * w.size();
         }
-        for (int e = 0; e < EYES.length; e++) irises(photo, xyz, EYES[e][0], EYES[e][1], e == 1, FaceLandmarks.MESH_POINTS + 5 * e);
+        for (int e = 0; e < EYES.length; e++) {
+            if (!withIrises) {
+                eyeCentres(xyz, EYES[e][0], EYES[e][1], FaceLandmarks.MESH_POINTS + 5 * e);
+                continue;
+            }
+            irises(photo, xyz, EYES[e][0], EYES[e][1], e == 1, FaceLandmarks.MESH_POINTS + 5 * e);
+        }
         double presence = 1 / (1 + Math.exp(-out[1][0]));
         return new FaceLandmarks(xyz, presence, d);
+    }
+
+    private static void eyeCentres(double[] xyz, int a, int b, int first) {
+        for (int k = 0; k < 5; k++) for (int c = 0; c < 3; c++) xyz[3 * (first + k) + c] = (xyz[3 * a + c] + xyz[3 * b + c]) / 2;
     }
 
     private void irises(InterleavedU8 photo, double[] xyz, int a, int b, boolean mirror, int first) {

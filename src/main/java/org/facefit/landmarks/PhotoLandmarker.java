@@ -72,7 +72,7 @@ public final class PhotoLandmarker {
     public LandmarkResult landmarks(InterleavedU8 photo) {
         List<Detection> faces = detect(photo);
         for (int i = 0; i < faces.size(); i++) {
-            FaceLandmarks lm = mesh.landmarks(photo, faces.get(i));
+            FaceLandmarks lm = mesh.landmarks(photo, faces.get(i), false);
             if (lm.presence() >= MIN_PRESENCE) {
                 lm = mesh.refine(photo, lm);
                 List<Detection> others = new ArrayList<>(faces);

@@ -107,6 +107,22 @@ public final class DocumentFiles {
         return true;
     }
 
+    /**
+     * File → New from photo…: after the unsaved-changes prompt, the default project on {@code photo}
+     * with every texture point suggested ({@link NewFromPhoto}); the result is an untitled, unsaved
+     * document. Returns the task (null when the prompt was declined).
+     */
+    public LongTask<Project> newFromPhoto(Path photo) {
+        if (!confirmUnsaved("starting a project from a photo")) return null;
+        return NewFromPhoto.start(owner, photo, p -> {
+            doc.replace(p, null, true);
+            host.showProject(doc.project());
+            host.status("New project from " + photo.getFileName() + ": " + p.correspondences().size() + " points suggested — review them");
+        }, message -> {
+            host.error("Could not suggest points", message);
+        });
+    }
+
     /** File → Open project…: the chooser, then {@link #open(Path)}. */
     public boolean openChosen() {
         if (!confirmUnsaved("opening another project")) return false;
