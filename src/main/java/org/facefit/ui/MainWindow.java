@@ -42,6 +42,7 @@ public final class MainWindow extends JFrame {
     /** The open project; one per window, its content replaced by New/Open/Restore. */
     private final ProjectDocument document = new ProjectDocument(Project.empty());
     private final EditMenu editMenu = new EditMenu(document);
+    private final SuggestPoints suggestPoints = new SuggestPoints(this);
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
     private final EditTools editTools;
@@ -80,6 +81,8 @@ public final class MainWindow extends JFrame {
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
+        editMenu.menu().addSeparator();
+        editMenu.menu().add(suggestPoints.item());
         editMenu.installExtraKeys(content);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
@@ -244,6 +247,8 @@ public final class MainWindow extends JFrame {
     public EditTools editTools() { return editTools; }
     public ProjectDocument document() { return document; }
     public EditMenu editMenu() { return editMenu; }
+    /** Edit → Suggest points (the tests start it directly). */
+    SuggestPoints suggestPoints() { return suggestPoints; }
     public DocumentFiles documentFiles() { return documentWindow.files(); }
     WindowDocument documentWindow() { return documentWindow; }
 

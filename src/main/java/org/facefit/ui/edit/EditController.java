@@ -6,8 +6,10 @@ import java.util.function.Consumer;
 
 import javax.swing.undo.UndoableEdit;
 
+import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
+import org.facefit.correspond.TexturePoint;
 import org.facefit.template.FeatureTemplate;
 
 /**
@@ -284,6 +286,26 @@ public final class EditController {
     public CurveHit curveAt(double x, double y) { return picking.curveAt(x, y); }
 
     // ------------------------------------------------------------ commands (menus, keys, spinners)
+
+    /**
+     * Moves the texture points of the given correspondences at once (Edit → Suggest points): one
+     * re-map, one undoable edit. Ids that no longer exist are skipped. Returns how many moved.
+     */
+    public int moveTexturePoints(String name, java.util.Map<Integer, TexturePoint> points) {
+        if (work.isBusy()) { report("Busy finishing the last change: try again in a moment"); return 0; }
+        Snapshot before = Snapshot.of(model);
+        List<Correspondence> moved = new java.util.ArrayList<>();
+        int n = 0;
+        for (Correspondence c : model.correspondences().all()) {
+            TexturePoint p = points.get(c.id());
+            if (p != null) n++;
+            moved.add(p == null ? c : c.withTexture(p));
+        }
+        if (n == 0) return 0;
+        model.restore(moved, model.contours());
+        post(new CorrespondencesEdit(name, this, before, Snapshot.of(model)));
+        return n;
+    }
 
     /** Deletes the selected correspondence (one undoable edit). */
     public void deleteSelection() {
