@@ -55,7 +55,8 @@ final class MeshSuggestion {
         Map<String, SurfacePoint> pts = find(mesh, meshFile.toString());
         long named = p.correspondences().all().stream().filter(c -> c.name() != null).count();
         if (pts.size() < named) {
-            throw new CliException(meshFile + ": " + (named - pts.size()) + " of " + named + " feature points missed the surface on its front render", 3);
+            throw new CliException(meshFile + ": " + (named - pts.size()) + " of " + named
+                    + " feature points missed the surface on its front render", 3);
         }
         ProjectSuggester.placeMesh(p, meshFile.toAbsolutePath().normalize().toString(), pts);
         out.println(meshFile + ": " + pts.size() + " of " + p.correspondences().size() + " mesh points found on its front render");

@@ -33,7 +33,9 @@ public final class NewProjectCommand implements Command {
     @Override
     public int run(List<String> argv, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("photo").option("mesh").option("out").parse(argv);
-        if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit new-project --help)");
+        if (!a.positional().isEmpty()) {
+            throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit new-project --help)");
+        }
         Path photo = Path.of(a.require("photo"));
         Path file = Path.of(a.require("out"));
         PhotoSuggestion s = PhotoSuggestion.of(photo).requireFace();

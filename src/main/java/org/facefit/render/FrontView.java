@@ -69,7 +69,10 @@ public final class FrontView {
     public InterleavedU8 image() { return image; }
 
     /** Depth tolerance for {@link MeshPointFinder}: {@link #DEPTH_TOLERANCE} of the mesh's bounding-box diagonal. */
-    public double depthTolerance() { return DEPTH_TOLERANCE * Math.sqrt(bounds.sizeX() * bounds.sizeX() + bounds.sizeY() * bounds.sizeY() + bounds.sizeZ() * bounds.sizeZ()); }
+    public double depthTolerance() {
+        double x = bounds.sizeX(), y = bounds.sizeY(), z = bounds.sizeZ();
+        return DEPTH_TOLERANCE * Math.sqrt(x * x + y * y + z * z);
+    }
     public Mesh mesh() { return mesh; }
 
     /**
@@ -95,6 +98,7 @@ public final class FrontView {
         RayMeshIntersector.Hit hit = bvh.closestHit(r.origin().x(), r.origin().y(), r.origin().z(),
                 r.direction().x(), r.direction().y(), r.direction().z());
         if (hit == null) return Optional.empty();
-        return Optional.of(new MeshPointFinder.Pick(SurfacePoint.onTriangle(hit.triangle(), hit.w(), hit.u(), hit.v()), hit.distance()));
+        SurfacePoint p = SurfacePoint.onTriangle(hit.triangle(), hit.w(), hit.u(), hit.v());
+        return Optional.of(new MeshPointFinder.Pick(p, hit.distance()));
     }
 }

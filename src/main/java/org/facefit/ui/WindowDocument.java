@@ -64,7 +64,8 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
     void addItemsTo(JMenu menu) {
         int ctrl = InputEvent.CTRL_DOWN_MASK;
         menu.add(item("New project", KeyEvent.VK_N, ctrl, files::newProject, "file.newProject"));
-        menu.add(item("New from photo…", KeyEvent.VK_N, ctrl | InputEvent.SHIFT_DOWN_MASK, this::chooseNewFromPhoto, "file.newFromPhoto"));
+        int shift = InputEvent.SHIFT_DOWN_MASK;
+        menu.add(item("New from photo…", KeyEvent.VK_N, ctrl | shift, this::chooseNewFromPhoto, "file.newFromPhoto"));
         menu.add(item("Open project…", KeyEvent.VK_O, ctrl | InputEvent.ALT_DOWN_MASK, files::openChosen, "file.openProject"));
         menu.add(item("Save", KeyEvent.VK_S, ctrl, files::save, "file.save"));
         menu.add(item("Save As…", KeyEvent.VK_S, ctrl | InputEvent.SHIFT_DOWN_MASK, files::saveAs, "file.saveAs"));
@@ -74,8 +75,11 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
     private void chooseNewFromPhoto() {
         javax.swing.JFileChooser fc = new javax.swing.JFileChooser();
         fc.setDialogTitle("New from photo");
-        fc.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("Images (.png, .jpg, .jpeg, .bmp)", "png", "jpg", "jpeg", "bmp"));
-        if (fc.showOpenDialog(window) == javax.swing.JFileChooser.APPROVE_OPTION) files.newFromPhoto(fc.getSelectedFile().toPath());
+        fc.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("Images (.png, .jpg, .jpeg, .bmp)",
+                "png", "jpg", "jpeg", "bmp"));
+        if (fc.showOpenDialog(window) == javax.swing.JFileChooser.APPROVE_OPTION) {
+            files.newFromPhoto(fc.getSelectedFile().toPath());
+        }
     }
 
     private static JMenuItem item(String text, int key, int mods, Runnable action, String name) {

@@ -60,7 +60,8 @@ class SuggestCommandsGlTest {
     void landmarksFileAndNewProjectOnAMeshFile() throws Exception {
         ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
         Path photo = portrait(), json = dir.resolve("L.json"), png = dir.resolve("L.png");
-        assertEquals(0, run(out, err, "landmarks", photo.toString(), "--out", json.toString(), "--overlay", png.toString()), err.toString());
+        int code = run(out, err, "landmarks", photo.toString(), "--out", json.toString(), "--overlay", png.toString());
+        assertEquals(0, code, err.toString());
         JsonNode l = new ObjectMapper().readTree(json.toFile());
         assertTrue(l.get("found").booleanValue());
         assertEquals(478, l.get("face").get("landmarks_xyz").size());
@@ -71,7 +72,8 @@ class SuggestCommandsGlTest {
         try (InputStream in = EmbeddedData.open(EmbeddedData.HEAD_OBJ)) {
             Files.copy(in, mesh);
         }
-        assertEquals(0, run(out, err, "new-project", "--photo", photo.toString(), "--mesh", mesh.toString(), "--out", project.toString()), err.toString());
+        code = run(out, err, "new-project", "--photo", photo.toString(), "--mesh", mesh.toString(), "--out", project.toString());
+        assertEquals(0, code, err.toString());
         Project p = ProjectIO.read(project);
         assertEquals(58, p.correspondences().size());
         assertEquals(4, p.contours().size());

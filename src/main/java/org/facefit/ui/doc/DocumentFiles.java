@@ -117,7 +117,8 @@ public final class DocumentFiles {
         return NewFromPhoto.start(owner, photo, p -> {
             doc.replace(p, null, true);
             host.showProject(doc.project());
-            host.status("New project from " + photo.getFileName() + ": " + p.correspondences().size() + " points suggested — review them");
+            host.status("New project from " + photo.getFileName() + ": " + p.correspondences().size()
+                    + " points suggested — review them");
         }, message -> {
             host.error("Could not suggest points", message);
         });
