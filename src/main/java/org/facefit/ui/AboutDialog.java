@@ -20,6 +20,8 @@ final class AboutDialog {
             "/org/facefit/data/photo/LICENSE_vladmandic_human_MIT.txt",
             "/org/facefit/data/anthropometry/PROVENANCE.md",
             "/org/facefit/data/makehuman-targets/PROVENANCE.md",
+            "/org/facefit/data/models/README.md",
+            "/org/facefit/data/models/LICENSE-mediapipe-Apache-2.0.txt",
     };
     static final String LIBRARIES = """
             Libraries:
@@ -30,6 +32,7 @@ final class AboutDialog {
               FlatLaf 3.8 (Apache-2.0) — look and feel
               jSerialComm 2.11.4 (Apache-2.0 / LGPL-3.0) — serial ports
               Jackson 2.23.0 (Apache-2.0) — JSON
+              ONNX Runtime 1.23.2 (MIT) — runs the face models
             """;
 
     private AboutDialog() {
