@@ -38,7 +38,9 @@ public final class Main {
                 new FaceSpaceCommand(),
                 new MeasureCommand(),
                 new FlattenCommand(),
-                new CraftCommand()
+                new CraftCommand(),
+                new LandmarksCommand(),
+                new NewProjectCommand()
         ));
         all.addAll(List.of(composed));
         return all;

@@ -42,6 +42,7 @@ public final class MainWindow extends JFrame {
     /** The open project; one per window, its content replaced by New/Open/Restore. */
     private final ProjectDocument document = new ProjectDocument(Project.empty());
     private final EditMenu editMenu = new EditMenu(document);
+    private final SuggestPoints suggestPoints = new SuggestPoints(this);
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
     private final EditTools editTools;
@@ -91,6 +92,8 @@ public final class MainWindow extends JFrame {
                 status.message("Mapping ready: Points and Template modes are on");
             }
         });
+        editMenu.menu().addSeparator();
+        editMenu.menu().add(suggestPoints.item());
         editMenu.installExtraKeys(content);
         editMenu.onReport(status::message);
         editTools.onSessionStarted(editMenu::update);
@@ -262,6 +265,8 @@ public final class MainWindow extends JFrame {
     public EditTools editTools() { return editTools; }
     public ProjectDocument document() { return document; }
     public EditMenu editMenu() { return editMenu; }
+    /** Edit → Suggest points (the tests start it directly). */
+    SuggestPoints suggestPoints() { return suggestPoints; }
     public DocumentFiles documentFiles() { return documentWindow.files(); }
     WindowDocument documentWindow() { return documentWindow; }
 
