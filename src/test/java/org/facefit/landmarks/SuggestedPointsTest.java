@@ -134,7 +134,7 @@ class SuggestedPointsTest {
             max = Math.max(max, d);
             n++;
         }
-        assertEquals(58, n, what + ": named points compared");
+        assertEquals(exp.size(), n, what + ": every named point compared");
         double eye = r.require().outerEyeDistance();
         System.out.printf("%s: mean %.2f px, max %.2f px, eye distance %.1f px (mean %.2f %%, max %.2f %% of it)%n",
                 what, sum / n, max, eye, 100 * sum / n / eye, 100 * max / eye);
@@ -174,6 +174,7 @@ class SuggestedPointsTest {
         String[] parts = n.split("_");
         int k = Integer.parseInt(parts[parts.length - 1]);
         if (n.startsWith("mouth")) return parts[0] + "_" + parts[1] + "_" + (7 - k);
+        if (n.startsWith("lips")) return parts[0] + "_" + parts[1] + "_" + (10 - k);
         String side = parts[1].equals("l") ? "r" : "l";
         return "eye_" + side + "_" + parts[2] + "_" + (5 - k);
     }

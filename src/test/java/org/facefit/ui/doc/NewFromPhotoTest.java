@@ -73,7 +73,7 @@ class NewFromPhotoTest {
         }
         double mean = sum / ref.correspondences().size();
         assertTrue(mean <= MEAN_PX, "mean " + mean + " px");
-        assertTrue(host.status.contains("58 points suggested"), host.status);
+        assertTrue(host.status.contains(ref.correspondences().size() + " points suggested"), host.status);
     }
 
     @Test
