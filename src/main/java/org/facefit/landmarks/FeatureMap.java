@@ -57,6 +57,17 @@ public final class FeatureMap {
 
     public List<Placement> placements() { return placements; }
 
+    /** Name prefix of the lips' outline points (the vermilion border, not an opening's rim). */
+    public static final String OUTLINE_PREFIX = "lips_";
+
+    /**
+     * Whether a named point lies on the rim of one of the head's openings (the mouth's meeting line, a lid
+     * margin, their corners): every point but the face border and the lips' outline.
+     */
+    public static boolean onOpeningRim(String name) {
+        return !name.startsWith(BORDER_PREFIX) && !name.startsWith(OUTLINE_PREFIX);
+    }
+
     /** Name → (x, y) of every placement, for 2D landmark positions {@code xy} (x, y per landmark). */
     public Map<String, double[]> place(double[] xy) {
         Map<String, double[]> out = new LinkedHashMap<>();

@@ -48,7 +48,7 @@ public final class MeshPointFinder {
     }
 
     /**
-     * The same, lid and lip points (every point but the face border) first snapped to the rim of the
+     * The same, lid and lip points ({@link FeatureMap#onOpeningRim}) first snapped to the rim of the
      * mesh's opening they lie on, when the mesh has openings: the lid margin and the lips' meeting line
      * are the rims of the eye and mouth openings, which may lie deeper than the surface the camera sees.
      */
@@ -60,7 +60,7 @@ public final class MeshPointFinder {
         }
         Map<String, SurfacePoint> out = new LinkedHashMap<>();
         for (SuggestedPoint p : points) {
-            if (!p.name().startsWith(FeatureMap.BORDER_PREFIX)) {
+            if (FeatureMap.onOpeningRim(p.name())) {
                 Optional<SurfacePoint> rim = rims.rim(p.x(), p.y());
                 if (rim.isPresent()) {
                     out.put(p.name(), rim.get());

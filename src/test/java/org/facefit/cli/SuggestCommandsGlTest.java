@@ -65,7 +65,7 @@ class SuggestCommandsGlTest {
         JsonNode l = new ObjectMapper().readTree(json.toFile());
         assertTrue(l.get("found").booleanValue());
         assertEquals(478, l.get("face").get("landmarks_xyz").size());
-        assertEquals(58, l.get("points").size());
+        assertEquals(Project.defaultProject().correspondences().size(), l.get("points").size());
         assertEquals(512, ImageFiles.read(png).width);
 
         Path mesh = dir.resolve("head.obj"), project = dir.resolve("P.json");
@@ -75,8 +75,8 @@ class SuggestCommandsGlTest {
         code = run(out, err, "new-project", "--photo", photo.toString(), "--mesh", mesh.toString(), "--out", project.toString());
         assertEquals(0, code, err.toString());
         Project p = ProjectIO.read(project);
-        assertEquals(58, p.correspondences().size());
-        assertEquals(4, p.contours().size());
+        assertEquals(Project.defaultProject().correspondences().size(), p.correspondences().size());
+        assertEquals(Project.defaultProject().contours().size(), p.contours().size());
         for (Correspondence c : p.correspondences().all()) assertTrue(c.mesh().isValidFor(EmbeddedData.genericHead()), c.name());
     }
 
