@@ -248,6 +248,13 @@ public final class MapCommand implements Command {
         m.put("restPixels", r.restPixels());
         m.put("filledPixels", r.filled());
         m.put("bledPixels", r.bled());
+        m.put("usedPixels", r.usedPixels());
+        m.put("backgroundTexelFraction", r.backgroundTexelFraction());
+        if (r.segmentation() != null) {
+            m.put("segmentationMs", r.segmentation().millis());
+            m.put("backgroundPixels", r.segmentation().count());
+            m.put("superpixels", r.segmentation().superpixels());
+        }
         m.put("cutY", r.cutY());
         if (r.skin() != null) {
             m.putObject("skin").put("medianY", r.skin().medianY()).put("medianCb", r.skin().medianCb()).put("medianCr", r.skin().medianCr())

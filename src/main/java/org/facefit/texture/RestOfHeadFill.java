@@ -93,11 +93,16 @@ public final class RestOfHeadFill {
      *                          default portrait a light streak on the jaw's side, stretched by the rest-of-head map)
      * @param bleedPx           uncovered pixels within this distance (pixels, Chebyshev) of a filled one are filled too
      * @param sweeps            Gauss–Seidel sweeps of {@link MembraneFill}
+     * @param segment           above the cut, decide by the person / background segmentation of the photo
+     *                          ({@link HeadSegmentation}) instead of the warmth rule
      */
     public record Config(double minForwardNormal, double maxChromaDistance, double maxLumaDistance,
-                         double minWarmth, double darkLumaSigmas, int faceGuardPx, int bleedPx, int sweeps) {
+                         double minWarmth, double darkLumaSigmas, int faceGuardPx, int bleedPx, int sweeps, boolean segment) {
         public static final Config DEFAULT = new Config(MIN_FORWARD_NORMAL, MAX_CHROMA_DISTANCE, MAX_LUMA_DISTANCE,
-                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS);
+                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS, true);
+        /** {@link #DEFAULT} with the warmth rule above the cut (no segmentation). */
+        public static final Config RULE_ONLY = new Config(MIN_FORWARD_NORMAL, MAX_CHROMA_DISTANCE, MAX_LUMA_DISTANCE,
+                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS, false);
 
         /** Throws IllegalArgumentException naming the first invalid setting. */
         public Config checkValidity() {
@@ -121,9 +126,18 @@ public final class RestOfHeadFill {
      * @param cutY        the height below which the rule applies (mesh units)
      * @param skin        the face's skin statistics (null when the face covers no pixel: nothing filled)
      * @param filledMask  W·H, true where the texture differs from the photo (filled or bled)
+     * @param usedPixels  pixels some head triangle covers (face or rest of the head)
+     * @param backgroundUsed of those, the pixels the segmentation calls background that the texture still shows
+     *                    as the photo has them
+     * @param segmentation the segmentation (null without {@link Config#segment} or without face pixels)
      */
     public record Result(InterleavedU8 texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin,
-                         boolean[] filledMask) {}
+                         boolean[] filledMask, int usedPixels, int backgroundUsed, HeadSegmentation.Result segmentation) {
+        /** backgroundUsed / usedPixels (0 when nothing is used). */
+        public double backgroundTexelFraction() {
+            return usedPixels == 0 ? 0 : (double) backgroundUsed / usedPixels;
+        }
+    }
 
     private RestOfHeadFill() {
     }
@@ -196,7 +210,8 @@ public final class RestOfHeadFill {
         SkinStatistics skin = SkinStatistics.of(photo, faceCovered);
         int[] out = src.clone();
         boolean[] changed = new boolean[n];
-        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed);
+        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed, 0, 0, null);
+        HeadSegmentation.Result seg = config.segment() ? HeadSegmentation.segment(src, w, h, faceCovered) : null;
 
         // per rest-covered pixel: the most camera-facing surface point over the triangles covering it
         double[] normals = VertexNormals.compute(mesh);
@@ -221,7 +236,9 @@ public final class RestOfHeadFill {
             boolean restCovered = !Float.isNaN(bestNz[i]);
             if (faceCovered[i]) { known[i] = true; continue; }
             if (!restCovered) continue;
-            boolean unusable = unusable(src[i], bestY[i] < cutY, bestNz[i], skin, config);
+            boolean below = bestY[i] < cutY;
+            boolean segBg = seg != null && seg.background()[i];
+            boolean unusable = seg != null && !below ? segBg : segBg || unusable(src[i], below, bestNz[i], skin, config);
             if (!guard[i]) rest++;
             if (!unusable) known[i] = true;
             else if (!guard[i]) { hole[i] = true; filled++; }
@@ -234,7 +251,13 @@ public final class RestOfHeadFill {
         for (int i = 0; i < n; i++) if (grown[i] && !hole[i] && !usedOrGuard[i]) { hole[i] = true; bled++; }
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
         System.arraycopy(hole, 0, changed, 0, n);
-        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed);
+        int used = 0, bgUsed = 0;
+        for (int i = 0; i < n; i++) {
+            if (!faceCovered[i] && Float.isNaN(bestNz[i])) continue;
+            used++;
+            if (seg != null && seg.background()[i] && !hole[i]) bgUsed++;
+        }
+        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed, used, bgUsed, seg);
     }
 
     /** The rule of the class comment for one pixel of colour {@code argb}. */

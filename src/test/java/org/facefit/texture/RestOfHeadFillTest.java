@@ -108,7 +108,7 @@ class RestOfHeadFillTest {
         for (int y = 34; y <= 37; y++) for (int x = 0; x < SIZE; x++) Rgba.setRgb(photo, x, y, 110, 85, 55);
         for (int y = 44; y <= 51; y++) for (int x = 10; x <= 30; x++) Rgba.setRgb(photo, x, y, 205, 200, 198);
         for (int y = 40; y <= 55; y++) for (int x = 20; x <= 43; x++) if (!(y >= 44 && y <= 51 && x <= 30)) Rgba.setRgb(photo, x, y, SKIN[0], SKIN[1], SKIN[2]);
-        RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, m, uvOf(m), upperHalf(m), -1, RestOfHeadFill.Config.DEFAULT);
+        RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, m, uvOf(m), upperHalf(m), -1, RestOfHeadFill.Config.RULE_ONLY);
         for (int x = 0; x < SIZE; x++) for (int y = 34; y <= 37; y++) assertEquals(Rgba.get(photo, x, y), Rgba.get(r.texture(), x, y), "hair " + x + "," + y + " stays");
         assertEquals(8 * 21, r.filled(), "the grey block is background");
     }
