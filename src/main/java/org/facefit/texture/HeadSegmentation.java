@@ -27,9 +27,9 @@ import java.util.Set;
  *       {@link #WORK_SIDE} pixels on its longer side; BoofCV SLIC superpixels on it, CIE Lab means per
  *       superpixel ({@link ColorLab}).</li>
  *   <li>Seeds: person = superpixels mostly of face pixels (skin) and the cap just above the face
- *       ({@link #HAIR_RHO}, {@link #HAIR_TOP}: hair or scalp in a portrait); background = superpixels whose
- *       centroid lies at ρ ≥ {@link #BACKGROUND_RHO} of the head ellipse ({@link #HEAD_WIDTH}) and above the chin (y &lt; cy + b: below it is the
- *       body, neither head nor wall).</li>
+ *       ({@link #HAIR_RHO}, {@link #HAIR_TOP}: hair or scalp in a portrait); background = superpixels
+ *       whose centroid lies at ρ ≥ {@link #BACKGROUND_RHO} of the head ellipse ({@link #HEAD_WIDTH}) and
+ *       above the chin (y &lt; cy + b: below it is the body, neither head nor wall).</li>
  *   <li>Data term per superpixel: background likelihood from its Lab distance d to the nearest
  *       background seeds (mean of the {@link #NEAREST} nearest), exp(−d²/2σ²) with σ = {@link #COLOUR_SIGMA};
  *       floored at {@link #UNSEEN_BACKGROUND}; person likelihood the same against the person seeds, floored
@@ -271,7 +271,8 @@ public final class HeadSegmentation {
     }
 
     private static double distance(double[] lab, int i, int j) {
-        double d0 = LIGHTNESS_WEIGHT * (lab[3 * i] - lab[3 * j]), d1 = lab[3 * i + 1] - lab[3 * j + 1], d2 = lab[3 * i + 2] - lab[3 * j + 2];
+        double d0 = LIGHTNESS_WEIGHT * (lab[3 * i] - lab[3 * j]);
+        double d1 = lab[3 * i + 1] - lab[3 * j + 1], d2 = lab[3 * i + 2] - lab[3 * j + 2];
         return Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2);
     }
 
@@ -295,14 +296,20 @@ public final class HeadSegmentation {
         return sum / best.length;
     }
 
+    private static void link(List<Set<Integer>> adj, int a, int b) {
+        if (a == b) return;
+        adj.get(a).add(b);
+        adj.get(b).add(a);
+    }
+
     private static List<Set<Integer>> adjacency(GrayS32 labels, int m) {
         List<Set<Integer>> adj = new ArrayList<>();
         for (int l = 0; l < m; l++) adj.add(new HashSet<>());
         for (int y = 0; y < labels.height; y++) {
             for (int x = 0; x < labels.width; x++) {
                 int a = labels.get(x, y);
-                if (x + 1 < labels.width && labels.get(x + 1, y) != a) { adj.get(a).add(labels.get(x + 1, y)); adj.get(labels.get(x + 1, y)).add(a); }
-                if (y + 1 < labels.height && labels.get(x, y + 1) != a) { adj.get(a).add(labels.get(x, y + 1)); adj.get(labels.get(x, y + 1)).add(a); }
+                if (x + 1 < labels.width) link(adj, a, labels.get(x + 1, y));
+                if (y + 1 < labels.height) link(adj, a, labels.get(x, y + 1));
             }
         }
         return adj;

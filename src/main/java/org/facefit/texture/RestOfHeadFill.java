@@ -249,15 +249,37 @@ public final class RestOfHeadFill {
         boolean[] grown = dilate(hole, w, h, config.bleedPx(), usedOrGuard);
         int bled = 0;
         for (int i = 0; i < n; i++) if (grown[i] && !hole[i] && !usedOrGuard[i]) { hole[i] = true; bled++; }
+        boolean[] filledAll = hole.clone();
+        if (seg != null) fillAboveFromHead(out, w, h, known, hole, faceCovered, bestNz, bestY, cutY, config.sweeps());
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
-        System.arraycopy(hole, 0, changed, 0, n);
+        System.arraycopy(filledAll, 0, changed, 0, n);
         int used = 0, bgUsed = 0;
         for (int i = 0; i < n; i++) {
             if (!faceCovered[i] && Float.isNaN(bestNz[i])) continue;
             used++;
-            if (seg != null && seg.background()[i] && !hole[i]) bgUsed++;
+            if (seg != null && seg.background()[i] && !filledAll[i]) bgUsed++;
         }
         return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed, used, bgUsed, seg);
+    }
+
+    /**
+     * With the segmentation, the holes above the cut are filled first from the kept rest-of-head pixels above
+     * the cut only (hair, scalp, ears: what the segmentation calls person around the face), not from the
+     * face's skin, so a head with hair gets hair where the photo showed background; those holes then count as
+     * known for the second fill (below the cut, and the bled pixels). Without such pixels nothing happens here.
+     */
+    private static void fillAboveFromHead(int[] out, int w, int h, boolean[] known, boolean[] hole, boolean[] faceCovered,
+                                          float[] bestNz, float[] bestY, double cutY, int sweeps) {
+        int n = w * h, sources = 0;
+        boolean[] headKnown = new boolean[n], above = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            if (Float.isNaN(bestNz[i]) || bestY[i] < cutY) continue;
+            if (known[i] && !faceCovered[i]) { headKnown[i] = true; sources++; }
+            else if (hole[i]) above[i] = true;
+        }
+        if (sources == 0) return;
+        MembraneFill.fill(out, w, h, headKnown, above, sweeps);
+        for (int i = 0; i < n; i++) if (above[i]) { known[i] = true; hole[i] = false; }
     }
 
     /** The rule of the class comment for one pixel of colour {@code argb}. */
