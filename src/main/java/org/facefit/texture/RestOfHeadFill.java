@@ -24,16 +24,18 @@ import java.util.Arrays;
  * <pre>
  *   below the cut (y &lt; cutY):  unusable ⇔ n_z &lt; minForwardNormal ∨ chroma distance &gt; maxChromaDistance
  *                                          ∨ luma distance &gt; maxLumaDistance
- *   at or above it:           unusable ⇔ warmth &lt; minWarmth
- *                                          ∧ Y ≥ median Y − darkLumaSigmas·σY
+ *   at or above it:           unusable ⇔ background of {@link HeadSegmentation}
+ *                             ({@link Config#segment} false: warmth &lt; minWarmth ∧ Y ≥ median Y − darkLumaSigmas·σY)
  * </pre>
+ * and with the segmentation its background is unusable below the cut too.
  * and never in the face guard.
  * with y and n_z the height and the forward (+z) component of the angle-weighted vertex normal
  * ({@link VertexNormals}) interpolated at the pixel's surface point, cutY the height of the lowest
  * point of the mouth contour. Below the mouth the head is jaw and neck: only skin, seen from the front,
  * is usable (the collar, the clothes, the hidden underside of the jaw are not). Above it the head may
- * show hair of any colour, so only what is clearly background is replaced: a pixel neither warm (skin-,
- * brown-, blond- or red-hued) nor dark (wall, sky). The distances robust z-scores against the
+ * show hair of any colour, so only what the face-seeded segmentation calls background is replaced, and
+ * those holes are filled first from the kept pixels above the cut (hair, scalp, ears), not from the face.
+ * The older rule (a pixel neither warm nor dark) took white hair for background and gold curtains for hair. The distances robust z-scores against the
  * face's skin ({@link SkinStatistics}: median and 1.4826·MAD of Cb, Cr and Y over the pixels the face
  * region's triangles cover). The face guard is every pixel inside the face border's UV polygon or
  * covered by a face triangle (grown by {@link Config#faceGuardPx}, 0 by default): those pixels stay
