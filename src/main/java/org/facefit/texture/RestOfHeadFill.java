@@ -35,7 +35,8 @@ import java.util.Arrays;
  * is usable (the collar, the clothes, the hidden underside of the jaw are not). Above it the head may
  * show hair of any colour, so only what the face-seeded segmentation calls background is replaced, and
  * those holes are filled first from the kept pixels above the cut (hair, scalp, ears), not from the face.
- * The older rule (a pixel neither warm nor dark) took white hair for background and gold curtains for hair. The distances robust z-scores against the
+ * The colour rule alone (a pixel neither warm nor dark, {@link Config#RULE_ONLY}) takes white hair for
+ * background and gold curtains for hair. The distances robust z-scores against the
  * face's skin ({@link SkinStatistics}: median and 1.4826·MAD of Cb, Cr and Y over the pixels the face
  * region's triangles cover). The face guard is every pixel inside the face border's UV polygon or
  * covered by a face triangle (grown by {@link Config#faceGuardPx}, 0 by default): those pixels stay
