@@ -24,16 +24,19 @@ import java.util.Arrays;
  * <pre>
  *   below the cut (y &lt; cutY):  unusable ⇔ n_z &lt; minForwardNormal ∨ chroma distance &gt; maxChromaDistance
  *                                          ∨ luma distance &gt; maxLumaDistance
- *   at or above it:           unusable ⇔ warmth &lt; minWarmth
- *                                          ∧ Y ≥ median Y − darkLumaSigmas·σY
+ *   at or above it:           unusable ⇔ background of {@link HeadSegmentation}
+ *                             ({@link Config#segment} false: warmth &lt; minWarmth ∧ Y ≥ median Y − darkLumaSigmas·σY)
  * </pre>
+ * and with the segmentation its background is unusable below the cut too.
  * and never in the face guard.
  * with y and n_z the height and the forward (+z) component of the angle-weighted vertex normal
  * ({@link VertexNormals}) interpolated at the pixel's surface point, cutY the height of the lowest
  * point of the mouth contour. Below the mouth the head is jaw and neck: only skin, seen from the front,
  * is usable (the collar, the clothes, the hidden underside of the jaw are not). Above it the head may
- * show hair of any colour, so only what is clearly background is replaced: a pixel neither warm (skin-,
- * brown-, blond- or red-hued) nor dark (wall, sky). The distances robust z-scores against the
+ * show hair of any colour, so only what the face-seeded segmentation calls background is replaced, and
+ * those holes are filled first from the kept pixels above the cut (hair, scalp, ears), not from the face.
+ * The colour rule alone (a pixel neither warm nor dark, {@link Config#RULE_ONLY}) takes white hair for
+ * background and gold curtains for hair. The distances robust z-scores against the
  * face's skin ({@link SkinStatistics}: median and 1.4826·MAD of Cb, Cr and Y over the pixels the face
  * region's triangles cover). The face guard is every pixel inside the face border's UV polygon or
  * covered by a face triangle (grown by {@link Config#faceGuardPx}, 0 by default): those pixels stay
@@ -93,11 +96,16 @@ public final class RestOfHeadFill {
      *                          default portrait a light streak on the jaw's side, stretched by the rest-of-head map)
      * @param bleedPx           uncovered pixels within this distance (pixels, Chebyshev) of a filled one are filled too
      * @param sweeps            Gauss–Seidel sweeps of {@link MembraneFill}
+     * @param segment           above the cut, decide by the person / background segmentation of the photo
+     *                          ({@link HeadSegmentation}) instead of the warmth rule
      */
     public record Config(double minForwardNormal, double maxChromaDistance, double maxLumaDistance,
-                         double minWarmth, double darkLumaSigmas, int faceGuardPx, int bleedPx, int sweeps) {
+                         double minWarmth, double darkLumaSigmas, int faceGuardPx, int bleedPx, int sweeps, boolean segment) {
         public static final Config DEFAULT = new Config(MIN_FORWARD_NORMAL, MAX_CHROMA_DISTANCE, MAX_LUMA_DISTANCE,
-                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS);
+                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS, true);
+        /** {@link #DEFAULT} with the warmth rule above the cut (no segmentation). */
+        public static final Config RULE_ONLY = new Config(MIN_FORWARD_NORMAL, MAX_CHROMA_DISTANCE, MAX_LUMA_DISTANCE,
+                MIN_WARMTH, DARK_LUMA_SIGMAS, 0, 8, MembraneFill.DEFAULT_SWEEPS, false);
 
         /** Throws IllegalArgumentException naming the first invalid setting. */
         public Config checkValidity() {
@@ -121,9 +129,18 @@ public final class RestOfHeadFill {
      * @param cutY        the height below which the rule applies (mesh units)
      * @param skin        the face's skin statistics (null when the face covers no pixel: nothing filled)
      * @param filledMask  W·H, true where the texture differs from the photo (filled or bled)
+     * @param usedPixels  pixels some head triangle covers (face or rest of the head)
+     * @param backgroundUsed of those, the pixels the segmentation calls background that the texture still shows
+     *                    as the photo has them
+     * @param segmentation the segmentation (null without {@link Config#segment} or without face pixels)
      */
     public record Result(InterleavedU8 texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin,
-                         boolean[] filledMask) {}
+                         boolean[] filledMask, int usedPixels, int backgroundUsed, HeadSegmentation.Result segmentation) {
+        /** backgroundUsed / usedPixels (0 when nothing is used). */
+        public double backgroundTexelFraction() {
+            return usedPixels == 0 ? 0 : (double) backgroundUsed / usedPixels;
+        }
+    }
 
     private RestOfHeadFill() {
     }
@@ -196,7 +213,8 @@ public final class RestOfHeadFill {
         SkinStatistics skin = SkinStatistics.of(photo, faceCovered);
         int[] out = src.clone();
         boolean[] changed = new boolean[n];
-        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed);
+        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed, 0, 0, null);
+        HeadSegmentation.Result seg = config.segment() ? HeadSegmentation.segment(src, w, h, faceCovered) : null;
 
         // per rest-covered pixel: the most camera-facing surface point over the triangles covering it
         double[] normals = VertexNormals.compute(mesh);
@@ -221,7 +239,9 @@ public final class RestOfHeadFill {
             boolean restCovered = !Float.isNaN(bestNz[i]);
             if (faceCovered[i]) { known[i] = true; continue; }
             if (!restCovered) continue;
-            boolean unusable = unusable(src[i], bestY[i] < cutY, bestNz[i], skin, config);
+            boolean below = bestY[i] < cutY;
+            boolean segBg = seg != null && seg.background()[i];
+            boolean unusable = seg != null && !below ? segBg : segBg || unusable(src[i], below, bestNz[i], skin, config);
             if (!guard[i]) rest++;
             if (!unusable) known[i] = true;
             else if (!guard[i]) { hole[i] = true; filled++; }
@@ -232,9 +252,37 @@ public final class RestOfHeadFill {
         boolean[] grown = dilate(hole, w, h, config.bleedPx(), usedOrGuard);
         int bled = 0;
         for (int i = 0; i < n; i++) if (grown[i] && !hole[i] && !usedOrGuard[i]) { hole[i] = true; bled++; }
+        boolean[] filledAll = hole.clone();
+        if (seg != null) fillAboveFromHead(out, w, h, known, hole, faceCovered, bestNz, bestY, cutY, config.sweeps());
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
-        System.arraycopy(hole, 0, changed, 0, n);
-        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed);
+        System.arraycopy(filledAll, 0, changed, 0, n);
+        int used = 0, bgUsed = 0;
+        for (int i = 0; i < n; i++) {
+            if (!faceCovered[i] && Float.isNaN(bestNz[i])) continue;
+            used++;
+            if (seg != null && seg.background()[i] && !filledAll[i]) bgUsed++;
+        }
+        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed, used, bgUsed, seg);
+    }
+
+    /**
+     * With the segmentation, the holes above the cut are filled first from the kept rest-of-head pixels above
+     * the cut only (hair, scalp, ears: what the segmentation calls person around the face), not from the
+     * face's skin, so a head with hair gets hair where the photo showed background; those holes then count as
+     * known for the second fill (below the cut, and the bled pixels). Without such pixels nothing happens here.
+     */
+    private static void fillAboveFromHead(int[] out, int w, int h, boolean[] known, boolean[] hole, boolean[] faceCovered,
+                                          float[] bestNz, float[] bestY, double cutY, int sweeps) {
+        int n = w * h, sources = 0;
+        boolean[] headKnown = new boolean[n], above = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            if (Float.isNaN(bestNz[i]) || bestY[i] < cutY) continue;
+            if (known[i] && !faceCovered[i]) { headKnown[i] = true; sources++; }
+            else if (hole[i]) above[i] = true;
+        }
+        if (sources == 0) return;
+        MembraneFill.fill(out, w, h, headKnown, above, sweeps);
+        for (int i = 0; i < n; i++) if (above[i]) { known[i] = true; hole[i] = false; }
     }
 
     /** The rule of the class comment for one pixel of colour {@code argb}. */
