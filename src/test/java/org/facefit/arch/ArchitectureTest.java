@@ -31,7 +31,7 @@ class ArchitectureTest {
         "org.facefit.scanner..", "org.facefit.fit..", "org.facefit.data..", "org.facefit.quality..",
         "org.facefit.files..", "org.facefit.mapping..", "org.facefit.texture..",
         "org.facefit.teach..", "org.facefit.settings..", "org.facefit.image..", "org.facefit.facespace..",
-        "org.facefit.anthropometry.."
+        "org.facefit.anthropometry..", "org.facefit.paint.."
     };
 
     /**

@@ -1,0 +1,61 @@
+package org.facefit.paint;
+
+/**
+ * Parameters of an image analogy (Hertzmann et al. 2001, §3.1–3.2).
+ *
+ * @param levels        Gaussian pyramid levels (at most; fewer when the images get smaller than
+ *                      {@link ImageAnalogy#MIN_LEVEL_SIZE} pixels)
+ * @param fineSize      side of the neighbourhood at the current level (odd; 5 in the paper)
+ * @param coarseSize    side of the neighbourhood at the next coarser level (odd; 3 in the paper)
+ * @param kappa         coherence parameter κ: the coherence match wins while
+ *                      d_coh ≤ d_app (1 + 2^(l−L) κ) (§3.2)
+ * @param searchNodes   kd-tree leaves looked at per approximate nearest-neighbour query
+ * @param trees         trees of the randomised kd-forest
+ * @param seed          seed of the randomised kd-forest; equal seeds give equal results
+ * @param remapLuminance match the mean and standard deviation of A's luminance to B's (§3.4)
+ * @param colour        how B′ gets its colour
+ */
+public record AnalogyParams(int levels, int fineSize, int coarseSize, double kappa, int searchNodes, int trees,
+                            long seed, boolean remapLuminance, ColourMode colour) {
+
+    /** Where the colour of B′ comes from. */
+    public enum ColourMode {
+        /** B′(q) = A′(p): the example's colours are copied (the photo as palette). */
+        COPY_EXAMPLE,
+        /** Luminance from A′(p), chrominance (YIQ's I and Q) kept from B (§3.4, colour filters aside). */
+        KEEP_TARGET_CHROMA
+    }
+
+    public AnalogyParams {
+        if (levels < 1) throw new IllegalArgumentException("levels must be at least 1, got " + levels);
+        if (fineSize < 3 || fineSize % 2 == 0) throw new IllegalArgumentException("fineSize must be odd >= 3");
+        if (coarseSize < 1 || coarseSize % 2 == 0) throw new IllegalArgumentException("coarseSize must be odd >= 1");
+        if (kappa < 0) throw new IllegalArgumentException("kappa must be >= 0, got " + kappa);
+        if (searchNodes < 1 || trees < 1) throw new IllegalArgumentException("searchNodes and trees must be >= 1");
+    }
+
+    /** The paper's neighbourhoods (5×5 fine, 3×3 coarse), three levels, κ = 0.5, luminance remapping. */
+    public static AnalogyParams defaults() {
+        return new AnalogyParams(3, 5, 3, 0.5, 64, 4, 1L, true, ColourMode.COPY_EXAMPLE);
+    }
+
+    public AnalogyParams withSeed(long s) {
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, s, remapLuminance, colour);
+    }
+
+    public AnalogyParams withNodes(int n) {
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, n, trees, seed, remapLuminance, colour);
+    }
+
+    public AnalogyParams withKappa(double k) {
+        return new AnalogyParams(levels, fineSize, coarseSize, k, searchNodes, trees, seed, remapLuminance, colour);
+    }
+
+    public AnalogyParams withColour(ColourMode c) {
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, c);
+    }
+
+    public AnalogyParams withLevels(int l) {
+        return new AnalogyParams(l, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, colour);
+    }
+}
