@@ -15,7 +15,8 @@ import org.ddogleg.nn.NnData;
  * Image analogies, A : A′ :: B : B′ (Hertzmann, Jacobs, Oliver, Curless, Salesin, SIGGRAPH 2001, §3), as used for
  * the facial texture analogies of the crafting paper (§4). B′ is synthesised coarse to fine over Gaussian pyramids
  * in scan order; each pixel q takes the A′ value of the source pixel p whose {@link Features feature vector} best
- * matches q's: the better of an approximate nearest neighbour (DDogleg's seeded randomised kd-forest) and the
+ * matches q's: the better of an approximate nearest neighbour (DDogleg's seeded randomised kd-forest over
+ * {@link FeatureProjection PCA-reduced} features, judged on the full ones) and the
  * coherence candidates s(r) + (q − r) of the already synthesised neighbours r, the latter preferred while
  * d_coh ≤ d_app (1 + 2^(l−L) κ) (§3.2, d the squared feature distance). Luminance is remapped
  * from A to B by mean and standard deviation (§3.4). Optional masks restrict the source pixels p (in A) and the
@@ -29,6 +30,8 @@ public final class ImageAnalogy {
     /** The monitor is called after this many synthesised pixels (a few tens of milliseconds). */
     public static final int REPORT_EVERY_PIXELS = 512;
     private static final int SPLIT_CANDIDATES = 5;
+    /** Dimensions the features are reduced to for the nearest-neighbour search. */
+    public static final int PCA_DIMS = 16;
 
     private ImageAnalogy() {
     }
@@ -174,9 +177,16 @@ public final class ImageAnalogy {
                     points.add(v);
                 }
             }
-            NearestNeighbor<float[]> nn = FactoryNearestNeighbor.kdRandomForest(new FeatureDistance(f.length()),
-                    p.searchNodes(), p.trees(), Math.min(SPLIT_CANDIDATES, f.length()), p.seed() * 31 + l);
-            nn.setPoints(points, true);
+            FeatureProjection pca = FeatureProjection.fit(points, PCA_DIMS);
+            List<float[]> reduced = new ArrayList<>(points.size());
+            for (float[] v : points) {
+                float[] r = new float[pca.dims()];
+                pca.project(v, r);
+                reduced.add(r);
+            }
+            NearestNeighbor<float[]> nn = FactoryNearestNeighbor.kdRandomForest(new FeatureDistance(pca.dims()),
+                    p.searchNodes(), p.trees(), Math.min(SPLIT_CANDIDATES, pca.dims()), p.seed() * 31 + l);
+            nn.setPoints(reduced, true);
             NearestNeighbor.Search<float[]> search = nn.createSearch();
             NnData<float[]> hit = new NnData<>();
             int[] pixelOf = new int[points.size()];
@@ -191,13 +201,15 @@ public final class ImageAnalogy {
             java.util.Arrays.fill(s, -1);
             source[l] = s;
             float[] q = new float[f.length()];
+            float[] qr = new float[pca.dims()];
             double factor = 1 + Math.pow(2, -l) * p.kappa();
             for (int y = 0; y < b.height; y++) {
                 for (int x = 0; x < b.width; x++) {
                     int qi = y * b.width + x;
                     if (tm.data[qi] == 0) continue;
                     f.extract(b, bp, bc, bpc, x, y, q);
-                    search.findNearest(q, -1, hit);
+                    pca.project(q, qr);
+                    search.findNearest(qr, -1, hit);
                     int best = pixelOf[hit.index];
                     double dApp = FeatureDistance.squared(q, points.get(hit.index));
                     int bestCoh = -1;

@@ -16,7 +16,7 @@ import org.junit.jupiter.api.Test;
 
 /** The analogy learns known filters from generated images (Hertzmann et al. 2001, §4.1 "traditional filters"). */
 class ImageAnalogyTest {
-    /** B′ must reach these PSNRs against filter(B) (measured 30.1, 27.0 and 19.3 dB at the defaults). */
+    /** B′ must reach these PSNRs against filter(B) (measured 30.1, 26.6 and 19.1 dB at the defaults). */
     static final double BLUR_MIN_PSNR_DB = 28.0;
     static final double COLOUR_MIN_PSNR_DB = 25.0;
     static final double EMBOSS_MIN_PSNR_DB = 17.0;
