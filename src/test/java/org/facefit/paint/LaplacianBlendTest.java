@@ -55,15 +55,15 @@ class LaplacianBlendTest {
         Files.createDirectories(ImageAnalogyTest.OUT);
         ImageFiles.writePng(ImageAnalogyTest.side(ColourPlanes.toRgba(hard), ColourPlanes.toRgba(blended)),
                 ImageAnalogyTest.OUT.resolve("blend.png"));
-        double blendedRatio = seamRatio(blended);
-        double hardRatio = seamRatio(hard);
+        double blendedRatio = seamRatio(blended, W);
+        double hardRatio = seamRatio(hard, W);
         System.out.printf("seam gradient ratio: blended %.2f, hard cut %.2f%n", blendedRatio, hardRatio);
         assertTrue(hardRatio > MAX_SEAM_GRADIENT_RATIO, "the hard cut must show a seam: " + hardRatio);
         assertTrue(blendedRatio <= MAX_SEAM_GRADIENT_RATIO, "blended seam gradient ratio " + blendedRatio);
     }
 
-    /** Mean |∂x| (summed over RGB) in the columns W/2−2 … W/2+1 divided by the mean over all other columns. */
-    static double seamRatio(Planar<GrayF32> img) {
+    /** Mean |∂x| (summed over RGB) in the columns width/2−2 … width/2+1 divided by the mean over all other columns. */
+    static double seamRatio(Planar<GrayF32> img, int width) {
         double seam = 0;
         double rest = 0;
         long ns = 0;
@@ -72,7 +72,7 @@ class LaplacianBlendTest {
             for (int x = 0; x < img.width - 1; x++) {
                 double g = 0;
                 for (int c = 0; c < 3; c++) g += Math.abs(img.getBand(c).get(x + 1, y) - img.getBand(c).get(x, y));
-                if (x >= W / 2 - 2 && x < W / 2 + 2) {
+                if (x >= width / 2 - 2 && x < width / 2 + 2) {
                     seam += g;
                     ns++;
                 } else {
