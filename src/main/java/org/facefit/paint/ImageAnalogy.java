@@ -177,7 +177,9 @@ public final class ImageAnalogy {
                     points.add(v);
                 }
             }
+            report();
             FeatureProjection pca = FeatureProjection.fit(points, PCA_DIMS);
+            report();
             List<float[]> reduced = new ArrayList<>(points.size());
             for (float[] v : points) {
                 float[] r = new float[pca.dims()];
@@ -186,7 +188,9 @@ public final class ImageAnalogy {
             }
             NearestNeighbor<float[]> nn = FactoryNearestNeighbor.kdRandomForest(new FeatureDistance(pca.dims()),
                     p.searchNodes(), p.trees(), Math.min(SPLIT_CANDIDATES, pca.dims()), p.seed() * 31 + l);
+            report();
             nn.setPoints(reduced, true);
+            report();
             NearestNeighbor.Search<float[]> search = nn.createSearch();
             NnData<float[]> hit = new NnData<>();
             int[] pixelOf = new int[points.size()];
