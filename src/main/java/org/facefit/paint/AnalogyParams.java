@@ -34,7 +34,10 @@ public record AnalogyParams(int levels, int fineSize, int coarseSize, double kap
         if (searchNodes < 1 || trees < 1) throw new IllegalArgumentException("searchNodes and trees must be >= 1");
     }
 
-    /** The paper's neighbourhoods (5×5 fine, 3×3 coarse), three levels, κ = 0.5, one seeded kd-tree searching 32 leaves, luminance remapping. */
+    /**
+     * The paper's neighbourhoods (5×5 fine, 3×3 coarse), three levels, κ = 0.5, one seeded kd-tree searching
+     * 32 leaves, luminance remapping.
+     */
     public static AnalogyParams defaults() {
         return new AnalogyParams(3, 5, 3, 0.5, 32, 1, 1L, true, ColourMode.COPY_EXAMPLE);
     }
