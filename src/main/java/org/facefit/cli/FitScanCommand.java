@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.facefit.files.AtomicFiles;
+import org.facefit.files.FileGroup;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
 import org.facefit.fit.ScanLandmarks;
@@ -94,19 +95,21 @@ public final class FitScanCommand implements Command {
 
             String stem = outFile.getFileName().toString().replaceFirst("\\.json$", "");
             Path parent = outFile.toAbsolutePath().getParent();
-            Files.createDirectories(parent);
             Path objFile = parent.resolve(stem + "-fitted.obj");
             Path fitFile = parent.resolve(stem + "-scan-fit.json");
-            MeshIO.write(r.fitted(), objFile);
-            writeTransform(r, unitMm, dir, fitFile);
-            project.setMeshSource(objFile.getFileName().toString());
             Path face = dir.resolve("face.png").toAbsolutePath();
-            if (Files.exists(face)) {
-                project.setTextureSource(parent.relativize(face).toString());
-                // the scanner's 360° texture shows the whole head: render it as it is
-                project.setMapping(project.mapping().withFillOutside("off"));
+            try (FileGroup group = FileGroup.begin(parent, outFile.getFileName().toString())) {
+                MeshIO.write(r.fitted(), group.file(objFile.getFileName().toString()));
+                writeTransform(r, unitMm, dir, group.file(fitFile.getFileName().toString()));
+                project.setMeshSource(objFile.getFileName().toString());
+                if (Files.exists(face)) {
+                    project.setTextureSource(parent.relativize(face).toString());
+                    // the scanner's 360° texture shows the whole head: render it as it is
+                    project.setMapping(project.mapping().withFillOutside("off"));
+                }
+                ProjectIO.write(project, group.file(outFile.getFileName().toString()));
+                group.commit(outFile.getFileName().toString());
             }
-            ProjectIO.write(project, outFile);
             double[] s = r.transform().scale();
             out.printf("fit-scan: %s init, %d ICP iterations; scale %.4f %.4f %.4f (x%.1f = mm per head unit); "
                             + "residuals rms %.2f mm, median %.2f mm, max %.2f mm, inliers %.0f%%%n",

@@ -137,7 +137,7 @@ public final class OutputFolder implements AutoCloseable {
         return Files.exists(dir.resolve(MARKER));
     }
 
-    private static void move(Path from, Path to) throws IOException {
+    static void move(Path from, Path to) throws IOException {
         try {
             Files.move(from, to, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
         } catch (AtomicMoveNotSupportedException e) {
