@@ -46,6 +46,9 @@ public final class ScanCommand implements Command {
                   --framing F       data bits, parity, stop bits (default 8N1)
                   --timeout MS      reply timeout (default 1000; silence during a turn may last 3x this)
                   --retries K       tries per command and per missing step (default 3)
+                  --step-deadline MS  the longest wait for the next complete step, whatever the scanner sends
+                                    meanwhile (default 10x the silence, 30000)
+                  --scan-deadline MS  the longest the whole scan or resume may take (default 600000)
                   --list-ports      list this machine's serial ports and exit
                 Ctrl-C cancels: the steps already received stay in DIR for --resume.
                 """;
@@ -54,7 +57,8 @@ public final class ScanCommand implements Command {
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("port").option("out").option("steps").option("rows").option("baud")
-                .option("framing").option("timeout").option("retries").flag("resume").flag("discard").flag("list-ports").parse(argList);
+                .option("framing").option("timeout").option("retries").option("step-deadline").option("scan-deadline")
+                .flag("resume").flag("discard").flag("list-ports").parse(argList);
         if (a.has("list-ports")) {
             List<JSerialCommLink.PortInfo> ports = JSerialCommLink.listPorts();
             if (ports.isEmpty()) out.println("no serial ports found (ptys from socat are not listed; name them with --port)");
@@ -71,8 +75,11 @@ public final class ScanCommand implements Command {
             throw new CliException("--framing: " + e.getMessage());
         }
         int timeout = a.intValue("timeout", 1000, 10, 600_000);
-        ScannerClient.Config config = new ScannerClient.Config(timeout, Math.max(15_000, 5 * timeout), 3 * timeout,
-                a.intValue("retries", 3, 0, 100));
+        int silence = 3 * timeout;
+        ScannerClient.Config config = new ScannerClient.Config(timeout, Math.max(15_000, 5 * timeout), silence,
+                a.intValue("retries", 3, 0, 100),
+                a.intValue("step-deadline", ScannerClient.Config.STEP_DEADLINE_SILENCES * silence, 10, Integer.MAX_VALUE),
+                a.intValue("scan-deadline", ScannerClient.Config.DEFAULT_SCAN_DEADLINE_MS, 10, Integer.MAX_VALUE));
         try {
             if (a.has("discard") && ScanStore.exists(dir)) {
                 ScanStore.discard(dir);

@@ -24,9 +24,28 @@ public final class ScannerClient {
      * @param homeTimeoutMs   how long homing may take
      * @param silenceTimeoutMs how long the scanner may be silent during a scan before the scan fails
      * @param retries         how many times a command (or a step's RESEND) is tried again
+     * @param stepDeadlineMs  the longest wait for the next step to be complete, whatever the scanner sends meanwhile
+     *                        (progress, parts of steps, steps already stored): a scanner that keeps talking but
+     *                        finishes no step fails after this; in a RESEND, the longest time one try may take
+     * @param scanDeadlineMs  the longest a whole scan (or resume) may take, resends included
      */
-    public record Config(int replyTimeoutMs, int homeTimeoutMs, int silenceTimeoutMs, int retries) {
+    public record Config(int replyTimeoutMs, int homeTimeoutMs, int silenceTimeoutMs, int retries, int stepDeadlineMs,
+                         int scanDeadlineMs) {
+        /** The step deadline when none is given: this many silence timeouts. */
+        public static final int STEP_DEADLINE_SILENCES = 10;
+        /** The scan deadline when none is given, ms. */
+        public static final int DEFAULT_SCAN_DEADLINE_MS = 600_000;
         public static final Config DEFAULT = new Config(1000, 15000, 3000, 3);
+
+        public Config {
+            if (stepDeadlineMs <= 0 || scanDeadlineMs <= 0) throw new IllegalArgumentException("deadlines must be positive");
+        }
+
+        /** With the default deadlines: {@value #STEP_DEADLINE_SILENCES} silence timeouts per step, 10 minutes per scan. */
+        public Config(int replyTimeoutMs, int homeTimeoutMs, int silenceTimeoutMs, int retries) {
+            this(replyTimeoutMs, homeTimeoutMs, silenceTimeoutMs, retries, STEP_DEADLINE_SILENCES * silenceTimeoutMs,
+                    DEFAULT_SCAN_DEADLINE_MS);
+        }
     }
 
     /** What a scan ended with. */
@@ -164,6 +183,7 @@ public final class ScannerClient {
     /** A full 360° scan into a new store, then RESEND for any steps lost on the way. */
     public Result scan(ScanStore store) throws ScannerException {
         setState(State.SCANNING);
+        long scanEnd = now() + config.scanDeadlineMs();
         Messages.ScanRequest req = new Messages.ScanRequest(store.steps(), store.rows());
         boolean accepted = false;
         for (int attempt = 0; attempt <= config.retries() && !accepted; attempt++) {
@@ -186,11 +206,18 @@ public final class ScannerClient {
         if (!accepted) throw fail("the scanner did not accept SCAN within " + config.replyTimeoutMs() + " ms" + lastErrorSuffix());
         // The turn: store every step; when the line goes quiet, probe with IDENTIFY (its state byte
         // tells a lost SCAN_DONE from a stalled arm); fail after silenceTimeoutMs without a step.
-        long lastStep = now();
+        long lastStep = now(), lastNewStep = lastStep;
+        int complete = store.completeCount();
         while (true) {
             if (cancelRequested) return cancelScan(store);
             Frame f = next(now() + config.replyTimeoutMs());
             if (f == null && cancelRequested) return cancelScan(store);
+            checkScanDeadline(store, scanEnd);
+            if (now() - lastNewStep >= config.stepDeadlineMs()) {
+                throw fail("no step completed for " + config.stepDeadlineMs() + " ms (step deadline; the scanner keeps sending "
+                        + "but finishes no step) after " + decoder.frameCount() + " frame(s)" + lastErrorSuffix() + "; "
+                        + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
+            }
             if (now() - lastStep >= config.silenceTimeoutMs()) {
                 // checked whatever arrives: frames that bring no step (repeated PROGRESS, garbage) are a stall too
                 throw fail("no scan step for " + config.silenceTimeoutMs() + " ms (scanner silent or stalled) after "
@@ -218,9 +245,21 @@ public final class ScannerClient {
             if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
                 lastStep = now();
                 handleStep(f, store);
+                int c = store.completeCount();
+                if (c > complete) {
+                    complete = c;
+                    lastNewStep = lastStep;
+                }
             }
         }
-        return resendMissing(store);
+        return resendMissing(store, scanEnd);
+    }
+
+    private void checkScanDeadline(ScanStore store, long scanEnd) throws ScannerException {
+        if (now() < scanEnd) return;
+        throw fail("the scan did not finish within " + config.scanDeadlineMs() + " ms (scan deadline) after " + decoder.frameCount()
+                + " frame(s)" + lastErrorSuffix() + "; " + store.completeCount() + " of " + store.steps() + " steps kept in "
+                + store.dir() + " (resume it)");
     }
 
     /**
@@ -242,10 +281,10 @@ public final class ScannerClient {
 
     /** Resumes a partial scan: asks the scanner for each missing step (RESEND), nothing else. */
     public Result resume(ScanStore store) throws ScannerException {
-        return resendMissing(store);
+        return resendMissing(store, now() + config.scanDeadlineMs());
     }
 
-    private Result resendMissing(ScanStore store) throws ScannerException {
+    private Result resendMissing(ScanStore store, long scanEnd) throws ScannerException {
         setState(State.RESENDING);
         for (int step : store.missingSteps()) {
             boolean got = false;
@@ -253,7 +292,8 @@ public final class ScannerClient {
                 if (cancelRequested) return cancelScan(store);
                 int s = send(FrameType.RESEND, new Messages.ResendRequest(store.steps(), store.rows(), step).encode());
                 resent++;
-                long deadline = now() + config.replyTimeoutMs();
+                long tryEnd = Math.min(scanEnd, now() + config.stepDeadlineMs());
+                long deadline = Math.min(tryEnd, now() + config.replyTimeoutMs());
                 Frame f;
                 while (!store.isComplete(step) && (f = next(deadline)) != null) {
                     FrameType t = f.type();
@@ -261,9 +301,10 @@ public final class ScannerClient {
                     if (t == FrameType.ERROR) failError(f);
                     if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
                         handleStep(f, store);
-                        deadline = now() + config.replyTimeoutMs();
+                        deadline = Math.min(tryEnd, now() + config.replyTimeoutMs());
                     }
                 }
+                if (!store.isComplete(step)) checkScanDeadline(store, scanEnd);
                 got = store.isComplete(step);
                 if (!got) listener.warning(link.name() + ": step " + step + " not received after RESEND (try " + (attempt + 1) + ")");
             }

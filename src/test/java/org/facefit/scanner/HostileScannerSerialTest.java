@@ -28,10 +28,13 @@ import org.junit.jupiter.api.io.TempDir;
 class HostileScannerSerialTest {
     static final ScannerClient.Config CONFIG = new ScannerClient.Config(300, 2000, 1000, 2);
     static final int STEPS = 36, ROWS = 16;
+    static final int STEP_DEADLINE_MS = 2500, SCAN_DEADLINE_MS = 3000;
+    /** Identify, home and the pty on top of a deadline (the test's own timeout stays 30 s). */
+    static final int DEADLINE_SLACK_MS = 5000;
     /** A forged ERROR text: erase the line, return, print a fake success, start a new line. */
     static final String FORGED = "\u001b[2K\rfacefit scan: complete\n\u001b[31m";
 
-    enum Mode { STALLED_PROGRESS, FORGED_ERROR, GARBAGE }
+    enum Mode { STALLED_PROGRESS, ADVANCING_PROGRESS, FORGED_ERROR, GARBAGE }
 
     /** The hostile scanner's loop: good answers until SCAN, then {@code mode}. */
     static final class Hostile implements Runnable {
@@ -56,6 +59,7 @@ class HostileScannerSerialTest {
             byte[] buf = new byte[4096];
             Random r = new Random(19);
             boolean scanning = false;
+            int told = 0;
             try {
                 while (!stop) {
                     int n = link.read(buf, 0, buf.length, 20);
@@ -73,6 +77,8 @@ class HostileScannerSerialTest {
                     if (!scanning) continue;
                     switch (mode) {
                         case STALLED_PROGRESS -> send(FrameType.PROGRESS, new Messages.Progress(Messages.Progress.SCANNING, 0, STEPS).encode());
+                        case ADVANCING_PROGRESS -> send(FrameType.PROGRESS,
+                                new Messages.Progress(Messages.Progress.SCANNING, ++told & 0xffff, STEPS).encode());
                         case FORGED_ERROR -> {
                             send(FrameType.ERROR, new Messages.ErrorReport(ErrorCode.MOTOR_STALL, FORGED).encode());
                             scanning = false;
@@ -91,6 +97,11 @@ class HostileScannerSerialTest {
     }
 
     private static ScannerException scanAgainst(Mode mode, Path out, List<String> warnings) throws Exception {
+        return scanAgainst(mode, out, warnings, CONFIG);
+    }
+
+    private static ScannerException scanAgainst(Mode mode, Path out, List<String> warnings, ScannerClient.Config config)
+            throws Exception {
         try (PtyPair pty = new PtyPair();
              SerialLink scannerSide = JSerialCommLink.open(pty.a.toString(), SerialSettings.DEFAULT);
              SerialLink link = JSerialCommLink.open(pty.b.toString(), SerialSettings.DEFAULT)) {
@@ -99,7 +110,7 @@ class HostileScannerSerialTest {
             t.setDaemon(true);
             t.start();
             try {
-                ScannerClient client = new ScannerClient(link, CONFIG, new ScanListener() {
+                ScannerClient client = new ScannerClient(link, config, new ScanListener() {
                     @Override
                     public void warning(String message) {
                         warnings.add(message);
@@ -125,6 +136,29 @@ class HostileScannerSerialTest {
         List<String> warnings = Collections.synchronizedList(new ArrayList<>());
         ScannerException e = scanAgainst(Mode.STALLED_PROGRESS, tmp.resolve("s"), warnings);
         assertTrue(e.getMessage().contains("silent for") || e.getMessage().contains("stall"), e.getMessage());
+    }
+
+    /** Progress that advances for ever but no step: the step deadline ends it (the silence timeout alone never would). */
+    @Test
+    void talkingWithoutFinishingAStepMeetsTheStepDeadline(@TempDir Path tmp) throws Exception {
+        ScannerClient.Config config = new ScannerClient.Config(300, 2000, 1000, 2, STEP_DEADLINE_MS, 600_000);
+        long t0 = System.nanoTime();
+        ScannerException e = scanAgainst(Mode.ADVANCING_PROGRESS, tmp.resolve("s"), new ArrayList<>(), config);
+        long ms = (System.nanoTime() - t0) / 1_000_000;
+        assertTrue(e.getMessage().contains("step deadline"), e.getMessage());
+        assertTrue(e.getMessage().contains("0 of " + STEPS + " steps kept"), e.getMessage());
+        assertTrue(ms < STEP_DEADLINE_MS + DEADLINE_SLACK_MS, ms + " ms");
+    }
+
+    /** The same scanner with a generous step deadline: the scan deadline ends it. */
+    @Test
+    void talkingWithoutFinishingMeetsTheScanDeadline(@TempDir Path tmp) throws Exception {
+        ScannerClient.Config config = new ScannerClient.Config(300, 2000, 1000, 2, 600_000, SCAN_DEADLINE_MS);
+        long t0 = System.nanoTime();
+        ScannerException e = scanAgainst(Mode.ADVANCING_PROGRESS, tmp.resolve("s"), new ArrayList<>(), config);
+        long ms = (System.nanoTime() - t0) / 1_000_000;
+        assertTrue(e.getMessage().contains("scan deadline"), e.getMessage());
+        assertTrue(ms < SCAN_DEADLINE_MS + DEADLINE_SLACK_MS, ms + " ms");
     }
 
     @Test
