@@ -21,6 +21,7 @@ import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
 import org.facefit.mesh.io.TextureFiles;
+import org.facefit.image.Downsample;
 
 /** {@code ./facefit render}: one offscreen image of a mesh (default: the embedded head) as PNG. */
 public final class RenderCommand implements Command {
@@ -84,6 +85,7 @@ public final class RenderCommand implements Command {
             if (!mesh.hasTexCoords()) throw new CliException(a.get("mesh", "mesh") + ": has no texture coordinates (vt), so it cannot be textured; use --mode shaded");
             if (a.has("texture")) texture = readTexture(a.path("texture"));
             else texture = carriesTexture ? read.texture() : embeddedPhoto();
+            texture = Downsample.toFit(texture, textureSideFor(size));
         } else if (a.has("texture")) {
             readTexture(a.path("texture"));   // a bad file is still an error worth reporting
         }
@@ -148,6 +150,18 @@ public final class RenderCommand implements Command {
             throw new CliException(p + ": " + e.getMessage(), 2);
         }
     }
+
+    /**
+     * The largest texture side worth uploading for an output of {@code size}: twice its larger side,
+     * at least {@value #MIN_TEXTURE_SIDE}; a larger texture would only be sampled at a coarser mipmap
+     * level, so it is halved once, early, instead of being copied whole into the renderer.
+     */
+    static int textureSideFor(int[] size) {
+        return Math.max(MIN_TEXTURE_SIDE, 2 * Math.max(size[0], size[1]));
+    }
+
+    /** See {@link #textureSideFor}. */
+    static final int MIN_TEXTURE_SIDE = 2048;
 
     private static InterleavedU8 readTexture(Path p) throws CliException {
         try {

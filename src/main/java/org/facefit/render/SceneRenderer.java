@@ -103,7 +103,7 @@ public final class SceneRenderer {
     /** The texture (row 0 at the top, as in {@link InterleavedU8}); {@code null} removes it. The pixels are copied. */
     public void setTexture(InterleavedU8 image) {
         if (image == null) setTexture(0, 0, null);
-        else setTexture(image.width, image.height, Rgba.toArgb(image));
+        else texture.own(image.width, image.height, Rgba.toArgb(image));
     }
 
     /** The texture from an AWT image; {@code null} removes it. */
@@ -113,7 +113,7 @@ public final class SceneRenderer {
             return;
         }
         int w = image.getWidth(), h = image.getHeight();
-        setTexture(w, h, image.getRGB(0, 0, w, h, null, 0, w));
+        texture.own(w, h, image.getRGB(0, 0, w, h, null, 0, w));
     }
 
     public boolean hasTexture() {

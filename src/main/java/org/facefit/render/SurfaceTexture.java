@@ -15,6 +15,11 @@ final class SurfaceTexture {
 
     /** {@code null} removes the image; the array is copied. */
     void set(int width, int height, int[] argb) {
+        own(width, height, argb == null ? null : argb.clone());
+    }
+
+    /** As {@link #set}, keeping {@code argb} itself: for an array no one else holds (a texture of 2^26 pixels is 256 MB). */
+    void own(int width, int height, int[] argb) {
         if (argb == null) {
             this.argb = null;
         } else {
@@ -24,7 +29,7 @@ final class SurfaceTexture {
             }
             this.width = width;
             this.height = height;
-            this.argb = argb.clone();
+            this.argb = argb;
         }
         changed = true;
     }
