@@ -1,9 +1,9 @@
 package org.facefit.ui;
 
+import org.facefit.image.io.ImageFiles;
 import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
-import javax.imageio.ImageIO;
 import javax.swing.JFileChooser;
 import javax.swing.SwingWorker;
 import javax.swing.filechooser.FileNameExtensionFilter;
@@ -47,7 +47,7 @@ final class ExportDialog {
     void screenshot(Path png) {
         try {
             BufferedImage img = window.view().snapshot();
-            if (!ImageIO.write(img, "png", png.toFile())) throw new IOException("no PNG writer");
+            ImageFiles.writePng(ImageFiles.fromBufferedImage(img), png);
             window.status().message("Saved screenshot " + png);
         } catch (Exception e) {
             window.showError("Export failed", FileReaders.describe(png, e));

@@ -13,7 +13,6 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
-import javax.imageio.ImageIO;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
@@ -155,7 +154,7 @@ public final class FaceFitApp {
                 img.getGraphics().drawImage(best, 0, 0, null);
                 Path p = Path.of(shot);
                 if (p.toAbsolutePath().getParent() != null) Files.createDirectories(p.toAbsolutePath().getParent());
-                ImageIO.write(img, "png", p.toFile());
+                ImageFiles.writePng(ImageFiles.fromBufferedImage(img), p);
                 System.err.println("facefit: screenshot saved to " + p);
                 System.exit(0);
             } catch (Exception e) {

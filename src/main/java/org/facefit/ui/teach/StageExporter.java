@@ -1,5 +1,7 @@
 package org.facefit.ui.teach;
 
+import org.facefit.files.AtomicFiles;
+import org.facefit.image.io.ImageFiles;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -8,7 +10,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
-import javax.imageio.ImageIO;
 
 import org.facefit.teach.Stage;
 import org.facefit.teach.StageFile;
@@ -45,12 +46,12 @@ public final class StageExporter {
         Path csv = dir.resolve(stage.fileStem() + ".csv");
         writePng(painter.render(stage, WIDTH, HEIGHT), png);
         StageTable t = StageTable.of(stage, data);
-        Files.writeString(csv, t.toCsv(), StandardCharsets.UTF_8);
+        AtomicFiles.write(csv, t.toCsv().getBytes(StandardCharsets.UTF_8), true);
         return new StageFile(stage, png, csv, t.rows().size());
     }
 
-    /** Writes a PNG, failing with the file name if no writer accepts it. */
+    /** Writes a PNG atomically (temporary file, fsync, rename). */
     public static void writePng(BufferedImage img, Path file) throws IOException {
-        if (!ImageIO.write(img, "png", file.toFile())) throw new IOException(file + ": no PNG writer");
+        ImageFiles.writePng(ImageFiles.fromBufferedImage(img), file);
     }
 }

@@ -1,5 +1,7 @@
 package org.facefit.ui.teach.space;
 
+import org.facefit.files.AtomicFiles;
+import org.facefit.image.io.ImageFiles;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -8,7 +10,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
-import javax.imageio.ImageIO;
 
 import org.facefit.teach.StageTable;
 import org.facefit.teach.space.FaceSpaceStage;
@@ -32,9 +33,9 @@ final class SpaceExporter {
         Files.createDirectories(dir);
         Path png = dir.resolve(stage.fileStem() + ".png"), csv = dir.resolve(stage.fileStem() + ".csv");
         BufferedImage img = painter.render(stage, WIDTH, HEIGHT);
-        if (!ImageIO.write(img, "png", png.toFile())) throw new IOException(png + ": no PNG writer");
+        ImageFiles.writePng(ImageFiles.fromBufferedImage(img), png);
         StageTable t = FaceSpaceTables.of(stage, painter.lesson());
-        Files.writeString(csv, t.toCsv(), StandardCharsets.UTF_8);
+        AtomicFiles.write(csv, t.toCsv().getBytes(StandardCharsets.UTF_8), true);
         return new Written(stage, png, csv, t.rows().size());
     }
 
