@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import org.facefit.files.AtomicFiles;
 import org.facefit.mesh.Mesh;
+import org.facefit.mesh.io.FiniteValues;
 import org.facefit.mesh.io.ObjWriter;
 import org.facefit.param.BoundaryMapping;
 import org.facefit.param.MeshRegion;
@@ -174,6 +175,11 @@ public final class FlattenCommand implements Command {
     }
 
     private static void write(Path outFile, Mesh result) throws CliException {
+        try {
+            FiniteValues.require(result, outFile.toString());
+        } catch (IOException e) {
+            throw new CliException(e.getMessage(), 1);
+        }
         try {
             ByteArrayOutputStream bytes = new ByteArrayOutputStream();
             ObjWriter.writeObj(result, bytes, null, null);

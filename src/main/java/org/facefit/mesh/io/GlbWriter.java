@@ -41,6 +41,7 @@ public final class GlbWriter {
 
     /** Writes {@code mesh}, textured with {@code texture} when it is not null. */
     public static void write(Mesh mesh, InterleavedU8 texture, Path file) throws IOException {
+        FiniteValues.require(mesh, file.toString());
         byte[] png = texture == null ? null : ImageFiles.pngBytes(texture);
         AtomicFiles.write(file, out -> write(mesh, png, out));
     }

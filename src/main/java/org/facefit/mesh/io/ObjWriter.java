@@ -44,6 +44,7 @@ public final class ObjWriter {
      * folder; may be null).
      */
     public static void write(Mesh mesh, Path objFile, String textureFileName) throws IOException {
+        FiniteValues.require(mesh, objFile.toString());
         List<Material> materials = materials(mesh, textureFileName);
         String mtlName = null;
         if (!materials.isEmpty()) {

@@ -32,6 +32,7 @@ public final class PlyWriter {
     }
 
     public static void write(Mesh mesh, Path file, Encoding encoding) throws IOException {
+        FiniteValues.require(mesh, file.toString());
         AtomicFiles.write(file, out -> write(mesh, out, encoding));
     }
 

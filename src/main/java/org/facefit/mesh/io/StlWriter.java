@@ -21,6 +21,7 @@ public final class StlWriter {
     }
 
     public static void write(Mesh mesh, Path file) throws IOException {
+        FiniteValues.require(mesh, file.toString());
         AtomicFiles.write(file, out -> write(mesh, out));
     }
 
