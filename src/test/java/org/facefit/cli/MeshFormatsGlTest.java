@@ -51,6 +51,27 @@ class MeshFormatsGlTest {
         }
     }
 
+    /** A valid PLY named .obj is read by its content: the same render as the PLY under its own name. */
+    @Test
+    void aPlyNamedObjIsReadByContent() throws Exception {
+        Path ply = dir.resolve("head.ply"), misnamed = dir.resolve("head-really-ply.obj");
+        MeshIO.write(EmbeddedData.genericHead(), ply);
+        Files.copy(ply, misnamed);
+        InterleavedU8[] img = new InterleavedU8[2];
+        Path[] meshes = {ply, misnamed};
+        for (int i = 0; i < 2; i++) {
+            Path out = dir.resolve("render-" + i + ".png");
+            InfoCommandTest.Run r = InfoCommandTest.run("render", "--mesh", meshes[i].toString(), "--mode", "shaded", "--size", "96x96",
+                    "--out", out.toString());
+            assertEquals(0, r.code(), r.err());
+            img[i] = ImageFiles.read(out);
+        }
+        assertNotEquals(Rgba.get(img[1], 0, 0), Rgba.get(img[1], 48, 48), "the head is in the middle");
+        for (int y = 0; y < 96; y++) {
+            for (int x = 0; x < 96; x++) assertEquals(Rgba.get(img[0], x, y), Rgba.get(img[1], x, y), "pixel " + x + "," + y);
+        }
+    }
+
     /**
      * The points of a project picked on {@code from}, moved to the same corners of {@code to}: STL
      * keeps the triangles but numbers the welded vertices in the order of their first corner.
