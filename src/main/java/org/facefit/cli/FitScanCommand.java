@@ -66,13 +66,14 @@ public final class FitScanCommand implements Command {
         if (!(trim > 0 && trim <= 1)) throw new CliException("--trim must be in (0, 1], got " + trim);
         try {
             Path ply = dir.resolve("points.ply");
+            // a partial raw scan beside a points.ply: the points are not of this scan
+            ScanStore store = ScanStore.exists(dir) ? ScanStore.open(dir) : null;
+            if (store != null && store.missingSteps().length > 0) {
+                throw new CliException("the scan in " + dir + " is partial (" + store.completeCount() + " of "
+                        + store.steps() + " steps); complete it with './facefit scan --resume'", 1);
+            }
             if (!Files.exists(ply)) {
-                if (!ScanStore.exists(dir)) throw new CliException(dir + " holds no scan (no points.ply, no manifest.json)", 1);
-                ScanStore store = ScanStore.open(dir);
-                if (store.missingSteps().length > 0) {
-                    throw new CliException("the scan in " + dir + " is partial (" + store.completeCount() + " of "
-                            + store.steps() + " steps); complete it with './facefit scan --resume'", 1);
-                }
+                if (store == null) throw new CliException(dir + " holds no scan (no points.ply, no manifest.json)", 1);
                 ScanAssembler.writeAll(ScanAssembler.assemble(store), dir);
             }
             double[] points = PointCloudFiles.read(ply);

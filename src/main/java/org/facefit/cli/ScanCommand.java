@@ -81,9 +81,13 @@ public final class ScanCommand implements Command {
                 a.intValue("step-deadline", ScannerClient.Config.STEP_DEADLINE_SILENCES * silence, 10, Integer.MAX_VALUE),
                 a.intValue("scan-deadline", ScannerClient.Config.DEFAULT_SCAN_DEADLINE_MS, 10, Integer.MAX_VALUE));
         try {
-            if (a.has("discard") && ScanStore.exists(dir)) {
+            if (a.has("discard") && (ScanStore.exists(dir) || !ScanAssembler.outputsIn(dir).isEmpty())) {
                 ScanStore.discard(dir);
                 err.println("scan: discarded the scan in " + dir);
+            }
+            if (!a.has("resume") && !ScanStore.exists(dir) && !ScanAssembler.outputsIn(dir).isEmpty()) {
+                throw new CliException(dir + " holds the files of another scan (" + String.join(", ", ScanAssembler.outputsIn(dir))
+                        + ") but no raw scan; use --discard to replace them or choose another folder");
             }
             if (!a.has("resume") && ScanStore.exists(dir)) {
                 ScanStore old = ScanStore.open(dir);

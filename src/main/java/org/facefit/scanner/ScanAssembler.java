@@ -16,6 +16,7 @@ import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 
 /**
  * Turns a stored scan into files for the mapping (FaceFit paper §3: the 360° texture and the range
@@ -74,6 +75,23 @@ public final class ScanAssembler {
         InterleavedU8 out = Rgba.create(r[2], r[3]);
         for (int y = 0; y < r[3]; y++) for (int x = 0; x < r[2]; x++) Rgba.set(out, x, y, Rgba.get(all, r[0] + x, r[1] + y));
         return out;
+    }
+
+    /**
+     * The files {@link #writeAll} writes, points.ply first: the file {@code fit-scan} reads, removed
+     * first by {@link #removeOutputs} so that a removal cut short never leaves it beside a newer scan.
+     */
+    public static final List<String> OUTPUTS = List.of("points.ply", "texture.png", "face.png", "range.pfm",
+            "scan.json");
+
+    /** The assembled files present in {@code dir}. */
+    public static List<String> outputsIn(Path dir) {
+        return OUTPUTS.stream().filter(n -> Files.exists(dir.resolve(n))).toList();
+    }
+
+    /** Deletes the assembled files in {@code dir}, in the order of {@link #OUTPUTS}. */
+    public static void removeOutputs(Path dir) throws IOException {
+        for (String n : OUTPUTS) Files.deleteIfExists(dir.resolve(n));
     }
 
     /** Writes texture.png, face.png, range.pfm, points.ply and scan.json into {@code dir}. */

@@ -187,8 +187,13 @@ public final class ScanStore {
         return "complete".equals(n.path("status").asText()) ? Status.COMPLETE : Status.PARTIAL;
     }
 
-    /** Deletes the whole scan (its manifest and step files; the folder too if it is then empty). */
+    /**
+     * Deletes the whole scan: the files assembled from it (points.ply first), its step files, then its
+     * manifest; the folder too if it is then empty. A discard cut short leaves a store that is still
+     * whole, or no store and no points.ply.
+     */
     public static void discard(Path dir) throws IOException {
+        if (Files.isDirectory(dir)) ScanAssembler.removeOutputs(dir);
         Path sd = dir.resolve("steps");
         if (Files.isDirectory(sd)) {
             try (DirectoryStream<Path> ds = Files.newDirectoryStream(sd)) {

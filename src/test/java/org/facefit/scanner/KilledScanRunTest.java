@@ -2,6 +2,7 @@ package org.facefit.scanner;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -87,6 +88,7 @@ class KilledScanRunTest {
         SerialScanTest.loadSubject();
         Path clean = dir.resolve("clean"), killed = dir.resolve("killed");
         long ms = cleanScan(clean);
+        int partial = 0;
         for (double f : KILL_AT) {
             try (PtyPair pty = new PtyPair(); SerialScanTest.RunningSim sim = new SerialScanTest.RunningSim(pty.a, FaultPlan.NONE)) {
                 endOrKill(scan(pty, killed, ScanStore.exists(killed)), (long) (f * ms));
@@ -94,8 +96,13 @@ class KilledScanRunTest {
             if (ScanStore.exists(killed)) {
                 ScanStore store = ScanStore.open(killed);
                 assertEquals(Integer.parseInt(STEPS), store.steps(), "a store that opens after a kill at " + f);
+                if (store.missingSteps().length > 0) {
+                    partial++;
+                    assertFalse(Files.exists(killed.resolve("points.ply")), "no assembled file beside a partial scan");
+                }
             }
         }
+        assertTrue(partial > 0, "some kill landed during the turn");
         try (PtyPair pty = new PtyPair(); SerialScanTest.RunningSim sim = new SerialScanTest.RunningSim(pty.a, FaultPlan.NONE)) {
             assertRunOk(scan(pty, killed, ScanStore.exists(killed)));
         }
@@ -133,15 +140,18 @@ class KilledScanRunTest {
         long ms = (System.nanoTime() - t0) / 1_000_000;
         assertOneFit(proj, scanA);
         Path current = scanA;
+        int kills = 0;
         for (double f : KILL_AT) {
             Path next = current == scanA ? scanB : scanA;
             boolean ended = endOrKill(start("fit-scan", "--scan", next.toString(), "--out", proj.toString()), (long) (f * ms));
+            if (!ended) kills++;
             Path got = Path.of(new ObjectMapper().readTree(proj.getParent().resolve("p2-scan-fit.json").toFile()).get("scan").asText());
             assertTrue(got.equals(current.toAbsolutePath()) || got.equals(next.toAbsolutePath()), got.toString());
             if (ended) assertEquals(next.toAbsolutePath(), got, Files.readString(dir.resolve("log.txt")));
             current = got.equals(next.toAbsolutePath()) ? next : current;
             assertOneFit(proj, current);
         }
+        assertTrue(kills > 0, "some fit-scan was killed before its end");
         assertRunOk(start("fit-scan", "--scan", scanA.toString(), "--out", proj.toString()));
         assertOneFit(proj, scanA);
         assertEquals(List.of(), leftovers(), "no temporary file or staging folder survives a complete run");
