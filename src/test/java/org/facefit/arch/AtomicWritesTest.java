@@ -21,7 +21,8 @@ class AtomicWritesTest {
     static final Path SOURCES = Path.of("src/main/java/org/facefit");
     static final List<String> ALLOWED = List.of("files/", "image/io/");
     /** Ways of writing a file in place. */
-    static final Pattern DIRECT = Pattern.compile("(?<!AtomicFiles\\.)\\bFiles\\.(write|writeString|newOutputStream|newBufferedWriter)\\("
+    static final Pattern DIRECT = Pattern.compile(
+            "(?<!AtomicFiles\\.)\\bFiles\\.(write|writeString|newOutputStream|newBufferedWriter)\\("
             + "|ImageIO\\.write\\(|new (FileOutputStream|FileWriter|RandomAccessFile)\\(|new PrintWriter\\(\\s*(new File|Path|\\w+\\.toFile)");
 
     @Test

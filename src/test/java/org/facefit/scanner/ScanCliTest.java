@@ -64,7 +64,8 @@ class ScanCliTest {
         Files.createDirectories(dir);
         PointCloudFiles.writePly(new double[90], new int[30], dir.resolve("points.ply"));
         Files.writeString(dir.resolve("scan.json"), "{}");
-        assertOneLine(run("scan", "--port", "/dev/null", "--out", dir.toString()), "holds the files of another scan (points.ply, scan.json)");
+        assertOneLine(run("scan", "--port", "/dev/null", "--out", dir.toString()),
+                "holds the files of another scan (points.ply, scan.json)");
         // --discard removes them (and then fails on the port, which is no scanner)
         Run r = run("scan", "--port", tmp.resolve("no-such-tty").toString(), "--out", dir.toString(), "--discard");
         assertNotEquals(0, r.code());

@@ -45,7 +45,9 @@ class FiniteValuesTest {
     void anInfiniteTextureCoordinateIsRefused() throws IOException {
         double[] uv = UV.clone();
         uv[5] = Double.POSITIVE_INFINITY;
-        for (String ext : new String[] {"obj", "ply", "glb"}) assertRefused(quad(POS, uv), ext, "texture coordinate (vt) 3 has the value Infinity");
+        for (String ext : new String[] {"obj", "ply", "glb"}) {
+            assertRefused(quad(POS, uv), ext, "texture coordinate (vt) 3 has the value Infinity");
+        }
         Path obj = dir.resolve("textured.obj");
         IOException e = assertThrows(IOException.class, () -> MeshIO.writeObj(quad(POS, uv), obj, "t.png"));
         assertTrue(e.getMessage().contains("texture coordinate (vt) 3"), e.getMessage());
