@@ -28,13 +28,13 @@ import org.junit.jupiter.api.io.TempDir;
 class HostileScannerSerialTest {
     static final ScannerClient.Config CONFIG = new ScannerClient.Config(300, 2000, 1000, 2);
     static final int STEPS = 36, ROWS = 16;
-    static final int STEP_DEADLINE_MS = 2500, SCAN_DEADLINE_MS = 3000;
+    static final int STEP_DEADLINE_MS = 2500, SCAN_DEADLINE_MS = 3000, RESEND_DEADLINE_MS = 1000;
     /** Identify, home and the pty on top of a deadline (the test's own timeout stays 30 s). */
     static final int DEADLINE_SLACK_MS = 5000;
     /** A forged ERROR text: erase the line, return, print a fake success, start a new line. */
     static final String FORGED = "\u001b[2K\rfacefit scan: complete\n\u001b[31m";
 
-    enum Mode { STALLED_PROGRESS, ADVANCING_PROGRESS, FORGED_ERROR, GARBAGE }
+    enum Mode { STALLED_PROGRESS, ADVANCING_PROGRESS, FORGED_ERROR, GARBAGE, HALF_STEP_RESENDS }
 
     /** The hostile scanner's loop: good answers until SCAN, then {@code mode}. */
     static final class Hostile implements Runnable {
@@ -59,7 +59,7 @@ class HostileScannerSerialTest {
             byte[] buf = new byte[4096];
             Random r = new Random(19);
             boolean scanning = false;
-            int told = 0;
+            int told = 0, resendOf = -1;
             try {
                 while (!stop) {
                     int n = link.read(buf, 0, buf.length, 20);
@@ -69,10 +69,20 @@ class HostileScannerSerialTest {
                         if (t == FrameType.IDENTIFY) {
                             send(FrameType.IDENT, new Messages.Ident("Hostile\u001b[5m", "6.6\r\n", 360, 64, 7, -100, 150,
                                     scanning ? Messages.Ident.SCANNING : Messages.Ident.IDLE).encode());
+                        } else if (t == FrameType.RESEND && mode == Mode.HALF_STEP_RESENDS) {
+                            try {
+                                resendOf = Messages.ResendRequest.decode(f.payload()).step();
+                            } catch (ProtocolException e) {
+                                resendOf = -1;
+                            }
                         } else if (t == FrameType.HOME || t == FrameType.SCAN) {
                             send(FrameType.ACK, new Messages.Ack(f.seq(), f.typeCode()).encode());
                             if (t == FrameType.SCAN) scanning = true;
                         }
+                    }
+                    if (resendOf >= 0) {
+                        // the range half of the step asked for, again and again; never its texture half
+                        send(FrameType.RANGE_PROFILE, new Messages.RangeProfile(resendOf, ROWS, new boolean[ROWS], new int[ROWS]).encode());
                     }
                     if (!scanning) continue;
                     switch (mode) {
@@ -159,6 +169,33 @@ class HostileScannerSerialTest {
         long ms = (System.nanoTime() - t0) / 1_000_000;
         assertTrue(e.getMessage().contains("scan deadline"), e.getMessage());
         assertTrue(ms < SCAN_DEADLINE_MS + DEADLINE_SLACK_MS, ms + " ms");
+    }
+
+    /** Answers to RESEND that never complete the step (its range half, for ever): each try ends at the step deadline. */
+    @Test
+    void resendsThatNeverCompleteAStepMeetTheStepDeadline(@TempDir Path tmp) throws Exception {
+        ScannerClient.Config config = new ScannerClient.Config(300, 2000, 1000, 1, RESEND_DEADLINE_MS, 600_000);
+        try (PtyPair pty = new PtyPair();
+             SerialLink scannerSide = JSerialCommLink.open(pty.a.toString(), SerialSettings.DEFAULT);
+             SerialLink link = JSerialCommLink.open(pty.b.toString(), SerialSettings.DEFAULT)) {
+            Hostile h = new Hostile(scannerSide, Mode.HALF_STEP_RESENDS);
+            Thread t = new Thread(h, "hostile-scanner");
+            t.setDaemon(true);
+            t.start();
+            try {
+                ScannerClient client = new ScannerClient(link, config, null);
+                Messages.Ident id = client.identify();
+                ScanStore store = ScanStore.create(tmp.resolve("s"), STEPS, ROWS, id);
+                long t0 = System.nanoTime();
+                ScannerException e = assertThrows(ScannerException.class, () -> client.resume(store));
+                long ms = (System.nanoTime() - t0) / 1_000_000;
+                assertTrue(e.getMessage().contains("still missing after 2 RESEND tries"), e.getMessage());
+                assertTrue(ms < 2 * RESEND_DEADLINE_MS + DEADLINE_SLACK_MS, ms + " ms");
+            } finally {
+                h.stop = true;
+                t.join(2000);
+            }
+        }
     }
 
     @Test
