@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.facefit.files.AtomicFiles;
+import org.facefit.files.FileGroup;
 import org.facefit.data.EmbeddedData;
 import org.facefit.fit.HeadScanFit;
 import org.facefit.fit.ScanLandmarks;
@@ -65,13 +66,14 @@ public final class FitScanCommand implements Command {
         if (!(trim > 0 && trim <= 1)) throw new CliException("--trim must be in (0, 1], got " + trim);
         try {
             Path ply = dir.resolve("points.ply");
+            // a partial raw scan beside a points.ply: the points are not of this scan
+            ScanStore store = ScanStore.exists(dir) ? ScanStore.open(dir) : null;
+            if (store != null && store.missingSteps().length > 0) {
+                throw new CliException("the scan in " + dir + " is partial (" + store.completeCount() + " of "
+                        + store.steps() + " steps); complete it with './facefit scan --resume'", 1);
+            }
             if (!Files.exists(ply)) {
-                if (!ScanStore.exists(dir)) throw new CliException(dir + " holds no scan (no points.ply, no manifest.json)", 1);
-                ScanStore store = ScanStore.open(dir);
-                if (store.missingSteps().length > 0) {
-                    throw new CliException("the scan in " + dir + " is partial (" + store.completeCount() + " of "
-                            + store.steps() + " steps); complete it with './facefit scan --resume'", 1);
-                }
+                if (store == null) throw new CliException(dir + " holds no scan (no points.ply, no manifest.json)", 1);
                 ScanAssembler.writeAll(ScanAssembler.assemble(store), dir);
             }
             double[] points = PointCloudFiles.read(ply);
@@ -94,19 +96,21 @@ public final class FitScanCommand implements Command {
 
             String stem = outFile.getFileName().toString().replaceFirst("\\.json$", "");
             Path parent = outFile.toAbsolutePath().getParent();
-            Files.createDirectories(parent);
             Path objFile = parent.resolve(stem + "-fitted.obj");
             Path fitFile = parent.resolve(stem + "-scan-fit.json");
-            MeshIO.write(r.fitted(), objFile);
-            writeTransform(r, unitMm, dir, fitFile);
-            project.setMeshSource(objFile.getFileName().toString());
             Path face = dir.resolve("face.png").toAbsolutePath();
-            if (Files.exists(face)) {
-                project.setTextureSource(parent.relativize(face).toString());
-                // the scanner's 360° texture shows the whole head: render it as it is
-                project.setMapping(project.mapping().withFillOutside("off"));
+            try (FileGroup group = FileGroup.begin(parent, outFile.getFileName().toString())) {
+                MeshIO.write(r.fitted(), group.file(objFile.getFileName().toString()));
+                writeTransform(r, unitMm, dir, group.file(fitFile.getFileName().toString()));
+                project.setMeshSource(objFile.getFileName().toString());
+                if (Files.exists(face)) {
+                    project.setTextureSource(parent.relativize(face).toString());
+                    // the scanner's 360° texture shows the whole head: render it as it is
+                    project.setMapping(project.mapping().withFillOutside("off"));
+                }
+                ProjectIO.write(project, group.file(outFile.getFileName().toString()));
+                group.commit(outFile.getFileName().toString());
             }
-            ProjectIO.write(project, outFile);
             double[] s = r.transform().scale();
             out.printf("fit-scan: %s init, %d ICP iterations; scale %.4f %.4f %.4f (x%.1f = mm per head unit); "
                             + "residuals rms %.2f mm, median %.2f mm, max %.2f mm, inliers %.0f%%%n",
