@@ -157,7 +157,16 @@ class WorkbenchWindowTest {
     void aPressDragsTheCurveChosenInTheCurveBoxWhereCurvesLieOnOneAnother() throws Exception {
         EditController c = closeUpOnMouth();
         String mouth = MappingSession.MOUTH;
-        // A screen point on one curve where another curve is nearer: the stacked lip curves.
+        // Curves lying on one another, as the photo's fit can leave them: the lower curve set onto middle2.
+        for (String k : new String[] {"w", "h"}) {
+            on(() -> {
+                FeatureTemplate t = c.model().template(mouth);
+                c.setTemplateParameter(mouth, k + "_lower", t.parameter(k + "_middle2"));
+                return null;
+            });
+            awaitNotBusy(c);
+        }
+        // A screen point on one curve where another curve is nearer.
         Object[] found = on(() -> {
             FeatureTemplate t = c.model().template(mouth);
             for (String cv : t.curveNames()) {
