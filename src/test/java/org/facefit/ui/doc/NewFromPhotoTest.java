@@ -13,6 +13,7 @@ import org.facefit.data.EmbeddedData;
 import org.facefit.image.Rgba;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.project.Project;
+import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -44,8 +45,16 @@ class NewFromPhotoTest {
         @Override public void error(String t, String m) { errors.add(m); ended.countDown(); }
     }
 
+    private DocumentFiles current;
+
+    /** The autosave's timers stopped and its writes done before the temporary folder is deleted. */
+    @AfterEach
+    void endAutosave() throws Exception {
+        if (current != null) DocumentFilesTest.edt(() -> { current.autosave().cleanExit(); return null; });
+    }
+
     private DocumentFiles files(Waiting host) throws Exception {
-        return DocumentFilesTest.edt(() -> new DocumentFiles(null, new ProjectDocument(Project.defaultProject()), host,
+        return current = DocumentFilesTest.edt(() -> new DocumentFiles(null, new ProjectDocument(Project.defaultProject()), host,
                 new RecoveryStore(dir.resolve("recovery")), DocumentFilesTest.NEVER_S, 1).start());
     }
 
