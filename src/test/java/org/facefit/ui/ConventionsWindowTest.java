@@ -22,7 +22,6 @@ import java.util.List;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Supplier;
 import org.facefit.image.Rgba;
 import org.facefit.image.io.ImageFiles;
@@ -167,16 +166,6 @@ class ConventionsWindowTest {
     }
 
     static <T> T on(Callable<T> c) throws Exception {
-        AtomicReference<T> r = new AtomicReference<>();
-        AtomicReference<Exception> e = new AtomicReference<>();
-        EventQueue.invokeAndWait(() -> {
-            try {
-                r.set(c.call());
-            } catch (Exception ex) {
-                e.set(ex);
-            }
-        });
-        if (e.get() != null) throw e.get();
-        return r.get();
+        return OnEdt.call(c);
     }
 }

@@ -7,8 +7,8 @@ import java.awt.Point;
 import java.awt.Robot;
 import java.awt.event.KeyEvent;
 import java.util.concurrent.Callable;
+import org.facefit.ui.OnEdt;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicReference;
 import org.facefit.project.Project;
 import org.facefit.teach.Stage;
 import org.facefit.ui.doc.Dialogs;
@@ -72,16 +72,6 @@ class StepperKeysWindowTest {
     }
 
     static <T> T on(Callable<T> c) throws Exception {
-        AtomicReference<T> r = new AtomicReference<>();
-        AtomicReference<Exception> e = new AtomicReference<>();
-        EventQueue.invokeAndWait(() -> {
-            try {
-                r.set(c.call());
-            } catch (Exception ex) {
-                e.set(ex);
-            }
-        });
-        if (e.get() != null) throw e.get();
-        return r.get();
+        return OnEdt.call(c);
     }
 }
