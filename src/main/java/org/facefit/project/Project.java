@@ -13,12 +13,13 @@ import java.util.Objects;
 import java.util.Optional;
 import java.util.TreeMap;
 import org.facefit.correspond.Correspondences;
+import org.facefit.craft.CraftState;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.data.EmbeddedData;
 
 /**
  * The FaceFit document: which mesh and texture, the correspondences between them, the feature
- * contours, the template parameters and the mapping options. Saved as JSON by {@link ProjectIO}
+ * contours, the template parameters, the mapping options and the crafted face (paper 001, §3). Saved as JSON by {@link ProjectIO}
  * (format: docs/project-format.md).
  *
  * <p>Sources are strings: {@value #EMBEDDED_HEAD} / {@value #EMBEDDED_PORTRAIT} for the data in the
@@ -38,6 +39,7 @@ public final class Project {
     private final TreeMap<String, TemplateSettings> templates = new TreeMap<>();
     private MappingOptions mapping = MappingOptions.defaults();
     private Path baseDirectory;
+    private CraftState craft;
 
     /** An empty project on the given sources. */
     public Project(String meshSource, String textureSource) {
@@ -113,6 +115,12 @@ public final class Project {
 
     public MappingOptions mapping() { return mapping; }
     public void setMapping(MappingOptions m) { mapping = Objects.requireNonNull(m); }
+
+    /** The face crafted from the standard face (Craft mode), if one was crafted. */
+    public Optional<CraftState> craft() { return Optional.ofNullable(craft); }
+
+    /** Sets the crafted face, or null for none (the standard face). */
+    public void setCraft(CraftState c) { craft = c; }
 
     /** Problems of consistency (a contour refers to a missing correspondence), one line each; empty if none. */
     public List<String> problems() {

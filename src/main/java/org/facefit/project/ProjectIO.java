@@ -30,6 +30,8 @@ import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.correspond.TexturePoint;
+import org.facefit.craft.CraftState;
+import org.facefit.craft.CraftStateIO;
 
 /**
  * Reads and writes {@link Project} files: JSON, format {@value #FORMAT} version
@@ -44,7 +46,7 @@ public final class ProjectIO {
     /** The value of the {@code "format"} field. */
     public static final String FORMAT = "facefit-project";
     /** The format version this FaceFit writes and the newest it reads. */
-    public static final int VERSION = 3;
+    public static final int VERSION = 4;
 
     private static final ObjectMapper MAPPER = new ObjectMapper()
             .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
@@ -162,6 +164,7 @@ public final class ProjectIO {
         mapping.put("region", p.mapping().region().name());
         mapping.put("interpolateContours", p.mapping().interpolateContours());
         mapping.put("fillOutside", p.mapping().fillOutside());
+        p.craft().ifPresent(c -> root.set("craft", CraftStateIO.toJson(c, MAPPER)));
         return root;
     }
 
@@ -188,7 +191,7 @@ public final class ProjectIO {
                         + "); open it with a newer FaceFit");
             }
             if (version < 1) throw bad("$.version", "format version " + version + " does not exist (versions start at 1)");
-            allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping");
+            allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping", "craft");
             String mesh = nonBlank(o, "$", "mesh"), texture = nonBlank(o, "$", "texture");
             if (Project.isEmbedded(mesh) && !mesh.equals(Project.EMBEDDED_HEAD)) {
                 throw bad("$.mesh", "unknown embedded mesh \"" + mesh + "\" (the one embedded mesh is \"" + Project.EMBEDDED_HEAD + "\")");
@@ -225,7 +228,20 @@ public final class ProjectIO {
                 }
             }
             if (o.has("mapping")) p.setMapping(mapping(o.get("mapping"), "$.mapping"));
+            if (o.has("craft")) p.setCraft(craft(o.get("craft")));
             return p;
+        }
+
+        /** The crafted face (version 4); its vertex count is the one it declares, checked against the face when restored. */
+        CraftState craft(JsonNode n) throws ProjectFormatException {
+            object(n, "$.craft");
+            JsonNode count = n.path("vertexCount");
+            if (!count.canConvertToInt() || count.intValue() < 1) throw bad("$.craft.vertexCount", "missing or not a positive integer");
+            try {
+                return CraftStateIO.fromJson(n, "craft", count.intValue());
+            } catch (IOException e) {
+                throw bad("$.craft", e.getMessage().replaceFirst("^craft: ", ""));
+            }
         }
 
         /**
