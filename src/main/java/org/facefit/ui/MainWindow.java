@@ -22,6 +22,7 @@ import org.facefit.project.Project;
 import org.facefit.ui.doc.DocumentFiles;
 import org.facefit.ui.doc.EditMenu;
 import org.facefit.ui.doc.ProjectDocument;
+import org.facefit.ui.craft.CraftMode;
 import org.facefit.ui.edit.EditTools;
 import org.facefit.ui.scan.ScanMenu;
 import org.facefit.ui.teach.TeachMenu;
@@ -31,7 +32,7 @@ import org.facefit.ui.view.ViewMode;
 /**
  * FaceFit's main window: the 3D view ({@link GLView}), the editor's side panel, the status bar and
  * the menus File, Edit (undo/redo), Scan, View, Teach and Help, with Mapping added by the editor
- * ({@link EditTools}). It holds what is shown (a mesh and a texture, each with its name); reading
+ * ({@link EditTools}) and Craft by {@link CraftMode} (a tool bar switches the mapping workbench and Craft mode). It holds what is shown (a mesh and a texture, each with its name); reading
  * files goes through {@link BackgroundLoad}. Event thread only.
  */
 public final class MainWindow extends JFrame {
@@ -46,6 +47,7 @@ public final class MainWindow extends JFrame {
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
     private final EditTools editTools;
+    private final CraftMode craftMode;
     private final SourceChanges sources = new SourceChanges(this);
     private final MessagesWindow messages = new MessagesWindow(this);
     /** The warnings of the last mesh read, and its file name (for the messages window). */
@@ -81,6 +83,8 @@ public final class MainWindow extends JFrame {
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
+        craftMode = CraftMode.install(this, document, status::message, view::mesh, view::texture);
+        bar.add(craftMode.menu().menu(), Math.min(3, bar.getMenuCount()));
         editTools.onMappingProgress(busy -> {
             if (busy) {
                 status.startBusy("Preparing the mapping…");
@@ -263,6 +267,7 @@ public final class MainWindow extends JFrame {
 
     public GLView view() { return view; }
     public EditTools editTools() { return editTools; }
+    public CraftMode craftMode() { return craftMode; }
     public ProjectDocument document() { return document; }
     public EditMenu editMenu() { return editMenu; }
     /** Edit → Suggest points (the tests start it directly). */
