@@ -70,6 +70,8 @@ public final class CraftMode {
     private Set<Integer> outOfNorm = Set.of();
     private long lastMeasure;
     private String pulling = "";
+    private int pullSteps;
+    private long pullStepNanos;
 
     private CraftMode(JFrame window, ProjectDocument document, Consumer<String> status, Supplier<Mesh> uvSource,
             Supplier<BufferedImage> texture) {
@@ -151,6 +153,8 @@ public final class CraftMode {
     public CraftSession session() { return resources == null ? null : resources.session(); }
     /** The background load of the face space (null before the first entry), for tests. */
     public SwingWorker<?, ?> loading() { return loading; }
+    /** Drag steps handled so far, and their total time (pull, overlays, panel) in ns: for measurements. */
+    public long[] pullStepTimes() { return new long[] {pullSteps, pullStepNanos}; }
     /** The pointer handler (null until Craft mode was first entered), for measurements. */
     CraftMouse mouse() { return mouse; }
     CraftPanel panel() { return panel; }
@@ -265,10 +269,12 @@ public final class CraftMode {
     /** One drag step: {@code d} the total pull since the press, mesh units. */
     void pull(double[] d) {
         if (resources == null || !session().isPulling()) return;
+        long t0 = System.nanoTime();
         session().drag(d[0], d[1], d[2]);
-        long now = System.nanoTime();
-        boolean measure = now - lastMeasure > MEASURE_EVERY_NANOS;
+        boolean measure = t0 - lastMeasure > MEASURE_EVERY_NANOS;
         refresh(measure);
+        pullSteps++;
+        pullStepNanos += System.nanoTime() - t0;
         status.accept(String.format(java.util.Locale.ROOT, "Pulling %s by %.1f mm (%s)", pulling,
                 Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * CraftResources.MM_PER_UNIT, CraftMenu.label(mode).toLowerCase()));
     }
