@@ -29,9 +29,13 @@ import org.joml.Vector3f;
  */
 public final class CraftDragFrameRate {
     static final int STEPS = 120, STEP_PIXELS = 1, STEP_DELAY_MS = 4;
+    /** {@code --profile}: the measured drags also time the view's passes (slower frames). */
+    static boolean profile;
 
     public static void main(String[] args) throws Exception {
-        List<String> modes = args.length == 0 ? List.of("global", "working-region") : List.of(args);
+        List<String> modes = new java.util.ArrayList<>(List.of(args));
+        profile = modes.remove("--profile");
+        if (modes.isEmpty()) modes = List.of("global", "working-region");
         Dialogs.use(Dialogs.headless());
         Robot robot = new Robot();
         MainWindow w = FaceFitApp.open(List.of());
@@ -82,6 +86,8 @@ public final class CraftDragFrameRate {
         if (!on(s::isPulling)) fail("the press at the nose handle did not start a pull");
         int paints0 = craft.view().diagnostics().paintCount();
         long[] steps0 = on(craft::pullStepTimes);
+        org.facefit.render.PassTimes passes = new org.facefit.render.PassTimes();
+        if (report && profile) on(() -> { craft.view().diagnostics().setPassTimes(passes); return null; });
         long t0 = System.nanoTime();
         for (int k = 1; k <= STEPS; k++) {
             int dy = k <= STEPS / 2 ? -k : -(STEPS - k) - 1;
@@ -93,6 +99,7 @@ public final class CraftDragFrameRate {
         int paints = craft.view().diagnostics().paintCount() - paints0;
         long[] steps1 = on(craft::pullStepTimes);
         long n = steps1[0] - steps0[0];
+        on(() -> { craft.view().diagnostics().setPassTimes(null); return null; });
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
         if (!report) return;
@@ -100,6 +107,7 @@ public final class CraftDragFrameRate {
         System.out.printf("%s: drag %.2f s, %d mouse positions sent, %d pull steps (mean %.2f ms: solve + overlays + panel), %d frames"
                 + " presented → %.1f frames/s; last frame (upload + draw + swap) %.2f ms%n", mode, seconds, STEPS, n,
                 (steps1[1] - steps0[1]) / 1e6 / Math.max(1, n), paints, paints / seconds, craft.view().diagnostics().lastFrameNanos() / 1e6);
+        if (profile) System.out.println("  passes: " + passes.snapshot());
     }
 
     private static void fail(String why) {
