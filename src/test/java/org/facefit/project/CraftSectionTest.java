@@ -29,7 +29,8 @@ class CraftSectionTest {
         double[] p = new double[3 * VERTICES];
         for (int i = 0; i < p.length; i++) p[i] = Math.sin(i + 0.1) / 3; // values that need all 17 digits
         List<CraftGesture> gs = List.of(new CraftGesture(PullHandle.curvePoint(ContourCurve.NOSE, 2, 3), PullMode.GLOBAL,
-                new double[] {0.01, -0.02, 1.0 / 7}), new CraftGesture(PullHandle.anywhere(4), PullMode.REGIONAL, new double[] {0, 0, 0.03}));
+                new double[] {0.01, -0.02, 1.0 / 7}),
+                new CraftGesture(PullHandle.anywhere(4), PullMode.REGIONAL, new double[] {0, 0, 0.03}));
         return new CraftState(p, gs);
     }
 

@@ -25,7 +25,8 @@ import org.joml.Vector3f;
  * of drag, pointer moves handled, and the mean of the pull steps (CraftSession.drag on the event
  * thread). An unmeasured drag warms the JIT first.
  *
- * <pre>xvfb-run -a -s "-screen 0 1600x1000x24" java -cp target/test-classes:target/facefit.jar org.facefit.tools.CraftDragFrameRate global</pre>
+ * <pre>xvfb-run -a -s "-screen 0 1600x1000x24" java -cp target/test-classes:target/facefit.jar \
+ *     org.facefit.tools.CraftDragFrameRate global working-region [--profile]</pre>
  */
 public final class CraftDragFrameRate {
     static final int STEPS = 120, STEP_PIXELS = 1, STEP_DELAY_MS = 4;
@@ -106,7 +107,8 @@ public final class CraftDragFrameRate {
         String mode = on(() -> s.gestures().get(s.gestures().size() - 1).mode().id());
         System.out.printf("%s: drag %.2f s, %d mouse positions sent, %d pull steps (mean %.2f ms: solve + overlays + panel), %d frames"
                 + " presented → %.1f frames/s; last frame (upload + draw + swap) %.2f ms%n", mode, seconds, STEPS, n,
-                (steps1[1] - steps0[1]) / 1e6 / Math.max(1, n), paints, paints / seconds, craft.view().diagnostics().lastFrameNanos() / 1e6);
+                (steps1[1] - steps0[1]) / 1e6 / Math.max(1, n), paints, paints / seconds,
+                craft.view().diagnostics().lastFrameNanos() / 1e6);
         if (profile) System.out.println("  passes: " + passes.snapshot());
     }
 

@@ -60,7 +60,8 @@ final class CraftExportDialog {
             protected void done() {
                 try {
                     Path[] files = get();
-                    status.accept("Exported the crafted face: " + target + (files.length > 1 ? " (+" + (files.length - 1) + " beside it)" : ""));
+                    String beside = files.length > 1 ? " (+" + (files.length - 1) + " beside it)" : "";
+                    status.accept("Exported the crafted face: " + target + beside);
                 } catch (ExecutionException e) {
                     String msg = target + ": " + e.getCause().getMessage();
                     if (!Dialogs.current().error(owner, "Export failed", msg)) status.accept(msg);

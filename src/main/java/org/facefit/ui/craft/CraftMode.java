@@ -225,8 +225,10 @@ public final class CraftMode {
         if (st.isPresent() && st.get().positions().length == 3 * n) {
             s.restore(st.get());
         } else {
-            if (st.isPresent()) status.accept("The project's crafted face has " + st.get().positions().length / 3 + " vertices, the standard "
-                    + "face " + n + ": showing the standard face");
+            if (st.isPresent()) {
+                status.accept("The project's crafted face has " + st.get().positions().length / 3 + " vertices, the standard face "
+                        + n + ": showing the standard face");
+            }
             if (!Arrays.equals(s.mesh().positions(), s.standardFace())) s.reset();
         }
         activeVertex = -1;
@@ -291,9 +293,9 @@ public final class CraftMode {
             storeInProject();
             String what = "pull " + pulling;
             document.postEdit(new CraftEdit(s, what, this::changed));
+            double[] p = g.pull();
             status.accept(String.format(java.util.Locale.ROOT, "Pulled %s by %.1f mm (%s)", pulling,
-                    Math.sqrt(g.pull()[0] * g.pull()[0] + g.pull()[1] * g.pull()[1] + g.pull()[2] * g.pull()[2]) * CraftResources.MM_PER_UNIT,
-                    g.mode().id()));
+                    Math.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) * CraftResources.MM_PER_UNIT, g.mode().id()));
         }
         refresh(true);
         updateActions();

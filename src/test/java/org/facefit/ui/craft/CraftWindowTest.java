@@ -130,8 +130,8 @@ class CraftWindowTest {
         int index = session.face().curve(CURVE).length / 2;
         int vertex = session.face().curve(CURVE)[index];
         // The handle's pixel, and that a press there grabs it.
-        Vector3f px = OnEdt.call(() -> mode.view().camera().project(standard[3 * vertex], standard[3 * vertex + 1], standard[3 * vertex + 2],
-                mode.view().getWidth(), mode.view().getHeight(), new Vector3f()));
+        Vector3f px = OnEdt.call(() -> mode.view().camera().project(standard[3 * vertex], standard[3 * vertex + 1],
+                standard[3 * vertex + 2], mode.view().getWidth(), mode.view().getHeight(), new Vector3f()));
         int[] grabbed = OnEdt.call(() -> CraftMouse.handleAt(session.face(), new org.facefit.ui.edit.ViewPort(mode.view().camera(),
                 mode.view()::getWidth, mode.view()::getHeight), Math.round(px.x), Math.round(px.y)));
         assertNotNull(grabbed, "no handle at the nose point's pixel");
