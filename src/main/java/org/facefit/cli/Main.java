@@ -40,7 +40,8 @@ public final class Main {
                 new FlattenCommand(),
                 new CraftCommand(),
                 new LandmarksCommand(),
-                new NewProjectCommand()
+                new NewProjectCommand(),
+                new PaintCommand()
         ));
         all.addAll(List.of(composed));
         return all;
