@@ -23,6 +23,8 @@ import org.facefit.ui.doc.DocumentFiles;
 import org.facefit.ui.doc.EditMenu;
 import org.facefit.ui.doc.ProjectDocument;
 import org.facefit.ui.edit.EditTools;
+import org.facefit.ui.paint.HeadView;
+import org.facefit.ui.paint.PaintMenu;
 import org.facefit.ui.scan.ScanMenu;
 import org.facefit.ui.teach.TeachMenu;
 import org.facefit.ui.view.GLView;
@@ -45,6 +47,7 @@ public final class MainWindow extends JFrame {
     private final SuggestPoints suggestPoints = new SuggestPoints(this);
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
+    private final PaintMenu paintMenu;
     private final EditTools editTools;
     private final SourceChanges sources = new SourceChanges(this);
     private final MessagesWindow messages = new MessagesWindow(this);
@@ -75,9 +78,11 @@ public final class MainWindow extends JFrame {
         bar.add(editMenu.menu());
         bar.add(new ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
-        bar.add(new TeachMenu(this,
+        TeachMenu teach = new TeachMenu(this,
                 () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(),
-                () -> TeachMenu.liveSession(editTools())).menu());
+                () -> TeachMenu.liveSession(editTools()));
+        bar.add(teach.menu());
+        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message).install(teach.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
@@ -280,6 +285,8 @@ public final class MainWindow extends JFrame {
     String meshName() { return meshName; }
     String textureName() { return textureName; }
     ViewMenu viewMenu() { return viewMenu; }
+    /** Teach → Paint from photo… and Painting stages…. */
+    public PaintMenu paintMenu() { return paintMenu; }
     SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
     MessagesWindow messages() { return messages; }
