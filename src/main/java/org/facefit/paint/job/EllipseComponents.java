@@ -15,7 +15,7 @@ import org.facefit.texture.UvRaster;
  * A stand-in painting: the ten face components of the crafting paper's §4 as covariance ellipses ({@link Ellipse}) —
  * in the photo around groups of its MediaPipe landmarks (clipped to the face oval), on the face around the reference model's region vertices
  * (both eyes, brows and cheeks split at the face's mid-plane x = 0, +x the subject's left) seen from the front —
- * painted by {@link ComponentPainter} between the portraits {@link PhotoPortrait} (A, A′) and {@link FrontPortrait}
+ * painted by {@link ComponentPainter} between the portraits {@link LuminancePortrait} (A, A′) and {@link FrontShading}
  * (B), then baked into the face's texture ({@link TextureBake}). Components are listed subject-left first.
  */
 public final class EllipseComponents implements FacePaint {
@@ -66,7 +66,7 @@ public final class EllipseComponents implements FacePaint {
      * the face seen in B (the pixels on face-region triangles): each such pixel goes to the component whose ellipse
      * is nearest in ellipse radius; each region is then widened by {@value #TARGET_MARGIN} px for the blending.
      */
-    static List<ComponentPainter.Component> components(PaintExample ex, PhotoPortrait photo, PaintFace face, FrontPortrait front) {
+    static List<ComponentPainter.Component> components(PaintExample ex, LuminancePortrait photo, PaintFace face, FrontShading front) {
         int s = front.size;
         Mesh m = face.mesh();
         boolean[] oval = new boolean[s * s];
@@ -150,8 +150,8 @@ public final class EllipseComponents implements FacePaint {
     @Override
     public PaintedFace paint(PaintExample example, PaintFace face, PaintSettings settings, AnalogyMonitor monitor) {
         int s = settings.portraitSize();
-        PhotoPortrait photo = new PhotoPortrait(example.photo(), example.landmarks(), s);
-        FrontPortrait front = new FrontPortrait(face, s);
+        LuminancePortrait photo = new LuminancePortrait(example.photo(), example.landmarks(), s);
+        FrontShading front = new FrontShading(face, s);
         List<ComponentPainter.Component> comps = components(example, photo, face, front);
         ComponentClock clock = new ComponentClock(monitor, comps.size());
         ComponentPainter.Painting painting = ComponentPainter.paint(photo.a, photo.aPrime, front.b, comps, settings.analogy(), clock);

@@ -22,7 +22,7 @@ final class TextureBake {
     private TextureBake() {
     }
 
-    static InterleavedU8 bake(Mesh mesh, FrontPortrait front, InterleavedU8 bPrime, GrayU8 painted, int[] base, int size) {
+    static InterleavedU8 bake(Mesh mesh, FrontShading front, InterleavedU8 bPrime, GrayU8 painted, int[] base, int size) {
         int s = front.size;
         GrayF32 cover = new GrayF32(s, s);
         for (int i = 0; i < cover.data.length; i++) cover.data[i] = painted.data[i] != 0 ? 1 : 0;
@@ -50,7 +50,7 @@ final class TextureBake {
                 if (Float.isNaN(d) || wz < d - slack) return;
                 double a = bilinear(soft, fx - 0.5, fy - 0.5);
                 if (a <= 0) return;
-                PhotoPortrait.sample(bPrime, fx - 0.5, fy - 0.5, px, 0);
+                LuminancePortrait.sample(bPrime, fx - 0.5, fy - 0.5, px, 0);
                 int o = 4 * (y * size + x);
                 for (int c = 0; c < 3; c++) tex.data[o + c] = (byte) Math.round(a * (px[c] & 0xFF) + (1 - a) * base[c]);
             });

@@ -40,7 +40,7 @@ public final class PaintStagePictures {
         if (stage == PaintStage.TEXTURE) {
             left = p.bPrime();
             right = p.texture();
-            title = stage.number() + ". " + stage.title() + "  (left: B' blended, right: the texture)";
+            title = stage.number() + ". " + stage.label() + "  (LEFT: B PRIME BLENDED, RIGHT: THE TEXTURE)";
         } else {
             PaintedFace.Component c = p.components().get(k);
             boolean source = stage == PaintStage.A || stage == PaintStage.A_PRIME;
@@ -49,22 +49,22 @@ public final class PaintStagePictures {
                 case A -> p.a();
                 case A_PRIME -> p.aPrime();
                 case B -> p.b();
-                case SEARCH -> sourceMap(c, p.aPrime().width, p.aPrime().height);
+                case SEARCH -> sourceMap(c, p.aPrime().width);
                 default -> c.analogy().image();
             };
             if (stage == PaintStage.SEARCH) {
                 left = img;
-                right = outlined(dimmed(positionColours(p.aPrime()), c.sourceMask()), c.sourceMask());
-                title = stage.number() + ". " + stage.title() + " - " + c.name() + "  (left: source map, right: A' in its colours)";
+                right = outlined(dimmed(positionColours(c.sourceMask()), c.sourceMask()), c.sourceMask());
+                title = stage.number() + ". " + stage.label() + " - " + c.name() + "  (LEFT: SOURCE MAP, RIGHT: A PRIME)";
             } else {
                 left = outlined(dimmed(img, mask), mask);
                 right = crop(img, mask);
-                title = stage.number() + ". " + stage.title() + " - " + c.name();
+                title = stage.number() + ". " + stage.label() + " - " + c.name();
             }
         }
         InterleavedU8 sheet = Rgba.create(2 * PANEL, PANEL + STRIP);
         Draw.fillRect(sheet, 0, 0, 2 * PANEL, STRIP, 0xF2F2F2);
-        PixelFont.draw(sheet, 8, (STRIP - 2 * PixelFont.HEIGHT) / 2, ascii(title), 2, 0x1A1A1A);
+        PixelFont.draw(sheet, 8, (STRIP - 2 * PixelFont.HEIGHT) / 2, title, 2, 0x1A1A1A);
         Draw.paste(sheet, scaled(left, PANEL), 0, STRIP);
         Draw.paste(sheet, scaled(right, PANEL), PANEL, STRIP);
         return sheet;
@@ -86,29 +86,52 @@ public final class PaintStagePictures {
     }
 
     /**
-     * The source map as false colour: each synthesised pixel coloured by the position (x, y) in A′ of the pixel it
-     * copies (red = x, green = y, blue = 255 − their mean); black where nothing was synthesised.
+     * The source map as false colour: each synthesised pixel coloured by the position (x, y) of the A′ pixel it copies
+     * within the bounding box of the component's source region (red = x, green = y, blue = 255 − their mean), so the
+     * whole colour range spans the region; black where nothing was synthesised. {@code aw}: A′'s width.
      */
-    static InterleavedU8 sourceMap(PaintedFace.Component c, int aw, int ah) {
+    static InterleavedU8 sourceMap(PaintedFace.Component c, int aw) {
         InterleavedU8 img = c.analogy().image();
         InterleavedU8 out = Rgba.create(img.width, img.height);
+        int[] box = box(c.sourceMask());
         int[] src = c.analogy().source();
         for (int i = 0; i < src.length; i++) {
-            int rgb = src[i] < 0 ? 0 : positionColour(src[i] % aw, src[i] / aw, aw, ah);
+            int rgb = src[i] < 0 ? 0 : positionColour(src[i] % aw, src[i] / aw, box);
             put(out, i % img.width, i / img.width, rgb);
         }
         return out;
     }
 
-    static InterleavedU8 positionColours(InterleavedU8 a) {
-        InterleavedU8 out = Rgba.create(a.width, a.height);
-        for (int y = 0; y < a.height; y++) for (int x = 0; x < a.width; x++) put(out, x, y, positionColour(x, y, a.width, a.height));
+    /** Every pixel of the mask's image in the colour of its position ({@link #sourceMap}'s key). */
+    static InterleavedU8 positionColours(GrayU8 mask) {
+        int[] box = box(mask);
+        InterleavedU8 out = Rgba.create(mask.width, mask.height);
+        for (int y = 0; y < mask.height; y++) for (int x = 0; x < mask.width; x++) put(out, x, y, positionColour(x, y, box));
         return out;
     }
 
-    private static int positionColour(int x, int y, int w, int h) {
-        int r = 255 * x / Math.max(1, w - 1), g = 255 * y / Math.max(1, h - 1), b = 255 - (r + g) / 2;
+    /** x0, y0, x1, y1 of the mask's pixels (the whole image when empty). */
+    static int[] box(GrayU8 mask) {
+        int x0 = mask.width, y0 = mask.height, x1 = -1, y1 = -1;
+        for (int y = 0; y < mask.height; y++) {
+            for (int x = 0; x < mask.width; x++) {
+                if (mask.get(x, y) == 0) continue;
+                x0 = Math.min(x0, x);
+                y0 = Math.min(y0, y);
+                x1 = Math.max(x1, x);
+                y1 = Math.max(y1, y);
+            }
+        }
+        return x1 < 0 ? new int[] {0, 0, mask.width - 1, mask.height - 1} : new int[] {x0, y0, x1, y1};
+    }
+
+    static int positionColour(int x, int y, int[] box) {
+        int r = channel(x, box[0], box[2]), g = channel(y, box[1], box[3]), b = 255 - (r + g) / 2;
         return (r << 16) | (g << 8) | b;
+    }
+
+    private static int channel(int v, int lo, int hi) {
+        return Math.max(0, Math.min(255, 255 * (v - lo) / Math.max(1, hi - lo)));
     }
 
     /** Outside the mask at a third of its brightness. */
@@ -139,17 +162,8 @@ public final class PaintStagePictures {
 
     /** The mask's bounding square (a little wider), or the whole image when the mask is empty. */
     static InterleavedU8 crop(InterleavedU8 img, GrayU8 mask) {
-        int x0 = mask.width, y0 = mask.height, x1 = -1, y1 = -1;
-        for (int y = 0; y < mask.height; y++) {
-            for (int x = 0; x < mask.width; x++) {
-                if (mask.get(x, y) == 0) continue;
-                x0 = Math.min(x0, x);
-                y0 = Math.min(y0, y);
-                x1 = Math.max(x1, x);
-                y1 = Math.max(y1, y);
-            }
-        }
-        if (x1 < 0) return img;
+        int[] b = box(mask);
+        int x0 = b[0], y0 = b[1], x1 = b[2], y1 = b[3];
         int side = Math.max(x1 - x0, y1 - y0) + 9, cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
         InterleavedU8 out = Rgba.create(side, side);
         for (int y = 0; y < side; y++) {
@@ -179,7 +193,4 @@ public final class PaintStagePictures {
         Rgba.set(img, x, y, 0xFF000000 | rgb);
     }
 
-    private static String ascii(String s) {
-        return s.replace('′', '\'').replace('—', '-');
-    }
 }

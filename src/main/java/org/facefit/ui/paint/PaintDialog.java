@@ -37,7 +37,7 @@ import org.facefit.ui.doc.Dialogs;
 /**
  * Paint from photo: choose the example (the embedded portrait, a photo or a project) and the face (the standard face,
  * a face mesh of the reference topology or a craft output folder), then Paint. The painting runs off the event thread
- * with a progress bar; Cancel stops it within one progress report (nothing changes). A painting that succeeds goes to
+ * with a progress bar; Cancel stops it within one progress report (nothing changes), Close (when idle) closes. A painting that succeeds goes to
  * {@code onPainted} on the event thread; a failure is one line, in the dialog and in an error box.
  */
 public final class PaintDialog extends JDialog {
@@ -48,7 +48,7 @@ public final class PaintDialog extends JDialog {
     private final JComboBox<String> face = new JComboBox<>(new String[] {STANDARD});
     private final JProgressBar bar = new JProgressBar(0, 1000);
     private final JLabel status = new JLabel("Choose the example photo and the face, then Paint.");
-    private final JButton paint = new JButton("Paint"), cancel = new JButton("Cancel");
+    private final JButton paint = new JButton("Paint"), cancel = new JButton("Close");
     private final Consumer<PaintedFace> onPainted;
     private PaintSettings settings = PaintSettings.defaults();
     private volatile boolean cancelRequested;
@@ -148,6 +148,7 @@ public final class PaintDialog extends JDialog {
         PaintSettings s = settings;
         FacePaint painter = FacePaints.standard();
         paint.setEnabled(false);
+        cancel.setText("Cancel");
         bar.setValue(0);
         bar.setString("");
         status.setText("Finding the face on the photo…");
@@ -184,6 +185,7 @@ public final class PaintDialog extends JDialog {
             @Override
             protected void done() {
                 paint.setEnabled(true);
+                cancel.setText("Close");
                 try {
                     PaintedFace p = get();
                     bar.setValue(1000);

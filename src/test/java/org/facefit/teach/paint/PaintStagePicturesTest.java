@@ -52,7 +52,8 @@ class PaintStagePicturesTest {
     @Test
     void theSourceMapColoursTheCopiedPositions() {
         PaintedFace.Component c = painted.components().get(0);
-        InterleavedU8 map = PaintStagePictures.sourceMap(c, painted.aPrime().width, painted.aPrime().height);
+        InterleavedU8 map = PaintStagePictures.sourceMap(c, painted.aPrime().width);
+        int[] box = PaintStagePictures.box(c.sourceMask());
         int[] src = c.analogy().source();
         int shown = 0;
         for (int q = 0; q < src.length; q++) {
@@ -60,7 +61,7 @@ class PaintStagePicturesTest {
             if (src[q] < 0) assertEquals(0, v);
             else {
                 int x = src[q] % painted.aPrime().width;
-                assertEquals(255 * x / (painted.aPrime().width - 1), v >> 16, "red is the copied column");
+                assertEquals(255 * (x - box[0]) / (box[2] - box[0]), v >> 16, "red is the copied column within the region");
                 shown++;
             }
         }

@@ -14,7 +14,7 @@ import org.facefit.mesh.VertexNormals;
  * {@value #AMBIENT}) — a shading portrait standing in for the paper's structural rendering (§4). Keeps the depth of
  * every pixel so the texture bake knows which surface points the front view sees.
  */
-final class FrontPortrait {
+final class FrontShading {
     /** Ambient share of the shading. */
     static final double AMBIENT = 0.15;
     /** Half the square's side over half the face regions' larger extent. */
@@ -30,7 +30,7 @@ final class FrontPortrait {
     /** Portrait x = (X − x0) / scale, y = (y0 − Y) / scale. */
     final double x0, y0, scale;
 
-    FrontPortrait(PaintFace face, int size) {
+    FrontShading(PaintFace face, int size) {
         this.size = size;
         Mesh m = face.mesh();
         double[] p = m.positions();
@@ -73,7 +73,7 @@ final class FrontPortrait {
                         shade.data[q] = (float) (255 * (AMBIENT + (1 - AMBIENT) * d));
                     });
         }
-        b = PhotoPortrait.grey(shade);
+        b = LuminancePortrait.grey(shade);
     }
 
     double x(double worldX) {

@@ -11,7 +11,7 @@ import org.facefit.paint.ColourPlanes;
  * portrait size; A is its luminance, smoothed (Gaussian, σ = {@value #SIGMA} px), as grey — a shading estimate
  * standing in for the structural portrait of the paper's §4.
  */
-final class PhotoPortrait {
+final class LuminancePortrait {
     /** Smoothing of A's luminance, in portrait pixels. */
     static final double SIGMA = 1.5;
     /** Half the square's side over half the landmarks' larger extent. */
@@ -21,7 +21,7 @@ final class PhotoPortrait {
     /** Photo x = x0 + scale · portrait x, likewise y. */
     final double x0, y0, scale;
 
-    PhotoPortrait(InterleavedU8 photo, FaceLandmarks lm, int size) {
+    LuminancePortrait(InterleavedU8 photo, FaceLandmarks lm, int size) {
         double minX = Double.MAX_VALUE, minY = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
         for (int i = 0; i < FaceLandmarks.MESH_POINTS; i++) {
             minX = Math.min(minX, lm.x(i));
