@@ -76,7 +76,9 @@ public final class PaintCommand implements Command {
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("example").option("face").option("craft").option("out").option("size").option("portrait")
                 .option("seed").option("teach").flag("no-render").parse(args);
-        if (!a.positional().isEmpty()) throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit paint --help)");
+        if (!a.positional().isEmpty()) {
+            throw new CliException("unexpected argument '" + a.positional().get(0) + "' (see ./facefit paint --help)");
+        }
         Path outDir = Path.of(a.require("out"));
         if (a.has("face") && a.has("craft")) throw new CliException("--face and --craft exclude each other (see ./facefit paint --help)");
         int size = a.intValue("size", 1024, PaintSettings.MIN_SIZE, PaintSettings.MAX_TEXTURE);
@@ -101,7 +103,8 @@ public final class PaintCommand implements Command {
             throw new CliException(e.getMessage(), NO_FACE_EXIT);
         }
         try {
-            face = a.has("craft") ? PaintFace.readCraft(a.path("craft")) : a.has("face") ? PaintFace.read(a.path("face")) : PaintFace.standard();
+            face = a.has("craft") ? PaintFace.readCraft(a.path("craft"))
+                    : a.has("face") ? PaintFace.read(a.path("face")) : PaintFace.standard();
         } catch (IOException e) {
             throw new CliException(RenderCommand.describe(e), 2);
         } catch (PaintInputException e) {

@@ -57,7 +57,9 @@ final class PaintOutputs {
     /** A mask as black and white. */
     static InterleavedU8 mask(GrayU8 m) {
         InterleavedU8 out = Rgba.create(m.width, m.height);
-        for (int y = 0; y < m.height; y++) for (int x = 0; x < m.width; x++) Rgba.set(out, x, y, m.get(x, y) != 0 ? 0xFFFFFFFF : 0xFF000000);
+        for (int y = 0; y < m.height; y++) {
+            for (int x = 0; x < m.width; x++) Rgba.set(out, x, y, m.get(x, y) != 0 ? 0xFFFFFFFF : 0xFF000000);
+        }
         return out;
     }
 }

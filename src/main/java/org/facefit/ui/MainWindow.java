@@ -82,7 +82,8 @@ public final class MainWindow extends JFrame {
                 () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(),
                 () -> TeachMenu.liveSession(editTools()));
         bar.add(teach.menu());
-        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message).install(teach.menu());
+        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message)
+                .install(teach.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);

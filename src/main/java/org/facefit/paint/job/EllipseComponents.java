@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.facefit.facespace.FaceRegion;
 import org.facefit.mesh.Mesh;
+import org.facefit.paint.AnalogyCancelledException;
 import org.facefit.paint.AnalogyMonitor;
 import org.facefit.paint.AnalogyResult;
 import org.facefit.paint.ComponentPainter;
@@ -13,8 +14,9 @@ import org.facefit.texture.UvRaster;
 
 /**
  * A stand-in painting: the ten face components of the crafting paper's §4 as covariance ellipses ({@link Ellipse}) —
- * in the photo around groups of its MediaPipe landmarks (clipped to the face oval), on the face around the reference model's region vertices
- * (both eyes, brows and cheeks split at the face's mid-plane x = 0, +x the subject's left) seen from the front —
+ * in the photo around groups of its MediaPipe landmarks (clipped to the face oval), on the face around the reference
+ * model's region vertices (both eyes, brows and cheeks split at the face's mid-plane x = 0, +x the subject's left)
+ * seen from the front —
  * painted by {@link ComponentPainter} between the portraits {@link LuminancePortrait} (A, A′) and {@link FrontShading}
  * (B), then baked into the face's texture ({@link TextureBake}). Components are listed subject-left first.
  */
@@ -151,8 +153,11 @@ public final class EllipseComponents implements FacePaint {
     public PaintedFace paint(PaintExample example, PaintFace face, PaintSettings settings, AnalogyMonitor monitor) {
         int s = settings.portraitSize();
         LuminancePortrait photo = new LuminancePortrait(example.photo(), example.landmarks(), s);
+        between(monitor);
         FrontShading front = new FrontShading(face, s);
+        between(monitor);
         List<ComponentPainter.Component> comps = components(example, photo, face, front);
+        between(monitor);
         ComponentClock clock = new ComponentClock(monitor, comps.size());
         ComponentPainter.Painting painting = ComponentPainter.paint(photo.a, photo.aPrime, front.b, comps, settings.analogy(), clock);
         double[] ms = clock.millis();
@@ -169,6 +174,12 @@ public final class EllipseComponents implements FacePaint {
         InterleavedU8 tex = TextureBake.bake(face.mesh(), front, painting.image(), painted, base, settings.textureSize());
         double bake = (System.nanoTime() - t0) / 1e6;
         return new PaintedFace(tex, face.mesh(), photo.a, photo.aPrime, front.b, painting.image(), parts, bake);
+    }
+
+    /** A report between the stages before the analogies (nothing synthesised yet), and the cancellation asked. */
+    private static void between(AnalogyMonitor m) {
+        m.progress(0, 1);
+        if (m.cancelled()) throw new AnalogyCancelledException();
     }
 
     /** Mean RGB of B′ over the skin components' target masks (all painted pixels when those are empty). */

@@ -15,10 +15,12 @@ public record PaintSettings(int textureSize, int portraitSize, AnalogyParams ana
 
     public PaintSettings {
         if (textureSize < MIN_SIZE || textureSize > MAX_TEXTURE) {
-            throw new IllegalArgumentException("texture size must be between " + MIN_SIZE + " and " + MAX_TEXTURE + ", got " + textureSize);
+            throw new IllegalArgumentException("texture size must be between " + MIN_SIZE + " and " + MAX_TEXTURE
+                    + ", got " + textureSize);
         }
         if (portraitSize < MIN_SIZE || portraitSize > MAX_PORTRAIT) {
-            throw new IllegalArgumentException("portrait size must be between " + MIN_SIZE + " and " + MAX_PORTRAIT + ", got " + portraitSize);
+            throw new IllegalArgumentException("portrait size must be between " + MIN_SIZE + " and " + MAX_PORTRAIT
+                    + ", got " + portraitSize);
         }
     }
 

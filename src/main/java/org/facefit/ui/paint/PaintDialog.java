@@ -37,8 +37,9 @@ import org.facefit.ui.doc.Dialogs;
 /**
  * Paint from photo: choose the example (the embedded portrait, a photo or a project) and the face (the standard face,
  * a face mesh of the reference topology or a craft output folder), then Paint. The painting runs off the event thread
- * with a progress bar; Cancel stops it within one progress report (nothing changes), Close (when idle) closes. A painting that succeeds goes to
- * {@code onPainted} on the event thread; a failure is one line, in the dialog and in an error box.
+ * with a progress bar; Cancel stops it within one progress report (nothing changes); Close (when idle) closes. A
+ * painting that succeeds goes to {@code onPainted} on the event thread; a failure is one line, in the dialog and in an
+ * error box.
  */
 public final class PaintDialog extends JDialog {
     static final String TITLE = "Paint from photo";

@@ -148,7 +148,8 @@ class PaintDialogWindowTest {
             return null;
         });
         assertTrue(dialog.ended().await(WAIT_S, TimeUnit.SECONDS));
-        assertEquals(noFace.toAbsolutePath().normalize() + ": no face found (painting needs a face on the photo)", OnEdt.call(dialog::statusText));
+        assertEquals(noFace.toAbsolutePath().normalize() + ": no face found (painting needs a face on the photo)",
+                OnEdt.call(dialog::statusText));
         assertFalse(doc.canUndo());
     }
 }
