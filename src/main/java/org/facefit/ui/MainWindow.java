@@ -84,13 +84,13 @@ public final class MainWindow extends JFrame {
                 () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(),
                 () -> TeachMenu.liveSession(editTools()));
         bar.add(teach.menu());
-        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message)
-                .install(teach.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
         craftMode = CraftMode.install(this, document, status::message, view::mesh, view::texture);
         bar.add(craftMode.menu().menu(), Math.min(3, bar.getMenuCount()));
+        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message)
+                .install(craftMode.menu().menu());
         editTools.onMappingProgress(busy -> {
             if (busy) {
                 status.startBusy("Preparing the mapping…");
@@ -291,7 +291,7 @@ public final class MainWindow extends JFrame {
     String meshName() { return meshName; }
     String textureName() { return textureName; }
     ViewMenu viewMenu() { return viewMenu; }
-    /** Teach → Paint from photo… and Painting stages…. */
+    /** Craft → Paint from photo… and Painting stages…. */
     public PaintMenu paintMenu() { return paintMenu; }
     SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
