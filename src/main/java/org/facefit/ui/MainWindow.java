@@ -96,7 +96,11 @@ public final class MainWindow extends JFrame {
         editMenu.menu().add(suggestPoints.item());
         editMenu.installExtraKeys(content);
         editMenu.onReport(status::message);
-        editTools.onSessionStarted(editMenu::update);
+        editTools.onSessionStarted(() -> {
+            suggestPoints.attach();
+            editMenu.update();
+        });
+        suggestPoints.listenTo(document);
         editTools.onStatus(status::message);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);

@@ -108,6 +108,9 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
     }
 
     @Override
+    public void pointsSuggested(Project p) { window.suggestPoints().markAll(p); }
+
+    @Override
     public void rememberRecent(Path projectFile) {
         window.recent().add(projectFile);
         window.fileMenu().refreshRecent();

@@ -57,6 +57,9 @@ public final class DocumentFiles {
         void status(String message);
 
         void error(String title, String message);
+
+        /** Every point of the document's new project was suggested (New from photo…): the views mark them so. */
+        default void pointsSuggested(Project p) { }
     }
 
     public static final String EXTENSION = ".facefit.json";
@@ -116,6 +119,7 @@ public final class DocumentFiles {
         if (!confirmUnsaved("starting a project from a photo")) return null;
         return NewFromPhoto.start(owner, photo, p -> {
             doc.replace(p, null, true);
+            host.pointsSuggested(doc.project());
             host.showProject(doc.project());
             host.status("New project from " + photo.getFileName() + ": " + p.correspondences().size()
                     + " points suggested — review them");

@@ -49,6 +49,7 @@ public final class EditController {
     /** The template curve under the mouse in Template mode (drawn highlighted), or null. */
     private CurveHit hover;
     private Consumer<CurveHit> hoverListener = h -> { };
+    private SuggestionMarks suggestions = new SuggestionMarks();
 
     /** A template curve near a window point. */
     public record CurveHit(String template, String curve, double distancePixels) { }
@@ -326,12 +327,14 @@ public final class EditController {
     // ------------------------------------------------------------ commands (menus, keys, spinners)
 
     /**
-     * Moves the texture points of the given correspondences at once (Edit → Suggest points): one
-     * re-map, one undoable edit. Ids that no longer exist are skipped. Returns how many moved.
+     * Moves the texture points of the given correspondences at once (Edit → Suggest points) and marks
+     * them suggested ({@link SuggestionMarks}): one re-map, one undoable edit that puts back the points
+     * and the marks. Ids that no longer exist are skipped. Returns how many moved.
      */
-    public int moveTexturePoints(String name, java.util.Map<Integer, TexturePoint> points) {
+    public int suggestTexturePoints(String name, java.util.Map<Integer, TexturePoint> points) {
         if (work.isBusy()) { report("Busy finishing the last change: try again in a moment"); return 0; }
         Snapshot before = Snapshot.of(model);
+        java.util.Map<Integer, Correspondence> marksBefore = suggestions.state();
         List<Correspondence> moved = new java.util.ArrayList<>();
         int n = 0;
         for (Correspondence c : model.correspondences().all()) {
@@ -341,8 +344,20 @@ public final class EditController {
         }
         if (n == 0) return 0;
         model.restore(moved, model.contours());
-        post(new CorrespondencesEdit(name, this, before, Snapshot.of(model)));
+        java.util.Map<Integer, Correspondence> marks = new java.util.HashMap<>(marksBefore);
+        for (Correspondence c : model.correspondences().all()) if (points.containsKey(c.id())) marks.put(c.id(), c);
+        suggestions.restore(marks);
+        post(new SuggestEdit(name, this, new SuggestEdit.State(before, marksBefore), new SuggestEdit.State(Snapshot.of(model), marks)));
         return n;
+    }
+
+    /** Which points still sit where a suggestion put them (shared with the controllers that replace this one). */
+    public SuggestionMarks suggestions() { return suggestions; }
+
+    /** Uses the window's marks (they outlive the sessions). */
+    public void setSuggestions(SuggestionMarks m) {
+        suggestions = java.util.Objects.requireNonNull(m);
+        changed();
     }
 
     /** Deletes the selected correspondence (one undoable edit). */
@@ -406,6 +421,8 @@ public final class EditController {
 
     /** The rebuilt session's controller takes this one's edits. */
     void replacedBy(EditController next) {
-        if (next != this) successor = next;
+        if (next == this) return;
+        successor = next;
+        next.suggestions = suggestions;
     }
 }

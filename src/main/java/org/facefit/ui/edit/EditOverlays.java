@@ -19,7 +19,7 @@ public final class EditOverlays {
 
     /**
      * Each correspondence's mesh end in its colour, labelled with its id; the selection white, a pending
-     * point orange. None in {@link EditMode#VIEW}: viewing shows the plain head.
+     * point orange, a suggested point not yet touched dimmed ({@link SuggestedMarker#dimmed}). None in {@link EditMode#VIEW}: viewing shows the plain head.
      */
     public static List<OverlayPoint> points(EditController c) {
         EditModel m = c.model();
@@ -29,7 +29,9 @@ public final class EditOverlays {
         for (Correspondence k : m.correspondences().all()) {
             SurfacePoint s = k.id() == c.previewId() && c.preview() != null ? c.preview() : k.mesh();
             s.position(m.mesh(), p);
-            out.add(new OverlayPoint(p[0], p[1], p[2], k.id() == c.selectedId() ? Palette.SELECTED : Palette.of(k.id()), k.id()));
+            int rgb = k.id() == c.selectedId() ? Palette.SELECTED : Palette.of(k.id());
+            if (c.suggestions().isSuggested(k)) rgb = SuggestedMarker.dimmed(rgb);
+            out.add(new OverlayPoint(p[0], p[1], p[2], rgb, k.id()));
         }
         if (c.pending() != null) {
             c.pending().position(m.mesh(), p);

@@ -25,7 +25,8 @@ import org.facefit.ui.view.GLView;
  * {@link #actualSize()} one texture pixel per screen pixel; left clicks go to the controller's texture
  * state in texture pixels (sub-pixel: the image pixel (i, j) covers [i, i+1) × [j, j+1)). Markers grow
  * with the zoom between {@link #MIN_MARKER} and {@link #MAX_MARKER} pixels; their numbers may be hidden;
- * a loupe in the corner magnifies the selected point's neighbourhood ({@link TextureLoupe}). With the
+ * a loupe in the corner magnifies the selected point's neighbourhood ({@link TextureLoupe}). Points that
+ * still sit where a suggestion put them are dashed rings ({@link SuggestedMarker}, {@link SuggestionMarks}). With the
  * Point set tool ({@link PointSetState}) the selection, its anchors and the band are drawn too.
  */
 public final class TexturePanel extends JComponent {
@@ -86,6 +87,23 @@ public final class TexturePanel extends JComponent {
         addMouseMotionListener(nav);
         addMouseWheelListener(nav);
         controller.addListener(this::repaint);
+        setToolTipText("");
+    }
+
+    /** Over a suggested point (the nearest marker under the mouse): says so ({@link SuggestedMarker#TOOLTIP}); elsewhere none. */
+    @Override
+    public String getToolTipText(MouseEvent e) {
+        double best = markerRadius() + 2;
+        Correspondence near = null;
+        for (Correspondence c : controller.model().correspondences().all()) {
+            double d = toComponent(c.texture().x(), c.texture().y()).distance(e.getX(), e.getY());
+            if (d <= best) {
+                best = d;
+                near = c;
+            }
+        }
+        if (near == null || !controller.suggestions().isSuggested(near)) return null;
+        return (near.name() != null ? near.name() : "point " + near.id()) + ": " + SuggestedMarker.TOOLTIP;
     }
 
     public void setImage(BufferedImage img) {
@@ -207,16 +225,23 @@ public final class TexturePanel extends JComponent {
         PointSetState set = controller.textureState() instanceof PointSetState s ? s : null;
         java.util.Set<Integer> inSet = set == null ? java.util.Set.of() : set.selected();
         double r0 = markerRadius();
+        SuggestionMarks marks = controller.suggestions();
+        int suggested = 0;
         for (Correspondence c : controller.model().correspondences().all()) {
             Point2D p = toComponent(c.texture().x(), c.texture().y());
             boolean sel = c.id() == controller.selectedId();
             double r = sel ? r0 + 2 : r0;
             Ellipse2D disc = new Ellipse2D.Double(p.getX() - r, p.getY() - r, 2 * r, 2 * r);
-            g.setColor(new Color(sel ? Palette.SELECTED : Palette.of(c.id())));
-            g.fill(disc);
-            g.setColor(Color.BLACK);
-            g.setStroke(new BasicStroke(1f));
-            g.draw(disc);
+            if (marks.isSuggested(c)) {
+                SuggestedMarker.paint(g, p, r, new Color(sel ? Palette.SELECTED : Palette.of(c.id())));
+                suggested++;
+            } else {
+                g.setColor(new Color(sel ? Palette.SELECTED : Palette.of(c.id())));
+                g.fill(disc);
+                g.setColor(Color.BLACK);
+                g.setStroke(new BasicStroke(1f));
+                g.draw(disc);
+            }
             if (inSet.contains(c.id())) {
                 g.setColor(new Color(Palette.SELECTED));
                 double q = r + 2.5;
@@ -227,6 +252,7 @@ public final class TexturePanel extends JComponent {
                 g.drawString(Integer.toString(c.id()), (float) (p.getX() + r + 1), (float) (p.getY() - r));
             }
         }
+        if (suggested > 0) SuggestedMarker.legend(g, suggested);
         if (set != null) PointSetOverlay.paint(g, set, this);
         if (loupe) TextureLoupe.paint(g, this, controller);
         if (controller.pending() != null) {
