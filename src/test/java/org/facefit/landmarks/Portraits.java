@@ -12,7 +12,8 @@ import org.facefit.image.io.ImageFiles;
 final class Portraits {
     static final String BIDEN_JPG = "/org/facefit/landmarks/biden_whitehouse_pd.jpg";
     static final String BIDEN_LANDMARKS = "/org/facefit/landmarks/biden_whitehouse_pd.mediapipe478.json";
-    static final String BIDEN_PROJECT = "/org/facefit/landmarks/biden_whitehouse_pd.facefit.json";
+    /** The example project of the second portrait, its 76 texture points checked by eye (examples/README.md). */
+    static final java.nio.file.Path BIDEN_PROJECT = java.nio.file.Path.of("examples", "biden_whitehouse_pd.facefit.json");
 
     private Portraits() {
     }

@@ -5,14 +5,12 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import boofcv.struct.image.InterleavedU8;
-import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import org.facefit.correspond.Correspondence;
-import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
@@ -22,7 +20,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * Suggested texture points against the checked points of the default project (astronaut, 512²) and
- * of the second portrait's project, on the photos and on copies made here: rotated ±30°, mirrored,
+ * of the second portrait's example project (its 76 points checked by eye on zoomed overlays; the
+ * figures are in docs/landmarks-suggest.md), on the photos and on copies made here: rotated ±30°, mirrored,
  * cropped, rescaled; a two-face picture and a picture without a face. On failure the overlay of the
  * failing image is written to target/landmarks-failures.
  */
@@ -157,9 +156,7 @@ class SuggestedPointsTest {
     }
 
     static Map<String, double[]> bidenExpected() throws Exception {
-        try (InputStream in = EmbeddedData.open(Portraits.BIDEN_PROJECT)) {
-            return expected(ProjectIO.read(in, Portraits.BIDEN_PROJECT, null));
-        }
+        return expected(ProjectIO.read(Portraits.BIDEN_PROJECT));
     }
 
     /** The name a point takes in the mirrored photo: sides swap, and the lid and lip points run the other way. */
