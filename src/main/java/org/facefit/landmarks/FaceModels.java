@@ -10,6 +10,7 @@ import java.io.UncheckedIOException;
 import java.nio.FloatBuffer;
 import java.util.Map;
 import org.facefit.data.EmbeddedData;
+import org.facefit.settings.Settings;
 
 /**
  * The three MediaPipe face models (Apache-2.0, converted from TFLite to ONNX; see the licence and
@@ -22,6 +23,8 @@ public final class FaceModels implements AutoCloseable {
     public static final String MESH = RESOURCE_DIR + "face_landmark.onnx";
     public static final String IRIS = RESOURCE_DIR + "iris_landmark.onnx";
 
+    /** Intra-op threads per session unless the settings say otherwise: one (the models are small; docs/benchmarks/landmarks.md). */
+    public static final int DEFAULT_THREADS = 1;
     /** Model input sizes in pixels (square). */
     public static final int DETECTOR_SIZE = 128, MESH_SIZE = 192, IRIS_SIZE = 64;
 
@@ -35,14 +38,18 @@ public final class FaceModels implements AutoCloseable {
         this.iris = iris;
     }
 
-    /** Loads the three models from the jar's resources, each session on at most {@code threads} threads. */
-    public static FaceModels load(int threads) {
+    /**
+     * Loads the three models from the jar's resources, each session on at most {@code threads}
+     * threads. {@code spinning} lets ONNX Runtime's worker threads busy-wait between operators (lower
+     * latency on an idle machine, CPU burnt on a shared one; docs/benchmarks/landmarks.md).
+     */
+    public static FaceModels load(int threads, boolean spinning) {
         OrtEnvironment env = OrtEnvironment.getEnvironment();
         OrtSession d = null, m = null;
         try {
-            d = open(env, DETECTOR, threads);
-            m = open(env, MESH, threads);
-            OrtSession i = open(env, IRIS, threads);
+            d = open(env, DETECTOR, threads, spinning);
+            m = open(env, MESH, threads, spinning);
+            OrtSession i = open(env, IRIS, threads, spinning);
             return new FaceModels(env, d, m, i);
         } catch (OrtException e) {
             closeQuietly(d);
@@ -51,12 +58,12 @@ public final class FaceModels implements AutoCloseable {
         }
     }
 
-    /** Loads with one thread per session per available core, at most 2. */
+    /** {@link #load(int, boolean)} with the threads and spinning of the settings ({@link Settings#landmarkThreads}). */
     public static FaceModels load() {
-        return load(Math.max(1, Math.min(2, Runtime.getRuntime().availableProcessors())));
+        return load(Settings.landmarkThreads(DEFAULT_THREADS), Settings.landmarkSpinning());
     }
 
-    private static OrtSession open(OrtEnvironment env, String resource, int threads) throws OrtException {
+    private static OrtSession open(OrtEnvironment env, String resource, int threads, boolean spinning) throws OrtException {
         byte[] bytes;
         try (InputStream in = EmbeddedData.open(resource)) {
             bytes = in.readAllBytes();
@@ -66,6 +73,8 @@ public final class FaceModels implements AutoCloseable {
         try (OrtSession.SessionOptions o = new OrtSession.SessionOptions()) {
             o.setIntraOpNumThreads(threads);
             o.setInterOpNumThreads(1);
+            o.setExecutionMode(OrtSession.SessionOptions.ExecutionMode.SEQUENTIAL);
+            o.addConfigEntry("session.intra_op.allow_spinning", spinning ? "1" : "0");
             o.setOptimizationLevel(OrtSession.SessionOptions.OptLevel.ALL_OPT);
             return env.createSession(bytes, o);
         }

@@ -22,6 +22,8 @@ import java.util.Optional;
  *   <li>{@code facefit.cacheDir=DIR} — the folder for FaceFit's rebuildable caches (e.g. the default face space).</li>
  *   <li>{@code facefit.depthModifier=ctrl|alt|meta|altgraph} — the key held while dragging a template curve to change its
  *       depth h (overrides the preference; default Ctrl).</li>
+ *   <li>{@code facefit.landmarks.threads=N} — intra-op threads of each face-model session (default 1).</li>
+ *   <li>{@code facefit.landmarks.spinning=true} — let the face models' worker threads busy-wait (default false).</li>
  * </ul>
  */
 public final class Settings {
@@ -37,6 +39,8 @@ public final class Settings {
     public static final String DEBUG_PAINT = "facefit.debugPaint";
     public static final String CACHE_DIR = "facefit.cacheDir";
     public static final String DEPTH_MODIFIER = "facefit.depthModifier";
+    public static final String LANDMARK_THREADS = "facefit.landmarks.threads";
+    public static final String LANDMARK_SPINNING = "facefit.landmarks.spinning";
 
     private Settings() {
     }
@@ -102,6 +106,16 @@ public final class Settings {
     /** The depth-drag modifier given on the command line, lower case, if any. */
     public static Optional<String> depthModifier() {
         return text(DEPTH_MODIFIER).map(s -> s.toLowerCase(Locale.ROOT));
+    }
+
+    /** Intra-op threads per face-model session, at least 1, or {@code fallback} when not given. */
+    public static int landmarkThreads(int fallback) {
+        return text(LANDMARK_THREADS).flatMap(Settings::parseInt).map(s -> Math.max(1, s)).orElse(fallback);
+    }
+
+    /** Whether the face models' worker threads may busy-wait (default false). */
+    public static boolean landmarkSpinning() {
+        return flag(LANDMARK_SPINNING, false);
     }
 
     private static Optional<String> text(String key) {

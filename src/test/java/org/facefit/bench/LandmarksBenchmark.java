@@ -27,6 +27,7 @@ import org.openjdk.jmh.annotations.TearDown;
  * landmarks twice, irises, the 58 points) and loading the three models ({@code load}).
  * {@code photo}: {@code biden} = the second portrait, 970 × 2204 (2.1 Mpixel, face 14 % of the frame:
  * the closer pass runs); {@code astronaut2x} = the embedded portrait upscaled to 1024² (1.0 Mpixel).
+ * {@code threads} and {@code spinning}: the sessions' options ({@code -p threads=1,2 -p spinning=false,true}).
  * Run: {@code ./bench LandmarksBenchmark -f 1 -wi 3 -i 5 -w 1 -r 1}.
  */
 @State(Scope.Benchmark)
@@ -35,6 +36,12 @@ import org.openjdk.jmh.annotations.TearDown;
 public class LandmarksBenchmark {
     @Param({"biden", "astronaut2x"})
     public String photo;
+    /** Intra-op threads per session (FaceModels.DEFAULT_THREADS = 1). */
+    @Param({"1"})
+    public int threads;
+    /** ONNX Runtime's worker threads busy-wait between operators. */
+    @Param({"false"})
+    public boolean spinning;
 
     private InterleavedU8 image;
     private FaceModels models;
@@ -52,7 +59,7 @@ public class LandmarksBenchmark {
                 for (int x = 0; x < image.width; x++) Rgba.set(image, x, y, Rgba.sample(a, (x + 0.5) / 2 - 0.5, (y + 0.5) / 2 - 0.5));
             }
         }
-        models = FaceModels.load();
+        models = FaceModels.load(threads, spinning);
         landmarker = new PhotoLandmarker(models);
         suggester = PointSuggester.embedded();
     }
@@ -73,7 +80,7 @@ public class LandmarksBenchmark {
 
     @Benchmark
     public int load() {
-        try (FaceModels m = FaceModels.load()) {
+        try (FaceModels m = FaceModels.load(threads, spinning)) {
             return m.hashCode();
         }
     }
