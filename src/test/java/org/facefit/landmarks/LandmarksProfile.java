@@ -61,6 +61,7 @@ public final class LandmarksProfile {
     }
 
     private static void report(String what, long[] t, int n) {
-        System.out.printf("%-22s wall %8.1f ms   process CPU %8.1f ms%n", what, (System.nanoTime() - t[0]) / 1e6 / n, (cpu() - t[1]) / 1e6 / n);
+        double wall = (System.nanoTime() - t[0]) / 1e6 / n, cpu = (cpu() - t[1]) / 1e6 / n;
+        System.out.printf("%-22s wall %8.1f ms   process CPU %8.1f ms%n", what, wall, cpu);
     }
 }

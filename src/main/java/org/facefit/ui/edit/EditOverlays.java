@@ -19,7 +19,8 @@ public final class EditOverlays {
 
     /**
      * Each correspondence's mesh end in its colour, labelled with its id; the selection white, a pending
-     * point orange, a suggested point not yet touched dimmed ({@link SuggestedMarker#dimmed}). None in {@link EditMode#VIEW}: viewing shows the plain head.
+     * point orange, a suggested point not yet touched dimmed ({@link SuggestedMarker#dimmed}). None in
+     * {@link EditMode#VIEW}: viewing shows the plain head.
      */
     public static List<OverlayPoint> points(EditController c) {
         EditModel m = c.model();
