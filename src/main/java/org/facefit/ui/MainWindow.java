@@ -138,6 +138,7 @@ public final class MainWindow extends JFrame {
     public void showTexture(BufferedImage image, String name) {
         textureName = name;
         photo = image;
+        suggestPoints.photoChanged();
         view.setTexture(image);
         editTools.textureShown(image);
         status.showTexture(name, image.getWidth(), image.getHeight());

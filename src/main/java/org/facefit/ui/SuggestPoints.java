@@ -31,7 +31,7 @@ import org.facefit.ui.edit.SuggestionMarks;
  * applied as one undoable edit. Points whose names the map does not know stay where they are. When
  * the operator has corrected suggested points ({@link SuggestionMarks}), a question first: keep them
  * (the default) or replace every point. The window's marks live here, outliving the editing sessions;
- * opening another project clears them, New from photo… marks every point.
+ * opening another project or showing another photo clears them, New from photo… marks every point.
  */
 final class SuggestPoints {
     /** The choices when corrected points exist, in the order of the dialog's buttons. */
@@ -40,6 +40,8 @@ final class SuggestPoints {
 
     private final MainWindow window;
     private final SuggestionMarks marks = new SuggestionMarks();
+    /** New from photo… marked its points before its photo is shown. */
+    private boolean keepForNextPhoto;
 
     SuggestPoints(MainWindow window) {
         this.window = window;
@@ -69,8 +71,17 @@ final class SuggestPoints {
         });
     }
 
-    /** Every point of {@code p} (File → New from photo…) suggested, until the operator touches it. */
-    void markAll(Project p) { marks.markAll(p.correspondences().all()); }
+    /** Every point of {@code p} (File → New from photo…) suggested, until the operator touches it; its photo comes next. */
+    void markAll(Project p) {
+        marks.markAll(p.correspondences().all());
+        keepForNextPhoto = true;
+    }
+
+    /** Another photo is shown: the points were suggested on the previous one (except the photo of New from photo…). */
+    void photoChanged() {
+        if (!keepForNextPhoto) marks.clear();
+        keepForNextPhoto = false;
+    }
 
     /** Starts the work; returns the task, or null when there is no photo or editor yet, or the question was cancelled. */
     LongTask<List<SuggestedPoint>> run() {

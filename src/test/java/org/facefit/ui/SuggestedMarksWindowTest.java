@@ -11,6 +11,8 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
+import java.awt.EventQueue;
+import java.awt.Robot;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
 import java.awt.geom.Point2D;
@@ -20,6 +22,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import javax.imageio.ImageIO;
 import org.facefit.correspond.Correspondence;
 import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
@@ -55,6 +58,8 @@ class SuggestedMarksWindowTest {
     static final double INSIDE_PX = 3;
     /** The two markers compared must not overlap at {@link #ZOOM}. */
     static final double MIN_APART_TEXELS = 2.5;
+    /** Where the window's picture goes, to be looked at. */
+    static final Path SHOTS = Path.of("target", "suggested-marks");
 
     @TempDir
     Path dir;
@@ -190,16 +195,30 @@ class SuggestedMarksWindowTest {
         LongTask<?> fromPhoto = edt(() -> w.documentFiles().newFromPhoto(photo));
         waitUntil(() -> on(() -> fromPhoto.outcome() != LongTask.Outcome.RUNNING), "new from photo");
         assertEquals(LongTask.Outcome.SUCCEEDED, edt(fromPhoto::outcome));
-        waitUntil(() -> on(() -> w.editTools().controller() != null && w.editTools().starting() != null
-                && w.editTools().starting().isDone() && w.editTools().controller().isLive()), "the new project's session");
+        // the session rebuilds for the new mesh and photo: wait until the shown points are all marked suggested
+        int size = edt(() -> w.document().project().correspondences().size());
+        waitUntil(() -> on(() -> {
+            EditController k = w.editTools().controller();
+            return k != null && k.isLive() && !k.isBusy() && k.suggestions().suggestedCount(k.model().correspondences().all()) == size;
+        }), "every point of the new project shown as suggested");
         EditController c = edt(() -> w.editTools().controller());
-        List<Correspondence> all = points();
-        assertEquals(all.size(), (int) edt(() -> c.suggestions().suggestedCount(all)), "every point of the new project suggested");
+        edt(() -> { w.editTools().setMode(EditMode.POINTS); return null; });
+        int painted = edt(() -> w.view().diagnostics().paintCount());
+        EventQueue.invokeAndWait(() -> w.view().repaint());
+        waitUntil(() -> on(() -> w.view().diagnostics().paintCount() > painted), "a frame");
+        Files.createDirectories(SHOTS);
+        ImageIO.write(new Robot().createScreenCapture(edt(w::getBounds)), "png", SHOTS.resolve("new-from-photo.png").toFile());
+
+        BufferedImage other = ImageFiles.toBufferedImage(ImageFiles.read(photo));
+        edt(() -> { w.showTexture(other, "another photo.png"); return null; });
+        List<Correspondence> same = edt(() -> w.document().project().correspondences().all());
+        assertEquals(0, (int) edt(() -> w.suggestPoints().marks().suggestedCount(same)),
+                "another photo: its points were not suggested on it");
+        assertEquals(0, (int) edt(() -> c.suggestions().suggestedCount(same)), "the views share the window's marks");
         edt(() -> { w.documentFiles().newProject(); return null; });
-        waitUntil(() -> on(() -> w.editTools().controller() != null && w.editTools().controller() != c), "the default project's session");
-        List<Correspondence> fresh = points();
-        assertEquals(0, (int) edt(() -> w.editTools().controller().suggestions().suggestedCount(fresh)),
-                "another project: nothing suggested");
+        waitUntil(() -> on(() -> w.editTools().controller() != c), "the default project's session");
+        List<Correspondence> fresh = edt(() -> w.document().project().correspondences().all());
+        assertEquals(0, (int) edt(() -> w.suggestPoints().marks().suggestedCount(fresh)), "another project: nothing suggested");
     }
 
     /**
@@ -225,7 +244,8 @@ class SuggestedMarksWindowTest {
             g.dispose();
             return img;
         });
-        ImageFiles.writePng(ImageFiles.fromBufferedImage(shot), Path.of("target", "suggested-marks.png"));
+        Files.createDirectories(SHOTS);
+        ImageFiles.writePng(ImageFiles.fromBufferedImage(shot), SHOTS.resolve("texture-panel.png"));
         int sel = edt(c::selectedId);
         int fillColour = corrected.id() == sel ? Palette.SELECTED : Palette.of(corrected.id());
         int ringColour = suggested.id() == sel ? Palette.SELECTED : Palette.of(suggested.id());
