@@ -58,6 +58,9 @@ class SuggestedMarksWindowTest {
     static final double INSIDE_PX = 3;
     /** The two markers compared must not overlap at {@link #ZOOM}. */
     static final double MIN_APART_TEXELS = 2.5;
+    /** The event thread answers within this while a suggestion runs (milliseconds; generous for a loaded machine). */
+    static final long RESPONSIVE_MS = 1000;
+    static final int RESPONSIVE_SAMPLES = 50;
     /** Where the window's picture goes, to be looked at. */
     static final Path SHOTS = Path.of("target", "suggested-marks");
 
@@ -105,8 +108,16 @@ class SuggestedMarksWindowTest {
     private LongTask<?> suggest() throws Exception {
         LongTask<?> task = edt(() -> w.suggestPoints().run());
         assertNotNull(task, "the task started");
-        // the event thread answers while the models run: the work is off it
-        assertNotNull(edt(task::outcome));
+        // the event thread answers while the models load and run: the work is off it
+        long worst = 0;
+        int samples = 0;
+        while (edt(task::outcome) == LongTask.Outcome.RUNNING && samples < RESPONSIVE_SAMPLES) {
+            long t0 = System.nanoTime();
+            EventQueue.invokeAndWait(() -> { });
+            worst = Math.max(worst, System.nanoTime() - t0);
+            samples++;
+        }
+        assertTrue(worst < RESPONSIVE_MS * 1_000_000L, "the event thread took " + worst / 1e6 + " ms to answer");
         waitUntil(() -> on(() -> task.outcome() != LongTask.Outcome.RUNNING && !w.editTools().controller().isBusy()), "the suggestion");
         return task;
     }
