@@ -106,7 +106,11 @@ public final class MainWindow extends JFrame {
         editMenu.menu().add(suggestPoints.item());
         editMenu.installExtraKeys(content);
         editMenu.onReport(status::message);
-        editTools.onSessionStarted(editMenu::update);
+        editTools.onSessionStarted(() -> {
+            suggestPoints.attach();
+            editMenu.update();
+        });
+        suggestPoints.listenTo(document);
         editTools.onStatus(status::message);
         FileDrop drop = new FileDrop(this);
         setTransferHandler(drop);
@@ -144,6 +148,7 @@ public final class MainWindow extends JFrame {
     public void showTexture(BufferedImage image, String name) {
         textureName = name;
         photo = image;
+        suggestPoints.photoChanged();
         view.setTexture(image);
         editTools.textureShown(image);
         status.showTexture(name, image.getWidth(), image.getHeight());
