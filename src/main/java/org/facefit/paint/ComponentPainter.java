@@ -35,39 +35,51 @@ public final class ComponentPainter {
                                  AnalogyParams params, AnalogyMonitor monitor) {
         if (components.isEmpty()) throw new AnalogyInputException("no face components to paint");
         List<AnalogyResult> results = new ArrayList<>();
-        List<Planar<GrayF32>> layers = new ArrayList<>();
-        List<GrayF32> weights = new ArrayList<>();
-        GrayU8 covered = new GrayU8(b.width, b.height);
         for (int k = 0; k < components.size(); k++) {
             Component c = components.get(k);
             AnalogyMonitor part = share(monitor, k, components.size());
-            AnalogyResult r;
             try {
-                r = ImageAnalogy.synthesize(a, aFiltered, b, c.sourceMask(), c.targetMask(), params, part);
+                results.add(ImageAnalogy.synthesize(a, aFiltered, b, c.sourceMask(), c.targetMask(), params, part));
             } catch (AnalogyInputException e) {
                 throw new AnalogyInputException("component " + c.name() + ": " + e.getMessage());
             }
-            results.add(r);
+        }
+        List<GrayU8> weights = new ArrayList<>();
+        for (AnalogyResult r : results) weights.add(r.target());
+        return new Painting(blend(results, weights, BLEND_LEVELS), results);
+    }
+
+    /**
+     * Multi-band blend of synthesised layers: layer k weighted by {@code weights.get(k)} (0/1 masks; a pixel where
+     * every weight is 0 but some layer was synthesised takes the layers' blend there too, through the coarser levels
+     * of the weights' pyramids). Pixels in no layer's target are transparent black.
+     */
+    static InterleavedU8 blend(List<AnalogyResult> results, List<GrayU8> weights, int levels) {
+        int w = results.get(0).image().width, h = results.get(0).image().height;
+        List<Planar<GrayF32>> layers = new ArrayList<>();
+        List<GrayF32> ws = new ArrayList<>();
+        GrayU8 covered = new GrayU8(w, h);
+        for (int k = 0; k < results.size(); k++) {
+            AnalogyResult r = results.get(k);
             Planar<GrayF32> layer = ColourPlanes.rgb(r.image());
-            GrayF32 w = new GrayF32(b.width, b.height);
-            for (int i = 0; i < w.data.length; i++) {
-                if (r.target().data[i] != 0) {
-                    w.data[i] = 1;
-                    covered.data[i] = 1;
-                }
+            GrayF32 wk = new GrayF32(w, h);
+            GrayU8 m = weights.get(k);
+            for (int i = 0; i < wk.data.length; i++) {
+                if (m.data[i] != 0) wk.data[i] = 1;
+                if (r.target().data[i] != 0) covered.data[i] = 1;
             }
             fillOutside(layer, r.target());
             layers.add(layer);
-            weights.add(w);
+            ws.add(wk);
         }
-        Planar<GrayF32> blended = LaplacianBlend.blend(layers, weights, BLEND_LEVELS);
+        Planar<GrayF32> blended = LaplacianBlend.blend(layers, ws, levels);
         InterleavedU8 out = ColourPlanes.toRgba(blended);
         for (int i = 0; i < covered.data.length; i++) {
             if (covered.data[i] != 0) continue;
             int o = out.startIndex + (i / out.width) * out.stride + (i % out.width) * 4;
             for (int c = 0; c < 4; c++) out.data[o + c] = 0;
         }
-        return new Painting(out, results);
+        return out;
     }
 
     /** Outside its mask a layer takes its mean colour inside, so the blend does not pull in black. */

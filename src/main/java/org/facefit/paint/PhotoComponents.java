@@ -1,0 +1,148 @@
+package org.facefit.paint;
+
+/**
+ * The ten face components in a photo, from its MediaPipe FaceMesh landmarks ({@link MediaPipeRegions}). Inside the
+ * face silhouette, by priority: each eye is the band between its second lid rings ({@code *EyeUpper2},
+ * {@code *EyeLower2}), each eyebrow the band between its upper and lower outlines widened by
+ * {@value #BROW_PAD} of the eye distance, the mouth the lips' outer outline widened by {@value #MOUTH_PAD}, the nose
+ * the hexagon from {@value #NOSE_TOP} of the eye distance above landmark 168 along the eyes' inner corners to the alar corners (98, 327) and the
+ * columella (2); then the forehead above the brows' upper outline (or above the eyes' line), the chin below the
+ * lower lip by {@value #CHIN_START} of the lip-to-menton distance, and the cheeks left and right of the midline
+ * (168 to 152). "Above" and "left" are measured in the face's own frame (the eye line and its normal towards the
+ * chin), so a tilted or mirrored photo gets the same components.
+ */
+public final class PhotoComponents {
+    static final double BROW_PAD = 0.12;
+    static final double MOUTH_PAD = 0.12;
+    static final double CHIN_START = 0.35;
+    static final double NOSE_WING = 0.12;
+    static final double NOSE_TOP = 0.15;
+
+    private PhotoComponents() {
+    }
+
+    /**
+     * @param xy     landmark x, y in pixels interleaved, at least the 468 mesh points
+     * @param margin overlap margin in pixels
+     */
+    public static ComponentMasks of(double[] xy, int width, int height, int margin) {
+        FaceFrame f = FaceFrame.of(xy);
+        MediaPipeRegions mp = MediaPipeRegions.embedded();
+        int n = width * height;
+        boolean[] face = polygon(xy, mp.get("silhouette"), width, height);
+        int[] labels = new int[n];
+        java.util.Arrays.fill(labels, ComponentMasks.NONE);
+        double d = f.eyeDistance();
+        paint(labels, face, polygon(xy, mp.ring("rightEyeLower2", "rightEyeUpper2"), width, height), FaceComponent.RIGHT_EYE);
+        paint(labels, face, polygon(xy, mp.ring("leftEyeLower2", "leftEyeUpper2"), width, height), FaceComponent.LEFT_EYE);
+        int browPad = (int) Math.round(BROW_PAD * d);
+        paint(labels, face, grow(polygon(xy, mp.ring("rightEyebrowUpper", "rightEyebrowLower"), width, height), width, height,
+                browPad), FaceComponent.RIGHT_EYEBROW);
+        paint(labels, face, grow(polygon(xy, mp.ring("leftEyebrowUpper", "leftEyebrowLower"), width, height), width, height,
+                browPad), FaceComponent.LEFT_EYEBROW);
+        paint(labels, face, grow(polygon(xy, mp.ring("lipsLowerOuter", "lipsUpperOuter"), width, height), width, height,
+                (int) Math.round(MOUTH_PAD * d)), FaceComponent.MOUTH);
+        paint(labels, face, nose(xy, f, width, height), FaceComponent.NOSE);
+        int[] browTop = concat(mp.get("rightEyebrowUpper"), mp.get("leftEyebrowUpper"));
+        double[] bu = new double[browTop.length], bv = new double[browTop.length];
+        for (int k = 0; k < browTop.length; k++) {
+            bu[k] = f.u(xy[2 * browTop[k]], xy[2 * browTop[k] + 1]);
+            bv[k] = f.v(xy[2 * browTop[k]], xy[2 * browTop[k] + 1]);
+        }
+        sortBy(bu, bv);
+        double chinV = f.v(xy[2 * 17], xy[2 * 17 + 1]);
+        chinV += CHIN_START * (f.v(xy[2 * 152], xy[2 * 152 + 1]) - chinV);
+        for (int y = 0; y < height; y++) {
+            for (int x = 0; x < width; x++) {
+                int i = y * width + x;
+                if (!face[i] || labels[i] != ComponentMasks.NONE) continue;
+                double px = x + 0.5, py = y + 0.5, u = f.u(px, py), v = f.v(px, py);
+                FaceComponent c;
+                if (v < interpolate(bu, bv, u) || v < 0) c = FaceComponent.FOREHEAD;
+                else if (v > chinV) c = FaceComponent.CHIN;
+                else c = f.leftOfMidline(px, py) ? FaceComponent.LEFT_CHEEK : FaceComponent.RIGHT_CHEEK;
+                labels[i] = c.ordinal();
+            }
+        }
+        return new ComponentMasks(width, height, labels, margin, face);
+    }
+
+    private static boolean[] nose(double[] xy, FaceFrame f, int width, int height) {
+        double d = f.eyeDistance();
+        double[] top = f.offset(xy[2 * 168], xy[2 * 168 + 1], 0, -NOSE_TOP * d);
+        double[] px = new double[6], py = new double[6];
+        px[0] = top[0];
+        py[0] = top[1];
+        px[1] = 0.6 * xy[2 * 168] + 0.4 * xy[2 * 362];
+        py[1] = 0.6 * xy[2 * 168 + 1] + 0.4 * xy[2 * 362 + 1];
+        double[] wl = f.offset(xy[2 * 327], xy[2 * 327 + 1], NOSE_WING * d, 0);
+        double[] bottom = f.offset(xy[2 * 2], xy[2 * 2 + 1], 0, 0.03 * d);
+        double[] wr = f.offset(xy[2 * 98], xy[2 * 98 + 1], -NOSE_WING * d, 0);
+        px[2] = wl[0];
+        py[2] = wl[1];
+        px[3] = bottom[0];
+        py[3] = bottom[1];
+        px[4] = wr[0];
+        py[4] = wr[1];
+        px[5] = 0.6 * xy[2 * 168] + 0.4 * xy[2 * 133];
+        py[5] = 0.6 * xy[2 * 168 + 1] + 0.4 * xy[2 * 133 + 1];
+        boolean[] m = new boolean[width * height];
+        PolygonMask.fill(px, py, width, height, m);
+        return m;
+    }
+
+    private static void paint(int[] labels, boolean[] face, boolean[] region, FaceComponent c) {
+        for (int i = 0; i < labels.length; i++) {
+            if (region[i] && face[i] && labels[i] == ComponentMasks.NONE) labels[i] = c.ordinal();
+        }
+    }
+
+    static boolean[] polygon(double[] xy, int[] ids, int width, int height) {
+        double[] xs = new double[ids.length], ys = new double[ids.length];
+        for (int k = 0; k < ids.length; k++) {
+            xs[k] = xy[2 * ids[k]];
+            ys[k] = xy[2 * ids[k] + 1];
+        }
+        boolean[] m = new boolean[width * height];
+        PolygonMask.fill(xs, ys, width, height, m);
+        return m;
+    }
+
+    private static boolean[] grow(boolean[] m, int width, int height, int r) {
+        boofcv.struct.image.GrayU8 g = new boofcv.struct.image.GrayU8(width, height);
+        for (int i = 0; i < m.length; i++) g.data[i] = (byte) (m[i] ? 1 : 0);
+        g = MaskOps.dilate(g, r, null);
+        boolean[] out = new boolean[m.length];
+        for (int i = 0; i < m.length; i++) out[i] = g.data[i] != 0;
+        return out;
+    }
+
+    private static int[] concat(int[] a, int[] b) {
+        int[] out = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, out, a.length, b.length);
+        return out;
+    }
+
+    private static void sortBy(double[] keys, double[] values) {
+        Integer[] order = new Integer[keys.length];
+        for (int i = 0; i < order.length; i++) order[i] = i;
+        java.util.Arrays.sort(order, (a, b) -> Double.compare(keys[a], keys[b]));
+        double[] k = keys.clone(), v = values.clone();
+        for (int i = 0; i < order.length; i++) {
+            keys[i] = k[order[i]];
+            values[i] = v[order[i]];
+        }
+    }
+
+    /** Piecewise-linear through (keys, values), constant beyond the ends. */
+    private static double interpolate(double[] keys, double[] values, double x) {
+        if (x <= keys[0]) return values[0];
+        for (int i = 1; i < keys.length; i++) {
+            if (x <= keys[i]) {
+                double t = (x - keys[i - 1]) / Math.max(1e-9, keys[i] - keys[i - 1]);
+                return values[i - 1] + t * (values[i] - values[i - 1]);
+            }
+        }
+        return values[values.length - 1];
+    }
+}
