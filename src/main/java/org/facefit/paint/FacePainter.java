@@ -44,6 +44,11 @@ public final class FacePainter {
     /** Smallest outer-eye distance in the photo, in pixels, that still shows a face's texture. */
     public static final double MIN_EYE_PIXELS = 16;
     private static final int MEMBRANE_SWEEPS = 80;
+    /**
+     * The photo's components are widened by a third of the texture's margin: enough to give the analogy sources
+     * near a border, little enough that the nose does not reach the teeth nor a cheek the eye.
+     */
+    static final int PHOTO_MARGIN_DIVISOR = 3;
 
     private static ReferenceModel reference;
     private static int[] vertexLabels;
@@ -104,7 +109,8 @@ public final class FacePainter {
             throw new PaintInputException("photo: the face scaled to the texture is " + crop.image().width + "×"
                     + crop.image().height + ", more than " + ImageAnalogy.MAX_PIXELS + " pixels; use a smaller texture");
         }
-        ComponentMasks photoMasks = PhotoComponents.of(crop.xy(), crop.image().width, crop.image().height, margin);
+        ComponentMasks photoMasks = PhotoComponents.of(crop.xy(), crop.image().width, crop.image().height,
+                margin / PHOTO_MARGIN_DIVISOR);
         InterleavedU8 a = PhotoPortrait.of(crop.image(), crop.xy());
         InterleavedU8 b = TexturePortrait.of(tl, face, ref, eye);
         progress.stage();

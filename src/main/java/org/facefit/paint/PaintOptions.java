@@ -11,8 +11,8 @@ package org.facefit.paint;
 public record PaintOptions(int textureSize, AnalogyParams params, int threads, double margin) {
     public static final int MIN_TEXTURE = 64;
     public static final int MAX_TEXTURE = 2048;
-    /** Default overlap margin: 8 % of the outer-eye distance (10 texels of a 512 texture). */
-    public static final double DEFAULT_MARGIN = 0.08;
+    /** Default overlap margin: 15 % of the outer-eye distance (18 texels of a 512 texture). */
+    public static final double DEFAULT_MARGIN = 0.15;
 
     public PaintOptions {
         if (textureSize < MIN_TEXTURE || textureSize > MAX_TEXTURE) {

@@ -2,7 +2,7 @@ package org.facefit.paint;
 
 /**
  * The ten face components in a photo, from its MediaPipe FaceMesh landmarks ({@link MediaPipeRegions}). Inside the
- * face silhouette, by priority: each eye is the band between its second lid rings ({@code *EyeUpper2},
+ * face silhouette, its sides moved in by {@value #SILHOUETTE_INSET} of the eye distance, by priority: each eye is the band between its second lid rings ({@code *EyeUpper2},
  * {@code *EyeLower2}), each eyebrow the band between its upper and lower outlines widened by
  * {@value #BROW_PAD} of the eye distance, the mouth the lips' outer outline widened by {@value #MOUTH_PAD}, the nose
  * the hexagon from {@value #NOSE_TOP} of the eye distance above landmark 168 along the eyes' inner corners to the alar corners (98, 327) and the
@@ -12,6 +12,12 @@ package org.facefit.paint;
  * chin), so a tilted or mirrored photo gets the same components.
  */
 public final class PhotoComponents {
+    /**
+     * The silhouette's sides are moved towards the midline (along the eye line) by this fraction of the eye distance:
+     * MediaPipe's outline of a turned head runs over hair, ear and background, which the cheeks would otherwise copy.
+     * The top and the bottom stay, so the forehead keeps its full height.
+     */
+    static final double SILHOUETTE_INSET = 0.12;
     static final double BROW_PAD = 0.12;
     static final double MOUTH_PAD = 0.12;
     static final double CHIN_START = 0.35;
@@ -29,10 +35,10 @@ public final class PhotoComponents {
         FaceFrame f = FaceFrame.of(xy);
         MediaPipeRegions mp = MediaPipeRegions.embedded();
         int n = width * height;
-        boolean[] face = polygon(xy, mp.get("silhouette"), width, height);
+        double d = f.eyeDistance();
+        boolean[] face = silhouette(xy, mp.get("silhouette"), f, width, height);
         int[] labels = new int[n];
         java.util.Arrays.fill(labels, ComponentMasks.NONE);
-        double d = f.eyeDistance();
         paint(labels, face, polygon(xy, mp.ring("rightEyeLower2", "rightEyeUpper2"), width, height), FaceComponent.RIGHT_EYE);
         paint(labels, face, polygon(xy, mp.ring("leftEyeLower2", "leftEyeUpper2"), width, height), FaceComponent.LEFT_EYE);
         int browPad = (int) Math.round(BROW_PAD * d);
@@ -115,6 +121,20 @@ public final class PhotoComponents {
         boolean[] out = new boolean[m.length];
         for (int i = 0; i < m.length; i++) out[i] = g.data[i] != 0;
         return out;
+    }
+
+    /** The silhouette with every point moved towards the midline by {@link #SILHOUETTE_INSET} (at most half its u). */
+    private static boolean[] silhouette(double[] xy, int[] ids, FaceFrame f, int width, int height) {
+        double[] xs = new double[ids.length], ys = new double[ids.length];
+        for (int k = 0; k < ids.length; k++) {
+            double x = xy[2 * ids[k]], y = xy[2 * ids[k] + 1], u = f.u(x, y);
+            double[] p = f.offset(x, y, -Math.signum(u) * Math.min(Math.abs(u) / 2, SILHOUETTE_INSET * f.eyeDistance()), 0);
+            xs[k] = p[0];
+            ys[k] = p[1];
+        }
+        boolean[] m = new boolean[width * height];
+        PolygonMask.fill(xs, ys, width, height, m);
+        return m;
     }
 
     private static int[] concat(int[] a, int[] b) {
