@@ -7,9 +7,9 @@ import org.facefit.mesh.Mesh;
  * The texture layout the face is painted in: the reference head's own UVs (MakeHuman's body layout, where the face
  * lies on its side in about a fifth of the texture's width), turned upright (forehead up, the character's left on
  * the right, as in a frontal photo) by a quarter-turn or reflection snapped to the axes, and zoomed so that the ten
- * components (those on the face's UV island) with a {@link #BORDER} fill the texture. The map is one affine map of the whole head's UVs: the scalp,
- * ears and neck fall partly outside [0, 1]² and are clamped to the texture's edge, which holds the skin filled in
- * around the face.
+ * components (those on the face's UV island) with a {@link #BORDER} fill the texture. The map is one affine map of
+ * the whole head's UVs: the scalp, ears and neck fall partly outside [0, 1]² and are clamped to the texture's edge,
+ * which holds the skin filled in around the face.
  */
 public final class PaintLayout {
     /** Border round the components' bounding square, as a fraction of its side. */

@@ -2,11 +2,12 @@ package org.facefit.paint;
 
 /**
  * The ten face components in a photo, from its MediaPipe FaceMesh landmarks ({@link MediaPipeRegions}). Inside the
- * face silhouette, its sides moved in by {@value #SILHOUETTE_INSET} of the eye distance, by priority: each eye is the band between its second lid rings ({@code *EyeUpper2},
- * {@code *EyeLower2}), each eyebrow the band between its upper and lower outlines widened by
- * {@value #BROW_PAD} of the eye distance, the mouth the lips' outer outline widened by {@value #MOUTH_PAD}, the nose
- * the hexagon from {@value #NOSE_TOP} of the eye distance above landmark 168 along the eyes' inner corners to the alar corners (98, 327) and the
- * columella (2); then the forehead above the brows' upper outline (or above the eyes' line), the chin below the
+ * face silhouette, its sides moved in by {@value #SILHOUETTE_INSET} of the eye distance, by priority: each eye is
+ * the band between its second lid rings ({@code *EyeUpper2}, {@code *EyeLower2}), each eyebrow the band between its
+ * upper and lower outlines widened by {@value #BROW_PAD} of the eye distance, the mouth the lips' outer outline
+ * widened by {@value #MOUTH_PAD}, the nose the hexagon from {@value #NOSE_TOP} of the eye distance above landmark 168
+ * along the eyes' inner corners to the alar corners (98, 327) and the columella (2); then the forehead above the
+ * brows' upper outline (or above the eyes' line), the chin below the
  * lower lip by {@value #CHIN_START} of the lip-to-menton distance, and the cheeks left and right of the midline
  * (168 to 152). "Above" and "left" are measured in the face's own frame (the eye line and its normal towards the
  * chin), so a tilted or mirrored photo gets the same components.
