@@ -5,8 +5,16 @@ public final class FacePaints {
     private FacePaints() {
     }
 
-    /** Elliptical components from the landmarks and front-view portraits ({@link EllipseComponents}). */
+    /**
+     * The paper's painting (001 §4): ten components from the landmarks and the texture layout, structural portraits
+     * ({@link org.facefit.paint.FacePainter}).
+     */
     public static FacePaint standard() {
+        return new FacePainterPaint();
+    }
+
+    /** The simpler painting kept for comparison: elliptical components and front-view portraits ({@link EllipseComponents}). */
+    public static FacePaint ellipses() {
         return new EllipseComponents();
     }
 }

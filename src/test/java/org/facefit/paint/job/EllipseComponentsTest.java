@@ -18,7 +18,7 @@ class EllipseComponentsTest {
     @BeforeAll
     static void paint() {
         example = PaintExample.of("generated", PaintExamples.photo(3));
-        painted = FacePaints.standard().paint(example, PaintFace.standard(), PaintExamples.small(5), AnalogyMonitor.NONE);
+        painted = FacePaints.ellipses().paint(example, PaintFace.standard(), PaintExamples.small(5), AnalogyMonitor.NONE);
     }
 
     @Test
