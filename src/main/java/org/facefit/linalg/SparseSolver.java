@@ -19,7 +19,7 @@ import org.ejml.sparse.csc.factory.LinearSolverFactory_DSCC;
  * perm[j])}, and B is factored by EJML with {@code FillReducing.NONE}: EJML has no fill-reducing
  * ordering of its own and its permutation path has a known bug (EJML issue 207), so it is never
  * handed a permutation. SPD matrices use Cholesky (up-looking). Other matrices that are row or
- * column diagonally dominant (convex combination maps) use {@link SymmetricPatternLu}, LU without
+ * column diagonally dominant (convex combination maps) use {@link SupernodalLu}, LU without
  * pivoting whose symbolic analysis is kept by {@link #refactor}; the rest EJML's LU with partial
  * pivoting. Not thread-safe (the workspaces are shared).
  */
@@ -34,7 +34,7 @@ public final class SparseSolver {
     private PermutedMatrix permuted;
     private DMatrixRMaj bw, xw;
     private DMatrixRMaj bMulti, xMulti;
-    private SymmetricPatternLu noPivot;
+    private SupernodalLu noPivot;
 
     /** Orders A with {@code ordering}, then factors it (see {@link #precompute(DMatrixSparseCSC, int[], Kind)}). */
     public void precompute(DMatrixSparseCSC a, Ordering ordering, Kind kind) {
@@ -56,7 +56,7 @@ public final class SparseSolver {
         noPivot = null;
         solver = null;
         if (kind == Kind.GENERAL && diagonallyDominant(permuted.matrix())) {
-            SymmetricPatternLu lu = new SymmetricPatternLu();
+            SupernodalLu lu = new SupernodalLu();
             try {
                 lu.precompute(permuted.matrix());
                 noPivot = lu;

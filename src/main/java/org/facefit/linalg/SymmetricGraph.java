@@ -56,6 +56,11 @@ public final class SymmetricGraph {
         return new SymmetricGraph(n, outStart, Arrays.copyOf(raw, w));
     }
 
+    /** A graph from compressed rows that are already sorted, symmetric and free of self loops (not checked). */
+    static SymmetricGraph of(int n, int[] start, int[] adj) {
+        return new SymmetricGraph(n, start, adj);
+    }
+
     public int size() { return n; }
     public int degree(int v) { return start[v + 1] - start[v]; }
 }

@@ -1,0 +1,117 @@
+package org.facefit.linalg;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Random;
+import org.ejml.data.DMatrixSparseCSC;
+import org.ejml.data.DMatrixSparseTriplet;
+import org.ejml.ops.DConvertMatrixStruct;
+import org.junit.jupiter.api.Test;
+
+class SupernodalLuTest {
+    /** Relative residual ‖b − A x‖ / ‖b‖ a direct solve must reach. */
+    static final double TOL_RESIDUAL = 1e-12;
+
+    /** A grid Laplacian made unsymmetric: every off-diagonal scaled by its own random factor, rows dominant. */
+    static DMatrixSparseCSC unsymmetricGrid(int nx, int ny, long seed) {
+        int[] id = new int[nx * ny];
+        for (int i = 0; i < id.length; i++) id[i] = i;
+        DMatrixSparseCSC g = SparseSolverTest.grid(nx, ny, id);
+        Random r = new Random(seed);
+        double[] rowOff = new double[g.numRows];
+        for (int j = 0; j < g.numCols; j++) {
+            for (int q = g.col_idx[j]; q < g.col_idx[j + 1]; q++) {
+                if (g.nz_rows[q] == j) continue;
+                g.nz_values[q] *= 0.2 + r.nextDouble();
+                rowOff[g.nz_rows[q]] += -g.nz_values[q];
+            }
+        }
+        for (int j = 0; j < g.numCols; j++) {
+            for (int q = g.col_idx[j]; q < g.col_idx[j + 1]; q++) if (g.nz_rows[q] == j) g.nz_values[q] = rowOff[j] + 1e-3;
+        }
+        return g;
+    }
+
+    private static double[] rhs(int n, long seed) {
+        Random r = new Random(seed);
+        double[] b = new double[n];
+        for (int i = 0; i < n; i++) b[i] = r.nextGaussian();
+        return b;
+    }
+
+    private static double[] solveBoth(SupernodalLu lu, double[] b, double[] c) {
+        double[] x = b.clone(), y = c.clone();
+        lu.solve(x, y);
+        double[] z = c.clone();
+        lu.solve(z);
+        assertArrayEquals(y, z, 0, "one right-hand side alone gives the same as two together");
+        return x;
+    }
+
+    @Test
+    void solvesRandomUnsymmetricSystems() {
+        for (long seed = 1; seed <= 4; seed++) {
+            DMatrixSparseCSC a = SparseSolverTest.randomSystem(400, 3, false, seed);
+            DMatrixSparseCSC b = new PermutedMatrix(a, new NestedDissection(16).order(a)).matrix();
+            SupernodalLu lu = new SupernodalLu();
+            lu.precompute(b);
+            double[] rb = rhs(400, seed);
+            double[] x = solveBoth(lu, rb, rhs(400, seed + 50));
+            double res = SparseSolverTest.relativeResidual(b, x, rb);
+            assertTrue(res < TOL_RESIDUAL, "residual " + res);
+        }
+    }
+
+    @Test
+    void gridUnderNestedDissectionMatchesTheUpLookingLuAndUsesBothThreadsAlike() {
+        DMatrixSparseCSC a = unsymmetricGrid(90, 80, 3);
+        DMatrixSparseCSC b = new PermutedMatrix(a, new NestedDissection().order(a)).matrix();
+        SupernodalLu one = new SupernodalLu(1), two = new SupernodalLu(2);
+        one.precompute(b);
+        two.precompute(b);
+        assertTrue(one.supernodes() < b.numCols / 2, one.supernodes() + " supernodes for " + b.numCols + " columns");
+        SymmetricPatternLu ref = new SymmetricPatternLu();
+        ref.precompute(b);
+        double[] rb = rhs(b.numCols, 8);
+        double[] x1 = rb.clone(), x2 = rb.clone(), xr = rb.clone();
+        one.solve(x1);
+        two.solve(x2);
+        ref.solve(xr);
+        assertArrayEquals(x1, x2, 0, "the thread count does not change a single bit");
+        double scale = 0;
+        for (double v : xr) scale = Math.max(scale, Math.abs(v));
+        assertArrayEquals(xr, x1, 1e-11 * scale);
+        assertTrue(SparseSolverTest.relativeResidual(b, x1, rb) < TOL_RESIDUAL);
+    }
+
+    @Test
+    void refactorWithNewValuesMatchesAFreshFactorization() {
+        DMatrixSparseCSC a = unsymmetricGrid(40, 30, 5);
+        SupernodalLu lu = new SupernodalLu();
+        lu.precompute(a);
+        DMatrixSparseCSC a2 = a.copy();
+        Random r = new Random(5);
+        for (int q = 0; q < a2.nz_length; q++) a2.nz_values[q] *= 0.5 + r.nextDouble() * 0.1;
+        lu.refactor(a2);
+        SupernodalLu fresh = new SupernodalLu();
+        fresh.precompute(a2);
+        double[] rb = rhs(a.numCols, 9), x = rb.clone(), y = rb.clone();
+        lu.solve(x);
+        fresh.solve(y);
+        assertArrayEquals(y, x, 0);
+        assertTrue(SparseSolverTest.relativeResidual(a2, x, rb) < TOL_RESIDUAL);
+    }
+
+    @Test
+    void zeroPivotIsRefused() {
+        DMatrixSparseTriplet t = new DMatrixSparseTriplet(2, 2, 4);
+        t.addItem(0, 0, 0);
+        t.addItem(0, 1, 1);
+        t.addItem(1, 0, 1);
+        t.addItem(1, 1, 1);
+        DMatrixSparseCSC a = DConvertMatrixStruct.convert(t, (DMatrixSparseCSC) null);
+        assertThrows(IllegalStateException.class, () -> new SupernodalLu().precompute(a));
+    }
+}
