@@ -52,14 +52,15 @@ public final class FlattenCommand implements Command {
                 --boundary    longest (default: the loop of greatest 3D length) or N, the N-th loop when
                               they are sorted by vertex count, most first (0 = the loop with most vertices)
                 --weights     mean-value (default, Floater 2003), shape-preserving (Floater 1997), uniform (Tutte)
-                --ordering    fill-reducing ordering of the LU: minimum-degree (default), nested-dissection,
+                --ordering    fill-reducing ordering of the LU: nested-dissection (default), minimum-degree,
                               rcm or natural
                 --untangle    make the map fold-free afterwards (Garanzha et al. 2021), boundary kept
                 --repeat      flatten N times in this process (default 1) and report the run with the
                               least total time: later runs have a warmed-up JIT, like an interactive session
                 --out         the mesh with per-vertex UVs, OBJ
                 --metrics     JSON: vertices, unknowns, weightsMs, orderingMs, factorMs, solveMs,
-                              untangleMs, totalMs (of the reported run),
+                              untangleMs, totalMs (of the reported run; wall time), cpuMs (the least
+                              process CPU time of one run, all threads),
                               firstTotalMs (the first run), runs, flips, degenerate, stretchL2, stretchLInf, factorNonZeros
 
                 Exit codes: 0 done, 1 unreadable, unusable or unwritable file, 2 bad arguments.
@@ -79,7 +80,7 @@ public final class FlattenCommand implements Command {
         String boundary = a.get("boundary", "longest");
         int loopIndex = loopIndex(boundary);
         int repeat = a.intValue("repeat", 1, 1, 1000);
-        Parameterizer.OrderingKind ordering = ordering(a.get("ordering", "minimum-degree"));
+        Parameterizer.OrderingKind ordering = ordering(a.get("ordering", "nested-dissection"));
         Mesh mesh = InfoCommand.read(file).mesh();
         if (mesh.triangleCount() == 0) throw new CliException(file + ": has no triangles", 1);
         double[] p = mesh.positions();
@@ -97,9 +98,11 @@ public final class FlattenCommand implements Command {
         if (pinned.length < 3) throw new CliException(file + ": the pinned boundary loop has only " + pinned.length + " vertices", 1);
         double[] circle = BoundaryMapping.toCircle(p, pinned, 0.5, 0.5, 0.5);
         Run best = null;
-        double firstMs = 0;
+        double firstMs = 0, cpuMs = Double.POSITIVE_INFINITY;
         for (int r = 0; r < repeat; r++) {
+            long c0 = processCpuNanos();
             Run run = flattenOnce(file, p, mesh, region, pinned, circle, kind, ordering, a.has("untangle"));
+            cpuMs = Math.min(cpuMs, (processCpuNanos() - c0) / 1e6);
             if (r == 0) firstMs = run.totalMs;
             if (best == null || run.totalMs < best.totalMs) best = run;
         }
@@ -115,7 +118,7 @@ public final class FlattenCommand implements Command {
         m.put("triangles", mesh.triangleCount());
         m.put("unknowns", par.unknownCount());
         m.put("weights", kind.toString());
-        m.put("ordering", a.get("ordering", "minimum-degree"));
+        m.put("ordering", a.get("ordering", "nested-dissection"));
         m.put("boundaryVertices", pinned.length);
         m.put("weightsMs", round(t.weightsMs()));
         m.put("orderingMs", round(t.orderingMs()));
@@ -123,6 +126,7 @@ public final class FlattenCommand implements Command {
         m.put("solveMs", round(solveMs));
         m.put("untangleMs", round(untangleMs));
         m.put("totalMs", round(best.totalMs));
+        m.put("cpuMs", round(cpuMs));
         m.put("runs", repeat);
         m.put("firstTotalMs", round(firstMs));
         m.put("factorNonZeros", par.factorNonZeros());
@@ -187,6 +191,12 @@ public final class FlattenCommand implements Command {
         } catch (IOException e) {
             throw new CliException(outFile + ": cannot write: " + e.getMessage(), 1);
         }
+    }
+
+    /** CPU time of the whole process, every thread (the JIT's and the collector's too), in nanoseconds. */
+    private static long processCpuNanos() {
+        java.lang.management.OperatingSystemMXBean os = java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : 0;
     }
 
     private static double round(double ms) {

@@ -84,7 +84,7 @@ public final class MappingSession {
     private final TemplateDrag drag;
     private final MappingReport report;
     private Variant variant = Variant.BARYCENTRIC;
-    private Parameterizer.OrderingKind ordering = Parameterizer.OrderingKind.MINIMUM_DEGREE;
+    private Parameterizer.OrderingKind ordering = Parameterizer.OrderingKind.NESTED_DISSECTION;
     private SessionState state = SessionState.EMPTY;
 
     /**

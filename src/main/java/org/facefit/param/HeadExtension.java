@@ -34,7 +34,7 @@ public final class HeadExtension {
      */
     public static double[] extend(Mesh mesh, MeshRegion region, double[] uv) {
         double[] out = uv.clone();
-        RestOfHead rest = RestOfHead.precompute(mesh, region, Parameterizer.OrderingKind.MINIMUM_DEGREE);
+        RestOfHead rest = RestOfHead.precompute(mesh, region, Parameterizer.OrderingKind.NESTED_DISSECTION);
         if (rest != null) rest.solve(out);
         return out;
     }

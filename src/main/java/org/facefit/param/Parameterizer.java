@@ -5,8 +5,8 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import org.ejml.data.DMatrixSparseCSC;
-import org.facefit.linalg.GeometricNestedDissection;
 import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.NestedDissection;
 import org.facefit.linalg.Ordering;
 import org.facefit.linalg.ReverseCuthillMcKee;
 import org.facefit.linalg.SparseSolver;
@@ -68,9 +68,12 @@ public final class Parameterizer {
     private SolveStats lastStats = new SolveStats(true, 0, 0);
     private PrecomputeTimes lastTimes = new PrecomputeTimes(0, 0, 0);
 
-    /** With minimum degree, the ordering with the least LU fill measured here (docs/benchmarks/param.md). */
+    /**
+     * With nested dissection: about the fill of minimum degree on the head, ordered many times
+     * faster, and large separator fronts for the supernodal LU (docs/benchmarks/flatten.md).
+     */
     public Parameterizer() {
-        this(OrderingKind.MINIMUM_DEGREE);
+        this(OrderingKind.NESTED_DISSECTION);
     }
 
     public Parameterizer(OrderingKind orderingKind) {
@@ -185,10 +188,7 @@ public final class Parameterizer {
             case NATURAL: return Ordering.NATURAL;
             case REVERSE_CUTHILL_MCKEE: return new ReverseCuthillMcKee();
             case MINIMUM_DEGREE: return new MinimumDegree();
-            default:
-                double[] c = new double[3 * nu];
-                for (int r = 0; r < nu; r++) System.arraycopy(augPos, 3 * unknownVertex[r], c, 3 * r, 3);
-                return new GeometricNestedDissection(c, 3);
+            default: return new NestedDissection();
         }
     }
 
