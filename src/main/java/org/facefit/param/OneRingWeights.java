@@ -116,9 +116,17 @@ public abstract class OneRingWeights {
         }
     }
 
-    /** Recomputes all rows. */
+    /** Recomputes all rows (in parallel blocks when there are many, as {@link #recompute(double[], int[])}). */
     public void recomputeAll(double[] positions) {
-        for (int r = 0; r < rowVertex.length; r++) computeRow(positions, r);
+        int n = rowVertex.length;
+        if (n < PARALLEL_MIN_ROWS) {
+            for (int r = 0; r < n; r++) computeRow(positions, r);
+            return;
+        }
+        int blocks = (n + ROW_BLOCK - 1) / ROW_BLOCK;
+        IntStream.range(0, blocks).parallel().forEach(b -> {
+            for (int r = b * ROW_BLOCK, e = Math.min(n, (b + 1) * ROW_BLOCK); r < e; r++) computeRow(positions, r);
+        });
     }
 
     /**
