@@ -19,7 +19,8 @@ public final class SessionPrecomputeTiming {
     public static void main(String[] args) {
         int levels = Integer.parseInt(args[0]), repeat = Integer.parseInt(args[1]);
         Mesh mesh = Subdivision.loop(EmbeddedData.genericHead(), levels);
-        com.sun.management.OperatingSystemMXBean os = (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
+        com.sun.management.OperatingSystemMXBean os =
+                (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
         for (int r = 0; r < repeat; r++) {
             MappingSession s = new MappingSession(Project.defaultProject(), mesh, 512, 512);
             long c0 = os.getProcessCpuTime(), t0 = System.nanoTime();
@@ -27,8 +28,9 @@ public final class SessionPrecomputeTiming {
             long t1 = System.nanoTime(), c1 = os.getProcessCpuTime();
             System.gc();
             long heap = ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed();
-            System.out.printf(java.util.Locale.ROOT, "level %d (%d vertices) run %d: precompute %.0f ms wall, %.0f ms CPU; heap after GC %.0f MB%n",
-                    levels, mesh.vertexCount(), r, (t1 - t0) / 1e6, (c1 - c0) / 1e6, heap / 1e6);
+            System.out.printf(java.util.Locale.ROOT,
+                    "level %d (%d vertices) run %d: precompute %.0f ms wall, %.0f ms CPU; heap after GC %.0f MB%n", levels,
+                    mesh.vertexCount(), r, (t1 - t0) / 1e6, (c1 - c0) / 1e6, heap / 1e6);
         }
     }
 }
