@@ -56,7 +56,7 @@ public final class PaintCommand implements Command {
                 --face      a face with the reference face's topology (OBJ, PLY, glTF...); default:
                             the standard face
                 --craft     a ./facefit craft output folder: its face.obj (instead of --face)
-                --size      texture side in pixels (default 1024)
+                --size      texture side in pixels (default 512)
                 --portrait  side of the portraits the analogies run on (default 256)
                 --seed      seed of the nearest-neighbour search (default 1): equal seeds, equal bytes
                 --teach DIR also write the painting's stages as PNGs (teach-paint-N-stage-COMPONENT.png)
@@ -81,7 +81,7 @@ public final class PaintCommand implements Command {
         }
         Path outDir = Path.of(a.require("out"));
         if (a.has("face") && a.has("craft")) throw new CliException("--face and --craft exclude each other (see ./facefit paint --help)");
-        int size = a.intValue("size", 1024, PaintSettings.MIN_SIZE, PaintSettings.MAX_TEXTURE);
+        int size = a.intValue("size", 512, PaintSettings.MIN_SIZE, PaintSettings.MAX_TEXTURE);
         int portrait = a.intValue("portrait", 256, PaintSettings.MIN_SIZE, PaintSettings.MAX_PORTRAIT);
         long seed;
         try {

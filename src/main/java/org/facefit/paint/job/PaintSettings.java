@@ -24,9 +24,9 @@ public record PaintSettings(int textureSize, int portraitSize, AnalogyParams ana
         }
     }
 
-    /** A 1024 × 1024 texture from 256 × 256 portraits, the analogy's defaults. */
+    /** A 512 × 512 texture from 256 × 256 portraits, the analogy's defaults. */
     public static PaintSettings defaults() {
-        return new PaintSettings(1024, 256, AnalogyParams.defaults());
+        return new PaintSettings(512, 256, AnalogyParams.defaults());
     }
 
     public PaintSettings withSeed(long seed) {
