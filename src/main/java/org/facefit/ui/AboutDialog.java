@@ -72,6 +72,10 @@ final class AboutDialog {
         area.setCaretPosition(0);
         JScrollPane sp = new JScrollPane(area);
         sp.setPreferredSize(new Dimension(680, 460));
-        JOptionPane.showMessageDialog(parent, sp, "About FaceFit", JOptionPane.PLAIN_MESSAGE);
+        JOptionPane pane = new JOptionPane(sp, JOptionPane.PLAIN_MESSAGE);
+        javax.swing.JDialog d = pane.createDialog(parent, "About FaceFit");
+        ToolTips.forOptionButtons(pane, "Close this window (Esc)");
+        d.setVisible(true);
+        d.dispose();
     }
 }

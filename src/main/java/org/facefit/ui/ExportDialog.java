@@ -45,6 +45,8 @@ final class ExportDialog {
             HeadExport.Format f = formats.get(fc.getFileFilter());
             fc.setSelectedFile(new File("head." + (f == null ? "png" : f.extension)));
         });
+        ToolTips.forChooser(fc, "What to write: glTF (.glb, texture inside), PLY, textured OBJ, or a screenshot of the view",
+                "The folder to export into");
         if (fc.showSaveDialog(window) != JFileChooser.APPROVE_OPTION) return;
         Path target = fc.getSelectedFile().toPath();
         if (fc.getFileFilter() == shot) screenshot(withExtension(target, "png"));

@@ -49,6 +49,7 @@ final class MessagesWindow extends JDialog {
         copy.addActionListener(e -> copy());
         JButton close = new JButton("Close");
         close.setName("messages.close");
+        close.setToolTipText("Close this window (Esc); the messages are kept");
         close.addActionListener(e -> setVisible(false));
         JPanel buttons = new JPanel(new FlowLayout(FlowLayout.RIGHT, 6, 0));
         buttons.add(copy);

@@ -79,6 +79,7 @@ public final class ProgressDialog {
         p.add(bar, BorderLayout.CENTER);
         JButton cancel = new JButton("Cancel");
         cancel.setName("progress.cancel");
+        cancel.setToolTipText("Stop this task; nothing it would have changed is changed");
         cancel.addActionListener(e -> {
             cancel.setEnabled(false);
             stage.setText("Cancelling…");

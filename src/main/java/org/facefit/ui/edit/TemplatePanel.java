@@ -34,6 +34,14 @@ public final class TemplatePanel extends JPanel {
         super(new GridBagLayout());
         this.controller = controller;
         setBorder(BorderFactory.createTitledBorder("Template"));
+        template.setToolTipText("The feature template to edit: the mouth or an eye");
+        curve.setToolTipText("The template's curve that a drag on the head moves and the fields below show");
+        l.setToolTipText("L: the template's half-width (model units); Shift+drag on the head changes it");
+        w.setToolTipText("w: how far the selected curve rises above its ends (model units)");
+        h.setToolTipText("h: how far the selected curve comes out of the face (model units); "
+                + DepthModifier.current().label() + "+drag changes it");
+        open.setToolTipText("The mouth's lips apart (open) or together; the mapping follows");
+        depth.setToolTipText("A plain drag on a curve changes its depth h instead of w (for one-button mice and tablets)");
         row(0, "Template", template);
         row(1, "Curve", curve);
         row(2, "L (half-width)", l);

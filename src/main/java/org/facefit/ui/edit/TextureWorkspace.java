@@ -88,6 +88,7 @@ public final class TextureWorkspace extends JPanel {
         for (EditMode m : EditMode.values()) {
             JToggleButton b = new JToggleButton(m.label());
             b.setName("mode." + m.name().toLowerCase(Locale.ROOT));
+            b.setToolTipText(modeTip(m));
             b.addActionListener(e -> setMode.accept(m));
             group.add(b);
             toolRow.add(b);
@@ -178,5 +179,16 @@ public final class TextureWorkspace extends JPanel {
 
     private void setControlsEnabled(boolean on) {
         for (JComponent c : new JComponent[] {fit, face, actual, labels, loupe, pointSet, all}) c.setEnabled(on);
+    }
+
+    /** What a left click does in each mode, for the mode buttons' tooltips. */
+    static String modeTip(EditMode m) {
+        return switch (m) {
+            case VIEW -> "View: dragging on the head turns it; nothing is edited";
+            case POINTS -> "Points: click the head, then the photo, to add a point pair; drag points to move them";
+            case TEMPLATE -> "Template: drag a mouth or eye curve on the head (" + DepthModifier.current().label()
+                    + "+drag: depth h, Shift+drag: width L)";
+            default -> null;
+        };
     }
 }

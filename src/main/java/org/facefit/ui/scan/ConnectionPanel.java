@@ -46,6 +46,9 @@ final class ConnectionPanel extends JPanel {
         baud.setName("scan.baud");
         framing.setName("scan.framing");
         identify.setName("scan.identify");
+        baud.setToolTipText("The serial line's speed in bits per second, as the scanner is set (type another value if needed)");
+        framing.setToolTipText("Data bits, parity and stop bits of the serial line (8N1 for most scanners)");
+        identify.setToolTipText("Ask the scanner on this port who it is (IDENT) without scanning");
         ident.setName("scan.ident");
         JButton refresh = new JButton("↻");
         refresh.setToolTipText("List the serial ports again");

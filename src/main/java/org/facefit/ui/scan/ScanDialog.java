@@ -79,6 +79,13 @@ public final class ScanDialog extends JDialog {
         resume.setName("scan.resume");
         discard.setName("scan.discard");
         cancel.setName("scan.cancel");
+        steps.setToolTipText("Angular steps of the arm over one turn (360: one column of the texture per degree)");
+        rows.setToolTipText("Samples along each column: the texture's height in pixels");
+        scan.setToolTipText("Start a new scan into the folder (written to disk as it arrives)");
+        resume.setToolTipText("Continue the partial scan in the folder from its last complete step");
+        discard.setToolTipText("Delete the partial scan in the folder");
+        cancel.setToolTipText("Stop the scan; what arrived stays in the folder and can be resumed");
+        close.setToolTipText("Close this window (not while a scan runs: cancel it first)");
         progress.setName("scan.progress");
         status.setName("scan.status");
         progress.setStringPainted(true);
@@ -94,6 +101,7 @@ public final class ScanDialog extends JDialog {
         where.add(folder);
         JButton browse = new JButton("Browse…");
         browse.addActionListener(e -> browse());
+        browse.setToolTipText("Choose the folder the scan is written to");
         where.add(browse);
         where.add(new JLabel("Steps"));
         where.add(steps);

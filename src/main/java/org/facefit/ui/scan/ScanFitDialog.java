@@ -50,9 +50,15 @@ final class ScanFitDialog extends JDialog {
         this.project = project;
         this.onApply = onApply;
         setName("scan.fitDialog");
+        org.facefit.ui.doc.EscapeCloses.install(this);
         folder.setText(scanDir == null ? "" : scanDir.toString());
         JButton choose = new JButton("Choose…");
         choose.addActionListener(e -> choose());
+        choose.setToolTipText("Choose a scan folder (with face.png and the range data)");
+        aniso.setToolTipText("Besides one overall scale, fit the head's width, height and depth to the scan separately");
+        fit.setToolTipText("Fit the generic head to the scan (landmarks, then ICP) in the background; the project is unchanged");
+        apply.setToolTipText("Make the fitted head and the scan's texture the project's (one undoable edit)");
+        close.setToolTipText("Close without changing the project (Esc)");
         JPanel top = new JPanel(new BorderLayout(4, 4));
         JPanel row = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
         row.add(new JLabel("Scan folder"));

@@ -107,6 +107,7 @@ public final class FaceSpaceDialog extends JDialog {
         levelRow.add(new JLabel("Sliders for the modes of:"));
         levelRow.add(level);
         level.setFocusable(false);
+        level.setToolTipText("Which face space the sliders move: the whole face or one region's own modes");
         level.addActionListener(e -> levelChosen());
         JScrollPane sliderScroll = new JScrollPane(sliderGrid, JScrollPane.VERTICAL_SCROLLBAR_AS_NEEDED,
                 JScrollPane.HORIZONTAL_SCROLLBAR_NEVER);
@@ -129,6 +130,11 @@ public final class FaceSpaceDialog extends JDialog {
         JPanel buttons = new JPanel();
         for (JComponent c : new JComponent[] {prev, position, next, reset, export, exportAll, progress}) buttons.add(c);
         for (JButton b : new JButton[] {prev, next, reset, export, exportAll}) b.setFocusable(false);
+        prev.setToolTipText("The stage before (← ↑ Page Up)");
+        next.setToolTipText("The next stage (→ ↓ Page Down)");
+        reset.setToolTipText("Every slider back to 0: the mean face");
+        export.setToolTipText("Write this stage's picture (PNG) and numbers (CSV) into a folder");
+        exportAll.setToolTipText("Write every stage's picture and numbers into a folder");
         getContentPane().add(new JScrollPane(list), BorderLayout.WEST);
         getContentPane().add(main, BorderLayout.CENTER);
         getContentPane().add(buttons, BorderLayout.SOUTH);
@@ -215,6 +221,7 @@ public final class FaceSpaceDialog extends JDialog {
             s.setLabelTable(labels);
             s.setPaintLabels(true);
             s.setFocusable(false);
+            s.setToolTipText(String.format(Locale.ROOT, "Weight of mode %d in standard deviations σ (±%d σ)", i + 1, limit));
             s.setBorder(BorderFactory.createTitledBorder(String.format(Locale.ROOT, "mode %d (%.0f%%)", i + 1,
                     100 * g.variance(i) / g.totalVariance())));
             s.addChangeListener(e -> {
