@@ -142,6 +142,26 @@ public final class Camera {
         return this;
     }
 
+    /**
+     * Zooms by {@code factor} (as {@link #zoom}) about window pixel {@code (x, y)} of a viewport
+     * {@code width} by {@code height} (AWT: y down): the point of the target's depth plane under that pixel
+     * stays under it. That plane is seen {@code 2 distance tan(fov/2)} high in both projections, so a point
+     * at offset {@code o} from the target in it is at offset {@code o / f} of the view after the distance
+     * is multiplied by {@code f}; moving the target by {@code (1 - f) o} within the plane puts it back. In
+     * orthographic projection every point along the pixel's ray stays (the ray is parallel to the view
+     * direction); in perspective only the plane's point does, exactly.
+     */
+    public Camera zoomAt(double factor, double x, double y, int width, int height) {
+        if (!(factor > 0) || !Double.isFinite(factor)) throw new IllegalArgumentException("zoom factor must be positive, got " + factor);
+        int w = Math.max(1, width), h = Math.max(1, height);
+        double halfH = distance * Math.tan(fovY / 2), halfW = halfH * w / h;
+        double ndcX = 2 * x / w - 1, ndcY = 1 - 2 * y / h;
+        double before = distance;
+        zoom(factor);
+        double keep = 1 - distance / before; // the factor actually applied, after the minimum distance
+        return pan(keep * ndcX * halfW, keep * ndcY * halfH);
+    }
+
     /** Aims at the centre of {@code b} and backs off until its bounding sphere fills the view; keeps yaw and pitch. */
     public Camera fit(Bounds b) {
         if (b.isEmpty()) b = EMPTY_SCENE;

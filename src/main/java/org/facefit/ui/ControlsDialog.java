@@ -46,7 +46,7 @@ final class ControlsDialog {
                 new Section("Camera (3D view)", List.of(
                         row("Left-drag (View mode; Template mode off a curve)", "orbit around the head"),
                         row("Right- or middle-drag, Shift+left-drag", "pan"),
-                        row("Mouse wheel", "zoom"),
+                        row("Mouse wheel", "zoom about the point under the cursor"),
                         row("Double-click", "reset the camera"),
                         row("1 / 2 / 3", "front / left side / three-quarter view"),
                         row("4 / 5 / 6", "back / right side / top view"),

@@ -145,4 +145,59 @@ class CameraTest {
         double t = op.dot(d);
         return op.sub(d.mul(t, new Vector3d())).length();
     }
+
+    /** Wheel zooms in and out, one notch and several. */
+    static final double[] ZOOM_FACTORS = {0.5, 1 / 1.1, 1.1, 3};
+    /** Off-centre pixels, near each corner and at the centre. */
+    static final double[][] PIXELS = {{100, 80}, {600, 60}, {50, 430}, {560, 400}, {W / 2.0, H / 2.0}};
+    /** A plain zoom about the centre moves an off-centre point at least this many pixels (the test is not vacuous). */
+    static final double MIN_DRIFT_PIXELS = 10;
+
+    @Test
+    void zoomAtKeepsThePointUnderTheCursorInPerspectiveAndOrthographic() {
+        for (boolean ortho : new boolean[] {false, true}) {
+            for (Camera.Preset p : new Camera.Preset[] {Camera.Preset.FRONT, Camera.Preset.THREE_QUARTER, Camera.Preset.TOP}) {
+                for (double f : ZOOM_FACTORS) {
+                    for (double[] px : PIXELS) {
+                        Camera c = Camera.of(p, HEAD_LIKE).orthographic(ortho);
+                        c.orbit(0.3, -0.2).pan(0.2, -0.1);
+                        Vector3d onPlane = pointOnTargetPlane(c, px[0], px[1]);
+                        double d0 = c.distance();
+                        Camera plain = new Camera(c).zoom(f);
+                        c.zoomAt(f, px[0], px[1], W, H);
+                        String what = (ortho ? "orthographic " : "perspective ") + p + " ×" + f + " at " + px[0] + "," + px[1];
+                        assertEquals(d0 * f, c.distance(), 1e-9 * d0, what + ": the distance as a plain zoom");
+                        Vector3f after = c.project(onPlane.x, onPlane.y, onPlane.z, W, H, new Vector3f());
+                        assertEquals(px[0], after.x, TOL_PIXEL, what);
+                        assertEquals(px[1], after.y, TOL_PIXEL, what);
+                        Vector3f drifted = plain.project(onPlane.x, onPlane.y, onPlane.z, W, H, new Vector3f());
+                        boolean centre = px[0] == W / 2.0 && px[1] == H / 2.0;
+                        if (!centre) {
+                            assertTrue(Math.hypot(drifted.x - px[0], drifted.y - px[1]) > MIN_DRIFT_PIXELS, what + ": plain zoom drifts");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void orthographicZoomAtKeepsEveryDepthUnderTheCursor() {
+        Camera c = Camera.of(Camera.Preset.THREE_QUARTER, HEAD_LIKE).orthographic(true);
+        Ray r = c.unproject(120, 90, W, H);
+        Vector3d front = new Vector3d(r.origin()).fma(c.distance() * 0.8, new Vector3d(r.direction()));
+        c.zoomAt(0.6, 120, 90, W, H);
+        Vector3f after = c.project(front.x, front.y, front.z, W, H, new Vector3f());
+        assertEquals(120, after.x, TOL_PIXEL);
+        assertEquals(90, after.y, TOL_PIXEL);
+    }
+
+    /** Where the ray through pixel {@code (x, y)} meets the plane through the target perpendicular to the view. */
+    static Vector3d pointOnTargetPlane(Camera c, double x, double y) {
+        Ray r = c.unproject(x, y, W, H);
+        Vector3d o = new Vector3d(r.origin()), d = new Vector3d(r.direction()).normalize();
+        Vector3d n = c.backward(new Vector3d()), t = c.target(new Vector3d());
+        double s = new Vector3d(t).sub(o).dot(n) / d.dot(n);
+        return o.fma(s, d);
+    }
 }

@@ -6,8 +6,9 @@ import java.awt.event.MouseWheelEvent;
 import javax.swing.SwingUtilities;
 
 /**
- * Mouse control of the view's camera: left-drag orbits, right- or middle-drag pans, the wheel zooms,
- * a double-click resets to the fitted front view.
+ * Mouse control of the view's camera: left-drag orbits, right- or middle-drag pans, the wheel zooms
+ * about the point under the cursor ({@link org.facefit.render.Camera#zoomAt}), a double-click resets to
+ * the fitted front view.
  */
 final class CameraMouse extends MouseAdapter {
     /** A drag across the whole view height turns the head by this much. */
@@ -55,7 +56,8 @@ final class CameraMouse extends MouseAdapter {
 
     @Override
     public void mouseWheelMoved(MouseWheelEvent e) {
-        view.moveCamera(c -> c.zoom(Math.pow(ZOOM_PER_NOTCH, e.getPreciseWheelRotation())));
+        double f = Math.pow(ZOOM_PER_NOTCH, e.getPreciseWheelRotation());
+        view.moveCamera(c -> c.zoomAt(f, e.getX(), e.getY(), view.getWidth(), view.getHeight()));
     }
 
     @Override
