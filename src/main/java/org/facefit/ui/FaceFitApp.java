@@ -85,6 +85,7 @@ public final class FaceFitApp {
                 closed.countDown();
             }
         }));
+        Termination.install(w, closed);
         closed.await();
         timing("window closed");
     }
