@@ -144,12 +144,13 @@ public final class Camera {
 
     /**
      * Zooms by {@code factor} (as {@link #zoom}) about window pixel {@code (x, y)} of a viewport
-     * {@code width} by {@code height} (AWT: y down): the point of the target's depth plane under that pixel
-     * stays under it. That plane is seen {@code 2 distance tan(fov/2)} high in both projections, so a point
-     * at offset {@code o} from the target in it is at offset {@code o / f} of the view after the distance
-     * is multiplied by {@code f}; moving the target by {@code (1 - f) o} within the plane puts it back. In
-     * orthographic projection every point along the pixel's ray stays (the ray is parallel to the view
-     * direction); in perspective only the plane's point does, exactly.
+     * {@code width} by {@code height} (AWT: y down): whatever lies under that pixel stays under it. The
+     * target's depth plane is seen {@code 2 distance tan(fov/2)} high in both projections; with {@code o} the
+     * offset from the target of the plane's point under the pixel, the distance is multiplied by {@code f}
+     * and eye and target move by {@code (1 - f) o} across the view. In perspective that moves the eye along
+     * the pixel's ray (forward {@code (1 - f) distance}, sideways {@code (1 - f) o}), so every point of the
+     * ray stays on it, at any depth; in orthographic projection the ray is parallel to the view direction
+     * and the view's extent scales with the distance, so every point of it stays too.
      */
     public Camera zoomAt(double factor, double x, double y, int width, int height) {
         if (!(factor > 0) || !Double.isFinite(factor)) throw new IllegalArgumentException("zoom factor must be positive, got " + factor);

@@ -181,15 +181,27 @@ class CameraTest {
         }
     }
 
+    /** Points along the cursor's ray in front of the target plane, as fractions of the eye's distance. */
+    static final double[] RAY_DEPTHS = {0.85, 0.95, 1.05};
+
     @Test
-    void orthographicZoomAtKeepsEveryDepthUnderTheCursor() {
-        Camera c = Camera.of(Camera.Preset.THREE_QUARTER, HEAD_LIKE).orthographic(true);
-        Ray r = c.unproject(120, 90, W, H);
-        Vector3d front = new Vector3d(r.origin()).fma(c.distance() * 0.8, new Vector3d(r.direction()));
-        c.zoomAt(0.6, 120, 90, W, H);
-        Vector3f after = c.project(front.x, front.y, front.z, W, H, new Vector3f());
-        assertEquals(120, after.x, TOL_PIXEL);
-        assertEquals(90, after.y, TOL_PIXEL);
+    void zoomAtKeepsEveryDepthUnderTheCursor() {
+        for (boolean ortho : new boolean[] {false, true}) {
+            for (double depth : RAY_DEPTHS) {
+                Camera c = Camera.of(Camera.Preset.THREE_QUARTER, HEAD_LIKE).orthographic(ortho);
+                Vector3d onPlane = pointOnTargetPlane(c, 120, 90);
+                Vector3d eye = c.eye(new Vector3d());
+                // In perspective the ray leaves the eye; in orthographic it runs parallel to the view direction.
+                Vector3d along = ortho ? new Vector3d(c.backward(new Vector3d())).negate() : new Vector3d(onPlane).sub(eye).normalize();
+                Vector3d start = ortho ? new Vector3d(onPlane).fma(-c.distance(), along) : eye;
+                Vector3d p = new Vector3d(start).fma(depth * start.distance(onPlane), along);
+                c.zoomAt(0.6, 120, 90, W, H);
+                Vector3f after = c.project(p.x, p.y, p.z, W, H, new Vector3f());
+                String what = (ortho ? "orthographic" : "perspective") + " at depth " + depth;
+                assertEquals(120, after.x, TOL_PIXEL, what);
+                assertEquals(90, after.y, TOL_PIXEL, what);
+            }
+        }
     }
 
     /** Where the ray through pixel {@code (x, y)} meets the plane through the target perpendicular to the view. */
