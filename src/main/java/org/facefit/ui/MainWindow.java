@@ -22,7 +22,10 @@ import org.facefit.project.Project;
 import org.facefit.ui.doc.DocumentFiles;
 import org.facefit.ui.doc.EditMenu;
 import org.facefit.ui.doc.ProjectDocument;
+import org.facefit.ui.craft.CraftMode;
 import org.facefit.ui.edit.EditTools;
+import org.facefit.ui.paint.HeadView;
+import org.facefit.ui.paint.PaintMenu;
 import org.facefit.ui.scan.ScanMenu;
 import org.facefit.ui.teach.TeachMenu;
 import org.facefit.ui.view.GLView;
@@ -31,7 +34,7 @@ import org.facefit.ui.view.ViewMode;
 /**
  * FaceFit's main window: the 3D view ({@link GLView}), the editor's side panel, the status bar and
  * the menus File, Edit (undo/redo), Scan, View, Teach and Help, with Mapping added by the editor
- * ({@link EditTools}). It holds what is shown (a mesh and a texture, each with its name); reading
+ * ({@link EditTools}) and Craft by {@link CraftMode} (a tool bar switches the mapping workbench and Craft mode). It holds what is shown (a mesh and a texture, each with its name); reading
  * files goes through {@link BackgroundLoad}. Event thread only.
  */
 public final class MainWindow extends JFrame {
@@ -45,7 +48,9 @@ public final class MainWindow extends JFrame {
     private final SuggestPoints suggestPoints = new SuggestPoints(this);
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
+    private final PaintMenu paintMenu;
     private final EditTools editTools;
+    private final CraftMode craftMode;
     private final SourceChanges sources = new SourceChanges(this);
     private final MessagesWindow messages = new MessagesWindow(this);
     /** The warnings of the last mesh read, and its file name (for the messages window). */
@@ -75,12 +80,17 @@ public final class MainWindow extends JFrame {
         bar.add(editMenu.menu());
         bar.add(new ScanMenu(this, documentWindow).menu());
         bar.add(viewMenu.menu());
-        bar.add(new TeachMenu(this,
+        TeachMenu teach = new TeachMenu(this,
                 () -> document.project().correspondences().isEmpty() ? Project.defaultProject() : document.project(),
-                () -> TeachMenu.liveSession(editTools())).menu());
+                () -> TeachMenu.liveSession(editTools()));
+        bar.add(teach.menu());
+        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message)
+                .install(teach.menu());
         bar.add(new HelpMenu(this).menu());
         setJMenuBar(bar);
         editTools = EditTools.install(this, view, document);
+        craftMode = CraftMode.install(this, document, status::message, view::mesh, view::texture);
+        bar.add(craftMode.menu().menu(), Math.min(3, bar.getMenuCount()));
         editTools.onMappingProgress(busy -> {
             if (busy) {
                 status.startBusy("Preparing the mapping…");
@@ -263,6 +273,7 @@ public final class MainWindow extends JFrame {
 
     public GLView view() { return view; }
     public EditTools editTools() { return editTools; }
+    public CraftMode craftMode() { return craftMode; }
     public ProjectDocument document() { return document; }
     public EditMenu editMenu() { return editMenu; }
     /** Edit → Suggest points (the tests start it directly). */
@@ -280,6 +291,8 @@ public final class MainWindow extends JFrame {
     String meshName() { return meshName; }
     String textureName() { return textureName; }
     ViewMenu viewMenu() { return viewMenu; }
+    /** Teach → Paint from photo… and Painting stages…. */
+    public PaintMenu paintMenu() { return paintMenu; }
     SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
     MessagesWindow messages() { return messages; }
