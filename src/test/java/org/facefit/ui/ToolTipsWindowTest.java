@@ -36,7 +36,8 @@ import org.junit.jupiter.api.Test;
 /**
  * Every control has a tooltip: the main window with the editor's panels (every mode's, shown or not), and
  * every window the menus open — the stepper, the compare window, the face-space lesson, the controls and
- * About pages, preferences, the export chooser, the scan and scan-fit dialogs, the messages window — are
+ * About pages, preferences, the export chooser, the scan and scan-fit dialogs, the messages window, Paint from
+ * photo — and the main window again in Craft mode, are
  * walked component by component; a button, toggle, check box, radio button, combo box, slider or spinner
  * without a tooltip fails the test, named by its window and its place in the tree. The rule, not a list:
  * a control added later is checked the same way. The parts that the look and feel builds inside a combo
@@ -47,7 +48,10 @@ class ToolTipsWindowTest {
     static final long TIMEOUT_S = 60;
     /** The menu entries that open a window, by their text. */
     static final List<String> OPENERS = List.of("Teaching stepper…", "Compare without / with templates…", "Face-space lesson…",
-            "Keyboard and mouse controls", "About FaceFit", "Preferences…", "Export…", "Scan…", "Fit head to scan…", "Messages…");
+            "Keyboard and mouse controls", "About FaceFit", "Preferences…", "Export…", "Scan…", "Fit head to scan…", "Messages…",
+            "Paint from photo…");
+    /** Menu entries that change the main window's panels (walked with each one on). */
+    static final List<String> MODES = List.of("Craft mode");
 
     static MainWindow window;
     static Robot robot;
@@ -81,6 +85,15 @@ class ToolTipsWindowTest {
         for (String text : OPENERS) windows.add(openWith(text));
         List<String> missing = new ArrayList<>();
         int[] checked = new int[1];
+        for (String mode : MODES) {
+            JMenuItem item = OnEdt.call(() -> find(window.getJMenuBar(), mode));
+            assertNotNull(item, "no menu entry " + mode);
+            EventQueue.invokeAndWait(item::doClick);
+            robot.waitForIdle();
+            EventQueue.invokeAndWait(() -> walk(window, title(window) + " in " + mode, missing, checked));
+            EventQueue.invokeAndWait(item::doClick);
+            robot.waitForIdle();
+        }
         EventQueue.invokeAndWait(() -> {
             for (Window w : windows) walk(w, title(w), missing, checked);
         });

@@ -65,6 +65,12 @@ public final class PaintDialog extends JDialog {
         row(form, 0, "Example photo or project:", example, chooseExample);
         row(form, 1, "Face (mesh or craft folder):", face, chooseFace);
         chooseExample.addActionListener(e -> choose(example, JFileChooser.FILES_ONLY));
+        example.setToolTipText("The photo (or a project's photo) whose face is painted onto the face below");
+        face.setToolTipText("The face painted: the standard face, a mesh file or a craft folder");
+        chooseExample.setToolTipText("Choose a photo or a project file");
+        chooseFace.setToolTipText("Choose a mesh file or a craft folder");
+        paint.setToolTipText("Paint the face from the photo in the background; Undo takes the result back");
+        cancel.setToolTipText("Close this window; while painting, stop it (nothing changes)");
         chooseFace.addActionListener(e -> choose(face, JFileChooser.FILES_AND_DIRECTORIES));
         JPanel bottom = new JPanel(new BorderLayout(6, 6));
         bottom.setBorder(BorderFactory.createEmptyBorder(4, 10, 10, 10));
