@@ -142,6 +142,27 @@ public final class Camera {
         return this;
     }
 
+    /**
+     * Zooms by {@code factor} (as {@link #zoom}) about window pixel {@code (x, y)} of a viewport
+     * {@code width} by {@code height} (AWT: y down): whatever lies under that pixel stays under it. The
+     * target's depth plane is seen {@code 2 distance tan(fov/2)} high in both projections; with {@code o} the
+     * offset from the target of the plane's point under the pixel, the distance is multiplied by {@code f}
+     * and eye and target move by {@code (1 - f) o} across the view. In perspective that moves the eye along
+     * the pixel's ray (forward {@code (1 - f) distance}, sideways {@code (1 - f) o}), so every point of the
+     * ray stays on it, at any depth; in orthographic projection the ray is parallel to the view direction
+     * and the view's extent scales with the distance, so every point of it stays too.
+     */
+    public Camera zoomAt(double factor, double x, double y, int width, int height) {
+        if (!(factor > 0) || !Double.isFinite(factor)) throw new IllegalArgumentException("zoom factor must be positive, got " + factor);
+        int w = Math.max(1, width), h = Math.max(1, height);
+        double halfH = distance * Math.tan(fovY / 2), halfW = halfH * w / h;
+        double ndcX = 2 * x / w - 1, ndcY = 1 - 2 * y / h;
+        double before = distance;
+        zoom(factor);
+        double keep = 1 - distance / before; // the factor actually applied, after the minimum distance
+        return pan(keep * ndcX * halfW, keep * ndcY * halfH);
+    }
+
     /** Aims at the centre of {@code b} and backs off until its bounding sphere fills the view; keeps yaw and pitch. */
     public Camera fit(Bounds b) {
         if (b.isEmpty()) b = EMPTY_SCENE;
