@@ -231,10 +231,7 @@ public final class MapCommand implements Command {
 
     /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */
     static OpeningCaps.Result capped(MappingSession s, Mesh mesh) {
-        boolean[] inFace = new boolean[mesh.vertexCount()];
-        int[] tris = mesh.triangles();
-        for (int t : s.snapshot().regionTriangles()) for (int c = 0; c < 3; c++) inFace[tris[3 * t + c]] = true;
-        return OpeningCaps.build(mesh, s.uvs(), inFace);
+        return OpeningCaps.build(mesh, s.uvs(), OpeningCaps.faceVertices(mesh, s.snapshot().regionTriangles()));
     }
 
     /** The project's mapping options with --parameterization / --interpolate-contours applied. */

@@ -21,10 +21,13 @@ import org.facefit.param.HoleTriangulation;
  * centroid when its projection is not a simple polygon. Every new vertex
  * takes the UV of the loop vertex it copies, so the back cap shows, piecewise linearly, the photo
  * inside the opening's texture contour: what the photo shows between the lips (teeth, a dark mouth)
- * or between the lids (iris, sclera); the tube shows the photo's lip or lid margin. Built from the
- * current positions and UVs, so after a template drag the caps follow the deformed openings. The new
+ * or between the lids (iris, sclera); the tube shows the photo's lip or lid margin. The new
  * triangles continue the head's orientation (each loop edge a→b of a head triangle appears as b→a), so
  * their front faces are the ones seen through the opening (the renderer culls back faces).
+ *
+ * <p>{@link #plan} fixes the loops and the caps' triangles once for a head and its face region;
+ * {@link Plan#update} then places the caps from the head's current positions and UVs (a few hundred
+ * vertices), so the caps follow a template drag as the head deforms and remaps.
  */
 public final class OpeningCaps {
     /** Depth of a cap behind its opening, as a fraction of the opening's largest extent. */
@@ -44,10 +47,25 @@ public final class OpeningCaps {
      * @param inFace      per vertex: whether it belongs to the mapped face region
      */
     public static Result build(Mesh head, double[] uv, boolean[] inFace) {
+        Plan p = plan(head, inFace);
+        Mesh out = p.newMesh();
+        p.update(head.positions(), uv, out);
+        return new Result(out, p.openings(), p.addedTriangles());
+    }
+
+    /** Per vertex of {@code head}: whether one of {@code regionTriangles} (the mapped face region) uses it. */
+    public static boolean[] faceVertices(Mesh head, int[] regionTriangles) {
+        int[] tris = head.triangles();
+        boolean[] in = new boolean[head.vertexCount()];
+        for (int t : regionTriangles) for (int c = 0; c < 3; c++) in[tris[3 * t + c]] = true;
+        return in;
+    }
+
+    /** The loops of {@code head} to cap (those wholly in {@code inFace}) and their caps' triangles, at its current shape. */
+    public static Plan plan(Mesh head, boolean[] inFace) {
         int nv = head.vertexCount();
-        if (uv.length != 2 * nv) throw new IllegalArgumentException("uv has " + uv.length / 2 + " vertices, the mesh " + nv);
+        if (inFace.length != nv) throw new IllegalArgumentException("inFace has " + inFace.length + " vertices, the mesh " + nv);
         MeshTopology topo = MeshTopology.of(head);
-        double[] normals = VertexNormals.compute(head);
         List<int[]> loops = new ArrayList<>();
         for (int[] loop : topo.boundaryLoops()) {
             boolean all = loop.length >= 3;
@@ -57,19 +75,16 @@ public final class OpeningCaps {
         int added = 0;
         for (int[] l : loops) added += l.length + 1;
         double[] pos = Arrays.copyOf(head.positions(), 3 * (nv + added));
-        double[] tex = Arrays.copyOf(uv, 2 * (nv + added));
         List<int[]> extra = new ArrayList<>();
+        int[] firstBack = new int[loops.size()], centres = new int[loops.size()];
         int next = nv;
-        for (int[] loop : loops) {
-            double[] n = meanNormal(normals, loop);
-            double depth = DEPTH_FRACTION * extent(pos, loop);
+        for (int li = 0; li < loops.size(); li++) {
+            int[] loop = loops.get(li);
+            firstBack[li] = next;
             int[] back = new int[loop.length];
             for (int k = 0; k < loop.length; k++) {
-                int v = loop[k], b = next++;
-                back[k] = b;
-                for (int c = 0; c < 3; c++) pos[3 * b + c] = pos[3 * v + c] - depth * n[c];
-                tex[2 * b] = uv[2 * v];
-                tex[2 * b + 1] = uv[2 * v + 1];
+                back[k] = next++;
+                System.arraycopy(pos, 3 * loop[k], pos, 3 * back[k], 3);
             }
             int[] tube = new int[6 * loop.length];
             for (int k = 0; k < loop.length; k++) {
@@ -77,15 +92,12 @@ public final class OpeningCaps {
                 System.arraycopy(new int[] {b, a, a2, b, a2, b2}, 0, tube, 6 * k, 6);
             }
             extra.add(tube);
-            int centre = next++;
-            for (int v : back) {
-                for (int c = 0; c < 3; c++) pos[3 * centre + c] += pos[3 * v + c] / back.length;
-                for (int c = 0; c < 2; c++) tex[2 * centre + c] += tex[2 * v + c] / back.length;
-            }
+            centres[li] = -1;
             try {
                 extra.add(HoleTriangulation.fill(pos, back));
             } catch (IllegalArgumentException notSimple) {
-                extra.add(fan(back, centre));
+                centres[li] = next++;
+                extra.add(fan(back, centres[li]));
             }
         }
         int total = head.triangles().length;
@@ -96,9 +108,118 @@ public final class OpeningCaps {
             System.arraycopy(t, 0, tris, w, t.length);
             w += t.length;
         }
-        Mesh out = Mesh.of(pos, tris);
-        out.setTexCoords(tex, null);
-        return new Result(out, loops.size(), (total - head.triangles().length) / 3);
+        return new Plan(nv, next, loops, firstBack, centres, tris, (total - head.triangles().length) / 3);
+    }
+
+    /**
+     * The caps of one head: its capped loops (each oriented with the head), and the triangles of the
+     * head with its caps. Immutable; {@link #update} is safe from any thread that owns the output mesh.
+     */
+    public static final class Plan {
+        private final int headVertices;
+        private final int vertices;
+        private final List<int[]> loops;
+        private final int[] firstBack;
+        /** Per loop: its back cap's centroid vertex (a fan), or -1 (ear clipping needs none). */
+        private final int[] centres;
+        private final int[] triangles;
+        private final int[] headTriangles;
+        private final int addedTriangles;
+
+        private Plan(int headVertices, int vertices, List<int[]> loops, int[] firstBack, int[] centres, int[] triangles,
+                     int addedTriangles) {
+            this.headVertices = headVertices;
+            this.vertices = vertices;
+            this.loops = loops;
+            this.firstBack = firstBack;
+            this.centres = centres;
+            this.triangles = triangles;
+            this.headTriangles = Arrays.copyOf(triangles, triangles.length - 3 * addedTriangles);
+            this.addedTriangles = addedTriangles;
+        }
+
+        /** Openings capped. */
+        public int openings() { return loops.size(); }
+
+        /** Triangles the caps add to the head. */
+        public int addedTriangles() { return addedTriangles; }
+
+        /** Vertices of the head the plan was made for. */
+        public int headVertices() { return headVertices; }
+
+        /** The capped loop {@code i} (head vertex ids, in the head's orientation); a copy. */
+        public int[] loop(int i) { return loops.get(i).clone(); }
+
+        /** The first triangle of the caps in {@link #newMesh()}: triangles from here on are the caps'. */
+        public int firstCapTriangle() { return triangles.length / 3 - addedTriangles; }
+
+        /** The triangles of the caps of loop {@code i} (tube and back cap), as vertex ids of the capped mesh; a copy. */
+        public int[] capTriangles(int i) {
+            int lo = firstBack[i], hi = i + 1 < loops.size() ? firstBack[i + 1] : Integer.MAX_VALUE;
+            int count = 0;
+            for (int t = 3 * firstCapTriangle(); t < triangles.length; t += 3) if (ofCap(t, lo, hi)) count++;
+            int[] out = new int[3 * count];
+            int w = 0;
+            for (int t = 3 * firstCapTriangle(); t < triangles.length; t += 3) {
+                if (ofCap(t, lo, hi)) {
+                    System.arraycopy(triangles, t, out, w, 3);
+                    w += 3;
+                }
+            }
+            return out;
+        }
+
+        private boolean ofCap(int t, int lo, int hi) {
+            for (int c = 0; c < 3; c++) if (triangles[t + c] >= lo && triangles[t + c] < hi) return true;
+            return false;
+        }
+
+        /** A mesh of the capped head's size and triangles, positions and UVs zero until {@link #update}. */
+        public Mesh newMesh() {
+            Mesh m = Mesh.of(new double[3 * vertices], triangles.clone());
+            m.setTexCoords(new double[2 * vertices], triangles.clone());
+            return m;
+        }
+
+        /**
+         * Writes the head's positions and per-vertex UVs and the caps placed from them into {@code out}
+         * (a mesh from {@link #newMesh()}) and marks its positions and UVs changed.
+         */
+        public void update(double[] headPositions, double[] headUv, Mesh out) {
+            int nv = headVertices;
+            if (headPositions.length != 3 * nv || headUv.length != 2 * nv) {
+                throw new IllegalArgumentException("the head has " + headPositions.length / 3 + " vertices and " + headUv.length / 2
+                        + " UVs, the caps were planned for " + nv);
+            }
+            double[] pos = out.positions(), tex = out.texCoords();
+            System.arraycopy(headPositions, 0, pos, 0, 3 * nv);
+            System.arraycopy(headUv, 0, tex, 0, 2 * nv);
+            double[] normals = VertexNormals.compute(headPositions, headTriangles, nv, null);
+            for (int li = 0; li < loops.size(); li++) {
+                int[] loop = loops.get(li);
+                double[] n = meanNormal(normals, loop);
+                double depth = DEPTH_FRACTION * extent(pos, loop);
+                int b0 = firstBack[li], centre = centres[li];
+                double[] sum = new double[5];
+                for (int k = 0; k < loop.length; k++) {
+                    int v = loop[k], b = b0 + k;
+                    for (int c = 0; c < 3; c++) {
+                        pos[3 * b + c] = pos[3 * v + c] - depth * n[c];
+                        sum[c] += pos[3 * b + c] / loop.length;
+                    }
+                    for (int c = 0; c < 2; c++) {
+                        tex[2 * b + c] = headUv[2 * v + c];
+                        sum[3 + c] += headUv[2 * v + c] / loop.length;
+                    }
+                }
+                if (centre >= 0) {
+                    System.arraycopy(sum, 0, pos, 3 * centre, 3);
+                    System.arraycopy(sum, 3, tex, 2 * centre, 2);
+                }
+            }
+            out.markPositionsChanged();
+            out.markTexCoordsChanged();
+        }
     }
 
     /**

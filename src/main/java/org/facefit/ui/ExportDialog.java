@@ -71,7 +71,7 @@ final class ExportDialog {
 
     /** Writes the shown head in the background; the status bar says what was written, a dialog what failed. */
     SwingWorker<Path[], Void> export(Path obj, HeadExport.Format format) {
-        Mesh mesh = window.view().mesh();
+        Mesh mesh = window.view().drawnMesh();
         BufferedImage tex = window.view().texture();
         window.status().startBusy("Exporting " + obj.getFileName() + "…");
         SwingWorker<Path[], Void> w = new SwingWorker<>() {

@@ -41,7 +41,7 @@ import org.junit.jupiter.api.io.TempDir;
  * The main window's conventions under Xvfb, with real key events (the Robot): Escape closes every
  * tool window the window opens (stepper, compare, help, preferences, messages), the glTF export of the
  * mapped head is read back by an independent glTF reader (JglTF) and checked against what the view
- * shows (vertices, UVs, the embedded texture), Open… tells a project, a mesh and a photo apart by
+ * draws (the head and the caps behind its openings: vertices, UVs, the embedded texture), Open… tells a project, a mesh and a photo apart by
  * their content when the extension says nothing.
  */
 @Tag("window")
@@ -102,7 +102,11 @@ class ConventionsWindowTest {
     @Test
     void glbExportIsReadBackByAnIndependentReader(@TempDir Path dir) throws Exception {
         Path glb = dir.resolve("head.glb");
-        Mesh shown = on(() -> window.view().mesh().copy());
+        assertTrue(on(() -> window.view().hasCaps()), "the mapped head is drawn with caps behind its openings");
+        Mesh shown = on(() -> window.view().drawnMesh());
+        int headTriangles = on(() -> window.view().mesh().triangleCount());
+        assertTrue(shown.triangleCount() > headTriangles, "the caps' triangles are drawn and exported: " + shown.triangleCount()
+                + " triangles, the head alone " + headTriangles);
         BufferedImage texture = on(() -> window.view().texture());
         on(() -> new ExportDialog(window).export(glb, HeadExport.Format.GLB)).get(TIMEOUT_S, TimeUnit.SECONDS);
         robot.waitForIdle();

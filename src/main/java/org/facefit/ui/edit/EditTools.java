@@ -31,6 +31,7 @@ import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
 import org.facefit.render.CornerFrames;
 import org.facefit.render.OverlayPoint;
+import org.facefit.texture.OpeningCaps;
 import org.facefit.ui.view.GLView;
 import org.facefit.ui.doc.ProjectDocument;
 
@@ -256,6 +257,7 @@ public final class EditTools {
     private void detach() {
         if (controller == null) return;
         controller.retire();
+        view.setCaps(null);
         retiredController = controller;
         controller.setMode(EditMode.VIEW);
         dragWorker.shutdown();
@@ -277,6 +279,7 @@ public final class EditTools {
 
     private void start(SessionEditModel model) {
         side.removeAll();
+        view.setCaps(OpeningCaps.plan(model.mesh(), OpeningCaps.faceVertices(model.mesh(), model.session().snapshot().regionTriangles())));
         controller = new EditController(model, new ViewPort(view.camera(), view::getWidth, view::getHeight), document::postEdit);
         // edits made with the controller of the session this one replaces now go to this one
         if (retiredController != null) retiredController.replacedBy(controller);
@@ -288,7 +291,7 @@ public final class EditTools {
                 view.setLiveFrames(frames);
                 view.scheduler().setInteractive(true);
             }
-            @Override public void captured() { frames.capture(model.mesh()); }
+            @Override public void captured() { view.captureLive(frames, model.mesh()); }
             @Override public void shown() { view.scheduler().requestFrame(); }
             @Override public void end() {
                 view.setLiveFrames(null);

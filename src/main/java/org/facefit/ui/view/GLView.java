@@ -22,6 +22,7 @@ import org.facefit.render.Polyline;
 import org.facefit.render.RenderTarget;
 import org.facefit.render.SceneRenderer;
 import org.facefit.settings.Settings;
+import org.facefit.texture.OpeningCaps;
 import org.lwjgl.opengl.GL;
 import org.lwjgl.opengl.awt.AWTGLCanvas;
 import org.lwjgl.opengl.awt.GLData;
@@ -60,6 +61,9 @@ public final class GLView extends AWTGLCanvas {
     private ViewMode mode = ViewMode.TEXTURED;
     private boolean edgeOverlay;
     private Mesh mesh;
+    /** The head with its opening caps, drawn in place of {@link #mesh} once a mapping provides them, or null. */
+    private volatile CappedHead caps;
+    private volatile boolean live;
     private BufferedImage texture;
     private String glRenderer = "(not yet initialised)";
     private Consumer<String> glInfoListener = s -> { };
@@ -115,7 +119,7 @@ public final class GLView extends AWTGLCanvas {
         if (rendererDisposed) {
             // Re-added to a window after removeNotify: a new context needs a new renderer.
             renderer = new SceneRenderer();
-            renderer.setMesh(mesh);
+            renderer.setMesh(caps != null ? caps.drawn() : mesh);
             renderer.setTexture(texture);
             renderer.setBackground(backgroundTop, backgroundBottom);
             rendererDisposed = false;
@@ -170,6 +174,8 @@ public final class GLView extends AWTGLCanvas {
      */
     private void drawFrame(boolean fast) {
         int w = framebufferWidth(), h = framebufferHeight();
+        CappedHead c = caps;
+        if (c != null && !live) c.sync();
         renderer.setInteractiveLod(fast);
         if (fast) {
             double s = scheduler.interactiveScale();
@@ -218,6 +224,7 @@ public final class GLView extends AWTGLCanvas {
      * (see {@link SceneRenderer#setLiveFrames}).
      */
     public void setLiveFrames(CornerFrames frames) {
+        live = frames != null;
         renderer.setLiveFrames(frames);
     }
 
@@ -270,9 +277,40 @@ public final class GLView extends AWTGLCanvas {
     /** Shows a mesh and frames it from the front. */
     public void setMesh(Mesh m) {
         mesh = m;
+        caps = null;
         bounds = null;
         renderer.setMesh(m);
         fit();
+    }
+
+    /**
+     * Draws the shown mesh with the caps of {@code plan} behind its openings ({@link OpeningCaps}),
+     * following its positions and UVs; {@code null} draws the mesh alone. The plan must be for the shown mesh.
+     */
+    public void setCaps(OpeningCaps.Plan plan) {
+        caps = plan == null || mesh == null ? null : new CappedHead(plan, mesh);
+        renderer.setMesh(caps != null ? caps.drawn() : mesh);
+        repaint();
+    }
+
+    /** Whether the view draws caps behind the mesh's openings. */
+    public boolean hasCaps() { return caps != null; }
+
+    /**
+     * The shown head as it is drawn, as a new mesh when it has caps (for an export), else the shown mesh itself.
+     */
+    public Mesh drawnMesh() {
+        CappedHead c = caps;
+        return c != null ? c.copy() : mesh;
+    }
+
+    /**
+     * Hands the drawn head over to {@code frames} (the drag worker, which owns {@code head} now): with caps
+     * they are placed from the head first. {@link #setLiveFrames} must be on.
+     */
+    public void captureLive(CornerFrames frames, Mesh head) {
+        CappedHead c = caps;
+        frames.capture(c != null && c.head() == head ? c.sync() : head);
     }
 
     public void setTexture(BufferedImage image) {
