@@ -33,7 +33,9 @@ import org.facefit.render.Camera;
 import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
+import org.facefit.mapping.MappingSnapshot;
 import org.facefit.texture.OpeningCaps;
+import org.facefit.texture.OpeningCoverage;
 import org.facefit.texture.RestOfHeadFill;
 import org.facefit.mesh.io.TextureFiles;
 
@@ -172,8 +174,7 @@ public final class MapCommand implements Command {
             ImageFiles.writePng(texture, dir.resolve("photo.png"));
             InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
-            OpeningCaps.Result caps = capped(s, mesh);
-            metrics.putObject("openingCaps").put("openings", caps.openings()).put("addedTriangles", caps.addedTriangles());
+            OpeningCaps.Result caps = capped(s, mesh, metrics.putObject("openingCaps"));
             MeshIO.writeObj(caps.mesh(), dir.resolve("head.obj"), "texture.png");
             MeshIO.writeGlb(caps.mesh(), rendering, dir.resolve("head.glb"));
             MeshIO.write(caps.mesh(), dir.resolve("head.ply"));
@@ -209,7 +210,7 @@ public final class MapCommand implements Command {
                 metrics.set("templateTimingsMs", timings(json, s));
                 InterleavedU8 renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
                 ImageFiles.writePng(renderingT, dir.resolve("texture-templates.png"));
-                Mesh cappedT = capped(s, mesh).mesh();
+                Mesh cappedT = capped(s, mesh, metrics.putObject("openingCapsWithTemplates")).mesh();
                 MeshIO.writeObj(cappedT, dir.resolve("head-templates.obj"), "texture-templates.png");
                 MeshIO.writeGlb(cappedT, renderingT, dir.resolve("head-templates.glb"));
                 MeshIO.write(cappedT, dir.resolve("head-templates.ply"));
@@ -232,6 +233,29 @@ public final class MapCommand implements Command {
     /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */
     static OpeningCaps.Result capped(MappingSession s, Mesh mesh) {
         return OpeningCaps.build(mesh, s.uvs(), OpeningCaps.faceVertices(mesh, s.snapshot().regionTriangles()));
+    }
+
+    /** {@link #capped(MappingSession, Mesh)}, its counts, coverage of the photo's openings ({@link OpeningCoverage}) and time into {@code m}. */
+    static OpeningCaps.Result capped(MappingSession s, Mesh mesh, ObjectNode m) {
+        long t0 = System.nanoTime();
+        MappingSnapshot snap = s.snapshot();
+        OpeningCaps.Plan plan = OpeningCaps.plan(mesh, OpeningCaps.faceVertices(mesh, snap.regionTriangles()));
+        Mesh out = plan.newMesh();
+        plan.update(mesh.positions(), snap.uv(), out);
+        m.put("ms", (System.nanoTime() - t0) / 1e6);
+        m.put("openings", plan.openings()).put("addedTriangles", plan.addedTriangles());
+        long t1 = System.nanoTime();
+        OpeningCoverage.Result c = OpeningCoverage.of(plan, out, snap.contours(), s.textureWidth(), s.textureHeight());
+        putFinite(m, "eyeCoverage", c.eyes());
+        putFinite(m, "mouthInteriorCoverage", c.mouth());
+        m.put("coverageMs", (System.nanoTime() - t1) / 1e6);
+        return new OpeningCaps.Result(out, plan.openings(), plan.addedTriangles());
+    }
+
+    /** A number, or null when it is not finite (JSON has no NaN). */
+    private static void putFinite(ObjectNode m, String key, double v) {
+        if (Double.isFinite(v)) m.put(key, v);
+        else m.putNull(key);
     }
 
     /** The project's mapping options with --parameterization / --interpolate-contours applied. */
@@ -270,6 +294,7 @@ public final class MapCommand implements Command {
         m.put("bledPixels", r.bled());
         m.put("usedPixels", r.usedPixels());
         m.put("backgroundTexelFraction", r.backgroundTexelFraction());
+        m.put("segmentationBackgroundTexels", r.segmentationBackgroundUsed());
         if (r.segmentation() != null) {
             m.put("segmentationMs", r.segmentation().millis());
             m.put("backgroundPixels", r.segmentation().count());

@@ -130,15 +130,22 @@ public final class RestOfHeadFill {
      * @param skin        the face's skin statistics (null when the face covers no pixel: nothing filled)
      * @param filledMask  W·H, true where the texture differs from the photo (filled or bled)
      * @param usedPixels  pixels some head triangle covers (face or rest of the head)
-     * @param backgroundUsed of those, the pixels the segmentation calls background that the texture still shows
-     *                    as the photo has them
+     * @param segmentationBackgroundUsed of those, the pixels the segmentation calls background that the texture
+     *                    still shows as the photo has them (a self-check of the fill: 0 unless the face guard keeps some)
+     * @param backgroundShare of the used pixels, the summed share of their colour that comes from photo pixels the
+     *                    independent {@link BackgroundCheck} calls background: 1 for a pixel shown as the photo has
+     *                    it where the check says background, the fill's weight of such pixels for a filled one
      * @param segmentation the segmentation (null without {@link Config#segment} or without face pixels)
      */
     public record Result(InterleavedU8 texture, int restPixels, int filled, int bled, double cutY, SkinStatistics skin,
-                         boolean[] filledMask, int usedPixels, int backgroundUsed, HeadSegmentation.Result segmentation) {
-        /** backgroundUsed / usedPixels (0 when nothing is used). */
+                         boolean[] filledMask, int usedPixels, int segmentationBackgroundUsed, double backgroundShare,
+                         HeadSegmentation.Result segmentation) {
+        /**
+         * backgroundShare / usedPixels (0 when nothing is used): the fraction of the texels the head samples whose
+         * colour comes from photo background as the independent check sees it.
+         */
         public double backgroundTexelFraction() {
-            return usedPixels == 0 ? 0 : (double) backgroundUsed / usedPixels;
+            return usedPixels == 0 ? 0 : backgroundShare / usedPixels;
         }
     }
 
@@ -213,7 +220,7 @@ public final class RestOfHeadFill {
         SkinStatistics skin = SkinStatistics.of(photo, faceCovered);
         int[] out = src.clone();
         boolean[] changed = new boolean[n];
-        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed, 0, 0, null);
+        if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed, 0, 0, 0, null);
         HeadSegmentation.Result seg = config.segment() ? HeadSegmentation.segment(src, w, h, faceCovered) : null;
 
         // per rest-covered pixel: the most camera-facing surface point over the triangles covering it
@@ -253,36 +260,105 @@ public final class RestOfHeadFill {
         int bled = 0;
         for (int i = 0; i < n; i++) if (grown[i] && !hole[i] && !usedOrGuard[i]) { hole[i] = true; bled++; }
         boolean[] filledAll = hole.clone();
-        if (seg != null) fillAboveFromHead(out, w, h, known, hole, faceCovered, bestNz, bestY, cutY, config.sweeps());
+        // the independent check's background, carried through every fill as a grey level (255: all background)
+        boolean[] checkBg = BackgroundCheck.classify(src, w, h, faceCovered);
+        int[] share = new int[n];
+        for (int i = 0; i < n; i++) share[i] = checkBg[i] ? 0xFFFFFFFF : 0xFF000000;
+        if (seg != null) fillAboveFromHead(photo, new int[][] {out, share}, known, hole, faceCovered, bestNz, bestY, cutY, skin, config);
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
+        MembraneFill.fill(share, w, h, known, hole, config.sweeps());
+        boolean[] faceVertex = OpeningCaps.faceVertices(mesh, faceTriangleIds);
+        double[] view = MirrorFill.viewDirection(pos, uv, faceVertex, normals, w, h);
+        int mirrored = 0;
+        if (view != null) {
+            boolean[] copied = MirrorFill.apply(new int[][] {out, share}, w, h, mesh, uv, isFace, guard, MirrorFill.mirror(mesh), normals, view);
+            for (int i = 0; i < n; i++) if (copied[i]) { filledAll[i] = true; mirrored++; }
+        }
         System.arraycopy(filledAll, 0, changed, 0, n);
         int used = 0, bgUsed = 0;
+        double bgShare = 0;
         for (int i = 0; i < n; i++) {
             if (!faceCovered[i] && Float.isNaN(bestNz[i])) continue;
             used++;
             if (seg != null && seg.background()[i] && !filledAll[i]) bgUsed++;
+            bgShare += (share[i] & 255) / 255.0;
         }
-        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed, used, bgUsed, seg);
+        return new Result(Rgba.fromArgb(w, h, out), rest, filled, bled, cutY, skin, changed, used, bgUsed, bgShare, seg);
     }
 
     /**
      * With the segmentation, the holes above the cut are filled first from the kept rest-of-head pixels above
      * the cut only (hair, scalp, ears: what the segmentation calls person around the face), not from the
-     * face's skin, so a head with hair gets hair where the photo showed background; those holes then count as
-     * known for the second fill (below the cut, and the bled pixels). Without such pixels nothing happens here.
+     * face's skin: when the person has hair ({@link HairFill}) by copies of the hair, the rest smoothly from
+     * those pixels ({@link MembraneFill}); those holes then count as known for the second fill (below the cut,
+     * and the bled pixels). Without such pixels nothing happens here. {@code images[0]} is the texture (its
+     * colours decide what is hair), every image gets the same fill.
      */
-    private static void fillAboveFromHead(int[] out, int w, int h, boolean[] known, boolean[] hole, boolean[] faceCovered,
-                                          float[] bestNz, float[] bestY, double cutY, int sweeps) {
-        int n = w * h, sources = 0;
-        boolean[] headKnown = new boolean[n], above = new boolean[n];
+    private static void fillAboveFromHead(InterleavedU8 photo, int[][] images, boolean[] known, boolean[] hole,
+                                          boolean[] faceCovered, float[] bestNz, float[] bestY, double cutY, SkinStatistics skin,
+                                          Config config) {
+        int w = photo.width, h = photo.height, n = w * h, sources = 0;
+        boolean[] headKnown = new boolean[n], above = new boolean[n], notSkin = new boolean[n];
         for (int i = 0; i < n; i++) {
             if (Float.isNaN(bestNz[i]) || bestY[i] < cutY) continue;
-            if (known[i] && !faceCovered[i]) { headKnown[i] = true; sources++; }
-            else if (hole[i]) above[i] = true;
+            if (known[i] && !faceCovered[i]) {
+                headKnown[i] = true;
+                sources++;
+                int c = images[0][i];
+                notSkin[i] = skin.chromaDistance(c) > config.maxChromaDistance() || skin.lumaDistance(c) > config.maxLumaDistance();
+            } else if (hole[i]) above[i] = true;
         }
         if (sources == 0) return;
-        MembraneFill.fill(out, w, h, headKnown, above, sweeps);
+        boolean[] hair = hairPixels(photo, notSkin, faceCovered, config);
+        int hairCount = 0;
+        for (boolean b : hair) if (b) hairCount++;
+        if (hairCount >= HairFill.MIN_HAIR_SHARE * sources) {
+            // a person with hair: above the cut only hair and skin are the head's; the rest (a wall the
+            // segmentation kept between the hair and a curtain) is a hole too, filled with hair
+            for (int i = 0; i < n; i++) {
+                if (headKnown[i] && notSkin[i] && !hair[i]) {
+                    headKnown[i] = false;
+                    known[i] = false;
+                    hole[i] = true;
+                    above[i] = true;
+                }
+            }
+            boolean[] haired = HairFill.fill(images, w, h, hair, above);
+            for (int i = 0; i < n; i++) {
+                if (!haired[i]) continue;
+                above[i] = false;
+                headKnown[i] = true;
+                known[i] = true;
+                hole[i] = false;
+            }
+        }
+        for (int[] image : images) MembraneFill.fill(image, w, h, headKnown, above, config.sweeps());
         for (int i = 0; i < n; i++) if (above[i]) { known[i] = true; hole[i] = false; }
+    }
+
+    /**
+     * The person's hair among the kept non-skin pixels above the cut: the colour of those within
+     * {@link HairFill#BAND} face radii of the face's pixels (what lies right above the forehead and beside the
+     * temples is hair when the person has hair), as robust statistics ({@link SkinStatistics}); hair is every
+     * candidate within the rule's chroma and luma bounds of that colour, so a curtain the segmentation kept does
+     * not pass for hair.
+     */
+    static boolean[] hairPixels(InterleavedU8 photo, boolean[] candidates, boolean[] faceCovered, Config config) {
+        int w = photo.width, h = photo.height, n = w * h, facePixels = 0;
+        for (boolean b : faceCovered) if (b) facePixels++;
+        int band = (int) Math.ceil(HairFill.BAND * Math.sqrt(facePixels / Math.PI));
+        boolean[] near = dilate(faceCovered, w, h, band, null);
+        boolean[] seed = new boolean[n];
+        for (int i = 0; i < n; i++) seed[i] = candidates[i] && near[i];
+        SkinStatistics hairColour = SkinStatistics.of(photo, seed);
+        boolean[] hair = new boolean[n];
+        if (hairColour == null) return hair;
+        int[] argb = Rgba.toArgb(photo);
+        for (int i = 0; i < n; i++) {
+            hair[i] = candidates[i] && hairColour.chromaDistance(argb[i]) <= config.maxChromaDistance()
+                    && hairColour.lumaDistance(argb[i]) <= config.maxLumaDistance();
+        }
+        return hair;
     }
 
     /** The rule of the class comment for one pixel of colour {@code argb}. */

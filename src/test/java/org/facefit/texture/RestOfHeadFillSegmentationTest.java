@@ -14,7 +14,9 @@ import org.junit.jupiter.params.provider.ValueSource;
  * The fill with the segmentation on the synthetic portrait of {@link HeadSegmentationTest}, measured against
  * its known truth: a flat grid mesh over the head's region of the photo (UV = photo position), its triangles
  * inside the face ellipse the face region, everything above the cut. Used texels that still show the photo's
- * background must stay at most {@link #MAX_BACKGROUND_TEXELS}; hair texels must stay the photo's.
+ * background must stay at most {@link #MAX_BACKGROUND_TEXELS}, by the truth and by the independent check that
+ * metrics.json reports ({@link RestOfHeadFill.Result#backgroundTexelFraction()}, which before the fill is large);
+ * hair texels must stay the photo's.
  */
 class RestOfHeadFillSegmentationTest {
     /** The bound on used background texels. */
@@ -22,6 +24,8 @@ class RestOfHeadFillSegmentationTest {
     /** At most this fraction of the used hair texels may be replaced. */
     static final double MAX_HAIR_REPLACED = 0.02;
     static final int GRID = 41;
+    /** The head's region of the synthetic portrait shows at least this much background before the fill. */
+    static final double MIN_RAW_BACKGROUND = 0.1;
 
     @ParameterizedTest
     @ValueSource(strings = {"plain", "mirror", "half", "recolour", "moved"})
@@ -81,6 +85,16 @@ class RestOfHeadFillSegmentationTest {
             if (p.truth()[i] == HeadSegmentationTest.HAIR) { hair++; if (!same) hairReplaced++; }
         }
         double bgFraction = bgShown / (double) n, hairFraction = hairReplaced / (double) Math.max(1, hair);
+        // the metric of metrics.json: the independent check's background in the used texels' colours
+        boolean[] faceCovered = new boolean[used.length];
+        for (int f : faceIds) UvRaster.triangle(uv, t, f, p.w(), p.h(), (x, y, b0, b1, b2) -> faceCovered[y * p.w() + x] = true);
+        boolean[] checkBg = BackgroundCheck.classify(p.argb(), p.w(), p.h(), faceCovered);
+        int rawBg = 0;
+        for (int i = 0; i < used.length; i++) if (used[i] && checkBg[i]) rawBg++;
+        double raw = rawBg / (double) n;
+        assertTrue(raw > MIN_RAW_BACKGROUND, variant + ": the photo as it is puts background on " + raw + " of the used texels");
+        assertTrue(r.backgroundTexelFraction() <= MAX_BACKGROUND_TEXELS, variant + ": backgroundTexelFraction after the fill "
+                + r.backgroundTexelFraction() + " (the photo as it is: " + raw + ")");
         System.out.printf("fill %s: used %d, background shown %.4f, hair replaced %.4f%n", variant, n, bgFraction, hairFraction);
         assertTrue(hair > 100, "the head's region holds hair: " + hair);
         assertTrue(bgFraction <= MAX_BACKGROUND_TEXELS, variant + ": used texels showing background " + bgFraction);

@@ -1,0 +1,168 @@
+package org.facefit.texture;
+
+import boofcv.alg.color.ColorLab;
+import java.util.Arrays;
+
+/**
+ * An independent person / background classification of a portrait, for measuring, not for filling:
+ * which photo pixels show the scene behind the person. It shares nothing with {@link HeadSegmentation}
+ * (superpixels seeded by the face, a spatial prior of the head's shape) but the face's pixels: it is the
+ * classical flood from the photo's frame (the wall seen at the photo's edges, connected to them through
+ * pixels of its colours).
+ *
+ * <ol>
+ *   <li>Work image: the photo box-averaged to at most {@link #WORK_SIDE} pixels on its longer side, in
+ *       CIE Lab ({@link ColorLab}).</li>
+ *   <li>Frame samples: the work pixels within {@link #FRAME_PX} of the top edge, and of the left and right
+ *       edges above the chin (the face's lowest pixel: below it the sides show the body), not in the face.</li>
+ *   <li>Their colours: {@link #CLUSTERS} k-means centres (deterministic start: samples spread along the frame).</li>
+ *   <li>Background: the pixels reached from the frame samples through 8-connected pixels whose Lab distance to
+ *       the nearest centre is below {@link #COLOUR_TOLERANCE}, never through the face.</li>
+ * </ol>
+ * A frame that shows hair or a shoulder makes the check call those colours background too: it is a
+ * pessimistic measure, never the one the fill decides by.
+ */
+public final class BackgroundCheck {
+    /** Longer side of the work image (pixels). */
+    public static final int WORK_SIDE = 320;
+    /** Width of the frame strip the background colours are sampled in (work pixels). */
+    public static final int FRAME_PX = 3;
+    /** Colour centres of the frame. */
+    public static final int CLUSTERS = 8;
+    /** k-means rounds. */
+    public static final int ROUNDS = 10;
+    /**
+     * A pixel within this Lab distance of a frame colour may be background: about five just-noticeable
+     * differences (a JND is about 2.3), room for the wall's shading, less than skin or hair differ from most walls.
+     */
+    public static final double COLOUR_TOLERANCE = 8.0;
+
+    private BackgroundCheck() {
+    }
+
+    /**
+     * W·H, true where the check calls the photo pixel background.
+     *
+     * @param argb   the photo, row-major, top first
+     * @param face   W·H, the face region's pixels (never background, and they bound the flood)
+     */
+    public static boolean[] classify(int[] argb, int w, int h, boolean[] face) {
+        int step = Math.max(1, (int) Math.ceil(Math.max(w, h) / (double) WORK_SIDE));
+        int ww = (w + step - 1) / step, wh = (h + step - 1) / step, n = ww * wh;
+        float[] lab = new float[3 * n];
+        boolean[] workFace = new boolean[n];
+        double[] px = new double[3];
+        int chin = -1;
+        for (int y = 0; y < wh; y++) {
+            for (int x = 0; x < ww; x++) {
+                double r = 0, g = 0, b = 0;
+                int count = 0, faceCount = 0;
+                for (int yy = y * step; yy < Math.min(h, (y + 1) * step); yy++) {
+                    for (int xx = x * step; xx < Math.min(w, (x + 1) * step); xx++) {
+                        int c = argb[yy * w + xx];
+                        r += (c >> 16) & 255;
+                        g += (c >> 8) & 255;
+                        b += c & 255;
+                        count++;
+                        if (face[yy * w + xx]) faceCount++;
+                    }
+                }
+                int i = y * ww + x;
+                ColorLab.rgbToLab((int) Math.round(r / count), (int) Math.round(g / count), (int) Math.round(b / count), px);
+                for (int c = 0; c < 3; c++) lab[3 * i + c] = (float) px[c];
+                workFace[i] = faceCount > 0;
+                if (workFace[i]) chin = Math.max(chin, y);
+            }
+        }
+        if (chin < 0) chin = wh - 1;
+        int[] samples = frameSamples(ww, wh, chin, workFace);
+        boolean[] bg = new boolean[n];
+        if (samples.length > 0) {
+            float[] centres = kMeans(lab, samples);
+            boolean[] near = new boolean[n];
+            for (int i = 0; i < n; i++) near[i] = !workFace[i] && nearestDistance(lab, i, centres) < COLOUR_TOLERANCE;
+            flood(samples, near, ww, wh, bg);
+        }
+        boolean[] out = new boolean[w * h];
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) out[y * w + x] = bg[(y / step) * ww + x / step] && !face[y * w + x];
+        }
+        return out;
+    }
+
+    private static int[] frameSamples(int ww, int wh, int chin, boolean[] workFace) {
+        int[] s = new int[ww * wh];
+        int m = 0;
+        for (int y = 0; y < wh; y++) {
+            for (int x = 0; x < ww; x++) {
+                boolean top = y < FRAME_PX, side = (x < FRAME_PX || x >= ww - FRAME_PX) && y < chin;
+                if ((top || side) && !workFace[y * ww + x]) s[m++] = y * ww + x;
+            }
+        }
+        return Arrays.copyOf(s, m);
+    }
+
+    private static float[] kMeans(float[] lab, int[] samples) {
+        int k = Math.min(CLUSTERS, samples.length);
+        float[] c = new float[3 * k];
+        for (int j = 0; j < k; j++) System.arraycopy(lab, 3 * samples[(int) ((long) j * samples.length / k)], c, 3 * j, 3);
+        double[] sum = new double[3 * k];
+        int[] count = new int[k];
+        for (int round = 0; round < ROUNDS; round++) {
+            Arrays.fill(sum, 0);
+            Arrays.fill(count, 0);
+            for (int s : samples) {
+                int best = nearest(lab, s, c);
+                for (int d = 0; d < 3; d++) sum[3 * best + d] += lab[3 * s + d];
+                count[best]++;
+            }
+            for (int j = 0; j < k; j++) if (count[j] > 0) for (int d = 0; d < 3; d++) c[3 * j + d] = (float) (sum[3 * j + d] / count[j]);
+        }
+        return c;
+    }
+
+    private static int nearest(float[] lab, int i, float[] c) {
+        int best = 0;
+        double bd = Double.POSITIVE_INFINITY;
+        for (int j = 0; j < c.length / 3; j++) {
+            double d = sq(lab, i, c, j);
+            if (d < bd) { bd = d; best = j; }
+        }
+        return best;
+    }
+
+    private static double nearestDistance(float[] lab, int i, float[] c) {
+        double bd = Double.POSITIVE_INFINITY;
+        for (int j = 0; j < c.length / 3; j++) bd = Math.min(bd, sq(lab, i, c, j));
+        return Math.sqrt(bd);
+    }
+
+    private static double sq(float[] lab, int i, float[] c, int j) {
+        double dl = lab[3 * i] - c[3 * j], da = lab[3 * i + 1] - c[3 * j + 1], db = lab[3 * i + 2] - c[3 * j + 2];
+        return dl * dl + da * da + db * db;
+    }
+
+    private static void flood(int[] seeds, boolean[] passable, int ww, int wh, boolean[] reached) {
+        int[] queue = new int[ww * wh];
+        int head = 0, tail = 0;
+        for (int s : seeds) {
+            if (passable[s] && !reached[s]) {
+                reached[s] = true;
+                queue[tail++] = s;
+            }
+        }
+        while (head < tail) {
+            int i = queue[head++], x = i % ww, y = i / ww;
+            for (int dy = -1; dy <= 1; dy++) {
+                for (int dx = -1; dx <= 1; dx++) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= ww || yy >= wh) continue;
+                    int k = yy * ww + xx;
+                    if (reached[k] || !passable[k]) continue;
+                    reached[k] = true;
+                    queue[tail++] = k;
+                }
+            }
+        }
+    }
+}
