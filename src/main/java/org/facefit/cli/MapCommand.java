@@ -235,7 +235,10 @@ public final class MapCommand implements Command {
         return OpeningCaps.build(mesh, s.uvs(), OpeningCaps.faceVertices(mesh, s.snapshot().regionTriangles()));
     }
 
-    /** {@link #capped(MappingSession, Mesh)}, its counts, coverage of the photo's openings ({@link OpeningCoverage}) and time into {@code m}. */
+    /**
+     * {@link #capped(MappingSession, Mesh)}; its counts, its coverage of the photo's openings ({@link OpeningCoverage})
+     * and its time go into {@code m}.
+     */
     static OpeningCaps.Result capped(MappingSession s, Mesh mesh, ObjectNode m) {
         long t0 = System.nanoTime();
         MappingSnapshot snap = s.snapshot();

@@ -36,7 +36,9 @@ public final class OpeningCoverage {
         double[] uv = capped.texCoords();
         for (int i = 0; i < plan.openings(); i++) {
             int[] tris = plan.capTriangles(i);
-            for (int t = 0; t < tris.length / 3; t++) UvRaster.triangle(uv, tris, t, width, height, (x, y, b0, b1, b2) -> covered[y * width + x] = true);
+            for (int t = 0; t < tris.length / 3; t++) {
+                UvRaster.triangle(uv, tris, t, width, height, (x, y, b0, b1, b2) -> covered[y * width + x] = true);
+            }
         }
         long[] eyes = new long[2], mouth = new long[2];
         for (MappingSnapshot.Contour c : contours) {

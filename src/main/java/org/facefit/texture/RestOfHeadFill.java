@@ -269,10 +269,10 @@ public final class RestOfHeadFill {
         MembraneFill.fill(share, w, h, known, hole, config.sweeps());
         boolean[] faceVertex = OpeningCaps.faceVertices(mesh, faceTriangleIds);
         double[] view = MirrorFill.viewDirection(pos, uv, faceVertex, normals, w, h);
-        int mirrored = 0;
         if (view != null) {
-            boolean[] copied = MirrorFill.apply(new int[][] {out, share}, w, h, mesh, uv, isFace, guard, MirrorFill.mirror(mesh), normals, view);
-            for (int i = 0; i < n; i++) if (copied[i]) { filledAll[i] = true; mirrored++; }
+            int[] mirror = MirrorFill.mirror(mesh);
+            boolean[] copied = MirrorFill.apply(new int[][] {out, share}, w, h, mesh, uv, isFace, guard, mirror, normals, view);
+            for (int i = 0; i < n; i++) if (copied[i]) filledAll[i] = true;
         }
         System.arraycopy(filledAll, 0, changed, 0, n);
         int used = 0, bgUsed = 0;
