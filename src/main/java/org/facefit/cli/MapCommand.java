@@ -61,7 +61,10 @@ public final class MapCommand implements Command {
                   head.ply                     binary PLY with the same UVs (texture: texture.png)
                   head-templates.obj/.mtl, texture-templates.png   the same with templates
                   head-templates.glb, head-templates.ply          (likewise)
-                  photo.png                    the untouched photo (what the texture points refer to)
+                  photo.png                    the photo as mapped: one larger than the texture side
+                                     (2048, or twice the larger --size) is reduced by a power of
+                                     two and the texture points scaled with it (the UVs do not
+                                     change; textureSize in metrics.json)
                   front.png side.png three-quarter.png                  renders without templates
                   templates-front.png templates-side.png templates-three-quarter.png   with templates
                   uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
@@ -126,9 +129,7 @@ public final class MapCommand implements Command {
         }
         if (a.has("photo")) {
             if (a.has("project")) throw new CliException("--photo and --project exclude each other (see ./facefit map --help)");
-            PhotoSuggestion ps = PhotoSuggestion.of(a.path("photo")).requireFace();
-            out.println(ps.summary());
-            project = ps.project();
+            project = suggestedProject(a.path("photo"), out);
             if (a.has("mesh")) MeshSuggestion.place(project, a.path("mesh"), out);
         } else if (a.has("mesh")) {
             throw new CliException("--mesh needs --photo (see ./facefit map --help)");
@@ -138,11 +139,14 @@ public final class MapCommand implements Command {
         for (Map.Entry<String, Map<String, Double>> t : overrides.entrySet()) {
             for (Map.Entry<String, Double> e : t.getValue().entrySet()) checkScale(t.getKey() + "." + e.getKey(), e.getValue(), mesh);
         }
-        InterleavedU8 texture = loadTexture(project);
+        WorkingTexture working = WorkingTexture.load(project, RenderCommand.textureSideFor(size));
+        InterleavedU8 texture = working.image();
         ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode metrics = json.createObjectNode();
         metrics.put("mesh", project.meshSource());
         metrics.put("texture", project.textureSource());
+        metrics.putObject("textureSize").put("file", working.fileWidth() + "x" + working.fileHeight())
+                .put("working", texture.width + "x" + texture.height);
         metrics.put("variant", a.has("direct") ? "direct" : "barycentric");
         metrics.put("vertices", mesh.vertexCount());
         metrics.put("triangles", mesh.triangleCount());
@@ -227,6 +231,13 @@ public final class MapCommand implements Command {
         out.println("  whole head:  " + q.summary());
         out.println("  face region: " + s.faceQuality().summary());
         return 0;
+    }
+
+    /** The project {@code --photo} suggests (its summary printed); the decoded photo is not kept. */
+    private static Project suggestedProject(Path photo, PrintStream out) throws CliException {
+        PhotoSuggestion ps = PhotoSuggestion.of(photo).requireFace();
+        out.println(ps.summary());
+        return ps.project();
     }
 
     /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */

@@ -82,6 +82,8 @@ public final class RenderCommand implements Command {
         int[] size = size(a.get("size", "800x800"));
         Path outDir = outFile.toAbsolutePath().getParent();
         if (outDir != null && !Files.isDirectory(outDir)) throw new CliException(outFile + ": the folder " + outDir + " does not exist");
+        // the texture file first: a bad one is refused before any mesh is read or mapped
+        InterleavedU8 given = a.has("texture") ? readTexture(a.path("texture"), textureSideFor(size)) : null;
         boolean mapped = !a.has("mesh") && !a.has("unmapped");
         MeshReadResult read = a.has("mesh") ? readMesh(a.path("mesh"), err)
                 : mapped ? MappedHead.of(a.has("project") ? a.path("project") : null) : null;
@@ -94,11 +96,7 @@ public final class RenderCommand implements Command {
         InterleavedU8 texture = null;
         if (mode == SceneRenderer.Mode.TEXTURED) {
             if (!mesh.hasTexCoords()) throw new CliException(a.get("mesh", "mesh") + ": has no texture coordinates (vt), so it cannot be textured; use --mode shaded");
-            if (a.has("texture")) texture = readTexture(a.path("texture"));
-            else texture = carriesTexture ? read.texture() : embeddedPhoto();
-            texture = Downsample.toFit(texture, textureSideFor(size));
-        } else if (a.has("texture")) {
-            readTexture(a.path("texture"));   // a bad file is still an error worth reporting
+            texture = given != null ? given : Downsample.toFit(carriesTexture ? read.texture() : embeddedPhoto(), textureSideFor(size));
         }
 
         InterleavedU8 image;
@@ -177,9 +175,10 @@ public final class RenderCommand implements Command {
     /** See {@link #textureSideFor}. */
     static final int MIN_TEXTURE_SIDE = 2048;
 
-    private static InterleavedU8 readTexture(Path p) throws CliException {
+    /** The texture file reduced to at most {@code maxSide} a side while it is decoded. */
+    private static InterleavedU8 readTexture(Path p, int maxSide) throws CliException {
         try {
-            return TextureFiles.read(p);
+            return TextureFiles.readToFit(p, maxSide).image();
         } catch (IOException e) {
             throw new CliException(describe(e), 2);
         }

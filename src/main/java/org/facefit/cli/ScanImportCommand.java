@@ -32,7 +32,8 @@ public final class ScanImportCommand implements Command {
                   --out DIR          the scan folder to write
                   --unit-mm U        mm per point unit (default 1; 10 for cm, 1000 for m)
                   --face-x F         the face centre's column as a fraction of the texture width (default 0.5)
-                The point cloud must have +y up and +z out of the face, like FaceFit's heads.
+                The point cloud must have +y up and +z out of the face, like FaceFit's heads. A texture
+                larger than 4096 pixels a side is reduced by a power of two (box averages) to fit.
                 """;
     }
 
@@ -44,10 +45,13 @@ public final class ScanImportCommand implements Command {
         if (!(unit > 0)) throw new CliException("--unit-mm must be positive");
         if (!(faceX >= 0 && faceX <= 1)) throw new CliException("--face-x must be in [0, 1], got " + faceX);
         try {
-            InterleavedU8 image = ImageFiles.read(tex);
+            ImageFiles.Fitted fitted = ImageFiles.readToFit(tex, ScanImport.MAX_TEXTURE_SIDE);
+            InterleavedU8 image = fitted.image();
             double[] points = PointCloudFiles.read(pts);
             ScanImport.write(image, points, unit, faceX, dir);
-            out.println("scan-import: " + points.length / 3 + " points and a " + image.width + "x" + image.height + " texture into " + dir);
+            String reduced = fitted.reduced() ? " (reduced from " + fitted.fileWidth() + "x" + fitted.fileHeight() + ")" : "";
+            out.println("scan-import: " + points.length / 3 + " points and a " + image.width + "x" + image.height + " texture" + reduced
+                    + " into " + dir);
             return 0;
         } catch (IOException e) {
             throw new CliException(e.getMessage(), 1);

@@ -17,6 +17,12 @@ import java.nio.file.Path;
  * (a fraction of the width; 0.5 = middle, as FaceFit writes its own).
  */
 public final class ScanImport {
+    /**
+     * The largest texture side imported: 4096 pixels (a 360° texture of 4096 columns has 11 per
+     * degree; 64 MiB as RGBA). Larger files are reduced to fit while they are decoded.
+     */
+    public static final int MAX_TEXTURE_SIDE = 4096;
+
     private ScanImport() {
     }
 

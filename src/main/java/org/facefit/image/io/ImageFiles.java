@@ -2,9 +2,6 @@ package org.facefit.image.io;
 
 import boofcv.struct.image.InterleavedU8;
 import java.awt.image.BufferedImage;
-import java.awt.image.ColorModel;
-import java.awt.image.ComponentColorModel;
-import java.awt.image.Raster;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -37,7 +34,14 @@ import org.facefit.image.Rgba;
  * grey (ImageIO's {@code getRGB} would gamma-convert them as linear grey), 16-bit samples their high
  * byte, palettes their entries. Every failure is an {@link ImageFormatException} whose one-line message
  * names the file and the problem (not an image, too large, truncated data, a corrupt chunk as the
- * decoder reports it).
+ * decoder reports it). A JPEG or a PNG whose data ends early is an error even when a viewer would
+ * show its first rows (the rest grey): a texture half grey would be mapped onto the head without a
+ * word, so the message names the damage and the file is not used.
+ *
+ * <p>Memory: the decoder's raster (at most {@link #MAX_DECODED_BYTES}) plus the RGBA result, made
+ * from the raster row by row; {@link #readToFit} reduces while converting, so a use that needs fewer
+ * pixels never holds a full-size RGBA copy. Writing hands the encoders a view on the image's own
+ * bytes ({@link RasterRgba#view}, no copy) for PNG, a 3-byte copy for JPEG and BMP.
  *
  * <p>Writing goes through {@link AtomicFiles}: a reader sees the old or the complete new file. Opaque
  * images are written as RGB, translucent ones as RGBA (PNG only; JPEG and BMP drop alpha).
@@ -67,6 +71,33 @@ public final class ImageFiles {
      * @throws ImageFormatException a one-line message naming the file and the problem
      */
     public static InterleavedU8 read(Path file) throws IOException {
+        return readToFit(file, Integer.MAX_VALUE).image();
+    }
+
+    /**
+     * An image as read for a use that needs at most {@code maxSide} pixels a side: the decoded image
+     * reduced by the smallest power-of-two factor that fits it, by box averages, row by row while it
+     * is converted (no full-size RGBA copy is made), and the file's own size (what pixel coordinates
+     * on the file refer to).
+     */
+    public record Fitted(InterleavedU8 image, int fileWidth, int fileHeight) {
+        /** Output pixels per file pixel along x (1 when not reduced). */
+        public double scaleX() { return (double) image.width / fileWidth; }
+        /** Output pixels per file pixel along y (1 when not reduced). */
+        public double scaleY() { return (double) image.height / fileHeight; }
+        /** True when the image was reduced. */
+        public boolean reduced() { return image.width != fileWidth || image.height != fileHeight; }
+    }
+
+    /**
+     * Reads an image file reduced to at most {@code maxSide} pixels a side (see {@link Fitted}); the
+     * size limits ({@link #MAX_PIXELS}, {@link #MAX_DECODED_BYTES}) apply to the file's size.
+     *
+     * @throws NoSuchFileException   the file does not exist
+     * @throws ImageFormatException a one-line message naming the file and the problem
+     */
+    public static Fitted readToFit(Path file, int maxSide) throws IOException {
+        if (maxSide < 1) throw new IllegalArgumentException("maxSide must be positive, got " + maxSide);
         String name = file.toString();
         try {
             InputFiles.requireRegularFile(file);
@@ -76,7 +107,7 @@ public final class ImageFiles {
             throw new ImageFormatException(name, -1, e.getReason());
         }
         try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
-            return read(in, name);
+            return read(in, name, maxSide);
         }
     }
 
@@ -88,25 +119,28 @@ public final class ImageFiles {
      */
     public static InterleavedU8 read(InputStream in, String name) throws IOException {
         try (ImageInputStream iis = new MemoryCacheImageInputStream(in)) {
-            return read(iis, name);
+            return read(iis, name, Integer.MAX_VALUE).image();
         }
     }
 
-    private static InterleavedU8 read(ImageInputStream in, String name) throws IOException {
+    private static Fitted read(ImageInputStream in, String name, int maxSide) throws IOException {
         if (in == null) throw new ImageFormatException(name, -1, "cannot open the file");
         if (PngChunks.isPng(in)) PngChunks.check(in, name);
         Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
         if (!readers.hasNext()) throw new ImageFormatException(name, -1, "not an image in a known format (PNG, JPEG, BMP, GIF)");
         ImageReader reader = readers.next();
+        BufferedImage img;
         try {
             reader.setInput(in, true, true);
-            return decode(reader, name);
+            img = decode(reader, name);
         } finally {
             reader.dispose();
         }
+        int w = img.getWidth(), h = img.getHeight();
+        return new Fitted(RasterRgba.convert(img, RasterRgba.factorToFit(w, h, maxSide)), w, h);
     }
 
-    private static InterleavedU8 decode(ImageReader reader, String name) throws ImageFormatException {
+    private static BufferedImage decode(ImageReader reader, String name) throws ImageFormatException {
         String format = format(reader);
         int w, h;
         try {
@@ -139,7 +173,7 @@ public final class ImageFiles {
             throw new ImageFormatException(name, -1, "cannot decode the " + format + " data (" + problem(e) + ")");
         }
         if (truncated[0] != null) throw new ImageFormatException(name, -1, "truncated " + format + " data (" + truncated[0] + ")");
-        return fromBufferedImage(img);
+        return img;
     }
 
     /** Refuses a header size that is empty or beyond {@link #MAX_PIXELS}. */
@@ -199,22 +233,19 @@ public final class ImageFiles {
      */
     public static void write(InterleavedU8 image, Path file) throws IOException {
         String format = formatOf(file);
-        boolean alpha = format.equals("png") && !Rgba.isOpaque(image);
-        BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        BufferedImage b = format.equals("png") ? RasterRgba.view(image, !Rgba.isOpaque(image)) : RasterRgba.opaqueCopy(image);
         AtomicFiles.write(file, out -> encode(b, format, out, file));
     }
 
     /** Writes {@code image} atomically as PNG (whatever the extension). */
     public static void writePng(InterleavedU8 image, Path file) throws IOException {
-        boolean alpha = !Rgba.isOpaque(image);
-        BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        BufferedImage b = RasterRgba.view(image, !Rgba.isOpaque(image));
         AtomicFiles.write(file, out -> encode(b, "png", out, file));
     }
 
     /** {@code image} encoded as PNG in memory (to embed it in another file, such as a binary glTF). */
     public static byte[] pngBytes(InterleavedU8 image) throws IOException {
-        boolean alpha = !Rgba.isOpaque(image);
-        BufferedImage b = toBufferedImage(image, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        BufferedImage b = RasterRgba.view(image, !Rgba.isOpaque(image));
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         if (!ImageIO.write(b, "png", out)) throw new IOException("no PNG writer");
         return out.toByteArray();
@@ -237,40 +268,21 @@ public final class ImageFiles {
      * packed pixels) through {@link BufferedImage#getRGB}.
      */
     public static InterleavedU8 fromBufferedImage(BufferedImage img) {
-        int w = img.getWidth(), h = img.getHeight();
-        ColorModel cm = img.getColorModel();
-        Raster r = img.getRaster();
-        int bands = r.getNumBands();
-        if (cm instanceof ComponentColorModel && bands >= 1 && bands <= 4 && cm.getNumColorComponents() == (bands >= 3 ? 3 : 1)) {
-            InterleavedU8 out = new InterleavedU8(w, h, Rgba.BANDS);
-            int shift = Math.max(0, r.getSampleModel().getSampleSize(0) - 8);
-            int[] row = new int[w * bands];
-            byte[] d = out.data;
-            boolean grey = bands <= 2, alpha = bands == 2 || bands == 4;
-            for (int y = 0; y < h; y++) {
-                r.getPixels(0, y, w, 1, row);
-                int k = out.getIndex(0, y);
-                for (int x = 0, s = 0; x < w; x++, s += bands, k += Rgba.BANDS) {
-                    int rr = row[s] >>> shift;
-                    d[k] = (byte) rr;
-                    d[k + 1] = (byte) (grey ? rr : row[s + 1] >>> shift);
-                    d[k + 2] = (byte) (grey ? rr : row[s + 2] >>> shift);
-                    d[k + 3] = (byte) (alpha ? row[s + bands - 1] >>> shift : 0xFF);
-                }
-            }
-            return out;
-        }
-        return Rgba.fromArgb(w, h, img.getRGB(0, 0, w, h, null, 0, w));
+        return RasterRgba.convert(img, 1);
     }
 
-    /** Converts to a new TYPE_INT_ARGB BufferedImage (for display in Swing). */
+    /** Converts to a new TYPE_INT_ARGB BufferedImage (for display in Swing), one row at a time. */
     public static BufferedImage toBufferedImage(InterleavedU8 image) {
-        return toBufferedImage(image, BufferedImage.TYPE_INT_ARGB);
-    }
-
-    private static BufferedImage toBufferedImage(InterleavedU8 image, int type) {
-        BufferedImage b = new BufferedImage(image.width, image.height, type);
-        b.setRGB(0, 0, image.width, image.height, Rgba.toArgb(image), 0, image.width);
+        int w = image.width;
+        BufferedImage b = new BufferedImage(w, image.height, BufferedImage.TYPE_INT_ARGB);
+        int[] row = new int[w];
+        byte[] d = image.data;
+        for (int y = 0; y < image.height; y++) {
+            for (int x = 0, k = image.getIndex(0, y); x < w; x++, k += Rgba.BANDS) {
+                row[x] = (d[k + 3] & 0xFF) << 24 | (d[k] & 0xFF) << 16 | (d[k + 1] & 0xFF) << 8 | (d[k + 2] & 0xFF);
+            }
+            b.setRGB(0, y, w, 1, row, 0, w);
+        }
         return b;
     }
 }

@@ -4,6 +4,7 @@ import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Locale;
+import org.facefit.image.Downsample;
 import org.facefit.image.io.ImageFiles;
 
 /**
@@ -22,6 +23,16 @@ public final class TextureFiles {
         MeshReadResult r = MeshIO.readWithWarnings(file);
         if (r.texture() == null) throw new IOException(file + ": has no embedded texture");
         return r.texture();
+    }
+
+    /**
+     * The texture in {@code file} for a use that needs at most {@code maxSide} pixels a side, with
+     * the file's own size (see {@link ImageFiles#readToFit}); an embedded texture is halved to fit.
+     */
+    public static ImageFiles.Fitted readToFit(Path file, int maxSide) throws IOException {
+        if (!isMeshFile(file)) return ImageFiles.readToFit(file, maxSide);
+        InterleavedU8 full = read(file);
+        return new ImageFiles.Fitted(Downsample.toFit(full, maxSide), full.width, full.height);
     }
 
     /** True for the extensions {@link MeshIO} reads as meshes. */

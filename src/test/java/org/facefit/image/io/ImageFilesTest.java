@@ -232,7 +232,7 @@ class ImageFilesTest {
     }
 
     /** A PNG whose header claims {@code w} × {@code h} pixels, followed by no image data. */
-    private static byte[] pngHeaderOnly(int w, int h) {
+    static byte[] pngHeaderOnly(int w, int h) {
         byte[] b = new byte[8 + 25];
         byte[] sig = {(byte) 137, 80, 78, 71, 13, 10, 26, 10};
         System.arraycopy(sig, 0, b, 0, 8);
