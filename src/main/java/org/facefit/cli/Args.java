@@ -50,20 +50,20 @@ public final class Args {
                     name = name.substring(0, eq);
                 }
                 if (values.containsKey(name) || setFlags.contains(name)) {
-                    throw new CliException(command + ": option --" + name + " is given twice (give it once)");
+                    throw new CliException("option --" + name + " is given twice (give it once)");
                 }
                 if (flags.contains(name)) {
-                    if (value != null) throw new CliException(command + ": option --" + name + " takes no value");
+                    if (value != null) throw new CliException("option --" + name + " takes no value");
                     setFlags.add(name);
                 } else if (valued.contains(name)) {
                     if (value == null) {
-                        if (i + 1 >= args.size()) throw new CliException(command + ": option --" + name + " needs a value");
+                        if (i + 1 >= args.size()) throw new CliException("option --" + name + " needs a value");
                         value = args.get(++i);
                     }
-                    if (value.isBlank()) throw new CliException(command + ": option --" + name + " needs a value, got an empty one");
+                    if (value.isBlank()) throw new CliException("option --" + name + " needs a value, got an empty one");
                     values.put(name, value);
                 } else {
-                    throw new CliException(command + ": unknown option --" + name + " (see ./facefit " + command + " --help)");
+                    throw new CliException("unknown option --" + name + " (see ./facefit " + command + " --help)");
                 }
             } else {
                 positional.add(a);
@@ -82,7 +82,7 @@ public final class Args {
 
     public String require(String name) throws CliException {
         String v = values.get(name);
-        if (v == null) throw new CliException(command + ": option --" + name + " is required (see ./facefit " + command + " --help)");
+        if (v == null) throw new CliException("option --" + name + " is required (see ./facefit " + command + " --help)");
         return v;
     }
 
@@ -96,10 +96,10 @@ public final class Args {
         if (v == null) return fallback;
         try {
             int n = Integer.parseInt(v.trim());
-            if (n < min || n > max) throw new CliException(command + ": --" + name + " must be between " + min + " and " + max + ", got " + n);
+            if (n < min || n > max) throw new CliException("--" + name + " must be between " + min + " and " + max + ", got " + n);
             return n;
         } catch (NumberFormatException e) {
-            throw new CliException(command + ": --" + name + " needs a whole number, got '" + v + "'");
+            throw new CliException("--" + name + " needs a whole number, got '" + v + "'");
         }
     }
 
@@ -111,7 +111,7 @@ public final class Args {
             if (!Double.isFinite(d)) throw new NumberFormatException();
             return d;
         } catch (NumberFormatException e) {
-            throw new CliException(command + ": --" + name + " needs a number, got '" + v + "'");
+            throw new CliException("--" + name + " needs a number, got '" + v + "'");
         }
     }
 
@@ -125,7 +125,7 @@ public final class Args {
         for (String in : inputOptions) {
             Path p = path(in);
             if (p != null && sameFile(out, p)) {
-                throw new CliException(command + ": --" + outOption + " " + out + " is the input --" + in + " " + p
+                throw new CliException("--" + outOption + " " + out + " is the input --" + in + " " + p
                         + "; writing it would replace the input (choose another output)");
             }
         }

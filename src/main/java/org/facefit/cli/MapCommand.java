@@ -122,6 +122,7 @@ public final class MapCommand implements Command {
         int[] size = RenderCommand.size(a.get("size", "800x800"));
         Map<String, Map<String, Double>> overrides = overrides(a.get("template", ""));
         Project project;
+        Suggested photo = null;
         try {
             project = a.has("project") ? ProjectIO.read(a.path("project")) : Project.defaultProject();
         } catch (IOException e) {
@@ -129,7 +130,8 @@ public final class MapCommand implements Command {
         }
         if (a.has("photo")) {
             if (a.has("project")) throw new CliException("--photo and --project exclude each other (see ./facefit map --help)");
-            project = suggestedProject(a.path("photo"), out);
+            photo = suggested(a.path("photo"), out, RenderCommand.textureSideFor(size));
+            project = photo.project();
             if (a.has("mesh")) MeshSuggestion.place(project, a.path("mesh"), out);
         } else if (a.has("mesh")) {
             throw new CliException("--mesh needs --photo (see ./facefit map --help)");
@@ -139,7 +141,7 @@ public final class MapCommand implements Command {
         for (Map.Entry<String, Map<String, Double>> t : overrides.entrySet()) {
             for (Map.Entry<String, Double> e : t.getValue().entrySet()) checkScale(t.getKey() + "." + e.getKey(), e.getValue(), mesh);
         }
-        WorkingTexture working = WorkingTexture.load(project, RenderCommand.textureSideFor(size));
+        WorkingTexture working = photo != null ? photo.working() : WorkingTexture.load(project, RenderCommand.textureSideFor(size));
         InterleavedU8 texture = working.image();
         ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode metrics = json.createObjectNode();
@@ -233,11 +235,16 @@ public final class MapCommand implements Command {
         return 0;
     }
 
-    /** The project {@code --photo} suggests (its summary printed); the decoded photo is not kept. */
-    private static Project suggestedProject(Path photo, PrintStream out) throws CliException {
+    /** The project {@code --photo} suggests and its photo reduced to the working size. */
+    private record Suggested(Project project, WorkingTexture working) {
+    }
+
+    /** Suggests the points on the photo (its summary printed), then keeps the decoded photo only reduced. */
+    private static Suggested suggested(Path photo, PrintStream out, int maxSide) throws CliException {
         PhotoSuggestion ps = PhotoSuggestion.of(photo).requireFace();
         out.println(ps.summary());
-        return ps.project();
+        Project p = ps.project();
+        return new Suggested(p, WorkingTexture.of(p, ps.image(), maxSide));
     }
 
     /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */

@@ -4,6 +4,7 @@ import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.TexturePoint;
+import org.facefit.image.Downsample;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.io.TextureFiles;
 import org.facefit.project.Project;
@@ -33,13 +34,23 @@ record WorkingTexture(InterleavedU8 image, int fileWidth, int fileHeight) {
         } catch (IOException e) {
             throw new CliException(RenderCommand.describe(e), 2);
         }
-        if (f.reduced()) {
-            double sx = f.scaleX(), sy = f.scaleY();
-            for (Correspondence c : p.correspondences().all()) {
-                TexturePoint t = c.texture();
-                p.correspondences().moveTexturePoint(c.id(), new TexturePoint(t.x() * sx, t.y() * sy));
-            }
-        }
+        scalePoints(p, f.image(), f.fileWidth(), f.fileHeight());
         return new WorkingTexture(f.image(), f.fileWidth(), f.fileHeight());
+    }
+
+    /** The photo already decoded in full ({@code full}), halved to fit {@code maxSide}; the texture points scaled with it. */
+    static WorkingTexture of(Project p, InterleavedU8 full, int maxSide) {
+        InterleavedU8 img = Downsample.toFit(full, maxSide);
+        scalePoints(p, img, full.width, full.height);
+        return new WorkingTexture(img, full.width, full.height);
+    }
+
+    private static void scalePoints(Project p, InterleavedU8 img, int fileWidth, int fileHeight) {
+        if (img.width == fileWidth && img.height == fileHeight) return;
+        double sx = (double) img.width / fileWidth, sy = (double) img.height / fileHeight;
+        for (Correspondence c : p.correspondences().all()) {
+            TexturePoint t = c.texture();
+            p.correspondences().moveTexturePoint(c.id(), new TexturePoint(t.x() * sx, t.y() * sy));
+        }
     }
 }

@@ -94,6 +94,36 @@ class HostileInputCliTest {
     }
 
     @Test
+    void bombsAreRefusedByEveryCommandThatReadsAPhoto() throws IOException {
+        HostileCorpus c = corpus();
+        Path bomb = c.pngBomb("bomb.png", 20000, 20000), under = c.pngBomb("declared.png", 16384, 16383);
+        ObjectNode j = ProjectIO.toJson(Project.defaultProject());
+        j.put("texture", bomb.toString());
+        Path p = c.text("bomb-project.json", j.toString());
+        assertOneLine(InfoCommandTest.run("map", "--project", p.toString(), "--out", dir.resolve("m").toString()), bomb, "too large");
+        for (Path b : new Path[] {bomb, under}) {
+            assertOneLine(InfoCommandTest.run("landmarks", b.toString(), "--out", dir.resolve("l.json").toString()), b, "too large");
+            assertOneLine(InfoCommandTest.run("new-project", "--photo", b.toString(), "--out", dir.resolve("p.json").toString()), b,
+                    "too large");
+            assertOneLine(InfoCommandTest.run("map", "--photo", b.toString(), "--out", dir.resolve("m").toString()), b, "too large");
+        }
+        assertFalse(Files.exists(dir.resolve("m")), "no output folder for a refused photo");
+    }
+
+    @Test
+    void aJpegCutLateOrInAProjectIsAnError() throws IOException {
+        HostileCorpus c = corpus();
+        Path late = c.jpegCut("ninety.jpg", false, 0.9);
+        assertOneLine(InfoCommandTest.run("render", "--texture", late.toString(), "--out", dir.resolve("o.png").toString()), late,
+                "truncated JPEG");
+        ObjectNode j = ProjectIO.toJson(Project.defaultProject());
+        j.put("texture", c.jpegCut("half.jpg", false, 0.5).toString());
+        Path p = c.text("cut-project.json", j.toString());
+        assertOneLine(InfoCommandTest.run("map", "--project", p.toString(), "--out", dir.resolve("m").toString()), null, "half.jpg: truncated JPEG");
+        assertFalse(Files.exists(dir.resolve("m")), "nothing written for a damaged photo");
+    }
+
+    @Test
     void truncatedJpegsAndBmpsAreErrors() throws IOException {
         HostileCorpus c = corpus();
         Path out = dir.resolve("o.png");
