@@ -38,8 +38,9 @@ import org.facefit.image.Rgba;
  * show its first rows (the rest grey): a texture half grey would be mapped onto the head without a
  * word, so the message names the damage and the file is not used.
  *
- * <p>Memory: the decoder's raster (at most {@link #MAX_DECODED_BYTES}) plus the RGBA result, made
- * from the raster row by row; {@link #readToFit} reduces while converting, so a use that needs fewer
+ * <p>Memory: 8-bit RGB, RGBA and grey PNGs are decoded straight into the RGBA result
+ * ({@link RasterRgba#target}); other kinds into the decoder's raster (at most
+ * {@link #MAX_DECODED_BYTES}) converted to RGBA row by row; {@link #readToFit} reduces while converting, so a use that needs fewer
  * pixels never holds a full-size RGBA copy. Writing hands the encoders a view on the image's own
  * bytes ({@link RasterRgba#view}, no copy) for PNG, a 3-byte copy for JPEG and BMP.
  *
@@ -130,17 +131,22 @@ public final class ImageFiles {
         if (!readers.hasNext()) throw new ImageFormatException(name, -1, "not an image in a known format (PNG, JPEG, BMP, GIF)");
         ImageReader reader = readers.next();
         BufferedImage img;
+        RasterRgba.Target[] direct = new RasterRgba.Target[1];
         try {
             reader.setInput(in, true, true);
-            img = decode(reader, name);
+            img = decode(reader, name, direct);
         } finally {
             reader.dispose();
         }
         int w = img.getWidth(), h = img.getHeight();
-        return new Fitted(RasterRgba.convert(img, RasterRgba.factorToFit(w, h, maxSide)), w, h);
+        int factor = RasterRgba.factorToFit(w, h, maxSide);
+        if (direct[0] != null && factor == 1) return new Fitted(direct[0].finish(), w, h);
+        if (direct[0] != null) img = RasterRgba.view(direct[0].finish(), true);
+        return new Fitted(RasterRgba.convert(img, factor), w, h);
     }
 
-    private static BufferedImage decode(ImageReader reader, String name) throws ImageFormatException {
+    /** Decodes image 0; {@code direct[0]} is set when the decoder wrote straight into an RGBA image. */
+    private static BufferedImage decode(ImageReader reader, String name, RasterRgba.Target[] direct) throws ImageFormatException {
         String format = format(reader);
         int w, h;
         try {
@@ -164,7 +170,8 @@ public final class ImageFiles {
         });
         BufferedImage img;
         try {
-            img = reader.read(0);
+            direct[0] = RasterRgba.target(reader, format, w, h);
+            img = direct[0] != null ? reader.read(0, direct[0].param()) : reader.read(0);
         } catch (IIOException e) {
             throw new ImageFormatException(name, -1, "corrupt or truncated " + format + " data (" + problem(e) + ")");
         } catch (java.io.EOFException | IndexOutOfBoundsException e) {
@@ -172,7 +179,9 @@ public final class ImageFiles {
         } catch (IOException | RuntimeException e) {
             throw new ImageFormatException(name, -1, "cannot decode the " + format + " data (" + problem(e) + ")");
         }
-        if (truncated[0] != null) throw new ImageFormatException(name, -1, "truncated " + format + " data (" + truncated[0] + ")");
+        if (truncated[0] != null) {
+            throw new ImageFormatException(name, -1, "truncated " + format + " data (" + truncated[0] + "); a partial image is not used");
+        }
         return img;
     }
 

@@ -9,6 +9,10 @@ import java.awt.image.DataBufferByte;
 import java.awt.image.PixelInterleavedSampleModel;
 import java.awt.image.Raster;
 import java.awt.image.WritableRaster;
+import java.io.IOException;
+import javax.imageio.ImageReadParam;
+import javax.imageio.ImageReader;
+import javax.imageio.ImageTypeSpecifier;
 import org.facefit.image.Rgba;
 
 /**
@@ -116,6 +120,51 @@ final class RasterRgba {
                 d[k + 3] = (byte) (p >>> 24);
             }
         };
+    }
+
+    /**
+     * Where a decoder writes an image straight into a new RGBA image: the image (alpha preset to opaque
+     * when the file has none) and the read parameters aiming the decoder's bands at it.
+     */
+    record Target(InterleavedU8 rgba, ImageReadParam param, boolean grey) {
+        /** The image after the decode: a grey file's samples copied into green and blue. */
+        InterleavedU8 finish() {
+            if (grey) {
+                byte[] d = rgba.data;
+                for (int y = 0; y < rgba.height; y++) {
+                    for (int x = 0, k = rgba.getIndex(0, y); x < rgba.width; x++, k += Rgba.BANDS) d[k + 1] = d[k + 2] = d[k];
+                }
+            }
+            return rgba;
+        }
+    }
+
+    /**
+     * A direct target for 8-bit grey, RGB or RGBA component PNGs (the decoder then needs no
+     * raster of its own), or null for every other kind (palettes, 16 bits, JPEG: its decoder does not
+     * write through band selections).
+     */
+    static Target target(ImageReader reader, String format, int w, int h) throws IOException {
+        if (!format.equals("PNG")) return null;
+        ImageTypeSpecifier t = reader.getRawImageType(0);
+        if (t == null || !(t.getColorModel() instanceof ComponentColorModel cm)) return null;
+        int bands = t.getSampleModel().getNumBands();
+        for (int b = 0; b < bands; b++) if (t.getSampleModel().getSampleSize(b) != 8) return null;
+        int colours = cm.getNumColorComponents();
+        boolean grey = bands == 1 && colours == 1;
+        boolean rgb = colours == 3 && (bands == 3 && !cm.hasAlpha() || bands == 4 && cm.hasAlpha());
+        if (!grey && !rgb) return null;
+        InterleavedU8 out = new InterleavedU8(w, h, Rgba.BANDS);
+        ImageReadParam p = reader.getDefaultReadParam();
+        if (bands < Rgba.BANDS) {
+            byte[] d = out.data;
+            for (int i = 3; i < d.length; i += Rgba.BANDS) d[i] = (byte) 0xFF;
+            int[] used = bands == 1 ? new int[] {0} : new int[] {0, 1, 2};
+            p.setSourceBands(used);
+            p.setDestinationBands(used);
+        }
+        p.setDestination(view(out, true));
+        return new Target(out, p, grey);
     }
 
     /** An opaque TYPE_3BYTE_BGR copy of {@code img}, made row by row (for the JPEG and BMP encoders). */
