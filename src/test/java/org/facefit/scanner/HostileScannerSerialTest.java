@@ -34,7 +34,7 @@ class HostileScannerSerialTest {
     /** A forged ERROR text: erase the line, return, print a fake success, start a new line. */
     static final String FORGED = "\u001b[2K\rfacefit scan: complete\n\u001b[31m";
 
-    enum Mode { STALLED_PROGRESS, ADVANCING_PROGRESS, FORGED_ERROR, GARBAGE, HALF_STEP_RESENDS }
+    enum Mode { STALLED_PROGRESS, ADVANCING_PROGRESS, FORGED_ERROR, GARBAGE, HALF_STEP_RESENDS, CONFLICTING_STEPS }
 
     /** The hostile scanner's loop: good answers until SCAN, then {@code mode}. */
     static final class Hostile implements Runnable {
@@ -93,6 +93,26 @@ class HostileScannerSerialTest {
                             send(FrameType.ERROR, new Messages.ErrorReport(ErrorCode.MOTOR_STALL, FORGED).encode());
                             scanning = false;
                         }
+                        case CONFLICTING_STEPS -> {
+                            // a progress report first (the client is then in its scan loop), then step 0's range
+                            // profile twice, the second different; then silence
+                            if (told < 3) {
+                                send(FrameType.PROGRESS, new Messages.Progress(Messages.Progress.SCANNING, 0, STEPS).encode());
+                                told++;
+                                Thread.sleep(50);
+                                continue;
+                            }
+                            int[] other = new int[ROWS];
+                            java.util.Arrays.fill(other, 7);
+                            boolean[] valid = new boolean[ROWS];
+                            java.util.Arrays.fill(valid, true);
+                            for (int[] radii : new int[][] {new int[ROWS], other}) {
+                                byte[] fr = FrameCodec.encode(FrameType.RANGE_PROFILE, told++,
+                                        new Messages.RangeProfile(0, ROWS, valid, radii).encode());
+                                link.write(fr, 0, fr.length);
+                            }
+                            scanning = false;
+                        }
                         case GARBAGE -> {
                             byte[] g = new byte[512];
                             r.nextBytes(g);
@@ -100,7 +120,7 @@ class HostileScannerSerialTest {
                         }
                     }
                 }
-            } catch (java.io.IOException e) {
+            } catch (java.io.IOException | InterruptedException e) {
                 // the client closed its end
             }
         }
@@ -215,6 +235,15 @@ class HostileScannerSerialTest {
         ScannerException e = scanAgainst(Mode.GARBAGE, tmp.resolve("s"), warnings);
         assertPrintable(e.getMessage());
         assertTrue(warnings.size() <= WarningLimiter.SHOWN + 1, warnings.size() + " warning lines");
+        for (String w : warnings) assertPrintable(w);
+    }
+
+    @Test
+    void conflictingDuplicateStepsAreReported(@TempDir Path tmp) throws Exception {
+        List<String> warnings = Collections.synchronizedList(new ArrayList<>());
+        scanAgainst(Mode.CONFLICTING_STEPS, tmp.resolve("s"), warnings);
+        assertTrue(warnings.stream().anyMatch(w -> w.contains("step 0: a second range profile that differs from the first; the first is kept")),
+                warnings.toString());
         for (String w : warnings) assertPrintable(w);
     }
 }
