@@ -63,7 +63,10 @@ public final class MapCommand implements Command {
                   head.ply                     binary PLY with the same UVs (texture: texture.png)
                   head-templates.obj/.mtl, texture-templates.png   the same with templates
                   head-templates.glb, head-templates.ply          (likewise)
-                  photo.png                    the untouched photo (what the texture points refer to)
+                  photo.png                    the photo as mapped: one larger than the texture side
+                                     (2048, or twice the larger --size) is reduced by a power of
+                                     two and the texture points scaled with it (the UVs do not
+                                     change; textureSize in metrics.json)
                   front.png side.png three-quarter.png                  renders without templates
                   templates-front.png templates-side.png templates-three-quarter.png   with templates
                   uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
@@ -121,6 +124,7 @@ public final class MapCommand implements Command {
         int[] size = RenderCommand.size(a.get("size", "800x800"));
         Map<String, Map<String, Double>> overrides = overrides(a.get("template", ""));
         Project project;
+        Suggested photo = null;
         try {
             project = a.has("project") ? ProjectIO.read(a.path("project")) : Project.defaultProject();
         } catch (IOException e) {
@@ -128,9 +132,8 @@ public final class MapCommand implements Command {
         }
         if (a.has("photo")) {
             if (a.has("project")) throw new CliException("--photo and --project exclude each other (see ./facefit map --help)");
-            PhotoSuggestion ps = PhotoSuggestion.of(a.path("photo")).requireFace();
-            out.println(ps.summary());
-            project = ps.project();
+            photo = suggested(a.path("photo"), out, RenderCommand.textureSideFor(size));
+            project = photo.project();
             if (a.has("mesh")) MeshSuggestion.place(project, a.path("mesh"), out);
         } else if (a.has("mesh")) {
             throw new CliException("--mesh needs --photo (see ./facefit map --help)");
@@ -140,11 +143,14 @@ public final class MapCommand implements Command {
         for (Map.Entry<String, Map<String, Double>> t : overrides.entrySet()) {
             for (Map.Entry<String, Double> e : t.getValue().entrySet()) checkScale(t.getKey() + "." + e.getKey(), e.getValue(), mesh);
         }
-        InterleavedU8 texture = loadTexture(project);
+        WorkingTexture working = photo != null ? photo.working() : WorkingTexture.load(project, RenderCommand.textureSideFor(size));
+        InterleavedU8 texture = working.image();
         ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode metrics = json.createObjectNode();
         metrics.put("mesh", project.meshSource());
         metrics.put("texture", project.textureSource());
+        metrics.putObject("textureSize").put("file", working.fileWidth() + "x" + working.fileHeight())
+                .put("working", texture.width + "x" + texture.height);
         metrics.put("variant", a.has("direct") ? "direct" : "barycentric");
         metrics.put("vertices", mesh.vertexCount());
         metrics.put("triangles", mesh.triangleCount());
@@ -228,6 +234,18 @@ public final class MapCommand implements Command {
         out.println("  whole head:  " + q.summary());
         out.println("  face region: " + s.faceQuality().summary());
         return 0;
+    }
+
+    /** The project {@code --photo} suggests and its photo reduced to the working size. */
+    private record Suggested(Project project, WorkingTexture working) {
+    }
+
+    /** Suggests the points on the photo (its summary printed), then keeps the decoded photo only reduced. */
+    private static Suggested suggested(Path photo, PrintStream out, int maxSide) throws CliException {
+        PhotoSuggestion ps = PhotoSuggestion.of(photo).requireFace();
+        out.println(ps.summary());
+        Project p = ps.project();
+        return new Suggested(p, WorkingTexture.of(p, ps.image(), maxSide));
     }
 
     /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */
