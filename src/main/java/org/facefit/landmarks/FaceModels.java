@@ -44,6 +44,7 @@ public final class FaceModels implements AutoCloseable {
      * latency on an idle machine, CPU burnt on a shared one; docs/benchmarks/landmarks.md).
      */
     public static FaceModels load(int threads, boolean spinning) {
+        prepareNatives();
         OrtEnvironment env = OrtEnvironment.getEnvironment();
         OrtSession d = null, m = null;
         try {
@@ -56,6 +57,11 @@ public final class FaceModels implements AutoCloseable {
             closeQuietly(m);
             throw new IllegalStateException("cannot load the face models: " + e.getMessage(), e);
         }
+    }
+
+    /** Points ONNX Runtime at its native libraries in FaceFit's cache ({@link OrtNatives#prepare}); {@link #load} does it too. */
+    public static void prepareNatives() {
+        OrtNatives.prepare();
     }
 
     /** {@link #load(int, boolean)} with the threads and spinning of the settings ({@link Settings#landmarkThreads}). */

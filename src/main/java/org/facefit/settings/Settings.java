@@ -25,6 +25,9 @@ import java.util.Optional;
  *   <li>{@code facefit.landmarks.threads=N} — intra-op threads of each face-model session (default 1).</li>
  *   <li>{@code facefit.landmarks.spinning=true} — let the face models' worker threads busy-wait (default false).</li>
  * </ul>
+ *
+ * <p>One property of a library is read here too: {@code onnxruntime.native.path}, ONNX Runtime's folder of native
+ * libraries (when given, FaceFit does not set it to its cached copy).
  */
 public final class Settings {
     public static final String THEME = "facefit.theme";
@@ -41,6 +44,7 @@ public final class Settings {
     public static final String DEPTH_MODIFIER = "facefit.depthModifier";
     public static final String LANDMARK_THREADS = "facefit.landmarks.threads";
     public static final String LANDMARK_SPINNING = "facefit.landmarks.spinning";
+    public static final String ORT_NATIVE_PATH = "onnxruntime.native.path";
 
     private Settings() {
     }
@@ -116,6 +120,11 @@ public final class Settings {
     /** Whether the face models' worker threads may busy-wait (default false). */
     public static boolean landmarkSpinning() {
         return flag(LANDMARK_SPINNING, false);
+    }
+
+    /** ONNX Runtime's folder of native libraries when given on the command line. */
+    public static Optional<String> ortNativePath() {
+        return text(ORT_NATIVE_PATH);
     }
 
     private static Optional<String> text(String key) {
