@@ -2,6 +2,8 @@ package org.facefit.ui.edit;
 
 import java.awt.Color;
 import java.awt.Component;
+import java.awt.Font;
+import java.util.ArrayList;
 import java.util.List;
 import javax.swing.JLabel;
 import javax.swing.JTable;
@@ -12,7 +14,11 @@ import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
 
-/** The correspondences as a table (id, name, contour, mesh point, texture px); selecting a row selects the correspondence. */
+/**
+ * The correspondences as a table (id, name, contour, mesh point, texture px, state); selecting a row selects the
+ * correspondence. A point still where a suggestion put it ({@link SuggestionMarks}, the same state the views' dashed
+ * rings show) has its name in italics and "suggested" in the state column; one moved since reads "corrected".
+ */
 public final class CorrespondenceList extends JTable {
     private final EditController controller;
     private final Model model = new Model();
@@ -25,6 +31,7 @@ public final class CorrespondenceList extends JTable {
         setFillsViewportHeight(true);
         getColumnModel().getColumn(0).setCellRenderer(new IdRenderer());
         getColumnModel().getColumn(0).setPreferredWidth(40);
+        getColumnModel().getColumn(1).setCellRenderer(new NameRenderer());
         getSelectionModel().addListSelectionListener(e -> {
             if (updating || e.getValueIsAdjusting()) return;
             int row = getSelectedRow();
@@ -39,8 +46,11 @@ public final class CorrespondenceList extends JTable {
         updating = true;
         try {
             List<Correspondence> now = controller.model().correspondences().all();
-            if (!now.equals(model.rows)) {
+            List<String> states = new ArrayList<>(now.size());
+            for (Correspondence c : now) states.add(stateOf(c));
+            if (!now.equals(model.rows) || !states.equals(model.states)) {
                 model.rows = now;
+                model.states = states;
                 model.fireTableDataChanged();
             }
             int row = -1;
@@ -67,9 +77,23 @@ public final class CorrespondenceList extends JTable {
         return b.toString();
     }
 
+    /** "suggested", "corrected" or "" for a point the operator placed. */
+    private String stateOf(Correspondence c) {
+        SuggestionMarks m = controller.suggestions();
+        return m.isSuggested(c) ? SUGGESTED : m.isCorrected(c) ? "corrected" : "";
+    }
+
+    /** Whether the row's point is still where its suggestion put it. */
+    boolean isSuggestedRow(int row) {
+        return SUGGESTED.equals(model.states.get(convertRowIndexToModel(row)));
+    }
+
+    private static final String SUGGESTED = "suggested";
+
     private final class Model extends AbstractTableModel {
-        private final String[] columns = {"Id", "Name", "Contour", "Mesh point", "Texture px"};
+        private final String[] columns = {"Id", "Name", "Contour", "Mesh point", "Texture px", "State"};
         List<Correspondence> rows = List.of();
+        List<String> states = List.of();
 
         @Override public int getRowCount() { return rows.size(); }
         @Override public int getColumnCount() { return columns.length; }
@@ -83,6 +107,7 @@ public final class CorrespondenceList extends JTable {
                 case 1 -> c.name() == null ? "" : c.name();
                 case 2 -> contourOf(c.id());
                 case 3 -> describe(c.mesh());
+                case 5 -> states.get(r);
                 default -> String.format("%.2f, %.2f", c.texture().x(), c.texture().y());
             };
         }
@@ -90,6 +115,17 @@ public final class CorrespondenceList extends JTable {
 
     static String describe(SurfacePoint p) {
         return p.isVertex() ? "vertex " + p.vertex() : String.format("tri %d (%.2f, %.2f, %.2f)", p.triangle(), p.b0(), p.b1(), p.b2());
+    }
+
+    /** The name in italics while the point is suggested and not yet looked at. */
+    private final class NameRenderer extends DefaultTableCellRenderer {
+        @Override
+        public Component getTableCellRendererComponent(JTable t, Object v, boolean sel, boolean focus, int row, int col) {
+            Component c = super.getTableCellRendererComponent(t, v, sel, focus, row, col);
+            Font f = t.getFont();
+            c.setFont(isSuggestedRow(row) ? f.deriveFont(Font.ITALIC) : f);
+            return c;
+        }
     }
 
     /** The id cell in the point's colour. */
