@@ -178,6 +178,30 @@ public final class CraftSession {
     /** The gestures that made the current face, in order. */
     public List<CraftGesture> gestures() { return List.copyOf(gestures); }
 
+    /**
+     * The stages of the last gesture for teaching ({@link PullStages#of}): the pull replayed in
+     * {@code steps} steps in every mode from the face it started from. Empty when the last step of
+     * the history is not a pull (nothing pulled yet, a reset, an undo, a restored face), while a pull
+     * is open, or on a refined face.
+     */
+    public java.util.Optional<PullStages> lastPullStages(int steps) {
+        Snapshot top = undo.peek();
+        if (drag != null || refinement != null || top == null || gestures.isEmpty() || top.gestures().size() != gestures.size() - 1) {
+            return java.util.Optional.empty();
+        }
+        CraftGesture g = gestures.get(gestures.size() - 1);
+        return java.util.Optional.of(stagesOf(top.positions(), g.handle(), g.pull(), steps));
+    }
+
+    /**
+     * The stages of a pull of {@code handle} by {@code pull} (mesh units) from {@code positions} in
+     * every mode, for teaching; the session's face is not changed.
+     */
+    public PullStages stagesOf(double[] positions, PullHandle handle, double[] pull, int steps) {
+        if (refinement != null) throw new IllegalStateException("the stages of a pull are shown on the unrefined face only");
+        return PullStages.of(face, positions, handle, pull, steps, options, norms, rectifier);
+    }
+
     /** The crafted face's state, to save ({@link CraftStateIO}). */
     public CraftState state() {
         return new CraftState(positions(), gestures);
