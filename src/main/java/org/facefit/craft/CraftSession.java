@@ -189,6 +189,8 @@ public final class CraftSession {
         if (drag != null || refinement != null || top == null || gestures.isEmpty() || top.gestures().size() != gestures.size() - 1) {
             return java.util.Optional.empty();
         }
+        // the same gesture objects before it: a restored face with one gesture more is not a pull from the face before
+        for (int i = 0; i < top.gestures().size(); i++) if (top.gestures().get(i) != gestures.get(i)) return java.util.Optional.empty();
         CraftGesture g = gestures.get(gestures.size() - 1);
         return java.util.Optional.of(stagesOf(top.positions(), g.handle(), g.pull(), steps));
     }

@@ -58,6 +58,8 @@ public final class CraftMode {
     private final Action redo = action("Redo pull", "Redo the pull undone last", this::redo);
     private final Action reset = action("Reset to standard face", "Back to the standard face (undoable)", this::reset);
     private final Action export = action("Export crafted face…", "Write the crafted face as glTF (.glb), PLY or OBJ + MTL", this::export);
+    private final Action stepper = action("Step through a pull…", "The last pull step by step: the segment of interest, the Laplacian "
+            + "solve, the FAE targets and the PCA rectification in each mode (paper 001 §3)", this::stepThrough);
     private final CraftMenu menu;
     private final CraftPanel panel;
     private GLView view;
@@ -82,6 +84,9 @@ public final class CraftMode {
         this.texture = texture;
         menu = new CraftMenu(this::setActive, this::setMode, undo, redo, reset, export);
         panel = new CraftPanel(undo, redo, reset, export, this::setMode);
+        menu.menu().addSeparator();
+        menu.add(new javax.swing.JMenuItem(stepper));
+        menu.menu().getItem(menu.menu().getItemCount() - 1).setName("craft.menu.stepper");
         updateActions();
     }
 
@@ -350,8 +355,18 @@ public final class CraftMode {
         CraftExportDialog.show(window, document, session().mesh(), uvSource.get(), texture.get(), status);
     }
 
+    /**
+     * Opens the stepper on the last pull ({@link CraftSession#lastPullStages}); when the last step of
+     * the history is not a pull, on {@link CraftStepper#DEMO} from the face as it is.
+     */
+    private void stepThrough() {
+        if (resources == null || session().isPulling()) return;
+        CraftStepper.open(window, resources, status);
+    }
+
     private void updateActions() {
         boolean ready = resources != null;
+        stepper.setEnabled(ready);
         undo.setEnabled(ready && document.canUndo() && document.editToUndo() instanceof CraftEdit);
         redo.setEnabled(ready && document.canRedo() && document.editToRedo() instanceof CraftEdit);
         reset.setEnabled(ready);

@@ -11,7 +11,7 @@ import org.facefit.image.TriangleRaster;
  * with its colour, shaded by the cosine of its normal to the viewing direction. Pixels the head does
  * not cover keep the picture's background. For the lesson's pictures and exports (no GL).
  */
-final class FaceRaster {
+public final class FaceRaster {
     /** Light part of the shading: a triangle facing the viewer has its full colour, edge-on this share. */
     static final double AMBIENT = 0.45;
 
@@ -22,7 +22,7 @@ final class FaceRaster {
      *
      * @param colours one RGB per triangle, or null for skin colour everywhere
      */
-    static void draw(BufferedImage img, FaceView view, double[] pos, int[] tris, int[] colours) {
+    public static void draw(BufferedImage img, FaceView view, double[] pos, int[] tris, int[] colours) {
         Rectangle c = view.screen().intersection(new Rectangle(0, 0, img.getWidth(), img.getHeight()));
         if (c.isEmpty()) return;
         int w = c.width, h = c.height;

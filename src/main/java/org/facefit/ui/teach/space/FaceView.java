@@ -7,9 +7,9 @@ import java.awt.Rectangle;
  * uniform scale that fits chosen vertices into a screen rectangle, y up. Screen depth grows towards
  * the viewer.
  */
-final class FaceView {
+public final class FaceView {
     /** Which way the viewer looks at the head. */
-    enum Side {
+    public enum Side {
         /** From the front (+z towards the viewer, x to the right). */
         FRONT,
         /** From the character's right: the face looks to the left of the picture. */
@@ -29,7 +29,7 @@ final class FaceView {
     }
 
     /** The view that fits {@code vertices} of {@code pos} (#V by 3) into {@code r} with a margin. */
-    static FaceView fit(Side side, double[] pos, int[] vertices, Rectangle r, double margin) {
+    public static FaceView fit(Side side, double[] pos, int[] vertices, Rectangle r, double margin) {
         double minU = Double.MAX_VALUE, maxU = -Double.MAX_VALUE, minV = Double.MAX_VALUE, maxV = -Double.MAX_VALUE;
         for (int v : vertices) {
             double u = u(side, pos, v), y = pos[3 * v + 1];
@@ -45,18 +45,18 @@ final class FaceView {
     }
 
     /** The screen rectangle the view draws into. */
-    Rectangle screen() { return screen; }
+    public Rectangle screen() { return screen; }
 
-    double scale() { return scale; }
+    public double scale() { return scale; }
 
     /** Screen x of vertex v. */
-    double sx(double[] pos, int v) { return ox + u(side, pos, v) * scale; }
+    public double sx(double[] pos, int v) { return ox + u(side, pos, v) * scale; }
 
     /** Screen y of vertex v. */
-    double sy(double[] pos, int v) { return oy - pos[3 * v + 1] * scale; }
+    public double sy(double[] pos, int v) { return oy - pos[3 * v + 1] * scale; }
 
     /** Depth of vertex v, larger nearer the viewer. */
-    double depth(double[] pos, int v) {
+    public double depth(double[] pos, int v) {
         return side == Side.FRONT ? pos[3 * v + 2] : -pos[3 * v];
     }
 
