@@ -3,12 +3,11 @@ package org.facefit.ui.teach.craft;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.Rectangle;
-import java.util.Locale;
 
 /**
  * The colour scale of a vertex's change: 0 the skin colour, then yellow, then red at the scale's top
- * (the largest change of any mode, so the modes compare); a triangle takes the mean change of its
- * corners.
+ * and beyond (one scale for every mode, so the modes compare); a triangle takes the mean change of
+ * its corners.
  */
 final class Heat {
     private static final int[][] STOPS = {{0xE8, 0xC4, 0xA8}, {0xF5, 0xC8, 0x3C}, {0xC8, 0x1E, 0x1E}};
@@ -42,16 +41,15 @@ final class Heat {
         return out;
     }
 
-    /** The scale as a bar from 0 to {@code topMm}. */
-    static void legend(Graphics2D g, Rectangle r, double topMm) {
+    /** The scale as a bar labelled {@code low} at its left end and {@code high} at its right. */
+    static void legend(Graphics2D g, Rectangle r, String low, String high) {
         for (int x = 0; x < r.width; x++) {
             g.setColor(colour(x / (double) (r.width - 1)));
             g.fillRect(r.x + x, r.y, 1, r.height);
         }
         g.setColor(PullPainter.TEXT);
         g.drawRect(r.x, r.y, r.width, r.height);
-        g.drawString("change: 0", r.x, r.y + r.height + 14);
-        String top = String.format(Locale.ROOT, "%.2f mm", topMm);
-        g.drawString(top, r.x + r.width - g.getFontMetrics().stringWidth(top), r.y + r.height + 14);
+        g.drawString(low, r.x, r.y + r.height + 14);
+        g.drawString(high, r.x + r.width - g.getFontMetrics().stringWidth(high), r.y + r.height + 14);
     }
 }

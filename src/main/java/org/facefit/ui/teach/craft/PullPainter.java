@@ -31,6 +31,8 @@ final class PullPainter {
             TEXT = new Color(0x202020), GRAB = new Color(0xD02020), TARGET = new Color(0x101010), CO = new Color(0x1E9A3C);
     /** Space for a panel's caption (pixels). */
     static final int CAPTION = 22;
+    /** Space for the key at the bottom (pixels). */
+    static final int LEGEND = 40;
 
     private final PullStages stages;
     private final int[] triangles, frame;
@@ -44,9 +46,8 @@ final class PullPainter {
         this.stages = stages;
         this.triangles = triangles;
         this.frame = frame;
-        double s = 0;
-        for (PullMode m : stages.byMode().keySet()) s = Math.max(s, PullTables.largestChange(stages, m));
-        scale = s;
+        double[] d = stages.pull();
+        scale = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     }
 
     PullStages stages() { return stages; }
@@ -59,8 +60,7 @@ final class PullPainter {
         g.setColor(BG);
         g.fillRect(0, 0, w, h);
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
-        int legend = stage == PullStage.SOI || stage == PullStage.FAE ? 0 : 40;
-        Rectangle area = new Rectangle(0, 0, w, h - legend);
+        Rectangle area = new Rectangle(0, 0, w, h - LEGEND);
         switch (stage) {
             case SOI -> {
                 Rectangle[] r = columns(area, 2);
@@ -78,7 +78,25 @@ final class PullPainter {
             case COMPARE -> compare(img, g, area);
             default -> throw new IllegalArgumentException(stage.name());
         }
-        if (legend > 0) Heat.legend(g, new Rectangle(20, h - legend + 8, Math.min(420, w - 40), 14), scale * PullTables.MM_PER_UNIT);
+        Rectangle bar = new Rectangle(20, h - LEGEND + 8, Math.min(360, w / 2 - 40), 14);
+        switch (stage) {
+            case SOI -> {
+                Heat.legend(g, bar, "peeling weight w: 0", "1");
+                swatch(g, bar.x + bar.width + 30, bar.y, ROI, "region of interest");
+                swatch(g, bar.x + bar.width + 190, bar.y, FIXED, "fixed ring");
+            }
+            case FAE -> {
+                int x = 20, y = bar.y + 7;
+                dot(g, x + 5, y, 5, GRAB);
+                g.drawString("landmark", x + 16, y + 5);
+                dot(g, x + 105, y, 4, CO);
+                g.drawString("co-landmark", x + 116, y + 5);
+                cross(g, x + 225, y, 5, TARGET);
+                g.drawString("its target (Eq. 1)", x + 236, y + 5);
+            }
+            default -> Heat.legend(g, bar, "change: 0", String.format(Locale.ROOT, "%.2f mm (the pull) and more",
+                    scale * PullTables.MM_PER_UNIT));
+        }
         g.dispose();
         return img;
     }
@@ -208,7 +226,18 @@ final class PullPainter {
     }
 
     private static void dot(Graphics2D g, FaceView v, double[] p, int vertex, int radius, Color c) {
-        int x = (int) Math.round(v.sx(p, vertex)), y = (int) Math.round(v.sy(p, vertex));
+        dot(g, (int) Math.round(v.sx(p, vertex)), (int) Math.round(v.sy(p, vertex)), radius, c);
+    }
+
+    private static void swatch(Graphics2D g, int x, int y, Color c, String label) {
+        g.setColor(c);
+        g.fillRect(x, y, 14, 14);
+        g.setColor(TEXT);
+        g.drawRect(x, y, 14, 14);
+        g.drawString(label, x + 20, y + 12);
+    }
+
+    private static void dot(Graphics2D g, int x, int y, int radius, Color c) {
         g.setColor(c);
         g.fillOval(x - radius, y - radius, 2 * radius, 2 * radius);
         g.setColor(TARGET);
