@@ -266,6 +266,9 @@ public final class MainWindow extends JFrame {
     }
 
     public GLView view() { return view; }
+
+    /** The 3D view shown: Craft mode's while it is showing, else the workbench's (the View menu's camera keys move it). */
+    GLView cameraView() { return craftMode.isActive() && craftMode.view() != null ? craftMode.view() : view; }
     public EditTools editTools() { return editTools; }
     public CraftMode craftMode() { return craftMode; }
     public ProjectDocument document() { return document; }

@@ -15,7 +15,8 @@ import org.facefit.ui.view.ViewMode;
 /**
  * View: drawing mode (S shaded, T textured, W wireframe), the wireframe overlay, camera presets
  * (1 front, 2 left side, 3 three-quarter, 4 back, 5 right side, 6 top), O orthographic / perspective,
- * F fit, reset, and the light/dark theme. The single-key
+ * F fit, reset (these act on the view shown: the mapping workbench's or Craft mode's), and the
+ * light/dark theme. The single-key
  * accelerators work whenever the window has the focus. Messages… lists the warnings of the last mesh
  * read ({@link MessagesWindow}).
  */
@@ -44,18 +45,18 @@ final class ViewMenu {
         overlay.addActionListener(e -> window.view().setEdgeOverlay(overlay.isSelected()));
         menu.add(overlay);
         menu.addSeparator();
-        menu.add(camera("Front", KeyEvent.VK_1, () -> window.view().preset(Camera.Preset.FRONT)));
-        menu.add(camera("Side", KeyEvent.VK_2, () -> window.view().preset(Camera.Preset.LEFT_SIDE)));
-        menu.add(camera("Three-quarter", KeyEvent.VK_3, () -> window.view().preset(Camera.Preset.THREE_QUARTER)));
-        menu.add(camera("Back", KeyEvent.VK_4, () -> window.view().preset(Camera.Preset.BACK)));
-        menu.add(camera("Right side", KeyEvent.VK_5, () -> window.view().preset(Camera.Preset.RIGHT_SIDE)));
-        menu.add(camera("Top", KeyEvent.VK_6, () -> window.view().preset(Camera.Preset.TOP)));
+        menu.add(camera("Front", KeyEvent.VK_1, () -> window.cameraView().preset(Camera.Preset.FRONT)));
+        menu.add(camera("Side", KeyEvent.VK_2, () -> window.cameraView().preset(Camera.Preset.LEFT_SIDE)));
+        menu.add(camera("Three-quarter", KeyEvent.VK_3, () -> window.cameraView().preset(Camera.Preset.THREE_QUARTER)));
+        menu.add(camera("Back", KeyEvent.VK_4, () -> window.cameraView().preset(Camera.Preset.BACK)));
+        menu.add(camera("Right side", KeyEvent.VK_5, () -> window.cameraView().preset(Camera.Preset.RIGHT_SIDE)));
+        menu.add(camera("Top", KeyEvent.VK_6, () -> window.cameraView().preset(Camera.Preset.TOP)));
         ortho.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_O, 0));
         ortho.setName("view.orthographic");
-        ortho.addActionListener(e -> window.view().setOrthographic(ortho.isSelected()));
+        ortho.addActionListener(e -> window.cameraView().setOrthographic(ortho.isSelected()));
         menu.add(ortho);
-        menu.add(camera("Fit to view", KeyEvent.VK_F, () -> window.view().refit()));
-        menu.add(camera("Reset camera", KeyEvent.VK_R, () -> window.view().fit()));
+        menu.add(camera("Fit to view", KeyEvent.VK_F, () -> window.cameraView().refit()));
+        menu.add(camera("Reset camera", KeyEvent.VK_R, () -> window.cameraView().fit()));
         menu.addSeparator();
         JMenuItem messages = new JMenuItem("Messages…");
         messages.setName("view.messages");
