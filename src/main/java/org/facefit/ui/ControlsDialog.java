@@ -35,6 +35,7 @@ final class ControlsDialog {
             {"mesh-formats.md", "mesh formats in and out"},
             {"scanner.md", "connecting a scanner"},
             {"facespace.md", "the face space and its lesson"},
+            {"craft.md", "crafting a face by pulling, Craft mode and its pull stepper"},
     };
 
     private ControlsDialog() {
@@ -63,6 +64,15 @@ final class ControlsDialog {
                                 + "Shift+drag its half-length L; the mesh and the texture follow"),
                         row("Escape", "cancel the drag or the pending point"),
                         row("Photo: wheel / right-drag / right double-click", "zoom / pan / fit the photo"))),
+                new Section("Craft mode (Craft menu, the tool bar's Craft button)", List.of(
+                        row("Left-drag a handle (a dot on a curve)", "pull that point of the contour curve; a segment of the curve "
+                                + "follows, the longer the pull the longer the segment"),
+                        row("Shift+left-drag on the face", "pull any point of the face"),
+                        row(depth + " held while pulling", "up/down moves the point towards/away from you"),
+                        row("Other drags, wheel, double-click", "turn, pan, zoom and reset Craft mode's view, as above"),
+                        row("1–6, O, F, R", "the camera keys above act on Craft mode's view while it shows"),
+                        row("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a whole pull (or a reset)"),
+                        row("Craft → Step through a pull…", "the last pull stage by stage (the stepper keys below)"))),
                 new Section("Files and editing", List.of(
                         row("Ctrl+O", "open a project, mesh or photo (chosen by the file's type)"),
                         row("Ctrl+Shift+O / File → Open mesh…", "open a photo / a mesh"),
@@ -80,7 +90,7 @@ final class ControlsDialog {
                         row("Stepper: Home / End", "first / last stage"),
                         row("Stepper: click the flattened region", "choose the vertex whose weights are shown"),
                         row("Compare: H / M / L / Z", "heat-map / next metric / log or linear scale / zoom on the mouth"),
-                        row("Escape", "closes any tool window (stepper, compare, face-space lesson, messages, this page)"))),
+                        row("Escape", "closes any tool window (stepper, compare, face-space lesson, pull stepper, messages, this page)"))),
                 new Section("Help", List.<String[]>of(row("F1", "this page"))));
     }
 

@@ -24,7 +24,8 @@ class AboutDialogTest {
     @Test
     void controlsHelpNamesEveryKey() {
         String html = ControlsDialog.html();
-        for (String key : new String[] {"1 / 2 / 3", "F", "S / T / W", "Double-click", "Mouse wheel"}) {
+        for (String key : new String[] {"1 / 2 / 3", "F", "S / T / W", "Double-click", "Mouse wheel", "Craft mode",
+                "Shift+left-drag on the face", "Step through a pull"}) {
             assertTrue(html.contains(key), key);
         }
     }
