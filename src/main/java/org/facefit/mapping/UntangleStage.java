@@ -38,6 +38,11 @@ final class UntangleStage {
      * change moved within which a warm start does not carry the previous offsets.
      */
     static final int SHAPE_CHANGE_RINGS = 8;
+    /**
+     * Rings (× the resolution factor) around the moved vertices whose free vertices the first
+     * attempt after a shape change optimises, from the previous offsets carried everywhere.
+     */
+    static final int RELAX_RINGS = 2;
     /** Past runs kept for reuse. */
     static final int HISTORY = 4;
 
@@ -127,21 +132,24 @@ final class UntangleStage {
         Untangler u = Untangler.precompute(pos, mesh.triangles(), pinned).stopWhen(stop);
         double[] out = null;
         Past prev = history.peekFirst(); // of any pins: the newest result is the best start
-        if (warm && prev != null && prev.untangled != null && prev.linear.length == linear.length
-                && prev.positions.length == pos.length) {
-            // warm start: the previous fold-free map carried by the change of the linear map; pinned
-            // vertices take the linear map's values (untangled = linear there; after a pin change the
-            // newly pinned ones are not yet). After a change of the head's shape (a template drag)
-            // only vertices whose surroundings kept their shape are carried: the old offsets where
-            // the shape changed leave slivers, so there the start is the linear map (untangled cold,
-            // locally). Usually fold-free already, or nearly: a local solve.
-            boolean[] carry = unchangedSurroundings(prev.positions, pos);
-            double[] guess = linear.clone();
-            for (int v = 0; v < pinned.length; v++) {
-                if (pinned[v] || !carry[v]) continue;
-                guess[2 * v] += prev.untangled[2 * v] - prev.linear[2 * v];
-                guess[2 * v + 1] += prev.untangled[2 * v + 1] - prev.linear[2 * v + 1];
-            }
+        boolean canWarm = warm && prev != null && prev.untangled != null && prev.linear.length == linear.length
+                && prev.positions.length == pos.length;
+        // warm start: the previous fold-free map carried by the change of the linear map; pinned
+        // vertices take the linear map's values (untangled = linear there; after a pin change the
+        // newly pinned ones are not yet)
+        boolean[] moved = canWarm ? moved(prev.positions, pos) : null;
+        if (moved != null) {
+            // after a change of the head's shape (a template drag) the offsets are carried everywhere
+            // and the energy is minimised near the moved vertices, where they leave slivers: a small
+            // zone, fold-free or nearly from the start
+            double[] relaxed = carried(prev, linear, null);
+            last = u.relax(relaxed, moved, RELAX_RINGS);
+            if (last.foldFree()) out = relaxed;
+        }
+        if (out == null && canWarm) {
+            // else only vertices whose surroundings kept their shape are carried and the start is the
+            // linear map near the moved ones (untangled cold, locally)
+            double[] guess = carried(prev, linear, unchangedSurroundings(prev.positions, pos));
             Untangler.Result r = u.solve(guess);
             if (r.foldFree()) { out = guess; last = r; }
         }
@@ -152,6 +160,29 @@ final class UntangleStage {
         untangled = last.badAfter() < last.badBefore() || last.badBefore() == 0 ? out : null;
         history.addFirst(new Past(pinned, pos.clone(), linear.clone(), untangled == null ? null : untangled.clone(), last));
         while (history.size() > HISTORY) history.removeLast();
+    }
+
+    /** {@code linear + (U_prev − L_prev)} at the unpinned vertices where {@code carry} is null or true. */
+    private double[] carried(Past prev, double[] linear, boolean[] carry) {
+        double[] guess = linear.clone();
+        for (int v = 0; v < pinned.length; v++) {
+            if (pinned[v] || carry != null && !carry[v]) continue;
+            guess[2 * v] += prev.untangled[2 * v] - prev.linear[2 * v];
+            guess[2 * v + 1] += prev.untangled[2 * v + 1] - prev.linear[2 * v + 1];
+        }
+        return guess;
+    }
+
+    /** The vertices that moved by more than {@link #REUSE_POSITION}; null when none did. */
+    private static boolean[] moved(double[] before, double[] after) {
+        int n = before.length / 3;
+        boolean[] m = new boolean[n];
+        boolean any = false;
+        for (int v = 0; v < n; v++) {
+            for (int k = 0; k < 3 && !m[v]; k++) m[v] = Math.abs(before[3 * v + k] - after[3 * v + k]) > REUSE_POSITION;
+            any |= m[v];
+        }
+        return any ? m : null;
     }
 
     /**

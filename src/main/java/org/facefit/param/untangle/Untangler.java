@@ -254,19 +254,43 @@ public final class Untangler {
     }
 
     /** Untangles {@code uv} (#V by 2) in place with the given settings; see {@link #stopWhen}. */
-    public Result solve(double[] uv, Config cfg) {
+    public Result solve(double[] uv, Config cfg) { return solve(uv, cfg, null); }
+
+    /**
+     * Like {@link #solve(double[])}, but the first round's zone also holds the free vertices within
+     * {@code rings} rings ({@code × } the resolution factor) of the {@code region} vertices, folded or
+     * not: the same energy ({@link FoldoverFreeEnergy}, Garanzha et al. 2021 eq. 2) is minimised there,
+     * which opens the slivers a carried start leaves where the mesh changed shape. The rest of the map
+     * is constant; later rounds (only while bad triangles remain) grow around the bad ones as usual.
+     * No redo with other settings: a result that is not fold-free is the caller's to replace.
+     */
+    public Result relax(double[] uv, boolean[] region, int rings) {
+        if (region.length != vertexCount) throw new IllegalArgumentException(region.length + " region flags for " + vertexCount + " vertices");
+        boolean[] seed = new boolean[tris.length / 3];
+        for (int t = 0; t < seed.length; t++) seed[t] = region[tris[3 * t]] || region[tris[3 * t + 1]] || region[tris[3 * t + 2]];
+        Config cfg = resolutionFactor() < 2 ? LBFGS : DEFAULT;
+        return solve(uv, cfg.withInitialRings(rings), seed);
+    }
+
+    private Result solve(double[] uv, Config cfg, boolean[] seed) {
         if (uv.length != 2 * vertexCount) throw new IllegalArgumentException(uv.length / 2 + " UVs for " + vertexCount + " vertices");
         int orient = orientation(uv);
         boolean[] bad = bad(uv, orient);
         int before = count(bad);
-        double[] input = cfg.equals(LBFGS) ? null : uv.clone();
+        double[] input = cfg.equals(LBFGS) || seed != null ? null : uv.clone();
         int rings = cfg.initialRings() * resolutionFactor(), rounds = 0, outer = 0, inner = 0, evals = 0, free = 0, zoneTris = 0;
         int now = before, badBeforeRound = before;
-        while (now > 0 && rounds < cfg.maxRounds()) {
+        boolean seeded = seed != null && count(seed) > 0;
+        while ((now > 0 || seeded && rounds == 0) && rounds < cfg.maxRounds()) {
             checkStop();
             rounds++;
             int[] var = new int[vertexCount];
-            int[] zoneVerts = zone(bad, rings, var);
+            boolean[] around = bad;
+            if (seeded && rounds == 1) {
+                around = bad.clone();
+                for (int t = 0; t < around.length; t++) around[t] |= seed[t];
+            }
+            int[] zoneVerts = zone(around, rings, var);
             if (zoneVerts.length == 0) break;
             // stalled: the zone cannot grow any more (pinned contours around it) and the last round on
             // it removed no bad triangle — further rounds repeat it (seconds at a wild correspondence)
