@@ -98,6 +98,44 @@ class UntanglerTest {
         assertTrue(u.solve(uv).foldFree(), "without the stop the same untangler finishes");
     }
 
+    /** Smallest gain of the smallest UV triangle area that {@link Untangler#relax} must bring to a sliver. */
+    static final double MIN_SLIVER_GAIN = 10;
+
+    @Test
+    void relaxOpensASliverNearTheRegionAndLeavesTheRestExactly() {
+        int n = 15;
+        double[] p = gridPositions(n);
+        int[] t = gridTriangles(n);
+        double[] uv = uvOf(p);
+        // push vertex (7, 7) almost onto its neighbour's diagonal: fold-free, but slivers
+        int v = 7 * n + 7, far = 2 * n + 2;
+        double h = 1 / (n - 1.0);
+        uv[2 * v] += 0.98 * h;
+        uv[2 * v + 1] += 0.98 * h;
+        Untangler u = Untangler.precompute(p, t, borderPinned(n));
+        assertEquals(0, count(u.bad(uv, 1)), "the start is fold-free");
+        double before = minArea(uv, t);
+        double[] start = uv.clone();
+        boolean[] region = new boolean[n * n];
+        region[v] = true;
+        Untangler.Result r = u.relax(uv, region, 2);
+        assertTrue(r.foldFree(), "relaxed: " + r);
+        assertEquals(0, count(u.bad(uv, 1)), "no bad triangle after relax");
+        assertTrue(minArea(uv, t) >= MIN_SLIVER_GAIN * before, "smallest area " + before + " -> " + minArea(uv, t));
+        assertTrue(uv[2 * v] != start[2 * v], "the region's vertex moved");
+        assertEquals(start[2 * far], uv[2 * far], 0.0, "a vertex 5 rings away is constant");
+        assertEquals(start[2 * far + 1], uv[2 * far + 1], 0.0, "a vertex 5 rings away is constant");
+    }
+
+    static double minArea(double[] uv, int[] t) {
+        double m = Double.POSITIVE_INFINITY;
+        for (int f = 0; f < t.length / 3; f++) {
+            int i = t[3 * f], j = t[3 * f + 1], k = t[3 * f + 2];
+            m = Math.min(m, ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1]) - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2);
+        }
+        return m;
+    }
+
     @Test
     void foldFreeMapIsLeftExactlyWhereItIs() {
         int n = 7;
