@@ -97,12 +97,13 @@ final class UntangleStage {
 
     /**
      * Untangles the linear UVs on the current mesh positions. Warm (after any run — texture-point
-     * moves, the first run after the pins changed: a correspondence added, deleted or undone; after a
-     * template drag the head's shape changed and old offsets there can leave slivers, so near the
-     * moved vertices the start is the linear map):
+     * moves, the first run after the pins changed: a correspondence added, deleted or undone):
      * from the previous result shifted by the change of the linear map, {@code linear + (U_prev −
-     * L_prev)}, left as it is when already fold-free and else untangled locally; cold (first run, or
-     * when the warm start does not end fold-free): from the linear map. Kept only if it has fewer
+     * L_prev)}, left as it is when already fold-free and else untangled locally. After a template
+     * drag (the head's shape changed; the carried offsets leave slivers there) that start is relaxed
+     * within {@link #RELAX_RINGS} rings of the moved vertices ({@link Untangler#relax}); if that is
+     * not fold-free, the start is the linear map near the moved vertices. Cold (first run, or
+     * when the warm starts do not end fold-free): from the linear map. Kept only if it has fewer
      * bad triangles than its start (else the linear map is shown). Deterministic for equal inputs and
      * equal history. Stopped early ({@link #stopWhen}): nothing is kept and the linear map is shown.
      */
