@@ -265,7 +265,8 @@ public final class Untangler {
      * No redo with other settings: a result that is not fold-free is the caller's to replace.
      */
     public Result relax(double[] uv, boolean[] region, int rings) {
-        if (region.length != vertexCount) throw new IllegalArgumentException(region.length + " region flags for " + vertexCount + " vertices");
+        if (region.length != vertexCount)
+            throw new IllegalArgumentException(region.length + " region flags for " + vertexCount + " vertices");
         boolean[] seed = new boolean[tris.length / 3];
         for (int t = 0; t < seed.length; t++) seed[t] = region[tris[3 * t]] || region[tris[3 * t + 1]] || region[tris[3 * t + 2]];
         Config cfg = resolutionFactor() < 2 ? LBFGS : DEFAULT;

@@ -131,7 +131,9 @@ class UntanglerTest {
         double m = Double.POSITIVE_INFINITY;
         for (int f = 0; f < t.length / 3; f++) {
             int i = t[3 * f], j = t[3 * f + 1], k = t[3 * f + 2];
-            m = Math.min(m, ((uv[2 * j] - uv[2 * i]) * (uv[2 * k + 1] - uv[2 * i + 1]) - (uv[2 * k] - uv[2 * i]) * (uv[2 * j + 1] - uv[2 * i + 1])) / 2);
+            double ux = uv[2 * j] - uv[2 * i], uy = uv[2 * j + 1] - uv[2 * i + 1];
+            double vx = uv[2 * k] - uv[2 * i], vy = uv[2 * k + 1] - uv[2 * i + 1];
+            m = Math.min(m, (ux * vy - vx * uy) / 2);
         }
         return m;
     }
