@@ -27,15 +27,21 @@ public final class Launcher {
     public static void main(String[] args) {
         // Exit as soon as the work is done: after the window closed, pools and timers (autosave, drag and
         // untangle workers, AWT's own shutdown) would otherwise keep the JVM alive for seconds.
-        System.exit(run(args, System.out, System.err));
+        int code = run(args, System.out, System.err);
+        if (code == 0 && isGui(args)) FaceFitApp.haltAfterQuit(code);
+        System.exit(code);
     }
 
     /** Runs FaceFit with the given arguments; returns the exit code (the application's once its window closed). */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length == 0 || args[0].equals("gui") || args[0].equals("open")) {
+        if (isGui(args)) {
             return launchGui(Arrays.asList(args).subList(Math.min(1, args.length), args.length), err);
         }
         return Main.run(args, commands(), out, err);
+    }
+
+    private static boolean isGui(String[] args) {
+        return args.length == 0 || args[0].equals("gui") || args[0].equals("open");
     }
 
     /** The command line's commands with the ones composed here. */

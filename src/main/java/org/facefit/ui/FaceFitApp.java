@@ -91,6 +91,29 @@ public final class FaceFitApp {
     }
 
     /**
+     * Ends the process after an orderly quit, once the window's own closing work (autosave, recovery
+     * copy) has run and the preferences are written: {@link Runtime#halt} skips the JVM's exit wait (AWT's
+     * native thread, pools) of several hundred milliseconds. Shutdown hooks do not run, so everything they
+     * would do is done here first (after a stop signal the hooks run instead and this returns); a class-data
+     * archive being recorded is still written by the JVM.
+     */
+    public static void haltAfterQuit(int code) {
+        if (shuttingDown()) return; // a stop signal: the shutdown hooks (Termination) finish the work
+        try {
+            EventQueue.invokeAndWait(() -> { }); // every windowClosed listener has returned
+            java.util.prefs.Preferences.userRoot().flush();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } catch (InvocationTargetException | java.util.prefs.BackingStoreException e) {
+            System.err.println("facefit: could not write the preferences: " + e.getMessage());
+        }
+        timing("JVM exit");
+        System.out.flush();
+        System.err.flush();
+        Runtime.getRuntime().halt(code);
+    }
+
+    /**
      * Opens the main window without waiting for it to close: on the given files, or on the embedded
      * head and photo when there are none. Returns once the window is visible. Its questions go to
      * the {@link Dialogs} service in use (tests install {@link Dialogs#headless()} first).
@@ -111,6 +134,8 @@ public final class FaceFitApp {
             timing("window built");
             holder[0] = w;
             w.view().onFirstPaint(() -> whenHeadDrawn(w));
+            // Plain frames until the default project's mapping is ready (StartMapWriter ends them).
+            w.view().setStartFrames(files.isEmpty());
             w.setVisible(true);
             timing("window visible");
             if (!files.isEmpty()) w.open(files);
@@ -118,6 +143,7 @@ public final class FaceFitApp {
         MainWindow w = holder[0];
         defaults.whenComplete((d, err) -> EventQueue.invokeLater(() -> {
             if (err != null) {
+                w.view().setStartFrames(false);
                 w.showError("Could not open the default head", String.valueOf(err.getCause() != null ? err.getCause().getMessage() : err));
             } else if (d != null) {
                 timing("default head and photo read");
@@ -132,6 +158,17 @@ public final class FaceFitApp {
             w.documentFiles().offerRecovery();
         }));
         return w;
+    }
+
+    private static boolean shuttingDown() {
+        Thread probe = new Thread(() -> { });
+        try {
+            Runtime.getRuntime().addShutdownHook(probe);
+            Runtime.getRuntime().removeShutdownHook(probe);
+            return false;
+        } catch (IllegalStateException e) {
+            return true;
+        }
     }
 
     private static void warmUpGl() {

@@ -22,9 +22,14 @@ final class StartMapWriter {
 
     static void whenMapped(MainWindow w, BufferedImage photo, boolean store) {
         SwingWorker<?, ?> starting = w.editTools().starting();
-        if (starting == null) return;
+        if (starting == null) {
+            w.view().setStartFrames(false);
+            return;
+        }
         starting.addPropertyChangeListener(e -> {
-            if (!"state".equals(e.getPropertyName()) || e.getNewValue() != SwingWorker.StateValue.DONE || starting.isCancelled()) return;
+            if (!"state".equals(e.getPropertyName()) || e.getNewValue() != SwingWorker.StateValue.DONE) return;
+            w.view().setStartFrames(false);
+            if (starting.isCancelled()) return;
             StartupTiming.mark("mapping ready");
             MappingSession s = w.document().mappingSession();
             if (!store || s == null || w.document().isDirty() || !s.isSettled()

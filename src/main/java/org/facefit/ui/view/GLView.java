@@ -70,6 +70,8 @@ public final class GLView extends AWTGLCanvas {
     private Consumer<String> errorListener = s -> { };
     private Runnable firstPaintListener = () -> { };
     private boolean multisampleFallbackTried;
+    /** While set, frames at rest are drawn straight into the canvas, without the multisampled offscreen pass. */
+    private volatile boolean startFrames;
     private boolean failed;
     private Predicate<MouseEvent> cameraFilter = e -> true;
     private RenderTarget restTarget;
@@ -195,7 +197,7 @@ public final class GLView extends AWTGLCanvas {
             glClearDepth(1.0);
             glClear(GL_DEPTH_BUFFER_BIT);
             renderer.renderOverlays(camera, w, h);
-        } else if (restSamples > 0) {
+        } else if (restSamples > 0 && !startFrames) {
             restTarget = sized(restTarget, w, h, restSamples);
             restTarget.bind();
             renderer.render(camera, w, h);
@@ -211,6 +213,17 @@ public final class GLView extends AWTGLCanvas {
         if (t != null && t.width() == w && t.height() == h) return t;
         if (t != null) t.dispose();
         return new RenderTarget(w, h, samples);
+    }
+
+    /**
+     * Draws the frames at rest without multisampling while the application starts ({@code true}), or
+     * multisampled again ({@code false}, which redraws). On a software renderer (llvmpipe) the 4×
+     * multisampled offscreen frame is the costliest part of the first frame (docs/benchmarks/ui.md).
+     */
+    public void setStartFrames(boolean on) {
+        boolean was = startFrames;
+        startFrames = on;
+        if (was && !on) repaint();
     }
 
     /** When frames are drawn: interactions, collapsing frame requests. */
