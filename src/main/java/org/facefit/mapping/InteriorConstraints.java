@@ -8,8 +8,6 @@ import org.facefit.mesh.Mesh;
 import org.ejml.data.DMatrixSparseCSC;
 import org.ejml.data.DMatrixSparseTriplet;
 import org.ejml.ops.DConvertMatrixStruct;
-import org.facefit.linalg.MinimumDegree;
-import org.facefit.linalg.Ordering;
 import org.facefit.linalg.SparseSolver;
 import org.facefit.param.BarycentricMapper;
 import org.facefit.param.MeshRegion;
@@ -131,8 +129,7 @@ final class InteriorConstraints {
         }
         DMatrixSparseCSC l = DConvertMatrixStruct.convert(t, (DMatrixSparseCSC) null);
         SparseSolver solver = new SparseSolver();
-        Ordering order = ordering == Parameterizer.OrderingKind.NATURAL ? Ordering.NATURAL : new MinimumDegree();
-        solver.precompute(l, order, SparseSolver.Kind.GENERAL);
+        solver.precompute(l, ordering.create(), SparseSolver.Kind.GENERAL);
         int n = points.size();
         double[][] k = new double[n][];
         double[][] src = new double[2][nu], mid = new double[2][nu], sol = new double[2][nu];

@@ -35,7 +35,19 @@ import org.facefit.linalg.TwoColumns;
  */
 public final class Parameterizer {
     /** Which fill-reducing ordering {@link #precompute} uses. */
-    public enum OrderingKind { NATURAL, REVERSE_CUTHILL_MCKEE, MINIMUM_DEGREE, NESTED_DISSECTION }
+    public enum OrderingKind {
+        NATURAL, REVERSE_CUTHILL_MCKEE, MINIMUM_DEGREE, NESTED_DISSECTION;
+
+        /** A new ordering of this kind. */
+        public Ordering create() {
+            switch (this) {
+                case NATURAL: return Ordering.NATURAL;
+                case REVERSE_CUTHILL_MCKEE: return new ReverseCuthillMcKee();
+                case MINIMUM_DEGREE: return new MinimumDegree();
+                default: return new NestedDissection();
+            }
+        }
+    }
 
     /** How the last {@link #solve} was done. */
     public record SolveStats(boolean direct, int iterations, double relativeResidual) {}
@@ -172,7 +184,7 @@ public final class Parameterizer {
         assemble();
         buildIncidence();
         long t1 = System.nanoTime();
-        int[] perm = ordering(nu).order(a);
+        int[] perm = orderingKind.create().order(a);
         long t2 = System.nanoTime();
         solver.precompute(a, perm, SparseSolver.Kind.GENERAL);
         long t3 = System.nanoTime();
@@ -181,15 +193,6 @@ public final class Parameterizer {
         haveSolution = false;
         xu = new double[nu]; xv = new double[nu]; bu = new double[nu]; bv = new double[nu];
         ru = new double[nu]; rv = new double[nu]; du = new double[nu]; dv = new double[nu];
-    }
-
-    private Ordering ordering(int nu) {
-        switch (orderingKind) {
-            case NATURAL: return Ordering.NATURAL;
-            case REVERSE_CUTHILL_MCKEE: return new ReverseCuthillMcKee();
-            case MINIMUM_DEGREE: return new MinimumDegree();
-            default: return new NestedDissection();
-        }
     }
 
     private void updateCentroids() {
