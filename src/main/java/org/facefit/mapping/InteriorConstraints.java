@@ -132,23 +132,18 @@ final class InteriorConstraints {
         solver.precompute(l, ordering.create(), SparseSolver.Kind.GENERAL);
         int n = points.size();
         double[][] k = new double[n][];
-        double[][] src = new double[2][nu], mid = new double[2][nu], sol = new double[2][nu];
-        for (int c = 0; c < n; c += 2) {
-            for (int d = 0; d < 2; d++) {
-                Arrays.fill(src[d], 0);
-                if (c + d < n) for (int v : points.get(c + d).own()) src[d][unknownOf[v]] = 1;
+        double[][] src = new double[n][nu], mid = new double[n][nu], sol = new double[n][nu];
+        for (int c = 0; c < n; c++) for (int v : points.get(c).own()) src[c][unknownOf[v]] = 1;
+        // biharmonic bump: L u = w, L w = point load (u = 0 and Lu = 0 on the contours)
+        solver.solveParallel(src, mid);
+        solver.solveParallel(mid, sol);
+        for (int c = 0; c < n; c++) {
+            double[] col = new double[rows.length];
+            for (int r = 0; r < rows.length; r++) {
+                int u = unknownOf[rows[r]];
+                col[r] = u < 0 ? 0 : sol[c][u];
             }
-            // biharmonic bump: L u = w, L w = point load (u = 0 and Lu = 0 on the contours)
-            solver.solve(src, mid);
-            solver.solve(mid, sol);
-            for (int d = 0; d < 2 && c + d < n; d++) {
-                double[] col = new double[rows.length];
-                for (int r = 0; r < rows.length; r++) {
-                    int u = unknownOf[rows[r]];
-                    col[r] = u < 0 ? 0 : sol[d][u];
-                }
-                k[c + d] = col;
-            }
+            k[c] = col;
         }
         // A = S·K (the columns evaluated at the constraint points); K ← K·A⁻¹ so that S·K = I
         double[][] a = new double[n][n];
