@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.io.InputStream;
 import java.io.PrintStream;
 import java.nio.file.Files;
@@ -17,6 +18,7 @@ import java.util.Map;
 import org.facefit.data.EmbeddedData;
 import org.facefit.files.AtomicFiles;
 import org.facefit.files.OutputFolder;
+import org.facefit.image.Rgba;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
@@ -34,6 +36,7 @@ import org.facefit.render.GlUnavailableException;
 import org.facefit.render.OffscreenRenderer;
 import org.facefit.render.SceneRenderer;
 import org.facefit.mapping.MappingSnapshot;
+import org.facefit.texture.HeadSegmentation;
 import org.facefit.texture.OpeningCaps;
 import org.facefit.texture.OpeningCoverage;
 import org.facefit.texture.RestOfHeadFill;
@@ -63,7 +66,8 @@ public final class MapCommand implements Command {
                   head.ply                     binary PLY with the same UVs (texture: texture.png)
                   head-templates.obj/.mtl, texture-templates.png   the same with templates
                   head-templates.glb, head-templates.ply          (likewise)
-                  photo.png                    the untouched photo (what the texture points refer to)
+                  segmentation.png             the photo, its background (HeadSegmentation) tinted magenta
+  photo.png                    the untouched photo (what the texture points refer to)
                   front.png side.png three-quarter.png                  renders without templates
                   templates-front.png templates-side.png templates-three-quarter.png   with templates
                   uv.png, uv-templates.png     the texture with the UV mesh drawn over it (red: flipped)
@@ -172,7 +176,8 @@ public final class MapCommand implements Command {
         Path dir = folder.dir();
         try (folder) {
             ImageFiles.writePng(texture, dir.resolve("photo.png"));
-            InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"));
+            InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"),
+                    dir.resolve("segmentation.png"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
             OpeningCaps.Result caps = capped(s, mesh, metrics.putObject("openingCaps"));
             MeshIO.writeObj(caps.mesh(), dir.resolve("head.obj"), "texture.png");
@@ -285,6 +290,14 @@ public final class MapCommand implements Command {
      * unusable rest-of-head pixels filled ({@link RestOfHeadFill}), else the photo; the figures go into {@code m}.
      */
     static InterleavedU8 renderingTexture(MappingSession s, Mesh mesh, InterleavedU8 photo, ObjectNode m) {
+        return renderingTexture(s, mesh, photo, m, null);
+    }
+
+    /**
+     * As {@link #renderingTexture(MappingSession, Mesh, InterleavedU8, ObjectNode)}; with {@code maskPng} the
+     * segmentation's background is also written there, tinted over the photo ({@link HeadSegmentation#overlay}).
+     */
+    static InterleavedU8 renderingTexture(MappingSession s, Mesh mesh, InterleavedU8 photo, ObjectNode m, Path maskPng) {
         if (!s.project().mapping().fillsOutside()) {
             m.put("filledPixels", 0);
             return photo;
@@ -297,6 +310,14 @@ public final class MapCommand implements Command {
         m.put("bledPixels", r.bled());
         m.put("usedPixels", r.usedPixels());
         m.put("backgroundTexelFraction", r.backgroundTexelFraction());
+        if (maskPng != null && r.segmentation() != null) {
+            try {
+                ImageFiles.writePng(Rgba.fromArgb(photo.width, photo.height,
+                        HeadSegmentation.overlay(Rgba.toArgb(photo), r.segmentation().background())), maskPng);
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        }
         m.put("segmentationBackgroundTexels", r.segmentationBackgroundUsed());
         if (r.segmentation() != null) {
             m.put("segmentationMs", r.segmentation().millis());

@@ -25,9 +25,9 @@ import java.util.Set;
  *       √((x−cx)²/a² + (y−cy)²/b²)), so the rule does not depend on the photo's size or framing.</li>
  *   <li>Work image: the box ρ ≤ {@link #ROI_RHO} (clipped to the photo), box-averaged to at most
  *       {@link #WORK_SIDE} pixels on its longer side; BoofCV SLIC superpixels on it, CIE Lab means per
- *       superpixel ({@link ColorLab}).</li>
+ *       superpixel ({@link ColorLab}). Photo pixels outside it are background: the head ends near ρ = 1.4.</li>
  *   <li>Seeds: person = superpixels mostly of face pixels (skin) and the cap just above the face
- *       ({@link #HAIR_RHO}, {@link #HAIR_TOP}: hair or scalp in a portrait); background = superpixels
+ *       ({@link #HAIR_RHO}, {@link #HAIR_TOP}, {@link #HAIR_SIDE}: hair or scalp in a portrait); background = superpixels
  *       whose centroid lies at ρ ≥ {@link #BACKGROUND_RHO} of the head ellipse ({@link #HEAD_WIDTH}) and
  *       above the chin (y &lt; cy + b: below it is the body, neither head nor wall).</li>
  *   <li>Data term per superpixel: background likelihood from its Lab distance d to the nearest
@@ -92,8 +92,13 @@ public final class HeadSegmentation {
      * face ellipse ...
      */
     public static final double HAIR_RHO = 1.3;
-    /** ... whose centroid lies above cy − HAIR_TOP·b. */
+    /** ... whose centroid lies above cy − HAIR_TOP·b ... */
     public static final double HAIR_TOP = 0.6;
+    /**
+     * ... and within this many face half-widths of the face's vertical axis: the skull above the forehead is
+     * about as wide as the face region, beside it (the cap's corners) a portrait shows the wall.
+     */
+    public static final double HAIR_SIDE = 0.8;
     /** Normalised radius where the spatial prior is even. */
     public static final double PRIOR_RHO = 1.3;
     /** Width of the spatial prior's transition (face radii). */
@@ -106,7 +111,7 @@ public final class HeadSegmentation {
     /**
      * The segmentation.
      *
-     * @param background  W·H, true = photo background (false outside the work region)
+     * @param background  W·H, true = photo background (true outside the work region too, where no head reaches)
      * @param count       true entries
      * @param superpixels SLIC's count
      * @param millis      time taken
@@ -162,7 +167,7 @@ public final class HeadSegmentation {
         slic.segment(rgb, labels);
         int m = slic.getTotalSuperpixels();
         double[] lab = new double[3 * m], rho = new double[m], faceShare = new double[m], cyS = new double[m];
-        double[] faceRho = new double[m];
+        double[] faceRho = new double[m], side = new double[m];
         double hcy = cy - HEAD_SHIFT * b;
         int[] size = new int[m];
         float[] px = new float[3];
@@ -176,6 +181,7 @@ public final class HeadSegmentation {
                 rho[l] += iy > cy ? Math.min(headRho, Math.abs(ix - cx) / (NECK_WIDTH * a)) : headRho;
                 faceRho[l] += Math.hypot((ix - cx) / a, (iy - cy) / b);
                 cyS[l] += iy;
+                side[l] += Math.abs(ix - cx) / a;
                 faceShare[l] += faceFrac[y * ww + x];
                 size[l]++;
             }
@@ -184,9 +190,9 @@ public final class HeadSegmentation {
         for (int l = 0; l < m; l++) {
             if (size[l] == 0) continue;
             for (int c = 0; c < 3; c++) lab[3 * l + c] /= size[l];
-            rho[l] /= size[l]; faceRho[l] /= size[l]; cyS[l] /= size[l]; faceShare[l] /= size[l];
+            rho[l] /= size[l]; faceRho[l] /= size[l]; cyS[l] /= size[l]; faceShare[l] /= size[l]; side[l] /= size[l];
             if (faceShare[l] > 0.5) personSeeds.add(l);
-            else if (faceRho[l] < HAIR_RHO && cyS[l] < cy - HAIR_TOP * b) personSeeds.add(l);
+            else if (faceRho[l] < HAIR_RHO && cyS[l] < cy - HAIR_TOP * b && side[l] < HAIR_SIDE) personSeeds.add(l);
             else if (rho[l] >= BACKGROUND_RHO && cyS[l] < cy + b) bgSeeds.add(l);
         }
         List<Set<Integer>> adj = adjacency(labels, m);
@@ -227,10 +233,17 @@ public final class HeadSegmentation {
         for (int l = 0; l < m; l++) if (!reach[l]) bg[l] = true;
         boolean[] out = new boolean[w * h];
         int count = 0;
+        // outside the work region (ρ > ROI_RHO, well beyond the head ellipse) nothing is the head
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int i = y * w + x;
+                if ((y < y0 || y >= y0 + wh * f || x < x0 || x >= x0 + ww * f) && !face[i]) { out[i] = true; count++; }
+            }
+        }
         double[] pl = new double[3];
-        for (int y = y0; y < y1; y++) {
+        for (int y = y0; y < y0 + wh * f; y++) {
             int wy = Math.min(wh - 1, (y - y0) / f);
-            for (int x = x0; x < x1; x++) {
+            for (int x = x0; x < x0 + ww * f; x++) {
                 int i = y * w + x;
                 if (face[i]) continue;
                 int wx = Math.min(ww - 1, (x - x0) / f), l = labels.get(wx, wy);
@@ -255,6 +268,17 @@ public final class HeadSegmentation {
             }
         }
         return new Result(out, count, m, (System.nanoTime() - t0) / 1e6);
+    }
+
+    /** A copy of {@code argb} with the pixels {@code background} calls background blended half with magenta (a debug view). */
+    public static int[] overlay(int[] argb, boolean[] background) {
+        int[] out = argb.clone();
+        for (int i = 0; i < out.length; i++) {
+            if (!background[i]) continue;
+            int c = out[i], r = (((c >> 16) & 255) + 255) / 2, g = ((c >> 8) & 255) / 2, b = ((c & 255) + 255) / 2;
+            out[i] = 0xFF000000 | r << 16 | g << 8 | b;
+        }
+        return out;
     }
 
     private static int clamp(int v, int n) {
