@@ -245,12 +245,12 @@ public final class MapCommand implements Command {
     private record Suggested(Project project, WorkingTexture working) {
     }
 
-    /** Suggests the points on the photo (its summary printed), then keeps the decoded photo only reduced. */
+    /** Suggests the points on the photo decoded at the working size (its summary printed). */
     private static Suggested suggested(Path photo, PrintStream out, int maxSide) throws CliException {
-        PhotoSuggestion ps = PhotoSuggestion.of(photo).requireFace();
+        PhotoSuggestion ps = PhotoSuggestion.of(photo, maxSide).requireFace();
         out.println(ps.summary());
         Project p = ps.project();
-        return new Suggested(p, WorkingTexture.of(p, ps.image(), maxSide));
+        return new Suggested(p, WorkingTexture.of(p, new ImageFiles.Fitted(ps.image(), ps.fileWidth(), ps.fileHeight())));
     }
 
     /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */

@@ -4,7 +4,6 @@ import boofcv.struct.image.InterleavedU8;
 import java.io.IOException;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.TexturePoint;
-import org.facefit.image.Downsample;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.io.TextureFiles;
 import org.facefit.project.Project;
@@ -38,11 +37,10 @@ record WorkingTexture(InterleavedU8 image, int fileWidth, int fileHeight) {
         return new WorkingTexture(f.image(), f.fileWidth(), f.fileHeight());
     }
 
-    /** The photo already decoded in full ({@code full}), halved to fit {@code maxSide}; the texture points scaled with it. */
-    static WorkingTexture of(Project p, InterleavedU8 full, int maxSide) {
-        InterleavedU8 img = Downsample.toFit(full, maxSide);
-        scalePoints(p, img, full.width, full.height);
-        return new WorkingTexture(img, full.width, full.height);
+    /** A photo decoded already reduced ({@code f}); the project's texture points, in the file's pixels, scaled to it. */
+    static WorkingTexture of(Project p, ImageFiles.Fitted f) {
+        scalePoints(p, f.image(), f.fileWidth(), f.fileHeight());
+        return new WorkingTexture(f.image(), f.fileWidth(), f.fileHeight());
     }
 
     private static void scalePoints(Project p, InterleavedU8 img, int fileWidth, int fileHeight) {

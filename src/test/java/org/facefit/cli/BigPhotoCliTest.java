@@ -7,11 +7,16 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import javax.imageio.ImageIO;
+import org.facefit.data.EmbeddedData;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
@@ -24,7 +29,8 @@ import org.junit.jupiter.api.io.TempDir;
  * A photo at the decoder's pixel limit (8192 × 8192 = 2^26 pixels) through {@code map} and
  * {@code scan-import}, each in a child JVM with a 1 GB heap measured by {@code /usr/bin/time}: both
  * succeed (no OutOfMemoryError), the photo is worked on reduced, and the peak resident memory stays
- * within {@link #MAX_RSS_KB}.
+ * within {@link #MAX_RSS_KB}; {@code map --photo} on an 8192² JPEG of the embedded portrait finds the face on the
+ * reduced photo.
  */
 class BigPhotoCliTest {
     static final int SIDE = 8192;
@@ -85,5 +91,26 @@ class BigPhotoCliTest {
         Path out = dir.resolve("scan");
         run("scan-import", "--texture", photo.toString(), "--points", points.toString(), "--out", out.toString());
         assertEquals(4096, ImageFiles.read(out.resolve("texture.png")).width);
+    }
+
+    @Test
+    void mapPhotoFindsTheFaceOnTheReducedJpegWithinAGigabyte() throws Exception {
+        BufferedImage portrait;
+        try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
+            portrait = ImageIO.read(in);
+        }
+        BufferedImage big = new BufferedImage(SIDE, SIDE, BufferedImage.TYPE_INT_RGB);
+        var g = big.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        g.drawImage(portrait, 0, 0, SIDE, SIDE, null);
+        g.dispose();
+        Path jpeg = dir.resolve("big.jpg");
+        assertTrue(ImageIO.write(big, "jpg", jpeg.toFile()), "a JPEG writer");
+        big = null;
+        Path out = dir.resolve("p");
+        run("map", "--photo", jpeg.toString(), "--no-templates", "--size", "64x64", "--out", out.toString());
+        JsonNode metrics = new ObjectMapper().readTree(out.resolve("metrics.json").toFile());
+        assertEquals("2048x2048", metrics.get("textureSize").get("working").asText());
+        assertEquals(0, metrics.get("withoutTemplates").get("wholeHead").get("flippedTriangles").asInt(), "flipped triangles");
     }
 }
