@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 class LocalReflattenerTest {
     /** Unchanged positions: the window system is solved by the current values, up to round-off (UV units). */
     static final double TOL_UNCHANGED = 1e-12;
-    /** Target of issue 3 for the windowed approximation, texture pixels at 512². */
+    /** Target error of the windowed approximation, texture pixels at 512². */
     static final double TOL_WINDOW_PX = 0.1;
     /** Texture size the pixel tolerance refers to (the flat domain is the unit square). */
     static final int TEXTURE = MouthDrag.SMALL_TEXTURE;

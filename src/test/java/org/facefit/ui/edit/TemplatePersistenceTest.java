@@ -13,7 +13,7 @@ import org.facefit.project.ProjectIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** A template change is written into the project, so a saved and reopened project keeps it (issue 4: no lost work). */
+/** A template change is written into the project, so a saved and reopened project keeps it. */
 class TemplatePersistenceTest {
     private static final int TEXTURE = 512;
     /** Parameters are stored as JSON doubles: they come back exactly. */
