@@ -82,23 +82,9 @@ public final class SymmetricPatternLu {
         si = java.util.Arrays.copyOf(buf, nz);
     }
 
-    /** Elimination tree of pattern(A + Aᵀ) (Liu's algorithm with path compression). */
+    /** Elimination tree of pattern(A + Aᵀ) ({@link SupernodalStructure#etree}). */
     private void etree() {
-        parent = new int[n];
-        int[] ancestor = new int[n];
-        for (int k = 0; k < n; k++) {
-            parent[k] = -1;
-            ancestor[k] = -1;
-            for (int q = sp[k]; q < sp[k + 1]; q++) {
-                int i = si[q];
-                while (i != -1 && i < k) {
-                    int inext = ancestor[i];
-                    ancestor[i] = k;
-                    if (inext == -1) { parent[i] = k; break; }
-                    i = inext;
-                }
-            }
-        }
+        parent = SupernodalStructure.etree(n, sp, si);
     }
 
     /** Column pointers of L by counting every row's reach (O(|L|)). */

@@ -1,5 +1,7 @@
 package org.facefit.paint;
 
+import org.facefit.texture.UvRaster;
+
 /**
  * The ten face components in a photo, from its MediaPipe FaceMesh landmarks ({@link MediaPipeRegions}). Inside the
  * face silhouette, its sides moved in by {@value #SILHOUETTE_INSET} of the eye distance, by priority: each eye is
@@ -94,7 +96,7 @@ public final class PhotoComponents {
         px[5] = 0.6 * xy[2 * 168] + 0.4 * xy[2 * 133];
         py[5] = 0.6 * xy[2 * 168 + 1] + 0.4 * xy[2 * 133 + 1];
         boolean[] m = new boolean[width * height];
-        PolygonMask.fill(px, py, width, height, m);
+        UvRaster.polygon(px, py, width, height, m);
         return m;
     }
 
@@ -111,7 +113,7 @@ public final class PhotoComponents {
             ys[k] = xy[2 * ids[k] + 1];
         }
         boolean[] m = new boolean[width * height];
-        PolygonMask.fill(xs, ys, width, height, m);
+        UvRaster.polygon(xs, ys, width, height, m);
         return m;
     }
 
@@ -134,7 +136,7 @@ public final class PhotoComponents {
             ys[k] = p[1];
         }
         boolean[] m = new boolean[width * height];
-        PolygonMask.fill(xs, ys, width, height, m);
+        UvRaster.polygon(xs, ys, width, height, m);
         return m;
     }
 

@@ -42,6 +42,15 @@ public final class UvRaster {
             xs[k] = uv[2 * loop[k]] * width;
             ys[k] = (1 - uv[2 * loop[k] + 1]) * height;
         }
+        polygon(xs, ys, width, height, mask);
+    }
+
+    /**
+     * Marks into {@code mask} (W·H, row-major, top first) the pixel centres inside the closed polygon (xs, ys) in pixel
+     * coordinates, pixel (x, y) centred at (x + ½, y + ½) (even–odd rule).
+     */
+    public static void polygon(double[] xs, double[] ys, int width, int height, boolean[] mask) {
+        int n = xs.length;
         double[] cross = new double[n];
         for (int y = 0; y < height; y++) {
             double py = y + 0.5;
