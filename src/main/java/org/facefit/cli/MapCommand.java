@@ -3,44 +3,28 @@ package org.facefit.cli;
 import boofcv.struct.image.InterleavedU8;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.io.InputStream;
 import java.io.PrintStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import org.facefit.data.EmbeddedData;
 import org.facefit.files.AtomicFiles;
 import org.facefit.files.OutputFolder;
-import org.facefit.image.Rgba;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.mapping.UvOverlay;
 import org.facefit.mesh.Bounds;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.MeshIO;
-import org.facefit.param.untangle.Untangler;
 import org.facefit.project.MappingOptions;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
 import org.facefit.project.TemplateSettings;
 import org.facefit.quality.MappingQuality;
-import org.facefit.render.Camera;
-import org.facefit.render.GlUnavailableException;
-import org.facefit.render.OffscreenRenderer;
-import org.facefit.render.SceneRenderer;
-import org.facefit.mapping.MappingSnapshot;
-import org.facefit.texture.HeadSegmentation;
 import org.facefit.texture.OpeningCaps;
-import org.facefit.texture.OpeningCoverage;
-import org.facefit.texture.RestOfHeadFill;
-import org.facefit.mesh.io.TextureFiles;
 
 /** {@code ./facefit map}: maps the project's texture onto its head, without and with templates (§4.3, §4.4). */
 public final class MapCommand implements Command {
@@ -143,7 +127,7 @@ public final class MapCommand implements Command {
             throw new CliException("--mesh needs --photo (see ./facefit map --help)");
         }
         project.setMapping(mappingOptions(project.mapping(), a));
-        Mesh mesh = loadMesh(project);
+        Mesh mesh = ProjectSources.loadMesh(project);
         for (Map.Entry<String, Map<String, Double>> t : overrides.entrySet()) {
             for (Map.Entry<String, Double> e : t.getValue().entrySet()) checkScale(t.getKey() + "." + e.getKey(), e.getValue(), mesh);
         }
@@ -169,7 +153,7 @@ public final class MapCommand implements Command {
         }
         metrics.put("regionTriangles", s.regionTriangleCount());
         metrics.put("controls", s.controlIds().length);
-        putMappingOptions(metrics, s);
+        MapMetrics.putMappingOptions(metrics, s);
         boolean gl = true;
         ObjectNode fill = metrics.putObject("fillOutside");
         fill.put("mode", project.mapping().fillOutside());
@@ -182,17 +166,17 @@ public final class MapCommand implements Command {
         Path dir = folder.dir();
         try (folder) {
             ImageFiles.writePng(texture, dir.resolve("photo.png"));
-            InterleavedU8 rendering = renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"),
+            InterleavedU8 rendering = MapOutputs.renderingTexture(s, mesh, texture, fill.putObject("withoutTemplates"),
                     dir.resolve("segmentation.png"));
             ImageFiles.writePng(rendering, dir.resolve("texture.png"));
-            OpeningCaps.Result caps = capped(s, mesh, metrics.putObject("openingCaps"));
+            OpeningCaps.Result caps = MapOutputs.capped(s, mesh, metrics.putObject("openingCaps"));
             MeshIO.writeObj(caps.mesh(), dir.resolve("head.obj"), "texture.png");
             MeshIO.writeGlb(caps.mesh(), rendering, dir.resolve("head.glb"));
             MeshIO.write(caps.mesh(), dir.resolve("head.ply"));
-            metrics.set("withoutTemplates", qualityJson(json, s));
-            metrics.set("timingsMs", timings(json, s));
+            metrics.set("withoutTemplates", MapMetrics.qualityJson(json, s));
+            metrics.set("timingsMs", MapMetrics.timings(json, s));
             ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv.png"));
-            gl = renders(caps.mesh(), rendering, size, dir, "", err);
+            gl = MapOutputs.renders(caps.mesh(), rendering, size, dir, "", err);
             if (!a.has("no-templates")) {
                 s.fitTemplates();
                 // a mouth the project stores closed (templates.mouth.open = false) is closed before its parameters apply
@@ -217,16 +201,16 @@ public final class MapCommand implements Command {
                 if (!overrides.isEmpty()) throw new CliException("--template: no template '" + overrides.keySet().iterator().next() + "' (templates: " + s.templateNames() + ")");
                 s.endDrag();
                 metrics.set("templates", tj);
-                metrics.set("withTemplates", qualityJson(json, s));
-                metrics.set("templateTimingsMs", timings(json, s));
-                InterleavedU8 renderingT = renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
+                metrics.set("withTemplates", MapMetrics.qualityJson(json, s));
+                metrics.set("templateTimingsMs", MapMetrics.timings(json, s));
+                InterleavedU8 renderingT = MapOutputs.renderingTexture(s, mesh, texture, fill.putObject("withTemplates"));
                 ImageFiles.writePng(renderingT, dir.resolve("texture-templates.png"));
-                Mesh cappedT = capped(s, mesh, metrics.putObject("openingCapsWithTemplates")).mesh();
+                Mesh cappedT = MapOutputs.capped(s, mesh, metrics.putObject("openingCapsWithTemplates")).mesh();
                 MeshIO.writeObj(cappedT, dir.resolve("head-templates.obj"), "texture-templates.png");
                 MeshIO.writeGlb(cappedT, renderingT, dir.resolve("head-templates.glb"));
                 MeshIO.write(cappedT, dir.resolve("head-templates.ply"));
                 ImageFiles.writePng(UvOverlay.draw(texture, mesh.triangles(), s.uvs(), s.quality().triangleFlipped(), s.snapshot().featureTexturePx()), dir.resolve("uv-templates.png"));
-                if (gl) renders(cappedT, renderingT, size, dir, "templates-", err);
+                if (gl) MapOutputs.renders(cappedT, renderingT, size, dir, "templates-", err);
             }
             metrics.put("rendered", gl);
             AtomicFiles.write(dir.resolve("metrics.json"), json.writeValueAsBytes(metrics), true);
@@ -253,36 +237,6 @@ public final class MapCommand implements Command {
         return new Suggested(p, WorkingTexture.of(p, new ImageFiles.Fitted(ps.image(), ps.fileWidth(), ps.fileHeight())));
     }
 
-    /** The mapped head with recessed caps behind its openings ({@link OpeningCaps}): what is exported and rendered. */
-    static OpeningCaps.Result capped(MappingSession s, Mesh mesh) {
-        return OpeningCaps.build(mesh, s.uvs(), OpeningCaps.faceVertices(mesh, s.snapshot().regionTriangles()));
-    }
-
-    /**
-     * {@link #capped(MappingSession, Mesh)}; its counts, its coverage of the photo's openings ({@link OpeningCoverage})
-     * and its time go into {@code m}.
-     */
-    static OpeningCaps.Result capped(MappingSession s, Mesh mesh, ObjectNode m) {
-        long t0 = System.nanoTime();
-        MappingSnapshot snap = s.snapshot();
-        OpeningCaps.Plan plan = OpeningCaps.plan(mesh, OpeningCaps.faceVertices(mesh, snap.regionTriangles()));
-        Mesh out = plan.newMesh();
-        plan.update(mesh.positions(), snap.uv(), out);
-        m.put("ms", (System.nanoTime() - t0) / 1e6);
-        m.put("openings", plan.openings()).put("addedTriangles", plan.addedTriangles());
-        long t1 = System.nanoTime();
-        OpeningCoverage.Result c = OpeningCoverage.of(plan, out, snap.contours(), s.textureWidth(), s.textureHeight());
-        putFinite(m, "eyeCoverage", c.eyes());
-        putFinite(m, "mouthInteriorCoverage", c.mouth());
-        m.put("coverageMs", (System.nanoTime() - t1) / 1e6);
-        return new OpeningCaps.Result(out, plan.openings(), plan.addedTriangles());
-    }
-
-    /** A number, or null when it is not finite (JSON has no NaN). */
-    private static void putFinite(ObjectNode m, String key, double v) {
-        if (Double.isFinite(v)) m.put(key, v);
-        else m.putNull(key);
-    }
 
     /** The project's mapping options with --parameterization / --interpolate-contours applied. */
     static MappingOptions mappingOptions(MappingOptions mo, Args a) throws CliException {
@@ -301,68 +255,6 @@ public final class MapCommand implements Command {
             throw new CliException("--fill-outside: expected " + String.join(" or ", MappingOptions.FILL_OUTSIDE_VALUES) + ", got '" + fill + "'");
         }
         return new MappingOptions(param, mo.region(), interp, fill);
-    }
-
-    /**
-     * The texture the head is rendered and exported with: with mapping.fillOutside = auto the photo with the
-     * unusable rest-of-head pixels filled ({@link RestOfHeadFill}), else the photo; the figures go into {@code m}.
-     */
-    static InterleavedU8 renderingTexture(MappingSession s, Mesh mesh, InterleavedU8 photo, ObjectNode m) {
-        return renderingTexture(s, mesh, photo, m, null);
-    }
-
-    /**
-     * As {@link #renderingTexture(MappingSession, Mesh, InterleavedU8, ObjectNode)}; with {@code maskPng} the
-     * segmentation's background is also written there, tinted over the photo ({@link HeadSegmentation#overlay}).
-     */
-    static InterleavedU8 renderingTexture(MappingSession s, Mesh mesh, InterleavedU8 photo, ObjectNode m, Path maskPng) {
-        if (!s.project().mapping().fillsOutside()) {
-            m.put("filledPixels", 0);
-            return photo;
-        }
-        long t0 = System.nanoTime();
-        RestOfHeadFill.Result r = RestOfHeadFill.prepare(photo, mesh, s.snapshot(), RestOfHeadFill.Config.DEFAULT);
-        m.put("ms", (System.nanoTime() - t0) / 1e6);
-        m.put("restPixels", r.restPixels());
-        m.put("filledPixels", r.filled());
-        m.put("bledPixels", r.bled());
-        m.put("usedPixels", r.usedPixels());
-        m.put("backgroundTexelFraction", r.backgroundTexelFraction());
-        if (maskPng != null && r.segmentation() != null) {
-            try {
-                ImageFiles.writePng(Rgba.fromArgb(photo.width, photo.height,
-                        HeadSegmentation.overlay(Rgba.toArgb(photo), r.segmentation().background())), maskPng);
-            } catch (IOException e) {
-                throw new UncheckedIOException(e);
-            }
-        }
-        m.put("segmentationBackgroundTexels", r.segmentationBackgroundUsed());
-        if (r.segmentation() != null) {
-            m.put("segmentationMs", r.segmentation().millis());
-            m.put("backgroundPixels", r.segmentation().count());
-            m.put("superpixels", r.segmentation().superpixels());
-        }
-        m.put("cutY", r.cutY());
-        if (r.skin() != null) {
-            m.putObject("skin").put("medianY", r.skin().medianY()).put("medianCb", r.skin().medianCb()).put("medianCr", r.skin().medianCr())
-                    .put("sigmaY", r.skin().sigmaY()).put("sigmaCb", r.skin().sigmaCb()).put("sigmaCr", r.skin().sigmaCr());
-        }
-        return r.texture();
-    }
-
-    /** metrics.json: the mapping options in use, the interior constraints and the ignored correspondences. */
-    static void putMappingOptions(ObjectNode metrics, MappingSession s) {
-        ObjectNode m = metrics.putObject("mapping");
-        m.put("parameterization", s.weightKind().projectName());
-        m.put("interpolateContours", s.interpolatesContours());
-        m.put("region", s.project().mapping().region().name());
-        m.put("fillOutside", s.project().mapping().fillOutside());
-        metrics.put("interiorConstraints", s.interiorConstraintIds().size());
-        ArrayNode in = metrics.putArray("interiorConstraintIds");
-        for (int id : s.interiorConstraintIds()) in.add(id);
-        metrics.put("ignoredCorrespondences", s.ignoredCorrespondences().size());
-        ArrayNode ig = metrics.putArray("ignoredCorrespondenceIds");
-        for (int id : s.ignoredCorrespondences()) ig.add(id);
     }
 
     private static int index(List<String> names, String template, String param) throws CliException {
@@ -398,83 +290,5 @@ public final class MapCommand implements Command {
             out.computeIfAbsent(t.substring(0, dot), k -> new LinkedHashMap<>()).put(t.substring(dot + 1, eq).trim(), v);
         }
         return out;
-    }
-
-    private static ObjectNode qualityJson(ObjectMapper json, MappingSession s) {
-        ObjectNode n = json.createObjectNode();
-        put(n.putObject("wholeHead"), s.quality());
-        put(n.putObject("face"), s.faceQuality());
-        if (s.isUntangleOn()) {
-            ObjectNode lin = n.putObject("linear");
-            put(lin.putObject("wholeHead"), s.linearQuality(false));
-            put(lin.putObject("face"), s.linearQuality(true));
-            Untangler.Result r = s.untangleResult();
-            if (r != null) {
-                n.putObject("untangle").put("badBefore", r.badBefore()).put("badAfter", r.badAfter()).put("rounds", r.rounds())
-                        .put("freeVerticesLastRound", r.freeVertices()).put("epsilonSteps", r.outerIterations())
-                        .put("lbfgsIterations", r.lbfgsIterations()).put("pinnedBad", r.pinnedBad())
-                        .put("contourVertexMovePx", 0.0);
-            }
-        }
-        return n;
-    }
-
-    private static void put(ObjectNode n, MappingQuality q) {
-        n.put("featureErrorMeanPx", q.featureErrorMeanPx());
-        n.put("featureErrorMaxPx", q.featureErrorMaxPx());
-        n.put("flippedTriangles", q.flippedTriangles());
-        n.put("degenerateTriangles", q.degenerateTriangles());
-        n.put("stretchL2", q.stretchL2());
-        n.put("stretchLInf", q.stretchLInf());
-        n.put("angleDistortionMean", q.angleDistortionMean());
-        n.put("angleDistortionMax", q.angleDistortionMax());
-    }
-
-    private static ObjectNode timings(ObjectMapper json, MappingSession s) {
-        ObjectNode n = json.createObjectNode();
-        s.timingsNanos().forEach((k, v) -> n.put(k.name().toLowerCase(Locale.ROOT), v / 1e6));
-        return n;
-    }
-
-    private static boolean renders(Mesh mesh, InterleavedU8 texture, int[] size, Path dir, String prefix, PrintStream err) throws IOException {
-        Map<Camera.Preset, String> views = new LinkedHashMap<>();
-        views.put(Camera.Preset.FRONT, "front");
-        views.put(Camera.Preset.LEFT_SIDE, "side");
-        views.put(Camera.Preset.THREE_QUARTER, "three-quarter");
-        try {
-            for (Map.Entry<Camera.Preset, String> v : views.entrySet()) {
-                Camera camera = Camera.of(v.getKey(), Bounds.of(mesh));
-                InterleavedU8 img = OffscreenRenderer.render(mesh, texture, camera, SceneRenderer.Mode.TEXTURED, false, size[0], size[1]);
-                ImageFiles.writePng(img, dir.resolve(prefix + v.getValue() + ".png"));
-            }
-            return true;
-        } catch (GlUnavailableException e) {
-            err.println("facefit map: no OpenGL (" + e.getMessage() + "); renders skipped, OBJ and metrics written");
-            return false;
-        }
-    }
-
-    static Mesh loadMesh(Project p) throws CliException {
-        if (p.meshSource().equals(Project.EMBEDDED_HEAD)) return EmbeddedData.genericHead();
-        try {
-            return MeshIO.read(p.resolve(p.meshSource()));
-        } catch (IOException e) {
-            throw new CliException(RenderCommand.describe(e), 2);
-        }
-    }
-
-    static InterleavedU8 loadTexture(Project p) throws CliException {
-        if (p.textureSource().equals(Project.EMBEDDED_PORTRAIT)) {
-            try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-                return ImageFiles.read(in, EmbeddedData.PHOTO_PNG);
-            } catch (IOException e) {
-                throw new IllegalStateException("embedded photo unreadable: " + e.getMessage(), e);
-            }
-        }
-        try {
-            return TextureFiles.read(p.resolve(p.textureSource()));
-        } catch (IOException e) {
-            throw new CliException(RenderCommand.describe(e), 2);
-        }
     }
 }

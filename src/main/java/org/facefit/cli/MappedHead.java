@@ -14,8 +14,8 @@ import org.facefit.project.ProjectIO;
 /**
  * A project's head as {@code render} shows it by default: mapped (the project's correspondences, the
  * fold-free map; FaceFit paper §4.3), its UVs in the mesh, with the rendering texture ({@link
- * MapCommand#renderingTexture}: the photo with the rest of the head filled) and the caps behind its openings
- * ({@link MapCommand#capped}) — what the app and
+ * MapOutputs#renderingTexture}: the photo with the rest of the head filled) and the caps behind its openings
+ * ({@link MapOutputs#capped}) — what the app and
  * {@code map} show, not the head's own UVs with the photo on them.
  */
 final class MappedHead {
@@ -30,8 +30,8 @@ final class MappedHead {
         } catch (IOException e) {
             throw new CliException(RenderCommand.describe(e), 2);
         }
-        Mesh mesh = MapCommand.loadMesh(p);
-        InterleavedU8 photo = MapCommand.loadTexture(p);
+        Mesh mesh = ProjectSources.loadMesh(p);
+        InterleavedU8 photo = ProjectSources.loadTexture(p);
         MappingSession s = new MappingSession(p, mesh, photo.width, photo.height);
         try {
             s.solve();
@@ -39,7 +39,7 @@ final class MappedHead {
             throw new CliException((project != null ? project.toString() : "default project") + ": cannot map: " + e.getMessage(), 2);
         }
         s.uvs(); // writes the map into the mesh's UVs
-        InterleavedU8 texture = MapCommand.renderingTexture(s, mesh, photo, new ObjectMapper().createObjectNode());
-        return new MeshReadResult(MapCommand.capped(s, mesh).mesh(), List.of(), texture);
+        InterleavedU8 texture = MapOutputs.renderingTexture(s, mesh, photo, new ObjectMapper().createObjectNode());
+        return new MeshReadResult(MapOutputs.capped(s, mesh).mesh(), List.of(), texture);
     }
 }

@@ -24,7 +24,7 @@ record WorkingTexture(InterleavedU8 image, int fileWidth, int fileHeight) {
     /** The project's texture within {@code maxSide} a side, its texture points scaled to it. */
     static WorkingTexture load(Project p, int maxSide) throws CliException {
         if (p.textureSource().equals(Project.EMBEDDED_PORTRAIT)) {
-            InterleavedU8 img = MapCommand.loadTexture(p);
+            InterleavedU8 img = ProjectSources.loadTexture(p);
             return new WorkingTexture(img, img.width, img.height);
         }
         ImageFiles.Fitted f;

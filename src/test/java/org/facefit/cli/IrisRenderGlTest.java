@@ -44,8 +44,8 @@ class IrisRenderGlTest {
         Mesh capped = head.mesh();
         InterleavedU8 texture = head.texture();
         Project p = file == null ? Project.defaultProject() : read(file);
-        InterleavedU8 photo = MapCommand.loadTexture(p);
-        Mesh plain = MapCommand.loadMesh(p);
+        InterleavedU8 photo = ProjectSources.loadTexture(p);
+        Mesh plain = ProjectSources.loadMesh(p);
         MappingSession s = new MappingSession(p, plain, photo.width, photo.height);
         s.solve();
         Camera camera = Camera.of(Camera.Preset.FRONT, Bounds.of(capped));

@@ -60,7 +60,7 @@ class MapCommandTest {
         org.facefit.mapping.MappingSession s = new org.facefit.mapping.MappingSession(p, org.facefit.data.EmbeddedData.genericHead(), 512, 512);
         s.solve();
         com.fasterxml.jackson.databind.node.ObjectNode m = new com.fasterxml.jackson.databind.ObjectMapper().createObjectNode();
-        MapCommand.putMappingOptions(m, s);
+        MapMetrics.putMappingOptions(m, s);
         assertEquals("shape-preserving", m.get("mapping").get("parameterization").asText());
         assertEquals(false, m.get("mapping").get("interpolateContours").asBoolean());
         // the lips' outline points and the nose tip: all inside the face, on no contour bounding it

@@ -51,17 +51,17 @@ class RestOfHeadFillCliTest {
         MappingSession s = new MappingSession(p, mesh, photo.width, photo.height);
         s.solve();
         ObjectNode m = new ObjectMapper().createObjectNode();
-        assertSame(photo, MapCommand.renderingTexture(s, mesh, photo, m), "off: the photo itself");
+        assertSame(photo, MapOutputs.renderingTexture(s, mesh, photo, m), "off: the photo itself");
         assertEquals(0, m.get("filledPixels").asInt());
         p.setMapping(p.mapping().withFillOutside("auto"));
         ObjectNode m2 = new ObjectMapper().createObjectNode();
-        InterleavedU8 filled = MapCommand.renderingTexture(s, mesh, photo, m2);
+        InterleavedU8 filled = MapOutputs.renderingTexture(s, mesh, photo, m2);
         assertTrue(m2.get("filledPixels").asInt() > 0, m2.toString());
         assertTrue(m2.has("ms") && m2.has("cutY") && m2.has("skin"), m2.toString());
         assertTrue(!java.util.Arrays.equals(before, Rgba.toArgb(filled)));
         assertTrue(java.util.Arrays.equals(before, Rgba.toArgb(photo)), "the photo is never changed");
         ObjectNode opts = new ObjectMapper().createObjectNode();
-        MapCommand.putMappingOptions(opts, s);
+        MapMetrics.putMappingOptions(opts, s);
         assertEquals("auto", opts.get("mapping").get("fillOutside").asText());
     }
 }
