@@ -1,12 +1,7 @@
 package org.facefit.param.untangle;
 
-import java.util.ArrayDeque;
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
 import java.util.function.BooleanSupplier;
-import java.util.logging.Level;
-import java.util.logging.Logger;
 
 /**
  * Makes a triangle mesh's UV map fold-free by moving only the free vertices near its folded
@@ -42,8 +37,6 @@ public final class Untangler {
     /** Smallest det J at which a Newton part counts as fold-free and is polished (not just &gt; 0: slivers). */
     static final double NEWTON_DONE_DET = 1e-3;
 
-    /** The ε schedule's progress per step at level FINE (java.util.logging; off by default). */
-    private static final Logger LOG = Logger.getLogger(Untangler.class.getName());
     /** Triangles of the mesh {@link Config#initialRings} was tuned on (the embedded head). */
     public static final int REFERENCE_TRIANGLES = 6388;
     /**
@@ -65,7 +58,7 @@ public final class Untangler {
     private final int vertexCount;
     private final boolean[] pinned;
     private BooleanSupplier stop = () -> false;
-    private final int[] vtStart, vt;
+    private final UntangleZone zones;
 
     /**
      * Settings of {@link #solve} (immutable; start from {@link #DEFAULT}, {@link #LBFGS} or
@@ -181,13 +174,12 @@ public final class Untangler {
         }
     }
 
-    private Untangler(double[] positions, int[] tris, int vertexCount, boolean[] pinned, int[] vtStart, int[] vt) {
+    private Untangler(double[] positions, int[] tris, int vertexCount, boolean[] pinned) {
         this.positions = positions;
         this.tris = tris;
         this.vertexCount = vertexCount;
         this.pinned = pinned;
-        this.vtStart = vtStart;
-        this.vt = vt;
+        this.zones = new UntangleZone(tris, vertexCount, pinned);
     }
 
     /**
@@ -198,13 +190,7 @@ public final class Untangler {
     public static Untangler precompute(double[] positions, int[] triangles, boolean[] pinned) {
         int nv = positions.length / 3;
         if (pinned.length != nv) throw new IllegalArgumentException(pinned.length + " pin flags for " + nv + " vertices");
-        int[] start = new int[nv + 1];
-        for (int v : triangles) start[v + 1]++;
-        for (int i = 0; i < nv; i++) start[i + 1] += start[i];
-        int[] fill = Arrays.copyOf(start, nv);
-        int[] vt = new int[triangles.length];
-        for (int c = 0; c < triangles.length; c++) vt[fill[triangles[c]]++] = c / 3;
-        return new Untangler(positions.clone(), triangles.clone(), nv, pinned.clone(), start, vt);
+        return new Untangler(positions.clone(), triangles.clone(), nv, pinned.clone());
     }
 
     public int vertexCount() { return vertexCount; }
@@ -291,7 +277,7 @@ public final class Untangler {
                 around = bad.clone();
                 for (int t = 0; t < around.length; t++) around[t] |= seed[t];
             }
-            int[] zoneVerts = zone(around, rings, var);
+            int[] zoneVerts = zones.zone(around, rings, var);
             if (zoneVerts.length == 0) break;
             // stalled: the zone cannot grow any more (pinned contours around it) and the last round on
             // it removed no bad triangle — further rounds repeat it (seconds at a wild correspondence)
@@ -301,16 +287,16 @@ public final class Untangler {
             zoneTris = 0;
             // disjoint parts of the zone (mouth corners, eye corners, ears) are independent problems:
             // each converges at its own pace
-            for (int[] part : components(zoneVerts, var)) {
+            for (int[] part : zones.components(zoneVerts, var)) {
                 int[] partVar = new int[vertexCount];
                 Arrays.fill(partVar, -1);
                 for (int k = 0; k < part.length; k++) partVar[part[k]] = k;
-                int[] zt = zoneTriangles(part);
+                int[] zt = zones.zoneTriangles(part);
                 zoneTris += zt.length / 3;
                 FoldoverFreeEnergy energy = new FoldoverFreeEnergy(positions, zt, partVar, uv, orient);
                 double[] x = new double[2 * part.length];
                 for (int k = 0; k < part.length; k++) { x[2 * k] = uv[2 * part[k]]; x[2 * k + 1] = uv[2 * part[k] + 1]; }
-                int[] counts = schedule(energy, x, cfg, this::checkStop);
+                int[] counts = EpsilonSchedule.run(energy, x, cfg, this::checkStop);
                 outer += counts[0];
                 inner += counts[1];
                 evals += energy.evaluations();
@@ -333,139 +319,6 @@ public final class Untangler {
             if (bad[t] && pinned[tris[3 * t]] && pinned[tris[3 * t + 1]] && pinned[tris[3 * t + 2]]) pinnedBad++;
         }
         return new Result(before, now, free, zoneTris, rounds, outer, inner, evals, pinnedBad);
-    }
-
-    /** The ε schedule of the paper: returns {outer steps, L-BFGS iterations}. */
-    private static int[] schedule(FoldoverFreeEnergy energy, double[] x, Config cfg, Runnable checkStop) {
-        boolean newton = cfg.method() == Method.NEWTON && x.length / 2 <= cfg.newtonMaxFree();
-        Lbfgs opt = newton ? null : new Lbfgs(x.length, HISTORY);
-        ProjectedNewton pn = newton ? new ProjectedNewton(energy, x.length / 2) : null;
-        if (!newton && x.length / 2 > (cfg.method() == Method.LBFGS ? cfg : LBFGS).preconditionAbove())
-            opt.preconditioner(energy.stiffnessPreconditioner(x.length / 2));
-        double minDet = energy.minDet(x);
-        double eps = Math.sqrt(1e-16 + 0.04 * Math.min(minDet, 0) * Math.min(minDet, 0));
-        energy.epsilon(eps);
-        int outer = 0, inner = 0, stalled = 0;
-        double best = minDet;
-        for (; outer < cfg.maxOuter(); ) {
-            checkStop.run();
-            outer++;
-            double ePrev = energy.value(x);
-            double e;
-            if (newton) {
-                ProjectedNewton.Result r = pn.minimize(x, cfg.maxInner(), cfg.innerRelTol());
-                inner += r.iterations();
-                e = r.value();
-            } else {
-                // L-BFGS (also the fallback of big parts under NEWTON: then few iterations per ε —
-                // the schedule's frequent ε updates did better than converging each ε)
-                int it = cfg.method() == Method.LBFGS ? cfg.maxInner() : cfg.fallbackInner();
-                Lbfgs.Result r = opt.minimize(energy, x, it, 0, cfg.innerRelTol());
-                inner += r.iterations();
-                e = r.value();
-            }
-            // σ: the relative decrease this minimisation achieved at the current ε
-            double sigma = Math.max(1 - e / ePrev, newton ? cfg.newtonSigmaFloor() : SIGMA_FLOOR);
-            minDet = energy.minDet(x);
-            if (LOG.isLoggable(Level.FINE)) {
-                LOG.fine(String.format("part %d: eps %.3g e %.6g sigma %.3g minDet %.3g inner %d", x.length / 2, eps, e,
-                        sigma, minDet, inner));
-            }
-            double mu = (1 - sigma) * FoldoverFreeEnergy.chi(minDet, eps);
-            if (minDet > 0 && Math.abs(ePrev - e) / e < cfg.settled()) break;
-            if (newton && minDet > NEWTON_DONE_DET) {
-                // fold-free: polish at the barrier's ε (up to polishSteps Newton steps: the barrier
-                // pushes slivers open), then done — fold-free and smooth is the goal, not the
-                // schedule's exact end point
-                energy.epsilon(EPS_FINAL);
-                ProjectedNewton.Result r = pn.minimize(x, cfg.polishSteps(), cfg.innerRelTol());
-                inner += r.iterations();
-                outer++;
-                break;
-            }
-            // still folded and no progress: the zone is too tight (pinned vertices around it), give
-            // up on it; the next round grows it
-            if (minDet <= 0) {
-                if (minDet > best + STALL_GAIN * Math.abs(best)) { best = minDet; stalled = 0; }
-                else if (++stalled >= STALL_STEPS) break;
-            }
-            eps = minDet < mu ? 2 * Math.sqrt(mu * (mu - minDet)) : EPS_FINAL;
-            energy.epsilon(eps);
-        }
-        return new int[] {outer, inner};
-    }
-
-    /** Unpinned vertices within {@code rings} rings of the bad triangles; fills var (−1 = fixed). */
-    private int[] zone(boolean[] bad, int rings, int[] var) {
-        int[] dist = new int[vertexCount];
-        Arrays.fill(dist, -1);
-        ArrayDeque<Integer> queue = new ArrayDeque<>();
-        for (int t = 0; t < bad.length; t++) {
-            if (!bad[t]) continue;
-            for (int c = 0; c < 3; c++) {
-                int v = tris[3 * t + c];
-                if (dist[v] < 0) { dist[v] = 0; queue.add(v); }
-            }
-        }
-        while (!queue.isEmpty()) {
-            int v = queue.poll();
-            if (dist[v] >= rings) continue;
-            for (int k = vtStart[v]; k < vtStart[v + 1]; k++) {
-                int t = vt[k];
-                for (int c = 0; c < 3; c++) {
-                    int w = tris[3 * t + c];
-                    if (dist[w] < 0) { dist[w] = dist[v] + 1; queue.add(w); }
-                }
-            }
-        }
-        Arrays.fill(var, -1);
-        int n = 0;
-        for (int v = 0; v < vertexCount; v++) if (dist[v] >= 0 && !pinned[v]) var[v] = n++;
-        int[] free = new int[n];
-        for (int v = 0; v < vertexCount; v++) if (var[v] >= 0) free[var[v]] = v;
-        return free;
-    }
-
-    /** The free vertices split into parts connected through triangles, each in increasing vertex order. */
-    private List<int[]> components(int[] freeVerts, int[] var) {
-        int[] comp = new int[freeVerts.length];
-        Arrays.fill(comp, -1);
-        List<int[]> parts = new ArrayList<>();
-        int[] stack = new int[freeVerts.length];
-        for (int s0 = 0; s0 < freeVerts.length; s0++) {
-            if (comp[s0] >= 0) continue;
-            int id = parts.size(), top = 0, n = 0;
-            comp[s0] = id;
-            stack[top++] = s0;
-            List<Integer> members = new ArrayList<>();
-            while (top > 0) {
-                int k = stack[--top];
-                members.add(freeVerts[k]);
-                int v = freeVerts[k];
-                for (int q = vtStart[v]; q < vtStart[v + 1]; q++) {
-                    int t = vt[q];
-                    for (int c = 0; c < 3; c++) {
-                        int j = var[tris[3 * t + c]];
-                        if (j >= 0 && comp[j] < 0) { comp[j] = id; stack[top++] = j; }
-                    }
-                }
-            }
-            int[] part = members.stream().mapToInt(Integer::intValue).sorted().toArray();
-            parts.add(part);
-        }
-        return parts;
-    }
-
-    /** Triangles with at least one of the given vertices, #F by 3, in increasing triangle order. */
-    private int[] zoneTriangles(int[] freeVerts) {
-        boolean[] in = new boolean[tris.length / 3];
-        for (int v : freeVerts) for (int k = vtStart[v]; k < vtStart[v + 1]; k++) in[vt[k]] = true;
-        int n = 0;
-        for (boolean b : in) if (b) n++;
-        int[] out = new int[3 * n];
-        int w = 0;
-        for (int t = 0; t < in.length; t++) if (in[t]) { out[w++] = tris[3 * t]; out[w++] = tris[3 * t + 1]; out[w++] = tris[3 * t + 2]; }
-        return out;
     }
 
     private static int count(boolean[] b) {
