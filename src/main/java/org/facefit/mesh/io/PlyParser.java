@@ -1,6 +1,5 @@
 package org.facefit.mesh.io;
 
-import java.io.EOFException;
 import java.io.IOException;
 import java.nio.ByteOrder;
 import java.nio.channels.ReadableByteChannel;
@@ -9,10 +8,8 @@ import java.util.List;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.PlyReader.Element;
 import org.facefit.mesh.io.PlyReader.Property;
-import org.facefit.mesh.io.PlyReader.Type;
 
 import static org.facefit.mesh.io.PlyReader.MAX_FACE_CORNERS;
-import static org.facefit.mesh.io.PlyReader.MAX_HEADER;
 import static org.facefit.mesh.io.PlyReader.MAX_LIST;
 
 /**
@@ -25,13 +22,8 @@ final class PlyParser {
     private final String name;
     private final List<String> warnings = new ArrayList<>();
     private int format; // 0 ascii, 1 LE, 2 BE
-    private long line = 1;
-    private final List<Element> elements = new ArrayList<>();
-
-    // ascii token state
-    private final byte[] tok = new byte[256];
-    private int tokLen;
-    private long tokLine;
+    private List<Element> elements;
+    private PlyValues values;
 
     // results
     private int vertexCount = -1;
@@ -66,131 +58,17 @@ final class PlyParser {
         return (int) Math.min(want, Integer.MAX_VALUE - 16L);
     }
 
-    /** Rejects element counts that cannot fit in the rest of the file. */
-    private void checkCountsFitFile() throws MeshFormatException {
-        if (fileSize < 0) return;
-        long available = fileSize - in.position();
-        long needed = 0;
-        for (Element e : elements) {
-            long min = 0;
-            for (Property p : e.properties) {
-                min += format == 0 ? 2 : (p.isList() ? p.countType().size : p.type().size);
-            }
-            if (min > 0 && e.count > (available - needed) / min) {
-                throw MeshFormatException.atLine(name, e.line, "element '" + e.name + "' declares " + e.count
-                        + " items, more than the remaining " + available + " bytes of the file can hold");
-            }
-            needed += e.count * min;
-        }
-    }
-
-    private MeshFormatException headerError(String problem) {
-        return MeshFormatException.atLine(name, line, problem);
-    }
-
     /** An error in the data: at the line (ascii) or the byte (binary). */
     private MeshFormatException dataError(long byteAt, String problem) {
-        return format == 0 ? MeshFormatException.atLine(name, tokLine, problem) : MeshFormatException.atByte(name, byteAt, problem);
+        return values.dataError(byteAt, problem);
     }
-
-    // ------------------------------------------------------------ header
-
-    private String headerLine() throws IOException {
-        StringBuilder sb = new StringBuilder();
-        while (true) {
-            if (in.position() > MAX_HEADER) throw headerError("header longer than " + MAX_HEADER + " bytes (no end_header)");
-            int c = in.read();
-            if (c < 0) {
-                if (sb.length() == 0) throw headerError("file ends inside the header (no end_header)");
-                return sb.toString();
-            }
-            if (c == '\n') return sb.toString();
-            if (c == '\r') {
-                if (in.peek() == '\n') in.read();
-                return sb.toString();
-            }
-            if (c < 0x20 && c != '\t' || c == 0x7F) { // bytes >= 0x80: UTF-8 text in comments
-                throw headerError(String.format("binary data (byte 0x%02X) in the header", c));
-            }
-            if (sb.length() > 4096) throw headerError("header line longer than 4096 characters");
-            sb.append((char) c);
-        }
-    }
-
-    private void header() throws IOException {
-        String first = headerLine();
-        if (!first.strip().equals("ply")) throw headerError("not a PLY file: the first line must be 'ply'");
-        line++;
-        boolean sawFormat = false;
-        Element current = null;
-        while (true) {
-            String l = headerLine().strip();
-            String[] t = l.split("\\s+");
-            switch (t[0]) {
-                case "format" -> {
-                    if (t.length < 2) throw headerError("'format' without a format");
-                    format = switch (t[1]) {
-                        case "ascii" -> 0;
-                        case "binary_little_endian" -> 1;
-                        case "binary_big_endian" -> 2;
-                        default -> throw headerError("unknown format '" + t[1] + "'");
-                    };
-                    if (t.length > 2 && !t[2].startsWith("1")) throw headerError("unsupported PLY version " + t[2]);
-                    sawFormat = true;
-                }
-                case "comment", "obj_info", "" -> { }
-                case "element" -> {
-                    if (t.length != 3) throw headerError("'element' needs a name and a count");
-                    long n;
-                    try {
-                        n = Long.parseLong(t[2]);
-                    } catch (NumberFormatException e) {
-                        throw headerError("element count '" + t[2] + "' is not an integer");
-                    }
-                    if (n < 0) throw headerError("negative element count " + n);
-                    for (Element e : elements) if (e.name.equals(t[1])) throw headerError("element '" + t[1] + "' declared twice");
-                    current = new Element(t[1], n, line);
-                    elements.add(current);
-                }
-                case "property" -> {
-                    if (current == null) throw headerError("'property' before any 'element'");
-                    Property p;
-                    if (t.length >= 2 && t[1].equals("list")) {
-                        if (t.length != 5) throw headerError("'property list' needs a count type, an item type and a name");
-                        Type ct = Type.parse(t[2]), it = Type.parse(t[3]);
-                        if (ct == null) throw headerError("unknown type '" + t[2] + "'");
-                        if (it == null) throw headerError("unknown type '" + t[3] + "'");
-                        if (!ct.integer) throw headerError("list count type '" + t[2] + "' is not an integer type");
-                        p = new Property(t[4], it, ct);
-                    } else {
-                        if (t.length != 3) throw headerError("'property' needs a type and a name");
-                        Type ty = Type.parse(t[1]);
-                        if (ty == null) throw headerError("unknown type '" + t[1] + "'");
-                        p = new Property(t[2], ty, null);
-                    }
-                    for (Property q : current.properties) {
-                        if (q.name().equals(p.name())) throw headerError("property '" + p.name() + "' declared twice in element '" + current.name + "'");
-                    }
-                    current.properties.add(p);
-                }
-                case "end_header" -> {
-                    if (!sawFormat) throw headerError("no 'format' line before end_header");
-                    return;
-                }
-                default -> warnings.add(name + ", line " + line + ": unknown header line '"
-                        + l.substring(0, Math.min(l.length(), 60)) + "' skipped");
-            }
-            line++;
-        }
-    }
-
-    // ------------------------------------------------------------ data
 
     MeshReadResult parse() throws IOException {
-        header();
-        checkCountsFitFile();
-        line++;
-        tokLine = line;
+        PlyHeader h = PlyHeader.read(in, name, warnings);
+        format = h.format;
+        elements = h.elements;
+        h.checkCountsFitFile(fileSize);
+        values = new PlyValues(in, name, format, h.line + 1);
         in.order(format == 2 ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN);
         for (Element e : elements) {
             switch (e.name) {
@@ -204,7 +82,7 @@ final class PlyParser {
             }
         }
         if (format == 0) {
-            if (nextToken()) warnings.add(name + ", line " + tokLine + ": data after the last element ignored");
+            if (values.nextToken()) warnings.add(name + ", line " + values.tokenLine() + ": data after the last element ignored");
         } else if (in.read() >= 0) {
             warnings.add(name + ", byte " + (in.position() - 1) + ": data after the last element ignored");
         }
@@ -218,12 +96,12 @@ final class PlyParser {
                 long n = count(p, at);
                 if (n > MAX_LIST) throw dataError(at, "list '" + p.name() + "' of " + n + " items is too long");
                 if (format == 0) {
-                    for (long k = 0; k < n; k++) value(p.type(), p.name());
+                    for (long k = 0; k < n; k++) values.value(p.type(), p.name());
                 } else if (!in.skip(n * p.type().size)) {
                     throw dataError(in.position(), "file ends inside element '" + e.name + "'");
                 }
             } else if (format == 0) {
-                value(p.type(), p.name());
+                values.value(p.type(), p.name());
             } else if (!in.skip(p.type().size)) {
                 throw dataError(in.position(), "file ends inside element '" + e.name + "'");
             }
@@ -231,7 +109,7 @@ final class PlyParser {
     }
 
     private long count(Property p, long at) throws IOException {
-        double c = value(p.countType(), p.name()); // no string building per list: this runs per face
+        double c = values.value(p.countType(), p.name()); // no string building per list: this runs per face
         if (c < 0) throw dataError(at, "negative list count " + (long) c + " for '" + p.name() + "'");
         return (long) c;
     }
@@ -281,11 +159,11 @@ final class PlyParser {
                     long at = in.position();
                     long m = count(prop, at);
                     if (m > MAX_LIST) throw dataError(at, "list '" + prop.name() + "' of " + m + " items is too long");
-                    for (long j = 0; j < m; j++) value(prop.type(), prop.name());
+                    for (long j = 0; j < m; j++) values.value(prop.type(), prop.name());
                     continue;
                 }
                 long at = in.position();
-                double d = value(prop.type(), prop.name());
+                double d = values.value(prop.type(), prop.name());
                 int r = roles[k];
                 if (r == ROLE_NONE) continue;
                 if (!Double.isFinite(d)) throw dataError(at, "vertex " + i + " property '" + prop.name() + "' is not a finite number (" + d + ")");
@@ -346,7 +224,7 @@ final class PlyParser {
                 Property prop = e.properties.get(k);
                 long at = in.position();
                 if (!prop.isList()) {
-                    value(prop.type(), prop.name());
+                    values.value(prop.type(), prop.name());
                     continue;
                 }
                 long c = count(prop, at);
@@ -357,7 +235,7 @@ final class PlyParser {
                     if (poly.length < m) poly = new int[Math.max(m, 2 * poly.length)];
                     for (int j = 0; j < m; j++) {
                         long iat = in.position();
-                        double d = value(prop.type(), prop.name());
+                        double d = values.value(prop.type(), prop.name());
                         if (d != Math.rint(d)) throw dataError(iat, "face " + f + " vertex index " + d + " is not an integer");
                         if (d < 0 || d >= (vertexCount >= 0 ? vertexCount : vertexCountDeclared())) {
                             throw dataError(iat, "face " + f + " vertex index " + (long) d + " is out of range (" + (vertexCount >= 0 ? vertexCount : vertexCountDeclared()) + " vertices)");
@@ -369,7 +247,7 @@ final class PlyParser {
                     if (polyUv.length < c) polyUv = new double[(int) Math.max(c, 2L * polyUv.length)];
                     for (int j = 0; j < c; j++) {
                         long vat = in.position();
-                        double d = value(prop.type(), prop.name());
+                        double d = values.value(prop.type(), prop.name());
                         if (!Double.isFinite(d)) throw dataError(vat, "face " + f + " texcoord is not a finite number");
                         polyUv[j] = d;
                     }
@@ -377,7 +255,7 @@ final class PlyParser {
                     uvAt = at;
                 } else {
                     if (c > MAX_LIST) throw dataError(at, "list '" + prop.name() + "' of " + c + " items is too long");
-                    for (long j = 0; j < c; j++) value(prop.type(), prop.name());
+                    for (long j = 0; j < c; j++) values.value(prop.type(), prop.name());
                 }
             }
             if (hasCornerUv && uvCount != 2L * m) {
@@ -410,69 +288,6 @@ final class PlyParser {
         }
         for (int k = 0; k < t; k++) src.add(faceCount);
         faceCount++;
-    }
-
-    /** Reads one scalar of the given type (binary or ascii) as a double. */
-    private double value(Type t, String what) throws IOException {
-        if (format == 0) return asciiValue(t, what);
-        long at = in.position();
-        try {
-            return switch (t) {
-                case INT8 -> in.getByte();
-                case UINT8 -> in.getByte() & 0xFF;
-                case INT16 -> in.getShort();
-                case UINT16 -> in.getShort() & 0xFFFF;
-                case INT32 -> in.getInt();
-                case UINT32 -> in.getInt() & 0xFFFFFFFFL;
-                case FLOAT32 -> in.getFloat();
-                case FLOAT64 -> in.getDouble();
-            };
-        } catch (EOFException e) {
-            throw dataError(at, "file ends while reading '" + what + "'");
-        }
-    }
-
-    private double asciiValue(Type t, String what) throws IOException {
-        if (!nextToken()) throw MeshFormatException.atLine(name, line, "file ends while reading '" + what + "'");
-        double d = AsciiNumbers.parseDouble(tok, 0, tokLen);
-        if (Double.isNaN(d)) {
-            if (!t.integer && AsciiNumbers.isNonFiniteWord(tok, 0, tokLen)) {
-                throw MeshFormatException.atLine(name, tokLine, "'" + what + "' is not a finite number: '" + AsciiNumbers.show(tok, 0, tokLen) + "'");
-            }
-            throw MeshFormatException.atLine(name, tokLine, "'" + what + "' is not a number: '" + AsciiNumbers.show(tok, 0, tokLen) + "'");
-        }
-        if (t.integer && d != Math.rint(d)) {
-            throw MeshFormatException.atLine(name, tokLine, "'" + what + "' must be an integer, got '" + AsciiNumbers.show(tok, 0, tokLen) + "'");
-        }
-        return d;
-    }
-
-    /** Reads the next whitespace-separated ascii token; false at the end. */
-    private boolean nextToken() throws IOException {
-        int c;
-        while (true) {
-            c = in.read();
-            if (c < 0) return false;
-            if (c == '\n') {
-                line++;
-            } else if (c == '\r') {
-                if (in.peek() != '\n') line++;
-            } else if (c != ' ' && c != '\t') {
-                break;
-            }
-        }
-        tokLine = line;
-        tokLen = 0;
-        while (true) {
-            if (c < 0x20 || c >= 0x7F) {
-                throw MeshFormatException.atLine(name, line, String.format("binary data (byte 0x%02X) in ascii data", c));
-            }
-            if (tokLen == tok.length) throw MeshFormatException.atLine(name, line, "value longer than " + tok.length + " characters");
-            tok[tokLen++] = (byte) c;
-            c = in.peek();
-            if (c < 0 || c == ' ' || c == '\t' || c == '\n' || c == '\r') return true;
-            in.read();
-        }
     }
 
     private MeshReadResult finish() throws MeshFormatException {
