@@ -1,7 +1,8 @@
 package org.facefit.scanner;
 
 import java.io.IOException;
-import java.util.ArrayDeque;
+
+import static org.facefit.scanner.ScannerLine.now;
 
 /**
  * The host side of the scanner protocol (docs/scanner-protocol.md): a small state machine
@@ -52,21 +53,15 @@ public final class ScannerClient {
     public record Result(State state, int steps, int complete, int resent, long badFrames, long garbageBytes) {
     }
 
-    private static final int POLL_MS = 20;
-    private static final int IDLE_FLUSH_MS = 60;
-
     private final SerialLink link;
     private final Config config;
     private final ScanListener listener;
     private final WarningLimiter limiter;
+    private final ScannerLine line;
     private final FrameDecoder decoder;
-    private final ArrayDeque<Frame> inbox = new ArrayDeque<>();
-    private final byte[] readBuf = new byte[4096];
+    private final StepFrames steps;
     private volatile State state = State.IDLE;
     private volatile boolean cancelRequested;
-    private int seq;
-    private int lastScannerSeq = -1;
-    private DecodeError lastError;
     private Messages.Ident ident;
     private int resent;
     private long lastProgress = -1;
@@ -76,10 +71,9 @@ public final class ScannerClient {
         this.config = config;
         this.limiter = new WarningLimiter(listener == null ? ScanListener.NONE : listener);
         this.listener = limiter;
-        this.decoder = new FrameDecoder(FrameDecoder.Listener.queueing(inbox, error -> {
-            lastError = error;
-            ScannerClient.this.listener.warning(link.name() + ": " + error.message());
-        }));
+        this.line = new ScannerLine(link, limiter, () -> cancelRequested, this::fail);
+        this.decoder = line.decoder();
+        this.steps = new StepFrames(line, limiter, this::fail);
     }
 
     public State state() {
@@ -105,16 +99,16 @@ public final class ScannerClient {
     public Messages.Ident identify() throws ScannerException {
         setState(State.IDENTIFYING);
         for (int attempt = 0; attempt <= config.retries(); attempt++) {
-            int s = send(FrameType.IDENTIFY, new byte[0]);
+            int s = line.send(FrameType.IDENTIFY, new byte[0]);
             long deadline = now() + config.replyTimeoutMs();
             Frame f;
-            while ((f = next(deadline)) != null) {
+            while ((f = line.next(deadline)) != null) {
                 if (f.type() == FrameType.IDENT) {
                     try {
                         ident = Messages.Ident.decode(f.payload());
                         return ident;
                     } catch (ProtocolException e) {
-                        warn(f, e.getMessage());
+                        line.warn(f, e.getMessage());
                     }
                 } else if (f.type() == FrameType.NAK) {
                     failNak(f, s);
@@ -124,7 +118,7 @@ public final class ScannerClient {
                     + " ms, asking again");
         }
         throw fail("no answer to IDENTIFY after " + (config.retries() + 1) + " tries of " + config.replyTimeoutMs()
-                + " ms" + lastErrorSuffix() + " (is the scanner on, the port and baud rate right?)");
+                + " ms" + line.lastErrorSuffix() + " (is the scanner on, the port and baud rate right?)");
     }
 
     /**
@@ -135,14 +129,14 @@ public final class ScannerClient {
     public void home() throws ScannerException {
         setState(State.HOMING);
         for (int attempt = 0; attempt <= config.retries(); attempt++) {
-            int s = send(FrameType.HOME, new byte[0]);
+            int s = line.send(FrameType.HOME, new byte[0]);
             long deadline = now() + config.homeTimeoutMs();
             boolean homedReported = false, progressSeen = false;
             boolean retry = false;
             while (!retry && now() < deadline) {
-                Frame f = next(Math.min(deadline, now() + config.replyTimeoutMs()));
+                Frame f = line.next(Math.min(deadline, now() + config.replyTimeoutMs()));
                 if (f == null) {
-                    send(FrameType.IDENTIFY, new byte[0]);
+                    line.send(FrameType.IDENTIFY, new byte[0]);
                     continue;
                 }
                 FrameType t = f.type();
@@ -157,7 +151,7 @@ public final class ScannerClient {
                             homedReported |= p.done() >= p.total();
                         }
                     } catch (ProtocolException e) {
-                        warn(f, e.getMessage());
+                        line.warn(f, e.getMessage());
                     }
                 }
                 if (t == FrameType.IDENT) {
@@ -170,14 +164,14 @@ public final class ScannerClient {
                             if (!progressSeen) retry = true; // HOME never arrived
                         }
                     } catch (ProtocolException e) {
-                        warn(f, e.getMessage());
+                        line.warn(f, e.getMessage());
                     }
                 }
             }
             if (attempt < config.retries()) listener.warning(link.name() + ": homing not confirmed, sending HOME again");
         }
         throw fail("homing did not finish within " + config.homeTimeoutMs() + " ms (" + (config.retries() + 1) + " tries)"
-                + lastErrorSuffix());
+                + line.lastErrorSuffix());
     }
 
     /** A full 360° scan into a new store, then RESEND for any steps lost on the way. */
@@ -187,10 +181,10 @@ public final class ScannerClient {
         Messages.ScanRequest req = new Messages.ScanRequest(store.steps(), store.rows());
         boolean accepted = false;
         for (int attempt = 0; attempt <= config.retries() && !accepted; attempt++) {
-            int s = send(FrameType.SCAN, req.encode());
+            int s = line.send(FrameType.SCAN, req.encode());
             long deadline = now() + config.replyTimeoutMs();
             Frame f;
-            while (!accepted && (f = next(deadline)) != null) {
+            while (!accepted && (f = line.next(deadline)) != null) {
                 FrameType t = f.type();
                 if (t == FrameType.ACK && ackOf(f, s)) accepted = true;
                 else if (t == FrameType.NAK) {
@@ -199,33 +193,33 @@ public final class ScannerClient {
                     else failNak(f, s);
                 } else if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
                     accepted = true;
-                    handleStep(f, store);
+                    steps.store(f, store);
                 }
             }
         }
-        if (!accepted) throw fail("the scanner did not accept SCAN within " + config.replyTimeoutMs() + " ms" + lastErrorSuffix());
+        if (!accepted) throw fail("the scanner did not accept SCAN within " + config.replyTimeoutMs() + " ms" + line.lastErrorSuffix());
         // The turn: store every step; when the line goes quiet, probe with IDENTIFY (its state byte
         // tells a lost SCAN_DONE from a stalled arm); fail after silenceTimeoutMs without a step.
         long lastStep = now(), lastNewStep = lastStep;
         int complete = store.completeCount();
         while (true) {
             if (cancelRequested) return cancelScan(store);
-            Frame f = next(now() + config.replyTimeoutMs());
+            Frame f = line.next(now() + config.replyTimeoutMs());
             if (f == null && cancelRequested) return cancelScan(store);
             checkScanDeadline(store, scanEnd);
             if (now() - lastNewStep >= config.stepDeadlineMs()) {
                 throw fail("no step completed for " + config.stepDeadlineMs() + " ms (step deadline; the scanner keeps sending "
-                        + "but finishes no step) after " + decoder.frameCount() + " frame(s)" + lastErrorSuffix() + "; "
+                        + "but finishes no step) after " + decoder.frameCount() + " frame(s)" + line.lastErrorSuffix() + "; "
                         + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
             }
             if (now() - lastStep >= config.silenceTimeoutMs()) {
                 // checked whatever arrives: frames that bring no step (repeated PROGRESS, garbage) are a stall too
                 throw fail("no scan step for " + config.silenceTimeoutMs() + " ms (scanner silent or stalled) after "
-                        + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + lastErrorSuffix()
+                        + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived() + line.lastErrorSuffix()
                         + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
             }
             if (f == null) {
-                send(FrameType.IDENTIFY, new byte[0]);
+                line.send(FrameType.IDENTIFY, new byte[0]);
                 continue;
             }
             FrameType t = f.type();
@@ -238,13 +232,13 @@ public final class ScannerClient {
                         break;
                     }
                 } catch (ProtocolException e) {
-                    warn(f, e.getMessage());
+                    line.warn(f, e.getMessage());
                 }
             }
             if (t == FrameType.PROGRESS && advances(f)) lastStep = now();
             if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
                 lastStep = now();
-                handleStep(f, store);
+                steps.store(f, store);
                 int c = store.completeCount();
                 if (c > complete) {
                     complete = c;
@@ -258,7 +252,7 @@ public final class ScannerClient {
     private void checkScanDeadline(ScanStore store, long scanEnd) throws ScannerException {
         if (now() < scanEnd) return;
         throw fail("the scan did not finish within " + config.scanDeadlineMs() + " ms (scan deadline) after " + decoder.frameCount()
-                + " frame(s)" + lastErrorSuffix() + "; " + store.completeCount() + " of " + store.steps() + " steps kept in "
+                + " frame(s)" + line.lastErrorSuffix() + "; " + store.completeCount() + " of " + store.steps() + " steps kept in "
                 + store.dir() + " (resume it)");
     }
 
@@ -274,7 +268,7 @@ public final class ScannerClient {
             lastProgress = key;
             return true;
         } catch (ProtocolException e) {
-            warn(f, e.getMessage());
+            line.warn(f, e.getMessage());
             return false;
         }
     }
@@ -290,17 +284,17 @@ public final class ScannerClient {
             boolean got = false;
             for (int attempt = 0; attempt <= config.retries() && !got; attempt++) {
                 if (cancelRequested) return cancelScan(store);
-                int s = send(FrameType.RESEND, new Messages.ResendRequest(store.steps(), store.rows(), step).encode());
+                int s = line.send(FrameType.RESEND, new Messages.ResendRequest(store.steps(), store.rows(), step).encode());
                 resent++;
                 long tryEnd = Math.min(scanEnd, now() + config.stepDeadlineMs());
                 long deadline = Math.min(tryEnd, now() + config.replyTimeoutMs());
                 Frame f;
-                while (!store.isComplete(step) && (f = next(deadline)) != null) {
+                while (!store.isComplete(step) && (f = line.next(deadline)) != null) {
                     FrameType t = f.type();
                     if (t == FrameType.NAK) failNak(f, s);
                     if (t == FrameType.ERROR) failError(f);
                     if (t == FrameType.RANGE_PROFILE || t == FrameType.TEXTURE_STRIP) {
-                        handleStep(f, store);
+                        steps.store(f, store);
                         deadline = Math.min(tryEnd, now() + config.replyTimeoutMs());
                     }
                 }
@@ -309,7 +303,7 @@ public final class ScannerClient {
                 if (!got) listener.warning(link.name() + ": step " + step + " not received after RESEND (try " + (attempt + 1) + ")");
             }
             if (!got) {
-                throw fail("step " + step + " still missing after " + (config.retries() + 1) + " RESEND tries" + lastErrorSuffix()
+                throw fail("step " + step + " still missing after " + (config.retries() + 1) + " RESEND tries" + line.lastErrorSuffix()
                         + "; " + store.completeCount() + " of " + store.steps() + " steps kept in " + store.dir() + " (resume it)");
             }
         }
@@ -323,12 +317,12 @@ public final class ScannerClient {
     }
 
     private Result cancelScan(ScanStore store) throws ScannerException {
-        int s = send(FrameType.CANCEL, new byte[0]);
+        int s = line.send(FrameType.CANCEL, new byte[0]);
         long deadline = now() + config.replyTimeoutMs();
         Frame f;
-        while ((f = next(deadline)) != null) {
+        while ((f = line.next(deadline)) != null) {
             if (f.type() == FrameType.ACK && ackOf(f, s)) break;
-            if (f.type() == FrameType.RANGE_PROFILE || f.type() == FrameType.TEXTURE_STRIP) handleStep(f, store);
+            if (f.type() == FrameType.RANGE_PROFILE || f.type() == FrameType.TEXTURE_STRIP) steps.store(f, store);
         }
         setState(State.CANCELLED);
         return result(State.CANCELLED, store);
@@ -340,56 +334,11 @@ public final class ScannerClient {
                 decoder.badCrcCount() + decoder.badLengthCount() + decoder.truncatedCount(), decoder.garbageBytes());
     }
 
-    private void handleStep(Frame f, ScanStore store) throws ScannerException {
-        try {
-            boolean before;
-            int step;
-            if (f.type() == FrameType.RANGE_PROFILE) {
-                Messages.RangeProfile r = Messages.RangeProfile.decode(f.payload());
-                step = r.step();
-                if (!stepFits(f, step, r.rows(), store)) return;
-                before = store.isComplete(step);
-                if (store.hasRange(step)) {
-                    if (!java.util.Arrays.equals(store.range(step).encode(), r.encode())) {
-                        warn(f, "step " + step + ": a second range profile that differs from the first; the first is kept");
-                    }
-                    return;
-                }
-                store.putRange(r);
-            } else {
-                Messages.TextureStrip t = Messages.TextureStrip.decode(f.payload());
-                step = t.step();
-                if (!stepFits(f, step, t.rows(), store)) return;
-                before = store.isComplete(step);
-                if (store.hasTexture(step)) {
-                    if (!java.util.Arrays.equals(store.texture(step).encode(), t.encode())) {
-                        warn(f, "step " + step + ": a second texture strip that differs from the first; the first is kept");
-                    }
-                    return;
-                }
-                store.putTexture(t);
-            }
-            if (!before && store.isComplete(step)) listener.progress(store.completeCount(), store.steps());
-        } catch (ProtocolException e) {
-            warn(f, e.getMessage());
-        } catch (IOException e) {
-            throw fail("cannot write the scan to " + store.dir() + ": " + e.getMessage());
-        }
-    }
-
-    private boolean stepFits(Frame f, int step, int rows, ScanStore store) {
-        if (step >= store.steps() || rows != store.rows()) {
-            warn(f, "step " + step + " with " + rows + " rows does not belong to this " + store.steps() + " x " + store.rows() + " scan");
-            return false;
-        }
-        return true;
-    }
-
     private boolean ackOf(Frame f, int s) {
         try {
             return Messages.Ack.decode(f.payload()).seq() == s;
         } catch (ProtocolException e) {
-            warn(f, e.getMessage());
+            line.warn(f, e.getMessage());
             return false;
         }
     }
@@ -410,7 +359,7 @@ public final class ScannerClient {
             throw fail("scanner refused " + (t == null ? "command" : t.name()) + ": " + n.code().meaning()
                     + String.format(" (code 0x%02X, frame %d at byte %d)", n.code().code(), f.frameNumber(), f.streamOffset()));
         } catch (ProtocolException e) {
-            warn(f, e.getMessage());
+            line.warn(f, e.getMessage());
         }
     }
 
@@ -423,14 +372,6 @@ public final class ScannerClient {
         }
     }
 
-    private void warn(Frame f, String msg) {
-        listener.warning(link.name() + ": frame " + f.frameNumber() + " at byte " + f.streamOffset() + ": " + msg);
-    }
-
-    private String lastErrorSuffix() {
-        return lastError == null ? "" : "; last line error: " + lastError.message();
-    }
-
     private ScannerException fail(String msg) {
         limiter.summary();
         setState(State.FAILED);
@@ -440,58 +381,6 @@ public final class ScannerClient {
     private void setState(State s) {
         state = s;
         listener.stateChanged(s);
-    }
-
-    private int send(FrameType type, byte[] payload) throws ScannerException {
-        int s = seq;
-        seq = (seq + 1) & 0xFFFF;
-        byte[] bytes = FrameCodec.encode(type, s, payload);
-        try {
-            link.write(bytes, 0, bytes.length);
-        } catch (IOException e) {
-            throw fail(e.getMessage());
-        }
-        return s;
-    }
-
-    /** The next good frame, or null at the deadline (or on cancel). */
-    private Frame next(long deadline) throws ScannerException {
-        long idleSince = now();
-        while (inbox.isEmpty()) {
-            long left = deadline - now();
-            if (left <= 0 || cancelRequested) return null;
-            int n;
-            try {
-                n = link.read(readBuf, 0, readBuf.length, (int) Math.min(POLL_MS, left));
-            } catch (IOException e) {
-                throw fail(e.getMessage() + " after " + decoder.frameCount() + " frame(s), byte " + decoder.bytesReceived());
-            }
-            if (n > 0) {
-                decoder.feed(readBuf, 0, n);
-                idleSince = now();
-            } else if (decoder.pending() > 0 && now() - idleSince >= IDLE_FLUSH_MS) {
-                decoder.flushStale();
-                idleSince = now();
-            }
-        }
-        Frame f = inbox.poll();
-        if (lastScannerSeq >= 0) {
-            int gap = (f.seq() - lastScannerSeq - 1) & 0xFFFF;
-            if (gap != 0 && gap < 0x8000) {
-                listener.warning(link.name() + ": " + gap + " frame(s) lost before frame " + f.frameNumber()
-                        + " at byte " + f.streamOffset() + " (scanner seq " + lastScannerSeq + " -> " + f.seq() + ")");
-            }
-        }
-        lastScannerSeq = f.seq();
-        if (f.type() == null) {
-            warn(f, String.format("unknown frame type 0x%02X, ignored", f.typeCode()));
-            return next(deadline);
-        }
-        return f;
-    }
-
-    private static long now() {
-        return System.nanoTime() / 1_000_000;
     }
 
 }
