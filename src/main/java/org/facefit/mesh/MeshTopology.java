@@ -1,6 +1,5 @@
 package org.facefit.mesh;
 
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
@@ -57,76 +56,14 @@ public final class MeshTopology {
         int f = triangles.length / 3;
         triangleEdges = new int[triangles.length];
 
-        // 1. Edges, numbered in order of first appearance. Half-edges are bucketed by their smaller
-        //    vertex (a counting sort), then deduplicated per bucket with a marker array: sequential
-        //    passes instead of a hash table's random probes, which matters at millions of triangles.
-        int[] loCount = new int[vertexCount];
-        for (int t = 0; t < f; t++) {
-            int v0 = triangles[3 * t], v1 = triangles[3 * t + 1], v2 = triangles[3 * t + 2];
-            if (v0 < 0 || v1 < 0 || v2 < 0 || v0 >= vertexCount || v1 >= vertexCount || v2 >= vertexCount) {
-                throw new IllegalArgumentException("triangle " + t + " refers to a vertex outside 0.." + (vertexCount - 1));
-            }
-            if (v0 == v1 || v1 == v2 || v0 == v2) {
-                triangleEdges[3 * t] = triangleEdges[3 * t + 1] = triangleEdges[3 * t + 2] = -1;
-                continue;
-            }
-            loCount[Math.min(v0, v1)]++;
-            loCount[Math.min(v1, v2)]++;
-            loCount[Math.min(v2, v0)]++;
-        }
-        int[] loStart = prefix(loCount, vertexCount);
-        int[] bucket = new int[loStart[vertexCount]];
-        int[] loFill = Arrays.copyOf(loStart, vertexCount);
-        for (int c = 0; c < triangles.length; c++) {
-            if (triangleEdges[c] < 0) continue;
-            bucket[loFill[Math.min(triangles[c], triangles[nextCorner(c)])]++] = c;
-        }
-        loFill = null;
-        int[] markLo = new int[vertexCount], markId = new int[vertexCount];
-        Arrays.fill(markLo, -1);
-        int[] tmp = triangleEdges; // temporary ids first, final ids below
-        int te = 0;
-        for (int lo = 0; lo < vertexCount; lo++) {
-            for (int k = loStart[lo]; k < loStart[lo + 1]; k++) {
-                int c = bucket[k];
-                int hi = Math.max(triangles[c], triangles[nextCorner(c)]);
-                if (markLo[hi] != lo) {
-                    markLo[hi] = lo;
-                    markId[hi] = te++;
-                }
-                tmp[c] = markId[hi];
-            }
-        }
-        bucket = null;
-        markLo = null;
-        markId = null;
-        int[] finalId = new int[te];
-        Arrays.fill(finalId, -1);
-        int[] a = new int[te], b = new int[te], tc = new int[te];
-        int e = 0;
-        for (int c = 0; c < triangles.length; c++) {
-            int id = tmp[c];
-            if (id < 0) continue;
-            int fid = finalId[id];
-            if (fid < 0) {
-                fid = finalId[id] = e++;
-                int u = triangles[c], w = triangles[nextCorner(c)];
-                a[fid] = Math.min(u, w);
-                b[fid] = Math.max(u, w);
-            }
-            tc[fid]++;
-            triangleEdges[c] = fid;
-        }
-        edgeA = a;
-        edgeB = b;
-        edgeTriCount = tc;
-        edgeCornerStart = prefix(edgeTriCount, e);
-        edgeCorners = new int[edgeCornerStart[e]];
-        int[] efill = Arrays.copyOf(edgeCornerStart, e);
-        for (int c = 0; c < triangles.length; c++) {
-            int id = triangleEdges[c];
-            if (id >= 0) edgeCorners[efill[id]++] = c;
-        }
+        // 1. Edges, numbered in order of first appearance, with the corners on each (MeshEdges).
+        MeshEdges edges = new MeshEdges(triangles, vertexCount, triangleEdges);
+        edgeA = edges.edgeA;
+        edgeB = edges.edgeB;
+        edgeTriCount = edges.edgeTriCount;
+        edgeCornerStart = edges.edgeCornerStart;
+        edgeCorners = edges.edgeCorners;
+        int e = edgeA.length;
 
         // 2. One-ring rows (filled in step 4: in fan order where possible, else in edge order).
         int[] deg = new int[vertexCount];
@@ -148,10 +85,11 @@ public final class MeshTopology {
         fanCount = new int[vertexCount];
         orderFans(f);
 
-        boundaryLoops = traceBoundaries();
+        boundaryLoops = BoundaryTrace.loops(triangles, vertexCount, edges);
     }
 
-    private static int[] prefix(int[] counts, int n) {
+    /** Row starts (length n + 1) of compressed rows with the given counts. */
+    static int[] prefix(int[] counts, int n) {
         int[] start = new int[n + 1];
         for (int i = 0; i < n; i++) start[i + 1] = start[i] + counts[i];
         return start;
@@ -330,50 +268,6 @@ public final class MeshTopology {
             if (w != v && w != x) return w;
         }
         return -1;
-    }
-
-    /**
-     * Follows boundary edges (those with one triangle), starting each loop in the direction of the
-     * triangle that owns its first edge, so a loop runs the same way as the surface's orientation
-     * (where that is consistent). Each loop starts at its smallest vertex id.
-     */
-    private List<int[]> traceBoundaries() {
-        int e = edgeA.length;
-        int[] bdeg = new int[vertexCount];
-        for (int i = 0; i < e; i++) if (edgeTriCount[i] == 1) { bdeg[edgeA[i]]++; bdeg[edgeB[i]]++; }
-        int[] bStart = prefix(bdeg, vertexCount);
-        int[] bEdges = new int[bStart[vertexCount]];
-        int[] fill = Arrays.copyOf(bStart, vertexCount);
-        for (int i = 0; i < e; i++) if (edgeTriCount[i] == 1) { bEdges[fill[edgeA[i]]++] = i; bEdges[fill[edgeB[i]]++] = i; }
-        boolean[] used = new boolean[e];
-        List<int[]> loops = new ArrayList<>();
-        int[] buf = new int[16];
-        for (int s = 0; s < e; s++) {
-            if (edgeTriCount[s] != 1 || used[s]) continue;
-            int c = edgeCorners[edgeCornerStart[s]];
-            int from = triangles[c], cur = triangles[3 * (c / 3) + (c % 3 + 1) % 3];
-            used[s] = true;
-            int n = 0;
-            buf[n++] = from;
-            while (cur != from) {
-                if (n == buf.length) buf = Arrays.copyOf(buf, n * 2);
-                buf[n++] = cur;
-                int nextEdge = -1;
-                for (int k = bStart[cur]; k < bStart[cur + 1]; k++) {
-                    if (!used[bEdges[k]]) { nextEdge = bEdges[k]; break; }
-                }
-                if (nextEdge < 0) break;
-                used[nextEdge] = true;
-                cur = edgeA[nextEdge] == cur ? edgeB[nextEdge] : edgeA[nextEdge];
-            }
-            int min = 0;
-            for (int i = 1; i < n; i++) if (buf[i] < buf[min]) min = i;
-            int[] loop = new int[n];
-            for (int i = 0; i < n; i++) loop[i] = buf[(min + i) % n];
-            loops.add(loop);
-        }
-        loops.sort((x, y) -> x.length != y.length ? Integer.compare(y.length, x.length) : Integer.compare(x[0], y[0]));
-        return List.copyOf(loops);
     }
 
     public int vertexCount() { return vertexCount; }
