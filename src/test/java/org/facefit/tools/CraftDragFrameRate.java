@@ -7,7 +7,6 @@ import java.awt.event.InputEvent;
 import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicReference;
 import org.facefit.craft.CraftSession;
 import org.facefit.craft.PullMode;
 import org.facefit.facespace.ContourCurve;
@@ -15,6 +14,7 @@ import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
 import org.facefit.ui.craft.CraftMode;
 import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.OnEdt;
 import org.joml.Vector3f;
 
 /**
@@ -118,16 +118,6 @@ public final class CraftDragFrameRate {
     }
 
     private static <T> T on(Callable<T> c) throws Exception {
-        AtomicReference<T> out = new AtomicReference<>();
-        AtomicReference<Exception> err = new AtomicReference<>();
-        EventQueue.invokeAndWait(() -> {
-            try {
-                out.set(c.call());
-            } catch (Exception e) {
-                err.set(e);
-            }
-        });
-        if (err.get() != null) throw err.get();
-        return out.get();
+        return OnEdt.call(c);
     }
 }

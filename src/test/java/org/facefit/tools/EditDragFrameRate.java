@@ -9,7 +9,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicReference;
 import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.data.EmbeddedData;
 import org.facefit.mapping.MappingSession;
@@ -22,6 +21,7 @@ import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.edit.EditController;
 import org.facefit.ui.edit.EditMode;
 import org.facefit.ui.edit.SessionEditModel;
+import org.facefit.ui.OnEdt;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
 
@@ -355,12 +355,6 @@ public final class EditDragFrameRate {
     }
 
     static <T> T on(Callable<T> c) throws Exception {
-        AtomicReference<T> out = new AtomicReference<>();
-        AtomicReference<Exception> err = new AtomicReference<>();
-        EventQueue.invokeAndWait(() -> {
-            try { out.set(c.call()); } catch (Exception e) { err.set(e); }
-        });
-        if (err.get() != null) throw err.get();
-        return out.get();
+        return OnEdt.call(c);
     }
 }

@@ -8,7 +8,6 @@ import de.javagl.jgltf.model.GltfModel;
 import de.javagl.jgltf.model.MeshPrimitiveModel;
 import de.javagl.jgltf.model.io.GltfModelReader;
 import de.javagl.jgltf.model.v2.MaterialModelV2;
-import java.awt.EventQueue;
 import java.awt.Robot;
 import java.awt.Window;
 import java.awt.event.KeyEvent;
@@ -27,9 +26,7 @@ import org.facefit.image.Rgba;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
 import org.facefit.project.Project;
-import org.facefit.settings.Settings;
 import org.facefit.ui.compare.CompareWindow;
-import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.teach.TeachDialog;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -57,22 +54,13 @@ class ConventionsWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty(Settings.THEME, "light");
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (on(() -> window.editTools().controller() == null)) {
-            assertTrue(System.nanoTime() < end, "the mapping never started");
-            robot.waitForIdle();
-        }
+        window = MainWindowFixture.openMapped(TIMEOUT_S, robot);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
-        System.clearProperty(Settings.THEME);
+        MainWindowFixture.close(window);
     }
 
     @Test

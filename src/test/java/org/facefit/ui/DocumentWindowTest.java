@@ -35,18 +35,7 @@ class DocumentWindowTest {
     Path dir;
 
     static <T> T edt(Callable<T> c) throws Exception {
-        Object[] r = new Object[1];
-        Exception[] ex = new Exception[1];
-        EventQueue.invokeAndWait(() -> {
-            try {
-                r[0] = c.call();
-            } catch (Exception e) {
-                ex[0] = e;
-            }
-        });
-        if (ex[0] != null) throw ex[0];
-        @SuppressWarnings("unchecked") T t = (T) r[0];
-        return t;
+        return OnEdt.call(c);
     }
 
     static JMenuItem item(MainWindow w, String name) {

@@ -14,7 +14,6 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import org.facefit.render.Camera;
-import org.facefit.ui.doc.Dialogs;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
@@ -55,21 +54,17 @@ class MainWindowTest {
 
     static MainWindow window;
     static Robot robot;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
-        Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(PAINT_TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        window = MainWindowFixture.open(PAINT_TIMEOUT_S);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
     }
 
     @Test
@@ -276,18 +271,7 @@ class MainWindowTest {
     // --- helpers ---
 
     static <T> T on(Callable<T> c) throws Exception {
-        Object[] r = new Object[1];
-        Exception[] err = new Exception[1];
-        EventQueue.invokeAndWait(() -> {
-            try {
-                r[0] = c.call();
-            } catch (Exception e) {
-                err[0] = e;
-            }
-        });
-        if (err[0] != null) throw err[0];
-        @SuppressWarnings("unchecked") T t = (T) r[0];
-        return t;
+        return OnEdt.call(c);
     }
 
     static double yawDegrees() throws Exception {

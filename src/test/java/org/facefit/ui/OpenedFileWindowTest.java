@@ -4,8 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.Component;
-import java.awt.Container;
 import java.awt.EventQueue;
 import java.awt.Rectangle;
 import java.awt.Robot;
@@ -45,7 +43,7 @@ class OpenedFileWindowTest {
     static final long TIMEOUT_S = 60;
     /** Size of the embedded texture: small, and unlike the portrait's. */
     static final int TEX_W = 64, TEX_H = 32;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
 
     @TempDir
     static Path dir;
@@ -116,7 +114,7 @@ class OpenedFileWindowTest {
         shot(robot, edt(() -> w.getBounds()), "messages-main-window.png");
         // Escape as a key event on the list (Swing's key bindings; without a window manager the focus may stay elsewhere)
         edt(() -> {
-            JList<?> list = (JList<?>) find(w.messages(), "messages.list");
+            JList<?> list = (JList<?>) MainWindowFixture.find(w.messages(), "messages.list");
             list.dispatchEvent(new KeyEvent(list, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_ESCAPE,
                     KeyEvent.CHAR_UNDEFINED));
             return null;
@@ -168,14 +166,6 @@ class OpenedFileWindowTest {
         // Undo (the texture step): the portrait again
         edt(() -> { w.document().undo(); return null; });
         edt(() -> { assertFalse(w.textureName().equals("textured.glb"), w.textureName()); return null; });
-    }
-
-    static Component find(Container c, String name) {
-        for (Component k : c.getComponents()) {
-            if (name.equals(k.getName())) return k;
-            if (k instanceof Container kc && find(kc, name) != null) return find(kc, name);
-        }
-        return null;
     }
 
     static void shot(Robot robot, Rectangle r, String name) throws Exception {

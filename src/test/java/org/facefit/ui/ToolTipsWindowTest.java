@@ -26,7 +26,6 @@ import javax.swing.JSlider;
 import javax.swing.JSpinner;
 import javax.swing.MenuElement;
 import org.facefit.settings.Settings;
-import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.teach.space.FaceSpaceDialog;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -58,16 +57,8 @@ class ToolTipsWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty(Settings.THEME, "light");
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (OnEdt.call(() -> window.editTools().controller() == null)) {
-            assertTrue(System.nanoTime() < end, "the mapping never started");
-            robot.waitForIdle();
-        }
+        window = MainWindowFixture.openMapped(TIMEOUT_S, robot);
     }
 
     @AfterAll

@@ -14,10 +14,8 @@ import java.awt.geom.AffineTransform;
 import java.awt.geom.Point2D;
 import java.awt.image.AffineTransformOp;
 import java.awt.image.BufferedImage;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
@@ -30,7 +28,6 @@ import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.template.FeatureTemplate;
-import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.edit.EditController;
 import org.facefit.ui.edit.EditMode;
 import org.facefit.ui.edit.TexturePanel;
@@ -64,7 +61,7 @@ class WorkbenchWindowTest {
     static final double TOL_TEXELS = 1e-6;
     /** A template drag: this many pixels up in this many steps. */
     static final int DRAG_PIXELS = 24, DRAG_STEPS = 12;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
 
     static MainWindow window;
     static Robot robot;
@@ -75,21 +72,17 @@ class WorkbenchWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
         System.clearProperty("facefit.depthModifier");
-        Files.createDirectories(SHOTS);
         savedShare = prefs().get(WorkbenchSplit.KEY, null);
         prefs().remove(WorkbenchSplit.KEY);
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        window = MainWindowFixture.open(TIMEOUT_S);
         awaitSession();
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
         if (savedShare == null) prefs().remove(WorkbenchSplit.KEY);
         else prefs().put(WorkbenchSplit.KEY, savedShare);
     }

@@ -8,14 +8,12 @@ import java.awt.Point;
 import java.awt.Robot;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
-import java.util.List;
 import java.util.concurrent.TimeUnit;
 import javax.swing.JComponent;
 import org.facefit.render.Camera;
-import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
+import org.facefit.ui.MainWindowFixture;
 import org.facefit.ui.OnEdt;
-import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.view.GLView;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -37,16 +35,13 @@ class CraftCameraKeysWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        window = MainWindowFixture.open(TIMEOUT_S);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
     }
 
     @Test
@@ -73,7 +68,7 @@ class CraftCameraKeysWindowTest {
         do {
             assertTrue(System.nanoTime() < end, "the window never got the keyboard focus");
             Point p = OnEdt.call(() -> {
-                JComponent b = (JComponent) CraftWindowTest.find(window.getRootPane(), name);
+                JComponent b = (JComponent) MainWindowFixture.find(window.getRootPane(), name);
                 Point o = b.getLocationOnScreen();
                 return new Point(o.x + b.getWidth() / 2, o.y + b.getHeight() / 2);
             });

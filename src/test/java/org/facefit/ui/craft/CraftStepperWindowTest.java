@@ -22,10 +22,9 @@ import javax.swing.JMenuItem;
 import org.facefit.craft.CraftSession;
 import org.facefit.facespace.ContourCurve;
 import org.facefit.teach.craft.PullStage;
-import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
+import org.facefit.ui.MainWindowFixture;
 import org.facefit.ui.OnEdt;
-import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.teach.craft.PullStepperDialog;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -43,7 +42,7 @@ import org.junit.jupiter.api.io.TempDir;
 @Tag("window")
 class CraftStepperWindowTest {
     static final long TIMEOUT_S = 120, FOCUS_S = 20;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
     /** Pull of the nose point, mesh units (a 3 mm lift and 2 mm forward). */
     static final double[] PULL = {0, 0.03, 0.02};
 
@@ -54,17 +53,13 @@ class CraftStepperWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
-        Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        window = MainWindowFixture.open(TIMEOUT_S);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
     }
 
     @Test

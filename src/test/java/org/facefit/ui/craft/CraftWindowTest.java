@@ -6,17 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.Component;
-import java.awt.Container;
-import java.awt.EventQueue;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
 import java.awt.event.InputEvent;
 import java.awt.image.BufferedImage;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
@@ -25,10 +20,9 @@ import org.facefit.craft.CraftState;
 import org.facefit.facespace.ContourCurve;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
-import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
+import org.facefit.ui.MainWindowFixture;
 import org.facefit.ui.OnEdt;
-import org.facefit.ui.doc.Dialogs;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -54,7 +48,7 @@ class CraftWindowTest {
     static final double MIN_SHARE_OF_DRAG = 0.1;
     /** Mean absolute change of the screen box around the handle, grey levels 0–255: the picture changed. */
     static final double MIN_MEAN_CHANGE = 1.0;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
 
     static MainWindow window;
     static Robot robot;
@@ -63,33 +57,18 @@ class CraftWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
-        Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = FaceFitApp.open(List.of());
-        assertTrue(window.view().diagnostics().firstPaint().await(TIMEOUT_S, TimeUnit.SECONDS), "the head was never drawn");
+        window = MainWindowFixture.open(TIMEOUT_S);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
-    }
-
-    static Component find(Container c, String name) {
-        for (Component k : c.getComponents()) {
-            if (name.equals(k.getName())) return k;
-            if (k instanceof Container sub) {
-                Component f = find(sub, name);
-                if (f != null) return f;
-            }
-        }
-        return null;
+        MainWindowFixture.close(window);
     }
 
     static void click(String name) throws Exception {
         OnEdt.call(() -> {
-            AbstractButton b = (AbstractButton) find(window.getRootPane(), name);
+            AbstractButton b = (AbstractButton) MainWindowFixture.find(window.getRootPane(), name);
             assertNotNull(b, "no button " + name);
             assertTrue(b.isEnabled(), name + " is disabled");
             b.doClick();

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
-import java.awt.EventQueue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -15,6 +14,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
+import org.facefit.ui.OnEdt;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -52,18 +52,7 @@ class DocumentFilesTest {
     }
 
     static <T> T edt(Callable<T> c) throws Exception {
-        Object[] r = new Object[1];
-        Exception[] ex = new Exception[1];
-        EventQueue.invokeAndWait(() -> {
-            try {
-                r[0] = c.call();
-            } catch (Exception e) {
-                ex[0] = e;
-            }
-        });
-        if (ex[0] != null) throw ex[0];
-        @SuppressWarnings("unchecked") T t = (T) r[0];
-        return t;
+        return OnEdt.call(c);
     }
 
     DocumentFiles files(Recorder host, int autosaveS, int burst) throws Exception {

@@ -12,9 +12,7 @@ import java.awt.Robot;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.concurrent.ConcurrentHashMap;
@@ -27,7 +25,7 @@ import org.facefit.mapping.MappingSession;
 import org.facefit.template.FeatureTemplate;
 import org.facefit.template.MouthTemplate;
 import org.facefit.ui.MainWindow;
-import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.MainWindowFixture;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
@@ -61,23 +59,20 @@ class DragWorkerWindowTest {
     static final int SLOW_STEP_MS = 150;
     /** How long the last step is held at the gate around the final move and the release. */
     static final int HOLD_MS = 400;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
 
     static MainWindow window;
     static Robot robot;
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
-        Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = EditWindowTest.openDefaultWindow(TIMEOUT_S);
+        window = MainWindowFixture.openMapped(TIMEOUT_S, robot);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
     }
 
     @Test

@@ -12,9 +12,7 @@ import java.awt.Robot;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.concurrent.Callable;
 import org.facefit.ui.OnEdt;
 import java.util.concurrent.TimeUnit;
@@ -22,9 +20,8 @@ import javax.imageio.ImageIO;
 import org.facefit.curve.ParabolicCurve3D;
 import org.facefit.mapping.MappingSession;
 import org.facefit.template.FeatureTemplate;
-import org.facefit.ui.FaceFitApp;
 import org.facefit.ui.MainWindow;
-import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.MainWindowFixture;
 import org.joml.Vector3d;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
@@ -53,35 +50,20 @@ class EditWindowTest {
     static final int DRAG_PIXELS = 24, DRAG_STEPS = 12;
     /** Half-size of the box around the mouth that is compared (pixels). */
     static final int BOX = 90;
-    static final Path SHOTS = Path.of("target", "screenshots");
+    static final Path SHOTS = MainWindowFixture.SHOTS;
 
     static MainWindow window;
     static Robot robot;
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        System.setProperty("facefit.theme", "light");
-        Files.createDirectories(SHOTS);
         robot = new Robot();
-        window = openDefaultWindow(TIMEOUT_S);
-    }
-
-    /** The main window on the default project, once the head is drawn and the mapping session runs. */
-    static MainWindow openDefaultWindow(long timeoutS) throws Exception {
-        MainWindow w = FaceFitApp.open(List.of());
-        assertTrue(w.view().diagnostics().firstPaint().await(timeoutS, TimeUnit.SECONDS), "the head was never drawn");
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeoutS);
-        while (on(() -> w.editTools().controller()) == null) {
-            assertTrue(System.nanoTime() < end, "the mapping session never started");
-            Thread.sleep(10);
-        }
-        return w;
+        window = MainWindowFixture.openMapped(TIMEOUT_S, robot);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
     }
 
     @Test

@@ -3,7 +3,7 @@ package org.facefit.ui.edit;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.EventQueue;
+import java.awt.Robot;
 import java.awt.image.BufferedImage;
 import java.io.InputStream;
 import java.util.concurrent.TimeUnit;
@@ -12,7 +12,7 @@ import org.facefit.image.io.ImageFiles;
 import boofcv.struct.image.InterleavedU8;
 import org.facefit.image.Rgba;
 import org.facefit.ui.MainWindow;
-import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.MainWindowFixture;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
@@ -29,13 +29,12 @@ class RestOfHeadFillWindowTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Dialogs.use(Dialogs.headless());
-        window = EditWindowTest.openDefaultWindow(TIMEOUT_S);
+        window = MainWindowFixture.openMapped(TIMEOUT_S, new Robot());
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        MainWindowFixture.close(window);
     }
 
     @Test
