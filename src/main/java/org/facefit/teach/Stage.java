@@ -5,7 +5,7 @@ import java.util.Locale;
  * The stages of the teaching stepper, in order, each with a title, a short explanation and its
  * equation as HTML (no LaTeX engine: sub/superscripts and Greek letters).
  */
-public enum Stage {
+public enum Stage implements LessonStage {
     FEATURES("Feature points",
             "The user picks feature points on the 3D model and the matching points on the texture (paper §3.2, Fig. 3). "
                     + "Each pair is a correspondence; the mapping must send the mesh point onto its texture point.",
@@ -66,20 +66,11 @@ public enum Stage {
         this.equation = equation;
     }
 
-    public String title() { return title; }
-    /** Short explanation (HTML fragment). */
-    public String explanation() { return explanation; }
-    /** The stage's equation (HTML fragment). */
-    public String equation() { return equation; }
-    /** 1-based number shown to the user. */
-    public int number() { return ordinal() + 1; }
+    @Override public String title() { return title; }
+    @Override public String explanation() { return explanation; }
+    @Override public String equation() { return equation; }
     /** File-name stem, e.g. {@code teach-4-weights}. */
-    public String fileStem() { return "teach-" + number() + "-" + name().toLowerCase(Locale.ROOT); }
-
-    /** Whole HTML page for the explanation pane. */
-    public String html() {
-        return page(explanation, equation);
-    }
+    @Override public String fileStem() { return "teach-" + number() + "-" + name().toLowerCase(Locale.ROOT); }
 
     /**
      * The explanation on computed data: the same as {@link #explanation()} except for the drag-and-remap
@@ -119,10 +110,5 @@ public enum Stage {
     /** Whole HTML page on computed data. */
     public String html(TeachData d) {
         return page(explanation(d), equation(d));
-    }
-
-    private String page(String explanation, String equation) {
-        return "<html><body style='font-family:sans-serif'><h2>" + number() + ". " + title + "</h2><p>" + explanation
-                + "</p><p style='font-family:serif; font-size:115%'><i>" + equation + "</i></p></body></html>";
     }
 }

@@ -1,6 +1,7 @@
 package org.facefit.teach.craft;
 
 import java.util.Locale;
+import org.facefit.teach.LessonStage;
 
 /**
  * The stages of one pull (the second paper's §3, crafting a face), in order, each with a title, a
@@ -8,7 +9,7 @@ import java.util.Locale;
  * {@link org.facefit.teach.space.FaceSpaceStage}. Their numbers are in {@link PullTables}; the data is a
  * {@link org.facefit.craft.PullStages}.
  */
-public enum PullStage {
+public enum PullStage implements LessonStage {
     SOI("Segment of interest (peeling)",
             "Pulling a point of a contour curve moves a segment of that curve, peeled outwards from the grabbed point as the "
                     + "pull grows (FiberMesh, as paper 001 §3.1 cites); each segment vertex gets the pull times its peeling weight "
@@ -54,23 +55,12 @@ public enum PullStage {
         this.equation = equation;
     }
 
-    public String title() { return title; }
+    @Override public String title() { return title; }
 
-    /** One-sentence explanation (HTML fragment). */
-    public String explanation() { return explanation; }
+    @Override public String explanation() { return explanation; }
 
-    /** The stage's equation (HTML fragment). */
-    public String equation() { return equation; }
-
-    /** 1-based number shown to the user. */
-    public int number() { return ordinal() + 1; }
+    @Override public String equation() { return equation; }
 
     /** File-name stem, e.g. {@code teach-pull-2-solve}. */
-    public String fileStem() { return "teach-pull-" + number() + "-" + name().toLowerCase(Locale.ROOT).replace('_', '-'); }
-
-    /** Whole HTML page for the explanation pane. */
-    public String html() {
-        return "<html><body style='font-family:sans-serif'><h2>" + number() + ". " + title + "</h2><p>" + explanation
-                + "</p><p style='font-family:serif; font-size:115%'><i>" + equation + "</i></p></body></html>";
-    }
+    @Override public String fileStem() { return "teach-pull-" + number() + "-" + name().toLowerCase(Locale.ROOT).replace('_', '-'); }
 }

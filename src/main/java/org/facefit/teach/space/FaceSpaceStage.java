@@ -1,13 +1,14 @@
 package org.facefit.teach.space;
 
 import java.util.Locale;
+import org.facefit.teach.LessonStage;
 
 /**
  * The stages of the face-space lesson (the second paper's §2, offline data processing), in order,
  * each with a title, a short explanation and its equation as HTML, like the mapping stepper's
  * {@link org.facefit.teach.Stage}. Their numbers are in {@link FaceSpaceTables}.
  */
-public enum FaceSpaceStage {
+public enum FaceSpaceStage implements LessonStage {
     CURVES("Eight contour curves",
             "The reference face carries the paper's eight contour curves as vertex chains along mesh edges: both eyes, both "
                     + "eyebrows, the nose, the upper and the lower lip and the face border (§2). Pulling a curve is how a face "
@@ -48,23 +49,12 @@ public enum FaceSpaceStage {
         this.equation = equation;
     }
 
-    public String title() { return title; }
+    @Override public String title() { return title; }
 
-    /** Short explanation (HTML fragment). */
-    public String explanation() { return explanation; }
+    @Override public String explanation() { return explanation; }
 
-    /** The stage's equation (HTML fragment). */
-    public String equation() { return equation; }
-
-    /** 1-based number shown to the user. */
-    public int number() { return ordinal() + 1; }
+    @Override public String equation() { return equation; }
 
     /** File-name stem, e.g. {@code teach-space-3-modes}. */
-    public String fileStem() { return "teach-space-" + number() + "-" + name().toLowerCase(Locale.ROOT); }
-
-    /** Whole HTML page for the explanation pane. */
-    public String html() {
-        return "<html><body style='font-family:sans-serif'><h2>" + number() + ". " + title + "</h2><p>" + explanation
-                + "</p><p style='font-family:serif; font-size:115%'><i>" + equation + "</i></p></body></html>";
-    }
+    @Override public String fileStem() { return "teach-space-" + number() + "-" + name().toLowerCase(Locale.ROOT); }
 }
