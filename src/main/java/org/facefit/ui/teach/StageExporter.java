@@ -1,11 +1,8 @@
 package org.facefit.ui.teach;
 
-import org.facefit.files.AtomicFiles;
 import org.facefit.image.io.ImageFiles;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -15,6 +12,7 @@ import org.facefit.teach.Stage;
 import org.facefit.teach.StageFile;
 import org.facefit.teach.StageTable;
 import org.facefit.teach.TeachData;
+import org.facefit.ui.stepper.StageExport;
 
 /**
  * Writes a stage's picture (PNG) and numbers (CSV) to a directory: {@code teach-N-name.png} and
@@ -41,13 +39,8 @@ public final class StageExporter {
     }
 
     static StageFile export(Stage stage, TeachData data, StagePainter painter, Path dir) throws IOException {
-        Files.createDirectories(dir);
-        Path png = dir.resolve(stage.fileStem() + ".png");
-        Path csv = dir.resolve(stage.fileStem() + ".csv");
-        writePng(painter.render(stage, WIDTH, HEIGHT), png);
-        StageTable t = StageTable.of(stage, data);
-        AtomicFiles.write(csv, t.toCsv().getBytes(StandardCharsets.UTF_8), true);
-        return new StageFile(stage, png, csv, t.rows().size());
+        StageExport.Written<Stage> w = StageExport.write(stage, painter.render(stage, WIDTH, HEIGHT), StageTable.of(stage, data), dir);
+        return new StageFile(stage, w.png(), w.csv(), w.rows());
     }
 
     /** Writes a PNG atomically (temporary file, fsync, rename). */

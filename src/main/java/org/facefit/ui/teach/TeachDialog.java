@@ -18,7 +18,6 @@ import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JDialog;
 import javax.swing.JEditorPane;
-import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
@@ -34,6 +33,7 @@ import org.facefit.teach.TeachData;
 import org.facefit.teach.TeachJob;
 import org.facefit.teach.TeachPipeline;
 import org.facefit.ui.stepper.ReadableTable;
+import org.facefit.ui.stepper.StageExport;
 import org.facefit.ui.stepper.StagePicture;
 import org.facefit.ui.stepper.StepperKeys;
 
@@ -174,13 +174,11 @@ public final class TeachDialog extends JDialog {
     }
 
     private void chooseAndExport(boolean all) {
-        JFileChooser fc = new JFileChooser();
-        fc.setDialogTitle(all ? "Export all stages to folder" : "Export " + stage.fileStem() + ".png/.csv to folder");
-        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
-        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        Path dir = StageExport.chooseFolder(this, stage, all);
+        if (dir == null) return;
         try {
-            List<StageFile> w = export(fc.getSelectedFile().toPath(), all);
-            position.setText("exported " + w.size() * 2 + " files to " + fc.getSelectedFile());
+            List<StageFile> w = export(dir, all);
+            position.setText("exported " + w.size() * 2 + " files to " + dir);
         } catch (Exception e) {
             errors.accept("Export failed: " + e.getMessage());
         }

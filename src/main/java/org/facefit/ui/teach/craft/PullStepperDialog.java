@@ -1,7 +1,6 @@
 package org.facefit.ui.teach.craft;
 
 import java.awt.BorderLayout;
-import java.awt.Color;
 import java.awt.Dimension;
 import java.awt.Window;
 import java.awt.image.BufferedImage;
@@ -13,7 +12,6 @@ import javax.swing.JButton;
 import javax.swing.JComponent;
 import javax.swing.JDialog;
 import javax.swing.JEditorPane;
-import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JList;
 import javax.swing.JPanel;
@@ -27,6 +25,8 @@ import org.facefit.teach.craft.PullStage;
 import org.facefit.teach.craft.PullTables;
 import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.stepper.ReadableTable;
+import org.facefit.ui.stepper.StageCell;
+import org.facefit.ui.stepper.StageExport;
 import org.facefit.ui.stepper.StagePicture;
 import org.facefit.ui.stepper.StepperKeys;
 
@@ -88,7 +88,7 @@ public final class PullStepperDialog extends JDialog {
         list.setFocusable(false);
         list.setToolTipText("The stages of the pull: click one to show it");
         list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
-        list.setCellRenderer((l, s, i, selected, focus) -> stageCell(s, selected));
+        list.setCellRenderer(StageCell.renderer());
         list.addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting() && list.getSelectedValue() != null && list.getSelectedValue() != stage) {
                 setStage(list.getSelectedValue());
@@ -117,14 +117,6 @@ public final class PullStepperDialog extends JDialog {
         setStage(stage);
         pack();
         setLocationRelativeTo(owner);
-    }
-
-    private static JLabel stageCell(PullStage s, boolean selected) {
-        JLabel l = new JLabel(s.number() + ". " + s.title());
-        l.setBorder(BorderFactory.createEmptyBorder(4, 8, 4, 8));
-        l.setOpaque(selected);
-        if (selected) l.setBackground(new Color(0xC8D8F0));
-        return l;
     }
 
     public PullStage stage() { return stage; }
@@ -156,13 +148,11 @@ public final class PullStepperDialog extends JDialog {
     public JComponent canvas() { return canvas; }
 
     private void chooseAndExport(boolean all) {
-        JFileChooser fc = new JFileChooser();
-        fc.setDialogTitle(all ? "Export all stages to folder" : "Export " + stage.fileStem() + ".png/.csv to folder");
-        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
-        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        Path dir = StageExport.chooseFolder(this, stage, all);
+        if (dir == null) return;
         try {
-            List<Path> w = exportFiles(fc.getSelectedFile().toPath(), all);
-            position.setText("exported " + w.size() * 2 + " files to " + fc.getSelectedFile());
+            List<Path> w = exportFiles(dir, all);
+            position.setText("exported " + w.size() * 2 + " files to " + dir);
         } catch (IOException e) {
             String msg = "Export failed: " + e.getMessage();
             if (!Dialogs.current().error(this, "Pull stepper", msg)) position.setText(msg);
@@ -171,7 +161,8 @@ public final class PullStepperDialog extends JDialog {
 
     /** Exports the current stage (or all) into dir as PNG + CSV; returns the PNG files written. */
     public List<Path> exportFiles(Path dir, boolean all) throws IOException {
-        List<PullExporter.Written> w = all ? PullExporter.exportAll(painter, dir) : List.of(PullExporter.export(stage, painter, dir));
-        return w.stream().map(PullExporter.Written::png).toList();
+        List<StageExport.Written<PullStage>> w = all ? PullExporter.exportAll(painter, dir)
+                : List.of(PullExporter.export(stage, painter, dir));
+        return w.stream().map(StageExport.Written::png).toList();
     }
 }

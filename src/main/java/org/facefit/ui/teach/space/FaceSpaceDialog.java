@@ -1,7 +1,6 @@
 package org.facefit.ui.teach.space;
 
 import java.awt.BorderLayout;
-import java.awt.Color;
 import java.awt.Dimension;
 import java.awt.GridLayout;
 import java.awt.Rectangle;
@@ -22,7 +21,6 @@ import javax.swing.JComboBox;
 import javax.swing.JComponent;
 import javax.swing.JDialog;
 import javax.swing.JEditorPane;
-import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JList;
 import javax.swing.JPanel;
@@ -45,6 +43,8 @@ import org.facefit.teach.space.FaceSpaceLesson;
 import org.facefit.teach.space.FaceSpaceStage;
 import org.facefit.teach.space.FaceSpaceTables;
 import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.stepper.StageCell;
+import org.facefit.ui.stepper.StageExport;
 import org.facefit.ui.stepper.StagePicture;
 import org.facefit.ui.stepper.StepperKeys;
 
@@ -121,7 +121,7 @@ public final class FaceSpaceDialog extends JDialog {
         // arrows step the stages through the window's bindings, so the list and sliders take no focus
         list.setFocusable(false);
         list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
-        list.setCellRenderer((l, s, i, selected, focus) -> stageCell(s, selected));
+        list.setCellRenderer(StageCell.renderer());
         list.addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting() && list.getSelectedValue() != null && list.getSelectedValue() != stage) {
                 setStage(list.getSelectedValue());
@@ -151,14 +151,6 @@ public final class FaceSpaceDialog extends JDialog {
         enableButtons();
         pack();
         setLocationRelativeTo(owner);
-    }
-
-    private static JLabel stageCell(FaceSpaceStage s, boolean selected) {
-        JLabel l = new JLabel(s.number() + ". " + s.title());
-        l.setBorder(BorderFactory.createEmptyBorder(4, 8, 4, 8));
-        l.setOpaque(selected);
-        if (selected) l.setBackground(new Color(0xC8D8F0));
-        return l;
     }
 
     /** Loads the default face space and the lesson off the event thread. */
@@ -301,13 +293,11 @@ public final class FaceSpaceDialog extends JDialog {
     }
 
     private void chooseAndExport(boolean all) {
-        JFileChooser fc = new JFileChooser();
-        fc.setDialogTitle(all ? "Export all stages to folder" : "Export " + stage.fileStem() + ".png/.csv to folder");
-        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
-        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        Path dir = StageExport.chooseFolder(this, stage, all);
+        if (dir == null) return;
         try {
-            List<SpaceExporter.Written> w = export(fc.getSelectedFile().toPath(), all);
-            position.setText("exported " + w.size() * 2 + " files to " + fc.getSelectedFile());
+            List<StageExport.Written<FaceSpaceStage>> w = export(dir, all);
+            position.setText("exported " + w.size() * 2 + " files to " + dir);
         } catch (IOException e) {
             String msg = "Export failed: " + e.getMessage();
             if (!Dialogs.current().error(this, "Face-space lesson", msg)) position.setText(msg);
@@ -316,10 +306,10 @@ public final class FaceSpaceDialog extends JDialog {
 
     /** Exports the current stage (or all) into dir as PNG + CSV; returns the PNG files written. */
     public List<Path> exportFiles(Path dir, boolean all) throws IOException {
-        return export(dir, all).stream().map(SpaceExporter.Written::png).toList();
+        return export(dir, all).stream().map(StageExport.Written::png).toList();
     }
 
-    private List<SpaceExporter.Written> export(Path dir, boolean all) throws IOException {
+    private List<StageExport.Written<FaceSpaceStage>> export(Path dir, boolean all) throws IOException {
         if (painter == null) throw new IOException("no lesson shown yet");
         return all ? SpaceExporter.exportAll(painter, dir) : List.of(SpaceExporter.export(stage, painter, dir));
     }

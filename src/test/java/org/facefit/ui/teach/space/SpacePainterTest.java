@@ -17,6 +17,7 @@ import org.facefit.settings.Settings;
 import org.facefit.teach.space.FaceSpaceLesson;
 import org.facefit.teach.space.FaceSpaceStage;
 import org.facefit.teach.space.FaceSpaceTables;
+import org.facefit.ui.stepper.StageExport;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -74,9 +75,9 @@ class SpacePainterTest {
     @Test
     void exportWritesEachStagesPictureAndTable() throws Exception {
         Path dir = Path.of("target", "screenshots", "facespace-export");
-        List<SpaceExporter.Written> w = SpaceExporter.exportAll(painter(), dir);
+        List<StageExport.Written<FaceSpaceStage>> w = SpaceExporter.exportAll(painter(), dir);
         assertEquals(FaceSpaceStage.values().length, w.size());
-        for (SpaceExporter.Written f : w) {
+        for (StageExport.Written<FaceSpaceStage> f : w) {
             BufferedImage img = ImageIO.read(f.png().toFile());
             assertEquals(SpaceExporter.WIDTH, img.getWidth());
             assertEquals(SpaceExporter.HEIGHT, img.getHeight());
