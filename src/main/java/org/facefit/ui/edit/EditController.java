@@ -6,7 +6,6 @@ import java.util.function.Consumer;
 
 import javax.swing.undo.UndoableEdit;
 
-import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.correspond.TexturePoint;
@@ -34,6 +33,7 @@ public final class EditController {
     private final MeshPicker picker = new MeshPicker();
     private final EditSelection selection;
     private final EditPicking picking;
+    private final EditCommands commands;
     private final BackgroundWork work = new BackgroundWork(this);
     private final List<Runnable> listeners = new CopyOnWriteArrayList<>();
     private EditSink sink;
@@ -60,6 +60,7 @@ public final class EditController {
         this.sink = sink;
         selection = new EditSelection(model);
         picking = new EditPicking(model, view, picker);
+        commands = new EditCommands(this, model, selection);
         viewState = new IdleViewState(this);
         textureState = new PickTexturePointState(this);
         model.setStop(work::stopRequested);
@@ -332,23 +333,7 @@ public final class EditController {
      * and the marks. Ids that no longer exist are skipped. Returns how many moved.
      */
     public int suggestTexturePoints(String name, java.util.Map<Integer, TexturePoint> points) {
-        if (work.isBusy()) { report("Busy finishing the last change: try again in a moment"); return 0; }
-        Snapshot before = Snapshot.of(model);
-        java.util.Map<Integer, Correspondence> marksBefore = suggestions.state();
-        List<Correspondence> moved = new java.util.ArrayList<>();
-        int n = 0;
-        for (Correspondence c : model.correspondences().all()) {
-            TexturePoint p = points.get(c.id());
-            if (p != null) n++;
-            moved.add(p == null ? c : c.withTexture(p));
-        }
-        if (n == 0) return 0;
-        model.restore(moved, model.contours());
-        java.util.Map<Integer, Correspondence> marks = new java.util.HashMap<>(marksBefore);
-        for (Correspondence c : model.correspondences().all()) if (points.containsKey(c.id())) marks.put(c.id(), c);
-        suggestions.restore(marks);
-        post(new SuggestEdit(name, this, new SuggestEdit.State(before, marksBefore), new SuggestEdit.State(Snapshot.of(model), marks)));
-        return n;
+        return commands.suggestTexturePoints(name, points);
     }
 
     /** Which points still sit where a suggestion put them (shared with the controllers that replace this one). */
@@ -361,48 +346,15 @@ public final class EditController {
     }
 
     /** Deletes the selected correspondence (one undoable edit). */
-    public void deleteSelection() {
-        int id = selection.selectedId();
-        if (id < 0 || !model.correspondences().contains(id)) return;
-        Snapshot before = Snapshot.of(model);
-        try {
-            model.removeCorrespondence(id);
-        } catch (IllegalArgumentException e) {
-            report("Cannot delete point " + id + ": " + e.getMessage());
-            return;
-        }
-        selection.select(-1);
-        post(new CorrespondencesEdit("Delete point", this, before, Snapshot.of(model)));
-    }
+    public void deleteSelection() { commands.deleteSelection(); }
 
     /** Sets one named parameter of a template outside a drag (a spinner): one undoable edit. */
     public void setTemplateParameter(String template, String parameter, double value) {
-        if (work.isBusy()) { report("Busy finishing the last change: try again in a moment"); return; }
-        FeatureTemplate t = model.template(template);
-        double[] before = t.parameters();
-        int k = t.parameterNames().indexOf(parameter);
-        if (k < 0) throw new IllegalArgumentException("template " + template + " has no parameter " + parameter);
-        if (before[k] == value) return;
-        double[] after = before.clone();
-        after[k] = value;
-        try {
-            model.setTemplate(template, after);
-        } catch (IllegalArgumentException e) {
-            model.setTemplate(template, before);
-            report(e.getMessage());
-            return;
-        }
-        post(new TemplateEdit("Change " + parameter, this, template, before, after));
+        commands.setTemplateParameter(template, parameter, value);
     }
 
     /** Opens or closes a template (the mouth): one undoable edit. */
-    public void setOpen(String template, boolean open) {
-        if (model.isOpen(template) == open) return;
-        double[] before = model.template(template).parameters();
-        model.setOpen(template, open);
-        keepCurveSelectionValid();
-        post(new OpenCloseEdit(this, template, open, before, model.template(template).parameters()));
-    }
+    public void setOpen(String template, boolean open) { commands.setOpen(template, open); }
 
     // ------------------------------------------------------------ replacement when the window rebuilds the session
 
