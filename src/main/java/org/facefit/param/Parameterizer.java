@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
-import org.ejml.data.DMatrixSparseCSC;
 import org.facefit.linalg.MinimumDegree;
 import org.facefit.linalg.NestedDissection;
 import org.facefit.linalg.Ordering;
@@ -68,10 +67,7 @@ public final class Parameterizer {
     private int[] constrainedIndex, unknownIndex, unknownVertex;
     private OneRingWeights weights;
     private WeightKind weightKind = WeightKind.MEAN_VALUE;
-    private int[] entryA;
-    private int[] entryC;
-    private int[] diagPos;
-    private DMatrixSparseCSC a;
+    private FlatteningMatrix matrix;
     private final SparseSolver solver = new SparseSolver();
     private boolean dirty;
     private double[] xu, xv, bu, bv, ru, rv, du, dv;
@@ -180,13 +176,13 @@ public final class Parameterizer {
         unknownVertex = Arrays.copyOf(uv, nu);
         long t0 = System.nanoTime();
         weights = weightKind.create(augPos, augTris, augVertices, unknownVertex);
-        buildPattern(nu);
-        assemble();
+        matrix = new FlatteningMatrix(weights, nu, unknownIndex, constrainedIndex);
+        matrix.assemble(weights);
         buildIncidence();
         long t1 = System.nanoTime();
-        int[] perm = orderingKind.create().order(a);
+        int[] perm = orderingKind.create().order(matrix.a);
         long t2 = System.nanoTime();
-        solver.precompute(a, perm, SparseSolver.Kind.GENERAL);
+        solver.precompute(matrix.a, perm, SparseSolver.Kind.GENERAL);
         long t3 = System.nanoTime();
         lastTimes = new PrecomputeTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6);
         dirty = false;
@@ -207,60 +203,6 @@ public final class Parameterizer {
         }
     }
 
-    private void buildPattern(int nu) {
-        int entries = weights.rowStart(nu);
-        entryA = new int[entries];
-        entryC = new int[entries];
-        diagPos = new int[nu];
-        int[] count = new int[nu + 1];
-        for (int r = 0; r < nu; r++) {
-            count[r + 1]++;
-            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
-                int j = weights.neighbor(q);
-                if (unknownIndex[j] >= 0) count[unknownIndex[j] + 1]++;
-            }
-        }
-        for (int c = 0; c < nu; c++) count[c + 1] += count[c];
-        a = new DMatrixSparseCSC(nu, nu, count[nu]);
-        a.nz_length = count[nu];
-        System.arraycopy(count, 0, a.col_idx, 0, nu + 1);
-        int[] fill = Arrays.copyOf(count, nu);
-        for (int r = 0; r < nu; r++) {
-            // row r pushed into each of its columns in increasing r: rows end up sorted per column
-            for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
-                int j = weights.neighbor(q);
-                int cu = unknownIndex[j];
-                entryA[q] = -1;
-                entryC[q] = constrainedIndex[j];
-                if (cu >= 0) {
-                    int p = fill[cu]++;
-                    a.nz_rows[p] = r;
-                    entryA[q] = p;
-                }
-            }
-            int p = fill[r]++;
-            a.nz_rows[p] = r;
-            diagPos[r] = p;
-        }
-        a.indicesSorted = true;
-    }
-
-    private void assemble() {
-        int nu = diagPos.length;
-        for (int r = 0; r < nu; r++) assembleRow(r);
-    }
-
-    /** Row r of A from the current weights: {@code Σ_k w_rk} on the diagonal, {@code −w_rj} at the unknown neighbours. */
-    private void assembleRow(int r) {
-        double sum = 0;
-        for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
-            double wq = weights.weight(q);
-            sum += wq;
-            if (entryA[q] >= 0) a.nz_values[entryA[q]] = -wq;
-        }
-        a.nz_values[diagPos[r]] = sum;
-    }
-
     private void buildIncidence() {
         int[] cnt = new int[augVertices + 1];
         for (int v : augTris) cnt[v + 1]++;
@@ -278,16 +220,16 @@ public final class Parameterizer {
      * @param uv            #V by 2 output; entries of vertices outside the region are left as they are
      */
     public void solve(double[] constrainedUV, double[] uv) {
-        if (a == null) throw new IllegalStateException("precompute first");
+        if (matrix == null) throw new IllegalStateException("precompute first");
         if (constrainedUV.length != 2 * constrained.length) throw new IllegalArgumentException("expected " + 2 * constrained.length
                 + " constrained coordinates, got " + constrainedUV.length);
         if (uv.length != 2 * meshVertices) throw new IllegalArgumentException("expected " + 2 * meshVertices
                 + " uv coordinates, got " + uv.length);
-        int nu = diagPos.length;
+        int nu = matrix.diagPos.length;
         for (int r = 0; r < nu; r++) {
             double su = 0, sv = 0;
             for (int q = weights.rowStart(r); q < weights.rowStart(r + 1); q++) {
-                int c = entryC[q];
+                int c = matrix.entryC[q];
                 if (c >= 0) {
                     double wq = weights.weight(q);
                     su += wq * constrainedUV[2 * c];
@@ -339,7 +281,7 @@ public final class Parameterizer {
 
     /** Sets ru, rv = b − A x and returns the combined relative residual. */
     private double residual() {
-        return TwoColumns.residual(a, bu, bv, xu, xv, ru, rv);
+        return TwoColumns.residual(matrix.a, bu, bv, xu, xv, ru, rv);
     }
 
     /**
@@ -348,7 +290,7 @@ public final class Parameterizer {
      * preconditioner (until {@link #commit}).
      */
     public void updateGeometry(double[] positions) {
-        if (a == null) throw new IllegalStateException("precompute first");
+        if (matrix == null) throw new IllegalStateException("precompute first");
         if (positions.length != 3 * meshVertices) throw new IllegalArgumentException("expected " + 3 * meshVertices + " coordinates, got "
                 + positions.length);
         boolean[] affected = new boolean[augVertices];
@@ -383,14 +325,14 @@ public final class Parameterizer {
             }
         }
         weights.recompute(augPos, Arrays.copyOf(list, nAffected));
-        assemble();
+        matrix.assemble(weights);
         dirty = true;
     }
 
     /** Refactors the system for the current geometry (call when a drag ends); a no-op if nothing changed. */
     public void commit() {
         if (dirty) {
-            solver.refactor(a);
+            solver.refactor(matrix.a);
             dirty = false;
         }
     }
@@ -435,7 +377,7 @@ public final class Parameterizer {
 
     /** Re-assembles the rows of A of the given unknowns from the current weights; marks the factorization stale. */
     void assembleRows(int[] rows) {
-        for (int r : rows) assembleRow(r);
+        for (int r : rows) matrix.assembleRow(weights, r);
         dirty = true;
     }
 
@@ -444,7 +386,7 @@ public final class Parameterizer {
     /** How the last solve went (direct or iterative, iterations, relative residual). */
     public SolveStats lastSolve() { return lastStats; }
     /** Number of unknowns (free region vertices plus virtual hole vertices). */
-    public int unknownCount() { return diagPos.length; }
+    public int unknownCount() { return matrix.diagPos.length; }
     /** Nonzeros of the LU factors. */
     public long factorNonZeros() { return solver.factorNonZeros(); }
     /** The constrained vertex ids, in order (a copy). */
