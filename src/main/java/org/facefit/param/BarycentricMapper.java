@@ -116,37 +116,9 @@ public final class BarycentricMapper {
                 + " polygon vertices but the interpolation has " + interpolation.polygonVertexCount());
         int[] verts = rowVertices;
         int c = interpolation.controlCount();
-        // polygon positions in the flat domain, loops oriented so the domain lies to their left:
-        // the outer one (largest area) counter-clockwise, the holes clockwise
-        double[][] poly = new double[polygons.size()][];
-        int[][] polyRow = new int[polygons.size()][];
-        int[][] polyVertex = new int[polygons.size()][];
-        int[] polygonRowOf = new int[nv];
-        Arrays.fill(polygonRowOf, -1);
-        int base = 0, outer = 0;
-        double outerArea = -1;
-        for (int l = 0; l < polygons.size(); l++) {
-            int[] loop = polygons.get(l);
-            poly[l] = new double[2 * loop.length];
-            polyRow[l] = new int[loop.length];
-            polyVertex[l] = loop.clone();
-            for (int k = 0; k < loop.length; k++) {
-                if (Arrays.binarySearch(regionVertices, loop[k]) < 0) throw new IllegalArgumentException("polygon vertex " + loop[k]
-                        + " is not in the region");
-                poly[l][2 * k] = flatUV[2 * loop[k]];
-                poly[l][2 * k + 1] = flatUV[2 * loop[k] + 1];
-                polyRow[l][k] = base + k;
-                polygonRowOf[loop[k]] = base + k;
-            }
-            base += loop.length;
-            double area = Math.abs(BoundaryMapping.signedArea(poly[l]));
-            if (area > outerArea) { outerArea = area; outer = l; }
-        }
-        for (int l = 0; l < poly.length; l++) {
-            double area = BoundaryMapping.signedArea(poly[l]);
-            if ((l == outer) != (area > 0)) { reverse(poly[l]); reverseInts(polyRow[l]); reverseInts(polyVertex[l]); }
-        }
-        BarycentricMapper bm = new BarycentricMapper(nv, verts, c, polyVertex, polyRow, polygonRowOf, total, interpolation, flatUV);
+        OrientedPolygons op = OrientedPolygons.of(flatUV, polygons, regionVertices, nv);
+        BarycentricMapper bm = new BarycentricMapper(nv, verts, c, op.polyVertex(), op.polyRow(), op.polygonRowOf(), total, interpolation,
+                flatUV);
         int[] all = new int[verts.length];
         for (int r = 0; r < all.length; r++) all[r] = r;
         bm.computeRows(all, all.length, flatUV, null, null);
@@ -396,19 +368,6 @@ public final class BarycentricMapper {
             uv[2 * v] = su;
             uv[2 * v + 1] = sv;
         }
-    }
-
-    private static void reverse(double[] p) {
-        int n = p.length / 2;
-        for (int i = 0, j = n - 1; i < j; i++, j--) {
-            double x = p[2 * i], y = p[2 * i + 1];
-            p[2 * i] = p[2 * j]; p[2 * i + 1] = p[2 * j + 1];
-            p[2 * j] = x; p[2 * j + 1] = y;
-        }
-    }
-
-    private static void reverseInts(int[] a) {
-        for (int i = 0, j = a.length - 1; i < j; i++, j--) { int t = a[i]; a[i] = a[j]; a[j] = t; }
     }
 
     /** Writes the UVs of the region's vertices (#V by 2 {@code uv}) from #controls by 2 texture points: UV = M · T. */
