@@ -12,6 +12,12 @@ final class ComponentJob {
 
     static ComponentPainting paint(FaceComponent c, InterleavedU8 a, InterleavedU8 ap, InterleavedU8 b, GrayU8 src,
                                    GrayU8 tgt, AnalogyParams params, AnalogyMonitor monitor) {
+        return paint(c, a, ap, b, src, tgt, null, params, monitor);
+    }
+
+    /** As above with a position guide over the whole images (null for none), cropped with them. */
+    static ComponentPainting paint(FaceComponent c, InterleavedU8 a, InterleavedU8 ap, InterleavedU8 b, GrayU8 src,
+                                   GrayU8 tgt, AnalogyGuide guide, AnalogyParams params, AnalogyMonitor monitor) {
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         long cpu0 = mx.isCurrentThreadCpuTimeSupported() ? mx.getCurrentThreadCpuTime() : 0;
         long t0 = System.nanoTime();
@@ -20,7 +26,7 @@ final class ComponentJob {
         AnalogyResult r;
         try {
             r = ImageAnalogy.synthesize(Crops.image(a, sb), Crops.image(ap, sb), Crops.image(b, tb),
-                    MaskOps.crop(src, sb), MaskOps.crop(tgt, tb), params, monitor);
+                    MaskOps.crop(src, sb), MaskOps.crop(tgt, tb), guide == null ? null : guide.foldedInto(src).crop(sb, tb), params, monitor);
         } catch (AnalogyInputException e) {
             throw new PaintInputException(c.fileName() + ": " + e.getMessage());
         }

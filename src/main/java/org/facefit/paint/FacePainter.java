@@ -1,5 +1,6 @@
 package org.facefit.paint;
 
+import boofcv.struct.image.GrayF32;
 import boofcv.struct.image.GrayU8;
 import boofcv.struct.image.InterleavedU8;
 import java.util.ArrayList;
@@ -22,7 +23,9 @@ import org.facefit.mesh.Mesh;
  * portrait A ({@link PhotoPortrait}) : the photo A′ :: the face's portrait B in its texture layout
  * ({@link TexturePortrait}) : the texture B′, one {@link ImageAnalogy} per {@link FaceComponent}, each copying only
  * from its own component of the photo ({@link PhotoComponents}) into its own component of the texture
- * ({@link TextureComponents}, widened by the overlap margin), joined by multi-band blending weighted by the
+ * ({@link TextureComponents}, widened by the overlap margin), guided by position ({@link AnalogyGuide}: each texel
+ * prefers the photo pixels near where the {@link FaceWarp} of the portraits' contour curves puts it, so eyes, brows,
+ * lips and hair come from their own places in the photo), joined by multi-band blending weighted by the
  * components' own (disjoint) texels; the rest of the texture is filled smoothly from the face's border
  * ({@code texture.MembraneFill}). The photo is first cropped to the face and scaled to the texture's eye distance
  * ({@link PhotoCrop}); each analogy runs on the bounding boxes of its masks, and components run in parallel on
@@ -42,6 +45,14 @@ public final class FacePainter {
     /** Smallest outer-eye distance in the photo, in pixels, that still shows a face's texture. */
     public static final double MIN_EYE_PIXELS = 16;
     private static final int MEMBRANE_SWEEPS = 80;
+    /**
+     * Weight of the position guide ({@link AnalogyGuide}): feature units per photo pixel. A match one pixel from the
+     * texel's analogous place costs 24² = 576, as much as a luminance difference of about 4.4 grey levels over the
+     * whole neighbourhood (the feature weights' squares sum to about 30): the layout follows the curves and the
+     * luminance features choose among the pixels a few pixels around. Weaker guides (8, and 8 growing ×2 per
+     * coarser level) let the mouth and eyes fall apart into pieces of other places.
+     */
+    static final double GUIDE_WEIGHT = 24;
     /**
      * The photo's components are widened by a third of the texture's margin: enough to give the analogy sources
      * near a border, little enough that the nose does not reach the teeth nor a cheek the eye.
@@ -100,17 +111,21 @@ public final class FacePainter {
         int size = options.textureSize();
         progress.stage();
         TextureLayout tl = TextureLayout.of(pl.unclamped(face), size, size);
-        ComponentMasks texMasks = TextureComponents.of(tl, vertexLabels, margin);
+        ComponentMasks refMasks = TextureComponents.of(tl, vertexLabels, margin);
         progress.stage();
         PhotoCrop crop = PhotoCrop.of(photo, landmarks, eye);
         if ((long) crop.image().width * crop.image().height > ImageAnalogy.MAX_PIXELS) {
             throw new PaintInputException("photo: the face scaled to the texture is " + crop.image().width + "×"
                     + crop.image().height + ", more than " + ImageAnalogy.MAX_PIXELS + " pixels; use a smaller texture");
         }
+        boolean[] person = crop.crop(person(photo, landmarks), photo.width, photo.height);
         ComponentMasks photoMasks = PhotoComponents.of(crop.xy(), crop.image().width, crop.image().height,
-                margin / PHOTO_MARGIN_DIVISOR);
+                margin / PHOTO_MARGIN_DIVISOR, crop.image(), person);
         InterleavedU8 a = PhotoPortrait.of(crop.image(), crop.xy());
         InterleavedU8 b = TexturePortrait.of(tl, face, ref, eye);
+        float[] warp = FaceWarp.of(tl, ref, crop.xy());
+        ComponentMasks texMasks = TextureComponents.refined(refMasks, tl, warp, photoMasks);
+        AnalogyGuide guide = guide(warp, crop, size);
         progress.stage();
         for (FaceComponent c : FaceComponent.values()) {
             if (photoMasks.count(c) == 0) {
@@ -118,7 +133,7 @@ public final class FacePainter {
                         + " (is the face cut off by the photo's edge?)");
             }
         }
-        List<ComponentPainting> parts = run(a, crop.image(), b, photoMasks, texMasks, options, progress);
+        List<ComponentPainting> parts = run(a, crop.image(), b, photoMasks, texMasks, guide, options, progress);
         progress.stage();
         List<AnalogyResult> results = new ArrayList<>();
         List<GrayU8> own = new ArrayList<>();
@@ -135,7 +150,8 @@ public final class FacePainter {
     }
 
     private static List<ComponentPainting> run(InterleavedU8 a, InterleavedU8 ap, InterleavedU8 b, ComponentMasks src,
-                                               ComponentMasks tgt, PaintOptions options, Progress progress) {
+                                               ComponentMasks tgt, AnalogyGuide guide, PaintOptions options,
+                                               Progress progress) {
         FaceComponent[] order = FaceComponent.values().clone();
         Map<FaceComponent, Integer> counts = tgt.counts();
         Arrays.sort(order, (x, y) -> Integer.compare(counts.get(y), counts.get(x)));
@@ -151,7 +167,7 @@ public final class FacePainter {
             for (FaceComponent c : order) {
                 if (MaskOps.count(tgt.widened(c)) == 0) continue;
                 futures.add(pool.submit(() -> ComponentJob.paint(c, a, ap, b, src.widened(c), tgt.widened(c),
-                        options.params(), progress.part(c))));
+                        guide, options.params(), progress.part(c))));
             }
             for (Future<ComponentPainting> f : futures) {
                 ComponentPainting p = get(f, futures);
@@ -176,6 +192,33 @@ public final class FacePainter {
             if (e.getCause() instanceof RuntimeException re) throw re;
             throw new IllegalStateException(e.getCause());
         }
+    }
+
+    /** Per photo pixel whether it shows the person (face, hair, neck) rather than background ({@code HeadSegmentation}). */
+    private static boolean[] person(InterleavedU8 photo, double[] xyz) {
+        int[] ids = MediaPipeRegions.embedded().get("silhouette");
+        double[] xs = new double[ids.length], ys = new double[ids.length];
+        for (int k = 0; k < ids.length; k++) {
+            xs[k] = xyz[3 * ids[k]];
+            ys[k] = xyz[3 * ids[k] + 1];
+        }
+        boolean[] face = new boolean[photo.width * photo.height];
+        org.facefit.texture.UvRaster.polygon(xs, ys, photo.width, photo.height, face);
+        boolean[] bg = org.facefit.texture.HeadSegmentation.segment(org.facefit.image.Rgba.toArgb(photo), photo.width,
+                photo.height, face).background();
+        for (int i = 0; i < bg.length; i++) bg[i] = !bg[i];
+        return bg;
+    }
+
+    /** The position guide: photo pixels by their coordinates, texels by where {@link FaceWarp} puts them. */
+    private static AnalogyGuide guide(float[] warp, PhotoCrop crop, int size) {
+        GrayF32 bx = new GrayF32(size, size), by = new GrayF32(size, size);
+        for (int i = 0; i < size * size; i++) {
+            bx.data[i] = warp[2 * i];
+            by.data[i] = warp[2 * i + 1];
+        }
+        GrayF32[] a = AnalogyGuide.coordinates(crop.image().width, crop.image().height);
+        return new AnalogyGuide(a[0], a[1], bx, by, GUIDE_WEIGHT);
     }
 
     /** Texels no component synthesised take a membrane fill from those that were. */

@@ -45,6 +45,17 @@ public final class ImageAnalogy {
      */
     public static AnalogyResult synthesize(InterleavedU8 a, InterleavedU8 aFiltered, InterleavedU8 b, GrayU8 sourceMask,
                                            GrayU8 targetMask, AnalogyParams params, AnalogyMonitor monitor) {
+        return synthesize(a, aFiltered, b, sourceMask, targetMask, null, params, monitor);
+    }
+
+    /**
+     * Synthesises B′ with a position guide ({@link AnalogyGuide}, null for none) in the feature vectors.
+     *
+     * @throws AnalogyInputException one line naming the image and the problem
+     */
+    public static AnalogyResult synthesize(InterleavedU8 a, InterleavedU8 aFiltered, InterleavedU8 b, GrayU8 sourceMask,
+                                           GrayU8 targetMask, AnalogyGuide guide, AnalogyParams params,
+                                           AnalogyMonitor monitor) {
         check("example A", a);
         check("example A′", aFiltered);
         check("target B", b);
@@ -56,8 +67,12 @@ public final class ImageAnalogy {
         GrayU8 tgt = targetMask != null ? targetMask : full(b.width, b.height);
         checkMask("source mask", src, a);
         checkMask("target mask", tgt, b);
+        if (guide != null && (guide.ax().width != a.width || guide.ax().height != a.height
+                || guide.bx().width != b.width || guide.bx().height != b.height)) {
+            throw new AnalogyInputException("the guide's planes are not the size of A and B");
+        }
         int levels = Pyramid.levelsFor(params.levels(), MIN_LEVEL_SIZE, a.width, a.height, b.width, b.height);
-        return new Run(a, aFiltered, b, src, tgt, params, levels, monitor).run();
+        return new Run(a, aFiltered, b, src, tgt, guide, params, levels, monitor).run();
     }
 
     private static void check(String name, InterleavedU8 img) {
@@ -104,13 +119,16 @@ public final class ImageAnalogy {
         private final Planar<GrayF32> rgbAp;
         private final Planar<GrayF32> rgbB;
         private final int[][] source;
+        private final GrayF32[][] guideA;
+        private final GrayF32[][] guideB;
+        private final float guideWeight;
         private final long total;
         private long done;
         private long coherent;
         private long finest;
 
-        Run(InterleavedU8 a, InterleavedU8 ap, InterleavedU8 b, GrayU8 src, GrayU8 tgt, AnalogyParams p, int levels,
-            AnalogyMonitor monitor) {
+        Run(InterleavedU8 a, InterleavedU8 ap, InterleavedU8 b, GrayU8 src, GrayU8 tgt, AnalogyGuide guide, AnalogyParams p,
+            int levels, AnalogyMonitor monitor) {
             this.p = p;
             this.levels = levels;
             this.monitor = monitor;
@@ -125,6 +143,15 @@ public final class ImageAnalogy {
             yb = Pyramid.gaussian(lb, levels);
             srcMask = Pyramid.mask(src, levels);
             tgtMask = Pyramid.mask(tgt, levels);
+            if (guide != null) {
+                guideA = new GrayF32[][] {Pyramid.gaussian(guide.ax(), levels), Pyramid.gaussian(guide.ay(), levels)};
+                guideB = new GrayF32[][] {Pyramid.gaussian(guide.bx(), levels), Pyramid.gaussian(guide.by(), levels)};
+                guideWeight = (float) guide.weight();
+            } else {
+                guideA = null;
+                guideB = null;
+                guideWeight = 0;
+            }
             ybp = new GrayF32[levels];
             source = new int[levels][];
             long t = 0;
@@ -164,6 +191,7 @@ public final class ImageAnalogy {
             GrayF32 ac = coarse ? ya[l + 1] : null;
             GrayF32 apc = coarse ? yap[l + 1] : null;
             GrayU8 sm = srcMask[l];
+            int length = f.length() + (guideA != null ? 2 : 0);
             int[] candidate = new int[a.width * a.height];
             List<float[]> points = new ArrayList<>();
             for (int y = 0; y < a.height; y++) {
@@ -171,8 +199,9 @@ public final class ImageAnalogy {
                     int i = y * a.width + x;
                     candidate[i] = -1;
                     if (sm.data[i] == 0) continue;
-                    float[] v = new float[f.length()];
+                    float[] v = new float[length];
                     f.extract(a, ap, ac, apc, x, y, v);
+                    if (guideA != null) guided(guideA, l, i, v);
                     candidate[i] = points.size();
                     points.add(v);
                 }
@@ -204,7 +233,7 @@ public final class ImageAnalogy {
             int[] s = new int[b.width * b.height];
             java.util.Arrays.fill(s, -1);
             source[l] = s;
-            float[] q = new float[f.length()];
+            float[] q = new float[length];
             float[] qr = new float[pca.dims()];
             double factor = 1 + Math.pow(2, -l) * p.kappa();
             for (int y = 0; y < b.height; y++) {
@@ -212,6 +241,7 @@ public final class ImageAnalogy {
                     int qi = y * b.width + x;
                     if (tm.data[qi] == 0) continue;
                     f.extract(b, bp, bc, bpc, x, y, q);
+                    if (guideB != null) guided(guideB, l, qi, q);
                     pca.project(q, qr);
                     search.findNearest(qr, -1, hit);
                     int best = pixelOf[hit.index];
@@ -247,6 +277,12 @@ public final class ImageAnalogy {
                 }
             }
             report();
+        }
+
+        /** The guide's two entries at the end of a feature vector. */
+        private void guided(GrayF32[][] g, int l, int i, float[] v) {
+            v[v.length - 2] = guideWeight * g[0][l].data[i];
+            v[v.length - 1] = guideWeight * g[1][l].data[i];
         }
 
         private void report() {

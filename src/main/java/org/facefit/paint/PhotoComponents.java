@@ -1,5 +1,9 @@
 package org.facefit.paint;
 
+import boofcv.struct.image.InterleavedU8;
+import org.facefit.image.Rgba;
+import org.facefit.texture.SkinStatistics;
+
 import org.facefit.texture.UvRaster;
 
 /**
@@ -26,6 +30,12 @@ public final class PhotoComponents {
     static final double CHIN_START = 0.35;
     static final double NOSE_WING = 0.12;
     static final double NOSE_TOP = 0.15;
+    /** Chroma distance (robust SDs from the face's median) beyond which a pixel is not skin. */
+    static final double SKIN_CHROMA = 4.0;
+    /** Luma distance above the median (robust SDs) beyond which a pixel is a highlight, not skin. */
+    static final double SKIN_LUMA = 3.0;
+    private static final java.util.Set<FaceComponent> SKIN = java.util.EnumSet.of(FaceComponent.FOREHEAD,
+            FaceComponent.NOSE, FaceComponent.LEFT_CHEEK, FaceComponent.RIGHT_CHEEK, FaceComponent.CHIN);
 
     private PhotoComponents() {
     }
@@ -35,11 +45,26 @@ public final class PhotoComponents {
      * @param margin overlap margin in pixels
      */
     public static ComponentMasks of(double[] xy, int width, int height, int margin) {
+        return of(xy, width, height, margin, null, null);
+    }
+
+    /**
+     * The components of a photo with its colours: the forehead also takes the head's pixels above the eye line
+     * outside the silhouette ({@code person}: hair or scalp, so that the texture's scalp is painted from them), and
+     * the skin components (forehead, nose, cheeks, chin) leave out the pixels whose colour is far from the face's
+     * skin ({@link #SKIN_CHROMA} robust SDs in chroma, or brighter than {@link #SKIN_LUMA} SDs: specular highlights,
+     * a collar, background inside the outline).
+     *
+     * @param photo  the photo, null for the landmarks alone
+     * @param person per pixel whether it shows the person rather than background (row-major), null for none
+     */
+    public static ComponentMasks of(double[] xy, int width, int height, int margin, InterleavedU8 photo, boolean[] person) {
         FaceFrame f = FaceFrame.of(xy);
         MediaPipeRegions mp = MediaPipeRegions.embedded();
         int n = width * height;
         double d = f.eyeDistance();
         boolean[] face = silhouette(xy, mp.get("silhouette"), f, width, height);
+        boolean[] off = photo == null ? new boolean[width * height] : offSkin(photo, face);
         int[] labels = new int[n];
         java.util.Arrays.fill(labels, ComponentMasks.NONE);
         paint(labels, face, polygon(xy, mp.ring("rightEyeLower2", "rightEyeUpper2"), width, height), FaceComponent.RIGHT_EYE);
@@ -73,7 +98,34 @@ public final class PhotoComponents {
                 labels[i] = c.ordinal();
             }
         }
-        return new ComponentMasks(width, height, labels, margin, face);
+        boolean[] allowed = face.clone();
+        for (int i = 0; i < labels.length; i++) {
+            int l = labels[i];
+            if (off[i] && (l == ComponentMasks.NONE || SKIN.contains(FaceComponent.values()[l]))) {
+                labels[i] = ComponentMasks.NONE;
+                allowed[i] = false;
+            }
+            if (person != null && person[i] && !face[i] && f.v(i % width + 0.5, i / width + 0.5) < 0) {
+                labels[i] = FaceComponent.FOREHEAD.ordinal();
+                allowed[i] = true;
+            }
+        }
+        return new ComponentMasks(width, height, labels, margin, allowed);
+    }
+
+    /** Pixels of the silhouette whose colour is not the face's skin (robust statistics over the silhouette). */
+    private static boolean[] offSkin(InterleavedU8 photo, boolean[] face) {
+        SkinStatistics skin = SkinStatistics.of(photo, face);
+        boolean[] off = new boolean[face.length];
+        if (skin == null) return off;
+        int w = photo.width;
+        for (int i = 0; i < face.length; i++) {
+            if (!face[i]) continue;
+            int argb = Rgba.get(photo, i % w, i / w);
+            off[i] = skin.chromaDistance(argb) > SKIN_CHROMA
+                    || (SkinStatistics.luma(argb) > skin.medianY() && skin.lumaDistance(argb) > SKIN_LUMA);
+        }
+        return off;
     }
 
     private static boolean[] nose(double[] xy, FaceFrame f, int width, int height) {

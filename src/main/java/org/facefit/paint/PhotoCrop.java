@@ -5,7 +5,7 @@ import org.facefit.image.Rgba;
 
 /**
  * The photo as the analogy uses it: the face silhouette's bounding box grown by {@link #PAD} of the outer-eye
- * distance, resampled so that the outer-eye distance becomes a given number of pixels (the texture's), with the
+ * distance ({@link #PAD_TOP} upwards), resampled so that the outer-eye distance becomes a given number of pixels (the texture's), with the
  * landmarks carried along. A reduction averages {@code k × k} bilinear samples per pixel (k = ⌈1/scale⌉, at most
  * {@value #MAX_SUPERSAMPLE}) so that a large photo does not alias.
  *
@@ -17,6 +17,8 @@ import org.facefit.image.Rgba;
  */
 public record PhotoCrop(InterleavedU8 image, double[] xy, double scale, double x0, double y0) {
     static final double PAD = 0.25;
+    /** Above the silhouette (its top is near the hairline) the crop keeps this much of the eye distance: the hair. */
+    static final double PAD_TOP = 0.8;
     static final int MAX_SUPERSAMPLE = 4;
 
     /**
@@ -36,7 +38,7 @@ public record PhotoCrop(InterleavedU8 image, double[] xy, double scale, double x
         }
         double pad = PAD * eye;
         bx0 = Math.max(0, bx0 - pad);
-        by0 = Math.max(0, by0 - pad);
+        by0 = Math.max(0, by0 - PAD_TOP * eye);
         bx1 = Math.min(photo.width, bx1 + pad);
         by1 = Math.min(photo.height, by1 + pad);
         int w = Math.max(1, (int) Math.round((bx1 - bx0) * scale)), h = Math.max(1, (int) Math.round((by1 - by0) * scale));
@@ -65,5 +67,19 @@ public record PhotoCrop(InterleavedU8 image, double[] xy, double scale, double x
             xy[2 * i + 1] = (xyz[3 * i + 1] - by0) * scale;
         }
         return new PhotoCrop(out, xy, scale, bx0, by0);
+    }
+
+    /** A per-pixel flag of the whole photo (row-major) taken at the crop's pixels (nearest photo pixel). */
+    boolean[] crop(boolean[] whole, int photoWidth, int photoHeight) {
+        int w = image.width, h = image.height;
+        boolean[] out = new boolean[w * h];
+        for (int y = 0; y < h; y++) {
+            int py = Math.min(photoHeight - 1, Math.max(0, (int) Math.floor(y0 + (y + 0.5) / scale)));
+            for (int x = 0; x < w; x++) {
+                int px = Math.min(photoWidth - 1, Math.max(0, (int) Math.floor(x0 + (x + 0.5) / scale)));
+                out[y * w + x] = whole[py * photoWidth + px];
+            }
+        }
+        return out;
     }
 }

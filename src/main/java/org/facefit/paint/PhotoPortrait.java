@@ -33,14 +33,24 @@ public final class PhotoPortrait {
         c.stroke(browCentre(xy, mp.get("rightEyebrowUpper"), mp.get("rightEyebrowLower")), false, w, far);
         c.stroke(browCentre(xy, mp.get("leftEyebrowUpper"), mp.get("leftEyebrowLower")), false, w, far);
         c.stroke(points(xy, new int[] {98, 97, 2, 326, 327}), false, w, far);
+        c.stroke(points(xy, upperLip(mp)), false, w, far);
+        c.stroke(points(xy, lowerLip(mp)), false, w, far);
+        return c.image();
+    }
+
+    /** The upper lip's outer border from corner 61 to corner 291. */
+    static int[] upperLip(MediaPipeRegions mp) {
         int[] upper = mp.get("lipsUpperOuter");
         int[] up = new int[upper.length + 2];
         up[0] = 61;
         System.arraycopy(upper, 0, up, 1, upper.length);
         up[up.length - 1] = 291;
-        c.stroke(points(xy, up), false, w, far);
-        c.stroke(points(xy, mp.get("lipsLowerOuter")), false, w, far);
-        return c.image();
+        return up;
+    }
+
+    /** The lower lip's outer border. */
+    static int[] lowerLip(MediaPipeRegions mp) {
+        return mp.get("lipsLowerOuter");
     }
 
     static double[] points(double[] xy, int[] ids) {

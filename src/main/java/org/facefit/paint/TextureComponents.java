@@ -68,4 +68,29 @@ public final class TextureComponents {
         int[] labels = layout.labels(vertexLabels);
         return new ComponentMasks(layout.width(), layout.height(), labels, margin, layout.covered());
     }
+
+    /**
+     * The masks with the texels of the eyes, brows, nose and mouth that the {@link FaceWarp} puts on a skin component
+     * of the photo (forehead, cheeks, chin) given to that component: the reference regions of the features are
+     * generous (a brow's reaches over the temple), and a texel is painted from the part of the photo it is
+     * analogous to.
+     *
+     * @param warp  per texel its photo position (x, y interleaved)
+     * @param photo the photo's components
+     */
+    public static ComponentMasks refined(ComponentMasks masks, TextureLayout layout, float[] warp, ComponentMasks photo) {
+        int[] labels = masks.labels();
+        int w = photo.width(), h = photo.height();
+        for (int i = 0; i < labels.length; i++) {
+            if (labels[i] == ComponentMasks.NONE || SKIN.contains(FaceComponent.values()[labels[i]])) continue;
+            int x = (int) Math.floor(warp[2 * i]), y = (int) Math.floor(warp[2 * i + 1]);
+            if (x < 0 || y < 0 || x >= w || y >= h) continue;
+            int p = photo.label(x, y);
+            if (p != ComponentMasks.NONE && SKIN.contains(FaceComponent.values()[p])) labels[i] = p;
+        }
+        return new ComponentMasks(layout.width(), layout.height(), labels, masks.margin(), layout.covered());
+    }
+
+    private static final java.util.Set<FaceComponent> SKIN = java.util.EnumSet.of(FaceComponent.FOREHEAD,
+            FaceComponent.LEFT_CHEEK, FaceComponent.RIGHT_CHEEK, FaceComponent.CHIN);
 }
