@@ -26,7 +26,8 @@ final class ComponentJob {
         AnalogyResult r;
         try {
             r = ImageAnalogy.synthesize(Crops.image(a, sb), Crops.image(ap, sb), Crops.image(b, tb),
-                    MaskOps.crop(src, sb), MaskOps.crop(tgt, tb), guide == null ? null : guide.foldedInto(src).crop(sb, tb), params, monitor);
+                    MaskOps.crop(src, sb), MaskOps.crop(tgt, tb), guide == null ? null : guide.foldedInto(src).crop(sb, tb),
+                    params, monitor);
         } catch (AnalogyInputException e) {
             throw new PaintInputException(c.fileName() + ": " + e.getMessage());
         }
