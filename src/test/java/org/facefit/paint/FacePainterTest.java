@@ -32,7 +32,7 @@ class FacePainterTest {
     static final int SIZE = 256;
     /**
      * Mean |gradient| across the seams between components over the mean |gradient| inside them must stay below
-     * this (measured 2.11 at 256², docs/paint.md): a seam may be twice as busy as the skin, not more.
+     * this (measured 1.47 at 256², docs/paint.md): a seam may be twice as busy as the skin, not more.
      */
     static final double MAX_SEAM_RATIO = 2.5;
     /** The blend must remove at least this share of the hard cut's seam ratio (each texel from its own layer). */
