@@ -269,6 +269,9 @@ public final class RestOfHeadFill {
         MembraneFill.fill(share, w, h, known, hole, config.sweeps());
         boolean[] faceVertex = OpeningCaps.faceVertices(mesh, faceTriangleIds);
         double[] view = MirrorFill.viewDirection(pos, uv, faceVertex, normals, w, h);
+        HeadReprojection.Result seen = HeadReprojection.apply(new int[][] {out, share}, w, h, mesh, uv, isFace, guard, normals, cutY,
+                seg == null ? null : seg.background(), filledAll);
+        if (seen != null) for (int i = 0; i < n; i++) if (seen.changed()[i]) filledAll[i] = true;
         if (view != null) {
             int[] mirror = MirrorFill.mirror(mesh);
             boolean[] copied = MirrorFill.apply(new int[][] {out, share}, w, h, mesh, uv, isFace, guard, mirror, normals, view);
