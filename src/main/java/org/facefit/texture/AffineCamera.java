@@ -11,6 +11,9 @@ import org.ejml.dense.row.CommonOps_DDRM;
  * the fitted vertices' normals face it on average.
  */
 public final class AffineCamera {
+    /** Relative determinant of the points' covariance below which they count as coplanar ({@link #flat}). */
+    static final double FLAT = 1e-9;
+
     private final double[] row1; // a11 a12 a13 a14: px
     private final double[] row2; // a21 a22 a23 a24: py
     private final double[] view;
@@ -41,7 +44,7 @@ public final class AffineCamera {
             }
             count++;
         }
-        if (count < 4) return null;
+        if (count < 4 || flat(ata, count)) return null;
         DMatrixRMaj a = new DMatrixRMaj(4, 2);
         if (!CommonOps_DDRM.solve(ata, atb, a)) return null;
         double[] r1 = {a.get(0, 0), a.get(1, 0), a.get(2, 0), a.get(3, 0)};
@@ -56,6 +59,19 @@ public final class AffineCamera {
         }
         double s = (facing < 0 ? -1 : 1) / len;
         return new AffineCamera(r1, r2, new double[] {s * d[0], s * d[1], s * d[2]});
+    }
+
+    /**
+     * Whether the points behind the normal matrix {@code ata} (Σ [x y z 1]ᵀ[x y z 1] over {@code count} points) lie
+     * in a plane or a line: the determinant of their covariance below {@link #FLAT} times the cube of its mean
+     * eigenvalue (scale-free), so no third direction is seen and the camera is not determined.
+     */
+    static boolean flat(DMatrixRMaj ata, int count) {
+        double[] mean = {ata.get(0, 3) / count, ata.get(1, 3) / count, ata.get(2, 3) / count};
+        DMatrixRMaj cov = new DMatrixRMaj(3, 3);
+        for (int i = 0; i < 3; i++) for (int j = 0; j < 3; j++) cov.set(i, j, ata.get(i, j) / count - mean[i] * mean[j]);
+        double trace = cov.get(0, 0) + cov.get(1, 1) + cov.get(2, 2);
+        return !(trace > 0) || !(CommonOps_DDRM.det(cov) > FLAT * Math.pow(trace / 3, 3));
     }
 
     /** Column (pixels) of the image of vertex {@code v} at {@code pos}. */
