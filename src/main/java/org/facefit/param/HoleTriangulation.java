@@ -1,7 +1,5 @@
 package org.facefit.param;
 
-import java.util.ArrayList;
-import java.util.List;
 
 /**
  * Closes a hole of a region (a mouth or eye opening) by a triangulation of its own boundary loop,
@@ -52,35 +50,68 @@ public final class HoleTriangulation {
             px[k] = dx * e1x + dy * e1y + dz * e1z;
             py[k] = dx * e2x + dy * e2y + dz * e2z;
         }
-        List<Integer> idx = new ArrayList<>();
-        for (int k = 0; k < n; k++) idx.add(k);
+        // ear clipping with the ears kept up to date: a clip changes the triangles of the clipped
+        // vertex's two neighbours only, and takes one vertex out of every other triangle's count of
+        // vertices inside it; O(n²) in all instead of O(n³). The ear chosen at each step is the
+        // same as a full rescan's: the best quality, ties to the first remaining loop index.
+        int[] prev = new int[n], next = new int[n], inside = new int[n];
+        boolean[] convex = new boolean[n];
+        double[] quality = new double[n];
+        for (int k = 0; k < n; k++) { prev[k] = (k + n - 1) % n; next[k] = (k + 1) % n; }
+        for (int k = 0; k < n; k++) ear(px, py, prev, next, k, k, convex, inside, quality);
         int[] out = new int[3 * (n - 2)];
-        int w = 0;
-        while (idx.size() > 3) {
-            int m = idx.size(), best = -1;
+        int w = 0, first = 0;
+        for (int m = n; m > 3; m--) {
+            int best = -1;
             double bestQ = Double.NEGATIVE_INFINITY;
-            for (int i = 0; i < m; i++) {
-                int p = idx.get((i + m - 1) % m), c = idx.get(i), q = idx.get((i + 1) % m);
-                double cross = (px[c] - px[p]) * (py[q] - py[p]) - (py[c] - py[p]) * (px[q] - px[p]);
-                if (cross <= 0) continue; // reflex or flat
-                boolean empty = true;
-                for (int j = 0; j < m && empty; j++) {
-                    int r = idx.get(j);
-                    if (r == p || r == c || r == q) continue;
-                    empty = !inside(px, py, p, c, q, r);
-                }
-                if (!empty) continue;
-                // prefer the ear with the largest smallest angle (well-shaped triangles)
-                double qual = minAngle(px, py, p, c, q);
-                if (qual > bestQ) { bestQ = qual; best = i; }
+            // from the smallest remaining index, the list runs through the others in increasing order
+            for (int c = first, i = 0; i < m; c = next[c], i++) {
+                if (convex[c] && inside[c] == 0 && quality[c] > bestQ) { bestQ = quality[c]; best = c; }
             }
             if (best < 0) throw new IllegalArgumentException("hole loop of " + n + " vertices is not a simple polygon in its plane");
-            int p = idx.get((best + m - 1) % m), c = idx.get(best), q = idx.get((best + 1) % m);
-            w = emit(out, w, loop, p, c, q);
-            idx.remove(best);
+            int p = prev[best], q = next[best];
+            w = emit(out, w, loop, p, best, q);
+            next[p] = q;
+            prev[q] = p;
+            if (best == first) first = q;
+            for (int c = next[q]; c != p; c = next[c]) {
+                if (convex[c] && inside[c] > 0 && contains(px, py, prev[c], c, next[c], best)) inside[c]--;
+            }
+            ear(px, py, prev, next, p, first, convex, inside, quality);
+            ear(px, py, prev, next, q, first, convex, inside, quality);
         }
-        emit(out, w, loop, idx.get(0), idx.get(1), idx.get(2));
+        int a0 = first, a1 = next[a0], a2 = next[a1];
+        int[] last = sort3(a0, a1, a2);
+        emit(out, w, loop, last[0], last[1], last[2]);
         return out;
+    }
+
+    /**
+     * Whether vertex c (between its current neighbours) is convex, how many other remaining vertices
+     * lie in its triangle (from {@code start} around the remaining loop), and its triangle's quality.
+     */
+    private static void ear(double[] px, double[] py, int[] prev, int[] next, int c, int start, boolean[] convex, int[] inside,
+                            double[] quality) {
+        int p = prev[c], q = next[c];
+        double cross = (px[c] - px[p]) * (py[q] - py[p]) - (py[c] - py[p]) * (px[q] - px[p]);
+        convex[c] = cross > 0; // reflex or flat otherwise
+        inside[c] = 0;
+        if (!convex[c]) return;
+        int count = 0;
+        int r = start;
+        do {
+            if (r != p && r != c && r != q && contains(px, py, p, c, q, r)) count++;
+            r = next[r];
+        } while (r != start);
+        inside[c] = count;
+        // prefer the ear with the largest smallest angle (well-shaped triangles)
+        quality[c] = minAngle(px, py, p, c, q);
+    }
+
+    private static int[] sort3(int a, int b, int c) {
+        int[] t = {a, b, c};
+        java.util.Arrays.sort(t);
+        return t;
     }
 
     /** Writes triangle (p, c, q) of the counter-clockwise loop reversed, so its edges run against the loop. */
@@ -91,7 +122,7 @@ public final class HoleTriangulation {
         return w;
     }
 
-    private static boolean inside(double[] x, double[] y, int a, int b, int c, int r) {
+    private static boolean contains(double[] x, double[] y, int a, int b, int c, int r) {
         double d1 = (x[b] - x[a]) * (y[r] - y[a]) - (y[b] - y[a]) * (x[r] - x[a]);
         double d2 = (x[c] - x[b]) * (y[r] - y[b]) - (y[c] - y[b]) * (x[r] - x[b]);
         double d3 = (x[a] - x[c]) * (y[r] - y[c]) - (y[a] - y[c]) * (x[r] - x[c]);
