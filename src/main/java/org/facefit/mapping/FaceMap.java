@@ -56,6 +56,8 @@ final class FaceMap {
     double[] rowFlat;
     double[] controls = new double[0];
     boolean restPending;
+    /** Whether {@link #precompute} runs the independent factorizations on their own threads (off: one after the other). */
+    boolean concurrent = true;
 
     FaceMap(Mesh mesh, int width, int height, StageClock clock) {
         this.mesh = mesh;
@@ -65,44 +67,65 @@ final class FaceMap {
         this.uv = new double[2 * mesh.vertexCount()];
     }
 
-    /** Flattens, builds M and factors the rest of the head; times FLATTEN, LINEAR_MAP, EXTENSION_FACTOR. */
+    /**
+     * Flattens, builds M and factors the rest of the head. The three factorizations are independent
+     * (each reads the mesh and the region only): the interior constraints and the rest of the head
+     * run on their own threads ({@link StageJob}) while this thread flattens and builds M, so the
+     * second core is busy where a stage alone leaves it idle (orderings, the supernodal LU's top
+     * fronts, the solves). Same arithmetic as one after the other, so the same results bit for bit;
+     * failures surface in the same order (flattening, interior constraints, rest of the head).
+     * Timings: FLATTEN and LINEAR_MAP are this thread's spans (LINEAR_MAP includes waiting for the
+     * interior constraints), EXTENSION_FACTOR the rest-of-head job's own duration, overlapped with them.
+     */
     void precompute(FaceLayout layout, Project project, Variant variant, Parameterizer.OrderingKind ordering) {
         this.layout = layout;
         this.variant = variant;
         this.ordering = ordering;
         long t2 = System.nanoTime();
         weightKind = WeightKind.ofProjectName(project.mapping().parameterization());
-        flattener = new Parameterizer(ordering).weights(weightKind);
-        flattener.precompute(mesh.positions(), layout.flatteningRegion(mesh), layout.outer);
-        controls = new double[2 * layout.controlIds.length];
-        readControls(project);
-        circle = borderPositions();
-        flatUV = new double[2 * mesh.vertexCount()];
-        flattener.solve(circle, flatUV);
-        interpolation = ContourInterpolation.chordLength(mesh.positions(), layout.polygons, layout.featureIndexLists());
-        long t3 = System.nanoTime();
-        clock.time(Stage.FLATTEN, t2, t3);
+        WeightKind kind = weightKind;
+        StageJob<InteriorConstraints> interiorJob = layout.interiorPoints.isEmpty() ? null
+                : StageJob.start("interior-constraints", () -> newInteriorConstraints(layout, kind, ordering), concurrent);
+        StageJob<RestOfHead> restJob = StageJob.start("rest-of-head", () -> RestOfHead.precompute(mesh, layout.region, ordering),
+                concurrent);
+        long t3;
+        try {
+            flattener = new Parameterizer(ordering).weights(weightKind);
+            flattener.precompute(mesh.positions(), layout.flatteningRegion(mesh), layout.outer);
+            controls = new double[2 * layout.controlIds.length];
+            readControls(project);
+            circle = borderPositions();
+            flatUV = new double[2 * mesh.vertexCount()];
+            flattener.solve(circle, flatUV);
+            interpolation = ContourInterpolation.chordLength(mesh.positions(), layout.polygons, layout.featureIndexLists());
+            t3 = System.nanoTime();
+            clock.time(Stage.FLATTEN, t2, t3);
 
-        mapper = null;
-        direct = null;
-        if (variant == Variant.BARYCENTRIC) {
-            mapper = BarycentricMapper.precompute(flatUV, layout.region, layout.polygons, interpolation);
-        } else {
-            direct = DirectMapper.precompute(mesh.positions(), layout.region, layout.polygons, interpolation, ordering, weightKind);
+            mapper = null;
+            direct = null;
+            if (variant == Variant.BARYCENTRIC) {
+                mapper = BarycentricMapper.precompute(flatUV, layout.region, layout.polygons, interpolation);
+            } else {
+                direct = DirectMapper.precompute(mesh.positions(), layout.region, layout.polygons, interpolation, ordering,
+                        weightKind);
+            }
+            rowFlat = flatUV.clone();
+        } finally {
+            // no job outlives the precompute that started it; an earlier failure is the one thrown
+            if (interiorJob != null) interiorJob.await();
+            restJob.await();
         }
-        interior = layout.interiorPoints.isEmpty() ? null : newInteriorConstraints();
-        rowFlat = flatUV.clone();
-        long t4 = System.nanoTime();
-        clock.time(Stage.LINEAR_MAP, t3, t4);
-
-        rest = RestOfHead.precompute(mesh, layout.region, ordering);
-        clock.timeSince(Stage.EXTENSION_FACTOR, t4);
+        interior = interiorJob == null ? null : interiorJob.join();
+        clock.timeSince(Stage.LINEAR_MAP, t3);
+        rest = restJob.join();
+        clock.time(Stage.EXTENSION_FACTOR, 0, restJob.nanos());
     }
 
     /** The interior constraints' bumps for the current positions. */
-    InteriorConstraints newInteriorConstraints() {
-        return InteriorConstraints.precompute(mesh.positions(), layout.region, layout.contourLoops, layout.interiorPoints,
-                weightKind, ordering);
+    InteriorConstraints newInteriorConstraints() { return newInteriorConstraints(layout, weightKind, ordering); }
+
+    private InteriorConstraints newInteriorConstraints(FaceLayout l, WeightKind kind, Parameterizer.OrderingKind o) {
+        return InteriorConstraints.precompute(mesh.positions(), l.region, l.contourLoops, l.interiorPoints, kind, o);
     }
 
     /** The outer border on a circle of radius ½ about (½, ½), by chord length (convex: Floater's embedding condition). */

@@ -374,4 +374,6 @@ public final class MappingSession {
     public int lastDragRowCount() { return drag.lastRowCount(); }
     /** Windowed drag rows of M split into moving and fixed parts (default) or computed whole (for tests). */
     MappingSession splitDragRows(boolean split) { drag.splitRows(split); return this; }
+    /** The precompute's independent factorizations on their own threads (default) or one after the other (for tests). */
+    MappingSession concurrentPrecompute(boolean on) { map.concurrent = on; state = SessionState.EMPTY; return this; }
 }
