@@ -1,11 +1,7 @@
 package org.facefit.param;
 
-import java.util.ArrayDeque;
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.MeshTopology;
 
@@ -47,7 +43,11 @@ public final class MeshRegion {
 
     /** The region made of the given triangle ids of the mesh. */
     public static MeshRegion of(Mesh mesh, int[] triangleIds) {
-        int[] ids = Arrays.stream(triangleIds).distinct().sorted().toArray();
+        int[] ids = triangleIds.clone();
+        Arrays.sort(ids);
+        int n = 0;
+        for (int i = 0; i < ids.length; i++) if (i == 0 || ids[i] != ids[i - 1]) ids[n++] = ids[i];
+        ids = Arrays.copyOf(ids, n);
         for (int t : ids) if (t < 0 || t >= mesh.triangleCount()) throw new IllegalArgumentException("no triangle " + t);
         if (ids.length == 0) throw new IllegalArgumentException("empty region");
         return new MeshRegion(mesh, ids);
@@ -65,37 +65,34 @@ public final class MeshRegion {
      * {@code contours} (each a loop of vertex ids; consecutive ids and last–first must be mesh edges).
      */
     public static MeshRegion floodFill(Mesh mesh, MeshTopology topology, List<int[]> contours, int seedTriangle) {
-        Set<Long> blocked = new HashSet<>();
+        boolean[] blocked = new boolean[topology.edgeCount()];
         for (int[] c : contours) {
             for (int k = 0; k < c.length; k++) {
                 int a = c[k], b = c[(k + 1) % c.length];
-                if (topology.edgeBetween(a, b) < 0) throw new IllegalArgumentException("contour step " + a + "→" + b
-                        + " is not a mesh edge");
-                blocked.add(key(a, b));
+                int e = topology.edgeBetween(a, b);
+                if (e < 0) throw new IllegalArgumentException("contour step " + a + "→" + b + " is not a mesh edge");
+                blocked[e] = true;
             }
         }
         boolean[] seen = new boolean[mesh.triangleCount()];
-        ArrayDeque<Integer> queue = new ArrayDeque<>();
-        queue.add(seedTriangle);
+        int[] queue = new int[mesh.triangleCount()];
+        int head = 0, tail = 0;
+        queue[tail++] = seedTriangle;
         seen[seedTriangle] = true;
-        List<Integer> out = new ArrayList<>();
-        while (!queue.isEmpty()) {
-            int t = queue.poll();
-            out.add(t);
+        while (head < tail) {
+            int t = queue[head++];
             for (int c = 0; c < 3; c++) {
                 int e = topology.triangleEdge(t, c);
-                if (blocked.contains(key(topology.edgeA(e), topology.edgeB(e)))) continue;
+                if (e < 0 || blocked[e]) continue; // a degenerate triangle has no edges to cross
                 for (int k = 0; k < Math.min(2, topology.edgeTriangleCount(e)); k++) {
                     int u = topology.edgeTriangle(e, k);
-                    if (u >= 0 && !seen[u]) { seen[u] = true; queue.add(u); }
+                    if (u >= 0 && !seen[u]) { seen[u] = true; queue[tail++] = u; }
                 }
             }
         }
-        return of(mesh, out.stream().mapToInt(Integer::intValue).toArray());
-    }
-
-    private static long key(int a, int b) {
-        return ((long) Math.min(a, b) << 32) | Math.max(a, b);
+        int[] ids = new int[tail];
+        for (int t = 0, w = 0; t < seen.length; t++) if (seen[t]) ids[w++] = t;
+        return new MeshRegion(mesh, ids);
     }
 
     /** Vertex count of the whole mesh. */
