@@ -10,6 +10,7 @@ import org.facefit.param.BarycentricMapper;
 import org.facefit.param.ContourInterpolation;
 import org.facefit.param.DirectMapper;
 import org.facefit.param.LocalReflattener;
+import org.facefit.param.RestOfHead;
 
 /**
  * The template drag of the FaceFit paper (§4.4): drag → template parameters → deformation →
@@ -176,24 +177,34 @@ final class TemplateDrag {
      * Ends a drag in state {@code state} (dragging): refactors the flattening for the new geometry,
      * solves it globally when the drag used a window, rebuilds M exactly and the interior
      * constraints for the deformed mesh, and untangles. The window is kept for the next drag of the
-     * same template.
+     * same template. The interior constraints' factorization and the rest of the head's refactor
+     * do not depend on the flattening: they run on their own threads ({@link StageJob}) while this
+     * thread refactors the flattening and rebuilds M (same arithmetic, the same maps bit for bit).
      */
     void end(SessionState state) {
         long t0 = System.nanoTime();
-        map.flattener.commit();
-        if (map.rest != null) map.rest.commit();
-        if (!state.flatExact()) map.flattener.solve(map.circle, map.flatUV);
-        window.clearFailure();
+        RestOfHead rest = map.rest;
+        StageJob<InteriorConstraints> interiorJob = map.interior == null ? null
+                : StageJob.start("interior-constraints", map::newInteriorConstraints, map.concurrent);
+        StageJob<RestOfHead> restJob = rest == null ? null
+                : StageJob.start("rest-of-head-commit", () -> { rest.commit(); return rest; }, map.concurrent);
         FaceLayout layout = map.layout;
-        if (map.mapper != null) {
-            map.mapper = BarycentricMapper.precompute(map.flatUV, layout.region, layout.polygons, map.interpolation);
-            map.rowFlat = map.flatUV.clone();
-            remap(true);
+        try {
+            map.flattener.commit();
+            if (!state.flatExact()) map.flattener.solve(map.circle, map.flatUV);
+            window.clearFailure();
+            if (map.mapper != null) {
+                map.mapper = BarycentricMapper.precompute(map.flatUV, layout.region, layout.polygons, map.interpolation);
+                map.rowFlat = map.flatUV.clone();
+            }
+        } finally {
+            // failures surface in the order of the stages: flattening, rest of the head, interior constraints
+            if (restJob != null) restJob.await();
+            if (interiorJob != null) interiorJob.await();
         }
-        if (map.interior != null) {
-            map.interior = map.newInteriorConstraints();
-            remap(true);
-        }
+        if (restJob != null) restJob.join();
+        if (interiorJob != null) map.interior = interiorJob.join();
+        if (map.mapper != null || map.interior != null) remap(true);
         shown.untangleAndWrite();
         if (!layout.interpolateContours && map.rest != null && insideFace) {
             // the border's chain vertices moved with M: re-extend the rest of the head once

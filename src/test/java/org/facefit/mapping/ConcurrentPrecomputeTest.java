@@ -35,6 +35,27 @@ class ConcurrentPrecomputeTest {
         assertArrayEquals(serial.linearUvs(), concurrent.linearUvs());
     }
 
+    /**
+     * A mouth drag released: the end of the drag (flattening refactored and M rebuilt on this
+     * thread, the interior constraints and the rest of the head on their own) gives the same maps
+     * bit for bit as the stages one after the other.
+     */
+    @Test
+    void dragReleaseSameMapsBitForBit() {
+        MappingSession concurrent = session(true), serial = session(false);
+        for (MappingSession s : new MappingSession[] {concurrent, serial}) {
+            s.solve();
+            s.fitTemplates();
+            double[] p = s.templateParameters(MappingSession.MOUTH);
+            p[0] *= 1.06;
+            s.setTemplateParameters(MappingSession.MOUTH, p);
+            s.endDrag();
+        }
+        assertArrayEquals(serial.linearUvs(), concurrent.linearUvs());
+        assertArrayEquals(serial.uvs(), concurrent.uvs());
+        assertArrayEquals(serial.mesh().positions(), concurrent.mesh().positions());
+    }
+
     /** Every precompute stage is timed and told to the listeners, in order, on the caller's thread. */
     @Test
     void stagesTimedAndToldInOrder() {
