@@ -1,5 +1,8 @@
 package org.facefit.mapping;
 
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ForkJoinPool;
+import java.util.concurrent.ForkJoinTask;
 import java.util.function.Supplier;
 
 /**
@@ -9,9 +12,18 @@ import java.util.function.Supplier;
  * exception as thrown, is taken by {@link #join}. The thread is a daemon, so an abandoned job does
  * not keep the process alive.
  *
+ * <p>The work's own parallel streams (the solver's paired solves, the weights' rows) run on a pool
+ * of the job's own ({@link #POOL_THREADS} workers, ended with the job), not on the common pool that
+ * the caller's parallel stages use: on two cores the common pool has one worker, and a thread that
+ * waits there for a part the busy worker holds spins in the pool's help loop (measured with JFR:
+ * about 7 % of the precompute's samples at 205k).
+ *
  * <p>Calling order: {@link #start}, the caller's own work, {@link #join} (or {@link #await} first).
  */
 final class StageJob<T> {
+    /** Workers of a job's own pool. */
+    static final int POOL_THREADS = 2;
+
     private final Thread thread;
     private Supplier<T> deferred;
     private T result;
@@ -69,10 +81,31 @@ final class StageJob<T> {
     private Runnable body(Supplier<T> work) {
         return () -> {
             long t0 = System.nanoTime();
+            ForkJoinPool pool = new ForkJoinPool(POOL_THREADS);
             try {
-                result = work.get();
-            } catch (Throwable e) {
-                failure = e;
+                // the work's own throwable is kept (the pool would hand back a copy)
+                ForkJoinTask<?> task = pool.submit(() -> {
+                    try {
+                        result = work.get();
+                    } catch (Throwable e) {
+                        failure = e;
+                    }
+                });
+                boolean interrupted = false;
+                while (true) {
+                    try {
+                        task.get();
+                        break;
+                    } catch (InterruptedException e) {
+                        interrupted = true;
+                    } catch (ExecutionException e) {
+                        if (failure == null) failure = e.getCause();
+                        break;
+                    }
+                }
+                if (interrupted) Thread.currentThread().interrupt();
+            } finally {
+                pool.shutdown();
             }
             nanos = System.nanoTime() - t0;
         };
