@@ -9,7 +9,6 @@ import java.awt.geom.AffineTransform;
 import java.awt.image.BufferedImage;
 import java.awt.EventQueue;
 import java.awt.event.MouseEvent;
-import java.nio.ByteBuffer;
 import java.util.List;
 import java.util.function.Consumer;
 import java.util.function.Predicate;
@@ -19,14 +18,12 @@ import org.facefit.render.Camera;
 import org.facefit.render.CornerFrames;
 import org.facefit.render.OverlayPoint;
 import org.facefit.render.Polyline;
-import org.facefit.render.RenderTarget;
 import org.facefit.render.SceneRenderer;
 import org.facefit.settings.Settings;
 import org.facefit.texture.OpeningCaps;
 import org.lwjgl.opengl.GL;
 import org.lwjgl.opengl.awt.AWTGLCanvas;
 import org.lwjgl.opengl.awt.GLData;
-import org.lwjgl.system.MemoryUtil;
 
 /**
  * The 3D view: an OpenGL 3.3 core canvas drawn on demand. Nothing draws in a loop; every change
@@ -37,8 +34,8 @@ import org.lwjgl.system.MemoryUtil;
  *
  * <p>Frames at rest are multisampled; interactive frames ({@link FrameScheduler}) draw the surface at
  * reduced resolution into a kept offscreen target, with the coarser surface of dense meshes
- * ({@link SceneRenderer#setInteractiveLod}), and the overlays sharp on top. Tests and measuring tools
- * read frame counts and timings from {@link #diagnostics()}.
+ * ({@link SceneRenderer#setInteractiveLod}), and the overlays sharp on top ({@link ViewFrames}). Tests and
+ * measuring tools read frame counts and timings from {@link #diagnostics()}.
  */
 public final class GLView extends AWTGLCanvas {
     /** The light theme's background gradient, top and bottom (0xRRGGBB), until a theme sets one. */
@@ -51,8 +48,7 @@ public final class GLView extends AWTGLCanvas {
     private final Camera camera = new Camera();
     private final FrameScheduler scheduler = new FrameScheduler(this::renderNow, this::repaint);
     private final ViewDiagnostics diagnostics = new ViewDiagnostics(() -> this.renderer);
-    /** Samples of the offscreen rest framebuffer (0: draw straight into the canvas). */
-    private final int restSamples;
+    private final ViewFrames frames;
     private SceneRenderer renderer = new SceneRenderer();
     private boolean rendererDisposed;
     private int backgroundTop = LIGHT_BACKGROUND_TOP;
@@ -70,14 +66,8 @@ public final class GLView extends AWTGLCanvas {
     private Consumer<String> errorListener = s -> { };
     private Runnable firstPaintListener = () -> { };
     private boolean multisampleFallbackTried;
-    /** While set, frames at rest are drawn straight into the canvas, without the multisampled offscreen pass. */
-    private volatile boolean startFrames;
     private boolean failed;
     private Predicate<MouseEvent> cameraFilter = e -> true;
-    private RenderTarget restTarget;
-    private RenderTarget interactiveTarget;
-    /** Changes whenever {@link #interactiveTarget} is made anew (the renderer keeps a surface per target). */
-    private long interactiveSerial;
 
     /** The main view: a canvas without multisampling, frames at rest drawn {@link #SAMPLES}× multisampled offscreen. */
     public GLView() {
@@ -91,7 +81,7 @@ public final class GLView extends AWTGLCanvas {
 
     private GLView(int samples, int restSamples) {
         super(glData(samples));
-        this.restSamples = restSamples;
+        this.frames = new ViewFrames(restSamples);
         setPreferredSize(new Dimension(640, 640));
         setMinimumSize(new Dimension(100, 100));
         CameraMouse mouse = new CameraMouse(this);
@@ -169,61 +159,16 @@ public final class GLView extends AWTGLCanvas {
         }
     }
 
-    /**
-     * Draws one frame into the canvas's back buffer: at rest {@link #restSamples}× multisampled offscreen
-     * and resolved (or straight into the canvas), while interacting without multisampling, possibly at
-     * reduced resolution and magnified.
-     */
+    /** Draws one frame into the canvas's back buffer ({@link ViewFrames}), the caps following the head first. */
     private void drawFrame(boolean fast) {
-        int w = framebufferWidth(), h = framebufferHeight();
         CappedHead c = caps;
         if (c != null && !live) c.sync();
-        renderer.setInteractiveLod(fast);
-        if (fast) {
-            double s = scheduler.interactiveScale();
-            int sw = Math.max(1, (int) Math.round(w * s)), sh = Math.max(1, (int) Math.round(h * s));
-            // The surface offscreen (possibly at reduced resolution), copied or magnified into the canvas;
-            // the overlays sharp on top at full resolution. The offscreen surface is kept: a frame in which
-            // only the overlays changed (the curve following the mouse between drag steps) does not redraw it.
-            RenderTarget before = interactiveTarget;
-            interactiveTarget = sized(interactiveTarget, sw, sh, 0);
-            if (interactiveTarget != before) interactiveSerial++;
-            interactiveTarget.bind();
-            if (!renderer.renderSurface(camera, sw, sh, interactiveSerial)) return;
-            interactiveTarget.blitTo(0, w, h);
-            diagnostics.mark(sw == w && sh == h ? "copy blit" : "magnify blit");
-            // The canvas's depth format need not match the target's (no depth blit): depth-tested overlays
-            // show through the surface until the interaction ends; the editor's are drawn on top anyway.
-            glClearDepth(1.0);
-            glClear(GL_DEPTH_BUFFER_BIT);
-            renderer.renderOverlays(camera, w, h);
-        } else if (restSamples > 0 && !startFrames) {
-            restTarget = sized(restTarget, w, h, restSamples);
-            restTarget.bind();
-            renderer.render(camera, w, h);
-            restTarget.blitTo(0, w, h);
-            diagnostics.mark("MSAA resolve");
-        } else {
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            renderer.render(camera, w, h);
-        }
+        frames.draw(renderer, camera, framebufferWidth(), framebufferHeight(), fast, scheduler.interactiveScale(), diagnostics);
     }
 
-    private static RenderTarget sized(RenderTarget t, int w, int h, int samples) {
-        if (t != null && t.width() == w && t.height() == h) return t;
-        if (t != null) t.dispose();
-        return new RenderTarget(w, h, samples);
-    }
-
-    /**
-     * Draws the frames at rest without multisampling while the application starts ({@code true}), or
-     * multisampled again ({@code false}, which redraws). On a software renderer (llvmpipe) the 4×
-     * multisampled offscreen frame is the costliest part of the first frame (docs/benchmarks/ui.md).
-     */
+    /** Frames at rest without multisampling while the application starts ({@code true}), or multisampled again (redraws). */
     public void setStartFrames(boolean on) {
-        boolean was = startFrames;
-        startFrames = on;
-        if (was && !on) repaint();
+        if (frames.setStartFrames(on)) repaint();
     }
 
     /** When frames are drawn: interactions, collapsing frame requests. */
@@ -248,9 +193,7 @@ public final class GLView extends AWTGLCanvas {
             try {
                 runInContext(() -> {
                     renderer.dispose();
-                    if (restTarget != null) restTarget.dispose();
-                    if (interactiveTarget != null) interactiveTarget.dispose();
-                    restTarget = interactiveTarget = null;
+                    frames.dispose();
                 });
             } catch (RuntimeException e) {
                 // The context is going away anyway.
@@ -445,22 +388,10 @@ public final class GLView extends AWTGLCanvas {
     public BufferedImage snapshot() throws Exception {
         int w = framebufferWidth(), h = framebufferHeight();
         return executeInContext(() -> {
-            drawFrame(false);
-            ByteBuffer px = MemoryUtil.memAlloc(w * h * 4);
             try {
-                glPixelStorei(GL_PACK_ALIGNMENT, 1);
-                glReadBuffer(GL_BACK);
-                glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
-                BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-                for (int y = 0; y < h; y++) {
-                    for (int x = 0; x < w; x++) {
-                        int i = 4 * ((h - 1 - y) * w + x);
-                        img.setRGB(x, y, (px.get(i) & 255) << 16 | (px.get(i + 1) & 255) << 8 | (px.get(i + 2) & 255));
-                    }
-                }
-                return img;
+                drawFrame(false);
+                return FrameReadback.backBuffer(w, h);
             } finally {
-                MemoryUtil.memFree(px);
                 repaint();
             }
         });
