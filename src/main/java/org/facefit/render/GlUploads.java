@@ -118,8 +118,10 @@ final class GlUploads {
     }
 
     /**
-     * The image texture from {@code width × height} ARGB pixels, row 0 at the top, mipmapped. Rows go up
-     * in the order given (row 0 = top of the image = texture t 0); the shader flips v.
+     * The image texture from {@code width × height} ARGB pixels, row 0 at the top, mipmapped ({@link Mipmaps},
+     * made here rather than by {@code glGenerateMipmap}). Rows go up in the order given (row 0 = top of the
+     * image = texture t 0); the shader flips v. The pixels go up as they are (BGRA bytes of little-endian
+     * ARGB ints) into an RGB texture: alpha reads as 1.
      */
     static void image(int texture, int width, int height, int[] argb) {
         int max = glGetInteger(GL_MAX_TEXTURE_SIZE);
@@ -130,16 +132,23 @@ final class GlUploads {
             width = w;
             height = h;
         }
-        ByteBuffer buf = MemoryUtil.memAlloc(width * height * 4);
+        IntBuffer buf = MemoryUtil.memAllocInt(width * height);
         try {
-            for (int p : argb) {
-                buf.put((byte) (p >> 16)).put((byte) (p >> 8)).put((byte) p).put((byte) 255);
-            }
-            buf.flip();
             glBindTexture(GL_TEXTURE_2D, texture);
-            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, buf);
-            glGenerateMipmap(GL_TEXTURE_2D);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+            int level = 0;
+            int[] px = argb;
+            for (int w = width, h = height; ; level++) {
+                buf.clear();
+                buf.put(px, 0, w * h).flip();
+                glTexImage2D(GL_TEXTURE_2D, level, GL_RGB8, w, h, 0, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, buf);
+                if (w == 1 && h == 1) break;
+                px = Mipmaps.halve(px, w, h);
+                w = Mipmaps.half(w);
+                h = Mipmaps.half(h);
+            }
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, level);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
