@@ -23,6 +23,7 @@ import java.awt.Image;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.UncheckedIOException;
+import javax.swing.Timer;
 import org.facefit.ui.view.StartupTiming;
 
 /**
@@ -40,6 +41,9 @@ import org.facefit.ui.view.StartupTiming;
  * </ul>
  */
 public final class FaceFitApp {
+    /** The longest the default mapping waits for the first head frame after the head was read, ms. */
+    static final int MAPPING_HOLD_MS = 3000;
+
     private FaceFitApp() {
     }
 
@@ -119,13 +123,15 @@ public final class FaceFitApp {
      * the {@link Dialogs} service in use (tests install {@link Dialogs#headless()} first).
      */
     public static MainWindow open(List<Path> files) throws InterruptedException, InvocationTargetException {
+        StartWarmUp.begin();
         timing("launch");
         CompletableFuture<Defaults> defaults = files.isEmpty()
                 ? CompletableFuture.supplyAsync(Defaults::load)
                 : CompletableFuture.completedFuture(null);
-        // Load LWJGL's native library and the renderer's classes while the event thread sets up Swing.
-        CompletableFuture.runAsync(FaceFitApp::warmUpGl);
         MainWindow[] holder = new MainWindow[1];
+        // The default project's mapping is built after the first frame with the head (or, should no frame come,
+        // a few seconds after the head was read): on two cores it would otherwise slow that frame.
+        CompletableFuture<Void> headDrawn = new CompletableFuture<>();
         EventQueue.invokeAndWait(() -> {
             Theme theme = themeForThisRun();
             theme.install();
@@ -133,7 +139,11 @@ public final class FaceFitApp {
             MainWindow w = new MainWindow(theme);
             timing("window built");
             holder[0] = w;
-            w.view().onFirstPaint(() -> whenHeadDrawn(w));
+            w.view().onFirstPaint(() -> {
+                headDrawn.complete(null);
+                whenHeadDrawn(w);
+            });
+            if (files.isEmpty()) w.editTools().holdSessionsUntil(headDrawn);
             // Plain frames until the default project's mapping is ready (StartMapWriter ends them).
             w.view().setStartFrames(files.isEmpty());
             w.setVisible(true);
@@ -147,12 +157,16 @@ public final class FaceFitApp {
                 w.showError("Could not open the default head", String.valueOf(err.getCause() != null ? err.getCause().getMessage() : err));
             } else if (d != null) {
                 timing("default head and photo read");
+                if (d.mapped() == null) timing("start-up mapping cache missed");
                 w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
                 if (d.mapped() != null) w.view().setTexture(d.mapped());
                 w.status().message(d.mapped() != null ? "Default project (the mapping of the last run; the editor is being prepared)"
                         : "Default head and photo");
                 StartMapWriter.whenMapped(w, d.photo(), d.mapped() == null);
+                Timer fallback = new Timer(MAPPING_HOLD_MS, e -> headDrawn.complete(null));
+                fallback.setRepeats(false);
+                fallback.start();
             }
             // After the defaults are shown, so a restored project's mesh and texture stay on top.
             w.documentFiles().offerRecovery();
@@ -169,16 +183,6 @@ public final class FaceFitApp {
         } catch (IllegalStateException e) {
             return true;
         }
-    }
-
-    private static void warmUpGl() {
-        try {
-            Class.forName("org.lwjgl.opengl.GL", true, FaceFitApp.class.getClassLoader());
-            Class.forName("org.facefit.render.SceneRenderer", true, FaceFitApp.class.getClassLoader());
-        } catch (ClassNotFoundException | LinkageError e) {
-            // The canvas reports a missing OpenGL when it paints; nothing to do here.
-        }
-        timing("OpenGL library loaded");
     }
 
     private static Theme themeForThisRun() {

@@ -52,7 +52,8 @@ public final class MainWindow extends JFrame {
     private final EditTools editTools;
     private final CraftMode craftMode;
     private final SourceChanges sources = new SourceChanges(this);
-    private final MessagesWindow messages = new MessagesWindow(this);
+    /** Made when first shown (a dialog with its native window is not part of the first frame). */
+    private MessagesWindow messages;
     /** The warnings of the last mesh read, and its file name (for the messages window). */
     private List<String> lastWarnings = List.of();
     private String lastWarningsFile = "";
@@ -116,7 +117,7 @@ public final class MainWindow extends JFrame {
         setTransferHandler(drop);
         drop.installOn(view);
         view.onGlInfo(status::showGl);
-        status.onMessageClick(() -> messages.showLog(status.log()));
+        status.onMessageClick(() -> messages().showLog(status.log()));
         view.onError(msg -> SwingUtilities.invokeLater(() -> {
             status.message(msg);
             showError("3D view unavailable", msg);
@@ -231,7 +232,7 @@ public final class MainWindow extends JFrame {
         lastWarningsFile = file.getFileName().toString();
         if (w.isEmpty()) status.message(line);
         else status.messageWithDetails(line + " — " + w.get(0), w.size(), this::showMessages);
-        if (messages.isVisible()) showMessages();
+        if (messages != null && messages.isVisible()) showMessages();
     }
 
     /** The texture a mesh file carries inside it becomes the project's texture (the project names the mesh file). */
@@ -247,7 +248,7 @@ public final class MainWindow extends JFrame {
 
     /** The messages window with every warning of the last mesh read (the status bar's "N warnings…"). */
     void showMessages() {
-        messages.show(lastWarningsFile, lastWarnings);
+        messages().show(lastWarningsFile, lastWarnings);
     }
 
     private void textureLoaded(Path file, BufferedImage img, String line) {
@@ -303,5 +304,8 @@ public final class MainWindow extends JFrame {
     public PaintMenu paintMenu() { return paintMenu; }
     SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
-    MessagesWindow messages() { return messages; }
+    MessagesWindow messages() {
+        if (messages == null) messages = new MessagesWindow(this);
+        return messages;
+    }
 }

@@ -25,9 +25,9 @@ import org.facefit.project.Project;
  * textured (mapped) head in its first frame instead of the photo on the head's own UVs: the
  * per-vertex UVs of the fold-free map and the rendering texture (photo with the rest of the head
  * filled), in one file {@code start-map-KEY.bin} of the {@link UserCache} folder. KEY is a SHA-256 of
- * the inputs — the embedded head, photo and default project as bytes — and of the code that maps
- * them (the jar's size and time, or the class folder's time), so any change to either reads as a
- * miss and the window maps as before; the session the editor builds in the background replaces the
+ * the code that maps the inputs and embeds them (the jar's size and time), or, run from a class folder,
+ * of the folder's time and the inputs — the embedded head, photo and default project as bytes — so any
+ * change to either reads as a miss and the window maps as before; the session the editor builds in the background replaces the
  * cached picture with identical numbers. A missing, stale or damaged file is ignored.
  */
 final class StartMapCache {
@@ -62,8 +62,8 @@ final class StartMapCache {
         }
     }
 
-    /** Stores an entry (atomically; a failure only costs the next start its head). */
-    static void write(Entry e) {
+    /** Stores an entry (atomically; a failure only costs the next start its head); whether it was stored. */
+    static boolean write(Entry e) {
         try {
             Path f = file();
             Files.createDirectories(f.getParent());
@@ -77,20 +77,25 @@ final class StartMapCache {
                 d.write(png);
                 d.flush();
             });
+            return true;
         } catch (IOException | RuntimeException ex) {
-            // the cache is an optimisation: the next start maps as without it
+            return false; // the cache is an optimisation: the next start maps as without it
         }
     }
 
     static String key() throws IOException {
         try {
             MessageDigest md = MessageDigest.getInstance("SHA-256");
-            for (String r : new String[] {EmbeddedData.HEAD_OBJ, EmbeddedData.PHOTO_PNG, Project.DEFAULT_PROJECT_RESOURCE}) {
-                try (InputStream in = EmbeddedData.open(r)) {
-                    md.update(in.readAllBytes());
+            String code = codeIdentity();
+            // A jar's size and time already stand for the inputs it embeds; a class folder's do not.
+            if (!code.startsWith("jar ")) {
+                for (String r : new String[] {EmbeddedData.HEAD_OBJ, EmbeddedData.PHOTO_PNG, Project.DEFAULT_PROJECT_RESOURCE}) {
+                    try (InputStream in = EmbeddedData.open(r)) {
+                        md.update(in.readAllBytes());
+                    }
                 }
             }
-            md.update(codeIdentity().getBytes(StandardCharsets.UTF_8));
+            md.update(code.getBytes(StandardCharsets.UTF_8));
             return HexFormat.of().formatHex(md.digest(), 0, 12);
         } catch (NoSuchAlgorithmException e) {
             throw new IOException("no SHA-256", e);

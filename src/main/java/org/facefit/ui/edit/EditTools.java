@@ -77,6 +77,8 @@ public final class EditTools {
     private Runnable sessionStarted = () -> { };
     private Consumer<String> status = s -> { };
     private String beforeBusy;
+    /** Mapping builds wait for this before they run (the window's first frame at start-up), or null. */
+    private java.util.concurrent.CompletionStage<?> sessionGate;
     /** Told true when a mapping starts being prepared and false when it is done (event thread). */
     private java.util.function.Consumer<Boolean> mappingProgress = busy -> { };
 
@@ -117,6 +119,9 @@ public final class EditTools {
 
     /** Runs each time a mapping session is ready (the Edit menu: undo steps waiting for it can run now). */
     public void onSessionStarted(Runnable r) { sessionStarted = r == null ? () -> { } : r; }
+
+    /** Mapping builds run once {@code gate} completes (at start-up: the first head frame, which they would slow on two cores). */
+    public void holdSessionsUntil(java.util.concurrent.CompletionStage<?> gate) { sessionGate = gate; }
 
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
@@ -250,7 +255,9 @@ public final class EditTools {
                 }
             }
         };
-        starting.execute();
+        SwingWorker<SessionEditModel, Void> build = starting;
+        if (sessionGate == null || sessionGate.toCompletableFuture().isDone()) build.execute();
+        else sessionGate.whenComplete((r, e) -> build.execute());
     }
 
     /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
