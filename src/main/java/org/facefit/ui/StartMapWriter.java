@@ -43,7 +43,7 @@ final class StartMapWriter {
             Thread t = new Thread(() -> {
                 BufferedImage tex = fill ? ImageFiles.toBufferedImage(RestOfHeadFill.prepare(ImageFiles.fromBufferedImage(photo),
                         mesh, snap, RestOfHeadFill.Config.DEFAULT).texture()) : photo;
-                StartMapCache.write(new StartMapCache.Entry(uv, tex));
+                if (StartMapCache.write(new StartMapCache.Entry(uv, tex))) StartupTiming.mark("start-up mapping cached");
             }, "facefit-start-map-cache");
             t.setDaemon(true);
             t.setPriority(Thread.MIN_PRIORITY);
