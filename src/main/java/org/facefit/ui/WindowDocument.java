@@ -37,6 +37,7 @@ final class WindowDocument implements DocumentFiles.Host, org.facefit.ui.scan.Sc
             @Override
             public void windowClosing(WindowEvent e) {
                 org.facefit.ui.view.StartupTiming.mark("quit requested");
+                org.facefit.ui.edit.EditTools.stopWarmup();
                 if (files.requestClose()) window.dispose();
             }
 

@@ -123,6 +123,9 @@ public final class EditTools {
     /** Mapping builds run once {@code gate} completes (at start-up: the first head frame, which they would slow on two cores). */
     public void holdSessionsUntil(java.util.concurrent.CompletionStage<?> gate) { sessionGate = gate; }
 
+    /** Stops the JIT's throwaway warm-up drag between its steps (the window is closing: it only costs the quit time). */
+    public static void stopWarmup() { JitWarmup.stop(); }
+
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
 
