@@ -105,7 +105,9 @@ public final class FaceFitApp {
         if (shuttingDown()) return; // a stop signal: the shutdown hooks (Termination) finish the work
         try {
             EventQueue.invokeAndWait(() -> { }); // every windowClosed listener has returned
+            timing("event queue passed");
             java.util.prefs.Preferences.userRoot().flush();
+            timing("preferences written");
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         } catch (InvocationTargetException | java.util.prefs.BackingStoreException e) {

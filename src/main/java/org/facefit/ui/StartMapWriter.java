@@ -20,6 +20,31 @@ final class StartMapWriter {
     private StartMapWriter() {
     }
 
+    /** How long after the mapping is ready the preferences are written in the background, ms. */
+    static final int PREFERENCES_FLUSH_MS = 2000;
+
+    /**
+     * Writes the preferences the window stored while it settled (the workbench split's share) on a
+     * background thread soon after the mapping is ready, so that the quit has nothing to write: at load 20
+     * on two cores that write took 0.6–0.85 s of the quit.
+     */
+    private static void flushPreferencesSoon() {
+        javax.swing.Timer t = new javax.swing.Timer(PREFERENCES_FLUSH_MS, e -> {
+            Thread w = new Thread(() -> {
+                try {
+                    java.util.prefs.Preferences.userRoot().flush();
+                    StartupTiming.mark("preferences written after the start");
+                } catch (java.util.prefs.BackingStoreException | RuntimeException ex) {
+                    // the quit writes them
+                }
+            }, "facefit-preferences");
+            w.setDaemon(true);
+            w.start();
+        });
+        t.setRepeats(false);
+        t.start();
+    }
+
     static void whenMapped(MainWindow w, BufferedImage photo, boolean store) {
         SwingWorker<?, ?> starting = w.editTools().starting();
         if (starting == null) {
@@ -31,6 +56,7 @@ final class StartMapWriter {
             w.view().setStartFrames(false);
             if (starting.isCancelled()) return;
             StartupTiming.mark("mapping ready");
+            flushPreferencesSoon();
             MappingSession s = w.document().mappingSession();
             if (!store || s == null || w.document().isDirty() || !s.isSettled()
                     || !Project.EMBEDDED_HEAD.equals(s.project().meshSource())
