@@ -83,10 +83,14 @@ class TerminationProcessTest {
         }
     }
 
-    /** Polls the X server's window list until FaceFit's title says "(unsaved)". */
+    /**
+     * Polls the X server's window list until FaceFit's title says "(unsaved)" and the application's start-up
+     * timing on stderr says the renderer is initialised: the signal then comes to a started window, not to an event
+     * thread still creating its OpenGL context (which on a busy machine can outlast the hook's wait).
+     */
     private static void awaitUnsavedTitle(Process app, Path err) throws Exception {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(START_S);
-        while (!windowTitles().contains("(unsaved)")) {
+        while (!windowTitles().contains("(unsaved)") || !Files.readString(err, StandardCharsets.UTF_8).contains("renderer initialised")) {
             assertTrue(app.isAlive(), "the application ended: " + Files.readString(err, StandardCharsets.UTF_8));
             assertTrue(System.nanoTime() < end, "no unsaved FaceFit window within " + START_S + " s; titles:\n" + windowTitles());
             Thread.sleep(200); // polling another process's window: nothing to wait on in this JVM
