@@ -37,6 +37,14 @@ public final class BackgroundCheck {
      */
     public static final double COLOUR_TOLERANCE = 8.0;
 
+    /**
+     * The top strip is not sampled over the head: within the face's columns widened by this share of the face's
+     * width on either side (the head with its hair is about twice as wide as the face region at most), a frame that
+     * cuts the head shows hair there, not the scene. The wall above the head is still reached by the flood from the
+     * strip beside it.
+     */
+    public static final double HEAD_MARGIN = 0.5;
+
     private BackgroundCheck() {
     }
 
@@ -52,7 +60,7 @@ public final class BackgroundCheck {
         float[] lab = new float[3 * n];
         boolean[] workFace = new boolean[n];
         double[] px = new double[3];
-        int chin = -1;
+        int chin = -1, left = Integer.MAX_VALUE, right = -1;
         for (int y = 0; y < wh; y++) {
             for (int x = 0; x < ww; x++) {
                 double r = 0, g = 0, b = 0;
@@ -71,11 +79,15 @@ public final class BackgroundCheck {
                 ColorLab.rgbToLab((int) Math.round(r / count), (int) Math.round(g / count), (int) Math.round(b / count), px);
                 for (int c = 0; c < 3; c++) lab[3 * i + c] = (float) px[c];
                 workFace[i] = faceCount > 0;
-                if (workFace[i]) chin = Math.max(chin, y);
+                if (workFace[i]) {
+                    chin = Math.max(chin, y);
+                    left = Math.min(left, x);
+                    right = Math.max(right, x);
+                }
             }
         }
         if (chin < 0) chin = wh - 1;
-        int[] samples = frameSamples(ww, wh, chin, workFace);
+        int[] samples = frameSamples(ww, wh, chin, workFace, left, right);
         boolean[] bg = new boolean[n];
         if (samples.length > 0) {
             float[] centres = kMeans(lab, samples);
@@ -90,12 +102,14 @@ public final class BackgroundCheck {
         return out;
     }
 
-    private static int[] frameSamples(int ww, int wh, int chin, boolean[] workFace) {
+    private static int[] frameSamples(int ww, int wh, int chin, boolean[] workFace, int left, int right) {
         int[] s = new int[ww * wh];
         int m = 0;
+        double margin = right < left ? 0 : HEAD_MARGIN * (right - left + 1);
         for (int y = 0; y < wh; y++) {
             for (int x = 0; x < ww; x++) {
-                boolean top = y < FRAME_PX, side = (x < FRAME_PX || x >= ww - FRAME_PX) && y < chin;
+                boolean overHead = x >= left - margin && x <= right + margin;
+                boolean top = y < FRAME_PX && !overHead, side = (x < FRAME_PX || x >= ww - FRAME_PX) && y < chin;
                 if ((top || side) && !workFace[y * ww + x]) s[m++] = y * ww + x;
             }
         }

@@ -8,7 +8,8 @@ import org.junit.jupiter.params.provider.ValueSource;
 
 /**
  * The independent background check on the synthetic portrait of {@link HeadSegmentationTest} (its truth known)
- * and its variants: the background around the head is found, the hair and the face are not.
+ * and its variants: the background around the head is found, the hair and the face are not — also when the
+ * photo's frame cuts the hair ("cut": the hair reaches above the top edge).
  */
 class BackgroundCheckTest {
     /** At least this fraction of the background above the chin is called background. */
@@ -17,13 +18,15 @@ class BackgroundCheckTest {
     static final double MAX_HAIR_CALLED = 0.05;
 
     @ParameterizedTest
-    @ValueSource(strings = {"plain", "mirror", "half", "recolour", "moved"})
+    @ValueSource(strings = {"plain", "mirror", "half", "recolour", "moved", "cut"})
     void findsTheBackgroundNotTheHair(String variant) {
         HeadSegmentationTest.Portrait p = switch (variant) {
             case "mirror" -> HeadSegmentationTest.portrait(1, 0, 0, true, false);
             case "half" -> HeadSegmentationTest.portrait(0.5, 0, 0, false, false);
             case "recolour" -> HeadSegmentationTest.portrait(1, 0, 0, false, true);
             case "moved" -> HeadSegmentationTest.portrait(1, 70, 20, false, false);
+            // the frame cuts the hair: the top edge shows hair above the face, wall beside it
+            case "cut" -> HeadSegmentationTest.portrait(1, 0, -130, false, false);
             default -> HeadSegmentationTest.portrait(1, 0, 0, false, false);
         };
         boolean[] bg = BackgroundCheck.classify(p.argb(), p.w(), p.h(), p.face());
