@@ -35,8 +35,10 @@ import java.util.Set;
  *       floored at {@link #UNSEEN_BACKGROUND}; person likelihood the same against the person seeds, floored
  *       at {@link #UNSEEN_LIKELIHOOD}; spatial prior (ρ of the head ellipse)
  *       P(background) = logistic((ρ − {@link #PRIOR_RHO}) / {@link #PRIOR_WIDTH}).</li>
- *   <li>Smoothing: iterated conditional modes over superpixel adjacency with a Potts term weighted by
- *       colour similarity (λ·exp(−d²/2σ²) per differing neighbour, {@link #SMOOTHING}).</li>
+ *   <li>Smoothing: the labelling of least energy (data term plus a Potts term over superpixel adjacency weighted
+ *       by colour similarity, λ·exp(−d²/2σ²) per differing pair, {@link #SMOOTHING}), found exactly by a minimum
+ *       cut ({@link SuperpixelCut}; Boykov and Jolly 2001): a wall region inside the head ellipse that continues
+ *       the wall outside it without an edge goes with the wall, where local updates left it person.</li>
  *   <li>Connectivity: person superpixels not connected to the face through person superpixels are
  *       background (a curtain fold that happens to be unlike the wall).</li>
  *   <li>Boundary: a photo pixel of a work pixel next to a superpixel of the other label takes the label of
@@ -73,8 +75,12 @@ public final class HeadSegmentation {
     public static final double BACKGROUND_RHO = 1.8;
     /** Nearest seeds averaged for a colour distance. */
     public static final int NEAREST = 3;
-    /** Colour scale of the likelihoods (Lab units; a just noticeable difference is about 2.3). */
-    public static final double COLOUR_SIGMA = 8.0;
+    /**
+     * Colour scale of the likelihoods (Lab units; a just noticeable difference is about 2.3): about 2.4 JND. The
+     * superpixel means average the pixel noise away, so two surfaces a few JND apart (grey hair and a cream wall)
+     * still differ by several σ; a wider scale let the head ellipse's prior keep the wall above short hair.
+     */
+    public static final double COLOUR_SIGMA = 5.5;
     /**
      * Weight of Lab's lightness in colour distances: shading changes a fold of cloth or a strand of hair
      * mostly in lightness, so lightness counts half as much as chroma.
@@ -103,10 +109,12 @@ public final class HeadSegmentation {
     public static final double PRIOR_RHO = 1.3;
     /** Width of the spatial prior's transition (face radii). */
     public static final double PRIOR_WIDTH = 0.2;
-    /** Potts weight per similar neighbour (in log-probability units). */
-    public static final double SMOOTHING = 0.6;
-    /** ICM sweeps. */
-    public static final int SWEEPS = 5;
+    /**
+     * Potts weight per pair of similar neighbours (in log-probability units): as strong as the data term of a
+     * superpixel whose colour is about one σ nearer one model than the other, so a region connected to the wall
+     * through wall-coloured neighbours follows the wall unless its own evidence is clear.
+     */
+    public static final double SMOOTHING = 1.0;
 
     /**
      * The segmentation.
@@ -208,21 +216,15 @@ public final class HeadSegmentation {
             dataBg[l] = Math.log(Math.max(lb, 1e-12)) - Math.log(lp) + Math.log(prior) - Math.log(1 - prior);
             bg[l] = dataBg[l] > 0;
         }
-        for (int s = 0; s < SWEEPS; s++) {
-            boolean changed = false;
-            for (int l = 0; l < m; l++) {
-                if (size[l] == 0 || faceShare[l] > 0.5) continue;
-                double e = dataBg[l];
-                for (int k : adj.get(l)) {
-                    double wgt = SMOOTHING * likelihood(distance(lab, l, k));
-                    e += bg[k] ? wgt : -wgt;
-                }
-                boolean nb = e > 0;
-                changed |= nb != bg[l];
-                bg[l] = nb;
-            }
-            if (!changed) break;
+        // the labelling of least energy: a minimum cut, face superpixels fixed to person
+        SuperpixelCut cut = new SuperpixelCut(m);
+        for (int l = 0; l < m; l++) {
+            if (size[l] == 0) continue;
+            if (faceShare[l] > 0.5) cut.unary(l, 0, Double.POSITIVE_INFINITY);
+            else cut.unary(l, Math.max(0, dataBg[l]), Math.max(0, -dataBg[l]));
+            for (int k : adj.get(l)) if (k > l && size[k] > 0) cut.pair(l, k, SMOOTHING * likelihood(distance(lab, l, k)));
         }
+        bg = cut.solve();
         boolean[] reach = new boolean[m];
         ArrayDeque<Integer> q = new ArrayDeque<>();
         for (int l = 0; l < m; l++) if (size[l] > 0 && faceShare[l] > 0.5) { reach[l] = true; q.add(l); }

@@ -20,6 +20,8 @@ class HeadSegmentationTest {
     /** At most this fraction of the background around the head (above the chin) may be called person. */
     static final double MAX_BACKGROUND_KEPT = 0.02;
     static final int NOISE = 8;
+    /** The hair's colour (before noise). */
+    static final int[] HAIR_RGB = {190, 190, 195};
 
     /** Truth labels. */
     static final int FACE = 1, HAIR = 2, BACKGROUND = 3, BODY = 4;
@@ -48,7 +50,7 @@ class HeadSegmentationTest {
                 int[] c;
                 int t;
                 if (fx * fx + fy * fy <= 1) { c = new int[] {205, 150, 125}; t = FACE; }
-                else if (hx * hx + hy * hy <= 1 && y < cy) { c = new int[] {190, 190, 195}; t = HAIR; }
+                else if (hx * hx + hy * hy <= 1 && y < cy) { c = HAIR_RGB; t = HAIR; }
                 else if (Math.abs(xx + 0.5 - cx) < 0.6 * a && y > cy) { c = new int[] {170, 115, 95}; t = BODY; }
                 else if (y > cy + 2 * b) { c = new int[] {30, 30, 35}; t = BODY; }
                 else if (y < cy - 2.6 * b) { c = new int[] {238, 230, 212}; t = BACKGROUND; }
