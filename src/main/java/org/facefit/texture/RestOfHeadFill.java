@@ -7,7 +7,6 @@ import org.facefit.mapping.MappingSnapshot;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.VertexNormals;
 import org.facefit.param.MeshRegion;
-import java.util.Arrays;
 
 /**
  * The rendering texture of a photo mapping: the photo with the pixels that only the rest of the head
@@ -23,14 +22,14 @@ import java.util.Arrays;
  * centres, {@link UvRaster}), is:
  * <pre>
  *   below the cut (y &lt; cutY):  unusable ⇔ n_z &lt; minForwardNormal ∨ chroma distance &gt; maxChromaDistance
- *                                          ∨ luma distance &gt; maxLumaDistance
- *   at or above it:           unusable ⇔ background of {@link HeadSegmentation}
+ *                                          ∨ luma distance &gt; maxLumaDistance ∨ near background
+ *   at or above it:           unusable ⇔ near background
  *                             ({@link Config#segment} false: warmth &lt; minWarmth ∧ Y ≥ median Y − darkLumaSigmas·σY)
  * </pre>
- * and with the segmentation its background is unusable below the cut too.
- * and never in the face guard.
- * with y and n_z the height and the forward (+z) component of the angle-weighted vertex normal
- * ({@link VertexNormals}) interpolated at the pixel's surface point, cutY the height of the lowest
+ * and never in the face guard; near background = within {@link #EDGE_MARGIN} face radii of what
+ * {@link HeadSegmentation} calls background, so the fills take their colours from confident person pixels only.
+ * y and n_z are the height and the forward (+z) component of the angle-weighted vertex normal
+ * ({@link VertexNormals}) at the pixel's surface point ({@link RestCoverage}), cutY the height of the lowest
  * point of the mouth contour. Below the mouth the head is jaw and neck: only skin, seen from the front,
  * is usable (the collar, the clothes, the hidden underside of the jaw are not). Above it the head may
  * show hair of any colour, so only what the face-seeded segmentation calls background is replaced, and
@@ -80,6 +79,17 @@ public final class RestOfHeadFill {
      * chroma: dark (black, dark brown) hair is neutral too, but a photo's background seldom is that dark.
      */
     public static final double DARK_LUMA_SIGMAS = 2.0;
+
+    /**
+     * Rest-of-head pixels within this many face radii of what the segmentation calls background are no fill
+     * source and are filled themselves: a superpixel boundary is a few work pixels coarse and the photo pixels
+     * along a person's outline mix hair or skin with the wall (a fringe that membrane fills average in and hair
+     * copies repeat). 0.08 face radii is about 2 work pixels of the segmentation ({@link HeadSegmentation#ROI_RHO}
+     * face radii over {@link HeadSegmentation#WORK_SIDE} pixels: 0.027 face radii each) plus the mixed pixels.
+     */
+    public static final double EDGE_MARGIN = 0.08;
+    /** The margin is at least this many pixels (a small photo's boundary pixels still mix). */
+    public static final int MIN_EDGE_MARGIN_PX = 2;
 
     /**
      * Settings of the rule and the fill.
@@ -222,24 +232,11 @@ public final class RestOfHeadFill {
         boolean[] changed = new boolean[n];
         if (skin == null) return new Result(Rgba.fromArgb(w, h, out), 0, 0, 0, cutY, null, changed, 0, 0, 0, null);
         HeadSegmentation.Result seg = config.segment() ? HeadSegmentation.segment(src, w, h, faceCovered) : null;
+        boolean[] nearBg = seg == null ? null : dilate(seg.background(), w, h, edgeMargin(faceCovered), null);
 
-        // per rest-covered pixel: the most camera-facing surface point over the triangles covering it
         double[] normals = VertexNormals.compute(mesh);
-        float[] bestNz = new float[n];
-        float[] bestY = new float[n];
-        Arrays.fill(bestNz, Float.NaN);
-        for (int t = 0; t < isFace.length; t++) {
-            if (isFace[t]) continue;
-            int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
-            UvRaster.triangle(uv, tris, t, w, h, (x, y, b0, b1, b2) -> {
-                int i = y * w + x;
-                double nz = b0 * normals[3 * a + 2] + b1 * normals[3 * b + 2] + b2 * normals[3 * c + 2];
-                if (Float.isNaN(bestNz[i]) || nz > bestNz[i]) {
-                    bestNz[i] = (float) nz;
-                    bestY[i] = (float) (b0 * pos[3 * a + 1] + b1 * pos[3 * b + 1] + b2 * pos[3 * c + 1]);
-                }
-            });
-        }
+        RestCoverage cover = RestCoverage.of(mesh, uv, isFace, normals, w, h);
+        float[] bestNz = cover.nz(), bestY = cover.y();
         boolean[] known = new boolean[n], hole = new boolean[n];
         int rest = 0, filled = 0;
         for (int i = 0; i < n; i++) {
@@ -247,7 +244,7 @@ public final class RestOfHeadFill {
             if (faceCovered[i]) { known[i] = true; continue; }
             if (!restCovered) continue;
             boolean below = bestY[i] < cutY;
-            boolean segBg = seg != null && seg.background()[i];
+            boolean segBg = seg != null && nearBg[i];
             boolean unusable = seg != null && !below ? segBg : segBg || unusable(src[i], below, bestNz[i], skin, config);
             if (!guard[i]) rest++;
             if (!unusable) known[i] = true;
@@ -361,6 +358,16 @@ public final class RestOfHeadFill {
         return hair;
     }
 
+    /**
+     * The margin, in pixels, of {@link #EDGE_MARGIN} face radii (√(face pixels / π)), at least
+     * {@link #MIN_EDGE_MARGIN_PX}.
+     */
+    static int edgeMargin(boolean[] faceCovered) {
+        int facePixels = 0;
+        for (boolean b : faceCovered) if (b) facePixels++;
+        return Math.max(MIN_EDGE_MARGIN_PX, (int) Math.round(EDGE_MARGIN * Math.sqrt(facePixels / Math.PI)));
+    }
+
     /** The rule of the class comment for one pixel of colour {@code argb}. */
     static boolean unusable(int argb, boolean belowCut, double nz, SkinStatistics skin, Config config) {
         if (belowCut) {
@@ -371,35 +378,8 @@ public final class RestOfHeadFill {
                 && SkinStatistics.luma(argb) >= skin.medianY() - config.darkLumaSigmas() * skin.sigmaY();
     }
 
-    /**
-     * {@code mask} grown by {@code r} pixels (8-neighbourhood: Chebyshev distance ≤ r, measured through
-     * unblocked pixels); with {@code blocked} non-null the growth does not enter blocked pixels (the seeds
-     * stay). Breadth-first from the seeds, so the cost is that of the pixels reached, not of the image.
-     */
+    /** {@code mask} grown by {@code r} pixels through unblocked pixels: {@link PixelMasks#dilate}. */
     static boolean[] dilate(boolean[] mask, int w, int h, int r, boolean[] blocked) {
-        boolean[] out = mask.clone();
-        if (r <= 0) return out;
-        int[] queue = new int[mask.length];
-        int head = 0, tail = 0;
-        for (int i = 0; i < mask.length; i++) if (mask[i]) queue[tail++] = i;
-        for (int step = 0; step < r && head < tail; step++) {
-            int end = tail;
-            for (; head < end; head++) {
-                int i = queue[head], x = i % w, y = i / w;
-                for (int dy = -1; dy <= 1; dy++) {
-                    int yy = y + dy;
-                    if (yy < 0 || yy >= h) continue;
-                    for (int dx = -1; dx <= 1; dx++) {
-                        int xx = x + dx;
-                        if (xx < 0 || xx >= w) continue;
-                        int k = yy * w + xx;
-                        if (out[k] || (blocked != null && blocked[k])) continue;
-                        out[k] = true;
-                        queue[tail++] = k;
-                    }
-                }
-            }
-        }
-        return out;
+        return PixelMasks.dilate(mask, w, h, r, blocked);
     }
 }

@@ -21,7 +21,11 @@ import org.junit.jupiter.params.provider.ValueSource;
 class RestOfHeadFillSegmentationTest {
     /** The bound on used background texels. */
     static final double MAX_BACKGROUND_TEXELS = 0.005;
-    /** At most this fraction of the used hair texels may be replaced. */
+    /**
+     * At most this fraction of the used hair texels may stop showing hair: a texel whose colour after the fill is
+     * farther than the portrait's noise ({@link HeadSegmentationTest#NOISE}) from the hair's colour in any channel.
+     * Hair along the outline may be replaced, by copies of hair.
+     */
     static final double MAX_HAIR_REPLACED = 0.02;
     static final int GRID = 41;
     /** The head's region of the synthetic portrait shows at least this much background before the fill. */
@@ -82,7 +86,10 @@ class RestOfHeadFillSegmentationTest {
             n++;
             boolean same = Rgba.get(r.texture(), i % p.w(), i / p.w()) == p.argb()[i];
             if (p.truth()[i] == HeadSegmentationTest.BACKGROUND && same) bgShown++;
-            if (p.truth()[i] == HeadSegmentationTest.HAIR) { hair++; if (!same) hairReplaced++; }
+            if (p.truth()[i] == HeadSegmentationTest.HAIR) {
+                hair++;
+                if (!showsHair(Rgba.get(r.texture(), i % p.w(), i / p.w()))) hairReplaced++;
+            }
         }
         double bgFraction = bgShown / (double) n, hairFraction = hairReplaced / (double) Math.max(1, hair);
         // the metric of metrics.json: the independent check's background in the used texels' colours
@@ -95,9 +102,19 @@ class RestOfHeadFillSegmentationTest {
         assertTrue(raw > MIN_RAW_BACKGROUND, variant + ": the photo as it is puts background on " + raw + " of the used texels");
         assertTrue(r.backgroundTexelFraction() <= MAX_BACKGROUND_TEXELS, variant + ": backgroundTexelFraction after the fill "
                 + r.backgroundTexelFraction() + " (the photo as it is: " + raw + ")");
-        System.out.printf("fill %s: used %d, background shown %.4f, hair replaced %.4f%n", variant, n, bgFraction, hairFraction);
+        System.out.printf("fill %s: used %d, background shown %.4f, hair lost %.4f, backgroundTexelFraction %.4f (raw %.4f)%n",
+                variant, n, bgFraction, hairFraction, r.backgroundTexelFraction(), raw);
         assertTrue(hair > 100, "the head's region holds hair: " + hair);
         assertTrue(bgFraction <= MAX_BACKGROUND_TEXELS, variant + ": used texels showing background " + bgFraction);
-        assertTrue(hairFraction <= MAX_HAIR_REPLACED, variant + ": hair replaced " + hairFraction);
+        assertTrue(hairFraction <= MAX_HAIR_REPLACED, variant + ": hair texels no longer showing hair " + hairFraction);
+    }
+
+    /** Within the noise of the synthetic portrait's hair colour in every channel. */
+    static boolean showsHair(int argb) {
+        int[] hair = HeadSegmentationTest.HAIR_RGB;
+        for (int c = 0; c < 3; c++) {
+            if (Math.abs(((argb >> (16 - 8 * c)) & 255) - hair[c]) > HeadSegmentationTest.NOISE) return false;
+        }
+        return true;
     }
 }
