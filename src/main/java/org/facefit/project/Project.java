@@ -19,7 +19,7 @@ import org.facefit.data.EmbeddedData;
 
 /**
  * The FaceFit document: which mesh and texture, the correspondences between them, the feature
- * contours, the template parameters, the mapping options and the crafted face (paper 001, §3). Saved as JSON by {@link ProjectIO}
+ * contours, the template parameters, the mapping options, the crafted face (paper 001, §3) and its painting (§4). Saved as JSON by {@link ProjectIO}
  * (format: docs/project-format.md).
  *
  * <p>Sources are strings: {@value #EMBEDDED_HEAD} / {@value #EMBEDDED_PORTRAIT} for the data in the
@@ -40,6 +40,7 @@ public final class Project {
     private MappingOptions mapping = MappingOptions.defaults();
     private Path baseDirectory;
     private CraftState craft;
+    private ProjectPainting painting;
 
     /** An empty project on the given sources. */
     public Project(String meshSource, String textureSource) {
@@ -121,6 +122,12 @@ public final class Project {
 
     /** Sets the crafted face, or null for none (the standard face). */
     public void setCraft(CraftState c) { craft = c; }
+
+    /** The face painted from an example photo (Craft → Paint from photo…), if one was painted. */
+    public Optional<ProjectPainting> painting() { return Optional.ofNullable(painting); }
+
+    /** Sets the painted face, or null for none. */
+    public void setPainting(ProjectPainting p) { painting = p; }
 
     /** Problems of consistency (a contour refers to a missing correspondence), one line each; empty if none. */
     public List<String> problems() {

@@ -46,7 +46,7 @@ public final class ProjectIO {
     /** The value of the {@code "format"} field. */
     public static final String FORMAT = "facefit-project";
     /** The format version this FaceFit writes and the newest it reads. */
-    public static final int VERSION = 4;
+    public static final int VERSION = 5;
 
     private static final ObjectMapper MAPPER = new ObjectMapper()
             .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
@@ -165,6 +165,7 @@ public final class ProjectIO {
         mapping.put("interpolateContours", p.mapping().interpolateContours());
         mapping.put("fillOutside", p.mapping().fillOutside());
         p.craft().ifPresent(c -> root.set("craft", CraftStateIO.toJson(c, MAPPER)));
+        p.painting().ifPresent(q -> root.set("paint", PaintingIO.toJson(q)));
         return root;
     }
 
@@ -191,7 +192,8 @@ public final class ProjectIO {
                         + "); open it with a newer FaceFit");
             }
             if (version < 1) throw bad("$.version", "format version " + version + " does not exist (versions start at 1)");
-            allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping", "craft");
+            allowOnly(o, "$", "format", "version", "mesh", "texture", "correspondences", "contours", "templates", "mapping", "craft",
+                    "paint");
             String mesh = nonBlank(o, "$", "mesh"), texture = nonBlank(o, "$", "texture");
             if (Project.isEmbedded(mesh) && !mesh.equals(Project.EMBEDDED_HEAD)) {
                 throw bad("$.mesh", "unknown embedded mesh \"" + mesh + "\" (the one embedded mesh is \"" + Project.EMBEDDED_HEAD + "\")");
@@ -229,6 +231,14 @@ public final class ProjectIO {
             }
             if (o.has("mapping")) p.setMapping(mapping(o.get("mapping"), "$.mapping"));
             if (o.has("craft")) p.setCraft(craft(o.get("craft")));
+            if (o.has("paint")) {
+                if (version < 5) throw bad("$.paint", "a paint section needs format version 5, the file says " + version);
+                try {
+                    p.setPainting(PaintingIO.fromJson(o.get("paint")));
+                } catch (PaintingIO.Bad e) {
+                    throw bad(e.path, e.getMessage());
+                }
+            }
             return p;
         }
 

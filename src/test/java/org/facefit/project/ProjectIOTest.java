@@ -118,7 +118,7 @@ class ProjectIOTest {
         "syntax-missing-comma.json | 5:3: JSON syntax error",
         "truncated.json            | 7:1: JSON syntax error: Unexpected end-of-input: expected close marker for Array (opened at line 6, column 22)",
         "empty.json                | the file is empty",
-        "newer-version.json        | $.version: format version 5 is newer than this FaceFit reads (up to 4)",
+        "newer-version.json        | $.version: format version 6 is newer than this FaceFit reads (up to 5)",
         "wrong-format.json         | $.format: expected \"facefit-project\"",
         "missing-mesh.json         | $.mesh: missing field",
         "texture-one-number.json   | $.correspondences[1].texture: expected 2 numbers, found 1",
