@@ -149,7 +149,7 @@ public final class FaceFitApp {
                 timing("default head and photo read");
                 w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
-                if (d.mapped() != null) w.view().setTexture(d.mapped());
+                if (d.mapped() != null) w.headView().headTexture(d.mapped());
                 w.status().message(d.mapped() != null ? "Default project (the mapping of the last run; the editor is being prepared)"
                         : "Default head and photo");
                 StartMapWriter.whenMapped(w, d.photo(), d.mapped() == null);

@@ -25,6 +25,7 @@ import org.facefit.ui.doc.ProjectDocument;
 import org.facefit.ui.craft.CraftMode;
 import org.facefit.ui.edit.EditTools;
 import org.facefit.ui.paint.HeadView;
+import org.facefit.ui.paint.MainHeadView;
 import org.facefit.ui.paint.PaintMenu;
 import org.facefit.ui.scan.ScanMenu;
 import org.facefit.ui.teach.TeachMenu;
@@ -49,6 +50,7 @@ public final class MainWindow extends JFrame {
     private final WindowDocument documentWindow;
     private final ViewMenu viewMenu;
     private final PaintMenu paintMenu;
+    private final MainHeadView headView;
     private final EditTools editTools;
     private final CraftMode craftMode;
     private final SourceChanges sources = new SourceChanges(this);
@@ -89,8 +91,9 @@ public final class MainWindow extends JFrame {
         editTools = EditTools.install(this, view, document);
         craftMode = CraftMode.install(this, document, status::message, view::mesh, view::texture);
         bar.add(craftMode.menu().menu(), Math.min(3, bar.getMenuCount()));
-        paintMenu = new PaintMenu(this, HeadView.of(view, () -> setMode(ViewMode.TEXTURED)), document, status::message)
-                .install(craftMode.menu().menu());
+        headView = HeadView.of(view, () -> setMode(ViewMode.TEXTURED));
+        editTools.setViewTexture(headView::headTexture);
+        paintMenu = new PaintMenu(this, headView, document, status::message).install(craftMode.menu().menu());
         editTools.onMappingProgress(busy -> {
             if (busy) {
                 status.startBusy("Preparing the mapping…");
@@ -139,7 +142,7 @@ public final class MainWindow extends JFrame {
     /** Shows a mesh that is already in memory. */
     public void showMesh(Mesh mesh, String name) {
         meshName = name;
-        view.setMesh(mesh);
+        headView.headMesh(mesh);
         status.showMesh(name, mesh);
         editTools.meshShown(mesh);
         updateTitle();
@@ -149,7 +152,7 @@ public final class MainWindow extends JFrame {
         textureName = name;
         photo = image;
         suggestPoints.photoChanged();
-        view.setTexture(image);
+        headView.headTexture(image);
         editTools.textureShown(image);
         status.showTexture(name, image.getWidth(), image.getHeight());
         if (view.mode() != ViewMode.TEXTURED) setMode(ViewMode.TEXTURED);
@@ -301,6 +304,9 @@ public final class MainWindow extends JFrame {
     ViewMenu viewMenu() { return viewMenu; }
     /** Craft → Paint from photo… and Painting stages…. */
     public PaintMenu paintMenu() { return paintMenu; }
+
+    /** The main view as the head or a painted face ({@link MainHeadView}): the head's mesh and texture go through it. */
+    public MainHeadView headView() { return headView; }
     SourceChanges sourceChanges() { return sources; }
     FileMenu fileMenu() { return fileMenu; }
     MessagesWindow messages() { return messages; }

@@ -26,6 +26,18 @@ public record PaintFace(String name, Mesh mesh, ReferenceModel reference) {
         return new PaintFace("standard face", ref.mesh().copy(), ref);
     }
 
+    /** A face crafted from the standard face (Craft mode): its vertex positions, x0, y0, z0, x1, …, on the reference topology. */
+    public static PaintFace crafted(double[] positions) {
+        ReferenceModel ref = ReferenceModel.embedded();
+        Mesh out = ref.mesh().copy();
+        if (positions.length != out.positions().length) {
+            throw new PaintInputException("crafted face: " + positions.length / 3 + " vertices, the reference face has " + out.vertexCount());
+        }
+        System.arraycopy(positions, 0, out.positions(), 0, positions.length);
+        out.markPositionsChanged();
+        return new PaintFace("crafted face", out, ref);
+    }
+
     /** A face mesh file; it must have the reference face's vertices and triangles. */
     public static PaintFace read(Path file) throws IOException {
         return of(file.toString(), MeshIO.read(file));

@@ -27,7 +27,10 @@ import org.facefit.craft.CraftSession;
 import org.facefit.craft.CraftState;
 import org.facefit.craft.PullMode;
 import org.facefit.facespace.ContourCurve;
+import org.facefit.image.io.ImageFiles;
 import org.facefit.mesh.Mesh;
+import org.facefit.paint.job.SavedPaintings;
+import org.facefit.project.ProjectPainting;
 import org.facefit.ui.doc.ProjectDocument;
 import org.facefit.ui.edit.DepthModifier;
 import org.facefit.ui.view.GLView;
@@ -40,7 +43,8 @@ import org.facefit.ui.view.GLView;
  * mapping workbench or Craft mode: {@link #install} puts both in cards switched by a tool bar and the
  * {@link CraftMenu}. Each pull is one undoable edit of the document ({@link CraftEdit}) and the crafted
  * face is kept in the project ({@code Project.craft}), so it is saved with it and comes back when the
- * project is opened. Event thread only.
+ * project is opened. Export writes the face with the project's painting when it has one (its paint-layout UVs and
+ * texture), else with the texture shown on the head. Event thread only.
  */
 public final class CraftMode {
     static final String MAPPING_CARD = "mapping", CRAFT_CARD = "craft";
@@ -352,6 +356,20 @@ public final class CraftMode {
 
     private void export() {
         if (resources == null) return;
+        Optional<ProjectPainting> painting = document.project().painting();
+        if (painting.isPresent()) {
+            Mesh uv;
+            BufferedImage tex;
+            try {
+                uv = SavedPaintings.mesh(painting.get());
+                tex = ImageFiles.toBufferedImage(SavedPaintings.texture(painting.get()));
+            } catch (RuntimeException e) {
+                status.accept("The project's painting cannot be exported: " + e.getMessage());
+                return;
+            }
+            CraftExportDialog.show(window, document, session().mesh(), uv, tex, status);
+            return;
+        }
         CraftExportDialog.show(window, document, session().mesh(), uvSource.get(), texture.get(), status);
     }
 

@@ -13,6 +13,7 @@ import javax.swing.undo.UndoableEdit;
 import org.facefit.mapping.MappingSession;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectIO;
+import org.facefit.project.ProjectPainting;
 
 /**
  * The application's open document: a {@link Project}, the file it lives in (none while untitled),
@@ -185,13 +186,16 @@ public final class ProjectDocument {
     public void saveAs(Path target) throws IOException {
         Path abs = target.toAbsolutePath().normalize();
         String mesh = project.meshSource(), texture = project.textureSource();
+        ProjectPainting painting = project.painting().orElse(null);
         project.setMeshSource(rebase(mesh, abs.getParent()));
         project.setTextureSource(rebase(texture, abs.getParent()));
+        if (painting != null) project.setPainting(painting.withExample(rebase(painting.example(), abs.getParent())));
         try {
             ProjectIO.write(project, abs);
         } catch (IOException | RuntimeException e) {
             project.setMeshSource(mesh);
             project.setTextureSource(texture);
+            project.setPainting(painting);
             throw e;
         }
         project.setBaseDirectory(abs.getParent());

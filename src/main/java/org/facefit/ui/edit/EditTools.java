@@ -51,6 +51,7 @@ public final class EditTools {
     private final GLView view;
     private final ProjectDocument document;
     private final RenderingTexture renderingTexture;
+    private Consumer<java.awt.image.BufferedImage> viewTexture;
     /** The column at the window's east side: the points table and the template panel. */
     private final JPanel side = new JPanel(new BorderLayout());
     private final TextureWorkspace workspace = new TextureWorkspace();
@@ -84,7 +85,13 @@ public final class EditTools {
         this.window = window;
         this.view = view;
         this.document = document;
-        this.renderingTexture = new RenderingTexture(view::setTexture);
+        this.viewTexture = view::setTexture;
+        this.renderingTexture = new RenderingTexture(img -> viewTexture.accept(img));
+    }
+
+    /** Where the rendering texture of the mapping goes (default: straight into the 3D view); event thread. */
+    public void setViewTexture(Consumer<java.awt.image.BufferedImage> c) {
+        viewTexture = java.util.Objects.requireNonNull(c);
     }
 
     /**

@@ -10,9 +10,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutionException;
 import java.util.function.Consumer;
+import java.util.function.Supplier;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JComboBox;
@@ -43,22 +45,40 @@ import org.facefit.ui.doc.Dialogs;
  */
 public final class PaintDialog extends JDialog {
     static final String TITLE = "Paint from photo";
-    private static final String EMBEDDED = "Embedded portrait", STANDARD = "Standard face";
+    private static final String EMBEDDED = "Embedded portrait", STANDARD = "Standard face", CRAFTED = "Crafted face (this project)";
+
+    /**
+     * A painting done, and what it was painted from.
+     *
+     * @param painted  the painting
+     * @param example  the example photo or project chosen, null for the embedded portrait
+     * @param face     the face chosen: {@code "standard face"}, {@code "crafted face"} or the file
+     * @param settings the sizes and parameters
+     * @param method   the painting's method, one line
+     */
+    public record Result(PaintedFace painted, Path example, String face, PaintSettings settings, String method) {
+    }
 
     private final JComboBox<String> example = new JComboBox<>(new String[] {EMBEDDED});
     private final JComboBox<String> face = new JComboBox<>(new String[] {STANDARD});
     private final JProgressBar bar = new JProgressBar(0, 1000);
     private final JLabel status = new JLabel("Choose the example photo and the face, then Paint.");
     private final JButton paint = new JButton("Paint"), cancel = new JButton("Close");
-    private final Consumer<PaintedFace> onPainted;
+    private final Consumer<Result> onPainted;
+    private final Supplier<Optional<double[]>> crafted;
     private PaintSettings settings = PaintSettings.defaults();
     private volatile boolean cancelRequested;
     private SwingWorker<PaintedFace, long[]> worker;
     private CountDownLatch firstProgress = new CountDownLatch(1), ended = new CountDownLatch(1);
 
-    public PaintDialog(Window owner, Consumer<PaintedFace> onPainted) {
+    /**
+     * @param crafted the project's crafted face (its positions) if it has one: offered first as the face to paint
+     */
+    public PaintDialog(Window owner, Supplier<Optional<double[]>> crafted, Consumer<Result> onPainted) {
         super(owner, TITLE, ModalityType.MODELESS);
         this.onPainted = onPainted;
+        this.crafted = crafted;
+        refreshFaces();
         JPanel form = new JPanel(new GridBagLayout());
         form.setBorder(BorderFactory.createEmptyBorder(10, 10, 4, 10));
         JButton chooseExample = new JButton("Choose…"), chooseFace = new JButton("Choose…");
@@ -128,6 +148,18 @@ public final class PaintDialog extends JDialog {
         box.setSelectedItem(s);
     }
 
+    /** Offers the project's crafted face (chosen) when it has one, and takes it away when it has none. */
+    public void refreshFaces() {
+        boolean has = crafted.get().isPresent();
+        boolean offered = face.getItemCount() > 0 && CRAFTED.equals(face.getItemAt(0));
+        if (has && !offered) {
+            face.insertItemAt(CRAFTED, 0);
+            face.setSelectedIndex(0);
+        } else if (!has && offered) {
+            face.removeItemAt(0);
+        }
+    }
+
     /** Chooses the example: a photo or a project file, or null for the embedded portrait. */
     public void setExample(Path p) {
         if (p == null) example.setSelectedItem(EMBEDDED);
@@ -138,6 +170,12 @@ public final class PaintDialog extends JDialog {
     public void setFace(Path p) {
         if (p == null) face.setSelectedItem(STANDARD);
         else select(face, p);
+    }
+
+    /** Chooses the project's crafted face (when it has one). */
+    public void setCraftedFace() {
+        refreshFaces();
+        face.setSelectedItem(CRAFTED);
     }
 
     /** Sizes and parameters of the next painting. */
@@ -154,6 +192,13 @@ public final class PaintDialog extends JDialog {
         String ex = (String) example.getSelectedItem(), fc = (String) face.getSelectedItem();
         PaintSettings s = settings;
         FacePaint painter = FacePaints.standard();
+        double[] craftedFace = CRAFTED.equals(fc) ? crafted.get().orElse(null) : null;
+        if (CRAFTED.equals(fc) && craftedFace == null) {
+            failed(new PaintInputException("the project has no crafted face any more: choose another face"));
+            firstProgress.countDown();
+            ended.countDown();
+            return;
+        }
         paint.setEnabled(false);
         cancel.setText("Cancel");
         bar.setValue(0);
@@ -164,8 +209,13 @@ public final class PaintDialog extends JDialog {
             protected PaintedFace doInBackground() throws IOException {
                 PaintExample e = EMBEDDED.equals(ex) ? PaintExample.embedded() : PaintExample.read(Path.of(ex));
                 if (cancelRequested) throw new AnalogyCancelledException();
-                Path fp = STANDARD.equals(fc) ? null : Path.of(fc);
-                PaintFace f = fp == null ? PaintFace.standard() : Files.isDirectory(fp) ? PaintFace.readCraft(fp) : PaintFace.read(fp);
+                PaintFace f;
+                if (craftedFace != null) {
+                    f = PaintFace.crafted(craftedFace);
+                } else {
+                    Path fp = STANDARD.equals(fc) ? null : Path.of(fc);
+                    f = fp == null ? PaintFace.standard() : Files.isDirectory(fp) ? PaintFace.readCraft(fp) : PaintFace.read(fp);
+                }
                 return painter.paint(e, f, s, new AnalogyMonitor() {
                     @Override
                     public void progress(long done, long total) {
@@ -199,7 +249,8 @@ public final class PaintDialog extends JDialog {
                     bar.setString("100 %");
                     status.setText("Painted " + p.components().size() + " components: the face is shown in the main view (Edit → Undo takes"
                             + " it back).");
-                    onPainted.accept(p);
+                    String faceName = craftedFace != null ? "crafted face" : STANDARD.equals(fc) ? "standard face" : fc;
+                    onPainted.accept(new Result(p, EMBEDDED.equals(ex) ? null : Path.of(ex), faceName, s, painter.describe()));
                 } catch (ExecutionException e) {
                     failed(e.getCause());
                 } catch (InterruptedException e) {

@@ -1,17 +1,26 @@
 package org.facefit.ui.paint;
 
 import java.awt.Window;
+import java.nio.file.Path;
+import java.util.Optional;
 import java.util.function.Consumer;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
-import org.facefit.paint.job.PaintedFace;
+import org.facefit.craft.CraftState;
+import org.facefit.image.io.ImageFiles;
+import org.facefit.paint.job.PaintInputException;
+import org.facefit.paint.job.SavedPaintings;
+import org.facefit.project.Project;
+import org.facefit.project.ProjectPainting;
 import org.facefit.ui.doc.Dialogs;
 import org.facefit.ui.doc.ProjectDocument;
+import org.facefit.ui.doc.ProjectSources;
 
 /**
- * The painting's menu items: "Paint from photo…" ({@link PaintDialog}; the result shown on the head in the main
- * view as one undoable step, {@link PaintedHeadEdit}) and "Painting stages…" ({@link PaintStepperDialog} on the
- * last painting).
+ * The painting's menu items: "Paint from photo…" ({@link PaintDialog}), "Remove painting" and "Painting stages…"
+ * ({@link PaintStepperDialog} on the last painting of this session). A painting goes into the project
+ * ({@code Project.painting}, saved with it) as one undoable step ({@link PaintedHeadEdit}) and is shown on the face in
+ * the main view; a project opened or restored with a painting shows it again.
  */
 public final class PaintMenu {
     private final Window owner;
@@ -19,56 +28,127 @@ public final class PaintMenu {
     private final ProjectDocument document;
     private final Consumer<String> status;
     private PaintDialog dialog;
-    private PaintedFace last;
+    private PaintedFaceShown last;
+    private ShownPainting shown;
+
+    /** The last painting of this session with its record (the stepper needs every intermediate image). */
+    private record PaintedFaceShown(org.facefit.paint.job.PaintedFace face, ProjectPainting saved) {
+    }
 
     public PaintMenu(Window owner, HeadView view, ProjectDocument document, Consumer<String> status) {
         this.owner = owner;
         this.view = view;
         this.document = document;
         this.status = status;
+        document.addListener((d, change) -> {
+            if (change == ProjectDocument.Change.REPLACED) projectReplaced();
+        });
     }
 
-    /** Adds the two items (after a separator) to {@code menu}; returns this. */
+    /** Adds the items (after a separator) to {@code menu}; returns this. */
     public PaintMenu install(JMenu menu) {
         JMenuItem paint = new JMenuItem("Paint from photo…");
+        paint.setName("paint.menu.paint");
+        paint.setToolTipText("Paint the face's texture from an example photo (facial texture analogies, paper 001 §4); saved in the project");
         paint.addActionListener(e -> openDialog());
+        JMenuItem remove = new JMenuItem("Remove painting");
+        remove.setName("paint.menu.remove");
+        remove.setToolTipText("Take the painting out of the project and show the head again (undoable)");
+        remove.addActionListener(e -> removePainting());
         JMenuItem stages = new JMenuItem("Painting stages…");
+        stages.setName("paint.menu.stages");
         stages.addActionListener(e -> openStages());
         menu.addSeparator();
         menu.add(paint);
+        menu.add(remove);
         menu.add(stages);
         return this;
     }
 
     /** Opens (or brings to front) the Paint from photo dialog. */
     public PaintDialog openDialog() {
-        if (dialog == null || !dialog.isDisplayable()) dialog = new PaintDialog(owner, this::painted);
+        if (dialog == null || !dialog.isDisplayable()) {
+            dialog = new PaintDialog(owner, () -> document.project().craft().map(CraftState::positions), this::painted);
+        }
+        dialog.refreshFaces();
         dialog.setVisible(true);
         dialog.toFront();
         return dialog;
     }
 
-    /** The stepper on the last painting, or null (and a message) before the first one. */
+    /** The stepper on the last painting of this session, or null (and a message) when there is none. */
     public PaintStepperDialog openStages() {
-        if (last == null) {
-            String msg = "Nothing painted yet: use Paint from photo… first.";
+        Optional<ProjectPainting> saved = document.project().painting();
+        if (last == null || saved.isEmpty() || !java.util.Arrays.equals(saved.get().png(), last.saved().png())) {
+            String msg = saved.isPresent() ? "The stages are kept for a painting made in this session: paint again to see them."
+                    : "Nothing painted yet: use Paint from photo… first.";
             if (!Dialogs.current().error(owner, "Painting stages", msg)) status.accept(msg);
             return null;
         }
-        PaintStepperDialog d = new PaintStepperDialog(owner, last);
+        PaintStepperDialog d = new PaintStepperDialog(owner, last.face());
         d.setVisible(true);
         return d;
     }
 
-    /** The last painting shown, or null. */
-    public PaintedFace last() { return last; }
+    /** The last painting of this session, or null. */
+    public org.facefit.paint.job.PaintedFace last() { return last == null ? null : last.face(); }
 
-    private void painted(PaintedFace p) {
-        last = p;
-        PaintedHeadEdit edit = new PaintedHeadEdit(view, p.mesh(), org.facefit.image.io.ImageFiles.toBufferedImage(p.texture()));
+    /** Takes the painting out of the project (one undoable step); a message when there is none. */
+    public void removePainting() {
+        if (document.project().painting().isEmpty()) {
+            status.accept("The project has no painting");
+            return;
+        }
+        PaintedHeadEdit edit = new PaintedHeadEdit(view, document.project(), currentShown(), null, "remove painting");
         edit.apply();
         document.postEdit(edit);
-        status.accept("Painted the face from the photo (" + p.components().size() + " components); Undo takes it back,"
-                + " Painting stages… shows how");
+        status.accept("Removed the painting; Undo brings it back");
+    }
+
+    private void painted(PaintDialog.Result r) {
+        Project p = document.project();
+        String example = r.example() == null ? Project.EMBEDDED_PORTRAIT : exampleSource(p, r.example());
+        ProjectPainting saved = SavedPaintings.of(r.painted(), example, r.face(), r.settings(), r.method());
+        ShownPainting after = new ShownPainting(saved, r.painted().mesh(), ImageFiles.toBufferedImage(r.painted().texture()));
+        last = new PaintedFaceShown(r.painted(), saved);
+        PaintedHeadEdit edit = new PaintedHeadEdit(view, p, currentShown(), after, "paint from photo");
+        edit.apply();
+        shown = after;
+        document.postEdit(edit);
+        status.accept("Painted the " + r.face() + " from the photo (" + r.painted().components().size() + " components, kept in the"
+                + " project); Undo takes it back, Painting stages… shows how");
+    }
+
+    /** The example as the project names sources: relative to the project's folder when it lies inside it. */
+    private static String exampleSource(Project p, Path example) {
+        return ProjectSources.sourceFor(p, example);
+    }
+
+    /** The project's painting as shown (decoded once, reused while the project keeps the same record), or null. */
+    private ShownPainting currentShown() {
+        Optional<ProjectPainting> saved = document.project().painting();
+        if (saved.isEmpty()) return null;
+        if (shown != null && shown.saved() == saved.get()) return shown;
+        return ShownPainting.of(saved.get());
+    }
+
+    /** A project opened, restored or new: its painting is shown on its face, or the head when it has none. */
+    private void projectReplaced() {
+        shown = null;
+        Optional<ProjectPainting> saved = document.project().painting();
+        if (saved.isEmpty()) {
+            view.showHead();
+            return;
+        }
+        try {
+            shown = ShownPainting.of(saved.get());
+        } catch (PaintInputException | java.io.UncheckedIOException e) {
+            view.showHead();
+            String msg = "The project's painting cannot be shown: " + e.getMessage();
+            if (!Dialogs.current().error(owner, "Painting", msg)) status.accept(msg);
+            return;
+        }
+        view.showPainted(shown.mesh(), shown.texture());
+        status.accept("Showing the project's painting (" + saved.get().face() + ", from " + saved.get().example() + ")");
     }
 }

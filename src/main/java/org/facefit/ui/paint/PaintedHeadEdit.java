@@ -1,35 +1,42 @@
 package org.facefit.ui.paint;
 
-import java.awt.image.BufferedImage;
 import javax.swing.undo.AbstractUndoableEdit;
-import org.facefit.mesh.Mesh;
+import org.facefit.project.Project;
 
 /**
- * Paint from photo as one step of the window's history: the view shows the painted face; undo brings back the
- * mesh and texture it showed before, redo the painting again.
+ * Paint from photo (or Remove painting) as one step of the window's history: the project's painting is replaced and the
+ * view shows the new one (or the head); undo puts back the painting the project had before, and what the view showed.
  */
 final class PaintedHeadEdit extends AbstractUndoableEdit {
     private final HeadView view;
-    private final Mesh beforeMesh, afterMesh;
-    private final BufferedImage beforeTexture, afterTexture;
+    private final Project project;
+    private final ShownPainting before, after;
+    private final String name;
 
-    PaintedHeadEdit(HeadView view, Mesh afterMesh, BufferedImage afterTexture) {
+    /** {@code before}, {@code after}: the paintings, null for none. */
+    PaintedHeadEdit(HeadView view, Project project, ShownPainting before, ShownPainting after, String name) {
         this.view = view;
-        this.beforeMesh = view.mesh();
-        this.beforeTexture = view.texture();
-        this.afterMesh = afterMesh;
-        this.afterTexture = afterTexture;
+        this.project = project;
+        this.before = before;
+        this.after = after;
+        this.name = name;
     }
 
-    /** Shows the painting (the first time, before the edit joins the history). */
+    /** Makes the change (the first time, before the edit joins the history). */
     void apply() {
-        view.show(afterMesh, afterTexture);
+        show(after);
+    }
+
+    private void show(ShownPainting s) {
+        project.setPainting(s == null ? null : s.saved());
+        if (s == null) view.showHead();
+        else view.showPainted(s.mesh(), s.texture());
     }
 
     @Override
     public void undo() {
         super.undo();
-        view.show(beforeMesh, beforeTexture);
+        show(before);
     }
 
     @Override
@@ -40,6 +47,6 @@ final class PaintedHeadEdit extends AbstractUndoableEdit {
 
     @Override
     public String getPresentationName() {
-        return "paint from photo";
+        return name;
     }
 }

@@ -31,16 +31,23 @@ class PaintDialogWindowTest {
 
     /** A view that holds what it is given (the main window's GLView needs OpenGL). */
     static final class HeldView implements HeadView {
-        Mesh mesh = Mesh.of(new double[] {0, 0, 0, 1, 0, 0, 0, 1, 0}, new int[] {0, 1, 2});
-        BufferedImage texture = new BufferedImage(4, 4, BufferedImage.TYPE_INT_RGB);
+        final Mesh head = Mesh.of(new double[] {0, 0, 0, 1, 0, 0, 0, 1, 0}, new int[] {0, 1, 2});
+        final BufferedImage headTexture = new BufferedImage(4, 4, BufferedImage.TYPE_INT_RGB);
+        Mesh mesh = head;
+        BufferedImage texture = headTexture;
 
         @Override public Mesh mesh() { return mesh; }
 
         @Override public BufferedImage texture() { return texture; }
 
-        @Override public void show(Mesh m, BufferedImage t) {
+        @Override public void showPainted(Mesh m, BufferedImage t) {
             mesh = m;
             texture = t;
+        }
+
+        @Override public void showHead() {
+            mesh = head;
+            texture = headTexture;
         }
     }
 
@@ -109,11 +116,13 @@ class PaintDialogWindowTest {
             return null;
         });
         assertSame(before, view.mesh);
+        assertTrue(doc.project().painting().isEmpty(), "undo takes the painting out of the project");
         OnEdt.call(() -> {
             doc.redo();
             return null;
         });
         assertSame(painted, view.mesh);
+        assertTrue(doc.project().painting().isPresent(), "redo puts it back");
 
         PaintStepperDialog st = OnEdt.call(menu::openStages);
         assertNotNull(st);
