@@ -75,4 +75,35 @@ class CraftExportTest {
         assertEquals(3, obj.length, "obj, mtl and png");
         assertTrue(Files.readString(obj[1]).contains("map_Kd t.png"));
     }
+
+    /** A saved painting (the project's paint section) textures every format with its own pixels and UVs. */
+    @Test
+    void theProjectsPaintingTexturesTheExportPixelForPixel() throws IOException {
+        Mesh ref = ReferenceModel.embedded().mesh();
+        int n = ref.vertexCount();
+        double[] uv = new double[2 * n];
+        for (int i = 0; i < n; i++) {
+            uv[2 * i] = (i % 101) / 101.0;
+            uv[2 * i + 1] = (i % 83) / 83.0;
+        }
+        boofcv.struct.image.InterleavedU8 tex = new boofcv.struct.image.InterleavedU8(64, 32, 4);
+        java.util.Random r = new java.util.Random(3);
+        for (int i = 0; i < tex.data.length; i++) tex.data[i] = (byte) (i % 4 == 3 ? 255 : r.nextInt(256));
+        org.facefit.project.ProjectPainting p = new org.facefit.project.ProjectPainting("embedded:portrait", "crafted face", "test",
+                java.util.Map.of(), crafted.positions().clone(), uv, ref.triangles().clone(), org.facefit.image.io.ImageFiles.pngBytes(tex));
+        Mesh painted = org.facefit.paint.job.SavedPaintings.mesh(p);
+        BufferedImage img = org.facefit.image.io.ImageFiles.toBufferedImage(org.facefit.paint.job.SavedPaintings.texture(p));
+        MeshReadResult glb = MeshIO.readAsStored(CraftExport.write(crafted, painted, img, dir.resolve("p.glb"))[0]);
+        assertTrue(java.util.Arrays.equals(tex.data, glb.texture().data), "the glb's texture is the painting's");
+        Path[] obj = CraftExport.write(crafted, painted, img, dir.resolve("p.obj"));
+        assertTrue(java.util.Arrays.equals(tex.data, org.facefit.image.io.ImageFiles.read(obj[2]).data), "the obj's PNG is the painting's");
+        Mesh back = MeshIO.readAsStored(obj[0]).mesh();
+        double worst = 0;
+        for (int t = 0; t < back.triangleTexCoords().length; t++) {
+            int a = back.triangleTexCoords()[t], b = painted.triangleTexCoords()[t];
+            worst = Math.max(worst, Math.abs(back.texCoords()[2 * a] - painted.texCoords()[2 * b]));
+            worst = Math.max(worst, Math.abs(back.texCoords()[2 * a + 1] - painted.texCoords()[2 * b + 1]));
+        }
+        assertTrue(worst < TOL_POSITION, "UVs as painted: " + worst);
+    }
 }
