@@ -10,6 +10,12 @@ import org.facefit.mesh.Mesh;
  * components (those on the face's UV island) with a {@link #BORDER} fill the texture. The map is one affine map of
  * the whole head's UVs: the scalp, ears and neck fall partly outside [0, 1]² and are clamped to the texture's edge,
  * which holds the skin filled in around the face.
+ *
+ * <p>A crafted face gets the layout moved with its shape, so that the target portrait B is the portrait of the crafted
+ * face (paper 001 §4, Fig. 3: "a target 3D portrait"), its curves where the crafted face has them: each UV moves by its
+ * vertex's displacement from the standard face seen from the front, (dx, dy), through the affine map that fits the
+ * standard face's front view to the layout on the components' vertices (least squares). The standard face keeps the
+ * layout as it is.
  */
 public final class PaintLayout {
     /** Border round the components' bounding square, as a fraction of its side. */
@@ -27,6 +33,10 @@ public final class PaintLayout {
     private final double[] uv;
     private final int[] corners;
     private final double eyeDistanceUv;
+    /** The standard face's positions, the vertex of each texture coordinate, and front view (x, y) to layout (u, v). */
+    private double[] standard;
+    private int[] uvVertex;
+    private final double[] front = new double[4];
 
     private PaintLayout(double[] matrix, double cu, double cv, double scale, double[] uv, int[] corners, double eyeUv) {
         this.matrix = matrix;
@@ -36,6 +46,45 @@ public final class PaintLayout {
         this.uv = uv;
         this.corners = corners;
         this.eyeDistanceUv = eyeUv;
+    }
+
+    /**
+     * Fits (u, v) − mean ≈ F · ((x, y) − mean) over the component vertices {@code use} by least squares (the 2 × 2
+     * normal equations, solved in closed form).
+     */
+    private void fitFront(double[] pos, double[] vuv, boolean[] use) {
+        double mx = 0, my = 0, mu = 0, mv = 0;
+        int n = 0;
+        for (int v = 0; v < use.length; v++) {
+            if (!use[v]) continue;
+            mx += pos[3 * v];
+            my += pos[3 * v + 1];
+            mu += vuv[2 * v];
+            mv += vuv[2 * v + 1];
+            n++;
+        }
+        mx /= n;
+        my /= n;
+        mu /= n;
+        mv /= n;
+        double sxx = 0, sxy = 0, syy = 0, sux = 0, suy = 0, svx = 0, svy = 0;
+        for (int v = 0; v < use.length; v++) {
+            if (!use[v]) continue;
+            double x = pos[3 * v] - mx, y = pos[3 * v + 1] - my, u = vuv[2 * v] - mu, w = vuv[2 * v + 1] - mv;
+            sxx += x * x;
+            sxy += x * y;
+            syy += y * y;
+            sux += u * x;
+            suy += u * y;
+            svx += w * x;
+            svy += w * y;
+        }
+        double det = sxx * syy - sxy * sxy;
+        if (!(Math.abs(det) > 0)) throw new IllegalStateException("the reference face's components lie on a line seen from the front");
+        front[0] = (sux * syy - suy * sxy) / det;
+        front[1] = (suy * sxx - sux * sxy) / det;
+        front[2] = (svx * syy - svy * sxy) / det;
+        front[3] = (svy * sxx - svx * sxy) / det;
     }
 
     /** The layout of the reference head, from its UVs and the vertices of its components. */
@@ -79,7 +128,40 @@ public final class PaintLayout {
             out[2 * i] = p[0];
             out[2 * i + 1] = p[1];
         }
-        return new PaintLayout(mat, proto.cu, proto.cv, scale, out, corner.clone(), eye);
+        PaintLayout layout = new PaintLayout(mat, proto.cu, proto.cv, scale, out, corner.clone(), eye);
+        double[] layoutVertexUv = new double[vuv.length];
+        boolean[] use = new boolean[m.vertexCount()];
+        for (int v = 0; v < m.vertexCount(); v++) {
+            proto.map(vuv[2 * v], vuv[2 * v + 1], p);
+            layoutVertexUv[2 * v] = p[0];
+            layoutVertexUv[2 * v + 1] = p[1];
+            use[v] = vertexLabels[v] >= 0
+                    && Math.hypot(vuv[2 * v] - vuv[2 * tip], vuv[2 * v + 1] - vuv[2 * tip + 1]) <= reach;
+        }
+        layout.standard = m.positions().clone();
+        layout.uvVertex = new int[tc.length / 2];
+        java.util.Arrays.fill(layout.uvVertex, -1);
+        for (int k = 0; k < tris.length; k++) layout.uvVertex[corner[k]] = tris[k];
+        layout.fitFront(layout.standard, layoutVertexUv, use);
+        return layout;
+    }
+
+    /** The front view's (x, y) to layout (u, v) map, row-major 2 × 2 (texture widths per mesh unit). */
+    public double[] frontMap() { return front.clone(); }
+
+    /** The layout's UVs for {@code face}: moved by its front-view displacement from the standard face. */
+    private double[] uvFor(Mesh face) {
+        double[] c = uv.clone();
+        double[] pos = face.positions();
+        if (pos.length != standard.length || java.util.Arrays.equals(pos, standard)) return c;
+        for (int i = 0; i < uvVertex.length; i++) {
+            int v = uvVertex[i];
+            if (v < 0) continue;
+            double dx = pos[3 * v] - standard[3 * v], dy = pos[3 * v + 1] - standard[3 * v + 1];
+            c[2 * i] += front[0] * dx + front[1] * dy;
+            c[2 * i + 1] += front[2] * dx + front[3] * dy;
+        }
+        return c;
     }
 
     private static double[] snap(double x, double y) {
@@ -97,12 +179,12 @@ public final class PaintLayout {
     public double eyeDistance() { return eyeDistanceUv; }
 
     /**
-     * A copy of {@code face} (the reference topology) carrying the paint layout's UVs, clamped to [0, 1]², in
-     * place of its own.
+     * A copy of {@code face} (the reference topology) carrying the paint layout's UVs for it (moved with a crafted
+     * face's shape), clamped to [0, 1]², in place of its own.
      */
     public Mesh apply(Mesh face) {
         Mesh out = face.copy();
-        double[] c = uv.clone();
+        double[] c = uvFor(face);
         for (int i = 0; i < c.length; i++) c[i] = Math.max(0, Math.min(1, c[i]));
         out.setTexCoords(c, corners.clone());
         return out;
@@ -111,7 +193,7 @@ public final class PaintLayout {
     /** A copy of {@code face} with the layout's unclamped UVs, for rasterising. */
     Mesh unclamped(Mesh face) {
         Mesh out = face.copy();
-        out.setTexCoords(uv.clone(), corners.clone());
+        out.setTexCoords(uvFor(face), corners.clone());
         return out;
     }
 }
