@@ -110,6 +110,7 @@ public final class MainWindow extends JFrame {
         editMenu.installExtraKeys(content);
         editMenu.onReport(status::message);
         editTools.onSessionStarted(() -> {
+            headView.mappingStarted();
             suggestPoints.attach();
             editMenu.update();
         });

@@ -25,6 +25,9 @@ final class CappedHead {
         this.drawn = plan.newMesh();
     }
 
+    /** What the caps are made by. */
+    OpeningCaps.Plan plan() { return plan; }
+
     /** The head these caps follow. */
     Mesh head() { return head; }
 

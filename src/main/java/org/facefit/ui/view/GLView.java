@@ -306,6 +306,12 @@ public final class GLView extends AWTGLCanvas {
         repaint();
     }
 
+    /** The plan of the caps drawn behind the shown mesh's openings, or null. */
+    public OpeningCaps.Plan capsPlan() {
+        CappedHead c = caps;
+        return c == null ? null : c.plan();
+    }
+
     /** Whether the view draws caps behind the mesh's openings. */
     public boolean hasCaps() { return caps != null; }
 
