@@ -1,7 +1,9 @@
 package org.facefit.project;
 
 import boofcv.struct.image.InterleavedU8;
+import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -38,6 +40,21 @@ final class PaintingIO {
             super(problem);
             this.path = path;
         }
+    }
+
+    /** The last painting serialised and its text (a painting is immutable: its text never changes). */
+    private static final java.util.concurrent.atomic.AtomicReference<Object[]> LAST = new java.util.concurrent.atomic.AtomicReference<>();
+
+    /**
+     * The section as {@code mapper} pretty-prints it one level down (every line after the first indented by two
+     * spaces), as it stands in the project file; computed once per painting.
+     */
+    static String indentedText(ProjectPainting p, ObjectMapper mapper) throws JsonProcessingException {
+        Object[] last = LAST.get();
+        if (last != null && last[0] == p) return (String) last[1];
+        String text = mapper.writeValueAsString(toJson(p)).replace("\n", "\n  ");
+        LAST.set(new Object[] {p, text});
+        return text;
     }
 
     static ObjectNode toJson(ProjectPainting p) {

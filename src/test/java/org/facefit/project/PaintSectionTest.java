@@ -56,6 +56,11 @@ class PaintSectionTest {
         Path g = dir.resolve("q.facefit.json");
         ProjectIO.write(ProjectIO.read(f), g);
         assertArrayEquals(Files.readAllBytes(f), Files.readAllBytes(g), "read and written again: the same bytes");
+        byte[] tree = new com.fasterxml.jackson.databind.ObjectMapper().enable(
+                com.fasterxml.jackson.databind.SerializationFeature.INDENT_OUTPUT).writeValueAsBytes(ProjectIO.toJson(p));
+        byte[] withNewline = java.util.Arrays.copyOf(tree, tree.length + 1);
+        withNewline[tree.length] = '\n';
+        assertArrayEquals(withNewline, Files.readAllBytes(f), "the joined painting section is what the whole tree prints");
     }
 
     @Test
