@@ -25,20 +25,21 @@ import org.junit.jupiter.api.Test;
  * painted onto the standard face gives the real portraits A (the photo's) and B (the face's in the paint layout) and the
  * ten components' masks in both; with A′ = filter(A), the per-component pipeline that {@link FacePainter} runs — one
  * masked analogy per component on its masks' boxes ({@link ComponentJob}), multi-band blended by the components' own
- * texels ({@link ComponentPainter#blend}) — must give a B′ close to filter(B) over the components' texels. A, A′, B, B′
+ * texels ({@link ComponentPainter#blend}), here without FacePainter's position guide ({@link AnalogyGuide}), so that
+ * what is measured is the analogy learning the filter — must give a B′ close to filter(B) over the components' texels. A, A′, B, B′
  * and filter(B) side by side go to target/paint-test/face-filter-NAME.png (look there when a bound fails).
  */
 class FaceFilterLearningTest {
     static final int SIZE = 256;
     /**
-     * PSNR(B′, filter(B)) over the components' own texels must reach these (measured 27.4, 27.1 and 18.3 dB at the
+     * PSNR(B′, filter(B)) over the components' own texels must reach these (measured 27.4, 27.3 and 18.9 dB at the
      * defaults, seed 1, 256²: docs/paint.md); A and B are two different faces' portraits, A with the photo's skin detail,
      * so the bounds sit below the same-image ones of {@link ImageAnalogyTest}.
      */
     static final double BLUR_MIN_PSNR_DB = 25.0, COLOUR_MIN_PSNR_DB = 24.0, EMBOSS_MIN_PSNR_DB = 16.0;
     /**
      * … and B′ must be closer to filter(B) than to B by at least this (the filter learnt, not B copied back; measured 3.2,
-     * 10.7 and 6.6 dB).
+     * 11.1 and 7.3 dB).
      */
     static final double MIN_GAIN_DB = 2.0;
     static final Path OUT = Path.of("target", "paint-test");
