@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Contact sheet of the face painting (docs/paint.md): the embedded portrait and the second portrait painted onto the
-# standard face and onto a crafted face, one row each: photo as painted from, A, B, B', front and three-quarter
-# renders. Needs ImageMagick (montage). Usage: scripts/paint-contact.sh OUT.png [WORKDIR]
+# standard face and onto two crafted faces (examples/craft/longer-nose.json, wider-mouth.json), one row each: photo as
+# painted from, A, B, |B − B(standard)| (auto-levelled), B', front and three-quarter renders.
+# Needs ImageMagick (montage, convert). Usage: scripts/paint-contact.sh OUT.png [WORKDIR]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$1"
@@ -9,18 +10,28 @@ work="${2:-$(mktemp -d)}"
 second="$here/../shared/data/photos/biden_whitehouse_pd.jpg"
 [ -f "$second" ] || second=/work/shared/data/photos/biden_whitehouse_pd.jpg
 ff="$here/facefit"
-"$ff" craft --script "$here/examples/craft/toward-sample-101.json" --out "$work/craft" >/dev/null
-"$ff" paint --out "$work/astronaut-standard" >/dev/null
-"$ff" paint --example "$second" --out "$work/biden-standard" >/dev/null
-"$ff" paint --craft "$work/craft" --out "$work/astronaut-crafted" >/dev/null
-"$ff" paint --example "$second" --craft "$work/craft" --out "$work/biden-crafted" >/dev/null
-tiles=()
-for row in astronaut-standard biden-standard astronaut-crafted biden-crafted; do
-  d="$work/$row"
-  who=${row%%-*}; face=${row##*-}
-  [ "$who" = biden ] && who=Biden
-  tiles+=(-label "$who: photo" "$d/a-prime.png" -label A "$d/a.png" -label "B ($face face, UV)" "$d/b.png"
-          -label "B′ texture" "$d/b-prime.png" -label front "$d/front.png" -label three-quarter "$d/three-quarter.png")
+for c in longer-nose wider-mouth; do
+  "$ff" craft --script "$here/examples/craft/$c.json" --no-render --out "$work/craft-$c" >/dev/null
 done
-montage "${tiles[@]}" -tile 6x4 -geometry 200x200+3+3 -background '#222' -fill '#ddd' -pointsize 12 "$out"
+for face in standard longer-nose wider-mouth; do
+  craft=(); [ "$face" = standard ] || craft=(--craft "$work/craft-$face")
+  "$ff" paint "${craft[@]}" --out "$work/astronaut-$face" >/dev/null
+  "$ff" paint --example "$second" "${craft[@]}" --out "$work/Biden-$face" >/dev/null
+done
+tiles=()
+for face in standard longer-nose wider-mouth; do
+  for who in astronaut Biden; do
+    d="$work/$who-$face"
+    if [ "$face" = standard ]; then
+      convert -size 512x512 xc:black "$d/b-diff.png"; label="standard face"
+    else
+      convert "$work/$who-standard/b.png" "$d/b.png" -compose difference -composite -auto-level "$d/b-diff.png"
+      label="crafted: ${face/-/ }"
+    fi
+    tiles+=(-label "$who: photo" "$d/a-prime.png" -label A "$d/a.png" -label "B, $label" "$d/b.png"
+            -label "|B − B(standard)|" "$d/b-diff.png" -label "B′ texture" "$d/b-prime.png"
+            -label front "$d/front.png" -label three-quarter "$d/three-quarter.png")
+  done
+done
+montage "${tiles[@]}" -tile 7x6 -geometry 200x200+2+2 -background '#222' -fill '#ddd' -pointsize 13 -depth 8 "$out"
 echo "wrote $out (work files in $work)"
