@@ -25,19 +25,23 @@ public final class SymmetricPatternLu {
     private int[] lp, li;          // strict lower L by columns = strict upper U by rows
     private double[] lx, ux, d;    // L values, U values (row j of U stored in column j), U's diagonal
     private int[] ap, ai, tp, ti;  // A and Aᵀ patterns
-    private int[] aPos, tPos;      // A's value index of the entries of A and Aᵀ in CSC order
+    private int[] tPos;            // A's value index of the entries of Aᵀ in CSC order
+    private SquarePattern pattern;
     private double[] x, w;
     private int[] stack, flag, next;
 
     /** Symbolic analysis and numeric factorization of the n by n matrix A. */
     public void precompute(DMatrixSparseCSC a) {
-        if (a.numRows != a.numCols) throw new IllegalArgumentException("matrix is " + a.numRows + " by " + a.numCols + ", not square");
-        n = a.numCols;
-        ap = a.col_idx.clone();
-        ai = java.util.Arrays.copyOf(a.nz_rows, ap[n]);
-        transpose();
-        symmetricPattern();
-        etree();
+        pattern = new SquarePattern(a);
+        n = pattern.n;
+        ap = pattern.ap;
+        ai = pattern.ai;
+        tp = pattern.tp;
+        ti = pattern.ti;
+        tPos = pattern.tPos;
+        sp = pattern.sp;
+        si = pattern.si;
+        parent = SupernodalStructure.etree(n, sp, si);
         columnCounts();
         x = new double[n];
         w = new double[n];
@@ -45,46 +49,6 @@ public final class SymmetricPatternLu {
         flag = new int[n];
         next = new int[n];
         refactor(a);
-    }
-
-    private void transpose() {
-        int nz = ap[n];
-        tp = new int[n + 1];
-        for (int q = 0; q < nz; q++) tp[ai[q] + 1]++;
-        for (int i = 0; i < n; i++) tp[i + 1] += tp[i];
-        ti = new int[nz];
-        tPos = new int[nz];
-        int[] fill = java.util.Arrays.copyOf(tp, n);
-        for (int j = 0; j < n; j++) {
-            for (int q = ap[j]; q < ap[j + 1]; q++) {
-                int p = fill[ai[q]]++;
-                ti[p] = j;
-                tPos[p] = q;
-            }
-        }
-        aPos = new int[nz];
-        for (int q = 0; q < nz; q++) aPos[q] = q;
-    }
-
-    /** Column k of pattern(A + Aᵀ): merge of A(:,k) and Aᵀ(:,k), duplicates removed. */
-    private void symmetricPattern() {
-        int[] mark = new int[n];
-        java.util.Arrays.fill(mark, -1);
-        sp = new int[n + 1];
-        int[] buf = new int[ap[n] + tp[n]];
-        int nz = 0;
-        for (int k = 0; k < n; k++) {
-            sp[k] = nz;
-            for (int q = ap[k]; q < ap[k + 1]; q++) if (mark[ai[q]] != k) { mark[ai[q]] = k; buf[nz++] = ai[q]; }
-            for (int q = tp[k]; q < tp[k + 1]; q++) if (mark[ti[q]] != k) { mark[ti[q]] = k; buf[nz++] = ti[q]; }
-        }
-        sp[n] = nz;
-        si = java.util.Arrays.copyOf(buf, nz);
-    }
-
-    /** Elimination tree of pattern(A + Aᵀ) ({@link SupernodalStructure#etree}). */
-    private void etree() {
-        parent = SupernodalStructure.etree(n, sp, si);
     }
 
     /** Column pointers of L by counting every row's reach (O(|L|)). */
@@ -115,13 +79,9 @@ public final class SymmetricPatternLu {
      * @throws IllegalStateException if a pivot is (near) zero: the matrix needs pivoting or is singular
      */
     public void refactor(DMatrixSparseCSC a) {
-        if (a.numCols != n || a.col_idx[n] != ap[n]) throw new IllegalArgumentException("pattern differs from precompute");
+        if (!pattern.fits(a)) throw new IllegalArgumentException("pattern differs from precompute");
         double[] av = a.nz_values;
-        double maxDiag = 0;
-        for (int k = 0; k < n; k++) {
-            for (int q = ap[k]; q < ap[k + 1]; q++) if (ai[q] == k) maxDiag = Math.max(maxDiag, Math.abs(av[q]));
-        }
-        double tiny = PIVOT_TOLERANCE * maxDiag;
+        double tiny = PIVOT_TOLERANCE * pattern.maxDiagonal(av);
         System.arraycopy(lp, 0, next, 0, n);
         java.util.Arrays.fill(flag, -1);
         for (int k = 0; k < n; k++) {
