@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionException;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -27,10 +28,15 @@ public final class SupernodalLu {
     public static final double PIVOT_TOLERANCE = 1e-12;
     /** Below this many multiply-adds the factorization runs on one thread. */
     private static final double PARALLEL_WORK = 2e6;
+    /** From this many stored entries of the factor the solve runs on the factorization's threads. */
+    private static final int PARALLEL_SOLVE = 1 << 20;
 
     private int n;
     private SupernodalStructure st;
+    private SquarePattern pattern;
     private int[] ap, ai, tp, ti, tPos;
+    private int[] topColumns;    // the columns of the supernodes factored after the independent subtrees
+    private int[] topIndex;      // column j's position in topColumns, -1 if it is in a subtree
     // the factor in one array (no per-supernode objects for the collector to copy): supernode s has
     // its first k front rows (U11, U12, and L11 strictly below the diagonal) at uOff[s], k by m
     // row-major, and L21 at uOff[s] + k·m, (m − k) by k row-major
@@ -52,13 +58,14 @@ public final class SupernodalLu {
 
     /** Symbolic analysis and numeric factorization of the n by n matrix A. */
     public void precompute(DMatrixSparseCSC a) {
-        if (a.numRows != a.numCols) throw new IllegalArgumentException("matrix is " + a.numRows + " by " + a.numCols + ", not square");
-        n = a.numCols;
-        ap = a.col_idx.clone();
-        ai = Arrays.copyOf(a.nz_rows, ap[n]);
-        transpose();
-        int[][] pattern = symmetricPattern();
-        st = SupernodalStructure.of(n, pattern[0], pattern[1]);
+        pattern = new SquarePattern(a);
+        n = pattern.n;
+        ap = pattern.ap;
+        ai = pattern.ai;
+        tp = pattern.tp;
+        ti = pattern.ti;
+        tPos = pattern.tPos;
+        st = SupernodalStructure.of(n, pattern.sp, pattern.si);
         uOff = new int[st.count + 1];
         long total = 0;
         for (int t = 0; t < st.count; t++) {
@@ -75,39 +82,18 @@ public final class SupernodalLu {
         int[] fill = Arrays.copyOf(childStart, st.count);
         for (int c = 0; c < st.count; c++) if (st.parent[c] >= 0) children[fill[st.parent[c]]++] = c;
         schedule = FrontSchedule.of(st, threads, PARALLEL_WORK);
-        refactor(a);
-    }
-
-    private void transpose() {
-        int nz = ap[n];
-        tp = new int[n + 1];
-        for (int q = 0; q < nz; q++) tp[ai[q] + 1]++;
-        for (int i = 0; i < n; i++) tp[i + 1] += tp[i];
-        ti = new int[nz];
-        tPos = new int[nz];
-        int[] fill = Arrays.copyOf(tp, n);
-        for (int j = 0; j < n; j++) {
-            for (int q = ap[j]; q < ap[j + 1]; q++) {
-                int p = fill[ai[q]]++;
-                ti[p] = j;
-                tPos[p] = q;
+        topIndex = new int[n];
+        Arrays.fill(topIndex, -1);
+        int nTop = 0;
+        if (schedule.length > 1) for (int s : schedule[schedule.length - 1]) nTop += st.columns(s);
+        topColumns = new int[nTop];
+        nTop = 0;
+        if (schedule.length > 1) {
+            for (int s : schedule[schedule.length - 1]) {
+                for (int j = st.first[s]; j < st.first[s + 1]; j++) { topIndex[j] = nTop; topColumns[nTop++] = j; }
             }
         }
-    }
-
-    private int[][] symmetricPattern() {
-        int[] mark = new int[n];
-        Arrays.fill(mark, -1);
-        int[] sp = new int[n + 1];
-        int[] buf = new int[ap[n] + tp[n]];
-        int nz = 0;
-        for (int k = 0; k < n; k++) {
-            sp[k] = nz;
-            for (int q = ap[k]; q < ap[k + 1]; q++) if (mark[ai[q]] != k) { mark[ai[q]] = k; buf[nz++] = ai[q]; }
-            for (int q = tp[k]; q < tp[k + 1]; q++) if (mark[ti[q]] != k) { mark[ti[q]] = k; buf[nz++] = ti[q]; }
-        }
-        sp[n] = nz;
-        return new int[][] {sp, Arrays.copyOf(buf, nz)};
+        refactor(a);
     }
 
     /**
@@ -116,47 +102,48 @@ public final class SupernodalLu {
      * @throws IllegalStateException if a pivot is (near) zero: the matrix needs pivoting or is singular
      */
     public void refactor(DMatrixSparseCSC a) {
-        if (a.numCols != n || a.col_idx[n] != ap[n]) throw new IllegalArgumentException("pattern differs from precompute");
+        if (!pattern.fits(a)) throw new IllegalArgumentException("pattern differs from precompute");
         double[] av = a.nz_values;
-        double maxDiag = 0;
-        for (int k = 0; k < n; k++) {
-            for (int q = ap[k]; q < ap[k + 1]; q++) if (ai[q] == k) maxDiag = Math.max(maxDiag, Math.abs(av[q]));
-        }
-        double tiny = PIVOT_TOLERANCE * maxDiag;
+        double tiny = PIVOT_TOLERANCE * pattern.maxDiagonal(av);
         double[][] update = new double[st.count][];
         int parallel = schedule.length - 1;
+        inParallel(parallel, t -> factorAll(schedule[t], av, tiny, update, false));
+        factorAll(schedule[parallel], av, tiny, update, parallel > 0);
+    }
+
+    /** Runs job(0) .. job(count − 1), job(0) on the calling thread and the others on the common pool; rethrows the first failure. */
+    private static void inParallel(int count, java.util.function.IntConsumer job) {
         List<CompletableFuture<Void>> jobs = new ArrayList<>();
-        for (int t = 1; t < parallel; t++) {
-            int[] part = schedule[t];
-            jobs.add(CompletableFuture.runAsync(() -> factorAll(part, av, tiny, update)));
+        for (int t = 1; t < count; t++) {
+            int part = t;
+            jobs.add(CompletableFuture.runAsync(() -> job.accept(part)));
         }
         RuntimeException failure = null;
         try {
-            if (parallel > 0) factorAll(schedule[0], av, tiny, update);
+            if (count > 0) job.accept(0);
         } catch (RuntimeException e) {
             failure = e;
         }
         for (CompletableFuture<Void> j : jobs) {
             try {
                 j.join();
-            } catch (java.util.concurrent.CompletionException e) {
+            } catch (CompletionException e) {
                 if (failure == null) failure = e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e.getCause());
             }
         }
         if (failure != null) throw failure;
-        factorAll(schedule[parallel], av, tiny, update);
     }
 
-    private void factorAll(int[] supernodes, double[] av, double tiny, double[][] update) {
+    private void factorAll(int[] supernodes, double[] av, double tiny, double[][] update, boolean twoThreads) {
         int[] pos = new int[n];
         int maxM = 0;
         for (int t : supernodes) maxM = Math.max(maxM, st.size(t));
         double[] front = new double[maxM * maxM];
-        for (int t : supernodes) factor(t, av, tiny, update, pos, front);
+        for (int t : supernodes) factor(t, av, tiny, update, pos, front, twoThreads);
     }
 
     /** Assembles, partially factors and stores supernode s; leaves its update matrix in update[s]. */
-    private void factor(int s, double[] av, double tiny, double[][] update, int[] pos, double[] front) {
+    private void factor(int s, double[] av, double tiny, double[][] update, int[] pos, double[] front, boolean twoThreads) {
         int f = st.first[s], l = st.first[s + 1], k = l - f;
         int r0 = st.rowStart[s], m = st.size(s);
         int[] rows = st.rows;
@@ -175,7 +162,7 @@ public final class SupernodalLu {
         }
         // extend-add of the children's update matrices
         for (int q = childStart[s]; q < childStart[s + 1]; q++) extendAdd(children[q], update, front, m, pos);
-        DenseFront.factor(front, m, k, tiny, f);
+        DenseFront.factor(front, m, k, tiny, f, twoThreads);
         // U11 (with L11 strictly below its diagonal) and U12: the first k rows; L21: rows k.. of the first k columns
         int o = uOff[s], mu = m - k;
         System.arraycopy(front, 0, vals, o, k * m);
@@ -188,59 +175,118 @@ public final class SupernodalLu {
         }
     }
 
+    /**
+     * Adds child c's update matrix into the front at its rows' positions. The positions come in
+     * runs of consecutive rows (both row lists are sorted), each run one contiguous copy-add.
+     */
     private void extendAdd(int c, double[][] update, double[] front, int m, int[] pos) {
         double[] u = update[c];
         if (u == null) return;
         update[c] = null;
         int kc = st.columns(c), mc = st.size(c), mu = mc - kc;
         int base = st.rowStart[c] + kc;
-        int[] rel = new int[mu];
-        for (int t = 0; t < mu; t++) rel[t] = pos[st.rows[base + t]];
+        int[] rel = new int[mu], runStart = new int[mu + 1];
+        int runs = 0;
+        for (int t = 0; t < mu; t++) {
+            rel[t] = pos[st.rows[base + t]];
+            if (t == 0 || rel[t] != rel[t - 1] + 1) runStart[runs++] = t;
+        }
+        runStart[runs] = mu;
         for (int i = 0; i < mu; i++) {
             int row = rel[i] * m, ui = i * mu;
-            for (int j = 0; j < mu; j++) front[row + rel[j]] += u[ui + j];
+            for (int r = 0; r < runs; r++) {
+                int j0 = runStart[r], len = runStart[r + 1] - j0;
+                int dst = row + rel[j0], src = ui + j0;
+                for (int j = 0; j < len; j++) front[dst + j] += u[src + j];
+            }
         }
     }
 
-    /** Solves {@code A x = b} for two right-hand sides at once (in place: b becomes x). */
+    /**
+     * Solves {@code A x = b} for two right-hand sides at once (in place: b becomes x). A large
+     * factor is swept by the threads of the factorization: the forward substitution of each
+     * independent subtree on its own thread, the updates it makes to the rows of the top part
+     * summed apart and added in a fixed order, then the top part; backward the other way round.
+     */
     public void solve(double[] b0, double[] b1) {
-        int[] rows = st.rows;
-        for (int s = 0; s < st.count; s++) {
-            int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
-            double[] u = vals, l21 = vals;
-            int ou = uOff[s], ol = ou + k * m;
-            for (int i = 1; i < k; i++) {
-                double s0 = b0[f + i], s1 = b1[f + i];
-                int o = ou + i * m;
-                for (int p = 0; p < i; p++) { s0 -= u[o + p] * b0[f + p]; s1 -= u[o + p] * b1[f + p]; }
-                b0[f + i] = s0;
-                b1[f + i] = s1;
+        int parts = schedule.length - 1;
+        if (parts < 2 || vals.length < PARALLEL_SOLVE) {
+            for (int s = 0; s < st.count; s++) forward(s, b0, b1, null, null);
+            for (int s = st.count - 1; s >= 0; s--) backward(s, b0, b1);
+            return;
+        }
+        int[] top = schedule[parts];
+        double[][] e0 = new double[parts][], e1 = new double[parts][];
+        inParallel(parts, t -> {
+            double[] d0 = new double[topColumns.length], d1 = new double[topColumns.length];
+            for (int s : schedule[t]) forward(s, b0, b1, d0, d1);
+            e0[t] = d0;
+            e1[t] = d1;
+        });
+        for (int t = 0; t < parts; t++) {
+            for (int i = 0; i < topColumns.length; i++) {
+                b0[topColumns[i]] -= e0[t][i];
+                b1[topColumns[i]] -= e1[t][i];
             }
-            for (int i = k; i < m; i++) {
-                double s0 = 0, s1 = 0;
-                int o = ol + (i - k) * k;
-                for (int p = 0; p < k; p++) { s0 += l21[o + p] * b0[f + p]; s1 += l21[o + p] * b1[f + p]; }
-                int r = rows[r0 + i];
+        }
+        for (int s : top) forward(s, b0, b1, null, null);
+        for (int q = top.length - 1; q >= 0; q--) backward(top[q], b0, b1);
+        inParallel(parts, t -> {
+            int[] part = schedule[t];
+            for (int q = part.length - 1; q >= 0; q--) backward(part[q], b0, b1);
+        });
+    }
+
+    /**
+     * Supernode s's part of the forward substitution with L: its own rows, then its L21 applied to
+     * the rows below — into b, or into e0, e1 at {@link #topIndex} for a row of the top part when e0
+     * is given.
+     */
+    private void forward(int s, double[] b0, double[] b1, double[] e0, double[] e1) {
+        int[] rows = st.rows;
+        int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
+        double[] u = vals;
+        int ou = uOff[s], ol = ou + k * m;
+        for (int i = 1; i < k; i++) {
+            double s0 = b0[f + i], s1 = b1[f + i];
+            int o = ou + i * m;
+            for (int p = 0; p < i; p++) { s0 -= u[o + p] * b0[f + p]; s1 -= u[o + p] * b1[f + p]; }
+            b0[f + i] = s0;
+            b1[f + i] = s1;
+        }
+        for (int i = k; i < m; i++) {
+            double s0 = 0, s1 = 0;
+            int o = ol + (i - k) * k;
+            for (int p = 0; p < k; p++) { s0 += u[o + p] * b0[f + p]; s1 += u[o + p] * b1[f + p]; }
+            int r = rows[r0 + i];
+            int ti = e0 == null ? -1 : topIndex[r];
+            if (ti >= 0) {
+                e0[ti] += s0;
+                e1[ti] += s1;
+            } else {
                 b0[r] -= s0;
                 b1[r] -= s1;
             }
         }
-        for (int s = st.count - 1; s >= 0; s--) {
-            int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
-            double[] up = vals;
-            for (int p = k - 1; p >= 0; p--) {
-                int o = uOff[s] + p * m;
-                double s0 = b0[f + p], s1 = b1[f + p];
-                for (int j = p + 1; j < k; j++) { s0 -= up[o + j] * b0[f + j]; s1 -= up[o + j] * b1[f + j]; }
-                for (int j = k; j < m; j++) {
-                    int r = rows[r0 + j];
-                    s0 -= up[o + j] * b0[r];
-                    s1 -= up[o + j] * b1[r];
-                }
-                double d = up[o + p];
-                b0[f + p] = s0 / d;
-                b1[f + p] = s1 / d;
+    }
+
+    /** Supernode s's part of the backward substitution with U (the rows below it already solved). */
+    private void backward(int s, double[] b0, double[] b1) {
+        int[] rows = st.rows;
+        int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
+        double[] up = vals;
+        for (int p = k - 1; p >= 0; p--) {
+            int o = uOff[s] + p * m;
+            double s0 = b0[f + p], s1 = b1[f + p];
+            for (int j = p + 1; j < k; j++) { s0 -= up[o + j] * b0[f + j]; s1 -= up[o + j] * b1[f + j]; }
+            for (int j = k; j < m; j++) {
+                int r = rows[r0 + j];
+                s0 -= up[o + j] * b0[r];
+                s1 -= up[o + j] * b1[r];
             }
+            double d = up[o + p];
+            b0[f + p] = s0 / d;
+            b1[f + p] = s1 / d;
         }
     }
 
