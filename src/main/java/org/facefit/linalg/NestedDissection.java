@@ -1,6 +1,8 @@
 package org.facefit.linalg;
 
 import java.util.Arrays;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ForkJoinPool;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -18,6 +20,8 @@ import org.ejml.data.DMatrixSparseCSC;
  */
 public final class NestedDissection implements Ordering {
     private static final int MAX_DEPTH = 60;
+    /** From this many vertices the two sides of the first separator are ordered on two threads. */
+    private static final int PARALLEL_SIZE = 20_000;
     private final int leafSize;
 
     /** Leaves of 128 vertices. */
@@ -39,30 +43,40 @@ public final class NestedDissection implements Ordering {
 
     /** The ordering of a prebuilt graph. */
     public int[] order(SymmetricGraph g) {
-        Work w = new Work(g);
-        int[] verts = new int[g.n];
-        for (int i = 0; i < g.n; i++) verts[i] = i;
-        dissect(w, verts, 0, g.n, 0);
+        int n = g.n;
+        Work w = new Work(g, new int[n], new int[n], new int[n], 0);
+        int[] verts = new int[n];
+        for (int i = 0; i < n; i++) verts[i] = i;
+        dissect(w, verts, 0, n, 0);
         return w.perm;
     }
 
+    /**
+     * The arrays of one thread's dissection. perm, part and level are shared by the threads (each
+     * writes only the vertices and positions of its own parts, and its tags are its own); the
+     * breadth-first queue and the scratch list are the thread's.
+     */
     private static final class Work {
         final SymmetricGraph g;
         final int[] perm, part, level, queue, high;
-        int cursor, tag, last, maxLevel;
+        int tag, last, maxLevel;
 
-        Work(SymmetricGraph g) {
+        Work(SymmetricGraph g, int[] perm, int[] part, int[] level, int firstTag) {
             this.g = g;
-            int n = g.n;
-            perm = new int[n];
-            part = new int[n];
-            level = new int[n];
-            queue = new int[n];
-            high = new int[n];
+            this.perm = perm;
+            this.part = part;
+            this.level = level;
+            queue = new int[g.n];
+            high = new int[g.n];
+            tag = firstTag;
         }
     }
 
-    /** Orders verts[from, to) into the permutation. */
+    /**
+     * Orders verts[from, to) into perm[from, to): the two sides go first, where the rearranged
+     * verts has them, the separator last; the first split of a large graph sends its second side
+     * to a thread of the common pool.
+     */
     private void dissect(Work w, int[] verts, int from, int to, int depth) {
         int m = to - from;
         if (m <= leafSize || depth > MAX_DEPTH) {
@@ -108,9 +122,17 @@ public final class NestedDissection implements Ordering {
         System.arraycopy(w.high, 0, verts, lowEnd, nh);
         int highEnd = lowEnd + nh;
         System.arraycopy(tmp, 0, verts, highEnd, ns);
-        dissect(w, verts, from, lowEnd, depth + 1);
-        dissect(w, verts, lowEnd, highEnd, depth + 1);
-        for (int k = highEnd; k < to; k++) w.perm[w.cursor++] = verts[k];
+        if (depth == 0 && m >= PARALLEL_SIZE && ForkJoinPool.getCommonPoolParallelism() > 1) {
+            Work other = new Work(w.g, w.perm, w.part, w.level, Integer.MIN_VALUE / 2);
+            int lo = lowEnd;
+            CompletableFuture<Void> high = CompletableFuture.runAsync(() -> dissect(other, verts, lo, highEnd, depth + 1));
+            dissect(w, verts, from, lowEnd, depth + 1);
+            high.join();
+        } else {
+            dissect(w, verts, from, lowEnd, depth + 1);
+            dissect(w, verts, lowEnd, highEnd, depth + 1);
+        }
+        System.arraycopy(verts, highEnd, w.perm, highEnd, to - highEnd);
     }
 
     /** Breadth-first levels from s within the part tagged t; returns how many vertices it reached. */
@@ -163,7 +185,7 @@ public final class NestedDissection implements Ordering {
     private static void leaf(Work w, int[] verts, int from, int to) {
         int m = to - from;
         if (m <= 2) {
-            for (int k = from; k < to; k++) w.perm[w.cursor++] = verts[k];
+            System.arraycopy(verts, from, w.perm, from, m);
             return;
         }
         int t = ++w.tag;
@@ -185,6 +207,6 @@ public final class NestedDissection implements Ordering {
         }
         start[m] = nz;
         int[] local = new MinimumDegree().order(SymmetricGraph.of(m, start, adj));
-        for (int k = 0; k < m; k++) w.perm[w.cursor++] = verts[from + local[k]];
+        for (int k = 0; k < m; k++) w.perm[from + k] = verts[from + local[k]];
     }
 }
