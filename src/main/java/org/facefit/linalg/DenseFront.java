@@ -41,15 +41,9 @@ final class DenseFront {
             int w = m - p1;
             boolean split = twoThreads && (long) w * w * nb >= SPLIT_WORK;
             pivotBlock(f, m, p0, p1, tiny, column);
-            if (split) {
-                int mid = p1 + w / 2;
-                CompletableFuture<Void> other = CompletableFuture.runAsync(() -> panelRows(f, m, p0, p1, mid, m));
-                panelRows(f, m, p0, p1, p1, mid);
-                other.join();
-            } else {
-                panelRows(f, m, p0, p1, p1, m);
-            }
             if (w == 0) continue;
+            // U's block row needs only the pivot block; each row below then needs its own L entries and
+            // that block row: the rows split between the threads with one join per block
             blockRow(f, m, p0, p1);
             if (ub == null || ub.length < nb * w) ub = new double[BLOCK * w];
             for (int q = 0; q < nb; q++) System.arraycopy(f, (p0 + q) * m + p1, ub, q * w, w);
@@ -57,13 +51,19 @@ final class DenseFront {
             if (split) {
                 // the halves hold equal work: rows are w long each
                 int mid = p1 + w / 2;
-                CompletableFuture<Void> other = CompletableFuture.runAsync(() -> trailing(f, m, p0, nb, p1, w, u, mid, m));
-                trailing(f, m, p0, nb, p1, w, u, p1, mid);
+                CompletableFuture<Void> other = CompletableFuture.runAsync(() -> rows(f, m, p0, nb, p1, w, u, mid, m));
+                rows(f, m, p0, nb, p1, w, u, p1, mid);
                 other.join();
             } else {
-                trailing(f, m, p0, nb, p1, w, u, p1, m);
+                rows(f, m, p0, nb, p1, w, u, p1, m);
             }
         }
+    }
+
+    /** Rows i0..i1-1 below the pivot block: their L entries of the panel, then their trailing update. */
+    private static void rows(double[] f, int m, int p0, int nb, int p1, int w, double[] ub, int i0, int i1) {
+        panelRows(f, m, p0, p1, i0, i1);
+        trailing(f, m, p0, nb, p1, w, ub, i0, i1);
     }
 
     /** Unblocked LU of the pivot block F[p0..p1, p0..p1]. */
