@@ -1,7 +1,5 @@
 package org.facefit.linalg;
 
-import java.util.concurrent.CompletableFuture;
-
 /**
  * The dense kernel of {@link SupernodalLu}: partial LU without pivoting of a frontal matrix
  * {@code F = [F11 F12; F21 F22]} (m by m, row-major, F11 the k by k pivot block). Afterwards F11
@@ -51,9 +49,7 @@ final class DenseFront {
             if (split) {
                 // the halves hold equal work: rows are w long each
                 int mid = p1 + w / 2;
-                CompletableFuture<Void> other = CompletableFuture.runAsync(() -> rows(f, m, p0, nb, p1, w, u, mid, m));
-                rows(f, m, p0, nb, p1, w, u, p1, mid);
-                other.join();
+                Jobs.both(() -> rows(f, m, p0, nb, p1, w, u, p1, mid), () -> rows(f, m, p0, nb, p1, w, u, mid, m));
             } else {
                 rows(f, m, p0, nb, p1, w, u, p1, m);
             }

@@ -1,8 +1,6 @@
 package org.facefit.linalg;
 
 import java.util.Arrays;
-import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.ForkJoinPool;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -122,12 +120,10 @@ public final class NestedDissection implements Ordering {
         System.arraycopy(w.high, 0, verts, lowEnd, nh);
         int highEnd = lowEnd + nh;
         System.arraycopy(tmp, 0, verts, highEnd, ns);
-        if (depth == 0 && m >= PARALLEL_SIZE && ForkJoinPool.getCommonPoolParallelism() > 1) {
+        if (depth == 0 && m >= PARALLEL_SIZE && Jobs.parallel()) {
             Work other = new Work(w.g, w.perm, w.part, w.level, Integer.MIN_VALUE / 2);
             int lo = lowEnd;
-            CompletableFuture<Void> high = CompletableFuture.runAsync(() -> dissect(other, verts, lo, highEnd, depth + 1));
-            dissect(w, verts, from, lowEnd, depth + 1);
-            high.join();
+            Jobs.both(() -> dissect(w, verts, from, lo, depth + 1), () -> dissect(other, verts, lo, highEnd, depth + 1));
         } else {
             dissect(w, verts, from, lowEnd, depth + 1);
             dissect(w, verts, lowEnd, highEnd, depth + 1);

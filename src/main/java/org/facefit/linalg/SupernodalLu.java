@@ -1,10 +1,6 @@
 package org.facefit.linalg;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
-import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.CompletionException;
 import org.ejml.data.DMatrixSparseCSC;
 
 /**
@@ -107,31 +103,8 @@ public final class SupernodalLu {
         double tiny = PIVOT_TOLERANCE * pattern.maxDiagonal(av);
         double[][] update = new double[st.count][];
         int parallel = schedule.length - 1;
-        inParallel(parallel, t -> factorAll(schedule[t], av, tiny, update, false));
+        Jobs.run(parallel, t -> factorAll(schedule[t], av, tiny, update, false));
         factorAll(schedule[parallel], av, tiny, update, parallel > 0);
-    }
-
-    /** Runs job(0) .. job(count − 1), job(0) on the calling thread and the others on the common pool; rethrows the first failure. */
-    private static void inParallel(int count, java.util.function.IntConsumer job) {
-        List<CompletableFuture<Void>> jobs = new ArrayList<>();
-        for (int t = 1; t < count; t++) {
-            int part = t;
-            jobs.add(CompletableFuture.runAsync(() -> job.accept(part)));
-        }
-        RuntimeException failure = null;
-        try {
-            if (count > 0) job.accept(0);
-        } catch (RuntimeException e) {
-            failure = e;
-        }
-        for (CompletableFuture<Void> j : jobs) {
-            try {
-                j.join();
-            } catch (CompletionException e) {
-                if (failure == null) failure = e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e.getCause());
-            }
-        }
-        if (failure != null) throw failure;
     }
 
     private void factorAll(int[] supernodes, double[] av, double tiny, double[][] update, boolean twoThreads) {
@@ -217,7 +190,7 @@ public final class SupernodalLu {
         }
         int[] top = schedule[parts];
         double[][] e0 = new double[parts][], e1 = new double[parts][];
-        inParallel(parts, t -> {
+        Jobs.run(parts, t -> {
             double[] d0 = new double[topColumns.length], d1 = new double[topColumns.length];
             for (int s : schedule[t]) forward(s, b0, b1, d0, d1);
             e0[t] = d0;
@@ -231,7 +204,7 @@ public final class SupernodalLu {
         }
         for (int s : top) forward(s, b0, b1, null, null);
         for (int q = top.length - 1; q >= 0; q--) backward(top[q], b0, b1);
-        inParallel(parts, t -> {
+        Jobs.run(parts, t -> {
             int[] part = schedule[t];
             for (int q = part.length - 1; q >= 0; q--) backward(part[q], b0, b1);
         });
