@@ -24,15 +24,11 @@ public final class SupernodalLu {
     public static final double PIVOT_TOLERANCE = 1e-12;
     /** Below this many multiply-adds the factorization runs on one thread. */
     private static final double PARALLEL_WORK = 2e6;
-    /** From this many stored entries of the factor the solve runs on the factorization's threads. */
-    private static final int PARALLEL_SOLVE = 1 << 20;
 
     private int n;
     private SupernodalStructure st;
     private SquarePattern pattern;
     private int[] ap, ai, tp, ti, tPos;
-    private int[] topColumns;    // the columns of the supernodes factored after the independent subtrees
-    private int[] topIndex;      // column j's position in topColumns, -1 if it is in a subtree
     // the factor in one array (no per-supernode objects for the collector to copy): supernode s has
     // its first k front rows (U11, U12, and L11 strictly below the diagonal) at uOff[s], k by m
     // row-major, and L21 at uOff[s] + k·m, (m − k) by k row-major
@@ -78,17 +74,6 @@ public final class SupernodalLu {
         int[] fill = Arrays.copyOf(childStart, st.count);
         for (int c = 0; c < st.count; c++) if (st.parent[c] >= 0) children[fill[st.parent[c]]++] = c;
         schedule = FrontSchedule.of(st, threads, PARALLEL_WORK);
-        topIndex = new int[n];
-        Arrays.fill(topIndex, -1);
-        int nTop = 0;
-        if (schedule.length > 1) for (int s : schedule[schedule.length - 1]) nTop += st.columns(s);
-        topColumns = new int[nTop];
-        nTop = 0;
-        if (schedule.length > 1) {
-            for (int s : schedule[schedule.length - 1]) {
-                for (int j = st.first[s]; j < st.first[s + 1]; j++) { topIndex[j] = nTop; topColumns[nTop++] = j; }
-            }
-        }
         refactor(a);
     }
 
@@ -175,47 +160,14 @@ public final class SupernodalLu {
         }
     }
 
-    /**
-     * Solves {@code A x = b} for two right-hand sides at once (in place: b becomes x). A large
-     * factor is swept by the threads of the factorization: the forward substitution of each
-     * independent subtree on its own thread, the updates it makes to the rows of the top part
-     * summed apart and added in a fixed order, then the top part; backward the other way round.
-     */
+    /** Solves {@code A x = b} for two right-hand sides at once (in place: b becomes x). */
     public void solve(double[] b0, double[] b1) {
-        int parts = schedule.length - 1;
-        if (parts < 2 || vals.length < PARALLEL_SOLVE) {
-            for (int s = 0; s < st.count; s++) forward(s, b0, b1, null, null);
-            for (int s = st.count - 1; s >= 0; s--) backward(s, b0, b1);
-            return;
-        }
-        int[] top = schedule[parts];
-        double[][] e0 = new double[parts][], e1 = new double[parts][];
-        Jobs.run(parts, t -> {
-            double[] d0 = new double[topColumns.length], d1 = new double[topColumns.length];
-            for (int s : schedule[t]) forward(s, b0, b1, d0, d1);
-            e0[t] = d0;
-            e1[t] = d1;
-        });
-        for (int t = 0; t < parts; t++) {
-            for (int i = 0; i < topColumns.length; i++) {
-                b0[topColumns[i]] -= e0[t][i];
-                b1[topColumns[i]] -= e1[t][i];
-            }
-        }
-        for (int s : top) forward(s, b0, b1, null, null);
-        for (int q = top.length - 1; q >= 0; q--) backward(top[q], b0, b1);
-        Jobs.run(parts, t -> {
-            int[] part = schedule[t];
-            for (int q = part.length - 1; q >= 0; q--) backward(part[q], b0, b1);
-        });
+        for (int s = 0; s < st.count; s++) forward(s, b0, b1);
+        for (int s = st.count - 1; s >= 0; s--) backward(s, b0, b1);
     }
 
-    /**
-     * Supernode s's part of the forward substitution with L: its own rows, then its L21 applied to
-     * the rows below — into b, or into e0, e1 at {@link #topIndex} for a row of the top part when e0
-     * is given.
-     */
-    private void forward(int s, double[] b0, double[] b1, double[] e0, double[] e1) {
+    /** Supernode s's part of the forward substitution with L: its own rows, then its L21 applied to the rows below. */
+    private void forward(int s, double[] b0, double[] b1) {
         int[] rows = st.rows;
         int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
         double[] u = vals;
@@ -232,14 +184,8 @@ public final class SupernodalLu {
             int o = ol + (i - k) * k;
             for (int p = 0; p < k; p++) { s0 += u[o + p] * b0[f + p]; s1 += u[o + p] * b1[f + p]; }
             int r = rows[r0 + i];
-            int ti = e0 == null ? -1 : topIndex[r];
-            if (ti >= 0) {
-                e0[ti] += s0;
-                e1[ti] += s1;
-            } else {
-                b0[r] -= s0;
-                b1[r] -= s1;
-            }
+            b0[r] -= s0;
+            b1[r] -= s1;
         }
     }
 

@@ -86,24 +86,19 @@ class SupernodalLuTest {
         assertTrue(SparseSolverTest.relativeResidual(b, x1, rb) < TOL_RESIDUAL);
     }
 
-    /** Relative difference allowed between the one-thread solve and the two-thread one (the top rows' sums in another order). */
-    static final double TOL_THREADS = 1e-13;
-
     @Test
-    void largeFactorSolvedOnTwoThreadsMatchesOneThread() {
+    void largeFrontsSplitBetweenTwoThreadsGiveTheOneThreadFactor() {
         DMatrixSparseCSC a = unsymmetricGrid(220, 200, 11);
         DMatrixSparseCSC b = new PermutedMatrix(a, new NestedDissection().order(a)).matrix();
         SupernodalLu one = new SupernodalLu(1), two = new SupernodalLu(2);
         one.precompute(b);
         two.precompute(b);
-        assertTrue(two.nonZeros() > 1 << 20, "the factor is large enough for the parallel solve: " + two.nonZeros());
         double[] rb = rhs(b.numCols, 12), rc = rhs(b.numCols, 13);
         double[] x1 = rb.clone(), y1 = rc.clone(), x2 = rb.clone(), y2 = rc.clone();
         one.solve(x1, y1);
         two.solve(x2, y2);
-        double scale = 0;
-        for (double v : x1) scale = Math.max(scale, Math.abs(v));
-        assertArrayEquals(x1, x2, TOL_THREADS * scale);
+        assertArrayEquals(x1, x2, 0, "the thread count does not change a single bit");
+        assertArrayEquals(y1, y2, 0);
         assertTrue(SparseSolverTest.relativeResidual(b, x2, rb) < TOL_RESIDUAL);
         assertTrue(SparseSolverTest.relativeResidual(b, y2, rc) < TOL_RESIDUAL);
     }
