@@ -87,6 +87,23 @@ class SupernodalLuTest {
     }
 
     @Test
+    void largeFrontsSplitBetweenTwoThreadsGiveTheOneThreadFactor() {
+        DMatrixSparseCSC a = unsymmetricGrid(220, 200, 11);
+        DMatrixSparseCSC b = new PermutedMatrix(a, new NestedDissection().order(a)).matrix();
+        SupernodalLu one = new SupernodalLu(1), two = new SupernodalLu(2);
+        one.precompute(b);
+        two.precompute(b);
+        double[] rb = rhs(b.numCols, 12), rc = rhs(b.numCols, 13);
+        double[] x1 = rb.clone(), y1 = rc.clone(), x2 = rb.clone(), y2 = rc.clone();
+        one.solve(x1, y1);
+        two.solve(x2, y2);
+        assertArrayEquals(x1, x2, 0, "the thread count does not change a single bit");
+        assertArrayEquals(y1, y2, 0);
+        assertTrue(SparseSolverTest.relativeResidual(b, x2, rb) < TOL_RESIDUAL);
+        assertTrue(SparseSolverTest.relativeResidual(b, y2, rc) < TOL_RESIDUAL);
+    }
+
+    @Test
     void refactorWithNewValuesMatchesAFreshFactorization() {
         DMatrixSparseCSC a = unsymmetricGrid(40, 30, 5);
         SupernodalLu lu = new SupernodalLu();
