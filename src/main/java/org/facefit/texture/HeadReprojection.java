@@ -59,9 +59,14 @@ public final class HeadReprojection {
      * @param background  pixels of photo background (or null: none known); with {@code replaced}, a source that is
      *                    background and was not replaced by an earlier fill is not used
      * @param replaced    pixels an earlier fill changed (or null)
+     * @param direct      per image of {@code images}, the image as the photo has it (or null: sample {@code images});
+     *                    a source that is not {@code background} is taken from it, so the camera's image of the hair
+     *                    reaches the surface even where a fill replaced that pixel for its own sources
      */
     public static Result apply(int[][] images, int w, int h, Mesh mesh, double[] uv, boolean[] isFace, boolean[] guard,
-                               double[] normals, double cutY, boolean[] background, boolean[] replaced) {
+                               double[] normals, double cutY, boolean[] background, boolean[] replaced, int[][] direct) {
+        if (direct != null && direct.length != images.length) throw new IllegalArgumentException("direct has "
+                + direct.length + " images, images " + images.length);
         double[] pos = mesh.positions();
         int[] tris = mesh.triangles();
         int nv = mesh.vertexCount(), nt = mesh.triangleCount();
@@ -108,7 +113,10 @@ public final class HeadReprojection {
                     counts[1]++;
                     return;
                 }
-                for (int k = 0; k < images.length; k++) images[k][i] = mix(before[k][i], before[k][from], weight);
+                boolean fromPhoto = direct != null && background != null && !background[from];
+                for (int k = 0; k < images.length; k++) {
+                    images[k][i] = mix(before[k][i], fromPhoto ? direct[k][from] : before[k][from], weight);
+                }
                 if (!changed[i]) counts[0]++;
                 changed[i] = true;
             });

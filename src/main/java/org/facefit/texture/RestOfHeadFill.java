@@ -261,13 +261,14 @@ public final class RestOfHeadFill {
         boolean[] checkBg = BackgroundCheck.classify(src, w, h, faceCovered);
         int[] share = new int[n];
         for (int i = 0; i < n; i++) share[i] = checkBg[i] ? 0xFFFFFFFF : 0xFF000000;
+        int[][] asPhoto = {src, share.clone()};
         if (seg != null) fillAboveFromHead(photo, new int[][] {out, share}, known, hole, faceCovered, bestNz, bestY, cutY, skin, config);
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
         MembraneFill.fill(share, w, h, known, hole, config.sweeps());
         boolean[] faceVertex = OpeningCaps.faceVertices(mesh, faceTriangleIds);
         double[] view = MirrorFill.viewDirection(pos, uv, faceVertex, normals, w, h);
         HeadReprojection.Result seen = HeadReprojection.apply(new int[][] {out, share}, w, h, mesh, uv, isFace, guard, normals, cutY,
-                seg == null ? null : seg.background(), filledAll);
+                seg == null ? null : seg.background(), filledAll, asPhoto);
         if (seen != null) for (int i = 0; i < n; i++) if (seen.changed()[i]) filledAll[i] = true;
         if (view != null) {
             int[] mirror = MirrorFill.mirror(mesh);
