@@ -48,19 +48,25 @@ public final class FaceFitApp {
     }
 
     /**
-     * The head and photo FaceFit opens with, and the default project's mapping from the last run
-     * ({@link StartMapCache}) when its inputs and the code are the same: then the head already carries
-     * the mapped UVs and {@code mapped} is the rendering texture, or null.
+     * The head and photo FaceFit opens with, and the default project's mapping: the last run's
+     * ({@link StartMapCache}) when its inputs and the code are the same, else the one bundled in the jar
+     * ({@link StartMapCache#bundled}). With one, the head already carries the mapped UVs and {@code mapped}
+     * is the rendering texture; without ({@code mapped} null) the head keeps its own UVs, which were never
+     * mapped to the photo, and is drawn untextured until the editor's mapping is ready.
      */
-    record Defaults(Mesh head, BufferedImage photo, BufferedImage mapped) {
+    record Defaults(Mesh head, BufferedImage photo, BufferedImage mapped, boolean cacheHit) {
         static Defaults load() {
             try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
                 // The project's own PNG decoder: exact, and no ImageIO start-up on the way to the first frame.
                 BufferedImage photo = ImageFiles.toBufferedImage(ImageFiles.read(in, "embedded photo"));
                 Mesh head = EmbeddedData.genericHead();
                 StartMapCache.Entry cached = StartMapCache.read(head.vertexCount()).orElse(null);
-                if (cached != null) head.setTexCoords(cached.uv(), head.triangles().clone());
-                return new Defaults(head, photo, cached == null ? null : cached.texture());
+                StartMapCache.Entry shown = cached != null ? cached : StartMapCache.bundled(head.vertexCount()).orElse(null);
+                if (shown != null && (shown.texture().getWidth() != photo.getWidth() || shown.texture().getHeight() != photo.getHeight())) {
+                    shown = null;
+                }
+                if (shown != null) head.setTexCoords(shown.uv(), head.triangles().clone());
+                return new Defaults(head, photo, shown == null ? null : shown.texture(), cached != null);
             } catch (IOException e) {
                 throw new UncheckedIOException(e);
             }
@@ -159,13 +165,14 @@ public final class FaceFitApp {
                 w.showError("Could not open the default head", String.valueOf(err.getCause() != null ? err.getCause().getMessage() : err));
             } else if (d != null) {
                 timing("default head and photo read");
-                if (d.mapped() == null) timing("start-up mapping cache missed");
+                if (!d.cacheHit()) timing("start-up mapping cache missed" + (d.mapped() != null ? "; the bundled mapping shown" : ""));
                 w.showTexture(d.photo(), "astronaut_eileen_collins_nasa_pd.png");
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
-                if (d.mapped() != null) w.headView().headTexture(d.mapped());
-                w.status().message(d.mapped() != null ? "Default project (the mapping of the last run; the editor is being prepared)"
-                        : "Default head and photo");
-                StartMapWriter.whenMapped(w, d.photo(), d.mapped() == null);
+                // Never the photo on UVs not mapped to it: the mapped texture, or none (shaded) until the mapping is ready.
+                w.headView().headTexture(d.mapped());
+                w.status().message(d.mapped() != null ? "Default project (" + (d.cacheHit() ? "the mapping of the last run" : "its bundled mapping")
+                        + "; the editor is being prepared)" : "Default head and photo (the head is untextured until the mapping is ready)");
+                StartMapWriter.whenMapped(w, d.photo(), !d.cacheHit(), d.mapped() == null);
                 Timer fallback = new Timer(MAPPING_HOLD_MS, e -> headDrawn.complete(null));
                 fallback.setRepeats(false);
                 fallback.start();

@@ -27,15 +27,18 @@ import org.facefit.project.Project;
  * filled), in one file {@code start-map-KEY.bin} of the {@link UserCache} folder. KEY is a SHA-256 of
  * the code that maps the inputs and embeds them (the jar's size and time), or, run from a class folder,
  * of the folder's time and the inputs — the embedded head, photo and default project as bytes — so any
- * change to either reads as a miss and the window maps as before; the session the editor builds in the background replaces the
+ * change to either reads as a miss and the window shows the {@linkplain #bundled bundled} mapping of the default
+ * project (or, without one, the untextured head) and maps as before; the session the editor builds in the background replaces the
  * cached picture with identical numbers. A missing, stale or damaged file is ignored.
  */
-final class StartMapCache {
+public final class StartMapCache {
     /** The cached mapping: per-vertex UVs (u, v; 2 per vertex) and the rendering texture. */
-    record Entry(double[] uv, BufferedImage texture) {
+    public record Entry(double[] uv, BufferedImage texture) {
     }
 
     static final int MAGIC = 0x46465331; // "FFS1"
+    /** The default project's start-up mapping in the jar, in this cache's format. */
+    public static final String BUNDLED_RESOURCE = "/org/facefit/data/start-map/default-start-map.bin";
 
     private StartMapCache() {
     }
@@ -50,16 +53,48 @@ final class StartMapCache {
         try {
             Path f = file();
             if (!Files.isRegularFile(f)) return Optional.empty();
-            try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(Files.readAllBytes(f)))) {
-                if (in.readInt() != MAGIC || in.readInt() != vertexCount) return Optional.empty();
-                double[] uv = new double[2 * vertexCount];
-                for (int i = 0; i < uv.length; i++) uv[i] = in.readDouble();
-                byte[] png = in.readNBytes(in.readInt());
-                return Optional.of(new Entry(uv, ImageFiles.toBufferedImage(ImageFiles.read(new ByteArrayInputStream(png), f.toString()))));
-            }
+            return decode(Files.readAllBytes(f), vertexCount, f.toString());
         } catch (IOException | RuntimeException e) {
             return Optional.empty();
         }
+    }
+
+    /**
+     * The mapping of the embedded default project bundled in the jar ({@link #BUNDLED_RESOURCE}, made by
+     * {@code org.facefit.tools.StartMapBuilder}), or empty when it is missing, damaged or for another head: what
+     * the first start of a build shows while its own cache is empty.
+     */
+    public static Optional<Entry> bundled(int vertexCount) {
+        try (InputStream in = EmbeddedData.open(BUNDLED_RESOURCE)) {
+            return decode(in.readAllBytes(), vertexCount, BUNDLED_RESOURCE);
+        } catch (IOException | RuntimeException e) {
+            return Optional.empty();
+        }
+    }
+
+    /** Reads an entry in the cache's format, or empty if it is not one for {@code vertexCount} vertices. */
+    public static Optional<Entry> decode(byte[] bytes, int vertexCount, String name) throws IOException {
+        try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(bytes))) {
+            if (in.readInt() != MAGIC || in.readInt() != vertexCount) return Optional.empty();
+            double[] uv = new double[2 * vertexCount];
+            for (int i = 0; i < uv.length; i++) uv[i] = in.readDouble();
+            byte[] png = in.readNBytes(in.readInt());
+            return Optional.of(new Entry(uv, ImageFiles.toBufferedImage(ImageFiles.read(new ByteArrayInputStream(png), name))));
+        }
+    }
+
+    /** An entry in the cache's format: magic, vertex count, the UVs as doubles, the texture's PNG length and bytes. */
+    public static byte[] encode(Entry e) throws IOException {
+        byte[] png = ImageFiles.pngBytes(ImageFiles.fromBufferedImage(e.texture()));
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream(16 * e.uv().length + png.length + 16);
+        DataOutputStream d = new DataOutputStream(bytes);
+        d.writeInt(MAGIC);
+        d.writeInt(e.uv().length / 2);
+        for (double x : e.uv()) d.writeDouble(x);
+        d.writeInt(png.length);
+        d.write(png);
+        d.flush();
+        return bytes.toByteArray();
     }
 
     /** Stores an entry (atomically; a failure only costs the next start its head); whether it was stored. */
@@ -67,16 +102,8 @@ final class StartMapCache {
         try {
             Path f = file();
             Files.createDirectories(f.getParent());
-            byte[] png = ImageFiles.pngBytes(ImageFiles.fromBufferedImage(e.texture()));
-            AtomicFiles.write(f, out -> {
-                DataOutputStream d = new DataOutputStream(out);
-                d.writeInt(MAGIC);
-                d.writeInt(e.uv().length / 2);
-                for (double x : e.uv()) d.writeDouble(x);
-                d.writeInt(png.length);
-                d.write(png);
-                d.flush();
-            });
+            byte[] bytes = encode(e);
+            AtomicFiles.write(f, out -> out.write(bytes));
             return true;
         } catch (IOException | RuntimeException ex) {
             return false; // the cache is an optimisation: the next start maps as without it

@@ -45,7 +45,11 @@ final class StartMapWriter {
         t.start();
     }
 
-    static void whenMapped(MainWindow w, BufferedImage photo, boolean store) {
+    /**
+     * {@code store}: write the cache once mapped; {@code untextured}: the view was given no texture (no mapping
+     * of the photo at start), so the photo is handed to it once a session has mapped it.
+     */
+    static void whenMapped(MainWindow w, BufferedImage photo, boolean store, boolean untextured) {
         SwingWorker<?, ?> starting = w.editTools().starting();
         if (starting == null) {
             w.view().setStartFrames(false);
@@ -58,6 +62,10 @@ final class StartMapWriter {
             StartupTiming.mark("mapping ready");
             flushPreferencesSoon();
             MappingSession s = w.document().mappingSession();
+            // The rendering texture may come later (RenderingTexture); until then the photo on the mapped UVs.
+            if (untextured && s != null && w.photo() == photo && w.headView().texture() == null && !w.headView().showsPainting()) {
+                w.headView().headTexture(photo);
+            }
             if (!store || s == null || w.document().isDirty() || !s.isSettled()
                     || !Project.EMBEDDED_HEAD.equals(s.project().meshSource())
                     || !Project.EMBEDDED_PORTRAIT.equals(s.project().textureSource())
