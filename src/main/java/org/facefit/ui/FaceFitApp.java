@@ -131,10 +131,15 @@ public final class FaceFitApp {
      * the {@link Dialogs} service in use (tests install {@link Dialogs#headless()} first).
      */
     public static MainWindow open(List<Path> files) throws InterruptedException, InvocationTargetException {
+        return open(files, Defaults::load);
+    }
+
+    /** {@link #open(List)} with the defaults {@code load} reads when there are no files (tests: a start without a mapping). */
+    static MainWindow open(List<Path> files, java.util.function.Supplier<Defaults> load) throws InterruptedException, InvocationTargetException {
         StartWarmUp.begin();
         timing("launch");
         CompletableFuture<Defaults> defaults = files.isEmpty()
-                ? CompletableFuture.supplyAsync(Defaults::load)
+                ? CompletableFuture.supplyAsync(load)
                 : CompletableFuture.completedFuture(null);
         MainWindow[] holder = new MainWindow[1];
         // The default project's mapping is built after the first frame with the head (or, should no frame come,
