@@ -19,8 +19,9 @@ import org.facefit.ui.edit.SessionEditModel;
  * default project mapped as the window's editor maps it at start (the session with its stored templates),
  * its per-vertex UVs and the rendering texture ({@link RestOfHeadFill}), in the start-up cache's format.
  * Run from the repository root after any change to the embedded head, photo, default project or the mapping:
- * {@code java -cp target/facefit.jar:target/test-classes org.facefit.tools.StartMapBuilder}
- * (docs/ui.md, "Start-up").
+ * {@code mvn -o -q -B test-compile dependency:build-classpath -Dmdep.outputFile=cp.txt}, then
+ * {@code java -cp target/classes:target/test-classes:$(cat cp.txt) org.facefit.tools.StartMapBuilder}
+ * (docs/ui.md, first section).
  */
 public final class StartMapBuilder {
     /** Where the bundled mapping is written, from the repository root. */

@@ -20,7 +20,8 @@ class StartMapBundleTest {
     static final double MAX_FAR_SHARE = 0.002;
     static final int NEAR_LEVELS = 8;
     static final String REGENERATE = "; regenerate it with `mvn -o -q -B test-compile && java -cp "
-            + "target/classes:target/test-classes:<the test classpath> org.facefit.tools.StartMapBuilder` (docs/ui.md, Start-up)";
+            + "target/classes:target/test-classes:$(cat cp.txt) org.facefit.tools.StartMapBuilder` after "
+            + "`mvn -o -q dependency:build-classpath -Dmdep.outputFile=cp.txt` (docs/ui.md, first section)";
 
     @Test
     void bundledMappingIsTheFreshMappingOfTheDefaultProject() throws Exception {
