@@ -135,7 +135,8 @@ public final class FaceFitApp {
     }
 
     /** {@link #open(List)} with the defaults {@code load} reads when there are no files (tests: a start without a mapping). */
-    static MainWindow open(List<Path> files, java.util.function.Supplier<Defaults> load) throws InterruptedException, InvocationTargetException {
+    static MainWindow open(List<Path> files, java.util.function.Supplier<Defaults> load)
+            throws InterruptedException, InvocationTargetException {
         StartWarmUp.begin();
         timing("launch");
         CompletableFuture<Defaults> defaults = files.isEmpty()
@@ -175,8 +176,9 @@ public final class FaceFitApp {
                 w.showMesh(d.head(), "generic head (MakeHuman hm08)");
                 // Never the photo on UVs not mapped to it: the mapped texture, or none (shaded) until the mapping is ready.
                 w.headView().headTexture(d.mapped());
-                w.status().message(d.mapped() != null ? "Default project (" + (d.cacheHit() ? "the mapping of the last run" : "its bundled mapping")
-                        + "; the editor is being prepared)" : "Default head and photo (the head is untextured until the mapping is ready)");
+                String from = d.cacheHit() ? "the mapping of the last run" : "its bundled mapping";
+                w.status().message(d.mapped() != null ? "Default project (" + from + "; the editor is being prepared)"
+                        : "Default head and photo (the head is untextured until the mapping is ready)");
                 StartMapWriter.whenMapped(w, d.photo(), !d.cacheHit(), d.mapped() == null);
                 Timer fallback = new Timer(MAPPING_HOLD_MS, e -> headDrawn.complete(null));
                 fallback.setRepeats(false);

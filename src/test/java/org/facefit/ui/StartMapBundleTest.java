@@ -27,7 +27,8 @@ class StartMapBundleTest {
     void bundledMappingIsTheFreshMappingOfTheDefaultProject() throws Exception {
         int n = EmbeddedData.genericHead().vertexCount();
         StartMapCache.Entry bundled = StartMapCache.bundled(n).orElse(null);
-        assertTrue(bundled != null, StartMapCache.BUNDLED_RESOURCE + " is missing, damaged or not for the " + n + "-vertex head" + REGENERATE);
+        assertTrue(bundled != null,
+                StartMapCache.BUNDLED_RESOURCE + " is missing, damaged or not for the " + n + "-vertex head" + REGENERATE);
         StartMapCache.Entry fresh = StartMapBuilder.compute();
         BufferedImage a = bundled.texture(), b = fresh.texture();
         assertTrue(a.getWidth() == b.getWidth() && a.getHeight() == b.getHeight(),
@@ -54,7 +55,8 @@ class StartMapBundleTest {
         }
         double pixels = (double) b.getWidth() * b.getHeight(), mean = sum / (3 * pixels), farShare = far / pixels;
         assertTrue(mean <= MAX_MEAN_LEVELS && farShare <= MAX_FAR_SHARE, String.format(
-                "bundled texture differs from a fresh one: mean %.3f levels (tolerance %.2f), %.4f of pixels by more than %d (tolerance %.4f)%s",
+                "bundled texture differs from a fresh one: mean %.3f levels (tolerance %.2f), "
+                        + "%.4f of pixels by more than %d (tolerance %.4f)%s",
                 mean, MAX_MEAN_LEVELS, farShare, NEAR_LEVELS, MAX_FAR_SHARE, REGENERATE));
     }
 }
