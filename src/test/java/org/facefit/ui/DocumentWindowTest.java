@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
-import java.awt.EventQueue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -115,7 +114,7 @@ class DocumentWindowTest {
                 // never written: fine too
             }
         } finally {
-            EventQueue.invokeAndWait(w::dispose);
+            MainWindowFixture.dispose(w);
             if (previousRecoveryDir == null) System.clearProperty("facefit.recoveryDir");
             else System.setProperty("facefit.recoveryDir", previousRecoveryDir);
         }

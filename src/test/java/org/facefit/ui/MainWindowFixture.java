@@ -58,8 +58,18 @@ public final class MainWindowFixture {
 
     /** Disposes the window (null: nothing was opened) and drops the theme property {@link #open} set. */
     public static void close(MainWindow window) throws Exception {
-        if (window != null) EventQueue.invokeAndWait(window::dispose);
+        if (window != null) dispose(window);
         System.clearProperty(Settings.THEME);
+    }
+
+    /**
+     * Disposes the window and returns once its closing is done: {@code dispose()} posts windowClosed, whose
+     * handler writes the recovery copy of unsaved work and waits for it, so a test's temporary recovery folder
+     * may only be deleted after one more round trip through the event queue.
+     */
+    public static void dispose(MainWindow window) throws Exception {
+        EventQueue.invokeAndWait(window::dispose);
+        EventQueue.invokeAndWait(() -> { });
     }
 
     /** The component named {@code name} anywhere below {@code c}, depth first, or null. Call on the event thread. */

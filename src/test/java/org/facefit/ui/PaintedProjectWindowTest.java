@@ -71,10 +71,7 @@ class PaintedProjectWindowTest {
             assertTrue(SourceChangesWindowTest.on(() -> w.view().hasCaps()), "the head has its caps again");
             assertTrue(SourceChangesWindowTest.on(() -> w.document().project().painting().isEmpty()));
         } finally {
-            SourceChangesWindowTest.edt(() -> {
-                w.dispose();
-                return null;
-            });
+            MainWindowFixture.dispose(w);
         }
     }
 

@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.EventQueue;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
@@ -170,7 +169,7 @@ class SourceChangesWindowTest {
             assertEquals(beforeMesh, read.correspondences().all());
             assertFalse(edt(() -> w.document().isDirty()));
         } finally {
-            EventQueue.invokeAndWait(w::dispose);
+            MainWindowFixture.dispose(w);
         }
     }
 }

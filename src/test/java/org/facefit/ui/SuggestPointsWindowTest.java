@@ -55,7 +55,7 @@ class SuggestPointsWindowTest {
             SourceChangesWindowTest.waitUntil(() -> SourceChangesWindowTest.on(
                     () -> w.editTools().controller().model().correspondences().all().equals(before)), "undo");
         } finally {
-            SourceChangesWindowTest.edt(() -> { w.dispose(); return null; });
+            MainWindowFixture.dispose(w);
         }
     }
 }

@@ -93,7 +93,7 @@ class SuggestedMarksWindowTest {
 
     @AfterEach
     void close() throws Exception {
-        if (w != null) edt(() -> { w.dispose(); return null; });
+        if (w != null) MainWindowFixture.dispose(w);
     }
 
     private Answering open() throws Exception {
