@@ -4,8 +4,6 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import org.ejml.data.DMatrixRMaj;
-import org.ejml.dense.row.CommonOps_DDRM;
 import org.facefit.mesh.Mesh;
 
 /**
@@ -73,35 +71,12 @@ public final class MirrorFill {
     }
 
     /**
-     * The camera's viewing direction (unit, toward the camera) from the face's vertices and their UVs, or null
-     * when the fit is singular.
+     * The camera's viewing direction (unit, toward the camera) from the face's vertices and their UVs
+     * ({@link AffineCamera#fit}), or null when the fit is singular.
      */
     public static double[] viewDirection(double[] pos, double[] uv, boolean[] faceVertex, double[] normals, int w, int h) {
-        DMatrixRMaj ata = new DMatrixRMaj(4, 4), atb = new DMatrixRMaj(4, 2);
-        int count = 0;
-        for (int v = 0; v < faceVertex.length; v++) {
-            if (!faceVertex[v]) continue;
-            double[] row = {pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], 1};
-            double[] b = {uv[2 * v] * w, (1 - uv[2 * v + 1]) * h};
-            for (int i = 0; i < 4; i++) {
-                for (int j = 0; j < 4; j++) ata.add(i, j, row[i] * row[j]);
-                for (int j = 0; j < 2; j++) atb.add(i, j, row[i] * b[j]);
-            }
-            count++;
-        }
-        if (count < 4) return null;
-        DMatrixRMaj a = new DMatrixRMaj(4, 2);
-        if (!CommonOps_DDRM.solve(ata, atb, a)) return null;
-        double[] r1 = {a.get(0, 0), a.get(1, 0), a.get(2, 0)}, r2 = {a.get(0, 1), a.get(1, 1), a.get(2, 1)};
-        double[] d = {r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2], r1[0] * r2[1] - r1[1] * r2[0]};
-        double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        if (!(len > 0)) return null;
-        double facing = 0;
-        for (int v = 0; v < faceVertex.length; v++) {
-            if (faceVertex[v]) facing += normals[3 * v] * d[0] + normals[3 * v + 1] * d[1] + normals[3 * v + 2] * d[2];
-        }
-        double s = (facing < 0 ? -1 : 1) / len;
-        return new double[] {s * d[0], s * d[1], s * d[2]};
+        AffineCamera camera = AffineCamera.fit(pos, uv, faceVertex, normals, w, h);
+        return camera == null ? null : camera.viewDirection();
     }
 
     /**
