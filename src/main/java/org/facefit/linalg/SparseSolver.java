@@ -187,6 +187,34 @@ public final class SparseSolver {
         });
     }
 
+    /**
+     * As {@link #solve(double[][], double[][])}, with the factor of a pivot-free LU read once per
+     * group of right-hand sides instead of once per pair ({@link SupernodalLu#solveBlock}; sparse
+     * right-hand sides skip the supernodes off their paths in the forward pass): the columns in two
+     * halves, one per thread of the current pool when the machine has two cores. Same arithmetic per
+     * column as {@link #solve(double[][], double[][])}, so the same x (the sign of an exact zero aside).
+     */
+    public void solveBlock(double[][] b, double[][] x) {
+        if (b.length != x.length) throw new IllegalArgumentException(b.length + " right-hand sides but " + x.length + " solutions");
+        if (noPivot == null || b.length < 2) { solve(b, x); return; }
+        for (int k = 0; k < b.length; k++) check(b[k].length, x[k].length);
+        int parts = Jobs.parallel() ? 2 : 1, m = b.length;
+        IntStream range = IntStream.range(0, parts);
+        (parts > 1 ? range.parallel() : range).forEach(h -> {
+            int k0 = h * m / parts, k1 = (h + 1) * m / parts, w = k1 - k0;
+            double[] block = new double[n * w];
+            for (int i = 0; i < n; i++) {
+                int pi = perm[i], o = i * w;
+                for (int j = 0; j < w; j++) block[o + j] = b[k0 + j][pi];
+            }
+            noPivot.solveBlock(block, w);
+            for (int i = 0; i < n; i++) {
+                int pi = perm[i], o = i * w;
+                for (int j = 0; j < w; j++) x[k0 + j][pi] = block[o + j];
+            }
+        });
+    }
+
     private void solveNoPivot(double[][] b, double[][] x) {
         int k = 0;
         for (; k + 1 < b.length; k += 2) {

@@ -209,6 +209,78 @@ public final class SupernodalLu {
         }
     }
 
+    /**
+     * Solves {@code A X = B} for {@code m} right-hand sides at once, in place: {@code x} holds them
+     * row-major ({@code x[i·m + j]} is row i of column j) and becomes the solutions. The factor is
+     * read once for all columns (against once per pair for {@link #solve(double[], double[])}), and a
+     * supernode whose rows of every column are zero when the forward substitution reaches it is
+     * skipped: the forward pass of right-hand sides with few nonzeros (unit loads) touches only the
+     * supernodes on their paths to the root of the elimination tree (Gilbert and Peierls 1988, the
+     * reach of the nonzeros). Per column the same operations in the same order as the pair solve, so
+     * the same solutions (the sign of an exact zero aside).
+     */
+    public void solveBlock(double[] x, int m) {
+        if (m < 1 || x.length != (long) n * m) throw new IllegalArgumentException("expected " + n + " by " + m + " values, got " + x.length);
+        double[] acc = new double[m];
+        for (int s = 0; s < st.count; s++) if (!zeroRows(s, x, m)) forwardBlock(s, x, m, acc);
+        for (int s = st.count - 1; s >= 0; s--) backwardBlock(s, x, m);
+    }
+
+    /** Whether supernode s's own rows are zero in every column of the block. */
+    private boolean zeroRows(int s, double[] x, int m) {
+        for (int i = st.first[s] * m, e = st.first[s + 1] * m; i < e; i++) if (x[i] != 0) return false;
+        return true;
+    }
+
+    /** {@link #forward} on a row-major block of m columns. */
+    private void forwardBlock(int s, double[] x, int mm, double[] acc) {
+        int[] rows = st.rows;
+        int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
+        double[] u = vals;
+        int ou = uOff[s], ol = ou + k * m;
+        for (int i = 1; i < k; i++) {
+            int o = ou + i * m, xi = (f + i) * mm;
+            for (int p = 0; p < i; p++) {
+                double c = u[o + p];
+                int xp = (f + p) * mm;
+                for (int j = 0; j < mm; j++) x[xi + j] -= c * x[xp + j];
+            }
+        }
+        for (int i = k; i < m; i++) {
+            Arrays.fill(acc, 0);
+            int o = ol + (i - k) * k;
+            for (int p = 0; p < k; p++) {
+                double c = u[o + p];
+                int xp = (f + p) * mm;
+                for (int j = 0; j < mm; j++) acc[j] += c * x[xp + j];
+            }
+            int xr = rows[r0 + i] * mm;
+            for (int j = 0; j < mm; j++) x[xr + j] -= acc[j];
+        }
+    }
+
+    /** {@link #backward} on a row-major block of m columns. */
+    private void backwardBlock(int s, double[] x, int mm) {
+        int[] rows = st.rows;
+        int f = st.first[s], k = st.columns(s), m = st.size(s), r0 = st.rowStart[s];
+        double[] up = vals;
+        for (int p = k - 1; p >= 0; p--) {
+            int o = uOff[s] + p * m, xp = (f + p) * mm;
+            for (int j = p + 1; j < k; j++) {
+                double c = up[o + j];
+                int xj = (f + j) * mm;
+                for (int q = 0; q < mm; q++) x[xp + q] -= c * x[xj + q];
+            }
+            for (int j = k; j < m; j++) {
+                double c = up[o + j];
+                int xj = rows[r0 + j] * mm;
+                for (int q = 0; q < mm; q++) x[xp + q] -= c * x[xj + q];
+            }
+            double d = up[o + p];
+            for (int q = 0; q < mm; q++) x[xp + q] = x[xp + q] / d;
+        }
+    }
+
     /** Solves {@code A x = b} in place for one right-hand side. */
     public void solve(double[] b) {
         solve(b, new double[n]);

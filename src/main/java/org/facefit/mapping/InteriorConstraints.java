@@ -36,7 +36,7 @@ import org.facefit.param.WeightKind;
  * is a rank-one update ({@link #contourControlMoved}, {@link #targetMoved}).
  *
  * <p>Calling order: {@link #select} → {@link #precompute} (one LU factorization, two
- * back-substitutions per two constraints) → {@link #apply} after every full map; the incremental updates after it.
+ * block back-substitutions for all constraints) → {@link #apply} after every full map; the incremental updates after it.
  */
 final class InteriorConstraints {
     /** Barycentric coordinates below this do not make a corner a constrained vertex. */
@@ -135,8 +135,8 @@ final class InteriorConstraints {
         double[][] src = new double[n][nu], mid = new double[n][nu], sol = new double[n][nu];
         for (int c = 0; c < n; c++) for (int v : points.get(c).own()) src[c][unknownOf[v]] = 1;
         // biharmonic bump: L u = w, L w = point load (u = 0 and Lu = 0 on the contours)
-        solver.solveParallel(src, mid);
-        solver.solveParallel(mid, sol);
+        solver.solveBlock(src, mid);
+        solver.solveBlock(mid, sol);
         for (int c = 0; c < n; c++) {
             double[] col = new double[rows.length];
             for (int r = 0; r < rows.length; r++) {

@@ -1,5 +1,6 @@
 package org.facefit.linalg;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -162,6 +163,27 @@ class SparseSolverTest {
         s.solve(b, x);
         assertTrue(relativeResidual(a2, x, b) < TOL_RELATIVE_RESIDUAL);
         assertEquals(n, s.size());
+    }
+
+    @Test
+    void blockSolveGivesTheColumnByColumnSolveOfADominantSystem() {
+        DMatrixSparseCSC a = SupernodalLuTest.unsymmetricGrid(60, 50, 7);
+        SparseSolver s = new SparseSolver();
+        s.precompute(a, new NestedDissection(), SparseSolver.Kind.GENERAL);
+        int n = a.numCols;
+        for (int m : new int[] {1, 2, 5}) {
+            double[][] b = new double[m][n], x = new double[m][n], y = new double[m][n];
+            for (int k = 0; k < m; k++) {
+                b[k][(k * 997) % n] = 1;
+                if (k % 2 == 1) for (int i = 0; i < n; i++) b[k][i] += Math.cos(i + k);
+            }
+            s.solveBlock(b, x);
+            for (int k = 0; k < m; k++) {
+                s.solve(b[k], y[k]);
+                assertArrayEquals(y[k], x[k], 0, m + " right-hand sides, column " + k);
+                assertTrue(relativeResidual(a, x[k], b[k]) < TOL_RELATIVE_RESIDUAL);
+            }
+        }
     }
 
     private static long fill(DMatrixSparseCSC a, Ordering o) {

@@ -1,6 +1,7 @@
 package org.facefit.linalg;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -101,6 +102,39 @@ class SupernodalLuTest {
         assertArrayEquals(y1, y2, 0);
         assertTrue(SparseSolverTest.relativeResidual(b, x2, rb) < TOL_RESIDUAL);
         assertTrue(SparseSolverTest.relativeResidual(b, y2, rc) < TOL_RESIDUAL);
+    }
+
+    @Test
+    void blockSolveOfUnitLoadsAndDenseColumnsGivesThePairSolves() {
+        DMatrixSparseCSC a = unsymmetricGrid(120, 110, 21);
+        DMatrixSparseCSC b = new PermutedMatrix(a, new NestedDissection().order(a)).matrix();
+        SupernodalLu lu = new SupernodalLu();
+        lu.precompute(b);
+        int n = b.numCols, m = 7;
+        Random r = new Random(22);
+        double[][] cols = new double[m][];
+        for (int j = 0; j < m; j++) {
+            // unit loads (one to three nonzeros, as the interior constraints' bumps) and dense columns
+            cols[j] = j % 2 == 0 ? new double[n] : rhs(n, 30 + j);
+            if (j % 2 == 0) for (int t = 0; t <= j % 3; t++) cols[j][r.nextInt(n)] = 1;
+        }
+        double[] block = new double[n * m];
+        for (int i = 0; i < n; i++) for (int j = 0; j < m; j++) block[i * m + j] = cols[j][i];
+        lu.solveBlock(block, m);
+        for (int j = 0; j + 1 < m; j += 2) {
+            double[] x = cols[j].clone(), y = cols[j + 1].clone();
+            lu.solve(x, y);
+            for (int i = 0; i < n; i++) {
+                assertEquals(x[i], block[i * m + j], 0, "column " + j + " row " + i);
+                assertEquals(y[i], block[i * m + j + 1], 0, "column " + (j + 1) + " row " + i);
+            }
+        }
+        double[] last = cols[m - 1].clone();
+        lu.solve(last);
+        double[] got = new double[n];
+        for (int i = 0; i < n; i++) got[i] = block[i * m + m - 1];
+        assertArrayEquals(last, got, 0);
+        assertTrue(SparseSolverTest.relativeResidual(b, got, cols[m - 1]) < TOL_RESIDUAL);
     }
 
     @Test
