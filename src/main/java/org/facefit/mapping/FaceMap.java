@@ -1,6 +1,8 @@
 package org.facefit.mapping;
 
 import java.util.Arrays;
+import java.util.concurrent.CompletableFuture;
+import java.util.function.Supplier;
 import org.facefit.correspond.TexturePoint;
 import org.facefit.mapping.MappingSession.Stage;
 import org.facefit.mapping.MappingSession.Variant;
@@ -56,6 +58,8 @@ final class FaceMap {
     double[] rowFlat;
     double[] controls = new double[0];
     boolean restPending;
+    /** The flattening's elimination order of the free region vertices (last precompute), or null before it. */
+    private volatile int[] vertexOrder;
     /** Whether {@link #precompute} runs the independent factorizations on their own threads (off: one after the other). */
     boolean concurrent = true;
 
@@ -72,8 +76,10 @@ final class FaceMap {
      * (each reads the mesh and the region only): the interior constraints and the rest of the head
      * run on their own threads ({@link StageJob}) while this thread flattens and builds M, so the
      * second core is busy where a stage alone leaves it idle (orderings, the supernodal LU's top
-     * fronts, the solves). Same arithmetic as one after the other, so the same results bit for bit;
-     * failures surface in the same order (flattening, interior constraints, rest of the head).
+     * fronts, the solves). The interior constraints' system (the region minus its contours, a
+     * subgraph of the flattening's) takes the flattening's elimination order, handed over as soon as
+     * it is known, instead of a nested dissection of its own. Same arithmetic as one after the other,
+     * so the same results bit for bit; failures surface in the same order (flattening, interior constraints, rest of the head).
      * Timings: FLATTEN and LINEAR_MAP are this thread's spans (LINEAR_MAP includes waiting for the
      * interior constraints), EXTENSION_FACTOR the rest-of-head job's own duration, overlapped with them.
      */
@@ -84,13 +90,19 @@ final class FaceMap {
         long t2 = System.nanoTime();
         weightKind = WeightKind.ofProjectName(project.mapping().parameterization());
         WeightKind kind = weightKind;
+        vertexOrder = null;
+        CompletableFuture<int[]> flatOrder = new CompletableFuture<>();
         StageJob<InteriorConstraints> interiorJob = layout.interiorPoints.isEmpty() ? null
-                : StageJob.start("interior-constraints", () -> newInteriorConstraints(layout, kind, ordering), concurrent);
+                : StageJob.start("interior-constraints", () -> newInteriorConstraints(layout, kind, ordering, flatOrder::join),
+                        concurrent);
         StageJob<RestOfHead> restJob = StageJob.start("rest-of-head", () -> RestOfHead.precompute(mesh, layout.region, ordering),
                 concurrent);
         long t3;
         try {
-            flattener = new Parameterizer(ordering).weights(weightKind);
+            flattener = new Parameterizer(ordering).weights(weightKind).orderingListener(o -> {
+                vertexOrder = o;
+                flatOrder.complete(o);
+            });
             flattener.precompute(mesh.positions(), layout.flatteningRegion(mesh), layout.outer);
             controls = new double[2 * layout.controlIds.length];
             readControls(project);
@@ -111,7 +123,9 @@ final class FaceMap {
             }
             rowFlat = flatUV.clone();
         } finally {
-            // no job outlives the precompute that started it; an earlier failure is the one thrown
+            // no job outlives the precompute that started it; an earlier failure is the one thrown;
+            // without the flattening's order (it failed first) the interior constraints order their own system
+            flatOrder.complete(null);
             if (interiorJob != null) interiorJob.await();
             restJob.await();
         }
@@ -121,11 +135,15 @@ final class FaceMap {
         clock.time(Stage.EXTENSION_FACTOR, 0, restJob.nanos());
     }
 
-    /** The interior constraints' bumps for the current positions. */
-    InteriorConstraints newInteriorConstraints() { return newInteriorConstraints(layout, weightKind, ordering); }
+    /** The interior constraints' bumps for the current positions (ordered by the flattening's order of the last precompute). */
+    InteriorConstraints newInteriorConstraints() {
+        int[] order = vertexOrder;
+        return newInteriorConstraints(layout, weightKind, ordering, () -> order);
+    }
 
-    private InteriorConstraints newInteriorConstraints(FaceLayout l, WeightKind kind, Parameterizer.OrderingKind o) {
-        return InteriorConstraints.precompute(mesh.positions(), l.region, l.contourLoops, l.interiorPoints, kind, o);
+    private InteriorConstraints newInteriorConstraints(FaceLayout l, WeightKind kind, Parameterizer.OrderingKind o,
+                                                       Supplier<int[]> order) {
+        return InteriorConstraints.precompute(mesh.positions(), l.region, l.contourLoops, l.interiorPoints, kind, o, order);
     }
 
     /** The outer border on a circle of radius ½ about (½, ½), by chord length (convex: Floater's embedding condition). */

@@ -3,6 +3,7 @@ package org.facefit.mapping;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.function.Supplier;
 import org.facefit.correspond.SurfacePoint;
 import org.facefit.mesh.Mesh;
 import org.ejml.data.DMatrixSparseCSC;
@@ -107,6 +108,19 @@ final class InteriorConstraints {
      */
     static InteriorConstraints precompute(double[] positions, MeshRegion region, List<int[]> contourLoops, List<Point> points,
                                           WeightKind weights, Parameterizer.OrderingKind ordering) {
+        return precompute(positions, region, contourLoops, points, weights, ordering, () -> null);
+    }
+
+    /**
+     * As {@link #precompute(double[], MeshRegion, List, List, WeightKind, Parameterizer.OrderingKind)},
+     * ordered by {@code vertexOrder} when it gives an order: region vertices in elimination order, a
+     * superset of the free ones (the flattening's, {@link Parameterizer#orderingListener}; the region
+     * minus its contours is a subgraph of the flattening's graph, so the induced order's fill is at
+     * most the flattening factor's there). It is asked for after the system is assembled, so it may
+     * wait for another thread; null: {@code ordering} orders the system.
+     */
+    static InteriorConstraints precompute(double[] positions, MeshRegion region, List<int[]> contourLoops, List<Point> points,
+                                          WeightKind weights, Parameterizer.OrderingKind ordering, Supplier<int[]> vertexOrder) {
         int nv = region.meshVertexCount();
         boolean[] fixed = new boolean[nv];
         for (int[] l : contourLoops) for (int v : l) fixed[v] = true;
@@ -129,7 +143,9 @@ final class InteriorConstraints {
         }
         DMatrixSparseCSC l = DConvertMatrixStruct.convert(t, (DMatrixSparseCSC) null);
         SparseSolver solver = new SparseSolver();
-        solver.precompute(l, ordering.create(), SparseSolver.Kind.GENERAL);
+        int[] perm = induced(vertexOrder.get(), unknownOf, nu);
+        if (perm == null) solver.precompute(l, ordering.create(), SparseSolver.Kind.GENERAL);
+        else solver.precompute(l, perm, SparseSolver.Kind.GENERAL);
         int n = points.size();
         double[][] k = new double[n][];
         double[][] src = new double[n][nu], mid = new double[n][nu], sol = new double[n][nu];
@@ -156,6 +172,19 @@ final class InteriorConstraints {
             for (int r = 0; r < rows.length; r++) kk[m][r] += k[j][r] * f;
         }
         return new InteriorConstraints(List.copyOf(points), rows, kk);
+    }
+
+    /** The unknowns in the order their vertices take in {@code order}; null without an order or when it misses an unknown. */
+    private static int[] induced(int[] order, int[] unknownOf, int nu) {
+        if (order == null) return null;
+        int[] perm = new int[nu];
+        boolean[] seen = new boolean[nu];
+        int n = 0;
+        for (int v : order) {
+            int u = v >= 0 && v < unknownOf.length ? unknownOf[v] : -1;
+            if (u >= 0 && !seen[u]) { seen[u] = true; perm[n++] = u; }
+        }
+        return n == nu ? perm : null;
     }
 
     /** A column (values per region row) evaluated at a constraint point, barycentrically. */

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import java.util.function.Consumer;
 import org.facefit.linalg.MinimumDegree;
 import org.facefit.linalg.NestedDissection;
 import org.facefit.linalg.Ordering;
@@ -75,6 +76,7 @@ public final class Parameterizer {
     private int[] vtStart, vt;
     private SolveStats lastStats = new SolveStats(true, 0, 0);
     private PrecomputeTimes lastTimes = new PrecomputeTimes(0, 0, 0);
+    private Consumer<int[]> orderingListener;
 
     /**
      * With nested dissection: about the fill of minimum degree on the head, ordered many times
@@ -103,6 +105,17 @@ public final class Parameterizer {
     }
 
     public double tolerance() { return tolerance; }
+
+    /**
+     * Called by {@link #precompute} as soon as the ordering is known, before the factorization, with
+     * the free region vertices in elimination order (virtual hole vertices left out): another system
+     * on a subgraph of the region's graph can take the induced order, whose fill is at most that of
+     * this system's factor restricted to it. Null: none.
+     */
+    public Parameterizer orderingListener(Consumer<int[]> listener) {
+        this.orderingListener = listener;
+        return this;
+    }
 
     /**
      * The weights of the linear system (default {@link WeightKind#MEAN_VALUE}, Floater 2003;
@@ -182,6 +195,7 @@ public final class Parameterizer {
         long t1 = System.nanoTime();
         int[] perm = orderingKind.create().order(matrix.a);
         long t2 = System.nanoTime();
+        if (orderingListener != null) orderingListener.accept(eliminationOrder(perm));
         solver.precompute(matrix.a, perm, SparseSolver.Kind.GENERAL);
         long t3 = System.nanoTime();
         lastTimes = new PrecomputeTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6);
@@ -189,6 +203,13 @@ public final class Parameterizer {
         haveSolution = false;
         xu = new double[nu]; xv = new double[nu]; bu = new double[nu]; bv = new double[nu];
         ru = new double[nu]; rv = new double[nu]; du = new double[nu]; dv = new double[nu];
+    }
+
+    private int[] eliminationOrder(int[] perm) {
+        int[] order = new int[perm.length];
+        int n = 0;
+        for (int u : perm) if (unknownVertex[u] < meshVertices) order[n++] = unknownVertex[u];
+        return Arrays.copyOf(order, n);
     }
 
     private void updateCentroids() {
