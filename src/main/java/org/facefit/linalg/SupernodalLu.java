@@ -220,7 +220,9 @@ public final class SupernodalLu {
      * the same solutions (the sign of an exact zero aside).
      */
     public void solveBlock(double[] x, int m) {
-        if (m < 1 || x.length != (long) n * m) throw new IllegalArgumentException("expected " + n + " by " + m + " values, got " + x.length);
+        if (m < 1 || x.length != (long) n * m) {
+            throw new IllegalArgumentException("expected " + n + " by " + m + " values, got " + x.length);
+        }
         double[] acc = new double[m];
         for (int s = 0; s < st.count; s++) if (!zeroRows(s, x, m)) forwardBlock(s, x, m, acc);
         for (int s = st.count - 1; s >= 0; s--) backwardBlock(s, x, m);
