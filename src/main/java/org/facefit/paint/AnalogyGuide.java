@@ -10,19 +10,34 @@ import boofcv.struct.image.GrayU8;
  * the pixel's analogous place costs weight² × (distance)² — the guidance channels of "texture by numbers"
  * (Hertzmann et al. 2001, §4, "texture-by-numbers") with positions for numbers. The pyramid levels keep the coordinates in the finest
  * level's units, so the pull is stronger at the coarse levels, where the layout is decided.
+ * <p>
+ * Where B's positions are packed closer than one coordinate unit per pixel — the target stretches the example, as
+ * the scalp and the jaw stretch the photo's forehead and chin — a copied run of A′ (coherence, §3.2) leaves its
+ * analogous place by 1 − c coordinate units per pixel, c = √|det J| the local scale of B's positions; a strict guide
+ * then breaks every run after a pixel or two and sends the next one back to the same place, tiling one small
+ * patch. There the guide has {@code slack}: a match within s = slack · (1 − min(1, c)) of the place costs nothing
+ * and one farther costs weight² (distance − s)², and the approximate search looks at a seeded random point within s
+ * of the place, so copies spread over the example pixels around it. Where c ≥ 1 the guide is strict as before.
  *
  * @param ax     A's first coordinate, the size of A
  * @param ay     A's second coordinate
  * @param bx     B's first coordinate, the size of B
  * @param by     B's second coordinate
  * @param weight feature units per coordinate unit
+ * @param slack  coordinate units of free play where B's positions collapse to a point (c = 0); 0 for a strict guide
  */
-public record AnalogyGuide(GrayF32 ax, GrayF32 ay, GrayF32 bx, GrayF32 by, double weight) {
+public record AnalogyGuide(GrayF32 ax, GrayF32 ay, GrayF32 bx, GrayF32 by, double weight, double slack) {
+    /** A strict guide (no slack). */
+    public AnalogyGuide(GrayF32 ax, GrayF32 ay, GrayF32 bx, GrayF32 by, double weight) {
+        this(ax, ay, bx, by, weight, 0);
+    }
+
     public AnalogyGuide {
         if (ax.width != ay.width || ax.height != ay.height || bx.width != by.width || bx.height != by.height) {
             throw new IllegalArgumentException("guide planes of one image must have one size");
         }
         if (!(weight >= 0)) throw new IllegalArgumentException("guide weight must be >= 0, got " + weight);
+        if (!(slack >= 0)) throw new IllegalArgumentException("guide slack must be >= 0, got " + slack);
     }
 
     /**
@@ -48,7 +63,7 @@ public record AnalogyGuide(GrayF32 ax, GrayF32 ay, GrayF32 bx, GrayF32 by, doubl
             fx.data[i] = (float) (inside ? rx : nx);
             fy.data[i] = (float) (inside ? ry : ny);
         }
-        return new AnalogyGuide(ax, ay, fx, fy, weight);
+        return new AnalogyGuide(ax, ay, fx, fy, weight, slack);
     }
 
     /** Per pixel the index of a nearby set pixel of the mask (8-neighbour propagation of nearest seeds), -1 if none. */
@@ -93,13 +108,37 @@ public record AnalogyGuide(GrayF32 ax, GrayF32 ay, GrayF32 bx, GrayF32 by, doubl
 
     /** Each plane cropped to its image's box (A's to {@code a}, B's to {@code b}). */
     AnalogyGuide crop(MaskOps.Box a, MaskOps.Box b) {
-        return new AnalogyGuide(crop(ax, a), crop(ay, a), crop(bx, b), crop(by, b), weight);
+        return new AnalogyGuide(crop(ax, a), crop(ay, a), crop(bx, b), crop(by, b), weight, slack);
     }
 
     private static GrayF32 crop(GrayF32 g, MaskOps.Box box) {
         GrayF32 out = new GrayF32(box.width(), box.height());
         for (int y = 0; y < box.height(); y++) {
             System.arraycopy(g.data, (box.y0() + y) * g.width + box.x0(), out.data, y * box.width(), box.width());
+        }
+        return out;
+    }
+
+    /**
+     * Per pixel of one pyramid level of B the slack radius (coordinate units): slack · (1 − min(1, c)) with c the
+     * square root of |det| of the positions' Jacobian per finest-level pixel (central differences, one-sided at the
+     * border; a level-l pixel spans 2^l finest ones).
+     */
+    static float[] slackOf(GrayF32 x, GrayF32 y, int level, double slack) {
+        int w = x.width, h = x.height;
+        float[] out = new float[w * h];
+        if (slack <= 0) return out;
+        double span = 1 << level;
+        for (int j = 0; j < h; j++) {
+            int j0 = Math.max(0, j - 1), j1 = Math.min(h - 1, j + 1);
+            for (int i = 0; i < w; i++) {
+                int i0 = Math.max(0, i - 1), i1 = Math.min(w - 1, i + 1);
+                double sx = Math.max(1, i1 - i0) * span, sy = Math.max(1, j1 - j0) * span;
+                double xu = (x.data[j * w + i1] - x.data[j * w + i0]) / sx, yu = (y.data[j * w + i1] - y.data[j * w + i0]) / sx;
+                double xv = (x.data[j1 * w + i] - x.data[j0 * w + i]) / sy, yv = (y.data[j1 * w + i] - y.data[j0 * w + i]) / sy;
+                double c = Math.sqrt(Math.abs(xu * yv - xv * yu));
+                out[j * w + i] = (float) (slack * (1 - Math.min(1, c)));
+            }
         }
         return out;
     }

@@ -14,9 +14,13 @@ package org.facefit.paint;
  * @param seed          seed of the randomised kd-forest; equal seeds give equal results
  * @param remapLuminance match the mean and standard deviation of A's luminance to B's (§3.4)
  * @param colour        how B′ gets its colour
+ * @param candidates    approximate nearest neighbours judged per pixel (the best of them after the reuse penalty)
+ * @param reuse         reuse penalty β: a candidate p costs d (1 + β n(p) / n̄), n(p) the pixels already copied
+ *                      from p at this level and n̄ = max(1, target pixels ÷ source pixels) its fair share, so the
+ *                      synthesis spreads its copies over the example instead of tiling one patch (0 for none)
  */
 public record AnalogyParams(int levels, int fineSize, int coarseSize, double kappa, int searchNodes, int trees,
-                            long seed, boolean remapLuminance, ColourMode colour) {
+                            long seed, boolean remapLuminance, ColourMode colour, int candidates, double reuse) {
 
     /** Where the colour of B′ comes from. */
     public enum ColourMode {
@@ -32,33 +36,51 @@ public record AnalogyParams(int levels, int fineSize, int coarseSize, double kap
         if (coarseSize < 1 || coarseSize % 2 == 0) throw new IllegalArgumentException("coarseSize must be odd >= 1");
         if (kappa < 0) throw new IllegalArgumentException("kappa must be >= 0, got " + kappa);
         if (searchNodes < 1 || trees < 1) throw new IllegalArgumentException("searchNodes and trees must be >= 1");
+        if (candidates < 1) throw new IllegalArgumentException("candidates must be >= 1, got " + candidates);
+        if (!(reuse >= 0)) throw new IllegalArgumentException("reuse must be >= 0, got " + reuse);
     }
 
     /**
      * The paper's neighbourhoods (5×5 fine, 3×3 coarse), three levels, κ = 0.5, one seeded kd-tree searching
-     * 32 leaves, luminance remapping.
+     * 32 leaves for {@value #DEFAULT_CANDIDATES} candidates, luminance remapping, reuse penalty
+     * {@value #DEFAULT_REUSE}.
      */
     public static AnalogyParams defaults() {
-        return new AnalogyParams(3, 5, 3, 0.5, 32, 1, 1L, true, ColourMode.COPY_EXAMPLE);
+        return new AnalogyParams(3, 5, 3, 0.5, 32, 1, 1L, true, ColourMode.COPY_EXAMPLE, DEFAULT_CANDIDATES, DEFAULT_REUSE);
     }
 
+    /** Candidates of the approximate search by default. */
+    public static final int DEFAULT_CANDIDATES = 6;
+    /** Reuse penalty by default: a pixel used its fair share of times costs twice its distance. */
+    public static final double DEFAULT_REUSE = 1;
+
     public AnalogyParams withSeed(long s) {
-        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, s, remapLuminance, colour);
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, s, remapLuminance, colour, candidates, reuse);
     }
 
     public AnalogyParams withNodes(int n) {
-        return new AnalogyParams(levels, fineSize, coarseSize, kappa, n, trees, seed, remapLuminance, colour);
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, n, trees, seed, remapLuminance, colour, candidates, reuse);
     }
 
     public AnalogyParams withKappa(double k) {
-        return new AnalogyParams(levels, fineSize, coarseSize, k, searchNodes, trees, seed, remapLuminance, colour);
+        return new AnalogyParams(levels, fineSize, coarseSize, k, searchNodes, trees, seed, remapLuminance, colour, candidates, reuse);
     }
 
     public AnalogyParams withColour(ColourMode c) {
-        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, c);
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, c, candidates, reuse);
+    }
+
+    public AnalogyParams withReuse(double r) {
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, colour,
+                candidates, r);
+    }
+
+    public AnalogyParams withCandidates(int k) {
+        return new AnalogyParams(levels, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, colour,
+                k, reuse);
     }
 
     public AnalogyParams withLevels(int l) {
-        return new AnalogyParams(l, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, colour);
+        return new AnalogyParams(l, fineSize, coarseSize, kappa, searchNodes, trees, seed, remapLuminance, colour, candidates, reuse);
     }
 }

@@ -54,6 +54,12 @@ public final class FacePainter {
      */
     static final double GUIDE_WEIGHT = 24;
     /**
+     * The guide's slack where the texture stretches the photo ({@link AnalogyGuide}), in outer-eye distances: 0.08,
+     * about 10 photo pixels at 512², so the scalp and the jaw copy runs of skin and hair from around their
+     * analogous places instead of one patch over and over.
+     */
+    static final double GUIDE_SLACK = 0.08;
+    /**
      * The photo's components are widened by a third of the texture's margin: enough to give the analogy sources
      * near a border, little enough that the nose does not reach the teeth nor a cheek the eye.
      */
@@ -125,7 +131,7 @@ public final class FacePainter {
         InterleavedU8 b = TexturePortrait.of(tl, face, ref, eye);
         float[] warp = FaceWarp.of(tl, ref, crop.xy());
         ComponentMasks texMasks = TextureComponents.refined(refMasks, tl, warp, photoMasks);
-        AnalogyGuide guide = guide(warp, crop, size);
+        AnalogyGuide guide = guide(warp, crop, size, eye);
         progress.stage();
         for (FaceComponent c : FaceComponent.values()) {
             if (photoMasks.count(c) == 0) {
@@ -211,14 +217,14 @@ public final class FacePainter {
     }
 
     /** The position guide: photo pixels by their coordinates, texels by where {@link FaceWarp} puts them. */
-    private static AnalogyGuide guide(float[] warp, PhotoCrop crop, int size) {
+    private static AnalogyGuide guide(float[] warp, PhotoCrop crop, int size, double eye) {
         GrayF32 bx = new GrayF32(size, size), by = new GrayF32(size, size);
         for (int i = 0; i < size * size; i++) {
             bx.data[i] = warp[2 * i];
             by.data[i] = warp[2 * i + 1];
         }
         GrayF32[] a = AnalogyGuide.coordinates(crop.image().width, crop.image().height);
-        return new AnalogyGuide(a[0], a[1], bx, by, GUIDE_WEIGHT);
+        return new AnalogyGuide(a[0], a[1], bx, by, GUIDE_WEIGHT, GUIDE_SLACK * eye);
     }
 
     /** Texels no component synthesised take a membrane fill from those that were. */

@@ -16,8 +16,13 @@ final class FeatureDistance implements KdTreeDistance<float[]> {
     }
 
     static double squared(float[] a, float[] b) {
+        return squared(a, b, a.length);
+    }
+
+    /** The squared distance over the first {@code n} entries. */
+    static double squared(float[] a, float[] b, int n) {
         double sum = 0;
-        for (int i = 0; i < a.length; i++) {
+        for (int i = 0; i < n; i++) {
             double d = a[i] - b[i];
             sum += d * d;
         }

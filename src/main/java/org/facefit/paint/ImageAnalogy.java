@@ -7,9 +7,11 @@ import boofcv.struct.image.InterleavedU8;
 import boofcv.struct.image.Planar;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.SplittableRandom;
 import org.ddogleg.nn.FactoryNearestNeighbor;
 import org.ddogleg.nn.NearestNeighbor;
 import org.ddogleg.nn.NnData;
+import org.ddogleg.struct.DogArray;
 
 /**
  * Image analogies, A : A′ :: B : B′ (Hertzmann, Jacobs, Oliver, Curless, Salesin, SIGGRAPH 2001, §3), as used for
@@ -122,6 +124,7 @@ public final class ImageAnalogy {
         private final GrayF32[][] guideA;
         private final GrayF32[][] guideB;
         private final float guideWeight;
+        private final double guideSlack;
         private final long total;
         private long done;
         private long coherent;
@@ -147,10 +150,12 @@ public final class ImageAnalogy {
                 guideA = new GrayF32[][] {Pyramid.gaussian(guide.ax(), levels), Pyramid.gaussian(guide.ay(), levels)};
                 guideB = new GrayF32[][] {Pyramid.gaussian(guide.bx(), levels), Pyramid.gaussian(guide.by(), levels)};
                 guideWeight = (float) guide.weight();
+                guideSlack = guide.slack();
             } else {
                 guideA = null;
                 guideB = null;
                 guideWeight = 0;
+                guideSlack = 0;
             }
             ybp = new GrayF32[levels];
             source = new int[levels][];
@@ -221,7 +226,7 @@ public final class ImageAnalogy {
             nn.setPoints(reduced, true);
             report();
             NearestNeighbor.Search<float[]> search = nn.createSearch();
-            NnData<float[]> hit = new NnData<>();
+            DogArray<NnData<float[]>> hits = new DogArray<>(NnData::new);
             int[] pixelOf = new int[points.size()];
             for (int i = 0; i < candidate.length; i++) if (candidate[i] >= 0) pixelOf[candidate[i]] = i;
 
@@ -233,6 +238,12 @@ public final class ImageAnalogy {
             int[] s = new int[b.width * b.height];
             java.util.Arrays.fill(s, -1);
             source[l] = s;
+            int[] used = new int[a.width * a.height];
+            double fair = Math.max(1, count(tm) / (double) points.size());
+            double reuse = p.reuse() / fair;
+            float[] slack = guideB == null ? null : AnalogyGuide.slackOf(guideB[0][l], guideB[1][l], l, guideSlack);
+            SplittableRandom jitter = new SplittableRandom(p.seed() * 131 + l);
+            int k = Math.min(p.candidates(), points.size());
             float[] q = new float[length];
             float[] qr = new float[pca.dims()];
             double factor = 1 + Math.pow(2, -l) * p.kappa();
@@ -241,25 +252,39 @@ public final class ImageAnalogy {
                     int qi = y * b.width + x;
                     if (tm.data[qi] == 0) continue;
                     f.extract(b, bp, bc, bpc, x, y, q);
-                    if (guideB != null) guided(guideB, l, qi, q);
+                    float sq = 0;
+                    if (guideB != null) {
+                        guided(guideB, l, qi, q);
+                        sq = slack[qi];
+                        jittered(q, sq, jitter);
+                    }
                     pca.project(q, qr);
-                    search.findNearest(qr, -1, hit);
-                    int best = pixelOf[hit.index];
-                    double dApp = FeatureDistance.squared(q, points.get(hit.index));
+                    if (guideB != null) guided(guideB, l, qi, q);
+                    search.findNearest(qr, -1, k, hits);
+                    int best = -1;
+                    double dApp = Double.POSITIVE_INFINITY;
+                    for (int h = 0; h < hits.size; h++) {
+                        int ci = hits.get(h).index;
+                        double d = distance(q, points.get(ci), sq) * (1 + reuse * used[pixelOf[ci]]);
+                        if (d < dApp) {
+                            dApp = d;
+                            best = pixelOf[ci];
+                        }
+                    }
                     int bestCoh = -1;
                     double dCoh = Double.POSITIVE_INFINITY;
-                    for (int k = 0; k < f.causalCount(); k++) {
-                        int rx = x + f.causalDx(k);
-                        int ry = y + f.causalDy(k);
+                    for (int c = 0; c < f.causalCount(); c++) {
+                        int rx = x + f.causalDx(c);
+                        int ry = y + f.causalDy(c);
                         if (rx < 0 || ry < 0 || rx >= b.width || ry >= b.height) continue;
                         int sr = s[ry * b.width + rx];
                         if (sr < 0) continue;
-                        int cx = sr % a.width - f.causalDx(k);
-                        int cy = sr / a.width - f.causalDy(k);
+                        int cx = sr % a.width - f.causalDx(c);
+                        int cy = sr / a.width - f.causalDy(c);
                         if (cx < 0 || cy < 0 || cx >= a.width || cy >= a.height) continue;
                         int ci = candidate[cy * a.width + cx];
                         if (ci < 0) continue;
-                        double d = FeatureDistance.squared(q, points.get(ci));
+                        double d = distance(q, points.get(ci), sq) * (1 + reuse * used[pixelOf[ci]]);
                         if (d < dCoh) {
                             dCoh = d;
                             bestCoh = pixelOf[ci];
@@ -268,6 +293,7 @@ public final class ImageAnalogy {
                     boolean useCoh = bestCoh >= 0 && dCoh <= dApp * factor;
                     int chosen = useCoh ? bestCoh : best;
                     s[qi] = chosen;
+                    used[chosen]++;
                     bp.data[qi] = ap.data[chosen];
                     if (l == 0) {
                         finest++;
@@ -277,6 +303,27 @@ public final class ImageAnalogy {
                 }
             }
             report();
+        }
+
+        /**
+         * Squared feature distance with the guide's slack: the appearance entries as they are, the guide's two by
+         * weight² (max(0, distance − slack))² ({@link AnalogyGuide}).
+         */
+        private double distance(float[] q, float[] v, float slack) {
+            if (guideA == null) return FeatureDistance.squared(q, v);
+            int n = q.length - 2;
+            double app = FeatureDistance.squared(q, v, n);
+            double gx = q[n] - v[n], gy = q[n + 1] - v[n + 1];
+            double off = Math.sqrt(gx * gx + gy * gy) - guideWeight * slack;
+            return off <= 0 ? app : app + off * off;
+        }
+
+        /** Moves the guide entries of a query to a uniform random point within {@code slack} of its place. */
+        private void jittered(float[] q, float slack, SplittableRandom rnd) {
+            if (slack <= 0) return;
+            double r = slack * Math.sqrt(rnd.nextDouble()), t = 2 * Math.PI * rnd.nextDouble();
+            q[q.length - 2] += (float) (guideWeight * r * Math.cos(t));
+            q[q.length - 1] += (float) (guideWeight * r * Math.sin(t));
         }
 
         /** The guide's two entries at the end of a feature vector. */
