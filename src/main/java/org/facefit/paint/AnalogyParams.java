@@ -15,9 +15,9 @@ package org.facefit.paint;
  * @param remapLuminance match the mean and standard deviation of A's luminance to B's (§3.4)
  * @param colour        how B′ gets its colour
  * @param candidates    approximate nearest neighbours judged per pixel (the best of them after the reuse penalty)
- * @param reuse         reuse penalty β: a candidate p costs d (1 + β n(p) / n̄), n(p) the pixels already copied
- *                      from p at this level and n̄ = max(1, target pixels ÷ source pixels) its fair share, so the
- *                      synthesis spreads its copies over the example instead of tiling one patch (0 for none)
+ * @param reuse         reuse penalty β: a candidate p costs d (1 + β max(0, n(p) − n̄) / n̄), n(p) the pixels already
+ *                      copied from p at this level and n̄ = max(1, target pixels ÷ source pixels) its fair share, so
+ *                      the synthesis spreads its copies over the example instead of tiling one patch (0 for none)
  */
 public record AnalogyParams(int levels, int fineSize, int coarseSize, double kappa, int searchNodes, int trees,
                             long seed, boolean remapLuminance, ColourMode colour, int candidates, double reuse) {
@@ -51,7 +51,7 @@ public record AnalogyParams(int levels, int fineSize, int coarseSize, double kap
 
     /** Candidates of the approximate search by default. */
     public static final int DEFAULT_CANDIDATES = 6;
-    /** Reuse penalty by default: a pixel used its fair share of times costs twice its distance. */
+    /** Reuse penalty by default: a pixel used twice its fair share of times costs twice its distance. */
     public static final double DEFAULT_REUSE = 1;
 
     public AnalogyParams withSeed(long s) {

@@ -240,7 +240,7 @@ public final class ImageAnalogy {
             source[l] = s;
             int[] used = new int[a.width * a.height];
             double fair = Math.max(1, count(tm) / (double) points.size());
-            double reuse = p.reuse() / fair;
+            double reuse = p.reuse();
             float[] slack = guideB == null ? null : AnalogyGuide.slackOf(guideB[0][l], guideB[1][l], l, guideSlack);
             SplittableRandom jitter = new SplittableRandom(p.seed() * 131 + l);
             int k = Math.min(p.candidates(), points.size());
@@ -265,7 +265,7 @@ public final class ImageAnalogy {
                     double dApp = Double.POSITIVE_INFINITY;
                     for (int h = 0; h < hits.size; h++) {
                         int ci = hits.get(h).index;
-                        double d = distance(q, points.get(ci), sq) * (1 + reuse * used[pixelOf[ci]]);
+                        double d = distance(q, points.get(ci), sq) * penalty(used[pixelOf[ci]], fair, reuse);
                         if (d < dApp) {
                             dApp = d;
                             best = pixelOf[ci];
@@ -284,7 +284,7 @@ public final class ImageAnalogy {
                         if (cx < 0 || cy < 0 || cx >= a.width || cy >= a.height) continue;
                         int ci = candidate[cy * a.width + cx];
                         if (ci < 0) continue;
-                        double d = distance(q, points.get(ci), sq) * (1 + reuse * used[pixelOf[ci]]);
+                        double d = distance(q, points.get(ci), sq) * penalty(used[pixelOf[ci]], fair, reuse);
                         if (d < dCoh) {
                             dCoh = d;
                             bestCoh = pixelOf[ci];
@@ -316,6 +316,11 @@ public final class ImageAnalogy {
             double gx = q[n] - v[n], gy = q[n + 1] - v[n + 1];
             double off = Math.sqrt(gx * gx + gy * gy) - guideWeight * slack;
             return off <= 0 ? app : app + off * off;
+        }
+
+        /** The reuse factor 1 + β max(0, n − n̄) / n̄ of a candidate already copied n times ({@link AnalogyParams#reuse()}). */
+        private static double penalty(int n, double fair, double beta) {
+            return n <= fair ? 1 : 1 + beta * (n - fair) / fair;
         }
 
         /** Moves the guide entries of a query to a uniform random point within {@code slack} of its place. */
