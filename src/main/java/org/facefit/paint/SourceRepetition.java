@@ -6,8 +6,8 @@ import boofcv.struct.image.GrayU8;
  * How unevenly an analogy's output draws on its example: the texels copied from the most used small window of A′,
  * relative to the share that window would get if every source pixel were used equally often. Repeated patches — the
  * same few example pixels tiled over a large target — make one window's share many times its fair one; a synthesis
- * that spreads its copies over the example stays near 1 (a fair die thrown as often gives about 1.1–1.5 on these
- * window sizes). The measure reads only the source map, so it does not depend on the image content.
+ * that spreads its copies over the example stays near 1 (uniformly random copies, 20 per source pixel, give 1.16 on
+ * 5 × 5 windows). The measure reads only the source map, so it does not depend on the image content.
  *
  * @param overuse       the largest (texels copied from a window ÷ its source pixels) ÷ (texels ÷ source pixels)
  *                      over all windows lying at least half in the source mask
