@@ -29,7 +29,8 @@ import org.facefit.param.MeshRegion;
  * barycentric s, both from the texture as it was before this step, so a source that an earlier fill replaced
  * (background) brings the fill (the person's hair) with it; the colours are blended, not the positions, since the UV
  * and the camera image of one point can lie far apart (a blend of positions samples whatever lies between). A source
- * outside the image, or one that is photo background left as it is, leaves the pixel alone.
+ * outside the image or within {@link #FRAME_PX} of its frame, or one that is photo background left as it is, leaves
+ * the pixel alone (it keeps the fill from the person that the earlier steps put there).
  */
 public final class HeadReprojection {
     /** Visibility n·d below which the photo is not used for the surface (about 87° from the camera). */
@@ -40,6 +41,12 @@ public final class HeadReprojection {
     public static final double RESIDUAL_DECAY = 0.3;
     /** Height above the cut, in face-border radii, over which the weight rises from 0 to 1. */
     public static final double CUT_BAND = 0.2;
+    /**
+     * Sources within this many pixels of the photo's frame count as off the photo: a surface point imaged on the
+     * frame's outermost rows or columns lies, as a rule, beyond where the photo was cut, and the frame's pixels
+     * repeated over it would be the streaks of a clamped edge.
+     */
+    public static final int FRAME_PX = 2;
 
     /** What {@link #apply} did: pixels changed, and pixels left because their source was off the image or background. */
     public record Result(boolean[] changed, int pixels, int skipped) {
@@ -108,7 +115,7 @@ public final class HeadReprojection {
                 int px = (int) Math.floor(b0 * sx[a] + b1 * sx[b] + b2 * sx[c]);
                 int py = (int) Math.floor(b0 * sy[a] + b1 * sy[b] + b2 * sy[c]);
                 int from = py * w + px;
-                if (px < 0 || py < 0 || px >= w || py >= h
+                if (px < FRAME_PX || py < FRAME_PX || px >= w - FRAME_PX || py >= h - FRAME_PX
                         || (background != null && background[from] && (replaced == null || !replaced[from]))) {
                     counts[1]++;
                     return;

@@ -1,5 +1,6 @@
 package org.facefit.texture;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import boofcv.struct.image.InterleavedU8;
@@ -21,6 +22,12 @@ class HeadReprojectionTest {
     /** At most this share of them may show hair when every source is background (the fill must be used). */
     static final double MAX_HAIR_FROM_FILL = 0.0;
     static final int FILL = 0xFFC88C6E;
+    /** The photo's edge rows in {@link #sourcesOffThePhotoTakeNoEdgeColour}: a colour nothing else has. */
+    static final int EDGE = 0xFFFF00FF;
+    /** The UVs moved up by this share of the texture's height: the crown's camera images leave the photo's top. */
+    static final double SHIFT = 0.3;
+    /** A texel within this distance (8-bit levels, mean over r, g, b) of {@link #EDGE} took the edge's colour. */
+    static final double EDGE_TOL = 60;
 
     static InterleavedU8 photo;
     static SkinStatistics skin;
@@ -75,5 +82,27 @@ class HeadReprojectionTest {
         double share = hairShare(true);
         System.out.printf("reprojection, background sources: hair on %.3f of the crown vertices%n", share);
         assertTrue(share <= MAX_HAIR_FROM_FILL, "crown vertices showing hair although every source is background: " + share);
+    }
+
+    @Test
+    void sourcesOffThePhotoTakeNoEdgeColour() {
+        int w = HairFillCrownTest.w, h = HairFillCrownTest.h, n = w * h;
+        double[] uv = HairFillCrownTest.uv.clone();
+        for (int v = 1; v < uv.length; v += 2) uv[v] += SHIFT;
+        int[] direct = Rgba.toArgb(photo);
+        for (int y = 0; y < 2; y++) for (int x = 0; x < w; x++) direct[y * w + x] = EDGE;
+        int[] filled = new int[n];
+        Arrays.fill(filled, FILL);
+        boolean[] isFace = new boolean[HairFillCrownTest.mesh.triangleCount()];
+        for (int t : HairFillCrownTest.snap.regionTriangles()) isFace[t] = true;
+        HeadReprojection.Result r = HeadReprojection.apply(new int[][] {filled}, w, h, HairFillCrownTest.mesh, uv, isFace,
+                new boolean[n], VertexNormals.compute(HairFillCrownTest.mesh), Double.NEGATIVE_INFINITY, new boolean[n], null,
+                new int[][] {direct});
+        int edgeColoured = 0;
+        for (int i = 0; i < n; i++) if (r.changed()[i] && MirrorFillSeamTest.colourDistance(filled[i], EDGE) < EDGE_TOL) edgeColoured++;
+        System.out.printf("reprojection, UVs %.2f up: %d texels with sources off the photo, %d changed, %d edge-coloured%n",
+                SHIFT, r.skipped(), r.pixels(), edgeColoured);
+        assertTrue(r.skipped() > 100, "texels whose camera image is off the photo: " + r.skipped());
+        assertEquals(0, edgeColoured, "texels that took the photo's edge colour");
     }
 }
