@@ -28,9 +28,9 @@ import org.facefit.mesh.Mesh;
  *       For a frontal face both sides are equally turned away (e′ = e) and nothing changes.</li>
  *   <li>Exposure: the two sides of a turned face are lit differently. In the band's half that the photo
  *       shows in full (0 &lt; w &lt; 1 and e ≥ {@link #HIDDEN_VISIBILITY}, where the texel's own colour is the
- *       camera's, {@link HeadReprojection#FULL_VISIBILITY}), the mean of each colour channel is measured on
- *       either side; the mirror samples of the first image are scaled by the ratio (own / mirror, within
- *       1/{@link #MAX_GAIN} … {@link #MAX_GAIN}) so their mean matches the own side's across the seam.</li>
+ *       camera's, {@link HeadReprojection#FULL_VISIBILITY}), the mean luma is measured on either side; the
+ *       mirror samples of the first image are scaled by the ratio (own / mirror, within 1/{@link #MAX_GAIN} …
+ *       {@link #MAX_GAIN}; one gain for the three channels) so their mean matches the own side's across the seam.</li>
  * </ul>
  * The result per texel is (1 − w)·own + w·gain·mirror, with own and mirror both read from the images as they
  * were before this step.
@@ -151,25 +151,23 @@ public final class MirrorFill {
     }
 
     /**
-     * Per colour channel (b, g, r) the ratio of the own texels' mean to the mirror samples' mean over the band
-     * texels {@code band}, within 1/{@link #MAX_GAIN} … {@link #MAX_GAIN}; 1 with fewer than
-     * {@link #MIN_BAND_TEXELS} band texels.
+     * The exposure gain, the same for the three colour channels: the ratio of the own texels' mean luma
+     * (Rec. 601: 0.299 R + 0.587 G + 0.114 B) to the mirror samples' over the band texels {@code band}, within
+     * 1/{@link #MAX_GAIN} … {@link #MAX_GAIN}; 1 with fewer than {@link #MIN_BAND_TEXELS} band texels. One gain
+     * for all channels: the band holds different things on the two sides (hair beside skin), and per-channel
+     * ratios of different things tint the mirrored side.
      */
     static double[] gain(int[] own, int[] mirrored, boolean[] band) {
-        double[] so = new double[3], sm = new double[3];
+        double so = 0, sm = 0;
         int count = 0;
         for (int i = 0; i < own.length; i++) {
             if (!band[i]) continue;
             count++;
-            for (int ch = 0; ch < 3; ch++) {
-                so[ch] += (own[i] >>> (8 * ch)) & 255;
-                sm[ch] += (mirrored[i] >>> (8 * ch)) & 255;
-            }
+            so += SkinStatistics.luma(own[i]);
+            sm += SkinStatistics.luma(mirrored[i]);
         }
-        double[] g = {1, 1, 1};
-        if (count < MIN_BAND_TEXELS) return g;
-        for (int ch = 0; ch < 3; ch++) g[ch] = sm[ch] > 0 ? Math.max(1 / MAX_GAIN, Math.min(MAX_GAIN, so[ch] / sm[ch])) : 1;
-        return g;
+        double g = count < MIN_BAND_TEXELS || !(sm > 0) ? 1 : Math.max(1 / MAX_GAIN, Math.min(MAX_GAIN, so / sm));
+        return new double[] {g, g, g};
     }
 
     /** The colour channels of an ARGB colour times {@code gain} (b, g, r), clamped to 0–255; alpha kept. */
