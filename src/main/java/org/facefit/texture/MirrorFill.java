@@ -121,7 +121,10 @@ public final class MirrorFill {
             int a = tris[3 * t], b = tris[3 * t + 1], c = tris[3 * t + 2];
             int ma = mirror[a], mb = mirror[b], mc = mirror[c];
             if (ma < 0 || mb < 0 || mc < 0) continue;
+            // each factor of the weight is a ramp of a quantity linear over the triangle: 0 at its three corners, 0 inside
             if (Math.min(vis[a], Math.min(vis[b], vis[c])) >= HIDDEN_VISIBILITY + FEATHER) continue;
+            if (Math.max(vis[ma] - vis[a], Math.max(vis[mb] - vis[b], vis[mc] - vis[c])) <= MARGIN - FEATHER) continue;
+            if (Math.max(vis[ma], Math.max(vis[mb], vis[mc])) <= HeadReprojection.MIN_VISIBILITY) continue;
             UvRaster.triangle(uv, tris, t, w, h, (x, y, b0, b1, b2) -> {
                 int i = y * w + x;
                 if (guard[i]) return;
