@@ -59,6 +59,8 @@ public final class MainWindow extends JFrame {
     /** The warnings of the last mesh read, and its file name (for the messages window). */
     private List<String> lastWarnings = List.of();
     private String lastWarningsFile = "";
+    /** Ends the status line of an open while the mapping of what was opened is being made, and once it is ready. */
+    static final String MAPPING_NOTE = " — making its mapping…", MAPPED_NOTE = " — its mapping is ready";
     private String meshName = "no mesh";
     private String textureName = "no texture";
     private BufferedImage photo;
@@ -94,6 +96,7 @@ public final class MainWindow extends JFrame {
         bar.add(craftMode.menu().menu(), Math.min(3, bar.getMenuCount()));
         headView = HeadView.of(view, () -> setMode(ViewMode.TEXTURED));
         editTools.setViewTexture(headView::headTexture);
+        editTools.setViewHead(headView::headMapped);
         paintMenu = new PaintMenu(this, headView, document, status::message).install(craftMode.menu().menu());
         editTools.onMappingProgress(busy -> {
             if (busy) {
@@ -101,8 +104,10 @@ public final class MainWindow extends JFrame {
                 return;
             }
             status.endBusy();
+            if (editTools.preparing()) return; // a newer build runs
             String m = status.messageText();
-            if (m.startsWith("Preparing the mapping") || m.startsWith("Default project") || m.startsWith("Default head")) {
+            if (m.endsWith(MAPPING_NOTE)) status.message(m.substring(0, m.length() - MAPPING_NOTE.length()) + MAPPED_NOTE);
+            else if (m.startsWith("Preparing the mapping") || m.startsWith("Default project") || m.startsWith("Default head")) {
                 status.message("Mapping ready: Points and Template modes are on");
             }
         });
@@ -141,21 +146,27 @@ public final class MainWindow extends JFrame {
         setLocationRelativeTo(null);
     }
 
-    /** Shows a mesh that is already in memory. */
+    /**
+     * Shows a mesh that is already in memory. While its mapping is being made it is drawn untextured (never the photo
+     * on its own UVs); the mapped head and its texture then replace it together.
+     */
     public void showMesh(Mesh mesh, String name) {
         meshName = name;
         headView.headMesh(mesh);
         status.showMesh(name, mesh);
-        editTools.meshShown(mesh);
+        if (editTools.meshShown(mesh)) headView.headTexture(null);
         updateTitle();
     }
 
+    /**
+     * Shows a photo. With a mesh shown, the view keeps the head, its UVs and texture until the photo's mapping is ready,
+     * then shows the newly mapped head with it in one step ({@link EditTools#setViewHead}).
+     */
     public void showTexture(BufferedImage image, String name) {
         textureName = name;
         photo = image;
         suggestPoints.photoChanged();
-        headView.headTexture(image);
-        editTools.textureShown(image);
+        if (!editTools.textureShown(image)) headView.headTexture(image);
         status.showTexture(name, image.getWidth(), image.getHeight());
         if (view.mode() != ViewMode.TEXTURED) setMode(ViewMode.TEXTURED);
     }
@@ -234,8 +245,8 @@ public final class MainWindow extends JFrame {
         List<String> w = r.warnings();
         lastWarnings = w;
         lastWarningsFile = file.getFileName().toString();
-        if (w.isEmpty()) status.message(line);
-        else status.messageWithDetails(line + " — " + w.get(0), w.size(), this::showMessages);
+        if (w.isEmpty()) status.message(withMappingNote(line));
+        else status.messageWithDetails(withMappingNote(line + " — " + w.get(0)), w.size(), this::showMessages);
         if (messages != null && messages.isVisible()) showMessages();
     }
 
@@ -246,8 +257,8 @@ public final class MainWindow extends JFrame {
         showTexture(img, file.getFileName().toString());
         String line = "Using the " + img.getWidth() + " × " + img.getHeight() + " texture embedded in " + file.getFileName()
                 + ": " + change;
-        if (r.warnings().isEmpty()) status.message(line);
-        else status.messageWithDetails(line, r.warnings().size(), this::showMessages);
+        if (r.warnings().isEmpty()) status.message(withMappingNote(line));
+        else status.messageWithDetails(withMappingNote(line), r.warnings().size(), this::showMessages);
     }
 
     /** The messages window with every warning of the last mesh read (the status bar's "N warnings…"). */
@@ -259,7 +270,12 @@ public final class MainWindow extends JFrame {
         showTexture(img, file.getFileName().toString());
         recent.add(file);
         fileMenu.refreshRecent();
-        status.message(line);
+        status.message(withMappingNote(line));
+    }
+
+    /** {@code line}, saying so at its end while the mapping of what it opened is being made. */
+    private String withMappingNote(String line) {
+        return editTools.preparing() ? line + MAPPING_NOTE : line;
     }
 
     public void setMode(ViewMode mode) {

@@ -139,6 +139,9 @@ class MainWindowTest {
         ImageIO.write(g, "png", green.toFile());
         on(() -> window.openTexture(green)).get(PAINT_TIMEOUT_S, TimeUnit.SECONDS);
         waitUntil(() -> on(() -> window.textureName()).equals("green.png"));
+        // The head keeps its texture until the green texture's mapping is ready, then shows both together.
+        waitUntil(() -> on(() -> !window.editTools().preparing() && window.view().texture() != null
+                && window.view().texture().getWidth() == 64));
         assertEquals(ViewMode.TEXTURED, on(() -> window.view().mode()));
         BufferedImage shot = canvasPart(settleAndCaptureWindow("main-window-green.png"));
         double head = headShare(shot);

@@ -52,6 +52,8 @@ public final class EditTools {
     private final ProjectDocument document;
     private final RenderingTexture renderingTexture;
     private Consumer<java.awt.image.BufferedImage> viewTexture;
+    /** Where a mapped head goes with its texture, in one step (default: straight into the 3D view, the camera kept). */
+    private java.util.function.BiConsumer<Mesh, BufferedImage> viewHead;
     /** The column at the window's east side: the points table and the template panel. */
     private final JPanel side = new JPanel(new BorderLayout());
     private final TextureWorkspace workspace = new TextureWorkspace();
@@ -67,7 +69,7 @@ public final class EditTools {
     private Mesh mesh, restShape;
     /** The controller dropped by the last rebuild, until its successor exists. */
     private EditController retiredController;
-    /** One session build at a time: they write the shared mesh's positions. */
+    /** One session build at a time (two cores; each maps its own copy of the rest shape). */
     private final Object buildLock = new Object();
     private EditMouse viewMouse;
     private DragWorker dragWorker;
@@ -88,12 +90,24 @@ public final class EditTools {
         this.view = view;
         this.document = document;
         this.viewTexture = view::setTexture;
+        this.viewHead = (m, t) -> {
+            view.replaceMesh(m);
+            view.setTexture(t);
+        };
         this.renderingTexture = new RenderingTexture(img -> viewTexture.accept(img));
     }
 
     /** Where the rendering texture of the mapping goes (default: straight into the 3D view); event thread. */
     public void setViewTexture(Consumer<java.awt.image.BufferedImage> c) {
         viewTexture = java.util.Objects.requireNonNull(c);
+    }
+
+    /**
+     * Where a new mapping's head and its texture go together once the mapping is ready (default: the 3D view, the
+     * camera kept), the previous head and texture being shown until then; event thread.
+     */
+    public void setViewHead(java.util.function.BiConsumer<Mesh, BufferedImage> c) {
+        viewHead = java.util.Objects.requireNonNull(c);
     }
 
     /**
@@ -135,6 +149,9 @@ public final class EditTools {
 
     /** The running session start, or null (tests wait on it). */
     public SwingWorker<SessionEditModel, Void> starting() { return starting; }
+
+    /** Whether a mapping is being prepared for the shown mesh and texture. */
+    public boolean preparing() { return starting != null && !starting.isDone(); }
 
     private void buildShell() {
         message.setBorder(BorderFactory.createEmptyBorder(4, 6, 4, 6));
@@ -182,21 +199,28 @@ public final class EditTools {
     }
 
     /**
-     * Called by the window when it shows a texture: with a mesh shown, the mapping is built again
-     * (the texture's size and the project's texture points may have changed).
+     * Called by the window when it shows a texture: with a mesh shown, the mapping is built again (the texture's
+     * size and the project's texture points may have changed) and the head with the new texture goes to the view
+     * when it is ready ({@link #setViewHead}). Returns whether a mapping is being made for it: if not, the caller
+     * shows the texture itself.
      */
-    public void textureShown(BufferedImage image) {
+    public boolean textureShown(BufferedImage image) {
         texture = image;
         renderingTexture.photoShown(image);
-        if (texturePanel != null) texturePanel.setImage(image);
-        if (mesh != null) startSession();
+        if (mesh == null) return false;
+        startSession();
+        return true;
     }
 
-    /** Called by the window when it shows a mesh: starts the mapping if a texture is there. */
-    public void meshShown(Mesh mesh) {
+    /**
+     * Called by the window when it shows a mesh: starts the mapping if a texture is there. Returns whether a mapping
+     * is being made (its UVs and texture then come with {@link #setViewHead}).
+     */
+    public boolean meshShown(Mesh mesh) {
         this.mesh = mesh;
         this.restShape = mesh == null ? null : mesh.copy();
         startSession();
+        return preparing();
     }
 
     /**
@@ -208,11 +232,13 @@ public final class EditTools {
     /**
      * Builds the mapping session in the background for the shown mesh and texture, on the
      * document's project (the embedded default project when the document is still the empty one on
-     * the embedded head). The mesh is first put back to its rest shape, so that the stored template
-     * parameters are applied once; builds run one at a time (the mesh is shared), a newer one wins:
-     * it cancels the one before, whose untangle (the longest part on a big head: seconds to a minute
-     * at 51k vertices, cold) then stops between optimiser steps instead of holding the mesh. No modal
-     * window: the panel's message line says it, and {@link #onMappingProgress} (the status bar) shows progress.
+     * the embedded head). The session maps a copy of the mesh's rest shape, so that the stored template
+     * parameters are applied once and the view keeps the previous head, its UVs and texture until the new
+     * mapping and its rendering texture are ready; then both go to the view in one step ({@link #setViewHead}).
+     * A mapping that fails shows the texture on the mesh's own UVs. Builds run one at a time (two cores), a
+     * newer one wins: it cancels the one before, whose untangle (the longest part on a big head: seconds to a
+     * minute at 51k vertices, cold) then stops between optimiser steps. No modal window: the panel's message
+     * line says it, and {@link #onMappingProgress} (the status bar) shows progress.
      */
     private void startSession() {
         detach();
@@ -221,60 +247,60 @@ public final class EditTools {
         Project doc = document.project();
         boolean emptyDefault = doc.correspondences().isEmpty() && Project.EMBEDDED_HEAD.equals(doc.meshSource());
         Project project = emptyDefault ? Project.defaultProject() : doc;
-        int w = texture.getWidth(), h = texture.getHeight();
-        Mesh target = mesh, rest = restShape;
         message.setText("Preparing the mapping…");
         mappingProgress.accept(true);
-        starting = new SwingWorker<>() {
-            @Override
-            protected SessionEditModel doInBackground() {
-                synchronized (buildLock) {
-                    if (isCancelled()) return null;
-                    System.arraycopy(rest.positions(), 0, target.positions(), 0, rest.positions().length);
-                    target.markPositionsChanged();
-                    MappingSession session = new MappingSession(project, target, w, h);
-                    session.setUntangleStop(this::isCancelled);
-                    SessionEditModel m = new SessionEditModel(session);
-                    if (isCancelled()) return null;
-                    session.setUntangleStop(null);
-                    return m;
-                }
-            }
-
-            @Override
-            protected void done() {
-                mappingProgress.accept(false);
-                if (starting != this) return; // another mesh came meanwhile
-                if (isCancelled()) {
-                    message.setText("Preparing the mapping was cancelled; open the mesh or texture again to map.");
-                    status.accept(message.getText());
-                    return;
-                }
-                try {
-                    SessionEditModel m = get();
-                    if (project != document.project()) document.replace(project, null, false);
-                    document.setMappingSession(m.session());
-                    start(m);
-                    sessionStarted.run();
-                    // Success is the editor's line; the status bar keeps what the operator did (a fit, an open, an undo).
-                    if (m.problem() != null) status.accept("The mapping has a problem: " + m.problem());
-                } catch (Exception e) {
-                    Throwable t = e.getCause() != null ? e.getCause() : e;
-                    message.setText("No mapping for this mesh: " + t.getMessage());
-                    status.accept(message.getText());
-                }
-            }
-        };
+        starting = new MappingBuild(project, restShape, texture, buildLock, this::built);
         SwingWorker<SessionEditModel, Void> build = starting;
         if (sessionGate == null || sessionGate.toCompletableFuture().isDone()) build.execute();
         else sessionGate.whenComplete((r, e) -> build.execute());
+    }
+
+    /** A build ended (event thread): the newest one shows its head and starts the editor on it. */
+    private void built(MappingBuild b) {
+        try {
+            finish(b);
+        } finally {
+            mappingProgress.accept(false);
+        }
+    }
+
+    private void finish(MappingBuild b) {
+        if (starting != b) return; // another mesh came meanwhile
+        if (b.isCancelled()) {
+            message.setText("Preparing the mapping was cancelled; open the mesh or texture again to map.");
+            status.accept(message.getText());
+            return;
+        }
+        SessionEditModel m;
+        try {
+            m = b.get();
+        } catch (Exception e) {
+            Throwable t = e.getCause() != null ? e.getCause() : e;
+            viewHead.accept(b.rest().copy(), b.photo());
+            message.setText("No mapping for this mesh: " + t.getMessage());
+            status.accept(message.getText());
+            return;
+        }
+        try {
+            if (b.project() != document.project()) document.replace(b.project(), null, false);
+            document.setMappingSession(m.session());
+            viewHead.accept(m.mesh(), b.filled() != null ? b.filled() : b.photo());
+            renderingTexture.shownWith(m.session(), b.filled());
+            start(m);
+            sessionStarted.run();
+        } catch (RuntimeException e) {
+            message.setText("No mapping for this mesh: " + e.getMessage());
+            status.accept(message.getText());
+            return;
+        }
+        // Success is the editor's line; the status bar keeps what the operator did (a fit, an open, an undo).
+        if (m.problem() != null) status.accept("The mapping has a problem: " + m.problem());
     }
 
     /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
     private void detach() {
         if (controller == null) return;
         controller.retire();
-        view.setCaps(null);
         retiredController = controller;
         controller.setMode(EditMode.VIEW);
         dragWorker.shutdown();

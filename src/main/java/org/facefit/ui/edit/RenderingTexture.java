@@ -75,6 +75,26 @@ final class RenderingTexture {
         }.execute();
     }
 
+    /**
+     * The rendering texture of a session just built, made on the calling thread (the build's background thread,
+     * before the session is shown), or null when the fill is off or does not apply yet (another texture size, a
+     * mapping not settled): then the view gets the photo and {@link #update} fills later.
+     */
+    static BufferedImage prepare(BufferedImage photoImage, MappingSession session) {
+        if (photoImage == null || !session.isSettled() || !session.project().mapping().fillsOutside()) return null;
+        if (photoImage.getWidth() != session.textureWidth() || photoImage.getHeight() != session.textureHeight()) return null;
+        Mesh mesh = Mesh.of(session.mesh().positions().clone(), session.mesh().triangles().clone());
+        return ImageFiles.toBufferedImage(RestOfHeadFill.prepare(ImageFiles.fromBufferedImage(photoImage), mesh, session.snapshot(),
+                RestOfHeadFill.Config.DEFAULT).texture());
+    }
+
+    /** The view was given {@code filled} ({@link #prepare} of {@code session}; null: the photo) together with the session's UVs. */
+    void shownWith(MappingSession session, BufferedImage filled) {
+        generation++;
+        filledUv = filled == null ? null : session.snapshot().uv();
+        filledShown = filled != null;
+    }
+
     static double largestMovePx(double[] a, double[] b, int width, int height) {
         if (a.length != b.length) return Double.POSITIVE_INFINITY;
         double max = 0;

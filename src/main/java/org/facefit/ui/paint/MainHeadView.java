@@ -37,6 +37,18 @@ public final class MainHeadView implements HeadView {
         if (!painted) view.setTexture(t);
     }
 
+    /**
+     * The head mapped anew ({@code m}, the same head as shown with other UVs) and its texture: both shown at once, the
+     * camera where it is, unless a painting is shown.
+     */
+    public void headMapped(Mesh m, BufferedImage t) {
+        headMesh = m;
+        headTexture = t;
+        if (painted) return;
+        view.replaceMesh(m);
+        view.setTexture(t);
+    }
+
     /** Whether a painted face is shown. */
     public boolean showsPainting() { return painted; }
 

@@ -232,11 +232,17 @@ public final class GLView extends AWTGLCanvas {
 
     /** Shows a mesh and frames it from the front. */
     public void setMesh(Mesh m) {
+        replaceMesh(m);
+        fit();
+    }
+
+    /** Shows {@code m} in place of the shown mesh (the same head mapped anew: caps dropped), the camera where it is. */
+    public void replaceMesh(Mesh m) {
         mesh = m;
         caps = null;
         bounds = null;
         renderer.setMesh(m);
-        fit();
+        repaint();
     }
 
     /**
