@@ -97,6 +97,7 @@ public final class MainWindow extends JFrame {
         headView = HeadView.of(view, () -> setMode(ViewMode.TEXTURED));
         editTools.setViewTexture(headView::headTexture);
         editTools.setViewHead(headView::headMapped);
+        editTools.setHeadShown(() -> !headView.showsPainting());
         paintMenu = new PaintMenu(this, headView, document, status::message).install(craftMode.menu().menu());
         editTools.onMappingProgress(busy -> {
             if (busy) {

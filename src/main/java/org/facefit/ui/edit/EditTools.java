@@ -79,6 +79,8 @@ public final class EditTools {
     private boolean shownBusy;
     private Runnable sessionStarted = () -> { };
     private Consumer<String> status = s -> { };
+    /** Whether the 3D view shows the head (not a painting in its place): drags draw their live frames only then. */
+    private java.util.function.BooleanSupplier headShown = () -> true;
     private String beforeBusy;
     /** Mapping builds wait for this before they run (the window's first frame at start-up), or null. */
     private java.util.concurrent.CompletionStage<?> sessionGate;
@@ -137,6 +139,9 @@ public final class EditTools {
 
     /** Where a mapping build that failed, was cancelled or has a problem is reported besides the editor's line (the status bar). */
     public void onStatus(Consumer<String> s) { status = s == null ? x -> { } : s; }
+
+    /** Tells whether the 3D view shows the head; while it shows something else (a painting) drags keep it as it is. */
+    public void setHeadShown(java.util.function.BooleanSupplier shown) { headShown = java.util.Objects.requireNonNull(shown); }
 
     /** Runs each time a mapping session is ready (the Edit menu: undo steps waiting for it can run now). */
     public void onSessionStarted(Runnable r) { sessionStarted = r == null ? () -> { } : r; }
@@ -328,19 +333,7 @@ public final class EditTools {
         if (retiredController != null) retiredController.replacedBy(controller);
         retiredController = null;
         controller.setBackground(new SwingBackground());
-        dragWorker = new DragWorker(new DragWorker.Hooks() {
-            @Override public void begin() {
-                JitWarmup.stop();
-                view.setLiveFrames(frames);
-                view.scheduler().setInteractive(true);
-            }
-            @Override public void captured() { view.captureLive(frames, model.mesh()); }
-            @Override public void shown() { view.scheduler().requestFrame(); }
-            @Override public void end() {
-                view.setLiveFrames(null);
-                view.scheduler().setInteractive(false);
-            }
-        });
+        dragWorker = new DragWorker(new DragFrames(view, frames, model.mesh(), headShown, status));
         controller.setDragSteps(dragWorker);
         JitWarmup.startOnce();
         DragWorker worker = dragWorker;
