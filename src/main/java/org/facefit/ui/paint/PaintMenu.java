@@ -9,18 +9,21 @@ import javax.swing.JMenuItem;
 import org.facefit.craft.CraftState;
 import org.facefit.image.io.ImageFiles;
 import org.facefit.paint.job.PaintInputException;
+import org.facefit.paint.job.PaintReplay;
 import org.facefit.paint.job.SavedPaintings;
 import org.facefit.project.Project;
 import org.facefit.project.ProjectPainting;
 import org.facefit.ui.doc.Dialogs;
+import org.facefit.ui.doc.LongTask;
 import org.facefit.ui.doc.ProjectDocument;
 import org.facefit.ui.doc.ProjectSources;
 
 /**
  * The painting's menu items: "Paint from photo…" ({@link PaintDialog}), "Remove painting" and "Painting stages…"
- * ({@link PaintStepperDialog} on the last painting of this session). A painting goes into the project
- * ({@code Project.painting}, saved with it) as one undoable step ({@link PaintedHeadEdit}) and is shown on the face in
- * the main view; a project opened or restored with a painting shows it again.
+ * ({@link PaintStepperDialog} on the project's painting, recomputed from its record when it was not made in this
+ * session). A painting goes into the project ({@code Project.painting}, saved with it) as one undoable step
+ * ({@link PaintedHeadEdit}) and is shown on the face in the main view; a project opened or restored with a painting
+ * shows it again.
  */
 public final class PaintMenu {
     private final Window owner;
@@ -30,6 +33,8 @@ public final class PaintMenu {
     private PaintDialog dialog;
     private PaintedFaceShown last;
     private ShownPainting shown;
+    private LongTask<Replayed> stagesTask;
+    private PaintStepperDialog stepper;
 
     /** The last painting of this session with its record (the stepper needs every intermediate image). */
     private record PaintedFaceShown(org.facefit.paint.job.PaintedFace face, ProjectPainting saved) {
@@ -57,6 +62,7 @@ public final class PaintMenu {
         remove.addActionListener(e -> removePainting());
         JMenuItem stages = new JMenuItem("Painting stages…");
         stages.setName("paint.menu.stages");
+        stages.setToolTipText("The painting's stages, step by step (a painting the project brought is painted again first, with its seed)");
         stages.addActionListener(e -> openStages());
         menu.addSeparator();
         menu.add(paint);
@@ -76,18 +82,84 @@ public final class PaintMenu {
         return dialog;
     }
 
-    /** The stepper on the last painting of this session, or null (and a message) when there is none. */
+    /**
+     * The stepper on the project's painting: at once for the painting made in this session; for one the project brought
+     * (opened, restored) after painting it again from the project's record in the background ({@link PaintReplay},
+     * deterministic with its seed; progress and Cancel), since the project keeps the inputs, not the stages. Returns the
+     * stepper when it opens at once, else null (a message when there is no painting; {@link #stagesTask()} while it is
+     * being recomputed).
+     */
     public PaintStepperDialog openStages() {
         Optional<ProjectPainting> saved = document.project().painting();
-        if (last == null || saved.isEmpty() || !java.util.Arrays.equals(saved.get().png(), last.saved().png())) {
-            String msg = saved.isPresent() ? "The stages are kept for a painting made in this session: paint again to see them."
-                    : "Nothing painted yet: use Paint from photo… first.";
-            if (!Dialogs.current().error(owner, "Painting stages", msg)) status.accept(msg);
+        if (saved.isEmpty()) {
+            message("Nothing painted yet: use Paint from photo… first.");
             return null;
         }
-        PaintStepperDialog d = new PaintStepperDialog(owner, last.face());
-        d.setVisible(true);
-        return d;
+        if (last != null && java.util.Arrays.equals(saved.get().png(), last.saved().png())) return showStages(last.face());
+        if (stagesTask != null && stagesTask.outcome() == LongTask.Outcome.RUNNING) return null;
+        PaintReplay replay;
+        try {
+            replay = PaintReplay.of(document.project());
+        } catch (PaintInputException e) {
+            message("The stages of this painting cannot be recomputed: " + e.getMessage());
+            return null;
+        }
+        status.accept("Recomputing the painting's stages from the project (seed " + saved.get().options().get("seed") + ")…");
+        stagesTask = LongTask.of(owner, "Recomputing the painting's stages", progress -> replayed(replay, progress))
+                .onSuccess(r -> {
+                    if (document.project().painting().orElse(null) != replay.saved()) {
+                        status.accept("The project's painting changed while its stages were recomputed: open them again");
+                        return;
+                    }
+                    last = new PaintedFaceShown(r.face(), replay.saved());
+                    long texels = (long) r.face().texture().width * r.face().texture().height;
+                    status.accept(r.differing() == 0 ? "Stages recomputed from the project: the same texture as saved"
+                            : String.format(java.util.Locale.ROOT, "Stages recomputed from the project; %d of %d texels differ"
+                            + " from the saved painting (its example photo or the painting code changed since)", r.differing(), texels));
+                    showStages(r.face());
+                })
+                .onError(msg -> message("The stages of this painting cannot be recomputed: " + msg))
+                .start();
+        return null;
+    }
+
+    /** A painting painted again, and how many of its texels differ from the saved texture. */
+    private record Replayed(org.facefit.paint.job.PaintedFace face, long differing) {
+    }
+
+    private static Replayed replayed(PaintReplay replay, LongTask.Progress progress) throws Exception {
+        try {
+            org.facefit.paint.job.PaintedFace f = replay.paint(new org.facefit.paint.AnalogyMonitor() {
+                @Override
+                public void progress(long done, long total) {
+                    progress.update((double) done / Math.max(1, total), "Painting the face components again…");
+                }
+
+                @Override
+                public boolean cancelled() {
+                    return progress.cancelRequested();
+                }
+            });
+            return new Replayed(f, replay.differingTexels(f));
+        } catch (org.facefit.paint.AnalogyCancelledException e) {
+            throw new LongTask.Cancelled();
+        }
+    }
+
+    /** The recomputation of the stages started last, or null. */
+    public LongTask<?> stagesTask() { return stagesTask; }
+
+    /** The stepper shown last, or null. */
+    public PaintStepperDialog stepper() { return stepper; }
+
+    private PaintStepperDialog showStages(org.facefit.paint.job.PaintedFace face) {
+        stepper = new PaintStepperDialog(owner, face);
+        stepper.setVisible(true);
+        return stepper;
+    }
+
+    private void message(String msg) {
+        if (!Dialogs.current().error(owner, "Painting stages", msg)) status.accept(msg);
     }
 
     /** The last painting of this session, or null. */
