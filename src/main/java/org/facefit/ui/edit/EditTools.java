@@ -12,14 +12,10 @@ import java.util.List;
 import java.util.Map;
 import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
-import javax.swing.ButtonGroup;
-import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
 import javax.swing.JMenu;
-import javax.swing.JMenuItem;
 import javax.swing.JPanel;
-import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JScrollPane;
 import javax.swing.JToggleButton;
 import java.util.function.Consumer;
@@ -59,9 +55,9 @@ public final class EditTools {
     private final TextureWorkspace workspace = new TextureWorkspace();
     private WorkbenchSplit split;
     private final javax.swing.JTextArea message = new javax.swing.JTextArea("Open a head and a photo to start mapping.");
-    private final JMenu menu = new JMenu("Mapping");
+    private final MappingMenu menu = new MappingMenu(this::setMode, this::deleteSelection,
+            on -> { if (this.controller != null) this.controller.picker().setSnapping(on); });
     private final Map<EditMode, JToggleButton> modeButtons = new EnumMap<>(EditMode.class);
-    private final Map<EditMode, JRadioButtonMenuItem> modeItems = new EnumMap<>(EditMode.class);
     private EditController controller;
     private TexturePanel texturePanel;
     private BufferedImage texture;
@@ -128,7 +124,7 @@ public final class EditTools {
     public TextureWorkspace workspace() { return workspace; }
     /** The split between the 3D view and the texture workspace. */
     public WorkbenchSplit split() { return split; }
-    public JMenu menu() { return menu; }
+    public JMenu menu() { return menu.menu(); }
     /** The 3D view's editing mouse (drag-step counts and times for measurements). */
     public EditMouse viewMouse() { return viewMouse; }
     /** The worker running template drag steps (measurements and tests), or null before a session. */
@@ -176,25 +172,7 @@ public final class EditTools {
         split = new WorkbenchSplit(view, workspace, WorkbenchSplit.node());
         content.add(split, BorderLayout.CENTER);
         content.add(side, BorderLayout.EAST);
-        ButtonGroup group = new ButtonGroup();
-        for (EditMode m : EditMode.values()) {
-            JRadioButtonMenuItem item = new JRadioButtonMenuItem(m.label());
-            item.setEnabled(false);
-            item.addActionListener(e -> setMode(m));
-            group.add(item);
-            menu.add(item);
-            modeItems.put(m, item);
-        }
-        modeItems.get(EditMode.VIEW).setSelected(true);
-        menu.addSeparator();
-        JMenuItem delete = new JMenuItem("Delete point");
-        delete.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0));
-        delete.addActionListener(e -> deleteSelection());
-        menu.add(delete);
-        JCheckBoxMenuItem snap = new JCheckBoxMenuItem("Snap to vertices");
-        snap.addActionListener(e -> { if (controller != null) controller.picker().setSnapping(snap.isSelected()); });
-        menu.add(snap);
-        if (window.getJMenuBar() != null) window.getJMenuBar().add(menu, Math.min(2, window.getJMenuBar().getMenuCount()));
+        if (window.getJMenuBar() != null) window.getJMenuBar().add(menu.menu(), Math.min(2, window.getJMenuBar().getMenuCount()));
         JComponent root = window.getRootPane();
         root.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "facefit.edit.escape");
         root.getActionMap().put("facefit.edit.escape", new AbstractAction() {
@@ -315,8 +293,7 @@ public final class EditTools {
         view.setOverlays(List.of(), EditOverlays.POINT_DIAMETER, List.of());
         controller = null;
         texturePanel = null;
-        for (JRadioButtonMenuItem item : modeItems.values()) item.setEnabled(false);
-        modeItems.get(EditMode.VIEW).setSelected(true);
+        menu.enableModes(false);
         side.removeAll();
         side.add(message, BorderLayout.SOUTH);
         side.revalidate();
@@ -373,7 +350,7 @@ public final class EditTools {
     private void buildPanels() {
         modeButtons.clear();
         modeButtons.putAll(workspace.installTools(controller, this::setMode));
-        for (EditMode m : EditMode.values()) modeItems.get(m).setEnabled(true);
+        menu.enableModes(true);
         workspace.show(texturePanel, controller);
         CorrespondenceList list = new CorrespondenceList(controller);
         TemplatePanel templates = new TemplatePanel(controller);
@@ -418,7 +395,7 @@ public final class EditTools {
         if (controller == null) return;
         controller.setMode(m);
         modeButtons.get(m).setSelected(true);
-        modeItems.get(m).setSelected(true);
+        menu.select(m);
     }
 
     private void deleteSelection() {
