@@ -1,8 +1,6 @@
 package org.facefit.ui.craft;
 
 import java.awt.BorderLayout;
-import java.awt.CardLayout;
-import java.awt.Container;
 import java.awt.Dimension;
 import java.awt.event.ActionEvent;
 import java.awt.image.BufferedImage;
@@ -14,11 +12,7 @@ import java.util.function.Consumer;
 import java.util.function.Supplier;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
-import javax.swing.ButtonGroup;
 import javax.swing.JFrame;
-import javax.swing.JPanel;
-import javax.swing.JToggleButton;
-import javax.swing.JToolBar;
 import javax.swing.SwingWorker;
 import org.facefit.anthropometry.AnthropometryReport;
 import org.facefit.craft.CraftFace;
@@ -40,14 +34,13 @@ import org.facefit.ui.view.GLView;
  * eight contour curves and their handles ({@link CraftOverlays}), pulled with the mouse
  * ({@link CraftMouse}) through a {@link CraftSession}, the face following at every pointer move; the
  * {@link CraftPanel} (mode chooser, undo/redo/reset/export, anthropometry). A window shows either the
- * mapping workbench or Craft mode: {@link #install} puts both in cards switched by a tool bar and the
+ * mapping workbench or Craft mode: {@link #install} puts both in {@link WorkbenchCards}, switched by a tool bar and the
  * {@link CraftMenu}. Each pull is one undoable edit of the document ({@link CraftEdit}) and the crafted
  * face is kept in the project ({@code Project.craft}), so it is saved with it and comes back when the
  * project is opened. Export writes the face with the project's painting when it has one (its paint-layout UVs and
  * texture), else with the texture shown on the head. Event thread only.
  */
 public final class CraftMode {
-    static final String MAPPING_CARD = "mapping", CRAFT_CARD = "craft";
     /** The anthropometry panel follows a drag at most this often (it is measured again at the release). */
     static final long MEASURE_EVERY_NANOS = 100_000_000L;
     private final JFrame window;
@@ -55,9 +48,7 @@ public final class CraftMode {
     private final Consumer<String> status;
     private final Supplier<Mesh> uvSource;
     private final Supplier<BufferedImage> texture;
-    private final JPanel cards = new JPanel(new CardLayout());
-    private final JPanel craftCard = new JPanel(new BorderLayout());
-    private final JToggleButton mappingButton = new JToggleButton("Mapping"), craftButton = new JToggleButton("Craft");
+    private WorkbenchCards cards;
     private final Action undo = action("Undo pull", "Undo the last pull (or reset) of the face; the face comes back exactly", this::undo);
     private final Action redo = action("Redo pull", "Redo the pull undone last", this::redo);
     private final Action reset = action("Reset to standard face", "Back to the standard face (undoable)", this::reset);
@@ -105,42 +96,9 @@ public final class CraftMode {
     public static CraftMode install(JFrame window, ProjectDocument document, Consumer<String> status, Supplier<Mesh> uvSource,
             Supplier<BufferedImage> texture) {
         CraftMode c = new CraftMode(window, document, status, uvSource, texture);
-        Container content = window.getContentPane();
-        BorderLayout layout = (BorderLayout) content.getLayout();
-        JPanel mapping = new JPanel(new BorderLayout());
-        for (String where : new String[] {BorderLayout.CENTER, BorderLayout.EAST}) {
-            java.awt.Component part = layout.getLayoutComponent(where);
-            if (part != null) {
-                content.remove(part);
-                mapping.add(part, where);
-            }
-        }
-        c.cards.add(mapping, MAPPING_CARD);
-        c.cards.add(c.craftCard, CRAFT_CARD);
-        c.craftCard.add(c.panel, BorderLayout.EAST);
-        content.add(c.cards, BorderLayout.CENTER);
-        content.add(c.toolBar(), BorderLayout.NORTH);
+        c.cards = new WorkbenchCards(window.getContentPane(), c.panel, c::setActive);
         document.addListener((doc, change) -> c.documentChanged(change));
         return c;
-    }
-
-    private JToolBar toolBar() {
-        JToolBar bar = new JToolBar();
-        bar.setName("main.toolbar");
-        bar.setFloatable(false);
-        ButtonGroup g = new ButtonGroup();
-        mappingButton.setName("toolbar.mapping");
-        mappingButton.setToolTipText("The mapping workbench: the head, the photo and the points between them");
-        craftButton.setName("toolbar.craft");
-        craftButton.setToolTipText("Craft mode: pull the standard face's contour curves into a face of your own (Shift: any point)");
-        g.add(mappingButton);
-        g.add(craftButton);
-        mappingButton.setSelected(true);
-        mappingButton.addActionListener(e -> setActive(false));
-        craftButton.addActionListener(e -> setActive(true));
-        bar.add(mappingButton);
-        bar.add(craftButton);
-        return bar;
     }
 
     private static Action action(String name, String tip, Runnable r) {
@@ -175,9 +133,8 @@ public final class CraftMode {
         if (on && view == null) build();
         if (!on && resources != null && session().isPulling()) endPull();
         active = on;
-        ((CardLayout) cards.getLayout()).show(cards, on ? CRAFT_CARD : MAPPING_CARD);
+        cards.show(on);
         menu.showActive(on);
-        (on ? craftButton : mappingButton).setSelected(true);
         status.accept(on ? "Craft mode: drag a handle of a curve to pull it (Shift: any point of the face)" : "Mapping workbench");
         if (on && view != null) view.repaint();
     }
@@ -192,8 +149,7 @@ public final class CraftMode {
         view.setCameraFilter(e -> !mouse.grabbing());
         view.onError(msg -> status.accept("Craft view: " + msg));
         view.setMode(org.facefit.ui.view.ViewMode.SHADED);
-        craftCard.add(view, BorderLayout.CENTER);
-        craftCard.revalidate();
+        cards.setCraftView(view);
         loading = new SwingWorker<>() {
             @Override
             protected CraftResources doInBackground() {
