@@ -5,34 +5,24 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.EventQueue;
 import java.awt.Point;
 import java.awt.Robot;
-import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
-import java.awt.geom.AffineTransform;
 import java.awt.geom.Point2D;
-import java.awt.image.AffineTransformOp;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
-import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
-import java.util.function.BooleanSupplier;
 import java.util.prefs.Preferences;
-import javax.imageio.ImageIO;
 import org.facefit.correspond.Correspondence;
 import org.facefit.correspond.TexturePoint;
-import org.facefit.curve.ParabolicCurve3D;
-import org.facefit.image.io.ImageFiles;
 import org.facefit.mapping.MappingSession;
 import org.facefit.template.FeatureTemplate;
 import org.facefit.ui.edit.EditController;
 import org.facefit.ui.edit.EditMode;
 import org.facefit.ui.edit.TexturePanel;
 import org.facefit.ui.edit.WorkbenchSplit;
-import org.joml.Vector3d;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -65,6 +55,7 @@ class WorkbenchWindowTest {
 
     static MainWindow window;
     static Robot robot;
+    static WorkbenchRobot bench;
     static String savedShare;
 
     @TempDir
@@ -77,7 +68,8 @@ class WorkbenchWindowTest {
         prefs().remove(WorkbenchSplit.KEY);
         robot = new Robot();
         window = MainWindowFixture.open(TIMEOUT_S);
-        awaitSession();
+        bench = new WorkbenchRobot(window, robot, dir);
+        bench.awaitSession();
     }
 
     @AfterAll
@@ -99,8 +91,8 @@ class WorkbenchWindowTest {
             Point p = split.getLocationOnScreen();
             return new Point(p.x + split.getDividerLocation() + split.getDividerSize() / 2, p.y + split.getHeight() / 2);
         });
-        drag(at.x, at.y, at.x - DIVIDER_DRAG, at.y, 0);
-        settle();
+        bench.drag(at.x, at.y, at.x - DIVIDER_DRAG, at.y, 0);
+        bench.settle();
         int w1 = on(() -> window.editTools().workspace().getWidth());
         assertEquals(w0 + DIVIDER_DRAG, w1, TOL_DIVIDER_PX, "the workspace grew by the drag");
         double share = on(split::textureShare);
@@ -108,7 +100,7 @@ class WorkbenchWindowTest {
         assertTrue(share > WorkbenchSplit.DEFAULT_SHARE, "and it is the larger share: " + share);
         assertEquals(share, WorkbenchSplit.rememberedShare(prefs()), 1e-9);
         assertTrue(on(() -> window.editTools().texturePanel().getWidth()) >= w1 - 10, "the texture panel fills the workspace");
-        shot("workbench-wide.png");
+        bench.shot("workbench-wide.png");
     }
 
     @Test
@@ -116,7 +108,7 @@ class WorkbenchWindowTest {
     void draggingThePointSetMovesEveryPointAndOneUndoRestoresThem() throws Exception {
         EditController c = on(() -> window.editTools().controller());
         TexturePanel tp = on(() -> window.editTools().texturePanel());
-        Map<Integer, TexturePoint> before = points(c);
+        Map<Integer, TexturePoint> before = bench.points(c);
         Point grab = on(() -> {
             window.editTools().workspace().setPointSet(true);
             tp.fit();
@@ -126,20 +118,20 @@ class WorkbenchWindowTest {
             return new Point(o.x + (int) Math.round(p.getX()), o.y + (int) Math.round(p.getY()));
         });
         double scale = on(tp::scale);
-        awaitNotBusy(c);
-        drag(grab.x, grab.y, grab.x + SET_DX, grab.y + SET_DY, 0);
-        awaitNotBusy(c);
-        shot("workbench-point-set.png");
-        Map<Integer, TexturePoint> after = points(c);
+        bench.awaitNotBusy(c);
+        bench.drag(grab.x, grab.y, grab.x + SET_DX, grab.y + SET_DY, 0);
+        bench.awaitNotBusy(c);
+        bench.shot("workbench-point-set.png");
+        Map<Integer, TexturePoint> after = bench.points(c);
         for (Map.Entry<Integer, TexturePoint> e : before.entrySet()) {
             TexturePoint a = after.get(e.getKey());
             assertEquals(e.getValue().x() + SET_DX / scale, a.x(), TOL_TEXELS, "point " + e.getKey() + " moved with the set (x)");
             assertEquals(e.getValue().y() + SET_DY / scale, a.y(), TOL_TEXELS, "point " + e.getKey() + " moved with the set (y)");
         }
         assertEquals("Move point set", on(() -> window.document().editToUndo().getPresentationName()));
-        ctrlZ();
-        awaitNotBusy(c);
-        assertEquals(before, points(c), "one Ctrl+Z puts every point back");
+        bench.ctrlZ();
+        bench.awaitNotBusy(c);
+        assertEquals(before, bench.points(c), "one Ctrl+Z puts every point back");
         assertTrue(on(() -> window.status().messageText()).contains("Move point set"), on(() -> window.status().messageText()));
         on(() -> { window.editTools().workspace().setPointSet(false); return null; });
     }
@@ -147,7 +139,7 @@ class WorkbenchWindowTest {
     @Test
     @Order(4)
     void aPressDragsTheCurveChosenInTheCurveBoxWhereCurvesLieOnOneAnother() throws Exception {
-        EditController c = closeUpOnMouth();
+        EditController c = bench.closeUpOnMouth();
         String mouth = MappingSession.MOUTH;
         // Curves lying on one another, as the photo's fit can leave them: the lower curve set onto middle2.
         for (String k : new String[] {"w", "h"}) {
@@ -156,7 +148,7 @@ class WorkbenchWindowTest {
                 c.setTemplateParameter(mouth, k + "_lower", t.parameter(k + "_middle2"));
                 return null;
             });
-            awaitNotBusy(c);
+            bench.awaitNotBusy(c);
         }
         // A screen point on one curve where another curve is nearer.
         Object[] found = on(() -> {
@@ -184,38 +176,38 @@ class WorkbenchWindowTest {
         EditController.CurveHit hover = on(c::hoverCurve);
         assertNotNull(hover, "the curve under the mouse is highlighted");
         assertEquals(chosen, hover.curve(), "the highlight is the curve a press drags");
-        shot("workbench-curve-hover.png");
-        drag(x, y, x, y - DRAG_PIXELS, 0);
-        awaitNotBusy(c);
+        bench.shot("workbench-curve-hover.png");
+        bench.drag(x, y, x, y - DRAG_PIXELS, 0);
+        bench.awaitNotBusy(c);
         FeatureTemplate t1 = on(() -> c.model().template(mouth));
         assertNotEquals(t0.curve(chosen).w(), t1.curve(chosen).w(), "the chosen curve " + chosen + " was dragged");
         assertEquals(t0.curve(nearest).w(), t1.curve(nearest).w(), 0, "the nearer curve " + nearest + " stayed");
         assertEquals(t0.curve(nearest).h(), t1.curve(nearest).h(), 0);
-        ctrlZ();
-        awaitNotBusy(c);
+        bench.ctrlZ();
+        bench.awaitNotBusy(c);
         assertEquals(t0.curve(chosen).w(), on(() -> c.model().template(mouth).curve(chosen).w()), 1e-12, "undo");
     }
 
     @Test
     @Order(5)
     void ctrlDragChangesTheDepthNotTheHeight() throws Exception {
-        EditController c = closeUpOnMouth();
+        EditController c = bench.closeUpOnMouth();
         String mouth = MappingSession.MOUTH, curve = org.facefit.template.MouthTemplate.UPPER1;
         on(() -> { c.selectCurve(mouth, curve); return null; });
         FeatureTemplate t0 = on(() -> c.model().template(mouth));
-        Vector3f peak = on(() -> middle(c, t0.curve(curve)));
+        Vector3f peak = on(() -> WorkbenchRobot.middle(c, t0.curve(curve)));
         Point o = on(() -> window.view().getLocationOnScreen());
         int x = o.x + Math.round(peak.x), y = o.y + Math.round(peak.y);
         assertEquals(curve, on(() -> c.curveForPress(x - o.x, y - o.y).curve()), "the press takes the chosen curve");
-        drag(x, y, x, y - DRAG_PIXELS, KeyEvent.VK_CONTROL);
-        awaitNotBusy(c);
+        bench.drag(x, y, x, y - DRAG_PIXELS, KeyEvent.VK_CONTROL);
+        bench.awaitNotBusy(c);
         FeatureTemplate t1 = on(() -> c.model().template(mouth));
         assertTrue(t1.curve(curve).h() > t0.curve(curve).h(),
                 "Ctrl+drag up raised h: " + t0.curve(curve).h() + " → " + t1.curve(curve).h());
         assertEquals(t0.curve(curve).w(), t1.curve(curve).w(), 0, "and left w alone");
         assertTrue(on(() -> window.isShowing()), "the window was not moved away by the gesture");
-        ctrlZ();
-        awaitNotBusy(c);
+        bench.ctrlZ();
+        bench.awaitNotBusy(c);
         on(() -> { window.editTools().setMode(EditMode.VIEW); window.view().fit(); return null; });
     }
 
@@ -224,12 +216,12 @@ class WorkbenchWindowTest {
     void undoGoesBackAcrossTwoPhotosOpenedInARow() throws Exception {
         EditController c0 = on(() -> window.editTools().controller());
         TexturePanel tp = on(() -> window.editTools().texturePanel());
-        Map<Integer, TexturePoint> start = points(c0);
+        Map<Integer, TexturePoint> start = bench.points(c0);
         String name0 = on(window::textureName);
         int id = start.keySet().iterator().next();
         // Drag one texture point through the texture panel's state (a Robot drag of it here was seen to select the
         // point without moving it in 2 of 5 runs after the other tests; the undo below is by Robot keys).
-        awaitNotBusy(c0);
+        bench.awaitNotBusy(c0);
         on(() -> {
             TexturePoint k = start.get(id);
             c0.textureState().pressMouse(k.x(), k.y(), 1, 0);
@@ -237,177 +229,38 @@ class WorkbenchWindowTest {
             c0.textureState().releaseMouse(k.x() + 3, k.y() + 2, 0);
             return null;
         });
-        awaitNotBusy(c0);
-        Map<Integer, TexturePoint> dragged = points(c0);
+        bench.awaitNotBusy(c0);
+        Map<Integer, TexturePoint> dragged = bench.points(c0);
         assertNotEquals(start.get(id), dragged.get(id), "the drag moved point " + id);
 
         BufferedImage photo = on(window::photo);
-        Path a = write(scaled(photo, 1.25, false), "larger.png"), b = write(scaled(photo, 0.8, true), "mirrored-smaller.png");
+        Path a = bench.write(WorkbenchRobot.scaled(photo, 1.25, false), "larger.png");
+        Path b = bench.write(WorkbenchRobot.scaled(photo, 0.8, true), "mirrored-smaller.png");
         on(() -> window.openTexture(a)).get(TIMEOUT_S, TimeUnit.SECONDS);
-        awaitTexture("larger.png");
+        bench.awaitTexture("larger.png");
         assertTrue(on(() -> window.editTools().workspace().pointSetOn()), "another photo offers the Point set to align the points");
         assertTrue(on(() -> window.status().messageText()).contains("anchors"), on(() -> window.status().messageText()));
-        Map<Integer, TexturePoint> onA = points(on(() -> window.editTools().controller()));
+        Map<Integer, TexturePoint> onA = bench.points(on(() -> window.editTools().controller()));
         on(() -> window.openTexture(b)).get(TIMEOUT_S, TimeUnit.SECONDS);
-        awaitTexture("mirrored-smaller.png");
+        bench.awaitTexture("mirrored-smaller.png");
 
-        ctrlZ();
-        awaitSession();
+        bench.ctrlZ();
+        bench.awaitSession();
         assertTrue(on(() -> window.status().textureText()).startsWith("larger.png"), on(() -> window.status().textureText()));
         assertTrue(on(() -> window.status().messageText()).contains("larger.png again"), on(() -> window.status().messageText()));
-        assertEquals(onA, points(on(() -> window.editTools().controller())), "the points on larger.png are back");
-        ctrlZ();
-        awaitSession();
+        assertEquals(onA, bench.points(on(() -> window.editTools().controller())), "the points on larger.png are back");
+        bench.ctrlZ();
+        bench.awaitSession();
         assertTrue(on(() -> window.status().textureText()).startsWith(name0), on(() -> window.status().textureText()));
         assertTrue(on(() -> window.status().messageText()).contains(name0 + " again"), on(() -> window.status().messageText()));
-        assertEquals(dragged, points(on(() -> window.editTools().controller())), "the points of the first photo are back");
-        ctrlZ();
+        assertEquals(dragged, bench.points(on(() -> window.editTools().controller())), "the points of the first photo are back");
+        bench.ctrlZ();
         EditController last = on(() -> window.editTools().controller());
-        awaitNotBusy(last);
-        assertEquals(start, points(last), "and the drag made before both photos is undone");
+        bench.awaitNotBusy(last);
+        assertEquals(start, bench.points(last), "and the drag made before both photos is undone");
         String line = on(() -> window.status().messageText());
         assertTrue(line.startsWith("Undone: Move texture point " + id), line);
-        shot("workbench-after-undo.png");
-    }
-
-    // ------------------------------------------------------------------ helpers
-
-    static EditController closeUpOnMouth() throws Exception {
-        EditController c = on(() -> window.editTools().controller());
-        on(() -> {
-            window.editTools().setMode(EditMode.TEMPLATE);
-            FeatureTemplate t = c.model().template(MappingSession.MOUTH);
-            Vector3d centre = t.frame().centre(new Vector3d());
-            window.view().moveCamera(cam -> cam.target(centre.x, centre.y, centre.z).distance(12 * t.halfWidth()));
-            return null;
-        });
-        settle();
-        return c;
-    }
-
-    /** The screen position of the middle sample of a curve (by arc length). */
-    static Vector3f middle(EditController c, ParabolicCurve3D cv) {
-        double[] xyz = cv.sampleByArcLength(EditController.CURVE_SAMPLES);
-        int i = 3 * (xyz.length / 6);
-        return c.view().project(xyz[i], xyz[i + 1], xyz[i + 2]);
-    }
-
-    static BufferedImage scaled(BufferedImage img, double s, boolean mirror) {
-        int w = (int) Math.round(img.getWidth() * s), h = (int) Math.round(img.getHeight() * s);
-        AffineTransform t = mirror ? new AffineTransform(-s, 0, 0, s, w, 0) : AffineTransform.getScaleInstance(s, s);
-        BufferedImage out = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-        new AffineTransformOp(t, AffineTransformOp.TYPE_BILINEAR).filter(toRgb(img), out);
-        return out;
-    }
-
-    static BufferedImage toRgb(BufferedImage img) {
-        BufferedImage out = new BufferedImage(img.getWidth(), img.getHeight(), BufferedImage.TYPE_INT_RGB);
-        out.getGraphics().drawImage(img, 0, 0, null);
-        return out;
-    }
-
-    static Path write(BufferedImage img, String name) throws Exception {
-        Path p = dir.resolve(name);
-        ImageFiles.writePng(ImageFiles.fromBufferedImage(img), p);
-        return p;
-    }
-
-    static Map<Integer, TexturePoint> points(EditController c) throws Exception {
-        return on(() -> {
-            Map<Integer, TexturePoint> m = new LinkedHashMap<>();
-            for (Correspondence k : c.model().correspondences().all()) m.put(k.id(), k.texture());
-            return m;
-        });
-    }
-
-    /** A left drag in steps, with {@code key} (a KeyEvent.VK_ code, 0: none) held throughout. */
-    static void drag(int x0, int y0, int x1, int y1, int key) {
-        robot.mouseMove(x0, y0);
-        robot.waitForIdle();
-        if (key != 0) robot.keyPress(key);
-        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
-        for (int k = 1; k <= DRAG_STEPS; k++) {
-            robot.mouseMove(x0 + (x1 - x0) * k / DRAG_STEPS, y0 + (y1 - y0) * k / DRAG_STEPS);
-            robot.delay(20);
-        }
-        robot.waitForIdle();
-        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
-        if (key != 0) robot.keyRelease(key);
-        robot.waitForIdle();
-    }
-
-    static void ctrlZ() throws Exception {
-        on(() -> { window.toFront(); window.requestFocus(); return null; });
-        robot.waitForIdle();
-        robot.keyPress(KeyEvent.VK_CONTROL);
-        robot.keyPress(KeyEvent.VK_Z);
-        robot.keyRelease(KeyEvent.VK_Z);
-        robot.keyRelease(KeyEvent.VK_CONTROL);
-        robot.waitForIdle();
-        on(() -> null);
-    }
-
-    /** Waits until the window shows the photo {@code name} and its mapping session runs. */
-    static void awaitTexture(String name) throws Exception {
-        waitUntil(() -> {
-            try {
-                return on(() -> window.status().textureText()).startsWith(name);
-            } catch (Exception e) {
-                throw new AssertionError(e);
-            }
-        }, name + " shown");
-        awaitSession();
-    }
-
-    /** Waits for the mapping session of what the window shows (a rebuild after a photo or an undo). */
-    static void awaitSession() throws Exception {
-        waitUntil(() -> {
-            try {
-                return on(() -> window.editTools().starting() != null && window.editTools().starting().isDone()
-                        && window.editTools().controller() != null && window.editTools().controller().isLive()
-                        && !window.editTools().controller().isBusy());
-            } catch (Exception e) {
-                throw new AssertionError(e);
-            }
-        }, "the mapping session");
-        on(() -> null);
-    }
-
-    static void awaitNotBusy(EditController c) throws Exception {
-        waitUntil(() -> {
-            try {
-                return !on(c::isBusy);
-            } catch (Exception e) {
-                throw new AssertionError(e);
-            }
-        }, "the end of the gesture");
-        on(() -> null);
-    }
-
-    static void waitUntil(BooleanSupplier cond, String what) throws Exception {
-        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(TIMEOUT_S);
-        while (!cond.getAsBoolean()) {
-            if (System.nanoTime() > end) throw new AssertionError(what + " did not come within " + TIMEOUT_S + " s");
-            Thread.sleep(20);
-        }
-    }
-
-    static void settle() throws Exception {
-        int before = on(() -> window.view().diagnostics().paintCount());
-        EventQueue.invokeAndWait(() -> window.view().repaint());
-        waitUntil(() -> {
-            try {
-                return on(() -> window.view().diagnostics().paintCount()) > before;
-            } catch (Exception e) {
-                throw new AssertionError(e);
-            }
-        }, "a frame");
-        robot.waitForIdle();
-    }
-
-    static void shot(String name) throws Exception {
-        settle();
-        ImageIO.write(robot.createScreenCapture(on(window::getBounds)), "png", SHOTS.resolve(name).toFile());
+        bench.shot("workbench-after-undo.png");
     }
 
     static <T> T on(Callable<T> c) throws Exception {
