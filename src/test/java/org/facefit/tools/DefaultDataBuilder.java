@@ -1,15 +1,18 @@
 package org.facefit.tools;
 
+import static org.facefit.tools.Chains.arc;
+import static org.facefit.tools.Chains.atFraction;
+import static org.facefit.tools.Chains.concat;
+import static org.facefit.tools.Chains.reverse;
+import static org.facefit.tools.Chains.reversePolyline;
+import static org.facefit.tools.Chains.rotateTo;
+import static org.facefit.tools.Chains.sq;
+
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import java.awt.BasicStroke;
-import java.awt.Color;
-import java.awt.Graphics2D;
-import java.awt.RenderingHints;
-import java.awt.image.BufferedImage;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -17,7 +20,6 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import javax.imageio.ImageIO;
 import org.facefit.correspond.ContourPath;
 import org.facefit.correspond.FeatureContour;
 import org.facefit.correspond.SurfacePoint;
@@ -109,14 +111,6 @@ public final class DefaultDataBuilder {
         throw new IllegalStateException("vertex " + v + " is on no boundary loop");
     }
 
-    static int[] rotateTo(int[] loop, int start) {
-        int k = 0;
-        while (loop[k] != start) k++;
-        int[] out = new int[loop.length];
-        for (int i = 0; i < loop.length; i++) out[i] = loop[(k + i) % loop.length];
-        return out;
-    }
-
     double[] photoPoint(int i) { return photo[i]; }
 
     int[] ints(JsonNode a) {
@@ -132,30 +126,6 @@ public final class DefaultDataBuilder {
         return p;
     }
 
-    static int[] concat(int first, int[] mid, int last) {
-        int[] out = new int[mid.length + 2];
-        out[0] = first;
-        System.arraycopy(mid, 0, out, 1, mid.length);
-        out[out.length - 1] = last;
-        return out;
-    }
-
-    /** The point at arc-length fraction f along a 2D polyline. */
-    static double[] atFraction(double[][] p, double f) {
-        double total = 0;
-        for (int i = 1; i < p.length; i++) total += Math.hypot(p[i][0] - p[i - 1][0], p[i][1] - p[i - 1][1]);
-        double want = f * total, s = 0;
-        for (int i = 1; i < p.length; i++) {
-            double len = Math.hypot(p[i][0] - p[i - 1][0], p[i][1] - p[i - 1][1]);
-            if (s + len >= want || i == p.length - 1) {
-                double t = len > 0 ? Math.min(1, (want - s) / len) : 0;
-                return new double[] {p[i - 1][0] + t * (p[i][0] - p[i - 1][0]), p[i - 1][1] + t * (p[i][1] - p[i - 1][1])};
-            }
-            s += len;
-        }
-        return p[p.length - 1];
-    }
-
     /** 3D arc-length fraction of each vertex of an open chain. */
     double[] fractions(int[] chain) {
         double[] s = new double[chain.length];
@@ -166,8 +136,6 @@ public final class DefaultDataBuilder {
         for (int i = 0; i < s.length; i++) s[i] /= s[s.length - 1];
         return s;
     }
-
-    static double sq(double x) { return x * x; }
 
     /** One chosen correspondence. */
     record Pick(String name, int vertex, double[] texture) { }
@@ -193,22 +161,6 @@ public final class DefaultDataBuilder {
         return out;
     }
 
-    /** The loop split at two of its vertices: [from ... to] following the loop's direction. */
-    static int[] arc(int[] loop, int from, int to) {
-        int[] r = rotateTo(loop, from);
-        int k = 0;
-        while (r[k] != to) k++;
-        int[] out = new int[k + 1];
-        System.arraycopy(r, 0, out, 0, k + 1);
-        return out;
-    }
-
-    static int[] reverse(int[] a) {
-        int[] r = new int[a.length];
-        for (int i = 0; i < a.length; i++) r[i] = a[a.length - 1 - i];
-        return r;
-    }
-
     /** Correspondences of one eye, in the mesh loop's order starting at the inner corner. */
     List<Pick> eye(String side, int en, int ex, String mpSide) {
         int[] loop = rotateTo(loopContaining(en), en);
@@ -231,12 +183,6 @@ public final class DefaultDataBuilder {
     /** MediaPipe corner ids: Lower0 runs outer corner → inner corner. */
     int innerCorner(String mpSide) { int[] l = ints(regions.get(mpSide + "EyeLower0")); return l[l.length - 1]; }
     int outerCorner(String mpSide) { return ints(regions.get(mpSide + "EyeLower0"))[0]; }
-
-    static double[][] reversePolyline(double[][] p) {
-        double[][] r = new double[p.length][];
-        for (int i = 0; i < p.length; i++) r[i] = p[p.length - 1 - i];
-        return r;
-    }
 
     double meanY(int[] chain) {
         double s = 0;
@@ -412,65 +358,8 @@ public final class DefaultDataBuilder {
         ProjectIO.write(p, RES.resolve("default-project.json"));
 
         Files.createDirectories(IMAGES);
-        HeadViews front = new HeadViews(head, HeadViews.View.FRONT, 900, 900, 0, 7.25, 1.25);
-        HeadViews side = new HeadViews(head, HeadViews.View.SIDE_LEFT, 900, 900, -0.65, 7.25, 1.25);
-        for (HeadViews hv : new HeadViews[] {front, side}) {
-            Color[] colors = {new Color(230, 120, 0), new Color(0, 120, 255), new Color(0, 160, 80), new Color(160, 0, 200)};
-            int i = 0;
-            for (int[] c : contours.values()) hv.drawLoop(c, true, colors[i++]);
-            hv.mark(lm, Color.RED, true);
-        }
-        front.caption("FaceFit landmarks.json: front (orthographic); red = landmark, lines = contours");
-        side.caption("FaceFit landmarks.json: from the character's left (orthographic); ring = hidden");
-        front.write(IMAGES.resolve("landmarks-front.png"));
-        side.write(IMAGES.resolve("landmarks-side.png"));
-        // zoomed views for checking
-        HeadViews eye = new HeadViews(head, HeadViews.View.FRONT, 700, 700, -0.32, 7.28, 0.2);
-        HeadViews mouthView = new HeadViews(head, HeadViews.View.FRONT, 700, 700, 0, 6.62, 0.3);
-        for (HeadViews hv : new HeadViews[] {eye, mouthView}) {
-            for (int[] c : contours.values()) hv.drawLoop(c, true, new Color(0, 170, 170));
-            Map<String, Integer> picks = new LinkedHashMap<>();
-            for (List<Pick> g : groups.values()) for (Pick k : g) picks.put(k.name().replace("face_border_", ""), k.vertex());
-            hv.mark(picks, Color.MAGENTA, true);
-        }
-        eye.write(Path.of("/tmp/check-eye-r.png"));
-        mouthView.write(Path.of("/tmp/check-mouth.png"));
-        HeadViews borderView = new HeadViews(head, HeadViews.View.FRONT, 900, 900, 0, 7.25, 1.25);
-        borderView.drawLoop(borderPath.vertices(), true, new Color(160, 0, 200));
-        Map<String, Integer> bp = new LinkedHashMap<>();
-        for (Pick k : border) bp.put(k.name().replace("face_border_", ""), k.vertex());
-        borderView.mark(bp, Color.MAGENTA, true);
-        borderView.write(Path.of("/tmp/check-border.png"));
-
-        BufferedImage img;
-        try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_PNG)) {
-            img = ImageIO.read(in);
-        }
-        int scale = 3;
-        BufferedImage big = new BufferedImage(img.getWidth() * scale / 2, img.getHeight() * scale / 2, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g2 = big.createGraphics();
-        g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-        g2.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
-        // crop to the face: pixels 120..376 × 20..276 shown 3×
-        g2.drawImage(img, 0, 0, big.getWidth(), big.getHeight(), 120, 20, 376, 276, null);
-        g2.setStroke(new BasicStroke(1.5f));
-        Color[] colors = {new Color(230, 120, 0), new Color(0, 120, 255), new Color(0, 200, 80), new Color(200, 0, 220)};
-        int ci = 0;
-        double f = big.getWidth() / 256.0;
-        for (FeatureContour c : p.contours()) {
-            g2.setColor(colors[ci++ % 4]);
-            List<TexturePoint> pts = c.resolve(p.correspondences()).stream().map(x -> x.texture()).toList();
-            for (int i = 0; i < pts.size(); i++) {
-                TexturePoint s = pts.get(i), e = pts.get((i + 1) % pts.size());
-                g2.drawLine((int) ((s.x() - 120) * f), (int) ((s.y() - 20) * f), (int) ((e.x() - 120) * f), (int) ((e.y() - 20) * f));
-                g2.fillOval((int) ((s.x() - 120) * f) - 3, (int) ((s.y() - 20) * f) - 3, 6, 6);
-            }
-            g2.setColor(Color.WHITE);
-            TexturePoint s0 = pts.get(0);
-            g2.drawString("0", (int) ((s0.x() - 120) * f) + 4, (int) ((s0.y() - 20) * f) - 4);
-        }
-        g2.dispose();
-        ImageIO.write(big, "png", IMAGES.resolve("default-project-texture.png").toFile());
+        DefaultDataImages.headViews(head, contours, lm, groups, border, borderPath.vertices());
+        DefaultDataImages.photoOverlay(p, IMAGES.resolve("default-project-texture.png"));
         System.out.println("mouth " + mouth.size() + ", right eye " + rightEye.size() + ", left eye " + leftEye.size() + ", border " + border.size()
                 + " (path " + borderPath.size() + " vertices)");
     }

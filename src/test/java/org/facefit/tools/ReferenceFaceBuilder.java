@@ -5,21 +5,15 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import java.awt.Color;
-import java.awt.Graphics2D;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.EnumMap;
-import java.util.HashMap;
-import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import java.util.TreeSet;
 import org.facefit.correspond.ContourPath;
 import org.facefit.correspond.FeatureContour;
@@ -56,13 +50,8 @@ public final class ReferenceFaceBuilder {
     private double[] sim;
     private HeadViews frontView;
 
-    static final Color[] CURVE_COLORS = {new Color(0, 120, 255), new Color(0, 160, 80), new Color(150, 90, 0), new Color(150, 90, 0),
-        new Color(220, 0, 160), new Color(255, 120, 0), new Color(230, 40, 40), new Color(120, 0, 200)};
-    static final Color[] REGION_COLORS = {new Color(0, 120, 255), new Color(150, 90, 0), new Color(220, 0, 160), new Color(230, 40, 40),
-        new Color(0, 170, 80), new Color(255, 160, 0), new Color(0, 180, 200), new Color(120, 0, 200)};
-
     ReferenceFaceBuilder() throws Exception {
-        quadNeighbours = quadGraph();
+        quadNeighbours = VertexRings.quadGraph(head);
         ObjectMapper om = new ObjectMapper();
         try (InputStream in = EmbeddedData.open(EmbeddedData.PHOTO_LANDMARKS)) {
             JsonNode a = om.readTree(in).get("landmarks_xyz");
@@ -107,7 +96,7 @@ public final class ReferenceFaceBuilder {
         om.writeValue(OUT.toFile(), root);
         for (ContourCurve k : curves.keySet()) System.out.println(k + ": " + curves.get(k).length + " vertices");
         for (FaceRegion k : regs.keySet()) System.out.println(k + ": " + regs.get(k).length + " vertices");
-        images(lm, curves, regs);
+        ReferenceFaceImages.write(head, lm, curves, regs);
     }
 
     /** The Farkas landmarks: the checked ones of landmarks.json renamed to Farkas codes, and new ones. */
@@ -160,51 +149,14 @@ public final class ReferenceFaceBuilder {
         return c;
     }
 
-    /** The edges of the OBJ's quads (the triangulation's diagonals left out), as neighbour lists. */
-    int[][] quadGraph() {
-        Map<Long, Integer> faceOfEdge = new HashMap<>();
-        Set<Long> diagonal = new HashSet<>();
-        int[] tri = head.triangles(), src = head.triangleSourceFaces();
-        for (int t = 0; t < head.triangleCount(); t++) {
-            for (int k = 0; k < 3; k++) {
-                int a = tri[3 * t + k], b = tri[3 * t + (k + 1) % 3];
-                long key = (long) Math.min(a, b) * head.vertexCount() + Math.max(a, b);
-                Integer f = faceOfEdge.putIfAbsent(key, src[t]);
-                if (f != null && f == src[t]) diagonal.add(key);
-            }
-        }
-        List<List<Integer>> nb = new ArrayList<>();
-        for (int v = 0; v < head.vertexCount(); v++) nb.add(new ArrayList<>());
-        for (long key : faceOfEdge.keySet()) {
-            if (diagonal.contains(key)) continue;
-            int a = (int) (key / head.vertexCount()), b = (int) (key % head.vertexCount());
-            nb.get(a).add(b);
-            nb.get(b).add(a);
-        }
-        int[][] out = new int[head.vertexCount()][];
-        for (int v = 0; v < out.length; v++) out[v] = nb.get(v).stream().mapToInt(Integer::intValue).toArray();
-        return out;
-    }
 
-    /** Quad-edge ring distance of every vertex from a set of vertices. */
-    int[] quadRings(int[] from) {
-        int[] d = new int[head.vertexCount()];
-        Arrays.fill(d, Integer.MAX_VALUE);
-        ArrayDeque<Integer> q = new ArrayDeque<>();
-        for (int v : from) { d[v] = 0; q.add(v); }
-        while (!q.isEmpty()) {
-            int u = q.poll();
-            for (int w : quadNeighbours[u]) if (d[w] == Integer.MAX_VALUE) { d[w] = d[u] + 1; q.add(w); }
-        }
-        return d;
-    }
 
     /**
      * A chain along one quad ring round a loop: the ring-k vertices on one side of the line through
      * the loop's two given ends, ordered from end a to end b by their angle round the loop's centre.
      */
     int[] ringArc(int[] loop, int k, int endA, int endB, boolean above) {
-        int[] d = quadRings(loop);
+        int[] d = VertexRings.distances(quadNeighbours, loop);
         double cx = 0, cy = 0;
         for (int v : loop) { cx += head.x(v) / loop.length; cy += head.y(v) / loop.length; }
         double ax = head.x(endA), ay = head.y(endA), bx = head.x(endB), by = head.y(endB);
@@ -249,7 +201,7 @@ public final class ReferenceFaceBuilder {
         double[][] mid = new double[n][];
         for (int k = 0; k < n; k++) {
             double f = (double) k / (n - 1);
-            double[] a = DefaultDataBuilder.atFraction(upper, f), b = DefaultDataBuilder.atFraction(lower, f);
+            double[] a = Chains.atFraction(upper, f), b = Chains.atFraction(lower, f);
             mid[k] = new double[] {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
         }
         int[] eye = checked.contour(FeatureContour.Name.RIGHT_EYE).orElseThrow();
@@ -261,7 +213,7 @@ public final class ReferenceFaceBuilder {
             double cost = 0;
             for (double[] m : mid) {
                 double dm = Double.POSITIVE_INFINITY;
-                for (int v : arc) dm = Math.min(dm, DefaultDataBuilder.sq(head.x(v) - m[0]) + DefaultDataBuilder.sq(head.y(v) - m[1]));
+                for (int v : arc) dm = Math.min(dm, Chains.sq(head.x(v) - m[0]) + Chains.sq(head.y(v) - m[1]));
                 cost += Math.sqrt(dm);
             }
             if (cost < bestCost) { bestCost = cost; best = arc; }
@@ -277,7 +229,7 @@ public final class ReferenceFaceBuilder {
      * on its side of the corners, joined to both corners by shortest edge paths.
      */
     int[] lip(int[] mouth, int chR, int mid, int chL, boolean upper) {
-        int k = quadRings(mouth)[mid];
+        int k = VertexRings.distances(quadNeighbours, mouth)[mid];
         int[] arc = ringArc(mouth, k, chR, chL, upper);
         List<Integer> w = new ArrayList<>();
         w.add(chR);
@@ -327,7 +279,7 @@ public final class ReferenceFaceBuilder {
         double bd = Double.POSITIVE_INFINITY;
         for (int v = 0; v < head.vertexCount(); v++) {
             if (head.z(v) < 0.8 || !front.visible(v) || topo.isBoundaryVertex(v)) continue;
-            double d = DefaultDataBuilder.sq(head.x(v) - x) + DefaultDataBuilder.sq(head.y(v) - y);
+            double d = Chains.sq(head.x(v) - x) + Chains.sq(head.y(v) - y);
             if (d < bd) { bd = d; best = v; }
         }
         return best;
@@ -361,8 +313,8 @@ public final class ReferenceFaceBuilder {
             double max = Arrays.stream(s).max().orElse(1);
             for (int i = 0; i < nv; i++) s[i] /= max;
         }
-        boolean[] inside = inside(curves.get(ContourCurve.FACE_BORDER));
-        int[] ring = rings(curves.get(ContourCurve.FACE_BORDER));
+        boolean[] inside = VertexRings.reachable(topo, checked.vertex("prn"), curves.get(ContourCurve.FACE_BORDER));
+        int[] ring = VertexRings.distances(topo, curves.get(ContourCurve.FACE_BORDER));
         FaceRegion[] label = new FaceRegion[nv];
         for (int v = 0; v < nv; v++) {
             if (ring[v] <= BORDER_RINGS) {
@@ -396,41 +348,14 @@ public final class ReferenceFaceBuilder {
         return out;
     }
 
-    /** Vertices reachable from the nose tip without crossing the face border loop (the loop included). */
-    boolean[] inside(int[] border) {
-        boolean[] wall = new boolean[head.vertexCount()], seen = new boolean[head.vertexCount()];
-        for (int v : border) wall[v] = true;
-        ArrayDeque<Integer> q = new ArrayDeque<>();
-        int start = checked.vertex("prn");
-        q.add(start);
-        seen[start] = true;
-        while (!q.isEmpty()) {
-            int u = q.poll();
-            if (wall[u]) continue;
-            for (int w : topo.neighbors(u)) if (!seen[w]) { seen[w] = true; q.add(w); }
-        }
-        return seen;
-    }
 
-    /** Edge-ring distance of every vertex from the loop. */
-    int[] rings(int[] loop) {
-        int[] d = new int[head.vertexCount()];
-        Arrays.fill(d, Integer.MAX_VALUE);
-        ArrayDeque<Integer> q = new ArrayDeque<>();
-        for (int v : loop) { d[v] = 0; q.add(v); }
-        while (!q.isEmpty()) {
-            int u = q.poll();
-            for (int w : topo.neighbors(u)) if (d[w] == Integer.MAX_VALUE) { d[w] = d[u] + 1; q.add(w); }
-        }
-        return d;
-    }
 
     int mirror(int v) {
         int best = -1;
         double bd = Double.POSITIVE_INFINITY;
         for (int u = 0; u < head.vertexCount(); u++) {
-            double d = DefaultDataBuilder.sq(head.x(u) + head.x(v)) + DefaultDataBuilder.sq(head.y(u) - head.y(v))
-                    + DefaultDataBuilder.sq(head.z(u) - head.z(v));
+            double d = Chains.sq(head.x(u) + head.x(v)) + Chains.sq(head.y(u) - head.y(v))
+                    + Chains.sq(head.z(u) - head.z(v));
             if (d < bd) { bd = d; best = u; }
         }
         if (bd > 1e-8) throw new IllegalStateException("vertex " + v + " has no mirror vertex");
@@ -443,39 +368,4 @@ public final class ReferenceFaceBuilder {
         return r;
     }
 
-    void images(Map<String, Integer> lm, EnumMap<ContourCurve, int[]> curves, EnumMap<FaceRegion, int[]> regs) throws Exception {
-        Files.createDirectories(IMAGES);
-        record Win(String name, HeadViews.View view, double cx, double cy, double half) { }
-        for (Win w : List.of(new Win("front", HeadViews.View.FRONT, 0, 7.1, 1.1), new Win("side", HeadViews.View.SIDE_RIGHT, 0.75, 7.1,
-                1.1),
-                new Win("mouth-nose", HeadViews.View.FRONT, 0, 6.78, 0.35), new Win("eye", HeadViews.View.FRONT, -0.3, 7.38, 0.3))) {
-            HeadViews hv = new HeadViews(head, w.view(), 1000, 1000, w.cx(), w.cy(), w.half());
-            int i = 0;
-            for (Map.Entry<ContourCurve, int[]> e : curves.entrySet()) hv.drawLoop(e.getValue(), e.getKey().closed(), CURVE_COLORS[i++]);
-            hv.mark(lm, Color.RED, true);
-            hv.caption("reference face: 8 contour curves and " + lm.size() + " landmarks (" + w.name() + ")");
-            hv.write(IMAGES.resolve("facespace-curves-" + w.name() + ".png"));
-        }
-        for (Win w : List.of(new Win("front", HeadViews.View.FRONT, 0, 7.1, 1.1), new Win("side", HeadViews.View.SIDE_RIGHT, 0.75, 7.1,
-                1.1))) {
-            HeadViews hv = new HeadViews(head, w.view(), 1000, 1000, w.cx(), w.cy(), w.half());
-            Graphics2D g = hv.image().createGraphics();
-            int i = 0;
-            for (Map.Entry<FaceRegion, int[]> e : regs.entrySet()) {
-                g.setColor(REGION_COLORS[i++]);
-                for (int v : e.getValue()) if (hv.visible(v)) g.fillOval((int) hv.px(v) - 4, (int) hv.py(v) - 4, 8, 8);
-            }
-            i = 0;
-            for (FaceRegion r : regs.keySet()) {
-                g.setColor(REGION_COLORS[i]);
-                g.fillRect(10, 10 + 22 * i, 16, 16);
-                g.setColor(Color.BLACK);
-                g.drawString(r.name(), 32, 23 + 22 * i);
-                i++;
-            }
-            g.dispose();
-            hv.caption("reference face: the regions of the two-level PCA (" + w.name() + ")");
-            hv.write(IMAGES.resolve("facespace-regions-" + w.name() + ".png"));
-        }
-    }
 }
