@@ -59,8 +59,8 @@ public final class MainWindow extends JFrame {
     /** The warnings of the last mesh read, and its file name (for the messages window). */
     private List<String> lastWarnings = List.of();
     private String lastWarningsFile = "";
-    /** Ends the status line of an open while the mapping of what was opened is being made, and once it is ready. */
-    static final String MAPPING_NOTE = " — making its mapping…", MAPPED_NOTE = " — its mapping is ready";
+    /** Starts the status line of an open while the mapping of what was opened is being made, and once it is ready. */
+    static final String MAPPING_NOTE = "Making the mapping… ", MAPPED_NOTE = "Mapping ready. ";
     private String meshName = "no mesh";
     private String textureName = "no texture";
     private BufferedImage photo;
@@ -107,7 +107,7 @@ public final class MainWindow extends JFrame {
             status.endBusy();
             if (editTools.preparing()) return; // a newer build runs
             String m = status.messageText();
-            if (m.endsWith(MAPPING_NOTE)) status.message(m.substring(0, m.length() - MAPPING_NOTE.length()) + MAPPED_NOTE);
+            if (m.startsWith(MAPPING_NOTE)) status.message(MAPPED_NOTE + m.substring(MAPPING_NOTE.length()));
             else if (m.startsWith("Preparing the mapping") || m.startsWith("Default project") || m.startsWith("Default head")) {
                 status.message("Mapping ready: Points and Template modes are on");
             }
@@ -274,9 +274,9 @@ public final class MainWindow extends JFrame {
         status.message(withMappingNote(line));
     }
 
-    /** {@code line}, saying so at its end while the mapping of what it opened is being made. */
+    /** {@code line}, saying first (a long line is clipped at its end) while the mapping of what it opened is being made. */
     private String withMappingNote(String line) {
-        return editTools.preparing() ? line + MAPPING_NOTE : line;
+        return editTools.preparing() ? MAPPING_NOTE + line : line;
     }
 
     public void setMode(ViewMode mode) {

@@ -83,7 +83,7 @@ class OpenPhotoWindowTest {
         assertTrue(differing <= HELD_DIFFERING_PIXELS, differing + " pixels changed while the mapping was made "
                 + "(target/screenshots/open-photo-held*.png)");
         String status = OnEdt.call(() -> window.status().messageText());
-        assertTrue(status.endsWith(MainWindow.MAPPING_NOTE) && OnEdt.call(() -> window.status().isBusy()), status);
+        assertTrue(status.startsWith(MainWindow.MAPPING_NOTE) && OnEdt.call(() -> window.status().isBusy()), status);
 
         gate.complete(null);
         waitUntil(robot, () -> !window.editTools().preparing() && window.editTools().controller() != null, "the new mapping");
@@ -92,7 +92,7 @@ class OpenPhotoWindowTest {
         assertArrayEquals(session.uvs(), OnEdt.call(() -> window.view().mesh().texCoords().clone()), 0, "with its UVs");
         assertNotSame(texture0, OnEdt.call(() -> window.view().texture()), "and the new photo's texture");
         status = OnEdt.call(() -> window.status().messageText());
-        assertTrue(status.endsWith(MainWindow.MAPPED_NOTE), status);
+        assertTrue(status.startsWith(MainWindow.MAPPED_NOTE), status);
         OnEdt.call(() -> {
             window.view().setOverlays(List.of(), 1, List.of());
             return null;

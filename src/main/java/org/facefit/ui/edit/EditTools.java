@@ -282,6 +282,7 @@ public final class EditTools {
 
     /** Drops the editor of the previous mesh (its listeners, overlays and panels). */
     private void detach() {
+        renderingTexture.retire();
         if (controller == null) return;
         controller.retire();
         retiredController = controller;

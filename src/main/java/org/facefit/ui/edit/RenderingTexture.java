@@ -28,6 +28,8 @@ final class RenderingTexture {
     private double[] filledUv;
     private boolean filledShown;
     private int generation;
+    /** The session whose mapping the view shows with this photo ({@link #shownWith}); updates of any other are dropped. */
+    private MappingSession shownSession;
 
     /** {@code show}: gives the view its texture (event thread). */
     RenderingTexture(Consumer<BufferedImage> show) {
@@ -40,12 +42,17 @@ final class RenderingTexture {
         photo = image == null ? null : ImageFiles.fromBufferedImage(image);
         filledUv = null;
         filledShown = false;
+        shownSession = null;
         generation++;
     }
 
-    /** Called on the event thread after the controller's model changed. */
+    /**
+     * Called on the event thread after the controller's model changed. Only the session shown with the photo fills: a
+     * retired one (its controller still reports its last changes) would put the new photo on the previous mapping.
+     */
     void update(EditController controller, MappingSession session) {
-        if (photo == null || session == null || controller.isBusy() || session.isDragging() || !session.isSettled()) return;
+        if (photo == null || session == null || session != shownSession) return;
+        if (controller.isBusy() || session.isDragging() || !session.isSettled()) return;
         if (!session.project().mapping().fillsOutside()) {
             if (filledShown) { show.accept(photoImage); filledShown = false; }
             filledUv = null;
@@ -88,9 +95,16 @@ final class RenderingTexture {
                 RestOfHeadFill.Config.DEFAULT).texture());
     }
 
+    /** The shown session is being replaced: no fill of it reaches the view any more. */
+    void retire() {
+        shownSession = null;
+        generation++;
+    }
+
     /** The view was given {@code filled} ({@link #prepare} of {@code session}; null: the photo) together with the session's UVs. */
     void shownWith(MappingSession session, BufferedImage filled) {
         generation++;
+        shownSession = session;
         filledUv = filled == null ? null : session.snapshot().uv();
         filledShown = filled != null;
     }
