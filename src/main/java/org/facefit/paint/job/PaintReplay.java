@@ -83,7 +83,7 @@ public final class PaintReplay {
         try {
             AnalogyParams a = new AnalogyParams((int) number(o, "levels"), (int) number(o, "fineSize"), (int) number(o, "coarseSize"),
                     real(o, "kappa"), (int) number(o, "searchNodes"), (int) number(o, "trees"), number(o, "seed"),
-                    flag(o, "remapLuminance"), colour(o));
+                    flag(o, "remapLuminance"), colour(o), (int) numberOr(o, "candidates", 1), realOr(o, "reuse", 0));
             return new PaintSettings((int) number(o, "textureSize"), (int) number(o, "portraitSize"), a);
         } catch (PaintInputException e) {
             throw e;
@@ -101,6 +101,15 @@ public final class PaintReplay {
     private static long number(Map<String, Object> o, String name) {
         if (option(o, name) instanceof Number n && n.doubleValue() == Math.rint(n.doubleValue())) return n.longValue();
         throw new PaintInputException("the painting's option " + name + " is not a whole number: " + o.get(name));
+    }
+
+    /** An option that paintings saved before it existed lack: {@code absent} is how those were made. */
+    private static long numberOr(Map<String, Object> o, String name, long absent) {
+        return o.containsKey(name) ? number(o, name) : absent;
+    }
+
+    private static double realOr(Map<String, Object> o, String name, double absent) {
+        return o.containsKey(name) ? real(o, name) : absent;
     }
 
     private static double real(Map<String, Object> o, String name) {

@@ -55,6 +55,8 @@ public final class SavedPaintings {
         o.put("trees", (long) a.trees());
         o.put("remapLuminance", a.remapLuminance());
         o.put("colour", a.colour().name());
+        o.put("candidates", (long) a.candidates());
+        o.put("reuse", a.reuse());
         return o;
     }
 
