@@ -32,10 +32,17 @@ public final class PhotoComponents {
     static final double NOSE_TOP = 0.15;
     /** Chroma distance (robust SDs from the face's median) beyond which a pixel is not skin. */
     static final double SKIN_CHROMA = 4.0;
-    /** Luma distance above the median (robust SDs) beyond which a pixel is a highlight, not skin. */
-    static final double SKIN_LUMA = 3.0;
+    /**
+     * Luma above the component's own median, in robust SDs of its luma, beyond which a pixel of a skin component
+     * or a brow is a highlight rather than its texture.
+     */
+    static final double HIGHLIGHT = 2.5;
     private static final java.util.Set<FaceComponent> SKIN = java.util.EnumSet.of(FaceComponent.FOREHEAD,
             FaceComponent.NOSE, FaceComponent.LEFT_CHEEK, FaceComponent.RIGHT_CHEEK, FaceComponent.CHIN);
+    /** The components whose highlights are left out: the skin components and the brows (eyes and lips keep theirs). */
+    static final java.util.Set<FaceComponent> HIGHLIGHT_CHECKED = java.util.EnumSet.of(FaceComponent.FOREHEAD,
+            FaceComponent.NOSE, FaceComponent.LEFT_CHEEK, FaceComponent.RIGHT_CHEEK, FaceComponent.CHIN,
+            FaceComponent.LEFT_EYEBROW, FaceComponent.RIGHT_EYEBROW);
 
     private PhotoComponents() {
     }
@@ -49,11 +56,13 @@ public final class PhotoComponents {
     }
 
     /**
-     * The components of a photo with its colours: the forehead also takes the head's pixels above the eye line
-     * outside the silhouette ({@code person}: hair or scalp, so that the texture's scalp is painted from them), and
-     * the skin components (forehead, nose, cheeks, chin) leave out the pixels whose colour is far from the face's
-     * skin ({@link #SKIN_CHROMA} robust SDs in chroma, or brighter than {@link #SKIN_LUMA} SDs: specular highlights,
-     * a collar, background inside the outline).
+     * The components of a photo with its colours: the forehead also takes the hair above it ({@link PhotoHair}: the
+     * pixels above the brows that look like the cap just above the face outline and are connected to it, inside or
+     * outside the outline) and the {@code person} pixels above the eye line outside the silhouette, so that the
+     * texture's scalp is painted from them; the skin components (forehead, nose, cheeks, chin) leave out the pixels
+     * whose chroma is far from the face's skin ({@link #SKIN_CHROMA} robust SDs: a collar, background inside the
+     * outline), and they and the brows leave out their highlights (brighter than their own luma median by
+     * {@link #HIGHLIGHT} robust SDs: specular spots, white hair over a temple).
      *
      * @param photo  the photo, null for the landmarks alone
      * @param person per pixel whether it shows the person rather than background (row-major), null for none
@@ -64,7 +73,6 @@ public final class PhotoComponents {
         int n = width * height;
         double d = f.eyeDistance();
         boolean[] face = silhouette(xy, mp.get("silhouette"), f, width, height);
-        boolean[] off = photo == null ? new boolean[width * height] : offSkin(photo, face);
         int[] labels = new int[n];
         java.util.Arrays.fill(labels, ComponentMasks.NONE);
         paint(labels, face, polygon(xy, mp.ring("rightEyeLower2", "rightEyeUpper2"), width, height), FaceComponent.RIGHT_EYE);
@@ -99,13 +107,24 @@ public final class PhotoComponents {
             }
         }
         boolean[] allowed = face.clone();
-        for (int i = 0; i < labels.length; i++) {
+        if (photo == null) return new ComponentMasks(width, height, labels, margin, allowed);
+        boolean[] above = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            double px = i % width + 0.5, py = i / width + 0.5;
+            above[i] = f.v(px, py) < interpolate(bu, bv, f.u(px, py));
+        }
+        boolean[] hair = PhotoHair.of(photo, xy, f, face, above, person);
+        boolean[] off = offSkin(photo, face, labels, hair);
+        for (int i = 0; i < n; i++) {
             int l = labels[i];
-            if (off[i] && (l == ComponentMasks.NONE || SKIN.contains(FaceComponent.values()[l]))) {
+            boolean fore = l == FaceComponent.FOREHEAD.ordinal() || (l == ComponentMasks.NONE && !face[i]);
+            if (hair[i] && fore) {
+                labels[i] = FaceComponent.FOREHEAD.ordinal();
+                allowed[i] = true;
+            } else if (off[i]) {
                 labels[i] = ComponentMasks.NONE;
                 allowed[i] = false;
-            }
-            if (person != null && person[i] && !face[i] && f.v(i % width + 0.5, i / width + 0.5) < 0) {
+            } else if (person != null && person[i] && !face[i] && f.v(i % width + 0.5, i / width + 0.5) < 0) {
                 labels[i] = FaceComponent.FOREHEAD.ordinal();
                 allowed[i] = true;
             }
@@ -113,19 +132,69 @@ public final class PhotoComponents {
         return new ComponentMasks(width, height, labels, margin, allowed);
     }
 
-    /** Pixels of the silhouette whose colour is not the face's skin (robust statistics over the silhouette). */
-    private static boolean[] offSkin(InterleavedU8 photo, boolean[] face) {
+    /**
+     * Pixels of the skin components and the brows that are not the component's own texture: in a skin component a
+     * colour far from the face's skin ({@link #SKIN_CHROMA} robust SDs in chroma: a collar, background inside the
+     * outline); in any of them (hair pixels aside) a highlight, brighter than the component's own luma median by
+     * {@link #HIGHLIGHT} of its robust SD (specular spots on the nose, white hair over a temple). The bound is relative
+     * to each component's luminance distribution, so a darker or brighter photo gets the same cut.
+     */
+    private static boolean[] offSkin(InterleavedU8 photo, boolean[] face, int[] labels, boolean[] hair) {
         SkinStatistics skin = SkinStatistics.of(photo, face);
         boolean[] off = new boolean[face.length];
         if (skin == null) return off;
         int w = photo.width;
         for (int i = 0; i < face.length; i++) {
-            if (!face[i]) continue;
-            int argb = Rgba.get(photo, i % w, i / w);
-            off[i] = skin.chromaDistance(argb) > SKIN_CHROMA
-                    || (SkinStatistics.luma(argb) > skin.medianY() && skin.lumaDistance(argb) > SKIN_LUMA);
+            int l = labels[i];
+            if (face[i] && l != ComponentMasks.NONE && SKIN.contains(FaceComponent.values()[l]) && !hair[i]) {
+                off[i] = skin.chromaDistance(Rgba.get(photo, i % w, i / w)) > SKIN_CHROMA;
+            }
+        }
+        for (FaceComponent c : HIGHLIGHT_CHECKED) {
+            double[] y = stats(photo, labels, hair, off, c, false), s = stats(photo, labels, hair, off, c, true);
+            if (y == null) continue;
+            for (int i = 0; i < face.length; i++) {
+                if (labels[i] != c.ordinal() || hair[i]) continue;
+                double l = luma(photo, i);
+                off[i] |= l > y[0] + HIGHLIGHT * y[1] || (l > y[0] && saturation(photo, i) < s[0] - HIGHLIGHT * s[1]);
+            }
         }
         return off;
+    }
+
+    /**
+     * Median and robust SD (1.4826·MAD, at least {@link SkinStatistics#MIN_SIGMA} for luma) of a component's luma, or
+     * of its {@link #saturation}, over its pixels that are neither hair nor already off-skin; null if none.
+     */
+    static double[] stats(InterleavedU8 photo, int[] labels, boolean[] hair, boolean[] off, FaceComponent c, boolean sat) {
+        int k = 0;
+        for (int i = 0; i < labels.length; i++) if (labels[i] == c.ordinal() && !hair[i] && !off[i]) k++;
+        if (k == 0) return null;
+        double[] v = new double[k];
+        k = 0;
+        for (int i = 0; i < labels.length; i++) {
+            if (labels[i] == c.ordinal() && !hair[i] && !off[i]) v[k++] = sat ? saturation(photo, i) : luma(photo, i);
+        }
+        java.util.Arrays.sort(v);
+        double med = v[v.length / 2];
+        for (int i = 0; i < v.length; i++) v[i] = Math.abs(v[i] - med);
+        java.util.Arrays.sort(v);
+        double sd = SkinStatistics.MAD_TO_SIGMA * v[v.length / 2];
+        return new double[] {med, sat ? Math.max(1e-3, sd) : Math.max(SkinStatistics.MIN_SIGMA, sd)};
+    }
+
+    /**
+     * Chroma per unit luma, |(Cb, Cr) − grey| / max(Y, 1): a specular highlight adds the light's (near white) colour
+     * to the skin's (the dichromatic reflection model), so it is paler than the skin at any brightness, where a
+     * shadow keeps the skin's ratio.
+     */
+    static double saturation(InterleavedU8 photo, int i) {
+        double[] c = SkinStatistics.ycbcr(Rgba.get(photo, i % photo.width, i / photo.width), new double[3]);
+        return Math.hypot(c[1] - 128, c[2] - 128) / Math.max(1, c[0]);
+    }
+
+    private static double luma(InterleavedU8 photo, int i) {
+        return SkinStatistics.luma(Rgba.get(photo, i % photo.width, i / photo.width));
     }
 
     private static boolean[] nose(double[] xy, FaceFrame f, int width, int height) {

@@ -17,8 +17,12 @@ import org.facefit.image.Rgba;
  */
 public record PhotoCrop(InterleavedU8 image, double[] xy, double scale, double x0, double y0) {
     static final double PAD = 0.25;
-    /** Above the silhouette (its top is near the hairline) the crop keeps this much of the eye distance: the hair. */
-    static final double PAD_TOP = 0.8;
+    /**
+     * Above the silhouette (its top is near the hairline) the crop keeps this much of the eye distance: the hair. The
+     * paint layout's scalp reaches about 1.3 eye distances above the outline's top in the face warp; a texel whose
+     * place falls outside the crop could only copy the crop's edge.
+     */
+    static final double PAD_TOP = 1.5;
     static final int MAX_SUPERSAMPLE = 4;
 
     /**
