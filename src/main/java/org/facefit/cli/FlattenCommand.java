@@ -10,12 +10,14 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import org.facefit.files.AtomicFiles;
+import org.facefit.linalg.MultigridSolver;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.FiniteValues;
 import org.facefit.mesh.io.ObjWriter;
 import org.facefit.param.BoundaryMapping;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
+import org.facefit.param.SolverKind;
 import org.facefit.param.WeightKind;
 import org.facefit.param.untangle.Untangler;
 import org.facefit.quality.MappingQuality;
@@ -42,7 +44,8 @@ public final class FlattenCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit flatten MESH [--boundary longest|N] [--weights mean-value|shape-preserving|uniform]
-                                         [--ordering KIND] [--untangle] [--repeat N] --out UV.obj [--metrics M.json]
+                                         [--solver direct|multigrid] [--tolerance T] [--ordering KIND] [--untangle]
+                                         [--repeat N] --out UV.obj [--metrics M.json]
 
                 Flattens the whole mesh onto the unit disk: the pinned boundary loop goes on the circle
                 of radius 1/2 centred at (1/2, 1/2) by arc length, every other boundary loop (eyes,
@@ -52,6 +55,10 @@ public final class FlattenCommand implements Command {
                 --boundary    longest (default: the loop of greatest 3D length) or N, the N-th loop when
                               they are sorted by vertex count, most first (0 = the loop with most vertices)
                 --weights     mean-value (default, Floater 2003), shape-preserving (Floater 1997), uniform (Tutte)
+                --solver      direct (default): fill-reducing ordering, sparse LU, back-substitution; or
+                              multigrid: BiCGSTAB preconditioned by smoothed-aggregation multigrid, u and v each
+                              to the relative residual T (its set-up is reported as factorMs)
+                --tolerance   the multigrid solver's relative residual ‖b − Ax‖/‖b‖ (default 1e-10)
                 --ordering    fill-reducing ordering of the LU: nested-dissection (default), minimum-degree,
                               rcm or natural
                 --untangle    make the map fold-free afterwards (Garanzha et al. 2021), boundary kept
@@ -61,7 +68,8 @@ public final class FlattenCommand implements Command {
                 --metrics     JSON: vertices, unknowns, weightsMs, orderingMs, factorMs, solveMs,
                               untangleMs, totalMs (of the reported run; wall time), cpuMs (the least
                               process CPU time of one run, all threads),
-                              firstTotalMs (the first run), runs, flips, degenerate, stretchL2, stretchLInf, factorNonZeros
+                              firstTotalMs (the first run), runs, flips, degenerate, stretchL2, stretchLInf,
+                              factorNonZeros, solver, iterations, relativeResidual
 
                 Exit codes: 0 done, 1 unreadable, unusable or unwritable file, 2 bad arguments.
                 """;
@@ -70,6 +78,7 @@ public final class FlattenCommand implements Command {
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("boundary").option("weights").option("out").option("metrics").option("repeat").option("ordering")
+                .option("solver").option("tolerance")
                 .flag("untangle").parse(args);
         if (a.positional().size() != 1) throw new CliException("needs exactly one mesh file, got " + a.positional().size()
                 + " (see ./facefit flatten --help)");
@@ -81,6 +90,8 @@ public final class FlattenCommand implements Command {
         int loopIndex = loopIndex(boundary);
         int repeat = a.intValue("repeat", 1, 1, 1000);
         Parameterizer.OrderingKind ordering = ordering(a.get("ordering", "nested-dissection"));
+        SolverKind solver = solver(a.get("solver", "direct"));
+        double tolerance = tolerance(a.get("tolerance", String.valueOf(MultigridSolver.DEFAULT_TOLERANCE)));
         Mesh mesh = InfoCommand.read(file).mesh();
         if (mesh.triangleCount() == 0) throw new CliException(file + ": has no triangles", 1);
         double[] p = mesh.positions();
@@ -101,7 +112,7 @@ public final class FlattenCommand implements Command {
         double firstMs = 0, cpuMs = Double.POSITIVE_INFINITY;
         for (int r = 0; r < repeat; r++) {
             long c0 = processCpuNanos();
-            Run run = flattenOnce(file, p, mesh, region, pinned, circle, kind, ordering, a.has("untangle"));
+            Run run = flattenOnce(file, p, mesh, region, pinned, circle, kind, ordering, solver, tolerance, a.has("untangle"));
             cpuMs = Math.min(cpuMs, (processCpuNanos() - c0) / 1e6);
             if (r == 0) firstMs = run.totalMs;
             if (best == null || run.totalMs < best.totalMs) best = run;
@@ -130,6 +141,9 @@ public final class FlattenCommand implements Command {
         m.put("runs", repeat);
         m.put("firstTotalMs", round(firstMs));
         m.put("factorNonZeros", par.factorNonZeros());
+        m.put("solver", par.solverInUse() == SolverKind.MULTIGRID ? "multigrid" : "direct");
+        m.put("iterations", par.lastSolve().iterations());
+        m.put("relativeResidual", par.lastSolve().relativeResidual());
         m.put("flips", q.flippedTriangles());
         m.put("degenerate", q.degenerateTriangles());
         m.put("stretchL2", q.stretchL2());
@@ -155,9 +169,9 @@ public final class FlattenCommand implements Command {
     private record Run(Parameterizer par, double[] uv, Untangler.Result untangled, double solveMs, double untangleMs, double totalMs) {}
 
     private static Run flattenOnce(Path file, double[] p, Mesh mesh, MeshRegion region, int[] pinned, double[] circle, WeightKind kind,
-            Parameterizer.OrderingKind ordering, boolean untangle) throws CliException {
+            Parameterizer.OrderingKind ordering, SolverKind solver, double tolerance, boolean untangle) throws CliException {
         long start = System.nanoTime();
-        Parameterizer par = new Parameterizer(ordering).weights(kind);
+        Parameterizer par = new Parameterizer(ordering).weights(kind).solver(solver, tolerance);
         try {
             par.precompute(p, region, pinned);
         } catch (IllegalStateException e) {
@@ -219,6 +233,24 @@ public final class FlattenCommand implements Command {
             case "rcm": return Parameterizer.OrderingKind.REVERSE_CUTHILL_MCKEE;
             case "natural": return Parameterizer.OrderingKind.NATURAL;
             default: throw new CliException("--ordering must be minimum-degree, nested-dissection, rcm or natural, got '" + name + "'");
+        }
+    }
+
+    private static SolverKind solver(String name) throws CliException {
+        switch (name) {
+            case "direct": return SolverKind.DIRECT;
+            case "multigrid": return SolverKind.MULTIGRID;
+            default: throw new CliException("--solver must be direct or multigrid, got '" + name + "'");
+        }
+    }
+
+    private static double tolerance(String text) throws CliException {
+        try {
+            double t = Double.parseDouble(text.trim());
+            if (!(t > 0 && t < 1)) throw new NumberFormatException();
+            return t;
+        } catch (NumberFormatException e) {
+            throw new CliException("--tolerance must be a number between 0 and 1, got '" + text + "'");
         }
     }
 

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import org.facefit.linalg.MinimumDegree;
+import org.facefit.linalg.MultigridSolver;
 import org.facefit.linalg.NestedDissection;
 import org.facefit.linalg.Ordering;
 import org.facefit.linalg.ReverseCuthillMcKee;
@@ -69,6 +70,9 @@ public final class Parameterizer {
     private WeightKind weightKind = WeightKind.MEAN_VALUE;
     private FlatteningMatrix matrix;
     private final SparseSolver solver = new SparseSolver();
+    private SolverKind solverKind = SolverKind.DIRECT;
+    private double multigridTolerance = MultigridSolver.DEFAULT_TOLERANCE;
+    private MultigridSolver multigrid;
     private boolean dirty;
     private double[] xu, xv, bu, bv, ru, rv, du, dv;
     private boolean haveSolution;
@@ -111,6 +115,18 @@ public final class Parameterizer {
      */
     public Parameterizer weights(WeightKind kind) {
         this.weightKind = Objects.requireNonNull(kind, "kind");
+        return this;
+    }
+
+    /**
+     * How the system is solved (default {@link SolverKind#DIRECT}); with {@link SolverKind#MULTIGRID} every solve
+     * iterates to the relative residual {@code tolerance} (default {@link MultigridSolver#DEFAULT_TOLERANCE}). Takes
+     * effect at the next {@link #precompute}.
+     */
+    public Parameterizer solver(SolverKind kind, double tolerance) {
+        if (!(tolerance > 0)) throw new IllegalArgumentException("tolerance must be positive: " + tolerance);
+        this.solverKind = Objects.requireNonNull(kind, "kind");
+        this.multigridTolerance = tolerance;
         return this;
     }
 
@@ -179,10 +195,16 @@ public final class Parameterizer {
         matrix = new FlatteningMatrix(weights, nu, unknownIndex, constrainedIndex);
         matrix.assemble(weights);
         buildIncidence();
-        long t1 = System.nanoTime();
-        int[] perm = orderingKind.create().order(matrix.a);
-        long t2 = System.nanoTime();
-        solver.precompute(matrix.a, perm, SparseSolver.Kind.GENERAL);
+        long t1 = System.nanoTime(), t2 = t1;
+        multigrid = null;
+        if (solverKind == SolverKind.MULTIGRID) {
+            multigrid = new MultigridSolver().tolerance(multigridTolerance);
+            multigrid.precompute(matrix.a);
+        } else {
+            int[] perm = orderingKind.create().order(matrix.a);
+            t2 = System.nanoTime();
+            solver.precompute(matrix.a, perm, SparseSolver.Kind.GENERAL);
+        }
         long t3 = System.nanoTime();
         lastTimes = new PrecomputeTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6);
         dirty = false;
@@ -239,7 +261,9 @@ public final class Parameterizer {
             bu[r] = su;
             bv[r] = sv;
         }
-        if (!dirty || !haveSolution) {
+        if (multigrid != null) {
+            solveIteratively();
+        } else if (!dirty || !haveSolution) {
             if (dirty) commit();
             solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
             lastStats = new SolveStats(true, 0, residual());
@@ -255,6 +279,25 @@ public final class Parameterizer {
             uv[2 * constrained[k]] = constrainedUV[2 * k];
             uv[2 * constrained[k] + 1] = constrainedUV[2 * k + 1];
         }
+    }
+
+    /**
+     * GMRES with the multigrid hierarchy of the last precompute or commit, warm-started from the last
+     * solution; if it does not converge, the system is ordered, factored and solved directly from then on.
+     */
+    private void solveIteratively() {
+        if (!haveSolution) { Arrays.fill(xu, 0); Arrays.fill(xv, 0); }
+        if (dirty) multigrid.update(matrix.a);
+        if (multigrid.solve(new double[][] {bu, bv}, new double[][] {xu, xv})) {
+            lastStats = new SolveStats(false, multigrid.lastIterations(), residual());
+            return;
+        }
+        int its = multigrid.lastIterations();
+        multigrid = null;
+        solver.precompute(matrix.a, orderingKind.create().order(matrix.a), SparseSolver.Kind.GENERAL);
+        dirty = false;
+        solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
+        lastStats = new SolveStats(true, its, residual());
     }
 
     /** Defect correction preconditioned by the last factorization, warm-started from the last solution. */
@@ -331,7 +374,10 @@ public final class Parameterizer {
 
     /** Refactors the system for the current geometry (call when a drag ends); a no-op if nothing changed. */
     public void commit() {
-        if (dirty) {
+        if (dirty && multigrid != null) {
+            multigrid.precompute(matrix.a);
+            dirty = false;
+        } else if (dirty) {
             solver.refactor(matrix.a);
             dirty = false;
         }
@@ -387,8 +433,10 @@ public final class Parameterizer {
     public SolveStats lastSolve() { return lastStats; }
     /** Number of unknowns (free region vertices plus virtual hole vertices). */
     public int unknownCount() { return matrix.diagPos.length; }
-    /** Nonzeros of the LU factors. */
-    public long factorNonZeros() { return solver.factorNonZeros(); }
+    /** Nonzeros of the LU factors (0 with the multigrid solver). */
+    public long factorNonZeros() { return multigrid != null ? 0 : solver.factorNonZeros(); }
+    /** The solver of the last precompute ({@link SolverKind#DIRECT} after a multigrid fallback). */
+    public SolverKind solverInUse() { return multigrid != null ? SolverKind.MULTIGRID : SolverKind.DIRECT; }
     /** The constrained vertex ids, in order (a copy). */
     public int[] constrained() { return constrained.clone(); }
     /** The loops closed by a virtual vertex (not fully constrained). */
