@@ -30,6 +30,9 @@ import org.facefit.quality.MappingQualityMeter;
  * as an OBJ and the timings of each stage, flips and stretch as JSON.
  */
 public final class FlattenCommand implements Command {
+    /** {@code --solver auto} takes the multigrid solver from this many vertices on: faster than the LU at 13k, 51k and 205k. */
+    static final int MULTIGRID_FROM = 10_000;
+
     @Override
     public String name() {
         return "flatten";
@@ -44,7 +47,7 @@ public final class FlattenCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit flatten MESH [--boundary longest|N] [--weights mean-value|shape-preserving|uniform]
-                                         [--solver direct|multigrid] [--tolerance T] [--ordering KIND] [--untangle]
+                                         [--solver auto|direct|multigrid] [--tolerance T] [--ordering KIND] [--untangle]
                                          [--repeat N] --out UV.obj [--metrics M.json]
 
                 Flattens the whole mesh onto the unit disk: the pinned boundary loop goes on the circle
@@ -55,9 +58,11 @@ public final class FlattenCommand implements Command {
                 --boundary    longest (default: the loop of greatest 3D length) or N, the N-th loop when
                               they are sorted by vertex count, most first (0 = the loop with most vertices)
                 --weights     mean-value (default, Floater 2003), shape-preserving (Floater 1997), uniform (Tutte)
-                --solver      direct (default): fill-reducing ordering, sparse LU, back-substitution; or
-                              multigrid: BiCGSTAB preconditioned by smoothed-aggregation multigrid, u and v each
-                              to the relative residual T (its set-up is reported as factorMs)
+                --solver      direct: fill-reducing ordering, sparse LU, back-substitution; multigrid:
+                              BiCGSTAB preconditioned by smoothed-aggregation multigrid, u and v each to the
+                              relative residual T (its set-up is reported as factorMs, no ordering); auto
+                              (default): multigrid from %d vertices on, direct below (the faster of the two
+                              there, docs/benchmarks/flatten.md)
                 --tolerance   the multigrid solver's relative residual ‖b − Ax‖/‖b‖ (default 1e-10)
                 --ordering    fill-reducing ordering of the LU: nested-dissection (default), minimum-degree,
                               rcm or natural
@@ -72,7 +77,7 @@ public final class FlattenCommand implements Command {
                               factorNonZeros, solver, iterations, relativeResidual
 
                 Exit codes: 0 done, 1 unreadable, unusable or unwritable file, 2 bad arguments.
-                """;
+                """.formatted(MULTIGRID_FROM);
     }
 
     @Override
@@ -90,7 +95,8 @@ public final class FlattenCommand implements Command {
         int loopIndex = loopIndex(boundary);
         int repeat = a.intValue("repeat", 1, 1, 1000);
         Parameterizer.OrderingKind ordering = ordering(a.get("ordering", "nested-dissection"));
-        SolverKind solver = solver(a.get("solver", "direct"));
+        String solverName = a.get("solver", "auto");
+        SolverKind explicitSolver = solverName.equals("auto") ? null : solver(solverName);
         double tolerance = tolerance(a.get("tolerance", String.valueOf(MultigridSolver.DEFAULT_TOLERANCE)));
         Mesh mesh = InfoCommand.read(file).mesh();
         if (mesh.triangleCount() == 0) throw new CliException(file + ": has no triangles", 1);
@@ -100,6 +106,8 @@ public final class FlattenCommand implements Command {
                 throw new CliException(file + ": vertex " + v + " has a NaN or infinite coordinate", 1);
             }
         }
+        SolverKind solver = explicitSolver != null ? explicitSolver
+                : mesh.vertexCount() >= MULTIGRID_FROM ? SolverKind.MULTIGRID : SolverKind.DIRECT;
         MeshRegion region = MeshRegion.all(mesh);
         List<int[]> loops = region.boundaryLoops();
         if (loops.isEmpty()) throw new CliException(file + ": is a closed surface (no boundary loop), it cannot be flattened", 1);
@@ -129,7 +137,7 @@ public final class FlattenCommand implements Command {
         m.put("triangles", mesh.triangleCount());
         m.put("unknowns", par.unknownCount());
         m.put("weights", kind.toString());
-        m.put("ordering", a.get("ordering", "nested-dissection"));
+        m.put("ordering", par.solverInUse() == SolverKind.MULTIGRID ? "none" : a.get("ordering", "nested-dissection"));
         m.put("boundaryVertices", pinned.length);
         m.put("weightsMs", round(t.weightsMs()));
         m.put("orderingMs", round(t.orderingMs()));
@@ -240,7 +248,7 @@ public final class FlattenCommand implements Command {
         switch (name) {
             case "direct": return SolverKind.DIRECT;
             case "multigrid": return SolverKind.MULTIGRID;
-            default: throw new CliException("--solver must be direct or multigrid, got '" + name + "'");
+            default: throw new CliException("--solver must be auto, direct or multigrid, got '" + name + "'");
         }
     }
 

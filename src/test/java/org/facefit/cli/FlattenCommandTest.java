@@ -80,6 +80,32 @@ class FlattenCommandTest {
     }
 
     @Test
+    void theMultigridSolverMatchesTheDirectOne() throws IOException {
+        Path h = head();
+        JsonNode[] m = new JsonNode[2];
+        double[][] uv = new double[2][];
+        String[] solvers = {"direct", "multigrid"};
+        for (int k = 0; k < 2; k++) {
+            Path out = dir.resolve(solvers[k] + ".obj"), metrics = dir.resolve(solvers[k] + ".json");
+            InfoCommandTest.Run r = InfoCommandTest.run("flatten", h.toString(), "--solver", solvers[k], "--out", out.toString(),
+                    "--metrics", metrics.toString());
+            assertEquals(0, r.code(), r.err());
+            m[k] = new ObjectMapper().readTree(metrics.toFile());
+            uv[k] = perVertex(MeshIO.readWithWarnings(out).mesh());
+            assertEquals(solvers[k], m[k].get("solver").asText());
+        }
+        assertEquals(0, m[1].get("orderingMs").asDouble());
+        assertTrue(m[1].get("iterations").asInt() > 0);
+        assertTrue(m[1].get("relativeResidual").asDouble() <= 2e-10, m[1].toString());
+        assertEquals(m[0].get("flips").asInt(), m[1].get("flips").asInt());
+        // the OBJ prints the UVs to about 1e-9 relative: they agree to that
+        for (int i = 0; i < uv[0].length; i++) assertEquals(uv[0][i], uv[1][i], TOL_CIRCLE, "uv entry " + i);
+        InfoCommandTest.Run bad = InfoCommandTest.run("flatten", h.toString(), "--solver", "cg", "--out", dir.resolve("x.obj").toString());
+        assertEquals(2, bad.code());
+        assertTrue(bad.err().contains("--solver"), bad.err());
+    }
+
+    @Test
     void closedMeshFailsWithOneLine() throws IOException {
         Path f = dir.resolve("tetra.obj");
         Files.writeString(f, "v 1 1 1\nv -1 -1 1\nv -1 1 -1\nv 1 -1 -1\nf 1 2 4\nf 1 4 3\nf 1 3 2\nf 2 3 4\n");
