@@ -63,7 +63,7 @@ public final class FlattenCommand implements Command {
                               relative residual T (its set-up is reported as factorMs, no ordering); auto
                               (default): multigrid from %d vertices on, direct below (the faster of the two
                               there, docs/benchmarks/flatten.md)
-                --tolerance   the multigrid solver's relative residual ‖b − Ax‖/‖b‖ (default 1e-10)
+                --tolerance   the multigrid solver's relative residual ‖b − Ax‖/‖b‖ (default 5e-11)
                 --ordering    fill-reducing ordering of the LU: nested-dissection (default), minimum-degree,
                               rcm or natural
                 --untangle    make the map fold-free afterwards (Garanzha et al. 2021), boundary kept

@@ -16,7 +16,7 @@ import org.ejml.data.DMatrixSparseCSC;
  */
 public final class MultigridSolver {
     /** Default relative residual ‖b − A x‖/‖b‖ of {@link #solve}. */
-    public static final double DEFAULT_TOLERANCE = 1e-10;
+    public static final double DEFAULT_TOLERANCE = 5e-11;
 
     private double tolerance = DEFAULT_TOLERANCE;
     private int maxIterations = 200;

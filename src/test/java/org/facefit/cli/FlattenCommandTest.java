@@ -96,7 +96,7 @@ class FlattenCommandTest {
         }
         assertEquals(0, m[1].get("orderingMs").asDouble());
         assertTrue(m[1].get("iterations").asInt() > 0);
-        assertTrue(m[1].get("relativeResidual").asDouble() <= 2e-10, m[1].toString());
+        assertTrue(m[1].get("relativeResidual").asDouble() <= 1e-10, m[1].toString());
         assertEquals(m[0].get("flips").asInt(), m[1].get("flips").asInt());
         // the OBJ prints the UVs to about 1e-9 relative: they agree to that
         for (int i = 0; i < uv[0].length; i++) assertEquals(uv[0][i], uv[1][i], TOL_CIRCLE, "uv entry " + i);
