@@ -27,6 +27,7 @@ final class SmoothedAggregation {
 
     private final CsrMatrix[] a, p, r;
     private final double[][] invDiag;
+    private final int[][] diagPos;
     private final DenseLu coarsest;
 
     private SmoothedAggregation(List<CsrMatrix> a, List<CsrMatrix> p, List<CsrMatrix> r, List<double[]> invDiag, DenseLu coarsest) {
@@ -34,6 +35,8 @@ final class SmoothedAggregation {
         this.p = p.toArray(new CsrMatrix[0]);
         this.r = r.toArray(new CsrMatrix[0]);
         this.invDiag = invDiag.toArray(new double[0][]);
+        this.diagPos = new int[this.a.length][];
+        for (int l = 0; l < this.a.length; l++) diagPos[l] = diagonalPositions(this.a[l]);
         this.coarsest = coarsest;
     }
 
@@ -63,6 +66,17 @@ final class SmoothedAggregation {
             cur = rl.times(cur.times(pl));
         }
         return new SmoothedAggregation(as, ps, rs, inv, DenseLu.of(cur));
+    }
+
+    /** Where each row's diagonal entry is stored (the columns of a row are sorted, so the lower part comes before it). */
+    private static int[] diagonalPositions(CsrMatrix m) {
+        int[] d = new int[m.rows];
+        for (int i = 0; i < m.rows; i++) {
+            d[i] = -1;
+            for (int q = m.start[i]; q < m.start[i + 1]; q++) if (m.col[q] == i) d[i] = q;
+            if (d[i] < 0) throw new IllegalStateException("no diagonal entry in row " + i);
+        }
+        return d;
     }
 
     private static double[] diagonal(CsrMatrix m) {
@@ -170,9 +184,7 @@ final class SmoothedAggregation {
                 coarsest.solve(x[last]);
                 return;
             }
-            Arrays.fill(x[l], 0);
-            forward(a[l], invDiag[l], b[l], x[l]);
-            a[l].residual(b[l], x[l], res[l]);
+            forwardFromZero(a[l], diagPos[l], invDiag[l], b[l], x[l], res[l]);
             r[l].multiply(res[l], b[l + 1]);
             level(l + 1);
             p[l].multiplyAdd(x[l + 1], x[l]);
@@ -180,14 +192,25 @@ final class SmoothedAggregation {
         }
     }
 
-    /** One forward Gauss–Seidel sweep on {@code A x = b}. */
-    private static void forward(CsrMatrix m, double[] invDiag, double[] b, double[] x) {
+    /**
+     * One forward Gauss–Seidel sweep on {@code A x = b} from x = 0, and its residual {@code r = b − A x}.
+     * From zero, row i of the sweep needs only the entries left of the diagonal (the others meet
+     * zeros), and sets {@code a_ii x_i = b_i − Σ_{j<i} a_ij x_j}; so the residual of row i is what
+     * the entries right of the diagonal contribute, {@code −Σ_{j>i} a_ij x_j}: together one pass
+     * over A instead of two.
+     */
+    private static void forwardFromZero(CsrMatrix m, int[] diagPos, double[] invDiag, double[] b, double[] x, double[] r) {
         int[] st = m.start, col = m.col;
         double[] val = m.val;
         for (int i = 0; i < m.rows; i++) {
             double s = b[i];
-            for (int q = st[i]; q < st[i + 1]; q++) s -= val[q] * x[col[q]];
-            x[i] += s * invDiag[i];
+            for (int q = st[i]; q < diagPos[i]; q++) s -= val[q] * x[col[q]];
+            x[i] = s * invDiag[i];
+        }
+        for (int i = 0; i < m.rows; i++) {
+            double s = 0;
+            for (int q = diagPos[i] + 1; q < st[i + 1]; q++) s -= val[q] * x[col[q]];
+            r[i] = s;
         }
     }
 
