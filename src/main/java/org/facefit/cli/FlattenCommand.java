@@ -10,12 +10,14 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import org.facefit.files.AtomicFiles;
+import org.facefit.linalg.MultigridSolver;
 import org.facefit.mesh.Mesh;
 import org.facefit.mesh.io.FiniteValues;
 import org.facefit.mesh.io.ObjWriter;
 import org.facefit.param.BoundaryMapping;
 import org.facefit.param.MeshRegion;
 import org.facefit.param.Parameterizer;
+import org.facefit.param.SolverKind;
 import org.facefit.param.WeightKind;
 import org.facefit.param.untangle.Untangler;
 import org.facefit.quality.MappingQuality;
@@ -28,6 +30,9 @@ import org.facefit.quality.MappingQualityMeter;
  * as an OBJ and the timings of each stage, flips and stretch as JSON.
  */
 public final class FlattenCommand implements Command {
+    /** {@code --solver auto} takes the multigrid solver from this many vertices on: faster than the LU at 13k, 51k and 205k. */
+    static final int MULTIGRID_FROM = 10_000;
+
     @Override
     public String name() {
         return "flatten";
@@ -42,7 +47,8 @@ public final class FlattenCommand implements Command {
     public String usage() {
         return """
                 Usage: ./facefit flatten MESH [--boundary longest|N] [--weights mean-value|shape-preserving|uniform]
-                                         [--ordering KIND] [--untangle] [--repeat N] --out UV.obj [--metrics M.json]
+                                         [--solver auto|direct|multigrid] [--tolerance T] [--ordering KIND] [--untangle]
+                                         [--repeat N] --out UV.obj [--metrics M.json]
 
                 Flattens the whole mesh onto the unit disk: the pinned boundary loop goes on the circle
                 of radius 1/2 centred at (1/2, 1/2) by arc length, every other boundary loop (eyes,
@@ -52,6 +58,12 @@ public final class FlattenCommand implements Command {
                 --boundary    longest (default: the loop of greatest 3D length) or N, the N-th loop when
                               they are sorted by vertex count, most first (0 = the loop with most vertices)
                 --weights     mean-value (default, Floater 2003), shape-preserving (Floater 1997), uniform (Tutte)
+                --solver      direct: fill-reducing ordering, sparse LU, back-substitution; multigrid:
+                              BiCGSTAB preconditioned by smoothed-aggregation multigrid, u and v each to the
+                              relative residual T (its set-up is reported as factorMs, no ordering); auto
+                              (default): multigrid from %d vertices on, direct below (the faster of the two
+                              there, docs/benchmarks/flatten.md)
+                --tolerance   the multigrid solver's relative residual ‖b − Ax‖/‖b‖ (default 5e-11)
                 --ordering    fill-reducing ordering of the LU: nested-dissection (default), minimum-degree,
                               rcm or natural
                 --untangle    make the map fold-free afterwards (Garanzha et al. 2021), boundary kept
@@ -61,15 +73,17 @@ public final class FlattenCommand implements Command {
                 --metrics     JSON: vertices, unknowns, weightsMs, orderingMs, factorMs, solveMs,
                               untangleMs, totalMs (of the reported run; wall time), cpuMs (the least
                               process CPU time of one run, all threads),
-                              firstTotalMs (the first run), runs, flips, degenerate, stretchL2, stretchLInf, factorNonZeros
+                              firstTotalMs (the first run), runs, flips, degenerate, stretchL2, stretchLInf,
+                              factorNonZeros, solver, iterations, relativeResidual
 
                 Exit codes: 0 done, 1 unreadable, unusable or unwritable file, 2 bad arguments.
-                """;
+                """.formatted(MULTIGRID_FROM);
     }
 
     @Override
     public int run(List<String> args, PrintStream out, PrintStream err) throws CliException {
         Args a = new Args(name()).option("boundary").option("weights").option("out").option("metrics").option("repeat").option("ordering")
+                .option("solver").option("tolerance")
                 .flag("untangle").parse(args);
         if (a.positional().size() != 1) throw new CliException("needs exactly one mesh file, got " + a.positional().size()
                 + " (see ./facefit flatten --help)");
@@ -81,6 +95,9 @@ public final class FlattenCommand implements Command {
         int loopIndex = loopIndex(boundary);
         int repeat = a.intValue("repeat", 1, 1, 1000);
         Parameterizer.OrderingKind ordering = ordering(a.get("ordering", "nested-dissection"));
+        String solverName = a.get("solver", "auto");
+        SolverKind explicitSolver = solverName.equals("auto") ? null : solver(solverName);
+        double tolerance = tolerance(a.get("tolerance", String.valueOf(MultigridSolver.DEFAULT_TOLERANCE)));
         Mesh mesh = InfoCommand.read(file).mesh();
         if (mesh.triangleCount() == 0) throw new CliException(file + ": has no triangles", 1);
         double[] p = mesh.positions();
@@ -89,6 +106,8 @@ public final class FlattenCommand implements Command {
                 throw new CliException(file + ": vertex " + v + " has a NaN or infinite coordinate", 1);
             }
         }
+        SolverKind solver = explicitSolver != null ? explicitSolver
+                : mesh.vertexCount() >= MULTIGRID_FROM ? SolverKind.MULTIGRID : SolverKind.DIRECT;
         MeshRegion region = MeshRegion.all(mesh);
         List<int[]> loops = region.boundaryLoops();
         if (loops.isEmpty()) throw new CliException(file + ": is a closed surface (no boundary loop), it cannot be flattened", 1);
@@ -101,7 +120,7 @@ public final class FlattenCommand implements Command {
         double firstMs = 0, cpuMs = Double.POSITIVE_INFINITY;
         for (int r = 0; r < repeat; r++) {
             long c0 = processCpuNanos();
-            Run run = flattenOnce(file, p, mesh, region, pinned, circle, kind, ordering, a.has("untangle"));
+            Run run = flattenOnce(file, p, mesh, region, pinned, circle, kind, ordering, solver, tolerance, a.has("untangle"));
             cpuMs = Math.min(cpuMs, (processCpuNanos() - c0) / 1e6);
             if (r == 0) firstMs = run.totalMs;
             if (best == null || run.totalMs < best.totalMs) best = run;
@@ -118,7 +137,7 @@ public final class FlattenCommand implements Command {
         m.put("triangles", mesh.triangleCount());
         m.put("unknowns", par.unknownCount());
         m.put("weights", kind.toString());
-        m.put("ordering", a.get("ordering", "nested-dissection"));
+        m.put("ordering", par.solverInUse() == SolverKind.MULTIGRID ? "none" : a.get("ordering", "nested-dissection"));
         m.put("boundaryVertices", pinned.length);
         m.put("weightsMs", round(t.weightsMs()));
         m.put("orderingMs", round(t.orderingMs()));
@@ -130,6 +149,9 @@ public final class FlattenCommand implements Command {
         m.put("runs", repeat);
         m.put("firstTotalMs", round(firstMs));
         m.put("factorNonZeros", par.factorNonZeros());
+        m.put("solver", par.solverInUse() == SolverKind.MULTIGRID ? "multigrid" : "direct");
+        m.put("iterations", par.lastSolve().iterations());
+        m.put("relativeResidual", par.lastSolve().relativeResidual());
         m.put("flips", q.flippedTriangles());
         m.put("degenerate", q.degenerateTriangles());
         m.put("stretchL2", q.stretchL2());
@@ -155,9 +177,9 @@ public final class FlattenCommand implements Command {
     private record Run(Parameterizer par, double[] uv, Untangler.Result untangled, double solveMs, double untangleMs, double totalMs) {}
 
     private static Run flattenOnce(Path file, double[] p, Mesh mesh, MeshRegion region, int[] pinned, double[] circle, WeightKind kind,
-            Parameterizer.OrderingKind ordering, boolean untangle) throws CliException {
+            Parameterizer.OrderingKind ordering, SolverKind solver, double tolerance, boolean untangle) throws CliException {
         long start = System.nanoTime();
-        Parameterizer par = new Parameterizer(ordering).weights(kind);
+        Parameterizer par = new Parameterizer(ordering).weights(kind).solver(solver, tolerance);
         try {
             par.precompute(p, region, pinned);
         } catch (IllegalStateException e) {
@@ -219,6 +241,24 @@ public final class FlattenCommand implements Command {
             case "rcm": return Parameterizer.OrderingKind.REVERSE_CUTHILL_MCKEE;
             case "natural": return Parameterizer.OrderingKind.NATURAL;
             default: throw new CliException("--ordering must be minimum-degree, nested-dissection, rcm or natural, got '" + name + "'");
+        }
+    }
+
+    private static SolverKind solver(String name) throws CliException {
+        switch (name) {
+            case "direct": return SolverKind.DIRECT;
+            case "multigrid": return SolverKind.MULTIGRID;
+            default: throw new CliException("--solver must be auto, direct or multigrid, got '" + name + "'");
+        }
+    }
+
+    private static double tolerance(String text) throws CliException {
+        try {
+            double t = Double.parseDouble(text.trim());
+            if (!(t > 0 && t < 1)) throw new NumberFormatException();
+            return t;
+        } catch (NumberFormatException e) {
+            throw new CliException("--tolerance must be a number between 0 and 1, got '" + text + "'");
         }
     }
 
