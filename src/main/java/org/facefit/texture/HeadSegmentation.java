@@ -2,8 +2,11 @@ package org.facefit.texture;
 
 import boofcv.abst.segmentation.ImageSuperpixels;
 import boofcv.alg.color.ColorLab;
+import boofcv.alg.filter.derivative.DerivativeType;
+import boofcv.alg.filter.derivative.GImageDerivativeOps;
 import boofcv.factory.segmentation.ConfigSlic;
 import boofcv.factory.segmentation.FactoryImageSegmentation;
+import boofcv.struct.border.BorderType;
 import boofcv.struct.image.GrayF32;
 import boofcv.struct.image.GrayS32;
 import boofcv.struct.image.ImageType;
@@ -30,7 +33,10 @@ import java.util.Set;
  *       ({@link #HAIR_RHO}, {@link #HAIR_TOP}, {@link #HAIR_SIDE}: hair or scalp in a portrait); background = superpixels
  *       whose centroid lies at ρ ≥ {@link #BACKGROUND_RHO} of the head ellipse ({@link #HEAD_WIDTH}) and
  *       above the chin (y &lt; cy + b: below it is the body, neither head nor wall).</li>
- *   <li>Data term per superpixel: background likelihood from its Lab distance d to the nearest
+ *   <li>Data term per superpixel: background likelihood from its distance d (Lab, lightness weighted
+ *       {@link #LIGHTNESS_WEIGHT}, and the fine-scale texture: τ = ln of the superpixel's mean Sobel gradient
+ *       magnitude of the photo's luma, at the photo's own resolution, over the face superpixels' median, weighted
+ *       {@link #TEXTURE_WEIGHT}: strands of hair against a smooth or out-of-focus wall of nearly their colour) to the nearest
  *       background seeds (mean of the {@link #NEAREST} nearest), exp(−d²/2σ²) with σ = {@link #COLOUR_SIGMA};
  *       floored at {@link #UNSEEN_BACKGROUND}; person likelihood the same against the person seeds, floored
  *       at {@link #UNSEEN_LIKELIHOOD}; spatial prior (ρ of the head ellipse)
@@ -67,8 +73,12 @@ public final class HeadSegmentation {
     public static final double ROI_RHO = 3.2;
     /** Longer side of the work image (pixels). */
     public static final int WORK_SIDE = 240;
-    /** SLIC superpixels on the work image (about 12×12 work pixels each). */
-    public static final int REGIONS = 400;
+    /**
+     * SLIC superpixels on the work image (about 7×7 work pixels, 0.2 face radii, each): fine enough that a band of
+     * short or receding hair (about 0.3 face radii at the top of the head) has superpixels of its own instead of
+     * sharing them with the wall or the forehead.
+     */
+    public static final int REGIONS = 1000;
     /** SLIC's spatial weight (BoofCV's default). */
     public static final float SPATIAL_WEIGHT = 200f;
     /** Background seeds lie at least this many face radii from the face centre (the head ends near 1.4). */
@@ -86,6 +96,17 @@ public final class HeadSegmentation {
      * mostly in lightness, so lightness counts half as much as chroma.
      */
     public static final double LIGHTNESS_WEIGHT = 0.5;
+    /**
+     * Weight of the fine-scale texture in the distances (Lab units per unit of the log texture ratio τ, see the class
+     * comment): hair has strands where a wall (or an out-of-focus background) is smooth, so a light wall and light hair
+     * of nearly one colour still differ. A ratio of 2 (τ differs by ln 2) weighs as much as {@link #COLOUR_SIGMA}.
+     */
+    public static final double TEXTURE_WEIGHT = COLOUR_SIGMA / Math.log(2);
+    /**
+     * Added to the gradient magnitudes before their ratio (BoofCV Sobel units): about an 8-bit photo's quantisation,
+     * so two flat regions do not differ by a large log ratio of their noise.
+     */
+    public static final double TEXTURE_FLOOR = 4.0;
     /** Person likelihood of a colour no person seed has. */
     public static final double UNSEEN_LIKELIHOOD = 0.01;
     /**
@@ -95,9 +116,11 @@ public final class HeadSegmentation {
     public static final double UNSEEN_BACKGROUND = 0.05;
     /**
      * The top of the head (hair, or the scalp) seeds the person model: superpixels within this radius of the
-     * face ellipse ...
+     * face ellipse ... (the head ellipse's top lies {@link #HEAD_SHIFT} + {@link #HEAD_HEIGHT} = 1.7 face radii above
+     * the face's centre, so up to 1.5 the cap is the skull's, hair or scalp, on an average head; the face region ends
+     * mid-forehead, and a receding hairline puts the hair between about 1.4 and 1.7)
      */
-    public static final double HAIR_RHO = 1.3;
+    public static final double HAIR_RHO = 1.5;
     /** ... whose centroid lies above cy − HAIR_TOP·b ... */
     public static final double HAIR_TOP = 0.6;
     /**
@@ -125,6 +148,9 @@ public final class HeadSegmentation {
      * @param millis      time taken
      */
     public record Result(boolean[] background, int count, int superpixels, double millis) {}
+
+    /** Features per superpixel: L, a, b, weighted texture. */
+    private static final int F = 4;
 
     private HeadSegmentation() {
     }
@@ -169,12 +195,13 @@ public final class HeadSegmentation {
                 faceFrac[y * ww + x] = (float) (fc / k);
             }
         }
+        float[] workTexture = fineTexture(argb, w, x0, y0, ww, wh, f);
         ImageSuperpixels<Planar<GrayF32>> slic = FactoryImageSegmentation.slic(new ConfigSlic(REGIONS, SPATIAL_WEIGHT),
                 ImageType.pl(3, GrayF32.class));
         GrayS32 labels = new GrayS32(ww, wh);
         slic.segment(rgb, labels);
         int m = slic.getTotalSuperpixels();
-        double[] lab = new double[3 * m], rho = new double[m], faceShare = new double[m], cyS = new double[m];
+        double[] lab = new double[F * m], rho = new double[m], faceShare = new double[m], cyS = new double[m];
         double[] faceRho = new double[m], side = new double[m];
         double hcy = cy - HEAD_SHIFT * b;
         int[] size = new int[m];
@@ -183,7 +210,8 @@ public final class HeadSegmentation {
             for (int x = 0; x < ww; x++) {
                 int l = labels.get(x, y);
                 ColorLab.rgbToLab((double) rgb.getBand(0).get(x, y), rgb.getBand(1).get(x, y), rgb.getBand(2).get(x, y), px);
-                for (int c = 0; c < 3; c++) lab[3 * l + c] += px[c];
+                for (int c = 0; c < 3; c++) lab[F * l + c] += px[c];
+                lab[F * l + 3] += workTexture[y * ww + x];
                 double ix = x0 + (x + 0.5) * f, iy = y0 + (y + 0.5) * f;
                 double headRho = Math.hypot((ix - cx) / (HEAD_WIDTH * a), (iy - hcy) / (HEAD_HEIGHT * b));
                 rho[l] += iy > cy ? Math.min(headRho, Math.abs(ix - cx) / (NECK_WIDTH * a)) : headRho;
@@ -197,12 +225,13 @@ public final class HeadSegmentation {
         List<Integer> personSeeds = new ArrayList<>(), bgSeeds = new ArrayList<>();
         for (int l = 0; l < m; l++) {
             if (size[l] == 0) continue;
-            for (int c = 0; c < 3; c++) lab[3 * l + c] /= size[l];
+            for (int c = 0; c < F; c++) lab[F * l + c] /= size[l];
             rho[l] /= size[l]; faceRho[l] /= size[l]; cyS[l] /= size[l]; faceShare[l] /= size[l]; side[l] /= size[l];
             if (faceShare[l] > 0.5) personSeeds.add(l);
             else if (faceRho[l] < HAIR_RHO && cyS[l] < cy - HAIR_TOP * b && side[l] < HAIR_SIDE) personSeeds.add(l);
             else if (rho[l] >= BACKGROUND_RHO && cyS[l] < cy + b) bgSeeds.add(l);
         }
+        textureFeature(lab, size, faceShare, m);
         List<Set<Integer>> adj = adjacency(labels, m);
         boolean[] bg = new boolean[m];
         double[] dataBg = new double[m];
@@ -291,15 +320,60 @@ public final class HeadSegmentation {
         return Math.exp(-d * d / (2 * COLOUR_SIGMA * COLOUR_SIGMA));
     }
 
+    /** Colour distance of a photo pixel's Lab {@code p} to superpixel j's mean colour (texture is not a pixel's). */
     private static double distance(double[] p, double[] lab, int j) {
-        double d0 = LIGHTNESS_WEIGHT * (p[0] - lab[3 * j]), d1 = p[1] - lab[3 * j + 1], d2 = p[2] - lab[3 * j + 2];
+        double d0 = LIGHTNESS_WEIGHT * (p[0] - lab[F * j]), d1 = p[1] - lab[F * j + 1], d2 = p[2] - lab[F * j + 2];
         return Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2);
     }
 
+    /** Distance of superpixels i and j: weighted Lab and the weighted log texture ratio. */
     private static double distance(double[] lab, int i, int j) {
-        double d0 = LIGHTNESS_WEIGHT * (lab[3 * i] - lab[3 * j]);
-        double d1 = lab[3 * i + 1] - lab[3 * j + 1], d2 = lab[3 * i + 2] - lab[3 * j + 2];
-        return Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+        double d0 = LIGHTNESS_WEIGHT * (lab[F * i] - lab[F * j]);
+        double d1 = lab[F * i + 1] - lab[F * j + 1], d2 = lab[F * i + 2] - lab[F * j + 2], d3 = lab[F * i + 3] - lab[F * j + 3];
+        return Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
+    }
+
+    /**
+     * Per work pixel the mean fine-scale gradient magnitude of the photo's luma over its f×f photo pixels (BoofCV's
+     * Sobel gradient at the photo's own resolution, where strands of hair show and an out-of-focus wall does not).
+     */
+    private static float[] fineTexture(int[] argb, int w, int x0, int y0, int ww, int wh, int f) {
+        GrayF32 luma = new GrayF32(ww * f, wh * f), dx = new GrayF32(ww * f, wh * f), dy = new GrayF32(ww * f, wh * f);
+        for (int y = 0; y < luma.height; y++) {
+            for (int x = 0; x < luma.width; x++) {
+                int c = argb[(y0 + y) * w + x0 + x];
+                luma.set(x, y, (float) (0.299 * ((c >> 16) & 255) + 0.587 * ((c >> 8) & 255) + 0.114 * (c & 255)));
+            }
+        }
+        GImageDerivativeOps.gradient(DerivativeType.SOBEL, luma, dx, dy, BorderType.EXTENDED);
+        float[] out = new float[ww * wh];
+        for (int y = 0; y < luma.height; y++) {
+            for (int x = 0; x < luma.width; x++) {
+                float gx = dx.get(x, y), gy = dy.get(x, y);
+                out[(y / f) * ww + x / f] += (float) Math.sqrt(gx * gx + gy * gy);
+            }
+        }
+        for (int i = 0; i < out.length; i++) out[i] /= f * f;
+        return out;
+    }
+
+    /**
+     * Replaces each superpixel's mean gradient magnitude g (entry 3 of {@code lab}) by
+     * {@link #TEXTURE_WEIGHT}·τ, τ = ln((g + ε) / (g_skin + ε)), g_skin the median over the face's superpixels and
+     * ε = {@link #TEXTURE_FLOOR}: the texture relative to the same photo's skin, so a photo's sharpness, noise and
+     * size cancel. Without face superpixels τ = 0 everywhere (texture plays no part).
+     */
+    private static void textureFeature(double[] lab, int[] size, double[] faceShare, int m) {
+        double[] face = new double[m];
+        int k = 0;
+        for (int l = 0; l < m; l++) if (size[l] > 0 && faceShare[l] > 0.5) face[k++] = lab[F * l + 3];
+        if (k == 0) {
+            for (int l = 0; l < m; l++) lab[F * l + 3] = 0;
+            return;
+        }
+        java.util.Arrays.sort(face, 0, k);
+        double ref = face[k / 2] + TEXTURE_FLOOR;
+        for (int l = 0; l < m; l++) lab[F * l + 3] = size[l] == 0 ? 0 : TEXTURE_WEIGHT * Math.log((lab[F * l + 3] + TEXTURE_FLOOR) / ref);
     }
 
     /** Mean distance from superpixel l to the {@link #NEAREST} nearest of {@code seeds} (infinite without seeds). */
