@@ -1,6 +1,10 @@
 package org.facefit.texture;
 
 import boofcv.alg.color.ColorLab;
+import boofcv.alg.filter.derivative.DerivativeType;
+import boofcv.alg.filter.derivative.GImageDerivativeOps;
+import boofcv.struct.border.BorderType;
+import boofcv.struct.image.GrayF32;
 import java.util.Arrays;
 
 /**
@@ -17,10 +21,13 @@ import java.util.Arrays;
  *       edges above the chin (the face's lowest pixel: below it the sides show the body), not in the face.</li>
  *   <li>Their colours: {@link #CLUSTERS} k-means centres (deterministic start: samples spread along the frame).</li>
  *   <li>Background: the pixels reached from the frame samples through 8-connected pixels whose Lab distance to
- *       the nearest centre is below {@link #COLOUR_TOLERANCE}, never through the face.</li>
+ *       the nearest centre is below {@link #COLOUR_TOLERANCE} and whose fine-scale texture ({@link #texture}) is at
+ *       most {@link #TEXTURE_TOLERANCE} times the median of that centre's frame samples, never through the face.</li>
  * </ol>
  * A frame that shows hair or a shoulder makes the check call those colours background too: it is a
- * pessimistic measure, never the one the fill decides by.
+ * pessimistic measure, never the one the fill decides by. The texture bound keeps hair of a wall's colour (white hair
+ * on a cream wall, which the colour alone calls background) out of the flood; its price is that a background
+ * textured well beyond the frame's own (an in-focus pattern near the head) is not counted.
  */
 public final class BackgroundCheck {
     /** Longer side of the work image (pixels). */
@@ -44,6 +51,17 @@ public final class BackgroundCheck {
      * strip beside it.
      */
     public static final double HEAD_MARGIN = 0.5;
+
+    /**
+     * A pixel is background only if its fine-scale texture ({@link #texture}) is at most this many times the
+     * {@link #TEXTURE_QUANTILE} quantile of the frame samples of its colour: white hair on a cream wall has the wall's
+     * colour within {@link #COLOUR_TOLERANCE} but strands the wall does not have.
+     */
+    public static final double TEXTURE_TOLERANCE = 2.0;
+    /** The quantile of the frame samples' texture that {@link #TEXTURE_TOLERANCE} multiplies. */
+    public static final double TEXTURE_QUANTILE = 0.5;
+    /** Added to the texture limit (Sobel units): about an 8-bit photo's quantisation over a work pixel. */
+    public static final double TEXTURE_FLOOR = 1.0;
 
     private BackgroundCheck() {
     }
@@ -91,8 +109,14 @@ public final class BackgroundCheck {
         boolean[] bg = new boolean[n];
         if (samples.length > 0) {
             float[] centres = kMeans(lab, samples);
+            float[] texture = texture(argb, w, h, step, ww, wh);
+            double[] limit = textureLimits(lab, texture, samples, centres);
             boolean[] near = new boolean[n];
-            for (int i = 0; i < n; i++) near[i] = !workFace[i] && nearestDistance(lab, i, centres) < COLOUR_TOLERANCE;
+            for (int i = 0; i < n; i++) {
+                if (workFace[i]) continue;
+                int j = nearest(lab, i, centres);
+                near[i] = Math.sqrt(sq(lab, i, centres, j)) < COLOUR_TOLERANCE && texture[i] <= limit[j];
+            }
             flood(samples, near, ww, wh, bg);
         }
         boolean[] out = new boolean[w * h];
@@ -114,6 +138,62 @@ public final class BackgroundCheck {
             }
         }
         return Arrays.copyOf(s, m);
+    }
+
+    /**
+     * Per work pixel the fine-scale texture of the photo: the mean Sobel gradient magnitude of its luma (BoofCV, at the
+     * photo's own resolution) over the work pixel's step×step photo pixels, then the least of that over the 3×3 work
+     * pixels around it. Strands of hair keep it high over an area; a wall or an out-of-focus background is low, and an
+     * edge a work pixel or two wide (between two curtain stripes, a shadow's border) drops out by the least.
+     */
+    static float[] texture(int[] argb, int w, int h, int step, int ww, int wh) {
+        GrayF32 luma = new GrayF32(w, h), dx = new GrayF32(w, h), dy = new GrayF32(w, h);
+        for (int i = 0; i < w * h; i++) {
+            int c = argb[i];
+            luma.data[i] = (float) (0.299 * ((c >> 16) & 255) + 0.587 * ((c >> 8) & 255) + 0.114 * (c & 255));
+        }
+        GImageDerivativeOps.gradient(DerivativeType.SOBEL, luma, dx, dy, BorderType.EXTENDED);
+        float[] mean = new float[ww * wh];
+        int[] count = new int[ww * wh];
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int i = (y / step) * ww + x / step;
+                mean[i] += (float) Math.hypot(dx.get(x, y), dy.get(x, y));
+                count[i]++;
+            }
+        }
+        for (int i = 0; i < mean.length; i++) mean[i] /= Math.max(1, count[i]);
+        // the least over the 3×3 work pixels around: an edge a pixel or two wide (between two stripes) drops out
+        float[] out = new float[ww * wh];
+        for (int y = 0; y < wh; y++) {
+            for (int x = 0; x < ww; x++) {
+                float least = Float.POSITIVE_INFINITY;
+                for (int yy = Math.max(0, y - 1); yy <= Math.min(wh - 1, y + 1); yy++) {
+                    for (int xx = Math.max(0, x - 1); xx <= Math.min(ww - 1, x + 1); xx++) least = Math.min(least, mean[yy * ww + xx]);
+                }
+                out[y * ww + x] = least;
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Per colour centre the texture a background pixel of that colour may have: {@link #TEXTURE_TOLERANCE} times the
+     * {@link #TEXTURE_QUANTILE} quantile of the texture of the frame samples nearest that centre, plus
+     * {@link #TEXTURE_FLOOR}.
+     */
+    private static double[] textureLimits(float[] lab, float[] texture, int[] samples, float[] centres) {
+        int k = centres.length / 3;
+        double[] limit = new double[k];
+        for (int j = 0; j < k; j++) {
+            float[] t = new float[samples.length];
+            int m = 0;
+            for (int s : samples) if (nearest(lab, s, centres) == j) t[m++] = texture[s];
+            if (m == 0) continue;
+            Arrays.sort(t, 0, m);
+            limit[j] = TEXTURE_TOLERANCE * t[Math.min(m - 1, (int) (TEXTURE_QUANTILE * m))] + TEXTURE_FLOOR;
+        }
+        return limit;
     }
 
     private static float[] kMeans(float[] lab, int[] samples) {
@@ -143,12 +223,6 @@ public final class BackgroundCheck {
             if (d < bd) { bd = d; best = j; }
         }
         return best;
-    }
-
-    private static double nearestDistance(float[] lab, int i, float[] c) {
-        double bd = Double.POSITIVE_INFINITY;
-        for (int j = 0; j < c.length / 3; j++) bd = Math.min(bd, sq(lab, i, c, j));
-        return Math.sqrt(bd);
     }
 
     private static double sq(float[] lab, int i, float[] c, int j) {
