@@ -290,7 +290,7 @@ public final class RestOfHeadFill {
     /**
      * With the segmentation, the holes above the cut are filled first from the kept rest-of-head pixels above
      * the cut only (hair, scalp, ears: what the segmentation calls person around the face), not from the
-     * face's skin: when the person has hair ({@link HairFill}) by copies of the hair, the rest smoothly from
+     * face's skin: when the person has hair ({@link HairFill#evidence}, on the cap) by copies of the hair, the rest smoothly from
      * those pixels ({@link MembraneFill}); those holes then count as known for the second fill (below the cut,
      * and the bled pixels). Without such pixels nothing happens here. {@code images[0]} is the texture (its
      * colours decide what is hair), every image gets the same fill.
@@ -310,14 +310,16 @@ public final class RestOfHeadFill {
             } else if (hole[i]) above[i] = true;
         }
         if (sources == 0) return;
-        boolean[] hair = hairPixels(photo, notSkin, faceCovered, config);
-        int hairCount = 0;
-        for (boolean b : hair) if (b) hairCount++;
-        if (hairCount >= HairFill.MIN_HAIR_SHARE * sources) {
+        HairFill.Evidence evidence = HairFill.evidence(Rgba.toArgb(photo), w, h, faceCovered);
+        boolean[] candidates = notSkin.clone();
+        for (int i = 0; i < n; i++) if (headKnown[i] && evidence.cap()[i] && evidence.textured()[i]) candidates[i] = true;
+        boolean[] hair = hairPixels(photo, candidates, faceCovered, config);
+        double share = evidence.share(hair, headKnown);
+        if (share >= HairFill.MIN_HAIR_SHARE) {
             // a person with hair: above the cut only hair and skin are the head's; the rest (a wall the
             // segmentation kept between the hair and a curtain) is a hole too, filled with hair
             for (int i = 0; i < n; i++) {
-                if (headKnown[i] && notSkin[i] && !hair[i]) {
+                if (headKnown[i] && candidates[i] && !hair[i]) {
                     headKnown[i] = false;
                     known[i] = false;
                     hole[i] = true;
