@@ -39,7 +39,11 @@ class LightHairOnLightWallTest {
                 int i = y * w + x, d;
                 int[] c;
                 if (fx * fx + fy * fy <= 1) { c = SKIN; truth[i] = FACE; face[i] = true; d = 0; }
-                else if (hx * hx + hy * hy <= 1 && y < cy) { c = WALL; truth[i] = HAIR; d = (y / 2) % 2 == 0 ? STRAND_CONTRAST : -STRAND_CONTRAST; }
+                else if (hx * hx + hy * hy <= 1 && y < cy) {
+                    c = WALL;
+                    truth[i] = HAIR;
+                    d = (y / 2) % 2 == 0 ? STRAND_CONTRAST : -STRAND_CONTRAST;
+                }
                 else { c = WALL; truth[i] = WALL_T; d = 0; }
                 int n = r.nextInt(5) - 2;
                 argb[i] = 0xFF000000 | ch(c[0] + d + n) << 16 | ch(c[1] + d + n) << 8 | ch(c[2] + d + n);
