@@ -10,8 +10,6 @@ import org.facefit.linalg.MultigridSolver;
 import org.facefit.linalg.NestedDissection;
 import org.facefit.linalg.Ordering;
 import org.facefit.linalg.ReverseCuthillMcKee;
-import org.facefit.linalg.SparseSolver;
-import org.facefit.linalg.TwoColumns;
 
 /**
  * Floater's convex-combination parameterization (Floater 1997) of a {@link MeshRegion}: the
@@ -32,7 +30,8 @@ import org.facefit.linalg.TwoColumns;
  * connected part of the region needs at least one constrained vertex.
  *
  * <p>The system is {@code A x = B c} with A (#unknowns square) holding {@code Σ_k w_ik} on the
- * diagonal and {@code −w_ij} off it; not symmetric, so factored by LU.
+ * diagonal and {@code −w_ij} off it; not symmetric, so factored by LU (or solved by multigrid,
+ * {@link SolverKind}); the solve strategy is {@link FlatteningSolve}.
  */
 public final class Parameterizer {
     /** Which fill-reducing ordering {@link #precompute} uses. */
@@ -56,7 +55,6 @@ public final class Parameterizer {
     /** Wall time of the stages of the last {@link #precompute}, in milliseconds (weights include assembling A). */
     public record PrecomputeTimes(double weightsMs, double orderingMs, double factorMs) {}
 
-    private final OrderingKind orderingKind;
     private double tolerance = 1e-10;
     private int maxIterations = 30;
 
@@ -70,15 +68,11 @@ public final class Parameterizer {
     private OneRingWeights weights;
     private WeightKind weightKind = WeightKind.MEAN_VALUE;
     private FlatteningMatrix matrix;
-    private final SparseSolver solver = new SparseSolver();
+    private final FlatteningSolve strategy;
     private SolverKind solverKind = SolverKind.DIRECT;
     private double multigridTolerance = MultigridSolver.DEFAULT_TOLERANCE;
-    private MultigridSolver multigrid;
-    private boolean dirty;
-    private double[] xu, xv, bu, bv, ru, rv, du, dv;
-    private boolean haveSolution;
+    private double[] bu, bv;
     private int[] vtStart, vt;
-    private SolveStats lastStats = new SolveStats(true, 0, 0);
     private PrecomputeTimes lastTimes = new PrecomputeTimes(0, 0, 0);
     private Consumer<int[]> orderingListener;
 
@@ -91,7 +85,7 @@ public final class Parameterizer {
     }
 
     public Parameterizer(OrderingKind orderingKind) {
-        this.orderingKind = orderingKind;
+        this.strategy = new FlatteningSolve(orderingKind);
     }
 
     /** Relative residual ‖b − A x‖/‖b‖ the iterative re-solve after {@link #updateGeometry} stops at (default 1e-10). */
@@ -209,26 +203,15 @@ public final class Parameterizer {
         matrix = new FlatteningMatrix(weights, nu, unknownIndex, constrainedIndex);
         matrix.assemble(weights);
         buildIncidence();
-        long t1 = System.nanoTime(), t2 = t1;
-        multigrid = null;
-        if (solverKind == SolverKind.MULTIGRID) {
-            multigrid = new MultigridSolver().tolerance(multigridTolerance);
-            multigrid.precompute(matrix.a);
-            if (orderingListener != null) orderingListener.accept(null);
-        } else {
-            int[] perm = orderingKind.create().order(matrix.a);
-            t2 = System.nanoTime();
-            if (orderingListener != null) orderingListener.accept(eliminationOrder(perm));
-            solver.precompute(matrix.a, perm, SparseSolver.Kind.GENERAL);
-        }
-        long t3 = System.nanoTime();
-        lastTimes = new PrecomputeTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6);
-        dirty = false;
-        haveSolution = false;
-        xu = new double[nu]; xv = new double[nu]; bu = new double[nu]; bv = new double[nu];
-        ru = new double[nu]; rv = new double[nu]; du = new double[nu]; dv = new double[nu];
+        long t1 = System.nanoTime();
+        Consumer<int[]> onOrdering = orderingListener == null ? null
+                : perm -> orderingListener.accept(perm == null ? null : eliminationOrder(perm));
+        strategy.precompute(matrix.a, solverKind, multigridTolerance, onOrdering);
+        lastTimes = new PrecomputeTimes((t1 - t0) / 1e6, strategy.orderingMs(), strategy.factorMs());
+        bu = new double[nu]; bv = new double[nu];
     }
 
+    /** The free region vertices (virtual hole vertices left out) in the elimination order of {@code perm}. */
     private int[] eliminationOrder(int[] perm) {
         int[] order = new int[perm.length];
         int n = 0;
@@ -284,16 +267,8 @@ public final class Parameterizer {
             bu[r] = su;
             bv[r] = sv;
         }
-        if (multigrid != null) {
-            solveIteratively();
-        } else if (!dirty || !haveSolution) {
-            if (dirty) commit();
-            solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
-            lastStats = new SolveStats(true, 0, residual());
-        } else {
-            iterate();
-        }
-        haveSolution = true;
+        strategy.solve(bu, bv, tolerance, maxIterations);
+        double[] xu = strategy.solutionU(), xv = strategy.solutionV();
         for (int r = 0; r < nu; r++) {
             int v = unknownVertex[r];
             if (v < meshVertices) { uv[2 * v] = xu[r]; uv[2 * v + 1] = xv[r]; }
@@ -302,52 +277,6 @@ public final class Parameterizer {
             uv[2 * constrained[k]] = constrainedUV[2 * k];
             uv[2 * constrained[k] + 1] = constrainedUV[2 * k + 1];
         }
-    }
-
-    /**
-     * GMRES with the multigrid hierarchy of the last precompute or commit, warm-started from the last
-     * solution; if it does not converge, the system is ordered, factored and solved directly from then on.
-     */
-    private void solveIteratively() {
-        if (!haveSolution) { Arrays.fill(xu, 0); Arrays.fill(xv, 0); }
-        if (dirty) multigrid.update(matrix.a);
-        if (multigrid.solve(new double[][] {bu, bv}, new double[][] {xu, xv})) {
-            lastStats = new SolveStats(false, multigrid.lastIterations(), residual());
-            return;
-        }
-        int its = multigrid.lastIterations();
-        multigrid = null;
-        solver.precompute(matrix.a, orderingKind.create().order(matrix.a), SparseSolver.Kind.GENERAL);
-        dirty = false;
-        solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
-        lastStats = new SolveStats(true, its, residual());
-    }
-
-    /** Defect correction preconditioned by the last factorization, warm-started from the last solution. */
-    private void iterate() {
-        int it = 0;
-        double res = residual();
-        while (res > tolerance && it < maxIterations) {
-            solver.solve(new double[][] {ru, rv}, new double[][] {du, dv});
-            for (int r = 0; r < xu.length; r++) { xu[r] += du[r]; xv[r] += dv[r]; }
-            it++;
-            double next = residual();
-            if (next > 0.9 * res && next > tolerance) { res = next; it = maxIterations; break; }
-            res = next;
-        }
-        if (res > tolerance) {
-            // too far from the factored geometry: refactor now and solve directly
-            commit();
-            solver.solve(new double[][] {bu, bv}, new double[][] {xu, xv});
-            lastStats = new SolveStats(true, it, residual());
-        } else {
-            lastStats = new SolveStats(false, it, res);
-        }
-    }
-
-    /** Sets ru, rv = b − A x and returns the combined relative residual. */
-    private double residual() {
-        return TwoColumns.residual(matrix.a, bu, bv, xu, xv, ru, rv);
     }
 
     /**
@@ -392,18 +321,12 @@ public final class Parameterizer {
         }
         weights.recompute(augPos, Arrays.copyOf(list, nAffected));
         matrix.assemble(weights);
-        dirty = true;
+        strategy.markStale();
     }
 
     /** Refactors the system for the current geometry (call when a drag ends); a no-op if nothing changed. */
     public void commit() {
-        if (dirty && multigrid != null) {
-            multigrid.precompute(matrix.a);
-            dirty = false;
-        } else if (dirty) {
-            solver.refactor(matrix.a);
-            dirty = false;
-        }
+        strategy.commit();
     }
 
     // ---- package-private hooks for LocalReflattener (windowed re-flatten during a drag) ----
@@ -418,9 +341,9 @@ public final class Parameterizer {
     int[] vertexTrianglesView() { return vt; }
     int[] augTrianglesView() { return augTris; }
     double[] augPositionsView() { return augPos; }
-    double[] solutionU() { return xu; }
-    double[] solutionV() { return xv; }
-    boolean hasSolution() { return haveSolution; }
+    double[] solutionU() { return strategy.solutionU(); }
+    double[] solutionV() { return strategy.solutionV(); }
+    boolean hasSolution() { return strategy.hasSolution(); }
     int[] regionVerticesView() { return regionVertices; }
 
     /**
@@ -447,23 +370,23 @@ public final class Parameterizer {
     /** Re-assembles the rows of A of the given unknowns from the current weights; marks the factorization stale. */
     void assembleRows(int[] rows) {
         for (int r : rows) matrix.assembleRow(weights, r);
-        dirty = true;
+        strategy.markStale();
     }
 
     /** Stage times of the last {@link #precompute}. */
     public PrecomputeTimes lastPrecomputeTimes() { return lastTimes; }
     /** How the last solve went (direct or iterative, iterations, relative residual). */
-    public SolveStats lastSolve() { return lastStats; }
+    public SolveStats lastSolve() { return strategy.lastStats(); }
     /** Number of unknowns (free region vertices plus virtual hole vertices). */
     public int unknownCount() { return matrix.diagPos.length; }
     /** Nonzeros of the LU factors (0 with the multigrid solver). */
-    public long factorNonZeros() { return multigrid != null ? 0 : solver.factorNonZeros(); }
+    public long factorNonZeros() { return strategy.factorNonZeros(); }
     /** The solver of the last precompute ({@link SolverKind#DIRECT} after a multigrid fallback). */
-    public SolverKind solverInUse() { return multigrid != null ? SolverKind.MULTIGRID : SolverKind.DIRECT; }
+    public SolverKind solverInUse() { return strategy.solverInUse(); }
     /** The constrained vertex ids, in order (a copy). */
     public int[] constrained() { return constrained.clone(); }
     /** The loops closed by a virtual vertex (not fully constrained). */
     public List<int[]> filledLoops() { return List.copyOf(filledLoops); }
     /** Whether the geometry changed since the last factorization. */
-    public boolean isDirty() { return dirty; }
+    public boolean isDirty() { return strategy.isStale(); }
 }
