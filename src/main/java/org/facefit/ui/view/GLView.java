@@ -23,7 +23,6 @@ import org.facefit.settings.Settings;
 import org.facefit.texture.OpeningCaps;
 import org.lwjgl.opengl.GL;
 import org.lwjgl.opengl.awt.AWTGLCanvas;
-import org.lwjgl.opengl.awt.GLData;
 
 /**
  * The 3D view: an OpenGL 3.3 core canvas drawn on demand. Nothing draws in a loop; every change
@@ -80,7 +79,7 @@ public final class GLView extends AWTGLCanvas {
     }
 
     private GLView(int samples, int restSamples) {
-        super(glData(samples));
+        super(ContextFormat.of(samples));
         this.frames = new ViewFrames(restSamples);
         setPreferredSize(new Dimension(640, 640));
         setMinimumSize(new Dimension(100, 100));
@@ -88,19 +87,6 @@ public final class GLView extends AWTGLCanvas {
         addMouseListener(mouse);
         addMouseMotionListener(mouse);
         addMouseWheelListener(mouse);
-    }
-
-    static GLData glData(int samples) {
-        GLData d = new GLData();
-        d.majorVersion = 3;
-        d.minorVersion = 3;
-        d.profile = GLData.Profile.CORE;
-        d.forwardCompatible = true;
-        d.doubleBuffer = true;
-        d.depthSize = 24;
-        d.samples = samples;
-        d.sampleBuffers = samples > 0 ? 1 : 0;
-        return d;
     }
 
     @Override
