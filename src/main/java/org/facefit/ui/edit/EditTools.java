@@ -11,7 +11,6 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import javax.swing.AbstractAction;
-import javax.swing.BorderFactory;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
 import javax.swing.JMenu;
@@ -39,8 +38,6 @@ import org.facefit.ui.doc.ProjectDocument;
  * default project when the document has no correspondences) and posts edits to the document.
  */
 public final class EditTools {
-    /** Shown in the panel's message line while the controller finishes the last change in the background. */
-    static final String BUSY_MESSAGE = "Making the map fold-free… (a press stops it)";
     /** Width of the east column (points table, template panel), pixels. */
     static final int SIDE_WIDTH = 300;
     private final JFrame window;
@@ -54,7 +51,7 @@ public final class EditTools {
     private final JPanel side = new JPanel(new BorderLayout());
     private final TextureWorkspace workspace = new TextureWorkspace();
     private WorkbenchSplit split;
-    private final javax.swing.JTextArea message = new javax.swing.JTextArea("Open a head and a photo to start mapping.");
+    private final MessageLine message = new MessageLine("Open a head and a photo to start mapping.");
     private final MappingMenu menu = new MappingMenu(this::setMode, this::deleteSelection,
             on -> { if (this.controller != null) this.controller.picker().setSnapping(on); });
     private final Map<EditMode, JToggleButton> modeButtons = new EnumMap<>(EditMode.class);
@@ -72,12 +69,10 @@ public final class EditTools {
     private final CornerFrames frames = new CornerFrames();
     private List<OverlayPoint> shownPoints = List.of();
     private MouseAdapter popupMouse;
-    private boolean shownBusy;
     private Runnable sessionStarted = () -> { };
     private Consumer<String> status = s -> { };
     /** Whether the 3D view shows the head (not a painting in its place): drags draw their live frames only then. */
     private java.util.function.BooleanSupplier headShown = () -> true;
-    private String beforeBusy;
     /** Mapping builds wait for this before they run (the window's first frame at start-up), or null. */
     private java.util.concurrent.CompletionStage<?> sessionGate;
     /** Told true when a mapping starts being prepared and false when it is done (event thread). */
@@ -155,16 +150,9 @@ public final class EditTools {
     public boolean preparing() { return starting != null && !starting.isDone(); }
 
     private void buildShell() {
-        message.setBorder(BorderFactory.createEmptyBorder(4, 6, 4, 6));
-        side.add(message, BorderLayout.SOUTH);
+        side.add(message.component(), BorderLayout.SOUTH);
         side.setPreferredSize(new Dimension(SIDE_WIDTH, 600));
         side.setMinimumSize(new Dimension(SIDE_WIDTH, 200));
-        message.setLineWrap(true);
-        message.setWrapStyleWord(true);
-        message.setEditable(false);
-        message.setOpaque(false);
-        message.setRows(3);
-        message.setName("edit.message");
         java.awt.Container content = window.getContentPane();
         content.remove(view);
         view.setMinimumSize(new Dimension(200, 200));
@@ -296,7 +284,7 @@ public final class EditTools {
         texturePanel = null;
         menu.enableModes(false);
         side.removeAll();
-        side.add(message, BorderLayout.SOUTH);
+        side.add(message.component(), BorderLayout.SOUTH);
         side.revalidate();
         side.repaint();
         workspace.clear();
@@ -339,7 +327,7 @@ public final class EditTools {
         popupMouse = new PointPopup(controller, view);
         view.addMouseListener(popupMouse);
         controller.addListener(this::updateView);
-        controller.addListener(this::showBusy);
+        controller.addListener(() -> message.showBusy(controller.isBusy()));
         EditController shown = controller;
         controller.addListener(() -> renderingTexture.update(shown, model.session()));
         renderingTexture.update(controller, model.session());
@@ -361,30 +349,13 @@ public final class EditTools {
         side.add(scroll, BorderLayout.CENTER);
         JPanel south = new JPanel(new BorderLayout());
         south.add(templates, BorderLayout.NORTH);
-        south.add(message, BorderLayout.SOUTH);
+        south.add(message.component(), BorderLayout.SOUTH);
         side.add(south, BorderLayout.SOUTH);
     }
 
     private void updateView() {
         shownPoints = EditOverlays.points(controller);
         view.setOverlays(shownPoints, EditOverlays.POINT_DIAMETER, EditOverlays.curves(controller));
-    }
-
-    /**
-     * While the end of a drag untangles in the background (14 s on a 51k head) the view shows the
-     * linear map with its folds: say so, and that a press need not wait; afterwards the message from
-     * before comes back unless the controller reported something meanwhile.
-     */
-    private void showBusy() {
-        boolean busy = controller.isBusy();
-        if (busy == shownBusy) return;
-        shownBusy = busy;
-        if (busy) {
-            beforeBusy = message.getText();
-            message.setText(BUSY_MESSAGE);
-        } else if (BUSY_MESSAGE.equals(message.getText())) {
-            message.setText(beforeBusy);
-        }
     }
 
     /** A drag moved only the dragged curves: the points stay as drawn (the model may be busy on the worker). */
