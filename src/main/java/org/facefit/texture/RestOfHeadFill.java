@@ -262,7 +262,9 @@ public final class RestOfHeadFill {
         int[] share = new int[n];
         for (int i = 0; i < n; i++) share[i] = checkBg[i] ? 0xFFFFFFFF : 0xFF000000;
         int[][] asPhoto = {src, share.clone()};
-        if (seg != null) fillAboveFromHead(photo, new int[][] {out, share}, known, hole, faceCovered, bestNz, bestY, cutY, skin, config);
+        if (seg != null) {
+            fillAboveFromHead(photo, new int[][] {out, share}, known, hole, faceCovered, bestNz, bestY, cutY, skin, checkBg, config);
+        }
         MembraneFill.fill(out, w, h, known, hole, config.sweeps());
         MembraneFill.fill(share, w, h, known, hole, config.sweeps());
         boolean[] faceVertex = OpeningCaps.faceVertices(mesh, faceTriangleIds);
@@ -294,10 +296,16 @@ public final class RestOfHeadFill {
      * those pixels ({@link MembraneFill}); those holes then count as known for the second fill (below the cut,
      * and the bled pixels). Without such pixels nothing happens here. {@code images[0]} is the texture (its
      * colours decide what is hair), every image gets the same fill.
+     *
+     * <p>A hair copy repeats its source pixel over many texels, where a membrane fill averages it with its
+     * neighbours: a mixed pixel of the hair's fringe (wisps against a wall of nearly their colour) that passes for
+     * hair is spread undiluted over the cap. So a hair pixel is a copy source only when {@code doubted}, the
+     * independent {@link BackgroundCheck}'s background, does not contain it as well: both classifiers must call it
+     * person. Such pixels stay membrane sources, and the decision whether the person has hair is unchanged.
      */
     private static void fillAboveFromHead(InterleavedU8 photo, int[][] images, boolean[] known, boolean[] hole,
                                           boolean[] faceCovered, float[] bestNz, float[] bestY, double cutY, SkinStatistics skin,
-                                          Config config) {
+                                          boolean[] doubted, Config config) {
         int w = photo.width, h = photo.height, n = w * h, sources = 0;
         boolean[] headKnown = new boolean[n], above = new boolean[n], notSkin = new boolean[n];
         for (int i = 0; i < n; i++) {
@@ -326,7 +334,9 @@ public final class RestOfHeadFill {
                     above[i] = true;
                 }
             }
-            boolean[] haired = HairFill.fill(images, w, h, hair, above);
+            boolean[] copySource = new boolean[n];
+            for (int i = 0; i < n; i++) copySource[i] = hair[i] && !doubted[i];
+            boolean[] haired = HairFill.fill(images, w, h, copySource, above);
             for (int i = 0; i < n; i++) {
                 if (!haired[i]) continue;
                 above[i] = false;
