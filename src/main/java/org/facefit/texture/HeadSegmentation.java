@@ -79,6 +79,8 @@ public final class HeadSegmentation {
      * sharing them with the wall or the forehead.
      */
     public static final int REGIONS = 1000;
+    /** A superpixel covers at least this many work pixels: a small photo gets fewer than {@link #REGIONS}. */
+    public static final int MIN_REGION_PIXELS = 16;
     /** SLIC's spatial weight (BoofCV's default). */
     public static final float SPATIAL_WEIGHT = 200f;
     /** Background seeds lie at least this many face radii from the face centre (the head ends near 1.4). */
@@ -196,7 +198,7 @@ public final class HeadSegmentation {
             }
         }
         float[] workTexture = fineTexture(argb, w, x0, y0, ww, wh, f);
-        ImageSuperpixels<Planar<GrayF32>> slic = FactoryImageSegmentation.slic(new ConfigSlic(REGIONS, SPATIAL_WEIGHT),
+        ImageSuperpixels<Planar<GrayF32>> slic = FactoryImageSegmentation.slic(new ConfigSlic(regions(ww, wh), SPATIAL_WEIGHT),
                 ImageType.pl(3, GrayF32.class));
         GrayS32 labels = new GrayS32(ww, wh);
         slic.segment(rgb, labels);
@@ -337,6 +339,11 @@ public final class HeadSegmentation {
      * Per work pixel the mean fine-scale gradient magnitude of the photo's luma over its f×f photo pixels (BoofCV's
      * Sobel gradient at the photo's own resolution, where strands of hair show and an out-of-focus wall does not).
      */
+    /** The superpixel count for a work image of {@code ww} × {@code wh}: {@link #REGIONS}, fewer on a small photo. */
+    static int regions(int ww, int wh) {
+        return Math.max(1, Math.min(REGIONS, ww * wh / MIN_REGION_PIXELS));
+    }
+
     private static float[] fineTexture(int[] argb, int w, int x0, int y0, int ww, int wh, int f) {
         GrayF32 luma = new GrayF32(ww * f, wh * f), dx = new GrayF32(ww * f, wh * f), dy = new GrayF32(ww * f, wh * f);
         for (int y = 0; y < luma.height; y++) {

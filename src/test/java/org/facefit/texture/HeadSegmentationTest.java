@@ -101,6 +101,24 @@ class HeadSegmentationTest {
         assertTrue(e[1] <= MAX_BACKGROUND_KEPT, variant + ": background called person " + e[1]);
     }
 
+    /** A photo smaller than {@link HeadSegmentation#REGIONS} pixels (a thumbnail, a tiny embedded texture) still segments. */
+    @Test
+    void aPhotoWithFewerPixelsThanSuperpixelsSegments() {
+        int w = 30, h = 20;
+        int[] argb = new int[w * h];
+        boolean[] face = new boolean[w * h];
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                boolean in = x >= 10 && x < 20 && y >= 5 && y < 15;
+                face[y * w + x] = in;
+                argb[y * w + x] = in ? 0xffd09070 : 0xff3050a0 + ((x + y) % 2) * 0x101010;
+            }
+        }
+        HeadSegmentation.Result r = HeadSegmentation.segment(argb, w, h, face);
+        for (int i = 0; i < w * h; i++) if (face[i]) assertTrue(!r.background()[i], "face pixel " + i + " called background");
+        assertTrue(r.superpixels() <= w * h / HeadSegmentation.MIN_REGION_PIXELS, "superpixels " + r.superpixels());
+    }
+
     @Test
     void faceIsNeverBackgroundAndNoFaceMeansNoBackground() {
         Portrait p = portrait(1, 0, 0, false, false);
