@@ -170,24 +170,6 @@ public final class SparseSolver {
     }
 
     /**
-     * As {@link #solve(double[][], double[][])}, the right-hand sides taken two at a time on the common
-     * pool's threads (each pair with its own buffers; the same arithmetic per column, so the same x).
-     */
-    public void solveParallel(double[][] b, double[][] x) {
-        if (b.length != x.length) throw new IllegalArgumentException(b.length + " right-hand sides but " + x.length + " solutions");
-        if (noPivot == null || b.length < 3) { solve(b, x); return; }
-        for (int k = 0; k < b.length; k++) check(b[k].length, x[k].length);
-        IntStream.range(0, (b.length + 1) / 2).parallel().forEach(p -> {
-            int k = 2 * p;
-            boolean two = k + 1 < b.length;
-            double[] b0 = new double[n], b1 = new double[n];
-            for (int i = 0; i < n; i++) { b0[i] = b[k][perm[i]]; if (two) b1[i] = b[k + 1][perm[i]]; }
-            noPivot.solve(b0, b1);
-            for (int i = 0; i < n; i++) { x[k][perm[i]] = b0[i]; if (two) x[k + 1][perm[i]] = b1[i]; }
-        });
-    }
-
-    /**
      * As {@link #solve(double[][], double[][])}, with the factor of a pivot-free LU read once per
      * group of right-hand sides instead of once per pair ({@link SupernodalLu#solveBlock}; sparse
      * right-hand sides skip the supernodes off their paths in the forward pass): the columns in two
